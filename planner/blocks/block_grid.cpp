@@ -1,88 +1,112 @@
 // SPDX-License-Identifier: MIT
-// Block values, passability and connectivity.
+// Block values, parts, passability and connectivity.
 //
-// Free connectivity: blocks A and B (8-neighbours) are connected when a free 8-connected path
-// without corner cutting joins a free cell of A to a free cell of B with every cell inside A u B.
-// Such a path must leave A for B in one step somewhere, and that single step is such a path by
-// itself, so the test reduces to "is there one legal step from a free cell of A to a free cell of
-// B": an orthogonal step across the shared edge, or a diagonal step whose two side cells are free
-// (no corner cutting). For diagonal blocks the only crossing is at the shared corner, and its side
-// cells lie in the two other blocks: they must be free in the map (the robot passes the corner
-// point), though they are not part of the path. This is O(s) per pair instead of a flood fill
-// over 2 s^2 cells; a test compares it with the flood fill.
+// Parts (Free connectivity): the free pixels of a block joined by 8-connected steps without corner
+// cutting that stay inside the block. A diagonal step without corner cutting has both side pixels
+// free, and inside a block those lie in the block too, so the parts are the 4-connected components
+// of the block's free pixels.
+//
+// Connections (Free): parts P and Q of two 8-neighbouring blocks are connected when one legal step
+// (8-connected, no corner cutting) goes from a pixel of P to a pixel of Q. A path from P to Q
+// inside P u Q must make such a step, and the step is such a path by itself. Only two kinds of step
+// need looking at: an orthogonal step across a block border, and a diagonal step through the corner
+// point where four blocks meet (its two side pixels lie in the two other blocks; they must be free
+// in the map, the robot passes the corner point). Any other diagonal step across a border has one
+// side pixel in each of its two blocks, and the orthogonal step through that pixel joins the same
+// two parts. One pass over the pixels finds every connection; the test compares it with a flood
+// fill in the union of the two parts.
 #include "planner/blocks/block_grid.h"
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "planner/core/input_error.h"
 
 namespace bd {
 namespace {
 
-// A legal step from free cell (c0, r0) to free cell (c1, r1), |dc|, |dr| <= 1.
-bool legalStep(const OccupancyGrid& map, int c0, int r0, int c1, int r1) {
-  if (!map.isFree(c0, r0) || !map.isFree(c1, r1))
-    return false;
-  if (c0 != c1 && r0 != r1)
-    return map.isFree(c1, r0) && map.isFree(c0, r1);
-  return true;
-}
-
-// True when some legal step crosses from block rect a into block rect b (8-neighbours).
-bool freeConnected(const OccupancyGrid& map, const BlockGrid::Rect& a, const BlockGrid::Rect& b) {
-  if (a.x1 == b.x0 || b.x1 == a.x0) {  // horizontally adjacent columns
-    const int ca = a.x1 == b.x0 ? a.x1 - 1 : a.x0;
-    const int cb = a.x1 == b.x0 ? b.x0 : b.x1 - 1;
-    if (a.y0 == b.y0) {  // side by side: steps across the shared vertical edge
-      for (int r = a.y0; r < a.y1; ++r)
-        for (int dr = -1; dr <= 1; ++dr) {
-          const int rb = r + dr;
-          if (rb < b.y0 || rb >= b.y1)
-            continue;
-          if (legalStep(map, ca, r, cb, rb))
-            return true;
-        }
-      return false;
-    }
-    // Diagonal blocks: only the corner cells touch.
-    const int ra = a.y1 == b.y0 ? a.y1 - 1 : a.y0;
-    const int rb = a.y1 == b.y0 ? b.y0 : b.y1 - 1;
-    return legalStep(map, ca, ra, cb, rb);
+// Means of the field over every pixel of every block (obstacles included), index block - 1.
+std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize, int rows, int cols) {
+  const int w = field.width(), h = field.height();
+  std::vector<double> sums(static_cast<std::size_t>(rows) * cols, 0.0);
+  for (int r = 0; r < h; ++r) {  // row by row: cache friendly
+    const int br = r / blockSize;
+    for (int c = 0; c < w; ++c)
+      sums[br * cols + c / blockSize] += field(c, r);
   }
-  // Vertically adjacent (same column of blocks): steps across the shared horizontal edge.
-  const int ra = a.y1 == b.y0 ? a.y1 - 1 : a.y0;
-  const int rb = a.y1 == b.y0 ? b.y0 : b.y1 - 1;
-  for (int c = a.x0; c < a.x1; ++c)
-    for (int dc = -1; dc <= 1; ++dc) {
-      const int cb = c + dc;
-      if (cb < b.x0 || cb >= b.x1)
-        continue;
-      if (legalStep(map, c, ra, cb, rb))
-        return true;
+  for (int br = 0; br < rows; ++br)
+    for (int bc = 0; bc < cols; ++bc) {
+      const double bw = std::min((bc + 1) * blockSize, w) - bc * blockSize;
+      const double bh = std::min((br + 1) * blockSize, h) - br * blockSize;
+      sums[br * cols + bc] /= bw * bh;
     }
-  return false;
+  return sums;
 }
 
 }  // namespace
 
 int BlockGrid::blockAt(Point2 pixel) const {
-  if (!(pixel.x >= 0.0 && pixel.y >= 0.0 && pixel.x < m_width && pixel.y < m_height))
+  if (!m_topology || !(pixel.x >= 0.0 && pixel.y >= 0.0 && pixel.x < m_topology->width &&
+                       pixel.y < m_topology->height))
     return 0;
-  const int c = static_cast<int>(std::floor(pixel.x)) / m_blockSize;
-  const int r = static_cast<int>(std::floor(pixel.y)) / m_blockSize;
+  const int c = static_cast<int>(std::floor(pixel.x)) / m_topology->blockSize;
+  const int r = static_cast<int>(std::floor(pixel.y)) / m_topology->blockSize;
   return id(r, c);
 }
 
+int BlockGrid::nodeAtCell(int x, int y) const {
+  const Topology& t = *m_topology;
+  if (!t.pixelNode.empty()) {
+    const int n = t.pixelNode[static_cast<std::size_t>(y) * t.width + x];
+    if (n != 0)
+      return n;
+  }
+  return id(y / t.blockSize, x / t.blockSize);
+}
+
+int BlockGrid::nodeAt(Point2 pixel) const {
+  const int block = blockAt(pixel);
+  if (block == 0)
+    return 0;
+  return nodeAtCell(static_cast<int>(std::floor(pixel.x)), static_cast<int>(std::floor(pixel.y)));
+}
+
+std::vector<int> BlockGrid::partsOf(int block) const {
+  std::vector<int> out{block};
+  for (int n = count() + 1; n <= nodeCount(); ++n)
+    if (m_topology->nodeBlock[n - 1] == block)
+      out.push_back(n);
+  return out;
+}
+
 BlockGrid::Rect BlockGrid::rect(int id) const {
-  const int r = rowOf(id), c = colOf(id);
-  return {c * m_blockSize, r * m_blockSize, std::min((c + 1) * m_blockSize, m_width),
-          std::min((r + 1) * m_blockSize, m_height)};
+  const int b = blockOf(id);
+  const int r = (b - 1) / cols(), c = (b - 1) % cols(), s = blockSize();
+  return {c * s, r * s, std::min((c + 1) * s, m_topology->width),
+          std::min((r + 1) * s, m_topology->height)};
 }
 
 bool BlockGrid::connected(int a, int b) const {
-  const auto& n = m_neighbours[a - 1];
+  const auto& n = neighbours(a);
   return std::binary_search(n.begin(), n.end(), b);
+}
+
+BlockGrid BlockGrid::withValues(const Grid2D<double>& field) const {
+  if (!m_topology)
+    throw InputError("blocks: no block grid to value");
+  const Topology& t = *m_topology;
+  if (field.width() != t.width || field.height() != t.height)
+    throw InputError("field is " + std::to_string(field.width()) + "x" +
+                     std::to_string(field.height()) + " but the blocks cover " +
+                     std::to_string(t.width) + "x" + std::to_string(t.height));
+  BlockGrid g;
+  g.m_topology = m_topology;
+  const std::vector<double> means = blockMeans(field, t.blockSize, t.rows, t.cols);
+  g.m_values.resize(t.nodeBlock.size());
+  for (std::size_t n = 0; n < t.nodeBlock.size(); ++n)
+    g.m_values[n] = means[t.nodeBlock[n] - 1];
+  return g;
 }
 
 BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int blockSize,
@@ -93,64 +117,111 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
     throw InputError("field is " + std::to_string(field.width()) + "x" +
                      std::to_string(field.height()) + " but the map is " +
                      std::to_string(map.width()) + "x" + std::to_string(map.height()));
-  BlockGrid g;
-  g.m_blockSize = blockSize;
-  g.m_width = map.width();
-  g.m_height = map.height();
-  g.m_cols = (g.m_width + blockSize - 1) / blockSize;
-  g.m_rows = (g.m_height + blockSize - 1) / blockSize;
-  g.m_connectivity = connectivity;
-  const int n = g.count();
-  g.m_values.assign(n, 0.0);
-  g.m_passable.assign(n, false);
-  g.m_neighbours.assign(n, {});
+  auto t = std::make_shared<BlockGrid::Topology>();
+  t->blockSize = blockSize;
+  t->width = map.width();
+  t->height = map.height();
+  t->cols = (t->width + blockSize - 1) / blockSize;
+  t->rows = (t->height + blockSize - 1) / blockSize;
+  t->connectivity = connectivity;
+  const int w = t->width, h = t->height, cols = t->cols, n = t->rows * t->cols;
+  auto blockOfCell = [&](int x, int y) { return (y / blockSize) * cols + x / blockSize + 1; };
+  auto free = [&](int x, int y) { return map.state(x, y) == CellState::Free; };
 
-  // Sums row by row (cache friendly), then means over every pixel of the block, obstacles included.
-  std::vector<double> sums(n, 0.0);
-  std::vector<char> anyFree(n, 0);
-  for (int r = 0; r < g.m_height; ++r) {
-    const int br = r / blockSize;
-    for (int c = 0; c < g.m_width; ++c) {
-      const int idx = br * g.m_cols + c / blockSize;
-      sums[idx] += field(c, r);
-      if (map.state(c, r) == CellState::Free)
-        anyFree[idx] = 1;
-    }
-  }
-  for (int id = 1; id <= n; ++id) {
-    const BlockGrid::Rect rc = g.rect(id);
-    const double pixels = double(rc.x1 - rc.x0) * (rc.y1 - rc.y0);
-    g.m_values[id - 1] = sums[id - 1] / pixels;
-    g.m_passable[id - 1] = anyFree[id - 1] != 0;
-  }
+  t->nodeBlock.resize(n);
+  for (int id = 1; id <= n; ++id)
+    t->nodeBlock[id - 1] = id;
+  t->passable.assign(n, 0);
 
-  for (int id = 1; id <= n; ++id) {
-    const int r = g.rowOf(id), c = g.colOf(id);
-    auto& out = g.m_neighbours[id - 1];
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        if (dr == 0 && dc == 0)
-          continue;
-        const int rr = r + dr, cc = c + dc;
-        if (rr < 0 || cc < 0 || rr >= g.m_rows || cc >= g.m_cols)
-          continue;
-        const int other = g.id(rr, cc);
-        if (connectivity == Connectivity::Free) {
-          if (other < id) {  // symmetric: reuse the answer of the pair's first visit
-            if (g.connected(other, id))
-              out.push_back(other);
-            continue;
-          }
-          if (!g.m_passable[id - 1] || !g.m_passable[other - 1])
-            continue;
-          if (!freeConnected(map, g.rect(id), g.rect(other)))
-            continue;
+  if (connectivity == Connectivity::Geometric) {
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (free(x, y))
+          t->passable[blockOfCell(x, y) - 1] = 1;
+    t->neighbours.assign(n, {});
+    for (int id = 1; id <= n; ++id) {
+      const int r = (id - 1) / cols, c = (id - 1) % cols;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if ((dr || dc) && rr >= 0 && cc >= 0 && rr < t->rows && cc < cols)
+            t->neighbours[id - 1].push_back(rr * cols + cc + 1);  // loop order: ascending
         }
-        out.push_back(other);
+    }
+  } else {
+    // Parts: 4-connected flood inside each block, blocks in id order, pixels row-major.
+    t->pixelNode.assign(static_cast<std::size_t>(w) * h, 0);
+    std::vector<int> stack;
+    for (int id = 1; id <= n; ++id) {
+      const int x0 = ((id - 1) % cols) * blockSize, y0 = ((id - 1) / cols) * blockSize;
+      const int x1 = std::min(x0 + blockSize, w), y1 = std::min(y0 + blockSize, h);
+      bool first = true;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+          if (!free(x, y) || t->pixelNode[y * w + x] != 0)
+            continue;
+          int node = id;
+          if (first) {
+            t->passable[id - 1] = 1;
+            first = false;
+          } else {
+            t->nodeBlock.push_back(id);
+            t->passable.push_back(1);
+            node = int(t->nodeBlock.size());
+          }
+          t->pixelNode[y * w + x] = node;
+          stack.assign(1, y * w + x);
+          while (!stack.empty()) {
+            const int i = stack.back();
+            stack.pop_back();
+            const int cx = i % w, cy = i / w;
+            const int nx[4] = {cx - 1, cx + 1, cx, cx};
+            const int ny[4] = {cy, cy, cy - 1, cy + 1};
+            for (int k = 0; k < 4; ++k) {
+              if (nx[k] < x0 || ny[k] < y0 || nx[k] >= x1 || ny[k] >= y1 || !free(nx[k], ny[k]))
+                continue;
+              int& label = t->pixelNode[ny[k] * w + nx[k]];
+              if (label != 0)
+                continue;
+              label = node;
+              stack.push_back(ny[k] * w + nx[k]);
+            }
+          }
+        }
+    }
+    // Connections: orthogonal steps across block borders and diagonal steps through corners.
+    std::vector<std::pair<int, int>> edges;
+    auto nodeOf = [&](int x, int y) { return t->pixelNode[y * w + x]; };
+    auto join = [&](int a, int b) {
+      edges.emplace_back(a, b);
+      edges.emplace_back(b, a);
+    };
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        if (!free(x, y))
+          continue;
+        const bool rightBorder = (x + 1) % blockSize == 0 && x + 1 < w;
+        const bool bottomBorder = (y + 1) % blockSize == 0 && y + 1 < h;
+        const bool leftBorder = x % blockSize == 0 && x > 0;
+        if (rightBorder && free(x + 1, y))
+          join(nodeOf(x, y), nodeOf(x + 1, y));
+        if (bottomBorder && free(x, y + 1))
+          join(nodeOf(x, y), nodeOf(x, y + 1));
+        if (rightBorder && bottomBorder && free(x + 1, y + 1) && free(x + 1, y) && free(x, y + 1))
+          join(nodeOf(x, y), nodeOf(x + 1, y + 1));
+        if (leftBorder && bottomBorder && free(x - 1, y + 1) && free(x - 1, y) && free(x, y + 1))
+          join(nodeOf(x, y), nodeOf(x - 1, y + 1));
       }
-    // Loop order (dr, then dc) already yields ascending ids.
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    t->neighbours.assign(t->nodeBlock.size(), {});
+    for (const auto& [a, b] : edges)
+      t->neighbours[a - 1].push_back(b);  // sorted edges: ascending per node
   }
-  return g;
+
+  BlockGrid g;
+  g.m_topology = std::move(t);
+  return g.withValues(field);
 }
 
 }  // namespace bd

@@ -2,8 +2,18 @@
 // The field cut into non-overlapping square blocks of s pixels (edge blocks may be partial), each
 // valued by the mean of all its pixels, as in the paper. Blocks are numbered 1-based, row-major:
 // on a 100x100 map with s = 10, block 55's neighbours are 44, 45, 46, 54, 56, 64, 65, 66.
+//
+// The fill and the descent work on the nodes of a graph. With Geometric connectivity every block
+// is one node (node id = block id). With Free connectivity a node is one connected free part of a
+// block: a block cut in two by a wall inside it gives two nodes, since a robot in one part cannot
+// reach the other without leaving the block. Node ids 1..count() are the blocks themselves (a
+// split block's first part, in row-major order of its first pixel, keeps the block's id); the
+// further parts of split blocks get the ids count()+1..nodeCount(). On a map where no wall cuts a
+// block, nodes and blocks are the same. Every part of a block has the block's value (the mean of
+// all its pixels, as the paper defines it).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "planner/core/geometry.h"
@@ -15,55 +25,73 @@ namespace bd {
 // Geometric: the paper's 8-neighbourhood, every existing neighbour counts (also impassable ones:
 //   they appear in neighbours() and in the trace, but the fill never compares against them and the
 //   descent never enters them, since a block without a free cell cannot be driven through).
-// Free: two neighbouring blocks are connected only if a free path joins them inside the two blocks
-// without cutting an obstacle corner (this is what makes walls thinner than a block work).
+// Free: nodes are the connected free parts of the blocks; two nodes of neighbouring blocks are
+//   connected only if a legal free step (no corner cutting) joins them (this is what makes walls
+//   thinner than a block work, also inside a block).
 enum class Connectivity { Geometric, Free };
 
 class BlockGrid {
  public:
   BlockGrid() = default;
 
-  int blockSize() const { return m_blockSize; }
-  int rows() const { return m_rows; }
-  int cols() const { return m_cols; }
-  int count() const { return m_rows * m_cols; }
+  int blockSize() const { return m_topology ? m_topology->blockSize : 0; }
+  int rows() const { return m_topology ? m_topology->rows : 0; }
+  int cols() const { return m_topology ? m_topology->cols : 0; }
+  int count() const { return rows() * cols(); }  // blocks
+  int nodeCount() const { return m_topology ? int(m_topology->nodeBlock.size()) : 0; }
 
-  // 1-based ids, row-major.
-  int id(int blockRow, int blockCol) const { return blockRow * m_cols + blockCol + 1; }
-  int rowOf(int id) const { return (id - 1) / m_cols; }
-  int colOf(int id) const { return (id - 1) % m_cols; }
+  // Block ids: 1-based, row-major. rowOf, colOf and rect also take a node id (its block's).
+  int id(int blockRow, int blockCol) const { return blockRow * cols() + blockCol + 1; }
+  int rowOf(int id) const { return (blockOf(id) - 1) / cols(); }
+  int colOf(int id) const { return (blockOf(id) - 1) % cols(); }
   int blockAt(Point2 pixel) const;  // 0 when outside the map
-  // The pixel rectangle [x0, x1) x [y0, y1) of a block.
+  // The node holding a pixel: the free part it lies in, or for a blocked pixel its block's id.
+  // 0 when outside the map.
+  int nodeAt(Point2 pixel) const;
+  int nodeAtCell(int x, int y) const;  // (x, y) inside the map
+  // The block a node belongs to (the node itself for ids <= count()).
+  int blockOf(int node) const { return node <= count() ? node : m_topology->nodeBlock[node - 1]; }
+  // Every node of a block, ascending: the block's id first, then its further parts (one entry for
+  // an unsplit or impassable block).
+  std::vector<int> partsOf(int block) const;
+  // The pixel rectangle [x0, x1) x [y0, y1) of a block (of a node's block).
   struct Rect {
     int x0, y0, x1, y1;
   };
   Rect rect(int id) const;
 
+  // Values per node (index id - 1); every part of a block carries the block's mean.
   double value(int id) const { return m_values[id - 1]; }
   void setValue(int id, double v) { m_values[id - 1] = v; }
   const std::vector<double>& values() const { return m_values; }
-  bool passable(int id) const { return m_passable[id - 1]; }  // has at least one free cell
+  bool passable(int id) const { return m_topology->passable[id - 1] != 0; }  // has a free cell
 
-  // The existing 8 neighbours (ascending id) and, in Free mode, only the connected ones (see the
-  // .cpp for the exact rule: a legal free step across the shared edge or corner, no corner
-  // cutting).
-  const std::vector<int>& neighbours(int id) const { return m_neighbours[id - 1]; }
+  // The connected nodes (ascending id). Geometric: the existing 8 neighbouring blocks. Free: the
+  // parts of the 8 neighbouring blocks that one legal step (see the .cpp) joins to this part.
+  const std::vector<int>& neighbours(int id) const { return m_topology->neighbours[id - 1]; }
   bool connected(int a, int b) const;
-  Connectivity connectivity() const { return m_connectivity; }
+  Connectivity connectivity() const {
+    return m_topology ? m_topology->connectivity : Connectivity::Geometric;
+  }
+
+  // The same blocks and graph (which depend only on the map), valued on another field of the same
+  // size: what a new goal needs, without recomputing the parts and their connections.
+  BlockGrid withValues(const Grid2D<double>& field) const;
 
   friend BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int blockSize,
                               Connectivity connectivity);
 
  private:
-  int m_blockSize = 0;
-  int m_rows = 0;
-  int m_cols = 0;
-  int m_width = 0;
-  int m_height = 0;
-  Connectivity m_connectivity = Connectivity::Geometric;
+  struct Topology {
+    int blockSize = 0, rows = 0, cols = 0, width = 0, height = 0;
+    Connectivity connectivity = Connectivity::Geometric;
+    std::vector<int> nodeBlock;                // index node - 1
+    std::vector<char> passable;                // index node - 1
+    std::vector<std::vector<int>> neighbours;  // index node - 1
+    std::vector<int> pixelNode;  // Free: node of every free pixel (row-major), 0 for blocked
+  };
+  std::shared_ptr<const Topology> m_topology;
   std::vector<double> m_values;
-  std::vector<bool> m_passable;
-  std::vector<std::vector<int>> m_neighbours;
 };
 
 BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int blockSize,

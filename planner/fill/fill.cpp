@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Backfilling local-minimum blocks.
 //
-// The block graph: nodes are the passable blocks (and the goal's block); edges are
-// BlockGrid::neighbours() between nodes (Geometric: every existing 8-neighbour; Free: the connected
-// ones). An impassable block is never compared against, raised or stepped into.
+// The block graph: nodes are the passable nodes of the BlockGrid (blocks, or with Free
+// connectivity the free parts of blocks) and the goal's node; edges are BlockGrid::neighbours()
+// between them (Geometric: every existing 8-neighbour; Free: the connected parts). An impassable block is never compared against, raised or stepped into.
 //
 // Pockets unreachable from the goal: a breadth-first search from the goal's block over the graph
 // marks what can reach it at all. Passable blocks it misses are reported in FillResult::unreachable
@@ -64,11 +64,11 @@ bool isNode(const BlockGrid& b, int id, int goal) {
 }
 
 void checkInput(const BlockGrid& blocks, int goalBlock, const FillOptions& options) {
-  if (blocks.count() == 0)
+  if (blocks.nodeCount() == 0)
     throw InputError("fill: the block grid is empty");
-  if (goalBlock < 1 || goalBlock > blocks.count())
+  if (goalBlock < 1 || goalBlock > blocks.nodeCount())
     throw InputError("fill: goal block " + std::to_string(goalBlock) + " is not in 1.." +
-                     std::to_string(blocks.count()));
+                     std::to_string(blocks.nodeCount()));
   if (!std::isfinite(options.epsilon) || options.epsilon <= 0.0)
     throw InputError("fill: epsilon must be > 0, got " + std::to_string(options.epsilon));
   if (!std::isfinite(options.rampTop))
@@ -89,7 +89,7 @@ class RampFill {
     m_result.initialMinima = localMinima(blocks, m_result.values, goal);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     long reachable = 0;
-    for (int id = 1; id <= blocks.count(); ++id) {
+    for (int id = 1; id <= blocks.nodeCount(); ++id) {
       if (!m_reachable[id - 1]) {
         if (blocks.passable(id))
           m_result.unreachable.push_back(id);
@@ -143,7 +143,7 @@ class RampFill {
     std::vector<double> f = m_blocks.values();
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    std::vector<char> done(m_blocks.count(), 0);
+    std::vector<char> done(m_blocks.nodeCount(), 0);
     done[m_goal - 1] = 1;
     open.emplace(f[m_goal - 1], m_goal);
     while (!open.empty()) {
@@ -175,7 +175,7 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
                          const StopCondition& stop) {
   RampFill fill(blocks, goal, options);
   std::set<std::pair<double, int>> traps;  // (value, id): begin() is the paper's choice
-  std::vector<char> queued(blocks.count(), 0);
+  std::vector<char> queued(blocks.nodeCount(), 0);
   auto refresh = [&](int id) {
     const bool trap = fill.isTrap(id);
     if (trap && !queued[id - 1]) {
@@ -186,7 +186,7 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
       queued[id - 1] = 0;
     }
   };
-  for (int id = 1; id <= blocks.count(); ++id)
+  for (int id = 1; id <= blocks.nodeCount(); ++id)
     refresh(id);
   while (!traps.empty()) {
     if (stop.shouldStop()) {
@@ -214,7 +214,7 @@ FillResult paperRampReference(const BlockGrid& blocks, int goal, const FillOptio
       break;
     }
     int best = 0;
-    for (int id = 1; id <= blocks.count(); ++id) {
+    for (int id = 1; id <= blocks.nodeCount(); ++id) {
       if (!fill.isTrap(id))
         continue;
       if (best == 0 || fill.value(id) < fill.value(best))
@@ -233,13 +233,13 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
   result.values = blocks.values();
   result.initialMinima = localMinima(blocks, result.values, goal);
   const std::vector<bool> reachable = reachableFromGoal(blocks, goal);
-  for (int id = 1; id <= blocks.count(); ++id)
+  for (int id = 1; id <= blocks.nodeCount(); ++id)
     if (!reachable[id - 1] && blocks.passable(id))
       result.unreachable.push_back(id);
   auto& v = result.values;
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  std::vector<char> visited(blocks.count(), 0);
+  std::vector<char> visited(blocks.nodeCount(), 0);
   visited[goal - 1] = 1;
   open.emplace(v[goal - 1], goal);
   while (!open.empty()) {
@@ -273,8 +273,8 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
 }  // namespace
 
 std::vector<bool> reachableFromGoal(const BlockGrid& blocks, int goalBlock) {
-  std::vector<bool> seen(blocks.count(), false);
-  if (goalBlock < 1 || goalBlock > blocks.count())
+  std::vector<bool> seen(blocks.nodeCount(), false);
+  if (goalBlock < 1 || goalBlock > blocks.nodeCount())
     return seen;
   std::vector<int> stack{goalBlock};
   seen[goalBlock - 1] = true;
@@ -294,7 +294,7 @@ std::vector<bool> reachableFromGoal(const BlockGrid& blocks, int goalBlock) {
 std::vector<int> localMinima(const BlockGrid& blocks, const std::vector<double>& values,
                              int goalBlock) {
   std::vector<int> out;
-  for (int id = 1; id <= blocks.count(); ++id) {
+  for (int id = 1; id <= blocks.nodeCount(); ++id) {
     if (id == goalBlock || !blocks.passable(id))
       continue;
     bool lowerStep = false;

@@ -1,5 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Backfilling local-minimum blocks until no trap remains, recorded as a steppable trace.
+// The fill works on the nodes of the block graph (block_grid.h): the blocks themselves, or with
+// Free connectivity their connected free parts. Every "block" id below is a node id, which is the
+// block's id unless a wall cuts the block into parts.
 //   PaperRamp: the paper's flowchart (find the lowest local-minimum block, raise it, search again),
 //              the first raised block to the ramp top V1, each later one by a strictly smaller
 //              boost.
@@ -23,7 +26,7 @@ struct FillOptions {
   double epsilon = 1e-3;  // PriorityFlood's minimal rise per step
 };
 
-// One iteration: block `block` was raised from `before` to `after` (k is 1-based).
+// One iteration: node `block` was raised from `before` to `after` (k is 1-based).
 struct FillEvent {
   int k = 0;
   int block = 0;

@@ -76,6 +76,41 @@ double costBoundOutside(const CellWindow& w, int width, int height, Point2 s, Po
   return bound;
 }
 
+// Marks in `reached` (row-major over the window u = the union's bounding box) the free pixels of
+// blocks r and p reachable from `from` by 8-connected steps without corner cutting that stay in
+// the two blocks (the side pixels of a diagonal step may lie outside them, as where two diagonal
+// blocks meet at a corner).
+void reachableInBlocks(const OccupancyGrid& map, const BlockGrid::Rect& r, const BlockGrid::Rect& p,
+                       const CellWindow& u, Cell from, std::vector<std::uint8_t>& reached) {
+  const int uw = u.x1 - u.x0, uh = u.y1 - u.y0;
+  auto inUnion = [&](int x, int y) {
+    const bool inR = x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
+    const bool inP = x >= p.x0 && x < p.x1 && y >= p.y0 && y < p.y1;
+    return (inR || inP) && map.isFree(x, y);
+  };
+  reached.assign(static_cast<std::size_t>(uw) * uh, 0);
+  std::vector<int> stack{(from.row - u.y0) * uw + (from.col - u.x0)};
+  reached[stack.back()] = 1;
+  while (!stack.empty()) {
+    const int i = stack.back();
+    stack.pop_back();
+    const int x = u.x0 + i % uw, y = u.y0 + i / uw;
+    const int nx[8] = {x - 1, x + 1, x, x, x - 1, x + 1, x - 1, x + 1};
+    const int ny[8] = {y, y, y - 1, y + 1, y - 1, y - 1, y + 1, y + 1};
+    for (int n = 0; n < 8; ++n) {
+      if (nx[n] < u.x0 || ny[n] < u.y0 || nx[n] >= u.x1 || ny[n] >= u.y1 || !inUnion(nx[n], ny[n]))
+        continue;
+      if (n >= 4 && (!map.isFree(nx[n], y) || !map.isFree(x, ny[n])))
+        continue;
+      std::uint8_t& seen = reached[(ny[n] - u.y0) * uw + (nx[n] - u.x0)];
+      if (seen)
+        continue;
+      seen = 1;
+      stack.push_back((ny[n] - u.y0) * uw + (nx[n] - u.x0));
+    }
+  }
+}
+
 }  // namespace
 
 // ---- Parameters ------------------------------------------------------------------------------
@@ -184,6 +219,7 @@ struct BulldozerPlanner::MapCache {
   std::shared_ptr<const OccupancyGrid> planningMap;
   FreeComponents components;
   Grid2D<double> repulsive;
+  BlockGrid blocks;  // parts and connections for one block size and connectivity (values unused)
 
   bool matches(const std::shared_ptr<const OccupancyGrid>& m, const BulldozerSettings& s) const {
     return map == m && robotRadius == s.robotRadius && field.repulsion == s.field.repulsion &&
@@ -270,11 +306,22 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   if (stop.shouldStop())
     return stopped();
 
-  artifacts->blocks = makeBlocks(field, map, settings.blockSize, settings.connectivity);
+  // The blocks' parts and connections depend only on the map: built once, valued per goal.
+  BlockGrid& cachedBlocks = m_cache->blocks;
+  const bool blocksReused = cachedBlocks.blockSize() == settings.blockSize &&
+                            cachedBlocks.connectivity() == settings.connectivity;
+  if (blocksReused) {
+    artifacts->blocks = cachedBlocks.withValues(field);
+  } else {
+    artifacts->blocks = makeBlocks(field, map, settings.blockSize, settings.connectivity);
+    cachedBlocks = artifacts->blocks;
+  }
+  result.diagnostics["blocks_cached"] = blocksReused ? 1 : 0;
   const BlockGrid& blocks = artifacts->blocks;
-  artifacts->startBlock = blocks.blockAt(problem.start);
-  artifacts->goalBlock = blocks.blockAt(problem.goal);
+  artifacts->startBlock = blocks.nodeAt(problem.start);
+  artifacts->goalBlock = blocks.nodeAt(problem.goal);
   result.diagnostics["blocks"] = blocks.count();
+  result.diagnostics["block_nodes"] = blocks.nodeCount();
   timer.lap("blocks");
   if (stop.shouldStop())
     return stopped();
@@ -292,10 +339,13 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
       static_cast<double>(artifacts->unreachableBlocks.size());
   timer.lap("fill");
 
-  // Whether a block holds pixels of the start's free component (the only blocks worth entering),
+  // Whether a node holds pixels of the start's free component (the only nodes worth entering).
+  // Free connectivity: every node a step reaches does (its connections are free steps). Geometric:
   // found lazily for the blocks the descent looks at: -1 unknown, 0 no, 1 yes.
-  std::vector<signed char> holds(static_cast<std::size_t>(blocks.count()), -1);
+  std::vector<signed char> holds(static_cast<std::size_t>(blocks.nodeCount()), -1);
   auto holdsComponent = [&](int id) {
+    if (blocks.connectivity() == Connectivity::Free)
+      return true;
     signed char& h = holds[id - 1];
     if (h < 0) {
       h = 0;
@@ -337,7 +387,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     result.trap = Point2{(r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0};
     m_artifacts = std::move(artifacts);
     return finish(PlanStatus::LocalMinimum, "the block descent is stuck in block " +
-                                                std::to_string(descent.back()) +
+                                                std::to_string(blocks.blockOf(descent.back())) +
                                                 ": no connected neighbour is lower");
   }
 
@@ -348,57 +398,36 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   const Objective objective = [&field](Point2 p) { return sampleBilinear(field, p); };
   int evaluations = 0;
   int regionFallbacks = 0;
-  // The candidates in block k are the pixels reachable from the previous point without leaving
-  // its block and block k (as Free connectivity joins blocks), so that consecutive points are
-  // joined locally and a detour between them stays short. When none is reachable that way (the
-  // geometric neighbourhood, or a sub-region the fill's graph did not use), every pixel of the
-  // start's free component in the block is a candidate.
+  // The candidates in node k: with Free connectivity the pixels of that free part (a legal step
+  // joins it to the previous part, so consecutive points are joined locally and a detour between
+  // them stays short). Geometric: the pixels reachable from the previous point without leaving its
+  // block and block k, or when there are none (a block the geometric graph entered across a wall)
+  // every pixel of the start's free component in the block.
   std::vector<std::uint8_t> reached;
-  std::vector<int> stack;
   Point2 previous = problem.start;
   for (std::size_t k = 1; k + 1 < descent.size() || (stuck && k < descent.size()); ++k) {
     if (stop.shouldStop())
       return stopped();
-    const auto r = blocks.rect(descent[k]);
-    const auto p = blocks.rect(blocks.blockAt(previous));
-    const int ux0 = std::min(r.x0, p.x0), uy0 = std::min(r.y0, p.y0);
-    const int uw = std::max(r.x1, p.x1) - ux0, uh = std::max(r.y1, p.y1) - uy0;
-    auto inUnion = [&](int x, int y) {
-      const bool inR = x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
-      const bool inP = x >= p.x0 && x < p.x1 && y >= p.y0 && y < p.y1;
-      return (inR || inP) && map.isFree(x, y);
-    };
-    reached.assign(static_cast<std::size_t>(uw) * uh, 0);
-    const Cell from = cellOf(previous);
-    stack.assign(1, (from.row - uy0) * uw + (from.col - ux0));
-    reached[stack.back()] = 1;
-    while (!stack.empty()) {
-      const int i = stack.back();
-      stack.pop_back();
-      const int x = ux0 + i % uw, y = uy0 + i / uw;
-      // 8 neighbours without corner cutting (the side pixels of a diagonal step may lie outside
-      // the two blocks, as where two diagonal blocks meet at a corner).
-      const int nx[8] = {x - 1, x + 1, x, x, x - 1, x + 1, x - 1, x + 1};
-      const int ny[8] = {y, y, y - 1, y + 1, y - 1, y - 1, y + 1, y + 1};
-      for (int n = 0; n < 8; ++n) {
-        if (nx[n] < ux0 || ny[n] < uy0 || nx[n] >= ux0 + uw || ny[n] >= uy0 + uh ||
-            !inUnion(nx[n], ny[n]))
-          continue;
-        if (n >= 4 && (!map.isFree(nx[n], y) || !map.isFree(x, ny[n])))
-          continue;
-        std::uint8_t& seen = reached[(ny[n] - uy0) * uw + (nx[n] - ux0)];
-        if (seen)
-          continue;
-        seen = 1;
-        stack.push_back((ny[n] - uy0) * uw + (nx[n] - ux0));
-      }
-    }
-    SearchRegion region(r.x0, r.y0, r.x1, r.y1,
-                        [&](Cell c) { return reached[(c.row - uy0) * uw + (c.col - ux0)] != 0; });
-    if (region.empty()) {
-      ++regionFallbacks;
+    const int node = descent[k];
+    const auto r = blocks.rect(node);
+    SearchRegion region;
+    if (blocks.connectivity() == Connectivity::Free) {
       region = SearchRegion(r.x0, r.y0, r.x1, r.y1,
-                            [&](Cell c) { return cache.components.labels()(c) == component; });
+                            [&](Cell c) { return blocks.nodeAtCell(c.col, c.row) == node; });
+    } else {
+      const auto p = blocks.rect(blocks.blockAt(previous));
+      const CellWindow u{std::min(r.x0, p.x0), std::min(r.y0, p.y0), std::max(r.x1, p.x1),
+                         std::max(r.y1, p.y1)};
+      reachableInBlocks(map, r, p, u, cellOf(previous), reached);
+      const int uw = u.x1 - u.x0;
+      region = SearchRegion(r.x0, r.y0, r.x1, r.y1, [&](Cell c) {
+        return reached[(c.row - u.y0) * uw + (c.col - u.x0)] != 0;
+      });
+      if (region.empty()) {
+        ++regionFallbacks;
+        region = SearchRegion(r.x0, r.y0, r.x1, r.y1,
+                              [&](Cell c) { return cache.components.labels()(c) == component; });
+      }
     }
     const OptimizerResult best = optimizer->minimise(objective, region, optimizerSettings, rng);
     evaluations += best.evaluations;

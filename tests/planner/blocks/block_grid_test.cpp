@@ -3,8 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <queue>
 #include <random>
+#include <string>
+
+#include "planner/core/input_error.h"
 
 namespace bd {
 namespace {
@@ -72,10 +76,22 @@ TEST(BlockGrid, ThinWallSeparatesInFreeModeOnly) {
   const BlockGrid free = makeBlocks(f, map, 10, Connectivity::Free);
   EXPECT_TRUE(geo.connected(1, 2));
   EXPECT_TRUE(geo.connected(2, 3));
-  // Block 2 has free cells on both sides of the wall: it connects to both of its neighbours,
-  // but 1 and 3 are not neighbours, and a path 1 -> 2 -> 3 through block 2 does not exist.
-  EXPECT_TRUE(free.connected(1, 2));
-  EXPECT_TRUE(free.connected(2, 3));
+  EXPECT_EQ(geo.nodeCount(), 3);
+  // Free: the wall cuts block 2 into two parts, x 10..13 (node 2, the block's id) and x 15..19
+  // (node 4): a robot cannot go 1 -> 2 -> 3 through block 2.
+  ASSERT_EQ(free.nodeCount(), 4);
+  EXPECT_EQ(free.blockOf(4), 2);
+  EXPECT_EQ(free.partsOf(2), (std::vector<int>{2, 4}));
+  EXPECT_EQ(free.nodeAt({12.5, 5.5}), 2);
+  EXPECT_EQ(free.nodeAt({16.5, 5.5}), 4);
+  EXPECT_EQ(free.nodeAt({14.5, 5.5}), 2);  // the wall pixel: its block's id
+  EXPECT_EQ(free.blockAt({16.5, 5.5}), 2);
+  EXPECT_EQ(free.neighbours(1), (std::vector<int>{2}));
+  EXPECT_EQ(free.neighbours(2), (std::vector<int>{1}));
+  EXPECT_EQ(free.neighbours(3), (std::vector<int>{4}));
+  EXPECT_EQ(free.neighbours(4), (std::vector<int>{3}));
+  EXPECT_EQ(free.rect(4).x0, 10);
+  EXPECT_EQ(free.value(4), free.value(2));  // every part carries the block's mean
   // Put the wall on the border: now 1 and 2 are cut.
   OccupancyGrid border(30, 10);
   for (int r = 0; r < 10; ++r)
@@ -114,30 +130,31 @@ TEST(BlockGrid, ObstacleBlocksAreImpassableAndUnconnectedInFreeMode) {
   EXPECT_EQ(geo.neighbours(5).size(), 8u);
 }
 
-// Reference: flood fill inside the union of the two blocks from the free cells of `a`.
-bool floodConnected(const OccupancyGrid& map, const BlockGrid& b, int a, int other) {
-  const auto ra = b.rect(a), rb = b.rect(other);
+// Reference: a flood fill from the pixels of node a, inside the pixels of nodes a and b; and the
+// parts themselves by a flood fill inside each block.
+bool floodConnected(const OccupancyGrid& map, const BlockGrid& g, int a, int b) {
   auto inUnion = [&](int c, int r) {
-    return (c >= ra.x0 && c < ra.x1 && r >= ra.y0 && r < ra.y1) ||
-           (c >= rb.x0 && c < rb.x1 && r >= rb.y0 && r < rb.y1);
+    const int n = g.nodeAtCell(c, r);
+    return map.isFree(c, r) && (n == a || n == b);
   };
   std::vector<char> seen(static_cast<std::size_t>(map.width()) * map.height(), 0);
   std::queue<Cell> q;
-  for (int r = ra.y0; r < ra.y1; ++r)
-    for (int c = ra.x0; c < ra.x1; ++c)
-      if (map.isFree(c, r)) {
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c)
+      if (map.isFree(c, r) && g.nodeAtCell(c, r) == a) {
         seen[r * map.width() + c] = 1;
         q.push({c, r});
       }
   while (!q.empty()) {
     const Cell cur = q.front();
     q.pop();
-    if (cur.col >= rb.x0 && cur.col < rb.x1 && cur.row >= rb.y0 && cur.row < rb.y1)
+    if (g.nodeAtCell(cur.col, cur.row) == b)
       return true;
     for (int dr = -1; dr <= 1; ++dr)
       for (int dc = -1; dc <= 1; ++dc) {
         const int c = cur.col + dc, r = cur.row + dr;
-        if ((!dc && !dr) || !inUnion(c, r) || !map.isFree(c, r))
+        if ((!dc && !dr) || c < 0 || r < 0 || c >= map.width() || r >= map.height() ||
+            !inUnion(c, r))
           continue;
         if (dc && dr && (!map.isFree(cur.col + dc, cur.row) || !map.isFree(cur.col, cur.row + dr)))
           continue;
@@ -150,7 +167,64 @@ bool floodConnected(const OccupancyGrid& map, const BlockGrid& b, int a, int oth
   return false;
 }
 
+// Two free pixels of one block share a node exactly when an 8-connected path without corner
+// cutting joins them inside the block.
+void expectPartsAreTheBlocksComponents(const OccupancyGrid& map, const BlockGrid& g,
+                                       const std::string& what) {
+  for (int id = 1; id <= g.count(); ++id) {
+    const auto rc = g.rect(id);
+    std::vector<Cell> cells;
+    for (int r = rc.y0; r < rc.y1; ++r)
+      for (int c = rc.x0; c < rc.x1; ++c)
+        if (map.isFree(c, r))
+          cells.push_back({c, r});
+    if (cells.empty()) {
+      EXPECT_FALSE(g.passable(id)) << what;
+      continue;
+    }
+    // Label by repeated 8-connected floods without corner cutting, inside the block.
+    std::map<std::pair<int, int>, int> label;
+    int parts = 0;
+    for (const Cell& seed : cells) {
+      if (label.count({seed.col, seed.row}))
+        continue;
+      ++parts;
+      std::queue<Cell> q;
+      q.push(seed);
+      label[{seed.col, seed.row}] = parts;
+      while (!q.empty()) {
+        const Cell cur = q.front();
+        q.pop();
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int c = cur.col + dc, r = cur.row + dr;
+            if ((!dc && !dr) || c < rc.x0 || r < rc.y0 || c >= rc.x1 || r >= rc.y1 ||
+                !map.isFree(c, r) || label.count({c, r}))
+              continue;
+            if (dc && dr &&
+                (!map.isFree(cur.col + dc, cur.row) || !map.isFree(cur.col, cur.row + dr)))
+              continue;
+            label[{c, r}] = parts;
+            q.push({c, r});
+          }
+      }
+    }
+    EXPECT_EQ(g.partsOf(id).size(), std::size_t(parts)) << what << " block " << id;
+    for (const Cell& a : cells) {
+      EXPECT_EQ(g.blockOf(g.nodeAtCell(a.col, a.row)), id) << what;
+      EXPECT_TRUE(g.passable(g.nodeAtCell(a.col, a.row))) << what;
+    }
+    for (std::size_t i = 0; i + 1 < cells.size(); ++i) {
+      const Cell a = cells[i], b = cells[i + 1];
+      const bool sameLabel = label[{a.col, a.row}] == label[{b.col, b.row}];
+      const bool sameNode = g.nodeAtCell(a.col, a.row) == g.nodeAtCell(b.col, b.row);
+      EXPECT_EQ(sameLabel, sameNode) << what << " block " << id;
+    }
+  }
+}
+
 TEST(BlockGrid, FreeConnectivityAgreesWithAFloodFillInTheUnion) {
+  int splitBlocks = 0;
   for (unsigned seed = 1; seed <= 40; ++seed) {
     std::mt19937 rng(seed);
     const int s = 2 + static_cast<int>(rng() % 6);
@@ -164,11 +238,37 @@ TEST(BlockGrid, FreeConnectivityAgreesWithAFloodFillInTheUnion) {
           map.setState(c, r, CellState::Occupied);
     const BlockGrid b = makeBlocks(Grid2D<double>(w, h, 0.0), map, s, Connectivity::Free);
     const BlockGrid geo = makeBlocks(Grid2D<double>(w, h, 0.0), map, s, Connectivity::Geometric);
-    for (int id = 1; id <= b.count(); ++id)
-      for (int other : geo.neighbours(id))
-        EXPECT_EQ(b.connected(id, other), floodConnected(map, b, id, other))
-            << "seed " << seed << " blocks " << id << "-" << other;
+    const std::string what = "seed " + std::to_string(seed);
+    expectPartsAreTheBlocksComponents(map, b, what);
+    splitBlocks += b.nodeCount() - b.count();
+    for (int id = 1; id <= b.nodeCount(); ++id) {
+      if (!b.passable(id))
+        continue;
+      for (int block : geo.neighbours(b.blockOf(id)))
+        for (int other : b.partsOf(block)) {
+          if (!b.passable(other))
+            continue;
+          EXPECT_EQ(b.connected(id, other), floodConnected(map, b, id, other))
+              << what << " nodes " << id << "-" << other;
+          EXPECT_EQ(b.connected(id, other), b.connected(other, id)) << what;
+        }
+    }
   }
+  EXPECT_GT(splitBlocks, 20);  // the maps do cut blocks into parts
+}
+
+TEST(BlockGrid, WithValuesKeepsTheGraphAndRecomputesTheMeans) {
+  OccupancyGrid map(30, 10);
+  for (int r = 0; r < 10; ++r)
+    map.setState(14, r, CellState::Occupied);
+  const BlockGrid a = makeBlocks(Grid2D<double>(30, 10, 0.0), map, 10, Connectivity::Free);
+  const Grid2D<double> f = rampField(30, 10);
+  const BlockGrid b = a.withValues(f);
+  const BlockGrid direct = makeBlocks(f, map, 10, Connectivity::Free);
+  EXPECT_EQ(b.values(), direct.values());
+  for (int id = 1; id <= direct.nodeCount(); ++id)
+    EXPECT_EQ(b.neighbours(id), direct.neighbours(id));
+  EXPECT_THROW(a.withValues(Grid2D<double>(29, 10, 0.0)), InputError);
 }
 
 }  // namespace

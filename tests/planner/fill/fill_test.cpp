@@ -23,7 +23,7 @@ Filled prepare(const testmaps::Scene& scene, int blockSize, Connectivity conn) {
   FieldParameters p;
   const Grid2D<double> f = potentialField(repulsiveField(scene.map, p), scene.goal, p);
   Filled s{scene.map, makeBlocks(f, scene.map, blockSize, conn), 0};
-  s.goal = s.blocks.blockAt(scene.goal);
+  s.goal = s.blocks.nodeAt(scene.goal);
   return s;
 }
 
@@ -33,7 +33,7 @@ bool node(const BlockGrid& b, int id, int goal) {
 }
 
 std::vector<bool> bfs(const BlockGrid& b, int goal) {
-  std::vector<bool> seen(b.count(), false);
+  std::vector<bool> seen(b.nodeCount(), false);
   std::queue<int> q;
   q.push(goal);
   seen[goal - 1] = true;
@@ -53,7 +53,7 @@ std::vector<bool> bfs(const BlockGrid& b, int goal) {
 // the way to the goal, else what went wrong.
 std::string descend(const BlockGrid& b, const std::vector<double>& v, int goal, int from) {
   int cur = from;
-  for (int steps = 0; steps <= b.count(); ++steps) {
+  for (int steps = 0; steps <= b.nodeCount(); ++steps) {
     if (cur == goal)
       return "";
     int best = 0;
@@ -73,7 +73,7 @@ std::string descend(const BlockGrid& b, const std::vector<double>& v, int goal, 
 void expectGuarantee(const Filled& s, const FillResult& r, const std::string& what) {
   const std::vector<bool> reach = bfs(s.blocks, s.goal);
   std::vector<int> unreachable;
-  for (int id = 1; id <= s.blocks.count(); ++id) {
+  for (int id = 1; id <= s.blocks.nodeCount(); ++id) {
     ASSERT_GE(r.values[id - 1], s.blocks.value(id)) << what << ": a fill only raises";
     if (!reach[id - 1]) {
       if (s.blocks.passable(id))
@@ -86,7 +86,7 @@ void expectGuarantee(const Filled& s, const FillResult& r, const std::string& wh
   }
   ASSERT_EQ(r.unreachable, unreachable) << what;
   ASSERT_FALSE(r.stopped);
-  std::vector<char> raised(s.blocks.count(), 0);
+  std::vector<char> raised(s.blocks.nodeCount(), 0);
   for (const FillEvent& e : r.trace) {
     ASSERT_GT(e.after, e.before) << what;
     ASSERT_FALSE(raised[e.block - 1]) << what << ": block " << e.block << " raised twice";

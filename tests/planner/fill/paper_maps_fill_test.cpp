@@ -22,7 +22,7 @@ Paper load(const std::string& name, Connectivity conn) {
   const FieldParameters params;
   const Grid2D<double> f = potentialField(repulsiveField(p.map.grid, params), *p.map.goal, params);
   p.blocks = makeBlocks(f, p.map.grid, 10, conn);
-  p.goal = p.blocks.blockAt(*p.map.goal);
+  p.goal = p.blocks.nodeAt(*p.map.goal);
   return p;
 }
 

@@ -31,7 +31,7 @@ Filled filledU(std::uint64_t seed) {
   const FieldParameters params;
   const auto field = potentialField(repulsiveField(map, params), goal, params);
   Filled f{makeBlocks(field, map, 5, Connectivity::Free), {}};
-  f.fill = fillBlocks(f.blocks, f.blocks.blockAt(goal), FillOptions{});
+  f.fill = fillBlocks(f.blocks, f.blocks.nodeAt(goal), FillOptions{});
   return f;
 }
 
