@@ -126,6 +126,7 @@ int runBulldoze(const QStringList& arguments) {
   const bool free = choice(parser, "connectivity", {"geometric", "free"}) == "free";
   FillOptions fillOptions;
   fillOptions.strategy = flood ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp;
+  fillOptions.slope = FieldParameters{}.attraction;  // as the planner: drains like the attraction
   fillOptions.rampTop = parser.value("ramp-top").toDouble(&ok);
   if (!ok)
     throw InputError("--ramp-top: '" + parser.value("ramp-top").toStdString() +
@@ -162,7 +163,7 @@ int runBulldoze(const QStringList& arguments) {
   const BlockGrid blocks =
       makeBlocks(field, grid, blockSize, free ? Connectivity::Free : Connectivity::Geometric);
   const double blocksMs = msSince(t0);
-  const int goalBlock = blocks.blockAt(goal);
+  const int goalBlock = blocks.nodeAt(goal);
   t0 = Clock::now();
   const FillResult result = fillBlocks(blocks, goalBlock, fillOptions);
   const double fillMs = msSince(t0);

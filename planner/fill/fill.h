@@ -24,6 +24,10 @@ struct FillOptions {
   FillStrategy strategy = FillStrategy::PaperRamp;
   double rampTop = 0.0;   // V1; 0 = derive from the field (documented in the .cpp)
   double epsilon = 1e-3;  // PriorityFlood's minimal rise per step
+  // PaperRamp: the drain-safe base's rise per pixel of distance between block centres (see
+  // fill.cpp). The planner passes the field's attraction a, so a filled basin slopes towards its
+  // exits as the attraction would; 0 gives the minimal step only. PriorityFlood ignores it.
+  double slope = 0.0;
 };
 
 // One iteration: node `block` was raised from `before` to `after` (k is 1-based).

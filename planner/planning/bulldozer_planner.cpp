@@ -328,6 +328,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
 
   FillOptions fillOptions;
   fillOptions.strategy = settings.fill;
+  fillOptions.slope = settings.field.attraction;  // a filled basin drains like the attraction
   FillResult filled = fillBlocks(blocks, artifacts->goalBlock, fillOptions, stop);
   if (filled.stopped)
     return stopped();

@@ -112,7 +112,9 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
     const Filled setup = prepare(scene, s, Connectivity::Free);
     const std::string what =
         scene.kind + " seed " + std::to_string(seed) + " s " + std::to_string(s);
-    const FillResult ramp = fillBlocks(setup.blocks, setup.goal, options(FillStrategy::PaperRamp));
+    FillOptions rampOptions = options(FillStrategy::PaperRamp);
+    rampOptions.slope = seed % 2 ? 1.0 : 0.0;  // the planner's slope (a = 1) on every other map
+    const FillResult ramp = fillBlocks(setup.blocks, setup.goal, rampOptions);
     expectGuarantee(setup, ramp, "ramp " + what);
     const FillResult flood =
         fillBlocks(setup.blocks, setup.goal, options(FillStrategy::PriorityFlood));
@@ -147,6 +149,7 @@ TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
       FillOptions o;
       if (seed % 3 == 0)
         o.rampTop = 1000.0;
+      o.slope = seed % 2 ? 1.0 : 0.0;
       const FillResult fast = fillBlocks(setup.blocks, setup.goal, o);
       const FillResult slow = fillBlocksReference(setup.blocks, setup.goal, o);
       ASSERT_EQ(fast.values, slow.values) << "seed " << seed;
@@ -161,6 +164,56 @@ TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
       }
     }
   }
+}
+
+// A ring (one-pixel blocks, Geometric) whose top row holds a basin between two exits: the left one
+// (a hump of 23) two blocks from the start at column 4, the right one lower (20) but nine blocks
+// away. The goal is at the ring's left (0, 1); a free area below makes the minimal step g small.
+// With the minimal step only, the filled basin drains towards the lowest exit (the long way round);
+// with slope = 1 (the attraction) towards the nearer one, as a robot should go.
+TEST(Fill, SlopeMakesAFilledBasinDrainTowardsTheNearestExit) {
+  const int w = 16, h = 13;
+  OccupancyGrid map(w, h);
+  Grid2D<double> f(w, h, 0.0);
+  for (int c = 1; c < w - 1; ++c)
+    map.setState(c, 1, CellState::Occupied);
+  for (int r = 2; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      f(c, r) = c + 1 + (r - 2);  // down to the bottom row of the ring, then left to the goal
+  f(0, 1) = 0.0;                  // the goal
+  f(0, 0) = 1.0;
+  f(1, 0) = 2.0;
+  f(2, 0) = 23.0;  // the left exit: a hump
+  for (int c = 3; c <= 12; ++c)
+    f(c, 0) = 0.3 + 0.01 * c;  // the basin
+  f(13, 0) = 20.0;             // the right exit, lower; then 19, 18 round the corner
+  f(14, 0) = 19.0;
+  f(15, 0) = 18.0;
+  f(15, 1) = 17.0;
+  const BlockGrid blocks = makeBlocks(f, map, 1, Connectivity::Geometric);
+  const int goal = blocks.id(1, 0), start = blocks.id(0, 4);
+  auto firstExit = [&](double slope) {
+    FillOptions o;
+    o.slope = slope;
+    const FillResult r = fillBlocks(blocks, goal, o);
+    EXPECT_TRUE(localMinima(blocks, r.values, goal).empty());
+    int at = start;
+    for (int steps = 0; steps < blocks.count() && at != goal; ++steps) {
+      int next = 0;
+      for (int n : blocks.neighbours(at))
+        if (blocks.passable(n) && r.values[n - 1] < r.values[at - 1] &&
+            (next == 0 || r.values[n - 1] < r.values[next - 1]))
+          next = n;
+      if (next == 0)
+        break;
+      at = next;
+      if (at == blocks.id(0, 2) || at == blocks.id(0, 13))
+        return blocks.colOf(at);
+    }
+    return -1;
+  };
+  EXPECT_EQ(firstExit(0.0), 13);
+  EXPECT_EQ(firstExit(1.0), 2);
 }
 
 // A hand-made block grid through the public builder: values straight from `field`.

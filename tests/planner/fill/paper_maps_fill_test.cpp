@@ -35,10 +35,19 @@ TEST(PaperMapsFill, Map4HasTheUTrapMinimumAtBlock55AndTheGoalInBlock85) {
     EXPECT_GT(p.blocks.value(55), 30.0);
     EXPECT_LT(p.blocks.value(55), 45.0);
     EXPECT_GT(p.blocks.value(65), p.blocks.value(55) + 25.0);
-    const FillResult r = fillBlocks(p.blocks, p.goal, FillOptions{});
-    ASSERT_FALSE(r.trace.empty());
-    EXPECT_EQ(r.trace.front().block, 55);
-    EXPECT_TRUE(localMinima(p.blocks, r.values, p.goal).empty());
+    for (double slope : {0.0, 1.0}) {  // 1: the planner's (the attraction a)
+      FillOptions o;
+      o.slope = slope;
+      const FillResult r = fillBlocks(p.blocks, p.goal, o);
+      ASSERT_FALSE(r.trace.empty());
+      EXPECT_EQ(r.trace.front().block, 55);
+      EXPECT_TRUE(localMinima(p.blocks, r.values, p.goal).empty());
+      o.rampTop = 1000.0;  // the paper's figure raises block 55 to 1000
+      const FillResult paper = fillBlocks(p.blocks, p.goal, o);
+      ASSERT_FALSE(paper.trace.empty());
+      EXPECT_EQ(paper.trace.front().block, 55);
+      EXPECT_DOUBLE_EQ(paper.trace.front().after, 1000.0);
+    }
   }
 }
 

@@ -61,25 +61,43 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
   }
 }
 
-TEST(BulldozerProperty, SolvesEverySolvableRandomMapWithACollisionFreePath) {
+// Runs every family with `parameters`, checks success, collision-freedom and NoPath (in
+// runFamily), prints the length ratios and returns them sorted.
+std::vector<double> runAll(const ParameterSet& parameters, const char* what) {
   Outcome out;
   const int perFamily = 75;  // 7 families x 75 = 525 maps
-  for (int f = 0; f < test::kMapFamilyCount; ++f) {
-    const auto family = static_cast<test::MapFamily>(f);
-    runFamily(family, perFamily, {}, out);
-  }
+  for (int f = 0; f < test::kMapFamilyCount; ++f)
+    runFamily(static_cast<test::MapFamily>(f), perFamily, parameters, out);
   EXPECT_GE(out.solvable + out.unsolvable, 500);
   EXPECT_GE(out.unsolvable, test::kMapFamilyCount);  // the Sealed family at least
-  ASSERT_FALSE(out.ratios.empty());
   std::sort(out.ratios.begin(), out.ratios.end());
-  const double median = out.ratios[out.ratios.size() / 2];
-  const double worst = out.ratios.back();
+  if (out.ratios.empty())
+    return out.ratios;
   std::printf(
-      "[bulldozer] %d solvable, %d unsolvable maps; length / any-angle reference: median "
+      "[bulldozer %s] %d solvable, %d unsolvable maps; length / any-angle reference: median "
       "%.4f, 90%% %.4f, worst %.4f\n",
-      out.solvable, out.unsolvable, median, out.ratios[out.ratios.size() * 9 / 10], worst);
+      what, out.solvable, out.unsolvable, out.ratios[out.ratios.size() / 2],
+      out.ratios[out.ratios.size() * 9 / 10], out.ratios.back());
   for (const auto& w : out.worst)
     std::printf("  %s\n", w.c_str());
+  return out.ratios;
+}
+
+// The defaults (paper ramp, free connectivity, GWO): the quality aim, median within 1.10
+// and worst within 1.5 of the any-angle reference, is asserted.
+TEST(BulldozerProperty, SolvesEverySolvableRandomMapWithACollisionFreePath) {
+  const std::vector<double> ratios = runAll({}, "defaults");
+  ASSERT_FALSE(ratios.empty());
+  EXPECT_LE(ratios[ratios.size() / 2], 1.10);
+  EXPECT_LE(ratios.back(), 1.5);
+}
+
+// Priority-Flood fills a basin only to its spill level, so the descent leaves by the lowest exit,
+// not the nearest: paths are longer (the ratios are printed, not held to the aim), but every one
+// must still be found and collision-free.
+TEST(BulldozerProperty, FloodFillAlsoSolvesEverySolvableMap) {
+  const std::vector<double> ratios = runAll({{"fill", "flood"}}, "flood");
+  ASSERT_FALSE(ratios.empty());
 }
 
 }  // namespace
