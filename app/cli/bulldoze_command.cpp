@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "app/cli/cli_common.h"
@@ -40,17 +41,25 @@ std::string blocksCsv(const BlockGrid& b, const std::vector<double>& values, con
     }
     out << '\n';
   }
+  // A block cut by a wall has further parts (graph nodes after the row-major ids); the grid shows
+  // its first part, these lines the others.
+  for (int node = b.count() + 1; node <= b.nodeCount(); ++node) {
+    std::snprintf(buf, sizeof buf, "%.4f", values[node - 1]);
+    out << "# node " << node << ": another part of block " << b.blockOf(node) << ", value " << buf
+        << '\n';
+  }
   return out.str();
 }
 
-nlohmann::ordered_json traceJson(const FillResult& r) {
+nlohmann::ordered_json traceJson(const BlockGrid& b, const FillResult& r) {
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
   for (const FillEvent& e : r.trace) {
     nlohmann::ordered_json n = nlohmann::ordered_json::object();
     for (const auto& [id, v] : e.neighbours)
       n[std::to_string(id)] = v;
     events.push_back({{"k", e.k},
-                      {"block", e.block},
+                      {"block", b.blockOf(e.block)},
+                      {"node", e.block},
                       {"before", e.before},
                       {"after", e.after},
                       {"neighbours", n}});
@@ -171,6 +180,9 @@ int runBulldoze(const QStringList& arguments) {
   int passable = 0;
   for (int id = 1; id <= blocks.count(); ++id)
     passable += blocks.passable(id) ? 1 : 0;
+  std::vector<int> partBlocks;
+  for (int node = blocks.count() + 1; node <= blocks.nodeCount(); ++node)
+    partBlocks.push_back(blocks.blockOf(node));
 
   nlohmann::ordered_json j;
   j["map"] = map.path;
@@ -182,13 +194,16 @@ int runBulldoze(const QStringList& arguments) {
                 {"b", fieldParams.repulsion},
                 {"sigma_x", fieldParams.sigmaX},
                 {"sigma_y", fieldParams.sigmaY}};
-  j["blocks"] = {{"rows", blocks.rows()},
-                 {"cols", blocks.cols()},
-                 {"size", blocks.blockSize()},
-                 {"goal", goalBlock},
-                 {"passable", passable}};
+  j["blocks"] = {{"rows", blocks.rows()},      {"cols", blocks.cols()},
+                 {"size", blocks.blockSize()}, {"goal", blocks.blockOf(goalBlock)},
+                 {"goal_node", goalBlock},     {"passable", passable}};
   j["initial_minima"] = result.initialMinima;
-  j["iterations"] = traceJson(result);
+  nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+  for (int node = blocks.count() + 1; node <= blocks.nodeCount(); ++node)
+    parts.push_back({{"node", node}, {"block", blocks.blockOf(node)}});
+  j["blocks"]["nodes"] = blocks.nodeCount();
+  j["blocks"]["parts"] = parts;
+  j["iterations"] = traceJson(blocks, result);
   j["unreachable"] = result.unreachable;
   j["time_ms"] = {{"field", fieldMs}, {"blocks", blocksMs}, {"fill", fillMs}};
 
@@ -203,20 +218,24 @@ int runBulldoze(const QStringList& arguments) {
 
   std::printf("map          %s (%d x %d px, %g m/px)\n", map.path.c_str(), grid.width(),
               grid.height(), grid.resolution());
-  std::printf("goal         (%g, %g) px, block %d\n", goal.x, goal.y, goalBlock);
+  std::printf("goal         (%g, %g) px, block %d\n", goal.x, goal.y, blocks.blockOf(goalBlock));
   std::printf("blocks       %d x %d of %d px, %d passable, connectivity %s\n", blocks.rows(),
               blocks.cols(), blocks.blockSize(), passable, free ? "free" : "geometric");
+  if (blocks.nodeCount() > blocks.count())
+    std::printf("parts        %d blocks cut by walls: %d graph nodes in all\n",
+                int(std::set<int>(partBlocks.begin(), partBlocks.end()).size()),
+                blocks.nodeCount());
   std::printf("minima       %zu before filling%s%s\n", result.initialMinima.size(),
               result.initialMinima.empty() ? "" : ": ", joinIds(result.initialMinima).c_str());
   if (flood)
     std::printf("fill         priority-flood, %zu iterations\n", result.trace.size());
   else
-    std::printf(
-        "fill         paper ramp, %zu iterations, ramp top %.1f%s\n", result.trace.size(),
-        result.rampTop,
-        result.trace.empty()
-            ? ""
-            : (", first raised block " + std::to_string(result.trace.front().block)).c_str());
+    std::printf("fill         paper ramp, %zu iterations, ramp top %.1f%s\n", result.trace.size(),
+                result.rampTop,
+                result.trace.empty() ? ""
+                                     : (", first raised block " +
+                                        std::to_string(blocks.blockOf(result.trace.front().block)))
+                                           .c_str());
   std::printf("unreachable  %zu blocks%s%s\n", result.unreachable.size(),
               result.unreachable.empty() ? "" : ": ", joinIds(result.unreachable).c_str());
   std::printf("time         field %.2f ms, blocks %.2f ms, fill %.2f ms\n", fieldMs, blocksMs,

@@ -12,7 +12,7 @@
 namespace bd::cli {
 
 // "Step 3 of 12: block 56 raised 40.6 -> 184.9", "Step 0 of 12: before the fill".
-std::string describeStep(const TraceCursor& cursor);
+std::string describeStep(const BlockGrid& blocks, const TraceCursor& cursor);
 
 // The (2 radius + 1)^2 blocks around `centre`, clipped at the map: each block's id with a mark
 // (* raised at this step, G the goal's block, # impassable) above its value at the cursor's step.

@@ -5,6 +5,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QStringList>
 #include <QToolTip>
 #include <algorithm>
 #include <cmath>
@@ -73,7 +74,7 @@ BlockView::BlockView(QWidget* parent) : QWidget(parent) {
 
 void BlockView::setBlockLayout(const BlockLayout& layout) {
   m_layout = layout;
-  m_values.assign(layout.count(), 0.0);
+  m_values.assign(layout.nodeCount(), 0.0);
   m_minima.clear();
   m_highlight = 0;
   m_neighbours.clear();
@@ -87,12 +88,12 @@ void BlockView::setBlockLayout(const BlockLayout& layout) {
 
 void BlockView::setValues(const std::vector<double>& values) {
   m_values = values;
-  m_values.resize(m_layout.count(), 0.0);
+  m_values.resize(m_layout.nodeCount(), 0.0);
   m_minima = bd::localMinima(m_layout, m_values);
   m_descent = greedyDescent(m_layout, m_values, m_descentStart);
   // The colour range only widens while stepping, so a block keeps its colour when nothing
   // happens to it.
-  for (int id = 1; id <= m_layout.count(); ++id) {
+  for (int id = 1; id <= m_layout.nodeCount(); ++id) {
     if (!m_layout.isPassable(id) || !std::isfinite(m_values[id - 1]))
       continue;
     m_low = std::min(m_low, m_values[id - 1]);
@@ -102,13 +103,13 @@ void BlockView::setValues(const std::vector<double>& values) {
 }
 
 void BlockView::setHighlight(int block, const std::vector<int>& neighbours) {
-  m_highlight = m_layout.contains(block) ? block : 0;
+  m_highlight = m_layout.containsNode(block) ? block : 0;
   m_neighbours = neighbours;
   update();
 }
 
 void BlockView::setDescentStart(int block) {
-  m_descentStart = m_layout.contains(block) ? block : 0;
+  m_descentStart = m_layout.containsNode(block) ? block : 0;
   m_descent = greedyDescent(m_layout, m_values, m_descentStart);
   update();
 }
@@ -124,13 +125,13 @@ QString BlockView::descentText() const {
   const QString count = steps == 1 ? tr("1 step") : tr("%1 steps").arg(steps);
   if (descentTrapped()) {
     return tr("Steepest descent from block %1: trapped in block %2 after %3")
-        .arg(m_descent.front())
-        .arg(m_descent.back())
+        .arg(m_layout.blockOf(m_descent.front()))
+        .arg(m_layout.blockOf(m_descent.back()))
         .arg(count);
   }
   return tr("Steepest descent from block %1: reaches the goal's block %2 in %3")
-      .arg(m_descent.front())
-      .arg(m_descent.back())
+      .arg(m_layout.blockOf(m_descent.front()))
+      .arg(m_layout.blockOf(m_descent.back()))
       .arg(count);
 }
 
@@ -155,7 +156,7 @@ double BlockView::cellSize() const {
 }
 
 QRectF BlockView::blockRect(int id) const {
-  if (!m_layout.contains(id))
+  if (!m_layout.containsNode(id))
     return {};
   const QRectF area = gridArea();
   const double scale = cellSize() / m_layout.blockSize;
@@ -226,9 +227,17 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     p.setFont(idFont);
     p.setPen(palette::idText());
     p.drawText(top, Qt::AlignCenter, QString::number(id));
-    p.setFont(valueFont);
+    // A block cut by a wall shows the value of each of its parts (they are separate nodes).
+    const std::vector<int> parts = m_layout.partsOf(id);
+    QStringList values;
+    for (int part : parts)
+      values << formatValue(m_values[part - 1]);
+    QFont partsFont = valueFont;
+    if (parts.size() > 1)
+      partsFont.setPixelSize(std::max(7, static_cast<int>(cell * 0.5 / (parts.size() + 1))));
+    p.setFont(partsFont);
     p.setPen(palette::valueText());
-    p.drawText(bottom, Qt::AlignCenter, formatValue(m_values[id - 1]));
+    p.drawText(bottom, Qt::AlignCenter, values.join(QStringLiteral("|")));
   }
 
   const double inset = std::max(1.5, cell * 0.05);
@@ -240,7 +249,7 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
         blockRect(id).adjusted(2 * inset + 1, 2 * inset + 1, -2 * inset - 1, -2 * inset - 1));
   }
   for (int id : m_neighbours) {
-    if (!m_layout.contains(id))
+    if (!m_layout.containsNode(id))
       continue;
     p.setPen(QPen(palette::neighbour(), std::max(1.5, cell * 0.05), Qt::DashLine));
     p.drawRect(blockRect(id).adjusted(inset, inset, -inset, -inset));
@@ -333,6 +342,16 @@ bool BlockView::event(QEvent* event) {
       return true;
     }
     QString text = tr("Block %1: %2").arg(id).arg(formatValue(m_values[id - 1]));
+    const std::vector<int> parts = m_layout.partsOf(id);
+    if (parts.size() > 1) {
+      QStringList values;
+      for (int part : parts)
+        values << tr("node %1: %2").arg(part).arg(formatValue(m_values[part - 1]));
+      text = tr("Block %1, cut by a wall into %2 parts: %3")
+                 .arg(id)
+                 .arg(parts.size())
+                 .arg(values.join(QStringLiteral(", ")));
+    }
     if (!m_layout.isPassable(id))
       text += tr(" (impassable)");
     if (id == m_layout.goalBlock)
@@ -340,7 +359,7 @@ bool BlockView::event(QEvent* event) {
     if (std::find(m_minima.begin(), m_minima.end(), id) != m_minima.end()) {
       text += tr(" (local minimum)");
     }
-    if (id == m_highlight)
+    if (m_highlight && m_layout.blockOf(m_highlight) == id)
       text += tr(" (raised at this step)");
     QToolTip::showText(help->globalPos(), text, this);
     return true;

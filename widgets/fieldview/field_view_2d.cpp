@@ -328,9 +328,10 @@ QImage FieldView2D::renderPlot(QSize size) const {
 
 void FieldView2D::rebuild() {
   const FillScene& scene = m_impl->scene;
-  const bool after = m_impl->stage == FieldStage::AfterFill &&
-                     m_impl->stepValues.size() >= static_cast<std::size_t>(scene.blocks.count()) &&
-                     scene.blocks.count() > 0;
+  const bool after =
+      m_impl->stage == FieldStage::AfterFill &&
+      m_impl->stepValues.size() >= static_cast<std::size_t>(scene.blocks.nodeCount()) &&
+      scene.blocks.count() > 0;
   m_impl->shown = after ? blockValueField(scene.blocks, m_impl->stepValues) : scene.field;
   // After the fill the colours stay fixed while stepping: the range is that of the final values.
   if (after) {
@@ -373,7 +374,7 @@ void FieldView2D::updateHighlight() {
   m_impl->highlight.clear();
   const BlockLayout& blocks = m_impl->scene.blocks;
   auto outline = [&](int id, QPen pen) {
-    if (!blocks.contains(id))
+    if (!blocks.containsNode(id))
       return;
     const BlockGrid::Rect r = blocks.rect(id);
     auto* rect = new QCPItemRect(plot);

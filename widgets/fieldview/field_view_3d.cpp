@@ -144,7 +144,7 @@ QImage FieldView3D::renderImage(QSize size) {
 
 void FieldView3D::rebuild() {
   const bool after = m_stage == FieldStage::AfterFill && m_scene.blocks.count() > 0 &&
-                     m_stepValues.size() >= static_cast<std::size_t>(m_scene.blocks.count());
+                     m_stepValues.size() >= static_cast<std::size_t>(m_scene.blocks.nodeCount());
   const Grid2D<double> field =
       after ? blockValueField(m_scene.blocks, m_stepValues) : m_scene.field;
   const int w = field.width();

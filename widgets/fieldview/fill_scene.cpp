@@ -8,6 +8,14 @@
 
 namespace bd {
 
+std::vector<int> BlockLayout::partsOf(int block) const {
+  std::vector<int> out{block};
+  for (std::size_t i = 0; i < partBlock.size(); ++i)
+    if (partBlock[i] == block)
+      out.push_back(count() + 1 + static_cast<int>(i));
+  return out;
+}
+
 BlockGrid::Rect BlockLayout::rect(int id) const {
   const int r = rowOf(id);
   const int c = colOf(id);
@@ -42,6 +50,15 @@ int BlockLayout::blockAt(Point2 p) const {
   return id(r, c);
 }
 
+int BlockLayout::nodeAt(Point2 p) const {
+  const int block = blockAt(p);
+  if (block == 0 || pixelNode.empty())
+    return block;
+  const int node = pixelNode[static_cast<std::size_t>(std::floor(p.y)) * widthPx +
+                             static_cast<int>(std::floor(p.x))];
+  return node != 0 ? node : block;
+}
+
 BlockLayout makeBlockLayout(int widthPx, int heightPx, int blockSize, int goalBlock) {
   BlockLayout layout;
   layout.blockSize = blockSize;
@@ -61,21 +78,29 @@ BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, in
   layout.widthPx = widthPx;
   layout.heightPx = heightPx;
   layout.goalBlock = goalBlock;
-  layout.passable.resize(blocks.count());
-  layout.neighbours.resize(blocks.count());
-  for (int id = 1; id <= blocks.count(); ++id) {
+  layout.passable.resize(blocks.nodeCount());
+  layout.neighbours.resize(blocks.nodeCount());
+  for (int id = 1; id <= blocks.nodeCount(); ++id) {
     layout.passable[id - 1] = blocks.passable(id) ? 1 : 0;
     layout.neighbours[id - 1] = blocks.neighbours(id);
+    if (id > blocks.count())
+      layout.partBlock.push_back(blocks.blockOf(id));
+  }
+  if (!layout.partBlock.empty() && blocks.blockAt({widthPx - 0.5, heightPx - 0.5}) != 0) {
+    layout.pixelNode.resize(static_cast<std::size_t>(widthPx) * heightPx);
+    for (int y = 0; y < heightPx; ++y)
+      for (int x = 0; x < widthPx; ++x)
+        layout.pixelNode[static_cast<std::size_t>(y) * widthPx + x] = blocks.nodeAtCell(x, y);
   }
   return layout;
 }
 
 std::vector<int> localMinima(const BlockLayout& layout, const std::vector<double>& values) {
   std::vector<int> minima;
-  if (values.size() < static_cast<std::size_t>(layout.count()))
+  if (values.size() < static_cast<std::size_t>(layout.nodeCount()))
     return minima;
   auto isNode = [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; };
-  for (int id = 1; id <= layout.count(); ++id) {
+  for (int id = 1; id <= layout.nodeCount(); ++id) {
     if (id == layout.goalBlock || !layout.isPassable(id))
       continue;
     const std::vector<int> around = layout.neighboursOf(id);
@@ -91,13 +116,14 @@ std::vector<int> localMinima(const BlockLayout& layout, const std::vector<double
 std::vector<int> greedyDescent(const BlockLayout& layout, const std::vector<double>& values,
                                int startBlock) {
   std::vector<int> path;
-  if (!layout.contains(startBlock) || values.size() < static_cast<std::size_t>(layout.count())) {
+  if (!layout.containsNode(startBlock) ||
+      values.size() < static_cast<std::size_t>(layout.nodeCount())) {
     return path;
   }
   auto isNode = [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; };
   int at = startBlock;
   path.push_back(at);
-  // Every step is strictly downhill, so no block repeats and the walk ends within count() steps.
+  // Every step is strictly downhill, so no node repeats and the walk ends within nodeCount() steps.
   while (at != layout.goalBlock) {
     int next = 0;
     for (int n : layout.neighboursOf(at)) {
@@ -133,8 +159,10 @@ FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
   scene.blockValues = blocks.values();
   scene.fill = fill;
   scene.goal = goal;
-  if (start)
+  if (start) {
     scene.start = *start;
+    scene.startNode = blocks.nodeAt(*start);
+  }
   return scene;
 }
 

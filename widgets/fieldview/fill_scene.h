@@ -15,7 +15,10 @@
 
 namespace bd {
 
-// How the map is cut into blocks: ids are 1-based and row-major, as in BlockGrid.
+// How the map is cut into blocks: ids are 1-based and row-major, as in BlockGrid. With Free
+// connectivity a block cut by a wall has further parts, nodes count()+1..nodeCount() of the graph
+// (block_grid.h); values, passable and neighbours are per node, and rect() of a part is its
+// block's.
 struct BlockLayout {
   int blockSize = 0;
   int rows = 0;
@@ -25,19 +28,28 @@ struct BlockLayout {
   int goalBlock = 0;                         // 0 = none
   std::vector<std::uint8_t> passable;        // index id - 1; empty = every block passable
   std::vector<std::vector<int>> neighbours;  // index id - 1; empty = the geometric 8-neighbourhood
+  std::vector<int> partBlock;  // the block of node count() + 1 + i; empty = no block is split
+  std::vector<int> pixelNode;  // row-major node of every free pixel (0 blocked); empty = unsplit
 
   int count() const { return rows * cols; }
-  bool contains(int id) const { return id >= 1 && id <= count(); }
+  int nodeCount() const { return count() + static_cast<int>(partBlock.size()); }
+  bool contains(int id) const { return id >= 1 && id <= count(); }  // a block
+  bool containsNode(int id) const { return id >= 1 && id <= nodeCount(); }
+  int blockOf(int node) const { return node <= count() ? node : partBlock[node - count() - 1]; }
+  // Every node of a block: the block's id first, then its further parts.
+  std::vector<int> partsOf(int block) const;
   int id(int row, int col) const { return row * cols + col + 1; }
-  int rowOf(int id) const { return (id - 1) / cols; }
-  int colOf(int id) const { return (id - 1) % cols; }
+  int rowOf(int id) const { return (blockOf(id) - 1) / cols; }
+  int colOf(int id) const { return (blockOf(id) - 1) % cols; }
   bool isPassable(int id) const { return passable.empty() || passable[id - 1] != 0; }
-  // The pixel rectangle [x0, x1) x [y0, y1) of a block, clipped to the map.
+  // The pixel rectangle [x0, x1) x [y0, y1) of a block (of a node's block), clipped to the map.
   BlockGrid::Rect rect(int id) const;
   // The block's neighbours: the stored list, or the existing 8 around it (ascending id).
   std::vector<int> neighboursOf(int id) const;
   // The block that contains pixel point p, 0 when outside.
   int blockAt(Point2 p) const;
+  // The node that holds pixel point p: its part of a split block, else its block; 0 when outside.
+  int nodeAt(Point2 p) const;
 };
 
 // A regular layout over a widthPx x heightPx map (every block passable, geometric neighbours).
@@ -49,7 +61,7 @@ BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, in
 // the goal's, and no strictly lower step to a neighbour that is passable or the goal's (ascending).
 std::vector<int> localMinima(const BlockLayout& layout, const std::vector<double>& values);
 
-// The robot's block-level descent as plain APF would take it: from `startBlock`, step to the
+// The robot's block-level descent as plain APF would take it: from node `startBlock`, step to the
 // lowest neighbour (passable or the goal's) that is strictly lower, lowest id on ties, until the
 // goal's block or a block with no lower step (a trap). Includes both ends; empty for an invalid
 // start. On the unfilled field this shows the trap; on the filled one the way to the goal.
@@ -65,7 +77,8 @@ struct FillScene {
   FillResult fill;
   Point2 goal{-1.0, -1.0};  // in pixels; negative = not shown
   Point2 start{-1.0, -1.0};
-  int startBlock() const { return hasStart() ? blocks.blockAt(start) : 0; }
+  int startNode = 0;  // the node holding the start (its part of a split block); 0 = its block
+  int startBlock() const { return startNode ? startNode : hasStart() ? blocks.blockAt(start) : 0; }
 
   bool hasGoal() const { return goal.x >= 0.0 && goal.y >= 0.0; }
   bool hasStart() const { return start.x >= 0.0 && start.y >= 0.0; }

@@ -394,11 +394,13 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
     return;
   }
   const int block = field->blocks.blockAt(p);
-  QString text = tr("block %1").arg(block);
+  const int node = field->blocks.nodeAt(p);  // its part, when a wall cuts the block
+  QString text = node != block ? tr("block %1 (part node %2)").arg(block).arg(node)
+                               : tr("block %1").arg(block);
   if (block > 0) {
-    const double before = field->blocks.value(block);
-    const double after = block - 1 < static_cast<int>(field->filledValues.size())
-                             ? field->filledValues[block - 1]
+    const double before = field->blocks.value(node);
+    const double after = node - 1 < static_cast<int>(field->filledValues.size())
+                             ? field->filledValues[node - 1]
                              : before;
     text += after != before
                 ? tr(" value %1 (filled %2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -130,6 +131,52 @@ TEST(BulldozeCommand, FloodStrategyAndAnExplicitGoal) {
   for (const auto& e : j["iterations"])
     raised55 = raised55 || e["block"] == 55;
   EXPECT_TRUE(raised55);
+}
+
+// Map 3 at s = 10 has blocks cut by walls: their further parts are nodes after the row-major ids,
+// listed in the trace, named in the events and in the CSV, and the stepper says which part rose.
+TEST(BulldozeCommand, BlocksCutByWallsAreListedAsParts) {
+  const fs::path dir = scratch();
+  const std::string map3 = std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";
+  const CliRun r = bulldoze("--map '" + map3 + "' --trace '" + (dir / "t.json").string() +
+                                "' --blocks-after '" + (dir / "after.csv").string() + "'",
+                            dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("blocks cut by walls"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(slurp(dir / "t.json"));
+  const int count = j["blocks"]["rows"].get<int>() * j["blocks"]["cols"].get<int>();
+  const auto& parts = j["blocks"]["parts"];
+  ASSERT_FALSE(parts.empty());
+  EXPECT_EQ(j["blocks"]["nodes"].get<int>(), count + static_cast<int>(parts.size()));
+  std::map<int, int> blockOfPart;
+  for (const auto& p : parts) {
+    EXPECT_GT(p["node"].get<int>(), count);
+    EXPECT_LE(p["block"].get<int>(), count);
+    blockOfPart[p["node"].get<int>()] = p["block"].get<int>();
+  }
+  int partEvent = 0;
+  for (const auto& e : j["iterations"]) {
+    const int node = e["node"].get<int>(), block = e["block"].get<int>();
+    if (node <= count) {
+      EXPECT_EQ(node, block);
+    } else {
+      ASSERT_TRUE(blockOfPart.count(node)) << node;
+      EXPECT_EQ(blockOfPart[node], block);
+      if (!partEvent)
+        partEvent = e["k"].get<int>();
+    }
+  }
+  ASSERT_GT(partEvent, 0) << "map 3 raises a part of a cut block";
+  const std::string csv = slurp(dir / "after.csv");
+  EXPECT_NE(csv.find("# node " + std::to_string(parts[0]["node"].get<int>()) +
+                     ": another part of block " + std::to_string(parts[0]["block"].get<int>())),
+            std::string::npos)
+      << csv;
+  const CliRun step = bulldoze("--map '" + map3 + "' --trace '" + (dir / "t2.json").string() +
+                                   "' --step " + std::to_string(partEvent),
+                               dir);
+  ASSERT_EQ(step.code, 0) << step.err;
+  EXPECT_NE(step.out.find("(its part node"), std::string::npos) << step.out;
 }
 
 TEST(BulldozeCommand, BadInputExitsOneWithOneLine) {

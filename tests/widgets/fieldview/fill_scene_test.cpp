@@ -105,6 +105,37 @@ TEST(BlockValueField, EveryPixelHoldsItsBlocksValue) {
   EXPECT_EQ(f(10, 10), 5);
 }
 
+// A 30 x 10 map, s = 10, a wall at x = 14 cuts block 2 into node 2 (x 10..13) and node 4
+// (x 15..19): the layout carries the parts, and the filled field shows each part's own value.
+TEST(BlockLayout, APlannerGridWithASplitBlockKeepsItsParts) {
+  OccupancyGrid map(30, 10);
+  for (int r = 0; r < 10; ++r)
+    map.setState(14, r, CellState::Occupied);
+  const BlockGrid grid = makeBlocks(Grid2D<double>(30, 10, 1.0), map, 10, Connectivity::Free);
+  ASSERT_EQ(grid.nodeCount(), 4);
+  const BlockLayout layout = blockLayoutOf(grid, 30, 10, 1);
+  EXPECT_EQ(layout.count(), 3);
+  EXPECT_EQ(layout.nodeCount(), 4);
+  EXPECT_EQ(layout.blockOf(4), 2);
+  EXPECT_EQ(layout.partsOf(2), (std::vector<int>{2, 4}));
+  EXPECT_EQ(layout.partsOf(3), (std::vector<int>{3}));
+  EXPECT_EQ(layout.nodeAt({16.5, 3.5}), 4);
+  EXPECT_EQ(layout.nodeAt({12.5, 3.5}), 2);
+  EXPECT_EQ(layout.rect(4).x0, 10);
+  EXPECT_EQ(layout.neighboursOf(4), (std::vector<int>{3}));
+
+  // Values per node: the goal's block 1 lowest, then the far side 3 -> 4 is a dead end.
+  const std::vector<double> values{0.0, 1.0, 5.0, 3.0};
+  const Grid2D<double> shown = blockValueField(layout, values);
+  EXPECT_EQ(shown(12, 5), 1.0);
+  EXPECT_EQ(shown(17, 5), 3.0);  // node 4's pixels, not block 2's first part
+  EXPECT_EQ(shown(25, 5), 5.0);
+  // Node 4 is a trap (its only neighbour, 3, is higher) even though block 2's first part is not.
+  EXPECT_EQ(localMinima(layout, values), (std::vector<int>{4}));
+  EXPECT_EQ(greedyDescent(layout, values, 3), (std::vector<int>{3, 4}));
+  EXPECT_EQ(greedyDescent(layout, values, 2), (std::vector<int>{2, 1}));
+}
+
 TEST(ObstacleMask, UnknownCountsAsBlocked) {
   OccupancyGrid map(3, 1);
   map.setState(1, 0, CellState::Occupied);

@@ -61,8 +61,9 @@ int main(int argc, char** argv) {
                                               ? bd::Connectivity::Free
                                               : bd::Connectivity::Geometric;
     const bd::BlockGrid blocks = bd::makeBlocks(field, loaded.grid, s, connectivity);
-    const int goalBlock = blocks.blockAt(*loaded.goal);
+    const int goalBlock = blocks.nodeAt(*loaded.goal);
     bd::FillOptions options;
+    options.slope = params.attraction;  // as the planner
     options.strategy = parser.value("fill") == "flood" ? bd::FillStrategy::PriorityFlood
                                                        : bd::FillStrategy::PaperRamp;
     const bd::FillResult fill = bd::fillBlocks(blocks, goalBlock, options);
