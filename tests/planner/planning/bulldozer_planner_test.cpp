@@ -158,6 +158,46 @@ TEST(BulldozerPlanner, GeometricModeThroughAThinWallIsRepairedByDetours) {
   }
 }
 
+// The geometric neighbourhood sees through walls: on this map the only blocks below the start's
+// block 2 are 3 and 8, a pocket sealed by walls (another free component). The fill (on the block
+// graph) has nothing to fill, but the descent may not enter the pocket: it is stuck in block 2.
+// Without the fallback that is LocalMinimum, with the trap's location; with it, a grid search
+// finishes the path.
+TEST(BulldozerPlanner, GeometricDescentStuckAtASealedPocketIsALocalMinimum) {
+  OccupancyGrid map(50, 30);
+  for (int y = 0; y <= 20; ++y) {
+    map.setState(20, y, CellState::Occupied);
+    map.setState(29, y, CellState::Occupied);
+  }
+  for (int x = 20; x <= 29; ++x)
+    map.setState(x, 20, CellState::Occupied);
+  map.setResolution(0.05);
+  const Point2 start{15.5, 5.5}, goal{35.5, 5.5};
+  ParameterSet p{{"connectivity", "geometric"}, {"fallback", "false"}};
+  BulldozerPlanner planner;
+  const Result stuck = planner.solve({share(map), start, goal, p}, StopCondition::never());
+  ASSERT_EQ(stuck.status, PlanStatus::LocalMinimum) << stuck.message;
+  EXPECT_TRUE(stuck.path.empty());
+  ASSERT_TRUE(stuck.trap.has_value());
+  EXPECT_GE(stuck.trap->x, 10.0);
+  EXPECT_LT(stuck.trap->x, 20.0);
+  EXPECT_LT(stuck.trap->y, 10.0);
+  EXPECT_NE(stuck.message.find("block 2"), std::string::npos) << stuck.message;
+
+  p.set("fallback", "true");
+  const Result rescued = planner.solve({share(map), start, goal, p}, StopCondition::never());
+  ASSERT_EQ(rescued.status, PlanStatus::Success) << rescued.message;
+  ASSERT_TRUE(diagnostic(rescued, "fallback"));
+  EXPECT_EQ(*diagnostic(rescued, "fallback"), 1.0);
+  EXPECT_FALSE(test::findCollision(map, rescued.path).has_value());
+  EXPECT_EQ(rescued.path.back(), goal);
+
+  // Free connectivity knows the pocket is walled off: no fallback needed.
+  const Result free = planner.solve({share(map), start, goal, {}}, StopCondition::never());
+  ASSERT_EQ(free.status, PlanStatus::Success) << free.message;
+  EXPECT_FALSE(diagnostic(free, "fallback"));
+}
+
 TEST(BulldozerPlanner, CancelledAndTimeout) {
   const auto s = test::makeScenario(test::MapFamily::Maze, 1);
   BulldozerPlanner p;
