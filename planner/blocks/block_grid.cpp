@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 #include "planner/core/input_error.h"
@@ -149,74 +150,123 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
         }
     }
   } else {
-    // Parts: 4-connected flood inside each block, blocks in id order, pixels row-major.
-    t->pixelNode.assign(static_cast<std::size_t>(w) * h, 0);
-    std::vector<int> stack;
+    // Parts: a 4-connected flood inside each block that is neither all free nor all blocked, on a
+    // byte mask. pixelNode records only the pixels of further parts (0 elsewhere: the block's own
+    // id), so a map without cut blocks writes nothing. This runs once per map.
+    std::vector<std::uint8_t> open(static_cast<std::size_t>(w) * h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        open[static_cast<std::size_t>(y) * w + x] = free(x, y) ? 1 : 0;
+    std::vector<int>& label = t->pixelNode;
+    std::vector<int> local, stack;
     for (int id = 1; id <= n; ++id) {
       const int x0 = ((id - 1) % cols) * blockSize, y0 = ((id - 1) / cols) * blockSize;
       const int x1 = std::min(x0 + blockSize, w), y1 = std::min(y0 + blockSize, h);
-      bool first = true;
+      const int bw = x1 - x0, area = bw * (y1 - y0);
+      int freeCount = 0;
       for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) {
-          if (!free(x, y) || t->pixelNode[y * w + x] != 0)
-            continue;
-          int node = id;
-          if (first) {
-            t->passable[id - 1] = 1;
-            first = false;
-          } else {
-            t->nodeBlock.push_back(id);
-            t->passable.push_back(1);
-            node = int(t->nodeBlock.size());
-          }
-          t->pixelNode[y * w + x] = node;
-          stack.assign(1, y * w + x);
-          while (!stack.empty()) {
-            const int i = stack.back();
-            stack.pop_back();
-            const int cx = i % w, cy = i / w;
-            const int nx[4] = {cx - 1, cx + 1, cx, cx};
-            const int ny[4] = {cy, cy, cy - 1, cy + 1};
-            for (int k = 0; k < 4; ++k) {
-              if (nx[k] < x0 || ny[k] < y0 || nx[k] >= x1 || ny[k] >= y1 || !free(nx[k], ny[k]))
-                continue;
-              int& label = t->pixelNode[ny[k] * w + nx[k]];
-              if (label != 0)
-                continue;
-              label = node;
-              stack.push_back(ny[k] * w + nx[k]);
-            }
-          }
-        }
-    }
-    // Connections: orthogonal steps across block borders and diagonal steps through corners.
-    std::vector<std::pair<int, int>> edges;
-    auto nodeOf = [&](int x, int y) { return t->pixelNode[y * w + x]; };
-    auto join = [&](int a, int b) {
-      edges.emplace_back(a, b);
-      edges.emplace_back(b, a);
-    };
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        if (!free(x, y))
+        for (int x = x0; x < x1; ++x)
+          freeCount += open[static_cast<std::size_t>(y) * w + x];
+      if (freeCount == 0)
+        continue;
+      t->passable[id - 1] = 1;
+      if (freeCount == area)
+        continue;             // one part, the whole block
+      local.assign(area, 0);  // part index + 1 of every free pixel of the block
+      int parts = 0;
+      for (int i0 = 0; i0 < area; ++i0) {
+        const int sx = x0 + i0 % bw, sy = y0 + i0 / bw;
+        if (!open[static_cast<std::size_t>(sy) * w + sx] || local[i0] != 0)
           continue;
-        const bool rightBorder = (x + 1) % blockSize == 0 && x + 1 < w;
-        const bool bottomBorder = (y + 1) % blockSize == 0 && y + 1 < h;
-        const bool leftBorder = x % blockSize == 0 && x > 0;
-        if (rightBorder && free(x + 1, y))
-          join(nodeOf(x, y), nodeOf(x + 1, y));
-        if (bottomBorder && free(x, y + 1))
-          join(nodeOf(x, y), nodeOf(x, y + 1));
-        if (rightBorder && bottomBorder && free(x + 1, y + 1) && free(x + 1, y) && free(x, y + 1))
-          join(nodeOf(x, y), nodeOf(x + 1, y + 1));
-        if (leftBorder && bottomBorder && free(x - 1, y + 1) && free(x - 1, y) && free(x, y + 1))
-          join(nodeOf(x, y), nodeOf(x - 1, y + 1));
+        ++parts;
+        local[i0] = parts;
+        stack.assign(1, i0);
+        while (!stack.empty()) {
+          const int i = stack.back();
+          stack.pop_back();
+          const int lx = i % bw, ly = i / bw;
+          auto visit = [&](int j, int x, int y) {
+            if (local[j] == 0 && open[static_cast<std::size_t>(y) * w + x]) {
+              local[j] = parts;
+              stack.push_back(j);
+            }
+          };
+          if (lx > 0)
+            visit(i - 1, x0 + lx - 1, y0 + ly);
+          if (x0 + lx + 1 < x1)
+            visit(i + 1, x0 + lx + 1, y0 + ly);
+          if (ly > 0)
+            visit(i - bw, x0 + lx, y0 + ly - 1);
+          if (y0 + ly + 1 < y1)
+            visit(i + bw, x0 + lx, y0 + ly + 1);
+        }
       }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+      if (parts == 1)
+        continue;
+      if (label.empty())
+        label.assign(static_cast<std::size_t>(w) * h, 0);
+      const int firstExtra = int(t->nodeBlock.size()) + 1;  // node of part 2
+      for (int k = 2; k <= parts; ++k) {
+        t->nodeBlock.push_back(id);
+        t->passable.push_back(1);
+      }
+      for (int i = 0; i < area; ++i)
+        if (local[i] >= 2)
+          label[static_cast<std::size_t>(y0 + i / bw) * w + x0 + i % bw] =
+              firstExtra + local[i] - 2;
+    }
+    // Connections: orthogonal steps across block borders and diagonal steps through corners,
+    // block pair by block pair (right, down, and the two lower corners of every block), so each
+    // pair of parts is found once per pair of blocks and no global sort is needed.
     t->neighbours.assign(t->nodeBlock.size(), {});
-    for (const auto& [a, b] : edges)
-      t->neighbours[a - 1].push_back(b);  // sorted edges: ascending per node
+    auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
+    std::vector<std::pair<int, int>> pairs;
+    auto nodeOf = [&](std::size_t i, int block) {
+      return label.empty() || label[i] == 0 ? block : label[i];
+    };
+    auto add = [&](std::size_t i, int blockI, std::size_t j, int blockJ) {
+      const std::pair<int, int> p{nodeOf(i, blockI), nodeOf(j, blockJ)};
+      if (pairs.empty() || pairs.back() != p)  // pixels along a border mostly repeat the pair
+        pairs.push_back(p);
+    };
+    auto flush = [&]() {
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      for (const auto& [a, b] : pairs) {
+        t->neighbours[a - 1].push_back(b);
+        t->neighbours[b - 1].push_back(a);
+      }
+      pairs.clear();
+    };
+    auto allOpen = [&](int x, int y) {  // the 2 x 2 pixels with top-left (x, y)
+      return open[at(x, y)] && open[at(x + 1, y)] && open[at(x, y + 1)] && open[at(x + 1, y + 1)];
+    };
+    for (int id = 1; id <= n; ++id) {
+      const int x0 = ((id - 1) % cols) * blockSize, y0 = ((id - 1) / cols) * blockSize;
+      const int x1 = std::min(x0 + blockSize, w), y1 = std::min(y0 + blockSize, h);
+      if (x1 < w) {
+        for (int y = y0; y < y1; ++y)
+          if (open[at(x1 - 1, y)] && open[at(x1, y)])
+            add(at(x1 - 1, y), id, at(x1, y), id + 1);
+        flush();
+      }
+      if (y1 < h) {
+        for (int x = x0; x < x1; ++x)
+          if (open[at(x, y1 - 1)] && open[at(x, y1)])
+            add(at(x, y1 - 1), id, at(x, y1), id + cols);
+        flush();
+        if (x1 < w && allOpen(x1 - 1, y1 - 1)) {
+          add(at(x1 - 1, y1 - 1), id, at(x1, y1), id + cols + 1);
+          flush();
+        }
+        if (x0 > 0 && allOpen(x0 - 1, y1 - 1)) {
+          add(at(x0, y1 - 1), id, at(x0 - 1, y1), id + cols - 1);
+          flush();
+        }
+      }
+    }
+    for (auto& list : t->neighbours)
+      std::sort(list.begin(), list.end());
   }
 
   BlockGrid g;

@@ -88,7 +88,8 @@ class BlockGrid {
     std::vector<int> nodeBlock;                // index node - 1
     std::vector<char> passable;                // index node - 1
     std::vector<std::vector<int>> neighbours;  // index node - 1
-    std::vector<int> pixelNode;  // Free: node of every free pixel (row-major), 0 for blocked
+    std::vector<int> pixelNode;  // Free: node of each pixel of a further part (row-major), else 0;
+                                 // empty when no block is cut
   };
   std::shared_ptr<const Topology> m_topology;
   std::vector<double> m_values;

@@ -101,6 +101,17 @@ void BM_Blocks(benchmark::State& state) {
     benchmark::DoNotOptimize(makeBlocks(f, m, int(state.range(1)), conn));
 }
 
+// A new goal on a known map: the cached parts and connections valued on the new field.
+void BM_BlockValues(benchmark::State& state) {
+  const OccupancyGrid& m = benchMap(int(state.range(0)));
+  const FieldParameters p;
+  const Grid2D<double> f = potentialField(repulsiveField(m, p), goalOf(m.width()), p);
+  const BlockGrid cached = makeBlocks(f, m, int(state.range(1)), Connectivity::Free);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(cached.withValues(f));
+  state.counters["nodes"] = double(cached.nodeCount());
+}
+
 void BM_Fill(benchmark::State& state) {
   const OccupancyGrid& m = benchMap(int(state.range(0)));
   const FieldParameters p;
@@ -108,7 +119,8 @@ void BM_Fill(benchmark::State& state) {
   const BlockGrid b = makeBlocks(f, m, int(state.range(1)), Connectivity::Free);
   FillOptions o;
   o.strategy = state.range(2) ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp;
-  const int goal = b.blockAt(goalOf(m.width()));
+  o.slope = p.attraction;  // as the planner
+  const int goal = b.nodeAt(goalOf(m.width()));
   std::size_t events = 0;
   for (auto _ : state) {
     FillResult r = fillBlocks(b, goal, o);
@@ -142,6 +154,12 @@ BENCHMARK(BM_Blocks)
     ->Args({1000, 2, 1})
     ->Args({4000, 10, 1})
     ->Args({1000, 2, 0})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockValues)
+    ->Args({100, 10})
+    ->Args({1000, 10})
+    ->Args({1000, 2})
+    ->Args({4000, 10})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Fill)
     ->Args({100, 10, 0})
