@@ -20,7 +20,9 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
+#include <utility>
 
 #include "planner/core/input_error.h"
 #include "planner/tracking/tracking_report.h"
@@ -259,6 +261,16 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   layout->addWidget(splitter, 1);
 
   connect(ui.runButton, &QPushButton::clicked, this, &TrackingPanel::onRunClicked);
+  connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, [this] {
+    if (m_started != m_generation)
+      return;  // stale: the problem changed, or run() ran meanwhile
+    setRunning(false);
+    const bool userRun = std::exchange(m_userRun, false);
+    Outcome outcome = m_watcher.result();
+    const std::string error = outcome.error;
+    if (!present(std::move(outcome)) && userRun)
+      QMessageBox::warning(this, tr("Tracking"), QString::fromStdString(error));
+  });
   connect(ui.exportPlots, &QPushButton::clicked, this, &TrackingPanel::onExportPlotsClicked);
   connect(ui.exportLog, &QPushButton::clicked, this, &TrackingPanel::onExportLogClicked);
   clearResult();
@@ -269,6 +281,8 @@ TrackingPanel::~TrackingPanel() = default;
 void TrackingPanel::setProblem(const OccupancyGrid& map, const Path& path) {
   m_map = map;
   m_path = path;
+  ++m_generation;  // a run in flight is for the old path: its result is dropped
+  setRunning(false);
   clearResult();
   Ui& ui = *m_ui;
   QCPColorMapData* data = ui.map->data();
@@ -316,18 +330,25 @@ void TrackingPanel::setSetup(const TrackingSetup& s) {
   ui.seed->setValue(static_cast<int>(s.simulation.seed));
 }
 
-bool TrackingPanel::run() {
-  if (!hasProblem()) {
-    emit failed(tr("There is no path to follow: plan one first."));
-    return false;
-  }
+TrackingPanel::Outcome TrackingPanel::simulate(const OccupancyGrid& map, const Path& path,
+                                               const TrackingSetup& setup) {
+  Outcome outcome;
   try {
-    m_run = trackPath(m_map, m_path, setup());
+    outcome.run = trackPath(map, path, setup);
   } catch (const InputError& e) {
+    outcome.error = e.what();
+  }
+  return outcome;
+}
+
+bool TrackingPanel::present(Outcome outcome) {
+  if (!outcome.run) {
     clearResult();
-    emit failed(QString::fromStdString(e.what()));
+    m_ui->summary->setText(QString::fromStdString(outcome.error));
+    emit failed(QString::fromStdString(outcome.error));
     return false;
   }
+  m_run = std::move(outcome.run);
   showRun();
   Path driven;
   driven.reserve(m_run->result.steps.size());
@@ -336,6 +357,33 @@ bool TrackingPanel::run() {
   emit drivenTrajectoryChanged(driven);
   emit finished();
   return true;
+}
+
+bool TrackingPanel::run() {
+  if (!hasProblem()) {
+    emit failed(tr("There is no path to follow: plan one first."));
+    return false;
+  }
+  ++m_generation;  // a run in flight is stale now
+  setRunning(false);
+  return present(simulate(m_map, m_path, setup()));
+}
+
+void TrackingPanel::start() {
+  if (!hasProblem()) {
+    emit failed(tr("There is no path to follow: plan one first."));
+    return;
+  }
+  m_started = ++m_generation;
+  setRunning(true);
+  m_watcher.setFuture(QtConcurrent::run(&TrackingPanel::simulate, m_map, m_path, setup()));
+}
+
+void TrackingPanel::setRunning(bool running) {
+  m_running = running;
+  m_ui->runButton->setEnabled(!running);
+  if (running)
+    m_ui->summary->setText(tr("Simulating the robot along the path..."));
 }
 
 void TrackingPanel::clearResult() {
@@ -490,13 +538,12 @@ bool TrackingPanel::exportLog(const QString& fileName, QString* error) const {
 }
 
 void TrackingPanel::onRunClicked() {
-  QString message;
-  const auto connection =
-      connect(this, &TrackingPanel::failed, this, [&](const QString& m) { message = m; });
-  const bool ok = run();
-  disconnect(connection);
-  if (!ok)
-    QMessageBox::warning(this, tr("Tracking"), message);
+  if (!hasProblem()) {
+    QMessageBox::warning(this, tr("Tracking"), tr("There is no path to follow: plan one first."));
+    return;
+  }
+  m_userRun = true;
+  start();
 }
 
 void TrackingPanel::onExportPlotsClicked() {

@@ -7,10 +7,12 @@
 // The plotting library stays inside tracking_panel.cpp: nothing here names it.
 #pragma once
 
+#include <QFutureWatcher>
 #include <QString>
 #include <QWidget>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
@@ -47,8 +49,14 @@ class TrackingPanel : public QWidget {
   bool exportLog(const QString& fileName, QString* error = nullptr) const;
 
  public slots:
-  // Runs the simulation on the current problem; false (and failed()) on bad input.
+  // Runs the simulation on the current problem and waits for it; false (and failed()) on bad
+  // input.
   bool run();
+  // The same in a worker thread (what the Run button does): the panel stays responsive, shows
+  // that it is simulating, and shows the result (finished() or failed()) when it arrives. A new
+  // problem or a newer start() while one runs makes that run's result stale: it is dropped.
+  void start();
+  bool isRunning() const { return m_running; }
 
  signals:
   void finished();
@@ -58,6 +66,14 @@ class TrackingPanel : public QWidget {
 
  private:
   struct Ui;
+  // What one simulation gives: the run, or the reason it could not be made.
+  struct Outcome {
+    std::optional<TrackingRun> run;
+    std::string error;
+  };
+  static Outcome simulate(const OccupancyGrid& map, const Path& path, const TrackingSetup& setup);
+  bool present(Outcome outcome);
+  void setRunning(bool running);
   void showRun();
   void clearResult();
   void onRunClicked();
@@ -69,6 +85,11 @@ class TrackingPanel : public QWidget {
   OccupancyGrid m_map;
   Path m_path;
   std::optional<TrackingRun> m_run;
+  QFutureWatcher<Outcome> m_watcher;
+  quint64 m_generation = 0;  // of the problem and the run in flight
+  quint64 m_started = 0;     // the generation the worker's run belongs to
+  bool m_running = false;
+  bool m_userRun = false;  // started by the button: a failure gets a dialog
 };
 
 }  // namespace bd

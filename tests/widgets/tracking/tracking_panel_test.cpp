@@ -85,6 +85,43 @@ TEST(TrackingPanel, OffsetAndExports) {
   EXPECT_EQ(static_cast<std::size_t>(lines), panel.lastRun()->result.steps.size());
 }
 
+// The Run button's way: the simulation runs in a worker, the panel says so, and the result is the
+// same as the waiting run()'s.
+TEST(TrackingPanel, StartSimulatesInAWorkerAndShowsTheSameResult) {
+  TrackingPanel reference;
+  reference.setProblem(roomWithBlock(), kPath);
+  ASSERT_TRUE(reference.run());
+
+  TrackingPanel panel;
+  panel.setProblem(roomWithBlock(), kPath);
+  QSignalSpy finished(&panel, &TrackingPanel::finished);
+  panel.start();
+  EXPECT_TRUE(panel.isRunning());
+  ASSERT_TRUE(finished.wait(30000));
+  EXPECT_FALSE(panel.isRunning());
+  ASSERT_NE(panel.lastRun(), nullptr);
+  EXPECT_EQ(panel.lastRun()->result.steps.size(), reference.lastRun()->result.steps.size());
+  EXPECT_EQ(panel.lastRun()->result.metrics.maxPositionError,
+            reference.lastRun()->result.metrics.maxPositionError);
+}
+
+// A new path while a run is in flight: that run's result is for the old path and is dropped.
+TEST(TrackingPanel, ANewProblemDropsTheRunInFlight) {
+  TrackingPanel panel;
+  panel.setProblem(roomWithBlock(), kPath);
+  QSignalSpy finished(&panel, &TrackingPanel::finished);
+  panel.start();
+  const Path other{{10, 20}, {100, 20}};
+  panel.setProblem(roomWithBlock(), other);
+  EXPECT_FALSE(panel.isRunning());
+  EXPECT_FALSE(finished.wait(1000));  // the old run ends (in ~0.1 s), but nothing is shown
+  EXPECT_EQ(panel.lastRun(), nullptr);
+  panel.start();
+  ASSERT_TRUE(finished.wait(30000));
+  ASSERT_NE(panel.lastRun(), nullptr);
+  EXPECT_LT(panel.lastRun()->info.referenceLength, 90.0 * 0.05 + 0.1);  // the new, shorter path
+}
+
 TEST(TrackingPanel, RunWithoutAPathFails) {
   TrackingPanel panel;
   QSignalSpy failed(&panel, &TrackingPanel::failed);
