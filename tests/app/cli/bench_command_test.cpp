@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `bulldozer bench`, run as a user runs it: the built executable, its stdout and exit code.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cmath>
@@ -12,26 +11,14 @@
 #include <string>
 
 #include "planner/planning/planner_registry.h"
+#include "tests/app/cli/cli_runner.h"
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  std::string out;
-};
+using bd::test::CliRun;
 
 CliRun bulldozer(const std::string& arguments) {
-  const std::string command = std::string(BULLDOZER_CLI) + " " + arguments + " 2>/dev/null";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe)
-    return run;
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = fread(buffer.data(), 1, buffer.size(), pipe))
-    run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return bd::test::runBulldozerLine(arguments);
 }
 
 const std::string kMaps = std::string(BULLDOZER_SOURCE_DIR) + "/maps";

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Runs the built `bulldozer bulldoze` as a user would and checks what it writes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,39 +10,21 @@
 #include <sstream>
 #include <string>
 
+#include "tests/app/cli/cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using bd::test::CliRun;
+using bd::test::readText;
 
 fs::path scratch() {
-  const fs::path dir =
-      fs::temp_directory_path() / ("bulldoze_test_" + std::to_string(::getpid()) + "_" +
-                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(dir);
-  return dir;
+  return bd::test::scratchDir("bulldoze_test");
 }
 
-CliRun bulldoze(const std::string& args, const fs::path& dir) {
-  const std::string cmd = std::string("'") + BULLDOZER_CLI + "' bulldoze " + args + " >'" +
-                          (dir / "out.txt").string() + "' 2>'" + (dir / "err.txt").string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out.txt");
-  r.err = slurp(dir / "err.txt");
-  return r;
+CliRun bulldoze(const std::string& args) {
+  return bd::test::runBulldozerLine("bulldoze " + args);
 }
 
 std::string map4() {
@@ -63,12 +44,11 @@ TEST(BulldozeCommand, Map4TraceStartsAtBlock55WithTheGoalInBlock85) {
     const fs::path trace = dir / (std::string(conn) + ".json");
     const CliRun r =
         bulldoze("--map '" + map4() + "' --block 10 --connectivity " + conn + " --trace '" +
-                     trace.string() + "' --blocks-before '" + (dir / "before.csv").string() +
-                     "' --blocks-after '" + (dir / "after.csv").string() + "'",
-                 dir);
-    ASSERT_EQ(r.code, 0) << r.err;
+                 trace.string() + "' --blocks-before '" + (dir / "before.csv").string() +
+                 "' --blocks-after '" + (dir / "after.csv").string() + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("block 85"), std::string::npos) << r.out;
-    const auto j = nlohmann::json::parse(slurp(trace));
+    const auto j = nlohmann::json::parse(readText(trace));
     EXPECT_EQ(j["blocks"]["rows"], 10);
     EXPECT_EQ(j["blocks"]["cols"], 10);
     EXPECT_EQ(j["blocks"]["size"], 10);
@@ -94,7 +74,7 @@ TEST(BulldozeCommand, Map4TraceStartsAtBlock55WithTheGoalInBlock85) {
       EXPECT_EQ(e["k"], ++k);
     EXPECT_TRUE(j["unreachable"].empty());
     // The CSVs: a comment line, then 10 rows of 10 values; block 55 is row 6, column 5.
-    const std::string csv = slurp(dir / "before.csv");
+    const std::string csv = readText(dir / "before.csv");
     EXPECT_EQ(lines(csv), 11);
     std::istringstream rows(csv);
     std::string line;
@@ -106,7 +86,7 @@ TEST(BulldozeCommand, Map4TraceStartsAtBlock55WithTheGoalInBlock85) {
     for (int c = 0; c < 5; ++c)
       std::getline(cells, cell, ',');
     EXPECT_NEAR(std::stod(cell), before, 1e-3);
-    std::istringstream after(slurp(dir / "after.csv"));
+    std::istringstream after(readText(dir / "after.csv"));
     std::getline(after, line);
     for (int r = 0; r < 6; ++r)
       std::getline(after, line);
@@ -120,10 +100,9 @@ TEST(BulldozeCommand, Map4TraceStartsAtBlock55WithTheGoalInBlock85) {
 TEST(BulldozeCommand, FloodStrategyAndAnExplicitGoal) {
   const fs::path dir = scratch();
   const CliRun r = bulldoze("--map '" + map4() + "' --fill flood --goal 45.5,85.5 --trace '" +
-                                (dir / "t.json").string() + "'",
-                            dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(dir / "t.json"));
+                            (dir / "t.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(readText(dir / "t.json"));
   EXPECT_EQ(j["fill"], "flood");
   ASSERT_FALSE(j["iterations"].empty());
   // The flood enters the U from its exit (block 15 first) and raises the floor, block 55, too.
@@ -139,11 +118,10 @@ TEST(BulldozeCommand, BlocksCutByWallsAreListedAsParts) {
   const fs::path dir = scratch();
   const std::string map3 = std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";
   const CliRun r = bulldoze("--map '" + map3 + "' --trace '" + (dir / "t.json").string() +
-                                "' --blocks-after '" + (dir / "after.csv").string() + "'",
-                            dir);
-  ASSERT_EQ(r.code, 0) << r.err;
+                            "' --blocks-after '" + (dir / "after.csv").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_NE(r.out.find("blocks cut by walls"), std::string::npos) << r.out;
-  const auto j = nlohmann::json::parse(slurp(dir / "t.json"));
+  const auto j = nlohmann::json::parse(readText(dir / "t.json"));
   const int count = j["blocks"]["rows"].get<int>() * j["blocks"]["cols"].get<int>();
   const auto& parts = j["blocks"]["parts"];
   ASSERT_FALSE(parts.empty());
@@ -167,47 +145,46 @@ TEST(BulldozeCommand, BlocksCutByWallsAreListedAsParts) {
     }
   }
   ASSERT_GT(partEvent, 0) << "map 3 raises a part of a cut block";
-  const std::string csv = slurp(dir / "after.csv");
+  const std::string csv = readText(dir / "after.csv");
   EXPECT_NE(csv.find("# node " + std::to_string(parts[0]["node"].get<int>()) +
                      ": another part of block " + std::to_string(parts[0]["block"].get<int>())),
             std::string::npos)
       << csv;
   const CliRun step = bulldoze("--map '" + map3 + "' --trace '" + (dir / "t2.json").string() +
-                                   "' --step " + std::to_string(partEvent),
-                               dir);
-  ASSERT_EQ(step.code, 0) << step.err;
+                               "' --step " + std::to_string(partEvent));
+  ASSERT_EQ(step.exitCode, 0) << step.err;
   EXPECT_NE(step.out.find("(its part node"), std::string::npos) << step.out;
 }
 
 TEST(BulldozeCommand, BadInputExitsOneWithOneLine) {
   const fs::path dir = scratch();
   const std::string t = " --trace '" + (dir / "t.json").string() + "'";
-  const CliRun missing = bulldoze("--map '" + (dir / "nope.yaml").string() + "'" + t, dir);
-  EXPECT_EQ(missing.code, 1);
+  const CliRun missing = bulldoze("--map '" + (dir / "nope.yaml").string() + "'" + t);
+  EXPECT_EQ(missing.exitCode, 1);
   EXPECT_EQ(lines(missing.err), 1) << missing.err;
   EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
   EXPECT_FALSE(fs::exists(dir / "t.json"));
   for (const std::string& bad :
        {std::string("--block 0"), std::string("--fill magic"), std::string("--connectivity rook"),
         std::string("--goal 500,5"), std::string("--goal x")}) {
-    const CliRun r = bulldoze("--map '" + map4() + "' " + bad + t, dir);
-    EXPECT_EQ(r.code, 1) << bad;
+    const CliRun r = bulldoze("--map '" + map4() + "' " + bad + t);
+    EXPECT_EQ(r.exitCode, 1) << bad;
     EXPECT_EQ(lines(r.err), 1) << bad << ": " << r.err;
   }
-  const CliRun noTrace = bulldoze("--map '" + map4() + "'", dir);
-  EXPECT_EQ(noTrace.code, 1);
+  const CliRun noTrace = bulldoze("--map '" + map4() + "'");
+  EXPECT_EQ(noTrace.exitCode, 1);
   EXPECT_NE(noTrace.err.find("--trace"), std::string::npos);
-  const CliRun help = bulldoze("--help", dir);
-  EXPECT_EQ(help.code, 0);
+  const CliRun help = bulldoze("--help");
+  EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("--connectivity"), std::string::npos);
 }
 
 TEST(BulldozeCommand, GoalInAnObstacleExitsTwo) {
   const fs::path dir = scratch();
   // map4's U: its bottom wall runs through y ~ 62 at x = 45.
-  const CliRun r = bulldoze(
-      "--map '" + map4() + "' --goal 31.5,40.5 --trace '" + (dir / "t.json").string() + "'", dir);
-  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  const CliRun r = bulldoze("--map '" + map4() + "' --goal 31.5,40.5 --trace '" +
+                            (dir / "t.json").string() + "'");
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("obstacle"), std::string::npos) << r.err;
 }
 
@@ -216,9 +193,9 @@ TEST(BulldozeCommand, GoalInAnObstacleExitsTwo) {
 TEST(BulldozeCommand, StepPrintsTheBlockRaisedAtThatStep) {
   const fs::path dir = scratch();
   const std::string t = " --trace '" + (dir / "t.json").string() + "'";
-  const CliRun r = bulldoze("--map '" + map4() + "' --step 1" + t, dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  const auto j = nlohmann::json::parse(slurp(dir / "t.json"));
+  const CliRun r = bulldoze("--map '" + map4() + "' --step 1" + t);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto j = nlohmann::json::parse(readText(dir / "t.json"));
   const auto& first = j["iterations"][0];
   char expected[128];
   std::snprintf(expected, sizeof expected, "Step 1 of %zu: block 55 raised %.1f -> %.1f",
@@ -227,27 +204,26 @@ TEST(BulldozeCommand, StepPrintsTheBlockRaisedAtThatStep) {
   EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("55*"), std::string::npos) << r.out;  // the raised block is marked
 
-  const CliRun before = bulldoze("--map '" + map4() + "' --step 0" + t, dir);
-  ASSERT_EQ(before.code, 0) << before.err;
+  const CliRun before = bulldoze("--map '" + map4() + "' --step 0" + t);
+  ASSERT_EQ(before.exitCode, 0) << before.err;
   EXPECT_NE(before.out.find("Step 0 of"), std::string::npos) << before.out;
   EXPECT_NE(before.out.find("85G"), std::string::npos) << before.out;  // centred on the goal
 
-  const CliRun past = bulldoze("--map '" + map4() + "' --step 100000" + t, dir);
-  EXPECT_EQ(past.code, 1);
+  const CliRun past = bulldoze("--map '" + map4() + "' --step 100000" + t);
+  EXPECT_EQ(past.exitCode, 1);
   EXPECT_EQ(lines(past.err), 1) << past.err;
   EXPECT_NE(past.err.find("--step"), std::string::npos) << past.err;
 }
 
 TEST(BulldozeCommand, InteractiveStepsForwardAndBack) {
   const fs::path dir = scratch();
-  std::ofstream(dir / "in.txt") << "n\nn\np\nl\nf\nbogus\nq\n";
-  const std::string cmd = std::string("'") + BULLDOZER_CLI + "' bulldoze --map '" + map4() +
-                          "' --interactive --trace '" + (dir / "t.json").string() + "' <'" +
-                          (dir / "in.txt").string() + "' >'" + (dir / "out.txt").string() +
-                          "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string out = slurp(dir / "out.txt");
-  const auto j = nlohmann::json::parse(slurp(dir / "t.json"));
+  const CliRun r =
+      bd::test::runBulldozerLine("bulldoze --map '" + map4() + "' --interactive --trace '" +
+                                     (dir / "t.json").string() + "' 2>&1",
+                                 "n\nn\np\nl\nf\nbogus\nq\n");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const std::string& out = r.out;
+  const auto j = nlohmann::json::parse(readText(dir / "t.json"));
   const std::size_t n = j["iterations"].size();
   ASSERT_GE(n, 2u);
   // The order of the views: 0, 1, 2, back to 1, last, first again.

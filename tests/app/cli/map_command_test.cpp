@@ -8,31 +8,28 @@
 
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
+#include "tests/app/cli/cli_runner.h"
 
 namespace bd {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QString out, err;
-};
+using test::CliRun;
+using test::contains;
+using test::lineCount;
+using test::startsWith;
 
 CliRun bulldozer(const QStringList& arguments) {
-  QProcess p;
-  p.start(BULLDOZER_CLI, arguments);
-  p.waitForFinished(60000);
-  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
+  return test::runBulldozer(arguments);
 }
 
 const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
 
 TEST(MapCommand, SummarisesAMap) {
   const CliRun r = bulldozer({"map", "--map", kMap4});
-  EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
-  EXPECT_TRUE(r.out.contains("100 x 100 px, 0.05 m/px")) << r.out.toStdString();
-  EXPECT_TRUE(r.out.contains("start:      45.5, 8.5 px")) << r.out.toStdString();
-  EXPECT_TRUE(r.err.isEmpty());
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "100 x 100 px, 0.05 m/px")) << r.out;
+  EXPECT_TRUE(contains(r.out, "start:      45.5, 8.5 px")) << r.out;
+  EXPECT_TRUE(r.err.empty());
 }
 
 TEST(MapCommand, InflatesAndSaves) {
@@ -43,7 +40,7 @@ TEST(MapCommand, InflatesAndSaves) {
   const std::string saved = (out / "m4.yaml").string();
   const CliRun r = bulldozer({"map", "--map", kMap4, "--inflate", "0.15", "--goal", "50,90",
                               "--save", QString::fromStdString(saved)});
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   const LoadedMap original = loadMap(kMap4.toStdString());
   const LoadedMap back = loadMap(saved);
   EXPECT_EQ(back.grid, inflate(original.grid, 0.15));
@@ -55,16 +52,16 @@ TEST(MapCommand, InflatesAndSaves) {
 TEST(MapCommand, BadInputExitsWithOneLineNamingIt) {
   CliRun r = bulldozer({"map", "--map", "/nonexistent/m.yaml"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_TRUE(r.err.contains("/nonexistent/m.yaml")) << r.err.toStdString();
-  EXPECT_EQ(r.err.count('\n'), 1);
+  EXPECT_TRUE(contains(r.err, "/nonexistent/m.yaml")) << r.err;
+  EXPECT_EQ(lineCount(r.err), 1);
   r = bulldozer({"map", "--map", kMap4, "--inflate", "-1"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_TRUE(r.err.contains("--inflate")) << r.err.toStdString();
+  EXPECT_TRUE(contains(r.err, "--inflate")) << r.err;
   r = bulldozer({"map"});
   EXPECT_EQ(r.exitCode, 1);
   r = bulldozer({"map", "--help"});
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_TRUE(r.out.contains("--inflate"));
+  EXPECT_TRUE(contains(r.out, "--inflate"));
 }
 
 }  // namespace

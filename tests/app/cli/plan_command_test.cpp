@@ -11,21 +11,18 @@
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
 #include "planner/planning/line_of_sight.h"
+#include "tests/app/cli/cli_runner.h"
 
 namespace bd {
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QString out, err;
-};
+using test::CliRun;
+using test::contains;
+using test::lineCount;
+using test::startsWith;
 
 CliRun bulldozer(const QStringList& arguments) {
-  QProcess p;
-  p.start(BULLDOZER_CLI, arguments);
-  p.waitForFinished(120000);
-  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
+  return test::runBulldozer(arguments);
 }
 
 const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
@@ -67,7 +64,7 @@ class PlanCommand : public ::testing::Test {
 TEST_F(PlanCommand, PlansOnMap4WithTheMapsDefaultStartAndGoal) {
   const CliRun r = bulldozer(
       {"plan", "--map", kMap4, "--out", file("path.csv"), "--report", file("report.json")});
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   const LoadedMap map = loadMap(kMap4.toStdString());
   const Path path = readCsv(readFile(m_dir / "path.csv"));
   ASSERT_GE(path.size(), 2u);
@@ -113,7 +110,7 @@ TEST_F(PlanCommand, WorldCoordinatesInAndOut) {
   const QString goal = QString("%1,%2").arg(wg.x, 0, 'g', 17).arg(wg.y, 0, 'g', 17);
   const CliRun r = bulldozer({"plan", "--map", kMap4, "--world", "--start", start, "--goal", goal,
                               "--out", file("w.csv")});
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   const Path path = readCsv(readFile(m_dir / "w.csv"));
   EXPECT_NEAR(path.front().x, ws.x, 1e-5);
   EXPECT_NEAR(path.back().y, wg.y, 1e-5);
@@ -133,15 +130,14 @@ TEST_F(PlanCommand, NoPathExitsTwoAndSaysWhy) {
       bulldozer({"plan", "--map", kMap4, "--goal", QString("%1,%2").arg(blocked.x).arg(blocked.y),
                  "--report", file("r.json")});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(r.err.contains("GoalInvalid")) << r.err.toStdString();
-  EXPECT_TRUE(r.err.contains("obstacle")) << r.err.toStdString();
+  EXPECT_TRUE(contains(r.err, "GoalInvalid")) << r.err;
+  EXPECT_TRUE(contains(r.err, "obstacle")) << r.err;
   const auto report = nlohmann::json::parse(readFile(m_dir / "r.json"));
   EXPECT_EQ(report["status"], "GoalInvalid");
   // A robot too wide for the map's passages around the start.
   const CliRun wide = bulldozer({"plan", "--map", kMap4, "--robot-radius", "50"});
   EXPECT_EQ(wide.exitCode, 2);
-  EXPECT_TRUE(wide.err.contains("StartInvalid") || wide.err.contains("NoPath"))
-      << wide.err.toStdString();
+  EXPECT_TRUE(contains(wide.err, "StartInvalid") || contains(wide.err, "NoPath")) << wide.err;
 }
 
 TEST_F(PlanCommand, BadInputExitsOneWithOneLine) {
@@ -156,30 +152,30 @@ TEST_F(PlanCommand, BadInputExitsOneWithOneLine) {
            QStringList{"plan", "--map", kMap4, "--bogus", "1"},
        }) {
     const CliRun r = bulldozer(args);
-    EXPECT_EQ(r.exitCode, 1) << args.join(' ').toStdString() << ": " << r.err.toStdString();
-    EXPECT_EQ(r.err.count('\n'), 1) << r.err.toStdString();
+    EXPECT_EQ(r.exitCode, 1) << args.join(' ').toStdString() << ": " << r.err;
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
   }
   const CliRun r = bulldozer({"plan", "--map", kMap4, "--population", "0"});
-  EXPECT_TRUE(r.err.contains("--population")) << r.err.toStdString();
-  EXPECT_TRUE(bulldozer({"plan", "--map", kMap4, "--fill", "x"}).err.contains("paper|flood"));
+  EXPECT_TRUE(contains(r.err, "--population")) << r.err;
+  EXPECT_TRUE(contains(bulldozer({"plan", "--map", kMap4, "--fill", "x"}).err, "paper|flood"));
 }
 
 TEST_F(PlanCommand, HelpListsThePlannersParameters) {
   const CliRun r = bulldozer({"plan", "--help"});
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_TRUE(r.out.startsWith("Usage: bulldozer plan --map FILE")) << r.out.toStdString();
+  EXPECT_TRUE(startsWith(r.out, "Usage: bulldozer plan --map FILE")) << r.out;
   for (const char* option : {"--block", "--fill", "--connectivity", "--optimizer", "--population",
                              "--iterations", "--seed", "--robot-radius", "--out", "--report"})
-    EXPECT_TRUE(r.out.contains(option)) << option;
+    EXPECT_TRUE(contains(r.out, option)) << option;
   const CliRun astar = bulldozer({"plan", "--planner", "astar", "--help"});
   EXPECT_EQ(astar.exitCode, 0);
-  EXPECT_FALSE(astar.out.contains("--optimizer")) << astar.out.toStdString();
+  EXPECT_FALSE(contains(astar.out, "--optimizer")) << astar.out;
 }
 
 TEST_F(PlanCommand, RunsABaselineThroughTheSameCommand) {
   const CliRun r =
       bulldozer({"plan", "--map", kMap4, "--planner", "astar", "--out", file("a.csv")});
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_GE(readCsv(readFile(m_dir / "a.csv")).size(), 2u);
 }
 

@@ -11,20 +11,17 @@
 #include <string>
 
 #include "planner/planning/planner_registry.h"
+#include "tests/app/cli/cli_runner.h"
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QString out, err;
-};
+using bd::test::CliRun;
+using bd::test::contains;
+using bd::test::lineCount;
+using bd::test::startsWith;
 
-CliRun runCli(const QStringList& args) {
-  QProcess p;
-  p.start(BULLDOZER_CLI, args);
-  p.waitForFinished(60000);
-  return {p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
-          QString::fromUtf8(p.readAllStandardError())};
+CliRun runCli(const QStringList& arguments) {
+  return bd::test::runBulldozer(arguments);
 }
 
 class TrackCommand : public ::testing::Test {
@@ -55,23 +52,23 @@ class TrackCommand : public ::testing::Test {
 };
 
 void expectOneLineError(const CliRun& r) {
-  EXPECT_EQ(r.exitCode, 1) << r.err.toStdString();
-  EXPECT_EQ(r.err.trimmed().count('\n'), 0) << r.err.toStdString();
-  EXPECT_FALSE(r.err.trimmed().isEmpty());
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(lineCount(bd::test::trimmed(r.err)), 0) << r.err;
+  EXPECT_FALSE(bd::test::trimmed(r.err).empty());
 }
 
 TEST(TrackCommandHelp, ListsTheOptions) {
   const CliRun r = runCli({"track", "--help"});
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_TRUE(r.out.startsWith("Usage: bulldozer track --map FILE")) << r.out.toStdString();
+  EXPECT_TRUE(startsWith(r.out, "Usage: bulldozer track --map FILE")) << r.out;
   for (const char* option : {"--map", "--path", "--profile", "--gains", "--offset", "--report"})
-    EXPECT_TRUE(r.out.contains(option)) << option;
+    EXPECT_TRUE(contains(r.out, option)) << option;
 }
 
 TEST_F(TrackCommand, WritesReportAndLog) {
   const CliRun r = runCli(base() << "--report" << file("track.json") << "--log" << file("log.csv"));
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
-  EXPECT_TRUE(r.out.contains("Theta"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "Theta"));
   const auto j = readJson("track.json");
   for (const char* state : {"x", "y", "theta"})
     for (const char* field : {"max_abs", "mae", "rmse", "final"})
@@ -98,7 +95,7 @@ TEST_F(TrackCommand, OffsetGainsAndSpeedAreUsed) {
                                  << "--speed"
                                  << "0.3"
                                  << "--report" << file("t.json"));
-  ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+  ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = readJson("t.json");
   EXPECT_GT(j["position"]["max"].get<double>(), 0.19);
   EXPECT_LT(j["position"]["final"].get<double>(), 0.01);
@@ -112,8 +109,8 @@ TEST_F(TrackCommand, WorldPathEqualsThePixelPath) {
   const CliRun pixels = runCli(base() << "--report" << file("a.json"));
   const CliRun world = runCli({"track", "--map", file("map.pgm"), "--path", file("world.csv"),
                                "--world", "--report", file("b.json")});
-  ASSERT_EQ(pixels.exitCode, 0) << pixels.err.toStdString();
-  ASSERT_EQ(world.exitCode, 0) << world.err.toStdString();
+  ASSERT_EQ(pixels.exitCode, 0) << pixels.err;
+  ASSERT_EQ(world.exitCode, 0) << world.err;
   const auto a = readJson("a.json"), b = readJson("b.json");
   EXPECT_NEAR(a["reference"]["length_m"].get<double>(), b["reference"]["length_m"].get<double>(),
               1e-9);
@@ -136,21 +133,21 @@ TEST_F(TrackCommand, BadInputExitsWithOneLine) {
   writePath("outside.csv", "x,y\n10,10\n150,10\n");
   const CliRun outside = runCli({"track", "--map", file("map.pgm"), "--path", file("outside.csv")});
   expectOneLineError(outside);
-  EXPECT_TRUE(outside.err.contains("outside.csv")) << outside.err.toStdString();
+  EXPECT_TRUE(contains(outside.err, "outside.csv")) << outside.err;
   writePath("bad.csv", "x,y\n10,10\n20;20\n");
   const CliRun bad = runCli({"track", "--map", file("map.pgm"), "--path", file("bad.csv")});
   expectOneLineError(bad);
-  EXPECT_TRUE(bad.err.contains("bad.csv:3")) << bad.err.toStdString();
+  EXPECT_TRUE(contains(bad.err, "bad.csv:3")) << bad.err;
 }
 
 TEST_F(TrackCommand, WithoutAPathItPlansOrSaysPathIsRequired) {
   const CliRun r =
       runCli({"track", "--map", file("map.pgm"), "--start", "10,10", "--goal", "90,90"});
   if (bd::makePlanner("bulldozer")) {
-    EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err.toStdString();
+    EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
   } else {
     expectOneLineError(r);
-    EXPECT_TRUE(r.err.contains("--path is required")) << r.err.toStdString();
+    EXPECT_TRUE(contains(r.err, "--path is required")) << r.err;
   }
 }
 
