@@ -13,19 +13,12 @@
 namespace bd {
 namespace {
 
-using test::CliRun;
-using test::contains;
-using test::lineCount;
-using test::startsWith;
-
-CliRun bulldozer(const QStringList& arguments) {
-  return test::runBulldozer(arguments);
-}
+using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
 const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
 
 TEST(MapCommand, SummarisesAMap) {
-  const CliRun r = bulldozer({"map", "--map", kMap4});
+  const CliRun r = runBulldozer({"map", "--map", kMap4});
   EXPECT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "100 x 100 px, 0.05 m/px")) << r.out;
   EXPECT_TRUE(contains(r.out, "start:      45.5, 8.5 px")) << r.out;
@@ -38,8 +31,8 @@ TEST(MapCommand, InflatesAndSaves) {
   std::filesystem::remove_all(out);
   std::filesystem::create_directories(out);
   const std::string saved = (out / "m4.yaml").string();
-  const CliRun r = bulldozer({"map", "--map", kMap4, "--inflate", "0.15", "--goal", "50,90",
-                              "--save", QString::fromStdString(saved)});
+  const CliRun r = runBulldozer({"map", "--map", kMap4, "--inflate", "0.15", "--goal", "50,90",
+                                 "--save", QString::fromStdString(saved)});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const LoadedMap original = loadMap(kMap4.toStdString());
   const LoadedMap back = loadMap(saved);
@@ -50,16 +43,16 @@ TEST(MapCommand, InflatesAndSaves) {
 }
 
 TEST(MapCommand, BadInputExitsWithOneLineNamingIt) {
-  CliRun r = bulldozer({"map", "--map", "/nonexistent/m.yaml"});
+  CliRun r = runBulldozer({"map", "--map", "/nonexistent/m.yaml"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, "/nonexistent/m.yaml")) << r.err;
   EXPECT_EQ(lineCount(r.err), 1);
-  r = bulldozer({"map", "--map", kMap4, "--inflate", "-1"});
+  r = runBulldozer({"map", "--map", kMap4, "--inflate", "-1"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, "--inflate")) << r.err;
-  r = bulldozer({"map"});
+  r = runBulldozer({"map"});
   EXPECT_EQ(r.exitCode, 1);
-  r = bulldozer({"map", "--help"});
+  r = runBulldozer({"map", "--help"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_TRUE(contains(r.out, "--inflate"));
 }

@@ -16,23 +16,9 @@
 namespace bd {
 namespace {
 
-using test::CliRun;
-using test::contains;
-using test::lineCount;
-using test::startsWith;
-
-CliRun bulldozer(const QStringList& arguments) {
-  return test::runBulldozer(arguments);
-}
+using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
 const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
-
-std::string readFile(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 Path readCsv(const std::string& text) {
   Path path;
@@ -62,11 +48,11 @@ class PlanCommand : public ::testing::Test {
 };
 
 TEST_F(PlanCommand, PlansOnMap4WithTheMapsDefaultStartAndGoal) {
-  const CliRun r = bulldozer(
+  const CliRun r = runBulldozer(
       {"plan", "--map", kMap4, "--out", file("path.csv"), "--report", file("report.json")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const LoadedMap map = loadMap(kMap4.toStdString());
-  const Path path = readCsv(readFile(m_dir / "path.csv"));
+  const Path path = readCsv(readText(m_dir / "path.csv"));
   ASSERT_GE(path.size(), 2u);
   EXPECT_NEAR(path.front().x, map.start->x, 1e-6);
   EXPECT_NEAR(path.front().y, map.start->y, 1e-6);
@@ -79,7 +65,7 @@ TEST_F(PlanCommand, PlansOnMap4WithTheMapsDefaultStartAndGoal) {
     for (int k = 0; k <= n; ++k)
       EXPECT_TRUE(map.grid.isFree(path[i - 1] + (path[i] - path[i - 1]) * (double(k) / n)));
   }
-  const auto report = nlohmann::json::parse(readFile(m_dir / "report.json"));
+  const auto report = nlohmann::json::parse(readText(m_dir / "report.json"));
   EXPECT_EQ(report["status"], "Success");
   EXPECT_EQ(report["planner"], "bulldozer");
   EXPECT_NEAR(report["length_px"].get<double>(), pathLength(path), 1e-3);
@@ -96,9 +82,9 @@ TEST_F(PlanCommand, PlansOnMap4WithTheMapsDefaultStartAndGoal) {
 
 TEST_F(PlanCommand, SameInputsSameSeedGiveAByteIdenticalCsv) {
   const QStringList common = {"plan", "--map", kMap4, "--seed", "42", "--optimizer", "gwo"};
-  ASSERT_EQ(bulldozer(common + QStringList{"--out", file("a.csv")}).exitCode, 0);
-  ASSERT_EQ(bulldozer(common + QStringList{"--out", file("b.csv")}).exitCode, 0);
-  const std::string a = readFile(m_dir / "a.csv"), b = readFile(m_dir / "b.csv");
+  ASSERT_EQ(runBulldozer(common + QStringList{"--out", file("a.csv")}).exitCode, 0);
+  ASSERT_EQ(runBulldozer(common + QStringList{"--out", file("b.csv")}).exitCode, 0);
+  const std::string a = readText(m_dir / "a.csv"), b = readText(m_dir / "b.csv");
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, b);
 }
@@ -108,10 +94,10 @@ TEST_F(PlanCommand, WorldCoordinatesInAndOut) {
   const Point2 ws = map.grid.toWorld(*map.start), wg = map.grid.toWorld(*map.goal);
   const QString start = QString("%1,%2").arg(ws.x, 0, 'g', 17).arg(ws.y, 0, 'g', 17);
   const QString goal = QString("%1,%2").arg(wg.x, 0, 'g', 17).arg(wg.y, 0, 'g', 17);
-  const CliRun r = bulldozer({"plan", "--map", kMap4, "--world", "--start", start, "--goal", goal,
-                              "--out", file("w.csv")});
+  const CliRun r = runBulldozer({"plan", "--map", kMap4, "--world", "--start", start, "--goal",
+                                 goal, "--out", file("w.csv")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const Path path = readCsv(readFile(m_dir / "w.csv"));
+  const Path path = readCsv(readText(m_dir / "w.csv"));
   EXPECT_NEAR(path.front().x, ws.x, 1e-5);
   EXPECT_NEAR(path.back().y, wg.y, 1e-5);
 }
@@ -127,15 +113,15 @@ TEST_F(PlanCommand, NoPathExitsTwoAndSaysWhy) {
         break;
       }
   const CliRun r =
-      bulldozer({"plan", "--map", kMap4, "--goal", QString("%1,%2").arg(blocked.x).arg(blocked.y),
-                 "--report", file("r.json")});
+      runBulldozer({"plan", "--map", kMap4, "--goal",
+                    QString("%1,%2").arg(blocked.x).arg(blocked.y), "--report", file("r.json")});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(contains(r.err, "GoalInvalid")) << r.err;
   EXPECT_TRUE(contains(r.err, "obstacle")) << r.err;
-  const auto report = nlohmann::json::parse(readFile(m_dir / "r.json"));
+  const auto report = nlohmann::json::parse(readText(m_dir / "r.json"));
   EXPECT_EQ(report["status"], "GoalInvalid");
   // A robot too wide for the map's passages around the start.
-  const CliRun wide = bulldozer({"plan", "--map", kMap4, "--robot-radius", "50"});
+  const CliRun wide = runBulldozer({"plan", "--map", kMap4, "--robot-radius", "50"});
   EXPECT_EQ(wide.exitCode, 2);
   EXPECT_TRUE(contains(wide.err, "StartInvalid") || contains(wide.err, "NoPath")) << wide.err;
 }
@@ -151,32 +137,32 @@ TEST_F(PlanCommand, BadInputExitsOneWithOneLine) {
            QStringList{"plan", "--map", kMap4, "--planner", "nope"},
            QStringList{"plan", "--map", kMap4, "--bogus", "1"},
        }) {
-    const CliRun r = bulldozer(args);
+    const CliRun r = runBulldozer(args);
     EXPECT_EQ(r.exitCode, 1) << args.join(' ').toStdString() << ": " << r.err;
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
   }
-  const CliRun r = bulldozer({"plan", "--map", kMap4, "--population", "0"});
+  const CliRun r = runBulldozer({"plan", "--map", kMap4, "--population", "0"});
   EXPECT_TRUE(contains(r.err, "--population")) << r.err;
-  EXPECT_TRUE(contains(bulldozer({"plan", "--map", kMap4, "--fill", "x"}).err, "paper|flood"));
+  EXPECT_TRUE(contains(runBulldozer({"plan", "--map", kMap4, "--fill", "x"}).err, "paper|flood"));
 }
 
 TEST_F(PlanCommand, HelpListsThePlannersParameters) {
-  const CliRun r = bulldozer({"plan", "--help"});
+  const CliRun r = runBulldozer({"plan", "--help"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_TRUE(startsWith(r.out, "Usage: bulldozer plan --map FILE")) << r.out;
   for (const char* option : {"--block", "--fill", "--connectivity", "--optimizer", "--population",
                              "--iterations", "--seed", "--robot-radius", "--out", "--report"})
     EXPECT_TRUE(contains(r.out, option)) << option;
-  const CliRun astar = bulldozer({"plan", "--planner", "astar", "--help"});
+  const CliRun astar = runBulldozer({"plan", "--planner", "astar", "--help"});
   EXPECT_EQ(astar.exitCode, 0);
   EXPECT_FALSE(contains(astar.out, "--optimizer")) << astar.out;
 }
 
 TEST_F(PlanCommand, RunsABaselineThroughTheSameCommand) {
   const CliRun r =
-      bulldozer({"plan", "--map", kMap4, "--planner", "astar", "--out", file("a.csv")});
+      runBulldozer({"plan", "--map", kMap4, "--planner", "astar", "--out", file("a.csv")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_GE(readCsv(readFile(m_dir / "a.csv")).size(), 2u);
+  EXPECT_GE(readCsv(readText(m_dir / "a.csv")).size(), 2u);
 }
 
 }  // namespace

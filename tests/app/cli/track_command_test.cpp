@@ -15,14 +15,7 @@
 
 namespace {
 
-using bd::test::CliRun;
-using bd::test::contains;
-using bd::test::lineCount;
-using bd::test::startsWith;
-
-CliRun runCli(const QStringList& arguments) {
-  return bd::test::runBulldozer(arguments);
-}
+using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
 class TrackCommand : public ::testing::Test {
  protected:
@@ -53,12 +46,12 @@ class TrackCommand : public ::testing::Test {
 
 void expectOneLineError(const CliRun& r) {
   EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_EQ(lineCount(bd::test::trimmed(r.err)), 0) << r.err;
-  EXPECT_FALSE(bd::test::trimmed(r.err).empty());
+  EXPECT_EQ(lineCount(trimmed(r.err)), 0) << r.err;
+  EXPECT_FALSE(trimmed(r.err).empty());
 }
 
 TEST(TrackCommandHelp, ListsTheOptions) {
-  const CliRun r = runCli({"track", "--help"});
+  const CliRun r = runBulldozer({"track", "--help"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_TRUE(startsWith(r.out, "Usage: bulldozer track --map FILE")) << r.out;
   for (const char* option : {"--map", "--path", "--profile", "--gains", "--offset", "--report"})
@@ -66,7 +59,8 @@ TEST(TrackCommandHelp, ListsTheOptions) {
 }
 
 TEST_F(TrackCommand, WritesReportAndLog) {
-  const CliRun r = runCli(base() << "--report" << file("track.json") << "--log" << file("log.csv"));
+  const CliRun r =
+      runBulldozer(base() << "--report" << file("track.json") << "--log" << file("log.csv"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "Theta"));
   const auto j = readJson("track.json");
@@ -88,13 +82,13 @@ TEST_F(TrackCommand, WritesReportAndLog) {
 }
 
 TEST_F(TrackCommand, OffsetGainsAndSpeedAreUsed) {
-  const CliRun r = runCli(base() << "--offset"
-                                 << "0,0.2,0"
-                                 << "--gains"
-                                 << "1,4,4"
-                                 << "--speed"
-                                 << "0.3"
-                                 << "--report" << file("t.json"));
+  const CliRun r = runBulldozer(base() << "--offset"
+                                       << "0,0.2,0"
+                                       << "--gains"
+                                       << "1,4,4"
+                                       << "--speed"
+                                       << "0.3"
+                                       << "--report" << file("t.json"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = readJson("t.json");
   EXPECT_GT(j["position"]["max"].get<double>(), 0.19);
@@ -106,9 +100,9 @@ TEST_F(TrackCommand, OffsetGainsAndSpeedAreUsed) {
 TEST_F(TrackCommand, WorldPathEqualsThePixelPath) {
   // The PGM map: 0.05 m/px, origin (0, 0), 100 px high: world = (0.05 x, 0.05 (100 - y)).
   writePath("world.csv", "x,y\n0.5,4.0\n4.0,4.0\n4.0,0.5\n");
-  const CliRun pixels = runCli(base() << "--report" << file("a.json"));
-  const CliRun world = runCli({"track", "--map", file("map.pgm"), "--path", file("world.csv"),
-                               "--world", "--report", file("b.json")});
+  const CliRun pixels = runBulldozer(base() << "--report" << file("a.json"));
+  const CliRun world = runBulldozer({"track", "--map", file("map.pgm"), "--path", file("world.csv"),
+                                     "--world", "--report", file("b.json")});
   ASSERT_EQ(pixels.exitCode, 0) << pixels.err;
   ASSERT_EQ(world.exitCode, 0) << world.err;
   const auto a = readJson("a.json"), b = readJson("b.json");
@@ -118,31 +112,33 @@ TEST_F(TrackCommand, WorldPathEqualsThePixelPath) {
 }
 
 TEST_F(TrackCommand, BadInputExitsWithOneLine) {
-  expectOneLineError(runCli({"track", "--path", file("path.csv")}));  // no --map
-  expectOneLineError(runCli(base() << "--profile"
-                                   << "hal9000"));
-  expectOneLineError(runCli(base() << "--gains"
-                                   << "1,2"));
-  expectOneLineError(runCli(base() << "--gains"
-                                   << "1,0,2"));
-  expectOneLineError(runCli(base() << "--speed"
-                                   << "5"));
-  expectOneLineError(runCli(base() << "--offset"
-                                   << "a,b,c"));
-  expectOneLineError(runCli({"track", "--map", file("map.pgm"), "--path", file("missing.csv")}));
+  expectOneLineError(runBulldozer({"track", "--path", file("path.csv")}));  // no --map
+  expectOneLineError(runBulldozer(base() << "--profile"
+                                         << "hal9000"));
+  expectOneLineError(runBulldozer(base() << "--gains"
+                                         << "1,2"));
+  expectOneLineError(runBulldozer(base() << "--gains"
+                                         << "1,0,2"));
+  expectOneLineError(runBulldozer(base() << "--speed"
+                                         << "5"));
+  expectOneLineError(runBulldozer(base() << "--offset"
+                                         << "a,b,c"));
+  expectOneLineError(
+      runBulldozer({"track", "--map", file("map.pgm"), "--path", file("missing.csv")}));
   writePath("outside.csv", "x,y\n10,10\n150,10\n");
-  const CliRun outside = runCli({"track", "--map", file("map.pgm"), "--path", file("outside.csv")});
+  const CliRun outside =
+      runBulldozer({"track", "--map", file("map.pgm"), "--path", file("outside.csv")});
   expectOneLineError(outside);
   EXPECT_TRUE(contains(outside.err, "outside.csv")) << outside.err;
   writePath("bad.csv", "x,y\n10,10\n20;20\n");
-  const CliRun bad = runCli({"track", "--map", file("map.pgm"), "--path", file("bad.csv")});
+  const CliRun bad = runBulldozer({"track", "--map", file("map.pgm"), "--path", file("bad.csv")});
   expectOneLineError(bad);
   EXPECT_TRUE(contains(bad.err, "bad.csv:3")) << bad.err;
 }
 
 TEST_F(TrackCommand, WithoutAPathItPlansOrSaysPathIsRequired) {
   const CliRun r =
-      runCli({"track", "--map", file("map.pgm"), "--start", "10,10", "--goal", "90,90"});
+      runBulldozer({"track", "--map", file("map.pgm"), "--start", "10,10", "--goal", "90,90"});
   if (bd::makePlanner("bulldozer")) {
     EXPECT_TRUE(r.exitCode == 0 || r.exitCode == 2) << r.err;
   } else {
