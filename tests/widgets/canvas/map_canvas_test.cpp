@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include "tests/widgets/canvas_fixture.h"
 #include "widgets/document/map_document.h"
 #include "widgets/tools/brush_tool.h"
 #include "widgets/tools/rectangle_tool.h"
@@ -13,21 +14,12 @@
 namespace bd {
 namespace {
 
-class CanvasTest : public ::testing::Test {
+class CanvasTest : public test::CanvasFixture {
  protected:
   void SetUp() override {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "fake", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
-    m_canvas->show();
-    m_canvas->fitToWindow();
-    m_tool.setDocument(&m_doc);
-    m_canvas->setTool(&m_tool);
+    CanvasFixture::SetUp();
+    use(m_tool);
   }
-  QPoint at(double x, double y) const { return m_canvas->mapToWidget({x, y}).toPoint(); }
-
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
   BrushTool m_tool;
 };
 

@@ -10,6 +10,7 @@
 #include <QTest>
 
 #include "tests/widgets/fake_planner.h"
+#include "tests/widgets/scripted_prompter.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/prompter.h"
@@ -19,26 +20,7 @@
 namespace bd {
 namespace {
 
-// Answers every question as told and records the errors, without a dialog.
-class ScriptedPrompter : public Prompter {
- public:
-  SaveChoice askSaveChanges(QWidget*, const QString&) override {
-    ++saveQuestions;
-    return saveAnswer;
-  }
-  bool askRestoreRecovery(QWidget*, const QString&, const QString& original) override {
-    ++restoreQuestions;
-    restoreOriginal = original;
-    return restoreAnswer;
-  }
-  void showError(QWidget*, const QString&, const QString& text) override { errors << text; }
-
-  SaveChoice saveAnswer = SaveChoice::Discard;
-  bool restoreAnswer = true;
-  int saveQuestions = 0, restoreQuestions = 0;
-  QString restoreOriginal;
-  QStringList errors;
-};
+using test::ScriptedPrompter;
 
 class MainWindowTest : public ::testing::Test {
  protected:

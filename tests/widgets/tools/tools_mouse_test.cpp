@@ -4,6 +4,7 @@
 
 #include <QTest>
 
+#include "tests/widgets/canvas_fixture.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/tools/bucket_fill_tool.h"
@@ -15,28 +16,7 @@
 namespace bd {
 namespace {
 
-class ToolsMouseTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "fake", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
-    m_canvas->show();
-    m_canvas->fitToWindow();
-  }
-  void use(AbstractTool& tool) {
-    tool.setDocument(&m_doc);
-    m_canvas->setTool(&tool);
-  }
-  QPoint at(double x, double y) const { return m_canvas->mapToWidget({x, y}).toPoint(); }
-  void click(double x, double y, Qt::MouseButton b = Qt::LeftButton) {
-    QTest::mousePress(m_canvas.get(), b, {}, at(x, y));
-    QTest::mouseRelease(m_canvas.get(), b, {}, at(x, y));
-  }
-
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
-};
+using ToolsMouseTest = test::CanvasFixture;
 
 TEST_F(ToolsMouseTest, PolygonClosedWithEnterFillsItsInteriorAsOneStep) {
   PolygonTool tool;

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// A Prompter for the widget tests: answers every question as told and records the errors,
+// without a dialog.
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+#include "widgets/mainwindow/prompter.h"
+
+namespace bd::test {
+
+class ScriptedPrompter : public Prompter {
+ public:
+  SaveChoice askSaveChanges(QWidget*, const QString&) override {
+    ++saveQuestions;
+    return saveAnswer;
+  }
+  bool askRestoreRecovery(QWidget*, const QString&, const QString& original) override {
+    ++restoreQuestions;
+    restoreOriginal = original;
+    return restoreAnswer;
+  }
+  void showError(QWidget*, const QString&, const QString& text) override { errors << text; }
+
+  SaveChoice saveAnswer = SaveChoice::Discard;
+  bool restoreAnswer = true;
+  int saveQuestions = 0, restoreQuestions = 0;
+  QString restoreOriginal;
+  QStringList errors;
+};
+
+}  // namespace bd::test
