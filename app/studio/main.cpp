@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// bulldozer-studio [FILE] [--screenshot out.png]: the application, or one rendered frame of it.
+// bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking]]: the application, or one
+// rendered frame of it.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QEventLoop>
 #include <QTimer>
 #include <cstdio>
@@ -26,7 +28,8 @@ int takeScreenshot(bd::MainWindow& window, const QString& out) {
   window.plan();
   timeout.start(30000);
   loop.exec();
-  QTimer::singleShot(200, &loop, &QEventLoop::quit);  // let the last repaint land
+  // Let the last repaint land, and the docks that follow the plan after a short debounce.
+  QTimer::singleShot(600, &loop, &QEventLoop::quit);
   loop.exec();
   if (!window.grab().save(out)) {
     std::fprintf(stderr, "bulldozer-studio: cannot write the screenshot %s\n", qPrintable(out));
@@ -61,9 +64,14 @@ int main(int argc, char* argv[]) {
       QStringLiteral(
           "Drag the goal around FILE for <seconds> in live mode, print re-plans per second, exit."),
       QStringLiteral("seconds"));
+  QCommandLineOption dock(
+      QStringLiteral("dock"),
+      QStringLiteral("With --screenshot: also open the dock <name> (fill, tracking, history)."),
+      QStringLiteral("name"));
   parser.addOption(screenshot);
   parser.addOption(measure);
   parser.addOption(size);
+  parser.addOption(dock);
   parser.addPositionalArgument(QStringLiteral("FILE"),
                                QStringLiteral("A map or scenario file (default: maps/map4.yaml)."));
   parser.process(app);
@@ -94,6 +102,16 @@ int main(int argc, char* argv[]) {
     const QStringList wh = parser.value(size).split('x');
     window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
                   wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
+    if (parser.isSet(dock)) {
+      auto* d = window.findChild<QDockWidget*>(parser.value(dock) + QStringLiteral("Dock"));
+      if (!d) {
+        std::fprintf(stderr, "bulldozer-studio: --dock: no dock '%s' (fill, tracking, history)\n",
+                     qPrintable(parser.value(dock)));
+        return 1;
+      }
+      d->show();
+      d->raise();
+    }
     window.show();
     return takeScreenshot(window, parser.value(screenshot));
   }
