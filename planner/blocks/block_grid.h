@@ -45,8 +45,8 @@ class BlockGrid {
   int rowOf(int id) const { return (blockOf(id) - 1) / cols(); }
   int colOf(int id) const { return (blockOf(id) - 1) % cols(); }
   int blockAt(Point2 pixel) const;  // 0 when outside the map
-  // The node holding a pixel: the free part it lies in, or for a blocked pixel its block's id.
-  // 0 when outside the map.
+  // The node holding a pixel: the free part it lies in, or for a blocked pixel its block's id
+  // (so a node's pixels are the free ones that map to it). 0 when outside the map.
   int nodeAt(Point2 pixel) const;
   int nodeAtCell(int x, int y) const;  // (x, y) inside the map
   // The block a node belongs to (the node itself for ids <= count()).

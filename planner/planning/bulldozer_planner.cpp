@@ -413,8 +413,9 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     const auto r = blocks.rect(node);
     SearchRegion region;
     if (blocks.connectivity() == Connectivity::Free) {
-      region = SearchRegion(r.x0, r.y0, r.x1, r.y1,
-                            [&](Cell c) { return blocks.nodeAtCell(c.col, c.row) == node; });
+      region = SearchRegion(r.x0, r.y0, r.x1, r.y1, [&](Cell c) {
+        return map.isFree(c) && blocks.nodeAtCell(c.col, c.row) == node;
+      });
     } else {
       const auto p = blocks.rect(blocks.blockAt(previous));
       const CellWindow u{std::min(r.x0, p.x0), std::min(r.y0, p.y0), std::max(r.x1, p.x1),

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <random>
 
 #include "planner/planning/planner_registry.h"
 #include "tests/support/path_checks.h"
@@ -196,6 +197,36 @@ TEST(BulldozerPlanner, GeometricDescentStuckAtASealedPocketIsALocalMinimum) {
   const Result free = planner.solve({share(map), start, goal, {}}, StopCondition::never());
   ASSERT_EQ(free.status, PlanStatus::Success) << free.message;
   EXPECT_FALSE(diagnostic(free, "fallback"));
+}
+
+// Scattered one-pixel obstacles (a quarter of the map, as Moving AI's random maps): an obstacle
+// pixel is only one Gaussian bump high, so it can be the lowest point of a block's field; the
+// points chosen inside the blocks must still be free, and every solvable query solved.
+TEST(BulldozerPlanner, ScatteredPixelObstaclesNeverHoldAChosenPoint) {
+  std::mt19937 rng(7);
+  OccupancyGrid map(160, 160, 0.05);
+  std::bernoulli_distribution blocked(0.25);
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c)
+      if (blocked(rng))
+        map.setState(c, r, CellState::Occupied);
+  const auto shared = share(map);
+  BulldozerPlanner planner;
+  std::uniform_int_distribution<int> coord(0, 159);
+  int solved = 0;
+  for (int q = 0; q < 40; ++q) {
+    const Point2 start{coord(rng) + 0.5, coord(rng) + 0.5},
+        goal{coord(rng) + 0.5, coord(rng) + 0.5};
+    if (!map.isFree(start) || !map.isFree(goal) || !test::reachable(map, start, goal))
+      continue;
+    const Result r = planner.solve({shared, start, goal, {}}, StopCondition::never());
+    ASSERT_EQ(r.status, PlanStatus::Success) << "query " << q << ": " << r.message;
+    for (Point2 k : r.keyPoints)
+      EXPECT_TRUE(map.isFree(k)) << "query " << q << ": key point " << k.x << "," << k.y;
+    EXPECT_FALSE(test::findCollision(map, r.path).has_value()) << "query " << q;
+    ++solved;
+  }
+  EXPECT_GE(solved, 5);
 }
 
 TEST(BulldozerPlanner, CancelledAndTimeout) {
