@@ -1,16 +1,23 @@
 // SPDX-License-Identifier: MIT
-// Files through the main window: save and open, recovery, failed saves, exports, bad files.
+// Files through the main window: save and open, recovery, failed saves, exports, bad files, drag
+// and drop, recent files.
 #include <gtest/gtest.h>
 
+#include <QCoreApplication>
 #include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMenu>
+#include <QMimeData>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 #include "tests/widgets/fake_planner.h"
 #include "tests/widgets/scripted_prompter.h"
@@ -128,6 +135,70 @@ TEST_F(FilesTest, AFailedSaveLeavesTheOldFileIntactAndTheDocumentModified) {
     EXPECT_EQ(readAll(file("kept_map.pgm")), image);
   }
   QFile::setPermissions(m_dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+}
+
+// Dropping one map file on the window opens it; other drops are refused.
+TEST_F(FilesTest, DroppingAMapFileOpensIt) {
+  auto saved = makeWindow();
+  edit(saved->document());
+  ASSERT_TRUE(saved->saveTo(file("dropped.yaml")));
+  QFile text(file("notes.txt"));
+  ASSERT_TRUE(text.open(QIODevice::WriteOnly));
+  text.close();
+
+  auto window = makeWindow();
+  auto drag = [&](const QList<QUrl>& urls) {
+    QMimeData mime;
+    mime.setUrls(urls);
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window.get(), &enter);
+    return enter.isAccepted();
+  };
+  EXPECT_FALSE(drag({QUrl::fromLocalFile(file("notes.txt"))}));
+  EXPECT_FALSE(drag(
+      {QUrl::fromLocalFile(file("dropped.yaml")), QUrl::fromLocalFile(file("dropped_map.yaml"))}));
+  EXPECT_FALSE(drag({QUrl(QStringLiteral("https://example.org/map.yaml"))}));
+  ASSERT_TRUE(drag({QUrl::fromLocalFile(file("dropped.yaml"))}));
+
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(file("dropped.yaml"))});
+  QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(window.get(), &drop);
+  EXPECT_EQ(window->document()->filePath(), QFileInfo(file("dropped.yaml")).absoluteFilePath());
+  EXPECT_EQ(window->document()->map().cells(), saved->document()->map().cells());
+}
+
+// Opened and saved files go to File > Open Recent, newest first; choosing one opens it, and
+// Clear Recent Files empties the menu.
+TEST_F(FilesTest, RecentFilesMenuOpensAndClears) {
+  auto window = makeWindow();
+  edit(window->document());
+  ASSERT_TRUE(window->saveTo(file("first.yaml")));
+  ASSERT_TRUE(window->saveTo(file("second.yaml")));
+  QMenu* recent = nullptr;
+  for (QMenu* m : window->findChildren<QMenu*>())
+    if (m->title() == QStringLiteral("Open &Recent"))
+      recent = m;
+  ASSERT_NE(recent, nullptr);
+  QStringList entries;
+  for (QAction* a : recent->actions())
+    if (!a->isSeparator())
+      entries << a->text();
+  const QString first = QDir::toNativeSeparators(QFileInfo(file("first.yaml")).absoluteFilePath());
+  const QString second =
+      QDir::toNativeSeparators(QFileInfo(file("second.yaml")).absoluteFilePath());
+  ASSERT_GE(entries.size(), 3);
+  EXPECT_EQ(entries[0], second);
+  EXPECT_EQ(entries[1], first);
+  EXPECT_EQ(entries.back(), QStringLiteral("Clear Recent Files"));
+
+  for (QAction* a : recent->actions())
+    if (a->text() == first)
+      a->trigger();
+  EXPECT_EQ(window->document()->filePath(), QFileInfo(file("first.yaml")).absoluteFilePath());
+  recent->actions().back()->trigger();  // Clear Recent Files
+  EXPECT_TRUE(recent->actions().isEmpty());
+  EXPECT_FALSE(recent->isEnabled());
 }
 
 TEST_F(FilesTest, ABadFileIsReportedByNameAndTheOpenDocumentIsKept) {
