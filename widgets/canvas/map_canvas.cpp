@@ -37,6 +37,8 @@ const QColor kDetour(235, 60, 150);
 const QColor kKeyPoint(20, 160, 120);
 const QColor kStart(30, 170, 60);
 const QColor kGoal(220, 45, 45);
+const QColor kPixelGridColour(0, 0, 0, 28);
+const QColor kBlockGridColour(40, 90, 200, 110);
 
 }  // namespace
 
@@ -179,14 +181,79 @@ void MapCanvas::paintEvent(QPaintEvent*) {
   painter.save();
   painter.translate(m_offset);
   painter.scale(m_zoom, m_zoom);
-  const Point2 a = widgetToMap(QPointF(0, 0)), b = widgetToMap(QPointF(width(), height()));
-  paintScene(painter, m_zoom, QRectF(a.x, a.y, b.x - a.x, b.y - a.y));
+  const OccupancyGrid& map = m_document->map();
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+  painter.drawImage(QRectF(0, 0, map.width(), map.height()), m_image);
+  painter.restore();
+  painter.drawImage(QPoint(0, 0), gridOverlay());
+  painter.save();
+  painter.translate(m_offset);
+  painter.scale(m_zoom, m_zoom);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  paintPath(painter, m_zoom);
+  paintMarkers(painter, m_zoom);
   if (m_tool) {
     painter.setRenderHint(QPainter::Antialiasing, false);
     m_tool->paintPreview(painter);
   }
   painter.restore();
   paintFailure(painter, rect());
+}
+
+const QImage& MapCanvas::gridOverlay() const {
+  const OccupancyGrid& map = m_document->map();
+  const int block = m_document->blockSize();
+  const bool pixels = m_pixelGrid && m_zoom >= 8;
+  const bool blocks = m_blockGrid && block > 0 && m_zoom * block >= 4;
+  const QString key = QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9")
+                          .arg(width())
+                          .arg(height())
+                          .arg(m_zoom, 0, 'g', 17)
+                          .arg(m_offset.x(), 0, 'g', 17)
+                          .arg(m_offset.y(), 0, 'g', 17)
+                          .arg(map.width() * 100000 + map.height())
+                          .arg(block)
+                          .arg(pixels)
+                          .arg(blocks);
+  if (key == m_gridOverlayKey)
+    return m_gridOverlay;
+  m_gridOverlayKey = key;
+  m_gridOverlay =
+      QImage(std::max(1, width()), std::max(1, height()), QImage::Format_ARGB32_Premultiplied);
+  m_gridOverlay.fill(Qt::transparent);
+  const int w = m_gridOverlay.width(), h = m_gridOverlay.height();
+  // The map's extent in widget pixels, clipped to the widget.
+  const auto toX = [&](double x) {
+    return static_cast<int>(std::floor(m_offset.x() + x * m_zoom));
+  };
+  const auto toY = [&](double y) {
+    return static_cast<int>(std::floor(m_offset.y() + y * m_zoom));
+  };
+  const int left = std::max(0, toX(0)), right = std::min(w, toX(map.width()) + 1);
+  const int top = std::max(0, toY(0)), bottom = std::min(h, toY(map.height()) + 1);
+  auto draw = [&](int step, QColor colour) {
+    const QRgb c = qPremultiply(colour.rgba());
+    for (int x = 0; x <= map.width(); x += step) {
+      const int px = std::min(toX(x), toX(map.width()) - (x == map.width() ? 1 : 0));
+      if (px < 0 || px >= w)
+        continue;
+      for (int y = top; y < bottom; ++y)
+        reinterpret_cast<QRgb*>(m_gridOverlay.scanLine(y))[px] = c;
+    }
+    for (int y = 0; y <= map.height(); y += step) {
+      const int py = std::min(toY(y), toY(map.height()) - (y == map.height() ? 1 : 0));
+      if (py < 0 || py >= h)
+        continue;
+      QRgb* line = reinterpret_cast<QRgb*>(m_gridOverlay.scanLine(py));
+      for (int x = left; x < right; ++x)
+        line[x] = c;
+    }
+  };
+  if (pixels)
+    draw(1, kPixelGridColour);
+  if (blocks)
+    draw(block, kBlockGridColour);
+  return m_gridOverlay;
 }
 
 void MapCanvas::renderScene(QPainter& painter, const QRectF& target) const {
@@ -206,10 +273,10 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.drawImage(QRectF(0, 0, map.width(), map.height()), m_image);
   if (m_pixelGrid && scale >= 8)
-    paintGrid(painter, 1, QColor(0, 0, 0, 28), visibleMap);
+    paintGrid(painter, 1, kPixelGridColour, visibleMap);
   const int block = m_document->blockSize();
   if (m_blockGrid && scale * block >= 4)
-    paintGrid(painter, block, QColor(40, 90, 200, 110), visibleMap);
+    paintGrid(painter, block, kBlockGridColour, visibleMap);
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, scale);
   paintMarkers(painter, scale);

@@ -76,8 +76,13 @@ class MapCanvas : public QWidget {
   void updateImage(const QRect& region);
   void zoomAround(double zoom, QPointF anchor);
   // The scene in map coordinates; `scale` is screen pixels per map pixel (for cosmetic sizes).
+  // The map, the grids as lines (for exports: vector output), the path and the markers.
   void paintScene(QPainter& painter, double scale, const QRectF& visibleMap) const;
   void paintGrid(QPainter& painter, int step, const QColor& colour, const QRectF& visibleMap) const;
+  // On screen the grids are one overlay image in widget pixels, drawn with one call: hundreds of
+  // thin lines through QPainter cost ~50 ms a frame on a 2-core machine (Qt's raster engine hands
+  // every long span run to its thread pool), which made live re-planning paint-bound.
+  const QImage& gridOverlay() const;
   void paintPath(QPainter& painter, double scale) const;
   void paintMarkers(QPainter& painter, double scale) const;
   void paintFailure(QPainter& painter, const QRectF& area) const;
@@ -87,6 +92,8 @@ class MapCanvas : public QWidget {
   MapDocument* m_document;
   AbstractTool* m_tool = nullptr;
   QImage m_image;
+  mutable QImage m_gridOverlay;
+  mutable QString m_gridOverlayKey;
   std::optional<PlanResponse> m_plan;
   Path m_driven;
   bool m_busy = false;

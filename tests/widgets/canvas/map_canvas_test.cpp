@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QColor>
+#include <QImage>
 #include <QTest>
 
 #include "tests/widgets/canvas_fixture.h"
@@ -92,6 +94,38 @@ TEST_F(CanvasTest, CtrlWheelZoomsAroundTheCursor) {
   const Point2 p = m_canvas->widgetToMap(anchor);
   EXPECT_NEAR(p.x, 10.5, 0.2);
   EXPECT_NEAR(p.y, 10.5, 0.2);
+}
+
+// The grids are painted as one overlay in widget pixels: a block line is blue on the shown canvas,
+// a pixel line darker than the cell beside it, and both go away when switched off.
+TEST_F(CanvasTest, GridLinesAreDrawnWhereTheMapSaysAndCanBeSwitchedOff) {
+  ASSERT_GE(m_canvas->zoom(), 8.0);  // the pixel grid shows from 8 widget px per map px
+  auto pixel = [&](double x, double y) {
+    const QImage shot = m_canvas->grab().toImage();
+    const QPoint p = at(x, y);
+    return QColor(shot.pixel(p));
+  };
+  const QColor cell = pixel(12.5, 5.5);
+  QColor blockLine, pixelLine;
+  // The lines are one widget pixel wide: look at the pixel columns around x = 10 and x = 12.
+  for (int dx = -1; dx <= 1; ++dx) {
+    const QImage shot = m_canvas->grab().toImage();
+    const QColor b(shot.pixel(at(10.0, 5.5) + QPoint(dx, 0)));
+    const QColor p(shot.pixel(at(12.0, 5.5) + QPoint(dx, 0)));
+    if (b.blue() - b.red() > blockLine.blue() - blockLine.red())
+      blockLine = b;
+    if (!pixelLine.isValid() || p.lightness() < pixelLine.lightness())
+      pixelLine = p;
+  }
+  EXPECT_GT(blockLine.blue() - blockLine.red(), cell.blue() - cell.red() + 20);
+  EXPECT_LT(pixelLine.lightness(), cell.lightness());
+  m_canvas->setBlockGridVisible(false);
+  m_canvas->setPixelGridVisible(false);
+  const QImage plain = m_canvas->grab().toImage();
+  for (int dx = -1; dx <= 1; ++dx) {
+    EXPECT_EQ(QColor(plain.pixel(at(10.0, 5.5) + QPoint(dx, 0))), cell);
+    EXPECT_EQ(QColor(plain.pixel(at(12.0, 5.5) + QPoint(dx, 0))), cell);
+  }
 }
 
 }  // namespace
