@@ -2,733 +2,24 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>BlockView</name>
+    <name>CanvasExport</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+124"/>
-        <source>1 step</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>%1 steps</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Steepest descent from block %1: trapped in block %2 after %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Steepest descent from block %1: reaches the goal&apos;s block %2 in %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+74"/>
-        <source>No blocks yet: plan a map to see them.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+102"/>
-        <location line="+1"/>
-        <source>id</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>local minimum</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>raised at this step</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>its neighbours</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>goal</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>impassable</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>Block %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (impassable)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (goal)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (local minimum)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> (raised at this step)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>FieldView2D</name>
-    <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+88"/>
-        <source>Before fill</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Before fill: the potential at every pixel.
-After fill: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Linear</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Clipped (95 %)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Logarithmic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>The ridges around obstacles are far higher than the bowl at the goal; clipping or a logarithmic scale keeps the bowl visible.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Block grid</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>x (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>y (px)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/export/canvas_export.cpp" line="+35"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+202"/>
-        <source>potential</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-162"/>
-        <source>(%1, %2)  block %3  %4</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>(%1, %2)  %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+157"/>
-        <source>block value</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>FieldView3D</name>
-    <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+30"/>
-        <source>Before fill</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Linear</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Clipped (95 %)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Logarithmic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>The 3-D view appears when this panel is shown.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The 3-D view needs an OpenGL window; the &quot;%1&quot; platform has none. The 2-D view shows the same field.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+34"/>
-        <source>x (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>y (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+101"/>
-        <source>log10 value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>block value</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>potential</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>FillExplorer</name>
-    <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+20"/>
-        <source>Blocks</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Field 2-D</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Field 3-D</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>FillStepper</name>
-    <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+27"/>
-        <source>First step: before the fill</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Step back</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Play / pause</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Step forward</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Last step: the filled field</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>The fill&apos;s step: 0 is the field before the fill</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source> steps/s</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How fast Play walks through the fill</source>
-        <translation type="unfinished"></translation>
+        <source>could not encode the PNG image</source>
+        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
     </message>
 </context>
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+80"/>
-        <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <source>Planning...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+76"/>
-        <location line="+87"/>
-        <source>&amp;Plan</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-85"/>
-        <source>&amp;Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&amp;Live Mode</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Re-plan while you drag the markers or draw</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>&amp;Save</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>&amp;File</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;New Map...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Open...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Open &amp;Recent</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Open &amp;Default Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Save &amp;As...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Export &amp;Path...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Export &amp;Image...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&amp;Edit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>&amp;Undo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Redo</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Re&amp;size Map...</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Clear Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Smaller Brush</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Larger Brush</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>&amp;Tools</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&amp;View</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Zoom &amp;In</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Zoom &amp;Out</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Fit to Window</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>&amp;Actual Size (1:1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&amp;Pixel Grid</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>&amp;Block Grid</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>Main</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <source>Tools</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Parameters</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>History</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>&lt;opened&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Tracking</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+52"/>
-        <location line="+2"/>
-        <source>Zoom %1%</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>outside the map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>px (%1, %2)  world (%3, %4) m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <location line="+4"/>
-        <source>block %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source> value %1 (filled %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source> value %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>  potential %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+110"/>
-        <source>Untitled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../widgets/mainwindow/main_window_files.cpp" line="+39"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+24"/>
-        <source>Cannot Open Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cannot open %1:
-%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>Opened %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>The default map maps/map4.yaml was not found; showing an empty map.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Cannot Save</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Cannot save %1:
-%2
-The previous file, if any, is unchanged.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Saved %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <source>Save Scenario</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Scenario (*.yaml)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Open Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>the new map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+16"/>
-        <location line="+6"/>
-        <source>Cannot Export Path</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-5"/>
-        <source>There is no planned path to export to %1.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <location line="+11"/>
-        <source>Cannot write %1:
-%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-8"/>
-        <source>Exported the path to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Cannot Export Image</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Exported the image to %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Export Path</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>Export Image</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>New Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source> m/px</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+24"/>
-        <source>Width (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-23"/>
-        <location line="+24"/>
-        <source>Height (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-23"/>
-        <source>Resolution</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+14"/>
-        <source>Resize Map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+40"/>
-        <source>Clear Recent Files</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+54"/>
-        <source>Autosave failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+43"/>
-        <source>Cannot Restore</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Cannot restore %1:
-%2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Restored the autosaved work; save it to keep it.</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>MapCanvas</name>
-    <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+299"/>
-        <source>Plan cancelled</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>MessageBoxPrompter</name>
-    <message>
-        <location filename="../widgets/mainwindow/prompter.cpp" line="+18"/>
-        <source>Unsaved Changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Save the changes to %1?</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>an unsaved map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Restore Unsaved Work</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bulldozer Studio did not close cleanly. Restore the work on %1 autosaved at %2?</source>
-        <translation type="unfinished"></translation>
+        <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
 </context>
 <context>
@@ -737,33 +28,15 @@ The previous file, if any, is unchanged.</source>
         <location filename="../widgets/panels/parameters_panel.cpp" line="+32"/>
         <source>
 Range %1 to %2, default %3</source>
-        <translation type="unfinished"></translation>
+        <translation>
+Bereich %1 bis %2, Standard %3</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>
 Default %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+21"/>
-        <source>Planner</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Reset to Defaults</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+89"/>
-        <source>No planner is available.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>This planner has no parameters.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+Standard %1</translation>
     </message>
 </context>
 <context>
@@ -771,387 +44,116 @@ Default %1</source>
     <message>
         <location filename="../widgets/export/path_export.cpp" line="+87"/>
         <source>unknown path format &apos;.%1&apos; (use .csv, .json or .yaml)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Pfadformat „.%1“ (verwenden Sie .csv, .json oder .yaml)</translation>
     </message>
 </context>
 <context>
-    <name>ToolsPanel</name>
+    <name>PlanSummary</name>
     <message>
-        <location filename="../widgets/panels/tools_panel.cpp" line="+30"/>
-        <source> px</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/planning/plan_summary.cpp" line="+22"/>
+        <source>invalid</source>
+        <translation>ungültig</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Width of the brush, eraser and line tools ([ and ] change it)</source>
-        <translation type="unfinished"></translation>
+        <source>in obstacle</source>
+        <translation>im Hindernis</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Brush size</source>
-        <translation type="unfinished"></translation>
+        <location line="+0"/>
+        <source>outside the map</source>
+        <translation>außerhalb der Karte</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>No path</source>
+        <translation>Kein Pfad</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Left button: obstacle. Right button: free.
-Drag S and G with any tool.
-Space+drag or middle button: pan.</source>
-        <translation type="unfinished"></translation>
+        <source>Start %1 %2</source>
+        <translation>Start %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal %1 %2</source>
+        <translation>Ziel %1 %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped at %1</source>
+        <translation>Gefangen bei %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trapped</source>
+        <translation>Gefangen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>Ungültige Parameter</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 px (%2 m) in %3 ms</source>
+        <translation>%1 px (%2 m) in %3 ms</translation>
+    </message>
+</context>
+<context>
+    <name>Prompter</name>
+    <message>
+        <location filename="../widgets/mainwindow/prompter.cpp" line="+12"/>
+        <source>Unsaved Changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Save the changes to %1?</source>
+        <translation>Änderungen an %1 speichern?</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>an unsaved map</source>
+        <translation>einer ungespeicherten Karte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Restore Unsaved Work</source>
+        <translation>Ungespeicherte Arbeit wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer Studio did not close cleanly. Restore the work on %1 autosaved at %2?</source>
+        <translation>Bulldozer Studio wurde nicht ordnungsgemäß beendet. Die um %2 automatisch gesicherte Arbeit an %1 wiederherstellen?</translation>
     </message>
 </context>
 <context>
     <name>TraceCursor</name>
     <message>
-        <location filename="../widgets/fieldview/trace_cursor.cpp" line="+47"/>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+11"/>
         <source>No local minimum: nothing to fill</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein lokales Minimum: nichts aufzufüllen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Step 0 of %1: before the fill</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt 0 von %1: vor dem Auffüllen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Step %1 of %2: block %3 raised %4 -&gt; %5</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>TrackingPanel</name>
-    <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+133"/>
-        <source>Robot and controller</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+19"/>
-        <source>Robot profile: speed, turn rate and acceleration limits</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Robot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Desired speed v_d on straight stretches (m/s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>v_d</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k1: gain on the along-track error (1/s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k2: gain on the cross-track error (1/m^2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k3: gain on the heading error (1/m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>k3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial offset in x (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial offset in y (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Initial heading offset (rad)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Offset x</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>y</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>θ</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Process noise on v and w, standard deviation per step</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Noise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Seed of the process noise</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Seed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Run</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Export plot…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Export log…</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <location line="+53"/>
-        <source>X (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-53"/>
-        <location line="+53"/>
-        <source>Y (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-53"/>
-        <location line="+53"/>
-        <source>θ (rad)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-49"/>
-        <location line="+1"/>
-        <location line="+10"/>
-        <location line="+1"/>
-        <source>t (s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-10"/>
-        <source>error </source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+33"/>
-        <source>reference</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-32"/>
-        <source>robot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <location line="+298"/>
-        <source>Tracking</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-295"/>
-        <source>v (m/s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>ω (rad/s)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>reference v_d</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>command v</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>reference ω_d</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>command ω</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+1"/>
-        <source>limit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Commands</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>x (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>y (px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>driven</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Trajectory</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>Max abs.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>MAE</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>RMSE</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Final</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Position (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Cross-track (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <location line="+41"/>
-        <source>Set a path, then Run.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-1"/>
-        <source>Path of %1 points ready: press Run.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+35"/>
-        <source>There is no path to follow: plan one first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+117"/>
-        <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> (did not reach the goal tolerance)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <location line="+25"/>
-        <source>Nothing to export: run the tracking first.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-22"/>
-        <source>%1: choose a .png or .pdf file name</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <location line="+5"/>
-        <source>%1: cannot be written</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>%1: cannot be written (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+18"/>
-        <location line="+6"/>
-        <source>Export plot</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-5"/>
-        <source>PNG image (*.png);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <location line="+5"/>
-        <source>Export log</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="-5"/>
-        <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 von %2: Block %3 angehoben: %4 -&gt; %5</translation>
     </message>
 </context>
 <context>
@@ -1159,120 +161,147 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/document/change_parameter.cpp" line="+24"/>
         <source>Change %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ändern</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Change Planner to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Planer zu %1 wechseln</translation>
     </message>
     <message>
         <location filename="../widgets/document/clear_map.cpp" line="+13"/>
         <source>Clear Map</source>
-        <translation type="unfinished"></translation>
+        <translation>Karte leeren</translation>
     </message>
     <message>
         <location filename="../widgets/document/move_goal.cpp" line="+12"/>
         <source>Move Goal</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel verschieben</translation>
     </message>
     <message>
         <location filename="../widgets/document/move_start.cpp" line="+12"/>
         <source>Move Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start verschieben</translation>
     </message>
     <message>
         <location filename="../widgets/document/new_map.cpp" line="+11"/>
         <source>New Map %1 x %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Neue Karte %1 x %2</translation>
     </message>
     <message>
         <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
         <source>Erase Cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellen radieren</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Paint Cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Zellen malen</translation>
     </message>
     <message>
         <location filename="../widgets/document/resize_map.cpp" line="+26"/>
         <source>Resize Map to %1 x %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kartengröße auf %1 x %2 ändern</translation>
     </message>
 </context>
 <context>
-    <name>bd</name>
+    <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/export/canvas_export.cpp" line="+39"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>could not encode the PNG image</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../widgets/planning/plan_summary.cpp" line="+25"/>
-        <source>invalid</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>in obstacle</source>
-        <translation type="unfinished"></translation>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+125"/>
+        <source>1 step</source>
+        <translation>1 Schritt</translation>
     </message>
     <message>
         <location line="+0"/>
-        <source>outside the map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>No path</source>
-        <translation type="unfinished"></translation>
+        <source>%1 steps</source>
+        <translation>%1 Schritten</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Start %1 %2</source>
-        <translation type="unfinished"></translation>
+        <source>Steepest descent from block %1: trapped in block %2 after %3</source>
+        <translation>Steilster Abstieg von Block %1: in Block %2 gefangen nach %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steepest descent from block %1: reaches the goal&apos;s block %2 in %3</source>
+        <translation>Steilster Abstieg von Block %1: erreicht den Zielblock %2 in %3</translation>
+    </message>
+    <message>
+        <location line="+74"/>
+        <source>No blocks yet: plan a map to see them.</source>
+        <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
+    </message>
+    <message>
+        <location line="+110"/>
+        <location line="+1"/>
+        <source>id</source>
+        <translation>ID</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Goal %1 %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trapped at %1</source>
-        <translation type="unfinished"></translation>
+        <location line="+1"/>
+        <source>value</source>
+        <translation>Wert</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Trapped</source>
-        <translation type="unfinished"></translation>
+        <source>local minimum</source>
+        <translation>lokales Minimum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>raised at this step</source>
+        <translation>in diesem Schritt angehoben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>its neighbours</source>
+        <translation>seine Nachbarn</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>impassable</source>
+        <translation>unpassierbar</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Block %1: %2</source>
+        <translation>Block %1: %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>node %1: %2</source>
+        <translation>Knoten %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block %1, cut by a wall into %2 parts: %3</source>
+        <translation>Block %1, durch eine Wand in %2 Teile geteilt: %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> (impassable)</source>
+        <translation> (unpassierbar)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Timed out</source>
-        <translation type="unfinished"></translation>
+        <source> (goal)</source>
+        <translation> (Ziel)</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Cancelled</source>
-        <translation type="unfinished"></translation>
+        <source> (local minimum)</source>
+        <translation> (lokales Minimum)</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Invalid parameters</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>%1 px (%2 m) in %3 ms</source>
-        <translation type="unfinished"></translation>
+        <location line="+3"/>
+        <source> (raised at this step)</source>
+        <translation> (in diesem Schritt angehoben)</translation>
     </message>
 </context>
 <context>
@@ -1280,7 +309,7 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/brush_tool.h" line="+16"/>
         <source>Brush</source>
-        <translation type="unfinished"></translation>
+        <translation>Pinsel</translation>
     </message>
 </context>
 <context>
@@ -1288,7 +317,7 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
         <source>Bucket Fill</source>
-        <translation type="unfinished"></translation>
+        <translation>Füllwerkzeug</translation>
     </message>
 </context>
 <context>
@@ -1296,7 +325,7 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/ellipse_tool.h" line="+15"/>
         <source>Ellipse</source>
-        <translation type="unfinished"></translation>
+        <translation>Ellipse</translation>
     </message>
 </context>
 <context>
@@ -1304,7 +333,215 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/eraser_tool.h" line="+15"/>
         <source>Eraser</source>
-        <translation type="unfinished"></translation>
+        <translation>Radierer</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FieldView2D</name>
+    <message>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+91"/>
+        <source>Before fill</source>
+        <translation>Vor dem Auffüllen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After fill (blocks)</source>
+        <translation>Nach dem Auffüllen (Blöcke)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Before fill: the potential at every pixel.
+After fill: the block values at the current step of the fill, as the planner sees them.</source>
+        <translation>Vor dem Auffüllen: das Potential an jedem Pixel.
+Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Linear</source>
+        <translation>Linear</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clipped (95 %)</source>
+        <translation>Abgeschnitten (95 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Logarithmic</source>
+        <translation>Logarithmisch</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The ridges around obstacles are far higher than the bowl at the goal; clipping or a logarithmic scale keeps the bowl visible.</source>
+        <translation>Die Grate um Hindernisse sind weit höher als die Mulde am Ziel; Abschneiden oder eine logarithmische Skala hält die Mulde sichtbar.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Block grid</source>
+        <translation>Blockraster</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+235"/>
+        <source>potential</source>
+        <translation>Potential</translation>
+    </message>
+    <message>
+        <location line="-187"/>
+        <source>(%1, %2)  block %3  %4</source>
+        <translation>(%1, %2)  Block %3  %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>(%1, %2)  %3</source>
+        <translation>(%1, %2)  %3</translation>
+    </message>
+    <message>
+        <location line="+182"/>
+        <source>block value</source>
+        <translation>Blockwert</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FieldView3D</name>
+    <message>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+30"/>
+        <source>Before fill</source>
+        <translation>Vor dem Auffüllen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After fill (blocks)</source>
+        <translation>Nach dem Auffüllen (Blöcke)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear</source>
+        <translation>Linear</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clipped (95 %)</source>
+        <translation>Abgeschnitten (95 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Logarithmic</source>
+        <translation>Logarithmisch</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The 3-D view appears when this panel is shown.</source>
+        <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The 3-D view needs an OpenGL window; the &quot;%1&quot; platform has none. The 2-D view shows the same field.</source>
+        <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>log10 value</source>
+        <translation>log10-Wert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>block value</source>
+        <translation>Blockwert</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>potential</source>
+        <translation>Potential</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillExplorer</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+20"/>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field 2-D</source>
+        <translation>Feld 2-D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field 3-D</source>
+        <translation>Feld 3-D</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillExplorerDock</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+8"/>
+        <source>Fill</source>
+        <translation>Auffüllen</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillStepper</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+27"/>
+        <source>First step: before the fill</source>
+        <translation>Erster Schritt: vor dem Auffüllen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step back</source>
+        <translation>Schritt zurück</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play / pause</source>
+        <translation>Abspielen / Pause</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step forward</source>
+        <translation>Schritt vorwärts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Last step: the filled field</source>
+        <translation>Letzter Schritt: das aufgefüllte Feld</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The fill&apos;s step: 0 is the field before the fill</source>
+        <translation>Schritt des Auffüllens: 0 ist das Feld vor dem Auffüllen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source> steps/s</source>
+        <translation> Schritte/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How fast Play walks through the fill</source>
+        <translation>Wie schnell „Abspielen“ das Auffüllen durchläuft</translation>
     </message>
 </context>
 <context>
@@ -1312,7 +549,425 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/line_tool.h" line="+15"/>
         <source>Line</source>
-        <translation type="unfinished"></translation>
+        <translation>Linie</translation>
+    </message>
+</context>
+<context>
+    <name>bd::MainWindow</name>
+    <message>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+82"/>
+        <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
+        <translation>Der Live-Modus ist bei Karten größer als 500 x 500 ausgeschaltet; drücken Sie F5 zum Planen.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Planning...</source>
+        <translation>Planung läuft...</translation>
+    </message>
+    <message>
+        <location line="+76"/>
+        <location line="+87"/>
+        <source>&amp;Plan</source>
+        <translation>&amp;Planen</translation>
+    </message>
+    <message>
+        <location line="-85"/>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Live Mode</source>
+        <translation>&amp;Live-Modus</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Re-plan while you drag the markers or draw</source>
+        <translation>Neu planen, während Sie die Markierungen ziehen oder zeichnen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;New Map...</source>
+        <translation>&amp;Neue Karte...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Open...</source>
+        <translation>&amp;Öffnen...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open &amp;Default Map</source>
+        <translation>S&amp;tandardkarte öffnen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Save &amp;As...</source>
+        <translation>Speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export &amp;Path...</source>
+        <translation>&amp;Pfad exportieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Image...</source>
+        <translation>B&amp;ild exportieren...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re&amp;size Map...</source>
+        <translation>Karten&amp;größe ändern...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Clear Map</source>
+        <translation>Karte &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Smaller Brush</source>
+        <translation>Kleinerer Pinsel</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Larger Brush</source>
+        <translation>Größerer Pinsel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Tools</source>
+        <translation>&amp;Werkzeuge</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom &amp;In</source>
+        <translation>&amp;Vergrößern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zoom &amp;Out</source>
+        <translation>Ver&amp;kleinern</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Fit to Window</source>
+        <translation>&amp;An Fenster anpassen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Actual Size (1:1)</source>
+        <translation>&amp;Originalgröße (1:1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Pixel Grid</source>
+        <translation>&amp;Pixelraster</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Block Grid</source>
+        <translation>&amp;Blockraster</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Main</source>
+        <translation>Hauptwerkzeugleiste</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Tools</source>
+        <translation>Werkzeuge</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>History</source>
+        <translation>Verlauf</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;geöffnet&gt;</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Tracking</source>
+        <translation>Bahnverfolgung</translation>
+    </message>
+    <message>
+        <location line="+59"/>
+        <location line="+2"/>
+        <source>Zoom %1%</source>
+        <translation>Zoom %1%</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>outside the map</source>
+        <translation>außerhalb der Karte</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>px (%1, %2)  world (%3, %4) m</source>
+        <translation>px (%1, %2)  Welt (%3, %4) m</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+6"/>
+        <source>block %1</source>
+        <translation>Block %1</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>block %1 (part node %2)</source>
+        <translation>Block %1 (Teilknoten %2)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> value %1 (filled %2)</source>
+        <translation> Wert %1 (aufgefüllt %2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> value %1</source>
+        <translation> Wert %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>  potential %1</source>
+        <translation>  Potential %1</translation>
+    </message>
+    <message>
+        <location line="+111"/>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+24"/>
+        <source>Cannot Open Map</source>
+        <translation>Karte kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot open %1:
+%2</source>
+        <translation>%1 kann nicht geöffnet werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Opened %1</source>
+        <translation>%1 geöffnet</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The default map maps/map4.yaml was not found; showing an empty map.</source>
+        <translation>Die Standardkarte maps/map4.yaml wurde nicht gefunden; eine leere Karte wird angezeigt.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot Save</source>
+        <translation>Speichern nicht möglich</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cannot save %1:
+%2
+The previous file, if any, is unchanged.</source>
+        <translation>%1 kann nicht gespeichert werden:
+%2
+Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Save Scenario</source>
+        <translation>Szenario speichern</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Scenario (*.yaml)</source>
+        <translation>Szenario (*.yaml)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open Map</source>
+        <translation>Karte öffnen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>the new map</source>
+        <translation>der neuen Karte</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <location line="+6"/>
+        <source>Cannot Export Path</source>
+        <translation>Pfad kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>There is no planned path to export to %1.</source>
+        <translation>Es gibt keinen geplanten Pfad, der nach %1 exportiert werden kann.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+11"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>%1 kann nicht geschrieben werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>Exported the path to %1</source>
+        <translation>Pfad nach %1 exportiert</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot Export Image</source>
+        <translation>Bild kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exported the image to %1</source>
+        <translation>Bild nach %1 exportiert</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Export Path</source>
+        <translation>Pfad exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</source>
+        <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export Image</source>
+        <translation>Bild exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>New Map</source>
+        <translation>Neue Karte</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source> m/px</source>
+        <translation> m/px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+24"/>
+        <source>Width (px)</source>
+        <translation>Breite (px)</translation>
+    </message>
+    <message>
+        <location line="-23"/>
+        <location line="+24"/>
+        <source>Height (px)</source>
+        <translation>Höhe (px)</translation>
+    </message>
+    <message>
+        <location line="-23"/>
+        <source>Resolution</source>
+        <translation>Auflösung</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Resize Map</source>
+        <translation>Kartengröße ändern</translation>
+    </message>
+    <message>
+        <location line="+40"/>
+        <source>Clear Recent Files</source>
+        <translation>Liste leeren</translation>
+    </message>
+    <message>
+        <location line="+54"/>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>Cannot Restore</source>
+        <translation>Wiederherstellung nicht möglich</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot restore %1:
+%2</source>
+        <translation>%1 kann nicht wiederhergestellt werden:
+%2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Restored the autosaved work; save it to keep it.</source>
+        <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::MapCanvas</name>
+    <message>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+366"/>
+        <source>Plan cancelled</source>
+        <translation>Planung abgebrochen</translation>
     </message>
 </context>
 <context>
@@ -1320,12 +975,35 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/marker_tool.h" line="+16"/>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Goal</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ParametersPanel</name>
+    <message>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+21"/>
+        <source>Planner</source>
+        <translation>Planer</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Reset to Defaults</source>
+        <translation>Auf Standardwerte zurücksetzen</translation>
+    </message>
+    <message>
+        <location line="+89"/>
+        <source>No planner is available.</source>
+        <translation>Kein Planer verfügbar.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This planner has no parameters.</source>
+        <translation>Dieser Planer hat keine Parameter.</translation>
     </message>
 </context>
 <context>
@@ -1333,7 +1011,7 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/polygon_tool.h" line="+20"/>
         <source>Polygon</source>
-        <translation type="unfinished"></translation>
+        <translation>Polygon</translation>
     </message>
 </context>
 <context>
@@ -1341,7 +1019,379 @@ Space+drag or middle button: pan.</source>
     <message>
         <location filename="../widgets/tools/rectangle_tool.h" line="+15"/>
         <source>Rectangle</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechteck</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ToolsPanel</name>
+    <message>
+        <location filename="../widgets/panels/tools_panel.cpp" line="+30"/>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width of the brush, eraser and line tools ([ and ] change it)</source>
+        <translation>Breite von Pinsel, Radierer und Linienwerkzeug ([ und ] ändern sie)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Brush size</source>
+        <translation>Pinselgröße</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Left button: obstacle. Right button: free.
+Drag S and G with any tool.
+Space+drag or middle button: pan.</source>
+        <translation>Linke Taste: Hindernis. Rechte Taste: frei.
+S und G lassen sich mit jedem Werkzeug ziehen.
+Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::TrackingPanel</name>
+    <message>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+135"/>
+        <source>Robot and controller</source>
+        <translation>Roboter und Regler</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Robot profile: speed, turn rate and acceleration limits</source>
+        <translation>Roboterprofil: Grenzen für Geschwindigkeit, Drehrate und Beschleunigung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Desired speed v_d on straight stretches (m/s)</source>
+        <translation>Sollgeschwindigkeit v_d auf geraden Abschnitten (m/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>v_d</source>
+        <translation>v_d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k1: gain on the along-track error (1/s)</source>
+        <translation>k1: Verstärkung des Längsfehlers (1/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k2: gain on the cross-track error (1/m^2)</source>
+        <translation>k2: Verstärkung des Querfehlers (1/m^2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k3: gain on the heading error (1/m)</source>
+        <translation>k3: Verstärkung des Kursfehlers (1/m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k1</source>
+        <translation>k1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k2</source>
+        <translation>k2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k3</source>
+        <translation>k3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial offset in x (m)</source>
+        <translation>Anfangsversatz in x (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial offset in y (m)</source>
+        <translation>Anfangsversatz in y (m)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial heading offset (rad)</source>
+        <translation>Anfänglicher Kursversatz (rad)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Offset x</source>
+        <translation>Versatz x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>θ</source>
+        <translation>θ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Process noise on v and w, standard deviation per step</source>
+        <translation>Prozessrauschen auf v und w, Standardabweichung pro Schritt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Noise</source>
+        <translation>Rauschen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Seed of the process noise</source>
+        <translation>Startwert (Seed) des Prozessrauschens</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Run</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export plot…</source>
+        <translation>Diagramm exportieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export log…</source>
+        <translation>Protokoll exportieren…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+53"/>
+        <source>X (m)</source>
+        <translation>X (m)</translation>
+    </message>
+    <message>
+        <location line="-53"/>
+        <location line="+53"/>
+        <source>Y (m)</source>
+        <translation>Y (m)</translation>
+    </message>
+    <message>
+        <location line="-53"/>
+        <location line="+53"/>
+        <source>θ (rad)</source>
+        <translation>θ (rad)</translation>
+    </message>
+    <message>
+        <location line="-49"/>
+        <location line="+1"/>
+        <location line="+10"/>
+        <location line="+1"/>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
+    </message>
+    <message>
+        <location line="-10"/>
+        <source>error </source>
+        <translation>Fehler </translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+33"/>
+        <source>reference</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <location line="-32"/>
+        <source>robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>error</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+69"/>
+        <location line="+270"/>
+        <source>Tracking</source>
+        <translation>Bahnverfolgung</translation>
+    </message>
+    <message>
+        <location line="-336"/>
+        <source>v (m/s)</source>
+        <translation>v (m/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ω (rad/s)</source>
+        <translation>ω (rad/s)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reference v_d</source>
+        <translation>Referenz v_d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>command v</source>
+        <translation>Stellgröße v</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>reference ω_d</source>
+        <translation>Referenz ω_d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>command ω</source>
+        <translation>Stellgröße ω</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source>limit</source>
+        <translation>Grenze</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Commands</source>
+        <translation>Stellgrößen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>driven</source>
+        <translation>gefahren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Max abs.</source>
+        <translation>Max. abs.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Final</source>
+        <translation>Endwert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Position (m)</source>
+        <translation>Position (m)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cross-track (m)</source>
+        <translation>Querabweichung (m)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+53"/>
+        <source>Set a path, then Run.</source>
+        <translation>Legen Sie einen Pfad fest und klicken Sie dann auf „Starten“.</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Path of %1 points ready: press Run.</source>
+        <translation>Pfad mit %1 Punkten bereit: klicken Sie auf „Starten“.</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <location line="+10"/>
+        <location line="+168"/>
+        <source>There is no path to follow: plan one first.</source>
+        <translation>Es gibt keinen Pfad zum Folgen: Planen Sie zuerst einen.</translation>
+    </message>
+    <message>
+        <location line="-156"/>
+        <source>Simulating the robot along the path...</source>
+        <translation>Der Roboter wird entlang des Pfads simuliert...</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
+        <translation>%1: Referenz %2 m in %3 s; Abschluss nach %4 s%5. Verstärkungen %6, %7, %8.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> (did not reach the goal tolerance)</source>
+        <translation> (Zieltoleranz nicht erreicht)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <location line="+25"/>
+        <source>Nothing to export: run the tracking first.</source>
+        <translation>Nichts zu exportieren: Führen Sie zuerst die Bahnverfolgung aus.</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>%1: choose a .png or .pdf file name</source>
+        <translation>%1: Wählen Sie einen Dateinamen mit .png oder .pdf</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+5"/>
+        <source>%1: cannot be written</source>
+        <translation>%1: kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1: cannot be written (%2)</source>
+        <translation>%1: kann nicht geschrieben werden (%2)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+6"/>
+        <source>Export plot</source>
+        <translation>Diagramm exportieren</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>PNG image (*.png);;PDF (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+5"/>
+        <source>Export log</source>
+        <translation>Protokoll exportieren</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 </TS>

@@ -23,3 +23,9 @@ target_compile_definitions(bulldozer_widgets PRIVATE
 # Qt Data Visualization (the field views' 3-D surface).
 find_package(Qt6 REQUIRED COMPONENTS DataVisualization)
 target_link_libraries(bulldozer_widgets PRIVATE Qt6::DataVisualization)
+# The translations (Qt 6 LinguistTools, in qt6-tools-dev): translations/*.ts compiled to .qm and
+# embedded under :/i18n (installTranslation in widgets/mainwindow/translation.h loads them).
+find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+qt_add_translations(bulldozer_widgets
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_de.ts
+  LUPDATE_OPTIONS -no-obsolete)

@@ -11,6 +11,7 @@
 
 #include "app/studio/replan_benchmark.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
 
 namespace {
@@ -71,7 +72,13 @@ int main(int argc, char* argv[]) {
   parser.addOption(screenshot);
   parser.addOption(measure);
   parser.addOption(size);
+  QCommandLineOption language(
+      QStringLiteral("language"),
+      QStringLiteral("The language of the window, e.g. de or en (default: the system's; English "
+                     "for --screenshot)."),
+      QStringLiteral("code"));
   parser.addOption(dock);
+  parser.addOption(language);
   parser.addPositionalArgument(QStringLiteral("FILE"),
                                QStringLiteral("A map or scenario file (default: maps/map4.yaml)."));
   parser.process(app);
@@ -82,6 +89,11 @@ int main(int argc, char* argv[]) {
   }
 
   const bool shot = parser.isSet(screenshot) || parser.isSet(measure);
+  // A screenshot is English unless asked otherwise, so it looks the same on every machine.
+  if (parser.isSet(language))
+    bd::installTranslation(app, QLocale(parser.value(language)));
+  else if (!shot)
+    bd::installTranslation(app, QLocale());
   bd::MainWindow::Options options;
   options.restoreSettings = !shot;  // a screenshot looks the same on every machine
   bd::MainWindow window(options);

@@ -17,10 +17,6 @@ namespace bd {
 
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("CanvasExport", text);
-}
-
 QSize outputSize(const OccupancyGrid& map) {
   const int longest = std::max(1, std::max(map.width(), map.height()));
   const double scale = std::clamp(4096.0 / longest, 1.0, 4.0);
@@ -36,7 +32,9 @@ QString exportCanvasImage(const MapCanvas& canvas, const QString& file) {
   QSaveFile out(file);
   if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") &&
       suffix != QLatin1String("pdf"))
-    return tr("unknown image format '.%1' (use .png, .svg or .pdf)").arg(suffix);
+    return QCoreApplication::translate("CanvasExport",
+                                       "unknown image format '.%1' (use .png, .svg or .pdf)")
+        .arg(suffix);
   if (!out.open(QIODevice::WriteOnly))
     return out.errorString();
   if (suffix == QLatin1String("png")) {
@@ -47,7 +45,7 @@ QString exportCanvasImage(const MapCanvas& canvas, const QString& file) {
       canvas.renderScene(painter, QRectF(QPointF(0, 0), QSizeF(size)));
     }
     if (!image.save(&out, "PNG"))
-      return tr("could not encode the PNG image");
+      return QCoreApplication::translate("CanvasExport", "could not encode the PNG image");
   } else if (suffix == QLatin1String("svg")) {
     QSvgGenerator svg;
     svg.setOutputDevice(&out);

@@ -6,16 +6,11 @@
 
 namespace bd {
 
-namespace {
-QString tr(const char* text) {
-  return QCoreApplication::translate("Prompter", text);
-}
-}  // namespace
-
 Prompter::SaveChoice MessageBoxPrompter::askSaveChanges(QWidget* parent,
                                                         const QString& documentName) {
   const auto answer = QMessageBox::question(
-      parent, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(documentName),
+      parent, QCoreApplication::translate("Prompter", "Unsaved Changes"),
+      QCoreApplication::translate("Prompter", "Save the changes to %1?").arg(documentName),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   if (answer == QMessageBox::Save)
     return SaveChoice::Save;
@@ -26,13 +21,16 @@ Prompter::SaveChoice MessageBoxPrompter::askSaveChanges(QWidget* parent,
 
 bool MessageBoxPrompter::askRestoreRecovery(QWidget* parent, const QString& when,
                                             const QString& original) {
-  const QString what = original.isEmpty() ? tr("an unsaved map") : original;
-  return QMessageBox::question(parent, tr("Restore Unsaved Work"),
-                               tr("Bulldozer Studio did not close cleanly. Restore the work on %1 "
-                                  "autosaved at %2?")
-                                   .arg(what, when),
-                               QMessageBox::Yes | QMessageBox::No,
-                               QMessageBox::Yes) == QMessageBox::Yes;
+  const QString what =
+      original.isEmpty() ? QCoreApplication::translate("Prompter", "an unsaved map") : original;
+  return QMessageBox::question(
+             parent, QCoreApplication::translate("Prompter", "Restore Unsaved Work"),
+             QCoreApplication::translate(
+                 "Prompter",
+                 "Bulldozer Studio did not close cleanly. Restore the work on %1 "
+                 "autosaved at %2?")
+                 .arg(what, when),
+             QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
 }
 
 void MessageBoxPrompter::showError(QWidget* parent, const QString& title, const QString& text) {

@@ -7,9 +7,6 @@ namespace bd {
 
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("PlanSummary", text);
-}
 QString point(Point2 p) {
   return QStringLiteral("(%1, %2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1);
 }
@@ -22,8 +19,9 @@ QString withReason(const QString& head, const Result& result) {
 
 QString where(const Problem& problem, Point2 p) {
   if (!problem.map)
-    return tr("invalid");
-  return problem.map->contains(p) ? tr("in obstacle") : tr("outside the map");
+    return QCoreApplication::translate("PlanSummary", "invalid");
+  return problem.map->contains(p) ? QCoreApplication::translate("PlanSummary", "in obstacle")
+                                  : QCoreApplication::translate("PlanSummary", "outside the map");
 }
 
 }  // namespace
@@ -35,20 +33,24 @@ QString failureText(const PlanResponse& response) {
     case PlanStatus::Success:
       return {};
     case PlanStatus::NoPath:
-      return withReason(tr("No path"), result);
+      return withReason(QCoreApplication::translate("PlanSummary", "No path"), result);
     case PlanStatus::StartInvalid:
-      return tr("Start %1 %2").arg(where(problem, problem.start), point(problem.start));
+      return QCoreApplication::translate("PlanSummary", "Start %1 %2")
+          .arg(where(problem, problem.start), point(problem.start));
     case PlanStatus::GoalInvalid:
-      return tr("Goal %1 %2").arg(where(problem, problem.goal), point(problem.goal));
+      return QCoreApplication::translate("PlanSummary", "Goal %1 %2")
+          .arg(where(problem, problem.goal), point(problem.goal));
     case PlanStatus::LocalMinimum:
-      return result.trap ? tr("Trapped at %1").arg(point(*result.trap))
-                         : withReason(tr("Trapped"), result);
+      return result.trap
+                 ? QCoreApplication::translate("PlanSummary", "Trapped at %1")
+                       .arg(point(*result.trap))
+                 : withReason(QCoreApplication::translate("PlanSummary", "Trapped"), result);
     case PlanStatus::Timeout:
-      return withReason(tr("Timed out"), result);
+      return withReason(QCoreApplication::translate("PlanSummary", "Timed out"), result);
     case PlanStatus::Cancelled:
-      return tr("Cancelled");
+      return QCoreApplication::translate("PlanSummary", "Cancelled");
     case PlanStatus::InvalidParameters:
-      return withReason(tr("Invalid parameters"), result);
+      return withReason(QCoreApplication::translate("PlanSummary", "Invalid parameters"), result);
   }
   return withReason(QString::fromLatin1(toString(result.status)), result);
 }
@@ -60,7 +62,7 @@ QString statusText(const PlanResponse& response) {
   const double px = pathLength(result.path);
   const double resolution = response.problem.map ? response.problem.map->resolution() : 0.0;
   const double ms = result.totalMs > 0 ? result.totalMs : response.wallMs;
-  return tr("%1 px (%2 m) in %3 ms")
+  return QCoreApplication::translate("PlanSummary", "%1 px (%2 m) in %3 ms")
       .arg(px, 0, 'f', 1)
       .arg(px * resolution, 0, 'f', 2)
       .arg(ms, 0, 'f', 2);

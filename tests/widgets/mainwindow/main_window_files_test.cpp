@@ -21,6 +21,7 @@
 
 #include "tests/widgets/fake_planner.h"
 #include "tests/widgets/scripted_prompter.h"
+#include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
@@ -40,13 +41,8 @@ QByteArray readAll(const QString& path) {
 class FilesTest : public ::testing::Test {
  protected:
   std::unique_ptr<MainWindow> makeWindow() {
-    MainWindow::Options options;
-    options.prompter = &m_prompter;
-    options.plannerFactory = [](const std::string&) {
-      return std::make_unique<test::FakePlanner>();
-    };
-    options.recoveryDir = m_dir.filePath(QStringLiteral("recovery"));
-    options.restoreSettings = false;
+    const MainWindow::Options options =
+        test::windowOptions(m_prompter, m_dir.filePath(QStringLiteral("recovery")));
     return std::make_unique<MainWindow>(options);
   }
   // A small edited document: a wall, markers, a parameter.

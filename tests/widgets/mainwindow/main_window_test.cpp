@@ -11,6 +11,7 @@
 
 #include "tests/widgets/fake_planner.h"
 #include "tests/widgets/scripted_prompter.h"
+#include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/prompter.h"
@@ -25,13 +26,7 @@ using test::ScriptedPrompter;
 class MainWindowTest : public ::testing::Test {
  protected:
   std::unique_ptr<MainWindow> makeWindow() {
-    MainWindow::Options options;
-    options.prompter = &m_prompter;
-    options.plannerFactory = [](const std::string&) {
-      return std::make_unique<test::FakePlanner>();
-    };
-    options.recoveryDir = m_dir.path();
-    options.restoreSettings = false;
+    const MainWindow::Options options = test::windowOptions(m_prompter, m_dir.path());
     auto window = std::make_unique<MainWindow>(options);
     window->document()->load(OccupancyGrid(60, 40), {5.5, 35.5}, {55.5, 5.5}, "fake", {}, {});
     window->resize(900, 700);
@@ -97,11 +92,7 @@ namespace bd {
 namespace {
 
 TEST_F(MainWindowTest, LiveModeTurnsOffForLargeMapsAndF5StillPlans) {
-  MainWindow::Options options;
-  options.prompter = &m_prompter;
-  options.plannerFactory = [](const std::string&) { return std::make_unique<test::FakePlanner>(); };
-  options.recoveryDir = m_dir.path();
-  options.restoreSettings = false;
+  MainWindow::Options options = test::windowOptions(m_prompter, m_dir.path());
   options.liveMaxCells = 50 * 50;
   MainWindow window(options);
   window.document()->load(OccupancyGrid(40, 40), {1.5, 1.5}, {38.5, 38.5}, "fake", {}, {});
