@@ -256,20 +256,28 @@ void MainWindow::updateRecentMenu() {
   if (!m_recentMenu)
     return;
   m_recentMenu->clear();
+  // Queued: both handlers rebuild this menu, which deletes the action being triggered; they run
+  // after its triggered() has returned.
   for (const QString& path : m_recentFiles) {
     QAction* action = m_recentMenu->addAction(QDir::toNativeSeparators(path));
-    connect(action, &QAction::triggered, this, [this, path] {
-      if (maybeSave())
-        openFile(path);
-    });
+    connect(
+        action, &QAction::triggered, this,
+        [this, path] {
+          if (maybeSave())
+            openFile(path);
+        },
+        Qt::QueuedConnection);
   }
   m_recentMenu->setEnabled(!m_recentFiles.isEmpty());
   if (!m_recentFiles.isEmpty()) {
     m_recentMenu->addSeparator();
-    connect(m_recentMenu->addAction(tr("Clear Recent Files")), &QAction::triggered, this, [this] {
-      m_recentFiles.clear();
-      updateRecentMenu();
-    });
+    connect(
+        m_recentMenu->addAction(tr("Clear Recent Files")), &QAction::triggered, this,
+        [this] {
+          m_recentFiles.clear();
+          updateRecentMenu();
+        },
+        Qt::QueuedConnection);
   }
 }
 

@@ -191,8 +191,12 @@ TEST_F(FilesTest, RecentFilesMenuOpensAndClears) {
   for (QAction* a : recent->actions())
     if (a->text() == first)
       a->trigger();
+  QCoreApplication::processEvents();  // the menu's handlers are queued (they rebuild the menu)
   EXPECT_EQ(window->document()->filePath(), QFileInfo(file("first.yaml")).absoluteFilePath());
-  recent->actions().back()->trigger();  // Clear Recent Files
+  ASSERT_FALSE(recent->actions().isEmpty());
+  EXPECT_EQ(recent->actions().front()->text(), first);  // reopened: first again
+  recent->actions().back()->trigger();                  // Clear Recent Files
+  QCoreApplication::processEvents();
   EXPECT_TRUE(recent->actions().isEmpty());
   EXPECT_FALSE(recent->isEnabled());
 }
