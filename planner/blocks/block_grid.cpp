@@ -269,6 +269,31 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
       std::sort(list.begin(), list.end());
   }
 
+  // Node centres: the mean of the free pixels' centres, else the block's centre.
+  std::vector<double> sx(t->nodeBlock.size(), 0.0), sy(t->nodeBlock.size(), 0.0);
+  std::vector<long> pixels(t->nodeBlock.size(), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (!free(x, y))
+        continue;
+      const std::size_t i = static_cast<std::size_t>(y) * w + x;
+      const int node =
+          t->pixelNode.empty() || t->pixelNode[i] == 0 ? blockOfCell(x, y) : t->pixelNode[i];
+      sx[node - 1] += x + 0.5;
+      sy[node - 1] += y + 0.5;
+      ++pixels[node - 1];
+    }
+  t->centres.resize(t->nodeBlock.size());
+  for (std::size_t n = 0; n < t->nodeBlock.size(); ++n) {
+    if (pixels[n] > 0) {
+      t->centres[n] = {sx[n] / double(pixels[n]), sy[n] / double(pixels[n])};
+    } else {
+      const int b = t->nodeBlock[n], c = (b - 1) % cols, r = (b - 1) / cols;
+      t->centres[n] = {(c * blockSize + std::min((c + 1) * blockSize, w)) / 2.0,
+                       (r * blockSize + std::min((r + 1) * blockSize, h)) / 2.0};
+    }
+  }
+
   BlockGrid g;
   g.m_topology = std::move(t);
   return g.withValues(field);

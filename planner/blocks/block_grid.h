@@ -59,6 +59,9 @@ class BlockGrid {
     int x0, y0, x1, y1;
   };
   Rect rect(int id) const;
+  // Where a node is: the mean of its free pixels' centres (the block's centre when it has none).
+  // For a block cut by a wall this lies in the part, not in the wall or the other part.
+  Point2 centre(int node) const { return m_topology->centres[node - 1]; }
 
   // Values per node (index id - 1); every part of a block carries the block's mean.
   double value(int id) const { return m_values[id - 1]; }
@@ -88,6 +91,7 @@ class BlockGrid {
     std::vector<int> nodeBlock;                // index node - 1
     std::vector<char> passable;                // index node - 1
     std::vector<std::vector<int>> neighbours;  // index node - 1
+    std::vector<Point2> centres;               // index node - 1
     std::vector<int> pixelNode;  // Free: node of each pixel of a further part (row-major), else 0;
                                  // empty when no block is cut
   };

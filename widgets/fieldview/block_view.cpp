@@ -271,8 +271,12 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
 
   if (!m_descent.empty()) {
     QPolygonF line;
-    for (int id : m_descent)
-      line << blockRect(id).center();
+    const QRectF area = gridArea();
+    const double scale = cellSize() / m_layout.blockSize;
+    for (int id : m_descent) {  // through each node's own pixels (a cut block's part)
+      const Point2 c = m_layout.centreOf(id);
+      line << QPointF(area.x() + c.x * scale, area.y() + c.y * scale);
+    }
     const QColor ink(0x10, 0x18, 0x3a, 200);  // the labels stay legible under it
     p.setPen(QPen(QColor(255, 255, 255, 150), std::max(4.0, cell * 0.09), Qt::SolidLine,
                   Qt::RoundCap, Qt::RoundJoin));

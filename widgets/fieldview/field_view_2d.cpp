@@ -292,11 +292,11 @@ void FieldView2D::updateDescent() {
   m_impl->descent->data()->clear();
   m_impl->trapMark->data()->clear();
   QVector<double> t, x, y;
-  for (int id : m_impl->descentBlocks) {
-    const BlockGrid::Rect r = layout.rect(id);
+  for (int id : m_impl->descentBlocks) {  // through each node's own pixels (a cut block's part)
+    const Point2 c = layout.centreOf(id);
     t << t.size();
-    x << (r.x0 + r.x1) / 2.0;
-    y << (r.y0 + r.y1) / 2.0;
+    x << c.x;
+    y << c.y;
   }
   m_impl->descent->setData(t, x, y);
   if (!m_impl->descentBlocks.empty() && m_impl->descentBlocks.back() != layout.goalBlock)

@@ -59,6 +59,13 @@ int BlockLayout::nodeAt(Point2 p) const {
   return node != 0 ? node : block;
 }
 
+Point2 BlockLayout::centreOf(int node) const {
+  if (node >= 1 && node <= static_cast<int>(centres.size()))
+    return centres[node - 1];
+  const BlockGrid::Rect r = rect(node);
+  return {(r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0};
+}
+
 BlockLayout makeBlockLayout(int widthPx, int heightPx, int blockSize, int goalBlock) {
   BlockLayout layout;
   layout.blockSize = blockSize;
@@ -83,6 +90,7 @@ BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, in
   for (int id = 1; id <= blocks.nodeCount(); ++id) {
     layout.passable[id - 1] = blocks.passable(id) ? 1 : 0;
     layout.neighbours[id - 1] = blocks.neighbours(id);
+    layout.centres.push_back(blocks.centre(id));
     if (id > blocks.count())
       layout.partBlock.push_back(blocks.blockOf(id));
   }

@@ -28,8 +28,9 @@ struct BlockLayout {
   int goalBlock = 0;                         // 0 = none
   std::vector<std::uint8_t> passable;        // index id - 1; empty = every block passable
   std::vector<std::vector<int>> neighbours;  // index id - 1; empty = the geometric 8-neighbourhood
-  std::vector<int> partBlock;  // the block of node count() + 1 + i; empty = no block is split
-  std::vector<int> pixelNode;  // row-major node of every free pixel (0 blocked); empty = unsplit
+  std::vector<int> partBlock;   // the block of node count() + 1 + i; empty = no block is split
+  std::vector<int> pixelNode;   // row-major node of every free pixel (0 blocked); empty = unsplit
+  std::vector<Point2> centres;  // index node - 1: where the node's free pixels are; empty = rects
 
   int count() const { return rows * cols; }
   int nodeCount() const { return count() + static_cast<int>(partBlock.size()); }
@@ -50,6 +51,8 @@ struct BlockLayout {
   int blockAt(Point2 p) const;
   // The node that holds pixel point p: its part of a split block, else its block; 0 when outside.
   int nodeAt(Point2 p) const;
+  // Where to draw a node (map pixels): the centre of its free pixels, else of its block.
+  Point2 centreOf(int node) const;
 };
 
 // A regular layout over a widthPx x heightPx map (every block passable, geometric neighbours).

@@ -92,6 +92,11 @@ TEST(BlockGrid, ThinWallSeparatesInFreeModeOnly) {
   EXPECT_EQ(free.neighbours(4), (std::vector<int>{3}));
   EXPECT_EQ(free.rect(4).x0, 10);
   EXPECT_EQ(free.value(4), free.value(2));  // every part carries the block's mean
+  // Each part's centre is the mean of its pixels: x 10..13 -> 12, x 15..19 -> 17.5.
+  EXPECT_DOUBLE_EQ(free.centre(2).x, 12.0);
+  EXPECT_DOUBLE_EQ(free.centre(4).x, 17.5);
+  EXPECT_DOUBLE_EQ(free.centre(4).y, 5.0);
+  EXPECT_DOUBLE_EQ(geo.centre(2).x, (12.0 * 4 + 17.5 * 5) / 9);  // the whole block's free pixels
   // Put the wall on the border: now 1 and 2 are cut.
   OccupancyGrid border(30, 10);
   for (int r = 0; r < 10; ++r)

@@ -123,6 +123,8 @@ TEST(BlockLayout, APlannerGridWithASplitBlockKeepsItsParts) {
   EXPECT_EQ(layout.nodeAt({12.5, 3.5}), 2);
   EXPECT_EQ(layout.rect(4).x0, 10);
   EXPECT_EQ(layout.neighboursOf(4), (std::vector<int>{3}));
+  EXPECT_DOUBLE_EQ(layout.centreOf(4).x, 17.5);  // drawn in its part, not at the block's centre
+  EXPECT_DOUBLE_EQ(makeBlockLayout(30, 10, 10).centreOf(2).x, 15.0);  // no grid: the block's
 
   // Values per node: the goal's block 1 lowest, then the far side 3 -> 4 is a dead end.
   const std::vector<double> values{0.0, 1.0, 5.0, 3.0};
