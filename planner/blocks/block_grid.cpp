@@ -133,12 +133,22 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
   for (int id = 1; id <= n; ++id)
     t->nodeBlock[id - 1] = id;
   t->passable.assign(n, 0);
+  // Sums of the free pixels' centres per node, for the node centres.
+  std::vector<double> sumX(n, 0.0), sumY(n, 0.0);
+  std::vector<long> pixels(n, 0);
+  auto addPixel = [&](int node, int x, int y, int sign) {
+    sumX[node - 1] += sign * (x + 0.5);
+    sumY[node - 1] += sign * (y + 0.5);
+    pixels[node - 1] += sign;
+  };
 
   if (connectivity == Connectivity::Geometric) {
     for (int y = 0; y < h; ++y)
       for (int x = 0; x < w; ++x)
-        if (free(x, y))
+        if (free(x, y)) {
           t->passable[blockOfCell(x, y) - 1] = 1;
+          addPixel(blockOfCell(x, y), x, y, 1);
+        }
     t->neighbours.assign(n, {});
     for (int id = 1; id <= n; ++id) {
       const int r = (id - 1) / cols, c = (id - 1) % cols;
@@ -164,9 +174,21 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
       const int x1 = std::min(x0 + blockSize, w), y1 = std::min(y0 + blockSize, h);
       const int bw = x1 - x0, area = bw * (y1 - y0);
       int freeCount = 0;
-      for (int y = y0; y < y1; ++y)
+      long long twiceX = 0, twiceY = 0;  // sums of 2x + 1 and 2y + 1: the pixel centres, doubled
+      for (int y = y0; y < y1; ++y) {
+        const std::uint8_t* row = &open[static_cast<std::size_t>(y) * w];
+        int inRow = 0;
         for (int x = x0; x < x1; ++x)
-          freeCount += open[static_cast<std::size_t>(y) * w + x];
+          if (row[x]) {
+            ++inRow;
+            twiceX += 2 * x + 1;
+          }
+        freeCount += inRow;
+        twiceY += static_cast<long long>(inRow) * (2 * y + 1);
+      }
+      sumX[id - 1] = twiceX * 0.5;
+      sumY[id - 1] = twiceY * 0.5;
+      pixels[id - 1] = freeCount;
       if (freeCount == 0)
         continue;
       t->passable[id - 1] = 1;
@@ -209,11 +231,17 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
       for (int k = 2; k <= parts; ++k) {
         t->nodeBlock.push_back(id);
         t->passable.push_back(1);
+        sumX.push_back(0.0);
+        sumY.push_back(0.0);
+        pixels.push_back(0);
       }
       for (int i = 0; i < area; ++i)
-        if (local[i] >= 2)
-          label[static_cast<std::size_t>(y0 + i / bw) * w + x0 + i % bw] =
-              firstExtra + local[i] - 2;
+        if (local[i] >= 2) {
+          const int x = x0 + i % bw, y = y0 + i / bw, node = firstExtra + local[i] - 2;
+          label[static_cast<std::size_t>(y) * w + x] = node;
+          addPixel(id, x, y, -1);  // the block's sums keep its first part only
+          addPixel(node, x, y, 1);
+        }
     }
     // Connections: orthogonal steps across block borders and diagonal steps through corners,
     // block pair by block pair (right, down, and the two lower corners of every block), so each
@@ -270,23 +298,10 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
   }
 
   // Node centres: the mean of the free pixels' centres, else the block's centre.
-  std::vector<double> sx(t->nodeBlock.size(), 0.0), sy(t->nodeBlock.size(), 0.0);
-  std::vector<long> pixels(t->nodeBlock.size(), 0);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      if (!free(x, y))
-        continue;
-      const std::size_t i = static_cast<std::size_t>(y) * w + x;
-      const int node =
-          t->pixelNode.empty() || t->pixelNode[i] == 0 ? blockOfCell(x, y) : t->pixelNode[i];
-      sx[node - 1] += x + 0.5;
-      sy[node - 1] += y + 0.5;
-      ++pixels[node - 1];
-    }
   t->centres.resize(t->nodeBlock.size());
   for (std::size_t n = 0; n < t->nodeBlock.size(); ++n) {
     if (pixels[n] > 0) {
-      t->centres[n] = {sx[n] / double(pixels[n]), sy[n] / double(pixels[n])};
+      t->centres[n] = {sumX[n] / double(pixels[n]), sumY[n] / double(pixels[n])};
     } else {
       const int b = t->nodeBlock[n], c = (b - 1) % cols, r = (b - 1) / cols;
       t->centres[n] = {(c * blockSize + std::min((c + 1) * blockSize, w)) / 2.0,
