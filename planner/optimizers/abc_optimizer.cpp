@@ -9,12 +9,10 @@
 namespace bd {
 
 OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                       const OptimizerSettings& settings,
-                                       std::mt19937_64& rng) const {
+                                       const OptimizerSettings& settings, Random& rng) const {
   if (region.empty())
     return {};
   BudgetedObjective eval(f, region, settings.budget());
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   const int sources = std::max(2, settings.population / 2);
   const int limit = sources * 2;  // SN * D, Karaboga's usual choice
   std::uniform_int_distribution<int> pickSource(0, sources - 1);
@@ -36,9 +34,9 @@ OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& r
     int k = pickSource(rng);
     if (k == i)
       k = (k + 1) % sources;
-    const double phi = 2 * u(rng) - 1;
+    const double phi = 2 * rng.uniform() - 1;
     Point2 cand = food[i];
-    if (u(rng) < 0.5)
+    if (rng.uniform() < 0.5)
       cand.x += phi * (food[i].x - food[k].x);
     else
       cand.y += phi * (food[i].y - food[k].y);
@@ -59,7 +57,7 @@ OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& r
     for (int i = 0; i < sources; ++i)
       total += fitness(value[i]);
     for (int b = 0; b < sources && !eval.exhausted(); ++b) {  // onlookers, roulette wheel
-      double r = u(rng) * total;
+      double r = rng.uniform() * total;
       int i = 0;
       for (; i < sources - 1; ++i) {
         r -= fitness(value[i]);

@@ -7,7 +7,7 @@ namespace bd {
 
 OptimizerResult ExactOptimizer::minimise(const Objective& f, const SearchRegion& region,
                                          const OptimizerSettings& /*settings*/,
-                                         std::mt19937_64& /*rng*/) const {
+                                         Random& /*rng*/) const {
   OptimizerResult result;
   result.value = std::numeric_limits<double>::infinity();
   for (Cell c : region.freeCells()) {

@@ -10,13 +10,11 @@
 namespace bd {
 
 OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                      const OptimizerSettings& settings,
-                                      std::mt19937_64& rng) const {
+                                      const OptimizerSettings& settings, Random& rng) const {
   if (region.empty())
     return {};
   constexpr double kCrossover = 0.9, kMutation = 0.1, kBlend = 0.5, kMutationSigma = 0.1;
   BudgetedObjective eval(f, region, settings.budget());
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
   const int n = std::max(2, settings.population);
   std::uniform_int_distribution<int> pick(0, n - 1);
@@ -34,7 +32,7 @@ OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& re
   };
   auto blend = [&](double p, double q) {
     const double lo = std::min(p, q), hi = std::max(p, q), d = hi - lo;
-    return lo - kBlend * d + u(rng) * (1 + 2 * kBlend) * d;
+    return lo - kBlend * d + rng.uniform() * (1 + 2 * kBlend) * d;
   };
   std::vector<Point2> next(n);
   std::vector<double> nextFit(n);
@@ -46,11 +44,11 @@ OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& re
     for (; filled < n && !eval.exhausted(); ++filled) {
       const Point2 p = pop[tournament()], q = pop[tournament()];
       Point2 child = p;
-      if (u(rng) < kCrossover)
+      if (rng.uniform() < kCrossover)
         child = {blend(p.x, q.x), blend(p.y, q.y)};
-      if (u(rng) < kMutation)
+      if (rng.uniform() < kMutation)
         child.x += gauss(rng) * kMutationSigma * spanX;
-      if (u(rng) < kMutation)
+      if (rng.uniform() < kMutation)
         child.y += gauss(rng) * kMutationSigma * spanY;
       next[filled] = region.clamp(child);
       nextFit[filled] = eval(next[filled]);

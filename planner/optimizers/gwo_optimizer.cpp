@@ -10,12 +10,10 @@
 namespace bd {
 
 OptimizerResult GwoOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                       const OptimizerSettings& settings,
-                                       std::mt19937_64& rng) const {
+                                       const OptimizerSettings& settings, Random& rng) const {
   if (region.empty())
     return {};
   BudgetedObjective eval(f, region, settings.budget());
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   const int n = std::max(1, settings.population);
   std::vector<Point2> wolves(n);
   std::vector<double> fitness(n);
@@ -55,8 +53,8 @@ OptimizerResult GwoOptimizer::minimise(const Objective& f, const SearchRegion& r
     for (int i = 0; i < n && !eval.exhausted(); ++i) {
       Point2 next{0.0, 0.0};
       for (int k = 0; k < 3; ++k) {
-        const double A1 = 2.0 * a * u(rng) - a, C1 = 2.0 * u(rng);
-        const double A2 = 2.0 * a * u(rng) - a, C2 = 2.0 * u(rng);
+        const double A1 = 2.0 * a * rng.uniform() - a, C1 = 2.0 * rng.uniform();
+        const double A2 = 2.0 * a * rng.uniform() - a, C2 = 2.0 * rng.uniform();
         const double dx = std::abs(C1 * leader[k].x - wolves[i].x);
         const double dy = std::abs(C2 * leader[k].y - wolves[i].y);
         next = next + Point2{leader[k].x - A1 * dx, leader[k].y - A2 * dy} * (1.0 / 3.0);

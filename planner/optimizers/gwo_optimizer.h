@@ -12,7 +12,7 @@ class GwoOptimizer final : public Optimizer {
  public:
   std::string name() const override { return "gwo"; }
   OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                           const OptimizerSettings& settings, std::mt19937_64& rng) const override;
+                           const OptimizerSettings& settings, Random& rng) const override;
 };
 
 }  // namespace bd

@@ -48,11 +48,10 @@ Point2 SearchRegion::clamp(Point2 p) const {
           std::clamp(p.y, m_y0 + kBorderInset, m_y1 - kBorderInset)};
 }
 
-Point2 SearchRegion::randomPoint(std::mt19937_64& rng) const {
+Point2 SearchRegion::randomPoint(Random& rng) const {
   std::uniform_int_distribution<std::size_t> pick(0, m_free.size() - 1);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   const Cell c = m_free[pick(rng)];
-  return clamp({c.col + u(rng), c.row + u(rng)});
+  return clamp({c.col + rng.uniform(), c.row + rng.uniform()});
 }
 
 std::unique_ptr<Optimizer> makeOptimizer(const std::string& name) {

@@ -3,7 +3,7 @@
 // (the paper's comparison: GWO, PSO, GA, ABC) and an exact search over the block's pixel centres.
 // The search space is continuous ([x0, x1) x [y0, y1) in pixel units); a candidate outside the
 // region's free pixels is rejected (valued +infinity without calling the objective). Every method
-// draws from the caller's seeded std::mt19937_64 and stops at the shared evaluation budget, so a
+// draws from the caller's seeded Random (random.h) and stops at the shared evaluation budget, so a
 // comparison between them is fair and a run can be repeated exactly.
 #pragma once
 
@@ -16,6 +16,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/optimizers/random.h"
 
 namespace bd {
 
@@ -43,7 +44,7 @@ class SearchRegion {
   static constexpr double kBorderInset = 1.0 / 64.0;
   Point2 clamp(Point2 p) const;
   // A uniformly random point of a uniformly random free pixel.
-  Point2 randomPoint(std::mt19937_64& rng) const;
+  Point2 randomPoint(Random& rng) const;
 
  private:
   int m_x0 = 0, m_y0 = 0, m_x1 = 0, m_y1 = 0;
@@ -74,8 +75,7 @@ class Optimizer {
   virtual ~Optimizer() = default;
   virtual std::string name() const = 0;
   virtual OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                                   const OptimizerSettings& settings,
-                                   std::mt19937_64& rng) const = 0;
+                                   const OptimizerSettings& settings, Random& rng) const = 0;
 };
 
 // "gwo", "pso", "ga", "abc", "exact"; nullptr for another name.

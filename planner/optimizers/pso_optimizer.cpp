@@ -10,13 +10,11 @@
 namespace bd {
 
 OptimizerResult PsoOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                       const OptimizerSettings& settings,
-                                       std::mt19937_64& rng) const {
+                                       const OptimizerSettings& settings, Random& rng) const {
   if (region.empty())
     return {};
   constexpr double kInertia = 0.7298, kCognitive = 1.49618, kSocial = 1.49618;
   BudgetedObjective eval(f, region, settings.budget());
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   const int n = std::max(1, settings.population);
   const double vmaxX = 0.2 * (region.x1() - region.x0()), vmaxY = 0.2 * (region.y1() - region.y0());
   std::vector<Point2> x(n), v(n), best(n);
@@ -25,7 +23,7 @@ OptimizerResult PsoOptimizer::minimise(const Objective& f, const SearchRegion& r
   double globalValue = std::numeric_limits<double>::infinity();
   for (int i = 0; i < n && !eval.exhausted(); ++i) {
     x[i] = region.randomPoint(rng);
-    v[i] = {(2 * u(rng) - 1) * vmaxX, (2 * u(rng) - 1) * vmaxY};
+    v[i] = {(2 * rng.uniform() - 1) * vmaxX, (2 * rng.uniform() - 1) * vmaxY};
     best[i] = x[i];
     bestValue[i] = eval(x[i]);
     if (bestValue[i] < globalValue) {
@@ -35,10 +33,10 @@ OptimizerResult PsoOptimizer::minimise(const Objective& f, const SearchRegion& r
   }
   for (int t = 0; t < std::max(1, settings.iterations) && !eval.exhausted(); ++t) {
     for (int i = 0; i < n && !eval.exhausted(); ++i) {
-      v[i].x = kInertia * v[i].x + kCognitive * u(rng) * (best[i].x - x[i].x) +
-               kSocial * u(rng) * (global.x - x[i].x);
-      v[i].y = kInertia * v[i].y + kCognitive * u(rng) * (best[i].y - x[i].y) +
-               kSocial * u(rng) * (global.y - x[i].y);
+      v[i].x = kInertia * v[i].x + kCognitive * rng.uniform() * (best[i].x - x[i].x) +
+               kSocial * rng.uniform() * (global.x - x[i].x);
+      v[i].y = kInertia * v[i].y + kCognitive * rng.uniform() * (best[i].y - x[i].y) +
+               kSocial * rng.uniform() * (global.y - x[i].y);
       v[i].x = std::clamp(v[i].x, -vmaxX, vmaxX);
       v[i].y = std::clamp(v[i].y, -vmaxY, vmaxY);
       x[i] = region.clamp(x[i] + v[i]);

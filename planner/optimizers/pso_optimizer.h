@@ -11,7 +11,7 @@ class PsoOptimizer final : public Optimizer {
  public:
   std::string name() const override { return "pso"; }
   OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                           const OptimizerSettings& settings, std::mt19937_64& rng) const override;
+                           const OptimizerSettings& settings, Random& rng) const override;
 };
 
 }  // namespace bd

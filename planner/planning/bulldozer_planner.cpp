@@ -394,7 +394,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
 
   // A point of lowest potential inside every block between the start's and the goal's.
   auto optimizer = makeOptimizer(settings.optimizer);
-  std::mt19937_64 rng(settings.seed);
+  Random rng(settings.seed);
   const OptimizerSettings optimizerSettings{settings.population, settings.iterations, 0};
   const Objective objective = [&field](Point2 p) { return sampleBilinear(field, p); };
   int evaluations = 0;

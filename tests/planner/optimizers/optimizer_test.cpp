@@ -22,7 +22,7 @@ TEST_P(EveryOptimizer, FindsTheMinimumOfABowlInsideABlock) {
   const Point2 centre{13.3, 26.7};
   auto opt = makeOptimizer(GetParam());
   ASSERT_TRUE(opt);
-  std::mt19937_64 rng(1);
+  Random rng(1);
   const auto r = opt->minimise([&](Point2 p) { return bowl(p, centre); }, region,
                                OptimizerSettings{20, 30}, rng);
   ASSERT_TRUE(r.found);
@@ -38,7 +38,7 @@ TEST_P(EveryOptimizer, RespectsTheBudgetAndCountsEveryCall) {
   auto opt = makeOptimizer(GetParam());
   for (int budget : {7, 50, 333}) {
     int calls = 0;
-    std::mt19937_64 rng(3);
+    Random rng(3);
     OptimizerSettings s{15, 40, budget};
     const auto r = opt->minimise(
         [&](Point2 p) {
@@ -56,7 +56,7 @@ TEST_P(EveryOptimizer, RespectsTheBudgetAndCountsEveryCall) {
   }
   // The default budget is one initialisation plus `iterations` rounds.
   int calls = 0;
-  std::mt19937_64 rng(3);
+  Random rng(3);
   opt->minimise(
       [&](Point2) {
         ++calls;
@@ -75,7 +75,7 @@ TEST_P(EveryOptimizer, SameSeedSameResult) {
   const SearchRegion region(map, 10, 10, 20, 20);
   auto f = [](Point2 p) { return std::sin(p.x) * std::cos(p.y * 0.7) + 0.01 * p.x; };
   auto opt = makeOptimizer(GetParam());
-  std::mt19937_64 a(99), b(99);
+  Random a(99), b(99);
   const auto ra = opt->minimise(f, region, OptimizerSettings{10, 20}, a);
   const auto rb = opt->minimise(f, region, OptimizerSettings{10, 20}, b);
   EXPECT_EQ(ra.best, rb.best);
@@ -91,7 +91,7 @@ TEST_P(EveryOptimizer, TheResultLiesInAFreePixelOfTheRegion) {
   const SearchRegion region(map, 0, 0, 10, 10);
   auto opt = makeOptimizer(GetParam());
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
-    std::mt19937_64 rng(seed);
+    Random rng(seed);
     const auto r = opt->minimise(
         [](Point2 p) {
           return bowl(p, {5.0, 5.0});
@@ -121,7 +121,7 @@ TEST(ExactOptimizer, IsExactOverThePixelCentres) {
         best = f(centreOf({c, r}));
         bestPoint = centreOf({c, r});
       }
-  std::mt19937_64 rng(0);
+  Random rng(0);
   const auto r = makeOptimizer("exact")->minimise(f, region, {}, rng);
   EXPECT_EQ(r.best, bestPoint);
   EXPECT_EQ(r.value, best);
@@ -136,7 +136,7 @@ TEST(SearchRegion, EmptyRegionFindsNothing) {
   const SearchRegion region(map, 0, 0, 5, 5);
   EXPECT_TRUE(region.empty());
   for (const auto& name : optimizerNames()) {
-    std::mt19937_64 rng(0);
+    Random rng(0);
     EXPECT_FALSE(makeOptimizer(name)->minimise([](Point2) { return 0.0; }, region, {}, rng).found);
   }
   EXPECT_EQ(makeOptimizer("simplex"), nullptr);
