@@ -60,15 +60,9 @@ Grid2D<double> blockValueField(const BlockLayout& layout, const std::vector<doub
   Grid2D<double> out(layout.widthPx, layout.heightPx, 0.0);
   if (layout.blockSize <= 0 || values.size() < static_cast<std::size_t>(layout.nodeCount()))
     return out;
-  for (int r = 0; r < layout.heightPx; ++r) {
-    const int br = r / layout.blockSize;
-    for (int c = 0; c < layout.widthPx; ++c) {
-      const int node = layout.pixelNode.empty()
-                           ? 0
-                           : layout.pixelNode[static_cast<std::size_t>(r) * layout.widthPx + c];
-      out(c, r) = values[(node ? node : layout.id(br, c / layout.blockSize)) - 1];
-    }
-  }
+  for (int r = 0; r < layout.heightPx; ++r)
+    for (int c = 0; c < layout.widthPx; ++c)
+      out(c, r) = values[layout.nodeAtCell(c, r) - 1];  // a cut block's part shows its own value
   return out;
 }
 

@@ -8,14 +8,6 @@
 
 namespace bd {
 
-std::vector<int> BlockLayout::partsOf(int block) const {
-  std::vector<int> out{block};
-  for (std::size_t i = 0; i < partBlock.size(); ++i)
-    if (partBlock[i] == block)
-      out.push_back(count() + 1 + static_cast<int>(i));
-  return out;
-}
-
 BlockGrid::Rect BlockLayout::rect(int id) const {
   const int r = rowOf(id);
   const int c = colOf(id);
@@ -24,6 +16,8 @@ BlockGrid::Rect BlockLayout::rect(int id) const {
 }
 
 std::vector<int> BlockLayout::neighboursOf(int id) const {
+  if (grid)
+    return grid->neighbours(id);
   if (!neighbours.empty())
     return neighbours[id - 1];
   std::vector<int> out;
@@ -52,16 +46,16 @@ int BlockLayout::blockAt(Point2 p) const {
 
 int BlockLayout::nodeAt(Point2 p) const {
   const int block = blockAt(p);
-  if (block == 0 || pixelNode.empty())
-    return block;
-  const int node = pixelNode[static_cast<std::size_t>(std::floor(p.y)) * widthPx +
-                             static_cast<int>(std::floor(p.x))];
-  return node != 0 ? node : block;
+  return block != 0 && grid ? grid->nodeAt(p) : block;
+}
+
+int BlockLayout::nodeAtCell(int x, int y) const {
+  return grid ? grid->nodeAtCell(x, y) : id(y / blockSize, x / blockSize);
 }
 
 Point2 BlockLayout::centreOf(int node) const {
-  if (node >= 1 && node <= static_cast<int>(centres.size()))
-    return centres[node - 1];
+  if (grid)
+    return grid->centre(node);
   const BlockGrid::Rect r = rect(node);
   return {(r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0};
 }
@@ -85,21 +79,7 @@ BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, in
   layout.widthPx = widthPx;
   layout.heightPx = heightPx;
   layout.goalBlock = goalBlock;
-  layout.passable.resize(blocks.nodeCount());
-  layout.neighbours.resize(blocks.nodeCount());
-  for (int id = 1; id <= blocks.nodeCount(); ++id) {
-    layout.passable[id - 1] = blocks.passable(id) ? 1 : 0;
-    layout.neighbours[id - 1] = blocks.neighbours(id);
-    layout.centres.push_back(blocks.centre(id));
-    if (id > blocks.count())
-      layout.partBlock.push_back(blocks.blockOf(id));
-  }
-  if (!layout.partBlock.empty() && blocks.blockAt({widthPx - 0.5, heightPx - 0.5}) != 0) {
-    layout.pixelNode.resize(static_cast<std::size_t>(widthPx) * heightPx);
-    for (int y = 0; y < heightPx; ++y)
-      for (int x = 0; x < widthPx; ++x)
-        layout.pixelNode[static_cast<std::size_t>(y) * widthPx + x] = blocks.nodeAtCell(x, y);
-  }
+  layout.grid = blocks;
   return layout;
 }
 

@@ -15,10 +15,11 @@
 
 namespace bd {
 
-// How the map is cut into blocks: ids are 1-based and row-major, as in BlockGrid. With Free
-// connectivity a block cut by a wall has further parts, nodes count()+1..nodeCount() of the graph
-// (block_grid.h); values, passable and neighbours are per node, and rect() of a part is its
-// block's.
+// How the map is cut into blocks: ids are 1-based and row-major, as in BlockGrid. A layout either
+// shows a planner BlockGrid (blockLayoutOf: its passability, connections, and with Free
+// connectivity the further parts of blocks cut by walls, nodes count()+1..nodeCount(), are read
+// from it) or is made by hand (makeBlockLayout, with optional passable and neighbours lists).
+// Values, passability and neighbours are per node; rect() of a part is its block's.
 struct BlockLayout {
   int blockSize = 0;
   int rows = 0;
@@ -26,23 +27,25 @@ struct BlockLayout {
   int widthPx = 0;  // the map's size in pixels (edge blocks may be partial)
   int heightPx = 0;
   int goalBlock = 0;                         // 0 = none
-  std::vector<std::uint8_t> passable;        // index id - 1; empty = every block passable
-  std::vector<std::vector<int>> neighbours;  // index id - 1; empty = the geometric 8-neighbourhood
-  std::vector<int> partBlock;   // the block of node count() + 1 + i; empty = no block is split
-  std::vector<int> pixelNode;   // row-major node of every free pixel (0 blocked); empty = unsplit
-  std::vector<Point2> centres;  // index node - 1: where the node's free pixels are; empty = rects
+  std::optional<BlockGrid> grid;             // the planner's blocks shown, if any
+  std::vector<std::uint8_t> passable;        // without a grid: index id - 1; empty = all passable
+  std::vector<std::vector<int>> neighbours;  // without a grid: index id - 1; empty = geometric
 
   int count() const { return rows * cols; }
-  int nodeCount() const { return count() + static_cast<int>(partBlock.size()); }
+  int nodeCount() const { return grid ? grid->nodeCount() : count(); }
   bool contains(int id) const { return id >= 1 && id <= count(); }  // a block
   bool containsNode(int id) const { return id >= 1 && id <= nodeCount(); }
-  int blockOf(int node) const { return node <= count() ? node : partBlock[node - count() - 1]; }
+  int blockOf(int node) const { return grid ? grid->blockOf(node) : node; }
   // Every node of a block: the block's id first, then its further parts.
-  std::vector<int> partsOf(int block) const;
+  std::vector<int> partsOf(int block) const {
+    return grid ? grid->partsOf(block) : std::vector<int>{block};
+  }
   int id(int row, int col) const { return row * cols + col + 1; }
   int rowOf(int id) const { return (blockOf(id) - 1) / cols; }
   int colOf(int id) const { return (blockOf(id) - 1) % cols; }
-  bool isPassable(int id) const { return passable.empty() || passable[id - 1] != 0; }
+  bool isPassable(int id) const {
+    return grid ? grid->passable(id) : passable.empty() || passable[id - 1] != 0;
+  }
   // The pixel rectangle [x0, x1) x [y0, y1) of a block (of a node's block), clipped to the map.
   BlockGrid::Rect rect(int id) const;
   // The block's neighbours: the stored list, or the existing 8 around it (ascending id).
@@ -51,13 +54,14 @@ struct BlockLayout {
   int blockAt(Point2 p) const;
   // The node that holds pixel point p: its part of a split block, else its block; 0 when outside.
   int nodeAt(Point2 p) const;
+  int nodeAtCell(int x, int y) const;  // (x, y) inside the map
   // Where to draw a node (map pixels): the centre of its free pixels, else of its block.
   Point2 centreOf(int node) const;
 };
 
 // A regular layout over a widthPx x heightPx map (every block passable, geometric neighbours).
 BlockLayout makeBlockLayout(int widthPx, int heightPx, int blockSize, int goalBlock = 0);
-// The layout of a planner BlockGrid (its passability and its neighbour lists).
+// The layout of a planner BlockGrid (which it keeps: a copy shares the grid's parts and graph).
 BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, int goalBlock);
 
 // Local-minimum blocks, as the fill defines them (planner/fill/fill.h, localMinima): passable, not
