@@ -133,9 +133,9 @@ int runBulldoze(const QStringList& arguments) {
                      "' is not a whole number of pixels >= 1");
   const bool flood = choice(parser, "fill", {"paper", "flood"}) == "flood";
   const bool free = choice(parser, "connectivity", {"geometric", "free"}) == "free";
-  FillOptions fillOptions;
-  fillOptions.strategy = flood ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp;
-  fillOptions.slope = FieldParameters{}.attraction;  // as the planner: drains like the attraction
+  const FieldParameters fieldParams;
+  FillOptions fillOptions =
+      fillOptionsFor(flood ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp, fieldParams);
   fillOptions.rampTop = parser.value("ramp-top").toDouble(&ok);
   if (!ok)
     throw InputError("--ramp-top: '" + parser.value("ramp-top").toStdString() +
@@ -163,7 +163,6 @@ int runBulldoze(const QStringList& arguments) {
     return kPlannerFailed;
   }
 
-  const FieldParameters fieldParams;
   auto t0 = Clock::now();
   const Grid2D<double> repulsive = repulsiveField(grid, fieldParams);
   const Grid2D<double> field = potentialField(repulsive, goal, fieldParams);

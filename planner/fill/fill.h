@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "planner/blocks/block_grid.h"
+#include "planner/field/potential_field.h"
 #include "planner/planning/stop_condition.h"
 
 namespace bd {
@@ -29,6 +30,16 @@ struct FillOptions {
   // exits as the attraction would; 0 gives the minimal step only. PriorityFlood ignores it.
   double slope = 0.0;
 };
+
+// The options Bulldozer fills with (the planner, `bulldozer bulldoze`, the views): `strategy`, and
+// the ramp's slope equal to the field's attraction, so a filled basin drains as the attraction
+// would.
+inline FillOptions fillOptionsFor(FillStrategy strategy, const FieldParameters& field) {
+  FillOptions o;
+  o.strategy = strategy;
+  o.slope = field.attraction;
+  return o;
+}
 
 // One iteration: node `block` was raised from `before` to `after` (k is 1-based).
 struct FillEvent {

@@ -326,10 +326,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   if (stop.shouldStop())
     return stopped();
 
-  FillOptions fillOptions;
-  fillOptions.strategy = settings.fill;
-  fillOptions.slope = settings.field.attraction;  // a filled basin drains like the attraction
-  FillResult filled = fillBlocks(blocks, artifacts->goalBlock, fillOptions, stop);
+  FillResult filled =
+      fillBlocks(blocks, artifacts->goalBlock, fillOptionsFor(settings.fill, settings.field), stop);
   if (filled.stopped)
     return stopped();
   artifacts->filledValues = std::move(filled.values);

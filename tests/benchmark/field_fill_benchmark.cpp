@@ -117,9 +117,8 @@ void BM_Fill(benchmark::State& state) {
   const FieldParameters p;
   const Grid2D<double> f = potentialField(repulsiveField(m, p), goalOf(m.width()), p);
   const BlockGrid b = makeBlocks(f, m, int(state.range(1)), Connectivity::Free);
-  FillOptions o;
-  o.strategy = state.range(2) ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp;
-  o.slope = p.attraction;  // as the planner
+  const FillOptions o =
+      fillOptionsFor(state.range(2) ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp, p);
   const int goal = b.nodeAt(goalOf(m.width()));
   std::size_t events = 0;
   for (auto _ : state) {
@@ -132,20 +131,10 @@ void BM_Fill(benchmark::State& state) {
 }
 
 BENCHMARK(BM_RepulsiveField)
-    ->Args({100, 0})
-    ->Args({1000, 0})
-    ->Args({4000, 0})
-    ->Args({100, 1})
-    ->Args({1000, 1})
-    ->Args({4000, 1})
+    ->ArgsProduct({{100, 1000, 4000}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GaussianBlurSameSigma)
-    ->Args({100, 0})
-    ->Args({1000, 0})
-    ->Args({4000, 0})
-    ->Args({100, 1})
-    ->Args({1000, 1})
-    ->Args({4000, 1})
+    ->ArgsProduct({{100, 1000, 4000}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PotentialField)->Arg(100)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Blocks)

@@ -62,11 +62,11 @@ int main(int argc, char** argv) {
                                               : bd::Connectivity::Geometric;
     const bd::BlockGrid blocks = bd::makeBlocks(field, loaded.grid, s, connectivity);
     const int goalBlock = blocks.nodeAt(*loaded.goal);
-    bd::FillOptions options;
-    options.slope = params.attraction;  // as the planner
-    options.strategy = parser.value("fill") == "flood" ? bd::FillStrategy::PriorityFlood
-                                                       : bd::FillStrategy::PaperRamp;
-    const bd::FillResult fill = bd::fillBlocks(blocks, goalBlock, options);
+    const bd::FillResult fill = bd::fillBlocks(
+        blocks, goalBlock,
+        bd::fillOptionsFor(parser.value("fill") == "flood" ? bd::FillStrategy::PriorityFlood
+                                                           : bd::FillStrategy::PaperRamp,
+                           params));
     scene =
         bd::makeFillScene(loaded.grid, field, blocks, goalBlock, fill, *loaded.goal, loaded.start);
   } catch (const std::exception& e) {
