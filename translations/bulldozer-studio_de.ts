@@ -9,7 +9,7 @@
         <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>could not encode the PNG image</source>
         <translation>das PNG-Bild konnte nicht kodiert werden</translation>
     </message>
@@ -60,7 +60,7 @@ Standard %1</translation>
         <translation>im Hindernis</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>outside the map</source>
         <translation>außerhalb der Karte</translation>
     </message>
@@ -75,17 +75,17 @@ Standard %1</translation>
         <translation>Start %1 %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Goal %1 %2</source>
         <translation>Ziel %1 %2</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Trapped at %1</source>
         <translation>Gefangen bei %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Trapped</source>
         <translation>Gefangen</translation>
     </message>
@@ -118,17 +118,17 @@ Standard %1</translation>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Save the changes to %1?</source>
         <translation>Änderungen an %1 speichern?</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>an unsaved map</source>
         <translation>einer ungespeicherten Karte</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Restore Unsaved Work</source>
         <translation>Ungespeicherte Arbeit wiederherstellen</translation>
     </message>
@@ -151,7 +151,12 @@ Standard %1</translation>
         <translation>Schritt 0 von %1: vor dem Auffüllen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Step %1 of %2: block %3 (its part node %4) raised %5 -&gt; %6</source>
+        <translation>Schritt %1 von %2: Block %3 (sein Teil, Knoten %4) angehoben: %5 -&gt; %6</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Step %1 of %2: block %3 raised %4 -&gt; %5</source>
         <translation>Schritt %1 von %2: Block %3 angehoben: %4 -&gt; %5</translation>
     </message>
@@ -232,7 +237,7 @@ Standard %1</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+114"/>
         <location line="+1"/>
         <source>id</source>
         <translation>ID</translation>
@@ -935,12 +940,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Kartengröße ändern</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+46"/>
         <source>Clear Recent Files</source>
         <translation>Liste leeren</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+56"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>

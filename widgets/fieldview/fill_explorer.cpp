@@ -41,7 +41,8 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_blocks->setDescentStart(scene.startBlock());
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
-  m_stepper->setTrace(scene.blockValues, scene.fill);  // emits stepChanged -> showStep
+  // emits stepChanged -> showStep
+  m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks);
 }
 
 void FillExplorer::showStep(int k) {

@@ -72,7 +72,9 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   refresh();
 }
 
-void FillStepper::setTrace(const std::vector<double>& initialValues, const FillResult& fill) {
+void FillStepper::setTrace(const std::vector<double>& initialValues, const FillResult& fill,
+                           const BlockLayout& layout) {
+  m_layout = layout;
   pause();
   m_cursor = TraceCursor(initialValues, fill.trace);
   m_cursor.setStep(m_cursor.stepCount());
@@ -168,7 +170,10 @@ void FillStepper::refresh() {
   m_play->setEnabled(n > 0);
   m_play->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-  m_label->setText(describeStep(m_cursor));
+  const FillEvent* event = m_cursor.event(m_cursor.step());
+  const int block =
+      event && m_layout.containsNode(event->block) ? m_layout.blockOf(event->block) : 0;
+  m_label->setText(describeStep(m_cursor, block));
 }
 
 }  // namespace bd

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/fill/fill.h"
+#include "widgets/fieldview/fill_scene.h"
 #include "widgets/fieldview/trace_step_text.h"
 
 class QLabel;
@@ -26,7 +27,9 @@ class FillStepper : public QWidget {
 
   // The block values before the fill (index id - 1) and the fill's trace; goes to the last step,
   // so a new plan shows its result at once.
-  void setTrace(const std::vector<double>& initialValues, const FillResult& fill);
+  // `layout` names the block of a raised node that is a part of a block cut by a wall.
+  void setTrace(const std::vector<double>& initialValues, const FillResult& fill,
+                const BlockLayout& layout = {});
 
   int step() const { return m_cursor.step(); }
   int stepCount() const { return m_cursor.stepCount(); }
@@ -59,6 +62,7 @@ class FillStepper : public QWidget {
   void refresh();
 
   TraceCursor m_cursor;
+  BlockLayout m_layout;
   QToolButton* m_first = nullptr;
   QToolButton* m_back = nullptr;
   QToolButton* m_play = nullptr;

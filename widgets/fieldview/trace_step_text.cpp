@@ -5,12 +5,21 @@
 
 namespace bd {
 
-QString describeStep(const FillEvent* event, int k, int count) {
+QString describeStep(const FillEvent* event, int k, int count, int block) {
   if (!event) {
     if (count == 0)
       return QCoreApplication::translate("TraceCursor", "No local minimum: nothing to fill");
     return QCoreApplication::translate("TraceCursor", "Step 0 of %1: before the fill").arg(count);
   }
+  if (block != 0 && block != event->block)
+    return QCoreApplication::translate("TraceCursor",
+                                       "Step %1 of %2: block %3 (its part node %4) raised %5 -> %6")
+        .arg(k)
+        .arg(count)
+        .arg(block)
+        .arg(event->block)
+        .arg(event->before, 0, 'f', 1)
+        .arg(event->after, 0, 'f', 1);
   return QCoreApplication::translate("TraceCursor", "Step %1 of %2: block %3 raised %4 -> %5")
       .arg(k)
       .arg(count)

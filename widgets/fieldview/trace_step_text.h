@@ -10,9 +10,11 @@
 
 namespace bd {
 
-QString describeStep(const FillEvent* event, int k, int count);
-inline QString describeStep(const TraceCursor& cursor) {
-  return describeStep(cursor.event(cursor.step()), cursor.step(), cursor.stepCount());
+// `block`: the block holding the raised node when that node is a further part of a block cut by a
+// wall ("block 47 (its part node 103)"); 0 when the node is the block itself.
+QString describeStep(const FillEvent* event, int k, int count, int block = 0);
+inline QString describeStep(const TraceCursor& cursor, int block = 0) {
+  return describeStep(cursor.event(cursor.step()), cursor.step(), cursor.stepCount(), block);
 }
 
 }  // namespace bd

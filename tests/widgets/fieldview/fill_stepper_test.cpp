@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QToolButton>
@@ -97,6 +98,34 @@ TEST(FillStepper, PlayWalksToTheEndAndStops) {
   for (int i = 0; i < spy.count(); ++i)
     EXPECT_EQ(spy.at(i).at(0).toInt(), i + 1);
   EXPECT_FALSE(stepper.isPlaying());  // paused on the last step
+}
+
+// A step that raises a further part of a block cut by a wall names the block and the part: node 4
+// is block 2's right half on this map, a number the block figure does not show.
+TEST(FillStepper, ARaisedPartIsNamedByItsBlock) {
+  OccupancyGrid map(30, 10);
+  for (int r = 0; r < 10; ++r)
+    map.setState(14, r, CellState::Occupied);
+  const BlockGrid grid = makeBlocks(Grid2D<double>(30, 10, 1.0), map, 10, Connectivity::Free);
+  ASSERT_EQ(grid.blockOf(4), 2);
+  FillResult fill;
+  fill.values = grid.values();
+  FillEvent e;
+  e.k = 1;
+  e.block = 4;
+  e.before = 1.0;
+  e.after = 5.0;
+  fill.trace = {e};
+  fill.values[3] = 5.0;
+  FillStepper stepper;
+  stepper.setTrace(grid.values(), fill, blockLayoutOf(grid, 30, 10, 1));
+  QStringList labels;
+  for (const QLabel* label : stepper.findChildren<QLabel*>())
+    labels << label->text();
+  EXPECT_TRUE(
+      labels.contains(QStringLiteral("Step 1 of 1: block 2 (its part node 4) raised 1.0 -> 5.0")))
+      << labels.join(QStringLiteral(" | ")).toStdString();
+  EXPECT_EQ(describeStep(&e, 1, 1), QStringLiteral("Step 1 of 1: block 4 raised 1.0 -> 5.0"));
 }
 
 }  // namespace
