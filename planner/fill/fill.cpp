@@ -62,6 +62,7 @@
 #include <set>
 #include <string>
 
+#include "planner/blocks/block_descent.h"
 #include "planner/core/input_error.h"
 
 namespace bd {
@@ -320,20 +321,9 @@ std::vector<bool> reachableFromGoal(const BlockGrid& blocks, int goalBlock) {
 
 std::vector<int> localMinima(const BlockGrid& blocks, const std::vector<double>& values,
                              int goalBlock) {
-  std::vector<int> out;
-  for (int id = 1; id <= blocks.nodeCount(); ++id) {
-    if (id == goalBlock || !blocks.passable(id))
-      continue;
-    bool lowerStep = false;
-    for (int n : blocks.neighbours(id))
-      if (isNode(blocks, n, goalBlock) && values[n - 1] < values[id - 1]) {
-        lowerStep = true;
-        break;
-      }
-    if (!lowerStep)
-      out.push_back(id);
-  }
-  return out;
+  return descentTraps(
+      blocks.nodeCount(), goalBlock, values, [&](int id) { return blocks.neighbours(id); },
+      [&](int id) { return isNode(blocks, id, goalBlock); });
 }
 
 FillResult fillBlocks(const BlockGrid& blocks, int goalBlock, const FillOptions& options,

@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 
+#include "planner/blocks/block_descent.h"
 #include "planner/core/input_error.h"
 #include "planner/optimizers/optimizer.h"
 #include "planner/planning/line_of_sight.h"
@@ -357,27 +358,15 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   };
 
   // Descent: to the lowest connected neighbour, strictly downhill, until the goal's block.
-  const std::vector<double>& value = artifacts->filledValues;
   std::vector<int>& descent = artifacts->descent;
-  descent.push_back(artifacts->startBlock);
-  bool stuck = false;
-  while (descent.back() != artifacts->goalBlock) {
-    if (stop.shouldStop())
-      return stopped();
-    const int current = descent.back();
-    int next = 0;
-    for (int n : blocks.neighbours(current)) {
-      if (!blocks.passable(n) || !holdsComponent(n))
-        continue;
-      if (value[n - 1] < value[current - 1] && (next == 0 || value[n - 1] < value[next - 1]))
-        next = n;
-    }
-    if (next == 0) {
-      stuck = true;
-      break;
-    }
-    descent.push_back(next);
-  }
+  descent = steepestDescent(
+      artifacts->startBlock, artifacts->goalBlock, artifacts->filledValues,
+      [&](int id) -> const std::vector<int>& { return blocks.neighbours(id); },
+      [&](int id) { return blocks.passable(id) && holdsComponent(id); },
+      [&] { return stop.shouldStop(); });
+  if (stop.shouldStop())
+    return stopped();
+  const bool stuck = descent.back() != artifacts->goalBlock;
   result.diagnostics["descent_blocks"] = static_cast<double>(descent.size());
   timer.lap("descent");
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/blocks/block_descent.h"
 #include "planner/planning/bulldozer_planner.h"
 
 namespace bd {
@@ -84,48 +85,22 @@ BlockLayout blockLayoutOf(const BlockGrid& blocks, int widthPx, int heightPx, in
 }
 
 std::vector<int> localMinima(const BlockLayout& layout, const std::vector<double>& values) {
-  std::vector<int> minima;
   if (values.size() < static_cast<std::size_t>(layout.nodeCount()))
-    return minima;
-  auto isNode = [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; };
-  for (int id = 1; id <= layout.nodeCount(); ++id) {
-    if (id == layout.goalBlock || !layout.isPassable(id))
-      continue;
-    const std::vector<int> around = layout.neighboursOf(id);
-    const bool lowerStep = std::any_of(around.begin(), around.end(), [&](int n) {
-      return isNode(n) && values[n - 1] < values[id - 1];
-    });
-    if (!lowerStep)
-      minima.push_back(id);
-  }
-  return minima;
+    return {};
+  return descentTraps(
+      layout.nodeCount(), layout.goalBlock, values, [&](int id) { return layout.neighboursOf(id); },
+      [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; });
 }
 
 std::vector<int> greedyDescent(const BlockLayout& layout, const std::vector<double>& values,
                                int startBlock) {
-  std::vector<int> path;
   if (!layout.containsNode(startBlock) ||
-      values.size() < static_cast<std::size_t>(layout.nodeCount())) {
-    return path;
-  }
-  auto isNode = [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; };
-  int at = startBlock;
-  path.push_back(at);
-  // Every step is strictly downhill, so no node repeats and the walk ends within nodeCount() steps.
-  while (at != layout.goalBlock) {
-    int next = 0;
-    for (int n : layout.neighboursOf(at)) {
-      if (!isNode(n) || !(values[n - 1] < values[at - 1]))
-        continue;
-      if (next == 0 || values[n - 1] < values[next - 1])
-        next = n;  // ascending ids: lowest wins ties
-    }
-    if (next == 0)
-      break;
-    at = next;
-    path.push_back(at);
-  }
-  return path;
+      values.size() < static_cast<std::size_t>(layout.nodeCount()))
+    return {};
+  return steepestDescent(
+      startBlock, layout.goalBlock, values, [&](int id) { return layout.neighboursOf(id); },
+      [&](int id) { return layout.isPassable(id) || id == layout.goalBlock; },
+      [] { return false; });
 }
 
 Grid2D<std::uint8_t> obstacleMask(const OccupancyGrid& map) {
