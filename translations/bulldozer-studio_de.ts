@@ -179,12 +179,12 @@ Standard %1</translation>
         <translation>Karte leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/document/move_goal.cpp" line="+12"/>
+        <location filename="../widgets/document/move_marker.cpp" line="+13"/>
         <source>Move Goal</source>
         <translation>Ziel verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/document/move_start.cpp" line="+12"/>
+        <location line="-1"/>
         <source>Move Start</source>
         <translation>Start verschieben</translation>
     </message>

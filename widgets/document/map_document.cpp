@@ -7,8 +7,7 @@
 #include "planner/core/input_error.h"
 #include "widgets/document/change_parameter.h"
 #include "widgets/document/clear_map.h"
-#include "widgets/document/move_goal.h"
-#include "widgets/document/move_start.h"
+#include "widgets/document/move_marker.h"
 #include "widgets/document/new_map.h"
 #include "widgets/document/paint_cells.h"
 #include "widgets/document/resize_map.h"
@@ -86,14 +85,14 @@ void MapDocument::moveStart(Point2 p, int dragId) {
   p = clampToMap(m_map, p);
   if (p == m_start)
     return;
-  m_undoStack->push(new MoveStart(this, m_start, p, dragId));
+  m_undoStack->push(new MoveMarker(this, MoveMarker::Marker::Start, m_start, p, dragId));
 }
 
 void MapDocument::moveGoal(Point2 p, int dragId) {
   p = clampToMap(m_map, p);
   if (p == m_goal)
     return;
-  m_undoStack->push(new MoveGoal(this, m_goal, p, dragId));
+  m_undoStack->push(new MoveMarker(this, MoveMarker::Marker::Goal, m_goal, p, dragId));
 }
 
 void MapDocument::changeParameter(const std::string& name, const std::string& value) {

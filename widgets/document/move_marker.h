@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Moving the goal marker. The moves of one drag merge into one undo step.
+// Moving the start or the goal marker. The moves of one drag merge into one undo step; a start move
+// never merges with a goal move (they have different command ids).
 #pragma once
 
 #include <QUndoCommand>
@@ -8,9 +9,10 @@
 
 namespace bd {
 
-class MoveGoal : public QUndoCommand {
+class MoveMarker : public QUndoCommand {
  public:
-  MoveGoal(MapDocument* document, Point2 from, Point2 to, int dragId);
+  enum class Marker { Start, Goal };
+  MoveMarker(MapDocument* document, Marker marker, Point2 from, Point2 to, int dragId);
 
   void undo() override;
   void redo() override;
@@ -18,7 +20,10 @@ class MoveGoal : public QUndoCommand {
   bool mergeWith(const QUndoCommand* other) override;
 
  private:
+  void apply(Point2 p);
+
   MapDocument* m_document;
+  Marker m_marker;
   Point2 m_from;
   Point2 m_to;
   int m_dragId;
