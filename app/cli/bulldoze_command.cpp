@@ -3,7 +3,6 @@
 // trace (JSON) and as the block grids before and after (CSV, the data behind the paper's
 // block-average figure).
 #include <QCommandLineParser>
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -16,16 +15,12 @@
 #include "planner/blocks/block_grid.h"
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
+#include "planner/fill/bulldoze.h"
 #include "planner/fill/fill.h"
 #include "planner/fill/trace_cursor.h"
 
 namespace bd::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 std::string blocksCsv(const BlockGrid& b, const std::vector<double>& values, const char* what) {
   std::ostringstream out;
@@ -163,18 +158,13 @@ int runBulldoze(const QStringList& arguments) {
     return kPlannerFailed;
   }
 
-  auto t0 = Clock::now();
-  const Grid2D<double> repulsive = repulsiveField(grid, fieldParams);
-  const Grid2D<double> field = potentialField(repulsive, goal, fieldParams);
-  const double fieldMs = msSince(t0);
-  t0 = Clock::now();
-  const BlockGrid blocks =
-      makeBlocks(field, grid, blockSize, free ? Connectivity::Free : Connectivity::Geometric);
-  const double blocksMs = msSince(t0);
-  const int goalBlock = blocks.nodeAt(goal);
-  t0 = Clock::now();
-  const FillResult result = fillBlocks(blocks, goalBlock, fillOptions);
-  const double fillMs = msSince(t0);
+  const Bulldozed run =
+      bulldoze(grid, goal, blockSize, free ? Connectivity::Free : Connectivity::Geometric,
+               fillOptions, fieldParams);
+  const BlockGrid& blocks = run.blocks;
+  const int goalBlock = run.goalNode;
+  const FillResult& result = run.fill;
+  const double fieldMs = run.fieldMs, blocksMs = run.blocksMs, fillMs = run.fillMs;
 
   int passable = 0;
   for (int id = 1; id <= blocks.count(); ++id)

@@ -2,8 +2,11 @@
 // The field views on a real planner run: the paper's map 4 (the U in front of the goal) at s = 10.
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include "planner/blocks/block_grid.h"
 #include "planner/field/potential_field.h"
+#include "planner/fill/bulldoze.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
@@ -26,11 +29,11 @@ struct Map4Run {
 Map4Run runMap4(Connectivity connectivity) {
   Map4Run run;
   run.map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
-  const FieldParameters params;
-  run.field = potentialField(repulsiveField(run.map.grid, params), *run.map.goal, params);
-  run.blocks = makeBlocks(run.field, run.map.grid, 10, connectivity);
-  run.goalBlock = run.blocks.blockAt(*run.map.goal);
-  run.fill = fillBlocks(run.blocks, run.goalBlock, FillOptions{});
+  Bulldozed b = bulldoze(run.map.grid, *run.map.goal, 10, connectivity, FillOptions{});
+  run.field = std::move(b.field);
+  run.blocks = std::move(b.blocks);
+  run.goalBlock = b.goalNode;
+  run.fill = std::move(b.fill);
   return run;
 }
 

@@ -11,10 +11,8 @@
 #include <cstdio>
 #include <exception>
 
-#include "planner/blocks/block_grid.h"
 #include "planner/core/input_error.h"
-#include "planner/field/potential_field.h"
-#include "planner/fill/fill.h"
+#include "planner/fill/bulldoze.h"
 #include "planner/map/map_io.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
@@ -54,21 +52,18 @@ int main(int argc, char** argv) {
     if (!loaded.goal)
       throw bd::InputError(loaded.path + ": no default goal in the map file");
     const bd::FieldParameters params;
-    const bd::Grid2D<double> field =
-        bd::potentialField(bd::repulsiveField(loaded.grid, params), *loaded.goal, params);
     const int s = parser.value("block").toInt();
     const bd::Connectivity connectivity = parser.value("connectivity") == "free"
                                               ? bd::Connectivity::Free
                                               : bd::Connectivity::Geometric;
-    const bd::BlockGrid blocks = bd::makeBlocks(field, loaded.grid, s, connectivity);
-    const int goalBlock = blocks.nodeAt(*loaded.goal);
-    const bd::FillResult fill = bd::fillBlocks(
-        blocks, goalBlock,
+    const bd::Bulldozed run = bd::bulldoze(
+        loaded.grid, *loaded.goal, s, connectivity,
         bd::fillOptionsFor(parser.value("fill") == "flood" ? bd::FillStrategy::PriorityFlood
                                                            : bd::FillStrategy::PaperRamp,
-                           params));
-    scene =
-        bd::makeFillScene(loaded.grid, field, blocks, goalBlock, fill, *loaded.goal, loaded.start);
+                           params),
+        params);
+    scene = bd::makeFillScene(loaded.grid, run.field, run.blocks, run.goalNode, run.fill,
+                              *loaded.goal, loaded.start);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fieldview_render: %s\n", e.what());
     return 1;
