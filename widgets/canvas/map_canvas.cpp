@@ -205,16 +205,8 @@ const QImage& MapCanvas::gridOverlay() const {
   const int block = m_document->blockSize();
   const bool pixels = m_pixelGrid && m_zoom >= 8;
   const bool blocks = m_blockGrid && block > 0 && m_zoom * block >= 4;
-  const QString key = QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9")
-                          .arg(width())
-                          .arg(height())
-                          .arg(m_zoom, 0, 'g', 17)
-                          .arg(m_offset.x(), 0, 'g', 17)
-                          .arg(m_offset.y(), 0, 'g', 17)
-                          .arg(map.width() * 100000 + map.height())
-                          .arg(block)
-                          .arg(pixels)
-                          .arg(blocks);
+  const GridOverlayKey key{width(),     height(),     m_zoom, m_offset.x(), m_offset.y(),
+                           map.width(), map.height(), block,  pixels,       blocks};
   if (key == m_gridOverlayKey)
     return m_gridOverlay;
   m_gridOverlayKey = key;

@@ -93,7 +93,15 @@ class MapCanvas : public QWidget {
   AbstractTool* m_tool = nullptr;
   QImage m_image;
   mutable QImage m_gridOverlay;
-  mutable QString m_gridOverlayKey;
+  // What the overlay was drawn for: the widget, the view and the grids.
+  struct GridOverlayKey {
+    int width = 0, height = 0;
+    double zoom = 0, offsetX = 0, offsetY = 0;
+    int mapWidth = 0, mapHeight = 0, blockSize = 0;
+    bool pixels = false, blocks = false;
+    bool operator==(const GridOverlayKey&) const = default;
+  };
+  mutable GridOverlayKey m_gridOverlayKey;
   std::optional<PlanResponse> m_plan;
   Path m_driven;
   bool m_busy = false;
