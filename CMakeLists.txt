@@ -22,6 +22,8 @@ find_package(Threads REQUIRED)
 
 # The command line and the application use Qt 6.
 find_package(Qt6 REQUIRED COMPONENTS Core)
+# The robot link's transports (serial port, UDP): Qt Serial Port and Qt Network, no widgets.
+find_package(Qt6 REQUIRED COMPONENTS SerialPort Network)
 if(BULLDOZER_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Gui Widgets PrintSupport Svg Test)
 endif()
@@ -33,6 +35,7 @@ enable_testing()
 include(GoogleTest)
 
 add_subdirectory(planner)
+add_subdirectory(transport)
 if(BULLDOZER_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

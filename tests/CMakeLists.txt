@@ -18,7 +18,20 @@ if(APP_TEST_SOURCES)
   target_compile_definitions(app_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BULLDOZER_CLI="$<TARGET_FILE:bulldozer>")
   add_dependencies(app_tests bulldozer)
+  if(TARGET bulldozer-robot-sim)
+    target_compile_definitions(app_tests PRIVATE BULLDOZER_ROBOT_SIM="$<TARGET_FILE:bulldozer-robot-sim>")
+    add_dependencies(app_tests bulldozer-robot-sim)
+  endif()
   gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# The robot link's Qt side (transports, link session, simulator): a QCoreApplication main.
+file(GLOB_RECURSE TRANSPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/transport/*_test.cpp)
+if(TRANSPORT_TEST_SOURCES)
+  add_executable(transport_tests ${TRANSPORT_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/transport/core_test_main.cpp)
+  target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_test_support Qt6::Test GTest::gtest)
+  target_compile_definitions(transport_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(transport_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 if(BULLDOZER_BUILD_GUI)

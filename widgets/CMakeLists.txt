@@ -9,8 +9,8 @@ add_library(bulldozer_widgets STATIC ${WIDGET_SOURCES})
 target_include_directories(bulldozer_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 # Qt Concurrent (in qt6-base-dev): the Tracking panel simulates in a worker thread.
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)
-target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner Qt6::Widgets Qt6::Gui Qt6::Svg
-                                               Qt6::Concurrent)
+target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner bulldozer_transport Qt6::Widgets
+                                               Qt6::Gui Qt6::Svg Qt6::Concurrent)
 # QCustomPlot built for Qt 6 (the tracking plots); it needs Qt6::PrintSupport found first.
 find_package(Qt6 REQUIRED COMPONENTS PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
