@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: MIT
+// Which link to open: a serial device at a baud rate, or a UDP endpoint (value type, queued across
+// threads).
+#pragma once
+
+#include <QMetaType>
+#include <QString>
+
+namespace bd {
+
+struct LinkConfig {
+  enum class Kind { Serial, Udp };
+  Kind kind = Kind::Serial;
+  QString device;  // serial: "/dev/ttyUSB0", or a pseudo-terminal's slave path
+  int baud = 115200;
+  // UDP, as MAVLink's usual pair: the workstation (send, studio) LISTENS on host:port and replies
+  // to whoever spoke last; the vehicle (robot sim) SENDS to host:port from an ephemeral port.
+  QString host = QStringLiteral("127.0.0.1");
+  quint16 port = 14550;
+
+  friend bool operator==(const LinkConfig&, const LinkConfig&) = default;
+};
+
+// "serial /dev/ttyUSB0 @ 115200" or "udp 127.0.0.1:14550", for logs and messages.
+QString describe(const LinkConfig& config);
+
+}  // namespace bd
+
+Q_DECLARE_METATYPE(bd::LinkConfig)
