@@ -49,7 +49,7 @@ class SerialTransport : public Transport {
   QString m_device;
   int m_baud;
   QSerialPort* m_port;
-  QTimer m_reconnectTimer;
+  QTimer* m_reconnectTimer;  // a child, so that moveToThread takes it along
 };
 
 }  // namespace bd
