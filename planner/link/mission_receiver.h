@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// The vehicle side of the mission protocol: receives an upload into a new buffer and swaps it in
+// only when complete (the previous mission survives any failed upload), serves downloads, clears.
+// Accepts only MAV_FRAME_LOCAL_NED + MAV_CMD_NAV_WAYPOINT items. The reference for a robot's
+// onboard receiver (PROTOCOL.md).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/link/link_clock.h"
+#include "planner/link/messages.h"
+
+namespace bd::mav {
+
+struct ReceiverOptions {
+  Millis itemTimeout = 250;    // request sent -> the item
+  int maxRetries = 5;          // resends of one request, then the upload is cancelled
+  int capacity = 65535;        // more items -> MISSION_ACK(NO_SPACE)
+  Millis serveTimeout = 5000;  // download served: silence longer than this ends it
+};
+
+class MissionReceiver {
+ public:
+  explicit MissionReceiver(std::uint8_t ownSystem, std::uint8_t ownComponent,
+                           ReceiverOptions options = {});
+
+  void handle(const Message& message, std::uint8_t fromSystem, std::uint8_t fromComponent,
+              Millis now);
+  void tick(Millis now);
+  std::vector<Message> takeOutbox();
+
+  const std::vector<MissionItemInt>& mission() const { return m_mission; }  // last accepted
+  std::uint64_t acceptedCount() const { return m_acceptedCount; }  // +1 per upload or clear
+  bool receiving() const { return m_receiving; }
+  bool serving() const { return m_serving; }
+  int expectedItem() const { return m_expected; }  // while receiving: the item requested
+
+ private:
+  struct Peer {
+    std::uint8_t system = 0, component = 0;
+    bool operator==(const Peer&) const = default;
+  };
+  void onCount(const MissionCount& count, Peer from, Millis now);
+  void onItem(const MissionItemInt& item, Peer from, Millis now);
+  void onAck(const MissionAck& ack, Peer from);
+  void onRequestList(Peer from, Millis now);
+  void onRequest(int seq, Peer from, Millis now);
+  void onClearAll(Peer from);
+  void requestExpected(Millis now);
+  void abortReceiving(Peer to, std::uint8_t result);
+  void accept();
+  void sendAck(Peer to, std::uint8_t result);
+  bool addressedToMe(std::uint8_t targetSystem) const;
+
+  std::uint8_t m_ownSystem, m_ownComponent;
+  ReceiverOptions m_options;
+  std::vector<MissionItemInt> m_mission;   // the last accepted mission
+  std::uint64_t m_acceptedCount = 0;
+  std::vector<Message> m_outbox;
+
+  // Receiving an upload.
+  bool m_receiving = false;
+  Peer m_uploader;
+  std::vector<MissionItemInt> m_incoming;
+  int m_count = 0;
+  int m_expected = 0;
+  int m_retries = 0;
+  Millis m_deadline = 0;
+  // Who uploaded the mission now held: a resent last item gets the ACK again (lost final ACK).
+  Peer m_lastUploader;
+  bool m_haveLastUploader = false;
+
+  // Serving a download.
+  bool m_serving = false;
+  Peer m_downloader;
+  Millis m_serveDeadline = 0;
+};
+
+}  // namespace bd::mav
