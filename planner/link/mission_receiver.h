@@ -46,12 +46,13 @@ class MissionReceiver {
   void onAck(const MissionAck& ack, Peer from);
   void onRequestList(Peer from, Millis now);
   void onRequest(int seq, Peer from, Millis now);
-  void onClearAll(Peer from);
+  void onClearAll(Peer from, std::uint8_t missionType);
   void requestExpected(Millis now);
   void abortReceiving(Peer to, std::uint8_t result);
   void accept();
-  void sendAck(Peer to, std::uint8_t result);
-  bool addressedToMe(std::uint8_t targetSystem) const;
+  void sendAck(Peer to, std::uint8_t result,
+               std::uint8_t missionType = MAV_MISSION_TYPE_MISSION);
+  bool addressedToMe(std::uint8_t targetSystem, std::uint8_t targetComponent) const;
 
   std::uint8_t m_ownSystem, m_ownComponent;
   ReceiverOptions m_options;
