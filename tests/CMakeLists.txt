@@ -27,9 +27,15 @@ endif()
 
 # The robot link's Qt side (transports, link session, simulator): a QCoreApplication main.
 file(GLOB_RECURSE TRANSPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/transport/*_test.cpp)
+# The fault-injecting, pacing relay (Qt), shared by the transport tests and the CLI's send tests.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
+  add_library(bulldozer_transport_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
+  set_target_properties(bulldozer_transport_test_support PROPERTIES AUTOMOC ON)
+  target_link_libraries(bulldozer_transport_test_support PUBLIC bulldozer_transport bulldozer_test_support)
+endif()
 if(TRANSPORT_TEST_SOURCES)
   add_executable(transport_tests ${TRANSPORT_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/transport/core_test_main.cpp)
-  target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_test_support Qt6::Test GTest::gtest)
+  target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_transport_test_support bulldozer_test_support Qt6::Test GTest::gtest)
   target_compile_definitions(transport_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(transport_tests DISCOVERY_TIMEOUT 60)
 endif()

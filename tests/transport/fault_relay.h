@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// Test support: a relay between two transports (e.g. two pseudo-terminal masters, so that two
+// serial ports talk as over one cable) that injects faults per direction (FaultInjector) and paces
+// the bytes to a baud rate (10 bits per byte, as 8N1 on a real line) with a timer.
+#pragma once
+
+#include <QByteArray>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+#include <array>
+#include <cstdint>
+#include <optional>
+
+#include "transport/transport.h"
+
+// fault_injector.h has a member function named emit, which is Qt's (empty) emit macro here.
+#pragma push_macro("emit")
+#undef emit
+#include "tests/support/fault_injector.h"
+#pragma pop_macro("emit")
+
+namespace bd::test {
+
+class FaultRelay : public QObject {
+ public:
+  enum Direction { AToB = 0, BToA = 1 };
+
+  FaultRelay(Transport& a, Transport& b, QObject* parent = nullptr);
+
+  // Faults for one direction (seeded); without a call the direction passes bytes unchanged.
+  void setFaults(Direction direction, const FaultRates& rates, std::uint64_t seed);
+  // Paces both directions to `baud` (bytes leave at baud / 10 per second); 0: as fast as they come.
+  void setBaud(int baud);
+  // A dead link: everything sent either way is dropped (queued bytes included) while true.
+  void setDead(bool dead);
+
+  // Bytes delivered to the far side so far in one direction.
+  qint64 delivered(Direction direction) const { return m_lanes[direction].delivered; }
+  // The direction's injector counts; nullptr when it has no faults.
+  const FaultInjector::Counts* faultCounts(Direction direction) const;
+  // true when nothing is queued or held back in either direction.
+  bool idle() const;
+
+ private:
+  struct Lane {
+    Transport* to = nullptr;
+    std::optional<FaultInjector> faults;
+    QByteArray queue;  // after the faults, waiting for the line
+    double credit = 0;  // bytes the line may carry now
+    qint64 delivered = 0;
+  };
+  void receive(Direction direction, const QByteArray& bytes);
+  void onTick();
+  void drain(Lane& lane, double lineBytes);
+  Millis now() const { return m_clock.elapsed(); }
+
+  std::array<Lane, 2> m_lanes;
+  int m_baud = 0;
+  bool m_dead = false;
+  QElapsedTimer m_clock;
+  qint64 m_lastTick = 0;
+  QTimer* m_timer;
+};
+
+}  // namespace bd::test
