@@ -4,6 +4,7 @@
 #include "app/cli/bench_command.h"
 #include "app/cli/map_command.h"
 #include "app/cli/plan_command.h"
+#include "app/cli/send_command.h"
 #include "app/cli/track_command.h"
 
 namespace bd::cli {
