@@ -6,6 +6,12 @@
 // XML's order) and tests/planner/link checks every id, length and CRC_EXTRA against an
 // independent implementation (node-mavlink).
 //
+// Checked field by field (id, type, name, order, array length, extension or not) against
+// mavlink/mavlink message_definitions/v1.0/common.xml and minimal.xml: every base field matches;
+// the newer extensions (MISSION_CURRENT total..rally_points_id, MISSION_COUNT / MISSION_ACK
+// opaque_id, ODOMETRY quality) are later than the stored XML and were checked against the
+// generated mavlink/c_library_v2 headers and node-mavlink's mavlink-mappings (1.0.21-20250824).
+//
 // Member order here is for reading, not the wire order. Extension fields are members like any
 // other; a MAVLink 1 or older MAVLink 2 sender leaves them out and they decode as zero.
 #pragma once
