@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// The MAVLink frame decoder: scans its buffer for a magic byte, checks the candidate frame there
+// and, when it is not a frame, drops only that magic byte and scans on, so that no good frame
+// hidden behind garbage is skipped.
+#include <algorithm>
+
+#include "planner/link/crc.h"
+#include "planner/link/frame_codec.h"
+
+namespace bd::mav {
+
+struct FrameDecoder::Candidate {
+  enum class Kind { NeedMore, Garbage, BadCrc, V2, V1 } kind = Kind::Garbage;
+  std::size_t size = 0;   // bytes the frame takes, signature included
+  Frame frame;            // V2 only
+  bool verified = false;  // the CRC was checked (and matched)
+};
+
+namespace {
+
+using Candidate = FrameDecoder::Candidate;
+using Kind = Candidate::Kind;
+
+constexpr std::size_t kCompactThreshold = 4096;
+
+Candidate needMore() {
+  return {Kind::NeedMore};
+}
+Candidate garbage() {
+  return {Kind::Garbage};
+}
+
+bool crcMatches(std::span<const std::uint8_t> frame, std::size_t crcAt, std::uint8_t crcExtra) {
+  std::uint16_t crc = crcX25(frame.subspan(1, crcAt - 1));
+  crc = crcAccumulate(crcExtra, crc);
+  return frame[crcAt] == (crc & 0xFF) && frame[crcAt + 1] == (crc >> 8);
+}
+
+// A payload longer than the message allows is as bad as a failed CRC (subset ids only).
+bool tooLong(std::uint32_t msgid, std::size_t length) {
+  const MessageInfo* info = findMessageInfo(msgid);
+  return info != nullptr && length > info->maxLength;
+}
+
+}  // namespace
+
+FrameDecoder::FrameDecoder()
+    : FrameDecoder([](std::uint32_t id) -> std::optional<std::uint8_t> {
+        const MessageInfo* info = findMessageInfo(id);
+        return info ? std::optional(info->crcExtra) : std::nullopt;
+      }) {}
+
+FrameDecoder::FrameDecoder(CrcExtraLookup lookup) : m_lookup(std::move(lookup)) {}
+
+const DecoderStats& FrameDecoder::stats() const {
+  return m_stats;
+}
+
+void FrameDecoder::reset() {
+  m_buffer.clear();
+  m_start = 0;
+  m_stats = {};
+  m_lastSeq.clear();
+}
+
+std::vector<Frame> FrameDecoder::push(std::span<const std::uint8_t> bytes) {
+  m_buffer.insert(m_buffer.end(), bytes.begin(), bytes.end());
+  std::vector<Frame> out;
+  while (true) {
+    const auto begin = m_buffer.begin() + static_cast<std::ptrdiff_t>(m_start);
+    const auto magic = std::find_if(begin, m_buffer.end(),
+                                    [](std::uint8_t b) { return b == kMagicV2 || b == kMagicV1; });
+    discard(static_cast<std::size_t>(magic - begin));
+    if (m_start == m_buffer.size())
+      break;
+    Candidate candidate = parseAt(m_start);
+    if (candidate.kind == Kind::NeedMore)
+      break;
+    if (candidate.kind == Kind::Garbage || candidate.kind == Kind::BadCrc) {
+      m_stats.badCrc += candidate.kind == Kind::BadCrc ? 1 : 0;
+      discard(1);  // only the magic byte: a real frame may start right after it
+      continue;
+    }
+    accept(candidate, out);
+  }
+  if (m_start > kCompactThreshold || m_start == m_buffer.size()) {
+    m_buffer.erase(m_buffer.begin(), m_buffer.begin() + static_cast<std::ptrdiff_t>(m_start));
+    m_start = 0;
+  }
+  return out;
+}
+
+void FrameDecoder::discard(std::size_t count) {
+  m_stats.bytesDiscarded += count;
+  m_start += count;
+}
+
+FrameDecoder::Candidate FrameDecoder::parseAt(std::size_t pos) const {
+  const auto bytes = std::span(m_buffer).subspan(pos);
+  Candidate candidate = bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes);
+  return checkUnverified(std::move(candidate), pos);
+}
+
+// A candidate whose CRC could not be checked (unknown id) or whose bytes have not all arrived
+// yields to a verified frame that starts inside it: garbage must not swallow good frames.
+FrameDecoder::Candidate FrameDecoder::checkUnverified(Candidate candidate, std::size_t pos) const {
+  const bool complete = candidate.kind == Kind::V2 || candidate.kind == Kind::V1;
+  if (!(candidate.kind == Kind::NeedMore || (complete && !candidate.verified)))
+    return candidate;
+  const std::size_t claimed =
+      candidate.kind == Kind::NeedMore ? m_buffer.size() - pos : candidate.size;
+  switch (frameInside(pos, claimed)) {
+    case Inside::GoodFrame:
+      return garbage();
+    case Inside::Unsure:
+      return needMore();
+    case Inside::None:
+      return candidate;
+  }
+  return candidate;
+}
+
+FrameDecoder::Inside FrameDecoder::frameInside(std::size_t pos, std::size_t size) const {
+  Inside result = Inside::None;
+  for (std::size_t q = pos + 1; q < pos + size && q < m_buffer.size(); ++q) {
+    if (m_buffer[q] != kMagicV2 && m_buffer[q] != kMagicV1)
+      continue;
+    const auto bytes = std::span(m_buffer).subspan(q);
+    const Candidate inner = bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes);
+    if (inner.verified)
+      return Inside::GoodFrame;
+    if (inner.kind == Kind::NeedMore)
+      result = Inside::Unsure;
+  }
+  return result;
+}
+
+FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> bytes) const {
+  if (bytes.size() < kHeaderLengthV2)
+    return needMore();
+  const std::uint8_t incompat = bytes[2];
+  if ((incompat & ~kIncompatSigned) != 0)
+    return garbage();  // a flag this implementation does not understand: cannot parse the frame
+  const std::size_t length = bytes[1];
+  const std::size_t crcAt = kHeaderLengthV2 + length;
+  const std::size_t size =
+      crcAt + kChecksumLength + (incompat & kIncompatSigned ? kSignatureLength : 0);
+  if (bytes.size() < size)
+    return needMore();
+  Candidate c{Kind::V2, size};
+  c.frame.incompatFlags = incompat;
+  c.frame.compatFlags = bytes[3];
+  c.frame.seq = bytes[4];
+  c.frame.sysid = bytes[5];
+  c.frame.compid = bytes[6];
+  c.frame.msgid = bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
+  const std::optional<std::uint8_t> crcExtra = m_lookup(c.frame.msgid);
+  if (crcExtra) {
+    if (!crcMatches(bytes, crcAt, *crcExtra) || tooLong(c.frame.msgid, length))
+      return {Kind::BadCrc};
+    c.verified = c.frame.crcChecked = true;
+  }
+  c.frame.payload.assign(bytes.begin() + kHeaderLengthV2, bytes.begin() + crcAt);
+  return c;
+}
+
+FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> bytes) const {
+  if (bytes.size() < 2)
+    return needMore();
+  const std::size_t crcAt = kHeaderLengthV1 + bytes[1];
+  const std::size_t size = crcAt + kChecksumLength;
+  if (bytes.size() < size)
+    return needMore();
+  Candidate c{Kind::V1, size};
+  if (const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5])) {
+    if (!crcMatches(bytes, crcAt, *crcExtra))
+      return {Kind::BadCrc};
+    c.verified = true;
+  }
+  return c;
+}
+
+void FrameDecoder::accept(Candidate& candidate, std::vector<Frame>& out) {
+  m_start += candidate.size;
+  if (candidate.kind == Kind::V1) {
+    ++m_stats.mavlink1Skipped;
+    return;
+  }
+  Frame& frame = candidate.frame;
+  ++m_stats.frames;
+  m_stats.unknownMessages += frame.crcChecked ? 0 : 1;
+  m_stats.signedFrames += (frame.incompatFlags & kIncompatSigned) ? 1 : 0;
+  countSequence(frame);
+  out.push_back(std::move(frame));
+}
+
+void FrameDecoder::countSequence(const Frame& frame) {
+  const auto key = static_cast<std::uint16_t>(frame.sysid << 8 | frame.compid);
+  const auto last = m_lastSeq.find(key);
+  if (last != m_lastSeq.end()) {
+    const auto expected = static_cast<std::uint8_t>(last->second + 1);
+    m_stats.framesLost += static_cast<std::uint8_t>(frame.seq - expected);
+  }
+  m_lastSeq[key] = frame.seq;
+}
+
+}  // namespace bd::mav
