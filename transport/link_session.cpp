@@ -287,7 +287,7 @@ struct LinkSession::Impl {
       setState(LinkState::Lost, lastTransportError);
       afterEvent();
     } else if (transportState == Transport::State::Open && state == LinkState::Lost) {
-      decoder.reset();
+      // The decoder resynchronises by itself; resetting it would zero the link's counters.
       setState(LinkState::WaitingForVehicle, QStringLiteral("device back"));
     }
   }

@@ -7,6 +7,7 @@
 #include <QByteArray>
 #include <QElapsedTimer>
 #include <QObject>
+#include <QSocketNotifier>
 #include <QTimer>
 #include <array>
 #include <cstdint>
@@ -27,6 +28,7 @@ class FaultRelay : public QObject {
   enum Direction { AToB = 0, BToA = 1 };
 
   FaultRelay(Transport& a, Transport& b, QObject* parent = nullptr);
+  ~FaultRelay() override;
 
   // Faults for one direction (seeded); without a call the direction passes bytes unchanged.
   void setFaults(Direction direction, const FaultRates& rates, std::uint64_t seed);
@@ -46,20 +48,26 @@ class FaultRelay : public QObject {
   struct Lane {
     Transport* to = nullptr;
     std::optional<FaultInjector> faults;
-    QByteArray queue;  // after the faults, waiting for the line
-    double credit = 0;  // bytes the line may carry now
+    QByteArray queue;        // after the faults, waiting for the line
+    double lineStart = 0.0;  // ms: when the first queued byte started on the line
     qint64 delivered = 0;
   };
   void receive(Direction direction, const QByteArray& bytes);
   void onTick();
-  void drain(Lane& lane, double lineBytes);
+  void enqueue(Lane& lane, const QByteArray& bytes);
+  void drain(Lane& lane);
   Millis now() const { return m_clock.elapsed(); }
+  double nowPrecise() const { return m_clock.nsecsElapsed() / 1e6; }
 
   std::array<Lane, 2> m_lanes;
   int m_baud = 0;
   bool m_dead = false;
   QElapsedTimer m_clock;
-  qint64 m_lastTick = 0;
+  // A timerfd (Linux) wakes the relay when queued bytes are due: Qt's timers count whole
+  // milliseconds, which would add up to a millisecond to every frame on a fast line.
+  int m_alarmFd = -1;
+  QSocketNotifier* m_alarm = nullptr;
+  void armAlarm();
   QTimer* m_timer;
 };
 

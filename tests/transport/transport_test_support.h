@@ -5,7 +5,8 @@
 
 #include <QByteArray>
 #include <QObject>
-#include <QTest>
+#include <QEventLoop>
+#include <QTimer>
 #include <cstdint>
 
 #include "transport/transport.h"
@@ -30,9 +31,26 @@ class ByteSink : public QObject {
 };
 
 // Runs the event loop until `condition()` holds or the timeout passes; true when it holds.
+// (QTest::qWaitFor sleeps 10 ms between event batches, which would add 10 ms to every hop of a
+// request and its answer; this loop keeps handling events and checks every millisecond.)
 template <typename Condition>
 bool waitFor(Condition condition, int timeoutMs = kWaitMs) {
-  return QTest::qWaitFor(condition, timeoutMs);
+  if (condition())
+    return true;
+  QEventLoop loop;
+  QTimer check;
+  check.setInterval(1);
+  QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+    if (condition())
+      loop.quit();
+  });
+  QTimer deadline;
+  deadline.setSingleShot(true);
+  QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+  check.start();
+  deadline.start(timeoutMs);
+  loop.exec();
+  return condition();
 }
 
 // `size` bytes from a small seeded generator (splitmix64), every byte value likely.
