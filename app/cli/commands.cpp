@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
        &runTrack},
       {"map", "show a map file; inflate it; save it as ROS YAML or a scenario", &runMapCommand},
       {"plan", "plan a path (Bulldozer or a baseline) and write it as CSV", &runPlanCommand},
+      {"send", "upload a path to a robot as a MAVLink mission (serial port or UDP)", &runSend},
   };
   return table;
 }

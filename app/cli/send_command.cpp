@@ -191,18 +191,18 @@ int runSend(const QStringList& arguments) {
   args.addHelpOption();
   args.addOptions({
       {"port", "Serial device of the telemetry link, e.g. /dev/ttyUSB0.", "DEVICE"},
-      {"baud", "Baud rate of the serial link (8N1).", "B", "115200"},
+      {"baud", "Baud rate of the serial link, 8N1 (default 115200).", "B", "115200"},
       {"udp", "Listen on HOST:PORT for the vehicle (MAVLink's usual 127.0.0.1:14550).",
        "HOST:PORT"},
       {"path", "The path: CSV with header x,y in pixel units (metres with --world).", "CSV"},
       {"map", "Map or scenario file; converts a pixel path into the map's metric frame.", "FILE"},
       {"world", "The path is already in metres in the map's frame."},
       {"start", "Start the mission (MAV_CMD_MISSION_START) once it is accepted."},
-      {"handshake-timeout", "MISSION_COUNT -> first request timeout, ms.", "MS", "1500"},
-      {"item-timeout", "Item -> next request timeout, ms.", "MS", "250"},
-      {"retries", "Resends of one message before the upload fails.", "N", "5"},
-      {"wait-vehicle", "Wait this long for the vehicle's heartbeat before uploading (0: upload at "
-                       "once).", "SEC", "5"},
+      {"handshake-timeout", "MISSION_COUNT -> first request timeout, ms (default 1500).", "MS", "1500"},
+      {"item-timeout", "Item -> next request timeout, ms (default 250).", "MS", "250"},
+      {"retries", "Resends of one message before the upload fails (default 5).", "N", "5"},
+      {"wait-vehicle", "Wait this long for the vehicle's heartbeat before uploading (default 5; 0: "
+                       "upload at once).", "SEC", "5"},
   });
   if (!args.parse(arguments))
     throw InputError(args.errorText().toStdString());
