@@ -137,20 +137,27 @@ Path simplifyPath(const Path& input, const ClearanceMap& clearance,
   return out;
 }
 
+double segmentLimitedBlend(Point2 a, Point2 v, Point2 b, double maxBlendTurn) {
+  const double la = distance(a, v), lb = distance(v, b);
+  const Point2 ua = (a - v) * (1 / la), ub = (b - v) * (1 / lb);
+  // Straight on: nothing to round. Nearly back: turn on the spot.
+  if (std::abs(cross(ua, ub)) < 1e-9 && dot(ua, ub) < 0)
+    return 0.0;
+  const double turn = M_PI - std::acos(std::clamp(dot(ua, ub), -1.0, 1.0));
+  if (turn > maxBlendTurn)
+    return 0.0;
+  return std::min(la, lb) / 2;
+}
+
 std::vector<double> cornerBlendDistances(const Path& vertices, const ClearanceMap& clearance,
                                          const SmoothingOptions& options) {
   std::vector<double> d(vertices.size(), 0.0);
   for (std::size_t i = 1; i + 1 < vertices.size(); ++i) {
     const Point2 a = vertices[i - 1], v = vertices[i], b = vertices[i + 1];
-    const double la = distance(a, v), lb = distance(v, b);
-    const Point2 ua = (a - v) * (1 / la), ub = (b - v) * (1 / lb);
-    // Straight on: nothing to round. Nearly back: turn on the spot.
-    if (std::abs(cross(ua, ub)) < 1e-9 && dot(ua, ub) < 0)
+    double blend = segmentLimitedBlend(a, v, b, options.maxBlendTurn);
+    if (blend <= 0.0)
       continue;
-    const double turn = M_PI - std::acos(std::clamp(dot(ua, ub), -1.0, 1.0));
-    if (turn > options.maxBlendTurn)
-      continue;
-    double blend = std::min(la, lb) / 2;
+    const Point2 ua = (a - v) * (1 / distance(a, v)), ub = (b - v) * (1 / distance(v, b));
     while (blend >= options.minBlendDistance) {
       const Bezier curve{v + ua * blend, v, v + ub * blend};
       const double original =

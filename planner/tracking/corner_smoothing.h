@@ -36,6 +36,11 @@ struct SmoothingOptions {
 // Throws InputError when the path has fewer than two distinct points or a point outside the map.
 Path simplifyPath(const Path& path, const ClearanceMap& clearance, const SmoothingOptions& options);
 
+// The largest blend distance at corner v of a-v-b that the segments allow (half the shorter one,
+// so neighbouring blends never overlap), in the points' unit; 0 where the polyline goes straight
+// on or turns by more than maxBlendTurn (rad), where the robot turns on the spot instead.
+double segmentLimitedBlend(Point2 a, Point2 v, Point2 b, double maxBlendTurn);
+
 // The blend distance d (pixels) chosen at each interior vertex of `vertices`; 0 where the
 // polyline goes straight on or where the robot turns on the spot. Index 0 and the last are 0.
 std::vector<double> cornerBlendDistances(const Path& vertices, const ClearanceMap& clearance,

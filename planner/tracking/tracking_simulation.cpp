@@ -8,6 +8,7 @@
 #include <string>
 
 #include "planner/core/input_error.h"
+#include "planner/tracking/tracking_step.h"
 #include "planner/tracking/unicycle.h"
 
 namespace bd {
@@ -79,15 +80,10 @@ TrackingResult simulateTracking(const ReferenceTrajectory& reference, const Robo
   result.steps.reserve(stepCount + 1);
   for (long k = 0; k <= stepCount; ++k) {
     const double t = k * options.dt;
-    const TrajectorySample r = reference.at(t);
-    const TrackingError e = robotFrameError(r.pose(), pose);
-    // Feed forward the reference's mean speeds over the coming step, not those at its start: a
-    // command is held for the whole step, and this makes it exact on a feasible reference.
-    const TrajectorySample next = reference.at(t + options.dt);
-    const double vd = (next.s - r.s) / options.dt;
-    const double wd = (next.theta - r.theta) / options.dt;
-    const VelocityCommand c = controller.command(e, vd, wd, previous, options.dt);
-    result.steps.push_back({t, r.pose(), pose, e, vd, wd, c.v, c.w});
+    const ControlStep control = controlStep(controller, reference, t, pose, previous, options.dt);
+    const TrajectorySample& r = control.reference;
+    const VelocityCommand c = control.command;
+    result.steps.push_back({t, r.pose(), pose, control.error, control.vd, control.wd, c.v, c.w});
     if (t >= reference.duration() &&
         std::hypot(r.x - pose.x, r.y - pose.y) <= options.goalTolerance) {
       result.metrics.reachedGoal = true;
