@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+// The reference the robot simulator drives a mission along: from the robot's pose (turning on the
+// spot to face the first waypoint) through the waypoints (map frame, metres), corners blended as
+// the tracking panel's reference blends them, with a speed profile from rest to rest; and where
+// along it the robot passes each waypoint.
+#pragma once
+
+#include <vector>
+
+#include "planner/core/geometry.h"
+#include "planner/core/occupancy_grid.h"
+#include "planner/tracking/clearance_map.h"
+#include "planner/tracking/pose.h"
+#include "planner/tracking/reference_trajectory.h"
+#include "planner/tracking/robot_profile.h"
+
+namespace bd::mav {
+
+// The map the corners keep their clearance on (built once: the clearance costs a pass over it).
+struct ReferenceMap {
+  explicit ReferenceMap(OccupancyGrid map) : grid(std::move(map)), clearance(grid) {}
+  OccupancyGrid grid;
+  ClearanceMap clearance;
+};
+
+// Without a map a blend shorter than this (m) becomes a turn on the spot: the smoothing's default
+// minBlendDistance (0.5 pixel) at the usual 0.05 m per pixel.
+inline constexpr double kMinBlendWithoutMap = 0.025;
+
+struct MissionReference {
+  ReferenceTrajectory trajectory;  // empty when the robot already stands on every waypoint
+  // Per waypoint: the arc length (m) and point of the reference's closest approach to it (on a
+  // blended corner the middle of the blend, not the corner itself).
+  std::vector<double> passArcLength;
+  std::vector<Point2> passPoint;
+};
+
+// Without `map` every corner is blended as far as its two segments allow (segmentLimitedBlend);
+// with it the path is smoothed as trackPath smooths a planner's path (simplified, blends that keep
+// the clearance, options.clearanceFromFootprint). Throws InputError for an empty waypoint list, a
+// waypoint outside the map, or bad trajectory options.
+MissionReference buildMissionReference(const Pose2& start, const std::vector<Point2>& waypoints,
+                                       const RobotProfile& profile,
+                                       const TrajectoryOptions& options,
+                                       const ReferenceMap* map = nullptr);
+
+}  // namespace bd::mav

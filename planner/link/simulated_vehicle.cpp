@@ -1,0 +1,460 @@
+// SPDX-License-Identifier: MIT
+#include "planner/link/simulated_vehicle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "planner/core/input_error.h"
+#include "planner/link/mission_items.h"
+#include "planner/link/vehicle_telemetry.h"
+#include "planner/tracking/tracking_step.h"
+#include "planner/tracking/unicycle.h"
+
+namespace bd::mav {
+
+namespace {
+
+// minimal.xml MAV_MODE_FLAG.
+constexpr std::uint8_t kModeFlagCustomModeEnabled = 1;
+constexpr std::uint8_t kModeFlagAutoEnabled = 4;
+constexpr std::uint8_t kModeFlagSafetyArmed = 128;
+// common.xml MISSION_STATE and MISSION_CURRENT.mission_mode.
+constexpr std::uint8_t kMissionStateNoMission = 1;
+constexpr std::uint8_t kMissionStateNotStarted = 2;
+constexpr std::uint8_t kMissionStateActive = 3;
+constexpr std::uint8_t kMissionStatePaused = 4;
+constexpr std::uint8_t kMissionStateComplete = 5;
+constexpr std::uint8_t kMissionModeInMission = 1;
+constexpr std::uint8_t kMissionModeSuspended = 2;
+// STATUSTEXT carries at most 50 bytes.
+constexpr std::size_t kStatusTextLength = 50;
+
+bool sameRequest(const CommandLong& a, const CommandLong& b) {
+  CommandLong x = a, y = b;
+  x.confirmation = y.confirmation = 0;
+  return x == y;
+}
+
+void requirePositive(double value, const char* what) {
+  if (!std::isfinite(value) || value <= 0.0)
+    throw InputError(std::string(what) + " must be positive, got " + std::to_string(value));
+}
+
+}  // namespace
+
+const char* vehicleModeName(VehicleMode mode) {
+  switch (mode) {
+    case VehicleMode::Idle: return "Idle";
+    case VehicleMode::Driving: return "Driving";
+    case VehicleMode::Paused: return "Paused";
+    case VehicleMode::Holding: return "Holding";
+    case VehicleMode::EmergencyStopped: return "EmergencyStopped";
+    case VehicleMode::Finished: return "Finished";
+  }
+  return "?";
+}
+
+SimulatedVehicle::SimulatedVehicle(VehicleOptions options)
+    : m_options(std::move(options)),
+      m_controller(m_options.gains, m_options.profile),
+      m_receiver(m_options.system, m_options.component, m_options.receiver),
+      m_pose(m_options.initialPose) {
+  requirePositive(m_options.speedFactor, "speed factor");
+  requirePositive(m_options.reachTolerance, "reach tolerance");
+  requirePositive(m_options.goalTolerance, "goal tolerance");
+  if (!std::isfinite(m_options.settleTime) || m_options.settleTime < 0.0)
+    throw InputError("settle time must be zero or positive");
+  if (m_options.map)
+    m_map.emplace(*m_options.map);
+}
+
+// ---- time and physics ----
+
+void SimulatedVehicle::handle(const Message& message, std::uint8_t fromSystem,
+                              std::uint8_t fromComponent, Millis now) {
+  advance(now);
+  if (const auto* command = std::get_if<CommandLong>(&message))
+    onCommand(*command, fromSystem, fromComponent);
+  else
+    m_receiver.handle(message, fromSystem, fromComponent, now);
+  takeReceiverOutput();
+  publishMissionCurrentIfChanged(now);
+}
+
+void SimulatedVehicle::tick(Millis now) {
+  advance(now);
+  m_receiver.tick(now);
+  takeReceiverOutput();
+  publishMissionCurrentIfChanged(now);
+  sendTelemetry(now);
+}
+
+void SimulatedVehicle::advance(Millis now) {
+  if (!m_epoch) {
+    m_epoch = now;
+    m_nextHeartbeat = m_nextPose = m_nextMissionCurrent = now;
+  }
+  // Whole steps of simulated time since the epoch; the tiny slack keeps 30 ms x 1.0 from flooring
+  // to 2.999... steps.
+  const double stepMs = kPhysicsStep * 1000.0;
+  const auto target = static_cast<std::int64_t>(
+      std::floor(static_cast<double>(now - *m_epoch) * m_options.speedFactor / stepMs + 1e-9));
+  while (m_steps < target) {
+    step();
+    publishMissionCurrentIfChanged(now);
+  }
+}
+
+void SimulatedVehicle::step() {
+  switch (m_mode) {
+    case VehicleMode::Driving:
+      if (!m_tracking && atRest()) {
+        if (const auto error = beginReference(m_pendingFirst)) {
+          m_mode = VehicleMode::Holding;
+          record(VehicleEvent::Kind::Failed, "Mission failed: " + *error, -1, MAV_SEVERITY_ERROR);
+        }
+      }
+      if (m_tracking)
+        trackStep();
+      else
+        brakeStep();
+      break;
+    case VehicleMode::Paused:
+    case VehicleMode::Holding:
+    case VehicleMode::Finished:
+      brakeStep();
+      break;
+    case VehicleMode::Idle:
+    case VehicleMode::EmergencyStopped:
+      m_velocity = {};
+      break;
+  }
+  m_pose = rk4Step(m_pose, m_velocity.v, m_velocity.w, kPhysicsStep);
+  ++m_steps;
+  if (m_mode == VehicleMode::Driving && m_tracking)
+    afterMove();
+}
+
+void SimulatedVehicle::trackStep() {
+  if (m_reference.trajectory.empty()) {  // already standing on every remaining waypoint
+    m_velocity = {};
+    return;
+  }
+  const double t = static_cast<double>(m_steps - m_referenceStart) * kPhysicsStep;
+  m_velocity =
+      controlStep(m_controller, m_reference.trajectory, t, m_pose, m_velocity, kPhysicsStep)
+          .command;
+}
+
+// Decelerate at the profile's full acceleration limits (not the reference's share of them),
+// v and w in proportion, so the robot stays on its current arc while it stops.
+void SimulatedVehicle::brakeStep() {
+  const double dv = m_options.profile.maxLinearAcceleration * kPhysicsStep;
+  const double dw = m_options.profile.maxAngularAcceleration * kPhysicsStep;
+  const double steps = std::max(std::abs(m_velocity.v) / dv, std::abs(m_velocity.w) / dw);
+  if (steps <= 1.0) {
+    m_velocity = {};
+    return;
+  }
+  const double keep = 1.0 - 1.0 / steps;
+  m_velocity = {m_velocity.v * keep, m_velocity.w * keep};
+}
+
+// After a tracking step: the waypoints passed, and whether the mission is over.
+void SimulatedVehicle::afterMove() {
+  const ReferenceTrajectory& trajectory = m_reference.trajectory;
+  const double t = static_cast<double>(m_steps - m_referenceStart) * kPhysicsStep;
+  const TrajectorySample r = trajectory.empty() ? TrajectorySample{} : trajectory.at(t);
+  for (std::size_t seq : m_progress.update(r.s, m_pose)) {
+    m_outbox.push_back(MissionItemReached{static_cast<std::uint16_t>(seq)});
+    record(VehicleEvent::Kind::Reached, "Reached waypoint " + std::to_string(seq),
+         static_cast<int>(seq), MAV_SEVERITY_DEBUG);
+  }
+  if (!m_progress.done() || t < trajectory.duration())
+    return;
+  const Point2 goal = m_active.back();
+  const bool settled = std::hypot(m_pose.x - goal.x, m_pose.y - goal.y) <= m_options.goalTolerance;
+  if (settled || trajectory.empty() || t >= trajectory.duration() + m_options.settleTime)
+    finish();
+}
+
+void SimulatedVehicle::finish() {
+  m_mode = VehicleMode::Finished;
+  m_tracking = false;
+  record(VehicleEvent::Kind::Finished,
+       "Mission complete: " + std::to_string(m_active.size()) + " waypoints");
+}
+
+// A reference from the robot's pose through the active mission's waypoints from `first` on;
+// the error when none can be built.
+std::optional<std::string> SimulatedVehicle::beginReference(std::size_t first) {
+  const std::vector<Point2> rest(m_active.begin() + static_cast<std::ptrdiff_t>(first),
+                                 m_active.end());
+  try {
+    m_reference = buildMissionReference(m_pose, rest, m_options.profile, m_options.trajectory,
+                                        m_map ? &*m_map : nullptr);
+  } catch (const InputError& e) {
+    m_tracking = false;
+    return std::string(e.what());
+  }
+  m_progress = WaypointProgress(
+      m_reference, first,
+      std::vector<double>(m_tolerance.begin() + static_cast<std::ptrdiff_t>(first),
+                          m_tolerance.end()));
+  m_referenceStart = m_steps;
+  m_tracking = true;
+  return std::nullopt;
+}
+
+// ---- commands ----
+
+void SimulatedVehicle::onCommand(const CommandLong& command, std::uint8_t fromSystem,
+                                 std::uint8_t fromComponent) {
+  if ((command.targetSystem != 0 && command.targetSystem != m_options.system) ||
+      (command.targetComponent != 0 && command.targetComponent != m_options.component))
+    return;
+  // A resend (confirmation > 0) of the command just executed means its ACK was lost: answer again,
+  // do not act twice (a second start would restart the mission).
+  const bool resend = command.confirmation > 0 && m_lastCommand &&
+                      m_lastCommand->system == fromSystem &&
+                      m_lastCommand->component == fromComponent &&
+                      sameRequest(m_lastCommand->command, command);
+  const CommandResult result = resend ? m_lastCommand->result : execute(command);
+  CommandAck ack;
+  ack.command = command.command;
+  ack.result = result.result;
+  ack.targetSystem = fromSystem;
+  ack.targetComponent = fromComponent;
+  m_outbox.push_back(ack);
+  if (!result.reason.empty() && !resend)
+    statusText(MAV_SEVERITY_WARNING, result.reason);
+  m_lastCommand = LastCommand{command, fromSystem, fromComponent, result};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::execute(const CommandLong& c) {
+  switch (c.command) {
+    case MAV_CMD_MISSION_START:
+      return startMission(static_cast<int>(std::lround(c.param1)));
+    case MAV_CMD_DO_PAUSE_CONTINUE:
+      if (c.param1 == 0.0f)
+        return pause();
+      if (c.param1 == 1.0f)
+        return resume();
+      return {MAV_RESULT_DENIED, "Pause/continue: param1 must be 0 or 1"};
+    case MAV_CMD_COMPONENT_ARM_DISARM:
+      if (c.param1 == 1.0f) {
+        m_armed = true;
+        return {};
+      }
+      if (c.param1 != 0.0f)
+        return {MAV_RESULT_DENIED, "Arm/disarm: param1 must be 0 or 1"};
+      return c.param2 == kForceDisarmMagic ? emergencyStop() : stopAndHold();
+    default:
+      return {MAV_RESULT_UNSUPPORTED, "Command " + std::to_string(c.command) + " unsupported"};
+  }
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::startMission(int first) {
+  const std::vector<MissionItemInt>& mission = m_receiver.mission();
+  if (mission.empty())
+    return {MAV_RESULT_DENIED, "Start denied: no mission"};
+  if (m_receiver.receiving())
+    return {MAV_RESULT_TEMPORARILY_REJECTED, "Start rejected: upload in progress"};
+  if (m_mode == VehicleMode::Driving)
+    return {MAV_RESULT_TEMPORARILY_REJECTED, "Start rejected: driving, pause or stop first"};
+  if (first < 0 || first >= static_cast<int>(mission.size()))
+    return {MAV_RESULT_DENIED, "Start denied: no item " + std::to_string(first)};
+  std::vector<Point2> active = worldPathOf(mission);
+  std::vector<double> tolerance;
+  for (const MissionItemInt& item : mission)
+    tolerance.push_back(item.param2 > 0.0f ? item.param2 : m_options.reachTolerance);
+  std::swap(m_active, active);
+  std::swap(m_tolerance, tolerance);
+  // Built now even when the robot still moves, so a bad mission is denied at once; a moving robot
+  // brakes to rest first and the reference is rebuilt from where it stops.
+  if (const auto error = beginReference(static_cast<std::size_t>(first))) {
+    std::swap(m_active, active);
+    std::swap(m_tolerance, tolerance);
+    return {MAV_RESULT_DENIED, "Start denied: " + *error};
+  }
+  m_tracking = atRest();
+  m_pendingFirst = static_cast<std::size_t>(first);
+  m_started = true;
+  m_armed = true;
+  m_mode = VehicleMode::Driving;
+  record(VehicleEvent::Kind::Started, "Mission started: " + std::to_string(m_active.size()) +
+                                        " waypoints, from " + std::to_string(first));
+  return {};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::pause() {
+  if (m_mode == VehicleMode::Paused)
+    return {};
+  if (m_mode != VehicleMode::Driving)
+    return {MAV_RESULT_DENIED, "Pause denied: not driving"};
+  m_pendingFirst = m_tracking ? m_progress.next() : m_pendingFirst;
+  m_tracking = false;
+  m_mode = VehicleMode::Paused;
+  record(VehicleEvent::Kind::Paused, "Paused before waypoint " + std::to_string(m_pendingFirst));
+  return {};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::resume() {
+  if (m_mode == VehicleMode::Driving)
+    return {};
+  if (m_mode != VehicleMode::Paused)
+    return {MAV_RESULT_DENIED, "Continue denied: not paused"};
+  if (m_pendingFirst >= m_active.size()) {  // paused while settling on the last waypoint
+    finish();
+    return {};
+  }
+  if (atRest()) {
+    if (const auto error = beginReference(m_pendingFirst))
+      return {MAV_RESULT_DENIED, "Continue denied: " + *error};
+  }
+  m_mode = VehicleMode::Driving;
+  record(VehicleEvent::Kind::Continued,
+       "Continuing to waypoint " + std::to_string(m_pendingFirst));
+  return {};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::stopAndHold() {
+  m_armed = false;
+  if (m_mode == VehicleMode::EmergencyStopped)
+    return {};
+  m_tracking = false;
+  m_mode = VehicleMode::Holding;
+  record(VehicleEvent::Kind::Stopped, "Stopped: holding, mission ended");
+  return {};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::emergencyStop() {
+  m_velocity = {};
+  m_tracking = false;
+  m_armed = false;
+  m_mode = VehicleMode::EmergencyStopped;
+  record(VehicleEvent::Kind::EmergencyStopped, "EMERGENCY STOP: wheels stopped", -1,
+       MAV_SEVERITY_EMERGENCY);
+  return {};
+}
+
+// ---- outgoing ----
+
+void SimulatedVehicle::takeReceiverOutput() {
+  for (Message& m : m_receiver.takeOutbox())
+    m_outbox.push_back(std::move(m));
+  if (m_receiver.acceptedCount() == m_acceptedSeen)
+    return;
+  m_acceptedSeen = m_receiver.acceptedCount();
+  const std::size_t n = m_receiver.mission().size();
+  // The mission being driven goes on; the new one is driven from the next start.
+  if (m_mode != VehicleMode::Driving && m_mode != VehicleMode::Paused) {
+    m_started = false;
+    if (m_mode == VehicleMode::Finished)
+      m_mode = VehicleMode::Idle;
+  }
+  record(VehicleEvent::Kind::MissionAccepted,
+       n == 0 ? std::string("Mission cleared")
+              : "Mission accepted: " + std::to_string(n) + " waypoints",
+       static_cast<int>(n));
+}
+
+int SimulatedVehicle::currentWaypoint() const {
+  if (!m_started || m_active.empty())
+    return 0;
+  const std::size_t next = m_mode == VehicleMode::Driving && m_tracking ? m_progress.next()
+                           : m_mode == VehicleMode::Finished             ? m_active.size()
+                                                                         : m_pendingFirst;
+  return static_cast<int>(std::min(next, m_active.size() - 1));
+}
+
+MissionCurrent SimulatedVehicle::missionCurrent() const {
+  MissionCurrent c;
+  const std::size_t total = m_started ? m_active.size() : m_receiver.mission().size();
+  c.seq = static_cast<std::uint16_t>(currentWaypoint());
+  c.total = static_cast<std::uint16_t>(total);
+  c.missionMode = m_mode == VehicleMode::Driving || m_mode == VehicleMode::Paused
+                      ? kMissionModeInMission
+                      : kMissionModeSuspended;
+  if (total == 0)
+    c.missionState = kMissionStateNoMission;
+  else if (!m_started)
+    c.missionState = kMissionStateNotStarted;
+  else if (m_mode == VehicleMode::Driving)
+    c.missionState = kMissionStateActive;
+  else if (m_mode == VehicleMode::Paused)
+    c.missionState = kMissionStatePaused;
+  else if (m_mode == VehicleMode::Finished)
+    c.missionState = kMissionStateComplete;
+  else
+    c.missionState = kMissionStateNotStarted;  // stopped: a new start begins again
+  return c;
+}
+
+// A change goes out at once and restarts the 1 Hz period.
+void SimulatedVehicle::publishMissionCurrentIfChanged(Millis now) {
+  const MissionCurrent current = missionCurrent();
+  if (m_lastMissionCurrent && *m_lastMissionCurrent == current)
+    return;
+  m_lastMissionCurrent = current;
+  m_outbox.push_back(current);
+  m_nextMissionCurrent = now + kMissionCurrentPeriod;
+}
+
+Heartbeat SimulatedVehicle::heartbeat() const {
+  Heartbeat h;
+  h.type = MAV_TYPE_GROUND_ROVER;
+  h.autopilot = MAV_AUTOPILOT_GENERIC;
+  h.baseMode = kModeFlagCustomModeEnabled;
+  if (m_armed)
+    h.baseMode |= kModeFlagSafetyArmed;
+  if (m_mode == VehicleMode::Driving || m_mode == VehicleMode::Paused)
+    h.baseMode |= kModeFlagAutoEnabled;
+  h.customMode = static_cast<std::uint32_t>(m_mode);
+  h.systemStatus = m_mode == VehicleMode::EmergencyStopped ? MAV_STATE_EMERGENCY
+                   : m_mode == VehicleMode::Driving        ? MAV_STATE_ACTIVE
+                                                           : MAV_STATE_STANDBY;
+  return h;
+}
+
+void SimulatedVehicle::sendTelemetry(Millis now) {
+  const auto due = [now](Millis& next, Millis period) {
+    if (now < next)
+      return false;
+    while (next <= now)
+      next += period;
+    return true;
+  };
+  if (due(m_nextHeartbeat, kHeartbeatPeriod))
+    m_outbox.push_back(heartbeat());
+  if (due(m_nextPose, kPosePeriod)) {
+    const auto usec = static_cast<std::uint64_t>(m_steps) * 10'000;
+    m_outbox.push_back(odometryOf(m_pose, m_velocity, usec));
+    m_outbox.push_back(localPositionOf(m_pose, m_velocity, static_cast<std::uint32_t>(usec / 1000)));
+  }
+  if (due(m_nextMissionCurrent, kMissionCurrentPeriod)) {
+    m_lastMissionCurrent = missionCurrent();
+    m_outbox.push_back(*m_lastMissionCurrent);
+  }
+}
+
+void SimulatedVehicle::record(VehicleEvent::Kind kind, std::string text, int seq,
+                            std::uint8_t severity) {
+  // Every waypoint has its MISSION_ITEM_REACHED already; a STATUSTEXT each would flood the link.
+  if (kind != VehicleEvent::Kind::Reached)
+    statusText(severity, text);
+  m_events.push_back({kind, seq, std::move(text)});
+}
+
+void SimulatedVehicle::statusText(std::uint8_t severity, const std::string& text) {
+  StatusText s;
+  s.severity = severity;
+  s.text = text.substr(0, kStatusTextLength);
+  m_outbox.push_back(s);
+}
+
+std::vector<Message> SimulatedVehicle::takeOutbox() { return std::exchange(m_outbox, {}); }
+std::vector<VehicleEvent> SimulatedVehicle::takeEvents() { return std::exchange(m_events, {}); }
+
+}  // namespace bd::mav

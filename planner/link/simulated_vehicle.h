@@ -1,0 +1,171 @@
+// SPDX-License-Identifier: MIT
+// The robot simulator's core (the vehicle side of the robot link, `bulldozer-robot-sim`): stores
+// uploaded missions (MissionReceiver), answers the robot commands, drives a unicycle along the
+// mission with the product's tracking controller and reports HEARTBEAT, ODOMETRY,
+// LOCAL_POSITION_NED, MISSION_CURRENT, MISSION_ITEM_REACHED and STATUSTEXT. Messages in, messages
+// out and a clock: the same messages at the same times give the same poses. PROTOCOL_vehicle.md
+// says what it implements.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/core/geometry.h"
+#include "planner/core/occupancy_grid.h"
+#include "planner/link/link_clock.h"
+#include "planner/link/messages.h"
+#include "planner/link/mission_receiver.h"
+#include "planner/link/mission_reference.h"
+#include "planner/link/waypoint_progress.h"
+#include "planner/tracking/kanayama_controller.h"
+#include "planner/tracking/pose.h"
+#include "planner/tracking/reference_trajectory.h"
+#include "planner/tracking/robot_profile.h"
+
+namespace bd::mav {
+
+// Idle: no mission started. Driving: following the reference (or braking to rest before a new
+// one starts). Paused: braking to rest, then holding; continue resumes. Holding: stopped by a
+// disarm, the mission ended. EmergencyStopped: wheels stopped at once, until a new start.
+// Finished: the last waypoint reached and the robot settled on it.
+enum class VehicleMode { Idle, Driving, Paused, Holding, EmergencyStopped, Finished };
+const char* vehicleModeName(VehicleMode mode);  // "Idle", "Driving", ...
+
+inline constexpr double kPhysicsStep = 0.01;    // s of simulated time (100 Hz)
+inline constexpr Millis kHeartbeatPeriod = 1000;  // wall-clock ms, as every rate below
+inline constexpr Millis kPosePeriod = 100;
+inline constexpr Millis kMissionCurrentPeriod = 1000;
+
+struct VehicleOptions {
+  std::uint8_t system = 1, component = 1;
+  RobotProfile profile = pioneer3dxProfile();
+  KanayamaGains gains;
+  TrajectoryOptions trajectory;  // the reference's speed and smoothing, as trackPath's
+  double speedFactor = 1.0;      // simulated time = wall time x speedFactor
+  Pose2 initialPose;             // map frame
+  // With a map the corners keep the robot's clearance on it, as the tracking panel's do.
+  std::optional<OccupancyGrid> map;
+  ReceiverOptions receiver;
+  // m: a waypoint is reached within this of its pass point (waypoint_progress.h), unless the
+  // item's own acceptance radius (MISSION_ITEM_INT param2) is larger than 0.
+  double reachTolerance = 0.05;
+  // After the reference ends the robot regulates onto the last waypoint until it is this close
+  // (m), for at most settleTime (s of simulated time); then the mission is finished.
+  double goalTolerance = 0.01;
+  double settleTime = 3.0;
+};
+
+// What happened, for a log (the simulator prints one line each); most also go out as STATUSTEXT.
+struct VehicleEvent {
+  enum class Kind {
+    MissionAccepted,
+    Started,
+    Reached,
+    Paused,
+    Continued,
+    Stopped,
+    EmergencyStopped,
+    Finished,
+    Failed,  // a reference could not be built (e.g. a waypoint outside the map)
+  };
+  Kind kind = Kind::MissionAccepted;
+  int seq = -1;  // Reached: the waypoint; MissionAccepted: the waypoint count
+  std::string text;
+};
+
+class SimulatedVehicle {
+ public:
+  // Throws InputError for a bad profile, gains, speed factor or tolerance.
+  explicit SimulatedVehicle(VehicleOptions options);
+
+  // Advances the simulation to `now` first, so a command acts from the next physics step.
+  void handle(const Message& message, std::uint8_t fromSystem, std::uint8_t fromComponent,
+              Millis now);
+  // Physics (100 Hz of simulated time), the receiver's timeouts, telemetry at its rates. The
+  // first call to tick or handle is simulated time 0.
+  void tick(Millis now);
+  std::vector<Message> takeOutbox();
+  std::vector<VehicleEvent> takeEvents();
+
+  Pose2 pose() const { return m_pose; }  // map frame
+  VelocityCommand velocity() const { return m_velocity; }
+  const std::vector<MissionItemInt>& mission() const { return m_receiver.mission(); }
+  VehicleMode mode() const { return m_mode; }
+  bool armed() const { return m_armed; }
+  double simulatedTime() const { return static_cast<double>(m_steps) * kPhysicsStep; }  // s
+  // The mission index being driven to (MISSION_CURRENT's seq).
+  int currentWaypoint() const;
+
+ private:
+  struct CommandResult {
+    std::uint8_t result = MAV_RESULT_ACCEPTED;
+    std::string reason;  // sent as STATUSTEXT when not empty
+  };
+  struct LastCommand {
+    CommandLong command;
+    std::uint8_t system = 0, component = 0;
+    CommandResult result;
+  };
+
+  void advance(Millis now);
+  void step();
+  void trackStep();
+  void brakeStep();
+  void afterMove();
+  bool atRest() const { return m_velocity.v == 0.0 && m_velocity.w == 0.0; }
+
+  void onCommand(const CommandLong& command, std::uint8_t fromSystem, std::uint8_t fromComponent);
+  CommandResult execute(const CommandLong& command);
+  CommandResult startMission(int first);
+  CommandResult pause();
+  CommandResult resume();
+  CommandResult stopAndHold();
+  CommandResult emergencyStop();
+  std::optional<std::string> beginReference(std::size_t first);
+  void finish();
+
+  void takeReceiverOutput();
+  MissionCurrent missionCurrent() const;
+  void publishMissionCurrentIfChanged(Millis now);
+  void sendTelemetry(Millis now);
+  Heartbeat heartbeat() const;
+  void record(VehicleEvent::Kind kind, std::string text, int seq = -1,
+            std::uint8_t severity = MAV_SEVERITY_INFO);
+  void statusText(std::uint8_t severity, const std::string& text);
+
+  VehicleOptions m_options;
+  KanayamaController m_controller;
+  std::optional<ReferenceMap> m_map;
+  MissionReceiver m_receiver;
+  std::uint64_t m_acceptedSeen = 0;
+  std::vector<Message> m_outbox;
+  std::vector<VehicleEvent> m_events;
+
+  // Simulated time: physics steps since the epoch (the first call's `now`).
+  std::optional<Millis> m_epoch;
+  std::int64_t m_steps = 0;
+  Pose2 m_pose;
+  VelocityCommand m_velocity;  // applied over the last step
+  VehicleMode m_mode = VehicleMode::Idle;
+  bool m_armed = false;
+
+  // The mission being driven (map frame) and its acceptance radii; set by a start.
+  bool m_started = false;
+  std::vector<Point2> m_active;
+  std::vector<double> m_tolerance;
+  // Driving: the reference in use (from the step m_referenceStart), or none yet: then the robot
+  // brakes to rest and a reference from m_pendingFirst starts there.
+  bool m_tracking = false;
+  std::size_t m_pendingFirst = 0;
+  MissionReference m_reference;
+  WaypointProgress m_progress;
+  std::int64_t m_referenceStart = 0;
+
+  Millis m_nextHeartbeat = 0, m_nextPose = 0, m_nextMissionCurrent = 0;
+  std::optional<MissionCurrent> m_lastMissionCurrent;
+  std::optional<LastCommand> m_lastCommand;
+};
+
+}  // namespace bd::mav
