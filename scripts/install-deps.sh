@@ -16,3 +16,12 @@ apt-get install -y -q --no-install-recommends \
   qt6-declarative-dev qt6-datavisualization-dev qt6-serialport-dev \
   libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev \
   xvfb xauth libgl1-mesa-dri
+
+# node-mavlink, the independent MAVLink implementation of the link's interop tests, pinned by
+# tests/interop/package-lock.json and installed into build/node (BULLDOZER_NODE_DIR of the tests).
+command -v npm > /dev/null || apt-get install -y -q --no-install-recommends nodejs npm
+REPO_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+NODE_DIR="${BULLDOZER_BUILD_DIR:-$REPO_DIR/build}/node"
+mkdir -p "$NODE_DIR"
+cp "$REPO_DIR/tests/interop/package.json" "$REPO_DIR/tests/interop/package-lock.json" "$NODE_DIR/"
+npm ci --prefix "$NODE_DIR" --no-audit --no-fund

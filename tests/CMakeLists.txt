@@ -8,7 +8,8 @@ add_executable(planner_tests ${PLANNER_TEST_SOURCES})
 target_link_libraries(planner_tests PRIVATE bulldozer_planner bulldozer_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # The map tests write small PNG/BMP fixtures.
 target_link_libraries(planner_tests PRIVATE opencv_imgcodecs)
-target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BULLDOZER_NODE_DIR="${PROJECT_BINARY_DIR}/node")  # node-mavlink for the link interop tests
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)

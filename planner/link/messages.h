@@ -196,18 +196,18 @@ struct CommandLong {  // COMMAND_LONG (76)
 struct CommandAck {  // COMMAND_ACK (77)
   std::uint16_t command = 0;
   std::uint8_t result = MAV_RESULT_ACCEPTED;
-  std::uint8_t progress = 0;          // extension
-  std::int32_t resultParam2 = 0;      // extension
-  std::uint8_t targetSystem = 0;      // extension
-  std::uint8_t targetComponent = 0;   // extension
+  std::uint8_t progress = 0;         // extension
+  std::int32_t resultParam2 = 0;     // extension
+  std::uint8_t targetSystem = 0;     // extension
+  std::uint8_t targetComponent = 0;  // extension
   friend bool operator==(const CommandAck&, const CommandAck&) = default;
 };
 
 struct StatusText {  // STATUSTEXT (253)
   std::uint8_t severity = MAV_SEVERITY_INFO;
-  std::string text;  // at most 50 bytes on the wire (not NUL-terminated when it fills them)
-  std::uint16_t id = 0;        // extension
-  std::uint8_t chunkSeq = 0;   // extension
+  std::string text;      // at most 50 bytes on the wire (not NUL-terminated when it fills them)
+  std::uint16_t id = 0;  // extension
+  std::uint8_t chunkSeq = 0;  // extension
   friend bool operator==(const StatusText&, const StatusText&) = default;
 };
 
@@ -227,18 +227,18 @@ struct Odometry {  // ODOMETRY (331)
   friend bool operator==(const Odometry&, const Odometry&) = default;
 };
 
-using Message = std::variant<Heartbeat, LocalPositionNed, MissionRequest, MissionCurrent,
-                             MissionRequestList, MissionCount, MissionClearAll, MissionItemReached,
-                             MissionAck, MissionRequestInt, MissionItemInt, CommandLong,
-                             CommandAck, StatusText, Odometry>;
+using Message =
+    std::variant<Heartbeat, LocalPositionNed, MissionRequest, MissionCurrent, MissionRequestList,
+                 MissionCount, MissionClearAll, MissionItemReached, MissionAck, MissionRequestInt,
+                 MissionItemInt, CommandLong, CommandAck, StatusText, Odometry>;
 
 // What the codec needs to know of one message id.
 struct MessageInfo {
   std::uint32_t id = 0;
-  const char* name = "";        // as in the XML, e.g. "MISSION_ITEM_INT"
+  const char* name = "";  // as in the XML, e.g. "MISSION_ITEM_INT"
   std::uint8_t crcExtra = 0;
-  std::uint8_t minLength = 0;   // base fields only (a MAVLink 1 frame's length)
-  std::uint8_t maxLength = 0;   // with the extension fields
+  std::uint8_t minLength = 0;  // base fields only (a MAVLink 1 frame's length)
+  std::uint8_t maxLength = 0;  // with the extension fields
 };
 
 // Every message of the subset, in id order.

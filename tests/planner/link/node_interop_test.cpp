@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: MIT
+// Interoperability with an independent MAVLink implementation, node-mavlink (pinned by
+// tests/interop/package-lock.json, installed into build/node by scripts/install-deps.sh): the
+// registry, frames in both directions field by field, and the real captures the package ships.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "planner/link/frame_codec.h"
+#include "tests/planner/link/link_test_samples.h"
+
+namespace bd::mav {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Bytes = std::vector<std::uint8_t>;
+
+const fs::path kNodeDir = BULLDOZER_NODE_DIR;
+const fs::path kScripts = fs::path(BULLDOZER_SOURCE_DIR) / "tests" / "interop";
+const fs::path kExamples = kNodeDir / "node_modules" / "node-mavlink" / "examples";
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+// Runs one interop script with node; its standard output, or a failure that says what is missing.
+::testing::AssertionResult runNode(const std::string& script, const std::string& args,
+                                   std::string& output) {
+  if (std::system("command -v node > /dev/null 2>&1") != 0)
+    return ::testing::AssertionFailure() << "node is not installed: run scripts/install-deps.sh";
+  if (!fs::exists(kNodeDir / "node_modules" / "node-mavlink" / "package.json"))
+    return ::testing::AssertionFailure()
+           << "node-mavlink is missing in " << kNodeDir << ": run scripts/install-deps.sh";
+  const std::string command =
+      "BULLDOZER_NODE_DIR=" + quoted(kNodeDir) + " node " + quoted(kScripts / script) + " " + args;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr)
+    return ::testing::AssertionFailure() << "cannot run " << command;
+  std::array<char, 4096> chunk;
+  output.clear();
+  for (std::size_t n; (n = fread(chunk.data(), 1, chunk.size(), pipe)) > 0;)
+    output.append(chunk.data(), n);
+  if (const int status = pclose(pipe); status != 0)
+    return ::testing::AssertionFailure() << command << " failed with status " << status;
+  return ::testing::AssertionSuccess();
+}
+
+json runNodeJson(const std::string& script, const std::string& args) {
+  std::string output;
+  EXPECT_TRUE(runNode(script, args, output));
+  return output.empty() ? json() : json::parse(output);
+}
+
+Bytes readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return Bytes(std::istreambuf_iterator<char>(in), {});
+}
+
+void writeFile(const fs::path& path, std::span<const std::uint8_t> bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+}
+
+fs::path tempPath(const std::string& name) {
+  return fs::path(::testing::TempDir()) / name;
+}
+
+template <class T, std::size_t N>
+json array(const std::array<T, N>& values) {
+  return json(std::vector<T>(values.begin(), values.end()));
+}
+
+// The fields of a message keyed by their XML names; 64-bit integers as decimal strings, as the
+// scripts print them.
+json fields(const Heartbeat& m) {
+  return {{"custom_mode", m.customMode},     {"type", m.type},
+          {"autopilot", m.autopilot},        {"base_mode", m.baseMode},
+          {"system_status", m.systemStatus}, {"mavlink_version", m.mavlinkVersion}};
+}
+json fields(const LocalPositionNed& m) {
+  return {{"time_boot_ms", m.timeBootMs},
+          {"x", m.x},
+          {"y", m.y},
+          {"z", m.z},
+          {"vx", m.vx},
+          {"vy", m.vy},
+          {"vz", m.vz}};
+}
+json fields(const MissionRequest& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"seq", m.seq},
+          {"mission_type", m.missionType}};
+}
+json fields(const MissionCurrent& m) {
+  return {{"seq", m.seq},
+          {"total", m.total},
+          {"mission_state", m.missionState},
+          {"mission_mode", m.missionMode},
+          {"mission_id", m.missionId},
+          {"fence_id", m.fenceId},
+          {"rally_points_id", m.rallyPointsId}};
+}
+json fields(const MissionRequestList& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"mission_type", m.missionType}};
+}
+json fields(const MissionCount& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"count", m.count},
+          {"mission_type", m.missionType},
+          {"opaque_id", m.opaqueId}};
+}
+json fields(const MissionClearAll& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"mission_type", m.missionType}};
+}
+json fields(const MissionItemReached& m) {
+  return {{"seq", m.seq}};
+}
+json fields(const MissionAck& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"type", m.type},
+          {"mission_type", m.missionType},
+          {"opaque_id", m.opaqueId}};
+}
+json fields(const MissionRequestInt& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"seq", m.seq},
+          {"mission_type", m.missionType}};
+}
+json fields(const MissionItemInt& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"seq", m.seq},
+          {"frame", m.frame},
+          {"command", m.command},
+          {"current", m.current},
+          {"autocontinue", m.autocontinue},
+          {"param1", m.param1},
+          {"param2", m.param2},
+          {"param3", m.param3},
+          {"param4", m.param4},
+          {"x", m.x},
+          {"y", m.y},
+          {"z", m.z},
+          {"mission_type", m.missionType}};
+}
+json fields(const CommandLong& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"command", m.command},
+          {"confirmation", m.confirmation},
+          {"param1", m.param1},
+          {"param2", m.param2},
+          {"param3", m.param3},
+          {"param4", m.param4},
+          {"param5", m.param5},
+          {"param6", m.param6},
+          {"param7", m.param7}};
+}
+json fields(const CommandAck& m) {
+  return {{"command", m.command},
+          {"result", m.result},
+          {"progress", m.progress},
+          {"result_param2", m.resultParam2},
+          {"target_system", m.targetSystem},
+          {"target_component", m.targetComponent}};
+}
+json fields(const StatusText& m) {
+  return {{"severity", m.severity}, {"text", m.text}, {"id", m.id}, {"chunk_seq", m.chunkSeq}};
+}
+json fields(const Odometry& m) {
+  return {{"time_usec", std::to_string(m.timeUsec)},
+          {"frame_id", m.frameId},
+          {"child_frame_id", m.childFrameId},
+          {"x", m.x},
+          {"y", m.y},
+          {"z", m.z},
+          {"q", array(m.q)},
+          {"vx", m.vx},
+          {"vy", m.vy},
+          {"vz", m.vz},
+          {"rollspeed", m.rollspeed},
+          {"pitchspeed", m.pitchspeed},
+          {"yawspeed", m.yawspeed},
+          {"pose_covariance", array(m.poseCovariance)},
+          {"velocity_covariance", array(m.velocityCovariance)},
+          {"reset_counter", m.resetCounter},
+          {"estimator_type", m.estimatorType},
+          {"quality", m.quality}};
+}
+
+json fieldsOf(const Message& message) {
+  return std::visit([](const auto& m) { return fields(m); }, message);
+}
+
+// Field by field, so that a failure names the field.
+void expectSameFields(const json& ours, const json& theirs, const std::string& message) {
+  ASSERT_TRUE(theirs.is_object()) << message;
+  EXPECT_EQ(ours.size(), theirs.size()) << message;
+  for (const auto& [name, value] : ours.items())
+    EXPECT_EQ(value, theirs.value(name, json())) << message << "." << name;
+}
+
+// The samples plus messages whose trailing fields are zero, so that truncation is crossed too.
+std::vector<Message> interopMessages() {
+  std::vector<Message> messages = testing::sampleMessages();
+  messages.push_back(MissionCount{1, 1, 3, 0, 0});
+  messages.push_back(Odometry{});
+  messages.push_back(StatusText{MAV_SEVERITY_INFO, std::string(50, 'z'), 0, 0});
+  return messages;
+}
+
+TEST(MavInteropNode, RegistryAgreesOnIdsLengthsAndCrcExtra) {
+  const json registry = runNodeJson("registry.mjs", "");
+  ASSERT_TRUE(registry.contains("messages"));
+  for (const MessageInfo& info : messageInfos()) {
+    SCOPED_TRACE(info.name);
+    const auto it = std::find_if(registry["messages"].begin(), registry["messages"].end(),
+                                 [&](const json& m) { return m["id"] == info.id; });
+    ASSERT_NE(it, registry["messages"].end());
+    EXPECT_EQ((*it)["name"], info.name);
+    EXPECT_EQ((*it)["crcExtra"], info.crcExtra);
+    EXPECT_EQ((*it)["minLength"], info.minLength);
+    EXPECT_EQ((*it)["maxLength"], info.maxLength);
+  }
+}
+
+TEST(MavInteropNode, NodeDecodesOurFramesFieldByField) {
+  const std::vector<Message> messages = interopMessages();
+  FrameEncoder encoder(255, 190);
+  Bytes stream;
+  for (const Message& m : messages)
+    encoder.encode(m, stream);
+  const fs::path file = tempPath("bd_ours_to_node.bin");
+  writeFile(file, stream);
+  const json decoded = runNodeJson("decode.mjs", quoted(file));
+  ASSERT_TRUE(decoded.contains("packets"));
+  EXPECT_EQ(decoded["invalid"], 0);
+  ASSERT_EQ(decoded["packets"].size(), messages.size());
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    const json& packet = decoded["packets"][i];
+    EXPECT_EQ(packet["msgid"], messageId(messages[i]));
+    EXPECT_EQ(packet["seq"], i);
+    EXPECT_EQ(packet["sysid"], 255);
+    EXPECT_EQ(packet["compid"], 190);
+    expectSameFields(fieldsOf(messages[i]), packet["fields"], messageName(messages[i]));
+  }
+}
+
+TEST(MavInteropNode, WeDecodeNodesFramesFieldByField) {
+  const std::vector<Message> messages = interopMessages();
+  json input = json::array();
+  for (std::size_t i = 0; i < messages.size(); ++i)
+    input.push_back({{"msgid", messageId(messages[i])},
+                     {"sysid", 1},
+                     {"compid", 1},
+                     {"seq", (i * 37) % 256},
+                     {"fields", fieldsOf(messages[i])}});
+  const fs::path in = tempPath("bd_node_input.json"), out = tempPath("bd_node_to_ours.bin");
+  std::ofstream(in) << input.dump();
+  std::string ignored;
+  ASSERT_TRUE(runNode("encode.mjs", quoted(in) + " " + quoted(out), ignored));
+  FrameDecoder decoder;
+  const std::vector<Frame> frames = decoder.push(readFile(out));
+  ASSERT_EQ(frames.size(), messages.size());
+  EXPECT_EQ(decoder.stats().badCrc, 0u);
+  EXPECT_EQ(decoder.stats().bytesDiscarded, 0u);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    EXPECT_EQ(frames[i].seq, (i * 37) % 256);
+    const std::optional<Message> m = decodeMessage(frames[i]);
+    ASSERT_TRUE(m.has_value()) << "frame " << i;
+    EXPECT_TRUE(*m == messages[i]) << messageName(messages[i]);
+    expectSameFields(fieldsOf(messages[i]), fieldsOf(*m), messageName(messages[i]));
+  }
+}
+
+// The CRC_EXTRA of every message node-mavlink knows, for captures that hold messages outside the
+// subset (the product's decoder keeps its own subset table).
+FrameDecoder::CrcExtraLookup nodeLookup() {
+  const json magic = runNodeJson("registry.mjs", "")["magic"];
+  std::map<std::uint32_t, std::uint8_t> table;
+  for (const auto& [id, crc] : magic.items())
+    if (crc.is_number())
+      table[static_cast<std::uint32_t>(std::stoul(id))] = crc.get<std::uint8_t>();
+  EXPECT_GT(table.size(), 200u);
+  return [table](std::uint32_t id) -> std::optional<std::uint8_t> {
+    const auto it = table.find(id);
+    return it == table.end() ? std::nullopt : std::optional(it->second);
+  };
+}
+
+void expectSameCountAsNode(const fs::path& capture, const Bytes& bytes, const std::string& args) {
+  const json counts = runNodeJson("count.mjs", quoted(capture) + args);
+  ASSERT_TRUE(counts.contains("valid"));
+  FrameDecoder decoder(nodeLookup());
+  const std::vector<Frame> frames = decoder.push(bytes);
+  const DecoderStats& s = decoder.stats();
+  EXPECT_EQ(counts["invalid"], 0);
+  EXPECT_EQ(s.badCrc, 0u);
+  EXPECT_EQ(s.frames - s.unknownMessages + s.mavlink1Skipped, counts["valid"].get<std::uint64_t>());
+  EXPECT_EQ(s.unknownMessages, counts["unknown"].get<std::uint64_t>());
+  EXPECT_EQ(frames.size(), s.frames);
+  std::cout << capture.filename() << ": " << s.frames << " MAVLink 2 frames (" << s.unknownMessages
+            << " unknown ids), " << s.mavlink1Skipped << " MAVLink 1, " << s.bytesDiscarded
+            << " bytes discarded, " << s.framesLost << " frames lost; node: " << counts << "\n";
+}
+
+TEST(MavInteropNode, ReadsTheShippedCaptureWithNodesFrameCountAndNoCrcError) {
+  const fs::path capture = kExamples / "mavlink-v2-3412-packets.bin";
+  expectSameCountAsNode(capture, readFile(capture), "");
+}
+
+TEST(MavInteropNode, ReadsTheGh5CaptureWithNodesFrameCountAndNoCrcError) {
+  const fs::path capture = kExamples / "GH-5.bin";
+  expectSameCountAsNode(capture, readFile(capture), "");
+}
+
+// A tlog is an 8-byte timestamp before each packet; the packets alone go to our decoder.
+Bytes packetsOfTlog(const Bytes& tlog) {
+  Bytes packets;
+  for (std::size_t pos = 8; pos < tlog.size(); pos += 8) {
+    const bool v2 = tlog[pos] == kMagicV2;
+    EXPECT_TRUE(v2 || tlog[pos] == kMagicV1) << "no packet at byte " << pos;
+    if (pos + 3 > tlog.size() || !(v2 || tlog[pos] == kMagicV1))
+      break;
+    const std::size_t size = v2 ? kHeaderLengthV2 + tlog[pos + 1] + kChecksumLength +
+                                      ((tlog[pos + 2] & kIncompatSigned) ? kSignatureLength : 0)
+                                : kHeaderLengthV1 + tlog[pos + 1] + kChecksumLength;
+    packets.insert(packets.end(), tlog.begin() + pos,
+                   tlog.begin() + std::min(pos + size, tlog.size()));
+    pos += size;
+  }
+  return packets;
+}
+
+TEST(MavInteropNode, ReadsTheVtolTlogWithNodesFrameCountAndNoCrcError) {
+  const fs::path capture = kExamples / "vtol.tlog";
+  expectSameCountAsNode(capture, packetsOfTlog(readFile(capture)), " --tlog");
+}
+
+}  // namespace
+}  // namespace bd::mav
