@@ -8,7 +8,8 @@ add_executable(planner_tests ${PLANNER_TEST_SOURCES})
 target_link_libraries(planner_tests PRIVATE bulldozer_planner bulldozer_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # The map tests write small PNG/BMP fixtures.
 target_link_libraries(planner_tests PRIVATE opencv_imgcodecs)
-target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BULLDOZER_NODE_DIR="${PROJECT_BINARY_DIR}/node")  # node-mavlink for the link interop tests
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
@@ -27,9 +28,15 @@ endif()
 
 # The robot link's Qt side (transports, link session, simulator): a QCoreApplication main.
 file(GLOB_RECURSE TRANSPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/transport/*_test.cpp)
+# The fault-injecting, pacing relay (Qt), shared by the transport tests and the CLI's send tests.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
+  add_library(bulldozer_transport_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
+  set_target_properties(bulldozer_transport_test_support PROPERTIES AUTOMOC ON)
+  target_link_libraries(bulldozer_transport_test_support PUBLIC bulldozer_transport bulldozer_test_support)
+endif()
 if(TRANSPORT_TEST_SOURCES)
   add_executable(transport_tests ${TRANSPORT_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/transport/core_test_main.cpp)
-  target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_test_support Qt6::Test GTest::gtest)
+  target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_transport_test_support bulldozer_test_support Qt6::Test GTest::gtest)
   target_compile_definitions(transport_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(transport_tests DISCOVERY_TIMEOUT 60)
 endif()
