@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: MIT
+// `bulldozer-robot-sim`: the vehicle side of the robot link (planner/link/PROTOCOL.md). Command
+// line and wiring only: the vehicle is planner/link/simulated_vehicle.h, the link transport/.
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QStringList>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "planner/core/input_error.h"
+#include "planner/link/mission_csv.h"
+#include "planner/map/atomic_file.h"
+#include "planner/map/map_io.h"
+#include "planner/tracking/robot_profile.h"
+#include "transport/pty_master_transport.h"
+#include "transport/serial_transport.h"
+#include "transport/udp_transport.h"
+#include "transport/vehicle_link.h"
+
+namespace {
+
+using bd::InputError;
+
+struct SimOptions {
+  bd::mav::VehicleOptions vehicle;
+  std::unique_ptr<bd::Transport> transport;
+  QString missionOut;
+  bool quiet = false;
+};
+
+double parseNumber(const QString& text, const QString& option) {
+  bool ok = false;
+  const double value = text.trimmed().toDouble(&ok);
+  if (!ok || !std::isfinite(value))
+    throw InputError(("--" + option + ": '" + text + "' is not a number").toStdString());
+  return value;
+}
+
+bd::Pose2 parsePose(const QString& text) {
+  const QStringList parts = text.split(',');
+  if (parts.size() != 3)
+    throw InputError(("--start-pose: '" + text + "' is not X,Y,THETA").toStdString());
+  return {parseNumber(parts[0], "start-pose"), parseNumber(parts[1], "start-pose"),
+          parseNumber(parts[2], "start-pose")};
+}
+
+std::unique_ptr<bd::Transport> makeSimTransport(const QCommandLineParser& args) {
+  const int chosen = int(args.isSet("port")) + int(args.isSet("udp")) + int(args.isSet("pty"));
+  if (chosen != 1)
+    throw InputError("give exactly one of --port DEVICE, --udp HOST:PORT or --pty");
+  if (args.isSet("port")) {
+    const double baud = parseNumber(args.value("baud"), "baud");
+    if (baud < 1 || baud != std::floor(baud))
+      throw InputError(("--baud: '" + args.value("baud") + "' is not a baud rate").toStdString());
+    return std::make_unique<bd::SerialTransport>(args.value("port"), static_cast<int>(baud));
+  }
+  if (args.isSet("udp")) {
+    const QString text = args.value("udp");
+    const qsizetype colon = text.lastIndexOf(':');
+    bool ok = false;
+    const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
+    if (!ok || port == 0 || port > 65535)
+      throw InputError(("--udp: '" + text + "' is not HOST:PORT").toStdString());
+    return std::make_unique<bd::UdpTransport>(bd::UdpTransport::Role::Send, text.left(colon),
+                                              static_cast<quint16>(port));
+  }
+  return std::make_unique<bd::PtyMasterTransport>();
+}
+
+SimOptions parseOptions(const QCommandLineParser& args) {
+  SimOptions o;
+  o.transport = makeSimTransport(args);
+  const std::string profileName = args.value("profile").toStdString();
+  const auto profile = bd::findRobotProfile(profileName);
+  if (!profile) {
+    std::string known;
+    for (const std::string& name : bd::robotProfileNames())
+      known += (known.empty() ? "" : ", ") + name;
+    throw InputError("--profile: unknown profile '" + profileName + "' (known: " + known + ")");
+  }
+  o.vehicle.profile = *profile;
+  o.vehicle.speedFactor = parseNumber(args.value("speed-factor"), "speed-factor");
+  if (o.vehicle.speedFactor <= 0)
+    throw InputError("--speed-factor: must be positive, got " +
+                     args.value("speed-factor").toStdString());
+  if (args.isSet("start-pose"))
+    o.vehicle.initialPose = parsePose(args.value("start-pose"));
+  if (args.isSet("map"))
+    o.vehicle.map = bd::loadMap(args.value("map").toStdString()).grid;
+  o.missionOut = args.value("mission-out");
+  o.quiet = args.isSet("quiet");
+  return o;
+}
+
+void addOptions(QCommandLineParser& p) {
+  p.setApplicationDescription(
+      "The vehicle side of the robot link: a simulated differential-drive robot that takes a "
+      "MAVLink 2 mission upload, drives it with the tracking controller on MISSION_START and "
+      "reports its pose (planner/link/PROTOCOL.md).");
+  p.addHelpOption();
+  p.addOptions({
+      {"port", "Serial device to talk on (8N1).", "DEVICE"},
+      {"baud", "Serial baud rate (default 115200).", "B", "115200"},
+      {"udp", "Send to a ground station listening on HOST:PORT (e.g. 127.0.0.1:14550).",
+       "HOST:PORT"},
+      {"pty", "Make a pseudo-terminal and print its device path as the first line: open it "
+              "with --port elsewhere."},
+      {"map", "Map file: corners keep the robot's clearance on it.", "FILE"},
+      {"profile", "Robot profile (default p3dx).", "NAME", "p3dx"},
+      {"speed-factor", "Simulated time runs F times faster than the wall clock (default 1).",
+       "F", "1"},
+      {"mission-out", "Written after every accepted upload: seq,x,y in metres (map frame).",
+       "FILE"},
+      {"start-pose", "Initial pose in the map frame: metres, metres, radians (default 0,0,0).",
+       "X,Y,THETA", "0,0,0"},
+      {"quiet", "Print no event lines."},
+  });
+}
+
+void writeMission(const QString& path, const std::vector<bd::mav::MissionItemInt>& mission) {
+  try {
+    bd::writeFileAtomically(path.toStdString(), bd::mav::formatMissionCsv(mission));
+  } catch (const InputError& e) {
+    std::cerr << "bulldozer-robot-sim: " << e.what() << std::endl;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  QCoreApplication app(argc, argv);
+  QCoreApplication::setApplicationName("bulldozer-robot-sim");
+  QCommandLineParser parser;
+  addOptions(parser);
+  if (!parser.parse(app.arguments())) {
+    std::cerr << "bulldozer-robot-sim: " << parser.errorText().toStdString() << std::endl;
+    return 1;
+  }
+  if (parser.isSet("help")) {
+    // Qt's first line names the executable's path and no option; say how it is called instead.
+    const QString help = parser.helpText();
+    std::cout << "Usage: bulldozer-robot-sim --port DEVICE [--baud B] | --udp HOST:PORT | --pty\n"
+                 "       [--map FILE] [--profile NAME] [--speed-factor F] [--mission-out FILE]\n"
+                 "       [--start-pose X,Y,THETA] [--quiet]\n"
+              << help.mid(help.indexOf('\n') + 1).toStdString();
+    return 0;
+  }
+  std::optional<bd::VehicleLink> link;
+  SimOptions options;
+  try {
+    options = parseOptions(parser);
+    link.emplace(options.vehicle, std::move(options.transport));
+  } catch (const InputError& e) {
+    std::cerr << "bulldozer-robot-sim: " << e.what() << std::endl;
+    return 1;
+  }
+  QObject::connect(&*link, &bd::VehicleLink::errorOccurred, [](const QString& message) {
+    std::cerr << "bulldozer-robot-sim: " << message.toStdString() << std::endl;
+  });
+  if (!options.quiet)
+    QObject::connect(&*link, &bd::VehicleLink::eventOccurred,
+                     [](int, int, const QString& text) { std::cout << text.toStdString() << std::endl; });
+  if (!options.missionOut.isEmpty())
+    QObject::connect(&*link, &bd::VehicleLink::missionAccepted,
+                     [path = options.missionOut](const auto& mission) { writeMission(path, mission); });
+  if (!link->start())
+    return 1;  // errorOccurred printed why
+  if (auto* pty = qobject_cast<bd::PtyMasterTransport*>(&link->transport()))
+    std::cout << pty->slavePath().toStdString() << std::endl;
+  else
+    std::cout << link->transport().description().toStdString() << std::endl;
+  return app.exec();
+}

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#include "transport/vehicle_link.h"
+
+#include <span>
+
+namespace bd {
+
+namespace {
+
+constexpr int kTickMs = 10;  // the physics runs at 100 Hz of simulated time in any case
+
+}  // namespace
+
+VehicleLink::VehicleLink(mav::VehicleOptions options, std::unique_ptr<Transport> transport,
+                         QObject* parent)
+    : QObject(parent),
+      m_vehicle(options),
+      m_transport(std::move(transport)),
+      m_encoder(options.system, options.component) {
+  m_transport->setParent(nullptr);  // owned here, deleted before the QObject children
+  connect(m_transport.get(), &Transport::bytesReceived, this, &VehicleLink::onBytes);
+  connect(m_transport.get(), &Transport::errorOccurred, this, &VehicleLink::errorOccurred);
+  m_tick.setInterval(kTickMs);
+  m_tick.setTimerType(Qt::PreciseTimer);
+  connect(&m_tick, &QTimer::timeout, this, &VehicleLink::onTick);
+}
+
+VehicleLink::~VehicleLink() = default;
+
+bool VehicleLink::start() {
+  if (!m_transport->open())
+    return false;
+  m_clock.start();
+  m_tick.start();
+  onTick();  // the first heartbeat at once
+  return true;
+}
+
+void VehicleLink::onBytes(const QByteArray& bytes) {
+  const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.constData());
+  for (const mav::Frame& frame : m_decoder.push(std::span(data, static_cast<std::size_t>(bytes.size())))) {
+    if (const auto message = mav::decodeMessage(frame))
+      m_vehicle.handle(*message, frame.sysid, frame.compid, now());
+  }
+  flush();
+}
+
+void VehicleLink::onTick() {
+  m_vehicle.tick(now());
+  flush();
+}
+
+void VehicleLink::flush() {
+  std::vector<std::uint8_t> out;
+  for (const mav::Message& m : m_vehicle.takeOutbox())
+    m_encoder.encode(m, out);
+  // A closed or lost transport drops them, as a serial line with nobody listening would.
+  if (!out.empty() && m_transport->state() == Transport::State::Open)
+    m_transport->write(QByteArray(reinterpret_cast<const char*>(out.data()),
+                                  static_cast<qsizetype>(out.size())));
+  for (const mav::VehicleEvent& e : m_vehicle.takeEvents()) {
+    emit eventOccurred(static_cast<int>(e.kind), e.seq, QString::fromStdString(e.text));
+    if (e.kind == mav::VehicleEvent::Kind::MissionAccepted)
+      emit missionAccepted(m_vehicle.mission());
+  }
+}
+
+}  // namespace bd

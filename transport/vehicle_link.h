@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// The robot simulator's side of the link (`bulldozer-robot-sim`): a Transport, the MAVLink 2
+// codec and a SimulatedVehicle ticked every 10 ms on a monotonic clock. Frames in -> messages ->
+// the vehicle; the vehicle's messages -> frames out; its events as signals.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "planner/link/frame_codec.h"
+#include "planner/link/simulated_vehicle.h"
+#include "transport/transport.h"
+
+namespace bd {
+
+class VehicleLink : public QObject {
+  Q_OBJECT
+ public:
+  // Takes the transport (not yet open). Throws InputError for bad vehicle options.
+  VehicleLink(mav::VehicleOptions options, std::unique_ptr<Transport> transport,
+              QObject* parent = nullptr);
+  ~VehicleLink() override;
+
+  // Opens the transport and starts the 10 ms tick; false when the transport cannot be opened
+  // (errorOccurred said why).
+  bool start();
+
+  const mav::SimulatedVehicle& vehicle() const { return m_vehicle; }
+  Transport& transport() { return *m_transport; }
+  const mav::DecoderStats& decoderStats() const { return m_decoder.stats(); }
+
+ signals:
+  // One per vehicle event, in order (VehicleEvent::text is a one-line description).
+  void eventOccurred(int kind, int seq, const QString& text);
+  // After every accepted upload (or clear), the mission now stored.
+  void missionAccepted(const std::vector<bd::mav::MissionItemInt>& mission);
+  void errorOccurred(const QString& message);
+
+ private:
+  mav::Millis now() const { return m_clock.elapsed(); }
+  void onBytes(const QByteArray& bytes);
+  void onTick();
+  void flush();
+
+  mav::SimulatedVehicle m_vehicle;
+  std::unique_ptr<Transport> m_transport;
+  mav::FrameDecoder m_decoder;
+  mav::FrameEncoder m_encoder;
+  QElapsedTimer m_clock;
+  QTimer m_tick;
+};
+
+}  // namespace bd
