@@ -77,6 +77,7 @@ void locatePasses(const std::vector<Point2>& waypoints, MissionReference& out) {
     }
     out.passArcLength.push_back(samples[best].s);
     out.passPoint.push_back({samples[best].x, samples[best].y});
+    out.passHeading.push_back(samples[best].theta);
     from = best;
   }
 }
@@ -93,6 +94,7 @@ MissionReference buildMissionReference(const Pose2& start, const std::vector<Poi
   if (line.size() < 2) {  // already there
     out.passArcLength.assign(waypoints.size(), 0.0);
     out.passPoint.assign(waypoints.size(), line.front());
+    out.passHeading.assign(waypoints.size(), start.theta);
     return out;
   }
   Curve curve = map ? curveOnMap(line, profile, options, *map)

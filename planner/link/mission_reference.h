@@ -33,6 +33,7 @@ struct MissionReference {
   // blended corner the middle of the blend, not the corner itself).
   std::vector<double> passArcLength;
   std::vector<Point2> passPoint;
+  std::vector<double> passHeading;  // rad, the reference's heading there
 };
 
 // Without `map` every corner is blended as far as its two segments allow (segmentLimitedBlend);

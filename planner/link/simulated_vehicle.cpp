@@ -130,10 +130,13 @@ void SimulatedVehicle::step() {
       m_velocity = {};
       break;
   }
+  const Pose2 before = m_pose;
   m_pose = rk4Step(m_pose, m_velocity.v, m_velocity.w, kPhysicsStep);
   ++m_steps;
   if (m_mode == VehicleMode::Driving && m_tracking)
     afterMove();
+  else if (m_brakingOnReference)
+    afterBrakingMove(before);
 }
 
 void SimulatedVehicle::trackStep() {
@@ -166,17 +169,29 @@ void SimulatedVehicle::afterMove() {
   const ReferenceTrajectory& trajectory = m_reference.trajectory;
   const double t = static_cast<double>(m_steps - m_referenceStart) * kPhysicsStep;
   const TrajectorySample r = trajectory.empty() ? TrajectorySample{} : trajectory.at(t);
-  for (std::size_t seq : m_progress.update(r.s, m_pose)) {
-    m_outbox.push_back(MissionItemReached{static_cast<std::uint16_t>(seq)});
-    record(VehicleEvent::Kind::Reached, "Reached waypoint " + std::to_string(seq),
-         static_cast<int>(seq), MAV_SEVERITY_DEBUG);
-  }
+  reportReached(m_progress.update(r.s, m_pose));
   if (!m_progress.done() || t < trajectory.duration())
     return;
   const Point2 goal = m_active.back();
   const bool settled = std::hypot(m_pose.x - goal.x, m_pose.y - goal.y) <= m_options.goalTolerance;
   if (settled || trajectory.empty() || t >= trajectory.duration() + m_options.settleTime)
     finish();
+}
+
+void SimulatedVehicle::afterBrakingMove(const Pose2& before) {
+  m_braked += std::hypot(m_pose.x - before.x, m_pose.y - before.y);
+  reportReached(m_progress.updateWhileBraking(m_pose, m_braked));
+  m_pendingFirst = m_progress.next();
+  if (atRest() && m_mode != VehicleMode::Driving)
+    m_brakingOnReference = false;  // standing: continue starts from here
+}
+
+void SimulatedVehicle::reportReached(const std::vector<std::size_t>& seqs) {
+  for (std::size_t seq : seqs) {
+    m_outbox.push_back(MissionItemReached{static_cast<std::uint16_t>(seq)});
+    record(VehicleEvent::Kind::Reached, "Reached waypoint " + std::to_string(seq),
+           static_cast<int>(seq), MAV_SEVERITY_DEBUG);
+  }
 }
 
 void SimulatedVehicle::finish() {
@@ -204,6 +219,7 @@ std::optional<std::string> SimulatedVehicle::beginReference(std::size_t first) {
                           m_tolerance.end()));
   m_referenceStart = m_steps;
   m_tracking = true;
+  m_brakingOnReference = false;
   return std::nullopt;
 }
 
@@ -293,7 +309,11 @@ SimulatedVehicle::CommandResult SimulatedVehicle::pause() {
     return {};
   if (m_mode != VehicleMode::Driving)
     return {MAV_RESULT_DENIED, "Pause denied: not driving"};
-  m_pendingFirst = m_tracking ? m_progress.next() : m_pendingFirst;
+  if (m_tracking) {
+    m_pendingFirst = m_progress.next();
+    m_brakingOnReference = true;
+    m_braked = 0.0;
+  }
   m_tracking = false;
   m_mode = VehicleMode::Paused;
   record(VehicleEvent::Kind::Paused, "Paused before waypoint " + std::to_string(m_pendingFirst));
@@ -324,6 +344,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::stopAndHold() {
   if (m_mode == VehicleMode::EmergencyStopped)
     return {};
   m_tracking = false;
+  m_brakingOnReference = false;
   m_mode = VehicleMode::Holding;
   record(VehicleEvent::Kind::Stopped, "Stopped: holding, mission ended");
   return {};
@@ -332,6 +353,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::stopAndHold() {
 SimulatedVehicle::CommandResult SimulatedVehicle::emergencyStop() {
   m_velocity = {};
   m_tracking = false;
+  m_brakingOnReference = false;
   m_armed = false;
   m_mode = VehicleMode::EmergencyStopped;
   record(VehicleEvent::Kind::EmergencyStopped, "EMERGENCY STOP: wheels stopped", -1,

@@ -114,6 +114,8 @@ class SimulatedVehicle {
   void trackStep();
   void brakeStep();
   void afterMove();
+  void afterBrakingMove(const Pose2& before);
+  void reportReached(const std::vector<std::size_t>& seqs);
   bool atRest() const { return m_velocity.v == 0.0 && m_velocity.w == 0.0; }
 
   void onCommand(const CommandLong& command, std::uint8_t fromSystem, std::uint8_t fromComponent);
@@ -162,6 +164,9 @@ class SimulatedVehicle {
   MissionReference m_reference;
   WaypointProgress m_progress;
   std::int64_t m_referenceStart = 0;
+  // Paused off a reference: the waypoints the robot brakes past still count (m_progress).
+  bool m_brakingOnReference = false;
+  double m_braked = 0.0;  // m since the pause
 
   Millis m_nextHeartbeat = 0, m_nextPose = 0, m_nextMissionCurrent = 0;
   std::optional<MissionCurrent> m_lastMissionCurrent;

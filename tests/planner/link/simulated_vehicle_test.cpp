@@ -486,6 +486,7 @@ TEST(WaypointProgress, ReportsAtTheClosestApproachWhenNeverWithinTheTolerance) {
   MissionReference reference;
   reference.passArcLength = {1.0};
   reference.passPoint = {{1.0, 0.0}};
+  reference.passHeading = {0.0};
   WaypointProgress progress(reference, 3, {0.01});
   // The reference has not passed the waypoint yet: nothing, however close the robot.
   EXPECT_TRUE(progress.update(0.5, {1.0, 0.0, 0.0}).empty());
@@ -501,10 +502,50 @@ TEST(WaypointProgress, ReportsWithinTheToleranceAndCoincidingWaypointsTogether) 
   MissionReference reference;
   reference.passArcLength = {1.0, 1.0, 2.0};
   reference.passPoint = {{1.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};
+  reference.passHeading = {0.0, 0.0, 0.0};
   WaypointProgress progress(reference, 0, {0.05, 0.05, 0.05});
   EXPECT_EQ(progress.update(1.0, {0.97, 0.0, 0.0}), (std::vector<std::size_t>{0, 1}));
   EXPECT_EQ(progress.next(), 2u);
   EXPECT_TRUE(progress.update(1.9, {1.9, 0.0, 0.0}).empty());
+}
+
+TEST(WaypointProgress, WhileBrakingAWaypointCountsOnceTheRobotIsPastIt) {
+  MissionReference reference;
+  reference.passArcLength = {1.0, 2.0};
+  reference.passPoint = {{1.0, 0.0}, {2.0, 1.0}};
+  reference.passHeading = {M_PI / 2, M_PI / 2};  // the reference goes up (+y) through both
+  WaypointProgress progress(reference, 0, {0.05, 0.05});
+  // 0.1 m to the side, still below the pass point: not yet.
+  EXPECT_TRUE(progress.updateWhileBraking({1.1, -0.01, M_PI / 2}, 0.2).empty());
+  // Past it, but farther than the robot has braked: it cannot have passed it while braking.
+  EXPECT_TRUE(progress.updateWhileBraking({1.1, 0.3, M_PI / 2}, 0.2).empty());
+  // Past it, within the braked distance: reached; the next one is far ahead, not reached.
+  EXPECT_EQ(progress.updateWhileBraking({1.1, 0.05, M_PI / 2}, 0.2), std::vector<std::size_t>{0});
+  EXPECT_EQ(progress.next(), 1u);
+}
+
+TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
+  Bench bench;
+  const std::vector<Point2> line = {{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}};
+  bench.upload(line);
+  bench.send(command(MAV_CMD_MISSION_START));
+  ASSERT_TRUE(bench.runUntil([&] { return bench.vehicle.pose().x >= 0.95; }, 20'000));
+  ASSERT_GT(bench.vehicle.velocity().v, 0.3);  // it will brake past x = 1
+  bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 0));
+  ASSERT_TRUE(bench.runUntil([&] { return bench.vehicle.velocity().v == 0.0; }, 5'000));
+  EXPECT_GT(bench.vehicle.pose().x, 1.05);  // beyond the waypoint and its tolerance
+  EXPECT_EQ(reachedSeqs(bench.received), std::vector<std::uint16_t>{0});
+  EXPECT_EQ(bench.vehicle.currentWaypoint(), 1);
+  bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 1));
+  double x = bench.vehicle.pose().x;
+  ASSERT_TRUE(bench.runUntil(
+      [&] {
+        EXPECT_GE(bench.vehicle.pose().x, x - 1e-9);  // never back towards waypoint 0
+        x = bench.vehicle.pose().x;
+        return bench.finished();
+      },
+      60'000));
+  EXPECT_EQ(reachedSeqs(bench.received), allSeqs(line.size()));
 }
 
 }  // namespace
