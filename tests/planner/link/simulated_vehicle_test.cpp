@@ -13,6 +13,8 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
 #include "planner/link/vehicle_telemetry.h"
+#include "planner/map/map_io.h"
+#include "planner/planning/planner_registry.h"
 
 namespace bd::mav {
 namespace {
@@ -546,6 +548,50 @@ TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
       },
       60'000));
   EXPECT_EQ(reachedSeqs(bench.received), allSeqs(line.size()));
+}
+
+// Planned paths on a paper map, sent as pixel paths: the product's own and grid A*'s (8-connected
+// moves, some of them dropped by the smoothing's simplification), every waypoint reported.
+TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
+  const LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml");
+  for (const char* planner : {"bulldozer", "astar"}) {
+    SCOPED_TRACE(planner);
+    Problem problem;
+    problem.map = std::make_shared<const OccupancyGrid>(loaded.grid);
+    problem.start = *loaded.start;
+    problem.goal = *loaded.goal;
+    problem.parameters.set("robot-radius", "0.1");  // what map3's narrowest passage allows
+    const Result plan = makePlanner(planner)->solve(problem, StopCondition::never());
+    ASSERT_TRUE(plan.ok()) << plan.message;
+    const std::vector<MissionItemInt> mission =
+        missionFromPixelPath(loaded.grid, plan.path, 1, 1);
+    ASSERT_GT(mission.size(), 5u);
+
+    VehicleOptions options;
+    options.map = loaded.grid;
+    const Point2 start = loaded.grid.toWorld(problem.start);
+    options.initialPose = {start.x, start.y, 0.0};
+    Bench bench(options);
+    bench.uploader.start(mission, bench.now);
+    bench.deliver();
+    ASSERT_EQ(bench.uploader.status().state, UploadState::Accepted);
+    ASSERT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_ACCEPTED);
+    bool alwaysFree = true;
+    ASSERT_TRUE(bench.runUntil(
+        [&] {
+          const Pose2 p = bench.vehicle.pose();
+          alwaysFree = alwaysFree && loaded.grid.isFree(loaded.grid.toPixel({p.x, p.y}));
+          return bench.finished();
+        },
+        600'000));
+    EXPECT_TRUE(alwaysFree);
+    EXPECT_EQ(reachedSeqs(bench.received), allSeqs(mission.size()));
+    const Point2 goal = loaded.grid.toWorld(problem.goal);
+    const Pose2 end = bench.vehicle.pose();
+    EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.01 + 1e-4);  // + the 0.1 mm encoding
+    std::printf("map3, %s: %zu waypoints, %.1f s simulated\n", planner, mission.size(),
+                bench.vehicle.simulatedTime());
+  }
 }
 
 }  // namespace
