@@ -38,7 +38,8 @@ bool VehicleLink::start() {
 
 void VehicleLink::onBytes(const QByteArray& bytes) {
   const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.constData());
-  for (const mav::Frame& frame : m_decoder.push(std::span(data, static_cast<std::size_t>(bytes.size())))) {
+  for (const mav::Frame& frame :
+       m_decoder.push(std::span(data, static_cast<std::size_t>(bytes.size())))) {
     if (const auto message = mav::decodeMessage(frame))
       m_vehicle.handle(*message, frame.sysid, frame.compid, now());
   }
@@ -56,8 +57,8 @@ void VehicleLink::flush() {
     m_encoder.encode(m, out);
   // A closed or lost transport drops them, as a serial line with nobody listening would.
   if (!out.empty() && m_transport->state() == Transport::State::Open)
-    m_transport->write(QByteArray(reinterpret_cast<const char*>(out.data()),
-                                  static_cast<qsizetype>(out.size())));
+    m_transport->write(
+        QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
   for (const mav::VehicleEvent& e : m_vehicle.takeEvents()) {
     emit eventOccurred(static_cast<int>(e.kind), e.seq, QString::fromStdString(e.text));
     if (e.kind == mav::VehicleEvent::Kind::MissionAccepted)

@@ -106,12 +106,13 @@ void addOptions(QCommandLineParser& p) {
       {"baud", "Serial baud rate (default 115200).", "B", "115200"},
       {"udp", "Send to a ground station listening on HOST:PORT (e.g. 127.0.0.1:14550).",
        "HOST:PORT"},
-      {"pty", "Make a pseudo-terminal and print its device path as the first line: open it "
-              "with --port elsewhere."},
+      {"pty",
+       "Make a pseudo-terminal and print its device path as the first line: open it "
+       "with --port elsewhere."},
       {"map", "Map file: corners keep the robot's clearance on it.", "FILE"},
       {"profile", "Robot profile (default p3dx).", "NAME", "p3dx"},
-      {"speed-factor", "Simulated time runs F times faster than the wall clock (default 1).",
-       "F", "1"},
+      {"speed-factor", "Simulated time runs F times faster than the wall clock (default 1).", "F",
+       "1"},
       {"mission-out", "Written after every accepted upload: seq,x,y in metres (map frame).",
        "FILE"},
       {"start-pose", "Initial pose in the map frame: metres, metres, radians (default 0,0,0).",
@@ -161,11 +162,13 @@ int main(int argc, char* argv[]) {
     std::cerr << "bulldozer-robot-sim: " << message.toStdString() << std::endl;
   });
   if (!options.quiet)
-    QObject::connect(&*link, &bd::VehicleLink::eventOccurred,
-                     [](int, int, const QString& text) { std::cout << text.toStdString() << std::endl; });
+    QObject::connect(&*link, &bd::VehicleLink::eventOccurred, [](int, int, const QString& text) {
+      std::cout << text.toStdString() << std::endl;
+    });
   if (!options.missionOut.isEmpty())
-    QObject::connect(&*link, &bd::VehicleLink::missionAccepted,
-                     [path = options.missionOut](const auto& mission) { writeMission(path, mission); });
+    QObject::connect(
+        &*link, &bd::VehicleLink::missionAccepted,
+        [path = options.missionOut](const auto& mission) { writeMission(path, mission); });
   if (!link->start())
     return 1;  // errorOccurred printed why
   if (auto* pty = qobject_cast<bd::PtyMasterTransport*>(&link->transport()))

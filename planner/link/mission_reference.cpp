@@ -97,11 +97,10 @@ MissionReference buildMissionReference(const Pose2& start, const std::vector<Poi
     out.passHeading.assign(waypoints.size(), start.theta);
     return out;
   }
-  Curve curve = map ? curveOnMap(line, profile, options, *map)
-                    : curveWithoutMap(line, options.smoothing);
+  Curve curve =
+      map ? curveOnMap(line, profile, options, *map) : curveWithoutMap(line, options.smoothing);
   prependTurn(curve, start.theta);
-  out.trajectory =
-      timeParameterise(curve, profile, options.desiredSpeed, options.limitShare);
+  out.trajectory = timeParameterise(curve, profile, options.desiredSpeed, options.limitShare);
   locatePasses(waypoints, out);
   return out;
 }

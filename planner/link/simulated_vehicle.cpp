@@ -45,12 +45,18 @@ void requirePositive(double value, const char* what) {
 
 const char* vehicleModeName(VehicleMode mode) {
   switch (mode) {
-    case VehicleMode::Idle: return "Idle";
-    case VehicleMode::Driving: return "Driving";
-    case VehicleMode::Paused: return "Paused";
-    case VehicleMode::Holding: return "Holding";
-    case VehicleMode::EmergencyStopped: return "EmergencyStopped";
-    case VehicleMode::Finished: return "Finished";
+    case VehicleMode::Idle:
+      return "Idle";
+    case VehicleMode::Driving:
+      return "Driving";
+    case VehicleMode::Paused:
+      return "Paused";
+    case VehicleMode::Holding:
+      return "Holding";
+    case VehicleMode::EmergencyStopped:
+      return "EmergencyStopped";
+    case VehicleMode::Finished:
+      return "Finished";
   }
   return "?";
 }
@@ -198,7 +204,7 @@ void SimulatedVehicle::finish() {
   m_mode = VehicleMode::Finished;
   m_tracking = false;
   record(VehicleEvent::Kind::Finished,
-       "Mission complete: " + std::to_string(m_active.size()) + " waypoints");
+         "Mission complete: " + std::to_string(m_active.size()) + " waypoints");
 }
 
 // A reference from the robot's pose through the active mission's waypoints from `first` on;
@@ -213,10 +219,10 @@ std::optional<std::string> SimulatedVehicle::beginReference(std::size_t first) {
     m_tracking = false;
     return std::string(e.what());
   }
-  m_progress = WaypointProgress(
-      m_reference, first,
-      std::vector<double>(m_tolerance.begin() + static_cast<std::ptrdiff_t>(first),
-                          m_tolerance.end()));
+  m_progress =
+      WaypointProgress(m_reference, first,
+                       std::vector<double>(m_tolerance.begin() + static_cast<std::ptrdiff_t>(first),
+                                           m_tolerance.end()));
   m_referenceStart = m_steps;
   m_tracking = true;
   m_brakingOnReference = false;
@@ -232,10 +238,9 @@ void SimulatedVehicle::onCommand(const CommandLong& command, std::uint8_t fromSy
     return;
   // A resend (confirmation > 0) of the command just executed means its ACK was lost: answer again,
   // do not act twice (a second start would restart the mission).
-  const bool resend = command.confirmation > 0 && m_lastCommand &&
-                      m_lastCommand->system == fromSystem &&
-                      m_lastCommand->component == fromComponent &&
-                      sameRequest(m_lastCommand->command, command);
+  const bool resend =
+      command.confirmation > 0 && m_lastCommand && m_lastCommand->system == fromSystem &&
+      m_lastCommand->component == fromComponent && sameRequest(m_lastCommand->command, command);
   const CommandResult result = resend ? m_lastCommand->result : execute(command);
   CommandAck ack;
   ack.command = command.command;
@@ -300,7 +305,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::startMission(int first) {
   m_armed = true;
   m_mode = VehicleMode::Driving;
   record(VehicleEvent::Kind::Started, "Mission started: " + std::to_string(m_active.size()) +
-                                        " waypoints, from " + std::to_string(first));
+                                          " waypoints, from " + std::to_string(first));
   return {};
 }
 
@@ -334,8 +339,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::resume() {
       return {MAV_RESULT_DENIED, "Continue denied: " + *error};
   }
   m_mode = VehicleMode::Driving;
-  record(VehicleEvent::Kind::Continued,
-       "Continuing to waypoint " + std::to_string(m_pendingFirst));
+  record(VehicleEvent::Kind::Continued, "Continuing to waypoint " + std::to_string(m_pendingFirst));
   return {};
 }
 
@@ -357,7 +361,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::emergencyStop() {
   m_armed = false;
   m_mode = VehicleMode::EmergencyStopped;
   record(VehicleEvent::Kind::EmergencyStopped, "EMERGENCY STOP: wheels stopped", -1,
-       MAV_SEVERITY_EMERGENCY);
+         MAV_SEVERITY_EMERGENCY);
   return {};
 }
 
@@ -377,17 +381,17 @@ void SimulatedVehicle::takeReceiverOutput() {
       m_mode = VehicleMode::Idle;
   }
   record(VehicleEvent::Kind::MissionAccepted,
-       n == 0 ? std::string("Mission cleared")
-              : "Mission accepted: " + std::to_string(n) + " waypoints",
-       static_cast<int>(n));
+         n == 0 ? std::string("Mission cleared")
+                : "Mission accepted: " + std::to_string(n) + " waypoints",
+         static_cast<int>(n));
 }
 
 int SimulatedVehicle::currentWaypoint() const {
   if (!m_started || m_active.empty())
     return 0;
   const std::size_t next = m_mode == VehicleMode::Driving && m_tracking ? m_progress.next()
-                           : m_mode == VehicleMode::Finished             ? m_active.size()
-                                                                         : m_pendingFirst;
+                           : m_mode == VehicleMode::Finished            ? m_active.size()
+                                                                        : m_pendingFirst;
   return static_cast<int>(std::min(next, m_active.size() - 1));
 }
 
@@ -451,9 +455,10 @@ void SimulatedVehicle::sendTelemetry(Millis now) {
   if (due(m_nextHeartbeat, kHeartbeatPeriod))
     m_outbox.push_back(heartbeat());
   if (due(m_nextPose, kPosePeriod)) {
-    const auto usec = static_cast<std::uint64_t>(m_steps) * 10'000;
+    const auto usec = static_cast<std::uint64_t>(std::llround(simulatedTime() * 1e6));
     m_outbox.push_back(odometryOf(m_pose, m_velocity, usec));
-    m_outbox.push_back(localPositionOf(m_pose, m_velocity, static_cast<std::uint32_t>(usec / 1000)));
+    m_outbox.push_back(
+        localPositionOf(m_pose, m_velocity, static_cast<std::uint32_t>(usec / 1000)));
   }
   if (due(m_nextMissionCurrent, kMissionCurrentPeriod)) {
     m_lastMissionCurrent = missionCurrent();
@@ -462,7 +467,7 @@ void SimulatedVehicle::sendTelemetry(Millis now) {
 }
 
 void SimulatedVehicle::record(VehicleEvent::Kind kind, std::string text, int seq,
-                            std::uint8_t severity) {
+                              std::uint8_t severity) {
   // Every waypoint has its MISSION_ITEM_REACHED already; a STATUSTEXT each would flood the link.
   if (kind != VehicleEvent::Kind::Reached)
     statusText(severity, text);
@@ -476,7 +481,11 @@ void SimulatedVehicle::statusText(std::uint8_t severity, const std::string& text
   m_outbox.push_back(s);
 }
 
-std::vector<Message> SimulatedVehicle::takeOutbox() { return std::exchange(m_outbox, {}); }
-std::vector<VehicleEvent> SimulatedVehicle::takeEvents() { return std::exchange(m_events, {}); }
+std::vector<Message> SimulatedVehicle::takeOutbox() {
+  return std::exchange(m_outbox, {});
+}
+std::vector<VehicleEvent> SimulatedVehicle::takeEvents() {
+  return std::exchange(m_events, {});
+}
 
 }  // namespace bd::mav

@@ -33,7 +33,7 @@ namespace bd::mav {
 enum class VehicleMode { Idle, Driving, Paused, Holding, EmergencyStopped, Finished };
 const char* vehicleModeName(VehicleMode mode);  // "Idle", "Driving", ...
 
-inline constexpr double kPhysicsStep = 0.01;    // s of simulated time (100 Hz)
+inline constexpr double kPhysicsStep = 0.01;      // s of simulated time (100 Hz)
 inline constexpr Millis kHeartbeatPeriod = 1000;  // wall-clock ms, as every rate below
 inline constexpr Millis kPosePeriod = 100;
 inline constexpr Millis kMissionCurrentPeriod = 1000;
@@ -134,7 +134,7 @@ class SimulatedVehicle {
   void sendTelemetry(Millis now);
   Heartbeat heartbeat() const;
   void record(VehicleEvent::Kind kind, std::string text, int seq = -1,
-            std::uint8_t severity = MAV_SEVERITY_INFO);
+              std::uint8_t severity = MAV_SEVERITY_INFO);
   void statusText(std::uint8_t severity, const std::string& text);
 
   VehicleOptions m_options;

@@ -13,7 +13,8 @@ namespace bd::mav {
 
 // common.xml MAV_FRAME_BODY_FRD: x forward, y right, z down (ODOMETRY's child frame).
 inline constexpr std::uint8_t kMavFrameBodyFrd = 12;
-// common.xml MAV_ESTIMATOR_TYPE_NAIVE: no real covariance behind the estimate (a simulator's truth).
+// common.xml MAV_ESTIMATOR_TYPE_NAIVE: no real covariance behind the estimate (a simulator's
+// truth).
 inline constexpr std::uint8_t kMavEstimatorTypeNaive = 1;
 
 // Position north = map y, east = map x, down 0; q the rotation body FRD -> NED (yaw only, yaw_ned =

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // When the robot has reached a mission waypoint. Waypoint k counts as reached, in order, once the
 // reference has passed its arc length (MissionReference::passArcLength) and then either the robot
-// is within its tolerance of the reference's pass point or the robot's distance to that point starts
-// to grow again (its closest approach, for a robot that tracks worse than the tolerance).
+// is within its tolerance of the reference's pass point or the robot's distance to that point
+// starts to grow again (its closest approach, for a robot that tracks worse than the tolerance).
 // While the robot brakes off the reference (a pause), a waypoint also counts once the robot is
 // past its pass point (ahead of it along the reference's heading there, within the distance
 // braked): continuing then goes on to the next one instead of turning back.

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -291,7 +291,8 @@ void expectWithinTheBrakingLimits(const Braking& b) {
   EXPECT_GE(b.time, minTime - kPhysicsStep);  // and did not stop harder than the limits allow
   // Constant deceleration from v0 over the braking time, one step of slack.
   EXPECT_LE(b.distance, std::abs(b.v0) * (b.time / 2 + kPhysicsStep) + 1e-9);
-  EXPECT_GE(b.distance, b.v0 * b.v0 / (2 * p.maxLinearAcceleration) - std::abs(b.v0) * kPhysicsStep);
+  EXPECT_GE(b.distance,
+            b.v0 * b.v0 / (2 * p.maxLinearAcceleration) - std::abs(b.v0) * kPhysicsStep);
 }
 
 TEST(SimulatedVehicle, PauseBrakesAtTheLimitsAndContinueFinishes) {
@@ -563,8 +564,7 @@ TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
     problem.parameters.set("robot-radius", "0.1");  // what map3's narrowest passage allows
     const Result plan = makePlanner(planner)->solve(problem, StopCondition::never());
     ASSERT_TRUE(plan.ok()) << plan.message;
-    const std::vector<MissionItemInt> mission =
-        missionFromPixelPath(loaded.grid, plan.path, 1, 1);
+    const std::vector<MissionItemInt> mission = missionFromPixelPath(loaded.grid, plan.path, 1, 1);
     ASSERT_GT(mission.size(), 5u);
 
     VehicleOptions options;
