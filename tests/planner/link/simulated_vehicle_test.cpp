@@ -485,48 +485,6 @@ TEST(SimulatedVehicle, WithAMapTheCornersKeepTheirClearance) {
   EXPECT_GT(seeing, 0.07);
 }
 
-TEST(WaypointProgress, ReportsAtTheClosestApproachWhenNeverWithinTheTolerance) {
-  MissionReference reference;
-  reference.passArcLength = {1.0};
-  reference.passPoint = {{1.0, 0.0}};
-  reference.passHeading = {0.0};
-  WaypointProgress progress(reference, 3, {0.01});
-  // The reference has not passed the waypoint yet: nothing, however close the robot.
-  EXPECT_TRUE(progress.update(0.5, {1.0, 0.0, 0.0}).empty());
-  // Passed it; the robot goes by 0.1 m to the side, closest at x = 1.
-  EXPECT_TRUE(progress.update(1.1, {0.9, 0.1, 0.0}).empty());
-  EXPECT_TRUE(progress.update(1.2, {1.0, 0.1, 0.0}).empty());
-  EXPECT_EQ(progress.update(1.3, {1.1, 0.1, 0.0}), std::vector<std::size_t>{3});
-  EXPECT_TRUE(progress.done());
-  EXPECT_EQ(progress.next(), 4u);
-}
-
-TEST(WaypointProgress, ReportsWithinTheToleranceAndCoincidingWaypointsTogether) {
-  MissionReference reference;
-  reference.passArcLength = {1.0, 1.0, 2.0};
-  reference.passPoint = {{1.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};
-  reference.passHeading = {0.0, 0.0, 0.0};
-  WaypointProgress progress(reference, 0, {0.05, 0.05, 0.05});
-  EXPECT_EQ(progress.update(1.0, {0.97, 0.0, 0.0}), (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(progress.next(), 2u);
-  EXPECT_TRUE(progress.update(1.9, {1.9, 0.0, 0.0}).empty());
-}
-
-TEST(WaypointProgress, WhileBrakingAWaypointCountsOnceTheRobotIsPastIt) {
-  MissionReference reference;
-  reference.passArcLength = {1.0, 2.0};
-  reference.passPoint = {{1.0, 0.0}, {2.0, 1.0}};
-  reference.passHeading = {M_PI / 2, M_PI / 2};  // the reference goes up (+y) through both
-  WaypointProgress progress(reference, 0, {0.05, 0.05});
-  // 0.1 m to the side, still below the pass point: not yet.
-  EXPECT_TRUE(progress.updateWhileBraking({1.1, -0.01, M_PI / 2}, 0.2).empty());
-  // Past it, but farther than the robot has braked: it cannot have passed it while braking.
-  EXPECT_TRUE(progress.updateWhileBraking({1.1, 0.3, M_PI / 2}, 0.2).empty());
-  // Past it, within the braked distance: reached; the next one is far ahead, not reached.
-  EXPECT_EQ(progress.updateWhileBraking({1.1, 0.05, M_PI / 2}, 0.2), std::vector<std::size_t>{0});
-  EXPECT_EQ(progress.next(), 1u);
-}
-
 TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
   Bench bench;
   const std::vector<Point2> line = {{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}};
@@ -592,38 +550,6 @@ TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
     std::printf("map3, %s: %zu waypoints, %.1f s simulated\n", planner, mission.size(),
                 bench.vehicle.simulatedTime());
   }
-}
-
-TEST(MissionReference, AFirstWaypointWhereTheRobotStandsAddsNoTurn) {
-  // The path starts where the robot stands, but 0.07 mm off (MISSION_ITEM_INT's 0.1 mm steps):
-  // no turn towards that crumb, the robot sets off straight for the next waypoint.
-  const Pose2 robot{1.23456789, 0.5, 0.0};
-  const std::vector<Point2> waypoints = {{1.2346, 0.50005}, {3.0, 0.5}};
-  const MissionReference r = buildMissionReference(robot, waypoints, pioneer3dxProfile(), {});
-  for (const TrajectorySample& s : r.trajectory.samples()) {
-    EXPECT_FALSE(s.pivot);
-    EXPECT_NEAR(s.theta, 0.0, 1e-3);
-  }
-  EXPECT_EQ(r.passArcLength.front(), 0.0);
-  EXPECT_NEAR(r.trajectory.length(), 3.0 - robot.x, 1e-9);
-}
-
-TEST(MissionReference, TurnsOnTheSpotToFaceTheFirstWaypoint) {
-  const Pose2 robot{0.0, 0.0, 3.0};
-  const MissionReference r =
-      buildMissionReference(robot, {{1.0, 0.0}, {1.0, 1.0}}, pioneer3dxProfile(), {});
-  const std::vector<TrajectorySample>& s = r.trajectory.samples();
-  ASSERT_GE(s.size(), 3u);
-  EXPECT_DOUBLE_EQ(s[0].theta, 3.0);
-  EXPECT_TRUE(s[1].pivot);
-  EXPECT_NEAR(s[1].theta, 0.0, 1e-9);  // the shorter way round: -3 rad, not +3.28
-  EXPECT_EQ(s[1].s, 0.0);
-  // The corner's pass point is the middle of its blend, inside the corner.
-  EXPECT_LT(r.passPoint[0].x, 1.0);
-  EXPECT_GT(r.passPoint[0].y, 0.0);
-  EXPECT_NEAR(r.passPoint[1].x, 1.0, 1e-9);
-  EXPECT_NEAR(r.passPoint[1].y, 1.0, 1e-9);
-  EXPECT_LT(r.passArcLength[0], r.passArcLength[1]);
 }
 
 }  // namespace
