@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: MIT
+// `bulldozer send` against the robot simulator (`bulldozer-robot-sim`), run as a user runs both:
+// over the simulator's pseudo-terminal, over UDP, over a lossy relayed serial line; a dead port
+// and bad input.
+#include <gtest/gtest.h>
+#include <poll.h>
+
+#include <QProcess>
+#include <QUdpSocket>
+#include <cmath>
+#include <optional>
+#include <sstream>
+
+#include "planner/map/map_io.h"
+#include "tests/app/cli/cli_runner.h"
+#include "transport/pty_pair.h"
+
+// fault_injector.h has a member function named emit, which is Qt's (empty) emit macro here.
+#pragma push_macro("emit")
+#undef emit
+#include "tests/support/fault_injector.h"
+#pragma pop_macro("emit")
+
+namespace bd {
+namespace {
+
+using namespace bd::test;  // runBulldozer, contains, scratchDir, ... (cli_runner.h)
+
+#ifdef BULLDOZER_ROBOT_SIM
+const QString kSim = QStringLiteral(BULLDOZER_ROBOT_SIM);
+#endif
+const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
+
+// The simulator as a child process; its first output line names its device (--pty) or link.
+class RunningSim {
+ public:
+  bool start(const QStringList& arguments) {
+#ifdef BULLDOZER_ROBOT_SIM
+    m_process.start(kSim, arguments + QStringList{"--quiet"});
+    if (!m_process.waitForStarted(10000))
+      return false;
+    while (!m_process.canReadLine()) {
+      if (!m_process.waitForReadyRead(10000))
+        return false;
+    }
+    m_firstLine = trimmed(m_process.readLine().toStdString());
+    return true;
+#else
+    (void)arguments;
+    return false;
+#endif
+  }
+  ~RunningSim() {
+    if (m_process.state() == QProcess::NotRunning)
+      return;
+    m_process.terminate();
+    if (!m_process.waitForFinished(5000)) {
+      m_process.kill();
+      m_process.waitForFinished(5000);
+    }
+  }
+  const std::string& firstLine() const { return m_firstLine; }
+  std::string errors() { return m_process.readAllStandardError().toStdString(); }
+
+ private:
+  QProcess m_process;
+  std::string m_firstLine;
+};
+
+struct MissionRow {
+  int seq;
+  double x, y;
+};
+
+std::vector<MissionRow> readMissionCsv(const std::filesystem::path& file) {
+  std::istringstream in(readText(file));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "seq,x,y");
+  std::vector<MissionRow> rows;
+  while (std::getline(in, line)) {
+    MissionRow r{};
+    char c1 = 0, c2 = 0;
+    std::istringstream fields(line);
+    fields >> r.seq >> c1 >> r.x >> c2 >> r.y;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Metres in the map frame on the 0.1 mm grid of MISSION_ITEM_INT, so that they survive exactly.
+std::vector<Point2> worldPath(int n) {
+  std::vector<Point2> path;
+  for (int i = 0; i < n; ++i)
+    path.push_back({1.0 + 0.0125 * i, 2.5 - 0.0371 * (i % 7)});
+  return path;
+}
+
+std::string pathCsv(const std::vector<Point2>& path) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "x,y\n";
+  for (const Point2& p : path)
+    out << p.x << ',' << p.y << '\n';
+  return out.str();
+}
+
+void expectMissionIs(const std::filesystem::path& file, const std::vector<Point2>& path,
+                     double tolerance) {
+  const std::vector<MissionRow> rows = readMissionCsv(file);
+  ASSERT_EQ(rows.size(), path.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i].seq, static_cast<int>(i));
+    EXPECT_NEAR(rows[i].x, path[i].x, tolerance) << "waypoint " << i;
+    EXPECT_NEAR(rows[i].y, path[i].y, tolerance) << "waypoint " << i;
+  }
+}
+
+class SendCommand : public ::testing::Test {
+ protected:
+  void SetUp() override {
+#ifndef BULLDOZER_ROBOT_SIM
+    GTEST_SKIP() << "bulldozer-robot-sim is not part of this build";
+#endif
+    m_dir = scratchDir("send");
+  }
+  std::filesystem::path file(const std::string& name) const { return m_dir / name; }
+  QString qfile(const std::string& name) const { return QString::fromStdString(file(name)); }
+  void writeFile(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name)) << text;
+  }
+
+  std::filesystem::path m_dir;
+};
+
+TEST_F(SendCommand, UploadsOverTheSimulatorsSerialDeviceAndTheMissionIsThePath) {
+  const auto path = worldPath(60);
+  writeFile("path.csv", pathCsv(path));
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--pty", "--mission-out", qfile("mission.csv")}));
+  const CliRun run = runBulldozer({"send", "--port", QString::fromStdString(sim.firstLine()),
+                                   "--path", qfile("path.csv"), "--world"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
+  EXPECT_TRUE(contains(run.out, "accepted by the vehicle: 60 items")) << run.out;
+  EXPECT_TRUE(contains(run.err, "60/60 items acknowledged")) << run.err;  // plain lines: no TTY
+  EXPECT_FALSE(contains(run.err, "\r"));
+  expectMissionIs(file("mission.csv"), path, 1e-9);
+}
+
+TEST_F(SendCommand, APixelPathIsConvertedWithTheMap) {
+  const LoadedMap map = loadMap(kMap4.toStdString());
+  std::vector<Point2> pixels;
+  for (int i = 0; i < 12; ++i)
+    pixels.push_back({10.5 + 3.25 * i, 20.0 + 1.5 * i});
+  writeFile("path.csv", pathCsv(pixels));
+  std::vector<Point2> expected;
+  for (const Point2& p : pixels)
+    expected.push_back(map.grid.toWorld(p));
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--pty", "--mission-out", qfile("mission.csv")}));
+  const CliRun run = runBulldozer({"send", "--port", QString::fromStdString(sim.firstLine()),
+                                   "--baud", "57600", "--path", qfile("path.csv"), "--map", kMap4});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  expectMissionIs(file("mission.csv"), expected, 0.5e-4);  // the 0.1 mm encoding
+}
+
+quint16 freeUdpPort() {
+  QUdpSocket probe;
+  probe.bind(QHostAddress::LocalHost, 0);
+  return probe.localPort();
+}
+
+TEST_F(SendCommand, UploadsAndStartsOverUdp) {
+  const auto path = worldPath(25);
+  writeFile("path.csv", pathCsv(path));
+  const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(freeUdpPort());
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--udp", endpoint, "--mission-out", qfile("mission.csv")}));
+  const CliRun run = runBulldozer(
+      {"send", "--udp", endpoint, "--path", qfile("path.csv"), "--world", "--start"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
+  EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
+  expectMissionIs(file("mission.csv"), path, 1e-9);
+}
+
+// Nobody at the other end of the line: the handshake's retries run out.
+TEST_F(SendCommand, ADeadPortFailsWithTheTimeoutLine) {
+  writeFile("path.csv", pathCsv(worldPath(5)));
+  PtyPair dead;
+  ASSERT_TRUE(dead.open());
+  const CliRun run = runBulldozer({"send", "--port", dead.slavePath(), "--path", qfile("path.csv"),
+                                   "--world", "--wait-vehicle", "0", "--handshake-timeout", "100",
+                                   "--retries", "2"});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_TRUE(contains(run.err,
+                       "bulldozer send: upload failed: timeout: the vehicle did not answer "
+                       "MISSION_COUNT (3 attempts)"))
+      << run.err;
+  const CliRun waiting = runBulldozer({"send", "--port", dead.slavePath(), "--path",
+                                       qfile("path.csv"), "--world", "--wait-vehicle", "0.5"});
+  EXPECT_EQ(waiting.exitCode, 2);
+  EXPECT_TRUE(contains(waiting.err, "no vehicle heartbeat within 0.5 s")) << waiting.err;
+  EXPECT_EQ(lineCount(waiting.err), 1) << waiting.err;
+}
+
+TEST_F(SendCommand, BadInputExitsOneWithOneLineNamingTheProblem) {
+  writeFile("path.csv", pathCsv(worldPath(3)));
+  writeFile("broken.csv", "x,y\n1,abc\n");
+  writeFile("far.csv", "x,y\n1,1\n-1000,-1000\n");
+  PtyPair port;
+  ASSERT_TRUE(port.open());
+  const QString device = port.slavePath();
+  const QString csv = qfile("path.csv");
+  const std::vector<std::pair<QStringList, std::string>> cases = {
+      {{"send", "--path", csv, "--world"}, "give exactly one of --port"},
+      {{"send", "--port", device, "--udp", "127.0.0.1:14550", "--path", csv}, "exactly one"},
+      {{"send", "--port", device}, "--path is required"},
+      {{"send", "--port", device, "--path", csv}, "give --map to convert it"},
+      {{"send", "--port", qfile("nothing"), "--path", csv, "--world"}, "does not exist"},
+      {{"send", "--port", device, "--baud", "fast", "--path", csv, "--world"}, "--baud"},
+      {{"send", "--udp", "localhost", "--path", csv, "--world"}, "is not HOST:PORT"},
+      {{"send", "--port", device, "--path", qfile("broken.csv"), "--world"}, "broken.csv"},
+      {{"send", "--port", device, "--path", qfile("missing.csv"), "--world"}, "missing.csv"},
+      {{"send", "--port", device, "--path", csv, "--world", "--retries", "-1"}, "--retries"},
+      {{"send", "--port", device, "--path", qfile("far.csv"), "--map", kMap4, "--world"},
+       "waypoint 2 (-1000"},
+  };
+  for (const auto& [arguments, message] : cases) {
+    const CliRun run = runBulldozer(arguments);
+    EXPECT_EQ(run.exitCode, 1) << arguments.join(' ').toStdString() << "\n" << run.err;
+    EXPECT_TRUE(contains(run.err, message)) << arguments.join(' ').toStdString() << "\n" << run.err;
+    EXPECT_EQ(lineCount(run.err), 1) << run.err;
+  }
+}
+
+TEST_F(SendCommand, HelpListsTheOptions) {
+  const CliRun run = runBulldozer({"send", "--help"});
+  ASSERT_EQ(run.exitCode, 0);
+  for (const char* option : {"--port", "--baud", "--udp", "--path", "--map", "--world", "--start",
+                             "--handshake-timeout", "--item-timeout", "--retries", "--wait-vehicle"})
+    EXPECT_TRUE(contains(run.out, option)) << option;
+}
+
+}  // namespace
+}  // namespace bd
