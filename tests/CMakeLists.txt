@@ -15,7 +15,7 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 if(APP_TEST_SOURCES)
   add_executable(app_tests ${APP_TEST_SOURCES})
-  target_link_libraries(app_tests PRIVATE bulldozer_cli GTest::gtest GTest::gtest_main)
+  target_link_libraries(app_tests PRIVATE bulldozer_cli bulldozer_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(app_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BULLDOZER_CLI="$<TARGET_FILE:bulldozer>")
   add_dependencies(app_tests bulldozer)

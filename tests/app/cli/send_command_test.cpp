@@ -7,7 +7,9 @@
 
 #include <QProcess>
 #include <QUdpSocket>
+#include <chrono>
 #include <cmath>
+#include <span>
 #include <optional>
 #include <sstream>
 
@@ -201,6 +203,58 @@ TEST_F(SendCommand, ADeadPortFailsWithTheTimeoutLine) {
   EXPECT_EQ(waiting.exitCode, 2);
   EXPECT_TRUE(contains(waiting.err, "no vehicle heartbeat within 0.5 s")) << waiting.err;
   EXPECT_EQ(lineCount(waiting.err), 1) << waiting.err;
+}
+
+// One direction of the relay below: what one master read, through the faults, into the other.
+void relayOnce(PtyPair& from, PtyPair& to, FaultInjector& faults, Millis now) {
+  const QByteArray in = from.readMaster();
+  const auto* data = reinterpret_cast<const std::uint8_t*>(in.constData());
+  std::vector<std::uint8_t> out = faults.process(std::span(data, in.size()), now);
+  const std::vector<std::uint8_t> due = faults.release(now);
+  out.insert(out.end(), due.begin(), due.end());
+  if (!out.empty())
+    to.writeMaster(QByteArray(reinterpret_cast<const char*>(out.data()),
+                              static_cast<qsizetype>(out.size())));
+}
+
+// The two programs on two pseudo-terminals whose masters this test joins through seeded faults
+// (no event loop here: poll() on the masters while the upload runs).
+TEST_F(SendCommand, AMissionArrivesExactOverALossySerialLine) {
+  const auto path = worldPath(150);
+  writeFile("path.csv", pathCsv(path));
+  PtyPair simLine, sendLine;
+  ASSERT_TRUE(simLine.open());
+  ASSERT_TRUE(sendLine.open());
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--port", simLine.slavePath(), "--mission-out", qfile("mission.csv")}));
+  FaultRates rates;
+  rates.corruptByte = 0.002;
+  rates.dropFrame = 0.03;
+  FaultInjector toSim(rates, 5), toSend(rates, 6);
+  QProcess send;
+  send.start(QStringLiteral(BULLDOZER_CLI),
+             {"send", "--port", sendLine.slavePath(), "--path", qfile("path.csv"), "--world"});
+  ASSERT_TRUE(send.waitForStarted(10000));
+  std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                                  begin)
+        .count();
+  };
+  while (send.state() != QProcess::NotRunning && elapsed() < 120000) {
+    pollfd fds[2] = {{simLine.masterFd(), POLLIN, 0}, {sendLine.masterFd(), POLLIN, 0}};
+    if (::poll(fds, 2, 1) == 0)
+      send.waitForFinished(1);  // lets QProcess notice the exit
+    relayOnce(sendLine, simLine, toSim, elapsed());
+    relayOnce(simLine, sendLine, toSend, elapsed());
+  }
+  ASSERT_EQ(send.state(), QProcess::NotRunning) << "no result within 120 s";
+  const std::string err = send.readAllStandardError().toStdString();
+  ASSERT_EQ(send.exitCode(), 0) << err;
+  EXPECT_GT(toSim.counts().framesDropped + toSim.counts().bytesCorrupted +
+                toSend.counts().framesDropped + toSend.counts().bytesCorrupted,
+            0u);
+  expectMissionIs(file("mission.csv"), path, 1e-9);
 }
 
 TEST_F(SendCommand, BadInputExitsOneWithOneLineNamingTheProblem) {
