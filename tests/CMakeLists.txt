@@ -40,6 +40,11 @@ if(TRANSPORT_TEST_SOURCES)
   target_compile_definitions(transport_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(transport_tests DISCOVERY_TIMEOUT 60)
 endif()
+# Benchmark, not a test: a mission upload over the pacing relay (BENCHMARKS.md).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/upload_benchmark.cpp)
+  add_executable(transport_upload_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/transport/upload_benchmark.cpp)
+  target_link_libraries(transport_upload_benchmark PRIVATE bulldozer_transport bulldozer_transport_test_support)
+endif()
 
 if(BULLDOZER_BUILD_GUI)
   file(GLOB_RECURSE WIDGET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
