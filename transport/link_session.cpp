@@ -100,9 +100,9 @@ struct LinkSession::Impl {
     if (next == state)
       return;
     state = next;
-    emit q->logLine(QStringLiteral("link %1%2").arg(QLatin1String(linkStateName(next)),
-                                                    detail.isEmpty() ? QString()
-                                                                     : QStringLiteral(": ") + detail));
+    emit q->logLine(QStringLiteral("link %1%2")
+                        .arg(QLatin1String(linkStateName(next)),
+                             detail.isEmpty() ? QString() : QStringLiteral(": ") + detail));
     emit q->stateChanged(next, detail);
   }
 
@@ -141,10 +141,11 @@ struct LinkSession::Impl {
       return parts.join(QStringLiteral(", "));
     };
     if (!telemetryIn.isEmpty() || !telemetryOut.isEmpty()) {
-      emit q->logLine(QStringLiteral("telemetry in the last %1 s: <- %2; -> %3")
-                          .arg(kTelemetrySummaryPeriod / 1000)
-                          .arg(telemetryIn.isEmpty() ? QStringLiteral("none") : list(telemetryIn),
-                               telemetryOut.isEmpty() ? QStringLiteral("none") : list(telemetryOut)));
+      emit q->logLine(
+          QStringLiteral("telemetry in the last %1 s: <- %2; -> %3")
+              .arg(kTelemetrySummaryPeriod / 1000)
+              .arg(telemetryIn.isEmpty() ? QStringLiteral("none") : list(telemetryIn),
+                   telemetryOut.isEmpty() ? QStringLiteral("none") : list(telemetryOut)));
     }
     telemetryIn.clear();
     telemetryOut.clear();
@@ -210,7 +211,8 @@ struct LinkSession::Impl {
     vehicleComponent = frame.compid;
     lastHeartbeat = t;
     if (state == LinkState::WaitingForVehicle)
-      setState(LinkState::Online, QStringLiteral("vehicle %1/%2").arg(frame.sysid).arg(frame.compid));
+      setState(LinkState::Online,
+               QStringLiteral("vehicle %1/%2").arg(frame.sysid).arg(frame.compid));
   }
   void onMessage(const mav::Odometry& m, const mav::Frame&, Millis t) {
     if (m.frameId != mav::MAV_FRAME_LOCAL_NED)
@@ -307,8 +309,8 @@ struct LinkSession::Impl {
 
   void sendCommand(std::uint16_t command, float param1, float param2 = 0) {
     if (!transport || state == LinkState::Lost) {
-      emit q->commandFinished(command, -1,
-                              transport ? QStringLiteral("link lost") : QStringLiteral("not connected"));
+      emit q->commandFinished(
+          command, -1, transport ? QStringLiteral("link lost") : QStringLiteral("not connected"));
       return;
     }
     if (!commands.busy())
@@ -344,9 +346,15 @@ void LinkSession::setCommandOptions(const mav::CommandOptions& options) {
   m_impl->commandOptions = options;
 }
 
-LinkState LinkSession::state() const { return m_impl->state; }
-LinkStats LinkSession::stats() const { return m_impl->stats(); }
-bool LinkSession::uploadBusy() const { return m_impl->uploader.busy(); }
+LinkState LinkSession::state() const {
+  return m_impl->state;
+}
+LinkStats LinkSession::stats() const {
+  return m_impl->stats();
+}
+bool LinkSession::uploadBusy() const {
+  return m_impl->uploader.busy();
+}
 
 void LinkSession::connectLink(const LinkConfig& config) {
   disconnectLink();
@@ -360,9 +368,8 @@ void LinkSession::connectLink(const LinkConfig& config) {
   d.transport = makeTransport(config);
   Transport* t = d.transport.get();
   connect(t, &Transport::bytesReceived, this, [this](const QByteArray& b) { m_impl->onBytes(b); });
-  connect(t, &Transport::errorOccurred, this, [this](const QString& message) {
-    m_impl->lastTransportError = message;
-  });
+  connect(t, &Transport::errorOccurred, this,
+          [this](const QString& message) { m_impl->lastTransportError = message; });
   connect(t, &Transport::stateChanged, this,
           [this](Transport::State s) { m_impl->onTransportState(s); });
   if (!t->open()) {
@@ -432,10 +439,18 @@ void LinkSession::cancelUpload() {
   d.afterEvent();
 }
 
-void LinkSession::startMission() { m_impl->sendCommand(mav::MAV_CMD_MISSION_START, 0); }
-void LinkSession::pauseMission() { m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 0); }
-void LinkSession::continueMission() { m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 1); }
-void LinkSession::stopMission() { m_impl->sendCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, 0); }
+void LinkSession::startMission() {
+  m_impl->sendCommand(mav::MAV_CMD_MISSION_START, 0);
+}
+void LinkSession::pauseMission() {
+  m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 0);
+}
+void LinkSession::continueMission() {
+  m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 1);
+}
+void LinkSession::stopMission() {
+  m_impl->sendCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, 0);
+}
 void LinkSession::emergencyStop() {
   m_impl->sendCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, 0, mav::kForceDisarmMagic);
 }

@@ -8,9 +8,13 @@
 namespace bd {
 namespace {
 
-QString q(const std::string& s) { return QString::fromStdString(s); }
+QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
 
-QString metres(double v) { return QString::number(v, 'f', 4); }
+QString metres(double v) {
+  return QString::number(v, 'f', 4);
+}
 
 const char* severityName(std::uint8_t severity) {
   static const char* const kNames[] = {"EMERGENCY", "ALERT",  "CRITICAL", "ERROR",

@@ -6,7 +6,9 @@ namespace bd {
 
 PtyMasterTransport::PtyMasterTransport(QObject* parent) : Transport(parent) {}
 
-PtyMasterTransport::~PtyMasterTransport() { close(); }
+PtyMasterTransport::~PtyMasterTransport() {
+  close();
+}
 
 bool PtyMasterTransport::open() {
   close();

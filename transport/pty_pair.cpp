@@ -12,7 +12,9 @@
 
 namespace bd {
 
-PtyPair::~PtyPair() { close(); }
+PtyPair::~PtyPair() {
+  close();
+}
 
 bool PtyPair::open() {
   close();

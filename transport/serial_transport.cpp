@@ -23,7 +23,10 @@ QList<SerialPortEntry> listAvailablePorts() {
 }
 
 SerialTransport::SerialTransport(QString device, int baud, QObject* parent)
-    : Transport(parent), m_device(std::move(device)), m_baud(baud), m_port(new QSerialPort(this)),
+    : Transport(parent),
+      m_device(std::move(device)),
+      m_baud(baud),
+      m_port(new QSerialPort(this)),
       m_reconnectTimer(new QTimer(this)) {
   m_reconnectTimer->setInterval(500);
   connect(m_reconnectTimer, &QTimer::timeout, this, &SerialTransport::tryReconnect);
@@ -31,7 +34,9 @@ SerialTransport::SerialTransport(QString device, int baud, QObject* parent)
   connect(m_port, &QSerialPort::errorOccurred, this, &SerialTransport::onError);
 }
 
-SerialTransport::~SerialTransport() { close(); }
+SerialTransport::~SerialTransport() {
+  close();
+}
 
 bool SerialTransport::open() {
   if (state() == State::Open)
@@ -48,8 +53,7 @@ bool SerialTransport::openPort() {
   m_port->setPortName(m_device);
   if (!m_port->open(QIODevice::ReadWrite))
     return false;
-  const bool configured = m_port->setBaudRate(m_baud) &&
-                          m_port->setDataBits(QSerialPort::Data8) &&
+  const bool configured = m_port->setBaudRate(m_baud) && m_port->setDataBits(QSerialPort::Data8) &&
                           m_port->setParity(QSerialPort::NoParity) &&
                           m_port->setStopBits(QSerialPort::OneStop) &&
                           m_port->setFlowControl(QSerialPort::NoFlowControl);
@@ -88,7 +92,9 @@ void SerialTransport::setBaud(int baud) {
     m_port->setBaudRate(baud);
 }
 
-void SerialTransport::setReconnectInterval(int ms) { m_reconnectTimer->setInterval(ms); }
+void SerialTransport::setReconnectInterval(int ms) {
+  m_reconnectTimer->setInterval(ms);
+}
 
 void SerialTransport::onReadyRead() {
   const QByteArray bytes = m_port->readAll();
@@ -107,7 +113,8 @@ void SerialTransport::onError(QSerialPort::SerialPortError error) {
     return;
   const QString why = m_port->errorString();
   // Closing the port inside its own error signal is not safe: finish it from the event loop.
-  QMetaObject::invokeMethod(this, [this, why] { lose(why); }, Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      this, [this, why] { lose(why); }, Qt::QueuedConnection);
 }
 
 void SerialTransport::lose(const QString& why) {

@@ -33,7 +33,9 @@ UdpTransport::UdpTransport(Role role, QString host, quint16 port, QObject* paren
   connect(m_socket, &QUdpSocket::readyRead, this, &UdpTransport::onReadyRead);
 }
 
-UdpTransport::~UdpTransport() { close(); }
+UdpTransport::~UdpTransport() {
+  close();
+}
 
 bool UdpTransport::open() {
   if (state() == State::Open)
@@ -83,7 +85,9 @@ QString UdpTransport::description() const {
       .arg(m_port);
 }
 
-quint16 UdpTransport::localPort() const { return m_socket->localPort(); }
+quint16 UdpTransport::localPort() const {
+  return m_socket->localPort();
+}
 
 void UdpTransport::onReadyRead() {
   while (m_socket->hasPendingDatagrams()) {

@@ -70,8 +70,9 @@ std::vector<mav::MissionItemInt> readMission(const QCommandLineParser& args) {
     throw InputError("--path is required");
   const bool world = args.isSet("world");
   if (!world && !args.isSet("map"))
-    throw InputError("--path is in pixel units: give --map to convert it, or --world if it is "
-                     "already in metres in the map's frame");
+    throw InputError(
+        "--path is in pixel units: give --map to convert it, or --world if it is "
+        "already in metres in the map's frame");
   const std::string file = args.value("path").toStdString();
   const Path path = readPathCsv(file);
   std::optional<LoadedMap> map;
@@ -85,7 +86,8 @@ std::vector<mav::MissionItemInt> readMission(const QCommandLineParser& args) {
                        ") is outside the map " + map->path);
   }
   // The target ids are the uploader's (the vehicle heard from); 1/1 until then.
-  return world ? mav::missionFromWorldPath(path, 1, 1) : mav::missionFromPixelPath(map->grid, path, 1, 1);
+  return world ? mav::missionFromWorldPath(path, 1, 1)
+               : mav::missionFromPixelPath(map->grid, path, 1, 1);
 }
 
 SendOptions parseOptions(const QCommandLineParser& args) {
@@ -153,8 +155,9 @@ Outcome runUpload(const SendOptions& o) {
                      if (command != mav::MAV_CMD_MISSION_START)
                        return;
                      if (result == mav::MAV_RESULT_ACCEPTED)
-                       finish(kOk, QStringLiteral("accepted by the vehicle: %1 items; mission started")
-                                       .arg(o.mission.size()));
+                       finish(kOk,
+                              QStringLiteral("accepted by the vehicle: %1 items; mission started")
+                                  .arg(o.mission.size()));
                      else
                        finish(kPlannerFailed, "start failed: " + message);
                    });
@@ -198,11 +201,14 @@ int runSend(const QStringList& arguments) {
       {"map", "Map or scenario file; converts a pixel path into the map's metric frame.", "FILE"},
       {"world", "The path is already in metres in the map's frame."},
       {"start", "Start the mission (MAV_CMD_MISSION_START) once it is accepted."},
-      {"handshake-timeout", "MISSION_COUNT -> first request timeout, ms (default 1500).", "MS", "1500"},
+      {"handshake-timeout", "MISSION_COUNT -> first request timeout, ms (default 1500).", "MS",
+       "1500"},
       {"item-timeout", "Item -> next request timeout, ms (default 250).", "MS", "250"},
       {"retries", "Resends of one message before the upload fails (default 5).", "N", "5"},
-      {"wait-vehicle", "Wait this long for the vehicle's heartbeat before uploading (default 5; 0: "
-                       "upload at once).", "SEC", "5"},
+      {"wait-vehicle",
+       "Wait this long for the vehicle's heartbeat before uploading (default 5; 0: "
+       "upload at once).",
+       "SEC", "5"},
   });
   if (!args.parse(arguments))
     throw InputError(args.errorText().toStdString());

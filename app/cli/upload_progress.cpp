@@ -12,7 +12,9 @@ UploadProgress::UploadProgress(std::FILE* out) : UploadProgress(out, isatty(file
 
 UploadProgress::UploadProgress(std::FILE* out, bool terminal) : m_out(out), m_terminal(terminal) {}
 
-UploadProgress::~UploadProgress() { finish(); }
+UploadProgress::~UploadProgress() {
+  finish();
+}
 
 void UploadProgress::update(int acknowledged, int total) {
   if (acknowledged == m_lastShown || total <= 0)
@@ -21,9 +23,8 @@ void UploadProgress::update(int acknowledged, int total) {
   if (m_terminal) {
     constexpr int kWidth = 40;
     const int filled = kWidth * std::clamp(acknowledged, 0, total) / total;
-    std::fprintf(m_out, "\r\033[K[%s%s] %d/%d items acknowledged",
-                 std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
-                 acknowledged, total);
+    std::fprintf(m_out, "\r\033[K[%s%s] %d/%d items acknowledged", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), acknowledged, total);
     m_open = true;
   } else {
     // A log gets a line per tenth of the mission, not one per item.

@@ -76,7 +76,9 @@ void FaultRelay::setFaults(Direction direction, const FaultRates& rates, std::ui
   m_lanes[direction].faults.emplace(rates, seed);
 }
 
-void FaultRelay::setBaud(int baud) { m_baud = baud; }
+void FaultRelay::setBaud(int baud) {
+  m_baud = baud;
+}
 
 void FaultRelay::setDead(bool dead) {
   m_dead = dead;

@@ -94,7 +94,8 @@ TEST(LinkSession, UploadsAMissionThatArrivesExact) {
   QStringList lines;
   for (const auto& args : log)
     lines << args.at(0).toString();
-  EXPECT_TRUE(lines.contains(QStringLiteral("-> MISSION_COUNT count=40"))) << lines.join('\n').toStdString();
+  EXPECT_TRUE(lines.contains(QStringLiteral("-> MISSION_COUNT count=40")))
+      << lines.join('\n').toStdString();
   EXPECT_TRUE(lines.contains(QStringLiteral("<- MISSION_ACK MAV_MISSION_ACCEPTED (0)")));
   EXPECT_TRUE(lines.filter(QStringLiteral("-> MISSION_ITEM_INT seq=39")).size() >= 1);
   EXPECT_TRUE(lines.filter(QStringLiteral("HEARTBEAT")).isEmpty());  // periodic: summarised

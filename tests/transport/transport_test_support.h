@@ -4,8 +4,8 @@
 #pragma once
 
 #include <QByteArray>
-#include <QObject>
 #include <QEventLoop>
+#include <QObject>
 #include <QTimer>
 #include <cstdint>
 

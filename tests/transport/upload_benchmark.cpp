@@ -116,14 +116,15 @@ int main(int argc, char** argv) {
   s.rates.corruptByte = p.value("corrupt").toDouble();
   s.rates.dropFrame = p.value("drop-frame").toDouble();
   s.seed = p.value("seed").toULongLong();
-  std::printf("items baud vehicle corrupt drop  ok  ms       to_vehicle to_station bound_ms ratio"
-              "  items_sent\n");
+  std::printf(
+      "items baud vehicle corrupt drop  ok  ms       to_vehicle to_station bound_ms ratio"
+      "  items_sent\n");
   for (int run = 0; run < p.value("runs").toInt(); ++run) {
     const bd::Measured m = bd::runOnce(s);
     const double bound = (m.bytesToVehicle + m.bytesToStation) * 10.0 * 1000.0 / s.baud;
     std::printf("%5d %6d %-8s %.3f %.3f %d %8.0f %10lld %10lld %8.0f %5.3f %d  %s\n", s.items,
-                s.baud, s.simVehicle ? "sim" : "receiver", s.rates.corruptByte,
-                s.rates.dropFrame, m.ok ? 1 : 0, m.ms, static_cast<long long>(m.bytesToVehicle),
+                s.baud, s.simVehicle ? "sim" : "receiver", s.rates.corruptByte, s.rates.dropFrame,
+                m.ok ? 1 : 0, m.ms, static_cast<long long>(m.bytesToVehicle),
                 static_cast<long long>(m.bytesToStation), bound, m.ms / bound, m.itemsSent,
                 qPrintable(m.message));
     s.seed += 2;

@@ -9,8 +9,8 @@
 #include <QUdpSocket>
 #include <chrono>
 #include <cmath>
-#include <span>
 #include <optional>
+#include <span>
 #include <sstream>
 
 #include "planner/map/map_io.h"
@@ -61,8 +61,12 @@ class RunningSim {
       m_process.waitForFinished(5000);
     }
   }
-  const std::string& firstLine() const { return m_firstLine; }
-  std::string errors() { return m_process.readAllStandardError().toStdString(); }
+  const std::string& firstLine() const {
+    return m_firstLine;
+  }
+  std::string errors() {
+    return m_process.readAllStandardError().toStdString();
+  }
 
  private:
   QProcess m_process;
@@ -126,8 +130,12 @@ class SendCommand : public ::testing::Test {
 #endif
     m_dir = scratchDir("send");
   }
-  std::filesystem::path file(const std::string& name) const { return m_dir / name; }
-  QString qfile(const std::string& name) const { return QString::fromStdString(file(name)); }
+  std::filesystem::path file(const std::string& name) const {
+    return m_dir / name;
+  }
+  QString qfile(const std::string& name) const {
+    return QString::fromStdString(file(name));
+  }
   void writeFile(const std::string& name, const std::string& text) const {
     std::ofstream(file(name)) << text;
   }
@@ -178,8 +186,8 @@ TEST_F(SendCommand, UploadsAndStartsOverUdp) {
   const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(freeUdpPort());
   RunningSim sim;
   ASSERT_TRUE(sim.start({"--udp", endpoint, "--mission-out", qfile("mission.csv")}));
-  const CliRun run = runBulldozer(
-      {"send", "--udp", endpoint, "--path", qfile("path.csv"), "--world", "--start"});
+  const CliRun run =
+      runBulldozer({"send", "--udp", endpoint, "--path", qfile("path.csv"), "--world", "--start"});
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
   EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
   expectMissionIs(file("mission.csv"), path, 1e-9);
@@ -190,9 +198,9 @@ TEST_F(SendCommand, ADeadPortFailsWithTheTimeoutLine) {
   writeFile("path.csv", pathCsv(worldPath(5)));
   PtyPair dead;
   ASSERT_TRUE(dead.open());
-  const CliRun run = runBulldozer({"send", "--port", dead.slavePath(), "--path", qfile("path.csv"),
-                                   "--world", "--wait-vehicle", "0", "--handshake-timeout", "100",
-                                   "--retries", "2"});
+  const CliRun run =
+      runBulldozer({"send", "--port", dead.slavePath(), "--path", qfile("path.csv"), "--world",
+                    "--wait-vehicle", "0", "--handshake-timeout", "100", "--retries", "2"});
   EXPECT_EQ(run.exitCode, 2);
   EXPECT_TRUE(contains(run.err,
                        "bulldozer send: upload failed: timeout: the vehicle did not answer "
@@ -213,8 +221,8 @@ void relayOnce(PtyPair& from, PtyPair& to, FaultInjector& faults, Millis now) {
   const std::vector<std::uint8_t> due = faults.release(now);
   out.insert(out.end(), due.begin(), due.end());
   if (!out.empty())
-    to.writeMaster(QByteArray(reinterpret_cast<const char*>(out.data()),
-                              static_cast<qsizetype>(out.size())));
+    to.writeMaster(
+        QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
 }
 
 // The two programs on two pseudo-terminals whose masters this test joins through seeded faults
@@ -238,7 +246,7 @@ TEST_F(SendCommand, AMissionArrivesExactOverALossySerialLine) {
   std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();
   const auto elapsed = [&] {
     return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
-                                                                  begin)
+                                                                 begin)
         .count();
   };
   while (send.state() != QProcess::NotRunning && elapsed() < 120000) {
@@ -290,8 +298,9 @@ TEST_F(SendCommand, BadInputExitsOneWithOneLineNamingTheProblem) {
 TEST_F(SendCommand, HelpListsTheOptions) {
   const CliRun run = runBulldozer({"send", "--help"});
   ASSERT_EQ(run.exitCode, 0);
-  for (const char* option : {"--port", "--baud", "--udp", "--path", "--map", "--world", "--start",
-                             "--handshake-timeout", "--item-timeout", "--retries", "--wait-vehicle"})
+  for (const char* option :
+       {"--port", "--baud", "--udp", "--path", "--map", "--world", "--start", "--handshake-timeout",
+        "--item-timeout", "--retries", "--wait-vehicle"})
     EXPECT_TRUE(contains(run.out, option)) << option;
 }
 
