@@ -92,7 +92,14 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
       sendAck(from, MAV_MISSION_ACCEPTED);
     return;
   }
-  if (!(from == m_uploader) || item.seq != m_expected) return;  // stale or a duplicate
+  if (!(from == m_uploader)) return;
+  if (item.seq != m_expected) {
+    // Out of sequence (a duplicate, or a resend that crossed our request): dropped, and the
+    // expected item requested again, as the mission protocol says. Not a retry: the uploader
+    // sends only on request or on its own bounded timeout.
+    requestExpected(now);
+    return;
+  }
   if (item.frame != MAV_FRAME_LOCAL_NED) {
     abortReceiving(from, MAV_MISSION_UNSUPPORTED_FRAME);
     return;

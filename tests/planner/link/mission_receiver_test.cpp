@@ -141,16 +141,22 @@ TEST_F(MissionReceiverTest, ANewCountWhileReceivingRestarts) {
   EXPECT_EQ(receiver.mission(), previous);
 }
 
-TEST_F(MissionReceiverTest, DuplicateAndOutOfOrderItemsAreIgnored) {
+TEST_F(MissionReceiverTest, OutOfSequenceItemsAreDroppedAndTheExpectedOneRequestedAgain) {
   fromGcs(countOf(5));
   fromGcs(next[0]);
   fromGcs(next[1]);
   out();
-  fromGcs(next[1]);  // duplicate
-  fromGcs(next[0]);  // stale
-  fromGcs(next[3]);  // ahead of the request
-  EXPECT_TRUE(out().empty());
+  for (int k : {1, 0, 3}) {  // a duplicate, a stale one, one ahead of the request
+    now += 10;
+    fromGcs(next[k]);
+    EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2) << k;
+  }
   EXPECT_EQ(receiver.expectedItem(), 2);
+  // The re-request re-armed the item timeout.
+  at(now + 249);
+  EXPECT_TRUE(out().empty());
+  at(now + 1);
+  EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2);
   for (int k = 2; k < 5; ++k) fromGcs(next[k]);
   EXPECT_EQ(allOf<MissionAck>(out()).back().type, MAV_MISSION_ACCEPTED);
   EXPECT_EQ(receiver.mission(), next);
