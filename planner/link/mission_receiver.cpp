@@ -42,6 +42,11 @@ void MissionReceiver::handle(const Message& message, std::uint8_t fromSystem,
 }
 
 void MissionReceiver::tick(Millis now) {
+  if (m_finalAckRepeats > 0 && now >= m_finalAckDue) {
+    --m_finalAckRepeats;
+    m_finalAckDue = now + m_options.itemTimeout;
+    sendAck(m_lastUploader, MAV_MISSION_ACCEPTED);
+  }
   if (m_receiving && now >= m_deadline) {
     if (m_retries < m_options.maxRetries) {
       ++m_retries;
@@ -62,6 +67,7 @@ void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) 
     return;
   }
   m_serving = false;
+  m_finalAckRepeats = 0;
   // A new COUNT while receiving restarts: the partial mission is dropped.
   m_receiving = false;
   m_incoming.clear();
@@ -72,7 +78,7 @@ void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) 
   m_uploader = from;
   m_count = count.count;
   if (m_count == 0) {
-    accept();
+    accept(now);
     return;
   }
   m_receiving = true;
@@ -95,9 +101,11 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
   if (!(from == m_uploader)) return;
   if (item.seq != m_expected) {
     // Out of sequence (a duplicate, or a resend that crossed our request): dropped, and the
-    // expected item requested again, as the mission protocol says. Not a retry: the uploader
-    // sends only on request or on its own bounded timeout.
-    requestExpected(now);
+    // expected item requested again, as the mission protocol says, unless we just did (else one
+    // duplicate would echo back and forth for ever). The uploader is alive: the retry count
+    // starts again, and the timer keeps its own beat.
+    m_retries = 0;
+    if (now - m_lastRequest >= m_options.itemTimeout / 2) sendRequest(now);
     return;
   }
   if (item.frame != MAV_FRAME_LOCAL_NED) {
@@ -112,7 +120,7 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
   ++m_expected;
   m_retries = 0;
   if (m_expected == m_count)
-    accept();
+    accept(now);
   else
     requestExpected(now);
 }
@@ -158,6 +166,7 @@ void MissionReceiver::onRequest(int seq, Peer from, Millis now) {
 }
 
 void MissionReceiver::onClearAll(Peer from, std::uint8_t missionType) {
+  m_finalAckRepeats = 0;
   m_receiving = false;
   m_incoming.clear();
   m_mission.clear();
@@ -167,12 +176,17 @@ void MissionReceiver::onClearAll(Peer from, std::uint8_t missionType) {
 }
 
 void MissionReceiver::requestExpected(Millis now) {
+  sendRequest(now);
+  m_deadline = now + m_options.itemTimeout;
+}
+
+void MissionReceiver::sendRequest(Millis now) {
+  m_lastRequest = now;
   MissionRequestInt request;
   request.targetSystem = m_uploader.system;
   request.targetComponent = m_uploader.component;
   request.seq = static_cast<std::uint16_t>(m_expected);
   m_outbox.emplace_back(request);
-  m_deadline = now + m_options.itemTimeout;
 }
 
 void MissionReceiver::abortReceiving(Peer to, std::uint8_t result) {
@@ -181,13 +195,15 @@ void MissionReceiver::abortReceiving(Peer to, std::uint8_t result) {
   sendAck(to, result);
 }
 
-void MissionReceiver::accept() {
+void MissionReceiver::accept(Millis now) {
   m_mission = std::exchange(m_incoming, {});
   m_receiving = false;
   ++m_acceptedCount;
   m_lastUploader = m_uploader;
   m_haveLastUploader = true;
   sendAck(m_uploader, MAV_MISSION_ACCEPTED);
+  m_finalAckRepeats = m_count > 0 ? m_options.finalAckRepeats : 0;
+  m_finalAckDue = now + m_options.itemTimeout;
 }
 
 void MissionReceiver::sendAck(Peer to, std::uint8_t result, std::uint8_t missionType) {

@@ -13,11 +13,17 @@
 
 namespace bd::mav {
 
+// The vehicle's own timing (the workstation side keeps the mission protocol's 250 ms and 5 retries):
+// it asks twice per uploader period and gives up only after 5 s without a word from the uploader,
+// as PX4 does (250 ms retry, 5 s protocol timeout). With the protocol's 250 ms x 5 retries here too,
+// a 1,000-item upload at 1% corrupted bytes and 5% dropped frames failed in about one run in three
+// (a model of the link over 400 seeds); with these values 1 in 4,000 (PROTOCOL.md).
 struct ReceiverOptions {
-  Millis itemTimeout = 250;    // request sent -> the item
-  int maxRetries = 5;          // resends of one request, then the upload is cancelled
+  Millis itemTimeout = 125;    // request sent -> the item, else the request again
+  int maxRetries = 39;         // requests in a row with no word from the uploader, then cancel
   int capacity = 65535;        // more items -> MISSION_ACK(NO_SPACE)
   Millis serveTimeout = 5000;  // download served: silence longer than this ends it
+  int finalAckRepeats = 3;     // the final ACK said again, unasked, itemTimeout apart
 };
 
 class MissionReceiver {
@@ -47,9 +53,10 @@ class MissionReceiver {
   void onRequestList(Peer from, Millis now);
   void onRequest(int seq, Peer from, Millis now);
   void onClearAll(Peer from, std::uint8_t missionType);
-  void requestExpected(Millis now);
+  void requestExpected(Millis now);  // and re-arms the item timeout
+  void sendRequest(Millis now);
   void abortReceiving(Peer to, std::uint8_t result);
-  void accept();
+  void accept(Millis now);
   void sendAck(Peer to, std::uint8_t result,
                std::uint8_t missionType = MAV_MISSION_TYPE_MISSION);
   bool addressedToMe(std::uint8_t targetSystem, std::uint8_t targetComponent) const;
@@ -68,6 +75,10 @@ class MissionReceiver {
   int m_expected = 0;
   int m_retries = 0;
   Millis m_deadline = 0;
+  Millis m_lastRequest = 0;
+  // The final ACK said again, unasked: a lost final ACK is the protocol's weak spot.
+  int m_finalAckRepeats = 0;
+  Millis m_finalAckDue = 0;
   // Who uploaded the mission now held: a resent last item gets the ACK again (lost final ACK).
   Peer m_lastUploader;
   bool m_haveLastUploader = false;

@@ -58,7 +58,8 @@ void MissionUploader::start(std::vector<MissionItemInt> items, Millis now) {
   m_lastSent = -1;
   m_lastItemSent = false;
   m_retries = 0;
-  sendCount(now);
+  sendCount();
+  m_deadline = now + m_options.handshakeTimeout;
 }
 
 void MissionUploader::handle(const Message& message, std::uint8_t fromSystem, std::uint8_t,
@@ -88,9 +89,11 @@ void MissionUploader::tick(Millis now) {
   ++m_retries;
   ++m_status.resends;
   if (m_phase == Phase::Handshake)
-    sendCount(now);
+    sendCount();
   else
-    sendItem(m_lastSent, now);
+    sendItem(m_lastSent);
+  m_deadline = now + (m_phase == Phase::Handshake ? m_options.handshakeTimeout
+                                                   : m_options.itemTimeout);
 }
 
 void MissionUploader::cancel(Millis) {
@@ -120,10 +123,15 @@ void MissionUploader::onRequest(int seq, Millis now) {
     fail(UploadError::InvalidRequest, seq);
     return;
   }
+  const bool repeat = m_phase == Phase::Items && seq == m_lastSent;
   m_phase = Phase::Items;
   m_status.acknowledged = std::max(m_status.acknowledged, seq);
   m_retries = 0;  // the vehicle is alive: each request gets the full retry budget
-  sendItem(seq, now);
+  sendItem(seq);
+  // A repeated request is answered at once but leaves the resend timer on its own beat: the
+  // vehicle's re-requests and our resends would otherwise lock in phase and merge into one
+  // chance per period instead of two.
+  if (!repeat) m_deadline = now + m_options.itemTimeout;
 }
 
 void MissionUploader::onAck(const MissionAck& ack) {
@@ -138,21 +146,19 @@ void MissionUploader::onAck(const MissionAck& ack) {
   m_status.state = UploadState::Accepted;
 }
 
-void MissionUploader::sendItem(int seq, Millis now) {
+void MissionUploader::sendItem(int seq) {
   m_outbox.emplace_back(m_items[static_cast<std::size_t>(seq)]);
   m_lastSent = seq;
   if (seq == m_status.total - 1) m_lastItemSent = true;
-  m_deadline = now + m_options.itemTimeout;
 }
 
-void MissionUploader::sendCount(Millis now) {
+void MissionUploader::sendCount() {
   MissionCount count;
   count.targetSystem = m_options.targetSystem;
   count.targetComponent = m_options.targetComponent;
   count.count = static_cast<std::uint16_t>(m_status.total);
   count.missionType = MAV_MISSION_TYPE_MISSION;
   m_outbox.emplace_back(count);
-  m_deadline = now + m_options.handshakeTimeout;
 }
 
 void MissionUploader::fail(UploadError error, int item) {

@@ -69,8 +69,8 @@ class MissionUploader {
   enum class Phase { Handshake, Items };
   void onRequest(int seq, Millis now);
   void onAck(const MissionAck& ack);
-  void sendItem(int seq, Millis now);
-  void sendCount(Millis now);
+  void sendItem(int seq);
+  void sendCount();
   void fail(UploadError error, int item = -1);
   bool fromVehicle(std::uint8_t fromSystem, std::uint8_t targetSystem) const;
 

@@ -83,24 +83,52 @@ TEST_F(MissionReceiverTest, ReceivesInOrderAndSwapsInOnlyWhenComplete) {
   EXPECT_FALSE(receiver.receiving());
 }
 
-TEST_F(MissionReceiverTest, ALostItemIsRequestedAgainFiveTimesThenTheUploadIsCancelled) {
+TEST_F(MissionReceiverTest, ALostItemIsRequestedAgainUntilTheUploaderIsSilentTooLong) {
   upload(previous);
   fromGcs(countOf(5));
   fromGcs(next[0]);
   EXPECT_EQ(allOf<MissionRequestInt>(out()).back().seq, 1);
-  for (int retry = 1; retry <= 5; ++retry) {
-    at(retry * 250 - 1);
+  const ReceiverOptions defaults;
+  const Millis period = defaults.itemTimeout;
+  for (int retry = 1; retry <= defaults.maxRetries; ++retry) {
+    at(retry * period - 1);
     EXPECT_TRUE(out().empty());
-    at(retry * 250);
-    EXPECT_EQ(single<MissionRequestInt>(out()).seq, 1) << retry;
+    at(retry * period);
+    ASSERT_EQ(single<MissionRequestInt>(out()).seq, 1) << retry;
   }
-  at(6 * 250);
+  at((defaults.maxRetries + 1) * period);
   EXPECT_EQ(single<MissionAck>(out()).type, MAV_MISSION_OPERATION_CANCELLED);
   EXPECT_FALSE(receiver.receiving());
   EXPECT_EQ(receiver.mission(), previous);
   fromGcs(next[1]);  // too late: not receiving any more
   EXPECT_TRUE(out().empty());
   EXPECT_EQ(receiver.mission(), previous);
+}
+
+TEST_F(MissionReceiverTest, TheTimingFollowsTheOptions) {
+  MissionReceiver quick(1, 1, ReceiverOptions{.itemTimeout = 40, .maxRetries = 2});
+  quick.handle(countOf(2), kGcs, kPlanner, 0);
+  quick.takeOutbox();
+  quick.tick(40);
+  quick.tick(80);
+  EXPECT_EQ(quick.takeOutbox().size(), 2u);
+  EXPECT_TRUE(quick.receiving());
+  quick.tick(120);
+  EXPECT_EQ(single<MissionAck>(quick.takeOutbox()).type, MAV_MISSION_OPERATION_CANCELLED);
+}
+
+TEST_F(MissionReceiverTest, AnyWordFromTheUploaderRestartsTheRetryCount) {
+  MissionReceiver quick(1, 1, ReceiverOptions{.itemTimeout = 40, .maxRetries = 2});
+  quick.handle(countOf(3), kGcs, kPlanner, 0);
+  quick.handle(next[0], kGcs, kPlanner, 0);
+  quick.tick(40);
+  quick.tick(80);
+  quick.handle(next[0], kGcs, kPlanner, 90);  // a resend of the item before: the uploader lives
+  quick.tick(120);
+  quick.tick(160);
+  EXPECT_TRUE(quick.receiving());
+  quick.tick(200);
+  EXPECT_FALSE(quick.receiving());
 }
 
 TEST_F(MissionReceiverTest, AnItemInAnotherFrameIsRefused) {
@@ -144,22 +172,54 @@ TEST_F(MissionReceiverTest, ANewCountWhileReceivingRestarts) {
 TEST_F(MissionReceiverTest, OutOfSequenceItemsAreDroppedAndTheExpectedOneRequestedAgain) {
   fromGcs(countOf(5));
   fromGcs(next[0]);
-  fromGcs(next[1]);
+  fromGcs(next[1]);  // all at t = 0: item 2 requested at 0, the timer due at 125
   out();
-  for (int k : {1, 0, 3}) {  // a duplicate, a stale one, one ahead of the request
-    now += 10;
-    fromGcs(next[k]);
-    EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2) << k;
-  }
-  EXPECT_EQ(receiver.expectedItem(), 2);
-  // The re-request re-armed the item timeout.
-  at(now + 249);
+  now = 70;
+  fromGcs(next[1]);  // a duplicate
+  EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2);
+  now = 80;
+  fromGcs(next[0]);  // stale, but we asked 10 ms ago: no echo
   EXPECT_TRUE(out().empty());
-  at(now + 1);
+  now = 140;
+  fromGcs(next[3]);  // ahead of the request
+  EXPECT_EQ(receiver.expectedItem(), 2);
+  // The re-requests left the timer on its beat: due at 125, then 250.
+  out();  // the request for the item ahead
+  at(124);
+  EXPECT_TRUE(out().empty());
+  at(125);
+  EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2);
+  at(249);
+  EXPECT_TRUE(out().empty());
+  at(250);
   EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2);
   for (int k = 2; k < 5; ++k) fromGcs(next[k]);
   EXPECT_EQ(allOf<MissionAck>(out()).back().type, MAV_MISSION_ACCEPTED);
   EXPECT_EQ(receiver.mission(), next);
+}
+
+TEST_F(MissionReceiverTest, TheFinalAckIsRepeatedUnasked) {
+  upload(next);
+  const ReceiverOptions defaults;
+  for (int k = 1; k <= defaults.finalAckRepeats; ++k) {
+    at(k * defaults.itemTimeout - 1);
+    EXPECT_TRUE(out().empty());
+    at(k * defaults.itemTimeout);
+    const auto ack = single<MissionAck>(out());
+    EXPECT_EQ(ack.type, MAV_MISSION_ACCEPTED);
+    EXPECT_EQ(ack.targetSystem, kGcs);
+  }
+  at(100 * defaults.itemTimeout);
+  EXPECT_TRUE(out().empty());
+  EXPECT_EQ(receiver.acceptedCount(), 1u);
+}
+
+TEST_F(MissionReceiverTest, ANewUploadStopsTheFinalAckRepeats) {
+  upload(next);
+  fromGcs(countOf(2));
+  out();
+  at(ReceiverOptions{}.itemTimeout);
+  EXPECT_EQ(single<MissionRequestInt>(out()).seq, 0);  // the new upload's retry, no old ACK
 }
 
 TEST_F(MissionReceiverTest, ItemsFromAnotherStationDoNotJoinTheUpload) {

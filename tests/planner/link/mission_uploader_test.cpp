@@ -166,6 +166,24 @@ TEST_F(MissionUploaderTest, ARequestRestoresTheRetryBudget) {
   EXPECT_EQ(uploader.status().resends, 9);
 }
 
+TEST_F(MissionUploaderTest, ARepeatedRequestIsAnsweredButLeavesTheResendTimerOnItsBeat) {
+  startFour();
+  fromVehicle(requestFor(0));  // t = 0: item 0 sent, resend due at 250
+  out();
+  now = 200;
+  fromVehicle(requestFor(0));  // the vehicle asks again
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
+  at(250);  // not pushed back to 450
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
+  now = 300;
+  fromVehicle(requestFor(1));  // a new request re-arms it: due at 550
+  out();
+  at(549);
+  EXPECT_TRUE(out().empty());
+  at(550);
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 1);
+}
+
 TEST_F(MissionUploaderTest, TheLastItemIsResentUntilTheFinalAck) {
   startFour();
   for (int k = 0; k < 4; ++k) fromVehicle(requestFor(k));
