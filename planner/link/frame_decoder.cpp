@@ -23,11 +23,20 @@ using Kind = Candidate::Kind;
 
 constexpr std::size_t kCompactThreshold = 4096;
 
+Candidate candidateOf(Kind kind, std::size_t size = 0) {
+  Candidate c;
+  c.kind = kind;
+  c.size = size;
+  return c;
+}
 Candidate needMore() {
-  return {Kind::NeedMore};
+  return candidateOf(Kind::NeedMore);
 }
 Candidate garbage() {
-  return {Kind::Garbage};
+  return candidateOf(Kind::Garbage);
+}
+Candidate badCrc() {
+  return candidateOf(Kind::BadCrc);
 }
 
 bool crcMatches(std::span<const std::uint8_t> frame, std::size_t crcAt, std::uint8_t crcExtra) {
@@ -147,7 +156,7 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
       crcAt + kChecksumLength + (incompat & kIncompatSigned ? kSignatureLength : 0);
   if (bytes.size() < size)
     return needMore();
-  Candidate c{Kind::V2, size};
+  Candidate c = candidateOf(Kind::V2, size);
   c.frame.incompatFlags = incompat;
   c.frame.compatFlags = bytes[3];
   c.frame.seq = bytes[4];
@@ -157,7 +166,7 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
   const std::optional<std::uint8_t> crcExtra = m_lookup(c.frame.msgid);
   if (crcExtra) {
     if (!crcMatches(bytes, crcAt, *crcExtra) || tooLong(c.frame.msgid, length))
-      return {Kind::BadCrc};
+      return badCrc();
     c.verified = c.frame.crcChecked = true;
   }
   c.frame.payload.assign(bytes.begin() + kHeaderLengthV2, bytes.begin() + crcAt);
@@ -171,10 +180,10 @@ FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> byte
   const std::size_t size = crcAt + kChecksumLength;
   if (bytes.size() < size)
     return needMore();
-  Candidate c{Kind::V1, size};
+  Candidate c = candidateOf(Kind::V1, size);
   if (const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5])) {
     if (!crcMatches(bytes, crcAt, *crcExtra))
-      return {Kind::BadCrc};
+      return badCrc();
     c.verified = true;
   }
   return c;

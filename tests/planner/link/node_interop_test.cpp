@@ -30,7 +30,10 @@ const fs::path kScripts = fs::path(BULLDOZER_SOURCE_DIR) / "tests" / "interop";
 const fs::path kExamples = kNodeDir / "node_modules" / "node-mavlink" / "examples";
 
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string text(1, '\'');  // built in steps: GCC 12 warns (-Wrestrict) on "'" + s + "'"
+  text += p.string();
+  text += '\'';
+  return text;
 }
 
 // Runs one interop script with node; its standard output, or a failure that says what is missing.
