@@ -3,6 +3,7 @@
 // tests/interop/package-lock.json, installed into build/node by scripts/install-deps.sh): the
 // registry, frames in both directions field by field, and the real captures the package ships.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -75,8 +76,9 @@ void writeFile(const fs::path& path, std::span<const std::uint8_t> bytes) {
              static_cast<std::streamsize>(bytes.size()));
 }
 
+// Named after the process too: two checkouts may run these tests at once on one machine.
 fs::path tempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / name;
+  return fs::path(::testing::TempDir()) / (std::to_string(getpid()) + "_" + name);
 }
 
 template <class T, std::size_t N>
