@@ -69,6 +69,7 @@ class FrameDecoder {
   Candidate parseV1(std::span<const std::uint8_t> bytes) const;
   Candidate checkUnverified(Candidate candidate, std::size_t pos) const;
   Inside frameInside(std::size_t pos, std::size_t size) const;
+  bool verifiedAt(std::size_t pos) const;
   void accept(Candidate& candidate, std::vector<Frame>& out);
   void countSequence(const Frame& frame);
   void discard(std::size_t count);

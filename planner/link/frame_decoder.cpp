@@ -14,6 +14,7 @@ struct FrameDecoder::Candidate {
   std::size_t size = 0;   // bytes the frame takes, signature included
   Frame frame;            // V2 only
   bool verified = false;  // the CRC was checked (and matched)
+  bool plausible = true;  // NeedMore only: may still become a verified frame (id known, or unread)
 };
 
 namespace {
@@ -34,6 +35,12 @@ Candidate needMore() {
 }
 Candidate garbage() {
   return candidateOf(Kind::Garbage);
+}
+// A candidate still arriving; knownId: its CRC will be checkable (a real frame may be coming).
+Candidate incomplete(bool knownId) {
+  Candidate c = candidateOf(Kind::NeedMore);
+  c.plausible = knownId;
+  return c;
 }
 Candidate badCrc() {
   return candidateOf(Kind::BadCrc);
@@ -121,12 +128,19 @@ FrameDecoder::Candidate FrameDecoder::checkUnverified(Candidate candidate, std::
   switch (frameInside(pos, claimed)) {
     case Inside::GoodFrame:
       return garbage();
-    case Inside::Unsure:
-      return needMore();
+    case Inside::Unsure:  // a verified frame right behind it says the length was right
+      return complete && verifiedAt(pos + candidate.size) ? candidate : needMore();
     case Inside::None:
       return candidate;
   }
   return candidate;
+}
+
+bool FrameDecoder::verifiedAt(std::size_t pos) const {
+  if (pos >= m_buffer.size() || (m_buffer[pos] != kMagicV2 && m_buffer[pos] != kMagicV1))
+    return false;
+  const auto bytes = std::span(m_buffer).subspan(pos);
+  return (bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes)).verified;
 }
 
 FrameDecoder::Inside FrameDecoder::frameInside(std::size_t pos, std::size_t size) const {
@@ -138,8 +152,8 @@ FrameDecoder::Inside FrameDecoder::frameInside(std::size_t pos, std::size_t size
     const Candidate inner = bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes);
     if (inner.verified)
       return Inside::GoodFrame;
-    if (inner.kind == Kind::NeedMore)
-      result = Inside::Unsure;
+    if (inner.kind == Kind::NeedMore && inner.plausible)
+      result = Inside::Unsure;  // a frame of a known id may be arriving: wait for it
   }
   return result;
 }
@@ -154,16 +168,18 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
   const std::size_t crcAt = kHeaderLengthV2 + length;
   const std::size_t size =
       crcAt + kChecksumLength + (incompat & kIncompatSigned ? kSignatureLength : 0);
+  const std::uint32_t msgid =
+      bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
+  const std::optional<std::uint8_t> crcExtra = m_lookup(msgid);
   if (bytes.size() < size)
-    return needMore();
+    return incomplete(crcExtra.has_value() && !tooLong(msgid, length));
   Candidate c = candidateOf(Kind::V2, size);
   c.frame.incompatFlags = incompat;
   c.frame.compatFlags = bytes[3];
   c.frame.seq = bytes[4];
   c.frame.sysid = bytes[5];
   c.frame.compid = bytes[6];
-  c.frame.msgid = bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
-  const std::optional<std::uint8_t> crcExtra = m_lookup(c.frame.msgid);
+  c.frame.msgid = msgid;
   if (crcExtra) {
     if (!crcMatches(bytes, crcAt, *crcExtra) || tooLong(c.frame.msgid, length))
       return badCrc();
@@ -174,14 +190,15 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
 }
 
 FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> bytes) const {
-  if (bytes.size() < 2)
+  if (bytes.size() < kHeaderLengthV1)
     return needMore();
   const std::size_t crcAt = kHeaderLengthV1 + bytes[1];
   const std::size_t size = crcAt + kChecksumLength;
+  const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5]);
   if (bytes.size() < size)
-    return needMore();
+    return incomplete(crcExtra.has_value());
   Candidate c = candidateOf(Kind::V1, size);
-  if (const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5])) {
+  if (crcExtra) {
     if (!crcMatches(bytes, crcAt, *crcExtra))
       return badCrc();
     c.verified = true;

@@ -283,6 +283,22 @@ TEST(MavFrameDecoder, UnknownIdIsReturnedUncheckedAndCounted) {
   EXPECT_EQ(decoder.stats().unknownMessages, 1u);
 }
 
+TEST(MavFrameDecoder, AnUnknownFrameWaitsOnlyWhileAKnownFrameMayStartInsideIt) {
+  // Its payload holds what could be the start of a MAVLink 1 HEARTBEAT of 200 bytes.
+  const Bytes unknown{0xFD, 6, 0, 0, 0, 1, 1, 0x56, 0x34, 0x12, 0xFE, 200, 1, 1, 1, 0, 0x11, 0x22};
+  FrameDecoder alone;
+  EXPECT_TRUE(alone.push(unknown).empty());  // it might be garbage hiding a frame: wait
+  FrameEncoder encoder(1, 1);
+  EXPECT_EQ(alone.push(encoder.encode(MissionItemReached{8})).size(), 2u);  // the next frame says
+  FrameDecoder decoder;                                                     // the same in one push
+  Bytes stream = unknown;
+  append(stream, encoder.encode(MissionItemReached{9}));
+  const std::vector<Frame> frames = decoder.push(stream);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_FALSE(frames[0].crcChecked);
+  EXPECT_EQ(frames[1].msgid, 46u);
+}
+
 TEST(MavFrameDecoder, ALargerLookupChecksMoreIds) {
   Bytes frame = unknownFrame();
   FrameDecoder decoder([](std::uint32_t id) -> std::optional<std::uint8_t> {

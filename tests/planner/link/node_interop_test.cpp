@@ -323,6 +323,22 @@ void expectSameCountAsNode(const fs::path& capture, const Bytes& bytes, const st
   EXPECT_EQ(s.frames - s.unknownMessages + s.mavlink1Skipped, counts["valid"].get<std::uint64_t>());
   EXPECT_EQ(s.unknownMessages, counts["unknown"].get<std::uint64_t>());
   EXPECT_EQ(frames.size(), s.frames);
+  // The product's decoder (subset table: most ids of a real flight are unknown to it) finds the
+  // same frames in the same order, except that unknown ids at the very end may wait for bytes that
+  // never come (until then they might hide the start of a real frame).
+  FrameDecoder product;
+  const std::vector<Frame> productFrames = product.push(bytes);
+  ASSERT_LE(productFrames.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i >= productFrames.size()) {
+      EXPECT_EQ(findMessageInfo(frames[i].msgid), nullptr) << "subset frame " << i << " held";
+      continue;
+    }
+    EXPECT_EQ(productFrames[i].msgid, frames[i].msgid) << "frame " << i;
+    EXPECT_EQ(productFrames[i].seq, frames[i].seq) << "frame " << i;
+    EXPECT_EQ(productFrames[i].crcChecked, findMessageInfo(frames[i].msgid) != nullptr);
+  }
+  EXPECT_EQ(product.stats().badCrc, 0u);
   std::cout << capture.filename() << ": " << s.frames << " MAVLink 2 frames (" << s.unknownMessages
             << " unknown ids), " << s.mavlink1Skipped << " MAVLink 1, " << s.bytesDiscarded
             << " bytes discarded, " << s.framesLost << " frames lost; node: " << counts << "\n";
