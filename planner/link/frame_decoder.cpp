@@ -52,10 +52,11 @@ bool crcMatches(std::span<const std::uint8_t> frame, std::size_t crcAt, std::uin
   return frame[crcAt] == (crc & 0xFF) && frame[crcAt + 1] == (crc >> 8);
 }
 
-// A payload longer than the message allows is as bad as a failed CRC (subset ids only).
-bool tooLong(std::uint32_t msgid, std::size_t length) {
+// A payload longer than the message allows is as bad as a failed CRC (subset ids only); a
+// MAVLink 1 frame has no truncation and no extensions, so its payload is at least the base fields.
+bool lengthFits(std::uint32_t msgid, std::size_t length, bool mavlink1) {
   const MessageInfo* info = findMessageInfo(msgid);
-  return info != nullptr && length > info->maxLength;
+  return info == nullptr || (length <= info->maxLength && (!mavlink1 || length >= info->minLength));
 }
 
 }  // namespace
@@ -172,7 +173,7 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
       bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
   const std::optional<std::uint8_t> crcExtra = m_lookup(msgid);
   if (bytes.size() < size)
-    return incomplete(crcExtra.has_value() && !tooLong(msgid, length));
+    return incomplete(crcExtra.has_value() && lengthFits(msgid, length, false));
   Candidate c = candidateOf(Kind::V2, size);
   c.frame.incompatFlags = incompat;
   c.frame.compatFlags = bytes[3];
@@ -181,7 +182,7 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
   c.frame.compid = bytes[6];
   c.frame.msgid = msgid;
   if (crcExtra) {
-    if (!crcMatches(bytes, crcAt, *crcExtra) || tooLong(c.frame.msgid, length))
+    if (!crcMatches(bytes, crcAt, *crcExtra) || !lengthFits(msgid, length, false))
       return badCrc();
     c.verified = c.frame.crcChecked = true;
   }
@@ -196,10 +197,10 @@ FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> byte
   const std::size_t size = crcAt + kChecksumLength;
   const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5]);
   if (bytes.size() < size)
-    return incomplete(crcExtra.has_value());
+    return incomplete(crcExtra.has_value() && lengthFits(bytes[5], bytes[1], true));
   Candidate c = candidateOf(Kind::V1, size);
   if (crcExtra) {
-    if (!crcMatches(bytes, crcAt, *crcExtra))
+    if (!crcMatches(bytes, crcAt, *crcExtra) || !lengthFits(bytes[5], bytes[1], true))
       return badCrc();
     c.verified = true;
   }

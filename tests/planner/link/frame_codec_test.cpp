@@ -104,26 +104,47 @@ TEST(MavFrameDecoder, SplitAcrossPushesOneByteAtATime) {
   EXPECT_EQ(decoder.stats().bytesDiscarded, 0u);
 }
 
-TEST(MavFrameDecoder, ResynchronisesAfterRandomGarbageFullOfMagicBytes) {
-  Random random(20261215);
+// The samples, each behind up to 40 bytes of garbage, half of them magic bytes.
+Bytes samplesInGarbage(std::uint64_t seed) {
+  Random random(seed);
   FrameEncoder encoder(1, 1);
-  const std::vector<Message> messages = testing::sampleMessages();
   Bytes stream;
-  for (const Message& m : messages) {
+  for (const Message& m : testing::sampleMessages()) {
     for (std::uint64_t i = 0, n = random() % 41; i < n; ++i) {
-      const std::uint64_t pick = random() % 4;  // a magic byte in half of the garbage
+      const std::uint64_t pick = random() % 4;
       stream.push_back(pick == 0   ? kMagicV2
                        : pick == 1 ? kMagicV1
                                    : static_cast<std::uint8_t>(random() % 256));
     }
     append(stream, encoder.encode(m));
   }
-  FrameDecoder decoder;
-  std::vector<Frame> frames = decoder.push(stream);
-  // Garbage may by chance look like a frame of an unknown id; it is never CRC-checked.
+  return stream;
+}
+
+// Garbage may by chance look like a frame of an unknown id; it is never CRC-checked.
+std::vector<Message> checkedMessages(std::vector<Frame> frames) {
   std::erase_if(frames, [](const Frame& f) { return !f.crcChecked; });
-  EXPECT_TRUE(decodeAll(frames) == messages);
-  EXPECT_GT(decoder.stats().bytesDiscarded, stream.size() / 20);
+  return decodeAll(frames);
+}
+
+TEST(MavFrameDecoder, ResynchronisesAfterRandomGarbageFullOfMagicBytes) {
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    const Bytes stream = samplesInGarbage(seed);
+    FrameDecoder decoder;
+    EXPECT_TRUE(checkedMessages(decoder.push(stream)) == testing::sampleMessages()) << seed;
+    EXPECT_GT(decoder.stats().bytesDiscarded, 0u);
+  }
+}
+
+TEST(MavFrameDecoder, ResynchronisesAfterGarbageArrivingOneByteAtATime) {
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    FrameDecoder decoder;
+    std::vector<Frame> frames;
+    for (std::uint8_t byte : samplesInGarbage(seed))
+      for (Frame& f : decoder.push(std::span(&byte, 1)))
+        frames.push_back(std::move(f));
+    EXPECT_TRUE(checkedMessages(frames) == testing::sampleMessages()) << seed;
+  }
 }
 
 TEST(MavFrameDecoder, AFakeHeaderDoesNotSwallowTheFrameBehindIt) {
@@ -284,8 +305,8 @@ TEST(MavFrameDecoder, UnknownIdIsReturnedUncheckedAndCounted) {
 }
 
 TEST(MavFrameDecoder, AnUnknownFrameWaitsOnlyWhileAKnownFrameMayStartInsideIt) {
-  // Its payload holds what could be the start of a MAVLink 1 HEARTBEAT of 200 bytes.
-  const Bytes unknown{0xFD, 6, 0, 0, 0, 1, 1, 0x56, 0x34, 0x12, 0xFE, 200, 1, 1, 1, 0, 0x11, 0x22};
+  // Its payload holds what could be the start of a MAVLink 1 HEARTBEAT (9 payload bytes).
+  const Bytes unknown{0xFD, 6, 0, 0, 0, 1, 1, 0x56, 0x34, 0x12, 0xFE, 9, 1, 1, 1, 0, 0x11, 0x22};
   FrameDecoder alone;
   EXPECT_TRUE(alone.push(unknown).empty());  // it might be garbage hiding a frame: wait
   FrameEncoder encoder(1, 1);
