@@ -67,7 +67,8 @@ void MissionDownloader::handle(const Message& message, std::uint8_t fromSystem, 
 
 void MissionDownloader::tick(Millis now) {
   if (!busy() || now < m_deadline) return;
-  if (m_retries >= m_options.maxRetries) {
+  const int budget = m_phase == Phase::Handshake ? m_options.handshakeRetries : m_options.maxRetries;
+  if (m_retries >= budget) {
     if (m_phase == Phase::Handshake)
       fail(DownloadError::HandshakeTimeout);
     else
@@ -113,7 +114,9 @@ void MissionDownloader::onCount(const MissionCount& count, Millis now) {
 }
 
 void MissionDownloader::onItem(const MissionItemInt& item, Millis now) {
-  // Anything but the item asked for is a duplicate or stale; the timeout asks again.
+  // Anything but the item asked for is a duplicate or stale (dropped; the timer asks again), but
+  // it shows the vehicle is there.
+  m_retries = 0;
   if (item.seq != m_items.size()) return;
   m_items.push_back(item);
   m_status.received = static_cast<int>(m_items.size());

@@ -13,10 +13,15 @@
 
 namespace bd::mav {
 
+// The requesting side's timing, as for MissionReceiver (the side that asks for items): ask again
+// every 125 ms, give up after 40 requests in a row with no word from the vehicle (5 s). With the
+// protocol's 250 ms x 5 retries a 1,000-item read-back at 1% corrupted bytes and 5% dropped frames
+// failed within its first 100 items in every seed tried.
 struct DownloadOptions {
   Millis handshakeTimeout = 1500;  // MISSION_REQUEST_LIST -> MISSION_COUNT
-  Millis itemTimeout = 250;        // MISSION_REQUEST_INT -> the item
-  int maxRetries = 5;
+  int handshakeRetries = 5;
+  Millis itemTimeout = 125;        // MISSION_REQUEST_INT -> the item, else the request again
+  int maxRetries = 39;             // item requests in a row with no word from the vehicle
   std::uint8_t targetSystem = 1, targetComponent = 1;
   std::uint8_t ownSystem = 255, ownComponent = 190;
 };

@@ -81,14 +81,32 @@ TEST_F(MissionDownloaderTest, ItemTimeoutRequestsAgainThenFailsAtThatItem) {
   fromVehicle(countForGcs(3));
   fromVehicle(itemForGcs(mission[0]));
   out();
-  for (int retry = 1; retry <= 5; ++retry) {
-    at(retry * 250);
-    EXPECT_EQ(single<MissionRequestInt>(out()).seq, 1);
+  const DownloadOptions defaults;
+  for (int retry = 1; retry <= defaults.maxRetries; ++retry) {
+    at(retry * defaults.itemTimeout - 1);
+    EXPECT_TRUE(out().empty());
+    at(retry * defaults.itemTimeout);
+    ASSERT_EQ(single<MissionRequestInt>(out()).seq, 1);
   }
-  at(6 * 250);
+  at((defaults.maxRetries + 1) * defaults.itemTimeout);
   EXPECT_EQ(downloader.status().error, DownloadError::ItemTimeout);
   EXPECT_EQ(downloader.status().failedItem, 1);
   EXPECT_EQ(describe(downloader.status()), "timeout at item 1 of 3");
+}
+
+TEST_F(MissionDownloaderTest, AStaleItemRestartsTheRetryCount) {
+  MissionDownloader quick(DownloadOptions{.itemTimeout = 40, .maxRetries = 2});
+  quick.start(0);
+  quick.handle(countForGcs(3), 1, 1, 0);
+  quick.tick(40);
+  quick.tick(80);
+  quick.handle(itemForGcs(mission[2]), 1, 1, 90);  // not the one asked for, but the vehicle lives
+  quick.tick(120);
+  quick.tick(160);
+  EXPECT_TRUE(quick.busy());
+  quick.tick(200);
+  EXPECT_EQ(quick.status().error, DownloadError::ItemTimeout);
+  EXPECT_EQ(quick.status().failedItem, 0);
 }
 
 TEST_F(MissionDownloaderTest, StaleItemsAndASecondCountAreIgnored) {
