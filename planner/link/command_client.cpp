@@ -12,12 +12,18 @@ namespace {
 // What a refusal means, for a user.
 const char* refusalInWords(std::uint8_t result) {
   switch (result) {
-    case MAV_RESULT_TEMPORARILY_REJECTED: return "temporarily rejected by the vehicle (try again)";
-    case MAV_RESULT_DENIED: return "denied by the vehicle";
-    case MAV_RESULT_UNSUPPORTED: return "not supported by the vehicle";
-    case MAV_RESULT_FAILED: return "failed on the vehicle";
-    case MAV_RESULT_CANCELLED: return "cancelled by the vehicle";
-    default: return "refused by the vehicle";
+    case MAV_RESULT_TEMPORARILY_REJECTED:
+      return "temporarily rejected by the vehicle (try again)";
+    case MAV_RESULT_DENIED:
+      return "denied by the vehicle";
+    case MAV_RESULT_UNSUPPORTED:
+      return "not supported by the vehicle";
+    case MAV_RESULT_FAILED:
+      return "failed on the vehicle";
+    case MAV_RESULT_CANCELLED:
+      return "cancelled by the vehicle";
+    default:
+      return "refused by the vehicle";
   }
 }
 
@@ -26,11 +32,14 @@ const char* refusalInWords(std::uint8_t result) {
 std::string describe(const CommandStatus& s) {
   const std::string name = commandName(s.command);
   switch (s.state) {
-    case CommandState::Idle: return name + ": not sent";
+    case CommandState::Idle:
+      return name + ": not sent";
     case CommandState::InProgress:
       return name + ": waiting for the vehicle (attempt " + std::to_string(s.attempts) + ")";
-    case CommandState::Done: return name + " accepted";
-    case CommandState::Failed: break;
+    case CommandState::Done:
+      return name + " accepted";
+    case CommandState::Failed:
+      break;
   }
   switch (s.error) {
     case CommandError::Timeout:
@@ -38,9 +47,12 @@ std::string describe(const CommandStatus& s) {
              " attempts";
     case CommandError::Rejected:
       return name + " " + refusalInWords(s.result) + ": " + commandResultName(s.result);
-    case CommandError::Superseded: return name + ": replaced by a newer command of the same kind";
-    case CommandError::LinkLost: return name + ": link lost";
-    case CommandError::None: break;
+    case CommandError::Superseded:
+      return name + ": replaced by a newer command of the same kind";
+    case CommandError::LinkLost:
+      return name + ": link lost";
+    case CommandError::None:
+      break;
   }
   return name + ": failed";
 }
@@ -67,11 +79,15 @@ void CommandClient::send(CommandLong command, Millis now) {
 void CommandClient::handle(const Message& message, std::uint8_t fromSystem, std::uint8_t,
                            Millis now) {
   const auto* ack = std::get_if<CommandAck>(&message);
-  if (!ack || fromSystem != m_options.targetSystem) return;
-  if (ack->targetSystem != 0 && ack->targetSystem != m_options.ownSystem) return;
-  const auto it = std::find_if(m_inFlight.begin(), m_inFlight.end(),
-                               [&](const InFlight& e) { return e.message.command == ack->command; });
-  if (it == m_inFlight.end()) return;
+  if (!ack || fromSystem != m_options.targetSystem)
+    return;
+  if (ack->targetSystem != 0 && ack->targetSystem != m_options.ownSystem)
+    return;
+  const auto it = std::find_if(m_inFlight.begin(), m_inFlight.end(), [&](const InFlight& e) {
+    return e.message.command == ack->command;
+  });
+  if (it == m_inFlight.end())
+    return;
   if (ack->result == MAV_RESULT_IN_PROGRESS) {
     // The vehicle is working on it: resending would start it again.
     it->inProgress = true;
@@ -101,16 +117,22 @@ void CommandClient::tick(Millis now) {
 }
 
 void CommandClient::linkLost(Millis) {
-  while (!m_inFlight.empty()) finish(0, CommandState::Failed, CommandError::LinkLost);
+  while (!m_inFlight.empty())
+    finish(0, CommandState::Failed, CommandError::LinkLost);
 }
 
-std::vector<Message> CommandClient::takeOutbox() { return std::exchange(m_outbox, {}); }
+std::vector<Message> CommandClient::takeOutbox() {
+  return std::exchange(m_outbox, {});
+}
 
-std::vector<CommandStatus> CommandClient::takeFinished() { return std::exchange(m_finished, {}); }
+std::vector<CommandStatus> CommandClient::takeFinished() {
+  return std::exchange(m_finished, {});
+}
 
 const CommandStatus* CommandClient::pending(std::uint16_t command) const {
   for (const InFlight& entry : m_inFlight)
-    if (entry.message.command == command) return &entry.status;
+    if (entry.message.command == command)
+      return &entry.status;
   return nullptr;
 }
 

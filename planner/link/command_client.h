@@ -15,9 +15,9 @@
 namespace bd::mav {
 
 struct CommandOptions {
-  Millis timeout = 1000;            // COMMAND_LONG -> COMMAND_ACK
+  Millis timeout = 1000;  // COMMAND_LONG -> COMMAND_ACK
   int maxRetries = 3;
-  Millis inProgressTimeout = 10000; // after an IN_PROGRESS ack: wait this long for the final one
+  Millis inProgressTimeout = 10000;  // after an IN_PROGRESS ack: wait this long for the final one
   std::uint8_t targetSystem = 1, targetComponent = 1;
   std::uint8_t ownSystem = 255, ownComponent = 190;
 };

@@ -10,21 +10,28 @@ namespace bd::mav {
 std::string describe(const DownloadStatus& s) {
   const std::string ofTotal = " of " + std::to_string(s.total);
   switch (s.state) {
-    case DownloadState::Idle: return "no download";
+    case DownloadState::Idle:
+      return "no download";
     case DownloadState::InProgress:
       return "downloading: " + std::to_string(s.received) + ofTotal + " items received";
-    case DownloadState::Accepted: return "read back " + std::to_string(s.total) + " items";
-    case DownloadState::Failed: break;
+    case DownloadState::Accepted:
+      return "read back " + std::to_string(s.total) + " items";
+    case DownloadState::Failed:
+      break;
   }
   switch (s.error) {
     case DownloadError::HandshakeTimeout:
       return "timeout: the vehicle did not answer MISSION_REQUEST_LIST";
     case DownloadError::ItemTimeout:
       return "timeout at item " + std::to_string(s.failedItem) + ofTotal;
-    case DownloadError::Rejected: return "refused by the vehicle: " + missionResultName(s.result);
-    case DownloadError::Cancelled: return "cancelled";
-    case DownloadError::LinkLost: return "link lost";
-    case DownloadError::None: break;
+    case DownloadError::Rejected:
+      return "refused by the vehicle: " + missionResultName(s.result);
+    case DownloadError::Cancelled:
+      return "cancelled";
+    case DownloadError::LinkLost:
+      return "link lost";
+    case DownloadError::None:
+      break;
   }
   return "failed";
 }
@@ -46,7 +53,8 @@ void MissionDownloader::start(Millis now) {
 
 void MissionDownloader::handle(const Message& message, std::uint8_t fromSystem, std::uint8_t,
                                Millis now) {
-  if (!busy()) return;
+  if (!busy())
+    return;
   if (const auto* c = std::get_if<MissionCount>(&message)) {
     // A second COUNT answers a resent REQUEST_LIST; the first one already started the items.
     if (fromVehicle(fromSystem, c->targetSystem) && c->missionType == MAV_MISSION_TYPE_MISSION &&
@@ -66,8 +74,10 @@ void MissionDownloader::handle(const Message& message, std::uint8_t fromSystem, 
 }
 
 void MissionDownloader::tick(Millis now) {
-  if (!busy() || now < m_deadline) return;
-  const int budget = m_phase == Phase::Handshake ? m_options.handshakeRetries : m_options.maxRetries;
+  if (!busy() || now < m_deadline)
+    return;
+  const int budget =
+      m_phase == Phase::Handshake ? m_options.handshakeRetries : m_options.maxRetries;
   if (m_retries >= budget) {
     if (m_phase == Phase::Handshake)
       fail(DownloadError::HandshakeTimeout);
@@ -89,16 +99,21 @@ void MissionDownloader::tick(Millis now) {
 }
 
 void MissionDownloader::cancel(Millis) {
-  if (!busy()) return;
-  if (m_phase == Phase::Items) sendAck(MAV_MISSION_OPERATION_CANCELLED);
+  if (!busy())
+    return;
+  if (m_phase == Phase::Items)
+    sendAck(MAV_MISSION_OPERATION_CANCELLED);
   fail(DownloadError::Cancelled);
 }
 
 void MissionDownloader::linkLost(Millis) {
-  if (busy()) fail(DownloadError::LinkLost);
+  if (busy())
+    fail(DownloadError::LinkLost);
 }
 
-std::vector<Message> MissionDownloader::takeOutbox() { return std::exchange(m_outbox, {}); }
+std::vector<Message> MissionDownloader::takeOutbox() {
+  return std::exchange(m_outbox, {});
+}
 
 void MissionDownloader::onCount(const MissionCount& count, Millis now) {
   m_status.total = count.count;
@@ -117,7 +132,8 @@ void MissionDownloader::onItem(const MissionItemInt& item, Millis now) {
   // Anything but the item asked for is a duplicate or stale (dropped; the timer asks again), but
   // it shows the vehicle is there.
   m_retries = 0;
-  if (item.seq != m_items.size()) return;
+  if (item.seq != m_items.size())
+    return;
   m_items.push_back(item);
   m_status.received = static_cast<int>(m_items.size());
   m_retries = 0;
@@ -146,7 +162,9 @@ void MissionDownloader::sendAck(std::uint8_t type) {
   m_outbox.emplace_back(ack);
 }
 
-void MissionDownloader::finish() { m_status.state = DownloadState::Accepted; }
+void MissionDownloader::finish() {
+  m_status.state = DownloadState::Accepted;
+}
 
 void MissionDownloader::fail(DownloadError error, int item) {
   m_status.state = DownloadState::Failed;

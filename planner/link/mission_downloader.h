@@ -20,8 +20,8 @@ namespace bd::mav {
 struct DownloadOptions {
   Millis handshakeTimeout = 1500;  // MISSION_REQUEST_LIST -> MISSION_COUNT
   int handshakeRetries = 5;
-  Millis itemTimeout = 125;        // MISSION_REQUEST_INT -> the item, else the request again
-  int maxRetries = 39;             // item requests in a row with no word from the vehicle
+  Millis itemTimeout = 125;  // MISSION_REQUEST_INT -> the item, else the request again
+  int maxRetries = 39;       // item requests in a row with no word from the vehicle
   std::uint8_t targetSystem = 1, targetComponent = 1;
   std::uint8_t ownSystem = 255, ownComponent = 190;
 };

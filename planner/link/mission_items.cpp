@@ -54,15 +54,21 @@ const Eigen::Isometry2d& mapToNed() {
   return transform;
 }
 
-Eigen::Vector2d nedFromMap(Point2 world) { return mapToNed() * Eigen::Vector2d(world.x, world.y); }
+Eigen::Vector2d nedFromMap(Point2 world) {
+  return mapToNed() * Eigen::Vector2d(world.x, world.y);
+}
 
 Point2 mapFromNed(const Eigen::Vector2d& northEast) {
   const Eigen::Vector2d xy = mapToNed().inverse() * northEast;
   return {xy.x(), xy.y()};
 }
 
-double nedYawFromMapTheta(double theta) { return wrapAngle(M_PI / 2 - theta); }
-double mapThetaFromNedYaw(double yaw) { return wrapAngle(M_PI / 2 - yaw); }
+double nedYawFromMapTheta(double theta) {
+  return wrapAngle(M_PI / 2 - theta);
+}
+double mapThetaFromNedYaw(double yaw) {
+  return wrapAngle(M_PI / 2 - yaw);
+}
 
 NedPose nedFromMap(const Pose2& pose) {
   const Eigen::Vector2d ne = nedFromMap(Point2{pose.x, pose.y});
@@ -95,7 +101,8 @@ std::vector<MissionItemInt> missionFromPixelPath(const OccupancyGrid& map, const
                                                  float acceptanceRadius) {
   std::vector<Point2> world;
   world.reserve(pixelPath.size());
-  for (const Point2& p : pixelPath) world.push_back(map.toWorld(p));
+  for (const Point2& p : pixelPath)
+    world.push_back(map.toWorld(p));
   return missionFromWorldPath(world, targetSystem, targetComponent, acceptanceRadius);
 }
 
@@ -106,7 +113,8 @@ Point2 worldPointOf(const MissionItemInt& item) {
 std::vector<Point2> worldPathOf(const std::vector<MissionItemInt>& items) {
   std::vector<Point2> path;
   path.reserve(items.size());
-  for (const MissionItemInt& item : items) path.push_back(worldPointOf(item));
+  for (const MissionItemInt& item : items)
+    path.push_back(worldPointOf(item));
   return path;
 }
 

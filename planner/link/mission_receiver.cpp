@@ -13,13 +13,17 @@ void MissionReceiver::handle(const Message& message, std::uint8_t fromSystem,
                              std::uint8_t fromComponent, Millis now) {
   const Peer from{fromSystem, fromComponent};
   if (const auto* c = std::get_if<MissionCount>(&message)) {
-    if (addressedToMe(c->targetSystem, c->targetComponent)) onCount(*c, from, now);
+    if (addressedToMe(c->targetSystem, c->targetComponent))
+      onCount(*c, from, now);
   } else if (const auto* i = std::get_if<MissionItemInt>(&message)) {
-    if (addressedToMe(i->targetSystem, i->targetComponent)) onItem(*i, from, now);
+    if (addressedToMe(i->targetSystem, i->targetComponent))
+      onItem(*i, from, now);
   } else if (const auto* a = std::get_if<MissionAck>(&message)) {
-    if (addressedToMe(a->targetSystem, a->targetComponent)) onAck(*a, from);
+    if (addressedToMe(a->targetSystem, a->targetComponent))
+      onAck(*a, from);
   } else if (const auto* l = std::get_if<MissionRequestList>(&message)) {
-    if (!addressedToMe(l->targetSystem, l->targetComponent)) return;
+    if (!addressedToMe(l->targetSystem, l->targetComponent))
+      return;
     if (l->missionType == MAV_MISSION_TYPE_MISSION)
       onRequestList(from, now);
     else
@@ -33,7 +37,8 @@ void MissionReceiver::handle(const Message& message, std::uint8_t fromSystem,
         r->missionType == MAV_MISSION_TYPE_MISSION)
       onRequest(r->seq, from, now);
   } else if (const auto* x = std::get_if<MissionClearAll>(&message)) {
-    if (!addressedToMe(x->targetSystem, x->targetComponent)) return;
+    if (!addressedToMe(x->targetSystem, x->targetComponent))
+      return;
     if (x->missionType == MAV_MISSION_TYPE_MISSION || x->missionType == MAV_MISSION_TYPE_ALL)
       onClearAll(from, x->missionType);
     else
@@ -56,10 +61,13 @@ void MissionReceiver::tick(Millis now) {
       abortReceiving(m_uploader, MAV_MISSION_OPERATION_CANCELLED);
     }
   }
-  if (m_serving && now >= m_serveDeadline) m_serving = false;
+  if (m_serving && now >= m_serveDeadline)
+    m_serving = false;
 }
 
-std::vector<Message> MissionReceiver::takeOutbox() { return std::exchange(m_outbox, {}); }
+std::vector<Message> MissionReceiver::takeOutbox() {
+  return std::exchange(m_outbox, {});
+}
 
 void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) {
   if (count.missionType != MAV_MISSION_TYPE_MISSION) {
@@ -89,7 +97,8 @@ void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) 
 }
 
 void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) {
-  if (item.missionType != MAV_MISSION_TYPE_MISSION) return;
+  if (item.missionType != MAV_MISSION_TYPE_MISSION)
+    return;
   if (!m_receiving) {
     // The uploader resends the last item when our final ACK was lost: say it again. Anything
     // else outside an upload is stale (and a restarted vehicle holds no partial mission).
@@ -98,14 +107,16 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
       sendAck(from, MAV_MISSION_ACCEPTED);
     return;
   }
-  if (!(from == m_uploader)) return;
+  if (!(from == m_uploader))
+    return;
   if (item.seq != m_expected) {
     // Out of sequence (a duplicate, or a resend that crossed our request): dropped, and the
     // expected item requested again, as the mission protocol says, unless we just did (else one
     // duplicate would echo back and forth for ever). The uploader is alive: the retry count
     // starts again, and the timer keeps its own beat.
     m_retries = 0;
-    if (now - m_lastRequest >= m_options.itemTimeout / 2) sendRequest(now);
+    if (now - m_lastRequest >= m_options.itemTimeout / 2)
+      sendRequest(now);
     return;
   }
   if (item.frame != MAV_FRAME_LOCAL_NED) {
@@ -126,14 +137,16 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
 }
 
 void MissionReceiver::onAck(const MissionAck& ack, Peer from) {
-  if (ack.missionType != MAV_MISSION_TYPE_MISSION) return;
+  if (ack.missionType != MAV_MISSION_TYPE_MISSION)
+    return;
   // The uploader's ACK during an upload can only be a cancel (or an error): drop the partial.
   if (m_receiving && from == m_uploader) {
     m_receiving = false;
     m_incoming.clear();
   }
   // The downloader's ACK ends the download, whatever its result.
-  if (m_serving && from == m_downloader) m_serving = false;
+  if (m_serving && from == m_downloader)
+    m_serving = false;
 }
 
 void MissionReceiver::onRequestList(Peer from, Millis now) {
@@ -152,7 +165,8 @@ void MissionReceiver::onRequestList(Peer from, Millis now) {
 }
 
 void MissionReceiver::onRequest(int seq, Peer from, Millis now) {
-  if (!m_serving || !(from == m_downloader)) return;
+  if (!m_serving || !(from == m_downloader))
+    return;
   if (seq >= static_cast<int>(m_mission.size())) {
     sendAck(from, MAV_MISSION_INVALID_SEQUENCE);
     m_serving = false;
@@ -215,8 +229,7 @@ void MissionReceiver::sendAck(Peer to, std::uint8_t result, std::uint8_t mission
   m_outbox.emplace_back(ack);
 }
 
-bool MissionReceiver::addressedToMe(std::uint8_t targetSystem,
-                                    std::uint8_t targetComponent) const {
+bool MissionReceiver::addressedToMe(std::uint8_t targetSystem, std::uint8_t targetComponent) const {
   return (targetSystem == 0 || targetSystem == m_ownSystem) &&
          (targetComponent == 0 || targetComponent == m_ownComponent);
 }

@@ -13,11 +13,12 @@
 
 namespace bd::mav {
 
-// The vehicle's own timing (the workstation side keeps the mission protocol's 250 ms and 5 retries):
-// it asks twice per uploader period and gives up only after 5 s without a word from the uploader,
-// as PX4 does (250 ms retry, 5 s protocol timeout). With the protocol's 250 ms x 5 retries here too,
-// a 1,000-item upload at 1% corrupted bytes and 5% dropped frames failed in about one run in three
-// (a model of the link over 400 seeds); with these values 1 in 4,000 (PROTOCOL.md).
+// The vehicle's own timing (the workstation side keeps the mission protocol's 250 ms and 5
+// retries): it asks twice per uploader period and gives up only after 5 s without a word from the
+// uploader, as PX4 does (250 ms retry, 5 s protocol timeout). With the protocol's 250 ms x 5
+// retries here too, a 1,000-item upload at 1% corrupted bytes and 5% dropped frames failed in about
+// one run in three (a model of the link over 400 seeds); with these values 1 in 4,000
+// (PROTOCOL.md).
 struct ReceiverOptions {
   Millis itemTimeout = 125;    // request sent -> the item, else the request again
   int maxRetries = 39;         // requests in a row with no word from the uploader, then cancel
@@ -57,13 +58,12 @@ class MissionReceiver {
   void sendRequest(Millis now);
   void abortReceiving(Peer to, std::uint8_t result);
   void accept(Millis now);
-  void sendAck(Peer to, std::uint8_t result,
-               std::uint8_t missionType = MAV_MISSION_TYPE_MISSION);
+  void sendAck(Peer to, std::uint8_t result, std::uint8_t missionType = MAV_MISSION_TYPE_MISSION);
   bool addressedToMe(std::uint8_t targetSystem, std::uint8_t targetComponent) const;
 
   std::uint8_t m_ownSystem, m_ownComponent;
   ReceiverOptions m_options;
-  std::vector<MissionItemInt> m_mission;   // the last accepted mission
+  std::vector<MissionItemInt> m_mission;  // the last accepted mission
   std::uint64_t m_acceptedCount = 0;
   std::vector<Message> m_outbox;
 

@@ -13,27 +13,33 @@ namespace bd::mav {
 std::string describe(const UploadStatus& s) {
   const std::string ofTotal = " of " + std::to_string(s.total);
   switch (s.state) {
-    case UploadState::Idle: return "no upload";
+    case UploadState::Idle:
+      return "no upload";
     case UploadState::InProgress:
       return "uploading: " + std::to_string(s.acknowledged) + ofTotal + " items acknowledged";
     case UploadState::Accepted:
       return "accepted by the vehicle: " + std::to_string(s.total) + " items";
-    case UploadState::Failed: break;
+    case UploadState::Failed:
+      break;
   }
   switch (s.error) {
     case UploadError::HandshakeTimeout:
-      return "timeout: the vehicle did not answer MISSION_COUNT (" +
-             std::to_string(s.resends + 1) + " attempts)";
+      return "timeout: the vehicle did not answer MISSION_COUNT (" + std::to_string(s.resends + 1) +
+             " attempts)";
     case UploadError::ItemTimeout:
       return "timeout at item " + std::to_string(s.failedItem) + ofTotal +
              " (no request for the next item after all retries)";
-    case UploadError::Rejected: return "rejected by the vehicle: " + missionResultName(s.result);
-    case UploadError::Cancelled: return "cancelled";
-    case UploadError::LinkLost: return "link lost";
+    case UploadError::Rejected:
+      return "rejected by the vehicle: " + missionResultName(s.result);
+    case UploadError::Cancelled:
+      return "cancelled";
+    case UploadError::LinkLost:
+      return "link lost";
     case UploadError::InvalidRequest:
       return "the vehicle requested item " + std::to_string(s.failedItem) + " of a mission of " +
              std::to_string(s.total) + " items";
-    case UploadError::None: break;
+    case UploadError::None:
+      break;
   }
   return "failed";
 }
@@ -64,7 +70,8 @@ void MissionUploader::start(std::vector<MissionItemInt> items, Millis now) {
 
 void MissionUploader::handle(const Message& message, std::uint8_t fromSystem, std::uint8_t,
                              Millis now) {
-  if (!busy()) return;
+  if (!busy())
+    return;
   if (const auto* r = std::get_if<MissionRequestInt>(&message)) {
     if (fromVehicle(fromSystem, r->targetSystem) && r->missionType == MAV_MISSION_TYPE_MISSION)
       onRequest(r->seq, now);
@@ -78,7 +85,8 @@ void MissionUploader::handle(const Message& message, std::uint8_t fromSystem, st
 }
 
 void MissionUploader::tick(Millis now) {
-  if (!busy() || now < m_deadline) return;
+  if (!busy() || now < m_deadline)
+    return;
   if (m_retries >= m_options.maxRetries) {
     if (m_phase == Phase::Handshake)
       fail(UploadError::HandshakeTimeout);
@@ -92,12 +100,13 @@ void MissionUploader::tick(Millis now) {
     sendCount();
   else
     sendItem(m_lastSent);
-  m_deadline = now + (m_phase == Phase::Handshake ? m_options.handshakeTimeout
-                                                   : m_options.itemTimeout);
+  m_deadline =
+      now + (m_phase == Phase::Handshake ? m_options.handshakeTimeout : m_options.itemTimeout);
 }
 
 void MissionUploader::cancel(Millis) {
-  if (!busy()) return;
+  if (!busy())
+    return;
   MissionAck ack;
   ack.targetSystem = m_options.targetSystem;
   ack.targetComponent = m_options.targetComponent;
@@ -107,10 +116,13 @@ void MissionUploader::cancel(Millis) {
 }
 
 void MissionUploader::linkLost(Millis) {
-  if (busy()) fail(UploadError::LinkLost);
+  if (busy())
+    fail(UploadError::LinkLost);
 }
 
-std::vector<Message> MissionUploader::takeOutbox() { return std::exchange(m_outbox, {}); }
+std::vector<Message> MissionUploader::takeOutbox() {
+  return std::exchange(m_outbox, {});
+}
 
 void MissionUploader::onRequest(int seq, Millis now) {
   if (seq >= m_status.total) {
@@ -131,7 +143,8 @@ void MissionUploader::onRequest(int seq, Millis now) {
   // A repeated request is answered at once but leaves the resend timer on its own beat: the
   // vehicle's re-requests and our resends would otherwise lock in phase and merge into one
   // chance per period instead of two.
-  if (!repeat) m_deadline = now + m_options.itemTimeout;
+  if (!repeat)
+    m_deadline = now + m_options.itemTimeout;
 }
 
 void MissionUploader::onAck(const MissionAck& ack) {
@@ -141,7 +154,8 @@ void MissionUploader::onAck(const MissionAck& ack) {
     return;
   }
   // An ACCEPTED before the last item went out is a stale ACK of an earlier transfer.
-  if (!m_lastItemSent && m_status.total > 0) return;
+  if (!m_lastItemSent && m_status.total > 0)
+    return;
   m_status.acknowledged = m_status.total;
   m_status.state = UploadState::Accepted;
 }
@@ -149,7 +163,8 @@ void MissionUploader::onAck(const MissionAck& ack) {
 void MissionUploader::sendItem(int seq) {
   m_outbox.emplace_back(m_items[static_cast<std::size_t>(seq)]);
   m_lastSent = seq;
-  if (seq == m_status.total - 1) m_lastItemSent = true;
+  if (seq == m_status.total - 1)
+    m_lastItemSent = true;
 }
 
 void MissionUploader::sendCount() {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The workstation side of a mission upload (https://mavlink.io/en/services/mission.html): MISSION_COUNT,
-// the vehicle requests every item by sequence number, the vehicle's MISSION_ACK ends it. Bytes and
-// time come from outside: feed handle() with decoded messages and tick() with the clock, send what
-// takeOutbox() returns.
+// The workstation side of a mission upload (https://mavlink.io/en/services/mission.html):
+// MISSION_COUNT, the vehicle requests every item by sequence number, the vehicle's MISSION_ACK ends
+// it. Bytes and time come from outside: feed handle() with decoded messages and tick() with the
+// clock, send what takeOutbox() returns.
 #pragma once
 
 #include <cstdint>
@@ -38,9 +38,9 @@ struct UploadStatus {
   UploadError error = UploadError::None;
   int acknowledged = 0;  // items the vehicle has confirmed (a request for k confirms 0..k-1)
   int total = 0;
-  int failedItem = -1;   // ItemTimeout / InvalidRequest: the item at fault; -1 otherwise
+  int failedItem = -1;  // ItemTimeout / InvalidRequest: the item at fault; -1 otherwise
   std::uint8_t result = MAV_MISSION_ACCEPTED;  // the vehicle's MAV_MISSION_RESULT when Rejected
-  int resends = 0;       // messages sent again after a timeout, over the whole upload
+  int resends = 0;  // messages sent again after a timeout, over the whole upload
 };
 
 // One line for a user: "accepted: 12 items", "timeout at item 7", "rejected by the vehicle:
@@ -79,9 +79,9 @@ class MissionUploader {
   std::vector<MissionItemInt> m_items;
   std::vector<Message> m_outbox;
   Phase m_phase = Phase::Handshake;
-  int m_lastSent = -1;     // the item most recently sent
+  int m_lastSent = -1;  // the item most recently sent
   bool m_lastItemSent = false;
-  int m_retries = 0;       // resends of the message now awaited
+  int m_retries = 0;  // resends of the message now awaited
   Millis m_deadline = 0;
 };
 

@@ -14,8 +14,10 @@ constexpr std::uint8_t kIncompatSigned = 0x01;
 // yet. v2: magic, len, incompat, compat, seq, sys, comp, msgid x3, payload, crc x2, [signature 13].
 // v1: magic, len, seq, sys, comp, msgid, payload, crc x2.
 std::size_t frameLength(std::span<const std::uint8_t> bytes) {
-  if (bytes[0] == kMagicV1) return bytes.size() < 2 ? 0 : 8 + std::size_t{bytes[1]};
-  if (bytes.size() < 3) return 0;
+  if (bytes[0] == kMagicV1)
+    return bytes.size() < 2 ? 0 : 8 + std::size_t{bytes[1]};
+  if (bytes.size() < 3)
+    return 0;
   return 12 + std::size_t{bytes[1]} + ((bytes[2] & kIncompatSigned) ? 13 : 0);
 }
 
@@ -36,7 +38,8 @@ std::vector<std::uint8_t> FaultInjector::process(std::span<const std::uint8_t> i
       continue;
     }
     const std::size_t length = frameLength(bytes.subspan(i));
-    if (length == 0 || i + length > bytes.size()) break;  // the rest comes with the next call
+    if (length == 0 || i + length > bytes.size())
+      break;  // the rest comes with the next call
     frameFaults(bytes.subspan(i, length), now, out);
     i += length;
   }
@@ -55,7 +58,8 @@ std::vector<std::uint8_t> FaultInjector::release(Millis now) {
 
 std::vector<std::uint8_t> FaultInjector::flush() {
   std::vector<std::uint8_t> out;
-  for (const Delayed& d : m_delayed) out.insert(out.end(), d.frame.begin(), d.frame.end());
+  for (const Delayed& d : m_delayed)
+    out.insert(out.end(), d.frame.begin(), d.frame.end());
   m_delayed.clear();
   out.insert(out.end(), m_pending.begin(), m_pending.end());
   m_pending.clear();
@@ -99,6 +103,8 @@ void FaultInjector::emit(std::span<const std::uint8_t> bytes, std::vector<std::u
   }
 }
 
-bool FaultInjector::chance(double rate) { return rate > 0.0 && m_random.uniform() < rate; }
+bool FaultInjector::chance(double rate) {
+  return rate > 0.0 && m_random.uniform() < rate;
+}
 
 }  // namespace bd

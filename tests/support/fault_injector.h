@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // One direction of a faulty link, for tests and the Qt relay (Qt-free): drops, corrupts (one random
-// bit flipped), duplicates single bytes, and drops, duplicates, delays whole MAVLink frames (found by
-// their magic 0xFD / 0xFE and length; anything else passes through as loose bytes). Seeded with the
-// product's own generator (planner/optimizers/random.h): same seed and input, same output.
+// bit flipped), duplicates single bytes, and drops, duplicates, delays whole MAVLink frames (found
+// by their magic 0xFD / 0xFE and length; anything else passes through as loose bytes). Seeded with
+// the product's own generator (planner/optimizers/random.h): same seed and input, same output.
 #pragma once
 
 #include <cstdint>

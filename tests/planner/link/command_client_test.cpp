@@ -177,7 +177,8 @@ TEST_F(CommandClientTest, LinkLostFailsEveryCommandInFlight) {
   EXPECT_FALSE(client.busy());
   const auto finished = client.takeFinished();
   ASSERT_EQ(finished.size(), 2u);
-  for (const auto& f : finished) EXPECT_EQ(f.error, CommandError::LinkLost);
+  for (const auto& f : finished)
+    EXPECT_EQ(f.error, CommandError::LinkLost);
   EXPECT_EQ(describe(finished[1]), "MAV_CMD_DO_PAUSE_CONTINUE (193): link lost");
 }
 

@@ -11,14 +11,18 @@ namespace {
 
 // A MAVLink 2 frame of `payload` bytes (header and CRC bytes made up: the injector only looks at
 // magic and length), its bytes avoiding the magic values so that they cannot start a frame.
-std::vector<std::uint8_t> fakeFrameV2(std::uint8_t payload, std::uint8_t tag, bool isSigned = false) {
-  std::vector<std::uint8_t> f = {0xFD, payload, std::uint8_t(isSigned ? 1 : 0), 0, tag, 1, 1, 73, 0, 0};
-  for (int i = 0; i < payload + 2 + (isSigned ? 13 : 0); ++i) f.push_back(std::uint8_t(i % 200));
+std::vector<std::uint8_t> fakeFrameV2(std::uint8_t payload, std::uint8_t tag,
+                                      bool isSigned = false) {
+  std::vector<std::uint8_t> f = {0xFD, payload, std::uint8_t(isSigned ? 1 : 0), 0, tag, 1, 1, 73,
+                                 0,    0};
+  for (int i = 0; i < payload + 2 + (isSigned ? 13 : 0); ++i)
+    f.push_back(std::uint8_t(i % 200));
   return f;
 }
 std::vector<std::uint8_t> fakeFrameV1(std::uint8_t payload, std::uint8_t tag) {
   std::vector<std::uint8_t> f = {0xFE, payload, tag, 1, 1, 0};
-  for (int i = 0; i < payload + 2; ++i) f.push_back(std::uint8_t(i % 200));
+  for (int i = 0; i < payload + 2; ++i)
+    f.push_back(std::uint8_t(i % 200));
   return f;
 }
 
@@ -32,13 +36,15 @@ struct Stream {
 Stream mixedStream(int n) {
   Stream s;
   for (int i = 0; i < n; ++i) {
-    std::vector<std::uint8_t> f = i % 7 == 3   ? fakeFrameV1(std::uint8_t(i % 40), std::uint8_t(i))
-                                  : i % 11 == 5 ? fakeFrameV2(9, std::uint8_t(i), true)
-                                                : fakeFrameV2(std::uint8_t(i % 60), std::uint8_t(i));
+    std::vector<std::uint8_t> f = i % 7 == 3 ? fakeFrameV1(std::uint8_t(i % 40), std::uint8_t(i))
+                                  : i % 11 == 5
+                                      ? fakeFrameV2(9, std::uint8_t(i), true)
+                                      : fakeFrameV2(std::uint8_t(i % 60), std::uint8_t(i));
     s.bytes.insert(s.bytes.end(), f.begin(), f.end());
     ++s.frames;
     if (i % 5 == 0) {
-      for (std::uint8_t g : {0x00, 0x55, 0xAA}) s.bytes.push_back(g);
+      for (std::uint8_t g : {0x00, 0x55, 0xAA})
+        s.bytes.push_back(g);
       s.garbage += 3;
     }
   }
@@ -83,13 +89,15 @@ TEST(FaultInjector, DroppedAndDuplicatedFramesAreCountedAndWhole) {
 
 TEST(FaultInjector, CorruptionFlipsExactlyOneBitPerCountedByte) {
   std::vector<std::uint8_t> in(100000);
-  for (std::size_t i = 0; i < in.size(); ++i) in[i] = std::uint8_t((i * 7) % 250);  // no 0xFD/0xFE
+  for (std::size_t i = 0; i < in.size(); ++i)
+    in[i] = std::uint8_t((i * 7) % 250);  // no 0xFD/0xFE
   FaultInjector injector({.corruptByte = 0.01}, 5);
   const auto out = injector.process(in, 0);
   ASSERT_EQ(out.size(), in.size());
   std::uint64_t differing = 0;
   for (std::size_t i = 0; i < in.size(); ++i) {
-    if (in[i] == out[i]) continue;
+    if (in[i] == out[i])
+      continue;
     ++differing;
     EXPECT_EQ(std::popcount(unsigned(in[i] ^ out[i])), 1) << i;
   }
@@ -127,8 +135,11 @@ TEST(FaultInjector, AnIncompleteFrameWaitsAndFlushGivesItBack) {
 
 TEST(FaultInjector, SameSeedSameOutputOtherSeedOtherOutput) {
   const Stream s = mixedStream(1000);
-  const FaultRates rates{.corruptByte = 0.01, .dropByte = 0.001, .duplicateByte = 0.001,
-                         .dropFrame = 0.05, .duplicateFrame = 0.01};
+  const FaultRates rates{.corruptByte = 0.01,
+                         .dropByte = 0.001,
+                         .duplicateByte = 0.001,
+                         .dropFrame = 0.05,
+                         .duplicateFrame = 0.01};
   FaultInjector first(rates, 42), second(rates, 42), other(rates, 43);
   const auto out1 = first.process(s.bytes, 0);
   EXPECT_EQ(second.process(s.bytes, 0), out1);

@@ -25,7 +25,8 @@ template <class T>
 std::vector<T> allOf(const std::vector<Message>& out) {
   std::vector<T> found;
   for (const Message& m : out)
-    if (const T* t = std::get_if<T>(&m)) found.push_back(*t);
+    if (const T* t = std::get_if<T>(&m))
+      found.push_back(*t);
   return found;
 }
 
@@ -50,7 +51,8 @@ inline MissionRequestInt requestFor(int seq) {
   return r;
 }
 
-inline MissionAck ackOf(std::uint8_t type, std::uint8_t system = 255, std::uint8_t component = 190) {
+inline MissionAck ackOf(std::uint8_t type, std::uint8_t system = 255,
+                        std::uint8_t component = 190) {
   MissionAck a;
   a.targetSystem = system;
   a.targetComponent = component;

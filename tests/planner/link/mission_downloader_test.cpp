@@ -58,7 +58,8 @@ TEST_F(MissionDownloaderTest, RequestsTheListThenEveryItemAndAcksTheEnd) {
   EXPECT_EQ(single<MissionAck>(out()).type, MAV_MISSION_ACCEPTED);
   EXPECT_EQ(downloader.status().state, DownloadState::Accepted);
   ASSERT_EQ(downloader.items().size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(downloader.items()[k].x, mission[k].x);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_EQ(downloader.items()[k].x, mission[k].x);
   EXPECT_EQ(describe(downloader.status()), "read back 3 items");
 }
 
@@ -114,9 +115,9 @@ TEST_F(MissionDownloaderTest, StaleItemsAndASecondCountAreIgnored) {
   fromVehicle(countForGcs(3));
   fromVehicle(itemForGcs(mission[0]));
   out();
-  fromVehicle(countForGcs(3));            // answer to a resent REQUEST_LIST
-  fromVehicle(itemForGcs(mission[0]));    // duplicate
-  fromVehicle(itemForGcs(mission[2]));    // not the one asked for
+  fromVehicle(countForGcs(3));          // answer to a resent REQUEST_LIST
+  fromVehicle(itemForGcs(mission[0]));  // duplicate
+  fromVehicle(itemForGcs(mission[2]));  // not the one asked for
   EXPECT_TRUE(out().empty());
   EXPECT_EQ(downloader.status().received, 1);
   downloader.handle(itemForGcs(mission[1]), 2, 1, now);  // another vehicle
@@ -162,14 +163,17 @@ TEST(MissionRoundTrip, UploadThenDownloadReturnsTheSameItems) {
   auto pump = [&] {
     for (int round = 0; round < 1000; ++round) {
       bool moved = false;
-      for (const auto& m : uploader.takeOutbox()) vehicle.handle(m, 255, 190, now), moved = true;
-      for (const auto& m : downloader.takeOutbox()) vehicle.handle(m, 255, 190, now), moved = true;
+      for (const auto& m : uploader.takeOutbox())
+        vehicle.handle(m, 255, 190, now), moved = true;
+      for (const auto& m : downloader.takeOutbox())
+        vehicle.handle(m, 255, 190, now), moved = true;
       for (const auto& m : vehicle.takeOutbox()) {
         uploader.handle(m, 1, 1, now);
         downloader.handle(m, 1, 1, now);
         moved = true;
       }
-      if (!moved) return;
+      if (!moved)
+        return;
     }
   };
   uploader.start(items, now);

@@ -18,8 +18,8 @@ constexpr double kHalfStep = 0.5e-4 + 1e-9;
 TEST(MissionItems, MapYIsNorthAndMapXIsEast) {
   const auto items = missionFromWorldPath({{2.0, 3.0}, {-1.25, 0.5}}, 1, 1);
   ASSERT_EQ(items.size(), 2u);
-  EXPECT_EQ(items[0].x, 30000);   // north = map y = 3 m
-  EXPECT_EQ(items[0].y, 20000);   // east = map x = 2 m
+  EXPECT_EQ(items[0].x, 30000);  // north = map y = 3 m
+  EXPECT_EQ(items[0].y, 20000);  // east = map x = 2 m
   EXPECT_EQ(items[1].x, 5000);
   EXPECT_EQ(items[1].y, -12500);
 }
@@ -119,10 +119,10 @@ TEST(MissionItems, MapToNedIsAReflectionAndItsOwnInverse) {
 }
 
 TEST(MissionItems, HeadingsMapCompassDirections) {
-  EXPECT_NEAR(nedYawFromMapTheta(0.0), M_PI / 2, 1e-12);       // map east -> yaw 90 deg
-  EXPECT_NEAR(nedYawFromMapTheta(M_PI / 2), 0.0, 1e-12);       // map north -> yaw 0
-  EXPECT_NEAR(nedYawFromMapTheta(M_PI), -M_PI / 2, 1e-12);     // west -> -90 deg
-  EXPECT_NEAR(nedYawFromMapTheta(-M_PI / 2), M_PI, 1e-12);     // south -> 180 deg
+  EXPECT_NEAR(nedYawFromMapTheta(0.0), M_PI / 2, 1e-12);    // map east -> yaw 90 deg
+  EXPECT_NEAR(nedYawFromMapTheta(M_PI / 2), 0.0, 1e-12);    // map north -> yaw 0
+  EXPECT_NEAR(nedYawFromMapTheta(M_PI), -M_PI / 2, 1e-12);  // west -> -90 deg
+  EXPECT_NEAR(nedYawFromMapTheta(-M_PI / 2), M_PI, 1e-12);  // south -> 180 deg
   EXPECT_NEAR(nedYawFromMapTheta(3 * M_PI / 4), -M_PI / 4, 1e-12);
   Random random(3);
   for (int i = 0; i < 100; ++i) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The mission protocol end to end over bytes: uploader and receiver, each behind the MAVLink 2 codec,
-// with a fault injector in each direction (tests/support/fault_injector.h), on a fake clock.
+// The mission protocol end to end over bytes: uploader and receiver, each behind the MAVLink 2
+// codec, with a fault injector in each direction (tests/support/fault_injector.h), on a fake clock.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -72,7 +72,8 @@ class FaultyLink {
 
  private:
   void send(const std::vector<Message>& messages, Wire& from, std::vector<std::uint8_t>& wire) {
-    for (const Message& m : messages) from.encoder.encode(m, wire);
+    for (const Message& m : messages)
+      from.encoder.encode(m, wire);
   }
 
   template <class Deliver>
@@ -84,7 +85,8 @@ class FaultyLink {
     const std::vector<std::uint8_t> late = faults.release(now);
     arrived.insert(arrived.end(), late.begin(), late.end());
     for (const Frame& frame : to.decoder.push(arrived))
-      if (const auto message = decodeMessage(frame)) handle(*message, frame);
+      if (const auto message = decodeMessage(frame))
+        handle(*message, frame);
   }
 
   FaultInjector m_up, m_down;
@@ -101,7 +103,8 @@ Millis runUntilDone(FaultyLink& link, Gcs& gcs, MissionReceiver& vehicle, Millis
                     Millis limit) {
   for (; now < limit; ++now) {
     link.step(gcs, vehicle, now);
-    if (!gcs.busy()) break;
+    if (!gcs.busy())
+      break;
   }
   link.step(gcs, vehicle, now + 1);
   return now;
@@ -173,7 +176,8 @@ TEST(MissionOverFaultyLink, AVehicleRestartedMidUploadKeepsNoPartialMission) {
   const auto items = randomMission(1000, 21);
   gcs.start(items, 0);
   Millis now = 0;
-  while (gcs.busy() && vehicle->expectedItem() < 400) link.step(gcs, *vehicle, now++);
+  while (gcs.busy() && vehicle->expectedItem() < 400)
+    link.step(gcs, *vehicle, now++);
   ASSERT_TRUE(vehicle->receiving());
   // Power cycle: a new receiver (nothing in memory) and a new decoder, the same wire.
   vehicle = std::make_unique<MissionReceiver>(kVehicleSystem, kVehicleComponent);

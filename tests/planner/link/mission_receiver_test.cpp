@@ -26,7 +26,8 @@ MissionRequestInt requestToVehicle(int seq) {
 // A mission of n items none of which equals an item of straightMission.
 std::vector<MissionItemInt> otherMission(int n) {
   auto items = straightMission(n);
-  for (auto& item : items) item.y += 1;
+  for (auto& item : items)
+    item.y += 1;
   return items;
 }
 
@@ -164,7 +165,8 @@ TEST_F(MissionReceiverTest, ANewCountWhileReceivingRestarts) {
   out();
   fromGcs(countOf(3));
   EXPECT_EQ(single<MissionRequestInt>(out()).seq, 0);
-  for (const auto& item : previous) fromGcs(item);
+  for (const auto& item : previous)
+    fromGcs(item);
   EXPECT_EQ(allOf<MissionAck>(out()).back().type, MAV_MISSION_ACCEPTED);
   EXPECT_EQ(receiver.mission(), previous);
 }
@@ -193,7 +195,8 @@ TEST_F(MissionReceiverTest, OutOfSequenceItemsAreDroppedAndTheExpectedOneRequest
   EXPECT_TRUE(out().empty());
   at(250);
   EXPECT_EQ(single<MissionRequestInt>(out()).seq, 2);
-  for (int k = 2; k < 5; ++k) fromGcs(next[k]);
+  for (int k = 2; k < 5; ++k)
+    fromGcs(next[k]);
   EXPECT_EQ(allOf<MissionAck>(out()).back().type, MAV_MISSION_ACCEPTED);
   EXPECT_EQ(receiver.mission(), next);
 }
@@ -246,7 +249,8 @@ TEST_F(MissionReceiverTest, TheUploadersCancelAbortsAndKeepsThePreviousMission) 
 TEST_F(MissionReceiverTest, TooManyItemsForTheCapacityGetNoSpace) {
   MissionReceiver small(1, 1, ReceiverOptions{.capacity = 4});
   small.handle(countOf(3), kGcs, kPlanner, 0);
-  for (const auto& item : previous) small.handle(item, kGcs, kPlanner, 0);
+  for (const auto& item : previous)
+    small.handle(item, kGcs, kPlanner, 0);
   small.takeOutbox();
   small.handle(countOf(5), kGcs, kPlanner, 0);
   EXPECT_EQ(single<MissionAck>(small.takeOutbox()).type, MAV_MISSION_NO_SPACE);

@@ -108,7 +108,8 @@ TEST_F(MissionUploaderTest, ItemsCarrySeqAndTheVehicleAddress) {
   options.targetComponent = 7;
   MissionUploader other(options);
   auto items = straightMission(3);
-  for (auto& item : items) item.seq = 99, item.targetSystem = 0;
+  for (auto& item : items)
+    item.seq = 99, item.targetSystem = 0;
   other.start(items, 0);
   other.takeOutbox();
   other.handle(requestFor(2), 42, 7, 0);
@@ -153,7 +154,8 @@ TEST_F(MissionUploaderTest, ItemTimeoutResendsTheItemThenFailsAtThatItem) {
 TEST_F(MissionUploaderTest, ARequestRestoresTheRetryBudget) {
   startFour();
   fromVehicle(requestFor(0));
-  for (int retry = 1; retry <= 4; ++retry) at(retry * 250);
+  for (int retry = 1; retry <= 4; ++retry)
+    at(retry * 250);
   fromVehicle(requestFor(1));  // at 1000, after 4 resends of item 0
   out();
   for (int retry = 1; retry <= 5; ++retry) {
@@ -186,7 +188,8 @@ TEST_F(MissionUploaderTest, ARepeatedRequestIsAnsweredButLeavesTheResendTimerOnI
 
 TEST_F(MissionUploaderTest, TheLastItemIsResentUntilTheFinalAck) {
   startFour();
-  for (int k = 0; k < 4; ++k) fromVehicle(requestFor(k));
+  for (int k = 0; k < 4; ++k)
+    fromVehicle(requestFor(k));
   out();
   at(250);
   EXPECT_EQ(single<MissionItemInt>(out()).seq, 3);
