@@ -33,7 +33,7 @@ std::vector<std::uint8_t> FaultInjector::process(std::span<const std::uint8_t> i
   std::size_t i = 0;
   while (i < bytes.size()) {
     if (bytes[i] != kMagicV2 && bytes[i] != kMagicV1) {
-      emit(bytes.subspan(i, 1), out);  // a loose byte: garbage between frames
+      pass(bytes.subspan(i, 1), out);  // a loose byte: garbage between frames
       ++i;
       continue;
     }
@@ -50,7 +50,7 @@ std::vector<std::uint8_t> FaultInjector::process(std::span<const std::uint8_t> i
 std::vector<std::uint8_t> FaultInjector::release(Millis now) {
   std::vector<std::uint8_t> out;
   while (!m_delayed.empty() && m_delayed.front().due <= now) {
-    emit(m_delayed.front().frame, out);
+    pass(m_delayed.front().frame, out);
     m_delayed.pop_front();
   }
   return out;
@@ -78,14 +78,14 @@ void FaultInjector::frameFaults(std::span<const std::uint8_t> frame, Millis now,
     m_delayed.push_back({now + m_rates.delay, {frame.begin(), frame.end()}});
     return;
   }
-  emit(frame, out);
+  pass(frame, out);
   if (chance(m_rates.duplicateFrame)) {
     ++m_counts.framesDuplicated;
-    emit(frame, out);
+    pass(frame, out);
   }
 }
 
-void FaultInjector::emit(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
+void FaultInjector::pass(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out) {
   for (std::uint8_t byte : bytes) {
     if (chance(m_rates.dropByte)) {
       ++m_counts.bytesDropped;

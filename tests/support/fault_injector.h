@@ -49,7 +49,8 @@ class FaultInjector {
     std::vector<std::uint8_t> frame;
   };
   void frameFaults(std::span<const std::uint8_t> frame, Millis now, std::vector<std::uint8_t>& out);
-  void emit(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
+  // Byte faults, then out (not named emit: that is a Qt macro).
+  void pass(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
   bool chance(double rate);
 
   FaultRates m_rates;
