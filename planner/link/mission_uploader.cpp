@@ -27,6 +27,10 @@ std::string describe(const UploadStatus& s) {
       return "timeout: the vehicle did not answer MISSION_COUNT (" + std::to_string(s.resends + 1) +
              " attempts)";
     case UploadError::ItemTimeout:
+      if (s.failedItem == s.total - 1) {  // the protocol's blind spot: the ACK may be what was lost
+        return "timeout at item " + std::to_string(s.failedItem) + ofTotal +
+               " (no final MISSION_ACK; the vehicle may have accepted: read the mission back)";
+      }
       return "timeout at item " + std::to_string(s.failedItem) + ofTotal +
              " (no request for the next item after all retries)";
     case UploadError::Rejected:

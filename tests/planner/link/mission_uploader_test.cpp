@@ -197,6 +197,19 @@ TEST_F(MissionUploaderTest, TheLastItemIsResentUntilTheFinalAck) {
   EXPECT_EQ(uploader.status().state, UploadState::Accepted);
 }
 
+TEST_F(MissionUploaderTest, NoFinalAckIsATimeoutAtTheLastItemThatSaysSo) {
+  startFour();
+  for (int k = 0; k < 4; ++k)
+    fromVehicle(requestFor(k));
+  for (int retry = 1; retry <= 6; ++retry)
+    at(retry * 250);
+  EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
+  EXPECT_EQ(uploader.status().failedItem, 3);
+  EXPECT_EQ(describe(uploader.status()),
+            "timeout at item 3 of 4 (no final MISSION_ACK; the vehicle may have accepted: read the "
+            "mission back)");
+}
+
 TEST_F(MissionUploaderTest, AnAckWithAnErrorRejectsTheUpload) {
   startFour();
   fromVehicle(requestFor(0));
