@@ -3,6 +3,7 @@
 // tests/interop/package-lock.json, installed into build/node by scripts/install-deps.sh): the
 // registry, frames in both directions field by field, and the real captures the package ships.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -30,7 +31,10 @@ const fs::path kScripts = fs::path(BULLDOZER_SOURCE_DIR) / "tests" / "interop";
 const fs::path kExamples = kNodeDir / "node_modules" / "node-mavlink" / "examples";
 
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string text(1, '\'');  // built in steps: GCC 12 warns (-Wrestrict) on "'" + s + "'"
+  text += p.string();
+  text += '\'';
+  return text;
 }
 
 // Runs one interop script with node; its standard output, or a failure that says what is missing.
@@ -72,8 +76,9 @@ void writeFile(const fs::path& path, std::span<const std::uint8_t> bytes) {
              static_cast<std::streamsize>(bytes.size()));
 }
 
+// Named after the process too: two checkouts may run these tests at once on one machine.
 fs::path tempPath(const std::string& name) {
-  return fs::path(::testing::TempDir()) / name;
+  return fs::path(::testing::TempDir()) / (std::to_string(getpid()) + "_" + name);
 }
 
 template <class T, std::size_t N>
@@ -318,6 +323,22 @@ void expectSameCountAsNode(const fs::path& capture, const Bytes& bytes, const st
   EXPECT_EQ(s.frames - s.unknownMessages + s.mavlink1Skipped, counts["valid"].get<std::uint64_t>());
   EXPECT_EQ(s.unknownMessages, counts["unknown"].get<std::uint64_t>());
   EXPECT_EQ(frames.size(), s.frames);
+  // The product's decoder (subset table: most ids of a real flight are unknown to it) finds the
+  // same frames in the same order, except that unknown ids at the very end may wait for bytes that
+  // never come (until then they might hide the start of a real frame).
+  FrameDecoder product;
+  const std::vector<Frame> productFrames = product.push(bytes);
+  ASSERT_LE(productFrames.size(), frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (i >= productFrames.size()) {
+      EXPECT_EQ(findMessageInfo(frames[i].msgid), nullptr) << "subset frame " << i << " held";
+      continue;
+    }
+    EXPECT_EQ(productFrames[i].msgid, frames[i].msgid) << "frame " << i;
+    EXPECT_EQ(productFrames[i].seq, frames[i].seq) << "frame " << i;
+    EXPECT_EQ(productFrames[i].crcChecked, findMessageInfo(frames[i].msgid) != nullptr);
+  }
+  EXPECT_EQ(product.stats().badCrc, 0u);
   std::cout << capture.filename() << ": " << s.frames << " MAVLink 2 frames (" << s.unknownMessages
             << " unknown ids), " << s.mavlink1Skipped << " MAVLink 1, " << s.bytesDiscarded
             << " bytes discarded, " << s.framesLost << " frames lost; node: " << counts << "\n";
