@@ -13,13 +13,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "transport/transport.h"
-
-// fault_injector.h has a member function named emit, which is Qt's (empty) emit macro here.
-#pragma push_macro("emit")
-#undef emit
 #include "tests/support/fault_injector.h"
-#pragma pop_macro("emit")
+#include "transport/transport.h"
 
 namespace bd::test {
 

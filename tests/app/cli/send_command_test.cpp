@@ -15,13 +15,8 @@
 
 #include "planner/map/map_io.h"
 #include "tests/app/cli/cli_runner.h"
-#include "transport/pty_pair.h"
-
-// fault_injector.h has a member function named emit, which is Qt's (empty) emit macro here.
-#pragma push_macro("emit")
-#undef emit
 #include "tests/support/fault_injector.h"
-#pragma pop_macro("emit")
+#include "transport/pty_pair.h"
 
 namespace bd {
 namespace {
