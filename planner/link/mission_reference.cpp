@@ -33,7 +33,8 @@ std::vector<Point2> polylineFrom(const Pose2& start, const std::vector<Point2>& 
   return line;
 }
 
-Curve curveWithoutMap(const std::vector<Point2>& line, const SmoothingOptions& smoothing) {
+Curve curveWithoutMap(const std::vector<Point2>& waypointLine, const SmoothingOptions& smoothing) {
+  const std::vector<Point2> line = simplifyPolyline(waypointLine, kSimplifyWithoutMap);
   std::vector<double> blend(line.size(), 0.0);
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
     const double d = segmentLimitedBlend(line[i - 1], line[i], line[i + 1], smoothing.maxBlendTurn);

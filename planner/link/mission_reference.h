@@ -23,8 +23,11 @@ struct ReferenceMap {
   ClearanceMap clearance;
 };
 
-// Without a map a blend shorter than this (m) becomes a turn on the spot: the smoothing's default
-// minBlendDistance (0.5 pixel) at the usual 0.05 m per pixel.
+// Without a map, the smoothing's pixel defaults at the usual 0.05 m per pixel: points within
+// kSimplifyWithoutMap (m) of a straighter polyline are dropped (a densely sampled curve would
+// otherwise blend into crawling wiggles), and a blend shorter than kMinBlendWithoutMap (m)
+// becomes a turn on the spot.
+inline constexpr double kSimplifyWithoutMap = 0.025;
 inline constexpr double kMinBlendWithoutMap = 0.025;
 
 struct MissionReference {
@@ -36,7 +39,8 @@ struct MissionReference {
   std::vector<double> passHeading;  // rad, the reference's heading there
 };
 
-// Without `map` every corner is blended as far as its two segments allow (segmentLimitedBlend);
+// Without `map` the polyline is simplified (kSimplifyWithoutMap) and every corner blended as far
+// as its two segments allow (segmentLimitedBlend);
 // with it the path is smoothed as trackPath smooths a planner's path (simplified, blends that keep
 // the clearance, options.clearanceFromFootprint). Throws InputError for an empty waypoint list, a
 // waypoint outside the map, or bad trajectory options.

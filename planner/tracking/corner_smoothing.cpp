@@ -109,8 +109,13 @@ class CurveBuilder {
 
 }  // namespace
 
-Path simplifyPath(const Path& input, const ClearanceMap& clearance,
-                  const SmoothingOptions& options) {
+namespace {
+
+// Greedy simplification: from each kept point, reach as far along the path as the tolerance and
+// `keepsClear` allow. keepsClear.start(path, i) begins a run at i; keepsClear.allows(path, i, j)
+// is asked for j = i + 2, i + 3, ... in turn while the run lasts.
+template <typename ClearancePolicy>
+Path simplifyGreedy(const Path& input, double tolerance, ClearancePolicy keepsClear) {
   const Path path = withoutRepeats(input);
   if (path.size() <= 2)
     return path;
@@ -118,16 +123,12 @@ Path simplifyPath(const Path& input, const ClearanceMap& clearance,
   std::size_t i = 0;
   while (i + 1 < path.size()) {
     std::size_t best = i + 1;
-    double originalClearance = clearance.alongSegment(path[i], path[i + 1]);
+    keepsClear.start(path, i);
     for (std::size_t j = i + 2; j < path.size(); ++j) {
-      originalClearance = std::min(originalClearance, clearance.alongSegment(path[j - 1], path[j]));
       bool ok = true;
       for (std::size_t k = i + 1; k < j && ok; ++k)
-        ok = distanceToSegment(path[k], path[i], path[j]) <= options.simplifyTolerance;
-      if (ok)
-        ok = clearance.alongSegment(path[i], path[j]) >=
-             std::min(originalClearance, options.requiredClearance);
-      if (!ok)
+        ok = distanceToSegment(path[k], path[i], path[j]) <= tolerance;
+      if (!ok || !keepsClear.allows(path, i, j))
         break;
       best = j;
     }
@@ -135,6 +136,38 @@ Path simplifyPath(const Path& input, const ClearanceMap& clearance,
     i = best;
   }
   return out;
+}
+
+// A shortcut i-j keeps the required clearance, or at least the clearance the path had from i to j.
+struct KeepsClearance {
+  const ClearanceMap& clearance;
+  double required;
+  double original = 0.0;  // along the path from i to the last j asked
+
+  void start(const Path& path, std::size_t i) {
+    original = clearance.alongSegment(path[i], path[i + 1]);
+  }
+  bool allows(const Path& path, std::size_t i, std::size_t j) {
+    original = std::min(original, clearance.alongSegment(path[j - 1], path[j]));
+    return clearance.alongSegment(path[i], path[j]) >= std::min(original, required);
+  }
+};
+
+struct NoObstacles {
+  void start(const Path&, std::size_t) {}
+  bool allows(const Path&, std::size_t, std::size_t) { return true; }
+};
+
+}  // namespace
+
+Path simplifyPath(const Path& input, const ClearanceMap& clearance,
+                  const SmoothingOptions& options) {
+  return simplifyGreedy(input, options.simplifyTolerance,
+                        KeepsClearance{clearance, options.requiredClearance});
+}
+
+Path simplifyPolyline(const Path& input, double tolerance) {
+  return simplifyGreedy(input, tolerance, NoObstacles{});
 }
 
 double segmentLimitedBlend(Point2 a, Point2 v, Point2 b, double maxBlendTurn) {

@@ -35,6 +35,9 @@ struct SmoothingOptions {
 
 // Throws InputError when the path has fewer than two distinct points or a point outside the map.
 Path simplifyPath(const Path& path, const ClearanceMap& clearance, const SmoothingOptions& options);
+// The same with no obstacles to keep clear of (e.g. a polyline in metres without a map): only the
+// tolerance, in the points' unit.
+Path simplifyPolyline(const Path& path, double tolerance);
 
 // The largest blend distance at corner v of a-v-b that the segments allow (half the shorter one,
 // so neighbouring blends never overlap), in the points' unit; 0 where the polyline goes straight

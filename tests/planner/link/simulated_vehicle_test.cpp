@@ -552,5 +552,40 @@ TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
   }
 }
 
+// The benchmark size: 1,000 waypoints on a circle of 2 m (1.26 cm apart), no map. The
+// simplification keeps the robot from stopping or crawling at every vertex.
+TEST(SimulatedVehicle, DrivesAThousandWaypointCircleSmoothly) {
+  std::vector<Point2> circle;
+  const int n = 1000;
+  for (int i = 1; i <= n; ++i) {
+    const double phi = 2 * M_PI * i / n;
+    circle.push_back({2 * std::sin(phi), 2 * (1 - std::cos(phi))});
+  }
+  Bench bench;
+  bench.upload(circle);
+  ASSERT_EQ(bench.vehicle.mission().size(), 1000u);
+  bench.send(command(MAV_CMD_MISSION_START));
+  const Millis start = bench.now;
+  int stops = 0;
+  bool moving = false;
+  ASSERT_TRUE(bench.runUntil(
+      [&] {
+        const bool now = bench.vehicle.velocity().v > 0.05;
+        stops += moving && !now ? 1 : 0;
+        moving = now;
+        return bench.finished();
+      },
+      120'000));
+  EXPECT_EQ(reachedSeqs(bench.received), allSeqs(circle.size()));
+  EXPECT_EQ(stops, 1);  // only at the end
+  // 4 pi m at 0.4 m/s is 31.4 s; speeding up and slowing down add one, and the blended polygon's
+  // curvature changes (0.5 to 0.7 1/m and back at every corner) slow it a little: within 1.25x.
+  const Millis wall = bench.now - start;
+  std::printf("1000-waypoint circle: %.2f s\n", wall / 1000.0);
+  EXPECT_LT(wall, 1.25 * 31'416);
+  const Pose2 end = bench.vehicle.pose();
+  EXPECT_LT(std::hypot(end.x - circle.back().x, end.y - circle.back().y), 0.01 + 1e-9);
+}
+
 }  // namespace
 }  // namespace bd::mav
