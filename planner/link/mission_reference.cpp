@@ -2,7 +2,9 @@
 #include "planner/link/mission_reference.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "planner/core/input_error.h"
 #include "planner/tracking/corner_smoothing.h"
@@ -43,11 +45,21 @@ Curve curveWithoutMap(const std::vector<Point2>& waypointLine, const SmoothingOp
   return sampleBlendedPolyline(line, blend, smoothing.sampleSpacing);
 }
 
+// "(1.25, -3.5)": metres, short enough for a STATUSTEXT.
+std::string metres(Point2 p) {
+  char text[48];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f)", p.x, p.y);
+  return text;
+}
+
 Curve curveOnMap(const std::vector<Point2>& line, const RobotProfile& profile,
                  const TrajectoryOptions& options, const ReferenceMap& map) {
   Path pixels;
-  for (const Point2& p : line)
+  for (const Point2& p : line) {
     pixels.push_back(map.grid.toPixel(p));
+    if (!map.grid.contains(pixels.back()))
+      throw InputError((pixels.size() == 1 ? "robot " : "waypoint ") + metres(p) + " off the map");
+  }
   SmoothingOptions smoothing = options.smoothing;
   if (options.clearanceFromFootprint)
     smoothing.requiredClearance = profile.footprintRadius / map.grid.resolution();

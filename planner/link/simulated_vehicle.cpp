@@ -249,7 +249,7 @@ void SimulatedVehicle::onCommand(const CommandLong& command, std::uint8_t fromSy
   ack.targetComponent = fromComponent;
   m_outbox.push_back(ack);
   if (!result.reason.empty() && !resend)
-    statusText(MAV_SEVERITY_WARNING, result.reason);
+    record(VehicleEvent::Kind::Refused, result.reason, -1, MAV_SEVERITY_WARNING);
   m_lastCommand = LastCommand{command, fromSystem, fromComponent, result};
 }
 

@@ -68,7 +68,8 @@ struct VehicleEvent {
     Stopped,
     EmergencyStopped,
     Finished,
-    Failed,  // a reference could not be built (e.g. a waypoint outside the map)
+    Failed,   // a reference could not be built (e.g. a waypoint outside the map)
+    Refused,  // a command answered other than ACCEPTED (the text says why)
   };
   Kind kind = Kind::MissionAccepted;
   int seq = -1;  // Reached: the waypoint; MissionAccepted: the waypoint count

@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
+
+#include "planner/core/input_error.h"
 
 namespace bd::mav {
 namespace {
@@ -39,6 +42,21 @@ TEST(MissionReference, TurnsOnTheSpotToFaceTheFirstWaypoint) {
   EXPECT_NEAR(r.passPoint[1].x, 1.0, 1e-9);
   EXPECT_NEAR(r.passPoint[1].y, 1.0, 1e-9);
   EXPECT_LT(r.passArcLength[0], r.passArcLength[1]);
+}
+
+TEST(MissionReference, SaysWhichPointIsOffTheMap) {
+  const ReferenceMap map(OccupancyGrid(40, 40, 0.05));  // 2 x 2 m from the origin
+  const auto error = [&](const Pose2& robot, const std::vector<Point2>& waypoints) {
+    try {
+      buildMissionReference(robot, waypoints, pioneer3dxProfile(), {}, &map);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error({1, 1, 0}, {{1.5, 1}, {2.5, 1}}), "waypoint (2.50, 1.00) off the map");
+  EXPECT_EQ(error({-0.5, 1, 0}, {{1.5, 1}}), "robot (-0.50, 1.00) off the map");
+  EXPECT_EQ(error({1, 1, 0}, {{1.5, 1}, {1.5, 1.5}}), "no error");
 }
 
 }  // namespace

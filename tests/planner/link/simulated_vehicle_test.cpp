@@ -57,6 +57,8 @@ class Bench {
         received.push_back(m);
         uploader.handle(m, 1, 1, now);
       }
+      for (const VehicleEvent& e : vehicle.takeEvents())
+        events.push_back(e);
       if (toVehicle.empty() && fromVehicle.empty())
         return;
     }
@@ -67,8 +69,6 @@ class Bench {
     uploader.tick(now);
     vehicle.tick(now);
     deliver();
-    for (const VehicleEvent& e : vehicle.takeEvents())
-      events.push_back(e);
   }
 
   void runFor(Millis wall) {
@@ -407,6 +407,8 @@ TEST(SimulatedVehicle, StartWithoutAMissionIsDeniedWithAReason) {
   bench.tick();
   EXPECT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_DENIED);
   EXPECT_EQ(only<StatusText>(bench.received).back().text, "Start denied: no mission");
+  ASSERT_FALSE(bench.events.empty());
+  EXPECT_EQ(bench.events.back().kind, VehicleEvent::Kind::Refused);
   EXPECT_EQ(bench.vehicle.mode(), VehicleMode::Idle);
   EXPECT_EQ(bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 0)).result, MAV_RESULT_DENIED);
   EXPECT_EQ(bench.send(command(12345)).result, MAV_RESULT_UNSUPPORTED);
