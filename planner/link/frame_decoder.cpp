@@ -14,6 +14,7 @@ struct FrameDecoder::Candidate {
   std::size_t size = 0;   // bytes the frame takes, signature included
   Frame frame;            // V2 only
   bool verified = false;  // the CRC was checked (and matched)
+  bool plausible = true;  // NeedMore only: may still become a verified frame (id known, or unread)
 };
 
 namespace {
@@ -23,11 +24,26 @@ using Kind = Candidate::Kind;
 
 constexpr std::size_t kCompactThreshold = 4096;
 
+Candidate candidateOf(Kind kind, std::size_t size = 0) {
+  Candidate c;
+  c.kind = kind;
+  c.size = size;
+  return c;
+}
 Candidate needMore() {
-  return {Kind::NeedMore};
+  return candidateOf(Kind::NeedMore);
 }
 Candidate garbage() {
-  return {Kind::Garbage};
+  return candidateOf(Kind::Garbage);
+}
+// A candidate still arriving; knownId: its CRC will be checkable (a real frame may be coming).
+Candidate incomplete(bool knownId) {
+  Candidate c = candidateOf(Kind::NeedMore);
+  c.plausible = knownId;
+  return c;
+}
+Candidate badCrc() {
+  return candidateOf(Kind::BadCrc);
 }
 
 bool crcMatches(std::span<const std::uint8_t> frame, std::size_t crcAt, std::uint8_t crcExtra) {
@@ -36,10 +52,11 @@ bool crcMatches(std::span<const std::uint8_t> frame, std::size_t crcAt, std::uin
   return frame[crcAt] == (crc & 0xFF) && frame[crcAt + 1] == (crc >> 8);
 }
 
-// A payload longer than the message allows is as bad as a failed CRC (subset ids only).
-bool tooLong(std::uint32_t msgid, std::size_t length) {
+// A payload longer than the message allows is as bad as a failed CRC (subset ids only); a
+// MAVLink 1 frame has no truncation and no extensions, so its payload is at least the base fields.
+bool lengthFits(std::uint32_t msgid, std::size_t length, bool mavlink1) {
   const MessageInfo* info = findMessageInfo(msgid);
-  return info != nullptr && length > info->maxLength;
+  return info == nullptr || (length <= info->maxLength && (!mavlink1 || length >= info->minLength));
 }
 
 }  // namespace
@@ -112,12 +129,19 @@ FrameDecoder::Candidate FrameDecoder::checkUnverified(Candidate candidate, std::
   switch (frameInside(pos, claimed)) {
     case Inside::GoodFrame:
       return garbage();
-    case Inside::Unsure:
-      return needMore();
+    case Inside::Unsure:  // a verified frame right behind it says the length was right
+      return complete && verifiedAt(pos + candidate.size) ? candidate : needMore();
     case Inside::None:
       return candidate;
   }
   return candidate;
+}
+
+bool FrameDecoder::verifiedAt(std::size_t pos) const {
+  if (pos >= m_buffer.size() || (m_buffer[pos] != kMagicV2 && m_buffer[pos] != kMagicV1))
+    return false;
+  const auto bytes = std::span(m_buffer).subspan(pos);
+  return (bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes)).verified;
 }
 
 FrameDecoder::Inside FrameDecoder::frameInside(std::size_t pos, std::size_t size) const {
@@ -129,8 +153,8 @@ FrameDecoder::Inside FrameDecoder::frameInside(std::size_t pos, std::size_t size
     const Candidate inner = bytes[0] == kMagicV2 ? parseV2(bytes) : parseV1(bytes);
     if (inner.verified)
       return Inside::GoodFrame;
-    if (inner.kind == Kind::NeedMore)
-      result = Inside::Unsure;
+    if (inner.kind == Kind::NeedMore && inner.plausible)
+      result = Inside::Unsure;  // a frame of a known id may be arriving: wait for it
   }
   return result;
 }
@@ -145,19 +169,21 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
   const std::size_t crcAt = kHeaderLengthV2 + length;
   const std::size_t size =
       crcAt + kChecksumLength + (incompat & kIncompatSigned ? kSignatureLength : 0);
+  const std::uint32_t msgid =
+      bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
+  const std::optional<std::uint8_t> crcExtra = m_lookup(msgid);
   if (bytes.size() < size)
-    return needMore();
-  Candidate c{Kind::V2, size};
+    return incomplete(crcExtra.has_value() && lengthFits(msgid, length, false));
+  Candidate c = candidateOf(Kind::V2, size);
   c.frame.incompatFlags = incompat;
   c.frame.compatFlags = bytes[3];
   c.frame.seq = bytes[4];
   c.frame.sysid = bytes[5];
   c.frame.compid = bytes[6];
-  c.frame.msgid = bytes[7] | (bytes[8] << 8) | (static_cast<std::uint32_t>(bytes[9]) << 16);
-  const std::optional<std::uint8_t> crcExtra = m_lookup(c.frame.msgid);
+  c.frame.msgid = msgid;
   if (crcExtra) {
-    if (!crcMatches(bytes, crcAt, *crcExtra) || tooLong(c.frame.msgid, length))
-      return {Kind::BadCrc};
+    if (!crcMatches(bytes, crcAt, *crcExtra) || !lengthFits(msgid, length, false))
+      return badCrc();
     c.verified = c.frame.crcChecked = true;
   }
   c.frame.payload.assign(bytes.begin() + kHeaderLengthV2, bytes.begin() + crcAt);
@@ -165,16 +191,17 @@ FrameDecoder::Candidate FrameDecoder::parseV2(std::span<const std::uint8_t> byte
 }
 
 FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> bytes) const {
-  if (bytes.size() < 2)
+  if (bytes.size() < kHeaderLengthV1)
     return needMore();
   const std::size_t crcAt = kHeaderLengthV1 + bytes[1];
   const std::size_t size = crcAt + kChecksumLength;
+  const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5]);
   if (bytes.size() < size)
-    return needMore();
-  Candidate c{Kind::V1, size};
-  if (const std::optional<std::uint8_t> crcExtra = m_lookup(bytes[5])) {
-    if (!crcMatches(bytes, crcAt, *crcExtra))
-      return {Kind::BadCrc};
+    return incomplete(crcExtra.has_value() && lengthFits(bytes[5], bytes[1], true));
+  Candidate c = candidateOf(Kind::V1, size);
+  if (crcExtra) {
+    if (!crcMatches(bytes, crcAt, *crcExtra) || !lengthFits(bytes[5], bytes[1], true))
+      return badCrc();
     c.verified = true;
   }
   return c;

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // One direction of a faulty link, for tests and the Qt relay (Qt-free): drops, corrupts (one random
-// bit flipped), duplicates single bytes, and drops, duplicates, delays whole MAVLink frames (found by
-// their magic 0xFD / 0xFE and length; anything else passes through as loose bytes). Seeded with the
-// product's own generator (planner/optimizers/random.h): same seed and input, same output.
+// bit flipped), duplicates single bytes, and drops, duplicates, delays whole MAVLink frames (found
+// by their magic 0xFD / 0xFE and length; anything else passes through as loose bytes). Seeded with
+// the product's own generator (planner/optimizers/random.h): same seed and input, same output.
 #pragma once
 
 #include <cstdint>
@@ -49,7 +49,8 @@ class FaultInjector {
     std::vector<std::uint8_t> frame;
   };
   void frameFaults(std::span<const std::uint8_t> frame, Millis now, std::vector<std::uint8_t>& out);
-  void emit(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
+  // Byte faults, then out (not named emit: that is a Qt macro).
+  void pass(std::span<const std::uint8_t> bytes, std::vector<std::uint8_t>& out);
   bool chance(double rate);
 
   FaultRates m_rates;
