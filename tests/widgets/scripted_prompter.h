@@ -22,12 +22,18 @@ class ScriptedPrompter : public Prompter {
     return restoreAnswer;
   }
   void showError(QWidget*, const QString&, const QString& text) override { errors << text; }
+  bool askProceed(QWidget*, const QString&, const QString& text, const QString&) override {
+    warnings << text;
+    return proceedAnswer;
+  }
 
   SaveChoice saveAnswer = SaveChoice::Discard;
   bool restoreAnswer = true;
   int saveQuestions = 0, restoreQuestions = 0;
   QString restoreOriginal;
   QStringList errors;
+  bool proceedAnswer = true;
+  QStringList warnings;  // the texts askProceed was asked
 };
 
 }  // namespace bd::test

@@ -39,6 +39,12 @@ const QColor kStart(30, 170, 60);
 const QColor kGoal(220, 45, 45);
 const QColor kPixelGridColour(0, 0, 0, 28);
 const QColor kBlockGridColour(40, 90, 200, 110);
+const QColor kRobot(245, 140, 20);
+const QColor kTrail(245, 140, 20, 200);
+const QColor kMissionCurrent(250, 200, 0);
+// The trail keeps a point every centimetre and at most this many (hours of driving at 10 Hz).
+constexpr double kTrailSpacing = 0.01;  // metres
+constexpr std::size_t kTrailMax = 50'000;
 
 }  // namespace
 
@@ -88,6 +94,46 @@ void MapCanvas::setPlan(const PlanResponse& response) {
 
 void MapCanvas::setDrivenTrajectory(const Path& pixels) {
   m_driven = pixels;
+  update();
+}
+
+void MapCanvas::setRobotPose(const Pose2& world) {
+  m_robotPose = world;
+  update();
+}
+
+void MapCanvas::clearRobotPose() {
+  m_robotPose.reset();
+  update();
+}
+
+void MapCanvas::setRobotFootprint(double radiusMetres) {
+  m_robotFootprint = radiusMetres;
+  update();
+}
+
+void MapCanvas::appendTrail(Point2 world) {
+  if (!m_trail.empty() && distance(m_trail.back(), world) < kTrailSpacing)
+    return;
+  if (m_trail.size() >= kTrailMax)
+    m_trail.erase(m_trail.begin(), m_trail.begin() + kTrailMax / 10);
+  m_trail.push_back(world);
+  update();
+}
+
+void MapCanvas::clearTrail() {
+  m_trail.clear();
+  update();
+}
+
+void MapCanvas::setMissionPath(const Path& pixels) {
+  m_missionPath = pixels;
+  m_missionCurrent = -1;
+  update();
+}
+
+void MapCanvas::setMissionCurrent(int index) {
+  m_missionCurrent = index;
   update();
 }
 
@@ -192,6 +238,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, m_zoom);
   paintMarkers(painter, m_zoom);
+  paintRobot(painter, m_zoom);
   if (m_tool) {
     painter.setRenderHint(QPainter::Antialiasing, false);
     m_tool->paintPreview(painter);
@@ -272,6 +319,7 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, scale);
   paintMarkers(painter, scale);
+  paintRobot(painter, scale);
 }
 
 void MapCanvas::paintGrid(QPainter& painter, int step, const QColor& colour,
@@ -347,6 +395,51 @@ void MapCanvas::paintMarkers(QPainter& painter, double scale) const {
   };
   marker(m_document->start(), kStart, QStringLiteral("S"));
   marker(m_document->goal(), kGoal, QStringLiteral("G"));
+}
+
+void MapCanvas::paintRobot(QPainter& painter, double scale) const {
+  const OccupancyGrid& map = m_document->map();
+  const auto pixel = [&](Point2 world) {
+    const Point2 p = map.toPixel(world);
+    return QPointF(p.x, p.y);
+  };
+  if (m_trail.size() >= 2) {
+    QPolygonF line;
+    line.reserve(static_cast<int>(m_trail.size()));
+    for (const Point2& w : m_trail)
+      line << pixel(w);
+    QPen pen(kTrail, 2.0 / scale);
+    pen.setJoinStyle(Qt::RoundJoin);
+    painter.setPen(pen);
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPolyline(line);
+  }
+  if (m_missionCurrent >= 0 && m_missionCurrent < static_cast<int>(m_missionPath.size())) {
+    const Point2& w = m_missionPath[m_missionCurrent];
+    painter.setPen(QPen(kMissionCurrent, 3.0 / scale));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawEllipse(QPointF(w.x, w.y), 7.0 / scale, 7.0 / scale);
+  }
+  if (!m_robotPose)
+    return;
+  // The footprint at its size on the map (at least a few screen pixels), a nose towards the
+  // heading; the heading goes through toPixel too, so the map's yaw and y-down axis are honoured.
+  const QPointF centre = pixel({m_robotPose->x, m_robotPose->y});
+  const double r = std::max(6.0 / scale, m_robotFootprint / map.resolution());
+  const double step = r * map.resolution();
+  const QPointF ahead = pixel({m_robotPose->x + step * std::cos(m_robotPose->theta),
+                               m_robotPose->y + step * std::sin(m_robotPose->theta)});
+  QPointF dir = ahead - centre;
+  const double len = std::hypot(dir.x(), dir.y());
+  dir = len > 0 ? dir / len : QPointF(1, 0);
+  const QPointF side(-dir.y(), dir.x());
+  painter.setPen(QPen(Qt::black, 1.5 / scale));
+  painter.setBrush(QColor(kRobot.red(), kRobot.green(), kRobot.blue(), 150));
+  painter.drawEllipse(centre, r, r);
+  QPolygonF nose;
+  nose << centre + dir * r * 1.35 << centre + side * r * 0.55 << centre - side * r * 0.55;
+  painter.setBrush(kRobot.darker(150));
+  painter.drawPolygon(nose);
 }
 
 void MapCanvas::paintFailure(QPainter& painter, const QRectF& area) const {

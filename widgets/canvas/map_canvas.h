@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The map view: the grid as an image, pixel and block grids, the start and goal markers (draggable
 // with any tool), the planned path and, when a plan fails, why. Zoom with Ctrl+wheel, pan with the
-// middle button or Space+drag. Editing is delegated to the active AbstractTool.
+// middle button or Space+drag. Editing is delegated to the active AbstractTool. A robot on the link
+// is drawn over it all: its live pose, the trail it drove and its mission's current waypoint.
 #pragma once
 
 #include <QImage>
@@ -9,6 +10,7 @@
 #include <optional>
 
 #include "planner/core/geometry.h"
+#include "planner/tracking/pose.h"
 #include "widgets/planning/plan_request.h"
 
 namespace bd {
@@ -33,6 +35,20 @@ class MapCanvas : public QWidget {
   void setBusy(bool busy);
   // A robot's driven trajectory (pixels) drawn over the path; empty hides it.
   void setDrivenTrajectory(const Path& pixels);
+
+  // The robot on the link, in the map's world frame (metres; drawn through OccupancyGrid::toPixel):
+  // an oriented marker of the robot's footprint, the trail it drove (bounded: the oldest points go
+  // first) and the waypoint `index` of the path sent to it (pixels), highlighted.
+  void setRobotPose(const Pose2& world);
+  void clearRobotPose();
+  const std::optional<Pose2>& robotPose() const { return m_robotPose; }
+  void setRobotFootprint(double radiusMetres);
+  void appendTrail(Point2 world);
+  void clearTrail();
+  const std::vector<Point2>& trail() const { return m_trail; }
+  void setMissionPath(const Path& pixels);  // the path the robot holds; empty: none
+  void setMissionCurrent(int index);        // -1: none
+  int missionCurrent() const { return m_missionCurrent; }
 
   double zoom() const { return m_zoom; }
   void setZoom(double zoom);  // around the widget's centre
@@ -85,6 +101,7 @@ class MapCanvas : public QWidget {
   const QImage& gridOverlay() const;
   void paintPath(QPainter& painter, double scale) const;
   void paintMarkers(QPainter& painter, double scale) const;
+  void paintRobot(QPainter& painter, double scale) const;
   void paintFailure(QPainter& painter, const QRectF& area) const;
   Drag markerAt(QPointF widgetPos) const;
   struct ToolEvent toolEvent(QMouseEvent* event) const;
@@ -104,6 +121,11 @@ class MapCanvas : public QWidget {
   mutable GridOverlayKey m_gridOverlayKey;
   std::optional<PlanResponse> m_plan;
   Path m_driven;
+  std::optional<Pose2> m_robotPose;
+  double m_robotFootprint = 0.25;  // metres
+  std::vector<Point2> m_trail;     // world
+  Path m_missionPath;
+  int m_missionCurrent = -1;
   bool m_busy = false;
   double m_zoom = 4.0;
   QPointF m_offset{0, 0};  // widget position of the map's top-left corner

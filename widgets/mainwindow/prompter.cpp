@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QMessageBox>
+#include <QPushButton>
 
 namespace bd {
 
@@ -35,6 +36,15 @@ bool MessageBoxPrompter::askRestoreRecovery(QWidget* parent, const QString& when
 
 void MessageBoxPrompter::showError(QWidget* parent, const QString& title, const QString& text) {
   QMessageBox::warning(parent, title, text);
+}
+
+bool MessageBoxPrompter::askProceed(QWidget* parent, const QString& title, const QString& text,
+                                    const QString& proceed) {
+  QMessageBox box(QMessageBox::Warning, title, text, QMessageBox::Cancel, parent);
+  QPushButton* go = box.addButton(proceed, QMessageBox::AcceptRole);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  return box.clickedButton() == go;
 }
 
 }  // namespace bd

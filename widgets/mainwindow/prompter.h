@@ -17,6 +17,9 @@ class Prompter {
   virtual bool askRestoreRecovery(QWidget* parent, const QString& when,
                                   const QString& original) = 0;
   virtual void showError(QWidget* parent, const QString& title, const QString& text) = 0;
+  // A warning the user may override: true means go ahead (`proceed` names that button).
+  virtual bool askProceed(QWidget* parent, const QString& title, const QString& text,
+                          const QString& proceed) = 0;
 };
 
 class MessageBoxPrompter : public Prompter {
@@ -24,6 +27,8 @@ class MessageBoxPrompter : public Prompter {
   SaveChoice askSaveChanges(QWidget* parent, const QString& documentName) override;
   bool askRestoreRecovery(QWidget* parent, const QString& when, const QString& original) override;
   void showError(QWidget* parent, const QString& title, const QString& text) override;
+  bool askProceed(QWidget* parent, const QString& title, const QString& text,
+                  const QString& proceed) override;
 };
 
 }  // namespace bd

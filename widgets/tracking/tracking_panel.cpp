@@ -34,6 +34,7 @@ namespace {
 const QColor kReference(40, 90, 200);
 const QColor kActual(210, 60, 40);
 const QColor kLimit(120, 120, 120);
+const QColor kLive(245, 140, 20);  // the robot on the link, as on the map canvas
 
 QCPAxisRect* addAxisRect(QCustomPlot* plot, int row, int column, const QString& xLabel,
                          const QString& yLabel) {
@@ -113,6 +114,7 @@ struct TrackingPanel::Ui {
   QCPColorMap* map = nullptr;
   QCPCurve* refCurve = nullptr;
   QCPCurve* drivenCurve = nullptr;
+  QCPCurve* liveCurve = nullptr;
 
   QCustomPlot* figure(Figure f) const {
     switch (f) {
@@ -233,7 +235,10 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   ui.drivenCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
   ui.drivenCurve->setName(tr("driven"));
   ui.drivenCurve->setPen(QPen(kActual, 1.5));
-  addLegend(mapRect, {ui.refCurve, ui.drivenCurve});
+  ui.liveCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
+  ui.liveCurve->setName(tr("robot on the link"));
+  ui.liveCurve->setPen(QPen(kLive, 2.0));
+  addLegend(mapRect, {ui.refCurve, ui.drivenCurve, ui.liveCurve});
   ui.tabs->addTab(ui.trajectory, tr("Trajectory"));
 
   // Metrics: the paper's table plus the position figures.
@@ -296,7 +301,7 @@ void TrackingPanel::setProblem(const OccupancyGrid& map, const Path& path) {
   QCPAxisRect* rect = ui.trajectory->axisRect(0);
   rect->axis(QCPAxis::atBottom)->setRange(0, map.width());
   rect->axis(QCPAxis::atLeft)->setRange(0, map.height());
-  ui.trajectory->replot();
+  showLiveTrail();  // replots
   ui.summary->setText(hasProblem() ? tr("Path of %1 points ready: press Run.").arg(path.size())
                                    : tr("Set a path, then Run."));
 }
@@ -397,7 +402,13 @@ void TrackingPanel::clearResult() {
       plot->graph(i)->data()->clear();
     plot->replot();
   }
-  ui.refCurve->data()->clear();
+  // Until a run gives the reference trajectory, the path itself is the reference.
+  QVector<double> px, py;
+  for (const Point2& p : m_path) {
+    px << p.x;
+    py << p.y;
+  }
+  ui.refCurve->setData(px, py);
   ui.drivenCurve->data()->clear();
   ui.trajectory->replot();
   ui.exportPlots->setEnabled(false);
@@ -490,6 +501,24 @@ void TrackingPanel::showRun() {
                number(run.info.gains.k1), number(run.info.gains.k2), number(run.info.gains.k3)));
   ui.exportPlots->setEnabled(true);
   ui.exportLog->setEnabled(true);
+}
+
+void TrackingPanel::setDrivenTrail(const std::vector<Point2>& world) {
+  m_liveTrail = world;
+  showLiveTrail();
+}
+
+void TrackingPanel::showLiveTrail() {
+  QVector<double> x, y;
+  x.reserve(static_cast<int>(m_liveTrail.size()));
+  y.reserve(static_cast<int>(m_liveTrail.size()));
+  for (const Point2& w : m_liveTrail) {
+    const Point2 p = m_map.toPixel(w);
+    x << p.x;
+    y << p.y;
+  }
+  m_ui->liveCurve->setData(x, y);
+  m_ui->trajectory->replot();
 }
 
 bool TrackingPanel::exportFigure(Figure figure, const QString& fileName, QString* error) const {

@@ -43,6 +43,11 @@ class TrackingPanel : public QWidget {
   const TrackingRun* lastRun() const { return m_run ? &*m_run : nullptr; }
   QTableWidget* metricsTable() const { return m_table; }
 
+  // What a real robot on the link drove (world frame, metres), drawn on the trajectory plot beside
+  // the reference (before a run, the path itself is the reference); empty clears it.
+  void setDrivenTrail(const std::vector<Point2>& world);
+  int drivenTrailSize() const { return static_cast<int>(m_liveTrail.size()); }
+
   // Saves one figure as PNG or PDF (by the file's extension) / the log as CSV, atomically.
   // false and `error` set when it cannot.
   bool exportFigure(Figure figure, const QString& fileName, QString* error = nullptr) const;
@@ -76,6 +81,7 @@ class TrackingPanel : public QWidget {
   void setRunning(bool running);
   void showRun();
   void clearResult();
+  void showLiveTrail();
   void onRunClicked();
   void onExportPlotsClicked();
   void onExportLogClicked();
@@ -85,6 +91,7 @@ class TrackingPanel : public QWidget {
   OccupancyGrid m_map;
   Path m_path;
   std::optional<TrackingRun> m_run;
+  std::vector<Point2> m_liveTrail;  // world
   QFutureWatcher<Outcome> m_watcher;
   quint64 m_generation = 0;  // of the problem and the run in flight
   quint64 m_started = 0;     // the generation the worker's run belongs to
