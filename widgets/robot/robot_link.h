@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: MIT
+// The GUI thread's handle on the robot link: a LinkSession living in its own worker QThread. Every
+// call is queued to the worker and returns at once; the session's signals arrive queued on the GUI
+// thread. The window never waits for the link.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <vector>
+
+#include "planner/link/messages.h"
+#include "transport/link_config.h"
+#include "transport/link_session.h"
+
+class QThread;
+
+namespace bd {
+
+class RobotLink : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit RobotLink(QObject* parent = nullptr);
+  ~RobotLink() override;  // closes the link in the worker, then stops the worker
+
+  // The latest the GUI thread has heard (the session's state is the worker's).
+  LinkState state() const { return m_state; }
+  const LinkStats& stats() const { return m_stats; }
+  bool uploadBusy() const { return m_uploadBusy; }
+  // The thread the session runs in (for tests: it is not the GUI thread).
+  QThread* workerThread() const { return m_thread; }
+
+  void connectLink(const LinkConfig& config);
+  void disconnectLink();
+  void sendMission(std::vector<mav::MissionItemInt> items);
+  void cancelUpload();
+  void startMission();
+  void pauseMission();
+  void continueMission();
+  void stopMission();
+  void emergencyStop();
+
+ signals:  // the session's, on the GUI thread
+  void stateChanged(bd::LinkState state, const QString& detail);
+  void statsChanged(const bd::LinkStats& stats);
+  void uploadProgress(int acknowledged, int total);
+  void uploadFinished(bool ok, const QString& message);
+  void commandFinished(int command, int result, const QString& message);
+  void poseReceived(double x, double y, double theta);
+  void missionCurrentChanged(int seq, int total);
+  void itemReached(int seq);
+  void statusText(int severity, const QString& text);
+  void logLine(const QString& line);
+
+ private:
+  template <typename F>
+  void queue(F&& call);
+
+  QThread* m_thread;
+  LinkSession* m_session;  // owned by the worker thread: deleted there when it finishes
+  LinkState m_state = LinkState::Disconnected;
+  LinkStats m_stats;
+  bool m_uploadBusy = false;
+};
+
+}  // namespace bd

@@ -1,0 +1,522 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/robot/robot_panel.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QScrollArea>
+#include <QTime>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <utility>
+
+#include "transport/serial_transport.h"
+#include "widgets/robot/robot_link.h"
+
+namespace bd {
+
+namespace {
+
+constexpr int kLogLines = 1000;  // the log view keeps the newest lines only
+const int kBaudRates[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
+
+QPushButton* button(const QString& text, const QString& name) {
+  auto* b = new QPushButton(text);
+  b->setObjectName(name);
+  return b;
+}
+
+QLabel* valueLabel(const QString& name) {
+  auto* l = new QLabel(QStringLiteral("-"));
+  l->setObjectName(name);
+  l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  return l;
+}
+
+}  // namespace
+
+RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(this)) {
+  setObjectName(QStringLiteral("robotPanel"));
+  m_emergencyAction = new QAction(tr("Emergency Stop"), this);
+  m_emergencyAction->setObjectName(QStringLiteral("emergencyStop"));
+  // Ctrl+Space, and the Pause key where a keyboard has one; from anywhere in the application.
+  m_emergencyAction->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::Key_Space), QKeySequence(Qt::Key_Pause)});
+  m_emergencyAction->setShortcutContext(Qt::ApplicationShortcut);
+  m_emergencyAction->setToolTip(
+      tr("Stop the robot's wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, "
+         "forced"));
+  connect(m_emergencyAction, &QAction::triggered, this, &RobotPanel::emergencyStop);
+  addAction(m_emergencyAction);
+
+  // The emergency stop stays on top, outside the scrolling part, so it is always in view.
+  m_emergency = new QToolButton;
+  m_emergency->setObjectName(QStringLiteral("emergencyButton"));
+  m_emergency->setDefaultAction(m_emergencyAction);
+  m_emergency->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  m_emergency->setMinimumHeight(40);
+  m_emergency->setStyleSheet(QStringLiteral(
+      "QToolButton { background: #c62828; color: white; font-weight: bold; font-size: 14px;"
+      " border-radius: 4px; } QToolButton:disabled { background: #d9a3a3; color: #f4e6e6; }"));
+
+  auto* content = new QWidget;
+  auto* column = new QVBoxLayout(content);
+  column->addWidget(makeLinkBox());
+  column->addWidget(makeStatusBox());
+  column->addWidget(makeMissionBox());
+  m_log = new QPlainTextEdit;
+  m_log->setObjectName(QStringLiteral("robotLog"));
+  m_log->setReadOnly(true);
+  m_log->setMaximumBlockCount(kLogLines);
+  m_log->setMinimumHeight(120);
+  m_log->setFont(QFont(QStringLiteral("monospace"), 8));
+  auto* logBox = new QGroupBox(tr("Log"));
+  auto* logLayout = new QVBoxLayout(logBox);
+  logLayout->addWidget(m_log);
+  column->addWidget(logBox, 1);
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(content);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(m_emergency);
+  layout->addWidget(scroll, 1);
+
+  wireLink();
+  refreshPorts();
+  updateEnabled();
+}
+
+RobotPanel::~RobotPanel() = default;
+
+QWidget* RobotPanel::makeLinkBox() {
+  auto* box = new QGroupBox(tr("Link"));
+  auto* grid = new QGridLayout(box);
+  m_serial = new QRadioButton(tr("Serial"));
+  m_serial->setObjectName(QStringLiteral("serialChoice"));
+  m_udp = new QRadioButton(tr("UDP"));
+  m_udp->setObjectName(QStringLiteral("udpChoice"));
+  m_udp->setChecked(true);
+  m_port = new QComboBox;
+  m_port->setObjectName(QStringLiteral("portList"));
+  m_port->setEditable(true);  // a device the list does not show, e.g. a pseudo-terminal
+  m_port->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  m_refresh = new QToolButton;
+  m_refresh->setObjectName(QStringLiteral("refreshPorts"));
+  m_refresh->setText(tr("Refresh"));
+  m_refresh->setToolTip(tr("Look for serial ports again"));
+  m_baud = new QComboBox;
+  m_baud->setObjectName(QStringLiteral("baudRate"));
+  for (int rate : kBaudRates)
+    m_baud->addItem(QString::number(rate), rate);
+  m_baud->setCurrentIndex(m_baud->findData(115200));
+  m_address = new QLineEdit(QStringLiteral("127.0.0.1:14550"));
+  m_address->setObjectName(QStringLiteral("udpAddress"));
+  m_address->setToolTip(tr("host:port this workstation listens on; the robot sends to it"));
+  m_profile = new QComboBox;
+  m_profile->setObjectName(QStringLiteral("robotProfile"));
+  for (const auto& name : robotProfileNames())
+    m_profile->addItem(QString::fromStdString(name));
+  m_profile->setToolTip(tr("The connected robot: its footprint is checked against the path"));
+  m_connect = button(tr("Connect"), QStringLiteral("connectLink"));
+  m_disconnect = button(tr("Disconnect"), QStringLiteral("disconnectLink"));
+
+  grid->addWidget(m_serial, 0, 0);
+  grid->addWidget(m_port, 0, 1);
+  grid->addWidget(m_refresh, 0, 2);
+  grid->addWidget(new QLabel(tr("Baud")), 1, 0);
+  grid->addWidget(m_baud, 1, 1, 1, 2);
+  grid->addWidget(m_udp, 2, 0);
+  grid->addWidget(m_address, 2, 1, 1, 2);
+  grid->addWidget(new QLabel(tr("Robot")), 3, 0);
+  grid->addWidget(m_profile, 3, 1, 1, 2);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_connect);
+  buttons->addWidget(m_disconnect);
+  grid->addLayout(buttons, 4, 0, 1, 3);
+
+  connect(m_refresh, &QToolButton::clicked, this, &RobotPanel::refreshPorts);
+  connect(m_connect, &QPushButton::clicked, this, &RobotPanel::connectLink);
+  connect(m_disconnect, &QPushButton::clicked, this, &RobotPanel::disconnectLink);
+  connect(m_serial, &QRadioButton::toggled, this, &RobotPanel::updateEnabled);
+  connect(m_profile, &QComboBox::currentTextChanged, this,
+          [this] { emit profileChanged(profile()); });
+  return box;
+}
+
+QWidget* RobotPanel::makeStatusBox() {
+  auto* box = new QGroupBox(tr("Status"));
+  auto* form = new QFormLayout(box);
+  m_state = valueLabel(QStringLiteral("linkState"));
+  m_heartbeat = valueLabel(QStringLiteral("heartbeatAge"));
+  m_framesLost = valueLabel(QStringLiteral("framesLost"));
+  m_bytes = valueLabel(QStringLiteral("bytesInOut"));
+  m_badCrc = valueLabel(QStringLiteral("badCrc"));
+  form->addRow(tr("State"), m_state);
+  form->addRow(tr("Heartbeat"), m_heartbeat);
+  form->addRow(tr("Frames lost"), m_framesLost);
+  form->addRow(tr("Bytes in / out"), m_bytes);
+  form->addRow(tr("Bad CRC"), m_badCrc);
+  m_error = new QLabel;
+  m_error->setObjectName(QStringLiteral("linkError"));
+  m_error->setWordWrap(true);
+  m_error->setStyleSheet(QStringLiteral("color: #b71c1c; font-weight: bold;"));
+  m_error->hide();
+  form->addRow(m_error);
+  return box;
+}
+
+QWidget* RobotPanel::makeMissionBox() {
+  auto* box = new QGroupBox(tr("Mission"));
+  auto* layout = new QVBoxLayout(box);
+  auto* upload = new QHBoxLayout;
+  m_send = button(tr("Send Path"), QStringLiteral("sendPath"));
+  m_send->setToolTip(tr("Upload the planned path to the robot (MAVLink mission upload)"));
+  m_progress = new QProgressBar;
+  m_progress->setObjectName(QStringLiteral("uploadProgress"));
+  m_progress->setRange(0, 1);
+  m_progress->setValue(0);
+  m_progress->setFormat(tr("%v / %m acknowledged"));
+  m_cancel = button(tr("Cancel"), QStringLiteral("cancelUpload"));
+  upload->addWidget(m_send);
+  upload->addWidget(m_progress, 1);
+  upload->addWidget(m_cancel);
+  layout->addLayout(upload);
+  auto* drive = new QHBoxLayout;
+  m_start = button(tr("Start"), QStringLiteral("startMission"));
+  m_pause = button(tr("Pause"), QStringLiteral("pauseMission"));
+  m_continue = button(tr("Continue"), QStringLiteral("continueMission"));
+  m_stop = button(tr("Stop"), QStringLiteral("stopMission"));
+  m_stop->setToolTip(tr("Brake, hold, and end the mission"));
+  for (QPushButton* b : {m_start, m_pause, m_continue, m_stop})
+    drive->addWidget(b);
+  layout->addLayout(drive);
+  m_current = new QLabel(tr("No mission running"));
+  m_current->setObjectName(QStringLiteral("missionCurrent"));
+  layout->addWidget(m_current);
+
+  connect(m_send, &QPushButton::clicked, this, &RobotPanel::sendRequested);
+  connect(m_cancel, &QPushButton::clicked, this, &RobotPanel::cancelUpload);
+  connect(m_start, &QPushButton::clicked, this, &RobotPanel::startMission);
+  connect(m_pause, &QPushButton::clicked, this, &RobotPanel::pauseMission);
+  connect(m_continue, &QPushButton::clicked, this, &RobotPanel::continueMission);
+  connect(m_stop, &QPushButton::clicked, this, &RobotPanel::stopMission);
+  return box;
+}
+
+void RobotPanel::wireLink() {
+  connect(m_link, &RobotLink::stateChanged, this, &RobotPanel::onStateChanged);
+  connect(m_link, &RobotLink::statsChanged, this, &RobotPanel::onStatsChanged);
+  connect(m_link, &RobotLink::uploadProgress, this, &RobotPanel::onUploadProgress);
+  connect(m_link, &RobotLink::uploadFinished, this, &RobotPanel::onUploadFinished);
+  connect(m_link, &RobotLink::commandFinished, this, &RobotPanel::onCommandFinished);
+  connect(m_link, &RobotLink::logLine, this, &RobotPanel::note);
+  connect(m_link, &RobotLink::poseReceived, this, [this](double x, double y, double theta) {
+    emit poseChanged(Pose2{x, y, theta});
+  });
+  connect(m_link, &RobotLink::missionCurrentChanged, this, [this](int seq, int total) {
+    m_current->setText(tr("Current waypoint: %1 of %2").arg(seq + 1).arg(total));
+    emit missionCurrentChanged(seq);
+  });
+  connect(m_link, &RobotLink::itemReached, this,
+          [this](int seq) { note(tr("Waypoint %1 reached").arg(seq + 1)); });
+  connect(m_link, &RobotLink::statusText, this, [this](int severity, const QString& text) {
+    if (severity <= mav::MAV_SEVERITY_ERROR)
+      showProblem(tr("The robot says: %1").arg(text));
+    else
+      note(tr("The robot says: %1").arg(text));
+  });
+}
+
+// ---- configuration -------------------------------------------------------------------------
+
+bool RobotPanel::linkConfig(LinkConfig* config, QString* error) const {
+  LinkConfig c;
+  if (m_serial->isChecked()) {
+    c.kind = LinkConfig::Kind::Serial;
+    const int index = m_port->findText(m_port->currentText());
+    c.device = index >= 0 && m_port->itemData(index).isValid()
+                   ? m_port->itemData(index).toString()
+                   : m_port->currentText().trimmed();
+    c.baud = m_baud->currentData().toInt();
+    if (c.device.isEmpty()) {
+      if (error)
+        *error = tr("Choose a serial port.");
+      return false;
+    }
+  } else {
+    c.kind = LinkConfig::Kind::Udp;
+    const QString text = m_address->text().trimmed();
+    const int colon = text.lastIndexOf(':');
+    bool ok = false;
+    const int port = colon > 0 ? text.mid(colon + 1).toInt(&ok) : 0;
+    if (!ok || port < 1 || port > 65535) {
+      if (error)
+        *error = tr("'%1' is not a UDP address: write host:port, e.g. 127.0.0.1:14550").arg(text);
+      return false;
+    }
+    c.host = text.left(colon);
+    c.port = static_cast<quint16>(port);
+  }
+  *config = c;
+  return true;
+}
+
+void RobotPanel::setLinkConfig(const LinkConfig& config) {
+  if (config.kind == LinkConfig::Kind::Udp) {
+    m_udp->setChecked(true);
+    m_address->setText(QStringLiteral("%1:%2").arg(config.host).arg(config.port));
+  } else {
+    m_serial->setChecked(true);
+    m_port->setEditText(config.device);
+    const int baud = m_baud->findData(config.baud);
+    if (baud >= 0) {
+      m_baud->setCurrentIndex(baud);
+    } else {
+      m_baud->addItem(QString::number(config.baud), config.baud);
+      m_baud->setCurrentIndex(m_baud->count() - 1);
+    }
+  }
+}
+
+RobotProfile RobotPanel::profile() const {
+  if (const auto p = findRobotProfile(m_profile->currentText().toStdString()))
+    return *p;
+  return pioneer3dxProfile();
+}
+
+void RobotPanel::refreshPorts() {
+  const QString current = m_port->currentText();
+  m_port->clear();
+  for (const SerialPortEntry& entry : listAvailablePorts()) {
+    const QString text = entry.description.isEmpty()
+                             ? entry.path
+                             : QStringLiteral("%1 (%2)").arg(entry.path, entry.description);
+    m_port->addItem(text, entry.path);
+  }
+  if (!current.isEmpty())
+    m_port->setEditText(current);
+}
+
+// ---- state ---------------------------------------------------------------------------------
+
+LinkState RobotPanel::state() const {
+  return m_link->state();
+}
+
+bool RobotPanel::isConnected() const {
+  return state() != LinkState::Disconnected;
+}
+
+bool RobotPanel::uploadBusy() const {
+  return m_link->uploadBusy();
+}
+
+QString RobotPanel::stateText() const {
+  return m_state->text();
+}
+
+QString RobotPanel::errorText() const {
+  return m_error->isHidden() ? QString() : m_error->text();
+}
+
+QString RobotPanel::logText() const {
+  return m_log->toPlainText();
+}
+
+void RobotPanel::note(const QString& line) {
+  m_log->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss.zzz ")) + line);
+}
+
+void RobotPanel::showProblem(const QString& text) {
+  m_error->setText(text);
+  m_error->show();
+  note(text);
+  emit problem(text);
+}
+
+void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
+  const LinkState before = std::exchange(m_shownState, state);
+  QString text;
+  switch (state) {
+    case LinkState::Disconnected:
+      text = tr("Disconnected");
+      break;
+    case LinkState::Connecting:
+      text = tr("Connecting...");
+      break;
+    case LinkState::WaitingForVehicle:
+      text = tr("Waiting for the robot's heartbeat");
+      break;
+    case LinkState::Online:
+      text = tr("Online");
+      break;
+    case LinkState::Lost:
+      text = tr("Link lost");
+      break;
+  }
+  m_state->setText(detail.isEmpty() ? text : QStringLiteral("%1 (%2)").arg(text, detail));
+  if (state == LinkState::Online)
+    m_error->hide();
+  if (state == LinkState::Lost)
+    showProblem(tr("Link lost: %1").arg(detail.isEmpty() ? tr("the device is gone") : detail));
+  else if (before == LinkState::Online && state == LinkState::WaitingForVehicle)
+    showProblem(tr("Link lost: no heartbeat from the robot"));
+  else if (state == LinkState::Disconnected && !detail.isEmpty() &&
+           before == LinkState::Connecting)
+    showProblem(tr("Cannot connect: %1").arg(detail));
+  updateEnabled();
+  emit linkStateChanged(state);
+}
+
+void RobotPanel::onStatsChanged(const LinkStats& stats) {
+  m_heartbeat->setText(stats.heartbeatAge < 0
+                           ? tr("none yet")
+                           : tr("%1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
+  m_framesLost->setText(QString::number(stats.framesLost));
+  m_bytes->setText(QStringLiteral("%1 / %2").arg(stats.bytesIn).arg(stats.bytesOut));
+  m_badCrc->setText(QString::number(stats.badCrc));
+}
+
+// ---- mission -------------------------------------------------------------------------------
+
+void RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
+  if (!isOnline()) {
+    showProblem(tr("Not sent: no robot online. Connect first."));
+    return;
+  }
+  if (uploadBusy()) {
+    showProblem(tr("Not sent: an upload is still running."));
+    return;
+  }
+  m_error->hide();
+  const int total = static_cast<int>(items.size());
+  m_progress->setRange(0, std::max(1, total));
+  m_progress->setValue(0);
+  note(tr("Sending a path of %1 waypoints").arg(total));
+  m_link->sendMission(std::move(items));
+  updateEnabled();
+}
+
+void RobotPanel::onUploadProgress(int acknowledged, int total) {
+  m_progress->setRange(0, std::max(1, total));
+  m_progress->setValue(acknowledged);
+}
+
+void RobotPanel::onUploadFinished(bool ok, const QString& message) {
+  if (ok)
+    note(tr("The robot accepted the path (%1 waypoints).").arg(m_progress->maximum()));
+  else
+    showProblem(tr("Upload failed: %1. The robot keeps its previous path.").arg(message));
+  updateEnabled();
+  emit uploadFinished(ok, message);
+}
+
+void RobotPanel::cancelUpload() {
+  m_link->cancelUpload();
+}
+
+void RobotPanel::requestCommand(int command, const QString& name) {
+  m_pendingCommands.emplace_back(command, name);
+  note(tr("%1 requested").arg(name));
+}
+
+void RobotPanel::startMission() {
+  requestCommand(mav::MAV_CMD_MISSION_START, tr("Start"));
+  m_link->startMission();
+  emit missionStarted();
+}
+
+void RobotPanel::pauseMission() {
+  requestCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, tr("Pause"));
+  m_link->pauseMission();
+}
+
+void RobotPanel::continueMission() {
+  requestCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, tr("Continue"));
+  m_link->continueMission();
+}
+
+void RobotPanel::stopMission() {
+  requestCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, tr("Stop"));
+  m_link->stopMission();
+}
+
+void RobotPanel::emergencyStop() {
+  if (!isConnected())
+    return;
+  requestCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, tr("Emergency stop"));
+  m_link->emergencyStop();
+}
+
+void RobotPanel::onCommandFinished(int command, int result, const QString& message) {
+  QString name = tr("Command %1").arg(command);
+  const auto it = std::find_if(m_pendingCommands.begin(), m_pendingCommands.end(),
+                               [command](const auto& p) { return p.first == command; });
+  if (it != m_pendingCommands.end()) {
+    name = it->second;
+    m_pendingCommands.erase(it);
+  }
+  if (result == mav::MAV_RESULT_ACCEPTED)
+    note(tr("%1 acknowledged").arg(name));
+  else
+    showProblem(tr("%1 failed: %2").arg(name, message));
+  emit commandFinished(command, result, message);
+}
+
+void RobotPanel::updateEnabled() {
+  const bool connected = isConnected();
+  const bool online = isOnline();
+  const bool busy = uploadBusy();
+  const bool serial = m_serial->isChecked();
+  for (QWidget* w : std::initializer_list<QWidget*>{m_serial, m_udp, m_profile})
+    w->setEnabled(!connected);
+  m_port->setEnabled(!connected && serial);
+  m_refresh->setEnabled(!connected && serial);
+  m_baud->setEnabled(!connected && serial);
+  m_address->setEnabled(!connected && !serial);
+  m_connect->setEnabled(!connected);
+  m_disconnect->setEnabled(connected);
+  m_send->setEnabled(online && !busy);
+  m_cancel->setEnabled(busy);
+  for (QPushButton* b : {m_start, m_pause, m_continue, m_stop})
+    b->setEnabled(online);
+  m_emergencyAction->setEnabled(connected);
+}
+
+// ---- connection ----------------------------------------------------------------------------
+
+void RobotPanel::connectLink() {
+  LinkConfig config;
+  QString error;
+  if (!linkConfig(&config, &error)) {
+    showProblem(error);
+    return;
+  }
+  connectTo(config);
+}
+
+void RobotPanel::connectTo(const LinkConfig& config) {
+  setLinkConfig(config);
+  m_error->hide();
+  note(tr("Connecting to %1").arg(describe(config)));
+  m_link->connectLink(config);
+}
+
+void RobotPanel::disconnectLink() {
+  m_link->disconnectLink();
+}
+
+}  // namespace bd

@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: MIT
+// The Robot dock: choose a link (a serial port at a baud rate, or UDP host:port), connect, watch
+// the link (state, heartbeat age, frames lost, bytes, bad CRC), send the path with a progress bar,
+// drive the mission (Start, Pause, Continue, Stop, the always-visible Emergency stop) and read a
+// bounded log of what went each way. The link itself runs in a worker thread (RobotLink).
+#pragma once
+
+#include <QString>
+#include <QWidget>
+#include <vector>
+
+#include "planner/link/messages.h"
+#include "planner/tracking/pose.h"
+#include "planner/tracking/robot_profile.h"
+#include "transport/link_config.h"
+#include "transport/link_session.h"
+
+class QAction;
+class QButtonGroup;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QRadioButton;
+class QToolButton;
+
+namespace bd {
+
+class RobotLink;
+
+class RobotPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit RobotPanel(QWidget* parent = nullptr);
+  ~RobotPanel() override;
+
+  // The link as the controls describe it; false (and `error`) for a malformed UDP address.
+  bool linkConfig(LinkConfig* config, QString* error = nullptr) const;
+  // Sets the controls (kind, device or host:port, baud) without connecting.
+  void setLinkConfig(const LinkConfig& config);
+  // The connected robot's profile (the Robot combo box, p3dx by default).
+  RobotProfile profile() const;
+
+  LinkState state() const;
+  bool isConnected() const;  // anything but Disconnected
+  bool isOnline() const { return state() == LinkState::Online; }
+  bool uploadBusy() const;
+  RobotLink* link() const { return m_link; }
+  // Emergency stop: enabled whenever connected; the window puts it on its toolbar too.
+  QAction* emergencyStopAction() const { return m_emergencyAction; }
+  // What the panel shows, for tests and the status bar.
+  QString stateText() const;
+  QString errorText() const;
+  QString logText() const;
+
+  // Uploads a mission the window made from the path; Send path asks for it (sendRequested).
+  void sendMission(std::vector<mav::MissionItemInt> items);
+  // A line in the log and, for a problem, in the panel's error line and the status bar.
+  void note(const QString& line);
+  void showProblem(const QString& text);
+
+ public slots:
+  void connectLink();  // with the controls' settings
+  void connectTo(const LinkConfig& config);
+  void disconnectLink();
+  void refreshPorts();
+  void cancelUpload();
+  void startMission();
+  void pauseMission();
+  void continueMission();
+  void stopMission();
+  void emergencyStop();
+
+ signals:
+  void sendRequested();  // Send path: the window checks and converts its path, then sendMission()
+  void linkStateChanged(bd::LinkState state);
+  void poseChanged(const bd::Pose2& world);
+  void missionCurrentChanged(int seq);
+  void missionStarted();  // Start pressed: a new trail begins
+  void uploadFinished(bool ok, const QString& message);
+  void commandFinished(int command, int result, const QString& message);
+  void profileChanged(const bd::RobotProfile& profile);
+  void problem(const QString& text);  // upload failed, link lost, ...: for the status bar
+
+ private:
+  QWidget* makeLinkBox();
+  QWidget* makeStatusBox();
+  QWidget* makeMissionBox();
+  void wireLink();
+  void onStateChanged(LinkState state, const QString& detail);
+  void onStatsChanged(const LinkStats& stats);
+  void onUploadProgress(int acknowledged, int total);
+  void onUploadFinished(bool ok, const QString& message);
+  void onCommandFinished(int command, int result, const QString& message);
+  void requestCommand(int command, const QString& name);
+  void updateEnabled();
+
+  RobotLink* m_link;
+  QRadioButton* m_serial = nullptr;
+  QRadioButton* m_udp = nullptr;
+  QComboBox* m_port = nullptr;
+  QToolButton* m_refresh = nullptr;
+  QComboBox* m_baud = nullptr;
+  QLineEdit* m_address = nullptr;
+  QComboBox* m_profile = nullptr;
+  QPushButton* m_connect = nullptr;
+  QPushButton* m_disconnect = nullptr;
+  QLabel* m_state = nullptr;
+  QLabel* m_heartbeat = nullptr;
+  QLabel* m_framesLost = nullptr;
+  QLabel* m_bytes = nullptr;
+  QLabel* m_badCrc = nullptr;
+  QLabel* m_error = nullptr;
+  QPushButton* m_send = nullptr;
+  QProgressBar* m_progress = nullptr;
+  QPushButton* m_cancel = nullptr;
+  QPushButton* m_start = nullptr;
+  QPushButton* m_pause = nullptr;
+  QPushButton* m_continue = nullptr;
+  QPushButton* m_stop = nullptr;
+  QToolButton* m_emergency = nullptr;
+  QAction* m_emergencyAction = nullptr;
+  QLabel* m_current = nullptr;
+  QPlainTextEdit* m_log = nullptr;
+  LinkState m_shownState = LinkState::Disconnected;
+  // The name of the last request per MAV_CMD (Stop and Emergency stop share one command).
+  std::vector<std::pair<int, QString>> m_pendingCommands;
+};
+
+}  // namespace bd
