@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking]]: the application, or one
-// rendered frame of it.
+// bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]]
+// [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -10,14 +10,16 @@
 #include <cstdio>
 
 #include "app/studio/replan_benchmark.h"
+#include "app/studio/robot_screenshot.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/robot/robot_panel.h"
 
 namespace {
 
-// Waits until the window shows the newest plan (or `timeoutMs` passes), then saves a grab of it.
-int takeScreenshot(bd::MainWindow& window, const QString& out) {
+// Waits until the window shows the newest plan (or `timeoutMs` passes).
+void waitForPlan(bd::MainWindow& window) {
   QEventLoop loop;
   QTimer timeout;
   timeout.setSingleShot(true);
@@ -29,7 +31,12 @@ int takeScreenshot(bd::MainWindow& window, const QString& out) {
   window.plan();
   timeout.start(30000);
   loop.exec();
-  // Let the last repaint land, and the docks that follow the plan after a short debounce.
+}
+
+// Saves a grab of the window, once the last repaint and the docks that follow the plan after a
+// short debounce have landed.
+int grabWindow(bd::MainWindow& window, const QString& out) {
+  QEventLoop loop;
   QTimer::singleShot(600, &loop, &QEventLoop::quit);
   loop.exec();
   if (!window.grab().save(out)) {
@@ -67,8 +74,15 @@ int main(int argc, char* argv[]) {
       QStringLiteral("seconds"));
   QCommandLineOption dock(
       QStringLiteral("dock"),
-      QStringLiteral("With --screenshot: also open the dock <name> (fill, tracking, history)."),
+      QStringLiteral(
+          "With --screenshot: also open the dock <name> (fill, tracking, history, robot)."),
       QStringLiteral("name"));
+  QCommandLineOption connectTo(
+      QStringLiteral("connect"),
+      QStringLiteral("Connect the Robot panel to <link>: udp:HOST:PORT (listen there, e.g. "
+                     "udp:127.0.0.1:14550) or serial:DEVICE[@BAUD]. With --screenshot: wait for "
+                     "the robot, send the planned path, start it, and grab after 3 s of driving."),
+      QStringLiteral("link"));
   parser.addOption(screenshot);
   parser.addOption(measure);
   parser.addOption(size);
@@ -78,6 +92,7 @@ int main(int argc, char* argv[]) {
                      "for --screenshot)."),
       QStringLiteral("code"));
   parser.addOption(dock);
+  parser.addOption(connectTo);
   parser.addOption(language);
   parser.addPositionalArgument(QStringLiteral("FILE"),
                                QStringLiteral("A map or scenario file (default: maps/map4.yaml)."));
@@ -94,8 +109,19 @@ int main(int argc, char* argv[]) {
     bd::installTranslation(app, QLocale(parser.value(language)));
   else if (!shot)
     bd::installTranslation(app, QLocale());
+  bd::LinkConfig link;
+  if (parser.isSet(connectTo)) {
+    QString error;
+    if (!bd::parseConnectOption(parser.value(connectTo), &link, &error)) {
+      std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(error));
+      return 1;
+    }
+  }
+  bd::ScreenshotPrompter screenshotPrompter;
   bd::MainWindow::Options options;
   options.restoreSettings = !shot;  // a screenshot looks the same on every machine
+  if (shot)
+    options.prompter = &screenshotPrompter;  // no dialog may wait for an answer
   bd::MainWindow window(options);
   bool restored = false;
   if (!shot)
@@ -117,7 +143,8 @@ int main(int argc, char* argv[]) {
     if (parser.isSet(dock)) {
       auto* d = window.findChild<QDockWidget*>(parser.value(dock) + QStringLiteral("Dock"));
       if (!d) {
-        std::fprintf(stderr, "bulldozer-studio: --dock: no dock '%s' (fill, tracking, history)\n",
+        std::fprintf(stderr,
+                     "bulldozer-studio: --dock: no dock '%s' (fill, tracking, history, robot)\n",
                      qPrintable(parser.value(dock)));
         return 1;
       }
@@ -125,8 +152,17 @@ int main(int argc, char* argv[]) {
       d->raise();
     }
     window.show();
-    return takeScreenshot(window, parser.value(screenshot));
+    waitForPlan(window);
+    const bool drove =
+        !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
+    const int grabbed = grabWindow(window, parser.value(screenshot));
+    return grabbed != 0 ? grabbed : drove ? 0 : 2;
   }
   window.show();
+  if (parser.isSet(connectTo)) {
+    if (auto* d = window.findChild<QDockWidget*>(QStringLiteral("robotDock")))
+      d->show();
+    window.robotPanel()->connectTo(link);
+  }
   return app.exec();
 }

@@ -26,6 +26,7 @@
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"
 #include "widgets/planning/plan_summary.h"
+#include "widgets/robot/robot_panel.h"
 #include "widgets/tools/brush_tool.h"
 #include "widgets/tools/bucket_fill_tool.h"
 #include "widgets/tools/ellipse_tool.h"
@@ -278,6 +279,16 @@ void MainWindow::createMenus() {
   bar->addSeparator();
   bar->addAction(pixelGrid);
   bar->addAction(blockGrid);
+  bar->addSeparator();
+  QAction* emergency = m_robotPanel->emergencyStopAction();
+  bar->addAction(emergency);
+  addAction(emergency);  // its shortcut works with the toolbar hidden too
+  if (QWidget* button = bar->widgetForAction(emergency)) {
+    button->setObjectName(QStringLiteral("emergencyToolButton"));
+    button->setStyleSheet(QStringLiteral(
+        "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 2px 8px;"
+        " border-radius: 3px; } QToolButton:disabled { background: #d9a3a3; color: #f4e6e6; }"));
+  }
   m_viewMenu->addAction(bar->toggleViewAction());
   for (QDockWidget* dock : findChildren<QDockWidget*>())
     m_viewMenu->addAction(dock->toggleViewAction());
@@ -341,6 +352,7 @@ void MainWindow::createDocks() {
             if (visible)
               QTimer::singleShot(0, this, updateTracking);
           });
+  createRobotDock();
 }
 
 void MainWindow::createStatusBar() {

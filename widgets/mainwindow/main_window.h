@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Bulldozer Studio's main window: the canvas in the middle, docks for Tools, Parameters and
-// History, the status bar, menus, files, autosave and the wiring to the planning worker.
+// Bulldozer Studio's main window: the canvas in the middle, docks for Tools, Parameters, History,
+// Tracking, Fill and Robot, the status bar, menus, files, autosave and the wiring to the planning
+// worker and to the robot link.
 #pragma once
 
 #include <QMainWindow>
@@ -27,6 +28,7 @@ class MapDocument;
 class ParametersPanel;
 class PlanController;
 class Prompter;
+class RobotPanel;
 class ToolsPanel;
 class TrackingPanel;
 struct ToolSettings;
@@ -52,6 +54,8 @@ class MainWindow : public QMainWindow {
   MapCanvas* canvas() const { return m_canvas; }
   PlanController* planController() const { return m_planner.get(); }
   ParametersPanel* parametersPanel() const { return m_parametersPanel; }
+  RobotPanel* robotPanel() const { return m_robotPanel; }
+  TrackingPanel* trackingPanel() const { return m_trackingPanel; }
   AbstractTool* toolById(const QString& id) const;
   void selectTool(const QString& id);
   void setBrushSize(int size);
@@ -76,6 +80,10 @@ class MainWindow : public QMainWindow {
   void setLiveMode(bool on);
   void plan();  // F5
   void cancelPlan();
+  // Send path (the Robot panel): the shown plan's path to the connected robot, after a warning when
+  // the robot's footprint is larger than the radius the path was planned for. false when nothing
+  // was sent (no path, no robot, or the user cancelled the warning).
+  bool sendPathToRobot();
 
  signals:
   void planShown(bool ok);  // a newest plan's result reached the canvas
@@ -91,6 +99,7 @@ class MainWindow : public QMainWindow {
   void createMenus();
   void createDocks();
   void createStatusBar();
+  void createRobotDock();
   void readSettings();
   void writeSettings();
 
@@ -123,6 +132,9 @@ class MainWindow : public QMainWindow {
   ParametersPanel* m_parametersPanel = nullptr;
   ToolsPanel* m_toolsPanel = nullptr;
   TrackingPanel* m_trackingPanel = nullptr;
+  RobotPanel* m_robotPanel = nullptr;
+  Path m_sendingPath;         // pixels, the path of the upload in flight
+  QTimer m_trailToTracking;   // the live trail reaches the tracking plot a few times a second
   QTimer m_trackingUpdate;
   Path m_trackedPath;
   QUndoView* m_historyView = nullptr;

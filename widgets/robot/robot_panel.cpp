@@ -392,14 +392,14 @@ void RobotPanel::onStatsChanged(const LinkStats& stats) {
 
 // ---- mission -------------------------------------------------------------------------------
 
-void RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
+bool RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
   if (!isOnline()) {
     showProblem(tr("Not sent: no robot online. Connect first."));
-    return;
+    return false;
   }
   if (uploadBusy()) {
     showProblem(tr("Not sent: an upload is still running."));
-    return;
+    return false;
   }
   m_error->hide();
   const int total = static_cast<int>(items.size());
@@ -408,6 +408,7 @@ void RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
   note(tr("Sending a path of %1 waypoints").arg(total));
   m_link->sendMission(std::move(items));
   updateEnabled();
+  return true;
 }
 
 void RobotPanel::onUploadProgress(int acknowledged, int total) {

@@ -57,7 +57,8 @@ class RobotPanel : public QWidget {
   QString logText() const;
 
   // Uploads a mission the window made from the path; Send path asks for it (sendRequested).
-  void sendMission(std::vector<mav::MissionItemInt> items);
+  // false (and a problem shown) when no robot is online or an upload runs.
+  bool sendMission(std::vector<mav::MissionItemInt> items);
   // A line in the log and, for a problem, in the panel's error line and the status bar.
   void note(const QString& line);
   void showProblem(const QString& text);
