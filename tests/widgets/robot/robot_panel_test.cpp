@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: MIT
+// The Robot panel in the main window, against an in-process simulated robot over UDP on 127.0.0.1:
+// the real Bulldozer planner plans map 4, the panel sends the path, the robot drives it, and the
+// canvas shows its pose, trail and current waypoint. Waits are on signals and conditions with
+// generous timeouts; nothing here measures time.
+#include "widgets/robot/robot_panel.h"
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThread>
+#include <QToolButton>
+#include <memory>
+
+#include "planner/link/mission_items.h"
+#include "tests/widgets/robot/udp_vehicle.h"
+#include "tests/widgets/scripted_prompter.h"
+#include "tests/widgets/test_window.h"
+#include "widgets/canvas/map_canvas.h"
+#include "widgets/document/map_document.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/planning/plan_controller.h"
+#include "widgets/robot/robot_link.h"
+#include "widgets/tracking/tracking_panel.h"
+
+namespace bd {
+namespace {
+
+constexpr int kLong = 30000;  // ms: generous, for a loaded 2-core machine
+
+class RobotPanelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    MainWindow::Options options = test::windowOptions(m_prompter, m_dir.path());
+    options.plannerFactory = {};  // the real planners: Bulldozer on map 4
+    m_window = std::make_unique<MainWindow>(options);
+    m_window->resize(1400, 900);
+    m_window->findChild<QDockWidget*>(QStringLiteral("robotDock"))->show();
+    m_window->show();
+    ASSERT_TRUE(m_window->openFile(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml")));
+    ASSERT_TRUE(waitForPlan("0"));
+    m_panel = m_window->robotPanel();
+    m_port = test::freeUdpPort();
+  }
+
+  // Waits until the canvas shows a successful plan made with robot-radius `radius`.
+  bool waitForPlan(const std::string& radius) {
+    return QTest::qWaitFor(
+        [&] {
+          const auto& plan = m_window->canvas()->plan();
+          return plan && plan->result.ok() && !m_window->planController()->isBusy() &&
+                 plan->problem.parameters.raw("robot-radius").value_or("0") == radius;
+        },
+        kLong);
+  }
+  void setRobotRadius(const std::string& radius) {
+    ParameterSet parameters = m_window->document()->parameters();
+    parameters.set("robot-radius", radius);
+    m_window->document()->applyParameters(m_window->document()->plannerName(), parameters);
+    m_window->plan();
+  }
+
+  // A robot standing on the map's start, facing down the map (towards the goal).
+  std::unique_ptr<test::UdpVehicle> startVehicle() {
+    mav::VehicleOptions options;
+    options.speedFactor = 4.0;
+    const OccupancyGrid& map = m_window->document()->map();
+    const Point2 start = map.toWorld(m_window->document()->start());
+    options.initialPose = {start.x, start.y, -M_PI / 2};
+    auto vehicle = std::make_unique<test::UdpVehicle>(m_port, options);
+    EXPECT_TRUE(vehicle->start());
+    return vehicle;
+  }
+  LinkConfig udp() const {
+    LinkConfig c;
+    c.kind = LinkConfig::Kind::Udp;
+    c.host = QStringLiteral("127.0.0.1");
+    c.port = m_port;
+    return c;
+  }
+  bool connectAndWaitOnline() {
+    m_panel->connectTo(udp());
+    return QTest::qWaitFor([&] { return m_panel->isOnline(); }, kLong);
+  }
+  QPushButton* button(const char* name) const {
+    return m_panel->findChild<QPushButton*>(QLatin1String(name));
+  }
+  // Clicks Send path and waits for the upload's end; true when the robot accepted it.
+  bool sendAndWait() {
+    QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
+    button("sendPath")->click();
+    if (finished.isEmpty() && !finished.wait(kLong))
+      return false;
+    return finished.front().at(0).toBool();
+  }
+  // Waits for the COMMAND_ACK of `command`; its MAV_RESULT, or -2 when none came.
+  static int waitForCommand(QSignalSpy& spy, int command) {
+    for (int seen = 0;; ++seen) {
+      if (seen >= spy.count() && !spy.wait(kLong))
+        return -2;
+      if (spy.at(seen).at(0).toInt() == command)
+        return spy.at(seen).at(1).toInt();
+    }
+  }
+  const Path& plannedPath() const { return m_window->canvas()->plan()->result.path; }
+
+  QTemporaryDir m_dir;
+  test::ScriptedPrompter m_prompter;
+  std::unique_ptr<MainWindow> m_window;
+  RobotPanel* m_panel = nullptr;
+  quint16 m_port = 0;
+};
+
+TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline()) << m_panel->stateText().toStdString();
+  EXPECT_TRUE(m_panel->stateText().startsWith(QLatin1String("Online")));
+
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  const Path path = plannedPath();
+  const auto* progress = m_panel->findChild<QProgressBar*>(QStringLiteral("uploadProgress"));
+  EXPECT_EQ(progress->maximum(), static_cast<int>(path.size()));
+  EXPECT_EQ(progress->value(), progress->maximum());
+  // The robot holds the path, converted to its frame, waypoint by waypoint.
+  const OccupancyGrid& map = m_window->document()->map();
+  const auto expected = mav::missionFromPixelPath(map, path, 1, 1);
+  const auto& stored = vehicle->vehicle().mission();
+  ASSERT_EQ(stored.size(), expected.size());
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    EXPECT_EQ(stored[i].seq, expected[i].seq);
+    EXPECT_EQ(stored[i].x, expected[i].x) << i;
+    EXPECT_EQ(stored[i].y, expected[i].y) << i;
+    EXPECT_EQ(stored[i].frame, mav::MAV_FRAME_LOCAL_NED);
+    EXPECT_LT(distance(mav::worldPointOf(stored[i]), map.toWorld(path[i])), 1e-4) << i;
+  }
+
+  // Start: the pose marker moves away from the start and the trail grows on the canvas.
+  QSignalSpy commands(m_panel, &RobotPanel::commandFinished);
+  MapCanvas* canvas = m_window->canvas();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return canvas->robotPose().has_value(); }, kLong));
+  const Pose2 before = *canvas->robotPose();
+  button("startMission")->click();
+  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_MISSION_START), mav::MAV_RESULT_ACCEPTED);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const Pose2 p = *canvas->robotPose();
+        return std::hypot(p.x - before.x, p.y - before.y) > 0.3 && canvas->trail().size() > 20;
+      },
+      kLong));
+  // The trail is what the robot reported: it starts near the start and lies on the map.
+  EXPECT_LT(distance(canvas->trail().front(), {before.x, before.y}), 0.3);
+  for (const Point2& p : canvas->trail())
+    EXPECT_TRUE(map.contains(map.toPixel(p)));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return canvas->missionCurrent() >= 1; }, kLong));
+  EXPECT_TRUE(m_panel->findChild<QLabel*>(QStringLiteral("missionCurrent"))
+                  ->text()
+                  .contains(QStringLiteral("of %1").arg(path.size())));
+
+  // Emergency stop from the window (the toolbar's action) is acknowledged and stops the robot.
+  QAction* emergency = m_window->findChild<QAction*>(QStringLiteral("emergencyStop"));
+  ASSERT_NE(emergency, nullptr);
+  ASSERT_TRUE(emergency->isEnabled());
+  emergency->trigger();
+  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_COMPONENT_ARM_DISARM),
+            mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::EmergencyStopped);
+  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("Emergency stop acknowledged")));
+  // The log shows both directions of the upload.
+  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_COUNT")));
+  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_ACK")));
+}
+
+TEST_F(RobotPanelTest, APathPlannedForASmallerRobotIsSentOnlyAfterTheWarning) {
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline());
+  // Planned with robot-radius 0; the p3dx covers 0.25 m. Cancelling the warning sends nothing.
+  m_prompter.proceedAnswer = false;
+  button("sendPath")->click();
+  ASSERT_EQ(m_prompter.warnings.size(), 1);
+  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.25")));
+  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.00")));
+  EXPECT_FALSE(m_panel->uploadBusy());
+  EXPECT_FALSE(m_panel->logText().contains(QStringLiteral("MISSION_COUNT")));
+  EXPECT_TRUE(vehicle->vehicle().mission().empty());
+
+  // Going ahead sends it.
+  m_prompter.proceedAnswer = true;
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_EQ(m_prompter.warnings.size(), 2);
+  EXPECT_EQ(vehicle->vehicle().mission().size(), plannedPath().size());
+}
+
+TEST_F(RobotPanelTest, APathPlannedForTheRobotsFootprintGoesWithoutAWarning) {
+  setRobotRadius("0.25");
+  ASSERT_TRUE(waitForPlan("0.25"));
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline());
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_TRUE(m_prompter.warnings.isEmpty());
+  EXPECT_EQ(vehicle->vehicle().mission().size(), plannedPath().size());
+}
+
+TEST_F(RobotPanelTest, ALostLinkShowsInThePanelAndTheStatusBar) {
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline());
+  EXPECT_TRUE(m_panel->errorText().isEmpty());
+  vehicle->silence();  // no heartbeat any more
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return m_panel->errorText().contains(QLatin1String("Link lost")); },
+                      kLong));
+  EXPECT_FALSE(m_panel->isOnline());
+  EXPECT_TRUE(m_window->statusBar()->currentMessage().contains(QLatin1String("Link lost")));
+  EXPECT_FALSE(button("sendPath")->isEnabled());
+  // Still connected: the emergency stop stays available.
+  EXPECT_TRUE(m_panel->emergencyStopAction()->isEnabled());
+}
+
+TEST_F(RobotPanelTest, AFailedUploadSaysTheRobotKeepsItsPreviousPath) {
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline());
+  m_prompter.proceedAnswer = true;
+  ASSERT_TRUE(sendAndWait());
+  const auto first = vehicle->vehicle().mission();
+  // The robot goes silent just after the request leaves: the handshake times out.
+  QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
+  vehicle->silence();
+  m_window->sendPathToRobot();
+  ASSERT_TRUE(finished.wait(kLong));
+  EXPECT_FALSE(finished.front().at(0).toBool());
+  EXPECT_TRUE(m_panel->errorText().contains(QLatin1String("keeps its previous path")))
+      << m_panel->errorText().toStdString();
+  EXPECT_EQ(vehicle->vehicle().mission().size(), first.size());
+}
+
+TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffTheGuiThread) {
+  QAction* emergency = m_panel->emergencyStopAction();
+  EXPECT_FALSE(emergency->isEnabled());
+  EXPECT_EQ(emergency->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_Space));
+  EXPECT_NE(m_window->findChild<QToolButton*>(QStringLiteral("emergencyToolButton")), nullptr);
+  // No robot at all: connected (listening), waiting for a heartbeat, and the stop is available.
+  QSignalSpy states(m_panel, &RobotPanel::linkStateChanged);
+  m_panel->connectTo(udp());
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return m_panel->state() == LinkState::WaitingForVehicle; }, kLong));
+  EXPECT_TRUE(emergency->isEnabled());
+  EXPECT_FALSE(button("sendPath")->isEnabled());
+  QThread* worker = m_panel->link()->workerThread();
+  EXPECT_NE(worker, QThread::currentThread());
+  EXPECT_TRUE(worker->isRunning());
+  m_panel->disconnectLink();
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return m_panel->state() == LinkState::Disconnected; }, kLong));
+  EXPECT_FALSE(emergency->isEnabled());
+  EXPECT_TRUE(button("connectLink")->isEnabled());
+}
+
+TEST_F(RobotPanelTest, TheDrivenTrailReachesTheTrackingPlot) {
+  auto vehicle = startVehicle();
+  m_window->findChild<QDockWidget*>(QStringLiteral("trackingDock"))->show();
+  ASSERT_TRUE(connectAndWaitOnline());
+  m_prompter.proceedAnswer = true;
+  ASSERT_TRUE(sendAndWait());
+  button("startMission")->click();
+  TrackingPanel* tracking = m_window->trackingPanel();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return tracking->drivenTrailSize() > 10; }, kLong));
+  EXPECT_LE(tracking->drivenTrailSize(), static_cast<int>(m_window->canvas()->trail().size()));
+}
+
+}  // namespace
+}  // namespace bd
