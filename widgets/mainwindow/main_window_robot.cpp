@@ -43,6 +43,9 @@ void MainWindow::createRobotDock() {
   m_robotPanel = new RobotPanel(dock);
   dock->setWidget(m_robotPanel);
   addDockWidget(Qt::RightDockWidgetArea, dock);
+  // A tab beside Parameters: the panel wants the column's full height.
+  if (auto* parameters = findChild<QDockWidget*>(QStringLiteral("parametersDock")))
+    tabifyDockWidget(parameters, dock);
   dock->hide();  // on demand (View > Robot)
   m_canvas->setRobotFootprint(m_robotPanel->profile().footprintRadius);
 
