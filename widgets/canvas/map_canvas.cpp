@@ -434,7 +434,7 @@ void MapCanvas::paintRobot(QPainter& painter, double scale) const {
   dir = len > 0 ? dir / len : QPointF(1, 0);
   const QPointF side(-dir.y(), dir.x());
   painter.setPen(QPen(Qt::black, 1.5 / scale));
-  painter.setBrush(QColor(kRobot.red(), kRobot.green(), kRobot.blue(), 150));
+  painter.setBrush(QColor(kRobot.red(), kRobot.green(), kRobot.blue(), 190));
   painter.drawEllipse(centre, r, r);
   QPolygonF nose;
   nose << centre + dir * r * 1.35 << centre + side * r * 0.55 << centre - side * r * 0.55;

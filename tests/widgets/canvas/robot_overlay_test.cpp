@@ -49,11 +49,12 @@ TEST_F(RobotOverlayTest, ThePoseIsDrawnWhereToPixelPutsItAndPointsItsHeading) {
   m_canvas->setRobotPose({world.x, world.y, theta});
   const QImage after = m_canvas->grab().toImage();
 
-  EXPECT_FALSE(orange(colourAt(before, centrePx)));
-  EXPECT_TRUE(orange(colourAt(after, centrePx))) << colourAt(after, centrePx).name().toStdString();
-  // Just inside the footprint's edge the marker is the same on every side, but its nose sticks
-  // out on the heading side only (the nose reaches 1.35 footprint radii ahead).
+  // The footprint's disc is orange behind its nose (whose base runs through the centre).
   const double r = 5.0;
+  const Point2 behind{centrePx.x - 0.5 * r, centrePx.y};
+  EXPECT_FALSE(orange(colourAt(before, behind)));
+  EXPECT_TRUE(orange(colourAt(after, behind))) << colourAt(after, behind).name().toStdString();
+  // Outside the footprint the nose sticks out on the heading side only (it reaches 1.35 radii).
   EXPECT_NE(colourAt(after, {centrePx.x + 1.15 * r, centrePx.y}), colourAt(before, centrePx));
   EXPECT_EQ(colourAt(after, {centrePx.x - 1.15 * r, centrePx.y}), colourAt(before, centrePx));
   EXPECT_EQ(colourAt(after, {centrePx.x, centrePx.y + 1.15 * r}), colourAt(before, centrePx));

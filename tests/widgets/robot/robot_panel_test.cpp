@@ -9,6 +9,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -68,13 +69,14 @@ class RobotPanelTest : public ::testing::Test {
   }
 
   // A robot standing on the map's start, facing down the map (towards the goal).
-  std::unique_ptr<test::UdpVehicle> startVehicle() {
+  std::unique_ptr<VehicleLink> startVehicle() {
     mav::VehicleOptions options;
     options.speedFactor = 4.0;
     const OccupancyGrid& map = m_window->document()->map();
+    options.map = map;
     const Point2 start = map.toWorld(m_window->document()->start());
     options.initialPose = {start.x, start.y, -M_PI / 2};
-    auto vehicle = std::make_unique<test::UdpVehicle>(m_port, options);
+    auto vehicle = test::makeUdpVehicle(m_port, options);
     EXPECT_TRUE(vehicle->start());
     return vehicle;
   }
@@ -211,7 +213,7 @@ TEST_F(RobotPanelTest, ALostLinkShowsInThePanelAndTheStatusBar) {
   auto vehicle = startVehicle();
   ASSERT_TRUE(connectAndWaitOnline());
   EXPECT_TRUE(m_panel->errorText().isEmpty());
-  vehicle->silence();  // no heartbeat any more
+  vehicle->transport().close();  // the robot falls silent: no heartbeat any more
   ASSERT_TRUE(
       QTest::qWaitFor([&] { return m_panel->errorText().contains(QLatin1String("Link lost")); },
                       kLong));
@@ -230,7 +232,7 @@ TEST_F(RobotPanelTest, AFailedUploadSaysTheRobotKeepsItsPreviousPath) {
   const auto first = vehicle->vehicle().mission();
   // The robot goes silent just after the request leaves: the handshake times out.
   QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
-  vehicle->silence();
+  vehicle->transport().close();
   m_window->sendPathToRobot();
   ASSERT_TRUE(finished.wait(kLong));
   EXPECT_FALSE(finished.front().at(0).toBool());
