@@ -150,6 +150,10 @@ int main(int argc, char* argv[]) {
       }
       d->show();
       d->raise();
+      // The Robot panel's log needs the column's height: History makes room for it.
+      auto* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
+      if (parser.value(dock) == QLatin1String("robot") && history)
+        history->hide();
     }
     window.show();
     waitForPlan(window);

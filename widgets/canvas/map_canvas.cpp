@@ -40,7 +40,7 @@ const QColor kGoal(220, 45, 45);
 const QColor kPixelGridColour(0, 0, 0, 28);
 const QColor kBlockGridColour(40, 90, 200, 110);
 const QColor kRobot(245, 140, 20);
-const QColor kTrail(245, 140, 20, 200);
+const QColor kTrail(245, 120, 0);
 const QColor kMissionCurrent(250, 200, 0);
 // The trail keeps a point every centimetre and at most this many (hours of driving at 10 Hz).
 constexpr double kTrailSpacing = 0.01;  // metres
@@ -408,7 +408,7 @@ void MapCanvas::paintRobot(QPainter& painter, double scale) const {
     line.reserve(static_cast<int>(m_trail.size()));
     for (const Point2& w : m_trail)
       line << pixel(w);
-    QPen pen(kTrail, 2.0 / scale);
+    QPen pen(kTrail, 2.5 / scale);
     pen.setJoinStyle(Qt::RoundJoin);
     painter.setPen(pen);
     painter.setBrush(Qt::NoBrush);

@@ -40,6 +40,7 @@ QLabel* valueLabel(const QString& name) {
   auto* l = new QLabel(QStringLiteral("-"));
   l->setObjectName(name);
   l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  l->setWordWrap(true);
   return l;
 }
 
@@ -77,6 +78,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(
   m_log = new QPlainTextEdit;
   m_log->setObjectName(QStringLiteral("robotLog"));
   m_log->setReadOnly(true);
+  m_log->setLineWrapMode(QPlainTextEdit::NoWrap);  // one line per message
   m_log->setMaximumBlockCount(kLogLines);
   m_log->setMinimumHeight(120);
   m_log->setFont(QFont(QStringLiteral("monospace"), 8));
@@ -113,6 +115,8 @@ QWidget* RobotPanel::makeLinkBox() {
   m_port->setObjectName(QStringLiteral("portList"));
   m_port->setEditable(true);  // a device the list does not show, e.g. a pseudo-terminal
   m_port->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  m_port->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  m_port->setMinimumContentsLength(8);  // long descriptions must not widen the dock
   m_refresh = new QToolButton;
   m_refresh->setObjectName(QStringLiteral("refreshPorts"));
   m_refresh->setText(tr("Refresh"));
@@ -184,24 +188,28 @@ QWidget* RobotPanel::makeMissionBox() {
   auto* upload = new QHBoxLayout;
   m_send = button(tr("Send Path"), QStringLiteral("sendPath"));
   m_send->setToolTip(tr("Upload the planned path to the robot (MAVLink mission upload)"));
+  m_cancel = button(tr("Cancel"), QStringLiteral("cancelUpload"));
+  m_cancel->setToolTip(tr("Cancel the upload: the robot keeps its previous path"));
+  upload->addWidget(m_send, 1);
+  upload->addWidget(m_cancel);
+  layout->addLayout(upload);
   m_progress = new QProgressBar;
   m_progress->setObjectName(QStringLiteral("uploadProgress"));
   m_progress->setRange(0, 1);
   m_progress->setValue(0);
   m_progress->setFormat(tr("%v / %m acknowledged"));
-  m_cancel = button(tr("Cancel"), QStringLiteral("cancelUpload"));
-  upload->addWidget(m_send);
-  upload->addWidget(m_progress, 1);
-  upload->addWidget(m_cancel);
-  layout->addLayout(upload);
-  auto* drive = new QHBoxLayout;
+  layout->addWidget(m_progress);
+  auto* drive = new QGridLayout;
+  drive->setSpacing(4);
   m_start = button(tr("Start"), QStringLiteral("startMission"));
   m_pause = button(tr("Pause"), QStringLiteral("pauseMission"));
   m_continue = button(tr("Continue"), QStringLiteral("continueMission"));
   m_stop = button(tr("Stop"), QStringLiteral("stopMission"));
   m_stop->setToolTip(tr("Brake, hold, and end the mission"));
-  for (QPushButton* b : {m_start, m_pause, m_continue, m_stop})
-    drive->addWidget(b);
+  drive->addWidget(m_start, 0, 0);
+  drive->addWidget(m_stop, 0, 1);
+  drive->addWidget(m_pause, 1, 0);
+  drive->addWidget(m_continue, 1, 1);
   layout->addLayout(drive);
   m_current = new QLabel(tr("No mission running"));
   m_current->setObjectName(QStringLiteral("missionCurrent"));
