@@ -113,7 +113,7 @@ Standard %1</translation>
 <context>
     <name>Prompter</name>
     <message>
-        <location filename="../widgets/mainwindow/prompter.cpp" line="+12"/>
+        <location filename="../widgets/mainwindow/prompter.cpp" line="+13"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>
@@ -560,7 +560,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+82"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+83"/>
         <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
         <translation>Der Live-Modus ist bei Karten größer als 500 x 500 ausgeschaltet; drücken Sie F5 zum Planen.</translation>
     </message>
@@ -721,7 +721,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+28"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -746,7 +746,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+60"/>
         <location line="+2"/>
         <source>Zoom %1%</source>
         <translation>Zoom %1%</translation>
@@ -966,11 +966,51 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <source>Restored the autosaved work; save it to keep it.</source>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
+    <message>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+41"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Not sent: there is no planned path. Plan one first (F5).</source>
+        <translation>Nicht gesendet: Es gibt keinen geplanten Pfad. Zuerst planen (F5).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not sent: no robot online. Connect first.</source>
+        <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The robot %1 covers a circle of radius %2 m, but the path was planned for a robot radius of %3 m (Parameters: robot-radius): it may lead the robot closer to obstacles than it fits. Send the path anyway?</source>
+        <translation>Der Roboter %1 bedeckt einen Kreis mit Radius %2 m, der Pfad wurde aber für einen Roboterradius von %3 m geplant (Parameter: robot-radius): Er kann den Roboter näher an Hindernisse führen, als er Platz hat. Den Pfad trotzdem senden?</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Robot Larger Than Planned</source>
+        <translation>Roboter größer als geplant</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Send Anyway</source>
+        <translation>Trotzdem senden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not sent: the path was planned for a smaller robot.</source>
+        <translation>Nicht gesendet: Der Pfad wurde für einen kleineren Roboter geplant.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Not sent: %1</source>
+        <translation>Nicht gesendet: %1</translation>
+    </message>
 </context>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+366"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+451"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -1028,6 +1068,309 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
 </context>
 <context>
+    <name>bd::RobotPanel</name>
+    <message>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+51"/>
+        <source>Emergency Stop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stop the robot&apos;s wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, forced</source>
+        <translation>Die Räder des Roboters sofort anhalten (Strg+Leertaste oder Pause): MAV_CMD_COMPONENT_ARM_DISARM, erzwungen</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Link</source>
+        <translation>Verbindung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Serial</source>
+        <translation>Seriell</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>UDP</source>
+        <translation>UDP</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Refresh</source>
+        <translation>Aktualisieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Look for serial ports again</source>
+        <translation>Erneut nach seriellen Schnittstellen suchen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>host:port this workstation listens on; the robot sends to it</source>
+        <translation>host:port, an dem dieser Rechner lauscht; der Roboter sendet dorthin</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The connected robot: its footprint is checked against the path</source>
+        <translation>Der verbundene Roboter: Seine Grundfläche wird mit dem Pfad abgeglichen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Disconnect</source>
+        <translation>Trennen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heartbeat</source>
+        <translation>Heartbeat</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames lost</source>
+        <translation>Verlorene Frames</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bytes in / out</source>
+        <translation>Bytes ein / aus</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bad CRC</source>
+        <translation>CRC-Fehler</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Mission</source>
+        <translation>Mission</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Send Path</source>
+        <translation>Pfad senden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upload the planned path to the robot (MAVLink mission upload)</source>
+        <translation>Den geplanten Pfad zum Roboter übertragen (MAVLink-Missions-Upload)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel the upload: the robot keeps its previous path</source>
+        <translation>Die Übertragung abbrechen: Der Roboter behält seinen bisherigen Pfad</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%v / %m acknowledged</source>
+        <translation>%v / %m bestätigt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+242"/>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <location line="-241"/>
+        <location line="+247"/>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <location line="-246"/>
+        <location line="+251"/>
+        <source>Continue</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <location line="-250"/>
+        <location line="+255"/>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <location line="-254"/>
+        <source>Brake, hold, and end the mission</source>
+        <translation>Bremsen, halten und die Mission beenden</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No mission running</source>
+        <translation>Keine Mission aktiv</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Current waypoint: %1 of %2</source>
+        <translation>Aktueller Wegpunkt: %1 von %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Waypoint %1 reached</source>
+        <translation>Wegpunkt %1 erreicht</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+2"/>
+        <source>The robot says: %1</source>
+        <translation>Der Roboter meldet: %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Choose a serial port.</source>
+        <translation>Eine serielle Schnittstelle wählen.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>&apos;%1&apos; is not a UDP address: write host:port, e.g. 127.0.0.1:14550</source>
+        <translation>„%1“ ist keine UDP-Adresse: host:port schreiben, z. B. 127.0.0.1:14550</translation>
+    </message>
+    <message>
+        <location line="+88"/>
+        <source>Disconnected</source>
+        <translation>Getrennt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connecting...</source>
+        <translation>Verbinde...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waiting for the robot&apos;s heartbeat</source>
+        <translation>Warte auf den Heartbeat des Roboters</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Online</source>
+        <translation>Online</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Link lost</source>
+        <translation>Verbindung verloren</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Link lost: %1</source>
+        <translation>Verbindung verloren: %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the device is gone</source>
+        <translation>das Gerät ist verschwunden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Link lost: no heartbeat from the robot</source>
+        <translation>Verbindung verloren: kein Heartbeat vom Roboter</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cannot connect: %1</source>
+        <translation>Verbindung nicht möglich: %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>none yet</source>
+        <translation>noch keiner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s ago</source>
+        <translation>vor %1 s</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Not sent: no robot online. Connect first.</source>
+        <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not sent: an upload is still running.</source>
+        <translation>Nicht gesendet: Eine Übertragung läuft noch.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Sending a path of %1 waypoints</source>
+        <translation>Sende einen Pfad mit %1 Wegpunkten</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The robot accepted the path (%1 waypoints).</source>
+        <translation>Der Roboter hat den Pfad angenommen (%1 Wegpunkte).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Upload failed: %1. The robot keeps its previous path.</source>
+        <translation>Übertragung fehlgeschlagen: %1. Der Roboter behält seinen bisherigen Pfad.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 requested</source>
+        <translation>%1 angefordert</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Emergency stop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Command %1</source>
+        <translation>Befehl %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 acknowledged</source>
+        <translation>%1 bestätigt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 failed: %2</source>
+        <translation>%1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Connecting to %1</source>
+        <translation>Verbinde mit %1</translation>
+    </message>
+</context>
+<context>
     <name>bd::ToolsPanel</name>
     <message>
         <location filename="../widgets/panels/tools_panel.cpp" line="+30"/>
@@ -1057,7 +1400,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+135"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+137"/>
         <source>Robot and controller</source>
         <translation>Roboter und Regler</translation>
     </message>
@@ -1178,24 +1521,24 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+9"/>
-        <location line="+53"/>
+        <location line="+56"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>
     <message>
-        <location line="-53"/>
-        <location line="+53"/>
+        <location line="-56"/>
+        <location line="+56"/>
         <source>Y (m)</source>
         <translation>Y (m)</translation>
     </message>
     <message>
-        <location line="-53"/>
-        <location line="+53"/>
+        <location line="-56"/>
+        <location line="+56"/>
         <source>θ (rad)</source>
         <translation>θ (rad)</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-52"/>
         <location line="+1"/>
         <location line="+10"/>
         <location line="+1"/>
@@ -1225,13 +1568,13 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+69"/>
-        <location line="+270"/>
+        <location line="+72"/>
+        <location line="+294"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-336"/>
+        <location line="-363"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
@@ -1288,6 +1631,11 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>robot on the link</source>
+        <translation>Roboter an der Verbindung</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Trajectory</source>
         <translation>Trajektorie</translation>
     </message>
@@ -1335,17 +1683,17 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     <message>
         <location line="+64"/>
         <location line="+10"/>
-        <location line="+168"/>
+        <location line="+192"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>Es gibt keinen Pfad zum Folgen: Planen Sie zuerst einen.</translation>
     </message>
     <message>
-        <location line="-156"/>
+        <location line="-180"/>
         <source>Simulating the robot along the path...</source>
         <translation>Der Roboter wird entlang des Pfads simuliert...</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+106"/>
         <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
         <translation>%1: Referenz %2 m in %3 s; Abschluss nach %4 s%5. Verstärkungen %6, %7, %8.</translation>
     </message>
@@ -1355,7 +1703,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation> (Zieltoleranz nicht erreicht)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+31"/>
         <location line="+25"/>
         <source>Nothing to export: run the tracking first.</source>
         <translation>Nichts zu exportieren: Führen Sie zuerst die Bahnverfolgung aus.</translation>
