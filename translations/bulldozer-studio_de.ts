@@ -1070,7 +1070,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+51"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+53"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
@@ -1105,7 +1105,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Look for serial ports again</source>
         <translation>Erneut nach seriellen Schnittstellen suchen</translation>
     </message>
@@ -1201,30 +1201,30 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+242"/>
+        <location line="+247"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-241"/>
-        <location line="+247"/>
+        <location line="-246"/>
+        <location line="+252"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-246"/>
-        <location line="+251"/>
+        <location line="-251"/>
+        <location line="+256"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-250"/>
-        <location line="+255"/>
+        <location line="-255"/>
+        <location line="+260"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-254"/>
+        <location line="-259"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
@@ -1260,7 +1260,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>„%1“ ist keine UDP-Adresse: host:port schreiben, z. B. 127.0.0.1:14550</translation>
     </message>
     <message>
-        <location line="+88"/>
+        <location line="+93"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>

@@ -14,6 +14,8 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QScrollBar>
+#include <QStyle>
 #include <QTime>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -120,6 +122,8 @@ QWidget* RobotPanel::makeLinkBox() {
   m_refresh = new QToolButton;
   m_refresh->setObjectName(QStringLiteral("refreshPorts"));
   m_refresh->setText(tr("Refresh"));
+  m_refresh->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
+  m_refresh->setToolButtonStyle(Qt::ToolButtonIconOnly);  // the dock is narrow
   m_refresh->setToolTip(tr("Look for serial ports again"));
   m_baud = new QComboBox;
   m_baud->setObjectName(QStringLiteral("baudRate"));
@@ -345,7 +349,12 @@ QString RobotPanel::logText() const {
 }
 
 void RobotPanel::note(const QString& line) {
+  // Follow the newest line unless the user scrolled back to read.
+  QScrollBar* bar = m_log->verticalScrollBar();
+  const bool following = bar->value() >= bar->maximum() - 1;
   m_log->appendPlainText(QTime::currentTime().toString(QStringLiteral("HH:mm:ss.zzz ")) + line);
+  if (following)
+    bar->setValue(bar->maximum());
 }
 
 void RobotPanel::showProblem(const QString& text) {

@@ -69,9 +69,10 @@ class RobotPanelTest : public ::testing::Test {
   }
 
   // A robot standing on the map's start, facing down the map (towards the goal).
+  // Twice real time: quick, and the mission still lasts seconds (Pause must find it driving).
   std::unique_ptr<VehicleLink> startVehicle() {
     mav::VehicleOptions options;
-    options.speedFactor = 4.0;
+    options.speedFactor = 2.0;
     const OccupancyGrid& map = m_window->document()->map();
     options.map = map;
     const Point2 start = map.toWorld(m_window->document()->start());
@@ -164,6 +165,15 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   EXPECT_TRUE(m_panel->findChild<QLabel*>(QStringLiteral("missionCurrent"))
                   ->text()
                   .contains(QStringLiteral("of %1").arg(path.size())));
+
+  // Pause and Continue reach the robot and are acknowledged.
+  button("pauseMission")->click();
+  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_DO_PAUSE_CONTINUE), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::Paused);
+  commands.clear();
+  button("continueMission")->click();
+  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_DO_PAUSE_CONTINUE), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::Driving);
 
   // Emergency stop from the window (the toolbar's action) is acknowledged and stops the robot.
   QAction* emergency = m_window->findChild<QAction*>(QStringLiteral("emergencyStop"));
