@@ -992,7 +992,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Roboter größer als geplant</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Send Anyway</source>
         <translation>Trotzdem senden</translation>
     </message>
@@ -1201,30 +1201,30 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+247"/>
+        <location line="+244"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-246"/>
-        <location line="+252"/>
+        <location line="-243"/>
+        <location line="+249"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-251"/>
-        <location line="+256"/>
+        <location line="-248"/>
+        <location line="+253"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-255"/>
-        <location line="+260"/>
+        <location line="-252"/>
+        <location line="+257"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-259"/>
+        <location line="-256"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
@@ -1250,7 +1250,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Der Roboter meldet: %1</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+16"/>
         <source>Choose a serial port.</source>
         <translation>Eine serielle Schnittstelle wählen.</translation>
     </message>
@@ -1300,12 +1300,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Verbindung verloren: kein Heartbeat vom Roboter</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Cannot connect: %1</source>
         <translation>Verbindung nicht möglich: %1</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>none yet</source>
         <translation>noch keiner</translation>
     </message>

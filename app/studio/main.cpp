@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]]
 // [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
+// A screenshot with --connect exits 2 when the robot did not come online or refused the path (the
+// frame is written all the same, showing why).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -157,8 +159,7 @@ int main(int argc, char* argv[]) {
     }
     window.show();
     waitForPlan(window);
-    const bool drove =
-        !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
+    const bool drove = !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
     const int grabbed = grabWindow(window, parser.value(screenshot));
     return grabbed != 0 ? grabbed : drove ? 0 : 2;
   }

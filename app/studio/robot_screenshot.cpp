@@ -43,7 +43,8 @@ bool parseConnectOption(const QString& text, LinkConfig* config, QString* error)
     bool ok = false;
     const int port = colon > 0 ? address.mid(colon + 1).toInt(&ok) : 0;
     if (!ok || port < 1 || port > 65535) {
-      *error = QStringLiteral("--connect %1: write udp:HOST:PORT, e.g. udp:127.0.0.1:14550").arg(text);
+      *error =
+          QStringLiteral("--connect %1: write udp:HOST:PORT, e.g. udp:127.0.0.1:14550").arg(text);
       return false;
     }
     c.kind = LinkConfig::Kind::Udp;
@@ -73,24 +74,23 @@ bool parseConnectOption(const QString& text, LinkConfig* config, QString* error)
 bool driveRobotForScreenshot(MainWindow& window, const LinkConfig& config, int driveMs) {
   RobotPanel* panel = window.robotPanel();
   panel->connectTo(config);
-  if (!waitFor(panel, &RobotPanel::linkStateChanged, [panel] { return panel->isOnline(); },
-               20000)) {
+  if (!waitFor(
+          panel, &RobotPanel::linkStateChanged, [panel] { return panel->isOnline(); }, 20000)) {
     std::fprintf(stderr, "bulldozer-studio: no robot came online on %s\n",
                  qPrintable(describe(config)));
     return false;
   }
   bool finished = false, accepted = false;
-  const auto watch = QObject::connect(panel, &RobotPanel::uploadFinished, panel,
-                                      [&](bool ok, const QString& why) {
-                                        finished = true;
-                                        accepted = ok;
-                                        if (!ok)
-                                          std::fprintf(stderr,
-                                                       "bulldozer-studio: the upload failed: %s\n",
-                                                       qPrintable(why));
-                                      });
+  const auto watch =
+      QObject::connect(panel, &RobotPanel::uploadFinished, panel, [&](bool ok, const QString& why) {
+        finished = true;
+        accepted = ok;
+        if (!ok)
+          std::fprintf(stderr, "bulldozer-studio: the upload failed: %s\n", qPrintable(why));
+      });
   if (window.sendPathToRobot())
-    waitFor(panel, &RobotPanel::uploadFinished, [&] { return finished; }, 60000);
+    waitFor(
+        panel, &RobotPanel::uploadFinished, [&] { return finished; }, 60000);
   QObject::disconnect(watch);
   if (!accepted)
     return false;

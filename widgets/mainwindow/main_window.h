@@ -133,8 +133,8 @@ class MainWindow : public QMainWindow {
   ToolsPanel* m_toolsPanel = nullptr;
   TrackingPanel* m_trackingPanel = nullptr;
   RobotPanel* m_robotPanel = nullptr;
-  Path m_sendingPath;         // pixels, the path of the upload in flight
-  QTimer m_trailToTracking;   // the live trail reaches the tracking plot a few times a second
+  Path m_sendingPath;        // pixels, the path of the upload in flight
+  QTimer m_trailToTracking;  // the live trail reaches the tracking plot a few times a second
   QTimer m_trackingUpdate;
   Path m_trackedPath;
   QUndoView* m_historyView = nullptr;

@@ -107,8 +107,7 @@ bool MainWindow::sendPathToRobot() {
             .arg(QString::fromStdString(robot.name))
             .arg(robot.footprintRadius, 0, 'f', 2)
             .arg(planned, 0, 'f', 2);
-    if (!m_prompter->askProceed(this, tr("Robot Larger Than Planned"), text,
-                                tr("Send Anyway"))) {
+    if (!m_prompter->askProceed(this, tr("Robot Larger Than Planned"), text, tr("Send Anyway"))) {
       m_robotPanel->note(tr("Not sent: the path was planned for a smaller robot."));
       return false;
     }

@@ -259,9 +259,8 @@ bool RobotPanel::linkConfig(LinkConfig* config, QString* error) const {
   if (m_serial->isChecked()) {
     c.kind = LinkConfig::Kind::Serial;
     const int index = m_port->findText(m_port->currentText());
-    c.device = index >= 0 && m_port->itemData(index).isValid()
-                   ? m_port->itemData(index).toString()
-                   : m_port->currentText().trimmed();
+    c.device = index >= 0 && m_port->itemData(index).isValid() ? m_port->itemData(index).toString()
+                                                               : m_port->currentText().trimmed();
     c.baud = m_baud->currentData().toInt();
     if (c.device.isEmpty()) {
       if (error)
@@ -391,17 +390,15 @@ void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
     showProblem(tr("Link lost: %1").arg(detail.isEmpty() ? tr("the device is gone") : detail));
   else if (before == LinkState::Online && state == LinkState::WaitingForVehicle)
     showProblem(tr("Link lost: no heartbeat from the robot"));
-  else if (state == LinkState::Disconnected && !detail.isEmpty() &&
-           before == LinkState::Connecting)
+  else if (state == LinkState::Disconnected && !detail.isEmpty() && before == LinkState::Connecting)
     showProblem(tr("Cannot connect: %1").arg(detail));
   updateEnabled();
   emit linkStateChanged(state);
 }
 
 void RobotPanel::onStatsChanged(const LinkStats& stats) {
-  m_heartbeat->setText(stats.heartbeatAge < 0
-                           ? tr("none yet")
-                           : tr("%1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
+  m_heartbeat->setText(stats.heartbeatAge < 0 ? tr("none yet")
+                                              : tr("%1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
   m_framesLost->setText(QString::number(stats.framesLost));
   m_bytes->setText(QStringLiteral("%1 / %2").arg(stats.bytesIn).arg(stats.bytesOut));
   m_badCrc->setText(QString::number(stats.badCrc));

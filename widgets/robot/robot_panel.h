@@ -3,6 +3,7 @@
 // the link (state, heartbeat age, frames lost, bytes, bad CRC), send the path with a progress bar,
 // drive the mission (Start, Pause, Continue, Stop, the always-visible Emergency stop) and read a
 // bounded log of what went each way. The link itself runs in a worker thread (RobotLink).
+// Emergency stop: Ctrl+Space, or the Pause key, from anywhere in the application while connected.
 #pragma once
 
 #include <QString>

@@ -180,8 +180,7 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   ASSERT_NE(emergency, nullptr);
   ASSERT_TRUE(emergency->isEnabled());
   emergency->trigger();
-  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_COMPONENT_ARM_DISARM),
-            mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_COMPONENT_ARM_DISARM), mav::MAV_RESULT_ACCEPTED);
   EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::EmergencyStopped);
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("Emergency stop acknowledged")));
   // The log shows both directions of the upload.
@@ -224,9 +223,8 @@ TEST_F(RobotPanelTest, ALostLinkShowsInThePanelAndTheStatusBar) {
   ASSERT_TRUE(connectAndWaitOnline());
   EXPECT_TRUE(m_panel->errorText().isEmpty());
   vehicle->transport().close();  // the robot falls silent: no heartbeat any more
-  ASSERT_TRUE(
-      QTest::qWaitFor([&] { return m_panel->errorText().contains(QLatin1String("Link lost")); },
-                      kLong));
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return m_panel->errorText().contains(QLatin1String("Link lost")); }, kLong));
   EXPECT_FALSE(m_panel->isOnline());
   EXPECT_TRUE(m_window->statusBar()->currentMessage().contains(QLatin1String("Link lost")));
   EXPECT_FALSE(button("sendPath")->isEnabled());
@@ -259,16 +257,15 @@ TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffT
   // No robot at all: connected (listening), waiting for a heartbeat, and the stop is available.
   QSignalSpy states(m_panel, &RobotPanel::linkStateChanged);
   m_panel->connectTo(udp());
-  ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return m_panel->state() == LinkState::WaitingForVehicle; }, kLong));
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return m_panel->state() == LinkState::WaitingForVehicle; }, kLong));
   EXPECT_TRUE(emergency->isEnabled());
   EXPECT_FALSE(button("sendPath")->isEnabled());
   QThread* worker = m_panel->link()->workerThread();
   EXPECT_NE(worker, QThread::currentThread());
   EXPECT_TRUE(worker->isRunning());
   m_panel->disconnectLink();
-  ASSERT_TRUE(
-      QTest::qWaitFor([&] { return m_panel->state() == LinkState::Disconnected; }, kLong));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return m_panel->state() == LinkState::Disconnected; }, kLong));
   EXPECT_FALSE(emergency->isEnabled());
   EXPECT_TRUE(button("connectLink")->isEnabled());
 }
