@@ -249,6 +249,30 @@ TEST_F(RobotPanelTest, AFailedUploadSaysTheRobotKeepsItsPreviousPath) {
   EXPECT_EQ(vehicle->vehicle().mission().size(), first.size());
 }
 
+TEST_F(RobotPanelTest, CancelEndsAnUploadInFlight) {
+  auto vehicle = startVehicle();
+  ASSERT_TRUE(connectAndWaitOnline());
+  m_prompter.proceedAnswer = true;
+  ASSERT_TRUE(sendAndWait());
+  const auto first = vehicle->vehicle().mission();
+  // A silent robot keeps the upload waiting for its handshake, long enough to cancel it.
+  vehicle->transport().close();
+  QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
+  ASSERT_TRUE(m_window->sendPathToRobot());
+  EXPECT_TRUE(m_panel->uploadBusy());
+  QPushButton* cancel = button("cancelUpload");
+  EXPECT_TRUE(cancel->isEnabled());
+  cancel->click();
+  ASSERT_TRUE(finished.wait(kLong));
+  EXPECT_FALSE(finished.front().at(0).toBool());
+  // Cancelled, not timed out.
+  EXPECT_TRUE(finished.front().at(1).toString().contains(QLatin1String("cancelled")))
+      << finished.front().at(1).toString().toStdString();
+  EXPECT_TRUE(m_panel->errorText().contains(QLatin1String("keeps its previous path")));
+  EXPECT_FALSE(cancel->isEnabled());
+  EXPECT_EQ(vehicle->vehicle().mission().size(), first.size());
+}
+
 TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffTheGuiThread) {
   QAction* emergency = m_panel->emergencyStopAction();
   EXPECT_FALSE(emergency->isEnabled());
