@@ -2,7 +2,9 @@
 #include "planner/link/mission_reference.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 #include "planner/core/input_error.h"
 #include "planner/tracking/corner_smoothing.h"
@@ -13,6 +15,10 @@ namespace {
 
 // Below this (m) two points are the same place.
 constexpr double kSamePlace = 1e-6;
+// Leading waypoints this close (m) to the robot are where it stands (a path planned from the
+// robot's start, off by its 0.1 mm encoding or a hand-typed pose): a segment to them would only
+// make the robot turn on the spot twice.
+constexpr double kStartMerge = 0.02;
 // A pass point is the first local minimum of the distance along the curve; the distance must grow
 // this much (m) past it before the search stops, so sampling noise does not end it early.
 constexpr double kPassHysteresis = 0.05;
@@ -21,13 +27,16 @@ constexpr double kHeadingTolerance = 1e-3;
 
 std::vector<Point2> polylineFrom(const Pose2& start, const std::vector<Point2>& waypoints) {
   std::vector<Point2> line{{start.x, start.y}};
-  for (const Point2& p : waypoints)
-    if (distance(line.back(), p) > kSamePlace)
+  for (const Point2& p : waypoints) {
+    const double merge = line.size() == 1 ? kStartMerge : kSamePlace;
+    if (distance(line.back(), p) > merge)
       line.push_back(p);
+  }
   return line;
 }
 
-Curve curveWithoutMap(const std::vector<Point2>& line, const SmoothingOptions& smoothing) {
+Curve curveWithoutMap(const std::vector<Point2>& waypointLine, const SmoothingOptions& smoothing) {
+  const std::vector<Point2> line = simplifyPolyline(waypointLine, kSimplifyWithoutMap);
   std::vector<double> blend(line.size(), 0.0);
   for (std::size_t i = 1; i + 1 < line.size(); ++i) {
     const double d = segmentLimitedBlend(line[i - 1], line[i], line[i + 1], smoothing.maxBlendTurn);
@@ -36,11 +45,21 @@ Curve curveWithoutMap(const std::vector<Point2>& line, const SmoothingOptions& s
   return sampleBlendedPolyline(line, blend, smoothing.sampleSpacing);
 }
 
+// "(1.25, -3.5)": metres, short enough for a STATUSTEXT.
+std::string metres(Point2 p) {
+  char text[48];
+  std::snprintf(text, sizeof text, "(%.2f, %.2f)", p.x, p.y);
+  return text;
+}
+
 Curve curveOnMap(const std::vector<Point2>& line, const RobotProfile& profile,
                  const TrajectoryOptions& options, const ReferenceMap& map) {
   Path pixels;
-  for (const Point2& p : line)
+  for (const Point2& p : line) {
     pixels.push_back(map.grid.toPixel(p));
+    if (!map.grid.contains(pixels.back()))
+      throw InputError((pixels.size() == 1 ? "robot " : "waypoint ") + metres(p) + " off the map");
+  }
   SmoothingOptions smoothing = options.smoothing;
   if (options.clearanceFromFootprint)
     smoothing.requiredClearance = profile.footprintRadius / map.grid.resolution();
@@ -77,6 +96,7 @@ void locatePasses(const std::vector<Point2>& waypoints, MissionReference& out) {
     }
     out.passArcLength.push_back(samples[best].s);
     out.passPoint.push_back({samples[best].x, samples[best].y});
+    out.passHeading.push_back(samples[best].theta);
     from = best;
   }
 }
@@ -93,13 +113,13 @@ MissionReference buildMissionReference(const Pose2& start, const std::vector<Poi
   if (line.size() < 2) {  // already there
     out.passArcLength.assign(waypoints.size(), 0.0);
     out.passPoint.assign(waypoints.size(), line.front());
+    out.passHeading.assign(waypoints.size(), start.theta);
     return out;
   }
-  Curve curve = map ? curveOnMap(line, profile, options, *map)
-                    : curveWithoutMap(line, options.smoothing);
+  Curve curve =
+      map ? curveOnMap(line, profile, options, *map) : curveWithoutMap(line, options.smoothing);
   prependTurn(curve, start.theta);
-  out.trajectory =
-      timeParameterise(curve, profile, options.desiredSpeed, options.limitShare);
+  out.trajectory = timeParameterise(curve, profile, options.desiredSpeed, options.limitShare);
   locatePasses(waypoints, out);
   return out;
 }

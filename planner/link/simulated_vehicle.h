@@ -33,7 +33,7 @@ namespace bd::mav {
 enum class VehicleMode { Idle, Driving, Paused, Holding, EmergencyStopped, Finished };
 const char* vehicleModeName(VehicleMode mode);  // "Idle", "Driving", ...
 
-inline constexpr double kPhysicsStep = 0.01;    // s of simulated time (100 Hz)
+inline constexpr double kPhysicsStep = 0.01;      // s of simulated time (100 Hz)
 inline constexpr Millis kHeartbeatPeriod = 1000;  // wall-clock ms, as every rate below
 inline constexpr Millis kPosePeriod = 100;
 inline constexpr Millis kMissionCurrentPeriod = 1000;
@@ -68,7 +68,8 @@ struct VehicleEvent {
     Stopped,
     EmergencyStopped,
     Finished,
-    Failed,  // a reference could not be built (e.g. a waypoint outside the map)
+    Failed,   // a reference could not be built (e.g. a waypoint outside the map)
+    Refused,  // a command answered other than ACCEPTED (the text says why)
   };
   Kind kind = Kind::MissionAccepted;
   int seq = -1;  // Reached: the waypoint; MissionAccepted: the waypoint count
@@ -114,6 +115,8 @@ class SimulatedVehicle {
   void trackStep();
   void brakeStep();
   void afterMove();
+  void afterBrakingMove(const Pose2& before);
+  void reportReached(const std::vector<std::size_t>& seqs);
   bool atRest() const { return m_velocity.v == 0.0 && m_velocity.w == 0.0; }
 
   void onCommand(const CommandLong& command, std::uint8_t fromSystem, std::uint8_t fromComponent);
@@ -132,7 +135,7 @@ class SimulatedVehicle {
   void sendTelemetry(Millis now);
   Heartbeat heartbeat() const;
   void record(VehicleEvent::Kind kind, std::string text, int seq = -1,
-            std::uint8_t severity = MAV_SEVERITY_INFO);
+              std::uint8_t severity = MAV_SEVERITY_INFO);
   void statusText(std::uint8_t severity, const std::string& text);
 
   VehicleOptions m_options;
@@ -162,6 +165,9 @@ class SimulatedVehicle {
   MissionReference m_reference;
   WaypointProgress m_progress;
   std::int64_t m_referenceStart = 0;
+  // Paused off a reference: the waypoints the robot brakes past still count (m_progress).
+  bool m_brakingOnReference = false;
+  double m_braked = 0.0;  // m since the pause
 
   Millis m_nextHeartbeat = 0, m_nextPose = 0, m_nextMissionCurrent = 0;
   std::optional<MissionCurrent> m_lastMissionCurrent;

@@ -108,7 +108,8 @@ TEST_F(MissionUploaderTest, ItemsCarrySeqAndTheVehicleAddress) {
   options.targetComponent = 7;
   MissionUploader other(options);
   auto items = straightMission(3);
-  for (auto& item : items) item.seq = 99, item.targetSystem = 0;
+  for (auto& item : items)
+    item.seq = 99, item.targetSystem = 0;
   other.start(items, 0);
   other.takeOutbox();
   other.handle(requestFor(2), 42, 7, 0);
@@ -153,7 +154,8 @@ TEST_F(MissionUploaderTest, ItemTimeoutResendsTheItemThenFailsAtThatItem) {
 TEST_F(MissionUploaderTest, ARequestRestoresTheRetryBudget) {
   startFour();
   fromVehicle(requestFor(0));
-  for (int retry = 1; retry <= 4; ++retry) at(retry * 250);
+  for (int retry = 1; retry <= 4; ++retry)
+    at(retry * 250);
   fromVehicle(requestFor(1));  // at 1000, after 4 resends of item 0
   out();
   for (int retry = 1; retry <= 5; ++retry) {
@@ -166,14 +168,46 @@ TEST_F(MissionUploaderTest, ARequestRestoresTheRetryBudget) {
   EXPECT_EQ(uploader.status().resends, 9);
 }
 
+TEST_F(MissionUploaderTest, ARepeatedRequestIsAnsweredButLeavesTheResendTimerOnItsBeat) {
+  startFour();
+  fromVehicle(requestFor(0));  // t = 0: item 0 sent, resend due at 250
+  out();
+  now = 200;
+  fromVehicle(requestFor(0));  // the vehicle asks again
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
+  at(250);  // not pushed back to 450
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
+  now = 300;
+  fromVehicle(requestFor(1));  // a new request re-arms it: due at 550
+  out();
+  at(549);
+  EXPECT_TRUE(out().empty());
+  at(550);
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 1);
+}
+
 TEST_F(MissionUploaderTest, TheLastItemIsResentUntilTheFinalAck) {
   startFour();
-  for (int k = 0; k < 4; ++k) fromVehicle(requestFor(k));
+  for (int k = 0; k < 4; ++k)
+    fromVehicle(requestFor(k));
   out();
   at(250);
   EXPECT_EQ(single<MissionItemInt>(out()).seq, 3);
   fromVehicle(ackOf(MAV_MISSION_ACCEPTED));
   EXPECT_EQ(uploader.status().state, UploadState::Accepted);
+}
+
+TEST_F(MissionUploaderTest, NoFinalAckIsATimeoutAtTheLastItemThatSaysSo) {
+  startFour();
+  for (int k = 0; k < 4; ++k)
+    fromVehicle(requestFor(k));
+  for (int retry = 1; retry <= 6; ++retry)
+    at(retry * 250);
+  EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
+  EXPECT_EQ(uploader.status().failedItem, 3);
+  EXPECT_EQ(describe(uploader.status()),
+            "timeout at item 3 of 4 (no final MISSION_ACK; the vehicle may have accepted: read the "
+            "mission back)");
 }
 
 TEST_F(MissionUploaderTest, AnAckWithAnErrorRejectsTheUpload) {

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -13,6 +13,8 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
 #include "planner/link/vehicle_telemetry.h"
+#include "planner/map/map_io.h"
+#include "planner/planning/planner_registry.h"
 
 namespace bd::mav {
 namespace {
@@ -55,6 +57,8 @@ class Bench {
         received.push_back(m);
         uploader.handle(m, 1, 1, now);
       }
+      for (const VehicleEvent& e : vehicle.takeEvents())
+        events.push_back(e);
       if (toVehicle.empty() && fromVehicle.empty())
         return;
     }
@@ -65,8 +69,6 @@ class Bench {
     uploader.tick(now);
     vehicle.tick(now);
     deliver();
-    for (const VehicleEvent& e : vehicle.takeEvents())
-      events.push_back(e);
   }
 
   void runFor(Millis wall) {
@@ -289,7 +291,8 @@ void expectWithinTheBrakingLimits(const Braking& b) {
   EXPECT_GE(b.time, minTime - kPhysicsStep);  // and did not stop harder than the limits allow
   // Constant deceleration from v0 over the braking time, one step of slack.
   EXPECT_LE(b.distance, std::abs(b.v0) * (b.time / 2 + kPhysicsStep) + 1e-9);
-  EXPECT_GE(b.distance, b.v0 * b.v0 / (2 * p.maxLinearAcceleration) - std::abs(b.v0) * kPhysicsStep);
+  EXPECT_GE(b.distance,
+            b.v0 * b.v0 / (2 * p.maxLinearAcceleration) - std::abs(b.v0) * kPhysicsStep);
 }
 
 TEST(SimulatedVehicle, PauseBrakesAtTheLimitsAndContinueFinishes) {
@@ -404,6 +407,8 @@ TEST(SimulatedVehicle, StartWithoutAMissionIsDeniedWithAReason) {
   bench.tick();
   EXPECT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_DENIED);
   EXPECT_EQ(only<StatusText>(bench.received).back().text, "Start denied: no mission");
+  ASSERT_FALSE(bench.events.empty());
+  EXPECT_EQ(bench.events.back().kind, VehicleEvent::Kind::Refused);
   EXPECT_EQ(bench.vehicle.mode(), VehicleMode::Idle);
   EXPECT_EQ(bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 0)).result, MAV_RESULT_DENIED);
   EXPECT_EQ(bench.send(command(12345)).result, MAV_RESULT_UNSUPPORTED);
@@ -482,29 +487,106 @@ TEST(SimulatedVehicle, WithAMapTheCornersKeepTheirClearance) {
   EXPECT_GT(seeing, 0.07);
 }
 
-TEST(WaypointProgress, ReportsAtTheClosestApproachWhenNeverWithinTheTolerance) {
-  MissionReference reference;
-  reference.passArcLength = {1.0};
-  reference.passPoint = {{1.0, 0.0}};
-  WaypointProgress progress(reference, 3, {0.01});
-  // The reference has not passed the waypoint yet: nothing, however close the robot.
-  EXPECT_TRUE(progress.update(0.5, {1.0, 0.0, 0.0}).empty());
-  // Passed it; the robot goes by 0.1 m to the side, closest at x = 1.
-  EXPECT_TRUE(progress.update(1.1, {0.9, 0.1, 0.0}).empty());
-  EXPECT_TRUE(progress.update(1.2, {1.0, 0.1, 0.0}).empty());
-  EXPECT_EQ(progress.update(1.3, {1.1, 0.1, 0.0}), std::vector<std::size_t>{3});
-  EXPECT_TRUE(progress.done());
-  EXPECT_EQ(progress.next(), 4u);
+TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
+  Bench bench;
+  const std::vector<Point2> line = {{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}};
+  bench.upload(line);
+  bench.send(command(MAV_CMD_MISSION_START));
+  ASSERT_TRUE(bench.runUntil([&] { return bench.vehicle.pose().x >= 0.95; }, 20'000));
+  ASSERT_GT(bench.vehicle.velocity().v, 0.3);  // it will brake past x = 1
+  bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 0));
+  ASSERT_TRUE(bench.runUntil([&] { return bench.vehicle.velocity().v == 0.0; }, 5'000));
+  EXPECT_GT(bench.vehicle.pose().x, 1.05);  // beyond the waypoint and its tolerance
+  EXPECT_EQ(reachedSeqs(bench.received), std::vector<std::uint16_t>{0});
+  EXPECT_EQ(bench.vehicle.currentWaypoint(), 1);
+  bench.send(command(MAV_CMD_DO_PAUSE_CONTINUE, 1));
+  double x = bench.vehicle.pose().x;
+  ASSERT_TRUE(bench.runUntil(
+      [&] {
+        EXPECT_GE(bench.vehicle.pose().x, x - 1e-9);  // never back towards waypoint 0
+        x = bench.vehicle.pose().x;
+        return bench.finished();
+      },
+      60'000));
+  EXPECT_EQ(reachedSeqs(bench.received), allSeqs(line.size()));
 }
 
-TEST(WaypointProgress, ReportsWithinTheToleranceAndCoincidingWaypointsTogether) {
-  MissionReference reference;
-  reference.passArcLength = {1.0, 1.0, 2.0};
-  reference.passPoint = {{1.0, 0.0}, {1.0, 0.0}, {2.0, 0.0}};
-  WaypointProgress progress(reference, 0, {0.05, 0.05, 0.05});
-  EXPECT_EQ(progress.update(1.0, {0.97, 0.0, 0.0}), (std::vector<std::size_t>{0, 1}));
-  EXPECT_EQ(progress.next(), 2u);
-  EXPECT_TRUE(progress.update(1.9, {1.9, 0.0, 0.0}).empty());
+// Planned paths on a paper map, sent as pixel paths: the product's own and grid A*'s (8-connected
+// moves, some of them dropped by the smoothing's simplification), every waypoint reported.
+TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
+  const LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml");
+  for (const char* planner : {"bulldozer", "astar"}) {
+    SCOPED_TRACE(planner);
+    Problem problem;
+    problem.map = std::make_shared<const OccupancyGrid>(loaded.grid);
+    problem.start = *loaded.start;
+    problem.goal = *loaded.goal;
+    problem.parameters.set("robot-radius", "0.1");  // what map3's narrowest passage allows
+    const Result plan = makePlanner(planner)->solve(problem, StopCondition::never());
+    ASSERT_TRUE(plan.ok()) << plan.message;
+    const std::vector<MissionItemInt> mission = missionFromPixelPath(loaded.grid, plan.path, 1, 1);
+    ASSERT_GT(mission.size(), 5u);
+
+    VehicleOptions options;
+    options.map = loaded.grid;
+    const Point2 start = loaded.grid.toWorld(problem.start);
+    options.initialPose = {start.x, start.y, 0.0};
+    Bench bench(options);
+    bench.uploader.start(mission, bench.now);
+    bench.deliver();
+    ASSERT_EQ(bench.uploader.status().state, UploadState::Accepted);
+    ASSERT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_ACCEPTED);
+    bool alwaysFree = true;
+    ASSERT_TRUE(bench.runUntil(
+        [&] {
+          const Pose2 p = bench.vehicle.pose();
+          alwaysFree = alwaysFree && loaded.grid.isFree(loaded.grid.toPixel({p.x, p.y}));
+          return bench.finished();
+        },
+        600'000));
+    EXPECT_TRUE(alwaysFree);
+    EXPECT_EQ(reachedSeqs(bench.received), allSeqs(mission.size()));
+    const Point2 goal = loaded.grid.toWorld(problem.goal);
+    const Pose2 end = bench.vehicle.pose();
+    EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.01 + 1e-4);  // + the 0.1 mm encoding
+    std::printf("map3, %s: %zu waypoints, %.1f s simulated\n", planner, mission.size(),
+                bench.vehicle.simulatedTime());
+  }
+}
+
+// The benchmark size: 1,000 waypoints on a circle of 2 m (1.26 cm apart), no map. The
+// simplification keeps the robot from stopping or crawling at every vertex.
+TEST(SimulatedVehicle, DrivesAThousandWaypointCircleSmoothly) {
+  std::vector<Point2> circle;
+  const int n = 1000;
+  for (int i = 1; i <= n; ++i) {
+    const double phi = 2 * M_PI * i / n;
+    circle.push_back({2 * std::sin(phi), 2 * (1 - std::cos(phi))});
+  }
+  Bench bench;
+  bench.upload(circle);
+  ASSERT_EQ(bench.vehicle.mission().size(), 1000u);
+  bench.send(command(MAV_CMD_MISSION_START));
+  const Millis start = bench.now;
+  int stops = 0;
+  bool moving = false;
+  ASSERT_TRUE(bench.runUntil(
+      [&] {
+        const bool now = bench.vehicle.velocity().v > 0.05;
+        stops += moving && !now ? 1 : 0;
+        moving = now;
+        return bench.finished();
+      },
+      120'000));
+  EXPECT_EQ(reachedSeqs(bench.received), allSeqs(circle.size()));
+  EXPECT_EQ(stops, 1);  // only at the end
+  // 4 pi m at 0.4 m/s is 31.4 s; speeding up and slowing down add one, and the blended polygon's
+  // curvature changes (0.5 to 0.7 1/m and back at every corner) slow it a little: within 1.25x.
+  const Millis wall = bench.now - start;
+  std::printf("1000-waypoint circle: %.2f s\n", wall / 1000.0);
+  EXPECT_LT(wall, 1.25 * 31'416);
+  const Pose2 end = bench.vehicle.pose();
+  EXPECT_LT(std::hypot(end.x - circle.back().x, end.y - circle.back().y), 0.01 + 1e-9);
 }
 
 }  // namespace
