@@ -3,8 +3,8 @@
 // uploaded missions (MissionReceiver), answers the robot commands, drives a unicycle along the
 // mission with the product's tracking controller and reports HEARTBEAT, ODOMETRY,
 // LOCAL_POSITION_NED, MISSION_CURRENT, MISSION_ITEM_REACHED and STATUSTEXT. Messages in, messages
-// out and a clock: the same messages at the same times give the same poses. PROTOCOL.md ("The robot simulator")
-// says what it implements.
+// out and a clock: the same messages at the same times give the same poses. PROTOCOL.md (section
+// "The robot simulator") says what it implements.
 #pragma once
 
 #include <cstdint>
