@@ -2,6 +2,7 @@
 #include "planner/map/inflation.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -51,20 +52,16 @@ void transform1d(std::vector<double>& f, std::vector<double>& d, std::vector<int
     f[q] = d[q];
 }
 
-}  // namespace
-
-Grid2D<double> squaredDistanceToBlocked(const OccupancyGrid& map, bool fromUnknown) {
-  const int w = map.width(), h = map.height();
+// The exact squared Euclidean distance transform of a site mask (1 = site), in cells^2.
+Grid2D<double> squaredDistanceToSites(const Grid2D<std::uint8_t>& sites) {
+  const int w = sites.width(), h = sites.height();
   Grid2D<double> dist(w, h, kInfinity);
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      const CellState s = map.state(c, r);
-      if (s == CellState::Occupied || (fromUnknown && s == CellState::Unknown))
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c)
+      if (sites(c, r))
         dist(c, r) = 0.0;
-    }
-  }
   // Columns first, in two row-major sweeps (Meijster et al. 2000): the distance to the nearest
-  // blocked cell in the same column, downwards then upwards; then squared.
+  // site in the same column, downwards then upwards; then squared.
   for (int r = 1; r < h; ++r) {
     for (int c = 0; c < w; ++c) {
       if (dist(c, r) != 0.0)
@@ -95,6 +92,37 @@ Grid2D<double> squaredDistanceToBlocked(const OccupancyGrid& map, bool fromUnkno
   return dist;
 }
 
+bool isBlocked(const OccupancyGrid& map, int c, int r, bool fromUnknown) {
+  const CellState s = map.state(c, r);
+  return s == CellState::Occupied || (fromUnknown && s == CellState::Unknown);
+}
+
+}  // namespace
+
+Grid2D<double> squaredDistanceToBlocked(const OccupancyGrid& map, bool fromUnknown) {
+  Grid2D<std::uint8_t> sites(map.width(), map.height(), 0);
+  for (int r = 0; r < map.height(); ++r)
+    for (int c = 0; c < map.width(); ++c)
+      sites(c, r) = isBlocked(map, c, r, fromUnknown) ? 1 : 0;
+  return squaredDistanceToSites(sites);
+}
+
+Grid2D<double> squaredSquareDistanceToBlocked(const OccupancyGrid& map, bool fromUnknown) {
+  // The blocked set grown by its 8 neighbours: its centre distances are the square distances.
+  const int w = map.width(), h = map.height();
+  Grid2D<std::uint8_t> sites(w, h, 0);
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      if (!isBlocked(map, c, r, fromUnknown))
+        continue;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc)
+          if (sites.inBounds(c + dc, r + dr))
+            sites(c + dc, r + dr) = 1;
+    }
+  return squaredDistanceToSites(sites);
+}
+
 OccupancyGrid inflate(const OccupancyGrid& map, double radiusMetres, bool fromUnknown) {
   if (!std::isfinite(radiusMetres) || radiusMetres < 0.0) {
     throw InputError("robot radius must be a finite number >= 0 metres");
@@ -105,11 +133,11 @@ OccupancyGrid inflate(const OccupancyGrid& map, double radiusMetres, bool fromUn
   if (radiusMetres == 0.0 || map.width() == 0 || map.height() == 0)
     return out;
   const double r = radiusMetres / map.resolution();
-  const double limit = r * r * (1.0 + 1e-9);
-  const Grid2D<double> dist = squaredDistanceToBlocked(map, fromUnknown);
+  const double limit = r * r * (1.0 - 1e-9);
+  const Grid2D<double> dist = squaredSquareDistanceToBlocked(map, fromUnknown);
   for (int row = 0; row < map.height(); ++row) {
     for (int col = 0; col < map.width(); ++col) {
-      if (map.state(col, row) == CellState::Free && dist(col, row) <= limit) {
+      if (map.state(col, row) == CellState::Free && dist(col, row) < limit) {
         out.setState(col, row, CellState::Occupied);
       }
     }

@@ -5,12 +5,15 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <random>
 
 #include "planner/blocks/block_descent.h"
 #include "planner/core/input_error.h"
 #include "planner/optimizers/optimizer.h"
+#include "planner/planning/clearance_cost.h"
 #include "planner/planning/line_of_sight.h"
+#include "planner/planning/narrow_passage.h"
 #include "planner/planning/shortcuts.h"
 
 namespace bd {
@@ -112,6 +115,42 @@ void reachableInBlocks(const OccupancyGrid& map, const BlockGrid::Rect& r, const
   }
 }
 
+// The largest clearance (px) a block part offers, up to wantPx.
+template <typename InPart>
+double partClearance(const BlockGrid::Rect& r, InPart inPart, const ClearanceField& field,
+                     double wantPx) {
+  double best = 0.0;
+  for (int y = r.y0; y < r.y1 && best < wantPx; ++y)
+    for (int x = r.x0; x < r.x1 && best < wantPx; ++x)
+      if (inPart(Cell{x, y}))
+        best = std::max(best, field.ofPixel(Cell{x, y}));
+  return std::min(best, wantPx);
+}
+
+std::string tooNarrowMessage(const NarrowPassage& n, double radiusMetres, const OccupancyGrid& map) {
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "too narrow for the robot: the narrowest passage on the way, at (%.1f, %.1f), is "
+                "%.3f m wide; a robot of radius %.3f m needs %.3f m (and the grid up to one pixel, "
+                "%.3f m, more)",
+                n.where.x, n.where.y, n.widthPx * map.resolution(), radiusMetres,
+                2 * radiusMetres, map.resolution());
+  return text;
+}
+
+// The path's least clearance, where it is and whether it keeps the radius and the clearance
+// (in the diagnostics, px; "clearance_met" 1 or 0).
+void reportClearance(const ClearanceField& field, const Path& path, double radiusPx,
+                     double wantPx, std::map<std::string, double>& diagnostics) {
+  const ClearanceField::Lowest lowest = field.lowestAlong(path);
+  diagnostics["min_clearance_px"] = lowest.px;
+  diagnostics["min_clearance_x"] = lowest.where.x;
+  diagnostics["min_clearance_y"] = lowest.where.y;
+  diagnostics["radius_px"] = radiusPx;
+  diagnostics["wanted_clearance_px"] = wantPx;
+  diagnostics["clearance_met"] = lowest.px >= wantPx - 1e-6 ? 1 : 0;
+}
+
 }  // namespace
 
 // ---- Parameters ------------------------------------------------------------------------------
@@ -153,6 +192,13 @@ ParameterSpecs bulldozerParameterSpecs() {
       {"iterations", T::Int, 1, 10000, "15", {}, "optimizer iterations per block"},
       {"seed", T::Int, 0, 9007199254740991.0, "1", {}, "random seed: same seed, same path"},
       {"robot-radius", T::Double, 0, 100, "0", {}, "robot radius in metres (obstacles inflated)"},
+      {"clearance",
+       T::Double,
+       0,
+       100,
+       "0",
+       {},
+       "metres beyond the robot radius the path keeps from obstacles where the map has room"},
       {"shortcuts", T::Bool, 0, 0, "true", {}, "drop waypoints whose neighbours see each other"},
       {"fallback",
        T::Bool,
@@ -201,6 +247,7 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.iterations = getInt(specs, set, "iterations");
   s.seed = static_cast<std::uint64_t>(getDouble(specs, set, "seed"));
   s.robotRadius = getDouble(specs, set, "robot-radius");
+  s.clearance = getDouble(specs, set, "clearance");
   s.shortcuts = getBool(specs, set, "shortcuts");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");
@@ -221,6 +268,19 @@ struct BulldozerPlanner::MapCache {
   FreeComponents components;
   Grid2D<double> repulsive;
   BlockGrid blocks;  // parts and connections for one block size and connectivity (values unused)
+  std::unique_ptr<ClearanceField> clearance;  // of the map as it is, built when first needed
+  ClearanceCost cost;                         // for cost.wantPx(), built when first needed
+
+  const ClearanceField& clearanceField() {
+    if (!clearance)
+      clearance = std::make_unique<ClearanceField>(*map);
+    return *clearance;
+  }
+  const ClearanceCost& clearanceCost(double wantPx) {
+    if (cost.wantPx() != wantPx)
+      cost = ClearanceCost(clearanceField(), wantPx);
+    return cost;
+  }
 
   bool matches(const std::shared_ptr<const OccupancyGrid>& m, const BulldozerSettings& s) const {
     return map == m && robotRadius == s.robotRadius && field.repulsion == s.field.repulsion &&
@@ -238,7 +298,7 @@ std::string BulldozerPlanner::description() const {
          "The Bulldozer technique (shared/paper/bulldozer-paper.tex).";
 }
 
-const BulldozerPlanner::MapCache& BulldozerPlanner::mapCache(
+BulldozerPlanner::MapCache& BulldozerPlanner::mapCache(
     const std::shared_ptr<const OccupancyGrid>& map, const BulldozerSettings& settings,
     bool* reused) {
   *reused = m_cache && m_cache->matches(map, settings);
@@ -286,14 +346,25 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
 
   // Inflation and free components (cached per map, radius and repulsion).
   bool reused = false;
-  const MapCache& cache = mapCache(problem.map, settings, &reused);
+  MapCache& cache = mapCache(problem.map, settings, &reused);
   const OccupancyGrid& map = *cache.planningMap;
   result.diagnostics["map_cached"] = reused ? 1 : 0;
+  const double radiusPx = settings.robotRadius / problem.map->resolution();
+  const double wantPx = (settings.robotRadius + settings.clearance) / problem.map->resolution();
+  const ClearanceCost& cost = cache.clearanceCost(wantPx);
   timer.lap("inflate");
   if (auto failure = checkEndpoints(map, problem.start, problem.goal, problem.map.get()))
     return finish(failure->status, failure->message);
-  if (auto failure = checkConnected(cache.components, problem.start, problem.goal))
+  if (auto failure = checkConnected(cache.components, problem.start, problem.goal)) {
+    if (radiusPx > 0.0) {
+      result.narrowest = narrowestPassage(cache.clearanceField(), problem.start, problem.goal,
+                                          radiusPx + 2.0, stop);
+      if (result.narrowest)
+        return finish(PlanStatus::TooNarrow,
+                      tooNarrowMessage(*result.narrowest, settings.robotRadius, *problem.map));
+    }
     return finish(failure->status, failure->message);
+  }
   const int component = cache.components.label(problem.start);
 
   // Field: the repulsive part once per map, the attraction per goal.
@@ -400,8 +471,12 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     const auto r = blocks.rect(node);
     SearchRegion region;
     if (blocks.connectivity() == Connectivity::Free) {
+      auto inPart = [&](Cell c) { return map.isFree(c) && blocks.nodeAtCell(c.col, c.row) == node; };
+      // With a clearance wanted, only the part's pixels with as much of it as the part offers.
+      const double level = cost.active() ? partClearance(r, inPart, cache.clearanceField(), wantPx)
+                                         : 0.0;
       region = SearchRegion(r.x0, r.y0, r.x1, r.y1, [&](Cell c) {
-        return map.isFree(c) && blocks.nodeAtCell(c.col, c.row) == node;
+        return inPart(c) && (level <= 0.0 || cache.clearanceField().ofPixel(c) >= level);
       });
     } else {
       const auto p = blocks.rect(blocks.blockAt(previous));
@@ -446,7 +521,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     if (stop.shouldStop())
       return stopped();
     const Point2 a = waypoints[i - 1], b = waypoints[i];
-    if (segmentFree(map, a, b)) {
+    const bool straightFree = segmentFree(map, a, b);
+    if (straightFree && cost.comfortable(a, b)) {
       path.push_back(b);
       kinds.push_back(SegmentKind::Straight);
       continue;
@@ -467,7 +543,9 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
                                     std::max(ra.x1, rb.x1), std::max(ra.y1, rb.y1)},
                                    margin));
     for (;;) {
-      const auto search = m_dijkstra.shortestPath(map, ca, cb, window, stop);
+      const auto search = m_dijkstra.shortestPath(map, ca, cb, window, stop,
+                                                  GridDijkstra::Guide::Octile,
+                                                  cost.active() ? &cost.weights() : nullptr);
       detourExpanded += static_cast<double>(search.expanded);
       if (search.outcome == GridDijkstra::Outcome::Stopped)
         return stopped();
@@ -475,12 +553,21 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
       if (search.outcome == GridDijkstra::Outcome::Found &&
           (whole ||
            search.cost < costBoundOutside(window, map.width(), map.height(), sa, sb) - 1e-9)) {
-        for (std::size_t k = 1; k + 1 < search.cells.size(); ++k) {
-          path.push_back(centreOf(search.cells[k]));
+        Path detour{a};
+        for (std::size_t k = 1; k + 1 < search.cells.size(); ++k)
+          detour.push_back(centreOf(search.cells[k]));
+        detour.push_back(b);
+        // Free but short of clearance: straight when no detour has less to pay.
+        if (straightFree && cost.segment(a, b) <= cost.path(detour)) {
+          path.push_back(b);
+          kinds.push_back(SegmentKind::Straight);
+          --detours;
+          break;
+        }
+        for (std::size_t k = 1; k < detour.size(); ++k) {
+          path.push_back(detour[k]);
           kinds.push_back(SegmentKind::Detour);
         }
-        path.push_back(b);
-        kinds.push_back(SegmentKind::Detour);
         break;
       }
       if (whole)  // cannot happen: start and goal share a free component
@@ -513,11 +600,13 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   timer.lap("detours");
 
   if (settings.shortcuts)
-    applyShortcuts(map, path, &kinds, stop);
+    applyShortcuts(map, path, &kinds, stop, cost.active() ? &cost : nullptr);
   if (stop.shouldStop())
     return stopped();
   timer.lap("shortcuts");
   result.diagnostics["waypoints"] = static_cast<double>(path.size());
+  if (radiusPx > 0.0 || cost.active())
+    reportClearance(cache.clearanceField(), path, radiusPx, wantPx, result.diagnostics);
 
   m_artifacts = std::move(artifacts);
   return finish(PlanStatus::Success,

@@ -43,6 +43,7 @@ struct BulldozerSettings {
   int iterations = 15;
   std::uint64_t seed = 1;
   double robotRadius = 0.0;  // metres
+  double clearance = 0.0;    // metres beyond the radius, kept where the map has room
   bool shortcuts = true;
   bool fallback = true;
   int detourMargin = 1;  // first detour window margin, in blocks
@@ -69,7 +70,7 @@ class BulldozerPlanner final : public Planner {
 
  private:
   struct MapCache;
-  const MapCache& mapCache(const std::shared_ptr<const OccupancyGrid>& map,
+  MapCache& mapCache(const std::shared_ptr<const OccupancyGrid>& map,
                            const BulldozerSettings& settings, bool* reused);
 
   std::unique_ptr<MapCache> m_cache;

@@ -25,7 +25,7 @@ void GridDijkstra::prepare(std::size_t cells) {
 
 GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell source, Cell target,
                                                 CellWindow window, const StopCondition& stop,
-                                                Guide guide) {
+                                                Guide guide, const Grid2D<float>* weights) {
   Search result;
   window.x0 = std::max(window.x0, 0);
   window.y0 = std::max(window.y0, 0);
@@ -85,7 +85,9 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
       if (k >= 4 && (!map.isFree(nc, r) || !map.isFree(c, nr)))
         continue;  // no corner cutting
       const std::int32_t j = idx(nc, nr);
-      const double nd = d + (k >= 4 ? diag : 1.0);
+      const double step = k >= 4 ? diag : 1.0;
+      const double nd =
+          d + (weights ? step * 0.5 * ((*weights)(c, r) + (*weights)(nc, nr)) : step);
       if (m_stamp[j] != gen) {
         m_stamp[j] = gen;
         m_closed[j] = 0;
@@ -109,9 +111,10 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
 
 GridDijkstra::PointSearch GridDijkstra::shortestPath(const OccupancyGrid& map, Point2 source,
                                                      Point2 target, CellWindow window,
-                                                     const StopCondition& stop, Guide guide) {
+                                                     const StopCondition& stop, Guide guide,
+                                                     const Grid2D<float>* weights) {
   PointSearch result;
-  Search cells = shortestPath(map, cellOf(source), cellOf(target), window, stop, guide);
+  Search cells = shortestPath(map, cellOf(source), cellOf(target), window, stop, guide, weights);
   result.outcome = cells.outcome;
   result.expanded = cells.expanded;
   if (cells.outcome != Outcome::Found)

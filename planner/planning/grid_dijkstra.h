@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/core/geometry.h"
+#include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/planning/stop_condition.h"
 
@@ -39,9 +40,12 @@ class GridDijkstra {
 
   // Shortest 8-connected path between two free pixels inside `window`. Ties are broken by the
   // pixel index, so the result is deterministic. The stop condition is polled every 1024 pops.
+  // `weights` (optional, one per pixel, each >= 1) makes a step cost its length times the mean
+  // weight of its two pixels: the clearance penalty (clearance_cost.h). The cost stays at least
+  // the length, so the octile guide and a Euclidean bound on the cost remain valid.
   Search shortestPath(const OccupancyGrid& map, Cell source, Cell target, CellWindow window,
                       const StopCondition& stop = StopCondition::never(),
-                      Guide guide = Guide::Octile);
+                      Guide guide = Guide::Octile, const Grid2D<float>* weights = nullptr);
 
   // The same between two continuous points: the polyline source point, the pixel centres of the
   // cell path strictly between the end pixels, and the target point. The first and last segments
@@ -53,7 +57,7 @@ class GridDijkstra {
   };
   PointSearch shortestPath(const OccupancyGrid& map, Point2 source, Point2 target,
                            CellWindow window, const StopCondition& stop = StopCondition::never(),
-                           Guide guide = Guide::Octile);
+                           Guide guide = Guide::Octile, const Grid2D<float>* weights = nullptr);
 
  private:
   void prepare(std::size_t cells);

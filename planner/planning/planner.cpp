@@ -10,6 +10,7 @@ const char* toString(PlanStatus status) {
     case PlanStatus::StartInvalid: return "StartInvalid";
     case PlanStatus::GoalInvalid: return "GoalInvalid";
     case PlanStatus::LocalMinimum: return "LocalMinimum";
+    case PlanStatus::TooNarrow: return "TooNarrow";
     case PlanStatus::Timeout: return "Timeout";
     case PlanStatus::Cancelled: return "Cancelled";
     case PlanStatus::InvalidParameters: return "InvalidParameters";

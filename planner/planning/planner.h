@@ -11,6 +11,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/planning/narrow_passage.h"
 #include "planner/planning/parameters.h"
 #include "planner/planning/stop_condition.h"
 
@@ -22,6 +23,7 @@ enum class PlanStatus {
   StartInvalid,  // start outside the map or in an obstacle
   GoalInvalid,   // goal outside the map or in an obstacle
   LocalMinimum,  // a potential-field method got trapped (Result::trap says where)
+  TooNarrow,     // joined by free space, but too narrow for the robot (Result::narrowest: where)
   Timeout,       // the stop condition's deadline passed
   Cancelled,     // the stop condition was cancelled
   InvalidParameters,
@@ -54,6 +56,7 @@ struct Result {
   std::vector<SegmentKind> segmentKinds;
   std::vector<Point2> keyPoints;  // e.g. the point chosen inside each block
   std::optional<Point2> trap;     // LocalMinimum: where the method got stuck
+  std::optional<NarrowPassage> narrowest;  // TooNarrow: the tightest spot on the widest way
   std::vector<PhaseTiming> timings;
   double totalMs = 0.0;
   std::map<std::string, double> diagnostics;  // e.g. "fill_iterations", "expanded_nodes"

@@ -6,7 +6,7 @@
 namespace bd {
 
 std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>* kinds,
-                           const StopCondition& stop) {
+                           const StopCondition& stop, const ClearanceCost* cost) {
   const std::size_t before = path.size();
   std::vector<SegmentKind> localKinds;
   std::vector<SegmentKind>& k = kinds ? *kinds : localKinds;
@@ -26,7 +26,12 @@ std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<Seg
   while (changed && path.size() > 2 && !stop.shouldStop()) {
     changed = false;
     for (std::size_t i = 1; i + 1 < path.size();) {
-      if (segmentFree(map, path[i - 1], path[i + 1])) {
+      auto worthIt = [&] {
+        return !cost || cost->segment(path[i - 1], path[i + 1]) <=
+                            cost->segment(path[i - 1], path[i]) + cost->segment(path[i], path[i + 1]) +
+                            1e-9;
+      };
+      if (segmentFree(map, path[i - 1], path[i + 1]) && worthIt()) {
         path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
         k.erase(k.begin() + static_cast<std::ptrdiff_t>(i));
         k[i - 1] = SegmentKind::Straight;

@@ -69,11 +69,15 @@ std::optional<std::string> findCollision(const OccupancyGrid& map, const Path& p
   return std::nullopt;
 }
 
+static double squareToSquareDistance(int dc, int dr) {
+  return std::hypot(std::max(std::abs(dc) - 1, 0), std::max(std::abs(dr) - 1, 0));
+}
+
 OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx) {
   OccupancyGrid out = map;
   if (radiusPx <= 0)
     return out;
-  const int reach = static_cast<int>(std::ceil(radiusPx));
+  const int reach = static_cast<int>(std::ceil(radiusPx)) + 1;
   for (int r = 0; r < map.height(); ++r)
     for (int c = 0; c < map.width(); ++c) {
       if (!map.isFree(c, r))
@@ -82,11 +86,46 @@ OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx) {
       for (int dr = -reach; dr <= reach && !near; ++dr)
         for (int dc = -reach; dc <= reach && !near; ++dc)
           near = map.inBounds(c + dc, r + dr) && !map.isFree(c + dc, r + dr) &&
-                 std::hypot(dc, dr) <= radiusPx + 1e-9;
+                 squareToSquareDistance(dc, dr) < radiusPx * (1 - 1e-9);
       if (near)
         out.setState(c, r, CellState::Occupied);
     }
   return out;
+}
+
+double distanceToObstacleSquares(const OccupancyGrid& map, Point2 p, double reachPx) {
+  if (!map.isFree(p))
+    return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  const int k = static_cast<int>(std::ceil(reachPx)) + 1;
+  const Cell at = cellOf(p);
+  for (int r = at.row - k; r <= at.row + k; ++r)
+    for (int c = at.col - k; c <= at.col + k; ++c) {
+      if (!map.inBounds(c, r) || map.isFree(c, r))
+        continue;
+      // The nearest point of the square [c, c+1] x [r, r+1] is p clamped into it.
+      const double nx = std::clamp(p.x, double(c), double(c + 1));
+      const double ny = std::clamp(p.y, double(r), double(r + 1));
+      best = std::min(best, std::hypot(p.x - nx, p.y - ny));
+    }
+  return best;
+}
+
+std::optional<std::string> findClearanceBelow(const OccupancyGrid& map, const Path& path,
+                                              double minimumPx, double step) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Point2 a = path[i], b = path[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / step)));
+    for (int k = 0; k <= n; ++k) {
+      const Point2 p = a + (b - a) * (double(k) / n);
+      const double d = distanceToObstacleSquares(map, p, minimumPx + 1);
+      if (d < minimumPx)
+        return "segment " + std::to_string(i) + " sample (" + std::to_string(p.x) + ", " +
+               std::to_string(p.y) + ") is " + std::to_string(d) + " px from an obstacle, below " +
+               std::to_string(minimumPx);
+    }
+  }
+  return std::nullopt;
 }
 
 bool reachable(const OccupancyGrid& map, Point2 a, Point2 b) {

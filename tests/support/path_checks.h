@@ -19,9 +19,19 @@ namespace bd::test {
 std::optional<std::string> findCollision(const OccupancyGrid& map, const Path& path,
                                          double step = 0.02);
 
-// Robot-radius inflation by brute force over a disc: a free pixel is blocked when its centre is
-// within radiusPx of a blocked pixel's centre.
+// Robot-radius inflation by brute force: a free pixel is blocked when its square is less than
+// radiusPx from a blocked pixel's square (the planner's rule, inflation.h).
 OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx);
+
+// The distance from p to the nearest blocked pixel's square (the nearest point of each square is
+// p clamped into it), over the blocked pixels within reachPx + 1 of p's pixel: infinity when none
+// is that near, 0 when p is in a blocked pixel or outside the map.
+double distanceToObstacleSquares(const OccupancyGrid& map, Point2 p, double reachPx);
+
+// Samples every segment every `step` px; describes the first sample closer than minimumPx to an
+// obstacle's square, or nothing.
+std::optional<std::string> findClearanceBelow(const OccupancyGrid& map, const Path& path,
+                                              double minimumPx, double step = 0.02);
 
 // 4-connected BFS between the pixels that hold a and b (equivalent to 8-connected search without
 // corner cutting).

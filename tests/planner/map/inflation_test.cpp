@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "planner/core/input_error.h"
@@ -10,8 +12,16 @@
 namespace bd {
 namespace {
 
-// The definition, checked by brute force: a free cell is blocked after inflation when some blocked
-// cell's centre lies within r cells of its centre.
+// The distance between the closed squares of two cells, from the squares' corners: independent of
+// the transform's "grown by the 8 neighbours" shortcut.
+double squareGap(int c, int r, int c2, int r2) {
+  const double gx = std::max({0.0, double(c2) - (c + 1), double(c) - (c2 + 1)});
+  const double gy = std::max({0.0, double(r2) - (r + 1), double(r) - (r2 + 1)});
+  return std::hypot(gx, gy);
+}
+
+// The definition, checked by brute force: a free cell is blocked after inflation when its square
+// is less than r cells from some blocked cell's square.
 OccupancyGrid bruteForceInflate(const OccupancyGrid& map, double radiusCells, bool fromUnknown) {
   OccupancyGrid out = map;
   for (int r = 0; r < map.height(); ++r) {
@@ -23,8 +33,7 @@ OccupancyGrid bruteForceInflate(const OccupancyGrid& map, double radiusCells, bo
         for (int c2 = 0; c2 < map.width() && !near; ++c2) {
           const CellState s = map.state(c2, r2);
           const bool blocked = s == CellState::Occupied || (fromUnknown && s == CellState::Unknown);
-          const long d2 = long(c - c2) * (c - c2) + long(r - r2) * (r - r2);
-          near = blocked && d2 <= radiusCells * radiusCells + 1e-9;
+          near = blocked && squareGap(c, r, c2, r2) < radiusCells - 1e-9;
         }
       }
       if (near)
@@ -34,27 +43,34 @@ OccupancyGrid bruteForceInflate(const OccupancyGrid& map, double radiusCells, bo
   return out;
 }
 
-TEST(Inflation, IsAnExactDiscNotASquare) {
+TEST(Inflation, IsADiscAroundTheObstaclesSquareNotASquare) {
   OccupancyGrid map(11, 11, 0.1);
   map.setState(5, 5, CellState::Occupied);
-  const OccupancyGrid out = inflate(map, 0.2);      // 2 cells
-  EXPECT_EQ(out.state(7, 5), CellState::Occupied);  // distance 2
-  EXPECT_EQ(out.state(6, 6), CellState::Occupied);  // 1.41
-  EXPECT_EQ(out.state(6, 7), CellState::Free);      // 2.24
-  EXPECT_EQ(out.state(7, 7), CellState::Free);      // 2.83: a square would block it
-  EXPECT_EQ(out.state(8, 5), CellState::Free);      // 3
-  EXPECT_EQ(out.count(CellState::Occupied), 13u);   // the lattice points of a radius-2 disc
+  const OccupancyGrid out = inflate(map, 0.25);     // 2.5 cells
+  EXPECT_EQ(out.state(8, 5), CellState::Occupied);  // squares 2 apart
+  EXPECT_EQ(out.state(8, 7), CellState::Occupied);  // sqrt(5) = 2.24
+  EXPECT_EQ(out.state(8, 8), CellState::Free);      // sqrt(8) = 2.83: a square would block it
+  EXPECT_EQ(out.state(9, 5), CellState::Free);      // 3
+  EXPECT_EQ(out.count(CellState::Occupied), 45u);   // 7 x 7 less the four corners
 }
 
-TEST(Inflation, ExactTiesAreInside) {
+// Issue #11: with the P3-DX's 0.25 m on a 0.05 m/px map the old rule (centre to centre) left cell
+// (4, 4) free beside an obstacle at (0, 0): its centre is 4.95 px from the obstacle's square and
+// its corner 4.24 px, so a path through it passed 0.21-0.245 m from the obstacle.
+TEST(Inflation, HoldsTheRadiusAgainstTheObstaclesSquare) {
   OccupancyGrid map(12, 12, 0.05);
   map.setState(0, 0, CellState::Occupied);
-  const OccupancyGrid out = inflate(map, 0.25);  // r = 5 cells: (3, 4) and (4, 3) at exactly 5
-  EXPECT_EQ(out.state(3, 4), CellState::Occupied);
-  EXPECT_EQ(out.state(4, 3), CellState::Occupied);
-  EXPECT_EQ(out.state(5, 0), CellState::Occupied);
-  EXPECT_EQ(out.state(4, 4), CellState::Free);  // 5.66
-  EXPECT_EQ(out.state(6, 0), CellState::Free);
+  const OccupancyGrid out = inflate(map, 0.25);  // r = 5 cells
+  EXPECT_EQ(out.state(4, 4), CellState::Occupied);
+  EXPECT_EQ(out.state(5, 0), CellState::Occupied);  // its square 4 px from the obstacle's
+  EXPECT_EQ(out.state(6, 0), CellState::Free);      // exactly 5: keeps the radius
+  EXPECT_EQ(out.state(5, 4), CellState::Free);      // exactly 5 (3-4-5)
+  EXPECT_EQ(out.state(4, 5), CellState::Free);
+  // Every point of every free square keeps 5 px from the obstacle's square [0, 1]^2.
+  for (int r = 0; r < 12; ++r)
+    for (int c = 0; c < 12; ++c)
+      if (out.isFree(c, r))
+        EXPECT_GE(squareGap(c, r, 0, 0), 5.0 - 1e-12) << c << "," << r;
 }
 
 TEST(Inflation, MatchesBruteForceOnRandomMaps) {
@@ -69,7 +85,7 @@ TEST(Inflation, MatchesBruteForceOnRandomMaps) {
       c = x < density ? CellState::Occupied
                       : (x < density * 1.3 ? CellState::Unknown : CellState::Free);
     }
-    for (double radiusCells : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.3, 7.0, 12.0}) {
+    for (double radiusCells : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.3, 5.0, 7.0, 12.0}) {
       for (bool fromUnknown : {true, false}) {
         const OccupancyGrid fast = inflate(map, radiusCells * 0.05, fromUnknown);
         const OccupancyGrid slow = bruteForceInflate(map, radiusCells, fromUnknown);
@@ -78,6 +94,18 @@ TEST(Inflation, MatchesBruteForceOnRandomMaps) {
       }
     }
   }
+}
+
+TEST(Inflation, SquareDistancesMatchBruteForce) {
+  OccupancyGrid map(9, 7);
+  map.setState(1, 1, CellState::Occupied);
+  map.setState(8, 6, CellState::Occupied);
+  const Grid2D<double> d = squaredSquareDistanceToBlocked(map);
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 9; ++c) {
+      const double g = std::min(squareGap(c, r, 1, 1), squareGap(c, r, 8, 6));
+      EXPECT_NEAR(d(c, r), g * g, 1e-12) << c << "," << r;
+    }
 }
 
 TEST(Inflation, SquaredDistancesMatchBruteForce) {

@@ -42,7 +42,10 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
     }
     if (!test::reachable(inflated, s.start, s.goal)) {
       ++out.unsolvable;
-      EXPECT_EQ(r.status, PlanStatus::NoPath) << s.describe();
+      // Too narrow for the robot when free space joins them, else no path at all.
+      const bool joined = test::reachable(s.map, s.start, s.goal);
+      EXPECT_EQ(r.status, joined && radiusPx > 0 ? PlanStatus::TooNarrow : PlanStatus::NoPath)
+          << s.describe();
       continue;
     }
     ++out.solvable;
@@ -52,6 +55,9 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
     EXPECT_EQ(r.path.back(), s.goal) << s.describe();
     const auto collision = test::findCollision(inflated, r.path);
     EXPECT_FALSE(collision.has_value()) << s.describe() << ": " << collision.value_or("");
+    // The radius holds against the obstacles' squares on the map as it is.
+    const auto tooClose = test::findClearanceBelow(s.map, r.path, radiusPx - 1e-9, 0.05);
+    EXPECT_FALSE(tooClose.has_value()) << s.describe() << ": " << tooClose.value_or("");
     const auto reference = test::anyAngleReferenceLength(inflated, s.start, s.goal);
     ASSERT_TRUE(reference.has_value());
     const double ratio = *reference > 1e-9 ? pathLength(r.path) / *reference : 1.0;

@@ -36,14 +36,15 @@ TEST(ProblemChecks, InflationMessage) {
   EXPECT_NE(f->message.find("robot radius"), std::string::npos) << f->message;
 }
 
-TEST(ProblemChecks, InflationIsAnExactDiscAndMatchesBruteForce) {
+TEST(ProblemChecks, InflationIsADiscAroundTheSquaresAndMatchesBruteForce) {
   OccupancyGrid g(21, 21, 0.1);
   g.setState(10, 10, CellState::Occupied);
-  const OccupancyGrid inflated = inflateForPlanning(g, 0.3);  // 3 px
-  EXPECT_FALSE(inflated.isFree(13, 10));
-  EXPECT_TRUE(inflated.isFree(14, 10));
-  EXPECT_FALSE(inflated.isFree(12, 12));  // sqrt(8) < 3
-  EXPECT_TRUE(inflated.isFree(13, 13));   // sqrt(18) > 3: a disc, not a square
+  const OccupancyGrid inflated = inflateForPlanning(g, 0.3);  // 3 px between the squares
+  EXPECT_FALSE(inflated.isFree(13, 10));  // squares 2 apart
+  EXPECT_TRUE(inflated.isFree(14, 10));   // 3
+  EXPECT_FALSE(inflated.isFree(13, 13));  // the corner squares sqrt(8) < 3 apart
+  EXPECT_TRUE(inflated.isFree(14, 11));   // 3
+  EXPECT_TRUE(inflated.isFree(12, 14));   // sqrt(10) > 3
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
     auto sc = test::makeScenario(test::MapFamily::Clutter, seed);
     sc.map.setResolution(0.05);
