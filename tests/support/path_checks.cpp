@@ -99,9 +99,9 @@ double distanceToObstacleSquares(const OccupancyGrid& map, Point2 p, double reac
   double best = std::numeric_limits<double>::infinity();
   const int k = static_cast<int>(std::ceil(reachPx)) + 1;
   const Cell at = cellOf(p);
-  for (int r = at.row - k; r <= at.row + k; ++r)
-    for (int c = at.col - k; c <= at.col + k; ++c) {
-      if (!map.inBounds(c, r) || map.isFree(c, r))
+  for (int r = std::max(0, at.row - k); r <= std::min(map.height() - 1, at.row + k); ++r)
+    for (int c = std::max(0, at.col - k); c <= std::min(map.width() - 1, at.col + k); ++c) {
+      if (map.isFree(c, r))
         continue;
       // The nearest point of the square [c, c+1] x [r, r+1] is p clamped into it.
       const double nx = std::clamp(p.x, double(c), double(c + 1));
