@@ -13,14 +13,27 @@
 #include "planner/core/input_error.h"
 #include "planner/planning/path_metrics.h"
 #include "planner/planning/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
 
 namespace bd::cli {
 
 namespace {
 
 // The options every planner gets; its own parameters are added from its table.
-const char* const kFixedOptions[] = {"map", "start",  "goal",    "planner", "world",
-                                     "out", "report", "timeout", "help",    "h"};
+const char* const kFixedOptions[] = {"map",    "start",   "goal", "planner", "world",  "out",
+                                     "report", "timeout", "help", "h",       "profile"};
+
+std::string joinedProfileNames() {
+  std::string list;
+  for (const auto& n : robotProfileNames())
+    list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// The path's clearance against the obstacles' squares (the map as it is): the least, where, and
+// whether it keeps the robot's radius plus the clearance asked for.
+nlohmann::ordered_json clearanceJson(const OccupancyGrid& grid, const PathMetrics& metrics,
+                                     double radiusM, double clearanceM, bool havePath);
 
 std::string joinedPlannerNames() {
   std::string list;
@@ -110,6 +123,20 @@ double number(double v) {
   return std::isfinite(v) ? v : -1.0;
 }
 
+nlohmann::ordered_json clearanceJson(const OccupancyGrid& grid, const PathMetrics& metrics,
+                                     double radiusM, double clearanceM, bool havePath) {
+  nlohmann::ordered_json j;
+  j["wanted_m"] = radiusM + clearanceM;  // the robot's radius plus the clearance asked for
+  if (!havePath)
+    return j;
+  j["min_m"] = number(metrics.minClearanceM);
+  j["min_px"] = number(metrics.minClearancePx);
+  j["at"] = pointJson(grid, metrics.minClearanceAt);
+  j["keeps_radius"] = metrics.minClearanceM >= radiusM - 1e-9;
+  j["met"] = metrics.minClearanceM >= radiusM + clearanceM - 1e-9;
+  return j;
+}
+
 }  // namespace
 
 int runPlanCommand(const QStringList& arguments) {
@@ -136,6 +163,11 @@ int runPlanCommand(const QStringList& arguments) {
       {"out", "Write the path as CSV.", "path.csv"},
       {"report", "Write a JSON report.", "report.json"},
       {"timeout", "Give up after this many seconds (status Timeout).", "SECONDS"},
+      {"profile",
+       "The robot: " + QString::fromStdString(joinedProfileNames()) +
+           " (its radius and clearance; --robot-radius and --clearance override them). Default: "
+           "a point robot, as in the paper.",
+       "NAME"},
   });
 
   // The planner's parameters become options. A scenario may name the planner, so when --planner
@@ -180,11 +212,20 @@ int runPlanCommand(const QStringList& arguments) {
   const bool world = parser.isSet("world");
   const StartGoal sg = resolveStartGoal(loaded, parser.value("start"), parser.value("goal"), world);
 
-  // Parameters: the scenario's, then the command line's.
+  // Parameters: the scenario's, then the robot's, then the command line's.
   ParameterSet parameters;
   for (const auto& [name, value] : loaded.parameters.values())
     if (findSpec(specs, name))
       parameters.set(name, value);
+  std::string profileName = "point";
+  if (parser.isSet("profile")) {
+    profileName = parser.value("profile").toStdString();
+    const auto profile = findRobotProfile(profileName);
+    if (!profile)
+      throw InputError("--profile: unknown profile '" + profileName + "' (known: " +
+                       joinedProfileNames() + ")");
+    applyRobot(*profile, specs, parameters);
+  }
   for (const auto& spec : specs) {
     const QString option = QString::fromStdString(spec.name);
     if (parser.optionNames().contains(option))
@@ -221,6 +262,22 @@ int runPlanCommand(const QStringList& arguments) {
     params[spec.name] = parameters.raw(spec.name).value_or(spec.defaultValue);
   report["parameters"] = params;
   const PathMetrics metrics = computePathMetrics(loaded.grid, result.path);
+  auto parameterOr0 = [&](const char* name) {
+    return findSpec(specs, name) ? getDouble(specs, parameters, name) : 0.0;
+  };
+  const double radiusM = parameterOr0("robot-radius"), clearanceM = parameterOr0("clearance");
+  const bool custom = parser.optionNames().contains("robot-radius") ||
+                      parser.optionNames().contains("clearance");
+  report["robot"] = {{"profile", custom ? profileName + " (custom)" : profileName},
+                     {"radius_m", radiusM},
+                     {"clearance_m", clearanceM}};
+  report["clearance"] = clearanceJson(loaded.grid, metrics, radiusM, clearanceM, result.ok());
+  if (result.narrowest) {
+    report["narrowest_passage"] = {
+        {"at", pointJson(loaded.grid, result.narrowest->where)},
+        {"width_px", result.narrowest->widthPx},
+        {"width_m", result.narrowest->widthPx * loaded.grid.resolution()}};
+  }
   report["length_px"] = metrics.lengthPx;
   report["length_m"] = metrics.lengthM;
   nlohmann::ordered_json times;
@@ -264,6 +321,11 @@ int runPlanCommand(const QStringList& arguments) {
   std::printf("%s: %s, %zu waypoints, %.2f px (%.3f m), %.3f ms\n", planner->name().c_str(),
               toString(result.status), result.path.size(), metrics.lengthPx, metrics.lengthM,
               result.totalMs);
+  if (radiusM + clearanceM > 0.0)
+    std::printf("clearance: min %.3f m at (%.1f, %.1f) px; wanted %.3f m (radius %.3f + %.3f): %s\n",
+                metrics.minClearanceM, metrics.minClearanceAt.x, metrics.minClearanceAt.y,
+                radiusM + clearanceM, radiusM, clearanceM,
+                metrics.minClearanceM >= radiusM + clearanceM - 1e-9 ? "met" : "not met");
   return kOk;
 }
 

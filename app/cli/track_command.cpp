@@ -49,7 +49,8 @@ QString profileList() {
 }
 
 // nullopt when the planner found no path (it has said why on stderr).
-std::optional<Path> planPath(const LoadedMap& map, const QCommandLineParser& args, bool world) {
+std::optional<Path> planPath(const LoadedMap& map, const QCommandLineParser& args, bool world,
+                             const RobotProfile& robot) {
   // A scenario file may name its planner and parameters; --planner overrides both.
   const bool fromMap = !args.isSet("planner") && !map.planner.empty();
   const QString plannerName = fromMap ? QString::fromStdString(map.planner) : args.value("planner");
@@ -65,6 +66,7 @@ std::optional<Path> planPath(const LoadedMap& map, const QCommandLineParser& arg
   problem.goal = sg.goal;
   if (fromMap || map.planner.empty() || map.planner == plannerName.toStdString())
     problem.parameters = map.parameters;
+  applyRobot(robot, planner->parameters(), problem.parameters);  // the robot that is tracked
   const Result result = planner->solve(problem, StopCondition::never());
   if (!result.ok()) {
     std::fprintf(stderr, "bulldozer track: %s found no path (%s): %s\n", qPrintable(plannerName),
@@ -106,7 +108,12 @@ int runTrack(const QStringList& arguments) {
       {"start", "Start for planning, X,Y (default: the map's).", "X,Y"},
       {"goal", "Goal for planning, X,Y (default: the map's).", "X,Y"},
       {"world", "--start, --goal and --path are in metres in the map's frame."},
-      {"profile", "Robot profile: " + profileList() + ".", "NAME", "p3dx"},
+      {"profile",
+       "Robot profile: " + profileList() +
+           ". Its limits drive the simulation; its radius and clearance also the planning.",
+       "NAME", "p3dx"},
+      {"robot-radius", "Override the profile's radius (m).", "M"},
+      {"clearance", "Override the profile's clearance beyond the radius (m).", "M"},
       {"speed", "Desired speed v_d on straight stretches, m/s.", "V", "0.4"},
       {"gains", "Kanayama gains k1,k2,k3 (default 2,9,6).", "K1,K2,K3"},
       {"offset", "Initial pose offset dx,dy,dtheta (m, m, rad).", "DX,DY,DTH"},
@@ -135,6 +142,11 @@ int runTrack(const QStringList& arguments) {
     throw InputError("--profile: unknown profile '" + profileName +
                      "' (known: " + profileList().toStdString() + ")");
   setup.profile = *profile;
+  if (args.isSet("robot-radius"))
+    setup.profile.footprintRadius = parseNumber(args.value("robot-radius"), "robot-radius");
+  if (args.isSet("clearance"))
+    setup.profile.clearance = parseNumber(args.value("clearance"), "clearance");
+  validate(setup.profile);
   setup.trajectory.desiredSpeed = parseNumber(args.value("speed"), "speed");
   if (setup.trajectory.desiredSpeed <= 0.0 ||
       setup.trajectory.desiredSpeed > setup.profile.maxLinearSpeed)
@@ -181,7 +193,7 @@ int runTrack(const QStringList& arguments) {
                          ") is outside the map " + map.path);
     }
   } else {
-    const std::optional<Path> planned = planPath(map, args, world);
+    const std::optional<Path> planned = planPath(map, args, world, setup.profile);
     if (!planned)
       return kPlannerFailed;
     path = *planned;

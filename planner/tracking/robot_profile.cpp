@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <functional>
+#include <iomanip>
+#include <sstream>
 #include <utility>
 
 #include "planner/core/input_error.h"
@@ -27,6 +29,11 @@ RobotProfile pioneer3dxProfile() {
   p.wheelBase = 0.33;
   // ARIA's ArRobotP3DX: robot radius 250 mm (body 511 mm long, 425 mm wide with the wheels).
   p.footprintRadius = 0.25;
+  // Assumption: 0.10 m of margin, for the localisation error of a laser-localised P3-DX (AMCL
+  // keeps it to about 5 cm) plus the tracking error beside the path (the Kanayama tracking of the
+  // paper's maps stays within a few cm, bulldozer track's cross-track error); 2 px on the paper's
+  // maps, 1 px at ROS's common 0.1 m/px.
+  p.clearance = 0.10;
   p.maxWheelSpeed = 1.2;
   return p;
 }
@@ -70,6 +77,21 @@ void validate(const RobotProfile& p) {
   requirePositive(p.wheelBase, "wheel base", p.name);
   requirePositive(p.footprintRadius, "footprint radius", p.name);
   requirePositive(p.wheelSpeedLimit(), "max wheel speed", p.name);
+  if (!std::isfinite(p.clearance) || p.clearance < 0.0)
+    throw InputError("robot profile '" + p.name + "': clearance must be >= 0, got " +
+                     std::to_string(p.clearance));
+}
+
+void applyRobot(const RobotProfile& profile, const ParameterSpecs& specs, ParameterSet& set) {
+  auto text = [](double v) {
+    std::ostringstream os;
+    os << std::setprecision(12) << v;
+    return os.str();
+  };
+  if (findSpec(specs, "robot-radius"))
+    set.set("robot-radius", text(profile.footprintRadius));
+  if (findSpec(specs, "clearance"))
+    set.set("clearance", text(profile.clearance));
 }
 
 }  // namespace bd
