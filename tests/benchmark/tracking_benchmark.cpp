@@ -5,7 +5,8 @@
 // max_pos_m and final_pos_m are the maximum and final distance to the reference point of the
 // moment, cross_track_m the maximum distance to the reference curve. Three conditions: no offset
 // (the benchmark of issue 6), a 0.1 m / 0.1 m / 0.1 rad initial offset, and process noise of
-// 0.02 m/s and 0.02 rad/s (seed 1). Results: BENCHMARKS.md, "Tracking".
+// 0.02 m/s and 0.02 rad/s (seed 1), and (condition 3) the path planned for the P3-DX's footprint
+// and clearance (issue #11), no offset. Results: BENCHMARKS.md, "Tracking".
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -26,9 +27,11 @@ struct PlannedMap {
   std::string planner;
 };
 
-const PlannedMap& plannedMap(int index) {
+// `robot`: plan for the P3-DX's footprint and clearance (issue #11) instead of a point.
+const PlannedMap& plannedMap(int index, bool robot = false) {
   static std::map<int, PlannedMap> cache;
-  if (auto it = cache.find(index); it != cache.end())
+  const int key = index + (robot ? 100 : 0);
+  if (auto it = cache.find(key); it != cache.end())
     return it->second;
   const LoadedMap m =
       loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map" + std::to_string(index) + ".yaml");
@@ -39,13 +42,15 @@ const PlannedMap& plannedMap(int index) {
     planner = makePlanner(name);
   }
   Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
+  if (robot)
+    applyRobot(pioneer3dxProfile(), planner->parameters(), problem.parameters);
   const Result result = planner->solve(problem, StopCondition::never());
-  return cache.emplace(index, PlannedMap{m.grid, result.ok() ? result.path : Path{}, name})
+  return cache.emplace(key, PlannedMap{m.grid, result.ok() ? result.path : Path{}, name})
       .first->second;
 }
 
 void BM_Tracking(benchmark::State& state) {
-  const PlannedMap& m = plannedMap(static_cast<int>(state.range(0)));
+  const PlannedMap& m = plannedMap(static_cast<int>(state.range(0)), state.range(1) == 3);
   if (m.path.size() < 2) {
     state.SkipWithError("the planner found no path");
     return;
@@ -63,7 +68,8 @@ void BM_Tracking(benchmark::State& state) {
   const TrackingMetrics& t = run.result.metrics;
   state.SetLabel(m.planner + (state.range(1) == 0   ? " no offset"
                               : state.range(1) == 1 ? " offset 0.1,0.1,0.1"
-                                                    : " noise 0.02"));
+                              : state.range(1) == 2 ? " noise 0.02"
+                                                    : " p3dx footprint path, no offset"));
   state.counters["max_pos_m"] = t.maxPositionError;
   state.counters["final_pos_m"] = t.finalPositionError;
   state.counters["cross_track_m"] = t.maxCrossTrack;
@@ -75,7 +81,7 @@ void BM_Tracking(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Tracking)
-    ->ArgsProduct({{1, 2, 3, 4}, {0, 1, 2}})
+    ->ArgsProduct({{1, 2, 3, 4}, {0, 1, 2, 3}})
     ->ArgNames({"map", "condition"})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/map/inflation.h"
 #include "widgets/document/map_document.h"
 #include "widgets/planning/plan_summary.h"
 #include "widgets/tools/abstract_tool.h"
@@ -119,6 +120,33 @@ void MapCanvas::updateImage(const QRect& region) {
   update();
 }
 
+void MapCanvas::paintInflation(QPainter& painter) const {
+  double radius = 0.0;
+  try {
+    radius = std::stod(m_document->parameters().raw("robot-radius").value_or("0"));
+  } catch (const std::exception&) {
+  }
+  if (!(radius > 0.0))
+    return;
+  const std::shared_ptr<const OccupancyGrid> map = m_document->snapshot();
+  if (map != m_inflationMap || radius != m_inflationRadius) {
+    m_inflationMap = map;
+    m_inflationRadius = radius;
+    const OccupancyGrid inflated = inflate(*map, radius);
+    m_inflation = QImage(std::max(1, map->width()), std::max(1, map->height()),
+                         QImage::Format_ARGB32_Premultiplied);
+    m_inflation.fill(Qt::transparent);
+    const QRgb light = qPremultiply(qRgba(38, 41, 48, 70));  // the obstacles' colour, faint
+    for (int y = 0; y < map->height(); ++y) {
+      auto* line = reinterpret_cast<QRgb*>(m_inflation.scanLine(y));
+      for (int x = 0; x < map->width(); ++x)
+        if (map->isFree(x, y) && !inflated.isFree(x, y))
+          line[x] = light;
+    }
+  }
+  painter.drawImage(QRectF(0, 0, m_inflationMap->width(), m_inflationMap->height()), m_inflation);
+}
+
 QPointF MapCanvas::mapToWidget(Point2 p) const {
   return m_offset + QPointF(p.x, p.y) * m_zoom;
 }
@@ -184,6 +212,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
   const OccupancyGrid& map = m_document->map();
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.drawImage(QRectF(0, 0, map.width(), map.height()), m_image);
+  paintInflation(painter);
   painter.restore();
   painter.drawImage(QPoint(0, 0), gridOverlay());
   painter.save();
@@ -264,6 +293,7 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
   const OccupancyGrid& map = m_document->map();
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.drawImage(QRectF(0, 0, map.width(), map.height()), m_image);
+  paintInflation(painter);
   if (m_pixelGrid && scale >= 8)
     paintGrid(painter, 1, kPixelGridColour, visibleMap);
   const int block = m_document->blockSize();

@@ -83,6 +83,9 @@ class MapCanvas : public QWidget {
   // thin lines through QPainter cost ~50 ms a frame on a 2-core machine (Qt's raster engine hands
   // every long span run to its thread pool), which made live re-planning paint-bound.
   const QImage& gridOverlay() const;
+  // Issue #11: the cells the robot's radius blocks (robot-radius of the document), lighter than
+  // the obstacles, cached per map snapshot and radius.
+  void paintInflation(QPainter& painter) const;
   void paintPath(QPainter& painter, double scale) const;
   void paintMarkers(QPainter& painter, double scale) const;
   void paintFailure(QPainter& painter, const QRectF& area) const;
@@ -102,6 +105,9 @@ class MapCanvas : public QWidget {
     bool operator==(const GridOverlayKey&) const = default;
   };
   mutable GridOverlayKey m_gridOverlayKey;
+  mutable QImage m_inflation;
+  mutable std::shared_ptr<const OccupancyGrid> m_inflationMap;
+  mutable double m_inflationRadius = 0.0;
   std::optional<PlanResponse> m_plan;
   Path m_driven;
   bool m_busy = false;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/document/map_document.h"
 
+#include <QCoreApplication>
 #include <algorithm>
 #include <set>
 
@@ -105,6 +106,14 @@ void MapDocument::changePlanner(const std::string& name, ParameterSet parameters
   if (name == m_plannerName && parameters == m_parameters)
     return;
   m_undoStack->push(new ChangeParameter(this, name, std::move(parameters)));
+}
+
+void MapDocument::changeRobot(ParameterSet parameters, const QString& robotName) {
+  if (parameters == m_parameters)
+    return;
+  auto* command = new ChangeParameter(this, m_plannerName, std::move(parameters));
+  command->setText(QCoreApplication::translate("Undo Commands", "Change Robot to %1").arg(robotName));
+  m_undoStack->push(command);
 }
 
 void MapDocument::resizeMap(int width, int height) {

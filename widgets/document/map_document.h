@@ -61,6 +61,8 @@ class MapDocument : public QObject {
   void moveGoal(Point2 p, int dragId = 0);
   void changeParameter(const std::string& name, const std::string& value);
   void changePlanner(const std::string& name, ParameterSet parameters);
+  // The robot's parameters (robot-radius, clearance) at once, one undo step named after it.
+  void changeRobot(ParameterSet parameters, const QString& robotName);
   void resizeMap(int width, int height);
   void clearMap();
   void newMap(int width, int height, double resolution);

@@ -35,6 +35,7 @@
 #include "widgets/tools/polygon_tool.h"
 #include "widgets/tools/rectangle_tool.h"
 #include "widgets/tracking/tracking_panel.h"
+#include "planner/tracking/robot_profile.h"
 
 namespace bd {
 
@@ -55,8 +56,14 @@ MainWindow::MainWindow(Options options)
   setAcceptDrops(true);
   setDockOptions(AnimatedDocks | AllowTabbedDocks);
   const auto names = plannerNames();
-  if (!names.empty())
-    m_document->applyParameters(names.front(), {});
+  if (!names.empty()) {
+    // The application's robot is the P3-DX its Tracking panel simulates and its link drives
+    // (the README says why the command line's is a point).
+    ParameterSet robot;
+    if (auto planner = makePlanner(names.front()))
+      applyRobot(pioneer3dxProfile(), planner->parameters(), robot);
+    m_document->applyParameters(names.front(), robot);
+  }
 
   m_canvas = new MapCanvas(m_document, this);
   setCentralWidget(m_canvas);
@@ -326,6 +333,8 @@ void MainWindow::createDocks() {
     if (plan->result.path == m_trackedPath)
       return;
     m_trackedPath = plan->result.path;
+    const std::string radius = plan->problem.parameters.raw("robot-radius").value_or("0");
+    m_trackingPanel->setRobotRadius(QString::fromStdString(radius).toDouble());
     m_trackingPanel->setProblem(*plan->problem.map, plan->result.path);
   };
   connect(&m_trackingUpdate, &QTimer::timeout, this, updateTracking);

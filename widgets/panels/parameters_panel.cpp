@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "planner/planning/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
@@ -43,7 +44,8 @@ int decimalsFor(const ParameterSpec& spec) {
   const double span = spec.maximum - spec.minimum;
   if (span <= 0)
     return 3;
-  return std::clamp(static_cast<int>(3 - std::floor(std::log10(span))), 1, 6);
+  // At least 3: metres (the robot's radius, 0.25 m) need centimetres whatever the range.
+  return std::clamp(static_cast<int>(3 - std::floor(std::log10(span))), 3, 6);
 }
 
 }  // namespace
@@ -57,6 +59,16 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   for (const auto& name : plannerNames())
     m_planner->addItem(text(name), text(name));
   top->addRow(tr("Planner"), m_planner);
+  m_robot = new QComboBox(this);
+  m_robot->setObjectName(QStringLiteral("robotSelector"));
+  m_robot->addItem(tr("Point (the paper)"), QStringLiteral("point"));
+  for (const auto& name : robotProfileNames())
+    m_robot->addItem(name == "p3dx" ? tr("Pioneer 3-DX") : text(name), text(name));
+  m_robot->addItem(tr("Custom"), QStringLiteral("custom"));
+  m_robot->setToolTip(tr("The robot the path is planned and tracked for: its radius and the "
+                         "clearance kept beyond it (Custom: set robot-radius and clearance)"));
+  top->addRow(tr("Robot"), m_robot);
+  connect(m_robot, &QComboBox::activated, this, &ParametersPanel::onRobotChosen);
   layout->addLayout(top);
   auto* scroll = new QScrollArea(this);
   scroll->setWidgetResizable(true);
@@ -184,7 +196,46 @@ void ParametersPanel::refreshValues() {
         break;
     }
   }
+  showRobot();
   m_updating = false;
+}
+
+void ParametersPanel::showRobot() {
+  const bool hasRadius = findSpec(m_specs, "robot-radius") != nullptr;
+  m_robot->setEnabled(hasRadius);
+  auto value = [&](const char* name) {
+    const ParameterSpec* spec = findSpec(m_specs, name);
+    return spec ? QString::fromStdString(
+                      m_document->parameters().raw(name).value_or(spec->defaultValue))
+                      .toDouble()
+                : 0.0;
+  };
+  const double radius = value("robot-radius"), clearance = value("clearance");
+  QString shown = QStringLiteral("custom");
+  if (radius == 0.0 && clearance == 0.0)
+    shown = QStringLiteral("point");
+  for (const auto& name : robotProfileNames()) {
+    const RobotProfile p = *findRobotProfile(name);
+    const bool clearanceMatches = !findSpec(m_specs, "clearance") || clearance == p.clearance;
+    if (radius == p.footprintRadius && clearanceMatches)
+      shown = text(name);
+  }
+  m_robot->setCurrentIndex(m_robot->findData(shown));
+}
+
+void ParametersPanel::onRobotChosen(int index) {
+  const QString choice = m_robot->itemData(index).toString();
+  if (choice == QLatin1String("custom")) {  // the radius and clearance editors decide
+    if (QWidget* radius = editor("robot-radius"))
+      radius->setFocus();
+    return;
+  }
+  ParameterSet parameters = m_document->parameters();
+  RobotProfile robot;
+  if (const auto profile = findRobotProfile(choice.toStdString()))
+    robot = *profile;  // else the point robot: radius and clearance 0
+  applyRobot(robot, m_specs, parameters);
+  m_document->changeRobot(parameters, m_robot->itemText(index));
 }
 
 void ParametersPanel::onPlannerChosen(int index) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The Parameters dock, generated from the planner's ParameterSpecs: a spin box per number (range,
 // default and description in the tooltip), a combo box per choice, a check box per flag, and the
-// planner selector on top. Every change goes to the document as an undoable ChangeParameter.
+// planner and robot selectors on top (a robot sets robot-radius and clearance; Custom leaves them to
+// their editors). Every change goes to the document as an undoable ChangeParameter.
 #pragma once
 
 #include <QWidget>
@@ -30,10 +31,13 @@ class ParametersPanel : public QWidget {
   void rebuild();        // the planner changed: new specs, new editors
   void refreshValues();  // the values changed: show them
   void onPlannerChosen(int index);
+  void onRobotChosen(int index);
+  void showRobot();  // the robot the values describe: point, a profile, or custom
   void resetDefaults();
 
   MapDocument* m_document;
   QComboBox* m_planner;
+  QComboBox* m_robot;
   QWidget* m_form = nullptr;
   QFormLayout* m_formLayout = nullptr;
   std::string m_shownPlanner;

@@ -306,6 +306,8 @@ TrackingSetup TrackingPanel::setup() const {
   TrackingSetup s;
   if (const auto p = findRobotProfile(ui.profile->currentText().toStdString()))
     s.profile = *p;
+  if (m_robotRadius > 0.0)
+    s.profile.footprintRadius = m_robotRadius;
   s.trajectory.desiredSpeed = ui.speed->value();
   s.gains = {ui.k1->value(), ui.k2->value(), ui.k3->value()};
   s.simulation.initialOffset = {ui.offsetX->value(), ui.offsetY->value(), ui.offsetTheta->value()};

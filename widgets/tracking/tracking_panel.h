@@ -34,6 +34,9 @@ class TrackingPanel : public QWidget {
   // The map and the path (pixels) to follow next; clears the previous result.
   void setProblem(const OccupancyGrid& map, const Path& path);
   bool hasProblem() const { return m_path.size() >= 2; }
+  // The planner's robot radius (m): the footprint the simulation uses instead of the profile's,
+  // so the path is tracked by the robot it was planned for. 0 keeps the profile's.
+  void setRobotRadius(double metres) { m_robotRadius = metres; }
 
   // The robot, controller and simulation settings the controls show.
   TrackingSetup setup() const;
@@ -81,6 +84,7 @@ class TrackingPanel : public QWidget {
   void onExportLogClicked();
 
   std::unique_ptr<Ui> m_ui;
+  double m_robotRadius = 0.0;
   QTableWidget* m_table = nullptr;
   OccupancyGrid m_map;
   Path m_path;

@@ -128,5 +128,23 @@ TEST_F(CanvasTest, GridLinesAreDrawnWhereTheMapSaysAndCanBeSwitchedOff) {
   }
 }
 
+// Issue #11: the cells the robot's radius blocks are drawn lighter than the obstacle itself and
+// darker than free space, and only while the robot has a radius.
+TEST_F(CanvasTest, InflatedObstaclesAreDrawnLighterBesideTheRealOnes) {
+  m_doc.paintCells({{20, 15}}, CellState::Occupied, 1);
+  auto shade = [&](double x, double y) {
+    const QImage shot = m_canvas->grab().toImage();
+    return QColor(shot.pixel(at(x, y))).lightness();
+  };
+  const int free = shade(22.5, 15.5), obstacle = shade(20.5, 15.5);
+  m_doc.changeParameter("robot-radius", "0.1");  // 2 px at 0.05 m/px
+  const int inflated = shade(22.5, 15.5);
+  EXPECT_LT(inflated, free);
+  EXPECT_GT(inflated, obstacle);
+  EXPECT_EQ(shade(26.5, 15.5), free);  // beyond the radius
+  m_doc.changeParameter("robot-radius", "0");
+  EXPECT_EQ(shade(22.5, 15.5), free);
+}
+
 }  // namespace
 }  // namespace bd

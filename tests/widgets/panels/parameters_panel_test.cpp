@@ -96,5 +96,34 @@ TEST(ParametersPanel, ChoosingAnotherPlannerRebuildsTheEditorsAndIsUndoable) {
   EXPECT_EQ(selector->currentText().toStdString(), names[0]);
 }
 
+// Issue #11: the Robot selector sets the radius and the clearance in one undoable step, and shows
+// Custom for values no robot has.
+TEST(ParametersPanel, TheRobotSelectorIsOneUndoableChangeOfRadiusAndClearance) {
+  MapDocument doc;
+  doc.load(OccupancyGrid(20, 20), {1.5, 1.5}, {18.5, 18.5}, "bulldozer", {}, {});
+  ParametersPanel panel(&doc);
+  auto* robot = panel.findChild<QComboBox*>(QStringLiteral("robotSelector"));
+  ASSERT_NE(robot, nullptr);
+  EXPECT_EQ(robot->currentData().toString(), QStringLiteral("point"));
+  const int p3dx = robot->findData(QStringLiteral("p3dx"));
+  ASSERT_GE(p3dx, 0);
+  robot->setCurrentIndex(p3dx);
+  emit robot->activated(p3dx);
+  EXPECT_EQ(doc.parameters().raw("robot-radius").value_or(""), "0.25");
+  EXPECT_EQ(doc.parameters().raw("clearance").value_or(""), "0.1");
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+  EXPECT_TRUE(doc.undoStack()->text(0).contains(QStringLiteral("Robot")));
+  auto* radius = qobject_cast<QDoubleSpinBox*>(panel.editor("robot-radius"));
+  ASSERT_NE(radius, nullptr);
+  EXPECT_DOUBLE_EQ(radius->value(), 0.25);
+  radius->setValue(0.3);  // a custom radius
+  EXPECT_EQ(robot->currentData().toString(), QStringLiteral("custom"));
+  doc.undoStack()->undo();
+  EXPECT_EQ(robot->currentData().toString(), QStringLiteral("p3dx"));
+  doc.undoStack()->undo();
+  EXPECT_EQ(robot->currentData().toString(), QStringLiteral("point"));
+  EXPECT_TRUE(doc.parameters().values().empty());
+}
+
 }  // namespace
 }  // namespace bd
