@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "planner/core/occupancy_grid.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -19,18 +20,17 @@ std::size_t OccupancyGrid::count(CellState s) const {
 
 Point2 OccupancyGrid::toWorld(Point2 pixel) const {
   // The image's first row is the map's top; ROS's origin is the lower-left corner, y up.
-  const double mx = pixel.x * m_resolution;
-  const double my = (height() - pixel.y) * m_resolution;
-  const double c = std::cos(m_origin.yaw), s = std::sin(m_origin.yaw);
-  return {m_origin.x + c * mx - s * my, m_origin.y + s * mx + c * my};
+  // Pixel -> map frame (metres from the lower-left corner, y up) -> world (the origin's pose).
+  const Eigen::Vector2d map(pixel.x * m_resolution, (height() - pixel.y) * m_resolution);
+  const Eigen::Vector2d world =
+      Eigen::Vector2d(m_origin.x, m_origin.y) + Eigen::Rotation2Dd(m_origin.yaw) * map;
+  return {world.x(), world.y()};
 }
 
 Point2 OccupancyGrid::toPixel(Point2 world) const {
-  const double dx = world.x - m_origin.x, dy = world.y - m_origin.y;
-  const double c = std::cos(m_origin.yaw), s = std::sin(m_origin.yaw);
-  const double mx = c * dx + s * dy;
-  const double my = -s * dx + c * dy;
-  return {mx / m_resolution, height() - my / m_resolution};
+  const Eigen::Vector2d map = Eigen::Rotation2Dd(-m_origin.yaw) *
+                              Eigen::Vector2d(world.x - m_origin.x, world.y - m_origin.y);
+  return {map.x() / m_resolution, height() - map.y() / m_resolution};
 }
 
 }  // namespace bd

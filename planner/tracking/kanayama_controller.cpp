@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "planner/tracking/kanayama_controller.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
@@ -9,9 +10,10 @@
 namespace bd {
 
 TrackingError robotFrameError(const Pose2& ref, const Pose2& robot) {
-  const double dx = ref.x - robot.x, dy = ref.y - robot.y;
-  const double c = std::cos(robot.theta), s = std::sin(robot.theta);
-  return {c * dx + s * dy, -s * dx + c * dy, wrapAngle(ref.theta - robot.theta)};
+  // The world offset seen from the robot: rotated by -theta into its frame.
+  const Eigen::Vector2d e =
+      Eigen::Rotation2Dd(-robot.theta) * Eigen::Vector2d(ref.x - robot.x, ref.y - robot.y);
+  return {e.x(), e.y(), wrapAngle(ref.theta - robot.theta)};
 }
 
 KanayamaController::KanayamaController(const KanayamaGains& gains, const RobotProfile& profile)
