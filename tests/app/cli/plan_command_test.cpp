@@ -165,5 +165,48 @@ TEST_F(PlanCommand, RunsABaselineThroughTheSameCommand) {
   EXPECT_GE(readCsv(readText(m_dir / "a.csv")).size(), 2u);
 }
 
+// Issue #11: --profile plans for the robot; the report says how close the path came, and where
+// the robot does not fit, where the narrowest passage is.
+TEST_F(PlanCommand, ProfileP3dxKeepsItsClearanceAndSaysWhereMap3IsTooNarrow) {
+  CliRun r = runBulldozer({"plan", "--map", kMap4, "--profile", "p3dx", "--report",
+                           file("p3dx.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto report = nlohmann::json::parse(readText(m_dir / "p3dx.json"));
+  EXPECT_EQ(report["robot"]["profile"], "p3dx");
+  EXPECT_EQ(report["parameters"]["robot-radius"], "0.25");
+  EXPECT_EQ(report["parameters"]["clearance"], "0.1");
+  EXPECT_NEAR(report["clearance"]["wanted_m"].get<double>(), 0.35, 1e-12);
+  EXPECT_GE(report["clearance"]["min_m"].get<double>(), 0.35 - 1e-9);
+  EXPECT_TRUE(report["clearance"]["met"].get<bool>());
+  EXPECT_TRUE(report["clearance"]["at"].contains("world"));
+
+  // --robot-radius overrides the profile's.
+  r = runBulldozer({"plan", "--map", kMap4, "--profile", "p3dx", "--robot-radius", "0.1",
+                    "--report", file("custom.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  report = nlohmann::json::parse(readText(m_dir / "custom.json"));
+  EXPECT_EQ(report["parameters"]["robot-radius"], "0.1");
+  EXPECT_EQ(report["robot"]["profile"], "p3dx (custom)");
+
+  // Without a profile: a point, as in the paper.
+  r = runBulldozer({"plan", "--map", kMap4, "--report", file("point.json")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  report = nlohmann::json::parse(readText(m_dir / "point.json"));
+  EXPECT_EQ(report["robot"]["radius_m"].get<double>(), 0.0);
+
+  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";
+  r = runBulldozer({"plan", "--map", map3, "--profile", "p3dx", "--report", file("narrow.json")});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_TRUE(contains(r.err, "TooNarrow")) << r.err;
+  EXPECT_TRUE(contains(r.err, "0.300 m wide")) << r.err;
+  report = nlohmann::json::parse(readText(m_dir / "narrow.json"));
+  EXPECT_EQ(report["status"], "TooNarrow");
+  EXPECT_NEAR(report["narrowest_passage"]["width_m"].get<double>(), 0.30, 1e-9);
+
+  r = runBulldozer({"plan", "--map", kMap4, "--profile", "nosuch"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, "--profile")) << r.err;
+}
+
 }  // namespace
 }  // namespace bd
