@@ -25,7 +25,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+32"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+33"/>
         <source>
 Range %1 to %2, default %3</source>
         <translation>
@@ -65,6 +65,21 @@ Standard %1</translation>
         <translation>außerhalb der Karte</translation>
     </message>
     <message>
+        <location line="+9"/>
+        <source>; clearance %1 m at %2, wanted %3 m: %4</source>
+        <translation>; Abstand %1 m bei %2, gewünscht %3 m: %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>met</source>
+        <translation>erreicht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not met</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
         <location line="+12"/>
         <source>No path</source>
         <translation>Kein Pfad</translation>
@@ -88,6 +103,16 @@ Standard %1</translation>
         <location line="+2"/>
         <source>Trapped</source>
         <translation>Gefangen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too narrow for the robot: the passage at %1 is %2 m wide</source>
+        <translation>Zu eng für den Roboter: der Durchgang bei %1 ist %2 m breit</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Too narrow</source>
+        <translation>Zu eng</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -207,6 +232,11 @@ Standard %1</translation>
         <location filename="../widgets/document/resize_map.cpp" line="+26"/>
         <source>Resize Map to %1 x %2</source>
         <translation>Kartengröße auf %1 x %2 ändern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/map_document.cpp" line="+115"/>
+        <source>Change Robot to %1</source>
+        <translation>Roboter zu %1 ändern</translation>
     </message>
 </context>
 <context>
@@ -560,7 +590,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+82"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+89"/>
         <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
         <translation>Der Live-Modus ist bei Karten größer als 500 x 500 ausgeschaltet; drücken Sie F5 zum Planen.</translation>
     </message>
@@ -746,7 +776,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+61"/>
         <location line="+2"/>
         <source>Zoom %1%</source>
         <translation>Zoom %1%</translation>
@@ -970,7 +1000,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+366"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+388"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -991,12 +1021,37 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+21"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+22"/>
         <source>Planner</source>
         <translation>Planer</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+3"/>
+        <source>Point (the paper)</source>
+        <translation>Punkt (wie im Paper)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pioneer 3-DX</source>
+        <translation>Pioneer 3-DX</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Custom</source>
+        <translation>Eigener</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot the path is planned and tracked for: its radius and the clearance kept beyond it (Custom: set robot-radius and clearance)</source>
+        <translation>Der Roboter, für den der Pfad geplant und verfolgt wird: sein Radius und der Abstand darüber hinaus (Eigener: robot-radius und clearance einstellen)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Robot</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Reset to Defaults</source>
         <translation>Auf Standardwerte zurücksetzen</translation>
     </message>
@@ -1226,12 +1281,12 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     <message>
         <location line="+3"/>
         <location line="+69"/>
-        <location line="+270"/>
+        <location line="+272"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-336"/>
+        <location line="-338"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
@@ -1333,7 +1388,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Pfad mit %1 Punkten bereit: klicken Sie auf „Starten“.</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+66"/>
         <location line="+10"/>
         <location line="+168"/>
         <source>There is no path to follow: plan one first.</source>

@@ -80,7 +80,7 @@ std::optional<CheckFailure> checkConnected(const FreeComponents& components, Poi
 OccupancyGrid inflateForPlanning(const OccupancyGrid& map, double radiusMetres) {
   if (!(radiusMetres > 0.0) || map.width() == 0 || map.height() == 0)
     return map;
-  return inflate(map, radiusMetres);  // planner/map: exact Euclidean disc, centre to centre
+  return inflate(map, radiusMetres);  // planner/map: square to square, exact
 }
 
 }  // namespace bd

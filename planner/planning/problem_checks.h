@@ -50,9 +50,10 @@ class FreeComponents {
 std::optional<CheckFailure> checkConnected(const FreeComponents& components, Point2 start,
                                            Point2 goal);
 
-// Robot-radius inflation: a free pixel becomes blocked when its centre lies within `radiusMetres`
-// (converted with the map's resolution) of the centre of a blocked pixel (exact Euclidean disc, not
-// a square). Unknown pixels count as blocked. radius <= 0 returns the map unchanged.
+// Robot-radius inflation: a free pixel becomes blocked when its square lies less than
+// `radiusMetres` (converted with the map's resolution) from the square of a blocked pixel
+// (inflation.h), so every point of a path through free pixels keeps the radius. Unknown pixels
+// count as blocked. radius <= 0 returns the map unchanged.
 OccupancyGrid inflateForPlanning(const OccupancyGrid& map, double radiusMetres);
 
 }  // namespace bd
