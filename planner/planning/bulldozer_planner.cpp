@@ -351,7 +351,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   result.diagnostics["map_cached"] = reused ? 1 : 0;
   const double radiusPx = settings.robotRadius / problem.map->resolution();
   const double wantPx = (settings.robotRadius + settings.clearance) / problem.map->resolution();
-  const ClearanceCost& cost = cache.clearanceCost(wantPx);
+  // The radius alone is the inflation's business: the cost only with a clearance beyond it.
+  const ClearanceCost& cost = cache.clearanceCost(settings.clearance > 0.0 ? wantPx : 0.0);
   timer.lap("inflate");
   if (auto failure = checkEndpoints(map, problem.start, problem.goal, problem.map.get()))
     return finish(failure->status, failure->message);
