@@ -39,6 +39,14 @@ class MainWindowTest : public ::testing::Test {
   ScriptedPrompter m_prompter;
 };
 
+// Issue #11: the application plans for the robot its Tracking panel simulates and its link drives.
+TEST_F(MainWindowTest, TheDefaultRobotIsThePioneer3dx) {
+  const MainWindow window(test::windowOptions(m_prompter, m_dir.path()));
+  ASSERT_EQ(window.document()->plannerName(), "bulldozer");
+  EXPECT_EQ(window.document()->parameters().raw("robot-radius").value_or(""), "0.25");
+  EXPECT_EQ(window.document()->parameters().raw("clearance").value_or(""), "0.1");
+}
+
 TEST_F(MainWindowTest, DraggingTheGoalRePlansInLiveMode) {
   auto window = makeWindow();
   ASSERT_TRUE(window->liveMode());

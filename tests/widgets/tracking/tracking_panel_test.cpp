@@ -22,6 +22,17 @@ OccupancyGrid roomWithBlock() {
 
 const Path kPath{{10, 20}, {100, 20}, {100, 85}, {20, 85}};
 
+// Issue #11: the simulation's footprint is the planner's robot radius, else the profile's.
+TEST(TrackingPanel, SimulatesTheFootprintThePathWasPlannedFor) {
+  TrackingPanel panel;
+  const double profileRadius = panel.setup().profile.footprintRadius;
+  EXPECT_GT(profileRadius, 0.0);
+  panel.setRobotRadius(0.1);
+  EXPECT_DOUBLE_EQ(panel.setup().profile.footprintRadius, 0.1);
+  panel.setRobotRadius(0.0);  // a point robot's plan: the profile's footprint
+  EXPECT_DOUBLE_EQ(panel.setup().profile.footprintRadius, profileRadius);
+}
+
 TEST(TrackingPanel, RunFillsTheMetricsTable) {
   TrackingPanel panel;
   panel.resize(1400, 950);
