@@ -50,7 +50,8 @@ int runMapCommand(const QStringList& arguments) {
   parser.addHelpOption();
   parser.addOptions({
       {"map", "The map or scenario file.", "FILE"},
-      {"inflate", "Grow obstacles by a robot radius (metres, from the obstacle pixels' squares).", "METRES"},
+      {"inflate", "Grow obstacles by a robot radius (metres, from the obstacle pixels' squares).",
+       "METRES"},
       {"unknown-free", "Treat unknown cells as free."},
       {"start", "Start X,Y (pixels; metres with --world) for the saved files.", "X,Y"},
       {"goal", "Goal X,Y (pixels; metres with --world) for the saved files.", "X,Y"},

@@ -222,8 +222,8 @@ int runPlanCommand(const QStringList& arguments) {
     profileName = parser.value("profile").toStdString();
     const auto profile = findRobotProfile(profileName);
     if (!profile)
-      throw InputError("--profile: unknown profile '" + profileName + "' (known: " +
-                       joinedProfileNames() + ")");
+      throw InputError("--profile: unknown profile '" + profileName +
+                       "' (known: " + joinedProfileNames() + ")");
     applyRobot(*profile, specs, parameters);
   }
   for (const auto& spec : specs) {
@@ -266,8 +266,8 @@ int runPlanCommand(const QStringList& arguments) {
     return findSpec(specs, name) ? getDouble(specs, parameters, name) : 0.0;
   };
   const double radiusM = parameterOr0("robot-radius"), clearanceM = parameterOr0("clearance");
-  const bool custom = parser.optionNames().contains("robot-radius") ||
-                      parser.optionNames().contains("clearance");
+  const bool custom =
+      parser.optionNames().contains("robot-radius") || parser.optionNames().contains("clearance");
   report["robot"] = {{"profile", custom ? profileName + " (custom)" : profileName},
                      {"radius_m", radiusM},
                      {"clearance_m", clearanceM}};
@@ -322,10 +322,11 @@ int runPlanCommand(const QStringList& arguments) {
               toString(result.status), result.path.size(), metrics.lengthPx, metrics.lengthM,
               result.totalMs);
   if (radiusM + clearanceM > 0.0)
-    std::printf("clearance: min %.3f m at (%.1f, %.1f) px; wanted %.3f m (radius %.3f + %.3f): %s\n",
-                metrics.minClearanceM, metrics.minClearanceAt.x, metrics.minClearanceAt.y,
-                radiusM + clearanceM, radiusM, clearanceM,
-                metrics.minClearanceM >= radiusM + clearanceM - 1e-9 ? "met" : "not met");
+    std::printf(
+        "clearance: min %.3f m at (%.1f, %.1f) px; wanted %.3f m (radius %.3f + %.3f): %s\n",
+        metrics.minClearanceM, metrics.minClearanceAt.x, metrics.minClearanceAt.y,
+        radiusM + clearanceM, radiusM, clearanceM,
+        metrics.minClearanceM >= radiusM + clearanceM - 1e-9 ? "met" : "not met");
   return kOk;
 }
 

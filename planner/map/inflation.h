@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Robot-radius inflation: block every cell the robot's disc could not stand in, measured against the
-// obstacle pixels' real square extent.
+// Robot-radius inflation: block every cell the robot's disc could not stand in, measured against
+// the obstacle pixels' real square extent.
 //
 // Definition: with r = radiusMetres / resolution (in cells), a Free cell becomes Occupied when the
 // distance between its closed square and the closed square of some blocked cell is < r. A path on
 // the inflated map may pass anywhere inside its free pixels (shortcuts run along pixel edges), so
 // the whole free square must keep the radius, not only its centre: every point of a path that stays
-// in free pixels is then at least r from every obstacle's square. The price is at most one pixel per
-// side (a gap needs 2r + 1 to 2r + 2 free pixels instead of 2r). Blocked cells are Occupied cells,
-// and Unknown cells when `fromUnknown` (planning treats Unknown as blocked). Unknown cells stay
-// Unknown. The map border is not an obstacle.
+// in free pixels is then at least r from every obstacle's square. The price is at most one pixel
+// per side (a gap needs 2r + 1 to 2r + 2 free pixels instead of 2r). Blocked cells are Occupied
+// cells, and Unknown cells when `fromUnknown` (planning treats Unknown as blocked). Unknown cells
+// stay Unknown. The map border is not an obstacle.
 //
 // Square-to-square distance is a centre-to-centre distance in disguise: the squares of cells at
 // offsets (dx, dy) are max(|dx| - 1, 0), max(|dy| - 1, 0) apart per axis, which is the centre

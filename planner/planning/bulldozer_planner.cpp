@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "planner/blocks/block_descent.h"
@@ -127,21 +127,22 @@ double partClearance(const BlockGrid::Rect& r, InPart inPart, const ClearanceFie
   return std::min(best, wantPx);
 }
 
-std::string tooNarrowMessage(const NarrowPassage& n, double radiusMetres, const OccupancyGrid& map) {
+std::string tooNarrowMessage(const NarrowPassage& n, double radiusMetres,
+                             const OccupancyGrid& map) {
   char text[256];
   std::snprintf(text, sizeof text,
                 "too narrow for the robot: the narrowest passage on the way, at (%.1f, %.1f), is "
                 "%.3f m wide; a robot of radius %.3f m needs %.3f m (and the grid up to one pixel, "
                 "%.3f m, more)",
-                n.where.x, n.where.y, n.widthPx * map.resolution(), radiusMetres,
-                2 * radiusMetres, map.resolution());
+                n.where.x, n.where.y, n.widthPx * map.resolution(), radiusMetres, 2 * radiusMetres,
+                map.resolution());
   return text;
 }
 
 // The path's least clearance, where it is and whether it keeps the radius and the clearance
 // (in the diagnostics, px; "clearance_met" 1 or 0).
-void reportClearance(const ClearanceField& field, const Path& path, double radiusPx,
-                     double wantPx, std::map<std::string, double>& diagnostics) {
+void reportClearance(const ClearanceField& field, const Path& path, double radiusPx, double wantPx,
+                     std::map<std::string, double>& diagnostics) {
   const ClearanceField::Lowest lowest = field.lowestAlong(path);
   diagnostics["min_clearance_px"] = lowest.px;
   diagnostics["min_clearance_x"] = lowest.where.x;
@@ -472,10 +473,12 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     const auto r = blocks.rect(node);
     SearchRegion region;
     if (blocks.connectivity() == Connectivity::Free) {
-      auto inPart = [&](Cell c) { return map.isFree(c) && blocks.nodeAtCell(c.col, c.row) == node; };
+      auto inPart = [&](Cell c) {
+        return map.isFree(c) && blocks.nodeAtCell(c.col, c.row) == node;
+      };
       // With a clearance wanted, only the part's pixels with as much of it as the part offers.
-      const double level = cost.active() ? partClearance(r, inPart, cache.clearanceField(), wantPx)
-                                         : 0.0;
+      const double level =
+          cost.active() ? partClearance(r, inPart, cache.clearanceField(), wantPx) : 0.0;
       region = SearchRegion(r.x0, r.y0, r.x1, r.y1, [&](Cell c) {
         return inPart(c) && (level <= 0.0 || cache.clearanceField().ofPixel(c) >= level);
       });
@@ -544,9 +547,9 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
                                     std::max(ra.x1, rb.x1), std::max(ra.y1, rb.y1)},
                                    margin));
     for (;;) {
-      const auto search = m_dijkstra.shortestPath(map, ca, cb, window, stop,
-                                                  GridDijkstra::Guide::Octile,
-                                                  cost.active() ? &cost.weights() : nullptr);
+      const auto search =
+          m_dijkstra.shortestPath(map, ca, cb, window, stop, GridDijkstra::Guide::Octile,
+                                  cost.active() ? &cost.weights() : nullptr);
       detourExpanded += static_cast<double>(search.expanded);
       if (search.outcome == GridDijkstra::Outcome::Stopped)
         return stopped();

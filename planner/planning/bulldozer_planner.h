@@ -71,7 +71,7 @@ class BulldozerPlanner final : public Planner {
  private:
   struct MapCache;
   MapCache& mapCache(const std::shared_ptr<const OccupancyGrid>& map,
-                           const BulldozerSettings& settings, bool* reused);
+                     const BulldozerSettings& settings, bool* reused);
 
   std::unique_ptr<MapCache> m_cache;
   std::unique_ptr<BulldozerArtifacts> m_artifacts;

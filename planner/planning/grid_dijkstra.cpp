@@ -86,8 +86,7 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
         continue;  // no corner cutting
       const std::int32_t j = idx(nc, nr);
       const double step = k >= 4 ? diag : 1.0;
-      const double nd =
-          d + (weights ? step * 0.5 * ((*weights)(c, r) + (*weights)(nc, nr)) : step);
+      const double nd = d + (weights ? step * 0.5 * ((*weights)(c, r) + (*weights)(nc, nr)) : step);
       if (m_stamp[j] != gen) {
         m_stamp[j] = gen;
         m_closed[j] = 0;

@@ -15,8 +15,8 @@
 namespace bd {
 
 struct NarrowPassage {
-  Point2 where;           // pixel units: the middle of the tightest spot
-  double widthPx = 0.0;   // twice its clearance: the widest disc that passes has this diameter
+  Point2 where;          // pixel units: the middle of the tightest spot
+  double widthPx = 0.0;  // twice its clearance: the widest disc that passes has this diameter
 };
 
 // The tightest spot on the widest way from start to goal on `map` (as it is, not inflated).

@@ -54,8 +54,8 @@ struct Result {
   Path path;            // starts exactly at start, ends exactly at goal on Success
   // segmentKinds[i] describes path[i] -> path[i + 1]; empty when the planner does not say.
   std::vector<SegmentKind> segmentKinds;
-  std::vector<Point2> keyPoints;  // e.g. the point chosen inside each block
-  std::optional<Point2> trap;     // LocalMinimum: where the method got stuck
+  std::vector<Point2> keyPoints;           // e.g. the point chosen inside each block
+  std::optional<Point2> trap;              // LocalMinimum: where the method got stuck
   std::optional<NarrowPassage> narrowest;  // TooNarrow: the tightest spot on the widest way
   std::vector<PhaseTiming> timings;
   double totalMs = 0.0;

@@ -27,9 +27,9 @@ std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<Seg
     changed = false;
     for (std::size_t i = 1; i + 1 < path.size();) {
       auto worthIt = [&] {
-        return !cost || cost->segment(path[i - 1], path[i + 1]) <=
-                            cost->segment(path[i - 1], path[i]) + cost->segment(path[i], path[i + 1]) +
-                            1e-9;
+        return !cost ||
+               cost->segment(path[i - 1], path[i + 1]) <=
+                   cost->segment(path[i - 1], path[i]) + cost->segment(path[i], path[i + 1]) + 1e-9;
       };
       if (segmentFree(map, path[i - 1], path[i + 1]) && worthIt()) {
         path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Issue #11: what the robot's footprint and the clearance cost. The Bulldozer planner (defaults,
 // warm: the per-map cache filled) on the paper's maps, the office and two Moving AI maps (the query
-// of bucket 60, 1 m/cell), for four robots: a point (the paper), a point keeping 0.10 m, the P3-DX's
-// 0.25 m radius alone, and the P3-DX profile (0.25 m + 0.10 m). Counters: the path's length (px),
-// its least clearance from the obstacles' squares (m, on the map as it is) and whether it met the
-// wanted one, and the planner's own time (ms). Results: BENCHMARKS.md, "Robot footprint and
+// of bucket 60, 1 m/cell), for four robots: a point (the paper), a point keeping 0.10 m, the
+// P3-DX's 0.25 m radius alone, and the P3-DX profile (0.25 m + 0.10 m). Counters: the path's length
+// (px), its least clearance from the obstacles' squares (m, on the map as it is) and whether it met
+// the wanted one, and the planner's own time (ms). Results: BENCHMARKS.md, "Robot footprint and
 // clearance".
 #include <benchmark/benchmark.h>
 
@@ -27,8 +27,8 @@ struct Case {
   std::string name;
 };
 
-const char* const kMaps[] = {"map1", "map2", "map3", "map4", "office", "maze512-4-0",
-                             "random512-25-0"};
+const char* const kMaps[] = {"map1",   "map2",        "map3",          "map4",
+                             "office", "maze512-4-0", "random512-25-0"};
 
 const Case& mapCase(int index) {
   static std::map<int, Case> cache;

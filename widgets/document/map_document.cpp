@@ -112,7 +112,8 @@ void MapDocument::changeRobot(ParameterSet parameters, const QString& robotName)
   if (parameters == m_parameters)
     return;
   auto* command = new ChangeParameter(this, m_plannerName, std::move(parameters));
-  command->setText(QCoreApplication::translate("Undo Commands", "Change Robot to %1").arg(robotName));
+  command->setText(
+      QCoreApplication::translate("Undo Commands", "Change Robot to %1").arg(robotName));
   m_undoStack->push(command);
 }
 

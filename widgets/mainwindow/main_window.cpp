@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "planner/planning/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
@@ -35,7 +36,6 @@
 #include "widgets/tools/polygon_tool.h"
 #include "widgets/tools/rectangle_tool.h"
 #include "widgets/tracking/tracking_panel.h"
-#include "planner/tracking/robot_profile.h"
 
 namespace bd {
 

@@ -65,8 +65,9 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   for (const auto& name : robotProfileNames())
     m_robot->addItem(name == "p3dx" ? tr("Pioneer 3-DX") : text(name), text(name));
   m_robot->addItem(tr("Custom"), QStringLiteral("custom"));
-  m_robot->setToolTip(tr("The robot the path is planned and tracked for: its radius and the "
-                         "clearance kept beyond it (Custom: set robot-radius and clearance)"));
+  m_robot->setToolTip(
+      tr("The robot the path is planned and tracked for: its radius and the "
+         "clearance kept beyond it (Custom: set robot-radius and clearance)"));
   top->addRow(tr("Robot"), m_robot);
   connect(m_robot, &QComboBox::activated, this, &ParametersPanel::onRobotChosen);
   layout->addLayout(top);

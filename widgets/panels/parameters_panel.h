@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The Parameters dock, generated from the planner's ParameterSpecs: a spin box per number (range,
 // default and description in the tooltip), a combo box per choice, a check box per flag, and the
-// planner and robot selectors on top (a robot sets robot-radius and clearance; Custom leaves them to
-// their editors). Every change goes to the document as an undoable ChangeParameter.
+// planner and robot selectors on top (a robot sets robot-radius and clearance; Custom leaves them
+// to their editors). Every change goes to the document as an undoable ChangeParameter.
 #pragma once
 
 #include <QWidget>

@@ -168,8 +168,8 @@ TEST_F(PlanCommand, RunsABaselineThroughTheSameCommand) {
 // Issue #11: --profile plans for the robot; the report says how close the path came, and where
 // the robot does not fit, where the narrowest passage is.
 TEST_F(PlanCommand, ProfileP3dxKeepsItsClearanceAndSaysWhereMap3IsTooNarrow) {
-  CliRun r = runBulldozer({"plan", "--map", kMap4, "--profile", "p3dx", "--report",
-                           file("p3dx.json")});
+  CliRun r =
+      runBulldozer({"plan", "--map", kMap4, "--profile", "p3dx", "--report", file("p3dx.json")});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   auto report = nlohmann::json::parse(readText(m_dir / "p3dx.json"));
   EXPECT_EQ(report["robot"]["profile"], "p3dx");

@@ -2,6 +2,8 @@
 // Issue #11: the robot's radius and the clearance, checked independently of the planner (dense
 // sampling against the map as it is, the distance to each obstacle square computed by clamping),
 // on seeded random maps; the narrowest-passage report on maps with a known gap.
+#include "planner/planning/clearance.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,7 +15,6 @@
 
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
-#include "planner/planning/clearance.h"
 #include "planner/planning/path_metrics.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
@@ -29,7 +30,8 @@ TEST(ClearanceField, ExactDistanceToTheSquaresMatchesBruteForce) {
     const ClearanceField field(s.map);
     for (int k = 0; k < 400; ++k) {
       const Point2 p{u(rng) * s.map.width(), u(rng) * s.map.height()};
-      const double expected = test::distanceToObstacleSquares(s.map, p, std::max(s.map.width(), s.map.height()));
+      const double expected =
+          test::distanceToObstacleSquares(s.map, p, std::max(s.map.width(), s.map.height()));
       if (std::isinf(expected))
         continue;
       ASSERT_NEAR(field.at(p), expected, 1e-9) << s.describe() << " at " << p.x << "," << p.y;
@@ -56,8 +58,7 @@ Result plan(const OccupancyGrid& map, Point2 start, Point2 goal, ParameterSet p)
 
 TEST(NarrowPassage, TooNarrowForTheRobotSaysWhereAndHowWide) {
   for (int gap : {6, 7}) {
-    const Result r =
-        plan(wallWithGap(gap), {20.5, 20.5}, {80.5, 80.5}, {{"robot-radius", "0.25"}});
+    const Result r = plan(wallWithGap(gap), {20.5, 20.5}, {80.5, 80.5}, {{"robot-radius", "0.25"}});
     ASSERT_EQ(r.status, PlanStatus::TooNarrow) << gap << ": " << r.message;
     ASSERT_TRUE(r.narrowest.has_value());
     EXPECT_NEAR(r.narrowest->widthPx, gap, 1e-6) << gap;
@@ -68,8 +69,7 @@ TEST(NarrowPassage, TooNarrowForTheRobotSaysWhereAndHowWide) {
     EXPECT_NE(r.message.find("too narrow"), std::string::npos) << r.message;
   }
   // The same gap lets a robot of radius 2 px through (it needs 2 x 2 + up to 2 px of the grid).
-  const Result small =
-      plan(wallWithGap(6), {20.5, 20.5}, {80.5, 80.5}, {{"robot-radius", "0.1"}});
+  const Result small = plan(wallWithGap(6), {20.5, 20.5}, {80.5, 80.5}, {{"robot-radius", "0.1"}});
   ASSERT_EQ(small.status, PlanStatus::Success) << small.message;
   EXPECT_FALSE(test::findClearanceBelow(wallWithGap(6), small.path, 2.0 - 1e-9).has_value());
   // A wall without a gap: no path at all, not "too narrow".
@@ -120,9 +120,9 @@ TEST(Clearance, KeptWhereTheMapHasRoomAndTheRadiusAlways) {
       s.map.setResolution(0.05);
       const ParameterSet p{{"robot-radius", std::to_string(radiusPx * 0.05)},
                            {"clearance", std::to_string(clearancePx * 0.05)}};
-      const Result r = planner.solve({std::make_shared<const OccupancyGrid>(s.map), s.start,
-                                      s.goal, p},
-                                     StopCondition::never());
+      const Result r =
+          planner.solve({std::make_shared<const OccupancyGrid>(s.map), s.start, s.goal, p},
+                        StopCondition::never());
       if (!r.ok())
         continue;  // success and failure are the property test's business
       const auto close = test::findClearanceBelow(s.map, r.path, radiusPx - 1e-9, 0.05);

@@ -40,8 +40,8 @@ TEST(ProblemChecks, InflationIsADiscAroundTheSquaresAndMatchesBruteForce) {
   OccupancyGrid g(21, 21, 0.1);
   g.setState(10, 10, CellState::Occupied);
   const OccupancyGrid inflated = inflateForPlanning(g, 0.3);  // 3 px between the squares
-  EXPECT_FALSE(inflated.isFree(13, 10));  // squares 2 apart
-  EXPECT_TRUE(inflated.isFree(14, 10));   // 3
+  EXPECT_FALSE(inflated.isFree(13, 10));                      // squares 2 apart
+  EXPECT_TRUE(inflated.isFree(14, 10));                       // 3
   EXPECT_FALSE(inflated.isFree(13, 13));  // the corner squares sqrt(8) < 3 apart
   EXPECT_TRUE(inflated.isFree(14, 11));   // 3
   EXPECT_TRUE(inflated.isFree(12, 14));   // sqrt(10) > 3
