@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "planner/planning/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
@@ -56,8 +57,14 @@ MainWindow::MainWindow(Options options)
   setAcceptDrops(true);
   setDockOptions(AnimatedDocks | AllowTabbedDocks);
   const auto names = plannerNames();
-  if (!names.empty())
-    m_document->applyParameters(names.front(), {});
+  if (!names.empty()) {
+    // The application's robot is the P3-DX its Tracking panel simulates and its link drives
+    // (the README says why the command line's is a point).
+    ParameterSet robot;
+    if (auto planner = makePlanner(names.front()))
+      applyRobot(pioneer3dxProfile(), planner->parameters(), robot);
+    m_document->applyParameters(names.front(), robot);
+  }
 
   m_canvas = new MapCanvas(m_document, this);
   setCentralWidget(m_canvas);
@@ -337,6 +344,8 @@ void MainWindow::createDocks() {
     if (plan->result.path == m_trackedPath)
       return;
     m_trackedPath = plan->result.path;
+    const std::string radius = plan->problem.parameters.raw("robot-radius").value_or("0");
+    m_trackingPanel->setRobotRadius(QString::fromStdString(radius).toDouble());
     m_trackingPanel->setProblem(*plan->problem.map, plan->result.path);
   };
   connect(&m_trackingUpdate, &QTimer::timeout, this, updateTracking);
