@@ -52,7 +52,7 @@ class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   // Uploads the mission; uploadProgress while it goes, uploadFinished once at the end.
   void sendMission(const std::vector<bd::mav::MissionItemInt>& items);
   void cancelUpload();
-  // Robot commands (API.md); commandFinished once for each.
+  // Robot commands (PROTOCOL.md, "Commands"); commandFinished once for each.
   void startMission();
   void pauseMission();
   void continueMission();
