@@ -18,7 +18,7 @@ namespace bd {
 
 namespace {
 
-constexpr std::uint8_t kVehicleSystem = 1, kVehicleComponent = 1;  // the vehicle's ids (PROTOCOL.md, "Framing")
+constexpr std::uint8_t kVehicleSystem = 1, kVehicleComponent = 1;  // PROTOCOL.md's vehicle ids
 
 // The robot radius (metres) the plan's obstacles were inflated by; 0 for a planner without one.
 double plannedRobotRadius(const PlanResponse& plan) {
