@@ -42,7 +42,8 @@ class MapCanvas : public QWidget {
   void setRobotPose(const Pose2& world);
   void clearRobotPose();
   const std::optional<Pose2>& robotPose() const { return m_robotPose; }
-  void setRobotFootprint(double radiusMetres);
+  void setRobotFootprint(double radiusMetres);  // 0, a point robot: the smallest marker
+  double robotFootprint() const { return m_robotFootprint; }
   void appendTrail(Point2 world);
   void clearTrail();
   const std::vector<Point2>& trail() const { return m_trail; }

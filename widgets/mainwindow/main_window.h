@@ -25,6 +25,7 @@ namespace bd {
 class AbstractTool;
 class MapCanvas;
 class MapDocument;
+struct DocumentRobot;
 class ParametersPanel;
 class PlanController;
 class Prompter;
@@ -81,8 +82,8 @@ class MainWindow : public QMainWindow {
   void plan();  // F5
   void cancelPlan();
   // Send path (the Robot panel): the shown plan's path to the connected robot, after a warning when
-  // the robot's footprint is larger than the radius the path was planned for. false when nothing
-  // was sent (no path, no robot, or the user cancelled the warning).
+  // the document's robot is a point or larger than the radius the path was planned for. false
+  // when nothing was sent (no path, no robot, or the user cancelled the warning).
   bool sendPathToRobot();
 
  signals:
@@ -100,6 +101,9 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void createStatusBar();
   void createRobotDock();
+  void showDocumentRobot();  // the document's robot in the Robot panel and on the canvas
+  void showRobotSelector();  // the Parameters dock raised, its Robot selector focused
+  QString footprintWarning(const DocumentRobot& robot, double plannedRadius) const;
   void readSettings();
   void writeSettings();
 

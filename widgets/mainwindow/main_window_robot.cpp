@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // MainWindow: the Robot dock and what it shows elsewhere (the robot's pose, trail and current
 // waypoint on the canvas, the trail on the tracking plot, problems in the status bar), and Send
-// path with its footprint warning.
+// path with its footprint warning against the document's robot (Parameters > Robot).
 #include <QDockWidget>
 #include <QStatusBar>
 
@@ -9,8 +9,11 @@
 #include "planner/link/mission_items.h"
 #include "planner/planning/planner_registry.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/document/document_robot.h"
+#include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/prompter.h"
+#include "widgets/panels/parameters_panel.h"
 #include "widgets/robot/robot_panel.h"
 #include "widgets/tracking/tracking_panel.h"
 
@@ -47,12 +50,12 @@ void MainWindow::createRobotDock() {
   if (auto* parameters = findChild<QDockWidget*>(QStringLiteral("parametersDock")))
     tabifyDockWidget(parameters, dock);
   dock->hide();  // on demand (View > Robot)
-  m_canvas->setRobotFootprint(m_robotPanel->profile().footprintRadius);
+  // One robot, the document's: the panel shows it, the canvas' marker has its radius.
+  showDocumentRobot();
+  connect(m_document, &MapDocument::parametersChanged, this, &MainWindow::showDocumentRobot);
+  connect(m_robotPanel, &RobotPanel::changeRobotRequested, this, &MainWindow::showRobotSelector);
 
   connect(m_robotPanel, &RobotPanel::sendRequested, this, &MainWindow::sendPathToRobot);
-  connect(m_robotPanel, &RobotPanel::profileChanged, this, [this](const RobotProfile& profile) {
-    m_canvas->setRobotFootprint(profile.footprintRadius);
-  });
   connect(m_robotPanel, &RobotPanel::poseChanged, this, [this](const Pose2& pose) {
     m_canvas->setRobotPose(pose);
     m_canvas->appendTrail({pose.x, pose.y});
@@ -87,6 +90,38 @@ void MainWindow::createRobotDock() {
   });
 }
 
+void MainWindow::showDocumentRobot() {
+  const DocumentRobot robot = documentRobot(*m_document);
+  m_robotPanel->setRobotDescription(describeRobot(robot));
+  m_canvas->setRobotFootprint(robot.radius);  // a point: the canvas' smallest marker
+}
+
+void MainWindow::showRobotSelector() {
+  if (auto* dock = findChild<QDockWidget*>(QStringLiteral("parametersDock"))) {
+    dock->show();
+    dock->raise();
+  }
+  m_parametersPanel->focusRobotSelector();
+}
+
+// The question before a path goes to real hardware, or an empty string when none is needed: a
+// point robot's path always asks, and so does a path planned for a smaller robot than the
+// document's (a stale plan, or a planner without robot-radius).
+QString MainWindow::footprintWarning(const DocumentRobot& robot, double planned) const {
+  if (robot.isPoint())
+    return tr(
+        "The path was planned for a point robot; a real robot needs its footprint "
+        "(Parameters > Robot). Send anyway?");
+  if (planned + 1e-9 >= robot.radius)
+    return {};
+  return tr("The robot (%1) covers a circle of radius %2 m, but the path was planned for a robot "
+            "radius of %3 m: it may lead the robot closer to obstacles than it fits. Plan again "
+            "(F5) or send the path anyway?")
+      .arg(robotDisplayName(robot))
+      .arg(robot.radius, 0, 'f', 2)
+      .arg(planned, 0, 'f', 2);
+}
+
 bool MainWindow::sendPathToRobot() {
   const auto& plan = m_canvas->plan();
   if (!plan || !plan->result.ok() || plan->result.path.empty() || !plan->problem.map) {
@@ -97,20 +132,11 @@ bool MainWindow::sendPathToRobot() {
     m_robotPanel->showProblem(tr("Not sent: no robot online. Connect first."));
     return false;
   }
-  const RobotProfile robot = m_robotPanel->profile();
-  const double planned = plannedRobotRadius(*plan);
-  if (robot.footprintRadius > planned + 1e-9) {
-    const QString text =
-        tr("The robot %1 covers a circle of radius %2 m, but the path was planned for a robot "
-           "radius of %3 m (Parameters: robot-radius): it may lead the robot closer to obstacles "
-           "than it fits. Send the path anyway?")
-            .arg(QString::fromStdString(robot.name))
-            .arg(robot.footprintRadius, 0, 'f', 2)
-            .arg(planned, 0, 'f', 2);
-    if (!m_prompter->askProceed(this, tr("Robot Larger Than Planned"), text, tr("Send Anyway"))) {
-      m_robotPanel->note(tr("Not sent: the path was planned for a smaller robot."));
-      return false;
-    }
+  const QString warning = footprintWarning(documentRobot(*m_document), plannedRobotRadius(*plan));
+  if (!warning.isEmpty() && !m_prompter->askProceed(this, tr("Check the Robot's Footprint"),
+                                                    warning, tr("Send Anyway"))) {
+    m_robotPanel->note(tr("Not sent: the path was not planned for the robot's footprint."));
+    return false;
   }
   std::vector<mav::MissionItemInt> items;
   try {

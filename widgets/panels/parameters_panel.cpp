@@ -16,6 +16,7 @@
 
 #include "planner/planning/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
+#include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
@@ -202,26 +203,13 @@ void ParametersPanel::refreshValues() {
 }
 
 void ParametersPanel::showRobot() {
-  const bool hasRadius = findSpec(m_specs, "robot-radius") != nullptr;
-  m_robot->setEnabled(hasRadius);
-  auto value = [&](const char* name) {
-    const ParameterSpec* spec = findSpec(m_specs, name);
-    return spec ? QString::fromStdString(
-                      m_document->parameters().raw(name).value_or(spec->defaultValue))
-                      .toDouble()
-                : 0.0;
-  };
-  const double radius = value("robot-radius"), clearance = value("clearance");
-  QString shown = QStringLiteral("custom");
-  if (radius == 0.0 && clearance == 0.0)
-    shown = QStringLiteral("point");
-  for (const auto& name : robotProfileNames()) {
-    const RobotProfile p = *findRobotProfile(name);
-    const bool clearanceMatches = !findSpec(m_specs, "clearance") || clearance == p.clearance;
-    if (radius == p.footprintRadius && clearanceMatches)
-      shown = text(name);
-  }
-  m_robot->setCurrentIndex(m_robot->findData(shown));
+  m_robot->setEnabled(findSpec(m_specs, "robot-radius") != nullptr);
+  const DocumentRobot robot = robotOf(m_specs, m_document->parameters());
+  m_robot->setCurrentIndex(m_robot->findData(robotKey(robot)));
+}
+
+void ParametersPanel::focusRobotSelector() {
+  m_robot->setFocus(Qt::OtherFocusReason);
 }
 
 void ParametersPanel::onRobotChosen(int index) {

@@ -26,6 +26,8 @@ class ParametersPanel : public QWidget {
 
   // The editor of one parameter (for tests), or nullptr.
   QWidget* editor(const std::string& name) const;
+  // Gives the Robot selector the keyboard focus (the Robot panel's Change...).
+  void focusRobotSelector();
 
  private:
   void rebuild();        // the planner changed: new specs, new editors

@@ -133,11 +133,12 @@ QWidget* RobotPanel::makeLinkBox() {
   m_address = new QLineEdit(QStringLiteral("127.0.0.1:14550"));
   m_address->setObjectName(QStringLiteral("udpAddress"));
   m_address->setToolTip(tr("host:port this workstation listens on; the robot sends to it"));
-  m_profile = new QComboBox;
-  m_profile->setObjectName(QStringLiteral("robotProfile"));
-  for (const auto& name : robotProfileNames())
-    m_profile->addItem(QString::fromStdString(name));
-  m_profile->setToolTip(tr("The connected robot: its footprint is checked against the path"));
+  m_robot = valueLabel(QStringLiteral("robotDescription"));
+  m_robot->setToolTip(
+      tr("The document's robot (Parameters > Robot): the path is planned for its footprint and "
+         "checked against it before it is sent"));
+  m_changeRobot = button(tr("Change..."), QStringLiteral("changeRobot"));
+  m_changeRobot->setToolTip(tr("Choose the robot in the Parameters panel"));
   m_connect = button(tr("Connect"), QStringLiteral("connectLink"));
   m_disconnect = button(tr("Disconnect"), QStringLiteral("disconnectLink"));
 
@@ -148,8 +149,10 @@ QWidget* RobotPanel::makeLinkBox() {
   grid->addWidget(m_baud, 1, 1, 1, 2);
   grid->addWidget(m_udp, 2, 0);
   grid->addWidget(m_address, 2, 1, 1, 2);
-  grid->addWidget(new QLabel(tr("Robot")), 3, 0);
-  grid->addWidget(m_profile, 3, 1, 1, 2);
+  auto* robot = new QHBoxLayout;
+  robot->addWidget(m_robot, 1);
+  robot->addWidget(m_changeRobot, 0, Qt::AlignTop);
+  grid->addLayout(robot, 3, 0, 1, 3);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_connect);
   buttons->addWidget(m_disconnect);
@@ -159,8 +162,7 @@ QWidget* RobotPanel::makeLinkBox() {
   connect(m_connect, &QPushButton::clicked, this, &RobotPanel::connectLink);
   connect(m_disconnect, &QPushButton::clicked, this, &RobotPanel::disconnectLink);
   connect(m_serial, &QRadioButton::toggled, this, &RobotPanel::updateEnabled);
-  connect(m_profile, &QComboBox::currentTextChanged, this,
-          [this] { emit profileChanged(profile()); });
+  connect(m_changeRobot, &QPushButton::clicked, this, &RobotPanel::changeRobotRequested);
   return box;
 }
 
@@ -302,10 +304,12 @@ void RobotPanel::setLinkConfig(const LinkConfig& config) {
   }
 }
 
-RobotProfile RobotPanel::profile() const {
-  if (const auto p = findRobotProfile(m_profile->currentText().toStdString()))
-    return *p;
-  return pioneer3dxProfile();
+void RobotPanel::setRobotDescription(const QString& description) {
+  m_robot->setText(tr("Robot: %1").arg(description));
+}
+
+QString RobotPanel::robotText() const {
+  return m_robot->text();
 }
 
 void RobotPanel::refreshPorts() {
@@ -496,7 +500,7 @@ void RobotPanel::updateEnabled() {
   const bool online = isOnline();
   const bool busy = uploadBusy();
   const bool serial = m_serial->isChecked();
-  for (QWidget* w : std::initializer_list<QWidget*>{m_serial, m_udp, m_profile})
+  for (QWidget* w : std::initializer_list<QWidget*>{m_serial, m_udp})
     w->setEnabled(!connected);
   m_port->setEnabled(!connected && serial);
   m_refresh->setEnabled(!connected && serial);

@@ -2,7 +2,8 @@
 // The Robot dock: choose a link (a serial port at a baud rate, or UDP host:port), connect, watch
 // the link (state, heartbeat age, frames lost, bytes, bad CRC), send the path with a progress bar,
 // drive the mission (Start, Pause, Continue, Stop, the always-visible Emergency stop) and read a
-// bounded log of what went each way. The link itself runs in a worker thread (RobotLink).
+// bounded log of what went each way, and the document's robot (read-only: one robot, chosen in
+// the Parameters panel). The link itself runs in a worker thread (RobotLink).
 // Emergency stop: Ctrl+Space, or the Pause key, from anywhere in the application while connected.
 #pragma once
 
@@ -12,7 +13,6 @@
 
 #include "planner/link/messages.h"
 #include "planner/tracking/pose.h"
-#include "planner/tracking/robot_profile.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
 
@@ -42,8 +42,10 @@ class RobotPanel : public QWidget {
   bool linkConfig(LinkConfig* config, QString* error = nullptr) const;
   // Sets the controls (kind, device or host:port, baud) without connecting.
   void setLinkConfig(const LinkConfig& config);
-  // The connected robot's profile (the Robot combo box, p3dx by default).
-  RobotProfile profile() const;
+  // The document's robot as the panel shows it, read-only ("Robot: Pioneer 3-DX, radius ...").
+  // The Parameters panel's Robot selector chooses it; Change... asks for it (changeRobotRequested).
+  void setRobotDescription(const QString& description);
+  QString robotText() const;
 
   LinkState state() const;
   bool isConnected() const;  // anything but Disconnected
@@ -84,7 +86,7 @@ class RobotPanel : public QWidget {
   void missionStarted();  // Start pressed: a new trail begins
   void uploadFinished(bool ok, const QString& message);
   void commandFinished(int command, int result, const QString& message);
-  void profileChanged(const bd::RobotProfile& profile);
+  void changeRobotRequested();        // Change...: the window shows the Parameters' Robot selector
   void problem(const QString& text);  // upload failed, link lost, ...: for the status bar
 
  private:
@@ -107,7 +109,8 @@ class RobotPanel : public QWidget {
   QToolButton* m_refresh = nullptr;
   QComboBox* m_baud = nullptr;
   QLineEdit* m_address = nullptr;
-  QComboBox* m_profile = nullptr;
+  QLabel* m_robot = nullptr;
+  QPushButton* m_changeRobot = nullptr;
   QPushButton* m_connect = nullptr;
   QPushButton* m_disconnect = nullptr;
   QLabel* m_state = nullptr;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QProgressBar>
@@ -18,7 +19,10 @@
 #include <QTest>
 #include <QThread>
 #include <QToolButton>
+#include <QUndoStack>
+#include <cmath>
 #include <memory>
+#include <string>
 
 #include "planner/link/mission_items.h"
 #include "tests/widgets/robot/udp_vehicle.h"
@@ -46,27 +50,40 @@ class RobotPanelTest : public ::testing::Test {
     m_window->findChild<QDockWidget*>(QStringLiteral("robotDock"))->show();
     m_window->show();
     ASSERT_TRUE(m_window->openFile(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml")));
-    ASSERT_TRUE(waitForPlan("0"));
+    // The application's robot, the P3-DX: the first plan keeps its 0.25 m footprint off walls.
+    ASSERT_TRUE(waitForPlan(0.25));
     m_panel = m_window->robotPanel();
     m_port = test::freeUdpPort();
   }
 
-  // Waits until the canvas shows a successful plan made with robot-radius `radius`.
-  bool waitForPlan(const std::string& radius) {
+  // Waits until the canvas shows a successful plan made with robot-radius `radius` (metres).
+  bool waitForPlan(double radius) {
     return QTest::qWaitFor(
         [&] {
           const auto& plan = m_window->canvas()->plan();
-          return plan && plan->result.ok() && !m_window->planController()->isBusy() &&
-                 plan->problem.parameters.raw("robot-radius").value_or("0") == radius;
+          if (!plan || !plan->result.ok() || m_window->planController()->isBusy())
+            return false;
+          const std::string planned = plan->problem.parameters.raw("robot-radius").value_or("0");
+          return std::abs(std::stod(planned) - radius) < 1e-9;
         },
         kLong);
   }
+  // Sets robot-radius without an undo step and without waiting for the plan.
   void setRobotRadius(const std::string& radius) {
     ParameterSet parameters = m_window->document()->parameters();
     parameters.set("robot-radius", radius);
     m_window->document()->applyParameters(m_window->document()->plannerName(), parameters);
-    m_window->plan();
   }
+  // Chooses a robot in the Parameters panel's Robot selector, as a user would ("point", "p3dx").
+  void chooseRobot(const QString& key) {
+    auto* selector = m_window->findChild<QComboBox*>(QStringLiteral("robotSelector"));
+    ASSERT_NE(selector, nullptr);
+    const int index = selector->findData(key);
+    ASSERT_GE(index, 0);
+    selector->setCurrentIndex(index);
+    emit selector->activated(index);
+  }
+  QString robotText() const { return m_panel->robotText(); }
 
   // A robot standing on the map's start, facing down the map (towards the goal).
   // Twice real time: quick, and the mission still lasts seconds (Pause must find it driving).
@@ -126,7 +143,10 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   ASSERT_TRUE(connectAndWaitOnline()) << m_panel->stateText().toStdString();
   EXPECT_TRUE(m_panel->stateText().startsWith(QLatin1String("Online")));
 
+  // Planned for the document's robot, the P3-DX: it goes without a question.
+  m_prompter.proceedAnswer = false;
   ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_TRUE(m_prompter.warnings.isEmpty()) << m_prompter.warnings.join('\n').toStdString();
   const Path path = plannedPath();
   const auto* progress = m_panel->findChild<QProgressBar*>(QStringLiteral("uploadProgress"));
   EXPECT_EQ(progress->maximum(), static_cast<int>(path.size()));
@@ -188,15 +208,18 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_ACK")));
 }
 
-TEST_F(RobotPanelTest, APathPlannedForASmallerRobotIsSentOnlyAfterTheWarning) {
+// #11: one robot. A point robot's path never reaches real hardware without a question.
+TEST_F(RobotPanelTest, APointRobotsPathIsSentOnlyAfterTheWarning) {
   auto vehicle = startVehicle();
   ASSERT_TRUE(connectAndWaitOnline());
-  // Planned with robot-radius 0; the p3dx covers 0.25 m. Cancelling the warning sends nothing.
+  chooseRobot(QStringLiteral("point"));
+  ASSERT_TRUE(waitForPlan(0.0));
+  // Cancelling the warning sends nothing.
   m_prompter.proceedAnswer = false;
   button("sendPath")->click();
   ASSERT_EQ(m_prompter.warnings.size(), 1);
-  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.25")));
-  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.00")));
+  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("point robot")))
+      << m_prompter.warnings.front().toStdString();
   EXPECT_FALSE(m_panel->uploadBusy());
   EXPECT_FALSE(m_panel->logText().contains(QStringLiteral("MISSION_COUNT")));
   EXPECT_TRUE(vehicle->vehicle().mission().empty());
@@ -208,14 +231,51 @@ TEST_F(RobotPanelTest, APathPlannedForASmallerRobotIsSentOnlyAfterTheWarning) {
   EXPECT_EQ(vehicle->vehicle().mission().size(), plannedPath().size());
 }
 
-TEST_F(RobotPanelTest, APathPlannedForTheRobotsFootprintGoesWithoutAWarning) {
-  setRobotRadius("0.25");
-  ASSERT_TRUE(waitForPlan("0.25"));
+// A plan made for a smaller robot than the document's (here: the robot grew, the new plan is not
+// in yet) asks before it is sent.
+TEST_F(RobotPanelTest, AStalePlanForASmallerRobotIsSentOnlyAfterTheWarning) {
+  setRobotRadius("0.1");
+  ASSERT_TRUE(waitForPlan(0.1));
   auto vehicle = startVehicle();
   ASSERT_TRUE(connectAndWaitOnline());
+  m_prompter.proceedAnswer = false;
+  chooseRobot(QStringLiteral("p3dx"));  // replans in the background; the 0.1 m plan is shown
+  EXPECT_FALSE(m_window->sendPathToRobot());
+  ASSERT_EQ(m_prompter.warnings.size(), 1);
+  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.25")));
+  EXPECT_TRUE(m_prompter.warnings.front().contains(QStringLiteral("0.10")));
+  EXPECT_FALSE(m_panel->uploadBusy());
+  // Once the plan for the P3-DX is in, it goes without a question.
+  ASSERT_TRUE(waitForPlan(0.25));
   ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
-  EXPECT_TRUE(m_prompter.warnings.isEmpty());
+  EXPECT_EQ(m_prompter.warnings.size(), 1);
   EXPECT_EQ(vehicle->vehicle().mission().size(), plannedPath().size());
+}
+
+// The Robot panel shows the document's robot: the Parameters' selector chooses it, undo included.
+TEST_F(RobotPanelTest, TheRobotTextFollowsTheParametersRobotAndUndo) {
+  EXPECT_TRUE(robotText().contains(QStringLiteral("Pioneer 3-DX"))) << robotText().toStdString();
+  EXPECT_TRUE(robotText().contains(QStringLiteral("radius 0.25 m")));
+  EXPECT_TRUE(robotText().contains(QStringLiteral("clearance 0.10 m")));
+  EXPECT_DOUBLE_EQ(m_window->canvas()->robotFootprint(), 0.25);
+  EXPECT_EQ(m_panel->findChild<QComboBox*>(QStringLiteral("robotProfile")), nullptr);
+
+  chooseRobot(QStringLiteral("point"));
+  EXPECT_TRUE(robotText().contains(QStringLiteral("Point robot"))) << robotText().toStdString();
+  EXPECT_DOUBLE_EQ(m_window->canvas()->robotFootprint(), 0.0);
+
+  m_window->document()->undoStack()->undo();
+  EXPECT_TRUE(robotText().contains(QStringLiteral("Pioneer 3-DX"))) << robotText().toStdString();
+  EXPECT_DOUBLE_EQ(m_window->canvas()->robotFootprint(), 0.25);
+
+  setRobotRadius("0.4");  // a radius no profile has
+  EXPECT_TRUE(robotText().contains(QStringLiteral("Custom, radius 0.40 m")))
+      << robotText().toStdString();
+
+  // Change... brings the Parameters dock (a tab behind the Robot dock) to the front.
+  auto* parameters = m_window->findChild<QDockWidget*>(QStringLiteral("parametersDock"));
+  button("changeRobot")->click();
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !parameters->visibleRegion().isEmpty(); }, kLong));
 }
 
 TEST_F(RobotPanelTest, ALostLinkShowsInThePanelAndTheStatusBar) {
