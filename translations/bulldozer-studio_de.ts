@@ -15,6 +15,34 @@
     </message>
 </context>
 <context>
+    <name>DocumentRobot</name>
+    <message>
+        <location filename="../widgets/document/document_robot.cpp" line="+64"/>
+        <source>Point robot (the paper)</source>
+        <translation>Punktroboter (wie im Paper)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pioneer 3-DX</source>
+        <translation>Pioneer 3-DX</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Custom</source>
+        <translation>Eigener</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, radius %2 m</source>
+        <translation>%1, Radius %2 m</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, clearance %1 m</source>
+        <translation>, Abstand %1 m</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <location filename="../widgets/mainwindow/main_window_files.cpp" line="+39"/>
@@ -25,7 +53,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+33"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+34"/>
         <source>
 Range %1 to %2, default %3</source>
         <translation>
@@ -997,12 +1025,22 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+41"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+68"/>
+        <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
+        <translation>Der Pfad wurde für einen Punktroboter geplant; ein echter Roboter braucht seine Grundfläche (Parameter &gt; Roboter). Trotzdem senden?</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The robot (%1) covers a circle of radius %2 m, but the path was planned for a robot radius of %3 m: it may lead the robot closer to obstacles than it fits. Plan again (F5) or send the path anyway?</source>
+        <translation>Der Roboter (%1) bedeckt einen Kreis mit Radius %2 m, der Pfad wurde aber für einen Roboterradius von %3 m geplant: Er kann den Roboter näher an Hindernisse führen, als er passt. Neu planen (F5) oder den Pfad trotzdem senden?</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Not sent: there is no planned path. Plan one first (F5).</source>
         <translation>Nicht gesendet: Es gibt keinen geplanten Pfad. Zuerst planen (F5).</translation>
     </message>
@@ -1012,24 +1050,19 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
     <message>
-        <location line="+7"/>
-        <source>The robot %1 covers a circle of radius %2 m, but the path was planned for a robot radius of %3 m (Parameters: robot-radius): it may lead the robot closer to obstacles than it fits. Send the path anyway?</source>
-        <translation>Der Roboter %1 bedeckt einen Kreis mit Radius %2 m, der Pfad wurde aber für einen Roboterradius von %3 m geplant (Parameter: robot-radius): Er kann den Roboter näher an Hindernisse führen, als er Platz hat. Den Pfad trotzdem senden?</translation>
+        <location line="+4"/>
+        <source>Check the Robot&apos;s Footprint</source>
+        <translation>Grundfläche des Roboters prüfen</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Robot Larger Than Planned</source>
-        <translation>Roboter größer als geplant</translation>
+        <location line="+2"/>
+        <source>Not sent: the path was not planned for the robot&apos;s footprint.</source>
+        <translation>Nicht gesendet: Der Pfad wurde nicht für die Grundfläche des Roboters geplant.</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Send Anyway</source>
         <translation>Trotzdem senden</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Not sent: the path was planned for a smaller robot.</source>
-        <translation>Nicht gesendet: Der Pfad wurde für einen kleineren Roboter geplant.</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -1170,12 +1203,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem dieser Rechner lauscht; der Roboter sendet dorthin</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>The connected robot: its footprint is checked against the path</source>
-        <translation>Der verbundene Roboter: Seine Grundfläche wird mit dem Pfad abgeglichen</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+7"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -1190,12 +1218,22 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Baud</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Robot</source>
-        <translation>Roboter</translation>
+        <location line="-10"/>
+        <source>The document&apos;s robot (Parameters &gt; Robot): the path is planned for its footprint and checked against it before it is sent</source>
+        <translation>Der Roboter des Dokuments (Parameter &gt; Roboter): Der Pfad wird für seine Grundfläche geplant und vor dem Senden damit verglichen</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+2"/>
+        <source>Change...</source>
+        <translation>Ändern...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose the robot in the Parameters panel</source>
+        <translation>Den Roboter im Parameter-Bereich wählen</translation>
+    </message>
+    <message>
+        <location line="+29"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
@@ -1256,30 +1294,30 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+244"/>
+        <location line="+246"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-243"/>
-        <location line="+249"/>
+        <location line="-245"/>
+        <location line="+251"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-248"/>
-        <location line="+253"/>
+        <location line="-250"/>
+        <location line="+255"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-252"/>
-        <location line="+257"/>
+        <location line="-254"/>
+        <location line="+259"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-256"/>
+        <location line="-258"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
@@ -1315,7 +1353,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>„%1“ ist keine UDP-Adresse: host:port schreiben, z. B. 127.0.0.1:14550</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+28"/>
+        <source>Robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <location line="+67"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
