@@ -48,6 +48,7 @@ struct DecoderStats {
   std::uint64_t unknownMessages = 0;  // frames returned with crcChecked = false
   std::uint64_t bytesDiscarded = 0;   // bytes that belonged to no frame
   std::uint64_t framesLost = 0;       // sequence gaps per (sysid, compid), mod 256
+  std::uint64_t duplicates = 0;       // frames repeating their sender's last sequence number
   std::uint64_t signedFrames = 0;     // returned frames that carried a signature (not verified)
 };
 

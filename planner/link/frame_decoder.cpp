@@ -224,7 +224,13 @@ void FrameDecoder::accept(Candidate& candidate, std::vector<Frame>& out) {
 void FrameDecoder::countSequence(const Frame& frame) {
   const auto key = static_cast<std::uint16_t>(frame.sysid << 8 | frame.compid);
   const auto last = m_lastSeq.find(key);
+  // The modular rule alone (the C library's) counts a repeat as 255 lost, a whole lap; a relay
+  // that sends a frame twice is far likelier than exactly 255 frames vanishing.
   if (last != m_lastSeq.end()) {
+    if (frame.seq == last->second) {
+      ++m_stats.duplicates;
+      return;
+    }
     const auto expected = static_cast<std::uint8_t>(last->second + 1);
     m_stats.framesLost += static_cast<std::uint8_t>(frame.seq - expected);
   }

@@ -252,7 +252,37 @@ TEST(MavFrameDecoder, SequenceGapsAreCountedPerSenderWithWrapAround) {
   FrameDecoder decoder;
   decoder.push(stream);
   EXPECT_EQ(decoder.stats().framesLost, 4u);
+  EXPECT_EQ(decoder.stats().duplicates, 0u);
   EXPECT_EQ(decoder.stats().frames, 296u + 43u);
+}
+
+// The C library's rule, seq - (last + 1) mod 256, counts a repeated frame as 255 lost; the Robot
+// panel's "frames lost" jumped by 255 on a line that duplicates.
+TEST(MavFrameDecoder, ARepeatOfTheLastSequenceNumberIsADuplicateNotAWholeLapLost) {
+  FrameEncoder vehicle(1, 1);
+  FrameEncoder camera(1, 100);
+  Bytes stream;
+  std::uint64_t expectedFrames = 0;
+  const auto send = [&](const Bytes& frame, int times) {
+    for (int k = 0; k < times; ++k)
+      append(stream, frame);
+    expectedFrames += static_cast<std::uint64_t>(times);
+  };
+  for (int i = 0; i < 260; ++i) {
+    const Bytes frame = vehicle.encode(MissionItemReached{static_cast<std::uint16_t>(i)});
+    if (i == 20 || i == 21)  // seq 20, 21 lost
+      continue;
+    const int times = i == 3 ? 2 : i == 22 ? 3 : i == 255 ? 2 : 1;  // seq 3 twice, 22 three times
+    send(frame, times);
+    if (i == 100)
+      send(camera.encode(Heartbeat{}), 2);  // the other sender's duplicate counts too, once
+  }
+  FrameDecoder decoder;
+  const std::vector<Frame> frames = decoder.push(stream);
+  EXPECT_EQ(frames.size(), expectedFrames);  // duplicates are still returned
+  EXPECT_EQ(decoder.stats().frames, expectedFrames);
+  EXPECT_EQ(decoder.stats().duplicates, 1u + 2u + 1u + 1u);
+  EXPECT_EQ(decoder.stats().framesLost, 2u);  // the gap after a duplicate is still a gap
 }
 
 TEST(MavFrameDecoder, SignedFramesAreReturnedWithTheSignatureSkipped) {

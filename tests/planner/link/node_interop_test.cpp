@@ -341,7 +341,8 @@ void expectSameCountAsNode(const fs::path& capture, const Bytes& bytes, const st
   EXPECT_EQ(product.stats().badCrc, 0u);
   std::cout << capture.filename() << ": " << s.frames << " MAVLink 2 frames (" << s.unknownMessages
             << " unknown ids), " << s.mavlink1Skipped << " MAVLink 1, " << s.bytesDiscarded
-            << " bytes discarded, " << s.framesLost << " frames lost; node: " << counts << "\n";
+            << " bytes discarded, " << s.framesLost << " frames lost, " << s.duplicates
+            << " duplicates; node: " << counts << "\n";
 }
 
 TEST(MavInteropNode, ReadsTheShippedCaptureWithNodesFrameCountAndNoCrcError) {
