@@ -88,8 +88,12 @@ SimOptions parseOptions(const QCommandLineParser& args) {
                      args.value("speed-factor").toStdString());
   if (args.isSet("start-pose"))
     o.vehicle.initialPose = parsePose(args.value("start-pose"));
-  if (args.isSet("map"))
-    o.vehicle.map = bd::loadMap(args.value("map").toStdString()).grid;
+  if (args.isSet("map")) {
+    const bd::LoadedMap map = bd::loadMap(args.value("map").toStdString());
+    o.vehicle.map = map.grid;
+    if (map.start)
+      o.vehicle.initialPosition = map.grid.toWorld(*map.start);
+  }
   o.missionOut = args.value("mission-out");
   o.quiet = args.isSet("quiet");
   return o;
@@ -109,14 +113,21 @@ void addOptions(QCommandLineParser& p) {
       {"pty",
        "Make a pseudo-terminal and print its device path as the first line: open it "
        "with --port elsewhere."},
-      {"map", "Map file: corners keep the robot's clearance on it.", "FILE"},
+      {"map",
+       "Map file: corners keep the robot's clearance on it; the robot starts on the file's "
+       "default start when it gives one.",
+       "FILE"},
       {"profile", "Robot profile (default p3dx).", "NAME", "p3dx"},
       {"speed-factor", "Simulated time runs F times faster than the wall clock (default 1).", "F",
        "1"},
       {"mission-out", "Written after every accepted upload: seq,x,y in metres (map frame).",
        "FILE"},
-      {"start-pose", "Initial pose in the map frame: metres, metres, radians (default 0,0,0).",
-       "X,Y,THETA", "0,0,0"},
+      {"start-pose",
+       "Initial pose in the map frame: metres, metres, radians. Default: the --map file's start, "
+       "facing the first waypoint once the first mission arrives; without one, the robot is "
+       "placed on the first waypoint of the first accepted mission, facing the next, as if "
+       "carried there (at 0,0,0 until then).",
+       "X,Y,THETA"},
       {"quiet", "Print no event lines."},
   });
 }

@@ -15,10 +15,6 @@ namespace {
 
 // Below this (m) two points are the same place.
 constexpr double kSamePlace = 1e-6;
-// Leading waypoints this close (m) to the robot are where it stands (a path planned from the
-// robot's start, off by its 0.1 mm encoding or a hand-typed pose): a segment to them would only
-// make the robot turn on the spot twice.
-constexpr double kStartMerge = 0.02;
 // A pass point is the first local minimum of the distance along the curve; the distance must grow
 // this much (m) past it before the search stops, so sampling noise does not end it early.
 constexpr double kPassHysteresis = 0.05;

@@ -30,6 +30,11 @@ struct ReferenceMap {
 inline constexpr double kSimplifyWithoutMap = 0.025;
 inline constexpr double kMinBlendWithoutMap = 0.025;
 
+// Leading waypoints this close (m) to the robot are where it stands (a path planned from the
+// robot's start, off by its 0.1 mm encoding or a hand-typed pose): a segment to them would only
+// make the robot turn on the spot twice.
+inline constexpr double kStartMerge = 0.02;
+
 struct MissionReference {
   ReferenceTrajectory trajectory;  // empty when the robot already stands on every waypoint
   // Per waypoint: the arc length (m) and point of the reference's closest approach to it (on a

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "planner/core/input_error.h"
@@ -65,8 +66,20 @@ SimulatedVehicle::SimulatedVehicle(VehicleOptions options)
     : m_options(std::move(options)),
       m_controller(m_options.gains, m_options.profile),
       m_receiver(m_options.system, m_options.component, m_options.receiver),
-      m_pose(m_options.initialPose) {
+      m_pose(m_options.initialPose.value_or(Pose2{})) {
   requirePositive(m_options.speedFactor, "speed factor");
+  if (!std::isfinite(m_pose.x) || !std::isfinite(m_pose.y) || !std::isfinite(m_pose.theta))
+    throw InputError("initial pose must be finite");
+  if (!m_options.initialPose) {
+    if (const auto& p = m_options.initialPosition) {
+      if (!std::isfinite(p->x) || !std::isfinite(p->y))
+        throw InputError("initial position must be finite");
+      m_pose.x = p->x;
+      m_pose.y = p->y;
+    }
+    m_placePosition = !m_options.initialPosition;
+    m_placeHeading = true;
+  }
   requirePositive(m_options.reachTolerance, "reach tolerance");
   requirePositive(m_options.goalTolerance, "goal tolerance");
   if (!std::isfinite(m_options.settleTime) || m_options.settleTime < 0.0)
@@ -384,6 +397,31 @@ void SimulatedVehicle::takeReceiverOutput() {
          n == 0 ? std::string("Mission cleared")
                 : "Mission accepted: " + std::to_string(n) + " waypoints",
          static_cast<int>(n));
+  if (n > 0 && (m_placePosition || m_placeHeading))
+    placeForMission();
+}
+
+// The robot has not been started yet (a start needs a mission, and this is the first one): put it
+// where the mission begins, facing along it, as if someone had carried it there. Without this a
+// robot that was never told where it stands would start at the map frame's origin, often a map
+// corner off the free space.
+void SimulatedVehicle::placeForMission() {
+  const std::vector<Point2> waypoints = worldPathOf(m_receiver.mission());
+  if (m_placePosition) {
+    m_pose.x = waypoints.front().x;
+    m_pose.y = waypoints.front().y;
+  }
+  // The first waypoint the reference would drive to: closer ones are where the robot stands.
+  const Point2 here{m_pose.x, m_pose.y};
+  const auto ahead = std::find_if(waypoints.begin(), waypoints.end(),
+                                  [&](const Point2& p) { return distance(here, p) > kStartMerge; });
+  if (m_placeHeading && ahead != waypoints.end())
+    m_pose.theta = std::atan2(ahead->y - here.y, ahead->x - here.x);
+  m_placePosition = m_placeHeading = false;
+  char text[64];
+  std::snprintf(text, sizeof text, "Placed at (%.2f, %.2f) facing %.0f deg", m_pose.x, m_pose.y,
+                m_pose.theta * 180.0 / M_PI);
+  record(VehicleEvent::Kind::Placed, text);
 }
 
 int SimulatedVehicle::currentWaypoint() const {

@@ -44,7 +44,13 @@ struct VehicleOptions {
   KanayamaGains gains;
   TrajectoryOptions trajectory;  // the reference's speed and smoothing, as trackPath's
   double speedFactor = 1.0;      // simulated time = wall time x speedFactor
-  Pose2 initialPose;             // map frame
+  // Where the robot stands until its first start (map frame; PROTOCOL.md, "Where the robot
+  // starts"). initialPose: exactly there (--start-pose). Else initialPosition (a map's default
+  // start): there, turned to face the first waypoint of the first accepted mission. Else at
+  // (0, 0, 0) until the first accepted mission, then on its first waypoint facing the next one,
+  // as if carried there. Once the robot has been started it is never placed again.
+  std::optional<Pose2> initialPose;
+  std::optional<Point2> initialPosition;
   // With a map the corners keep the robot's clearance on it, as the tracking panel's do.
   std::optional<OccupancyGrid> map;
   ReceiverOptions receiver;
@@ -70,6 +76,7 @@ struct VehicleEvent {
     Finished,
     Failed,   // a reference could not be built (e.g. a waypoint outside the map)
     Refused,  // a command answered other than ACCEPTED (the text says why)
+    Placed,   // put where the first mission starts (or turned to face it) before any start
   };
   Kind kind = Kind::MissionAccepted;
   int seq = -1;  // Reached: the waypoint; MissionAccepted: the waypoint count
@@ -130,6 +137,7 @@ class SimulatedVehicle {
   void finish();
 
   void takeReceiverOutput();
+  void placeForMission();
   MissionCurrent missionCurrent() const;
   void publishMissionCurrentIfChanged(Millis now);
   void sendTelemetry(Millis now);
@@ -151,6 +159,9 @@ class SimulatedVehicle {
   std::int64_t m_steps = 0;
   Pose2 m_pose;
   VelocityCommand m_velocity;  // applied over the last step
+  // Until the first accepted mission or start: its position and/or heading are still to be set
+  // from the mission (VehicleOptions::initialPose).
+  bool m_placePosition = false, m_placeHeading = false;
   VehicleMode m_mode = VehicleMode::Idle;
   bool m_armed = false;
 

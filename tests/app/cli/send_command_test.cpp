@@ -169,6 +169,24 @@ TEST_F(SendCommand, APixelPathIsConvertedWithTheMap) {
   expectMissionIs(file("mission.csv"), expected, 0.5e-4);  // the 0.1 mm encoding
 }
 
+// As a newcomer runs both: the simulator on a map and nothing said about where the robot stands.
+// It used to stand at the map frame's origin, the image's corner, and the start was denied
+// "Start denied: robot (0.00, 0.00) off the map"; now it stands on the map's start.
+TEST_F(SendCommand, StartsOnAMapWithoutAStartPose) {
+  const LoadedMap map = loadMap(kMap4.toStdString());
+  ASSERT_TRUE(map.start);
+  const Point2 s = *map.start;  // pixels: from the map's start down the map, then right
+  writeFile("path.csv",
+            pathCsv({s, s + Point2{0.0, 10.0}, s + Point2{0.0, 20.0}, s + Point2{8.0, 20.0}}));
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--pty", "--map", kMap4}));
+  const CliRun run = runBulldozer({"send", "--port", QString::fromStdString(sim.firstLine()),
+                                   "--path", qfile("path.csv"), "--map", kMap4, "--start"});
+  ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
+  EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
+  EXPECT_FALSE(contains(run.err, "off the map")) << run.err;
+}
+
 quint16 freeUdpPort() {
   QUdpSocket probe;
   probe.bind(QHostAddress::LocalHost, 0);

@@ -114,6 +114,14 @@ class Bench {
   std::vector<VehicleEvent> events;
 };
 
+// A robot told it stands at the map frame's origin (otherwise it would be placed on the first
+// waypoint of its first mission), so that it has a way to drive to the first waypoint.
+VehicleOptions standingAtOrigin() {
+  VehicleOptions options;
+  options.initialPose = Pose2{0.0, 0.0, 0.0};
+  return options;
+}
+
 // An L, a diagonal and a turn back: blended corners of several angles.
 const std::vector<Point2> kRoute = {{1.0, 0.0}, {2.0, 0.0}, {2.0, 1.5}, {0.5, 2.0}, {0.5, 0.5}};
 
@@ -132,7 +140,7 @@ std::vector<std::uint16_t> allSeqs(std::size_t n) {
 }
 
 TEST(SimulatedVehicle, DrivesTheUploadedMissionAndReportsEveryWaypointInOrder) {
-  Bench bench;
+  Bench bench(standingAtOrigin());
   bench.upload(kRoute);
   EXPECT_EQ(bench.vehicle.mission().size(), kRoute.size());
   const auto texts = only<StatusText>(bench.received);
@@ -444,6 +452,99 @@ TEST(SimulatedVehicle, AStartFromStandingStillFacingAwayTurnsOnTheSpotFirst) {
   EXPECT_NEAR(wrapAngle(bench.vehicle.pose().theta), 0.0, 0.02);
 }
 
+// Where the robot stands before its first start (PROTOCOL.md, "Where the robot starts").
+
+// The map-frame position the last ODOMETRY reported (what the station draws).
+Point2 reportedPosition(const std::vector<Message>& received) {
+  const Odometry o = only<Odometry>(received).back();
+  return {o.y, o.x};  // east, north
+}
+
+void expectPose(const Pose2& p, double x, double y, double theta) {
+  EXPECT_NEAR(p.x, x, 1e-12);
+  EXPECT_NEAR(p.y, y, 1e-12);
+  EXPECT_NEAR(p.theta, theta, 1e-12);
+}
+
+bool saidPlaced(const std::vector<VehicleEvent>& events, const std::string& text) {
+  return std::any_of(events.begin(), events.end(), [&](const VehicleEvent& e) {
+    return e.kind == VehicleEvent::Kind::Placed && e.text == text;
+  });
+}
+
+TEST(SimulatedVehicle, WithoutAStartPoseItIsPlacedOnTheFirstMissionsFirstWaypointFacingTheNext) {
+  Bench bench;  // no initialPose, no initialPosition
+  bench.runFor(500);
+  expectPose(bench.vehicle.pose(), 0.0, 0.0, 0.0);  // nowhere better to stand yet
+  // Waypoint 1 is within 2 cm of waypoint 0 (where the robot will stand): it faces waypoint 2.
+  const std::vector<Point2> route = {{3.0, 4.0}, {3.01, 4.0}, {3.0, 6.0}, {5.0, 6.0}};
+  bench.upload(route);
+  expectPose(bench.vehicle.pose(), 3.0, 4.0, M_PI / 2);
+  EXPECT_TRUE(saidPlaced(bench.events, "Placed at (3.00, 4.00) facing 90 deg"));
+  bench.runFor(200);
+  EXPECT_NEAR(distance(reportedPosition(bench.received), {3.0, 4.0}), 0.0, 1e-4);
+  // Only the first mission places it: another upload before the start leaves it standing.
+  bench.upload({{-1.0, -1.0}, {-2.0, -1.0}});
+  bench.upload(route);
+  expectPose(bench.vehicle.pose(), 3.0, 4.0, M_PI / 2);
+  EXPECT_EQ(
+      std::count_if(bench.events.begin(), bench.events.end(),
+                    [](const VehicleEvent& e) { return e.kind == VehicleEvent::Kind::Placed; }),
+      1);
+  ASSERT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_ACCEPTED);
+  double mostSideways = 0.0;  // no turn on the spot: it sets off up x = 3 at once
+  for (int i = 0; i < 200; ++i) {
+    bench.tick();
+    mostSideways = std::max(mostSideways, std::abs(bench.vehicle.pose().x - 3.0));
+  }
+  EXPECT_LT(mostSideways, 1e-3);
+  EXPECT_GT(bench.vehicle.pose().y, 4.05);
+  ASSERT_TRUE(bench.runUntil([&] { return bench.finished(); }, 60'000));
+  EXPECT_EQ(reachedSeqs(bench.received), allSeqs(route.size()));
+}
+
+// The reported problem: on maps/map4.yaml a robot at (0, 0) (the image's lower-left corner) was
+// denied "robot (0.00, 0.00) off the map". With the map's start it stands there instead.
+TEST(SimulatedVehicle, AMapsStartIsWhereItStandsAndTheFirstMissionTurnsItToFaceItsFirstWaypoint) {
+  const LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  ASSERT_TRUE(loaded.start);
+  const Point2 start = loaded.grid.toWorld(*loaded.start);
+  // A path from the map's start (0.05 mm off it, as after the 0.1 mm encoding), then down the map
+  // (map -y, towards the goal), then right; and one that begins elsewhere.
+  const std::vector<Point2> fromStart = {start + Point2{0.00005, 0.0}, start + Point2{0.0, -0.5},
+                                         start + Point2{0.4, -0.5}};
+  const std::vector<Point2> elsewhere = {start + Point2{-0.3, -0.3}, start + Point2{0.0, -0.6}};
+  for (const auto& [route, theta] : {std::pair{fromStart, -M_PI / 2}, {elsewhere, -3 * M_PI / 4}}) {
+    VehicleOptions options;
+    options.map = loaded.grid;
+    options.initialPosition = start;
+    Bench bench(options);
+    bench.runFor(200);
+    expectPose(bench.vehicle.pose(), start.x, start.y, 0.0);
+    EXPECT_NEAR(distance(reportedPosition(bench.received), start), 0.0, 1e-4);
+    bench.upload(route);
+    EXPECT_NEAR(bench.vehicle.pose().x, start.x, 1e-12);  // not moved, only turned
+    EXPECT_NEAR(bench.vehicle.pose().y, start.y, 1e-12);
+    EXPECT_NEAR(bench.vehicle.pose().theta, theta, 1e-9);
+    ASSERT_EQ(bench.send(command(MAV_CMD_MISSION_START)).result, MAV_RESULT_ACCEPTED)
+        << (bench.events.empty() ? "" : bench.events.back().text);
+    ASSERT_TRUE(bench.runUntil([&] { return bench.finished(); }, 60'000));
+    EXPECT_EQ(reachedSeqs(bench.received), allSeqs(route.size()));
+  }
+}
+
+TEST(SimulatedVehicle, AGivenStartPoseIsKeptWhenTheFirstMissionArrives) {
+  VehicleOptions options;
+  options.initialPose = Pose2{0.5, -0.25, 1.0};
+  options.initialPosition = Point2{7.0, 7.0};  // initialPose wins
+  Bench bench(options);
+  bench.upload(kRoute);
+  expectPose(bench.vehicle.pose(), 0.5, -0.25, 1.0);
+  EXPECT_TRUE(std::none_of(bench.events.begin(), bench.events.end(), [](const VehicleEvent& e) {
+    return e.kind == VehicleEvent::Kind::Placed;
+  }));
+}
+
 TEST(SimulatedVehicle, WithAMapTheCornersKeepTheirClearance) {
   // 4 x 4 m at 0.05 m per pixel; two obstacle pixels inside the route's left turn at (2, 0.5),
   // 0.1 m from both legs, where the full blend (from (1.25, 0.5) to (2, 1.25)) would pass.
@@ -488,7 +589,7 @@ TEST(SimulatedVehicle, WithAMapTheCornersKeepTheirClearance) {
 }
 
 TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
-  Bench bench;
+  Bench bench(standingAtOrigin());
   const std::vector<Point2> line = {{1.0, 0.0}, {2.0, 0.0}, {3.0, 0.0}};
   bench.upload(line);
   bench.send(command(MAV_CMD_MISSION_START));
