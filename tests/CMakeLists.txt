@@ -23,6 +23,12 @@ if(APP_TEST_SOURCES)
     target_compile_definitions(app_tests PRIVATE BULLDOZER_ROBOT_SIM="$<TARGET_FILE:bulldozer-robot-sim>")
     add_dependencies(app_tests bulldozer-robot-sim)
   endif()
+  if(TARGET bulldozer-studio)
+    # The application run as a user runs it (tests/app/studio), its pictures read with QImage.
+    target_compile_definitions(app_tests PRIVATE BULLDOZER_STUDIO="$<TARGET_FILE:bulldozer-studio>")
+    target_link_libraries(app_tests PRIVATE Qt6::Gui)
+    add_dependencies(app_tests bulldozer-studio)
+  endif()
   gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
 endif()
 

@@ -6,7 +6,6 @@
 #include <poll.h>
 
 #include <QProcess>
-#include <QUdpSocket>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -15,6 +14,7 @@
 
 #include "planner/map/map_io.h"
 #include "tests/app/cli/cli_runner.h"
+#include "tests/app/cli/running_sim.h"
 #include "tests/support/fault_injector.h"
 #include "transport/pty_pair.h"
 
@@ -23,50 +23,7 @@ namespace {
 
 using namespace bd::test;  // runBulldozer, contains, scratchDir, ... (cli_runner.h)
 
-#ifdef BULLDOZER_ROBOT_SIM
-const QString kSim = QStringLiteral(BULLDOZER_ROBOT_SIM);
-#endif
 const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
-
-// The simulator as a child process; its first output line names its device (--pty) or link.
-class RunningSim {
- public:
-  bool start(const QStringList& arguments) {
-#ifdef BULLDOZER_ROBOT_SIM
-    m_process.start(kSim, arguments + QStringList{"--quiet"});
-    if (!m_process.waitForStarted(10000))
-      return false;
-    while (!m_process.canReadLine()) {
-      if (!m_process.waitForReadyRead(10000))
-        return false;
-    }
-    m_firstLine = trimmed(m_process.readLine().toStdString());
-    return true;
-#else
-    (void)arguments;
-    return false;
-#endif
-  }
-  ~RunningSim() {
-    if (m_process.state() == QProcess::NotRunning)
-      return;
-    m_process.terminate();
-    if (!m_process.waitForFinished(5000)) {
-      m_process.kill();
-      m_process.waitForFinished(5000);
-    }
-  }
-  const std::string& firstLine() const {
-    return m_firstLine;
-  }
-  std::string errors() {
-    return m_process.readAllStandardError().toStdString();
-  }
-
- private:
-  QProcess m_process;
-  std::string m_firstLine;
-};
 
 struct MissionRow {
   int seq;
@@ -185,12 +142,6 @@ TEST_F(SendCommand, StartsOnAMapWithoutAStartPose) {
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
   EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
   EXPECT_FALSE(contains(run.err, "off the map")) << run.err;
-}
-
-quint16 freeUdpPort() {
-  QUdpSocket probe;
-  probe.bind(QHostAddress::LocalHost, 0);
-  return probe.localPort();
 }
 
 TEST_F(SendCommand, UploadsAndStartsOverUdp) {
