@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(BULLDOZER_BUILD_GUI "Build the Qt widgets and the bulldozer-studio application" ON)
+# libFuzzer targets for the parsers and the link (tests/fuzz, clang only; scripts/fuzz.sh).
+option(BULLDOZER_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -24,8 +26,10 @@ find_package(Threads REQUIRED)
 find_package(Qt6 REQUIRED COMPONENTS Core)
 # The robot link's transports (serial port, UDP): Qt Serial Port and Qt Network, no widgets.
 find_package(Qt6 REQUIRED COMPONENTS SerialPort Network)
+# Qt Test: the transport tests use it even without the GUI (BULLDOZER_BUILD_GUI=OFF).
+find_package(Qt6 REQUIRED COMPONENTS Test)
 if(BULLDOZER_BUILD_GUI)
-  find_package(Qt6 REQUIRED COMPONENTS Gui Widgets PrintSupport Svg Test)
+  find_package(Qt6 REQUIRED COMPONENTS Gui Widgets PrintSupport Svg)
 endif()
 
 find_package(GTest REQUIRED)
@@ -41,3 +45,6 @@ if(BULLDOZER_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(tests)
+if(BULLDOZER_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
