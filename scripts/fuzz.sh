@@ -13,11 +13,12 @@ build=$root/build-fuzz
 jobs=${FUZZ_JOBS:-2}
 san="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 
+mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -DBULLDOZER_FUZZ=ON -DBULLDOZER_BUILD_GUI=OFF \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$san -fsanitize=fuzzer-no-link" \
-  -DCMAKE_CXX_FLAGS="$san -fsanitize=fuzzer-no-link" >"$build.configure.log" 2>&1 ||
-  { cat "$build.configure.log"; exit 1; }
+  -DCMAKE_CXX_FLAGS="$san -fsanitize=fuzzer-no-link" >"$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
 
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
@@ -43,8 +44,8 @@ for t in "${targets[@]}"; do
     -timeout=20 -print_final_stats=1 -artifact_prefix="$work/artifacts/" >"$work/log" 2>&1
   set -e
   end=$(date +%s)
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o '[0-9]*$' | tail -1)
-  cov=$(grep -oE '(#[0-9]+|DONE) +.*cov: [0-9]+' "$work/log" | grep -oE 'cov: [0-9]+' | tail -1 | grep -o '[0-9]*')
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o "[0-9]*$" | tail -1 || true)
+  cov=$(grep -oE '(#[0-9]+|DONE) +.*cov: [0-9]+' "$work/log" | grep -oE 'cov: [0-9]+' | tail -1 | grep -o "[0-9]*" || true)
   crash=$(ls "$work/artifacts" 2>/dev/null | head -1)
   printf '%-18s %12s %8s %8s  %s\n' "$t" "${execs:-?}" "${cov:-?}" "$((end - start))" \
     "${crash:+$work/artifacts/$crash}"

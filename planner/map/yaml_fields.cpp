@@ -51,6 +51,10 @@ YAML::Node loadMappingFile(const std::string& path) {
 }
 
 std::string where(const std::string& file, const YAML::Node& node) {
+  // A key absent from the file (e.g. a defaulted free_thresh) has no position, and Mark() on it
+  // throws YAML::InvalidNode instead of the InputError the caller is building (found by fuzzing).
+  if (!node.IsDefined())
+    return file + ": ";
   const YAML::Mark mark = node.Mark();
   if (mark.is_null() || mark.line < 0)
     return file + ": ";

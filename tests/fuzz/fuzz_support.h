@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <unistd.h>
 #include <vector>
 
@@ -109,6 +110,22 @@ inline std::optional<FuzzMessage> consumeMessage(FuzzedDataProvider& in, std::ui
           if constexpr (requires { m.targetSystem; m.targetComponent; }) {
             m.targetSystem = targetSystem;
             m.targetComponent = targetComponent;
+          }
+        },
+        *message);
+  }
+  if ((flags & 8) == 0) {
+    // Well formed for the mission protocol: the mission type, a small sequence number, an item
+    // the receiver accepts (else nearly every item would be refused at its first field).
+    std::visit(
+        [&](auto& m) {
+          if constexpr (requires { m.missionType; })
+            m.missionType = mav::MAV_MISSION_TYPE_MISSION;
+          if constexpr (requires { m.seq; })
+            m.seq = static_cast<std::uint16_t>(m.seq % 8);
+          if constexpr (std::is_same_v<std::decay_t<decltype(m)>, mav::MissionItemInt>) {
+            m.frame = mav::MAV_FRAME_LOCAL_NED;
+            m.command = mav::MAV_CMD_NAV_WAYPOINT;
           }
         },
         *message);

@@ -251,6 +251,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadYamlCase{"FreeAboveOccupied",
                     "image: ok.pgm\n" + kOk + "occupied_thresh: 0.3\nfree_thresh: 0.5\n",
                     {"free_thresh", "above occupied_thresh"}},
+        // Found by tests/fuzz/ros_map_fuzz: an occupied_thresh below the default free_thresh
+        // (0.196, not in the file) threw YAML::InvalidNode from the message's line lookup.
+        BadYamlCase{"OccupiedBelowTheDefaultFree",
+                    "image: ok.pgm\n" + kOk + "occupied_thresh: 0.1\n",
+                    {"free_thresh 0.196", "above occupied_thresh 0.1"}},
         BadYamlCase{"UnknownMode",
                     "image: ok.pgm\n" + kOk + "mode: ternary\n",
                     {"line 4", "mode", "ternary"}},
