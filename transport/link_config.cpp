@@ -4,6 +4,15 @@
 
 namespace bd {
 
+std::optional<HostPort> parseHostPort(const QString& text) {
+  const qsizetype colon = text.lastIndexOf(':');
+  bool ok = false;
+  const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
+  if (!ok || port == 0 || port > 65535)
+    return std::nullopt;
+  return HostPort{text.left(colon), static_cast<quint16>(port)};
+}
+
 QString describe(const LinkConfig& config) {
   if (config.kind == LinkConfig::Kind::Udp)
     return QStringLiteral("udp %1:%2").arg(config.host).arg(config.port);

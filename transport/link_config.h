@@ -5,6 +5,7 @@
 
 #include <QMetaType>
 #include <QString>
+#include <optional>
 
 namespace bd {
 
@@ -20,6 +21,14 @@ struct LinkConfig {
 
   friend bool operator==(const LinkConfig&, const LinkConfig&) = default;
 };
+
+// "HOST:PORT" (the last colon splits; port 1..65535): nullopt for anything else. The callers
+// word the error for their option or field.
+struct HostPort {
+  QString host;
+  quint16 port = 0;
+};
+std::optional<HostPort> parseHostPort(const QString& text);
 
 // "serial /dev/ttyUSB0 @ 115200" or "udp 127.0.0.1:14550", for logs and messages.
 QString describe(const LinkConfig& config);

@@ -54,14 +54,12 @@ LinkConfig parseLink(const QCommandLineParser& args) {
     return link;
   }
   const QString text = args.value("udp");
-  const qsizetype colon = text.lastIndexOf(':');
-  bool ok = false;
-  const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
-  if (!ok || port == 0 || port > 65535)
+  const std::optional<HostPort> address = parseHostPort(text);
+  if (!address)
     throw InputError("--udp: '" + text.toStdString() + "' is not HOST:PORT");
   link.kind = LinkConfig::Kind::Udp;
-  link.host = text.left(colon);
-  link.port = static_cast<quint16>(port);
+  link.host = address->host;
+  link.port = address->port;
   return link;
 }
 

@@ -59,13 +59,11 @@ std::unique_ptr<bd::Transport> makeSimTransport(const QCommandLineParser& args) 
   }
   if (args.isSet("udp")) {
     const QString text = args.value("udp");
-    const qsizetype colon = text.lastIndexOf(':');
-    bool ok = false;
-    const uint port = colon > 0 ? text.mid(colon + 1).toUInt(&ok) : 0;
-    if (!ok || port == 0 || port > 65535)
+    const std::optional<bd::HostPort> address = bd::parseHostPort(text);
+    if (!address)
       throw InputError(("--udp: '" + text + "' is not HOST:PORT").toStdString());
-    return std::make_unique<bd::UdpTransport>(bd::UdpTransport::Role::Send, text.left(colon),
-                                              static_cast<quint16>(port));
+    return std::make_unique<bd::UdpTransport>(bd::UdpTransport::Role::Send, address->host,
+                                              address->port);
   }
   return std::make_unique<bd::PtyMasterTransport>();
 }

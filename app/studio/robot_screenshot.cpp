@@ -38,18 +38,15 @@ void pause(int ms) {
 bool parseConnectOption(const QString& text, LinkConfig* config, QString* error) {
   LinkConfig c;
   if (text.startsWith(QLatin1String("udp:"))) {
-    const QString address = text.mid(4);
-    const int colon = address.lastIndexOf(':');
-    bool ok = false;
-    const int port = colon > 0 ? address.mid(colon + 1).toInt(&ok) : 0;
-    if (!ok || port < 1 || port > 65535) {
+    const std::optional<HostPort> address = parseHostPort(text.mid(4));
+    if (!address) {
       *error =
           QStringLiteral("--connect %1: write udp:HOST:PORT, e.g. udp:127.0.0.1:14550").arg(text);
       return false;
     }
     c.kind = LinkConfig::Kind::Udp;
-    c.host = address.left(colon);
-    c.port = static_cast<quint16>(port);
+    c.host = address->host;
+    c.port = address->port;
   } else if (text.startsWith(QLatin1String("serial:")) && text.size() > 7) {
     c.kind = LinkConfig::Kind::Serial;
     c.device = text.mid(7);

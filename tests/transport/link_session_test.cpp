@@ -18,6 +18,7 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
 #include "tests/transport/fault_relay.h"
+#include "tests/transport/free_udp_port.h"
 #include "tests/transport/test_vehicle.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/pty_master_transport.h"
@@ -27,6 +28,7 @@
 namespace bd {
 namespace {
 
+using test::freeUdpPort;
 using test::TestVehicle;
 using test::waitFor;
 
@@ -294,12 +296,6 @@ TEST(LinkSession, AMissionArrivesExactOverALossyLine) {
   const auto* counts = relay.faultCounts(test::FaultRelay::AToB);
   EXPECT_GT(counts->framesDropped + counts->bytesCorrupted, 0u);
   EXPECT_GT(session.stats().framesLost + session.stats().badCrc, 0u);
-}
-
-quint16 freeUdpPort() {
-  QUdpSocket probe;
-  probe.bind(QHostAddress::LocalHost, 0);
-  return probe.localPort();
 }
 
 TEST(LinkSession, UploadsOverUdpAsTheListeningSide) {

@@ -272,16 +272,14 @@ bool RobotPanel::linkConfig(LinkConfig* config, QString* error) const {
   } else {
     c.kind = LinkConfig::Kind::Udp;
     const QString text = m_address->text().trimmed();
-    const int colon = text.lastIndexOf(':');
-    bool ok = false;
-    const int port = colon > 0 ? text.mid(colon + 1).toInt(&ok) : 0;
-    if (!ok || port < 1 || port > 65535) {
+    const std::optional<HostPort> address = parseHostPort(text);
+    if (!address) {
       if (error)
         *error = tr("'%1' is not a UDP address: write host:port, e.g. 127.0.0.1:14550").arg(text);
       return false;
     }
-    c.host = text.left(colon);
-    c.port = static_cast<quint16>(port);
+    c.host = address->host;
+    c.port = address->port;
   }
   *config = c;
   return true;

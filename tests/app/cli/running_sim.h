@@ -5,10 +5,10 @@
 
 #include <QProcess>
 #include <QStringList>
-#include <QUdpSocket>
 #include <string>
 
 #include "tests/app/cli/cli_runner.h"
+#include "tests/transport/free_udp_port.h"
 
 namespace bd::test {
 
@@ -47,12 +47,5 @@ class RunningSim {
   QProcess m_process;
   std::string m_firstLine;
 };
-
-// A UDP port on 127.0.0.1 that was free a moment ago.
-inline quint16 freeUdpPort() {
-  QUdpSocket probe;
-  probe.bind(QHostAddress::LocalHost, 0);
-  return probe.localPort();
-}
 
 }  // namespace bd::test

@@ -8,17 +8,11 @@
 #include <QUdpSocket>
 #include <memory>
 
+#include "tests/transport/free_udp_port.h"
 #include "transport/udp_transport.h"
 #include "transport/vehicle_link.h"
 
 namespace bd::test {
-
-// A UDP port on 127.0.0.1 nobody uses right now.
-inline quint16 freeUdpPort() {
-  QUdpSocket socket;
-  socket.bind(QHostAddress::LocalHost, 0);
-  return socket.localPort();
-}
 
 inline std::unique_ptr<VehicleLink> makeUdpVehicle(quint16 port, mav::VehicleOptions options) {
   return std::make_unique<VehicleLink>(
