@@ -38,6 +38,9 @@ find_package(benchmark REQUIRED)
 enable_testing()
 include(GoogleTest)
 
+# bulldozer/version.h: the version and git revision (cmake/Version.cmake).
+include(cmake/Version.cmake)
+
 add_subdirectory(planner)
 add_subdirectory(transport)
 if(BULLDOZER_BUILD_GUI)

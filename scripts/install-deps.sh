@@ -14,6 +14,7 @@ apt-get install -y -q --no-install-recommends \
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools \
   qt6-declarative-dev qt6-datavisualization-dev qt6-serialport-dev \
+  qt6-translations-l10n \
   libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev \
   xvfb xauth libgl1-mesa-dri
 

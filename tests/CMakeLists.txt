@@ -17,7 +17,7 @@ if(APP_TEST_SOURCES)
   add_executable(app_tests ${APP_TEST_SOURCES})
   target_link_libraries(app_tests PRIVATE bulldozer_cli bulldozer_test_support GTest::gtest GTest::gtest_main)
   target_compile_definitions(app_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BULLDOZER_CLI="$<TARGET_FILE:bulldozer>")
+    BULLDOZER_CLI="$<TARGET_FILE:bulldozer>" BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(app_tests bulldozer)
   if(TARGET bulldozer-robot-sim)
     target_compile_definitions(app_tests PRIVATE BULLDOZER_ROBOT_SIM="$<TARGET_FILE:bulldozer-robot-sim>")
@@ -57,7 +57,8 @@ if(BULLDOZER_BUILD_GUI)
   if(WIDGET_TEST_SOURCES)
     add_executable(widgets_tests ${WIDGET_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/qt_test_main.cpp)
     target_link_libraries(widgets_tests PRIVATE bulldozer_widgets Qt6::Test GTest::gtest)
-    target_compile_definitions(widgets_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_definitions(widgets_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
   endif()
   # Dev program, not a test: renders the field views of one fill to PNG (see its header).
@@ -71,4 +72,11 @@ if(BENCH_SOURCES)
   add_executable(planner_benchmarks ${BENCH_SOURCES})
   target_link_libraries(planner_benchmarks PRIVATE bulldozer_planner bulldozer_test_support benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(planner_benchmarks PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+# The translations: no unfinished or obsolete entry in translations/*.ts, and no string in the
+# sources that a .ts lacks (lupdate run into a temporary copy; Qt 6's lupdate, qt6-l10n-tools).
+if(BULLDOZER_BUILD_GUI AND EXISTS /usr/lib/qt6/bin/lupdate)
+  add_test(NAME Translations.CompleteAndCurrent
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_translations.sh ${PROJECT_SOURCE_DIR})
 endif()

@@ -53,11 +53,11 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+34"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+35"/>
         <source>
-Range %1 to %2, default %3</source>
+Range %L1 to %L2, default %3</source>
         <translation>
-Bereich %1 bis %2, Standard %3</translation>
+Bereich %L1 bis %L2, Standard %3</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -78,7 +78,7 @@ Standard %1</translation>
 <context>
     <name>PlanSummary</name>
     <message>
-        <location filename="../widgets/planning/plan_summary.cpp" line="+22"/>
+        <location filename="../widgets/planning/plan_summary.cpp" line="+25"/>
         <source>invalid</source>
         <translation>ungültig</translation>
     </message>
@@ -94,8 +94,8 @@ Standard %1</translation>
     </message>
     <message>
         <location line="+9"/>
-        <source>; clearance %1 m at %2, wanted %3 m: %4</source>
-        <translation>; Abstand %1 m bei %2, gewünscht %3 m: %4</translation>
+        <source>; clearance %L1 m at %2, wanted %L3 m: %4</source>
+        <translation>; Abstand %L1 m bei %2, gewünscht %L3 m: %4</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -134,11 +134,16 @@ Standard %1</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>Too narrow for the robot: the passage at %1 is %2 m wide</source>
-        <translation>Zu eng für den Roboter: der Durchgang bei %1 ist %2 m breit</translation>
+        <source>Too narrow for the robot: the passage at %1 is %L2 m wide</source>
+        <translation>Zu eng für den Roboter: der Durchgang bei %1 ist %L2 m breit</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+25"/>
+        <source>%L1 px (%L2 m) in %L3 ms</source>
+        <translation>%L1 px (%L2 m) in %L3 ms</translation>
+    </message>
+    <message>
+        <location line="-18"/>
         <source>Too narrow</source>
         <translation>Zu eng</translation>
     </message>
@@ -156,11 +161,6 @@ Standard %1</translation>
         <location line="+2"/>
         <source>Invalid parameters</source>
         <translation>Ungültige Parameter</translation>
-    </message>
-    <message>
-        <location line="+12"/>
-        <source>%1 px (%2 m) in %3 ms</source>
-        <translation>%1 px (%2 m) in %3 ms</translation>
     </message>
 </context>
 <context>
@@ -268,9 +268,58 @@ Standard %1</translation>
     </message>
 </context>
 <context>
+    <name>bd::AboutDialog</name>
+    <message>
+        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+85"/>
+        <source>About Bulldozer Studio</source>
+        <translation>Über Bulldozer Studio</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Draw and edit maps, place start and goal, plan paths for a mobile robot with the Bulldozer technique, compare it with the baselines, follow the path with a tracking controller and send it to a robot.</source>
+        <translation>Karten zeichnen und bearbeiten, Start und Ziel setzen, Pfade für einen mobilen Roboter mit der Bulldozer-Technik planen, sie mit den Vergleichsverfahren vergleichen, dem Pfad mit einem Bahnfolgeregler folgen und ihn an einen Roboter senden.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The paper it implements:</source>
+        <translation>Das Paper, das es umsetzt:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+8"/>
+        <source>Licence</source>
+        <translation>Lizenz</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Bulldozer Studio&apos;s own source code is under the MIT licence. The application as built links QCustomPlot and Qt Data Visualization, which are under the GPL version 3, so the application as a whole is distributed under the terms of the GPL version 3 or later.</source>
+        <translation>Der eigene Quellcode von Bulldozer Studio steht unter der MIT-Lizenz. Die gebaute Anwendung bindet QCustomPlot und Qt Data Visualization ein, die unter der GPL Version 3 stehen; die Anwendung als Ganzes wird daher unter den Bedingungen der GPL Version 3 oder später verbreitet.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Libraries</source>
+        <translation>Bibliotheken</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Library</source>
+        <translation>Bibliothek</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Qt version at run time: %1</source>
+        <translation>Qt-Version zur Laufzeit: %1</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+125"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+126"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -402,7 +451,7 @@ Standard %1</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+91"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+98"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -419,7 +468,7 @@ After fill: the block values at the current step of the fill, as the planner see
 Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Linear</source>
         <translation>Linear</translation>
     </message>
@@ -434,7 +483,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Logarithmisch</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>The ridges around obstacles are far higher than the bowl at the goal; clipping or a logarithmic scale keeps the bowl visible.</source>
         <translation>Die Grate um Hindernisse sind weit höher als die Mulde am Ziel; Abschneiden oder eine logarithmische Skala hält die Mulde sichtbar.</translation>
     </message>
@@ -444,7 +493,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Blockraster</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -454,7 +503,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>y (px)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <location line="+235"/>
         <source>potential</source>
         <translation>Potential</translation>
@@ -478,7 +527,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+30"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+44"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -488,7 +537,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Nach dem Auffüllen (Blöcke)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Linear</source>
         <translation>Linear</translation>
     </message>
@@ -503,7 +552,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Logarithmisch</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+2"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -513,12 +562,14 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+4"/>
+        <location line="+35"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-34"/>
+        <location line="+35"/>
         <source>y (px)</source>
         <translation>y (px)</translation>
     </message>
@@ -541,7 +592,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+20"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+26"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -559,7 +610,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillExplorerDock</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+8"/>
+        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+9"/>
         <source>Fill</source>
         <translation>Auffüllen</translation>
     </message>
@@ -567,7 +618,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+27"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+33"/>
         <source>First step: before the fill</source>
         <translation>Erster Schritt: vor dem Auffüllen</translation>
     </message>
@@ -582,22 +633,22 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Abspielen / Pause</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Step forward</source>
         <translation>Schritt vorwärts</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Last step: the filled field</source>
         <translation>Letzter Schritt: das aufgefüllte Feld</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+9"/>
         <source>The fill&apos;s step: 0 is the field before the fill</source>
         <translation>Schritt des Auffüllens: 0 ist das Feld vor dem Auffüllen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+1"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>
@@ -618,23 +669,24 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+90"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+95"/>
         <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
         <translation>Der Live-Modus ist bei Karten größer als 500 x 500 ausgeschaltet; drücken Sie F5 zum Planen.</translation>
     </message>
     <message>
         <location line="+20"/>
+        <location line="+288"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="+76"/>
+        <location line="-199"/>
         <location line="+87"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-85"/>
+        <location line="-84"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -644,7 +696,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Live-Modus</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Re-plan while you drag the markers or draw</source>
         <translation>Neu planen, während Sie die Markierungen ziehen oder zeichnen</translation>
     </message>
@@ -704,17 +756,22 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+74"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+0"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-82"/>
         <source>Re&amp;size Map...</source>
         <translation>Karten&amp;größe ändern...</translation>
     </message>
@@ -774,22 +831,47 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Blockraster</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Main</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+63"/>
+        <source>System</source>
+        <translation>System</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;About Bulldozer Studio</source>
+        <translation>Ü&amp;ber Bulldozer Studio</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Zoom %L1%</source>
+        <translation>Zoom %L1%</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Parameters</source>
         <translation>Parameter</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>History</source>
         <translation>Verlauf</translation>
     </message>
@@ -799,54 +881,48 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&lt;geöffnet&gt;</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+62"/>
-        <location line="+2"/>
-        <source>Zoom %1%</source>
-        <translation>Zoom %1%</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>outside the map</source>
-        <translation>außerhalb der Karte</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>px (%1, %2)  world (%3, %4) m</source>
-        <translation>px (%1, %2)  Welt (%3, %4) m</translation>
+        <location line="+74"/>
+        <source>px (%L1, %L2)  world (%L3, %L4) m</source>
+        <translation>px (%L1, %L2)  Welt (%L3, %L4) m</translation>
     </message>
     <message>
         <location line="+12"/>
         <location line="+6"/>
-        <source>block %1</source>
-        <translation>Block %1</translation>
+        <source>block %L1</source>
+        <translation>Block %L1</translation>
     </message>
     <message>
         <location line="-1"/>
-        <source>block %1 (part node %2)</source>
-        <translation>Block %1 (Teilknoten %2)</translation>
+        <source>block %L1 (part node %L2)</source>
+        <translation>Block %L1 (Teilknoten %L2)</translation>
     </message>
     <message>
         <location line="+8"/>
-        <source> value %1 (filled %2)</source>
-        <translation> Wert %1 (aufgefüllt %2)</translation>
+        <source> value %L1 (filled %L2)</source>
+        <translation> Wert %L1 (aufgefüllt %L2)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source> value %1</source>
-        <translation> Wert %1</translation>
+        <source> value %L1</source>
+        <translation> Wert %L1</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>  potential %1</source>
-        <translation>  Potential %1</translation>
+        <source>  potential %L1</source>
+        <translation>  Potential %L1</translation>
     </message>
     <message>
-        <location line="+111"/>
+        <location line="-35"/>
+        <source>outside the map</source>
+        <translation>außerhalb der Karte</translation>
+    </message>
+    <message>
+        <location line="+145"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1025,7 +1101,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+45"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -1094,12 +1170,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+22"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+44"/>
         <source>Planner</source>
         <translation>Planer</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Point (the paper)</source>
         <translation>Punkt (wie im Paper)</translation>
     </message>
@@ -1119,17 +1195,17 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Der Roboter, für den der Pfad geplant und verfolgt wird: sein Radius und der Abstand darüber hinaus (Eigener: robot-radius und clearance einstellen)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-6"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
         <source>Reset to Defaults</source>
         <translation>Auf Standardwerte zurücksetzen</translation>
     </message>
     <message>
-        <location line="+89"/>
+        <location line="+90"/>
         <source>No planner is available.</source>
         <translation>Kein Planer verfügbar.</translation>
     </message>
@@ -1158,52 +1234,52 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+53"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+2"/>
         <source>Stop the robot&apos;s wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, forced</source>
         <translation>Die Räder des Roboters sofort anhalten (Strg+Leertaste oder Pause): MAV_CMD_COMPONENT_ARM_DISARM, erzwungen</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+52"/>
         <source>Link</source>
         <translation>Verbindung</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Serial</source>
         <translation>Seriell</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>UDP</source>
         <translation>UDP</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+1"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Look for serial ports again</source>
         <translation>Erneut nach seriellen Schnittstellen suchen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+1"/>
         <source>host:port this workstation listens on; the robot sends to it</source>
         <translation>host:port, an dem dieser Rechner lauscht; der Roboter sendet dorthin</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -1213,12 +1289,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Trennen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Baud</source>
         <translation>Baud</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="-6"/>
         <source>The document&apos;s robot (Parameters &gt; Robot): the path is planned for its footprint and checked against it before it is sent</source>
         <translation>Der Roboter des Dokuments (Parameter &gt; Roboter): Der Pfad wird für seine Grundfläche geplant und vor dem Senden damit verglichen</translation>
     </message>
@@ -1233,12 +1309,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Den Roboter im Parameter-Bereich wählen</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+47"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+1"/>
         <source>State</source>
         <translation>Zustand</translation>
     </message>
@@ -1263,12 +1339,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>CRC-Fehler</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+39"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Send Path</source>
         <translation>Pfad senden</translation>
     </message>
@@ -1288,51 +1364,56 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die Übertragung abbrechen: Der Roboter behält seinen bisherigen Pfad</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+1"/>
         <source>%v / %m acknowledged</source>
         <translation>%v / %m bestätigt</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+246"/>
+        <location line="+1"/>
+        <location line="+253"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-245"/>
-        <location line="+251"/>
+        <location line="-252"/>
+        <location line="+258"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-250"/>
-        <location line="+255"/>
+        <location line="-257"/>
+        <location line="+262"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-254"/>
-        <location line="+259"/>
+        <location line="-261"/>
+        <location line="+266"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-258"/>
+        <location line="-265"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+151"/>
+        <source>Current waypoint: %L1 of %L2</source>
+        <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>No mission running</source>
         <translation>Keine Mission aktiv</translation>
     </message>
     <message>
-        <location line="+24"/>
-        <source>Current waypoint: %1 of %2</source>
-        <translation>Aktueller Wegpunkt: %1 von %2</translation>
+        <location line="+44"/>
+        <source>%L1 s ago</source>
+        <translation>vor %L1 s</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-168"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
@@ -1348,7 +1429,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Eine serielle Schnittstelle wählen.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+9"/>
         <source>&apos;%1&apos; is not a UDP address: write host:port, e.g. 127.0.0.1:14550</source>
         <translation>„%1“ ist keine UDP-Adresse: host:port schreiben, z. B. 127.0.0.1:14550</translation>
     </message>
@@ -1358,7 +1439,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Roboter: %1</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+73"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
@@ -1383,7 +1464,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Verbindung verloren</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+14"/>
         <source>Link lost: %1</source>
         <translation>Verbindung verloren: %1</translation>
     </message>
@@ -1408,12 +1489,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>noch keiner</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>%1 s ago</source>
-        <translation>vor %1 s</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
@@ -1469,9 +1545,27 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
 </context>
 <context>
+    <name>bd::ShortcutsDialog</name>
+    <message>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+46"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Action</source>
+        <translation>Aktion</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>Tasten</translation>
+    </message>
+</context>
+<context>
     <name>bd::ToolsPanel</name>
     <message>
-        <location filename="../widgets/panels/tools_panel.cpp" line="+30"/>
+        <location filename="../widgets/panels/tools_panel.cpp" line="+36"/>
         <source> px</source>
         <translation> px</translation>
     </message>
@@ -1486,7 +1580,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Pinselgröße</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Left button: obstacle. Right button: free.
 Drag S and G with any tool.
 Space+drag or middle button: pan.</source>
@@ -1498,17 +1592,17 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+137"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+145"/>
         <source>Robot and controller</source>
         <translation>Roboter und Regler</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>Roboterprofil: Grenzen für Geschwindigkeit, Drehrate und Beschleunigung</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -1523,17 +1617,17 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>v_d</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>k1: gain on the along-track error (1/s)</source>
         <translation>k1: Verstärkung des Längsfehlers (1/s)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>k2: gain on the cross-track error (1/m^2)</source>
         <translation>k2: Verstärkung des Querfehlers (1/m^2)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>k3: gain on the heading error (1/m)</source>
         <translation>k3: Verstärkung des Kursfehlers (1/m)</translation>
     </message>
@@ -1583,7 +1677,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>θ</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Process noise on v and w, standard deviation per step</source>
         <translation>Prozessrauschen auf v und w, Standardabweichung pro Schritt</translation>
     </message>
@@ -1593,17 +1687,17 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Rauschen</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+11"/>
         <source>Seed of the process noise</source>
         <translation>Startwert (Seed) des Prozessrauschens</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-7"/>
         <source>Seed</source>
         <translation>Seed</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+8"/>
         <source>Run</source>
         <translation>Starten</translation>
     </message>
@@ -1618,44 +1712,41 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Protokoll exportieren…</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <location line="+56"/>
+        <location line="+10"/>
+        <location line="+75"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>
     <message>
-        <location line="-56"/>
-        <location line="+56"/>
+        <location line="-75"/>
+        <location line="+75"/>
         <source>Y (m)</source>
         <translation>Y (m)</translation>
     </message>
     <message>
-        <location line="-56"/>
-        <location line="+56"/>
+        <location line="-74"/>
+        <location line="+74"/>
         <source>θ (rad)</source>
         <translation>θ (rad)</translation>
     </message>
     <message>
-        <location line="-52"/>
-        <location line="+1"/>
-        <location line="+10"/>
-        <location line="+1"/>
+        <location line="-72"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location line="-10"/>
+        <location line="+6"/>
         <source>error </source>
         <translation>Fehler </translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location line="+33"/>
+        <location line="+3"/>
+        <location line="+55"/>
         <source>reference</source>
         <translation>Referenz</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-54"/>
         <source>robot</source>
         <translation>Roboter</translation>
     </message>
@@ -1665,24 +1756,24 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+72"/>
-        <location line="+296"/>
+        <location line="+56"/>
+        <location line="+33"/>
+        <location line="+305"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-365"/>
+        <location line="-387"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>ω (rad/s)</source>
         <translation>ω (rad/s)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>reference v_d</source>
         <translation>Referenz v_d</translation>
     </message>
@@ -1692,7 +1783,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Stellgröße v</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>reference ω_d</source>
         <translation>Referenz ω_d</translation>
     </message>
@@ -1708,27 +1799,27 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Grenze</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+39"/>
         <source>Commands</source>
         <translation>Stellgrößen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-32"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>y (px)</source>
         <translation>y (px)</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+28"/>
         <source>driven</source>
         <translation>gefahren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>robot on the link</source>
         <translation>Roboter an der Verbindung</translation>
     </message>
@@ -1738,7 +1829,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Trajektorie</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Max abs.</source>
         <translation>Max. abs.</translation>
     </message>
@@ -1769,39 +1860,39 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+53"/>
+        <location line="+59"/>
         <source>Set a path, then Run.</source>
         <translation>Legen Sie einen Pfad fest und klicken Sie dann auf „Starten“.</translation>
     </message>
     <message>
         <location line="-1"/>
-        <source>Path of %1 points ready: press Run.</source>
-        <translation>Pfad mit %1 Punkten bereit: klicken Sie auf „Starten“.</translation>
+        <source>Path of %L1 points ready: press Run.</source>
+        <translation>Pfad mit %L1 Punkten bereit: klicken Sie auf „Starten“.</translation>
     </message>
     <message>
-        <location line="+66"/>
+        <location line="+67"/>
         <location line="+10"/>
-        <location line="+192"/>
+        <location line="+194"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>Es gibt keinen Pfad zum Folgen: Planen Sie zuerst einen.</translation>
     </message>
     <message>
-        <location line="-180"/>
+        <location line="-182"/>
         <source>Simulating the robot along the path...</source>
         <translation>Der Roboter wird entlang des Pfads simuliert...</translation>
     </message>
     <message>
-        <location line="+106"/>
+        <location line="+108"/>
         <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
         <translation>%1: Referenz %2 m in %3 s; Abschluss nach %4 s%5. Verstärkungen %6, %7, %8.</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source> (did not reach the goal tolerance)</source>
         <translation> (Zieltoleranz nicht erreicht)</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <location line="+25"/>
         <source>Nothing to export: run the tracking first.</source>
         <translation>Nichts zu exportieren: Führen Sie zuerst die Bahnverfolgung aus.</translation>

@@ -9,7 +9,7 @@ add_library(bulldozer_widgets STATIC ${WIDGET_SOURCES})
 target_include_directories(bulldozer_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 # Qt Concurrent (in qt6-base-dev): the Tracking panel simulates in a worker thread.
 find_package(Qt6 REQUIRED COMPONENTS Concurrent)
-target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner bulldozer_transport Qt6::Widgets
+target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner bulldozer_transport bulldozer_version Qt6::Widgets
                                                Qt6::Gui Qt6::Svg Qt6::Concurrent)
 # QCustomPlot built for Qt 6 (the tracking plots); it needs Qt6::PrintSupport found first.
 find_package(Qt6 REQUIRED COMPONENTS PrintSupport)
@@ -24,8 +24,10 @@ target_compile_definitions(bulldozer_widgets PRIVATE
 find_package(Qt6 REQUIRED COMPONENTS DataVisualization)
 target_link_libraries(bulldozer_widgets PRIVATE Qt6::DataVisualization)
 # The translations (Qt 6 LinguistTools, in qt6-tools-dev): translations/*.ts compiled to .qm and
-# embedded under :/i18n (installTranslation in widgets/mainwindow/translation.h loads them).
+# embedded under :/i18n (setLanguage in widgets/mainwindow/translation.h loads them).
 find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+# translations/update-translations.sh regenerates the .ts files; tests/i18n checks them.
 qt_add_translations(bulldozer_widgets
-  TS_FILES ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_de.ts
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_ar.ts
+           ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_de.ts
   LUPDATE_OPTIONS -no-obsolete)

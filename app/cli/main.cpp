@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "app/cli/commands.h"
+#include "bulldozer/version.h"
 #include "planner/core/input_error.h"
 
 namespace {
@@ -13,7 +14,9 @@ void printUsage(std::FILE* out) {
   std::fprintf(out, "Usage: bulldozer <command> [options]\n\nCommands:\n");
   for (const auto& c : bd::cli::commands())
     std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
-  std::fprintf(out, "\nRun 'bulldozer <command> --help' for a command's options.\n");
+  std::fprintf(out,
+               "\nRun 'bulldozer <command> --help' for a command's options,\n"
+               "'bulldozer --version' for the version.\n");
 }
 
 }  // namespace
@@ -29,6 +32,10 @@ int main(int argc, char** argv) {
   const QString name = args.at(1);
   if (name == "--help" || name == "-h" || name == "help") {
     printUsage(stdout);
+    return bd::cli::kOk;
+  }
+  if (name == "--version" || name == "-v" || name == "version") {
+    std::printf("bulldozer %s\n", bd::kVersionString);
     return bd::cli::kOk;
   }
   for (const auto& c : bd::cli::commands()) {

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "bulldozer/version.h"
 #include "planner/core/input_error.h"
 #include "planner/link/mission_csv.h"
 #include "planner/map/atomic_file.h"
@@ -103,6 +104,7 @@ void addOptions(QCommandLineParser& p) {
       "MAVLink 2 mission upload, drives it with the tracking controller on MISSION_START and "
       "reports its pose (planner/link/PROTOCOL.md).");
   p.addHelpOption();
+  p.addVersionOption();
   p.addOptions({
       {"port", "Serial device to talk on (8N1).", "DEVICE"},
       {"baud", "Serial baud rate (default 115200).", "B", "115200"},
@@ -148,6 +150,10 @@ int main(int argc, char* argv[]) {
   if (!parser.parse(app.arguments())) {
     std::cerr << "bulldozer-robot-sim: " << parser.errorText().toStdString() << std::endl;
     return 1;
+  }
+  if (parser.isSet("version")) {
+    std::cout << "bulldozer-robot-sim " << bd::kVersionString << std::endl;
+    return 0;
   }
   if (parser.isSet("help")) {
     // Qt's first line names the executable's path and no option; say how it is called instead.

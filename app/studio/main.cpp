@@ -13,6 +13,7 @@
 
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
+#include "bulldozer/version.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
@@ -55,7 +56,7 @@ int main(int argc, char* argv[]) {
   QApplication::setOrganizationName(QStringLiteral("BulldozerStudio"));
   QApplication::setApplicationName(QStringLiteral("bulldozer-studio"));
   QApplication::setApplicationDisplayName(QStringLiteral("Bulldozer Studio"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QString::fromLatin1(bd::kVersionString));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
@@ -90,8 +91,8 @@ int main(int argc, char* argv[]) {
   parser.addOption(size);
   QCommandLineOption language(
       QStringLiteral("language"),
-      QStringLiteral("The language of the window, e.g. de or en (default: the system's; English "
-                     "for --screenshot)."),
+      QStringLiteral("The language of the window: en, de, ar or system (default: the one chosen "
+                     "in View > Language, else the system's; English for --screenshot)."),
       QStringLiteral("code"));
   parser.addOption(dock);
   parser.addOption(connectTo);
@@ -106,11 +107,19 @@ int main(int argc, char* argv[]) {
   }
 
   const bool shot = parser.isSet(screenshot) || parser.isSet(measure);
-  // A screenshot is English unless asked otherwise, so it looks the same on every machine.
-  if (parser.isSet(language))
-    bd::installTranslation(app, QLocale(parser.value(language)));
-  else if (!shot)
-    bd::installTranslation(app, QLocale());
+  // A screenshot is English unless asked otherwise, so it looks the same on every machine. The
+  // command line's choice is for this run only; the Language menu's is kept.
+  if (parser.isSet(language)) {
+    const QString code = parser.value(language);
+    if (code != QLatin1String("system") && !bd::offeredLanguages().contains(code)) {
+      std::fprintf(stderr, "bulldozer-studio: --language: '%s' is not one of en, de, ar, system\n",
+                   qPrintable(code));
+      return 1;
+    }
+    bd::setLanguage(code);
+  } else {
+    bd::setLanguage(shot ? QStringLiteral("en") : bd::storedLanguage());
+  }
   bd::LinkConfig link;
   if (parser.isSet(connectTo)) {
     QString error;

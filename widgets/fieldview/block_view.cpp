@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/fieldview/block_view.h"
 
+#include <QEvent>
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -369,6 +370,14 @@ bool BlockView::event(QEvent* event) {
     return true;
   }
   return QWidget::event(event);
+}
+
+void BlockView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    update();  // its texts are drawn at paint time
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

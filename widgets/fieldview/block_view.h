@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "widgets/fieldview/fill_scene.h"
+#include "widgets/mainwindow/retranslator.h"
 
 namespace bd {
 
@@ -50,7 +51,11 @@ class BlockView : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
   bool event(QEvent* event) override;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   QRectF gridArea() const;
   double cellSize() const;
   QColor fillFor(int id) const;

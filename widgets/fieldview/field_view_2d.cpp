@@ -3,6 +3,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -88,20 +89,25 @@ QCPGraph* markerGraph(QCustomPlot* plot, const QCPScatterStyle& style) {
 FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_unique<Impl>()) {
   auto* controls = new QHBoxLayout;
   m_impl->stageBox = new QComboBox(this);
-  m_impl->stageBox->addItem(tr("Before fill"));
-  m_impl->stageBox->addItem(tr("After fill (blocks)"));
-  m_impl->stageBox->setToolTip(
-      tr("Before fill: the potential at every pixel.\nAfter fill: the block values at the current "
-         "step of the fill, as the planner sees them."));
+  m_impl->stageBox->addItems({QString(), QString()});
   m_impl->scaleBox = new QComboBox(this);
-  m_impl->scaleBox->addItem(tr("Linear"));
-  m_impl->scaleBox->addItem(tr("Clipped (95 %)"));
-  m_impl->scaleBox->addItem(tr("Logarithmic"));
+  m_impl->scaleBox->addItems({QString(), QString(), QString()});
   m_impl->scaleBox->setCurrentIndex(static_cast<int>(m_impl->scale));
-  m_impl->scaleBox->setToolTip(
-      tr("The ridges around obstacles are far higher than the bowl at the goal; clipping or a "
-         "logarithmic scale keeps the bowl visible."));
-  m_impl->gridBox = new QCheckBox(tr("Block grid"), this);
+  m_impl->gridBox = new QCheckBox(this);
+  m_texts.bind([this] {
+    m_impl->stageBox->setItemText(0, tr("Before fill"));
+    m_impl->stageBox->setItemText(1, tr("After fill (blocks)"));
+    m_impl->stageBox->setToolTip(
+        tr("Before fill: the potential at every pixel.\nAfter fill: the block values at the "
+           "current step of the fill, as the planner sees them."));
+    m_impl->scaleBox->setItemText(0, tr("Linear"));
+    m_impl->scaleBox->setItemText(1, tr("Clipped (95 %)"));
+    m_impl->scaleBox->setItemText(2, tr("Logarithmic"));
+    m_impl->scaleBox->setToolTip(
+        tr("The ridges around obstacles are far higher than the bowl at the goal; clipping or a "
+           "logarithmic scale keeps the bowl visible."));
+    m_impl->gridBox->setText(tr("Block grid"));
+  });
   m_impl->gridBox->setChecked(m_impl->gridVisible);
   m_impl->readout = new QLabel(this);
   m_impl->readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -115,8 +121,11 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   m_impl->plot = plot;
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->setMinimumSize(240, 200);
-  plot->xAxis->setLabel(tr("x (px)"));
-  plot->yAxis->setLabel(tr("y (px)"));
+  plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
+  m_texts.bind([plot] {
+    plot->xAxis->setLabel(tr("x (px)"));
+    plot->yAxis->setLabel(tr("y (px)"));
+  });
   plot->yAxis->setRangeReversed(true);  // pixel frame: y down, as on the map
   plot->axisRect()->setupFullAxesBox(true);
 
@@ -418,6 +427,14 @@ void FieldView2D::fitAxes() {
 void FieldView2D::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   fitAxes();
+}
+
+void FieldView2D::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    rebuild();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

@@ -12,6 +12,7 @@
 
 #include "widgets/fieldview/field_scale.h"
 #include "widgets/fieldview/fill_scene.h"
+#include "widgets/mainwindow/retranslator.h"
 
 namespace bd {
 
@@ -55,7 +56,11 @@ class FieldView2D : public QWidget {
   // The cursor is over pixel point (x, y) where the shown field is `value`.
   void hovered(double x, double y, double value);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   struct Impl;
   std::unique_ptr<Impl> m_impl;
   void rebuild();

@@ -2,6 +2,7 @@
 #include "widgets/fieldview/field_view_3d.h"
 
 #include <QComboBox>
+#include <QEvent>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -27,12 +28,9 @@ constexpr int kMaxSamples = 160;
 
 FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
   m_stageBox = new QComboBox(this);
-  m_stageBox->addItem(tr("Before fill"));
-  m_stageBox->addItem(tr("After fill (blocks)"));
+  m_stageBox->addItems({QString(), QString()});
   m_scaleBox = new QComboBox(this);
-  m_scaleBox->addItem(tr("Linear"));
-  m_scaleBox->addItem(tr("Clipped (95 %)"));
-  m_scaleBox->addItem(tr("Logarithmic"));
+  m_scaleBox->addItems({QString(), QString(), QString()});
   m_scaleBox->setCurrentIndex(static_cast<int>(m_scale));
   auto* controls = new QHBoxLayout;
   controls->addWidget(m_stageBox);
@@ -42,11 +40,22 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
   m_placeholder = new QLabel(this);
   m_placeholder->setAlignment(Qt::AlignCenter);
   m_placeholder->setWordWrap(true);
-  m_placeholder->setText(platformSupports3D()
-                             ? tr("The 3-D view appears when this panel is shown.")
-                             : tr("The 3-D view needs an OpenGL window; the \"%1\" platform has "
-                                  "none. The 2-D view shows the same field.")
-                                   .arg(QGuiApplication::platformName()));
+  m_texts.bind([this] {
+    m_stageBox->setItemText(0, tr("Before fill"));
+    m_stageBox->setItemText(1, tr("After fill (blocks)"));
+    m_scaleBox->setItemText(0, tr("Linear"));
+    m_scaleBox->setItemText(1, tr("Clipped (95 %)"));
+    m_scaleBox->setItemText(2, tr("Logarithmic"));
+    m_placeholder->setText(platformSupports3D()
+                               ? tr("The 3-D view appears when this panel is shown.")
+                               : tr("The 3-D view needs an OpenGL window; the \"%1\" platform "
+                                    "has none. The 2-D view shows the same field.")
+                                     .arg(QGuiApplication::platformName()));
+    if (m_graph) {
+      m_graph->axisX()->setTitle(tr("x (px)"));
+      m_graph->axisZ()->setTitle(tr("y (px)"));
+    }
+  });
   m_stack = new QStackedLayout;
   m_stack->addWidget(m_placeholder);
 
@@ -184,6 +193,15 @@ void FieldView3D::rebuild() {
                                  : (after ? tr("block value") : tr("potential")));
   m_graph->axisY()->setLabelFormat(log ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
   m_graph->setHorizontalAspectRatio(static_cast<float>(w) / static_cast<float>(h));
+}
+
+void FieldView3D::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    if (m_graph)
+      rebuild();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

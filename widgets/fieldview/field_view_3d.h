@@ -11,6 +11,7 @@
 
 #include "widgets/fieldview/field_scale.h"
 #include "widgets/fieldview/fill_scene.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class Q3DSurface;
 class QSurface3DSeries;
@@ -48,7 +49,11 @@ class FieldView3D : public QWidget {
  protected:
   void showEvent(QShowEvent* event) override;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   void rebuild();
 
   FillScene m_scene;

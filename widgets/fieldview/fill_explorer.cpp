@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/fieldview/fill_explorer.h"
 
+#include <QEvent>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -17,9 +18,15 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   m_blocks = new BlockView(m_tabs);
   m_field2D = new FieldView2D(m_tabs);
   m_field3D = new FieldView3D(m_tabs);
-  m_tabs->addTab(m_blocks, tr("Blocks"));
-  m_tabs->addTab(m_field2D, tr("Field 2-D"));
-  m_tabs->addTab(m_field3D, tr("Field 3-D"));
+  m_blocks->setLayoutDirection(Qt::LeftToRight);  // a map: x to the right in every language
+  m_tabs->addTab(m_blocks, QString());
+  m_tabs->addTab(m_field2D, QString());
+  m_tabs->addTab(m_field3D, QString());
+  m_texts.bind([this] {
+    m_tabs->setTabText(0, tr("Blocks"));
+    m_tabs->setTabText(1, tr("Field 2-D"));
+    m_tabs->setTabText(2, tr("Field 3-D"));
+  });
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_stepper);
@@ -58,6 +65,13 @@ void FillExplorer::showStep(int k) {
   m_blocks->setHighlight(raised, neighbours);
   m_field2D->setStepValues(cursor.values(), raised, neighbours);
   m_field3D->setStepValues(cursor.values());
+}
+
+void FillExplorer::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

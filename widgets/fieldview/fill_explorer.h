@@ -6,6 +6,7 @@
 #include <QWidget>
 
 #include "widgets/fieldview/fill_scene.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class QTabWidget;
 
@@ -32,7 +33,11 @@ class FillExplorer : public QWidget {
   FieldView3D* fieldView3D() const { return m_field3D; }
   QTabWidget* tabs() const { return m_tabs; }
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   void showStep(int k);
 
   FillScene m_scene;

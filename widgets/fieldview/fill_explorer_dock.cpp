@@ -5,7 +5,8 @@
 
 namespace bd {
 
-FillExplorerDock::FillExplorerDock(QWidget* parent) : QDockWidget(tr("Fill"), parent) {
+FillExplorerDock::FillExplorerDock(QWidget* parent) : QDockWidget(parent) {
+  m_texts.bind([this] { setWindowTitle(tr("Fill")); });
   setObjectName(QStringLiteral("fillDock"));
   m_explorer = new FillExplorer(this);
   setWidget(m_explorer);
@@ -45,6 +46,13 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
   return makeFillScene(map, field.potential, field.blocks, goalBlock, fill, plan.problem.goal,
                        plan.problem.start);
+}
+
+void FillExplorerDock::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+  }
+  QDockWidget::changeEvent(event);
 }
 
 }  // namespace bd

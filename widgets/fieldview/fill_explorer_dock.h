@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "widgets/fieldview/fill_scene.h"
+#include "widgets/mainwindow/retranslator.h"
 #include "widgets/planning/plan_request.h"
 
 namespace bd {
@@ -27,7 +28,11 @@ class FillExplorerDock : public QDockWidget {
   // The snapshot shown now (null before the first Bulldozer plan).
   const FieldSnapshot* shownField() const { return m_shown.get(); }
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   void refresh();
 
   FillExplorer* m_explorer = nullptr;

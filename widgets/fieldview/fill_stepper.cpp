@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/fieldview/fill_stepper.h"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
@@ -10,35 +11,43 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <functional>
 
 namespace bd {
 
 FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   // The keys work while the stepper has focus only: window-wide shortcuts would steal Space and
   // the arrows from the map canvas.
-  auto button = [this](QStyle::StandardPixmap icon, const QString& tip, const QKeySequence& key) {
+  auto button = [this](QStyle::StandardPixmap icon, const QKeySequence& key,
+                       std::function<QString()> tip) {
     auto* b = new QToolButton(this);
     b->setIcon(style()->standardIcon(icon));
-    b->setToolTip(QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
     b->setAutoRaise(true);
     b->setFocusPolicy(Qt::NoFocus);
+    m_texts.bind([b, key, tip] {
+      b->setToolTip(QStringLiteral("%1 (%2)").arg(tip(), key.toString(QKeySequence::NativeText)));
+    });
     return b;
   };
-  m_first = button(QStyle::SP_MediaSkipBackward, tr("First step: before the fill"), Qt::Key_Home);
-  m_back = button(QStyle::SP_MediaSeekBackward, tr("Step back"), Qt::Key_Left);
-  m_play = button(QStyle::SP_MediaPlay, tr("Play / pause"), Qt::Key_Space);
-  m_forward = button(QStyle::SP_MediaSeekForward, tr("Step forward"), Qt::Key_Right);
-  m_last = button(QStyle::SP_MediaSkipForward, tr("Last step: the filled field"), Qt::Key_End);
+  m_first = button(QStyle::SP_MediaSkipBackward, Qt::Key_Home,
+                   [] { return tr("First step: before the fill"); });
+  m_back = button(QStyle::SP_MediaSeekBackward, Qt::Key_Left, [] { return tr("Step back"); });
+  m_play = button(QStyle::SP_MediaPlay, Qt::Key_Space, [] { return tr("Play / pause"); });
+  m_forward = button(QStyle::SP_MediaSeekForward, Qt::Key_Right, [] { return tr("Step forward"); });
+  m_last = button(QStyle::SP_MediaSkipForward, Qt::Key_End,
+                  [] { return tr("Last step: the filled field"); });
   setFocusPolicy(Qt::StrongFocus);
   m_slider = new QSlider(Qt::Horizontal, this);
   m_slider->setRange(0, 0);
   m_slider->setPageStep(10);
-  m_slider->setToolTip(tr("The fill's step: 0 is the field before the fill"));
   m_speed = new QSpinBox(this);
   m_speed->setRange(1, 200);
   m_speed->setValue(4);
-  m_speed->setSuffix(tr(" steps/s"));
-  m_speed->setToolTip(tr("How fast Play walks through the fill"));
+  m_texts.bind([this] {
+    m_slider->setToolTip(tr("The fill's step: 0 is the field before the fill"));
+    m_speed->setSuffix(tr(" steps/s"));
+    m_speed->setToolTip(tr("How fast Play walks through the fill"));
+  });
   m_label = new QLabel(this);
   m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
   m_timer = new QTimer(this);
@@ -174,6 +183,14 @@ void FillStepper::refresh() {
   const int block =
       event && m_layout.containsNode(event->block) ? m_layout.blockOf(event->block) : 0;
   m_label->setText(describeStep(m_cursor, block));
+}
+
+void FillStepper::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    refresh();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

@@ -10,6 +10,7 @@
 #include "planner/fill/fill.h"
 #include "widgets/fieldview/fill_scene.h"
 #include "widgets/fieldview/trace_step_text.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class QLabel;
 class QSlider;
@@ -58,7 +59,11 @@ class FillStepper : public QWidget {
  protected:
   void keyPressEvent(QKeyEvent* event) override;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   void refresh();
 
   TraceCursor m_cursor;

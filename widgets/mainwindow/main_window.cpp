@@ -14,6 +14,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QUndoView>
 #include <cmath>
 
@@ -22,7 +23,10 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
+#include "widgets/mainwindow/about_dialog.h"
 #include "widgets/mainwindow/prompter.h"
+#include "widgets/mainwindow/shortcuts_dialog.h"
+#include "widgets/mainwindow/translation.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"
@@ -67,6 +71,7 @@ MainWindow::MainWindow(Options options)
   }
 
   m_canvas = new MapCanvas(m_document, this);
+  m_canvas->setLayoutDirection(Qt::LeftToRight);  // a map's x runs to the right in every language
   setCentralWidget(m_canvas);
   createTools();
   createActions();
@@ -134,11 +139,15 @@ void MainWindow::createTools() {
   for (AbstractTool* tool : m_tools) {
     tool->setDocument(m_document);
     tool->setSettings(m_toolSettings.get());
-    auto* action = new QAction(tool->name(), m_toolGroup);
+    auto* action = new QAction(m_toolGroup);
     action->setObjectName(QStringLiteral("tool_") + tool->id());
     action->setCheckable(true);
     action->setShortcut(tool->shortcut());
-    action->setToolTip(QStringLiteral("%1 (%2)").arg(tool->name(), tool->shortcut().toString()));
+    m_texts.bind([action, tool] {
+      action->setText(tool->name());
+      action->setToolTip(QStringLiteral("%1 (%2)").arg(
+          tool->name(), tool->shortcut().toString(QKeySequence::NativeText)));
+    });
     action->setData(tool->id());
     connect(action, &QAction::triggered, this, [this, id = tool->id()] { selectTool(id); });
   }
@@ -170,112 +179,136 @@ void MainWindow::setBrushSize(int size) {
 
 // ---- actions and menus ---------------------------------------------------------------------
 
-namespace {
-
-QAction* makeAction(QObject* parent, const QString& text, const QKeySequence& key,
-                    const QString& name) {
-  auto* action = new QAction(text, parent);
+QAction* MainWindow::makeAction(const TextFn& text, const QKeySequence& key, const QString& name) {
+  auto* action = new QAction(this);
   action->setShortcut(key);
   action->setObjectName(name);
+  m_texts.bind([action, text] { action->setText(text()); });
   return action;
 }
 
-}  // namespace
+QAction* MainWindow::addMenuAction(QMenu* menu, const TextFn& text, const QKeySequence& key) {
+  QAction* action = menu->addAction(QString());
+  action->setShortcut(key);
+  m_texts.bind([action, text] { action->setText(text()); });
+  return action;
+}
+
+QMenu* MainWindow::addMenu(QMenu* parent, const TextFn& title) {
+  QMenu* menu = parent ? parent->addMenu(QString()) : menuBar()->addMenu(QString());
+  m_texts.bind([menu, title] { menu->setTitle(title()); });
+  return menu;
+}
 
 void MainWindow::createActions() {
-  m_planAction = makeAction(this, tr("&Plan"), Qt::Key_F5, QStringLiteral("plan"));
+  m_planAction = makeAction([] { return tr("&Plan"); }, Qt::Key_F5, QStringLiteral("plan"));
   connect(m_planAction, &QAction::triggered, this, &MainWindow::plan);
-  m_cancelAction = makeAction(this, tr("&Cancel"), Qt::Key_Escape, QStringLiteral("cancel"));
+  m_cancelAction =
+      makeAction([] { return tr("&Cancel"); }, Qt::Key_Escape, QStringLiteral("cancel"));
   m_cancelAction->setEnabled(false);
   connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelPlan);
-  m_liveAction = makeAction(this, tr("&Live Mode"), QKeySequence(Qt::CTRL | Qt::Key_L),
+  m_liveAction = makeAction([] { return tr("&Live Mode"); }, QKeySequence(Qt::CTRL | Qt::Key_L),
                             QStringLiteral("live"));
   m_liveAction->setCheckable(true);
   m_liveAction->setChecked(m_liveMode);
-  m_liveAction->setToolTip(tr("Re-plan while you drag the markers or draw"));
+  m_texts.bind(
+      [this] { m_liveAction->setToolTip(tr("Re-plan while you drag the markers or draw")); });
   connect(m_liveAction, &QAction::toggled, this, [this](bool on) {
     m_liveWanted = on;
     setLiveMode(on);
   });
-  m_saveAction = makeAction(this, tr("&Save"), QKeySequence::Save, QStringLiteral("save"));
+  m_saveAction = makeAction([] { return tr("&Save"); }, QKeySequence::Save, QStringLiteral("save"));
   connect(m_saveAction, &QAction::triggered, this, &MainWindow::save);
 }
 
 void MainWindow::createMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  connect(file->addAction(tr("&New Map..."), QKeySequence::New), &QAction::triggered, this,
-          &MainWindow::newMapWithDialog);
-  connect(file->addAction(tr("&Open..."), QKeySequence::Open), &QAction::triggered, this,
-          &MainWindow::openWithDialog);
-  m_recentMenu = file->addMenu(tr("Open &Recent"));
-  connect(file->addAction(tr("Open &Default Map")), &QAction::triggered, this, [this] {
-    if (maybeSave())
-      openDefaultMap();
-  });
+  QMenu* file = addMenu(nullptr, [] { return tr("&File"); });
+  connect(addMenuAction(
+              file, [] { return tr("&New Map..."); }, QKeySequence::New),
+          &QAction::triggered, this, &MainWindow::newMapWithDialog);
+  connect(addMenuAction(
+              file, [] { return tr("&Open..."); }, QKeySequence::Open),
+          &QAction::triggered, this, &MainWindow::openWithDialog);
+  m_recentMenu = addMenu(file, [] { return tr("Open &Recent"); });
+  connect(addMenuAction(file, [] { return tr("Open &Default Map"); }), &QAction::triggered, this,
+          [this] {
+            if (maybeSave())
+              openDefaultMap();
+          });
   file->addSeparator();
   file->addAction(m_saveAction);
-  connect(file->addAction(tr("Save &As..."), QKeySequence::SaveAs), &QAction::triggered, this,
-          &MainWindow::saveAsWithDialog);
+  connect(addMenuAction(
+              file, [] { return tr("Save &As..."); }, QKeySequence::SaveAs),
+          &QAction::triggered, this, &MainWindow::saveAsWithDialog);
   file->addSeparator();
-  connect(file->addAction(tr("Export &Path...")), &QAction::triggered, this,
+  connect(addMenuAction(file, [] { return tr("Export &Path..."); }), &QAction::triggered, this,
           &MainWindow::exportPathWithDialog);
-  connect(file->addAction(tr("Export &Image...")), &QAction::triggered, this,
+  connect(addMenuAction(file, [] { return tr("Export &Image..."); }), &QAction::triggered, this,
           &MainWindow::exportCanvasWithDialog);
   file->addSeparator();
-  connect(file->addAction(tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
-          &QWidget::close);
+  connect(addMenuAction(
+              file, [] { return tr("&Quit"); }, QKeySequence::Quit),
+          &QAction::triggered, this, &QWidget::close);
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  QMenu* edit = addMenu(nullptr, [] { return tr("&Edit"); });
+  QAction* undo = createUndoRedoAction(true);
+  QAction* redo = createUndoRedoAction(false);
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  connect(edit->addAction(tr("Re&size Map...")), &QAction::triggered, this,
+  connect(addMenuAction(edit, [] { return tr("Re&size Map..."); }), &QAction::triggered, this,
           &MainWindow::resizeMapWithDialog);
-  connect(edit->addAction(tr("&Clear Map")), &QAction::triggered, m_document,
+  connect(addMenuAction(edit, [] { return tr("&Clear Map"); }), &QAction::triggered, m_document,
           &MapDocument::clearMap);
   edit->addSeparator();
-  auto* smaller = edit->addAction(tr("Smaller Brush"), QKeySequence(Qt::Key_BracketLeft));
+  auto* smaller = addMenuAction(
+      edit, [] { return tr("Smaller Brush"); }, QKeySequence(Qt::Key_BracketLeft));
   connect(smaller, &QAction::triggered, this,
           [this] { setBrushSize(std::max(1, m_toolSettings->brushSize - 1)); });
-  auto* larger = edit->addAction(tr("Larger Brush"), QKeySequence(Qt::Key_BracketRight));
+  auto* larger = addMenuAction(
+      edit, [] { return tr("Larger Brush"); }, QKeySequence(Qt::Key_BracketRight));
   connect(larger, &QAction::triggered, this,
           [this] { setBrushSize(std::min(64, m_toolSettings->brushSize + 1)); });
 
-  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  QMenu* tools = addMenu(nullptr, [] { return tr("&Tools"); });
   tools->addActions(m_toolGroup->actions());
 
-  m_viewMenu = menuBar()->addMenu(tr("&View"));
-  connect(m_viewMenu->addAction(tr("Zoom &In"), QKeySequence::ZoomIn), &QAction::triggered, this,
-          [this] { m_canvas->setZoom(m_canvas->zoom() * 1.25); });
-  connect(m_viewMenu->addAction(tr("Zoom &Out"), QKeySequence::ZoomOut), &QAction::triggered, this,
-          [this] { m_canvas->setZoom(m_canvas->zoom() / 1.25); });
-  connect(m_viewMenu->addAction(tr("&Fit to Window"), QKeySequence(Qt::CTRL | Qt::Key_0)),
+  m_viewMenu = addMenu(nullptr, [] { return tr("&View"); });
+  connect(addMenuAction(
+              m_viewMenu, [] { return tr("Zoom &In"); }, QKeySequence::ZoomIn),
+          &QAction::triggered, this, [this] { m_canvas->setZoom(m_canvas->zoom() * 1.25); });
+  connect(addMenuAction(
+              m_viewMenu, [] { return tr("Zoom &Out"); }, QKeySequence::ZoomOut),
+          &QAction::triggered, this, [this] { m_canvas->setZoom(m_canvas->zoom() / 1.25); });
+  connect(addMenuAction(
+              m_viewMenu, [] { return tr("&Fit to Window"); }, QKeySequence(Qt::CTRL | Qt::Key_0)),
           &QAction::triggered, m_canvas, &MapCanvas::fitToWindow);
-  connect(m_viewMenu->addAction(tr("&Actual Size (1:1)"), QKeySequence(Qt::CTRL | Qt::Key_1)),
-          &QAction::triggered, m_canvas, &MapCanvas::actualSize);
+  connect(
+      addMenuAction(
+          m_viewMenu, [] { return tr("&Actual Size (1:1)"); }, QKeySequence(Qt::CTRL | Qt::Key_1)),
+      &QAction::triggered, m_canvas, &MapCanvas::actualSize);
   m_viewMenu->addSeparator();
-  QAction* pixelGrid = m_viewMenu->addAction(tr("&Pixel Grid"), QKeySequence(Qt::CTRL | Qt::Key_G));
+  QAction* pixelGrid = addMenuAction(
+      m_viewMenu, [] { return tr("&Pixel Grid"); }, QKeySequence(Qt::CTRL | Qt::Key_G));
   pixelGrid->setObjectName(QStringLiteral("pixelGrid"));
   pixelGrid->setCheckable(true);
   pixelGrid->setChecked(m_canvas->pixelGridVisible());
   connect(pixelGrid, &QAction::toggled, m_canvas, &MapCanvas::setPixelGridVisible);
-  QAction* blockGrid = m_viewMenu->addAction(tr("&Block Grid"), QKeySequence(Qt::CTRL | Qt::Key_B));
+  QAction* blockGrid = addMenuAction(
+      m_viewMenu, [] { return tr("&Block Grid"); }, QKeySequence(Qt::CTRL | Qt::Key_B));
   blockGrid->setObjectName(QStringLiteral("blockGrid"));
   blockGrid->setCheckable(true);
   blockGrid->setChecked(m_canvas->blockGridVisible());
   connect(blockGrid, &QAction::toggled, m_canvas, &MapCanvas::setBlockGridVisible);
   m_viewMenu->addSeparator();
 
-  QMenu* planMenu = menuBar()->addMenu(tr("&Plan"));
+  QMenu* planMenu = addMenu(nullptr, [] { return tr("&Plan"); });
   planMenu->addAction(m_planAction);
   planMenu->addAction(m_cancelAction);
   planMenu->addAction(m_liveAction);
 
-  QToolBar* bar = addToolBar(tr("Main"));
+  QToolBar* bar = addToolBar(QString());
+  m_texts.bind([bar] { bar->setWindowTitle(tr("Main")); });
   bar->setObjectName(QStringLiteral("mainToolBar"));
   bar->addAction(undo);
   bar->addAction(redo);
@@ -299,31 +332,133 @@ void MainWindow::createMenus() {
   m_viewMenu->addAction(bar->toggleViewAction());
   for (QDockWidget* dock : findChildren<QDockWidget*>())
     m_viewMenu->addAction(dock->toggleViewAction());
+  m_viewMenu->addSeparator();
+  createLanguageMenu(addMenu(m_viewMenu, [] { return tr("&Language"); }));
+  createHelpMenu();
   updateRecentMenu();
 }
 
+QAction* MainWindow::createUndoRedoAction(bool undo) {
+  QUndoStack* stack = m_document->undoStack();
+  auto* action = new QAction(this);
+  action->setObjectName(undo ? QStringLiteral("undo") : QStringLiteral("redo"));
+  action->setShortcut(undo ? QKeySequence::Undo : QKeySequence::Redo);
+  connect(action, &QAction::triggered, stack, undo ? &QUndoStack::undo : &QUndoStack::redo);
+  // Like QUndoStack::createUndoAction, but its prefix follows the language.
+  auto update = [action, stack, undo] {
+    const QString command = undo ? stack->undoText() : stack->redoText();
+    const QString prefix = undo ? tr("&Undo") : tr("&Redo");
+    action->setText(command.isEmpty() ? prefix : QStringLiteral("%1 %2").arg(prefix, command));
+    action->setEnabled(undo ? stack->canUndo() : stack->canRedo());
+  };
+  connect(stack, undo ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, action,
+          update);
+  connect(stack, undo ? &QUndoStack::canUndoChanged : &QUndoStack::canRedoChanged, action, update);
+  m_texts.bind(update);
+  return action;
+}
+
+void MainWindow::createLanguageMenu(QMenu* menu) {
+  menu->setObjectName(QStringLiteral("languageMenu"));
+  m_languageGroup = new QActionGroup(this);
+  auto add = [this, menu](const QString& code, const TextFn& text) {
+    QAction* action = addMenuAction(menu, text);
+    action->setObjectName(QStringLiteral("language_") + (code.isEmpty() ? "system" : code));
+    action->setCheckable(true);
+    action->setData(code);
+    m_languageGroup->addAction(action);
+    connect(action, &QAction::triggered, this, [code] {
+      setLanguage(code);
+      storeLanguage(code);
+    });
+  };
+  add(QString(), [] { return tr("System"); });
+  menu->addSeparator();
+  // Each language by its own name, so that it can be found whatever the window speaks now.
+  for (const QString& code : offeredLanguages())
+    add(code, [code] { return nativeLanguageName(code); });
+  m_texts.bind([this] {
+    for (QAction* action : m_languageGroup->actions())
+      action->setChecked(action->data().toString() == chosenLanguage());
+  });
+}
+
+void MainWindow::createHelpMenu() {
+  QMenu* help = addMenu(nullptr, [] { return tr("&Help"); });
+  QAction* shortcuts = addMenuAction(
+      help, [] { return tr("&Keyboard Shortcuts"); }, QKeySequence(Qt::Key_F1));
+  shortcuts->setObjectName(QStringLiteral("keyboardShortcuts"));
+  connect(shortcuts, &QAction::triggered, this, [this] {
+    ShortcutsDialog dialog(shortcutList(*this), this);
+    dialog.exec();
+  });
+  help->addSeparator();
+  QAction* about = addMenuAction(help, [] { return tr("&About Bulldozer Studio"); });
+  about->setObjectName(QStringLiteral("about"));
+  about->setMenuRole(QAction::AboutRole);
+  connect(about, &QAction::triggered, this, [this] {
+    AboutDialog dialog(this);
+    dialog.exec();
+  });
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange)
+    retranslateUi();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslateUi() {
+  m_texts.retranslate();
+  updateTitle();
+  updateRecentMenu();
+  m_cursorLabel->clear();
+  m_blockLabel->clear();
+  if (m_planner->isBusy())
+    m_planLabel->setText(tr("Planning..."));
+  else if (const auto& plan = m_canvas->plan())
+    showPlanStatus(*plan);
+  showDocumentRobot();  // the Robot panel names the robot in the language of the moment
+  m_canvas->update();   // the failure banner is drawn in the language of the moment
+}
+
+void MainWindow::showZoom(double zoom) {
+  m_zoomLabel->setText(tr("Zoom %L1%").arg(std::lround(zoom * 100)));
+}
+
+void MainWindow::showPlanStatus(const PlanResponse& response) {
+  m_planLabel->setText(QStringLiteral("%1: %2").arg(QString::fromStdString(response.plannerName),
+                                                    statusText(response)));
+  // The planner's own words (English, with its numbers) for those who want the detail.
+  m_planLabel->setToolTip(QString::fromStdString(response.result.message));
+}
+
 void MainWindow::createDocks() {
-  auto* toolsDock = new QDockWidget(tr("Tools"), this);
+  auto* toolsDock = new QDockWidget(this);
+  m_texts.bind([toolsDock] { toolsDock->setWindowTitle(tr("Tools")); });
   toolsDock->setObjectName(QStringLiteral("toolsDock"));
   m_toolsPanel = new ToolsPanel(m_toolGroup->actions(), toolsDock);
   connect(m_toolsPanel, &ToolsPanel::brushSizeChanged, this, &MainWindow::setBrushSize);
   toolsDock->setWidget(m_toolsPanel);
   addDockWidget(Qt::LeftDockWidgetArea, toolsDock);
 
-  auto* parametersDock = new QDockWidget(tr("Parameters"), this);
+  auto* parametersDock = new QDockWidget(this);
+  m_texts.bind([parametersDock] { parametersDock->setWindowTitle(tr("Parameters")); });
   parametersDock->setObjectName(QStringLiteral("parametersDock"));
   m_parametersPanel = new ParametersPanel(m_document, parametersDock);
   parametersDock->setWidget(m_parametersPanel);
   addDockWidget(Qt::RightDockWidgetArea, parametersDock);
 
-  auto* historyDock = new QDockWidget(tr("History"), this);
+  auto* historyDock = new QDockWidget(this);
+  m_texts.bind([historyDock] { historyDock->setWindowTitle(tr("History")); });
   historyDock->setObjectName(QStringLiteral("historyDock"));
   m_historyView = new QUndoView(m_document->undoStack(), historyDock);
-  m_historyView->setEmptyLabel(tr("<opened>"));
+  m_texts.bind([this] { m_historyView->setEmptyLabel(tr("<opened>")); });
   historyDock->setWidget(m_historyView);
   addDockWidget(Qt::RightDockWidgetArea, historyDock);
 
-  auto* trackingDock = new QDockWidget(tr("Tracking"), this);
+  auto* trackingDock = new QDockWidget(this);
+  m_texts.bind([trackingDock] { trackingDock->setWindowTitle(tr("Tracking")); });
   trackingDock->setObjectName(QStringLiteral("trackingDock"));
   m_trackingPanel = new TrackingPanel(trackingDock);
   trackingDock->setWidget(m_trackingPanel);
@@ -384,10 +519,8 @@ void MainWindow::createStatusBar() {
     m_cursorLabel->clear();
     m_blockLabel->clear();
   });
-  connect(m_canvas, &MapCanvas::zoomChanged, this, [this](double zoom) {
-    m_zoomLabel->setText(tr("Zoom %1%").arg(std::lround(zoom * 100)));
-  });
-  m_zoomLabel->setText(tr("Zoom %1%").arg(std::lround(m_canvas->zoom() * 100)));
+  connect(m_canvas, &MapCanvas::zoomChanged, this, &MainWindow::showZoom);
+  m_texts.bind([this] { showZoom(m_canvas->zoom()); });
 }
 
 void MainWindow::onCursorMoved(Point2 p, bool inside) {
@@ -399,7 +532,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
   const OccupancyGrid& map = m_document->map();
   const Point2 w = map.toWorld(p);
   const Cell c = cellOf(p);
-  m_cursorLabel->setText(tr("px (%1, %2)  world (%3, %4) m")
+  m_cursorLabel->setText(tr("px (%L1, %L2)  world (%L3, %L4) m")
                              .arg(c.col)
                              .arg(c.row)
                              .arg(w.x, 0, 'f', 2)
@@ -411,23 +544,23 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
   if (!field || !field->potential.inBounds(c)) {
     const int s = m_document->blockSize();
     const int cols = (map.width() + s - 1) / s;
-    m_blockLabel->setText(tr("block %1").arg((c.row / s) * cols + c.col / s + 1));
+    m_blockLabel->setText(tr("block %L1").arg((c.row / s) * cols + c.col / s + 1));
     return;
   }
   const int block = field->blocks.blockAt(p);
   const int node = field->blocks.nodeAt(p);  // its part, when a wall cuts the block
-  QString text = node != block ? tr("block %1 (part node %2)").arg(block).arg(node)
-                               : tr("block %1").arg(block);
+  QString text = node != block ? tr("block %L1 (part node %L2)").arg(block).arg(node)
+                               : tr("block %L1").arg(block);
   if (block > 0) {
     const double before = field->blocks.value(node);
     const double after = node - 1 < static_cast<int>(field->filledValues.size())
                              ? field->filledValues[node - 1]
                              : before;
     text += after != before
-                ? tr(" value %1 (filled %2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
-                : tr(" value %1").arg(before, 0, 'f', 2);
+                ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
+                : tr(" value %L1").arg(before, 0, 'f', 2);
   }
-  text += tr("  potential %1").arg(field->potential(c), 0, 'f', 2);
+  text += tr("  potential %L1").arg(field->potential(c), 0, 'f', 2);
   m_blockLabel->setText(text);
 }
 
@@ -464,8 +597,7 @@ void MainWindow::onPlanResult(const PlanResponse& response) {
   m_canvas->setPlan(response);
   if (response.result.ok())
     m_trackingUpdate.start();  // debounced: live mode plans many times a second
-  m_planLabel->setText(QStringLiteral("%1: %2").arg(QString::fromStdString(response.plannerName),
-                                                    statusText(response)));
+  showPlanStatus(response);
   emit planShown(response.result.ok());
 }
 

@@ -7,10 +7,12 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "planner/core/geometry.h"
+#include "widgets/mainwindow/retranslator.h"
 #include "widgets/planning/plan_worker.h"
 
 class QAction;
@@ -90,11 +92,22 @@ class MainWindow : public QMainWindow {
   void planShown(bool ok);  // a newest plan's result reached the canvas
 
  protected:
+  void changeEvent(QEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
  private:
+  using TextFn = std::function<QString()>;  // a text in the language of the moment (tr())
+  QAction* makeAction(const TextFn& text, const QKeySequence& key, const QString& name);
+  QAction* addMenuAction(QMenu* menu, const TextFn& text, const QKeySequence& key = {});
+  QMenu* addMenu(QMenu* parent, const TextFn& title);  // parent nullptr: the menu bar
+  QAction* createUndoRedoAction(bool undo);
+  void createLanguageMenu(QMenu* menu);
+  void createHelpMenu();
+  void retranslateUi();  // on QEvent::LanguageChange
+  void showZoom(double zoom);
+  void showPlanStatus(const struct PlanResponse& response);
   void createTools();
   void createActions();
   void createMenus();
@@ -125,6 +138,7 @@ class MainWindow : public QMainWindow {
   void autosave();
 
   Options m_options;
+  Retranslator m_texts;
   std::unique_ptr<Prompter> m_ownPrompter;
   Prompter* m_prompter;
   MapDocument* m_document;
@@ -152,6 +166,7 @@ class MainWindow : public QMainWindow {
   QTimer m_autosaveTimer;
   int m_autosavedIndex = -1;  // undo index at the last autosave
 
+  QActionGroup* m_languageGroup = nullptr;
   QAction* m_liveAction = nullptr;
   QAction* m_planAction = nullptr;
   QAction* m_cancelAction = nullptr;

@@ -41,7 +41,8 @@ double plannedRobotRadius(const PlanResponse& plan) {
 }  // namespace
 
 void MainWindow::createRobotDock() {
-  auto* dock = new QDockWidget(tr("Robot"), this);
+  auto* dock = new QDockWidget(this);
+  m_texts.bind([dock] { dock->setWindowTitle(tr("Robot")); });
   dock->setObjectName(QStringLiteral("robotDock"));
   m_robotPanel = new RobotPanel(dock);
   dock->setWidget(m_robotPanel);

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -31,7 +32,7 @@ QString tooltipOf(const ParameterSpec& spec) {
   QString tip = text(spec.description);
   using T = ParameterSpec::Type;
   if (spec.type == T::Int || spec.type == T::Double)
-    tip += QCoreApplication::translate("ParametersPanel", "\nRange %1 to %2, default %3")
+    tip += QCoreApplication::translate("ParametersPanel", "\nRange %L1 to %L2, default %3")
                .arg(spec.minimum)
                .arg(spec.maximum)
                .arg(text(spec.defaultValue));
@@ -59,17 +60,16 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   m_planner->setObjectName(QStringLiteral("plannerSelector"));
   for (const auto& name : plannerNames())
     m_planner->addItem(text(name), text(name));
-  top->addRow(tr("Planner"), m_planner);
+  auto* plannerLabel = new QLabel(this);
+  top->addRow(plannerLabel, m_planner);
   m_robot = new QComboBox(this);
   m_robot->setObjectName(QStringLiteral("robotSelector"));
-  m_robot->addItem(tr("Point (the paper)"), QStringLiteral("point"));
+  m_robot->addItem(QString(), QStringLiteral("point"));
   for (const auto& name : robotProfileNames())
-    m_robot->addItem(name == "p3dx" ? tr("Pioneer 3-DX") : text(name), text(name));
-  m_robot->addItem(tr("Custom"), QStringLiteral("custom"));
-  m_robot->setToolTip(
-      tr("The robot the path is planned and tracked for: its radius and the "
-         "clearance kept beyond it (Custom: set robot-radius and clearance)"));
-  top->addRow(tr("Robot"), m_robot);
+    m_robot->addItem(text(name), text(name));
+  m_robot->addItem(QString(), QStringLiteral("custom"));
+  auto* robotLabel = new QLabel(this);
+  top->addRow(robotLabel, m_robot);
   connect(m_robot, &QComboBox::activated, this, &ParametersPanel::onRobotChosen);
   layout->addLayout(top);
   auto* scroll = new QScrollArea(this);
@@ -80,7 +80,19 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   m_formLayout->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
   scroll->setWidget(m_form);
   layout->addWidget(scroll, 1);
-  auto* reset = new QPushButton(tr("Reset to Defaults"), this);
+  auto* reset = new QPushButton(this);
+  m_texts.bind([this, plannerLabel, robotLabel, reset] {
+    plannerLabel->setText(tr("Planner"));
+    robotLabel->setText(tr("Robot"));
+    m_robot->setItemText(m_robot->findData(QStringLiteral("point")), tr("Point (the paper)"));
+    if (const int p3dx = m_robot->findData(QStringLiteral("p3dx")); p3dx >= 0)
+      m_robot->setItemText(p3dx, tr("Pioneer 3-DX"));
+    m_robot->setItemText(m_robot->findData(QStringLiteral("custom")), tr("Custom"));
+    m_robot->setToolTip(
+        tr("The robot the path is planned and tracked for: its radius and the "
+           "clearance kept beyond it (Custom: set robot-radius and clearance)"));
+    reset->setText(tr("Reset to Defaults"));
+  });
   layout->addWidget(reset);
   connect(reset, &QPushButton::clicked, this, &ParametersPanel::resetDefaults);
   connect(m_planner, &QComboBox::activated, this, &ParametersPanel::onPlannerChosen);
@@ -242,6 +254,14 @@ void ParametersPanel::onPlannerChosen(int index) {
 
 void ParametersPanel::resetDefaults() {
   m_document->changePlanner(m_document->plannerName(), ParameterSet());
+}
+
+void ParametersPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    rebuild();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

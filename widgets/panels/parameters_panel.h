@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planner/planning/parameters.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class QComboBox;
 class QFormLayout;
@@ -29,7 +30,11 @@ class ParametersPanel : public QWidget {
   // Gives the Robot selector the keyboard focus (the Robot panel's Change...).
   void focusRobotSelector();
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   void rebuild();        // the planner changed: new specs, new editors
   void refreshValues();  // the values changed: show them
   void onPlannerChosen(int index);

@@ -2,6 +2,7 @@
 #include "widgets/panels/tools_panel.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QLabel>
@@ -27,13 +28,18 @@ ToolsPanel::ToolsPanel(const QList<QAction*>& toolActions, QWidget* parent) : QW
   auto* form = new QFormLayout;
   m_brushSize = new QSpinBox(this);
   m_brushSize->setRange(1, 64);
-  m_brushSize->setSuffix(tr(" px"));
-  m_brushSize->setToolTip(tr("Width of the brush, eraser and line tools ([ and ] change it)"));
-  form->addRow(tr("Brush size"), m_brushSize);
+  auto* label = new QLabel(this);
+  form->addRow(label, m_brushSize);
   layout->addLayout(form);
-  auto* hint = new QLabel(tr("Left button: obstacle. Right button: free.\n"
-                             "Drag S and G with any tool.\nSpace+drag or middle button: pan."),
-                          this);
+  auto* hint = new QLabel(this);
+  m_texts.bind([this, label, hint] {
+    m_brushSize->setSuffix(tr(" px"));
+    m_brushSize->setToolTip(tr("Width of the brush, eraser and line tools ([ and ] change it)"));
+    label->setText(tr("Brush size"));
+    hint->setText(
+        tr("Left button: obstacle. Right button: free.\n"
+           "Drag S and G with any tool.\nSpace+drag or middle button: pan."));
+  });
   hint->setWordWrap(true);
   hint->setStyleSheet(QStringLiteral("color: palette(mid);"));
   layout->addWidget(hint);
@@ -46,6 +52,13 @@ int ToolsPanel::brushSize() const {
 }
 void ToolsPanel::setBrushSize(int size) {
   m_brushSize->setValue(size);
+}
+
+void ToolsPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

@@ -6,6 +6,8 @@
 #include <QList>
 #include <QWidget>
 
+#include "widgets/mainwindow/retranslator.h"
+
 class QAction;
 class QSpinBox;
 
@@ -22,7 +24,11 @@ class ToolsPanel : public QWidget {
  signals:
   void brushSizeChanged(int size);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   QSpinBox* m_brushSize;
 };
 

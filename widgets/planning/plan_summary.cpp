@@ -8,13 +8,16 @@ namespace bd {
 namespace {
 
 QString point(Point2 p) {
-  return QStringLiteral("(%1, %2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1);
+  return QStringLiteral("(%L1, %L2)").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1);
 }
 
-QString withReason(const QString& head, const Result& result) {
-  return result.message.empty()
-             ? head
-             : head + QStringLiteral(": ") + QString::fromStdString(result.message);
+// The headline in the language of the moment. The planner's own sentence (English, Result::message)
+// follows it only when the headline is English too; translated, the window shows it as a tooltip.
+QString withReason(const char* source, const Result& result) {
+  const QString head = QCoreApplication::translate("PlanSummary", source);
+  if (result.message.empty() || head != QLatin1String(source))
+    return head;
+  return head + QStringLiteral(": ") + QString::fromStdString(result.message);
 }
 
 QString where(const Problem& problem, Point2 p) {
@@ -30,7 +33,7 @@ QString clearanceText(const Result& result, double resolution) {
   if (!d.count("min_clearance_px") || !d.count("wanted_clearance_px"))
     return {};
   const bool met = d.at("clearance_met") != 0.0;
-  return QCoreApplication::translate("PlanSummary", "; clearance %1 m at %2, wanted %3 m: %4")
+  return QCoreApplication::translate("PlanSummary", "; clearance %L1 m at %2, wanted %L3 m: %4")
       .arg(d.at("min_clearance_px") * resolution, 0, 'f', 3)
       .arg(point({d.at("min_clearance_x"), d.at("min_clearance_y")}))
       .arg(d.at("wanted_clearance_px") * resolution, 0, 'f', 3)
@@ -47,7 +50,7 @@ QString failureText(const PlanResponse& response) {
     case PlanStatus::Success:
       return {};
     case PlanStatus::NoPath:
-      return withReason(QCoreApplication::translate("PlanSummary", "No path"), result);
+      return withReason(QT_TRANSLATE_NOOP("PlanSummary", "No path"), result);
     case PlanStatus::StartInvalid:
       return QCoreApplication::translate("PlanSummary", "Start %1 %2")
           .arg(where(problem, problem.start), point(problem.start));
@@ -55,28 +58,27 @@ QString failureText(const PlanResponse& response) {
       return QCoreApplication::translate("PlanSummary", "Goal %1 %2")
           .arg(where(problem, problem.goal), point(problem.goal));
     case PlanStatus::LocalMinimum:
-      return result.trap
-                 ? QCoreApplication::translate("PlanSummary", "Trapped at %1")
-                       .arg(point(*result.trap))
-                 : withReason(QCoreApplication::translate("PlanSummary", "Trapped"), result);
+      return result.trap ? QCoreApplication::translate("PlanSummary", "Trapped at %1")
+                               .arg(point(*result.trap))
+                         : withReason(QT_TRANSLATE_NOOP("PlanSummary", "Trapped"), result);
     case PlanStatus::TooNarrow:
       return result.narrowest
                  ? QCoreApplication::translate("PlanSummary",
                                                "Too narrow for the robot: the passage at %1 is "
-                                               "%2 m wide")
+                                               "%L2 m wide")
                        .arg(point(result.narrowest->where))
                        .arg(result.narrowest->widthPx *
                                 (problem.map ? problem.map->resolution() : 0.0),
                             0, 'f', 3)
-                 : withReason(QCoreApplication::translate("PlanSummary", "Too narrow"), result);
+                 : withReason(QT_TRANSLATE_NOOP("PlanSummary", "Too narrow"), result);
     case PlanStatus::Timeout:
-      return withReason(QCoreApplication::translate("PlanSummary", "Timed out"), result);
+      return withReason(QT_TRANSLATE_NOOP("PlanSummary", "Timed out"), result);
     case PlanStatus::Cancelled:
       return QCoreApplication::translate("PlanSummary", "Cancelled");
     case PlanStatus::InvalidParameters:
-      return withReason(QCoreApplication::translate("PlanSummary", "Invalid parameters"), result);
+      return withReason(QT_TRANSLATE_NOOP("PlanSummary", "Invalid parameters"), result);
   }
-  return withReason(QString::fromLatin1(toString(result.status)), result);
+  return QString::fromLatin1(toString(result.status));
 }
 
 QString statusText(const PlanResponse& response) {
@@ -86,7 +88,7 @@ QString statusText(const PlanResponse& response) {
   const double px = pathLength(result.path);
   const double resolution = response.problem.map ? response.problem.map->resolution() : 0.0;
   const double ms = result.totalMs > 0 ? result.totalMs : response.wallMs;
-  const QString text = QCoreApplication::translate("PlanSummary", "%1 px (%2 m) in %3 ms")
+  const QString text = QCoreApplication::translate("PlanSummary", "%L1 px (%L2 m) in %L3 ms")
                            .arg(px, 0, 'f', 1)
                            .arg(px * resolution, 0, 'f', 2)
                            .arg(ms, 0, 'f', 2);

@@ -3,12 +3,14 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -32,8 +34,8 @@ namespace {
 constexpr int kLogLines = 1000;  // the log view keeps the newest lines only
 const int kBaudRates[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
 
-QPushButton* button(const QString& text, const QString& name) {
-  auto* b = new QPushButton(text);
+QPushButton* button(const QString& name) {
+  auto* b = new QPushButton;
   b->setObjectName(name);
   return b;
 }
@@ -50,15 +52,18 @@ QLabel* valueLabel(const QString& name) {
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(this)) {
   setObjectName(QStringLiteral("robotPanel"));
-  m_emergencyAction = new QAction(tr("Emergency Stop"), this);
+  m_emergencyAction = new QAction(this);
   m_emergencyAction->setObjectName(QStringLiteral("emergencyStop"));
   // Ctrl+Space, and the Pause key where a keyboard has one; from anywhere in the application.
   m_emergencyAction->setShortcuts(
       {QKeySequence(Qt::CTRL | Qt::Key_Space), QKeySequence(Qt::Key_Pause)});
   m_emergencyAction->setShortcutContext(Qt::ApplicationShortcut);
-  m_emergencyAction->setToolTip(
-      tr("Stop the robot's wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, "
-         "forced"));
+  m_texts.bind([this] {
+    m_emergencyAction->setText(tr("Emergency Stop"));
+    m_emergencyAction->setToolTip(
+        tr("Stop the robot's wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, "
+           "forced"));
+  });
   connect(m_emergencyAction, &QAction::triggered, this, &RobotPanel::emergencyStop);
   addAction(m_emergencyAction);
 
@@ -84,7 +89,8 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(
   m_log->setMaximumBlockCount(kLogLines);
   m_log->setMinimumHeight(120);
   m_log->setFont(QFont(QStringLiteral("monospace"), 8));
-  auto* logBox = new QGroupBox(tr("Log"));
+  auto* logBox = new QGroupBox;
+  m_texts.bind([logBox] { logBox->setTitle(tr("Log")); });
   auto* logLayout = new QVBoxLayout(logBox);
   logLayout->addWidget(m_log);
   column->addWidget(logBox, 1);
@@ -101,16 +107,17 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(
   wireLink();
   refreshPorts();
   updateEnabled();
+  showState();  // "Disconnected", in the language of the moment
 }
 
 RobotPanel::~RobotPanel() = default;
 
 QWidget* RobotPanel::makeLinkBox() {
-  auto* box = new QGroupBox(tr("Link"));
+  auto* box = new QGroupBox;
   auto* grid = new QGridLayout(box);
-  m_serial = new QRadioButton(tr("Serial"));
+  m_serial = new QRadioButton;
   m_serial->setObjectName(QStringLiteral("serialChoice"));
-  m_udp = new QRadioButton(tr("UDP"));
+  m_udp = new QRadioButton;
   m_udp->setObjectName(QStringLiteral("udpChoice"));
   m_udp->setChecked(true);
   m_port = new QComboBox;
@@ -121,10 +128,8 @@ QWidget* RobotPanel::makeLinkBox() {
   m_port->setMinimumContentsLength(8);  // long descriptions must not widen the dock
   m_refresh = new QToolButton;
   m_refresh->setObjectName(QStringLiteral("refreshPorts"));
-  m_refresh->setText(tr("Refresh"));
   m_refresh->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
   m_refresh->setToolButtonStyle(Qt::ToolButtonIconOnly);  // the dock is narrow
-  m_refresh->setToolTip(tr("Look for serial ports again"));
   m_baud = new QComboBox;
   m_baud->setObjectName(QStringLiteral("baudRate"));
   for (int rate : kBaudRates)
@@ -132,20 +137,32 @@ QWidget* RobotPanel::makeLinkBox() {
   m_baud->setCurrentIndex(m_baud->findData(115200));
   m_address = new QLineEdit(QStringLiteral("127.0.0.1:14550"));
   m_address->setObjectName(QStringLiteral("udpAddress"));
-  m_address->setToolTip(tr("host:port this workstation listens on; the robot sends to it"));
   m_robot = valueLabel(QStringLiteral("robotDescription"));
-  m_robot->setToolTip(
-      tr("The document's robot (Parameters > Robot): the path is planned for its footprint and "
-         "checked against it before it is sent"));
-  m_changeRobot = button(tr("Change..."), QStringLiteral("changeRobot"));
-  m_changeRobot->setToolTip(tr("Choose the robot in the Parameters panel"));
-  m_connect = button(tr("Connect"), QStringLiteral("connectLink"));
-  m_disconnect = button(tr("Disconnect"), QStringLiteral("disconnectLink"));
+  m_changeRobot = button(QStringLiteral("changeRobot"));
+  m_connect = button(QStringLiteral("connectLink"));
+  m_disconnect = button(QStringLiteral("disconnectLink"));
+  auto* baud = new QLabel;
+  m_texts.bind([this, box, baud] {
+    box->setTitle(tr("Link"));
+    m_serial->setText(tr("Serial"));
+    m_udp->setText(tr("UDP"));
+    m_refresh->setText(tr("Refresh"));
+    m_refresh->setToolTip(tr("Look for serial ports again"));
+    m_address->setToolTip(tr("host:port this workstation listens on; the robot sends to it"));
+    m_robot->setToolTip(
+        tr("The document's robot (Parameters > Robot): the path is planned for its footprint and "
+           "checked against it before it is sent"));
+    m_changeRobot->setText(tr("Change..."));
+    m_changeRobot->setToolTip(tr("Choose the robot in the Parameters panel"));
+    m_connect->setText(tr("Connect"));
+    m_disconnect->setText(tr("Disconnect"));
+    baud->setText(tr("Baud"));
+  });
 
   grid->addWidget(m_serial, 0, 0);
   grid->addWidget(m_port, 0, 1);
   grid->addWidget(m_refresh, 0, 2);
-  grid->addWidget(new QLabel(tr("Baud")), 1, 0);
+  grid->addWidget(baud, 1, 0);
   grid->addWidget(m_baud, 1, 1, 1, 2);
   grid->addWidget(m_udp, 2, 0);
   grid->addWidget(m_address, 2, 1, 1, 2);
@@ -167,18 +184,29 @@ QWidget* RobotPanel::makeLinkBox() {
 }
 
 QWidget* RobotPanel::makeStatusBox() {
-  auto* box = new QGroupBox(tr("Status"));
+  auto* box = new QGroupBox;
   auto* form = new QFormLayout(box);
   m_state = valueLabel(QStringLiteral("linkState"));
   m_heartbeat = valueLabel(QStringLiteral("heartbeatAge"));
   m_framesLost = valueLabel(QStringLiteral("framesLost"));
   m_bytes = valueLabel(QStringLiteral("bytesInOut"));
   m_badCrc = valueLabel(QStringLiteral("badCrc"));
-  form->addRow(tr("State"), m_state);
-  form->addRow(tr("Heartbeat"), m_heartbeat);
-  form->addRow(tr("Frames lost"), m_framesLost);
-  form->addRow(tr("Bytes in / out"), m_bytes);
-  form->addRow(tr("Bad CRC"), m_badCrc);
+  QLabel* labels[5];
+  for (QLabel*& label : labels)
+    label = new QLabel;
+  form->addRow(labels[0], m_state);
+  form->addRow(labels[1], m_heartbeat);
+  form->addRow(labels[2], m_framesLost);
+  form->addRow(labels[3], m_bytes);
+  form->addRow(labels[4], m_badCrc);
+  m_texts.bind([box, labels] {
+    box->setTitle(tr("Status"));
+    labels[0]->setText(tr("State"));
+    labels[1]->setText(tr("Heartbeat"));
+    labels[2]->setText(tr("Frames lost"));
+    labels[3]->setText(tr("Bytes in / out"));
+    labels[4]->setText(tr("Bad CRC"));
+  });
   m_error = new QLabel;
   m_error->setObjectName(QStringLiteral("linkError"));
   m_error->setWordWrap(true);
@@ -189,13 +217,11 @@ QWidget* RobotPanel::makeStatusBox() {
 }
 
 QWidget* RobotPanel::makeMissionBox() {
-  auto* box = new QGroupBox(tr("Mission"));
+  auto* box = new QGroupBox;
   auto* layout = new QVBoxLayout(box);
   auto* upload = new QHBoxLayout;
-  m_send = button(tr("Send Path"), QStringLiteral("sendPath"));
-  m_send->setToolTip(tr("Upload the planned path to the robot (MAVLink mission upload)"));
-  m_cancel = button(tr("Cancel"), QStringLiteral("cancelUpload"));
-  m_cancel->setToolTip(tr("Cancel the upload: the robot keeps its previous path"));
+  m_send = button(QStringLiteral("sendPath"));
+  m_cancel = button(QStringLiteral("cancelUpload"));
   upload->addWidget(m_send, 1);
   upload->addWidget(m_cancel);
   layout->addLayout(upload);
@@ -203,22 +229,34 @@ QWidget* RobotPanel::makeMissionBox() {
   m_progress->setObjectName(QStringLiteral("uploadProgress"));
   m_progress->setRange(0, 1);
   m_progress->setValue(0);
-  m_progress->setFormat(tr("%v / %m acknowledged"));
   layout->addWidget(m_progress);
   auto* drive = new QGridLayout;
   drive->setSpacing(4);
-  m_start = button(tr("Start"), QStringLiteral("startMission"));
-  m_pause = button(tr("Pause"), QStringLiteral("pauseMission"));
-  m_continue = button(tr("Continue"), QStringLiteral("continueMission"));
-  m_stop = button(tr("Stop"), QStringLiteral("stopMission"));
-  m_stop->setToolTip(tr("Brake, hold, and end the mission"));
+  m_start = button(QStringLiteral("startMission"));
+  m_pause = button(QStringLiteral("pauseMission"));
+  m_continue = button(QStringLiteral("continueMission"));
+  m_stop = button(QStringLiteral("stopMission"));
   drive->addWidget(m_start, 0, 0);
   drive->addWidget(m_stop, 0, 1);
   drive->addWidget(m_pause, 1, 0);
   drive->addWidget(m_continue, 1, 1);
   layout->addLayout(drive);
-  m_current = new QLabel(tr("No mission running"));
+  m_current = new QLabel;
   m_current->setObjectName(QStringLiteral("missionCurrent"));
+  m_texts.bind([this, box] {
+    box->setTitle(tr("Mission"));
+    m_send->setText(tr("Send Path"));
+    m_send->setToolTip(tr("Upload the planned path to the robot (MAVLink mission upload)"));
+    m_cancel->setText(tr("Cancel"));
+    m_cancel->setToolTip(tr("Cancel the upload: the robot keeps its previous path"));
+    m_progress->setFormat(tr("%v / %m acknowledged"));
+    m_start->setText(tr("Start"));
+    m_pause->setText(tr("Pause"));
+    m_continue->setText(tr("Continue"));
+    m_stop->setText(tr("Stop"));
+    m_stop->setToolTip(tr("Brake, hold, and end the mission"));
+    showCurrent();
+  });
   layout->addWidget(m_current);
 
   connect(m_send, &QPushButton::clicked, this, &RobotPanel::sendRequested);
@@ -241,7 +279,8 @@ void RobotPanel::wireLink() {
     emit poseChanged(Pose2{x, y, theta});
   });
   connect(m_link, &RobotLink::missionCurrentChanged, this, [this](int seq, int total) {
-    m_current->setText(tr("Current waypoint: %1 of %2").arg(seq + 1).arg(total));
+    m_currentItem = {seq, total};
+    showCurrent();
     emit missionCurrentChanged(seq);
   });
   connect(m_link, &RobotLink::itemReached, this,
@@ -365,10 +404,16 @@ void RobotPanel::showProblem(const QString& text) {
   emit problem(text);
 }
 
-void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
-  const LinkState before = std::exchange(m_shownState, state);
+void RobotPanel::showCurrent() {
+  m_current->setText(m_currentItem.second > 0 ? tr("Current waypoint: %L1 of %L2")
+                                                    .arg(m_currentItem.first + 1)
+                                                    .arg(m_currentItem.second)
+                                              : tr("No mission running"));
+}
+
+void RobotPanel::showState() {
   QString text;
-  switch (state) {
+  switch (m_shownState) {
     case LinkState::Disconnected:
       text = tr("Disconnected");
       break;
@@ -385,7 +430,14 @@ void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
       text = tr("Link lost");
       break;
   }
-  m_state->setText(detail.isEmpty() ? text : QStringLiteral("%1 (%2)").arg(text, detail));
+  m_state->setText(m_stateDetail.isEmpty() ? text
+                                           : QStringLiteral("%1 (%2)").arg(text, m_stateDetail));
+}
+
+void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
+  const LinkState before = std::exchange(m_shownState, state);
+  m_stateDetail = detail;
+  showState();
   if (state == LinkState::Online)
     m_error->hide();
   if (state == LinkState::Lost)
@@ -400,10 +452,10 @@ void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
 
 void RobotPanel::onStatsChanged(const LinkStats& stats) {
   m_heartbeat->setText(stats.heartbeatAge < 0 ? tr("none yet")
-                                              : tr("%1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
-  m_framesLost->setText(QString::number(stats.framesLost));
-  m_bytes->setText(QStringLiteral("%1 / %2").arg(stats.bytesIn).arg(stats.bytesOut));
-  m_badCrc->setText(QString::number(stats.badCrc));
+                                              : tr("%L1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
+  m_framesLost->setText(QLocale().toString(stats.framesLost));
+  m_bytes->setText(QStringLiteral("%L1 / %L2").arg(stats.bytesIn).arg(stats.bytesOut));
+  m_badCrc->setText(QLocale().toString(stats.badCrc));
 }
 
 // ---- mission -------------------------------------------------------------------------------
@@ -534,6 +586,14 @@ void RobotPanel::connectTo(const LinkConfig& config) {
 
 void RobotPanel::disconnectLink() {
   m_link->disconnectLink();
+}
+
+void RobotPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    showState();
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

@@ -9,12 +9,14 @@
 
 #include <QString>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
 #include "planner/link/messages.h"
 #include "planner/tracking/pose.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class QAction;
 class QButtonGroup;
@@ -89,12 +91,18 @@ class RobotPanel : public QWidget {
   void changeRobotRequested();        // Change...: the window shows the Parameters' Robot selector
   void problem(const QString& text);  // upload failed, link lost, ...: for the status bar
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  Retranslator m_texts;  // the texts that follow the language
   QWidget* makeLinkBox();
   QWidget* makeStatusBox();
   QWidget* makeMissionBox();
   void wireLink();
   void onStateChanged(LinkState state, const QString& detail);
+  void showState();    // m_shownState and its detail, in the language of the moment
+  void showCurrent();  // the mission's current waypoint
   void onStatsChanged(const LinkStats& stats);
   void onUploadProgress(int acknowledged, int total);
   void onUploadFinished(bool ok, const QString& message);
@@ -131,6 +139,8 @@ class RobotPanel : public QWidget {
   QLabel* m_current = nullptr;
   QPlainTextEdit* m_log = nullptr;
   LinkState m_shownState = LinkState::Disconnected;
+  QString m_stateDetail;
+  std::pair<int, int> m_currentItem{0, 0};  // the current waypoint and the count (0: none)
   // The name of the last request per MAV_CMD (Stop and Emergency stop share one command).
   std::vector<std::pair<int, QString>> m_pendingCommands;
 };

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -36,21 +37,25 @@ const QColor kActual(210, 60, 40);
 const QColor kLimit(120, 120, 120);
 const QColor kLive(245, 140, 20);  // the robot on the link, as on the map canvas
 
-QCPAxisRect* addAxisRect(QCustomPlot* plot, int row, int column, const QString& xLabel,
-                         const QString& yLabel) {
+using TextFn = std::function<QString()>;  // a text in the language of the moment
+
+QCPAxisRect* addAxisRect(Retranslator& texts, QCustomPlot* plot, int row, int column,
+                         const TextFn& xLabel, const TextFn& yLabel) {
   auto* rect = new QCPAxisRect(plot);
   plot->plotLayout()->addElement(row, column, rect);
-  rect->axis(QCPAxis::atBottom)->setLabel(xLabel);
-  rect->axis(QCPAxis::atLeft)->setLabel(yLabel);
+  texts.bind([rect, xLabel, yLabel] {
+    rect->axis(QCPAxis::atBottom)->setLabel(xLabel());
+    rect->axis(QCPAxis::atLeft)->setLabel(yLabel());
+  });
   rect->setupFullAxesBox(true);
   return rect;
 }
 
-QCPGraph* addGraph(QCPAxisRect* rect, const QString& name, const QColor& color,
+QCPGraph* addGraph(Retranslator& texts, QCPAxisRect* rect, const TextFn& name, const QColor& color,
                    Qt::PenStyle style = Qt::SolidLine, double width = 1.5) {
   QCPGraph* g =
       rect->parentPlot()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-  g->setName(name);
+  texts.bind([g, name] { g->setName(name()); });
   QPen pen(color, width, style);
   g->setPen(pen);
   return g;
@@ -72,11 +77,13 @@ QCustomPlot* newPlot() {
   plot->setAutoAddPlottableToLegend(false);
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->setMinimumSize(480, 360);
+  plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
   return plot;
 }
 
+// A number shown to a person: in the language's digits and separators.
 QString number(double v) {
-  return QString::number(v, 'g', 4);
+  return QLocale().toString(v, 'g', 4);
 }
 
 }  // namespace
@@ -134,54 +141,69 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   auto* layout = new QVBoxLayout(this);
 
   // Settings.
-  auto* settings = new QGroupBox(tr("Robot and controller"));
+  auto* settings = new QGroupBox;
+  m_texts.bind([settings] { settings->setTitle(tr("Robot and controller")); });
   auto* form = new QHBoxLayout(settings);
-  const auto spin = [&](double lo, double hi, double value, int decimals, double step,
-                        const QString& tip) {
+  const auto spin = [&](double lo, double hi, double value, int decimals, double step, TextFn tip) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
     s->setDecimals(decimals);
     s->setSingleStep(step);
     s->setValue(value);
-    s->setToolTip(tip);
+    m_texts.bind([s, tip] { s->setToolTip(tip()); });
     return s;
   };
-  const auto labelled = [&](const QString& label, QWidget* w) {
-    form->addWidget(new QLabel(label));
+  const auto labelled = [&](TextFn text, QWidget* w) {
+    auto* label = new QLabel;
+    m_texts.bind([label, text] { label->setText(text()); });
+    form->addWidget(label);
     form->addWidget(w);
   };
   ui.profile = new QComboBox;
   for (const auto& name : robotProfileNames())
     ui.profile->addItem(QString::fromStdString(name));
-  ui.profile->setToolTip(tr("Robot profile: speed, turn rate and acceleration limits"));
-  labelled(tr("Robot"), ui.profile);
+  m_texts.bind([this] {
+    Ui& ui = *m_ui;
+    ui.profile->setToolTip(tr("Robot profile: speed, turn rate and acceleration limits"));
+  });
+  labelled([] { return tr("Robot"); }, ui.profile);
   const KanayamaGains gains;
   ui.speed = spin(0.05, 1.2, TrajectoryOptions{}.desiredSpeed, 2, 0.05,
-                  tr("Desired speed v_d on straight stretches (m/s)"));
-  labelled(tr("v_d"), ui.speed);
-  ui.k1 = spin(0.01, 1000, gains.k1, 2, 0.5, tr("k1: gain on the along-track error (1/s)"));
-  ui.k2 = spin(0.01, 1000, gains.k2, 2, 1.0, tr("k2: gain on the cross-track error (1/m^2)"));
-  ui.k3 = spin(0.01, 1000, gains.k3, 2, 0.5, tr("k3: gain on the heading error (1/m)"));
-  labelled(tr("k1"), ui.k1);
-  labelled(tr("k2"), ui.k2);
-  labelled(tr("k3"), ui.k3);
-  ui.offsetX = spin(-5, 5, 0, 3, 0.05, tr("Initial offset in x (m)"));
-  ui.offsetY = spin(-5, 5, 0, 3, 0.05, tr("Initial offset in y (m)"));
-  ui.offsetTheta = spin(-M_PI, M_PI, 0, 3, 0.05, tr("Initial heading offset (rad)"));
-  labelled(tr("Offset x"), ui.offsetX);
-  labelled(tr("y"), ui.offsetY);
-  labelled(tr("θ"), ui.offsetTheta);
-  ui.noise = spin(0, 1, 0, 3, 0.01, tr("Process noise on v and w, standard deviation per step"));
-  labelled(tr("Noise"), ui.noise);
+                  [] { return tr("Desired speed v_d on straight stretches (m/s)"); });
+  labelled([] { return tr("v_d"); }, ui.speed);
+  ui.k1 = spin(0.01, 1000, gains.k1, 2, 0.5,
+               [] { return tr("k1: gain on the along-track error (1/s)"); });
+  ui.k2 = spin(0.01, 1000, gains.k2, 2, 1.0,
+               [] { return tr("k2: gain on the cross-track error (1/m^2)"); });
+  ui.k3 =
+      spin(0.01, 1000, gains.k3, 2, 0.5, [] { return tr("k3: gain on the heading error (1/m)"); });
+  labelled([] { return tr("k1"); }, ui.k1);
+  labelled([] { return tr("k2"); }, ui.k2);
+  labelled([] { return tr("k3"); }, ui.k3);
+  ui.offsetX = spin(-5, 5, 0, 3, 0.05, [] { return tr("Initial offset in x (m)"); });
+  ui.offsetY = spin(-5, 5, 0, 3, 0.05, [] { return tr("Initial offset in y (m)"); });
+  ui.offsetTheta = spin(-M_PI, M_PI, 0, 3, 0.05, [] { return tr("Initial heading offset (rad)"); });
+  labelled([] { return tr("Offset x"); }, ui.offsetX);
+  labelled([] { return tr("y"); }, ui.offsetY);
+  labelled([] { return tr("θ"); }, ui.offsetTheta);
+  ui.noise = spin(0, 1, 0, 3, 0.01,
+                  [] { return tr("Process noise on v and w, standard deviation per step"); });
+  labelled([] { return tr("Noise"); }, ui.noise);
   ui.seed = new QSpinBox;
   ui.seed->setRange(0, 1 << 30);
   ui.seed->setValue(1);
-  ui.seed->setToolTip(tr("Seed of the process noise"));
-  labelled(tr("Seed"), ui.seed);
+  labelled([] { return tr("Seed"); }, ui.seed);
   form->addStretch(1);
-  ui.runButton = new QPushButton(tr("Run"));
-  ui.exportPlots = new QPushButton(tr("Export plot…"));
-  ui.exportLog = new QPushButton(tr("Export log…"));
+  ui.runButton = new QPushButton;
+  ui.exportPlots = new QPushButton;
+  ui.exportLog = new QPushButton;
+  m_texts.bind([this] {
+    Ui& ui = *m_ui;
+    ui.seed->setToolTip(tr("Seed of the process noise"));
+    ui.runButton->setText(tr("Run"));
+    ui.exportPlots->setText(tr("Export plot…"));
+    ui.exportLog->setText(tr("Export log…"));
+  });
   form->addWidget(ui.runButton);
   form->addWidget(ui.exportPlots);
   form->addWidget(ui.exportLog);
@@ -190,37 +212,51 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   // Figures.
   ui.tabs = new QTabWidget;
   ui.tracking = newPlot();
-  const QString names[3] = {tr("X (m)"), tr("Y (m)"), tr("θ (rad)")};
+  const TextFn names[3] = {[] { return tr("X (m)"); }, [] { return tr("Y (m)"); },
+                           [] { return tr("θ (rad)"); }};
   const QString letters[6] = {"(a)", "(b)", "(c)", "(d)", "(e)", "(f)"};
+  const TextFn time = [] { return tr("t (s)"); };
   for (int i = 0; i < 3; ++i) {
-    QCPAxisRect* left =
-        addAxisRect(ui.tracking, i, 0, tr("t (s)"), letters[2 * i] + " " + names[i]);
-    QCPAxisRect* right = addAxisRect(ui.tracking, i, 1, tr("t (s)"),
-                                     letters[2 * i + 1] + " " + tr("error ") + names[i]);
-    ui.stateRef[i] = addGraph(left, tr("reference"), kReference, Qt::DashLine, 2.0);
-    ui.stateActual[i] = addGraph(left, tr("robot"), kActual);
-    ui.stateError[i] = addGraph(right, tr("error"), kActual);
+    QCPAxisRect* left = addAxisRect(m_texts, ui.tracking, i, 0, time,
+                                    [l = letters[2 * i], n = names[i]] { return l + " " + n(); });
+    QCPAxisRect* right = addAxisRect(
+        m_texts, ui.tracking, i, 1, time,
+        [l = letters[2 * i + 1], n = names[i]] { return l + " " + tr("error ") + n(); });
+    ui.stateRef[i] = addGraph(
+        m_texts, left, [] { return tr("reference"); }, kReference, Qt::DashLine, 2.0);
+    ui.stateActual[i] = addGraph(
+        m_texts, left, [] { return tr("robot"); }, kActual);
+    ui.stateError[i] = addGraph(
+        m_texts, right, [] { return tr("error"); }, kActual);
     addLegend(left, {ui.stateRef[i], ui.stateActual[i]});
   }
-  ui.tabs->addTab(ui.tracking, tr("Tracking"));
+  ui.tabs->addTab(ui.tracking, QString());
 
   ui.commands = newPlot();
-  QCPAxisRect* vRect = addAxisRect(ui.commands, 0, 0, tr("t (s)"), tr("v (m/s)"));
-  QCPAxisRect* wRect = addAxisRect(ui.commands, 1, 0, tr("t (s)"), tr("ω (rad/s)"));
-  ui.vd = addGraph(vRect, tr("reference v_d"), kReference, Qt::DashLine, 2.0);
-  ui.v = addGraph(vRect, tr("command v"), kActual);
-  ui.wd = addGraph(wRect, tr("reference ω_d"), kReference, Qt::DashLine, 2.0);
-  ui.w = addGraph(wRect, tr("command ω"), kActual);
+  QCPAxisRect* vRect = addAxisRect(m_texts, ui.commands, 0, 0, time, [] { return tr("v (m/s)"); });
+  QCPAxisRect* wRect =
+      addAxisRect(m_texts, ui.commands, 1, 0, time, [] { return tr("ω (rad/s)"); });
+  ui.vd = addGraph(
+      m_texts, vRect, [] { return tr("reference v_d"); }, kReference, Qt::DashLine, 2.0);
+  ui.v = addGraph(
+      m_texts, vRect, [] { return tr("command v"); }, kActual);
+  ui.wd = addGraph(
+      m_texts, wRect, [] { return tr("reference ω_d"); }, kReference, Qt::DashLine, 2.0);
+  ui.w = addGraph(
+      m_texts, wRect, [] { return tr("command ω"); }, kActual);
   for (int k = 0; k < 2; ++k) {
-    ui.vLimits[k] = addGraph(vRect, tr("limit"), kLimit, Qt::DotLine, 1.5);
-    ui.wLimits[k] = addGraph(wRect, tr("limit"), kLimit, Qt::DotLine, 1.5);
+    ui.vLimits[k] = addGraph(
+        m_texts, vRect, [] { return tr("limit"); }, kLimit, Qt::DotLine, 1.5);
+    ui.wLimits[k] = addGraph(
+        m_texts, wRect, [] { return tr("limit"); }, kLimit, Qt::DotLine, 1.5);
   }
   addLegend(vRect, {ui.vd, ui.v, ui.vLimits[0]});
   addLegend(wRect, {ui.wd, ui.w, ui.wLimits[0]});
-  ui.tabs->addTab(ui.commands, tr("Commands"));
+  ui.tabs->addTab(ui.commands, QString());
 
   ui.trajectory = newPlot();
-  QCPAxisRect* mapRect = addAxisRect(ui.trajectory, 0, 0, tr("x (px)"), tr("y (px)"));
+  QCPAxisRect* mapRect = addAxisRect(
+      m_texts, ui.trajectory, 0, 0, [] { return tr("x (px)"); }, [] { return tr("y (px)"); });
   mapRect->axis(QCPAxis::atLeft)->setRangeReversed(true);
   ui.map = new QCPColorMap(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
   QCPColorGradient grey;
@@ -230,27 +266,36 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   ui.map->setDataRange(QCPRange(0, 1));
   ui.map->setInterpolate(false);
   ui.refCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.refCurve->setName(tr("reference"));
   ui.refCurve->setPen(QPen(kReference, 2.0, Qt::DashLine));
   ui.drivenCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.drivenCurve->setName(tr("driven"));
   ui.drivenCurve->setPen(QPen(kActual, 1.5));
   ui.liveCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.liveCurve->setName(tr("robot on the link"));
   ui.liveCurve->setPen(QPen(kLive, 2.0));
   addLegend(mapRect, {ui.refCurve, ui.drivenCurve, ui.liveCurve});
-  ui.tabs->addTab(ui.trajectory, tr("Trajectory"));
+  ui.tabs->addTab(ui.trajectory, QString());
 
   // Metrics: the paper's table plus the position figures.
   m_table = new QTableWidget(5, 4);
   m_table->setObjectName("metricsTable");
-  m_table->setHorizontalHeaderLabels({tr("Max abs."), tr("MAE"), tr("RMSE"), tr("Final")});
-  m_table->setVerticalHeaderLabels(
-      {tr("X (m)"), tr("Y (m)"), tr("θ (rad)"), tr("Position (m)"), tr("Cross-track (m)")});
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->setMinimumHeight(170);
-  ui.summary = new QLabel(tr("Set a path, then Run."));
+  ui.summary = new QLabel;
+  m_texts.bind([this] {
+    Ui& ui = *m_ui;
+    ui.refCurve->setName(tr("reference"));
+    ui.drivenCurve->setName(tr("driven"));
+    ui.liveCurve->setName(tr("robot on the link"));
+    ui.tabs->setTabText(0, tr("Tracking"));
+    ui.tabs->setTabText(1, tr("Commands"));
+    ui.tabs->setTabText(2, tr("Trajectory"));
+    m_table->setHorizontalHeaderLabels({tr("Max abs."), tr("MAE"), tr("RMSE"), tr("Final")});
+    m_table->setVerticalHeaderLabels(
+        {tr("X (m)"), tr("Y (m)"), tr("θ (rad)"), tr("Position (m)"), tr("Cross-track (m)")});
+    for (QCustomPlot* plot : {ui.tracking, ui.commands, ui.trajectory})
+      plot->replot();
+  });
+  setSummary([] { return tr("Set a path, then Run."); });
   ui.summary->setWordWrap(true);
   auto* bottom = new QWidget;
   auto* bottomLayout = new QVBoxLayout(bottom);
@@ -283,6 +328,11 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
 
 TrackingPanel::~TrackingPanel() = default;
 
+void TrackingPanel::setSummary(std::function<QString()> text) {
+  m_summary = std::move(text);
+  m_ui->summary->setText(m_summary());
+}
+
 void TrackingPanel::setProblem(const OccupancyGrid& map, const Path& path) {
   m_map = map;
   m_path = path;
@@ -302,8 +352,10 @@ void TrackingPanel::setProblem(const OccupancyGrid& map, const Path& path) {
   rect->axis(QCPAxis::atBottom)->setRange(0, map.width());
   rect->axis(QCPAxis::atLeft)->setRange(0, map.height());
   showLiveTrail();  // replots
-  ui.summary->setText(hasProblem() ? tr("Path of %1 points ready: press Run.").arg(path.size())
-                                   : tr("Set a path, then Run."));
+  setSummary([this, points = path.size()] {
+    return hasProblem() ? tr("Path of %L1 points ready: press Run.").arg(points)
+                        : tr("Set a path, then Run.");
+  });
 }
 
 TrackingSetup TrackingPanel::setup() const {
@@ -351,7 +403,7 @@ TrackingPanel::Outcome TrackingPanel::simulate(const OccupancyGrid& map, const P
 bool TrackingPanel::present(Outcome outcome) {
   if (!outcome.run) {
     clearResult();
-    m_ui->summary->setText(QString::fromStdString(outcome.error));
+    setSummary([error = QString::fromStdString(outcome.error)] { return error; });
     emit failed(QString::fromStdString(outcome.error));
     return false;
   }
@@ -390,7 +442,7 @@ void TrackingPanel::setRunning(bool running) {
   m_running = running;
   m_ui->runButton->setEnabled(!running);
   if (running)
-    m_ui->summary->setText(tr("Simulating the robot along the path..."));
+    setSummary([] { return tr("Simulating the robot along the path..."); });
 }
 
 void TrackingPanel::clearResult() {
@@ -495,12 +547,14 @@ void TrackingPanel::showRun() {
   set(3, 0, m.maxPositionError);
   set(3, 3, m.finalPositionError);
   set(4, 0, m.maxCrossTrack);
-  ui.summary->setText(
-      tr("%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.")
-          .arg(QString::fromStdString(p.name), number(run.reference.length()),
-               number(run.reference.duration()), number(m.completionTime),
-               m.reachedGoal ? QString() : tr(" (did not reach the goal tolerance)"),
-               number(run.info.gains.k1), number(run.info.gains.k2), number(run.info.gains.k3)));
+  setSummary([name = QString::fromStdString(p.name), length = run.reference.length(),
+              duration = run.reference.duration(), completion = m.completionTime,
+              reached = m.reachedGoal, gains = run.info.gains] {
+    return tr("%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.")
+        .arg(name, number(length), number(duration), number(completion),
+             reached ? QString() : tr(" (did not reach the goal tolerance)"), number(gains.k1),
+             number(gains.k2), number(gains.k3));
+  });
   ui.exportPlots->setEnabled(true);
   ui.exportLog->setEnabled(true);
 }
@@ -596,6 +650,14 @@ void TrackingPanel::onExportLogClicked() {
   QString error;
   if (!exportLog(fileName, &error))
     QMessageBox::warning(this, tr("Export log"), error);
+}
+
+void TrackingPanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    m_texts.retranslate();
+    m_ui->summary->setText(m_summary());
+  }
+  QWidget::changeEvent(event);
 }
 
 }  // namespace bd

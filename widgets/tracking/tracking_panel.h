@@ -10,6 +10,7 @@
 #include <QFutureWatcher>
 #include <QString>
 #include <QWidget>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/tracking/track_path.h"
+#include "widgets/mainwindow/retranslator.h"
 
 class QTableWidget;
 
@@ -72,7 +74,16 @@ class TrackingPanel : public QWidget {
   // The driven trajectory in the map's pixel frame, for drawing it on the map canvas.
   void drivenTrajectoryChanged(const bd::Path& pixels);
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  // The summary line, kept as a function so that it follows the language.
+  void setSummary(std::function<QString()> text);
+  std::function<QString()> m_summary;
+
+ private:
+  Retranslator m_texts;  // the texts that follow the language
   struct Ui;
   // What one simulation gives: the run, or the reason it could not be made.
   struct Outcome {

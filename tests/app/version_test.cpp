@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+// `--version` of the three executables: one line "<name> <CMake project version> (<revision>)",
+// the same version in all three, and the revision a commit of this repository (or "unknown").
+#include <gtest/gtest.h>
+
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QRegularExpression>
+#include <QString>
+#include <QStringList>
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  QString out, err;
+};
+
+Run run(const QString& program, const QStringList& arguments) {
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  p.setProcessEnvironment(env);
+  p.start(program, arguments);
+  Run r;
+  if (!p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit)
+    return r;
+  r.exitCode = p.exitCode();
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+// The revision part of "name 0.1.0 (rev)"; fails the test when the line has another shape.
+QString revisionOf(const QString& name, const Run& r) {
+  EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+  EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
+  const QRegularExpression line(QStringLiteral("^%1 %2 \\(([^()\\s]+)\\)\\n$")
+                                    .arg(QRegularExpression::escape(name),
+                                         QRegularExpression::escape(BULLDOZER_PROJECT_VERSION)));
+  const auto match = line.match(r.out);
+  EXPECT_TRUE(match.hasMatch()) << r.out.toStdString();
+  return match.captured(1);
+}
+
+// "unknown", or `git describe --always --dirty` output whose hash is a commit of the sources.
+void expectRealRevision(const QString& revision) {
+  if (revision == QLatin1String("unknown"))
+    return;
+  const QRegularExpression describe(QStringLiteral("(?:^|-g)([0-9a-f]{7,40})(?:-dirty)?$"));
+  const auto match = describe.match(revision);
+  ASSERT_TRUE(match.hasMatch()) << revision.toStdString();
+  const Run git =
+      run(QStringLiteral("git"),
+          {QStringLiteral("-C"), QStringLiteral(BULLDOZER_SOURCE_DIR), QStringLiteral("cat-file"),
+           QStringLiteral("-e"), match.captured(1) + QStringLiteral("^{commit}")});
+  if (git.exitCode == -1)
+    GTEST_SKIP() << "git is not available";
+  EXPECT_EQ(git.exitCode, 0) << revision.toStdString() << " is not a commit of the sources";
+}
+
+TEST(Version, BulldozerPrintsVersionAndRevision) {
+  const QString revision =
+      revisionOf(QStringLiteral("bulldozer"), run(QStringLiteral(BULLDOZER_CLI), {"--version"}));
+  expectRealRevision(revision);
+}
+
+#ifdef BULLDOZER_STUDIO
+TEST(Version, StudioAndSimulatorPrintTheSameVersion) {
+  const QString cli =
+      revisionOf(QStringLiteral("bulldozer"), run(QStringLiteral(BULLDOZER_CLI), {"--version"}));
+  const QString studio = revisionOf(QStringLiteral("bulldozer-studio"),
+                                    run(QStringLiteral(BULLDOZER_STUDIO), {"--version"}));
+  EXPECT_EQ(studio, cli);
+#ifdef BULLDOZER_ROBOT_SIM
+  const QString sim = revisionOf(QStringLiteral("bulldozer-robot-sim"),
+                                 run(QStringLiteral(BULLDOZER_ROBOT_SIM), {"--version"}));
+  EXPECT_EQ(sim, cli);
+#endif
+}
+#endif
+
+}  // namespace

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+// Help > About (version, licences, the paper) and Help > Keyboard Shortcuts (read from the
+// window's actions).
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QRegularExpression>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <memory>
+
+#include "bulldozer/version.h"
+#include "tests/widgets/test_window.h"
+#include "widgets/mainwindow/about_dialog.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/shortcuts_dialog.h"
+#include "widgets/tools/abstract_tool.h"
+
+namespace bd {
+namespace {
+
+TEST(AboutDialog, ShowsTheVersionFromCMake) {
+  AboutDialog about;
+  EXPECT_TRUE(about.heading().contains(QStringLiteral(BULLDOZER_PROJECT_VERSION)))
+      << about.heading().toStdString();
+  EXPECT_TRUE(about.heading().contains(QString::fromLatin1(kRevision)));
+  EXPECT_EQ(QString::fromLatin1(kVersion), QStringLiteral(BULLDOZER_PROJECT_VERSION));
+}
+
+// Each linked library with the licence its Debian 12 package declares (debian/copyright).
+TEST(AboutDialog, NamesEveryLinkedLibraryAndItsLicence) {
+  AboutDialog about;
+  const QString body = about.body();
+  const std::pair<const char*, const char*> libraries[] = {
+      {"Qt", "LGPL-3.0"},       {"Eigen", "MPL-2.0"},
+      {"OpenCV", "Apache-2.0"}, {"QCustomPlot", "GPL-3.0-or-later"},
+      {"OMPL", "BSD-3-Clause"}, {"yaml-cpp", "MIT"},
+      {"nlohmann-json", "MIT"}, {"Qt Data Visualization", "GPL-3.0-only"}};
+  for (const auto& [name, licence] : libraries) {
+    // One table row: the name (a link) and, two cells on, the licence.
+    const QRegularExpression row(
+        QStringLiteral(">%1</a></td><td>[^<]*</td><td>[^<]*%2")
+            .arg(QRegularExpression::escape(name), QRegularExpression::escape(licence)));
+    EXPECT_TRUE(body.contains(row)) << name << " with " << licence;
+  }
+  EXPECT_TRUE(body.contains(QStringLiteral("MIT licence")));
+}
+
+TEST(AboutDialog, LinksThePaper) {
+  AboutDialog about;
+  const QString body = about.body();
+  EXPECT_TRUE(
+      body.contains(QStringLiteral("The Bulldozer Technique: Efficient Elimination of "
+                                   "Local Minima Traps for APF-Based Robot Navigation")));
+  EXPECT_TRUE(body.contains(QStringLiteral("Baziyad")));
+  EXPECT_TRUE(body.contains(QStringLiteral("href=\"") + AboutDialog::paperUrl().toHtmlEscaped()))
+      << body.toStdString();
+}
+
+// The list comes from the actions: every tool's key is there, with the tool's name, and a key
+// given to an action later shows up without touching the dialog.
+TEST(ShortcutsDialog, ListsEveryToolsKeyFromItsAction) {
+  test::ScriptedPrompter prompter;
+  QTemporaryDir dir;
+  MainWindow window(test::windowOptions(prompter, dir.path()));
+  auto rowOf = [](const QTableWidget& table, const QString& key) {
+    for (int r = 0; r < table.rowCount(); ++r)
+      if (table.item(r, 1)->text() == key)
+        return r;
+    return -1;
+  };
+  int tools = 0;
+  for (const QString id :
+       {"brush", "eraser", "line", "rectangle", "ellipse", "polygon", "bucket", "start", "goal"}) {
+    AbstractTool* tool = window.toolById(id);
+    if (!tool)
+      continue;
+    ++tools;
+    ShortcutsDialog dialog(shortcutList(window));
+    const QString key = tool->shortcut().toString(QKeySequence::NativeText);
+    ASSERT_FALSE(key.isEmpty()) << id.toStdString();
+    const int row = rowOf(*dialog.table(), key);
+    ASSERT_GE(row, 0) << id.toStdString() << " " << key.toStdString();
+    EXPECT_EQ(dialog.table()->item(row, 0)->text(), tool->name());
+  }
+  EXPECT_GE(tools, 8);
+
+  auto* zoomIn = window.findChild<QAction*>(QStringLiteral("plan"));
+  ASSERT_NE(zoomIn, nullptr);
+  zoomIn->setShortcut(QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_P));
+  ShortcutsDialog dialog(shortcutList(window));
+  EXPECT_GE(rowOf(*dialog.table(),
+                  QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_P).toString(QKeySequence::NativeText)),
+            0);
+}
+
+TEST(ShortcutsDialog, HelpMenuOpensBoth) {
+  test::ScriptedPrompter prompter;
+  QTemporaryDir dir;
+  MainWindow window(test::windowOptions(prompter, dir.path()));
+  EXPECT_NE(window.findChild<QAction*>(QStringLiteral("about")), nullptr);
+  QAction* shortcuts = window.findChild<QAction*>(QStringLiteral("keyboardShortcuts"));
+  ASSERT_NE(shortcuts, nullptr);
+  EXPECT_EQ(shortcuts->shortcut(), QKeySequence(Qt::Key_F1));
+}
+
+}  // namespace
+}  // namespace bd

@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: MIT
+// Switching the language at run time (View > Language, setLanguage): every text the window shows
+// follows, Arabic lays the window out right to left while the map and the plots keep x to the
+// right, numbers follow the language, and the choice persists.
+#include <gtest/gtest.h>
+#include <qcustomplot.h>
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QFile>
+#include <QGroupBox>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QSet>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+#include <memory>
+
+#include "tests/widgets/test_window.h"
+#include "widgets/canvas/map_canvas.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/translation.h"
+
+namespace bd {
+namespace {
+
+// The English sources that translations/bulldozer-studio_<code>.ts translates into something else,
+// read from the file itself (not through the code under test).
+QSet<QString> translatedSources(const QString& code) {
+  QFile file(QStringLiteral(BULLDOZER_SOURCE_DIR "/translations/bulldozer-studio_%1.ts").arg(code));
+  EXPECT_TRUE(file.open(QIODevice::ReadOnly));
+  QXmlStreamReader xml(&file);
+  QSet<QString> sources;
+  QString source;
+  while (!xml.atEnd()) {
+    if (xml.readNext() != QXmlStreamReader::StartElement)
+      continue;
+    if (xml.name() == QLatin1String("source"))
+      source = xml.readElementText();
+    else if (xml.name() == QLatin1String("translation") && xml.readElementText() != source)
+      sources.insert(source);
+  }
+  return sources;
+}
+
+// Every text a person reads in the window: actions (menus, toolbar, tools), menus, labels,
+// buttons, group boxes, tabs and dock titles, shown or not (closed docks included).
+QStringList shownTexts(const QWidget& window) {
+  QStringList texts;
+  for (const QAction* a : window.findChildren<QAction*>())
+    texts << a->text() << a->toolTip() << a->iconText();
+  for (const QMenu* m : window.findChildren<QMenu*>())
+    texts << m->title();
+  for (const QLabel* l : window.findChildren<QLabel*>())
+    texts << l->text() << l->toolTip();
+  for (const QAbstractButton* b : window.findChildren<QAbstractButton*>())
+    texts << b->text() << b->toolTip();
+  for (const QGroupBox* g : window.findChildren<QGroupBox*>())
+    texts << g->title();
+  for (const QDockWidget* d : window.findChildren<QDockWidget*>())
+    texts << d->windowTitle();
+  for (const QTabWidget* t : window.findChildren<QTabWidget*>())
+    for (int i = 0; i < t->count(); ++i)
+      texts << t->tabText(i);
+  for (const QCustomPlot* plot : window.findChildren<QCustomPlot*>())
+    for (const QCPAxisRect* rect : plot->axisRects())
+      for (const QCPAxis* axis : rect->axes())
+        texts << axis->label();
+  texts.removeAll(QString());
+  return texts;
+}
+
+QStringList menuTitles(const MainWindow& window) {
+  QStringList titles;
+  for (QAction* a : window.menuBar()->actions())
+    titles << a->text();
+  return titles;
+}
+
+QAction* languageAction(const MainWindow& window, const QString& code) {
+  return window.findChild<QAction*>(QStringLiteral("language_") + code);
+}
+
+class LanguageTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    setLanguage(QStringLiteral("en"));
+    m_window = std::make_unique<MainWindow>(test::windowOptions(m_prompter, m_dir.path()));
+    QApplication::processEvents();
+  }
+  void TearDown() override {
+    setLanguage(QStringLiteral("en"));
+    QApplication::processEvents();
+    QSettings().remove(QStringLiteral("ui/language"));
+  }
+  // Switches through the Language menu, as a person does.
+  void choose(const QString& code) {
+    QAction* action = languageAction(*m_window, code);
+    ASSERT_NE(action, nullptr) << code.toStdString();
+    action->trigger();
+    QApplication::processEvents();  // the LanguageChange events are posted
+  }
+
+  test::ScriptedPrompter m_prompter;
+  QTemporaryDir m_dir;
+  std::unique_ptr<MainWindow> m_window;
+};
+
+TEST_F(LanguageTest, ArabicThenBackToEnglishAtRunTime) {
+  const QStringList english = menuTitles(*m_window);
+  ASSERT_TRUE(english.contains(QStringLiteral("&File"))) << english.join(' ').toStdString();
+  ASSERT_EQ(m_window->layoutDirection(), Qt::LeftToRight);
+
+  choose(QStringLiteral("ar"));
+  const QStringList arabic = menuTitles(*m_window);
+  EXPECT_TRUE(arabic.contains(QStringLiteral("&ملف"))) << arabic.join(' ').toStdString();
+  ASSERT_EQ(arabic.size(), english.size());
+  for (int i = 0; i < arabic.size(); ++i)
+    EXPECT_NE(arabic[i], english[i]) << english[i].toStdString() << " was not translated";
+  EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::RightToLeft);
+  EXPECT_EQ(m_window->layoutDirection(), Qt::RightToLeft);
+  for (QDockWidget* dock : m_window->findChildren<QDockWidget*>())
+    EXPECT_EQ(dock->layoutDirection(), Qt::RightToLeft) << dock->objectName().toStdString();
+  // The map and the plots keep their geometry: x to the right.
+  EXPECT_EQ(m_window->canvas()->layoutDirection(), Qt::LeftToRight);
+  for (QCustomPlot* plot : m_window->findChildren<QCustomPlot*>())
+    EXPECT_EQ(plot->layoutDirection(), Qt::LeftToRight);
+
+  choose(QStringLiteral("en"));
+  EXPECT_EQ(menuTitles(*m_window), english);
+  EXPECT_EQ(m_window->layoutDirection(), Qt::LeftToRight);
+  EXPECT_EQ(QGuiApplication::layoutDirection(), Qt::LeftToRight);
+}
+
+// Nothing the window shows is left in English when the language has a translation for it: every
+// action, menu, label, button, group box, tab, dock title and plot axis, closed panels included.
+TEST_F(LanguageTest, NothingLeftInEnglishThatHasATranslation) {
+  for (const QString code : {QStringLiteral("ar"), QStringLiteral("de")}) {
+    const QSet<QString> translated = translatedSources(code);
+    ASSERT_GT(translated.size(), 300) << code.toStdString();
+    const QStringList before = shownTexts(*m_window);
+    int englishBefore = 0;
+    for (const QString& text : before)
+      englishBefore += translated.contains(text) ? 1 : 0;
+    ASSERT_GT(englishBefore, 100) << "the walk must see the window's English texts";
+
+    choose(code);
+    for (const QString& text : shownTexts(*m_window))
+      EXPECT_FALSE(translated.contains(text))
+          << code.toStdString() << ": still English: " << text.toStdString();
+    choose(QStringLiteral("en"));
+    EXPECT_EQ(shownTexts(*m_window), before) << "back in English, the same texts";
+  }
+}
+
+TEST_F(LanguageTest, GermanMenusAndKeysInGerman) {
+  choose(QStringLiteral("de"));
+  EXPECT_TRUE(menuTitles(*m_window).contains(QStringLiteral("&Datei")));
+  EXPECT_EQ(m_window->layoutDirection(), Qt::LeftToRight);
+  // Qt's own translation is loaded too: "Ctrl" is "Strg" in German shortcut texts.
+  const QString save = QKeySequence(QKeySequence::Save).toString(QKeySequence::NativeText);
+  EXPECT_TRUE(save.startsWith(QStringLiteral("Strg"))) << save.toStdString();
+}
+
+TEST_F(LanguageTest, TheChoicePersistsAndSystemFollowsTheSystem) {
+  choose(QStringLiteral("ar"));
+  EXPECT_EQ(storedLanguage(), QStringLiteral("ar"));
+  EXPECT_TRUE(languageAction(*m_window, QStringLiteral("ar"))->isChecked());
+  choose(QStringLiteral("system"));
+  EXPECT_EQ(storedLanguage(), QString());
+  EXPECT_EQ(chosenLanguage(), QString());
+  EXPECT_TRUE(languageAction(*m_window, QStringLiteral("system"))->isChecked());
+  EXPECT_FALSE(languageAction(*m_window, QStringLiteral("ar"))->isChecked());
+  EXPECT_EQ(resolveLanguage(QString()), resolveLanguage(QLocale::system().name()));
+}
+
+// Numbers shown to a person follow the language: Arabic-Indic digits in the zoom percentage.
+TEST_F(LanguageTest, NumbersFollowTheLanguage) {
+  auto zoomText = [this] {
+    for (QLabel* label : m_window->statusBar()->findChildren<QLabel*>())
+      if (label->text().contains(QLatin1Char('%')))
+        return label->text();
+    return QString();
+  };
+  const QString english = zoomText();
+  ASSERT_FALSE(english.isEmpty());
+  ASSERT_TRUE(english.contains(QRegularExpression(QStringLiteral("[0-9]"))));
+  choose(QStringLiteral("ar"));
+  const QString arabic = zoomText();
+  EXPECT_TRUE(arabic.contains(QRegularExpression(QStringLiteral("[\\x{0660}-\\x{0669}]"))))
+      << arabic.toStdString();
+  EXPECT_FALSE(arabic.contains(QRegularExpression(QStringLiteral("[0-9]"))))
+      << arabic.toStdString();
+}
+
+}  // namespace
+}  // namespace bd

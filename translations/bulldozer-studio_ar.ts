@@ -1,0 +1,1939 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="ar">
+<context>
+    <name>CanvasExport</name>
+    <message>
+        <location filename="../widgets/export/canvas_export.cpp" line="+35"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>could not encode the PNG image</source>
+        <translation>تعذّر ترميز صورة PNG</translation>
+    </message>
+</context>
+<context>
+    <name>DocumentRobot</name>
+    <message>
+        <location filename="../widgets/document/document_robot.cpp" line="+64"/>
+        <source>Point robot (the paper)</source>
+        <translation>روبوت نقطي (كما في البحث)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pioneer 3-DX</source>
+        <translation>Pioneer 3-DX</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Custom</source>
+        <translation>مخصّص</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1, radius %2 m</source>
+        <translation>%1، نصف القطر %2 م</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, clearance %1 m</source>
+        <translation>، الخلوص %1 م</translation>
+    </message>
+</context>
+<context>
+    <name>MainWindow</name>
+    <message>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+39"/>
+        <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
+        <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
+    </message>
+</context>
+<context>
+    <name>ParametersPanel</name>
+    <message>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+35"/>
+        <source>
+Range %L1 to %L2, default %3</source>
+        <translation>
+المدى من %L1 إلى %L2، القيمة الافتراضية %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>
+Default %1</source>
+        <translation>
+القيمة الافتراضية %1</translation>
+    </message>
+</context>
+<context>
+    <name>PathExport</name>
+    <message>
+        <location filename="../widgets/export/path_export.cpp" line="+87"/>
+        <source>unknown path format &apos;.%1&apos; (use .csv, .json or .yaml)</source>
+        <translation>صيغة مسار غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.csv‎ أو ‎.json‎ أو ‎.yaml‎)</translation>
+    </message>
+</context>
+<context>
+    <name>PlanSummary</name>
+    <message>
+        <location filename="../widgets/planning/plan_summary.cpp" line="+25"/>
+        <source>invalid</source>
+        <translation>غير صالح</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>in obstacle</source>
+        <translation>داخل عائق</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>outside the map</source>
+        <translation>خارج الخريطة</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>; clearance %L1 m at %2, wanted %L3 m: %4</source>
+        <translation>؛ الخلوص %L1 م عند %2، والمطلوب %L3 م: %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>met</source>
+        <translation>متحقّق</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>not met</source>
+        <translation>غير متحقّق</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>No path</source>
+        <translation>لا يوجد مسار</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start %1 %2</source>
+        <translation>البداية %1 %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Goal %1 %2</source>
+        <translation>الهدف %1 %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Trapped at %1</source>
+        <translation>محاصَر عند %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>محاصَر</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Too narrow for the robot: the passage at %1 is %L2 m wide</source>
+        <translation>الممر ضيّق جدًا على الروبوت: عرض الممر عند %1 هو %L2 م</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Too narrow</source>
+        <translation>ضيّق جدًا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>انتهت المهلة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>أُلغي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>معاملات غير صالحة</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%L1 px (%L2 m) in %L3 ms</source>
+        <translation>%L1 بكسل (%L2 م) في %L3 مللي ثانية</translation>
+    </message>
+</context>
+<context>
+    <name>Prompter</name>
+    <message>
+        <location filename="../widgets/mainwindow/prompter.cpp" line="+13"/>
+        <source>Unsaved Changes</source>
+        <translation>تغييرات غير محفوظة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the changes to %1?</source>
+        <translation>هل تريد حفظ التغييرات على %1؟</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>an unsaved map</source>
+        <translation>خريطة غير محفوظة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore Unsaved Work</source>
+        <translation>استعادة العمل غير المحفوظ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer Studio did not close cleanly. Restore the work on %1 autosaved at %2?</source>
+        <translation>لم يُغلَق Bulldozer Studio بشكل سليم. هل تريد استعادة العمل على %1 المحفوظ تلقائيًا في %2؟</translation>
+    </message>
+</context>
+<context>
+    <name>TraceCursor</name>
+    <message>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+11"/>
+        <source>No local minimum: nothing to fill</source>
+        <translation>لا يوجد حدّ أدنى محلي: لا شيء لردمه</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step 0 of %1: before the fill</source>
+        <translation>الخطوة 0 من %1: قبل الردم</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Step %1 of %2: block %3 (its part node %4) raised %5 -&gt; %6</source>
+        <translation>الخطوة %1 من %2: رُفعت الكتلة %3 (جزؤها، العقدة %4) من %5 إلى %6</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Step %1 of %2: block %3 raised %4 -&gt; %5</source>
+        <translation>الخطوة %1 من %2: رُفعت الكتلة %3 من %4 إلى %5</translation>
+    </message>
+</context>
+<context>
+    <name>Undo Commands</name>
+    <message>
+        <location filename="../widgets/document/change_parameter.cpp" line="+24"/>
+        <source>Change %1</source>
+        <translation>تغيير %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Change Planner to %1</source>
+        <translation>تغيير المخطِّط إلى %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/clear_map.cpp" line="+13"/>
+        <source>Clear Map</source>
+        <translation>مسح الخريطة</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/map_document.cpp" line="+116"/>
+        <source>Change Robot to %1</source>
+        <translation>تغيير الروبوت إلى %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/move_marker.cpp" line="+12"/>
+        <source>Move Start</source>
+        <translation>نقل البداية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move Goal</source>
+        <translation>نقل الهدف</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/new_map.cpp" line="+11"/>
+        <source>New Map %1 x %2</source>
+        <translation>خريطة جديدة %1 × %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
+        <source>Erase Cells</source>
+        <translation>مسح خلايا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paint Cells</source>
+        <translation>رسم خلايا</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/resize_map.cpp" line="+26"/>
+        <source>Resize Map to %1 x %2</source>
+        <translation>تغيير حجم الخريطة إلى %1 × %2</translation>
+    </message>
+</context>
+<context>
+    <name>bd::AboutDialog</name>
+    <message>
+        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+85"/>
+        <source>About Bulldozer Studio</source>
+        <translation>حول Bulldozer Studio</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Draw and edit maps, place start and goal, plan paths for a mobile robot with the Bulldozer technique, compare it with the baselines, follow the path with a tracking controller and send it to a robot.</source>
+        <translation>ارسم الخرائط وحرّرها، وضع نقطتي البداية والهدف، وخطّط مسارات لروبوت متنقّل بتقنية البلدوزر، وقارنها بالطرق المرجعية، وتتبّع المسار بمتحكّم تتبّع، ثم أرسله إلى روبوت.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The paper it implements:</source>
+        <translation>البحث الذي يطبّقه البرنامج:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+8"/>
+        <source>Licence</source>
+        <translation>الترخيص</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>Bulldozer Studio&apos;s own source code is under the MIT licence. The application as built links QCustomPlot and Qt Data Visualization, which are under the GPL version 3, so the application as a whole is distributed under the terms of the GPL version 3 or later.</source>
+        <translation>الشيفرة المصدرية الخاصة بـ Bulldozer Studio مرخّصة برخصة MIT. يرتبط التطبيق عند بنائه بمكتبتَي QCustomPlot وQt Data Visualization المرخّصتين برخصة GPL الإصدار 3، ولذلك يُوزَّع التطبيق ككل وفق شروط رخصة GPL الإصدار 3 أو أحدث.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Libraries</source>
+        <translation>المكتبات</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Library</source>
+        <translation>المكتبة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Version</source>
+        <translation>الإصدار</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Qt version at run time: %1</source>
+        <translation>إصدار Qt أثناء التشغيل: %1</translation>
+    </message>
+</context>
+<context>
+    <name>bd::BlockView</name>
+    <message>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+126"/>
+        <source>1 step</source>
+        <translation>خطوة واحدة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>%1 steps</source>
+        <translation>%1 خطوات</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Steepest descent from block %1: trapped in block %2 after %3</source>
+        <translation>الانحدار الأشدّ من الكتلة %1: يُحاصَر في الكتلة %2 بعد %3</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steepest descent from block %1: reaches the goal&apos;s block %2 in %3</source>
+        <translation>الانحدار الأشدّ من الكتلة %1: يصل إلى كتلة الهدف %2 في %3</translation>
+    </message>
+    <message>
+        <location line="+74"/>
+        <source>No blocks yet: plan a map to see them.</source>
+        <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
+    </message>
+    <message>
+        <location line="+114"/>
+        <location line="+1"/>
+        <source>id</source>
+        <translation>المعرّف</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source>value</source>
+        <translation>القيمة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>local minimum</source>
+        <translation>حدّ أدنى محلي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>raised at this step</source>
+        <translation>رُفعت في هذه الخطوة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>its neighbours</source>
+        <translation>جيرانها</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>goal</source>
+        <translation>الهدف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>impassable</source>
+        <translation>غير قابلة للعبور</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Block %1: %2</source>
+        <translation>الكتلة %1: %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>node %1: %2</source>
+        <translation>العقدة %1: %2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block %1, cut by a wall into %2 parts: %3</source>
+        <translation>الكتلة %1، يقسمها جدار إلى %2 أجزاء: %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> (impassable)</source>
+        <translation> (غير قابلة للعبور)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (goal)</source>
+        <translation> (الهدف)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (local minimum)</source>
+        <translation> (حدّ أدنى محلي)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source> (raised at this step)</source>
+        <translation> (رُفعت في هذه الخطوة)</translation>
+    </message>
+</context>
+<context>
+    <name>bd::BrushTool</name>
+    <message>
+        <location filename="../widgets/tools/brush_tool.h" line="+16"/>
+        <source>Brush</source>
+        <translation>فرشاة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::BucketFillTool</name>
+    <message>
+        <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
+        <source>Bucket Fill</source>
+        <translation>تعبئة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::EllipseTool</name>
+    <message>
+        <location filename="../widgets/tools/ellipse_tool.h" line="+15"/>
+        <source>Ellipse</source>
+        <translation>قطع ناقص</translation>
+    </message>
+</context>
+<context>
+    <name>bd::EraserTool</name>
+    <message>
+        <location filename="../widgets/tools/eraser_tool.h" line="+15"/>
+        <source>Eraser</source>
+        <translation>ممحاة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FieldView2D</name>
+    <message>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+98"/>
+        <source>Before fill</source>
+        <translation>قبل الردم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After fill (blocks)</source>
+        <translation>بعد الردم (الكتل)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Before fill: the potential at every pixel.
+After fill: the block values at the current step of the fill, as the planner sees them.</source>
+        <translation>قبل الردم: الجهد عند كل بكسل.
+بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Linear</source>
+        <translation>خطّي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clipped (95 %)</source>
+        <translation>مقصوص (95 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Logarithmic</source>
+        <translation>لوغاريتمي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The ridges around obstacles are far higher than the bowl at the goal; clipping or a logarithmic scale keeps the bowl visible.</source>
+        <translation>الحواف المحيطة بالعوائق أعلى بكثير من الحوض عند الهدف؛ القصّ أو المقياس اللوغاريتمي يُبقي الحوض مرئيًا.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Block grid</source>
+        <translation>شبكة الكتل</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>x (px)</source>
+        <translation>x (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+235"/>
+        <source>potential</source>
+        <translation>الجهد</translation>
+    </message>
+    <message>
+        <location line="-187"/>
+        <source>(%1, %2)  block %3  %4</source>
+        <translation>(%1، %2)  الكتلة %3  %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>(%1, %2)  %3</source>
+        <translation>(%1، %2)  %3</translation>
+    </message>
+    <message>
+        <location line="+182"/>
+        <source>block value</source>
+        <translation>قيمة الكتلة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FieldView3D</name>
+    <message>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+44"/>
+        <source>Before fill</source>
+        <translation>قبل الردم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>After fill (blocks)</source>
+        <translation>بعد الردم (الكتل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Linear</source>
+        <translation>خطّي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clipped (95 %)</source>
+        <translation>مقصوص (95 %)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Logarithmic</source>
+        <translation>لوغاريتمي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The 3-D view appears when this panel is shown.</source>
+        <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The 3-D view needs an OpenGL window; the &quot;%1&quot; platform has none. The 2-D view shows the same field.</source>
+        <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+35"/>
+        <source>x (px)</source>
+        <translation>x (بكسل)</translation>
+    </message>
+    <message>
+        <location line="-34"/>
+        <location line="+35"/>
+        <source>y (px)</source>
+        <translation>y (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+101"/>
+        <source>log10 value</source>
+        <translation>القيمة (log10)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>block value</source>
+        <translation>قيمة الكتلة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>potential</source>
+        <translation>الجهد</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillExplorer</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+26"/>
+        <source>Blocks</source>
+        <translation>الكتل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field 2-D</source>
+        <translation>الحقل ثنائي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Field 3-D</source>
+        <translation>الحقل ثلاثي الأبعاد</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillExplorerDock</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+9"/>
+        <source>Fill</source>
+        <translation>الردم</translation>
+    </message>
+</context>
+<context>
+    <name>bd::FillStepper</name>
+    <message>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+33"/>
+        <source>First step: before the fill</source>
+        <translation>الخطوة الأولى: قبل الردم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step back</source>
+        <translation>خطوة إلى الخلف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Play / pause</source>
+        <translation>تشغيل / إيقاف مؤقت</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Step forward</source>
+        <translation>خطوة إلى الأمام</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Last step: the filled field</source>
+        <translation>الخطوة الأخيرة: الحقل بعد الردم</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The fill&apos;s step: 0 is the field before the fill</source>
+        <translation>خطوة الردم: الصفر هو الحقل قبل الردم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> steps/s</source>
+        <translation> خطوة/ث</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>How fast Play walks through the fill</source>
+        <translation>سرعة مرور «تشغيل» على خطوات الردم</translation>
+    </message>
+</context>
+<context>
+    <name>bd::LineTool</name>
+    <message>
+        <location filename="../widgets/tools/line_tool.h" line="+15"/>
+        <source>Line</source>
+        <translation>خط</translation>
+    </message>
+</context>
+<context>
+    <name>bd::MainWindow</name>
+    <message>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+95"/>
+        <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
+        <translation>الوضع الحيّ متوقف للخرائط الأكبر من 500 × 500؛ اضغط F5 للتخطيط.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <location line="+288"/>
+        <source>Planning...</source>
+        <translation>جارٍ التخطيط...</translation>
+    </message>
+    <message>
+        <location line="-199"/>
+        <location line="+87"/>
+        <source>&amp;Plan</source>
+        <translation>&amp;تخطيط</translation>
+    </message>
+    <message>
+        <location line="-84"/>
+        <source>&amp;Cancel</source>
+        <translation>إ&amp;لغاء</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Live Mode</source>
+        <translation>الوضع ال&amp;حيّ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re-plan while you drag the markers or draw</source>
+        <translation>أعِد التخطيط أثناء سحب العلامات أو الرسم</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Save</source>
+        <translation>&amp;حفظ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;File</source>
+        <translation>&amp;ملف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;New Map...</source>
+        <translation>خريطة &amp;جديدة...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Open...</source>
+        <translation>&amp;فتح...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Open &amp;Recent</source>
+        <translation>فُتح &amp;مؤخرًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Open &amp;Default Map</source>
+        <translation>فتح الخريطة الا&amp;فتراضية</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Save &amp;As...</source>
+        <translation>حفظ &amp;باسم...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Export &amp;Path...</source>
+        <translation>تصدير ال&amp;مسار...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Image...</source>
+        <translation>تصدير ال&amp;صورة...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;خروج</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;تحرير</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Re&amp;size Map...</source>
+        <translation>تغيير &amp;حجم الخريطة...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Clear Map</source>
+        <translation>م&amp;سح الخريطة</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Smaller Brush</source>
+        <translation>فرشاة أصغر</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Larger Brush</source>
+        <translation>فرشاة أكبر</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Tools</source>
+        <translation>&amp;أدوات</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;View</source>
+        <translation>&amp;عرض</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom &amp;In</source>
+        <translation>ت&amp;كبير</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zoom &amp;Out</source>
+        <translation>ت&amp;صغير</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Fit to Window</source>
+        <translation>&amp;ملاءمة النافذة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Actual Size (1:1)</source>
+        <translation>الحجم ال&amp;فعلي (1:1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Pixel Grid</source>
+        <translation>شبكة ال&amp;بكسلات</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Block Grid</source>
+        <translation>شبكة ال&amp;كتل</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Main</source>
+        <translation>الشريط الرئيسي</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>&amp;Language</source>
+        <translation>ال&amp;لغة</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>&amp;Undo</source>
+        <translation>ت&amp;راجع</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Redo</source>
+        <translation>إ&amp;عادة</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>System</source>
+        <translation>النظام</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Help</source>
+        <translation>م&amp;ساعدة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>اختصارات لوحة ال&amp;مفاتيح</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;About Bulldozer Studio</source>
+        <translation>&amp;حول Bulldozer Studio</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Zoom %L1%</source>
+        <translation>التكبير %L1%</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Tools</source>
+        <translation>الأدوات</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Parameters</source>
+        <translation>المعاملات</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>History</source>
+        <translation>السجلّ</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;عند الفتح&gt;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Tracking</source>
+        <translation>التتبّع</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <source>outside the map</source>
+        <translation>خارج الخريطة</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>px (%L1, %L2)  world (%L3, %L4) m</source>
+        <translation>بكسل (%L1، %L2)  العالم (%L3، %L4) م</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <location line="+6"/>
+        <source>block %L1</source>
+        <translation>الكتلة %L1</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>block %L1 (part node %L2)</source>
+        <translation>الكتلة %L1 (عقدة الجزء %L2)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> value %L1 (filled %L2)</source>
+        <translation> القيمة %L1 (بعد الردم %L2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> value %L1</source>
+        <translation> القيمة %L1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>  potential %L1</source>
+        <translation>  الجهد %L1</translation>
+    </message>
+    <message>
+        <location line="+110"/>
+        <source>Untitled</source>
+        <translation>بلا عنوان</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+24"/>
+        <source>Cannot Open Map</source>
+        <translation>تعذّر فتح الخريطة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot open %1:
+%2</source>
+        <translation>تعذّر فتح %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Opened %1</source>
+        <translation>فُتح %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The default map maps/map4.yaml was not found; showing an empty map.</source>
+        <translation>لم يُعثر على الخريطة الافتراضية maps/map4.yaml؛ تُعرض خريطة فارغة.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot Save</source>
+        <translation>تعذّر الحفظ</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cannot save %1:
+%2
+The previous file, if any, is unchanged.</source>
+        <translation>تعذّر حفظ %1:
+%2
+الملف السابق، إن وُجد، لم يتغيّر.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Saved %1</source>
+        <translation>حُفظ %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Save Scenario</source>
+        <translation>حفظ السيناريو</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Scenario (*.yaml)</source>
+        <translation>سيناريو (*.yaml)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Open Map</source>
+        <translation>فتح خريطة</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>the new map</source>
+        <translation>الخريطة الجديدة</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <location line="+6"/>
+        <source>Cannot Export Path</source>
+        <translation>تعذّر تصدير المسار</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>There is no planned path to export to %1.</source>
+        <translation>لا يوجد مسار مخطَّط لتصديره إلى %1.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+11"/>
+        <source>Cannot write %1:
+%2</source>
+        <translation>تعذّرت الكتابة في %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>Exported the path to %1</source>
+        <translation>صُدِّر المسار إلى %1</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Cannot Export Image</source>
+        <translation>تعذّر تصدير الصورة</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Exported the image to %1</source>
+        <translation>صُدِّرت الصورة إلى %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Export Path</source>
+        <translation>تصدير المسار</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</source>
+        <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Export Image</source>
+        <translation>تصدير الصورة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)</source>
+        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>New Map</source>
+        <translation>خريطة جديدة</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source> m/px</source>
+        <translation> م/بكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+24"/>
+        <source>Width (px)</source>
+        <translation>العرض (بكسل)</translation>
+    </message>
+    <message>
+        <location line="-23"/>
+        <location line="+24"/>
+        <source>Height (px)</source>
+        <translation>الارتفاع (بكسل)</translation>
+    </message>
+    <message>
+        <location line="-23"/>
+        <source>Resolution</source>
+        <translation>الدقّة</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Resize Map</source>
+        <translation>تغيير حجم الخريطة</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>Clear Recent Files</source>
+        <translation>مسح قائمة الملفات الأخيرة</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Autosave failed: %1</source>
+        <translation>فشل الحفظ التلقائي: %1</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>Cannot Restore</source>
+        <translation>تعذّرت الاستعادة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cannot restore %1:
+%2</source>
+        <translation>تعذّرت استعادة %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Restored the autosaved work; save it to keep it.</source>
+        <translation>استُعيد العمل المحفوظ تلقائيًا؛ احفظه للاحتفاظ به.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+45"/>
+        <source>Robot</source>
+        <translation>الروبوت</translation>
+    </message>
+    <message>
+        <location line="+68"/>
+        <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
+        <translation>خُطِّط المسار لروبوت نقطي؛ والروبوت الحقيقي يحتاج إلى حساب بصمته (المعاملات &gt; الروبوت). هل تريد الإرسال على أي حال؟</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The robot (%1) covers a circle of radius %2 m, but the path was planned for a robot radius of %3 m: it may lead the robot closer to obstacles than it fits. Plan again (F5) or send the path anyway?</source>
+        <translation>يغطّي الروبوت (%1) دائرة نصف قطرها %2 م، لكن المسار خُطِّط لروبوت نصف قطره %3 م: قد يقود الروبوتَ إلى مسافة من العوائق أقرب ممّا يتّسع له. هل تريد إعادة التخطيط (F5) أم إرسال المسار على أي حال؟</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Not sent: there is no planned path. Plan one first (F5).</source>
+        <translation>لم يُرسَل: لا يوجد مسار مخطَّط. خطّط مسارًا أولًا (F5).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not sent: no robot online. Connect first.</source>
+        <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Check the Robot&apos;s Footprint</source>
+        <translation>تحقّق من بصمة الروبوت</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Send Anyway</source>
+        <translation>أرسل على أي حال</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not sent: the path was not planned for the robot&apos;s footprint.</source>
+        <translation>لم يُرسَل: لم يُخطَّط المسار لبصمة الروبوت.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Not sent: %1</source>
+        <translation>لم يُرسَل: %1</translation>
+    </message>
+</context>
+<context>
+    <name>bd::MapCanvas</name>
+    <message>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+481"/>
+        <source>Plan cancelled</source>
+        <translation>أُلغي التخطيط</translation>
+    </message>
+</context>
+<context>
+    <name>bd::MarkerTool</name>
+    <message>
+        <location filename="../widgets/tools/marker_tool.h" line="+16"/>
+        <source>Start</source>
+        <translation>البداية</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Goal</source>
+        <translation>الهدف</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ParametersPanel</name>
+    <message>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+44"/>
+        <source>Planner</source>
+        <translation>المخطِّط</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot</source>
+        <translation>الروبوت</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Point (the paper)</source>
+        <translation>نقطة (كما في البحث)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Pioneer 3-DX</source>
+        <translation>Pioneer 3-DX</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Custom</source>
+        <translation>مخصّص</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The robot the path is planned and tracked for: its radius and the clearance kept beyond it (Custom: set robot-radius and clearance)</source>
+        <translation>الروبوت الذي يُخطَّط المسار ويُتتبَّع له: نصف قطره والخلوص المحفوظ حوله (مخصّص: اضبط robot-radius وclearance)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reset to Defaults</source>
+        <translation>استعادة القيم الافتراضية</translation>
+    </message>
+    <message>
+        <location line="+90"/>
+        <source>No planner is available.</source>
+        <translation>لا يتوفّر أي مخطِّط.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>This planner has no parameters.</source>
+        <translation>لا توجد معاملات لهذا المخطِّط.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::PolygonTool</name>
+    <message>
+        <location filename="../widgets/tools/polygon_tool.h" line="+20"/>
+        <source>Polygon</source>
+        <translation>مضلّع</translation>
+    </message>
+</context>
+<context>
+    <name>bd::RectangleTool</name>
+    <message>
+        <location filename="../widgets/tools/rectangle_tool.h" line="+15"/>
+        <source>Rectangle</source>
+        <translation>مستطيل</translation>
+    </message>
+</context>
+<context>
+    <name>bd::RobotPanel</name>
+    <message>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
+        <source>Emergency Stop</source>
+        <translation>إيقاف طارئ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the robot&apos;s wheels at once (Ctrl+Space or Pause): MAV_CMD_COMPONENT_ARM_DISARM, forced</source>
+        <translation>أوقف عجلات الروبوت فورًا (Ctrl+Space أو Pause): الأمر MAV_CMD_COMPONENT_ARM_DISARM، قسريًا</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Log</source>
+        <translation>السجلّ</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Link</source>
+        <translation>الاتصال</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial</source>
+        <translation>تسلسلي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>UDP</source>
+        <translation>UDP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Refresh</source>
+        <translation>تحديث</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Look for serial ports again</source>
+        <translation>ابحث عن المنافذ التسلسلية مجدّدًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>host:port this workstation listens on; the robot sends to it</source>
+        <translation>host:port الذي تستمع عليه محطة العمل هذه؛ يرسل الروبوت إليه</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The document&apos;s robot (Parameters &gt; Robot): the path is planned for its footprint and checked against it before it is sent</source>
+        <translation>روبوت المستند (المعاملات &gt; الروبوت): يُخطَّط المسار لبصمته ويُتحقَّق منه قبل الإرسال</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Change...</source>
+        <translation>تغيير...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Choose the robot in the Parameters panel</source>
+        <translation>اختر الروبوت في لوحة المعاملات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connect</source>
+        <translation>اتّصال</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Disconnect</source>
+        <translation>قطع الاتصال</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Baud</source>
+        <translation>معدّل الباود</translation>
+    </message>
+    <message>
+        <location line="+44"/>
+        <source>Status</source>
+        <translation>الحالة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>State</source>
+        <translation>الوضع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heartbeat</source>
+        <translation>نبضة الحياة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frames lost</source>
+        <translation>الإطارات المفقودة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bytes in / out</source>
+        <translation>البايتات الواردة / الصادرة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bad CRC</source>
+        <translation>أخطاء CRC</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Mission</source>
+        <translation>المهمّة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Send Path</source>
+        <translation>إرسال المسار</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Upload the planned path to the robot (MAVLink mission upload)</source>
+        <translation>ارفع المسار المخطَّط إلى الروبوت (رفع مهمّة MAVLink)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel the upload: the robot keeps its previous path</source>
+        <translation>ألغِ الرفع: يحتفظ الروبوت بمساره السابق</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%v / %m acknowledged</source>
+        <translation>أُكِّد %v من %m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+253"/>
+        <source>Start</source>
+        <translation>بدء</translation>
+    </message>
+    <message>
+        <location line="-252"/>
+        <location line="+258"/>
+        <source>Pause</source>
+        <translation>إيقاف مؤقت</translation>
+    </message>
+    <message>
+        <location line="-257"/>
+        <location line="+262"/>
+        <source>Continue</source>
+        <translation>متابعة</translation>
+    </message>
+    <message>
+        <location line="-261"/>
+        <location line="+266"/>
+        <source>Stop</source>
+        <translation>إيقاف</translation>
+    </message>
+    <message>
+        <location line="-265"/>
+        <source>Brake, hold, and end the mission</source>
+        <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>Waypoint %1 reached</source>
+        <translation>بلغ الروبوت نقطة الطريق %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+2"/>
+        <source>The robot says: %1</source>
+        <translation>يقول الروبوت: %1</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Choose a serial port.</source>
+        <translation>اختر منفذًا تسلسليًا.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&apos;%1&apos; is not a UDP address: write host:port, e.g. 127.0.0.1:14550</source>
+        <translation>‏&apos;%1&apos; ليس عنوان UDP: اكتب host:port، مثل 127.0.0.1:14550</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Robot: %1</source>
+        <translation>الروبوت: %1</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>Current waypoint: %L1 of %L2</source>
+        <translation>نقطة الطريق الحالية: %L1 من %L2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No mission running</source>
+        <translation>لا توجد مهمّة قيد التنفيذ</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Disconnected</source>
+        <translation>غير متّصل</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Connecting...</source>
+        <translation>جارٍ الاتصال...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Waiting for the robot&apos;s heartbeat</source>
+        <translation>بانتظار نبضة حياة الروبوت</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Online</source>
+        <translation>متّصل</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Link lost</source>
+        <translation>انقطع الاتصال</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Link lost: %1</source>
+        <translation>انقطع الاتصال: %1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the device is gone</source>
+        <translation>اختفى الجهاز</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Link lost: no heartbeat from the robot</source>
+        <translation>انقطع الاتصال: لا نبضة حياة من الروبوت</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cannot connect: %1</source>
+        <translation>تعذّر الاتصال: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>none yet</source>
+        <translation>لا شيء بعد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 s ago</source>
+        <translation>قبل %L1 ث</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Not sent: no robot online. Connect first.</source>
+        <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Not sent: an upload is still running.</source>
+        <translation>لم يُرسَل: ما زال رفعٌ قيد التنفيذ.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Sending a path of %1 waypoints</source>
+        <translation>جارٍ إرسال مسار من %1 نقطة طريق</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The robot accepted the path (%1 waypoints).</source>
+        <translation>قَبِل الروبوت المسار (%1 نقطة طريق).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Upload failed: %1. The robot keeps its previous path.</source>
+        <translation>فشل الرفع: %1. يحتفظ الروبوت بمساره السابق.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1 requested</source>
+        <translation>طُلب %1</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Emergency stop</source>
+        <translation>إيقاف طارئ</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Command %1</source>
+        <translation>الأمر %1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 acknowledged</source>
+        <translation>أُكِّد %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 failed: %2</source>
+        <translation>فشل %1: %2</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Connecting to %1</source>
+        <translation>جارٍ الاتصال بـ %1</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ShortcutsDialog</name>
+    <message>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+46"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>اختصارات لوحة المفاتيح</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Action</source>
+        <translation>الإجراء</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Keys</source>
+        <translation>المفاتيح</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ToolsPanel</name>
+    <message>
+        <location filename="../widgets/panels/tools_panel.cpp" line="+36"/>
+        <source> px</source>
+        <translation> بكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Width of the brush, eraser and line tools ([ and ] change it)</source>
+        <translation>عرض الفرشاة والممحاة وأداة الخط (يغيّره المفتاحان [ و ])</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Brush size</source>
+        <translation>حجم الفرشاة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left button: obstacle. Right button: free.
+Drag S and G with any tool.
+Space+drag or middle button: pan.</source>
+        <translation>الزر الأيسر: عائق. الزر الأيمن: فراغ.
+اسحب S وG بأي أداة.
+المسافة مع السحب أو الزر الأوسط: تحريك العرض.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::TrackingPanel</name>
+    <message>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+145"/>
+        <source>Robot and controller</source>
+        <translation>الروبوت والمتحكّم</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>Robot profile: speed, turn rate and acceleration limits</source>
+        <translation>ملف تعريف الروبوت: حدود السرعة ومعدّل الدوران والتسارع</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Robot</source>
+        <translation>الروبوت</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Desired speed v_d on straight stretches (m/s)</source>
+        <translation>السرعة المرغوبة v_d على المقاطع المستقيمة (م/ث)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>v_d</source>
+        <translation>v_d</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>k1: gain on the along-track error (1/s)</source>
+        <translation>k1: كسب الخطأ الطولي على المسار (1/ث)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>k2: gain on the cross-track error (1/m^2)</source>
+        <translation>k2: كسب الخطأ العرضي عن المسار (1/م^2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>k3: gain on the heading error (1/m)</source>
+        <translation>k3: كسب خطأ الاتجاه (1/م)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k1</source>
+        <translation>k1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k2</source>
+        <translation>k2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>k3</source>
+        <translation>k3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial offset in x (m)</source>
+        <translation>الإزاحة الابتدائية في x (م)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial offset in y (m)</source>
+        <translation>الإزاحة الابتدائية في y (م)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Initial heading offset (rad)</source>
+        <translation>إزاحة الاتجاه الابتدائية (راديان)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Offset x</source>
+        <translation>الإزاحة x</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>θ</source>
+        <translation>θ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Process noise on v and w, standard deviation per step</source>
+        <translation>ضجيج العملية على v وw، الانحراف المعياري لكل خطوة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Noise</source>
+        <translation>الضجيج</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Seed</source>
+        <translation>البذرة</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Seed of the process noise</source>
+        <translation>بذرة ضجيج العملية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run</source>
+        <translation>تشغيل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export plot…</source>
+        <translation>تصدير الرسم البياني…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export log…</source>
+        <translation>تصدير السجلّ…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+75"/>
+        <source>X (m)</source>
+        <translation>X (م)</translation>
+    </message>
+    <message>
+        <location line="-75"/>
+        <location line="+75"/>
+        <source>Y (m)</source>
+        <translation>Y (م)</translation>
+    </message>
+    <message>
+        <location line="-74"/>
+        <location line="+74"/>
+        <source>θ (rad)</source>
+        <translation>θ (راديان)</translation>
+    </message>
+    <message>
+        <location line="-72"/>
+        <source>t (s)</source>
+        <translation>t (ث)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>error </source>
+        <translation>خطأ </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+55"/>
+        <source>reference</source>
+        <translation>المرجع</translation>
+    </message>
+    <message>
+        <location line="-54"/>
+        <source>robot</source>
+        <translation>الروبوت</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>error</source>
+        <translation>الخطأ</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>v (m/s)</source>
+        <translation>v (م/ث)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>ω (rad/s)</source>
+        <translation>ω (راديان/ث)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reference v_d</source>
+        <translation>المرجع v_d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>command v</source>
+        <translation>الأمر v</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>reference ω_d</source>
+        <translation>المرجع ω_d</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>command ω</source>
+        <translation>الأمر ω</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+1"/>
+        <source>limit</source>
+        <translation>الحدّ</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>x (px)</source>
+        <translation>x (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>driven</source>
+        <translation>المسار المُنفَّذ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>robot on the link</source>
+        <translation>الروبوت عبر الاتصال</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+33"/>
+        <location line="+305"/>
+        <source>Tracking</source>
+        <translation>التتبّع</translation>
+    </message>
+    <message>
+        <location line="-337"/>
+        <source>Commands</source>
+        <translation>الأوامر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trajectory</source>
+        <translation>المسار الحركي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max abs.</source>
+        <translation>أقصى قيمة مطلقة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>MAE</source>
+        <translation>MAE</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>RMSE</source>
+        <translation>RMSE</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Final</source>
+        <translation>النهائي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Position (m)</source>
+        <translation>الموضع (م)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cross-track (m)</source>
+        <translation>الانحراف العرضي (م)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+59"/>
+        <source>Set a path, then Run.</source>
+        <translation>حدّد مسارًا، ثم اضغط «تشغيل».</translation>
+    </message>
+    <message>
+        <location line="-1"/>
+        <source>Path of %L1 points ready: press Run.</source>
+        <translation>المسار المكوّن من %L1 نقطة جاهز: اضغط «تشغيل».</translation>
+    </message>
+    <message>
+        <location line="+67"/>
+        <location line="+10"/>
+        <location line="+194"/>
+        <source>There is no path to follow: plan one first.</source>
+        <translation>لا يوجد مسار لتتبّعه: خطّط مسارًا أولًا.</translation>
+    </message>
+    <message>
+        <location line="-182"/>
+        <source>Simulating the robot along the path...</source>
+        <translation>جارٍ محاكاة الروبوت على طول المسار...</translation>
+    </message>
+    <message>
+        <location line="+108"/>
+        <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
+        <translation>%1: المرجع %2 م في %3 ث؛ الإنجاز في %4 ث%5. الكسوب %6، %7، %8.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (did not reach the goal tolerance)</source>
+        <translation> (لم يبلغ حدّ السماح عند الهدف)</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <location line="+25"/>
+        <source>Nothing to export: run the tracking first.</source>
+        <translation>لا شيء لتصديره: شغّل التتبّع أولًا.</translation>
+    </message>
+    <message>
+        <location line="-22"/>
+        <source>%1: choose a .png or .pdf file name</source>
+        <translation>%1: اختر اسم ملف ينتهي بـ ‎.png‎ أو ‎.pdf‎</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+5"/>
+        <source>%1: cannot be written</source>
+        <translation>%1: تتعذّر الكتابة فيه</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1: cannot be written (%2)</source>
+        <translation>%1: تتعذّر الكتابة فيه (%2)</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+6"/>
+        <source>Export plot</source>
+        <translation>تصدير الرسم البياني</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>PNG image (*.png);;PDF (*.pdf)</source>
+        <translation>صورة PNG (*.png);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+5"/>
+        <source>Export log</source>
+        <translation>تصدير السجلّ</translation>
+    </message>
+    <message>
+        <location line="-5"/>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+</context>
+</TS>
