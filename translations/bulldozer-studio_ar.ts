@@ -53,7 +53,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+35"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+36"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
@@ -123,7 +123,7 @@ Default %1</source>
         <translation>الهدف %1 %2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Trapped at %1</source>
         <translation>محاصَر عند %1</translation>
     </message>
@@ -161,6 +161,252 @@ Default %1</source>
         <location line="+12"/>
         <source>%L1 px (%L2 m) in %L3 ms</source>
         <translation>%L1 بكسل (%L2 م) في %L3 مللي ثانية</translation>
+    </message>
+</context>
+<context>
+    <name>PlannerText</name>
+    <message>
+        <location filename="../widgets/planning/planner_texts.cpp" line="+16"/>
+        <source>Potential field in blocks, local minima backfilled with a ramp, block descent with Grey Wolf Optimization, Dijkstra detours and shortcuts.
+The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
+        <translation>حقل جهد مقسَّم إلى كتل، تُردَم فيه الحدود الدنيا المحلية بمنحدر، ثم انحدار عبر الكتل بتحسين الذئب الرمادي، مع تحويلات بخوارزمية دايكسترا واختصارات.
+تقنية البلدوزر (shared/paper/bulldozer-paper.tex).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>block size s in pixels</source>
+        <translation>حجم الكتلة s بالبكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backfill: paper (the paper&apos;s ramp) or flood (Priority-Flood with epsilon)</source>
+        <translation>الردم: paper (منحدر البحث) أو flood (خوارزمية Priority-Flood مع إبسيلون)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>block neighbours: free (joined by free space) or geometric (the paper&apos;s 8 neighbours)</source>
+        <translation>جيران الكتلة: free (متّصلة عبر فضاء حرّ) أو geometric (الجيران الثمانية كما في البحث)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>how the point inside each block is chosen</source>
+        <translation>طريقة اختيار النقطة داخل كل كتلة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>optimizer population (wolves, particles, ...)</source>
+        <translation>حجم مجتمع المُحسِّن (الذئاب، الجسيمات، ...)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>optimizer iterations per block</source>
+        <translation>عدد تكرارات المُحسِّن لكل كتلة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random seed: same seed, same path</source>
+        <translation>البذرة العشوائية: البذرة نفسها تعطي المسار نفسه</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>robot radius in metres (obstacles inflated)</source>
+        <translation>نصف قطر الروبوت بالمتر (تُوسَّع العوائق به)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>metres beyond the robot radius the path keeps from obstacles where the map has room</source>
+        <translation>الأمتار التي يحفظها المسار من العوائق زيادةً على نصف قطر الروبوت حيث تتّسع الخريطة</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>drop waypoints whose neighbours see each other</source>
+        <translation>حذف نقاط الطريق التي يرى جاراها أحدهما الآخر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
+        <translation>إذا علِق الانحدار عبر الكتل، يُكمَل المسار بخوارزمية دايكسترا على الشبكة (يُذكر ذلك في التشخيص)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>first detour window margin in blocks (it grows until the detour is the shortest)</source>
+        <translation>هامش نافذة التحويلة الأولى بالكتل (يتّسع حتى تصبح التحويلة الأقصر)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>field: a, attraction per pixel</source>
+        <translation>الحقل: a، التجاذب لكل بكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>field: b, height of one obstacle bump</source>
+        <translation>الحقل: b، ارتفاع نتوء العائق الواحد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>field: Gaussian width sx = sy in pixels</source>
+        <translation>الحقل: عرض دالة غاوس sx = sy بالبكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>8-connected A* with the octile heuristic, no corner cutting, on a resampled grid.
+Hart, Nilsson and Raphael 1968; lengths match the Moving AI benchmarks&apos; optima.</source>
+        <translation>خوارزمية A* بثمانية اتجاهات مع الاستدلال الثُّماني، دون قطع الزوايا، على شبكة مُعاد أخذ عيّناتها.
+هارت ونيلسون ورافائيل 1968؛ تطابق الأطوال القيم المثلى لمعايير Moving AI.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>cells along the map&apos;s longer side (0 = one cell per pixel); a cell is blocked if any pixel in it is</source>
+        <translation>عدد الخلايا على امتداد الضلع الأطول للخريطة (0 = خلية لكل بكسل)؛ تُعدّ الخلية محجوبة إذا كان أي بكسل فيها محجوبًا</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>robot radius in metres: obstacles are grown by it before planning</source>
+        <translation>نصف قطر الروبوت بالمتر: تُوسَّع العوائق به قبل التخطيط</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Harmonic potential (Laplace on free space by SOR) and steepest descent: fluid flow.
+Connolly, Burns and Weiss 1990; Kim and Khosla 1992.</source>
+        <translation>جهد توافقي (معادلة لابلاس على الفضاء الحرّ بطريقة SOR) وانحدار أشدّ: تدفّق الموائع.
+كونولي وبيرنز ووايس 1990؛ كيم وخوسلا 1992.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>most SOR sweeps over the map</source>
+        <translation>الحدّ الأقصى لعدد تمريرات SOR على الخريطة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stop when no pixel changes by more than this, relative to its value</source>
+        <translation>التوقّف عندما لا يتغيّر أي بكسل بأكثر من هذه النسبة من قيمته</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>over-relaxation factor (0 = the optimum for a square, 2 / (1 + sin(pi / n)))</source>
+        <translation>معامل فرط الاسترخاء (0 = القيمة المثلى لمربّع، 2 / (1 + sin(pi / n)))</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Standard artificial potential field: gradient descent on the Bulldozer field.
+Khatib 1986; it stops with LocalMinimum where the field traps it.</source>
+        <translation>حقل الجهد الاصطناعي القياسي: انحدار تدرّجي على حقل البلدوزر.
+خطيب 1986؛ يتوقّف بالحالة LocalMinimum حيث يحاصره الحقل.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>length of one descent step in px</source>
+        <translation>طول خطوة الانحدار الواحدة بالبكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>give up (LocalMinimum) after this many steps</source>
+        <translation>الاستسلام (LocalMinimum) بعد هذا العدد من الخطوات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>trap test: steps over which the robot must move a quarter of what it stepped</source>
+        <translation>اختبار الحصار: عدد الخطوات التي يجب أن يتحرّك خلالها الروبوت ربع ما خطاه</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a: attraction per px of distance to the goal</source>
+        <translation>a: التجاذب لكل بكسل من المسافة إلى الهدف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>b: height of one obstacle cell&apos;s Gaussian bump</source>
+        <translation>b: ارتفاع نتوء غاوس لخلية العائق الواحدة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sx = sy: width of the Gaussian bumps in px</source>
+        <translation>sx = sy: عرض نتوءات غاوس بالبكسل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive-gain APF: descent whose attractive/repulsive gains change at each trap.
+Khatib 1986 with a gain-adaptation rule (see apf_planners.h); the paper&apos;s ref. [82].</source>
+        <translation>حقل جهد اصطناعي بكسب متكيّف: انحدار يتغيّر فيه كسبا التجاذب والتنافر عند كل حصار.
+خطيب 1986 مع قاعدة لتكييف الكسب (انظر apf_planners.h)؛ المرجع [82] في البحث.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>percent by which the gains change at each trap (kr up, ka down)</source>
+        <translation>النسبة المئوية لتغيّر الكسبين عند كل حصار (يزداد kr ويقلّ ka)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>traps survived before giving up</source>
+        <translation>عدد مرّات الحصار المتجاوَزة قبل الاستسلام</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s probabilistic roadmap, stopped at its first exact solution.
+Kavraki, Svestka, Latombe and Overmars 1996.</source>
+        <translation>خريطة الطرق الاحتمالية من OMPL، تتوقّف عند أول حلّ دقيق.
+كافراكي وسفيستكا ولاتومب وأوفرمارس 1996.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>roadmap milestones built before the query (grows on until solved)</source>
+        <translation>معالم خريطة الطرق المبنية قبل الاستعلام (تستمرّ في النموّ حتى الحلّ)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>seconds to keep growing the roadmap after the first solution (0 = stop at the first; &gt;0 is time-dependent)</source>
+        <translation>الثواني التي تستمرّ فيها خريطة الطرق في النموّ بعد الحلّ الأول (0 = التوقّف عند الأول؛ أكبر من 0 يجعل النتيجة مرتبطة بالزمن)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>give up (NoPath) after drawing this many random states</source>
+        <translation>الاستسلام (NoPath) بعد سحب هذا العدد من الحالات العشوائية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>seed of every random generator</source>
+        <translation>بذرة كل مولّد أعداد عشوائية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shorten the path by straight-line shortcuts</source>
+        <translation>تقصير المسار باختصارات بخطوط مستقيمة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s rapidly-exploring random tree, stopped at its first exact solution.
+LaValle 1998.</source>
+        <translation>شجرة الاستكشاف العشوائي السريع RRT من OMPL، تتوقّف عند أول حلّ دقيق.
+لافال 1998.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>longest tree edge in px (0 = OMPL&apos;s default, a fifth of the map&apos;s diagonal)</source>
+        <translation>أطول حافة في الشجرة بالبكسل (0 = القيمة الافتراضية في OMPL، خُمس قطر الخريطة)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>probability of sampling the goal itself</source>
+        <translation>احتمال أخذ الهدف نفسه عيّنةً</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s asymptotically optimal RRT*, returning its best path after N iterations.
+Karaman and Frazzoli 2011.</source>
+        <translation>خوارزمية RRT* المثلى تقاربيًا من OMPL، تعيد أفضل مسار لديها بعد N تكرارًا.
+كرامان وفراتسولي 2011.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>iterations before the best path is returned</source>
+        <translation>عدد التكرارات قبل إعادة أفضل مسار</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s bidirectional RRT-Connect, stopped at its first exact solution.
+Kuffner and LaValle 2000.</source>
+        <translation>خوارزمية RRT-Connect ثنائية الاتجاه من OMPL، تتوقّف عند أول حلّ دقيق.
+كوفنر ولافال 2000.</translation>
     </message>
 </context>
 <context>
@@ -270,28 +516,28 @@ Default %1</source>
 <context>
     <name>bd::AboutDialog</name>
     <message>
-        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+85"/>
+        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+86"/>
         <source>About Bulldozer Studio</source>
         <translation>حول Bulldozer Studio</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Draw and edit maps, place start and goal, plan paths for a mobile robot with the Bulldozer technique, compare it with the baselines, follow the path with a tracking controller and send it to a robot.</source>
         <translation>ارسم الخرائط وحرّرها، وضع نقطتي البداية والهدف، وخطّط مسارات لروبوت متنقّل بتقنية البلدوزر، وقارنها بالطرق المرجعية، وتتبّع المسار بمتحكّم تتبّع، ثم أرسله إلى روبوت.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>The paper it implements:</source>
         <translation>البحث الذي يطبّقه البرنامج:</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Licence</source>
         <translation>الترخيص</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-8"/>
         <source>Bulldozer Studio&apos;s own source code is under the MIT licence. The application as built links QCustomPlot and Qt Data Visualization, which are under the GPL version 3, so the application as a whole is distributed under the terms of the GPL version 3 or later.</source>
         <translation>الشيفرة المصدرية الخاصة بـ Bulldozer Studio مرخّصة برخصة MIT. يرتبط التطبيق عند بنائه بمكتبتَي QCustomPlot وQt Data Visualization المرخّصتين برخصة GPL الإصدار 3، ولذلك يُوزَّع التطبيق ككل وفق شروط رخصة GPL الإصدار 3 أو أحدث.</translation>
     </message>
@@ -301,7 +547,7 @@ Default %1</source>
         <translation>المكتبات</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Library</source>
         <translation>المكتبة</translation>
     </message>
@@ -610,7 +856,7 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::FillExplorerDock</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+9"/>
+        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+11"/>
         <source>Fill</source>
         <translation>الردم</translation>
     </message>
@@ -633,7 +879,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>تشغيل / إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Step forward</source>
         <translation>خطوة إلى الأمام</translation>
     </message>
@@ -675,18 +921,18 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+20"/>
-        <location line="+288"/>
+        <location line="+303"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location line="-199"/>
-        <location line="+87"/>
+        <location line="-214"/>
+        <location line="+101"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-84"/>
+        <location line="-98"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -711,12 +957,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>&amp;ملف</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;New Map...</source>
         <translation>خريطة &amp;جديدة...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Open...</source>
         <translation>&amp;فتح...</translation>
     </message>
@@ -731,7 +977,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>فتح الخريطة الا&amp;فتراضية</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Save &amp;As...</source>
         <translation>حفظ &amp;باسم...</translation>
     </message>
@@ -746,7 +992,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>تصدير ال&amp;صورة...</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Quit</source>
         <translation>&amp;خروج</translation>
     </message>
@@ -766,12 +1012,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>م&amp;سح الخريطة</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Smaller Brush</source>
         <translation>فرشاة أصغر</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Larger Brush</source>
         <translation>فرشاة أكبر</translation>
     </message>
@@ -786,32 +1032,32 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>&amp;عرض</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Zoom &amp;In</source>
         <translation>ت&amp;كبير</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Zoom &amp;Out</source>
         <translation>ت&amp;صغير</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Fit to Window</source>
         <translation>&amp;ملاءمة النافذة</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Actual Size (1:1)</source>
         <translation>الحجم ال&amp;فعلي (1:1)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Pixel Grid</source>
         <translation>شبكة ال&amp;بكسلات</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Block Grid</source>
         <translation>شبكة ال&amp;كتل</translation>
     </message>
@@ -836,7 +1082,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>إ&amp;عادة</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>System</source>
         <translation>النظام</translation>
     </message>
@@ -846,12 +1092,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>م&amp;ساعدة</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>اختصارات لوحة ال&amp;مفاتيح</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>&amp;About Bulldozer Studio</source>
         <translation>&amp;حول Bulldozer Studio</translation>
     </message>
@@ -1249,7 +1495,7 @@ The previous file, if any, is unchanged.</source>
         <translation>السجلّ</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+53"/>
         <source>Link</source>
         <translation>الاتصال</translation>
     </message>
@@ -1580,7 +1826,7 @@ The previous file, if any, is unchanged.</source>
         <translation>حجم الفرشاة</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Left button: obstacle. Right button: free.
 Drag S and G with any tool.
 Space+drag or middle button: pan.</source>
@@ -1597,7 +1843,7 @@ Space+drag or middle button: pan.</source>
         <translation>الروبوت والمتحكّم</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>ملف تعريف الروبوت: حدود السرعة ومعدّل الدوران والتسارع</translation>
     </message>
@@ -1713,24 +1959,24 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+75"/>
+        <location line="+79"/>
         <source>X (m)</source>
         <translation>X (م)</translation>
     </message>
     <message>
-        <location line="-75"/>
-        <location line="+75"/>
+        <location line="-79"/>
+        <location line="+79"/>
         <source>Y (m)</source>
         <translation>Y (م)</translation>
     </message>
     <message>
-        <location line="-74"/>
-        <location line="+74"/>
+        <location line="-78"/>
+        <location line="+78"/>
         <source>θ (rad)</source>
         <translation>θ (راديان)</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-76"/>
         <source>t (s)</source>
         <translation>t (ث)</translation>
     </message>
@@ -1740,23 +1986,23 @@ Space+drag or middle button: pan.</source>
         <translation>خطأ </translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+55"/>
+        <location line="+2"/>
+        <location line="+60"/>
         <source>reference</source>
         <translation>المرجع</translation>
     </message>
     <message>
-        <location line="-54"/>
+        <location line="-58"/>
         <source>robot</source>
         <translation>الروبوت</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>error</source>
         <translation>الخطأ</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>v (m/s)</source>
         <translation>v (م/ث)</translation>
     </message>
@@ -1771,7 +2017,7 @@ Space+drag or middle button: pan.</source>
         <translation>المرجع v_d</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>command v</source>
         <translation>الأمر v</translation>
     </message>
@@ -1781,23 +2027,23 @@ Space+drag or middle button: pan.</source>
         <translation>المرجع ω_d</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>command ω</source>
         <translation>الأمر ω</translation>
     </message>
     <message>
+        <location line="+3"/>
         <location line="+2"/>
-        <location line="+1"/>
         <source>limit</source>
         <translation>الحدّ</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>y (px)</source>
         <translation>y (بكسل)</translation>
     </message>

@@ -53,7 +53,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+35"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+36"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
@@ -123,7 +123,7 @@ Standard %1</translation>
         <translation>Ziel %1 %2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Trapped at %1</source>
         <translation>Gefangen bei %1</translation>
     </message>
@@ -161,6 +161,252 @@ Standard %1</translation>
         <location line="+2"/>
         <source>Invalid parameters</source>
         <translation>Ungültige Parameter</translation>
+    </message>
+</context>
+<context>
+    <name>PlannerText</name>
+    <message>
+        <location filename="../widgets/planning/planner_texts.cpp" line="+16"/>
+        <source>Potential field in blocks, local minima backfilled with a ramp, block descent with Grey Wolf Optimization, Dijkstra detours and shortcuts.
+The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
+        <translation>Potentialfeld in Blöcken, lokale Minima mit einer Rampe aufgefüllt, Blockabstieg mit Grey Wolf Optimization, Dijkstra-Umwege und Abkürzungen.
+Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>block size s in pixels</source>
+        <translation>Blockgröße s in Pixeln</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>backfill: paper (the paper&apos;s ramp) or flood (Priority-Flood with epsilon)</source>
+        <translation>Auffüllen: paper (die Rampe des Papers) oder flood (Priority-Flood mit Epsilon)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>block neighbours: free (joined by free space) or geometric (the paper&apos;s 8 neighbours)</source>
+        <translation>Blocknachbarn: free (durch freien Raum verbunden) oder geometric (die 8 Nachbarn des Papers)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>how the point inside each block is chosen</source>
+        <translation>wie der Punkt in jedem Block gewählt wird</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>optimizer population (wolves, particles, ...)</source>
+        <translation>Population des Optimierers (Wölfe, Partikel, ...)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>optimizer iterations per block</source>
+        <translation>Iterationen des Optimierers je Block</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>random seed: same seed, same path</source>
+        <translation>Zufallsstartwert: gleicher Startwert, gleicher Pfad</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>robot radius in metres (obstacles inflated)</source>
+        <translation>Roboterradius in Metern (Hindernisse werden vergrößert)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>metres beyond the robot radius the path keeps from obstacles where the map has room</source>
+        <translation>Meter über den Roboterradius hinaus, die der Pfad von Hindernissen hält, wo die Karte Platz hat</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>drop waypoints whose neighbours see each other</source>
+        <translation>Wegpunkte weglassen, deren Nachbarn einander sehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
+        <translation>bleibt der Blockabstieg stecken, mit einem Raster-Dijkstra beenden (in der Diagnose vermerkt)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>first detour window margin in blocks (it grows until the detour is the shortest)</source>
+        <translation>Rand des ersten Umwegfensters in Blöcken (er wächst, bis der Umweg der kürzeste ist)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>field: a, attraction per pixel</source>
+        <translation>Feld: a, Anziehung je Pixel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>field: b, height of one obstacle bump</source>
+        <translation>Feld: b, Höhe einer Hindernisbeule</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>field: Gaussian width sx = sy in pixels</source>
+        <translation>Feld: Gauß-Breite sx = sy in Pixeln</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>8-connected A* with the octile heuristic, no corner cutting, on a resampled grid.
+Hart, Nilsson and Raphael 1968; lengths match the Moving AI benchmarks&apos; optima.</source>
+        <translation>8-fach verbundenes A* mit Oktil-Heuristik, ohne Eckenschneiden, auf einem neu abgetasteten Raster.
+Hart, Nilsson und Raphael 1968; die Längen entsprechen den Optima der Moving-AI-Benchmarks.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>cells along the map&apos;s longer side (0 = one cell per pixel); a cell is blocked if any pixel in it is</source>
+        <translation>Zellen entlang der längeren Kartenseite (0 = eine Zelle je Pixel); eine Zelle ist blockiert, wenn eines ihrer Pixel es ist</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>robot radius in metres: obstacles are grown by it before planning</source>
+        <translation>Roboterradius in Metern: Hindernisse werden vor dem Planen um ihn vergrößert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Harmonic potential (Laplace on free space by SOR) and steepest descent: fluid flow.
+Connolly, Burns and Weiss 1990; Kim and Khosla 1992.</source>
+        <translation>Harmonisches Potential (Laplace auf dem freien Raum per SOR) und steilster Abstieg: Flüssigkeitsströmung.
+Connolly, Burns und Weiss 1990; Kim und Khosla 1992.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>most SOR sweeps over the map</source>
+        <translation>höchstens so viele SOR-Durchläufe über die Karte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>stop when no pixel changes by more than this, relative to its value</source>
+        <translation>anhalten, wenn sich kein Pixel um mehr als diesen Anteil seines Werts ändert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>over-relaxation factor (0 = the optimum for a square, 2 / (1 + sin(pi / n)))</source>
+        <translation>Überrelaxationsfaktor (0 = das Optimum für ein Quadrat, 2 / (1 + sin(pi / n)))</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Standard artificial potential field: gradient descent on the Bulldozer field.
+Khatib 1986; it stops with LocalMinimum where the field traps it.</source>
+        <translation>Klassisches künstliches Potentialfeld: Gradientenabstieg auf dem Bulldozer-Feld.
+Khatib 1986; hält mit LocalMinimum an, wo das Feld es fängt.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>length of one descent step in px</source>
+        <translation>Länge eines Abstiegsschritts in px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>give up (LocalMinimum) after this many steps</source>
+        <translation>nach so vielen Schritten aufgeben (LocalMinimum)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>trap test: steps over which the robot must move a quarter of what it stepped</source>
+        <translation>Fallentest: Schritte, in denen sich der Roboter um ein Viertel seiner Schrittweite bewegen muss</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>a: attraction per px of distance to the goal</source>
+        <translation>a: Anziehung je px Abstand zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>b: height of one obstacle cell&apos;s Gaussian bump</source>
+        <translation>b: Höhe der Gauß-Beule einer Hinderniszelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>sx = sy: width of the Gaussian bumps in px</source>
+        <translation>sx = sy: Breite der Gauß-Beulen in px</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive-gain APF: descent whose attractive/repulsive gains change at each trap.
+Khatib 1986 with a gain-adaptation rule (see apf_planners.h); the paper&apos;s ref. [82].</source>
+        <translation>APF mit adaptiver Verstärkung: Abstieg, dessen Anziehungs- und Abstoßungsverstärkung sich an jeder Falle ändert.
+Khatib 1986 mit einer Anpassungsregel (siehe apf_planners.h); Referenz [82] des Papers.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>percent by which the gains change at each trap (kr up, ka down)</source>
+        <translation>Prozent, um die sich die Verstärkungen an jeder Falle ändern (kr steigt, ka sinkt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>traps survived before giving up</source>
+        <translation>überstandene Fallen vor dem Aufgeben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s probabilistic roadmap, stopped at its first exact solution.
+Kavraki, Svestka, Latombe and Overmars 1996.</source>
+        <translation>Probabilistische Roadmap von OMPL, angehalten bei ihrer ersten exakten Lösung.
+Kavraki, Svestka, Latombe und Overmars 1996.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>roadmap milestones built before the query (grows on until solved)</source>
+        <translation>Roadmap-Meilensteine, die vor der Anfrage gebaut werden (wächst bis zur Lösung weiter)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>seconds to keep growing the roadmap after the first solution (0 = stop at the first; &gt;0 is time-dependent)</source>
+        <translation>Sekunden, die die Roadmap nach der ersten Lösung weiter wächst (0 = bei der ersten anhalten; &gt;0 ist zeitabhängig)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>give up (NoPath) after drawing this many random states</source>
+        <translation>nach so vielen gezogenen Zufallszuständen aufgeben (NoPath)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>seed of every random generator</source>
+        <translation>Startwert jedes Zufallsgenerators</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>shorten the path by straight-line shortcuts</source>
+        <translation>den Pfad durch geradlinige Abkürzungen verkürzen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s rapidly-exploring random tree, stopped at its first exact solution.
+LaValle 1998.</source>
+        <translation>Rapidly-exploring Random Tree von OMPL, angehalten bei seiner ersten exakten Lösung.
+LaValle 1998.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>longest tree edge in px (0 = OMPL&apos;s default, a fifth of the map&apos;s diagonal)</source>
+        <translation>längste Baumkante in px (0 = OMPLs Standard, ein Fünftel der Kartendiagonale)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>probability of sampling the goal itself</source>
+        <translation>Wahrscheinlichkeit, das Ziel selbst zu ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s asymptotically optimal RRT*, returning its best path after N iterations.
+Karaman and Frazzoli 2011.</source>
+        <translation>Asymptotisch optimales RRT* von OMPL, gibt nach N Iterationen seinen besten Pfad zurück.
+Karaman und Frazzoli 2011.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>iterations before the best path is returned</source>
+        <translation>Iterationen, bevor der beste Pfad zurückgegeben wird</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>OMPL&apos;s bidirectional RRT-Connect, stopped at its first exact solution.
+Kuffner and LaValle 2000.</source>
+        <translation>Bidirektionales RRT-Connect von OMPL, angehalten bei seiner ersten exakten Lösung.
+Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
@@ -270,28 +516,28 @@ Standard %1</translation>
 <context>
     <name>bd::AboutDialog</name>
     <message>
-        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+85"/>
+        <location filename="../widgets/mainwindow/about_dialog.cpp" line="+86"/>
         <source>About Bulldozer Studio</source>
         <translation>Über Bulldozer Studio</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Draw and edit maps, place start and goal, plan paths for a mobile robot with the Bulldozer technique, compare it with the baselines, follow the path with a tracking controller and send it to a robot.</source>
         <translation>Karten zeichnen und bearbeiten, Start und Ziel setzen, Pfade für einen mobilen Roboter mit der Bulldozer-Technik planen, sie mit den Vergleichsverfahren vergleichen, dem Pfad mit einem Bahnfolgeregler folgen und ihn an einen Roboter senden.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>The paper it implements:</source>
         <translation>Das Paper, das es umsetzt:</translation>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Licence</source>
         <translation>Lizenz</translation>
     </message>
     <message>
-        <location line="-7"/>
+        <location line="-8"/>
         <source>Bulldozer Studio&apos;s own source code is under the MIT licence. The application as built links QCustomPlot and Qt Data Visualization, which are under the GPL version 3, so the application as a whole is distributed under the terms of the GPL version 3 or later.</source>
         <translation>Der eigene Quellcode von Bulldozer Studio steht unter der MIT-Lizenz. Die gebaute Anwendung bindet QCustomPlot und Qt Data Visualization ein, die unter der GPL Version 3 stehen; die Anwendung als Ganzes wird daher unter den Bedingungen der GPL Version 3 oder später verbreitet.</translation>
     </message>
@@ -301,7 +547,7 @@ Standard %1</translation>
         <translation>Bibliotheken</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Library</source>
         <translation>Bibliothek</translation>
     </message>
@@ -610,7 +856,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillExplorerDock</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+9"/>
+        <location filename="../widgets/fieldview/fill_explorer_dock.cpp" line="+11"/>
         <source>Fill</source>
         <translation>Auffüllen</translation>
     </message>
@@ -633,7 +879,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Abspielen / Pause</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Step forward</source>
         <translation>Schritt vorwärts</translation>
     </message>
@@ -675,18 +921,18 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+20"/>
-        <location line="+288"/>
+        <location line="+303"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="-199"/>
-        <location line="+87"/>
+        <location line="-214"/>
+        <location line="+101"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-84"/>
+        <location line="-98"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -711,12 +957,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;New Map...</source>
         <translation>&amp;Neue Karte...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Open...</source>
         <translation>&amp;Öffnen...</translation>
     </message>
@@ -731,7 +977,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>S&amp;tandardkarte öffnen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Save &amp;As...</source>
         <translation>Speichern &amp;unter...</translation>
     </message>
@@ -746,7 +992,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>B&amp;ild exportieren...</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -756,7 +1002,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+83"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -771,7 +1017,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="-82"/>
+        <location line="-91"/>
         <source>Re&amp;size Map...</source>
         <translation>Karten&amp;größe ändern...</translation>
     </message>
@@ -781,12 +1027,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Karte &amp;leeren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Smaller Brush</source>
         <translation>Kleinerer Pinsel</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Larger Brush</source>
         <translation>Größerer Pinsel</translation>
     </message>
@@ -801,32 +1047,32 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Zoom &amp;In</source>
         <translation>&amp;Vergrößern</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Zoom &amp;Out</source>
         <translation>Ver&amp;kleinern</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Fit to Window</source>
         <translation>&amp;An Fenster anpassen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>&amp;Actual Size (1:1)</source>
         <translation>&amp;Originalgröße (1:1)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Pixel Grid</source>
         <translation>&amp;Pixelraster</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Block Grid</source>
         <translation>&amp;Blockraster</translation>
     </message>
@@ -836,7 +1082,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+64"/>
         <source>System</source>
         <translation>System</translation>
     </message>
@@ -846,12 +1092,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>&amp;Keyboard Shortcuts</source>
         <translation>&amp;Tastenkürzel</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>&amp;About Bulldozer Studio</source>
         <translation>Ü&amp;ber Bulldozer Studio</translation>
     </message>
@@ -1249,7 +1495,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+53"/>
         <source>Link</source>
         <translation>Verbindung</translation>
     </message>
@@ -1580,7 +1826,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Pinselgröße</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Left button: obstacle. Right button: free.
 Drag S and G with any tool.
 Space+drag or middle button: pan.</source>
@@ -1597,7 +1843,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Roboter und Regler</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>Roboterprofil: Grenzen für Geschwindigkeit, Drehrate und Beschleunigung</translation>
     </message>
@@ -1713,24 +1959,24 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+10"/>
-        <location line="+75"/>
+        <location line="+79"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>
     <message>
-        <location line="-75"/>
-        <location line="+75"/>
+        <location line="-79"/>
+        <location line="+79"/>
         <source>Y (m)</source>
         <translation>Y (m)</translation>
     </message>
     <message>
-        <location line="-74"/>
-        <location line="+74"/>
+        <location line="-78"/>
+        <location line="+78"/>
         <source>θ (rad)</source>
         <translation>θ (rad)</translation>
     </message>
     <message>
-        <location line="-72"/>
+        <location line="-76"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
@@ -1740,30 +1986,30 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Fehler </translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+55"/>
+        <location line="+2"/>
+        <location line="+60"/>
         <source>reference</source>
         <translation>Referenz</translation>
     </message>
     <message>
-        <location line="-54"/>
+        <location line="-58"/>
         <source>robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>error</source>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location line="+59"/>
         <location line="+33"/>
         <location line="+305"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-387"/>
+        <location line="-391"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
@@ -1778,7 +2024,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Referenz v_d</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>command v</source>
         <translation>Stellgröße v</translation>
     </message>
@@ -1788,13 +2034,13 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Referenz ω_d</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>command ω</source>
         <translation>Stellgröße ω</translation>
     </message>
     <message>
+        <location line="+3"/>
         <location line="+2"/>
-        <location line="+1"/>
         <source>limit</source>
         <translation>Grenze</translation>
     </message>
@@ -1804,12 +2050,12 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Stellgrößen</translation>
     </message>
     <message>
-        <location line="-32"/>
+        <location line="-31"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>y (px)</source>
         <translation>y (px)</translation>
     </message>

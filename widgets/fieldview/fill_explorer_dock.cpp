@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/fieldview/fill_explorer_dock.h"
 
+#include <QEvent>
+
 #include "widgets/fieldview/fill_explorer.h"
 
 namespace bd {

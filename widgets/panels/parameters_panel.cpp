@@ -19,6 +19,7 @@
 #include "planner/tracking/robot_profile.h"
 #include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"
+#include "widgets/planning/planner_texts.h"
 
 namespace bd {
 
@@ -29,7 +30,7 @@ QString text(const std::string& s) {
 }
 
 QString tooltipOf(const ParameterSpec& spec) {
-  QString tip = text(spec.description);
+  QString tip = plannerText(spec.description);
   using T = ParameterSpec::Type;
   if (spec.type == T::Int || spec.type == T::Double)
     tip += QCoreApplication::translate("ParametersPanel", "\nRange %L1 to %L2, default %3")
@@ -122,7 +123,7 @@ void ParametersPanel::rebuild() {
     m_planner->addItem(text(m_shownPlanner), text(m_shownPlanner));
   m_planner->setCurrentIndex(m_planner->findData(text(m_shownPlanner)));
   if (auto planner = makePlanner(m_shownPlanner)) {
-    m_planner->setToolTip(text(planner->description()));
+    m_planner->setToolTip(plannerText(planner->description()));
     m_specs = planner->parameters();
   }
   using T = ParameterSpec::Type;
