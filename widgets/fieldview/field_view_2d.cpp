@@ -432,7 +432,10 @@ void FieldView2D::resizeEvent(QResizeEvent* event) {
 void FieldView2D::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
-    rebuild();
+    if (m_impl->scene.field.width() > 0)
+      rebuild();  // the colour scale's title says what is shown
+    else
+      m_impl->colourScale->axis()->setLabel(tr("potential"));
   }
   QWidget::changeEvent(event);
 }

@@ -198,8 +198,8 @@ void FieldView3D::rebuild() {
 void FieldView3D::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
-    if (m_graph)
-      rebuild();
+    if (m_graph && m_scene.field.width() > 0)
+      rebuild();  // the value axis's title
   }
   QWidget::changeEvent(event);
 }

@@ -60,7 +60,7 @@ QString AboutDialog::heading() const {
 }
 
 QString AboutDialog::body() const {
-  return m_body->toHtml();
+  return m_html;
 }
 
 QString AboutDialog::paperCitation() {
@@ -112,6 +112,7 @@ void AboutDialog::retranslateUi() {
                      QString::fromLatin1(lib.version), QString::fromLatin1(lib.licence));
   html += QStringLiteral("</table><p>%1</p>")
               .arg(tr("Qt version at run time: %1").arg(QString::fromLatin1(qVersion())));
+  m_html = html;
   m_body->setHtml(html);
 }
 

@@ -17,7 +17,7 @@ class AboutDialog : public QDialog {
  public:
   explicit AboutDialog(QWidget* parent = nullptr);
 
-  // The dialog's texts, for the tests: the heading (name and version) and the body (HTML).
+  // The dialog's texts: the heading (name and version) and the body (HTML).
   QString heading() const;
   QString body() const;
 
@@ -33,6 +33,7 @@ class AboutDialog : public QDialog {
 
   QLabel* m_heading;
   QTextBrowser* m_body;
+  QString m_html;  // the body as set (QTextBrowser::toHtml rewrites it)
 };
 
 }  // namespace bd

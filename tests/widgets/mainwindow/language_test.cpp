@@ -141,7 +141,7 @@ TEST_F(LanguageTest, ArabicThenBackToEnglishAtRunTime) {
 // Nothing the window shows is left in English when the language has a translation for it: every
 // action, menu, label, button, group box, tab, dock title and plot axis, closed panels included.
 TEST_F(LanguageTest, NothingLeftInEnglishThatHasATranslation) {
-  for (const QString code : {QStringLiteral("ar"), QStringLiteral("de")}) {
+  for (const QString& code : {QStringLiteral("ar"), QStringLiteral("de")}) {
     const QSet<QString> translated = translatedSources(code);
     ASSERT_GT(translated.size(), 300) << code.toStdString();
     const QStringList before = shownTexts(*m_window);
@@ -155,7 +155,11 @@ TEST_F(LanguageTest, NothingLeftInEnglishThatHasATranslation) {
       EXPECT_FALSE(translated.contains(text))
           << code.toStdString() << ": still English: " << text.toStdString();
     choose(QStringLiteral("en"));
-    EXPECT_EQ(shownTexts(*m_window), before) << "back in English, the same texts";
+    QStringList after = shownTexts(*m_window);
+    QStringList expected = before;
+    after.sort();  // rebuilt panels (Parameters) list their new labels last
+    expected.sort();
+    EXPECT_EQ(after, expected) << "back in English, the same texts";
   }
 }
 

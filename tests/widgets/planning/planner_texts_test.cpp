@@ -33,7 +33,7 @@ TEST(PlannerTexts, EveryPlannerDescriptionIsListed) {
 }
 
 TEST(PlannerTexts, TranslatedInEveryLanguage) {
-  for (const QString code : {QStringLiteral("de"), QStringLiteral("ar")}) {
+  for (const QString& code : {QStringLiteral("de"), QStringLiteral("ar")}) {
     setLanguage(code);
     for (const auto& text : allDescriptions())
       EXPECT_NE(plannerText(text), QString::fromStdString(text))
