@@ -33,8 +33,9 @@ Run run(const QString& program, const QStringList& arguments) {
 
 // The revision part of "name 0.1.0 (rev)"; fails the test when the line has another shape.
 QString revisionOf(const QString& name, const Run& r) {
+  // Standard error may carry Qt's notes about the environment (XDG_RUNTIME_DIR); the version goes
+  // to standard output, alone.
   EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
-  EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
   const QRegularExpression line(QStringLiteral("^%1 %2 \\(([^()\\s]+)\\)\\n$")
                                     .arg(QRegularExpression::escape(name),
                                          QRegularExpression::escape(BULLDOZER_PROJECT_VERSION)));
