@@ -91,8 +91,10 @@ int runBulldoze(const QStringList& arguments) {
       {"map", "Map file (ROS YAML, scenario, image, Moving AI .map).", "FILE"},
       {"goal", "Goal X,Y in pixels (origin top-left, y down); default: the map's.", "X,Y"},
       {"block", "Block size s in pixels (default 10).", "N", "10"},
-      {"fill", "Fill strategy: paper (the paper's ramp) or flood (Priority-Flood).", "paper|flood",
-       "paper"},
+      {"fill",
+       "Fill strategy: paper (the paper's ramp, terminating), flood (Priority-Flood) or literal "
+       "(the published ramp taken literally: 1000, 997.5, 996.0, ...; stops where it cycles).",
+       "paper|flood|literal", "paper"},
       {"connectivity",
        "Block neighbours: free (a free path joins them) or geometric (the paper's 8).",
        "geometric|free", "free"},
@@ -126,11 +128,12 @@ int runBulldoze(const QStringList& arguments) {
   if (!ok || blockSize < 1)
     throw InputError("--block: '" + parser.value("block").toStdString() +
                      "' is not a whole number of pixels >= 1");
-  const bool flood = choice(parser, "fill", {"paper", "flood"}) == "flood";
+  const FillStrategy strategy =
+      fillStrategyNamed(choice(parser, "fill", {"paper", "flood", "literal"}).toStdString());
+  const bool flood = strategy == FillStrategy::PriorityFlood;
   const bool free = choice(parser, "connectivity", {"geometric", "free"}) == "free";
   const FieldParameters fieldParams;
-  FillOptions fillOptions =
-      fillOptionsFor(flood ? FillStrategy::PriorityFlood : FillStrategy::PaperRamp, fieldParams);
+  FillOptions fillOptions = fillOptionsFor(strategy, fieldParams);
   fillOptions.rampTop = parser.value("ramp-top").toDouble(&ok);
   if (!ok)
     throw InputError("--ramp-top: '" + parser.value("ramp-top").toStdString() +
@@ -176,7 +179,7 @@ int runBulldoze(const QStringList& arguments) {
   nlohmann::ordered_json j;
   j["map"] = map.path;
   j["goal"] = {{"x", goal.x}, {"y", goal.y}};
-  j["fill"] = flood ? "flood" : "paper";
+  j["fill"] = nameOf(strategy);
   j["connectivity"] = free ? "free" : "geometric";
   j["ramp_top"] = result.rampTop;
   j["field"] = {{"a", fieldParams.attraction},
@@ -194,6 +197,12 @@ int runBulldoze(const QStringList& arguments) {
   j["blocks"]["parts"] = parts;
   j["iterations"] = traceJson(blocks, result);
   j["unreachable"] = result.unreachable;
+  if (result.cycle)
+    j["cycle"] = {{"block", blocks.blockOf(result.cycle->block)},
+                  {"node", result.cycle->block},
+                  {"iteration", result.cycle->iteration},
+                  {"raised_at", result.cycle->raisedAt},
+                  {"value", result.cycle->value}};
   j["time_ms"] = {{"field", fieldMs}, {"blocks", blocksMs}, {"fill", fillMs}};
 
   const std::string tracePath = parser.value("trace").toStdString();
@@ -219,7 +228,9 @@ int runBulldoze(const QStringList& arguments) {
   if (flood)
     std::printf("fill         priority-flood, %zu iterations\n", result.trace.size());
   else
-    std::printf("fill         paper ramp, %zu iterations, ramp top %.1f%s\n", result.trace.size(),
+    std::printf("fill         %s ramp, %zu iterations, ramp top %.1f%s\n",
+                strategy == FillStrategy::LiteralRamp ? "literal paper" : "paper",
+                result.trace.size(),
                 result.rampTop,
                 result.trace.empty() ? ""
                                      : (", first raised block " +
@@ -230,6 +241,10 @@ int runBulldoze(const QStringList& arguments) {
   std::printf("time         field %.2f ms, blocks %.2f ms, fill %.2f ms\n", fieldMs, blocksMs,
               fillMs);
   std::printf("trace        %s\n", tracePath.c_str());
+  if (const auto& c = result.cycle)
+    std::printf("cycle        at iteration %d block %d, raised at iteration %d to %.4g, is a local "
+                "minimum again: the rule would raise it for ever\n",
+                c->iteration, blocks.blockOf(c->block), c->raisedAt, c->value);
 
   if (step >= 0 || parser.isSet("interactive")) {
     TraceCursor cursor(blocks.values(), result.trace);
@@ -244,6 +259,14 @@ int runBulldoze(const QStringList& arguments) {
       std::cout << '\n' << renderStep(blocks, cursor, goalBlock) << std::flush;
   }
 
+  if (const auto& c = result.cycle) {
+    std::fflush(stdout);
+    std::fprintf(stderr,
+                 "bulldozer bulldoze: the literal ramp cycles at iteration %d on block %d (raised "
+                 "at iteration %d); the trace stops there\n",
+                 c->iteration, blocks.blockOf(c->block), c->raisedAt);
+    return kPlannerFailed;
+  }
   return kOk;
 }
 

@@ -50,6 +50,20 @@
 // ends at the goal. The shape is the paper's: the trap region becomes a plateau about D above its
 // spill level, sloping down towards its exit (F's steps), with the paper's lowest-first order.
 //
+// LiteralRamp, the published rule taken literally: the same lowest-first order, the first raised
+// block set to V1 (the same V1 as PaperRamp's, without the drain-safe base), each later one to a
+// value a little below the previous one: after_1 = V1, after_k = after_(k-1) - dV_k with
+// dV_k = 1.5 * literalStep / (k - 0.5) (literalStep 0: V1 / 400). That is the paper's 1000, 997.5,
+// 996.0 on map 4 with V1 = 1000 (dV = 2.5, 1.5, then 1.07, 0.83, ...: strictly decreasing, as the
+// paper's boosts; on the re-created map4 the blocks are 55, 45 and 56, where the paper names 55,
+// 56 and 57). A harmonic step rather than a geometric one: the drop grows like log k, so after
+// thousands of raises the values are still distinct in double precision (a geometric series
+// converges and its steps fall below one ulp of V1 within 70 raises on the office map). Nothing
+// stops a block whose neighbours were all raised before it from being set below all of them: it is
+// a trap again, the lowest trap left once the unraised ones are gone, and the flowchart would raise
+// it again, lower, for ever. The guard: when the lowest trap is a block raised before, the fill
+// stops and FillResult::cycle names the block, the iteration and when it was raised.
+//
 // PriorityFlood (Barnes, Lehman, Mulla 2014, with epsilon): from the goal's block, pop the lowest
 // open block, and raise each unvisited neighbour that is not strictly above it to its value +
 // epsilon. Every block is raised at most once; O(B log B).
@@ -82,6 +96,8 @@ void checkInput(const BlockGrid& blocks, int goalBlock, const FillOptions& optio
     throw InputError("fill: epsilon must be > 0, got " + std::to_string(options.epsilon));
   if (!std::isfinite(options.rampTop))
     throw InputError("fill: rampTop must be finite (0 = derive from the field)");
+  if (!std::isfinite(options.literalStep) || options.literalStep < 0.0)
+    throw InputError("fill: literalStep must be >= 0 (0 = V1 / 400)");
 }
 
 // Strictly above `v`, even when `step` is lost in rounding.
@@ -89,11 +105,15 @@ double above(double v, double step) {
   return std::max(v + step, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
-// Everything both PaperRamp implementations share, so they cannot drift apart.
+// Everything both implementations of the two ramps share, so they cannot drift apart.
 class RampFill {
  public:
   RampFill(const BlockGrid& blocks, int goal, const FillOptions& options)
-      : m_blocks(blocks), m_goal(goal), m_reachable(reachableFromGoal(blocks, goal)) {
+      : m_blocks(blocks),
+        m_goal(goal),
+        m_reachable(reachableFromGoal(blocks, goal)),
+        m_literal(options.strategy == FillStrategy::LiteralRamp),
+        m_raisedAt(blocks.nodeCount(), 0) {
     m_result.values = blocks.values();
     m_result.initialMinima = localMinima(blocks, m_result.values, goal);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -112,13 +132,23 @@ class RampFill {
     m_reach = double(reachable);
     m_gap = std::max(options.epsilon, span / m_reach);
     m_slope = options.slope;
-    m_base = drainSafeFlood();
+    m_base = m_literal ? blocks.values() : drainSafeFlood();
     double top = hi;
     for (int id = 1; id <= blocks.nodeCount(); ++id)
       if (m_reachable[id - 1])
         top = std::max(top, m_base[id - 1]);
     m_top = options.rampTop != 0.0 ? options.rampTop : top + span;
     m_result.rampTop = m_top;
+    m_step = options.literalStep != 0.0 ? options.literalStep : std::abs(m_top) / 400.0;
+  }
+
+  // The guard: true (and the cycle recorded) when `id`, the lowest trap, was raised before.
+  bool cycles(int id) {
+    if (m_raisedAt[id - 1] == 0)
+      return false;
+    m_result.cycle = FillCycle{id, int(m_result.trace.size()) + 1, m_raisedAt[id - 1],
+                               m_result.values[id - 1]};
+    return true;
   }
 
   bool isTrap(int id) const {
@@ -142,9 +172,9 @@ class RampFill {
     e.before = m_result.values[id - 1];
     for (int n : m_blocks.neighbours(id))
       e.neighbours.emplace_back(n, m_result.values[n - 1]);
-    const double rho = m_reach / (2.0 * (m_reach + double(k - 1)));
-    e.after = m_base[id - 1] + m_lift + m_gap * rho;
+    e.after = m_literal ? literalValue(k) : drainSafeValue(id, k);
     m_result.values[id - 1] = e.after;
+    m_raisedAt[id - 1] = int(k);
     m_result.trace.push_back(std::move(e));
   }
 
@@ -152,6 +182,18 @@ class RampFill {
   FillResult& result() { return m_result; }
 
  private:
+  // PaperRamp: after_k = F(v) + D + g * rho_k.
+  double drainSafeValue(int id, long k) const {
+    const double rho = m_reach / (2.0 * (m_reach + double(k - 1)));
+    return m_base[id - 1] + m_lift + m_gap * rho;
+  }
+
+  // LiteralRamp: V1, then each value dV_k = 1.5 * step / (k - 0.5) below the one before.
+  double literalValue(long k) {
+    m_last = k == 1 ? m_top : m_last - 1.5 * m_step / (double(k) - 0.5);
+    return m_last;
+  }
+
   // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), w = max(g, slope * distance
   // between the block centres), by Dijkstra from the goal.
   std::vector<double> drainSafeFlood() const {
@@ -190,6 +232,10 @@ class RampFill {
   const BlockGrid& m_blocks;
   int m_goal;
   std::vector<bool> m_reachable;
+  bool m_literal = false;
+  std::vector<int> m_raisedAt;  // the iteration that raised each node, 0 = not raised
+  double m_step = 0.0;          // LiteralRamp: the first step below V1
+  double m_last = 0.0;          // LiteralRamp: the last raised value
   double m_top = 0.0;    // V1
   double m_reach = 1.0;  // K
   double m_gap = 0.0;    // g
@@ -222,6 +268,8 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
       break;
     }
     const int id = traps.begin()->second;
+    if (fill.cycles(id))
+      break;
     traps.erase(traps.begin());
     queued[id - 1] = 0;
     fill.raise(id);
@@ -248,7 +296,7 @@ FillResult paperRampReference(const BlockGrid& blocks, int goal, const FillOptio
       if (best == 0 || fill.value(id) < fill.value(best))
         best = id;  // ties: lowest id first
     }
-    if (best == 0)
+    if (best == 0 || fill.cycles(best))
       break;
     fill.raise(best);
   }
@@ -299,6 +347,28 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
 }
 
 }  // namespace
+
+FillStrategy fillStrategyNamed(const std::string& name) {
+  if (name == "paper")
+    return FillStrategy::PaperRamp;
+  if (name == "flood")
+    return FillStrategy::PriorityFlood;
+  if (name == "literal")
+    return FillStrategy::LiteralRamp;
+  throw InputError("fill: unknown strategy '" + name + "' (paper, flood or literal)");
+}
+
+const char* nameOf(FillStrategy strategy) {
+  switch (strategy) {
+    case FillStrategy::PaperRamp:
+      return "paper";
+    case FillStrategy::PriorityFlood:
+      return "flood";
+    case FillStrategy::LiteralRamp:
+      return "literal";
+  }
+  return "paper";
+}
 
 std::vector<bool> reachableFromGoal(const BlockGrid& blocks, int goalBlock) {
   std::vector<bool> seen(blocks.nodeCount(), false);

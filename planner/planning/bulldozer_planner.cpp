@@ -173,8 +173,9 @@ ParameterSpecs bulldozerParameterSpecs() {
        0,
        0,
        "paper",
-       {"paper", "flood"},
-       "backfill: paper (the paper's ramp) or flood (Priority-Flood with epsilon)"},
+       {"paper", "flood", "literal"},
+       "backfill: paper (the paper's ramp, terminating), flood (Priority-Flood with epsilon) or "
+       "literal (the published ramp taken literally: stops where it cycles)"},
       {"connectivity",
        T::Choice,
        0,
@@ -239,8 +240,7 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
     throw InputError(*problem);
   BulldozerSettings s;
   s.blockSize = getInt(specs, set, "block");
-  s.fill = getChoice(specs, set, "fill") == "flood" ? FillStrategy::PriorityFlood
-                                                    : FillStrategy::PaperRamp;
+  s.fill = fillStrategyNamed(getChoice(specs, set, "fill"));
   s.connectivity = getChoice(specs, set, "connectivity") == "geometric" ? Connectivity::Geometric
                                                                         : Connectivity::Free;
   s.optimizer = getChoice(specs, set, "optimizer");
@@ -407,6 +407,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   artifacts->filledValues = std::move(filled.values);
   artifacts->fillTrace = std::move(filled.trace);
   artifacts->unreachableBlocks = std::move(filled.unreachable);
+  artifacts->fillCycle = filled.cycle;
+  result.diagnostics["fill_cycled"] = filled.cycle ? 1 : 0;
   result.diagnostics["fill_iterations"] = static_cast<double>(artifacts->fillTrace.size());
   result.diagnostics["unreachable_blocks"] =
       static_cast<double>(artifacts->unreachableBlocks.size());
@@ -446,10 +448,14 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   if (stuck && !settings.fallback) {
     const auto r = blocks.rect(descent.back());
     result.trap = Point2{(r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0};
+    std::string why = "the block descent is stuck in block " +
+                      std::to_string(blocks.blockOf(descent.back())) +
+                      ": no connected neighbour is lower";
+    if (const auto& c = artifacts->fillCycle)
+      why += " (the literal ramp cycled at iteration " + std::to_string(c->iteration) +
+             " on block " + std::to_string(blocks.blockOf(c->block)) + ")";
     m_artifacts = std::move(artifacts);
-    return finish(PlanStatus::LocalMinimum, "the block descent is stuck in block " +
-                                                std::to_string(blocks.blockOf(descent.back())) +
-                                                ": no connected neighbour is lower");
+    return finish(PlanStatus::LocalMinimum, why);
   }
 
   // A point of lowest potential inside every block between the start's and the goal's.

@@ -28,6 +28,7 @@ struct BulldozerArtifacts {
   std::vector<double> filledValues;                  // after the fill, index id - 1
   std::vector<FillEvent> fillTrace;
   std::vector<int> unreachableBlocks;
+  std::optional<FillCycle> fillCycle;  // the literal ramp stopped where it cycled
   std::vector<int> descent;  // block ids from the start's block to the goal's block
   int startBlock = 0;
   int goalBlock = 0;

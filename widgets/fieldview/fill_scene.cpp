@@ -135,6 +135,7 @@ FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
   fill.values = artifacts.filledValues;
   fill.trace = artifacts.fillTrace;
   fill.unreachable = artifacts.unreachableBlocks;
+  fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
   return makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal,

@@ -75,6 +75,7 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
 void FillStepper::setTrace(const std::vector<double>& initialValues, const FillResult& fill,
                            const BlockLayout& layout) {
   m_layout = layout;
+  m_cycle = fill.cycle;
   pause();
   m_cursor = TraceCursor(initialValues, fill.trace);
   m_cursor.setStep(m_cursor.stepCount());
@@ -173,7 +174,13 @@ void FillStepper::refresh() {
   const FillEvent* event = m_cursor.event(m_cursor.step());
   const int block =
       event && m_layout.containsNode(event->block) ? m_layout.blockOf(event->block) : 0;
-  m_label->setText(describeStep(m_cursor, block));
+  QString text = describeStep(m_cursor, block);
+  if (m_cycle && k == n) {
+    const int cycling = m_layout.containsNode(m_cycle->block) ? m_layout.blockOf(m_cycle->block)
+                                                               : m_cycle->block;
+    text += QStringLiteral("\n") + describeCycle(*m_cycle, cycling);
+  }
+  m_label->setText(text);
 }
 
 }  // namespace bd

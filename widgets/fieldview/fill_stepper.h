@@ -5,6 +5,7 @@
 #pragma once
 
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 #include "planner/fill/fill.h"
@@ -63,6 +64,7 @@ class FillStepper : public QWidget {
 
   TraceCursor m_cursor;
   BlockLayout m_layout;
+  std::optional<FillCycle> m_cycle;  // the literal ramp's, shown at the last step
   QToolButton* m_first = nullptr;
   QToolButton* m_back = nullptr;
   QToolButton* m_play = nullptr;

@@ -28,4 +28,16 @@ QString describeStep(const FillEvent* event, int k, int count, int block) {
       .arg(event->after, 0, 'f', 1);
 }
 
+QString describeCycle(const FillCycle& cycle, int block) {
+  return QCoreApplication::translate(
+             "TraceCursor",
+             "The literal ramp cycles at iteration %1: block %2, raised at iteration %3 to %4, is "
+             "a local minimum again (all its neighbours are higher), so the rule would raise it "
+             "lower and lower for ever. The fill stops here; the default ramp does not cycle.")
+      .arg(cycle.iteration)
+      .arg(block)
+      .arg(cycle.raisedAt)
+      .arg(cycle.value, 0, 'f', 1);
+}
+
 }  // namespace bd

@@ -17,4 +17,8 @@ inline QString describeStep(const TraceCursor& cursor, int block = 0) {
   return describeStep(cursor.event(cursor.step()), cursor.step(), cursor.stepCount(), block);
 }
 
+// Why the literal ramp stopped: "The rule cycles at iteration 9: block 47, raised at iteration 4
+// to 995.1, is a local minimum again ...". `block` as in describeStep (the node's block).
+QString describeCycle(const FillCycle& cycle, int block);
+
 }  // namespace bd

@@ -8,6 +8,8 @@
 #include <QSlider>
 #include <QToolButton>
 
+#include "planner/map/map_io.h"
+#include "planner/planning/bulldozer_planner.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 
 namespace bd {
@@ -126,6 +128,32 @@ TEST(FillStepper, ARaisedPartIsNamedByItsBlock) {
       labels.contains(QStringLiteral("Step 1 of 1: block 2 (its part node 4) raised 1.0 -> 5.0")))
       << labels.join(QStringLiteral(" | ")).toStdString();
   EXPECT_EQ(describeStep(&e, 1, 1), QStringLiteral("Step 1 of 1: block 4 raised 1.0 -> 5.0"));
+}
+
+// The literal paper ramp planned for real on maps/narrow_gap: the last step says where the rule
+// cycles, with the block and iterations the planner recorded; earlier steps do not.
+TEST(FillStepper, TheLiteralRampsLastStepExplainsTheCycle) {
+  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml");
+  BulldozerPlanner planner;
+  planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
+                 {{"fill", "literal"}}},
+                StopCondition::never());
+  ASSERT_TRUE(planner.lastArtifacts());
+  const FillScene scene = fillSceneOf(*planner.lastArtifacts(), *m.goal, *m.start);
+  ASSERT_TRUE(scene.fill.cycle.has_value());
+  const FillCycle& c = *scene.fill.cycle;
+  FillStepper stepper;
+  stepper.setTrace(scene.blockValues, scene.fill, scene.blocks);
+  EXPECT_EQ(stepper.stepCount(), c.iteration - 1);
+  const QString expected = QStringLiteral("The literal ramp cycles at iteration %1: block %2, raised "
+                                          "at iteration %3 to %4")
+                               .arg(c.iteration)
+                               .arg(scene.blocks.blockOf(c.block))
+                               .arg(c.raisedAt)
+                               .arg(c.value, 0, 'f', 1);
+  EXPECT_TRUE(stepper.text().contains(expected)) << stepper.text().toStdString();
+  stepper.back();
+  EXPECT_FALSE(stepper.text().contains(QStringLiteral("cycles"))) << stepper.text().toStdString();
 }
 
 }  // namespace
