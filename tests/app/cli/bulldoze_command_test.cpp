@@ -112,6 +112,36 @@ TEST(BulldozeCommand, FloodStrategyAndAnExplicitGoal) {
   EXPECT_TRUE(raised55);
 }
 
+// The published ramp: map4 with V1 = 1000 gives the paper's 1000, 997.5, 996.0 and ends (exit 0);
+// on maps/narrow_gap it cycles: exit 2, one line on stderr, and the trace says where.
+TEST(BulldozeCommand, LiteralRampGivesThePapersValuesAndReportsItsCycle) {
+  const fs::path dir = scratch();
+  CliRun r = bulldoze("--map '" + map4() + "' --fill literal --ramp-top 1000 --trace '" +
+                      (dir / "t.json").string() + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto j = nlohmann::json::parse(readText(dir / "t.json"));
+  EXPECT_EQ(j["fill"], "literal");
+  ASSERT_GE(j["iterations"].size(), 3u);
+  EXPECT_EQ(j["iterations"][0]["after"], 1000.0);
+  EXPECT_EQ(j["iterations"][1]["after"], 997.5);
+  EXPECT_EQ(j["iterations"][2]["after"], 996.0);
+  EXPECT_FALSE(j.contains("cycle"));
+
+  const std::string gap = std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml";
+  r = bulldoze("--map '" + gap + "' --fill literal --trace '" + (dir / "c.json").string() + "'");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("the literal ramp cycles at iteration"), std::string::npos) << r.err;
+  j = nlohmann::json::parse(readText(dir / "c.json"));
+  ASSERT_TRUE(j.contains("cycle"));
+  const int iteration = j["cycle"]["iteration"].get<int>();
+  EXPECT_EQ(iteration, int(j["iterations"].size()) + 1);
+  const int raisedAt = j["cycle"]["raised_at"].get<int>();
+  ASSERT_GE(raisedAt, 1);
+  EXPECT_EQ(j["iterations"][raisedAt - 1]["node"], j["cycle"]["node"]);
+  EXPECT_NE(r.err.find("iteration " + std::to_string(iteration)), std::string::npos) << r.err;
+}
+
 // Map 3 at s = 10 has blocks cut by walls: their further parts are nodes after the row-major ids,
 // listed in the trace, named in the events and in the CSV, and the stepper says which part rose.
 TEST(BulldozeCommand, BlocksCutByWallsAreListedAsParts) {
