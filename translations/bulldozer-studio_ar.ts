@@ -179,11 +179,11 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>backfill: paper (the paper&apos;s ramp) or flood (Priority-Flood with epsilon)</source>
-        <translation>الردم: paper (منحدر البحث) أو flood (خوارزمية Priority-Flood مع إبسيلون)</translation>
+        <source>backfill: paper (the paper&apos;s ramp, terminating), flood (Priority-Flood with epsilon) or literal (the published ramp taken literally: stops where it cycles)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>block neighbours: free (joined by free space) or geometric (the paper&apos;s 8 neighbours)</source>
         <translation>جيران الكتلة: free (متّصلة عبر فضاء حرّ) أو geometric (الجيران الثمانية كما في البحث)</translation>
     </message>
@@ -458,6 +458,11 @@ Kuffner and LaValle 2000.</source>
         <location line="+8"/>
         <source>Step %1 of %2: block %3 raised %4 -&gt; %5</source>
         <translation>الخطوة %1 من %2: رُفعت الكتلة %3 من %4 إلى %5</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The literal ramp cycles at iteration %1: block %2, raised at iteration %3 to %4, is a local minimum again (all its neighbours are higher), so the rule would raise it lower and lower for ever. The fill stops here; the default ramp does not cycle.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -751,11 +756,12 @@ After fill: the block values at the current step of the fill, as the planner see
     <message>
         <location line="+12"/>
         <location line="+235"/>
+        <location line="+64"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-187"/>
+        <location line="-251"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>

@@ -19,8 +19,10 @@ const char* const kPlannerTexts[] = {
         "Wolf Optimization, Dijkstra detours and shortcuts.\nThe Bulldozer technique "
         "(shared/paper/bulldozer-paper.tex)."),
     QT_TRANSLATE_NOOP("PlannerText", "block size s in pixels"),
-    QT_TRANSLATE_NOOP("PlannerText",
-                      "backfill: paper (the paper's ramp) or flood (Priority-Flood with epsilon)"),
+    QT_TRANSLATE_NOOP(
+        "PlannerText",
+        "backfill: paper (the paper's ramp, terminating), flood (Priority-Flood with epsilon) or "
+        "literal (the published ramp taken literally: stops where it cycles)"),
     QT_TRANSLATE_NOOP(
         "PlannerText",
         "block neighbours: free (joined by free space) or geometric (the paper's 8 neighbours)"),
