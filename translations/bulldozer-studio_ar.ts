@@ -180,7 +180,7 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     <message>
         <location line="+1"/>
         <source>backfill: paper (the paper&apos;s ramp, terminating), flood (Priority-Flood with epsilon) or literal (the published ramp taken literally: stops where it cycles)</source>
-        <translation type="unfinished"></translation>
+        <translation>الردم: paper (منحدر البحث، ينتهي دائمًا) أو flood (خوارزمية Priority-Flood مع إبسيلون) أو literal (المنحدر المنشور بحرفيته: يتوقف حيث يدخل في حلقة)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -462,7 +462,7 @@ Kuffner and LaValle 2000.</source>
     <message>
         <location line="+9"/>
         <source>The literal ramp cycles at iteration %1: block %2, raised at iteration %3 to %4, is a local minimum again (all its neighbours are higher), so the rule would raise it lower and lower for ever. The fill stops here; the default ramp does not cycle.</source>
-        <translation type="unfinished"></translation>
+        <translation>يدخل المنحدر الحرفي في حلقة عند التكرار %1: الكتلة %2، التي رُفعت في التكرار %3 إلى %4، أصبحت نهاية صغرى محلية من جديد (كل جيرانها أعلى منها)، فستظل القاعدة ترفعها إلى قيم أدنى فأدنى بلا نهاية. يتوقف الردم هنا؛ أما المنحدر الافتراضي فلا يدخل في حلقة.</translation>
     </message>
 </context>
 <context>

@@ -180,7 +180,7 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     <message>
         <location line="+1"/>
         <source>backfill: paper (the paper&apos;s ramp, terminating), flood (Priority-Flood with epsilon) or literal (the published ramp taken literally: stops where it cycles)</source>
-        <translation type="unfinished"></translation>
+        <translation>Auffüllen: paper (die Rampe des Papers, terminierend), flood (Priority-Flood mit Epsilon) oder literal (die veröffentlichte Rampe wörtlich genommen: hält an, wo sie zyklisch wird)</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -462,7 +462,7 @@ Kuffner und LaValle 2000.</translation>
     <message>
         <location line="+9"/>
         <source>The literal ramp cycles at iteration %1: block %2, raised at iteration %3 to %4, is a local minimum again (all its neighbours are higher), so the rule would raise it lower and lower for ever. The fill stops here; the default ramp does not cycle.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die wörtliche Rampe gerät in Iteration %1 in einen Zyklus: Block %2, in Iteration %3 auf %4 angehoben, ist wieder ein lokales Minimum (alle Nachbarn liegen höher), also würde die Regel ihn immer tiefer und ohne Ende anheben. Das Auffüllen hält hier an; die Standardrampe gerät nie in einen Zyklus.</translation>
     </message>
 </context>
 <context>
