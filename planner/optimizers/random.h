@@ -50,6 +50,17 @@ class Random {
   // Uniform in [0, 1), 53 random bits.
   double uniform() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
 
+  // Uniform in [0, n) for n >= 1, by rejection (no modulo bias): unlike
+  // std::uniform_int_distribution, the same numbers with every standard library.
+  std::uint64_t below(std::uint64_t n) {
+    const std::uint64_t rejectBelow = (0 - n) % n;  // 2^64 mod n: the incomplete last run
+    for (;;) {
+      const std::uint64_t x = (*this)();
+      if (x >= rejectBelow)
+        return x % n;
+    }
+  }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   std::array<std::uint64_t, 4> m_state{};

@@ -3,20 +3,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <vector>
+
+#include "planner/optimizers/random.h"
 
 namespace bd::test {
 
 namespace {
 
-using Rng = std::mt19937_64;
+// The product's generator and its own integer and real mappings, not the standard
+// distributions (whose numbers differ between standard libraries): the same maps everywhere.
+using Rng = Random;
 
+// Uniform in [lo, hi] (lo <= hi).
 int uniformInt(Rng& rng, int lo, int hi) {
-  return std::uniform_int_distribution<int>(lo, hi)(rng);
+  const auto span = static_cast<std::uint64_t>(static_cast<std::int64_t>(hi) - lo + 1);
+  return static_cast<int>(lo + static_cast<std::int64_t>(rng.below(span)));
 }
+// Uniform in [lo, hi).
 double uniformReal(Rng& rng, double lo, double hi) {
-  return std::uniform_real_distribution<double>(lo, hi)(rng);
+  return lo + (hi - lo) * rng.uniform();
 }
 
 void fillRect(OccupancyGrid& map, int x0, int y0, int x1, int y1,
