@@ -50,6 +50,10 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
     }
     ++out.solvable;
     ASSERT_EQ(r.status, PlanStatus::Success) << s.describe() << ": " << r.message;
+    // The block descent itself reaches the goal's block: the grid Dijkstra that finishes a stuck
+    // descent (the "fallback" parameter) would hide a broken descent behind a found path.
+    EXPECT_EQ(r.diagnostics.count("fallback"), 0u)
+        << s.describe() << ": the descent got stuck and the fallback finished it";
     ASSERT_FALSE(r.path.empty());
     EXPECT_EQ(r.path.front(), s.start) << s.describe();
     EXPECT_EQ(r.path.back(), s.goal) << s.describe();
@@ -89,13 +93,14 @@ std::vector<double> runAll(const ParameterSet& parameters, const char* what) {
   return out.ratios;
 }
 
-// The defaults (paper ramp, free connectivity, GWO): the quality aim, median within 1.10
-// and worst within 1.5 of the any-angle reference, is asserted.
+// The defaults (paper ramp, free connectivity, GWO): what the planner achieves plus a margin,
+// median within 1.05 and worst within 1.30 of the any-angle reference, is asserted (measured in
+// BENCHMARKS.md; a descent that leaves the way, or a detour that is not the shortest, shows here).
 TEST(BulldozerProperty, SolvesEverySolvableRandomMapWithACollisionFreePath) {
   const std::vector<double> ratios = runAll({}, "defaults");
   ASSERT_FALSE(ratios.empty());
-  EXPECT_LE(ratios[ratios.size() / 2], 1.10);
-  EXPECT_LE(ratios.back(), 1.5);
+  EXPECT_LE(ratios[ratios.size() / 2], 1.05);
+  EXPECT_LE(ratios.back(), 1.30);
 }
 
 // Priority-Flood fills a basin only to its spill level, so the descent leaves by the lowest exit,
