@@ -129,6 +129,13 @@ Result AStarPlanner::solve(const Problem& problem, const StopCondition& stop) {
   }
   Result result;
   result.timings.push_back({"grid", clock.lap()});
+  // The search checks every 1024 expansions, so a short one never would: once here, always.
+  if (stop.shouldStop()) {
+    Result stopped = stoppedResult(stop, "A*");
+    stopped.timings = result.timings;
+    stopped.totalMs = clock.totalMs();
+    return stopped;
+  }
 
   const Cell s = m_grid.cellOf(problem.start), g = m_grid.cellOf(problem.goal);
   const std::string atResolution = " lies in a cell that is blocked at resolution " +

@@ -325,14 +325,16 @@ Result OmplPlanner::solve(const Problem& problem, const StopCondition& stop) {
   result.timings.push_back({"search", clock.lap()});
   result.diagnostics["samples"] = static_cast<double>(drawn);
 
+  // Stopped is stopped, also when the search had a path by then (RRT* improving one): a stop
+  // gives Cancelled or Timeout and no path, as with every other planner.
+  if (stop.shouldStop()) {
+    Result stopped = stoppedResult(stop, "OMPL's " + name());
+    stopped.timings = result.timings;
+    stopped.diagnostics = result.diagnostics;
+    stopped.totalMs = clock.totalMs();
+    return stopped;
+  }
   if (!path) {
-    if (stop.shouldStop()) {
-      Result stopped = stoppedResult(stop, "OMPL's " + name());
-      stopped.timings = result.timings;
-      stopped.diagnostics = result.diagnostics;
-      stopped.totalMs = clock.totalMs();
-      return stopped;
-    }
     result.status = PlanStatus::NoPath;
     result.message = "OMPL's " + name() + " found no path within " + std::to_string(maxSamples) +
                      " samples (max-samples)";

@@ -325,14 +325,19 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
-    if (status != PlanStatus::Success) {
+    if (status != PlanStatus::Success) {  // nothing of a path: the GUI draws the key points too
       result.path.clear();
       result.segmentKinds.clear();
+      result.keyPoints.clear();
     }
     timer.finish();
     return result;
   };
-  auto stopped = [&]() { return finish(stopStatus(stop), stopMessage(stop)); };
+  // Every phase checks the stop condition at least once, at its end, and its long loops inside.
+  auto stopped = [&](const char* phase) {
+    result.stoppedIn = phase;
+    return finish(stopStatus(stop), stopMessage(stop));
+  };
 
   BulldozerSettings settings;
   try {
@@ -343,7 +348,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   if (!problem.map || problem.map->width() == 0 || problem.map->height() == 0)
     return finish(PlanStatus::InvalidParameters, "the problem has no map");
   if (stop.shouldStop())
-    return stopped();
+    return stopped("inflate");
 
   // Inflation and free components (cached per map, radius and repulsion).
   bool reused = false;
@@ -361,6 +366,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     if (radiusPx > 0.0) {
       result.narrowest = narrowestPassage(cache.clearanceField(), problem.start, problem.goal,
                                           radiusPx + 2.0, stop);
+      if (stop.shouldStop())  // the search gave up: neither TooNarrow nor NoPath is known
+        return stopped("inflate");
       if (result.narrowest)
         return finish(PlanStatus::TooNarrow,
                       tooNarrowMessage(*result.narrowest, settings.robotRadius, *problem.map));
@@ -368,6 +375,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     return finish(failure->status, failure->message);
   }
   const int component = cache.components.label(problem.start);
+  if (stop.shouldStop())
+    return stopped("inflate");
 
   // Field: the repulsive part once per map, the attraction per goal.
   if (m_cache->repulsive.empty())
@@ -378,7 +387,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   const Grid2D<double>& field = artifacts->field;
   timer.lap("field");
   if (stop.shouldStop())
-    return stopped();
+    return stopped("field");
 
   // The blocks' parts and connections depend only on the map: built once, valued per goal.
   BlockGrid& cachedBlocks = m_cache->blocks;
@@ -398,12 +407,12 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   result.diagnostics["block_nodes"] = blocks.nodeCount();
   timer.lap("blocks");
   if (stop.shouldStop())
-    return stopped();
+    return stopped("blocks");
 
   FillResult filled =
       fillBlocks(blocks, artifacts->goalBlock, fillOptionsFor(settings.fill, settings.field), stop);
   if (filled.stopped)
-    return stopped();
+    return stopped("fill");
   artifacts->filledValues = std::move(filled.values);
   artifacts->fillTrace = std::move(filled.trace);
   artifacts->unreachableBlocks = std::move(filled.unreachable);
@@ -438,7 +447,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
       [&](int id) { return blocks.passable(id) && holdsComponent(id); },
       [&] { return stop.shouldStop(); });
   if (stop.shouldStop())
-    return stopped();
+    return stopped("descent");
   const bool stuck = descent.back() != artifacts->goalBlock;
   result.diagnostics["descent_blocks"] = static_cast<double>(descent.size());
   timer.lap("descent");
@@ -468,7 +477,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   Point2 previous = problem.start;
   for (std::size_t k = 1; k + 1 < descent.size() || (stuck && k < descent.size()); ++k) {
     if (stop.shouldStop())
-      return stopped();
+      return stopped("optimisation");
     const int node = descent[k];
     const auto r = blocks.rect(node);
     SearchRegion region;
@@ -507,6 +516,8 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   result.diagnostics["region_fallbacks"] = regionFallbacks;
   result.diagnostics["evaluations"] = evaluations;
   timer.lap("optimisation");
+  if (stop.shouldStop())
+    return stopped("optimisation");
 
   // Join the points; a blocked segment gets the shortest 8-connected detour, searched in a window
   // around the two blocks that doubles until no path leaving it could be shorter, so the detour
@@ -523,7 +534,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   double detourExpanded = 0;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     if (stop.shouldStop())
-      return stopped();
+      return stopped("detours");
     const Point2 a = waypoints[i - 1], b = waypoints[i];
     const bool straightFree = segmentFree(map, a, b);
     if (straightFree && cost.comfortable(a, b)) {
@@ -552,7 +563,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
                                   cost.active() ? &cost.weights() : nullptr);
       detourExpanded += static_cast<double>(search.expanded);
       if (search.outcome == GridDijkstra::Outcome::Stopped)
-        return stopped();
+        return stopped("detours");
       const bool whole = window == CellWindow::whole(map);
       if (search.outcome == GridDijkstra::Outcome::Found &&
           (whole ||
@@ -602,11 +613,13 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   result.diagnostics["detours"] = detours;
   result.diagnostics["detour_expanded"] = detourExpanded;
   timer.lap("detours");
+  if (stop.shouldStop())
+    return stopped("detours");
 
   if (settings.shortcuts)
     applyShortcuts(map, path, &kinds, stop, cost.active() ? &cost : nullptr);
   if (stop.shouldStop())
-    return stopped();
+    return stopped("shortcuts");
   timer.lap("shortcuts");
   result.diagnostics["waypoints"] = static_cast<double>(path.size());
   if (radiusPx > 0.0 || cost.active())

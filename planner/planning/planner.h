@@ -58,6 +58,9 @@ struct Result {
   std::optional<Point2> trap;              // LocalMinimum: where the method got stuck
   std::optional<NarrowPassage> narrowest;  // TooNarrow: the tightest spot on the widest way
   std::vector<PhaseTiming> timings;
+  // Cancelled / Timeout: the phase that saw the stop ("fill", ...); empty when the planner does
+  // not say.
+  std::string stoppedIn;
   double totalMs = 0.0;
   std::map<std::string, double> diagnostics;  // e.g. "fill_iterations", "expanded_nodes"
 

@@ -5,8 +5,10 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace bd {
 
@@ -24,11 +26,22 @@ class StopCondition {
     return c;
   }
 
+  // A condition that also asks `probe` at every check, after the cancel flag and before the
+  // deadline: a caller's own budget, or a test counting the checks a plan makes and stopping it
+  // at the n-th. Copies share the probe; it must be thread-safe when copies cross threads.
+  static StopCondition withProbe(std::function<Reason()> probe) {
+    StopCondition c;
+    c.m_probe = std::make_shared<const std::function<Reason()>>(std::move(probe));
+    return c;
+  }
+
   // Safe to call from any thread.
   void cancel() const { m_cancelled->store(true, std::memory_order_relaxed); }
 
   Reason reason() const {
     if (m_cancelled->load(std::memory_order_relaxed)) return Reason::Cancelled;
+    if (m_probe)
+      if (const Reason r = (*m_probe)(); r != Reason::None) return r;
     if (m_deadline && Clock::now() >= *m_deadline) return Reason::Timeout;
     return Reason::None;
   }
@@ -37,6 +50,7 @@ class StopCondition {
  private:
   std::shared_ptr<std::atomic<bool>> m_cancelled;
   std::optional<Clock::time_point> m_deadline;
+  std::shared_ptr<const std::function<Reason()>> m_probe;
 };
 
 }  // namespace bd
