@@ -3,13 +3,17 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "tests/support/path_checks.h"
 
 namespace bd::test {
 
@@ -53,18 +57,14 @@ inline Point2 uTrapGoal() {
   return {105.5, 50.5};
 }
 
-// Every point every `step` px along every segment lies in a free pixel (an independent check).
-inline bool collisionFree(const OccupancyGrid& map, const Path& path, double step = 0.02) {
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Point2 a = path[i], b = path[i + 1];
-    const int n = std::max(1, static_cast<int>(std::ceil(distance(a, b) / step)));
-    for (int k = 0; k <= n; ++k) {
-      const Point2 p = a + (b - a) * (static_cast<double>(k) / n);
-      if (!map.isFree(p))
-        return false;
-    }
-  }
-  return !path.empty();
+// The path is collision-free by the planner tests' exact segment check (tests/support/path_checks):
+// every pixel a segment crosses is free, and a segment through the vertex where two blocked pixels
+// touch diagonally collides. Sampling points alone would miss that squeeze between the corners.
+inline bool collisionFree(const OccupancyGrid& map, const Path& path) {
+  const std::optional<std::string> collision = findCollision(map, path);
+  if (collision)
+    std::fprintf(stderr, "collision: %s\n", collision->c_str());
+  return !collision.has_value();
 }
 
 // 8-connected shortest path cost between two cells (sqrt 2 diagonals, no corner cutting), by a
