@@ -53,7 +53,8 @@ TEST(RandomMaps, KnownChecksumsForSeed3) {
   };
   for (int f = 0; f < kMapFamilyCount; ++f) {
     const auto s = makeScenario(static_cast<MapFamily>(f), 3);
-    EXPECT_EQ(checksum(s), expected[f]) << s.describe() << std::hex << " checksum 0x" << checksum(s);
+    EXPECT_EQ(checksum(s), expected[f])
+        << s.describe() << std::hex << " checksum 0x" << checksum(s);
   }
 }
 

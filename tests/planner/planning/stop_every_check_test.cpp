@@ -41,25 +41,24 @@ long countChecks(Planner& planner, const Problem& problem, const Result& uninter
 
 // Stops `planner` at every check in turn, alternating Cancelled and Timeout, and checks each run
 // ends with that status and nothing of a path. Returns how often each phase saw the stop.
-std::map<std::string, int> stopAtEveryCheck(Planner& planner, const Problem& problem,
-                                            long total) {
+std::map<std::string, int> stopAtEveryCheck(Planner& planner, const Problem& problem, long total) {
   std::map<std::string, int> phases;
   auto calls = std::make_shared<std::atomic<long>>(0);
   for (long n = 1; n <= total; ++n) {
     calls->store(0);
     const Reason reason = n % 2 ? Reason::Cancelled : Reason::Timeout;
     const Result r = planner.solve(problem, stopAtCheck(calls, n, reason));
-    const PlanStatus want = reason == Reason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
+    const PlanStatus want =
+        reason == Reason::Cancelled ? PlanStatus::Cancelled : PlanStatus::Timeout;
     EXPECT_EQ(r.status, want) << planner.name() << ": stopped at check " << n << " of " << total
                               << " (" << r.stoppedIn << "): " << toString(r.status) << ", "
                               << r.message;
-    EXPECT_TRUE(r.path.empty()) << planner.name() << ": check " << n << " left "
-                                << r.path.size() << " waypoints";
+    EXPECT_TRUE(r.path.empty()) << planner.name() << ": check " << n << " left " << r.path.size()
+                                << " waypoints";
     EXPECT_TRUE(r.segmentKinds.empty()) << planner.name() << ": check " << n;
     // The points chosen so far are a partial path too (the canvas draws them).
-    EXPECT_TRUE(r.keyPoints.empty()) << planner.name() << ": check " << n << " ("
-                                     << r.stoppedIn << ") left " << r.keyPoints.size()
-                                     << " key points";
+    EXPECT_TRUE(r.keyPoints.empty()) << planner.name() << ": check " << n << " (" << r.stoppedIn
+                                     << ") left " << r.keyPoints.size() << " key points";
     EXPECT_GE(calls->load(), n) << planner.name() << ": stopped before check " << n;
     ++phases[r.stoppedIn];
   }
@@ -86,8 +85,8 @@ TEST(StopEveryCheck, BulldozerEndsCancelledWithNoPathAtEveryCheckOfEveryPhase) {
   for (const auto& [phase, n] : phases)
     std::printf(" %s %d", phase.c_str(), n);
   std::printf("\n");
-  const std::set<std::string> pipeline{"inflate",      "field",   "blocks",   "fill", "descent",
-                                       "optimisation", "detours", "shortcuts"};
+  const std::set<std::string> pipeline{"inflate", "field",        "blocks",  "fill",
+                                       "descent", "optimisation", "detours", "shortcuts"};
   for (const std::string& phase : pipeline)
     EXPECT_GT(phases.count(phase) ? phases.at(phase) : 0, 0) << "no check in the " << phase;
   for (const auto& [phase, n] : phases)
