@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include "tests/widgets/fieldview/fieldview_fixture.h"
+#include "tests/widgets/fieldview/independent_descent.h"
 #include "widgets/fieldview/field_palette.h"
 
 namespace bd {
@@ -35,7 +36,14 @@ TEST(BlockView, ReportsTheHighlightedBlockAndMinima) {
   view.resize(600, 620);
   view.setBlockLayout(scene.blocks);
   view.setValues(scene.blockValues);
-  EXPECT_EQ(view.localMinima(), localMinima(scene.blocks, scene.blockValues));
+  // The traps by the test's own rule over the paper's 8 neighbours (independent_descent.h).
+  const BlockLayout& b = scene.blocks;
+  const std::vector<int> traps = testing::trapsOf(
+      b.count(), b.goalBlock, scene.blockValues,
+      [&](int id) { return testing::paperNeighbours(b.rows, b.cols, id); },
+      [&](int id) { return id == b.goalBlock || b.passable[id - 1] != 0; });
+  EXPECT_FALSE(traps.empty());
+  EXPECT_EQ(view.localMinima(), traps);
   const FillEvent& e = scene.fill.trace[4];
   std::vector<int> around;
   for (const auto& [id, v] : e.neighbours)

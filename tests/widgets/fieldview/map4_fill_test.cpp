@@ -10,6 +10,7 @@
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
+#include "tests/widgets/fieldview/independent_descent.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
 #include "widgets/fieldview/fill_explorer.h"
@@ -35,6 +36,23 @@ Map4Run runMap4(Connectivity connectivity) {
   run.goalBlock = b.goalNode;
   run.fill = std::move(b.fill);
   return run;
+}
+
+// The descent and the traps over `values` by the test's own rule (independent_descent.h).
+std::vector<int> expectedDescent(const Map4Run& run, Connectivity connectivity,
+                                 const std::vector<double>& values) {
+  const Point2 start = *run.map.start;
+  if (connectivity == Connectivity::Free)
+    return testing::partDescent(run.blocks, run.blocks.nodeAt(start), run.goalBlock, values);
+  const int cols = (run.map.grid.width() + 9) / 10;
+  const int startBlock = static_cast<int>(start.y) / 10 * cols + static_cast<int>(start.x) / 10 + 1;
+  return testing::paperDescent(run.map.grid, 10, startBlock, run.goalBlock, values);
+}
+std::vector<int> expectedTraps(const Map4Run& run, Connectivity connectivity,
+                               const std::vector<double>& values) {
+  return connectivity == Connectivity::Free
+             ? testing::partTraps(run.blocks, run.goalBlock, values)
+             : testing::paperTraps(run.map.grid, 10, run.goalBlock, values);
 }
 
 FillScene sceneOf(const Map4Run& run) {
@@ -71,8 +89,8 @@ TEST(FieldViewsOnMap4, BlockFigureShowsThePapersTrap) {
     explorer.setScene(sceneOf(run));
     explorer.stepper()->first();
     BlockView* view = explorer.blockView();
-    // The widget's minima agree with the planner's own, and include the paper's block 55.
-    EXPECT_EQ(view->localMinima(), localMinima(run.blocks, run.blocks.values(), run.goalBlock));
+    // The widget's minima agree with the test's own, and include the paper's block 55.
+    EXPECT_EQ(view->localMinima(), expectedTraps(run, connectivity, run.blocks.values()));
     EXPECT_NE(std::find(view->localMinima().begin(), view->localMinima().end(), 55),
               view->localMinima().end());
     EXPECT_EQ(view->blockLayout().goalBlock, 85);
@@ -80,17 +98,24 @@ TEST(FieldViewsOnMap4, BlockFigureShowsThePapersTrap) {
     EXPECT_EQ(view->highlightedBlock(), run.fill.trace.front().block);
     // Plain APF from the start's block: trapped before the fill (the paper's point), at the goal
     // after it.
+    // The descents are the test's own walk, not the function the views and the planner share.
     explorer.stepper()->first();
     EXPECT_TRUE(view->descentTrapped()) << view->descentText().toStdString();
+    const std::vector<int> before = expectedDescent(run, connectivity, run.blocks.values());
+    EXPECT_EQ(view->descent(), before);
+    EXPECT_NE(before.back(), 85);
     FieldView2D* field = explorer.fieldView2D();
     field->setStage(FieldStage::BeforeFill);  // the 2-D view's descent follows its stage
-    EXPECT_EQ(field->descent(), view->descent());
+    EXPECT_EQ(field->descent(), before);
     explorer.stepper()->last();
     EXPECT_FALSE(view->descentTrapped()) << view->descentText().toStdString();
-    EXPECT_EQ(view->descent().back(), 85);
-    EXPECT_NE(field->descent(), view->descent());  // still the unfilled field's
+    const std::vector<int> after = expectedDescent(run, connectivity, run.fill.values);
+    EXPECT_EQ(after.back(), 85);
+    EXPECT_EQ(view->descent(), after);
+    EXPECT_EQ(field->descent(), before);  // still the unfilled field's
     field->setStage(FieldStage::AfterFill);
-    EXPECT_EQ(field->descent(), view->descent());
+    EXPECT_EQ(field->descent(), after);
+    EXPECT_EQ(view->localMinima(), expectedTraps(run, connectivity, run.fill.values));
     // After the fill no trap is left among the blocks that can reach the goal.
     for (int id : view->localMinima()) {
       EXPECT_NE(std::find(run.fill.unreachable.begin(), run.fill.unreachable.end(), id),
@@ -117,8 +142,13 @@ TEST(FieldViewsOnMap4, SceneOfTheBulldozerPlannersArtifacts) {
   FillExplorer explorer;
   explorer.setScene(scene);
   EXPECT_EQ(explorer.blockView()->values(), artifacts->filledValues);
-  // The widget's descent over the filled values is the planner's own block descent.
-  EXPECT_EQ(explorer.blockView()->descent(), artifacts->descent);
+  // The widget's descent over the filled values and the planner's are both the test's own walk
+  // over the planner's graph of block parts (the default: free connectivity).
+  const std::vector<int> expected = testing::partDescent(
+      artifacts->blocks, artifacts->startBlock, artifacts->goalBlock, artifacts->filledValues);
+  EXPECT_EQ(expected.back(), artifacts->goalBlock);
+  EXPECT_EQ(explorer.blockView()->descent(), expected);
+  EXPECT_EQ(artifacts->descent, expected);
   explorer.stepper()->first();
   EXPECT_EQ(explorer.blockView()->values(), artifacts->blocks.values());
 }
