@@ -56,7 +56,8 @@ if(BULLDOZER_BUILD_GUI)
   file(GLOB_RECURSE WIDGET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*_test.cpp)
   if(WIDGET_TEST_SOURCES)
     add_executable(widgets_tests ${WIDGET_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/qt_test_main.cpp)
-    target_link_libraries(widgets_tests PRIVATE bulldozer_widgets Qt6::Test GTest::gtest)
+    # bulldozer_test_support: the independent path checks, for the test planning for real.
+    target_link_libraries(widgets_tests PRIVATE bulldozer_widgets bulldozer_test_support Qt6::Test GTest::gtest)
     target_compile_definitions(widgets_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
