@@ -18,6 +18,7 @@
 #include "planner/fill/bulldoze.h"
 #include "planner/fill/fill.h"
 #include "planner/fill/trace_cursor.h"
+#include "planner/planning/parameter_checks.h"
 
 namespace bd::cli {
 namespace {
@@ -151,12 +152,9 @@ int runBulldoze(const QStringList& arguments) {
   const LoadedMap map = loadMapForCli(parser.value("map"));
   const Point2 goal =
       resolvePoint(map, parser.value("goal"), "--goal", map.goal, parser.isSet("world"));
-  const OccupancyGrid& grid = map.grid;
-  if (!grid.isFree(goal)) {
-    std::fprintf(stderr, "bulldozer bulldoze: the goal (%g, %g) lies in an obstacle of %s\n",
-                 goal.x, goal.y, map.path.c_str());
-    return kPlannerFailed;
-  }
+  const OccupancyGrid& grid = map.grid;  // (resolvePoint refused a goal in an obstacle)
+  if (auto problem = checkBlockSize(blockSize, grid))
+    throw InputError("--" + *problem);
 
   const Bulldozed run =
       bulldoze(grid, goal, blockSize, free ? Connectivity::Free : Connectivity::Geometric,

@@ -46,12 +46,33 @@ Point2 parsePoint(const QString& text, const QString& optionName, const Occupanc
   return pixel;
 }
 
+namespace {
+
+QString pointText(Point2 p) {
+  return QString("%1,%2").arg(p.x, 0, 'g', 17).arg(p.y, 0, 'g', 17);
+}
+
+// A start or goal in an occupied or unknown pixel of the map as given is invalid input (exit 1);
+// one that is free but within the robot's radius of an obstacle is the planner's to report.
+Point2 requireFree(const LoadedMap& map, Point2 p, const QString& where) {
+  if (!map.grid.isFree(p)) {
+    throw InputError(QString("%1 (pixel %2) lies in an obstacle of %3")
+                         .arg(where, pointText(p), QString::fromStdString(map.path))
+                         .toStdString());
+  }
+  return p;
+}
+
+}  // namespace
+
 Point2 resolvePoint(const LoadedMap& map, const QString& text, const QString& optionName,
                     const std::optional<Point2>& fallback, bool world) {
   if (!text.isEmpty())
-    return parsePoint(text, optionName, map.grid, world);
-  if (fallback)
-    return *fallback;
+    return requireFree(map, parsePoint(text, optionName, map.grid, world),
+                       optionName + ": " + text);
+  if (fallback) {
+    return requireFree(map, *fallback, QString("the map's default %1").arg(optionName.mid(2)));
+  }
   throw InputError(QString("%1 not given and %2 has no default %3")
                        .arg(optionName, QString::fromStdString(map.path),
                             optionName.mid(optionName.startsWith("--") ? 2 : 0))
@@ -60,8 +81,14 @@ Point2 resolvePoint(const LoadedMap& map, const QString& text, const QString& op
 
 StartGoal resolveStartGoal(const LoadedMap& map, const QString& startText, const QString& goalText,
                            bool world) {
-  return {resolvePoint(map, startText, "--start", map.start, world),
-          resolvePoint(map, goalText, "--goal", map.goal, world)};
+  const StartGoal sg{resolvePoint(map, startText, "--start", map.start, world),
+                     resolvePoint(map, goalText, "--goal", map.goal, world)};
+  if (sg.start == sg.goal) {
+    throw InputError(QString("the goal %1 equals the start: nothing to plan (give another --goal)")
+                         .arg(pointText(sg.goal))
+                         .toStdString());
+  }
+  return sg;
 }
 
 void writeTextFileAtomically(const std::string& path, const std::string& content) {

@@ -28,7 +28,10 @@ Point2 parsePoint(const QString& text, const QString& optionName, const Occupanc
                   bool world);
 
 // `text` when given (non-empty), else the map's default; InputError when neither exists
-// ("--goal not given and maps/x.yaml has no default goal").
+// ("--goal not given and maps/x.yaml has no default goal") or when the point lies in an occupied
+// or unknown pixel of the map as loaded ("--goal: 31.5,40.5 (pixel ...) lies in an obstacle of
+// maps/map4.yaml"). Free but within the robot radius of an obstacle is the planner's StartInvalid
+// or GoalInvalid (exit 2), not an input error.
 Point2 resolvePoint(const LoadedMap& map, const QString& text, const QString& optionName,
                     const std::optional<Point2>& fallback, bool world);
 
@@ -36,6 +39,8 @@ struct StartGoal {
   Point2 start;
   Point2 goal;
 };
+// Both points as resolvePoint gives them; a goal equal to the start is invalid input too (there is
+// nothing to plan; README, "Bad input").
 StartGoal resolveStartGoal(const LoadedMap& map, const QString& startText, const QString& goalText,
                            bool world);
 

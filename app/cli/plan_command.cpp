@@ -11,6 +11,7 @@
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "planner/core/input_error.h"
+#include "planner/planning/parameter_checks.h"
 #include "planner/planning/path_metrics.h"
 #include "planner/planning/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
@@ -212,6 +213,13 @@ int runPlanCommand(const QStringList& arguments) {
   const bool world = parser.isSet("world");
   const StartGoal sg = resolveStartGoal(loaded, parser.value("start"), parser.value("goal"), world);
 
+  // A scenario's own parameters are checked against its own planner first, so that a bad value
+  // names the file rather than an option.
+  if (loaded.format == MapFormat::Scenario) {
+    const std::string own = loaded.planner.empty() ? plannerNames().front() : loaded.planner;
+    if (auto problem = checkPlannerParameters(own, loaded.parameters, loaded.grid))
+      throw InputError(loaded.path + ": parameters: " + *problem);
+  }
   // Parameters: the scenario's, then the robot's, then the command line's.
   ParameterSet parameters;
   for (const auto& [name, value] : loaded.parameters.values())
@@ -232,6 +240,8 @@ int runPlanCommand(const QStringList& arguments) {
       parameters.set(spec.name, parser.value(option).trimmed().toStdString());
   }
   if (auto problem = validate(specs, parameters))
+    throw InputError("--" + *problem);
+  if (auto problem = checkPlannerParameters(planner->name(), parameters, loaded.grid))
     throw InputError("--" + *problem);
 
   StopCondition stop;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]]
 // [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
+// --autosave-seconds, --paint-obstacle and --restore-recovery-to: see recovery_hooks.h.
 // A screenshot with --connect exits 2 when the robot did not come online or refused the path (the
 // frame is written all the same, showing why).
 #include <QApplication>
@@ -11,6 +12,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/studio/recovery_hooks.h"
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
 #include "widgets/mainwindow/main_window.h"
@@ -93,9 +95,25 @@ int main(int argc, char* argv[]) {
       QStringLiteral("The language of the window, e.g. de or en (default: the system's; English "
                      "for --screenshot)."),
       QStringLiteral("code"));
+  QCommandLineOption autosaveSeconds(
+      QStringLiteral("autosave-seconds"),
+      QStringLiteral("Autosave unsaved work every <n> seconds (default 60)."), QStringLiteral("n"));
+  QCommandLineOption paintObstacleAt(
+      QStringLiteral("paint-obstacle"),
+      QStringLiteral("After opening FILE, paint pixel COL,ROW as an obstacle (one undoable edit; "
+                     "for scripts and tests)."),
+      QStringLiteral("COL,ROW"));
+  QCommandLineOption restoreTo(
+      QStringLiteral("restore-recovery-to"),
+      QStringLiteral("Restore the work a crash left (what the next start offers), save it to "
+                     "<file> as a scenario and exit; exit 3 when there is none."),
+      QStringLiteral("file"));
   parser.addOption(dock);
   parser.addOption(connectTo);
   parser.addOption(language);
+  parser.addOption(autosaveSeconds);
+  parser.addOption(paintObstacleAt);
+  parser.addOption(restoreTo);
   parser.addPositionalArgument(QStringLiteral("FILE"),
                                QStringLiteral("A map or scenario file (default: maps/map4.yaml)."));
   parser.process(app);
@@ -120,10 +138,27 @@ int main(int argc, char* argv[]) {
     }
   }
   bd::ScreenshotPrompter screenshotPrompter;
+  bd::RecoveryPrompter recoveryPrompter;
   bd::MainWindow::Options options;
   options.restoreSettings = !shot;  // a screenshot looks the same on every machine
   if (shot)
     options.prompter = &screenshotPrompter;  // no dialog may wait for an answer
+  if (parser.isSet(autosaveSeconds)) {
+    bool ok = false;
+    const double seconds = parser.value(autosaveSeconds).toDouble(&ok);
+    if (!ok || !(seconds > 0.0) || seconds > 86400.0) {
+      std::fprintf(stderr, "bulldozer-studio: --autosave-seconds: '%s' is not 0..86400 seconds\n",
+                   qPrintable(parser.value(autosaveSeconds)));
+      return 1;
+    }
+    options.autosaveMs = static_cast<int>(seconds * 1000.0);
+  }
+  if (parser.isSet(restoreTo)) {
+    options.prompter = &recoveryPrompter;
+    options.restoreSettings = false;
+    bd::MainWindow window(options);
+    return bd::restoreRecoveryTo(window, recoveryPrompter, parser.value(restoreTo));
+  }
   bd::MainWindow window(options);
   bool restored = false;
   if (!shot)
@@ -133,6 +168,8 @@ int main(int argc, char* argv[]) {
     if (!opened && shot && !files.isEmpty())
       return 1;
   }
+  if (parser.isSet(paintObstacleAt) && !bd::paintObstacle(window, parser.value(paintObstacleAt)))
+    return 1;
   if (parser.isSet(measure)) {
     window.show();
     return bd::measureReplans(

@@ -103,4 +103,9 @@ bool ScreenshotPrompter::askProceed(QWidget*, const QString& title, const QStrin
   return true;
 }
 
+void ScreenshotPrompter::showError(QWidget*, const QString& title, const QString& text) {
+  std::fprintf(stderr, "bulldozer-studio: %s: %s\n", qPrintable(title),
+               qPrintable(QString(text).replace('\n', ' ')));
+}
+
 }  // namespace bd

@@ -25,6 +25,8 @@ class ScreenshotPrompter : public MessageBoxPrompter {
  public:
   bool askProceed(QWidget* parent, const QString& title, const QString& text,
                   const QString& proceed) override;
+  // One line on stderr: a screenshot never waits on a dialog.
+  void showError(QWidget* parent, const QString& title, const QString& text) override;
 };
 
 }  // namespace bd

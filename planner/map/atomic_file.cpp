@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 
@@ -27,9 +28,18 @@ std::string temporaryNameFor(const std::string& path) {
   return (target.parent_path() / name).string();
 }
 
+std::atomic<int>& fullDisk() {
+  static std::atomic<int> on{[] {
+    const char* env = std::getenv("BULLDOZER_TEST_FULL_DISK");
+    return env != nullptr && std::string_view(env) == "1" ? 1 : 0;
+  }()};
+  return on;
+}
+
 // Writes and flushes `content` to `tmp`; returns an error text, empty on success.
 std::string writeTemporary(const std::string& tmp, std::string_view content) {
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  // (With the full-disk fault the temporary file is never created: nothing to remove but `tmp`.)
+  std::FILE* f = std::fopen(fullDisk() ? "/dev/full" : tmp.c_str(), "wb");
   if (f == nullptr)
     return std::strerror(errno);
   std::string error;
@@ -48,6 +58,10 @@ std::string writeTemporary(const std::string& tmp, std::string_view content) {
 }
 
 }  // namespace
+
+void setFullDiskForTesting(bool on) {
+  fullDisk() = on ? 1 : 0;
+}
 
 void writeFileAtomically(const std::string& path, std::string_view content) {
   writeFilesAtomically({PendingFile{path, std::string(content)}});

@@ -22,4 +22,11 @@ struct PendingFile {
 };
 void writeFilesAtomically(const std::vector<PendingFile>& files);
 
+// Fault injection, for the tests: while on, every temporary file's content is written to
+// /dev/full instead (Linux's always-full device: a write fails with ENOSPC exactly as on a full
+// disk), so every save fails the way it fails on a full disk ("No space left on device"). The
+// environment variable BULLDOZER_TEST_FULL_DISK=1 turns it on for a whole process, which is how the
+// command-line and application tests reach `bulldozer` and `bulldozer-studio`.
+void setFullDiskForTesting(bool on);
+
 }  // namespace bd

@@ -4,13 +4,16 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <sstream>
 
 #include "planner/core/input_error.h"
+#include "planner/map/map_limits.h"
 
 namespace bd::imageio {
 
@@ -53,8 +56,8 @@ ImagePixels decodeP5(const std::string& bytes, const std::string& path) {
     long value = 0;
     while (pos < bytes.size() && std::isdigit(static_cast<unsigned char>(bytes[pos]))) {
       value = value * 10 + (bytes[pos] - '0');
-      if (value > 1000000)
-        fail(std::string(name) + " is too large");
+      if (value > kMaxMapPixels)
+        fail(std::string(name) + " is larger than the map limit of " + mapLimitText());
       ++pos;
     }
     return value;
@@ -62,8 +65,7 @@ ImagePixels decodeP5(const std::string& bytes, const std::string& path) {
   const long width = nextNumber("width");
   const long height = nextNumber("height");
   const long maxval = nextNumber("maximum grey value");
-  if (width <= 0 || height <= 0)
-    fail("width and height must be positive");
+  checkMapSize(width, height, path);
   if (maxval <= 0 || maxval > 65535)
     fail("maximum grey value must be 1..65535");
   if (pos >= bytes.size() || !std::isspace(static_cast<unsigned char>(bytes[pos]))) {
@@ -94,6 +96,65 @@ ImagePixels decodeP5(const std::string& bytes, const std::string& path) {
     mat.convertTo(mat, mat.depth(), (bytesPerSample == 1 ? 255.0 : 65535.0) / maxval);
   }
   return ImagePixels(mat);
+}
+
+std::uint32_t bigEndian(const std::string& b, std::size_t at, int bytes) {
+  std::uint32_t v = 0;
+  for (int k = 0; k < bytes; ++k)
+    v = v << 8 | static_cast<unsigned char>(b[at + k]);
+  return v;
+}
+
+std::int64_t littleEndianSigned32(const std::string& b, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int k = 3; k >= 0; --k)
+    v = v << 8 | static_cast<unsigned char>(b[at + k]);
+  return static_cast<std::int32_t>(v);
+}
+
+struct HeaderSize {
+  long long width = 0, height = 0;
+};
+
+// JPEG: the first start-of-frame marker (SOF0..SOF15 except DHT, JPG and DAC) holds the size.
+std::optional<HeaderSize> jpegSize(const std::string& b) {
+  std::size_t pos = 2;
+  while (pos + 9 < b.size()) {
+    if (static_cast<unsigned char>(b[pos]) != 0xFF)
+      return std::nullopt;
+    const unsigned marker = static_cast<unsigned char>(b[pos + 1]);
+    if (marker == 0xFF) {  // fill byte
+      ++pos;
+      continue;
+    }
+    if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC)
+      return HeaderSize{bigEndian(b, pos + 7, 2), bigEndian(b, pos + 5, 2)};
+    pos += 2 + bigEndian(b, pos + 2, 2);
+  }
+  return std::nullopt;
+}
+
+// The size the file's header claims, read without decoding (PNG, BMP, JPEG; PGM/PNM is parsed in
+// full above or by OpenCV after a header check of its own). Nothing for other formats: OpenCV's
+// decoders then apply their own limit (2^30 pixels) and the size is checked after decoding.
+std::optional<HeaderSize> claimedSize(const std::string& b) {
+  static const char kPng[] = "\x89PNG\r\n\x1a\n";
+  if (b.size() >= 24 && b.compare(0, 8, kPng, 8) == 0 && b.compare(12, 4, "IHDR") == 0)
+    return HeaderSize{bigEndian(b, 16, 4), bigEndian(b, 20, 4)};
+  if (b.size() >= 26 && b[0] == 'B' && b[1] == 'M') {
+    const std::int64_t h = littleEndianSigned32(b, 22);
+    return HeaderSize{littleEndianSigned32(b, 18), h < 0 ? -h : h};
+  }
+  if (b.size() >= 4 && static_cast<unsigned char>(b[0]) == 0xFF &&
+      static_cast<unsigned char>(b[1]) == 0xD8)
+    return jpegSize(b);
+  if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && b[1] != '5') {
+    std::istringstream header(b.substr(2, 64));
+    long long w = 0, h = 0;
+    if (header >> w >> h)
+      return HeaderSize{w, h};
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -132,6 +193,9 @@ ImagePixels readImagePixels(const std::string& path) {
     throw InputError(path + ": image file is empty");
   if (isBinaryPgm(bytes))
     return decodeP5(bytes, path);
+  // Refuse a header that claims too large an image before OpenCV allocates its pixels.
+  if (const auto size = claimedSize(bytes))
+    checkMapSize(size->width, size->height, path);
 
   cv::Mat mat;
   try {
@@ -146,6 +210,7 @@ ImagePixels readImagePixels(const std::string& path) {
   if (mat.depth() != CV_8U && mat.depth() != CV_16U) {
     throw InputError(path + ": unsupported pixel depth (use 8 or 16 bit per channel)");
   }
+  checkMapSize(mat.cols, mat.rows, path);
   return ImagePixels(mat);
 }
 

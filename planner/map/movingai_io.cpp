@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "planner/core/input_error.h"
+#include "planner/map/map_limits.h"
 
 namespace bd {
 
@@ -43,8 +44,12 @@ std::optional<T> parseNumber(const std::string& text) {
 int parseDimension(const std::string& text, const std::string& path, int line,
                    const std::string& key) {
   const auto v = parseNumber<int>(text);
-  if (!v || *v <= 0 || *v > 100000) {
+  if (!v || *v <= 0) {
     throw InputError(at(path, line) + key + ": '" + text + "' is not a positive whole number");
+  }
+  if (*v > kMaxMapSide) {
+    throw InputError(at(path, line) + key + ": " + text + " is larger than the map limit of " +
+                     mapLimitText() + " (planner/map/map_limits.h)");
   }
   return *v;
 }
@@ -120,6 +125,7 @@ LoadedMap loadMovingAiMap(const std::string& path) {
     throw InputError(path + ": missing 'height' in the header");
   if (width < 0)
     throw InputError(path + ": missing 'width' in the header");
+  checkMapSize(width, height, path);
 
   LoadedMap loaded;
   loaded.grid = OccupancyGrid(width, height, 1.0);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "planner/core/input_error.h"
@@ -23,6 +24,31 @@ namespace {
 std::string scalarText(const YAML::Node& node) {
   return node.IsScalar() ? "'" + node.Scalar() + "'"
                          : "a " + std::string(node.IsSequence() ? "list" : "mapping");
+}
+
+// YAML forbids a key twice in one mapping, but yaml-cpp keeps both and a lookup finds the first:
+// a second `resolution:` would be silently ignored. Refused here, in every nested mapping too.
+void refuseDuplicateKeys(const YAML::Node& node, const std::string& path) {
+  if (node.IsSequence()) {
+    for (const auto& item : node)
+      refuseDuplicateKeys(item, path);
+    return;
+  }
+  if (!node.IsMap())
+    return;
+  std::map<std::string, int> seen;  // key -> line
+  for (const auto& entry : node) {
+    if (entry.first.IsScalar()) {
+      const std::string& key = entry.first.Scalar();
+      const int line = entry.first.Mark().line + 1;
+      const auto [it, fresh] = seen.emplace(key, line);
+      if (!fresh) {
+        throw InputError(where(path, entry.first) + "duplicate key '" + key + "' (first on line " +
+                         std::to_string(it->second) + ")");
+      }
+    }
+    refuseDuplicateKeys(entry.second, path);
+  }
 }
 
 }  // namespace
@@ -47,6 +73,7 @@ YAML::Node loadMappingFile(const std::string& path) {
     throw InputError(path + ": expected a YAML mapping of keys to values, found " +
                      (root.IsNull() ? std::string("an empty file") : scalarText(root)));
   }
+  refuseDuplicateKeys(root, path);
   return root;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/document/document_files.h"
 
+#include <QCoreApplication>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,7 @@
 #define BULLDOZER_HAVE_MAP_IO 1
 #endif
 #include "planner/core/input_error.h"
+#include "planner/planning/parameter_checks.h"
 
 namespace bd {
 
@@ -38,6 +40,20 @@ Point2 nearestFreePoint(const OccupancyGrid& map, Point2 p) {
   return p;
 }
 
+QString endpointProblem(const OccupancyGrid& map, Point2 start, Point2 goal) {
+  auto where = [](Point2 p) { return QStringLiteral("(%1, %2)").arg(p.x).arg(p.y); };
+  if (!map.isFree(start))
+    return QCoreApplication::translate("DocumentFiles", "The start %1 lies in an obstacle.")
+        .arg(where(start));
+  if (!map.isFree(goal))
+    return QCoreApplication::translate("DocumentFiles", "The goal %1 lies in an obstacle.")
+        .arg(where(goal));
+  if (start == goal)
+    return QCoreApplication::translate("DocumentFiles", "The goal %1 equals the start.")
+        .arg(where(goal));
+  return {};
+}
+
 bool openDocumentFile(MapDocument& document, const QString& path,
                       const std::string& defaultPlanner) {
 #ifndef BULLDOZER_HAVE_MAP_IO
@@ -51,6 +67,10 @@ bool openDocumentFile(MapDocument& document, const QString& path,
       loaded.goal.value_or(nearestFreePoint(map, {0.9 * map.width(), 0.1 * map.height()}));
   std::string planner = loaded.planner.empty() ? defaultPlanner : loaded.planner;
   const bool scenario = loaded.format == MapFormat::Scenario;
+  if (scenario) {
+    if (auto problem = checkPlannerParameters(planner, loaded.parameters, map))
+      throw InputError(path.toStdString() + ": parameters: " + *problem);
+  }
   document.load(std::move(loaded.grid), start, goal, std::move(planner),
                 std::move(loaded.parameters), path);
   return scenario;

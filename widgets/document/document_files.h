@@ -12,13 +12,19 @@ namespace bd {
 
 // Opens `path` into `document` (clearing its history). Without a start or goal in the file, they
 // go to free cells near opposite corners. `defaultPlanner` is used when the file names none.
-// Returns true when the file is a scenario (it can be saved in place).
+// Returns true when the file is a scenario (it can be saved in place). A scenario's parameters
+// are checked against its planner and the map first (parameter_checks.h): a bad value is an
+// InputError and `document` is left as it was.
 bool openDocumentFile(MapDocument& document, const QString& path,
                       const std::string& defaultPlanner);
 
 // Writes the document as a scenario at `path` (with <stem>_map.yaml and <stem>_map.pgm beside
 // it), all files atomically. Does not touch the document.
 void saveDocumentFile(const MapDocument& document, const QString& path);
+
+// What is wrong with a start and goal for planning on `map`, as one sentence ("The start (3, 4)
+// lies in an obstacle."), empty when both lie in free pixels and differ.
+QString endpointProblem(const OccupancyGrid& map, Point2 start, Point2 goal);
 
 // A free cell centre near `p` (searching outwards), or p itself when the map has no free cell.
 Point2 nearestFreePoint(const OccupancyGrid& map, Point2 p);

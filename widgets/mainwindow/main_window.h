@@ -114,6 +114,8 @@ class MainWindow : public QMainWindow {
   void exportCanvasWithDialog();
   void newMapWithDialog();
   void resizeMapWithDialog();
+  // false (after an error through the prompter) above planner/map/map_limits.h's limits.
+  bool mapSizeAllowed(int width, int height);
   void addRecentFile(const QString& path);
   void updateRecentMenu();
   void updateTitle();

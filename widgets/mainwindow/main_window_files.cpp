@@ -19,6 +19,7 @@
 #include <QStatusBar>
 
 #include "planner/core/input_error.h"
+#include "planner/map/map_limits.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/document_files.h"
 #include "widgets/document/map_document.h"
@@ -73,6 +74,15 @@ bool MainWindow::openFile(const QString& path) {
   m_lastDirectory = QFileInfo(path).absolutePath();
   addRecentFile(QFileInfo(path).absoluteFilePath());
   statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
+  // A valid map with an unplannable start or goal opens (the Start and Goal tools fix it), with a
+  // warning saying what to fix.
+  const QString problem =
+      endpointProblem(m_document->map(), m_document->start(), m_document->goal());
+  if (!problem.isEmpty()) {
+    error(tr("Cannot Plan on This Map Yet"),
+          tr("%1: %2\nMove the start (S) or the goal (G) to a free place to plan.")
+              .arg(QDir::toNativeSeparators(path), problem));
+  }
   return true;
 }
 
@@ -202,8 +212,8 @@ void MainWindow::newMapWithDialog() {
   auto* width = new QSpinBox(&dialog);
   auto* height = new QSpinBox(&dialog);
   auto* resolution = new QDoubleSpinBox(&dialog);
-  width->setRange(1, 10000);
-  height->setRange(1, 10000);
+  width->setRange(1, static_cast<int>(kMaxMapSide));
+  height->setRange(1, static_cast<int>(kMaxMapSide));
   width->setValue(100);
   height->setValue(100);
   resolution->setDecimals(4);
@@ -217,7 +227,7 @@ void MainWindow::newMapWithDialog() {
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  if (dialog.exec() != QDialog::Accepted)
+  if (dialog.exec() != QDialog::Accepted || !mapSizeAllowed(width->value(), height->value()))
     return;
   m_document->newMap(width->value(), height->value(), resolution->value());
   m_document->setFilePath({});
@@ -230,8 +240,8 @@ void MainWindow::resizeMapWithDialog() {
   auto* form = new QFormLayout(&dialog);
   auto* width = new QSpinBox(&dialog);
   auto* height = new QSpinBox(&dialog);
-  width->setRange(1, 10000);
-  height->setRange(1, 10000);
+  width->setRange(1, static_cast<int>(kMaxMapSide));
+  height->setRange(1, static_cast<int>(kMaxMapSide));
   width->setValue(m_document->map().width());
   height->setValue(m_document->map().height());
   form->addRow(tr("Width (px)"), width);
@@ -240,8 +250,18 @@ void MainWindow::resizeMapWithDialog() {
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-  if (dialog.exec() == QDialog::Accepted)
+  if (dialog.exec() == QDialog::Accepted && mapSizeAllowed(width->value(), height->value()))
     m_document->resizeMap(width->value(), height->value());
+}
+
+bool MainWindow::mapSizeAllowed(int width, int height) {
+  try {
+    checkMapSize(width, height, tr("New size").toStdString());
+  } catch (const std::exception& e) {
+    error(tr("Map Too Large"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  return true;
 }
 
 void MainWindow::addRecentFile(const QString& path) {

@@ -179,13 +179,14 @@ TEST(BulldozeCommand, BadInputExitsOneWithOneLine) {
   EXPECT_NE(help.out.find("--connectivity"), std::string::npos);
 }
 
-TEST(BulldozeCommand, GoalInAnObstacleExitsTwo) {
+TEST(BulldozeCommand, GoalInAnObstacleIsBadInput) {
   const fs::path dir = scratch();
   // map4's U: its bottom wall runs through y ~ 62 at x = 45.
   const CliRun r = bulldoze("--map '" + map4() + "' --goal 31.5,40.5 --trace '" +
                             (dir / "t.json").string() + "'");
-  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("obstacle"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
 }
 
 // Stepping through the trace on the command line: --step K prints the window around the block

@@ -103,7 +103,8 @@ TEST_F(PlanCommand, WorldCoordinatesInAndOut) {
 }
 
 TEST_F(PlanCommand, NoPathExitsTwoAndSaysWhy) {
-  // The goal inside an obstacle: the planner cannot do it (status GoalInvalid).
+  // The goal inside an obstacle of the map as given is invalid input (exit 1, README "Bad
+  // input"); the planner is not run and no report is written.
   const LoadedMap map = loadMap(kMap4.toStdString());
   Point2 blocked{};
   for (int r = 0; r < map.grid.height() && blocked.x == 0; ++r)
@@ -115,15 +116,16 @@ TEST_F(PlanCommand, NoPathExitsTwoAndSaysWhy) {
   const CliRun r =
       runBulldozer({"plan", "--map", kMap4, "--goal",
                     QString("%1,%2").arg(blocked.x).arg(blocked.y), "--report", file("r.json")});
-  EXPECT_EQ(r.exitCode, 2);
-  EXPECT_TRUE(contains(r.err, "GoalInvalid")) << r.err;
+  EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, "obstacle")) << r.err;
-  const auto report = nlohmann::json::parse(readText(m_dir / "r.json"));
-  EXPECT_EQ(report["status"], "GoalInvalid");
-  // A robot too wide for the map's passages around the start.
-  const CliRun wide = runBulldozer({"plan", "--map", kMap4, "--robot-radius", "50"});
+  EXPECT_FALSE(std::filesystem::exists(m_dir / "r.json"));
+  // A robot too wide for the map's passages around the start: the planner says so (exit 2).
+  const CliRun wide =
+      runBulldozer({"plan", "--map", kMap4, "--robot-radius", "50", "--report", file("w.json")});
   EXPECT_EQ(wide.exitCode, 2);
   EXPECT_TRUE(contains(wide.err, "StartInvalid") || contains(wide.err, "NoPath")) << wide.err;
+  const auto report = nlohmann::json::parse(readText(m_dir / "w.json"));
+  EXPECT_TRUE(report["status"] == "StartInvalid" || report["status"] == "NoPath") << report;
 }
 
 TEST_F(PlanCommand, BadInputExitsOneWithOneLine) {
