@@ -1,13 +1,18 @@
 // SPDX-License-Identifier: MIT
 #include "planner/map/image_pixels.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
@@ -18,6 +23,129 @@
 namespace bd::imageio {
 
 namespace {
+
+// libpng and libjpeg report a bad file on stderr themselves, which would make a second line next to
+// the product's one message. While an image is decoded, file descriptor 2 goes to a temporary file
+// (decodes are serialised for that); what was written is handed back: the caller puts it into its
+// message when the decode failed, and writes it to stderr after all when the decode succeeded (so
+// another thread's output in that moment is not lost).
+// Not in sanitizer builds: a crash report inside the decoder must reach the real stderr.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define BD_CAPTURE_DECODER_STDERR 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(undefined_behavior_sanitizer)
+#define BD_CAPTURE_DECODER_STDERR 0
+#endif
+#endif
+#ifndef BD_CAPTURE_DECODER_STDERR
+#define BD_CAPTURE_DECODER_STDERR 1
+#endif
+
+class StderrCapture {
+ public:
+  StderrCapture() : m_lock(mutex()) {
+    if (!BD_CAPTURE_DECODER_STDERR)
+      return;
+    std::fflush(stderr);
+    m_file = std::tmpfile();
+    m_saved = m_file ? ::dup(2) : -1;
+    if (m_saved >= 0 && ::dup2(::fileno(m_file), 2) < 0) {
+      ::close(m_saved);
+      m_saved = -1;
+    }
+  }
+  ~StderrCapture() { finish(); }
+  StderrCapture(const StderrCapture&) = delete;
+  StderrCapture& operator=(const StderrCapture&) = delete;
+
+  // Restores stderr and returns what was written to it meanwhile.
+  std::string finish() {
+    std::string text;
+    if (m_saved >= 0) {
+      std::fflush(stderr);
+      ::dup2(m_saved, 2);
+      ::close(m_saved);
+      m_saved = -1;
+      std::rewind(m_file);
+      char buffer[512];
+      std::size_t n = 0;
+      while ((n = std::fread(buffer, 1, sizeof buffer, m_file)) > 0 && text.size() < 4096)
+        text.append(buffer, n);
+    }
+    if (m_file) {
+      std::fclose(m_file);
+      m_file = nullptr;
+    }
+    return text;
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> m_lock;
+  std::FILE* m_file = nullptr;
+  int m_saved = -1;
+};
+
+// "libpng error: X\nlibpng error: Y\n" -> "libpng error: X; libpng error: Y".
+std::string oneLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+    text.pop_back();
+  for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;)
+    text.replace(i, 1, "; ");
+  return text;
+}
+
+std::uint32_t crc32(const char* data, std::size_t size, std::uint32_t crc = 0) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t n = 0; n < 256; ++n) {
+      std::uint32_t c = n;
+      for (int k = 0; k < 8; ++k)
+        c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (std::size_t i = 0; i < size; ++i)
+    crc = table[(crc ^ static_cast<unsigned char>(data[i])) & 0xFF] ^ (crc >> 8);
+  return ~crc;
+}
+
+std::uint32_t bigEndian(const std::string& b, std::size_t at, int bytes);
+
+// A PNG's chunk structure, checked before libpng sees it (libpng reports a cut or damaged file on
+// stderr itself): every chunk complete with a matching CRC, up to IEND. Empty when it is sound.
+std::string pngStructureProblem(const std::string& b) {
+  std::size_t pos = 8;
+  while (pos + 12 <= b.size()) {
+    const std::uint32_t length = bigEndian(b, pos, 4);
+    const std::string type = b.substr(pos + 4, 4);
+    if (length > b.size() - pos - 12)
+      return "truncated: the file ends inside its " + type + " chunk";
+    if (crc32(b.data() + pos + 4, length + 4) != bigEndian(b, pos + 8 + length, 4))
+      return "corrupt: the CRC of its " + type + " chunk does not match";
+    if (type == "IEND")
+      return {};
+    pos += 12 + length;
+  }
+  return "truncated: no IEND chunk";
+}
+
+// The first `limit` bytes: enough for every header claimedSize reads.
+std::string readHead(const std::string& path, std::size_t limit) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw InputError(path + ": cannot open image (" + std::strerror(errno) + ")");
+  std::string head(limit, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(limit));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -134,12 +262,16 @@ std::optional<HeaderSize> jpegSize(const std::string& b) {
   return std::nullopt;
 }
 
-// The size the file's header claims, read without decoding (PNG, BMP, JPEG; PGM/PNM is parsed in
-// full above or by OpenCV after a header check of its own). Nothing for other formats: OpenCV's
-// decoders then apply their own limit (2^30 pixels) and the size is checked after decoding.
+// The size the file's header claims, read from its first bytes without decoding (PNG, BMP, JPEG,
+// PGM/PPM/PBM without comments in the header; decodeP5 checks the rest again). Nothing for other
+// formats: OpenCV's decoders then apply their own limit (2^30 pixels) and the size is checked
+// after decoding.
+bool isPng(const std::string& b) {
+  return b.size() >= 8 && b.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) == 0;
+}
+
 std::optional<HeaderSize> claimedSize(const std::string& b) {
-  static const char kPng[] = "\x89PNG\r\n\x1a\n";
-  if (b.size() >= 24 && b.compare(0, 8, kPng, 8) == 0 && b.compare(12, 4, "IHDR") == 0)
+  if (b.size() >= 24 && isPng(b) && b.compare(12, 4, "IHDR") == 0)
     return HeaderSize{bigEndian(b, 16, 4), bigEndian(b, 20, 4)};
   if (b.size() >= 26 && b[0] == 'B' && b[1] == 'M') {
     const std::int64_t h = littleEndianSigned32(b, 22);
@@ -148,7 +280,7 @@ std::optional<HeaderSize> claimedSize(const std::string& b) {
   if (b.size() >= 4 && static_cast<unsigned char>(b[0]) == 0xFF &&
       static_cast<unsigned char>(b[1]) == 0xD8)
     return jpegSize(b);
-  if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7' && b[1] != '5') {
+  if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '7') {
     std::istringstream header(b.substr(2, 64));
     long long w = 0, h = 0;
     if (header >> w >> h)
@@ -188,25 +320,43 @@ ImagePixels readImagePixels(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(path + ": is a directory, not an image");
   }
+  // Refuse a header that claims too large an image before the file is read whole or OpenCV
+  // allocates its pixels.
+  const std::string head = readHead(path, 1 << 16);
+  if (head.empty())
+    throw InputError(path + ": image file is empty");
+  if (const auto size = claimedSize(head))
+    checkMapSize(size->width, size->height, path);
   const std::string bytes = readAll(path);
   if (bytes.empty())
     throw InputError(path + ": image file is empty");
   if (isBinaryPgm(bytes))
     return decodeP5(bytes, path);
-  // Refuse a header that claims too large an image before OpenCV allocates its pixels.
-  if (const auto size = claimedSize(bytes))
-    checkMapSize(size->width, size->height, path);
 
+  if (isPng(bytes)) {
+    if (const std::string problem = pngStructureProblem(bytes); !problem.empty())
+      throw InputError(path + ": not a readable PNG image (" + problem + ")");
+  }
   cv::Mat mat;
-  try {
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<char*>(bytes.data()));
-    mat = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw InputError(path + ": cannot decode image (" + e.what() + ")");
+  std::string decoderSaid;
+  {
+    StderrCapture capture;
+    try {
+      const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U,
+                           const_cast<char*>(bytes.data()));
+      mat = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception& e) {
+      decoderSaid = oneLine(capture.finish());
+      throw InputError(path + ": cannot decode image (" + oneLine(e.what()) + ")");
+    }
+    decoderSaid = oneLine(capture.finish());
   }
   if (mat.empty() || mat.dims != 2 || mat.rows <= 0 || mat.cols <= 0) {
-    throw InputError(path + ": not a readable image (unknown format, corrupt or truncated)");
+    throw InputError(path + ": not a readable image (unknown format, corrupt or truncated" +
+                     (decoderSaid.empty() ? std::string() : ": " + decoderSaid) + ")");
   }
+  if (!decoderSaid.empty())
+    std::fprintf(stderr, "%s\n", decoderSaid.c_str());
   if (mat.depth() != CV_8U && mat.depth() != CV_16U) {
     throw InputError(path + ": unsupported pixel depth (use 8 or 16 bit per channel)");
   }

@@ -120,7 +120,7 @@ TEST_F(BadInput, FilesThatAreEmptyTruncatedZeroSizedOrHuge) {
       {"empty.png", "image file is empty"},
       {"zero.pgm", "0x0 pixels (empty)"},
       {"cut.pgm", "truncated"},
-      {"cut.png", "corrupt or truncated"},
+      {"cut.png", "not a readable PNG image (truncated: the file ends inside its"},
       {"huge.pgm", "100000x100000 map is larger than the limit"},
       {"huge.map", "larger than the map limit"},
   };

@@ -117,14 +117,18 @@ TEST(BadInput, EmptyTruncatedAndZeroSizedImages) {
   cv::imencode(".png", ok, png);
   writeText(dir.file("cut.png"), std::string(png.begin(), png.begin() + png.size() / 2));
   writeText(dir.file("cut.pgm"), "P5\n30 20\n255\n" + std::string(100, '\xff'));
+  std::string damaged(png.begin(), png.end());
+  damaged[damaged.size() - 17] ^= 0x5A;  // the last byte of IDAT data (then its CRC, then IEND)
+  writeText(dir.file("crc.png"), damaged);
   const std::pair<const char*, const char*> cases[] = {
+      {"crc.png", "not a readable PNG image (corrupt: the CRC of its IDAT chunk does not match)"},
       {"empty.png", "image file is empty"},
       {"empty.yaml", "found an empty file"},
       {"empty.map", "no 'map' line"},
       {"zero.pgm", "0x0 pixels (empty)"},
       {"zero.png", "0x0 pixels (empty)"},
       {"zero.map", "height: '0' is not a positive whole number"},
-      {"cut.png", "corrupt or truncated"},
+      {"cut.png", "not a readable PNG image (truncated: the file ends inside its"},
       {"cut.pgm", "truncated: expected 600 bytes"},
   };
   for (const auto& [name, message] : cases) {

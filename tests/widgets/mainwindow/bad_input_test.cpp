@@ -110,7 +110,7 @@ TEST_F(BadInputWindow, EveryBadFileIsOneDialogAndTheMapIsUntouched) {
   scenario("block.yaml", "planner: bulldozer\nparameters:\n  block: 300\n");
   scenario("outside.yaml", "start: [100.5, 3]\n");
   QDir().mkpath(file("folder.yaml"));
-  expectRefused("cut.png", "corrupt or truncated");
+  expectRefused("cut.png", "not a readable PNG image (truncated");
   expectRefused("empty.yaml", "empty file");
   expectRefused("empty.png", "image file is empty");
   expectRefused("zero.pgm", "0x0 pixels (empty)");
@@ -217,7 +217,8 @@ class FailedSaveWindow : public BadInputWindow {
   }
   void expectKept() {
     for (const auto& [name, bytes] : m_saved)
-      EXPECT_EQ(readAll(file(QStringLiteral("kept/") + name)), bytes) << name;
+      EXPECT_EQ(readAll(file(QStringLiteral("kept/") + QString::fromStdString(name))), bytes)
+          << name;
     EXPECT_EQ(QDir(file("kept")).entryList(QDir::Files | QDir::Hidden).size(), 3)
         << "no temporary file left";
     EXPECT_TRUE(m_window->document()->isModified());
