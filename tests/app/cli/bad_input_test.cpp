@@ -142,7 +142,8 @@ TEST_F(BadInput, ScenarioParametersThatAreNanInfiniteNegativeOrTooLarge) {
   };
   int k = 0;
   for (const auto& [yaml, message] : cases) {
-    const std::string name = "s" + std::to_string(k++) + ".yaml";
+    std::string name = std::to_string(k++);  // (GCC 12 warns falsely about "s" + std::string)
+    name += "_s.yaml";
     scenario(name, yaml);
     expectRefused(run({"plan", "--map", file(name)}), {path(name), message}, yaml);
   }
