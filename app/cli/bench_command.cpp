@@ -486,26 +486,30 @@ PaperMap scaledMap(const PaperMap& base, int size) {
           inside(base.start), inside(base.goal)};
 }
 
-BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) {
+// `warehousePath` (maps/warehouse.yaml, issue #13), when it exists, adds its 4000 x 4000 SLAM-like
+// map as rows after the resized ones, with its own start and goal.
+BenchReport benchScaling(const QString& mapPath, const QString& warehousePath,
+                         const BenchSettings& settings) {
   const PaperMap base = loadPaperMap(mapPath);
   const std::vector<int> sizes = {100, 250, 500, 1000, 2000, 4000};
   const std::vector<std::string> planners = {"bulldozer", "astar", "rrt-connect"};
-  BenchProgress progress(static_cast<long>(sizes.size() * planners.size()) * (settings.runs + 1));
+  const bool warehouse = !warehousePath.isEmpty() && QFileInfo::exists(warehousePath);
+  BenchProgress progress(static_cast<long>((sizes.size() + warehouse) * planners.size()) *
+                         (settings.runs + 1));
   std::vector<std::pair<std::string, Measurement>> results;
   std::vector<std::string> phases;
-  std::vector<std::pair<int, std::string>> rowsKey;
-  for (int size : sizes) {
-    const PaperMap map = scaledMap(base, size);
+  std::vector<std::pair<std::string, std::string>> rowsKey;
+  auto runPlanners = [&](const PaperMap& map, const std::string& label) {
     for (const std::string& name : planners) {
       auto planner = makePlanner(name);
-      rowsKey.emplace_back(size, name);
+      rowsKey.emplace_back(label, name);
       if (!planner) {
         for (int k = 0; k <= settings.runs; ++k)
           progress.tick();
         results.emplace_back(name, Measurement{});
         continue;
       }
-      progress.setLabel(name + " " + std::to_string(size) + " px");
+      progress.setLabel(name + " " + label + " px");
       Measurement m = measure(*planner, {map.grid, map.start, map.goal, {}}, settings,
                               [&] { progress.tick(); });
       if (name == "bulldozer")
@@ -514,6 +518,12 @@ BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) 
             phases.push_back(phase);
       results.emplace_back(name, std::move(m));
     }
+  };
+  for (int size : sizes)
+    runPlanners(scaledMap(base, size), std::to_string(size));
+  if (warehouse) {
+    const PaperMap w = loadPaperMap(warehousePath);
+    runPlanners(w, std::to_string(w.grid->width()) + " " + w.name);
   }
   // Keep the planner's own phase order where it reports one.
   if (!results.empty()) {
@@ -537,7 +547,7 @@ BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) 
   table.columns.push_back("Note");
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& [name, m] = results[i];
-    std::vector<std::string> row = {std::to_string(rowsKey[i].first), name};
+    std::vector<std::string> row = {rowsKey[i].first, name};
     if (m.runs == 0) {
       row.insert(row.end(), {"unavailable", "-", "-"});
       for (std::size_t k = 0; k < phases.size(); ++k)
@@ -556,7 +566,9 @@ BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) 
   table.notes = {
       "Phase columns are Bulldozer's own timings (medians over the warm runs). A warm run "
       "reuses what depends only on the map (the repulsive field, the inflated map, the free "
-      "components); 'First run' shows the cold cost. Start and goal are map4's, scaled."};
+      "components); 'First run' shows the cold cost. Start and goal are map4's, scaled; the "
+      "'warehouse' rows are maps/warehouse.yaml (4000 x 4000, made by "
+      "scripts/make-warehouse-map.py) with its own start and goal."};
   return {"scaling", "", "", {table}};
 }
 
@@ -570,7 +582,7 @@ int runBench(const QStringList& arguments) {
       "fluid\n"
       "  optimizers          GWO, PSO, GA, ABC and exact at population 10..100\n"
       "  movingai FILE.scen  every listed planner on a stratified sample of the queries\n"
-      "  scaling             map sizes 100..4000 px, time per phase\n"
+      "  scaling             map sizes 100..4000 px and maps/warehouse.yaml, time per phase\n"
       "Markdown on stdout; exit 0 when the benchmark ran (failures of planners are rows), 1 for "
       "bad input.");
   parser.addHelpOption();
@@ -642,7 +654,7 @@ int runBench(const QStringList& arguments) {
     report = benchMovingAi(positional[1], static_cast<int>(integer(sample, 0, 100000000)), list,
                            settings);
   } else if (mode == "scaling") {
-    report = benchScaling(mapFile, settings);
+    report = benchScaling(mapFile, QDir(mapsDir).filePath("warehouse.yaml"), settings);
   } else {
     throw InputError("unknown benchmark '" + mode.toStdString() +
                      "' (paper, optimizers, movingai or scaling)");

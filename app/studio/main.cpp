@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]]
+// [--measure-replans SECONDS | --measure-strokes SECONDS]
 // [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
 // A screenshot with --connect exits 2 when the robot did not come online or refused the path (the
 // frame is written all the same, showing why).
@@ -7,12 +8,14 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QTimer>
 #include <cstdio>
 
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
+#include "app/studio/stroke_benchmark.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
@@ -74,6 +77,11 @@ int main(int argc, char* argv[]) {
       QStringLiteral(
           "Drag the goal around FILE for <seconds> in live mode, print re-plans per second, exit."),
       QStringLiteral("seconds"));
+  QCommandLineOption strokes(
+      QStringLiteral("measure-strokes"),
+      QStringLiteral("Open FILE, drag a brush over it at 100% zoom for <seconds>, print the open "
+                     "time and strokes and repaints per second, exit."),
+      QStringLiteral("seconds"));
   QCommandLineOption dock(
       QStringLiteral("dock"),
       QStringLiteral(
@@ -87,6 +95,7 @@ int main(int argc, char* argv[]) {
       QStringLiteral("link"));
   parser.addOption(screenshot);
   parser.addOption(measure);
+  parser.addOption(strokes);
   parser.addOption(size);
   QCommandLineOption language(
       QStringLiteral("language"),
@@ -105,7 +114,8 @@ int main(int argc, char* argv[]) {
     return 1;
   }
 
-  const bool shot = parser.isSet(screenshot) || parser.isSet(measure);
+  const bool shot =
+      parser.isSet(screenshot) || parser.isSet(measure) || parser.isSet(strokes);
   // A screenshot is English unless asked otherwise, so it looks the same on every machine.
   if (parser.isSet(language))
     bd::installTranslation(app, QLocale(parser.value(language)));
@@ -128,10 +138,21 @@ int main(int argc, char* argv[]) {
   bool restored = false;
   if (!shot)
     restored = window.offerRecovery();
+  if (parser.isSet(strokes)) {
+    window.resize(1400, 900);
+    window.show();
+  }
+  QElapsedTimer openClock;
+  openClock.start();
   if (!restored) {
     const bool opened = files.isEmpty() ? window.openDefaultMap() : window.openFile(files.front());
     if (!opened && shot && !files.isEmpty())
       return 1;
+  }
+  const double openMs = openClock.nsecsElapsed() / 1e6;
+  if (parser.isSet(strokes)) {
+    const double seconds = parser.value(strokes).toDouble();
+    return bd::measureStrokes(window, seconds > 0 ? seconds : 3.0, openMs);
   }
   if (parser.isSet(measure)) {
     window.show();

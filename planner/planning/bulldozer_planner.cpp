@@ -32,22 +32,25 @@ constexpr const char* kPhases[] = {"inflate", "field",        "blocks",  "fill",
 
 class PhaseTimer {
  public:
-  explicit PhaseTimer(Result& result) : m_result(result) {
+  PhaseTimer(Result& result, const StopCondition& stop) : m_result(result), m_stop(stop) {
     for (const char* p : kPhases)
       m_result.timings.push_back({p, 0.0});
   }
-  // Adds the time since the last call (or construction) to `phase`.
+  // Adds the time since the last call (or construction) to `phase`, reports it done.
   void lap(const char* phase) {
     const auto now = Clock::now();
-    for (auto& t : m_result.timings)
-      if (t.phase == phase)
-        t.ms += msBetween(m_last, now);
+    for (std::size_t k = 0; k < m_result.timings.size(); ++k)
+      if (m_result.timings[k].phase == phase) {
+        m_result.timings[k].ms += msBetween(m_last, now);
+        m_stop.reportProgress({static_cast<int>(k) + 1, static_cast<int>(std::size(kPhases)), phase});
+      }
     m_last = now;
   }
   void finish() { m_result.totalMs = msBetween(m_start, Clock::now()); }
 
  private:
   Result& m_result;
+  const StopCondition& m_stop;
   Clock::time_point m_start = Clock::now();
   Clock::time_point m_last = m_start;
 };
@@ -320,7 +323,7 @@ BulldozerPlanner::MapCache& BulldozerPlanner::mapCache(
 
 Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop) {
   Result result;
-  PhaseTimer timer(result);
+  PhaseTimer timer(result, stop);
   m_artifacts.reset();
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;

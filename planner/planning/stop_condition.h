@@ -1,14 +1,25 @@
 // SPDX-License-Identifier: MIT
 // A cancellable, thread-safe stop predicate (deadline, user cancel, or both), checked inside every
 // planner loop. Copies share one cancel flag, so the GUI can keep a copy and cancel from its thread.
+// It also carries the caller's progress observer (issue #13): a planner reports "phase k of n
+// done" through reportProgress(), in its own thread; the observer must be quick and thread-safe.
 #pragma once
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace bd {
+
+// Phases done out of total, and the name of the one just finished ("field", "fill", ...).
+struct PlanProgress {
+  int done = 0;
+  int total = 0;
+  std::string phase;
+};
 
 class StopCondition {
  public:
@@ -34,9 +45,18 @@ class StopCondition {
   }
   bool shouldStop() const { return reason() != Reason::None; }
 
+  // The observer is this copy's (not shared with copies made before); empty: none.
+  using ProgressObserver = std::function<void(const PlanProgress&)>;
+  void setProgressObserver(ProgressObserver observer) { m_progress = std::move(observer); }
+  void reportProgress(const PlanProgress& progress) const {
+    if (m_progress)
+      m_progress(progress);
+  }
+
  private:
   std::shared_ptr<std::atomic<bool>> m_cancelled;
   std::optional<Clock::time_point> m_deadline;
+  ProgressObserver m_progress;
 };
 
 }  // namespace bd

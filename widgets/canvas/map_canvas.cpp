@@ -60,6 +60,7 @@ MapCanvas::MapCanvas(MapDocument* document, QWidget* parent)
   connect(document, &MapDocument::mapReplaced, this, [this] {
     const bool sizeChanged =
         m_image.size() != QSize(m_document->map().width(), m_document->map().height());
+    m_inflationRadius = 0.0;  // redrawn in full at the next paint
     rebuildImage();
     if (sizeChanged) {
       m_plan.reset();
@@ -163,34 +164,76 @@ void MapCanvas::updateImage(const QRect& region) {
     for (int x = r.left(); x <= r.right(); ++x)
       line[x] = colourOf(map.state(x, y));
   }
+  // Issue #13: an edit redraws what it touched, the inflation overlay included (the cells within
+  // the robot's radius of it), never the whole map.
+  if (inflationCurrent(robotRadius())) {
+    const int m = inflationMargin();
+    inflateRegion(r.adjusted(-m, -m, m, m));
+  }
   update();
 }
 
-void MapCanvas::paintInflation(QPainter& painter) const {
-  double radius = 0.0;
+double MapCanvas::robotRadius() const {
   try {
-    radius = std::stod(m_document->parameters().raw("robot-radius").value_or("0"));
+    return std::stod(m_document->parameters().raw("robot-radius").value_or("0"));
   } catch (const std::exception&) {
+    return 0.0;
   }
+}
+
+bool MapCanvas::inflationCurrent(double radius) const {
+  const OccupancyGrid& map = m_document->map();
+  return radius > 0.0 && radius == m_inflationRadius &&
+         m_inflation.size() == QSize(map.width(), map.height());
+}
+
+int MapCanvas::inflationMargin() const {
+  return static_cast<int>(std::ceil(m_inflationRadius / m_document->map().resolution())) + 2;
+}
+
+void MapCanvas::inflateRegion(const QRect& target) const {
+  const OccupancyGrid& map = m_document->map();
+  const QRect bounds(0, 0, map.width(), map.height());
+  const QRect t = target.intersected(bounds);
+  if (t.isEmpty())
+    return;
+  // A cell's inflation depends on the blocked cells within the radius (plus its square): a crop
+  // that wide around the target decides every cell of it as the whole map would.
+  const int m = inflationMargin();
+  const QRect c = t.adjusted(-m, -m, m, m).intersected(bounds);
+  OccupancyGrid crop;
+  if (c != bounds) {
+    crop = OccupancyGrid(c.width(), c.height(), map.resolution());
+    for (int y = c.top(); y <= c.bottom(); ++y)
+      for (int x = c.left(); x <= c.right(); ++x)
+        crop.setState(x - c.left(), y - c.top(), map.state(x, y));
+  }
+  const OccupancyGrid inflated = inflate(c != bounds ? crop : map, m_inflationRadius);
+  const QRgb light = qPremultiply(qRgba(38, 41, 48, 70));  // the obstacles' colour, faint
+  for (int y = t.top(); y <= t.bottom(); ++y) {
+    auto* line = reinterpret_cast<QRgb*>(m_inflation.scanLine(y));
+    for (int x = t.left(); x <= t.right(); ++x)
+      line[x] = map.isFree(x, y) && !inflated.isFree(x - c.left(), y - c.top()) ? light : 0;
+  }
+}
+
+void MapCanvas::paintInflation(QPainter& painter) const {
+  const double radius = robotRadius();
   if (!(radius > 0.0))
     return;
-  const std::shared_ptr<const OccupancyGrid> map = m_document->snapshot();
-  if (map != m_inflationMap || radius != m_inflationRadius) {
-    m_inflationMap = map;
+  const OccupancyGrid& map = m_document->map();
+  if (!inflationCurrent(radius)) {
     m_inflationRadius = radius;
-    const OccupancyGrid inflated = inflate(*map, radius);
-    m_inflation = QImage(std::max(1, map->width()), std::max(1, map->height()),
+    m_inflation = QImage(std::max(1, map.width()), std::max(1, map.height()),
                          QImage::Format_ARGB32_Premultiplied);
-    m_inflation.fill(Qt::transparent);
-    const QRgb light = qPremultiply(qRgba(38, 41, 48, 70));  // the obstacles' colour, faint
-    for (int y = 0; y < map->height(); ++y) {
-      auto* line = reinterpret_cast<QRgb*>(m_inflation.scanLine(y));
-      for (int x = 0; x < map->width(); ++x)
-        if (map->isFree(x, y) && !inflated.isFree(x, y))
-          line[x] = light;
-    }
+    inflateRegion(QRect(0, 0, map.width(), map.height()));
   }
-  painter.drawImage(QRectF(0, 0, m_inflationMap->width(), m_inflationMap->height()), m_inflation);
+  painter.drawImage(QRectF(0, 0, map.width(), map.height()), m_inflation);
+}
+
+QRectF MapCanvas::visibleMap(const QRect& widgetRect) const {
+  const Point2 a = widgetToMap(widgetRect.topLeft()), b = widgetToMap(widgetRect.bottomRight());
+  return QRectF(QPointF(a.x, a.y), QPointF(b.x + 1 / m_zoom, b.y + 1 / m_zoom));
 }
 
 QPointF MapCanvas::mapToWidget(Point2 p) const {
@@ -249,7 +292,7 @@ void MapCanvas::resizeEvent(QResizeEvent*) {
 
 // ---- painting ------------------------------------------------------------------------------
 
-void MapCanvas::paintEvent(QPaintEvent*) {
+void MapCanvas::paintEvent(QPaintEvent* event) {
   QPainter painter(this);
   painter.fillRect(rect(), QColor(92, 96, 104));
   painter.save();
@@ -265,7 +308,7 @@ void MapCanvas::paintEvent(QPaintEvent*) {
   painter.translate(m_offset);
   painter.scale(m_zoom, m_zoom);
   painter.setRenderHint(QPainter::Antialiasing, true);
-  paintPath(painter, m_zoom);
+  paintPath(painter, m_zoom, visibleMap(event->rect()));
   paintMarkers(painter, m_zoom);
   paintRobot(painter, m_zoom);
   if (m_tool) {
@@ -347,7 +390,7 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
   if (m_blockGrid && scale * block >= 4)
     paintGrid(painter, block, kBlockGridColour, visibleMap);
   painter.setRenderHint(QPainter::Antialiasing, true);
-  paintPath(painter, scale);
+  paintPath(painter, scale, visibleMap);
   paintMarkers(painter, scale);
   paintRobot(painter, scale);
 }
@@ -367,25 +410,53 @@ void MapCanvas::paintGrid(QPainter& painter, int step, const QColor& colour,
     painter.drawLine(QPointF(0, y), QPointF(map.width(), y));
 }
 
-void MapCanvas::paintPath(QPainter& painter, double scale) const {
+void MapCanvas::paintPath(QPainter& painter, double scale, const QRectF& visibleMap) const {
   if (!m_plan)
     return;
   const Result& result = m_plan->result;
   const Path& path = result.path;
   const double width = std::max(2.0, std::min(4.0, scale * 0.6));
+  // Issue #13: a detour on a big map has thousands of points; draw only those in view, each run of
+  // one kind as one polyline.
+  const QRectF view = visibleMap.adjusted(-8 / scale, -8 / scale, 8 / scale, 8 / scale);
+  auto inView = [&](std::size_t i) {
+    const QRectF box = QRectF(QPointF(path[i - 1].x, path[i - 1].y), QPointF(path[i].x, path[i].y))
+                           .normalized()
+                           .adjusted(-0.5, -0.5, 0.5, 0.5);
+    return box.intersects(view);
+  };
+  QPolygonF run;
+  bool runDetour = false;
+  auto flush = [&] {
+    if (run.size() >= 2) {
+      QPen pen(runDetour ? kDetour : kStraight, width / scale);
+      pen.setCapStyle(Qt::RoundCap);
+      pen.setJoinStyle(Qt::RoundJoin);
+      painter.setPen(pen);
+      painter.setBrush(Qt::NoBrush);
+      painter.drawPolyline(run);
+    }
+    run.clear();
+  };
   for (std::size_t i = 1; i < path.size(); ++i) {
     const bool detour =
         i - 1 < result.segmentKinds.size() && result.segmentKinds[i - 1] == SegmentKind::Detour;
-    QPen pen(detour ? kDetour : kStraight, width / scale);
-    pen.setCapStyle(Qt::RoundCap);
-    painter.setPen(pen);
-    painter.drawLine(QPointF(path[i - 1].x, path[i - 1].y), QPointF(path[i].x, path[i].y));
+    if (!inView(i) || detour != runDetour)
+      flush();
+    if (!inView(i))
+      continue;
+    runDetour = detour;
+    if (run.isEmpty())
+      run << QPointF(path[i - 1].x, path[i - 1].y);
+    run << QPointF(path[i].x, path[i].y);
   }
+  flush();
   painter.setPen(Qt::NoPen);
   painter.setBrush(kStraight.darker(140));
   const double dot = 2.2 / scale;
   for (const Point2& p : path)
-    painter.drawEllipse(QPointF(p.x, p.y), dot, dot);
+    if (view.contains(QPointF(p.x, p.y)))
+      painter.drawEllipse(QPointF(p.x, p.y), dot, dot);
   // The point chosen inside each block: a small diamond.
   painter.setPen(QPen(Qt::white, 1.0 / scale));
   painter.setBrush(kKeyPoint);
@@ -579,10 +650,12 @@ void MapCanvas::mouseReleaseEvent(QMouseEvent* event) {
   } else if ((drag == Drag::Start || drag == Drag::Goal) && event->button() == Qt::LeftButton) {
     m_drag = Drag::None;
     m_markerDrag = 0;
+    emit editFinished();
   } else if (drag == Drag::Tool && !(event->buttons() & (Qt::LeftButton | Qt::RightButton))) {
     m_drag = Drag::None;
     if (m_tool)
       m_tool->mouseReleased(toolEvent(event));
+    emit editFinished();
   }
 }
 

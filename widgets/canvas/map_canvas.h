@@ -73,6 +73,8 @@ class MapCanvas : public QWidget {
   void cursorMoved(bd::Point2 pixel, bool insideMap);
   void cursorLeft();
   void zoomChanged(double zoom);
+  // A marker drag or a tool's press-drag-release ended (on-release re-planning).
+  void editFinished();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -103,7 +105,13 @@ class MapCanvas : public QWidget {
   // Issue #11: the cells the robot's radius blocks (robot-radius of the document), lighter than
   // the obstacles, cached per map snapshot and radius.
   void paintInflation(QPainter& painter) const;
-  void paintPath(QPainter& painter, double scale) const;
+  double robotRadius() const;  // metres, the document's robot-radius (0 when unset)
+  bool inflationCurrent(double radius) const;
+  int inflationMargin() const;  // cells an edit reaches in the overlay
+  void inflateRegion(const QRect& target) const;
+  // The path's segments and points inside `visibleMap` (map pixels; exports pass the whole map).
+  void paintPath(QPainter& painter, double scale, const QRectF& visibleMap) const;
+  QRectF visibleMap(const QRect& widgetRect) const;  // the part of the map in that widget rect
   void paintMarkers(QPainter& painter, double scale) const;
   void paintRobot(QPainter& painter, double scale) const;
   void paintFailure(QPainter& painter, const QRectF& area) const;
@@ -123,9 +131,8 @@ class MapCanvas : public QWidget {
     bool operator==(const GridOverlayKey&) const = default;
   };
   mutable GridOverlayKey m_gridOverlayKey;
-  mutable QImage m_inflation;
-  mutable std::shared_ptr<const OccupancyGrid> m_inflationMap;
-  mutable double m_inflationRadius = 0.0;
+  mutable QImage m_inflation;        // map-sized, kept current cell by cell as the map changes
+  mutable double m_inflationRadius = 0.0;  // what m_inflation was drawn for; 0: not drawn
   std::optional<PlanResponse> m_plan;
   Path m_driven;
   std::optional<Pose2> m_robotPose;

@@ -35,6 +35,10 @@ class MapDocument : public QObject {
   // An immutable copy shared with the planner; the same pointer until the cells change, so the
   // planner's per-map caches survive a moved start or goal.
   std::shared_ptr<const OccupancyGrid> snapshot() const;
+  // Whether `map` is the current snapshot, without making one (a copy of a big map costs).
+  bool isSnapshot(const std::shared_ptr<const OccupancyGrid>& map) const {
+    return map && map == m_snapshot;
+  }
 
   Point2 start() const { return m_start; }
   Point2 goal() const { return m_goal; }

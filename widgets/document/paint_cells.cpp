@@ -2,7 +2,6 @@
 #include "widgets/document/paint_cells.h"
 
 #include <QCoreApplication>
-#include <set>
 
 #include "widgets/document/command_ids.h"
 
@@ -10,6 +9,8 @@ namespace bd {
 
 PaintCells::PaintCells(MapDocument* document, std::vector<CellChange> changes, int strokeId)
     : m_document(document), m_changes(std::move(changes)), m_strokeId(strokeId) {
+  for (std::size_t i = 0; i < m_changes.size(); ++i)
+    m_index.emplace(m_changes[i].cell, i);
   const bool erase = !m_changes.empty() && m_changes.front().after == CellState::Free;
   setText(erase ? QCoreApplication::translate("Undo Commands", "Erase Cells")
                 : QCoreApplication::translate("Undo Commands", "Paint Cells"));
@@ -29,18 +30,13 @@ bool PaintCells::mergeWith(const QUndoCommand* other) {
   const auto* o = static_cast<const PaintCells*>(other);
   if (o->m_strokeId != m_strokeId)
     return false;
-  std::set<Cell> known;
-  for (const auto& c : m_changes)
-    known.insert(c.cell);
+  // A long stroke merges hundreds of samples: look cells up in the index, not the whole list.
   for (const auto& c : o->m_changes) {
-    if (known.count(c.cell)) {
-      for (auto& mine : m_changes)
-        if (mine.cell == c.cell)
-          mine.after = c.after;  // keep the oldest `before`
-    } else {
+    const auto [it, added] = m_index.emplace(c.cell, m_changes.size());
+    if (added)
       m_changes.push_back(c);
-      known.insert(c.cell);
-    }
+    else
+      m_changes[it->second].after = c.after;  // keep the oldest `before`
   }
   return true;
 }

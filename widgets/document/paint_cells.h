@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QUndoCommand>
+#include <map>
 #include <vector>
 
 #include "widgets/document/map_document.h"
@@ -21,6 +22,7 @@ class PaintCells : public QUndoCommand {
  private:
   MapDocument* m_document;
   std::vector<CellChange> m_changes;  // each cell at most once, in the order first painted
+  std::map<Cell, std::size_t> m_index;  // cell -> its entry in m_changes (merging stays cheap)
   int m_strokeId;
 };
 

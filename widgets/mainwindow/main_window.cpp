@@ -10,7 +10,6 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QMenuBar>
-#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -26,6 +25,7 @@
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_progress_bar.h"
 #include "widgets/planning/plan_summary.h"
 #include "widgets/robot/robot_panel.h"
 #include "widgets/tools/brush_tool.h"
@@ -81,15 +81,19 @@ MainWindow::MainWindow(Options options)
     const auto& map = m_document->map();
     const bool small = static_cast<long>(map.width()) * map.height() <= m_options.liveMaxCells;
     m_liveMode = m_liveWanted && small;
+    m_slowLivePlans = 0;
     {
       const QSignalBlocker block(m_liveAction);
       m_liveAction->setChecked(m_liveMode);
     }
     if (m_liveWanted && !small)
       statusBar()->showMessage(
-          tr("Live mode is off for maps larger than 500 x 500; press F5 to plan."), 8000);
+          tr("Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.")
+              .arg(static_cast<int>(std::sqrt(m_options.liveMaxCells))),
+          8000);
     plan();  // a newly opened map shows its plan at once, whatever its size
   });
+  connect(m_canvas, &MapCanvas::editFinished, this, &MainWindow::planOnRelease);
   connect(m_document, &MapDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(m_document, &MapDocument::modifiedChanged, this, &MainWindow::updateTitle);
   connect(m_planner.get(), &PlanController::resultReady, this, &MainWindow::onPlanResult);
@@ -97,12 +101,18 @@ MainWindow::MainWindow(Options options)
     m_canvas->setBusy(busy);
     m_cancelAction->setEnabled(busy);
     if (busy) {
+      m_progress->restart();
       m_progressDelay.start();
     } else {
       m_progressDelay.stop();
       m_progress->hide();
     }
   });
+  connect(m_planner.get(), &PlanController::progressChanged, this,
+          [this](quint64, int done, int total, const QString& phase) {
+            m_progress->setProgress(done, total, phase);
+          });
+  connect(m_planner.get(), &PlanController::started, this, [this] { m_progress->restart(); });
   m_progressDelay.setSingleShot(true);
   m_progressDelay.setInterval(300);
   connect(&m_progressDelay, &QTimer::timeout, this, [this] {
@@ -370,9 +380,7 @@ void MainWindow::createStatusBar() {
   m_zoomLabel = new QLabel(this);
   m_planLabel = new QLabel(this);
   m_planLabel->setObjectName(QStringLiteral("planStatus"));
-  m_progress = new QProgressBar(this);
-  m_progress->setRange(0, 0);  // planners report no fraction: a busy indicator
-  m_progress->setMaximumWidth(120);
+  m_progress = new PlanProgressBar(m_cancelAction, this);
   m_progress->hide();
   statusBar()->addWidget(m_cursorLabel);
   statusBar()->addWidget(m_blockLabel);
@@ -405,7 +413,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                              .arg(w.x, 0, 'f', 2)
                              .arg(w.y, 0, 'f', 2));
   const auto& plan = m_canvas->plan();
-  const FieldSnapshot* field = plan && plan->field && plan->problem.map == m_document->snapshot()
+  const FieldSnapshot* field = plan && plan->field && m_document->isSnapshot(plan->problem.map)
                                    ? plan->field.get()
                                    : nullptr;
   if (!field || !field->potential.inBounds(c)) {
@@ -435,6 +443,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
 
 void MainWindow::setLiveMode(bool on) {
   m_liveMode = on;
+  m_slowLivePlans = 0;
   if (m_liveAction && m_liveAction->isChecked() != on) {
     const QSignalBlocker block(m_liveAction);
     m_liveAction->setChecked(on);
@@ -446,9 +455,38 @@ void MainWindow::setLiveMode(bool on) {
 void MainWindow::requestLivePlan() {
   if (m_liveMode)
     plan();
+  else
+    m_changedSincePlan = true;
+}
+
+void MainWindow::planOnRelease() {
+  if (plansOnRelease() && m_changedSincePlan)
+    plan();
+}
+
+// A live re-plan slower than liveMaxMs, liveSlowPlans times in a row, turns live mode into
+// on-release (the result of each one would arrive after the mouse had moved on).
+void MainWindow::checkLiveSpeed(const PlanResponse& response) {
+  if (!m_liveMode || response.result.status == PlanStatus::Cancelled)
+    return;
+  m_slowLivePlans = response.wallMs >= m_options.liveMaxMs ? m_slowLivePlans + 1 : 0;
+  if (m_slowLivePlans < m_options.liveSlowPlans)
+    return;
+  m_slowLivePlans = 0;
+  m_liveMode = false;
+  {
+    const QSignalBlocker block(m_liveAction);
+    m_liveAction->setChecked(false);
+  }
+  statusBar()->showMessage(
+      tr("Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns "
+         "it back on).")
+          .arg(std::lround(response.wallMs)),
+      10000);
 }
 
 void MainWindow::plan() {
+  m_changedSincePlan = false;
   Problem problem{m_document->snapshot(), m_document->start(), m_document->goal(),
                   m_document->parameters()};
   m_planner->request(m_document->plannerName(), std::move(problem));
@@ -461,6 +499,7 @@ void MainWindow::cancelPlan() {
 }
 
 void MainWindow::onPlanResult(const PlanResponse& response) {
+  checkLiveSpeed(response);
   m_canvas->setPlan(response);
   if (response.result.ok())
     m_trackingUpdate.start();  // debounced: live mode plans many times a second

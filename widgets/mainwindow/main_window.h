@@ -17,7 +17,6 @@ class QAction;
 class QActionGroup;
 class QLabel;
 class QMenu;
-class QProgressBar;
 class QUndoView;
 
 namespace bd {
@@ -28,6 +27,7 @@ class MapDocument;
 struct DocumentRobot;
 class ParametersPanel;
 class PlanController;
+class PlanProgressBar;
 class Prompter;
 class RobotPanel;
 class ToolsPanel;
@@ -44,7 +44,11 @@ class MainWindow : public QMainWindow {
     QString recoveryDir;                 // empty: QStandardPaths::AppDataLocation
     bool restoreSettings = true;         // geometry, docks, recent files, parameters
     int autosaveMs = 60'000;
-    int liveMaxCells = 500 * 500;  // live mode is on by default up to this map size
+    // Live mode (issue #13) re-plans on every change for maps up to liveMaxCells while a re-plan
+    // takes under liveMaxMs; above either it re-plans when a drag or stroke ends ("on release").
+    int liveMaxCells = 1000 * 1000;
+    double liveMaxMs = 50.0;
+    int liveSlowPlans = 3;  // this many slow live re-plans in a row switch to on-release
   };
 
   MainWindow();
@@ -78,6 +82,8 @@ class MainWindow : public QMainWindow {
   void clearRecovery();  // a clean exit leaves no recovery file
 
   bool liveMode() const { return m_liveMode; }
+  // Live mode wanted but held back (large map or slow re-plans): plans when a drag ends.
+  bool plansOnRelease() const { return m_liveWanted && !m_liveMode; }
   void setLiveMode(bool on);
   void plan();  // F5
   void cancelPlan();
@@ -120,6 +126,8 @@ class MainWindow : public QMainWindow {
   void error(const QString& title, const QString& text);
 
   void requestLivePlan();
+  void planOnRelease();
+  void checkLiveSpeed(const struct PlanResponse& response);
   void onPlanResult(const struct PlanResponse& response);
   void onCursorMoved(struct Point2 pixel, bool inside);
   void autosave();
@@ -149,6 +157,8 @@ class MainWindow : public QMainWindow {
   bool m_isScenario = false;
   bool m_liveMode = true;
   bool m_liveWanted = true;  // the user's choice; applied when the map is small enough
+  bool m_changedSincePlan = false;  // on release: something changed during the drag
+  int m_slowLivePlans = 0;          // live re-plans in a row slower than liveMaxMs
   QTimer m_autosaveTimer;
   int m_autosavedIndex = -1;  // undo index at the last autosave
 
@@ -160,7 +170,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_blockLabel = nullptr;
   QLabel* m_zoomLabel = nullptr;
   QLabel* m_planLabel = nullptr;
-  QProgressBar* m_progress = nullptr;
+  PlanProgressBar* m_progress = nullptr;
   QTimer m_progressDelay;  // progress shows only for plans that take a while
 };
 

@@ -12,6 +12,13 @@ PlanController::PlanController(PlanWorker::Factory factory, QObject* parent)
   m_worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
   connect(m_worker, &PlanWorker::finished, this, &PlanController::onFinished, Qt::QueuedConnection);
+  connect(
+      m_worker, &PlanWorker::progressed, this,
+      [this](quint64 id, int done, int total, const QString& phase) {
+        if (m_running && id == m_runningId && id == latestId())
+          emit progressChanged(id, done, total, phase);
+      },
+      Qt::QueuedConnection);
   m_thread.start();
 }
 
@@ -44,6 +51,7 @@ void PlanController::dispatch(PlanRequest request) {
   m_running = StopCondition();
   const StopCondition stop = *m_running;
   const quint64 id = request.id;
+  m_runningId = id;
   QMetaObject::invokeMethod(
       m_worker,
       [worker = m_worker, request = std::move(request), stop] { worker->plan(request, stop); },

@@ -32,6 +32,8 @@ class PlanController : public QObject {
   // The newest request's result (also when it failed or was cancelled by the user).
   void resultReady(const bd::PlanResponse& response);
   void busyChanged(bool busy);
+  // The running plan's progress (queued from the worker; a superseded plan's is dropped).
+  void progressChanged(quint64 id, int done, int total, const QString& phase);
 
  private:
   void dispatch(PlanRequest request);
@@ -42,6 +44,7 @@ class PlanController : public QObject {
   quint64 m_nextId = 1;
   quint64 m_completed = 0;
   std::optional<StopCondition> m_running;
+  quint64 m_runningId = 0;
   std::optional<PlanRequest> m_queued;
   bool m_busyShown = false;
 };

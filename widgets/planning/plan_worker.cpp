@@ -29,7 +29,11 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
     response.result.message = "cancelled before it started";
   } else {
     try {
-      response.result = planner->solve(request.problem, stop);
+      StopCondition observed = stop;
+      observed.setProgressObserver([this, id = request.id](const PlanProgress& p) {
+        emit progressed(id, p.done, p.total, QString::fromStdString(p.phase));
+      });
+      response.result = planner->solve(request.problem, observed);
       if (auto* bulldozer = dynamic_cast<BulldozerPlanner*>(planner.get()))
         if (const BulldozerArtifacts* a = bulldozer->lastArtifacts())
           response.field = std::make_shared<const FieldSnapshot>(

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Lives in the planning thread: keeps one planner instance per name (planners cache per map) and
-// answers each request with a PlanResponse through a typed signal.
+// answers each request with a PlanResponse through a typed signal, and forwards the planner's
+// progress (phase k of n, through the StopCondition's observer) as it goes.
 #pragma once
 
 #include <QObject>
@@ -25,6 +26,9 @@ class PlanWorker : public QObject {
 
  signals:
   void finished(const bd::PlanResponse& response);
+  // Emitted in the worker's thread while request `id` runs: `done` of `total` phases, the last
+  // one finished named `phase` (the planner's own name for it).
+  void progressed(quint64 id, int done, int total, const QString& phase);
 
  private:
   Factory m_factory;
