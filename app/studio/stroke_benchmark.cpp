@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <vector>
 
 #include "widgets/canvas/map_canvas.h"
@@ -22,6 +23,13 @@ void sendMouse(QWidget* target, QEvent::Type type, QPointF pos, Qt::MouseButtons
   const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
   QMouseEvent event(type, pos, target->mapToGlobal(pos), button, buttons, Qt::NoModifier);
   QApplication::sendEvent(target, &event);
+}
+
+// The GUI thread's CPU time: on a shared, loaded machine the wall time also counts other processes.
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -39,6 +47,8 @@ int measureStrokes(MainWindow& window, double seconds, double openMs) {
   // The first frame of the opened map (once the window is on screen), then the opening plan.
   while (!(window.windowHandle() && window.windowHandle()->isExposed()) && clock.elapsed() < 10000)
     QApplication::processEvents(QEventLoop::AllEvents, 10);
+  QApplication::processEvents();  // the first paint: the map image and the inflation overlay
+  const double shownMs = clock.nsecsElapsed() / 1e6;
   clock.start();
   canvas->repaint();
   const double firstPaintMs = clock.nsecsElapsed() / 1e6;
@@ -61,7 +71,7 @@ int measureStrokes(MainWindow& window, double seconds, double openMs) {
     const double a = i * 3.0 / radius;
     return centre + QPointF(radius * std::cos(a), radius * std::sin(a));
   };
-  std::vector<double> strokeMs, repaintMs;
+  std::vector<double> strokeMs, repaintMs, repaintCpuMs;
   sendMouse(canvas, QEvent::MouseButtonPress, at(0), Qt::LeftButton);
   QElapsedTimer total, one;
   total.start();
@@ -70,23 +80,27 @@ int measureStrokes(MainWindow& window, double seconds, double openMs) {
     sendMouse(canvas, QEvent::MouseMove, at(i), Qt::LeftButton);
     strokeMs.push_back(one.nsecsElapsed() / 1e6);
     one.start();
+    const double cpu = threadCpuMs();
     canvas->repaint();
     repaintMs.push_back(one.nsecsElapsed() / 1e6);
+    repaintCpuMs.push_back(threadCpuMs() - cpu);
     QApplication::processEvents();  // what else the window does between two mouse events
   }
   const double elapsed = total.nsecsElapsed() / 1e9;
   sendMouse(canvas, QEvent::MouseButtonRelease, at(static_cast<int>(strokeMs.size())), Qt::NoButton);
   std::printf(
-      "%s (%d x %d) at %.0f%% zoom, canvas %d x %d: opened in %.0f ms, first frame %.0f ms, "
-      "the opening plan shown %.0f ms later (then %.0f ms of GUI work); "
+      "%s (%d x %d) at %.0f%% zoom, canvas %d x %d: opened in %.0f ms, shown %.0f ms later, a "
+      "repaint then %.0f ms, the opening plan shown %.0f ms later (then %.0f ms of GUI work); "
       "brush stroke: %zu mouse moves in %.2f s = %.0f moves/s, each with a repaint; median %.2f "
-      "ms stroke + %.2f ms repaint (%.0f repaints/s), 95th percentile %.2f + %.2f ms\n",
+      "ms stroke + %.2f ms repaint (%.0f repaints/s), 95th percentile %.2f + %.2f ms; repaint "
+      "CPU time of the GUI thread median %.2f ms (%.0f repaints/s)\n",
       qPrintable(window.document()->filePath()), map.width(), map.height(), canvas->zoom() * 100,
-      canvas->width(), canvas->height(), openMs, firstPaintMs, planShownMs, afterPlanMs,
+      canvas->width(), canvas->height(), openMs, shownMs, firstPaintMs, planShownMs, afterPlanMs,
       strokeMs.size(), elapsed,
       strokeMs.size() / elapsed, percentile(strokeMs, 0.5), percentile(repaintMs, 0.5),
       1000.0 / std::max(1e-6, percentile(repaintMs, 0.5)), percentile(strokeMs, 0.95),
-      percentile(repaintMs, 0.95));
+      percentile(repaintMs, 0.95), percentile(repaintCpuMs, 0.5),
+      1000.0 / std::max(1e-6, percentile(repaintCpuMs, 0.5)));
   return 0;
 }
 

@@ -45,9 +45,15 @@ TEST_F(LiveModeTest, TheWarehouseMapPlansWhenTheGoalIsReleased) {  // #13
 
   MapCanvas* canvas = window.canvas();
   const QPoint from = canvas->mapToWidget(doc->goal()).toPoint();
-  const QPoint to = from + QPoint(-40, 30);
-  const Point2 target = centreOf(cellOf(canvas->widgetToMap(to)));
-  ASSERT_TRUE(doc->map().isFree(target));
+  // Somewhere free a little below and left of the goal, in widget pixels.
+  QPoint to;
+  Point2 target;
+  for (int d = 30; d < 120 && to.isNull(); ++d) {
+    const Point2 p = centreOf(cellOf(canvas->widgetToMap(from + QPoint(-d, d))));
+    if (doc->map().isFree(p))
+      to = from + QPoint(-d, d), target = p;
+  }
+  ASSERT_FALSE(to.isNull());
   const quint64 before = window.planController()->latestId();
   QTest::mousePress(canvas, Qt::LeftButton, {}, from);
   for (int k = 1; k <= 4; ++k)
