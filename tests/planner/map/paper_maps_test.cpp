@@ -60,7 +60,11 @@ TEST(PaperMaps, EveryShippedMapLoadsWithAFreeReachableStartAndGoal) {
     ASSERT_TRUE(m.goal.has_value());
     EXPECT_DOUBLE_EQ(m.grid.resolution(), 0.05);
     EXPECT_EQ(m.grid.origin(), MapOrigin{});
-    EXPECT_EQ(m.grid.count(CellState::Unknown), 0u);
+    // The SLAM-like warehouse (issue #13) has unknown space outside and in unseen rooms.
+    if (name == "warehouse.yaml")
+      EXPECT_GT(m.grid.count(CellState::Unknown), 0u);
+    else
+      EXPECT_EQ(m.grid.count(CellState::Unknown), 0u);
     EXPECT_GT(m.grid.count(CellState::Occupied), 0u);
     ASSERT_TRUE(m.grid.isFree(*m.start));
     ASSERT_TRUE(m.grid.isFree(*m.goal));
