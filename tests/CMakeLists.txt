@@ -12,6 +12,10 @@ target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT
   BULLDOZER_NODE_DIR="${PROJECT_BINARY_DIR}/node")  # node-mavlink for the link interop tests
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
+# Dev program, not a test: every path of the property test's maps, for comparing two versions.
+add_executable(bulldozer_path_dump ${CMAKE_CURRENT_SOURCE_DIR}/planner/planning/path_dump.cpp)
+target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_test_support)
+
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 if(APP_TEST_SOURCES)
   add_executable(app_tests ${APP_TEST_SOURCES})

@@ -486,10 +486,9 @@ PaperMap scaledMap(const PaperMap& base, int size) {
           inside(base.start), inside(base.goal)};
 }
 
-BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) {
+BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings,
+                         const std::vector<int>& sizes, const std::vector<std::string>& planners) {
   const PaperMap base = loadPaperMap(mapPath);
-  const std::vector<int> sizes = {100, 250, 500, 1000, 2000, 4000};
-  const std::vector<std::string> planners = {"bulldozer", "astar", "rrt-connect"};
   BenchProgress progress(static_cast<long>(sizes.size() * planners.size()) * (settings.runs + 1));
   std::vector<std::pair<std::string, Measurement>> results;
   std::vector<std::string> phases;
@@ -530,7 +529,8 @@ BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) 
       }
   }
   BenchTable table;
-  table.title = "Scaling: " + base.name + " resized (nearest neighbour) to 100..4000 px, s = 10";
+  table.title = "Scaling: " + base.name + " resized (nearest neighbour) to " +
+                std::to_string(sizes.front()) + ".." + std::to_string(sizes.back()) + " px, s = 10";
   table.columns = {"Size (px)", "Planner", "Success", "Total median (ms)", "First run (ms)"};
   for (const auto& p : phases)
     table.columns.push_back(p + " (ms)");
@@ -555,8 +555,10 @@ BenchReport benchScaling(const QString& mapPath, const BenchSettings& settings) 
   }
   table.notes = {
       "Phase columns are Bulldozer's own timings (medians over the warm runs). A warm run "
-      "reuses what depends only on the map (the repulsive field, the inflated map, the free "
-      "components); 'First run' shows the cold cost. Start and goal are map4's, scaled."};
+      "reuses what depends only on the map (the repulsive field and its block means, the "
+      "inflated map, the free components, the block parts); a new goal costs the blocks' "
+      "attraction means and the optimizer's samples, not a pass over the pixels. 'First run' "
+      "shows the cold cost. Start and goal are map4's, scaled."};
   return {"scaling", "", "", {table}};
 }
 
@@ -570,7 +572,7 @@ int runBench(const QStringList& arguments) {
       "fluid\n"
       "  optimizers          GWO, PSO, GA, ABC and exact at population 10..100\n"
       "  movingai FILE.scen  every listed planner on a stratified sample of the queries\n"
-      "  scaling             map sizes 100..4000 px, time per phase\n"
+      "  scaling             map sizes 100..8000 px, time per phase\n"
       "Markdown on stdout; exit 0 when the benchmark ran (failures of planners are rows), 1 for "
       "bad input.");
   parser.addHelpOption();
@@ -589,8 +591,14 @@ int runBench(const QStringList& arguments) {
   const QCommandLineOption map("map", "optimizers, scaling: the map (default DIR/map4.yaml)",
                                "FILE");
   const QCommandLineOption planners(
-      "planners", "movingai: comma-separated planners (default all registered)", "LIST");
-  parser.addOptions({runs, seed, timeout, csv, json, sample, maps, map, planners});
+      "planners",
+      "movingai, scaling: comma-separated planners (default all registered; scaling: "
+      "bulldozer,astar,rrt-connect)",
+      "LIST");
+  const QCommandLineOption sizes(
+      "sizes", "scaling: comma-separated map sizes in px (default 100,250,500,1000,2000,4000,8000)",
+      "LIST");
+  parser.addOptions({runs, seed, timeout, csv, json, sample, maps, map, planners, sizes});
   if (!parser.parse(arguments))
     throw InputError(parser.errorText().toStdString());
   if (parser.isSet("help")) {
@@ -642,7 +650,27 @@ int runBench(const QStringList& arguments) {
     report = benchMovingAi(positional[1], static_cast<int>(integer(sample, 0, 100000000)), list,
                            settings);
   } else if (mode == "scaling") {
-    report = benchScaling(mapFile, settings);
+    std::vector<int> sizeList = {100, 250, 500, 1000, 2000, 4000, 8000};
+    if (parser.isSet(sizes)) {
+      sizeList.clear();
+      for (const QString& t : parser.value(sizes).split(',')) {
+        bool ok = false;
+        const int v = t.trimmed().toInt(&ok);
+        if (!ok || v < 1 || v > 100000)
+          throw InputError("--sizes: '" + t.toStdString() + "' is not a size in 1..100000 px");
+        sizeList.push_back(v);
+      }
+    }
+    std::vector<std::string> plannerList = {"bulldozer", "astar", "rrt-connect"};
+    if (parser.isSet(planners)) {
+      plannerList.clear();
+      for (const QString& name : parser.value(planners).split(','))
+        plannerList.push_back(name.trimmed().toStdString());
+    }
+    for (const std::string& name : plannerList)
+      if (!makePlanner(name))
+        throw InputError("--planners: unknown planner '" + name + "'");
+    report = benchScaling(mapFile, settings, sizeList, plannerList);
   } else {
     throw InputError("unknown benchmark '" + mode.toStdString() +
                      "' (paper, optimizers, movingai or scaling)");

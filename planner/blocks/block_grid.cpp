@@ -25,11 +25,11 @@
 #include "planner/core/input_error.h"
 
 namespace bd {
-namespace {
-
-// Means of the field over every pixel of every block (obstacles included), index block - 1.
-std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize, int rows, int cols) {
+std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize) {
+  if (blockSize < 1)
+    throw InputError("block size must be >= 1 pixel, got " + std::to_string(blockSize));
   const int w = field.width(), h = field.height();
+  const int cols = (w + blockSize - 1) / blockSize, rows = (h + blockSize - 1) / blockSize;
   std::vector<double> sums(static_cast<std::size_t>(rows) * cols, 0.0);
   for (int r = 0; r < h; ++r) {  // row by row: cache friendly
     const int br = r / blockSize;
@@ -44,8 +44,6 @@ std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize, int r
     }
   return sums;
 }
-
-}  // namespace
 
 int BlockGrid::blockAt(Point2 pixel) const {
   if (!m_topology || !(pixel.x >= 0.0 && pixel.y >= 0.0 && pixel.x < m_topology->width &&
@@ -101,12 +99,21 @@ BlockGrid BlockGrid::withValues(const Grid2D<double>& field) const {
     throw InputError("field is " + std::to_string(field.width()) + "x" +
                      std::to_string(field.height()) + " but the blocks cover " +
                      std::to_string(t.width) + "x" + std::to_string(t.height));
+  return withBlockValues(blockMeans(field, t.blockSize));
+}
+
+BlockGrid BlockGrid::withBlockValues(const std::vector<double>& perBlock) const {
+  if (!m_topology)
+    throw InputError("blocks: no block grid to value");
+  const Topology& t = *m_topology;
+  if (perBlock.size() != static_cast<std::size_t>(count()))
+    throw InputError("blocks: " + std::to_string(perBlock.size()) + " values for " +
+                     std::to_string(count()) + " blocks");
   BlockGrid g;
   g.m_topology = m_topology;
-  const std::vector<double> means = blockMeans(field, t.blockSize, t.rows, t.cols);
   g.m_values.resize(t.nodeBlock.size());
   for (std::size_t n = 0; n < t.nodeBlock.size(); ++n)
-    g.m_values[n] = means[t.nodeBlock[n] - 1];
+    g.m_values[n] = perBlock[t.nodeBlock[n] - 1];
   return g;
 }
 
@@ -118,6 +125,12 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
     throw InputError("field is " + std::to_string(field.width()) + "x" +
                      std::to_string(field.height()) + " but the map is " +
                      std::to_string(map.width()) + "x" + std::to_string(map.height()));
+  return makeBlockTopology(map, blockSize, connectivity).withValues(field);
+}
+
+BlockGrid makeBlockTopology(const OccupancyGrid& map, int blockSize, Connectivity connectivity) {
+  if (blockSize < 1)
+    throw InputError("block size must be >= 1 pixel, got " + std::to_string(blockSize));
   auto t = std::make_shared<BlockGrid::Topology>();
   t->blockSize = blockSize;
   t->width = map.width();
@@ -310,8 +323,9 @@ BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int 
   }
 
   BlockGrid g;
+  g.m_values.assign(t->nodeBlock.size(), 0.0);
   g.m_topology = std::move(t);
-  return g.withValues(field);
+  return g;
 }
 
 }  // namespace bd

@@ -80,9 +80,12 @@ class BlockGrid {
   // The same blocks and graph (which depend only on the map), valued on another field of the same
   // size: what a new goal needs, without recomputing the parts and their connections.
   BlockGrid withValues(const Grid2D<double>& field) const;
+  // The same from one value per block (index block - 1, e.g. blockPotentialMeans): every part of
+  // a block gets its block's value. O(nodes).
+  BlockGrid withBlockValues(const std::vector<double>& perBlock) const;
 
-  friend BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int blockSize,
-                              Connectivity connectivity);
+  friend BlockGrid makeBlockTopology(const OccupancyGrid& map, int blockSize,
+                                     Connectivity connectivity);
 
  private:
   struct Topology {
@@ -101,5 +104,11 @@ class BlockGrid {
 
 BlockGrid makeBlocks(const Grid2D<double>& field, const OccupancyGrid& map, int blockSize,
                      Connectivity connectivity);
+// The parts and connections alone (every value 0): what depends only on the map.
+BlockGrid makeBlockTopology(const OccupancyGrid& map, int blockSize, Connectivity connectivity);
+
+// The mean of `field` over every pixel of every block (obstacles included), row-major, index
+// block - 1 (edge blocks partial).
+std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize);
 
 }  // namespace bd

@@ -20,6 +20,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "planner/core/input_error.h"
+#include "planner/field/distance_means.h"
 
 namespace bd {
 namespace {
@@ -107,30 +108,56 @@ Grid2D<double> repulsiveFieldBruteForce(const OccupancyGrid& map, const FieldPar
 Grid2D<double> potentialField(const Grid2D<double>& repulsive, Point2 goal,
                               const FieldParameters& params) {
   Grid2D<double> out(repulsive.width(), repulsive.height());
-  for (int r = 0; r < repulsive.height(); ++r) {
-    const double dy = r + 0.5 - goal.y;
-    for (int c = 0; c < repulsive.width(); ++c) {
-      const double dx = c + 0.5 - goal.x;
-      out(c, r) = params.attraction * std::sqrt(dx * dx + dy * dy) + repulsive(c, r);
-    }
-  }
+  for (int r = 0; r < repulsive.height(); ++r)
+    for (int c = 0; c < repulsive.width(); ++c)
+      out(c, r) = potentialAt(repulsive, goal, params, c, r);
   return out;
 }
+
+namespace {
+
+// Bilinear interpolation between pixel centres, clamped at the borders; value(x, y) gives a pixel.
+template <typename Value>
+double bilinear(int width, int height, Point2 p, Value value) {
+  // Samples sit at pixel centres (c + 0.5, r + 0.5).
+  const double fx = std::clamp(p.x - 0.5, 0.0, double(width - 1));
+  const double fy = std::clamp(p.y - 0.5, 0.0, double(height - 1));
+  const int x0 = std::min(static_cast<int>(fx), width - 1);
+  const int y0 = std::min(static_cast<int>(fy), height - 1);
+  const int x1 = std::min(x0 + 1, width - 1);
+  const int y1 = std::min(y0 + 1, height - 1);
+  const double tx = fx - x0, ty = fy - y0;
+  const double top = value(x0, y0) * (1.0 - tx) + value(x1, y0) * tx;
+  const double bottom = value(x0, y1) * (1.0 - tx) + value(x1, y1) * tx;
+  return top * (1.0 - ty) + bottom * ty;
+}
+
+}  // namespace
 
 double sampleBilinear(const Grid2D<double>& field, Point2 p) {
   if (field.empty())
     return 0.0;
-  // Samples sit at pixel centres (c + 0.5, r + 0.5).
-  const double fx = std::clamp(p.x - 0.5, 0.0, double(field.width() - 1));
-  const double fy = std::clamp(p.y - 0.5, 0.0, double(field.height() - 1));
-  const int x0 = std::min(static_cast<int>(fx), field.width() - 1);
-  const int y0 = std::min(static_cast<int>(fy), field.height() - 1);
-  const int x1 = std::min(x0 + 1, field.width() - 1);
-  const int y1 = std::min(y0 + 1, field.height() - 1);
-  const double tx = fx - x0, ty = fy - y0;
-  const double top = field(x0, y0) * (1.0 - tx) + field(x1, y0) * tx;
-  const double bottom = field(x0, y1) * (1.0 - tx) + field(x1, y1) * tx;
-  return top * (1.0 - ty) + bottom * ty;
+  return bilinear(field.width(), field.height(), p, [&](int x, int y) { return field(x, y); });
+}
+
+double samplePotential(const Grid2D<double>& repulsive, Point2 goal, const FieldParameters& params,
+                       Point2 p) {
+  if (repulsive.empty())
+    return 0.0;
+  return bilinear(repulsive.width(), repulsive.height(), p,
+                  [&](int x, int y) { return potentialAt(repulsive, goal, params, x, y); });
+}
+
+std::vector<double> blockPotentialMeans(const std::vector<double>& repulsiveMeans, int width,
+                                        int height, int blockSize, Point2 goal,
+                                        const FieldParameters& params) {
+  std::vector<double> out = meanDistancePerBlock(width, height, blockSize, goal);
+  if (out.size() != repulsiveMeans.size())
+    throw InputError("field: " + std::to_string(repulsiveMeans.size()) +
+                     " repulsive block means for " + std::to_string(out.size()) + " blocks");
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = repulsiveMeans[i] + params.attraction * out[i];
+  return out;
 }
 
 }  // namespace bd

@@ -5,6 +5,10 @@
 // typo, its text describes a bump that decays away from the obstacle.
 #pragma once
 
+#include <cmath>
+#include <memory>
+#include <vector>
+
 #include "planner/core/geometry.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
@@ -37,9 +41,50 @@ void repulsiveField(const OccupancyGrid& map, const FieldParameters& params, Gri
 // The same sum by brute force over every obstacle cell, for tests (O(cells * obstacles)).
 Grid2D<double> repulsiveFieldBruteForce(const OccupancyGrid& map, const FieldParameters& params);
 
-// a * E + repulsive, with E measured from each pixel centre to `goal`.
+// a * E + repulsive at the pixel centre (c + 0.5, r + 0.5), E measured to `goal`: the one formula
+// every full field and every on-demand sample uses, so they agree bit for bit.
+inline double potentialAt(const Grid2D<double>& repulsive, Point2 goal,
+                          const FieldParameters& params, int c, int r) {
+  const double dx = c + 0.5 - goal.x, dy = r + 0.5 - goal.y;
+  return params.attraction * std::sqrt(dx * dx + dy * dy) + repulsive(c, r);
+}
+
+// a * E + repulsive, with E measured from each pixel centre to `goal` (every pixel: for views and
+// tests; the planner samples with samplePotential and values blocks with blockPotentialMeans).
 Grid2D<double> potentialField(const Grid2D<double>& repulsive, Point2 goal,
                               const FieldParameters& params);
+
+// sampleBilinear(potentialField(repulsive, goal, params), p), bit for bit, from the four pixels
+// around p only: what the optimizer's samples cost per goal.
+double samplePotential(const Grid2D<double>& repulsive, Point2 goal, const FieldParameters& params,
+                       Point2 p);
+
+// The mean of the potential over every block (row-major, index block - 1) from the repulsive
+// field's block means (per map: blockMeans(repulsive, s)) and the mean distance to the goal
+// (meanDistancePerBlock: O(1) per block far from the goal, within a bound of the direct mean).
+// O(blocks), not O(pixels).
+std::vector<double> blockPotentialMeans(const std::vector<double>& repulsiveMeans, int width,
+                                        int height, int blockSize, Point2 goal,
+                                        const FieldParameters& params);
+
+// One goal's potential, evaluated where it is asked for from the per-map repulsive field (shared,
+// not copied): what the planner hands to the views instead of a full per-goal field. full() builds
+// every pixel for a view that shows them all.
+struct GoalField {
+  std::shared_ptr<const Grid2D<double>> repulsive;
+  Point2 goal;
+  FieldParameters params;
+
+  bool empty() const { return !repulsive || repulsive->empty(); }
+  int width() const { return repulsive ? repulsive->width() : 0; }
+  int height() const { return repulsive ? repulsive->height() : 0; }
+  bool inBounds(Cell c) const { return repulsive && repulsive->inBounds(c); }
+  double at(Cell c) const { return potentialAt(*repulsive, goal, params, c.col, c.row); }
+  double sample(Point2 p) const { return empty() ? 0.0 : samplePotential(*repulsive, goal, params, p); }
+  Grid2D<double> full() const {
+    return empty() ? Grid2D<double>() : potentialField(*repulsive, goal, params);
+  }
+};
 
 // The half-width in pixels at which the 1-D kernel of `sigma` is cut: ceil(truncationSigmas *
 // sigma).

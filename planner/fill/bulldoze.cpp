@@ -18,10 +18,14 @@ Bulldozed bulldoze(const OccupancyGrid& map, Point2 goal, int blockSize, Connect
                    const FillOptions& fill, const FieldParameters& field) {
   Bulldozed out;
   auto t = Clock::now();
-  out.field = potentialField(repulsiveField(map, field), goal, field);
+  out.field = GoalField{std::make_shared<const Grid2D<double>>(repulsiveField(map, field)), goal,
+                        field};
+  const std::vector<double> values =
+      blockPotentialMeans(blockMeans(*out.field.repulsive, blockSize), map.width(), map.height(),
+                          blockSize, goal, field);
   out.fieldMs = msSince(t);
   t = Clock::now();
-  out.blocks = makeBlocks(out.field, map, blockSize, connectivity);
+  out.blocks = makeBlockTopology(map, blockSize, connectivity).withBlockValues(values);
   out.goalNode = out.blocks.nodeAt(goal);
   out.blocksMs = msSince(t);
   t = Clock::now();

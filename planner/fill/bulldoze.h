@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The first three phases for one goal, without the planner's per-map caches: the potential field,
-// the blocks and the fill. What `bulldozer bulldoze` writes and the view renderer shows; the
+// The first three phases for one goal, without the planner's per-map caches: the potential field
+// (the repulsive part over every pixel, the block values as the planner computes them: no
+// per-goal pass over the pixels), the blocks and the fill. What `bulldozer bulldoze` writes and the view renderer shows; the
 // planner runs the same steps (bulldozer_planner.cpp) reusing what depends only on the map.
 #pragma once
 
@@ -12,7 +13,7 @@
 namespace bd {
 
 struct Bulldozed {
-  Grid2D<double> field;  // F = a*E + b*sum G at pixel centres
+  GoalField field;       // F = a*E + b*sum G on demand (field.full() for every pixel)
   BlockGrid blocks;      // block means before the fill
   int goalNode = 0;      // the block graph node holding the goal
   FillResult fill;

@@ -84,9 +84,11 @@ void checkInput(const BlockGrid& blocks, int goalBlock, const FillOptions& optio
     throw InputError("fill: rampTop must be finite (0 = derive from the field)");
 }
 
-// Strictly above `v`, even when `step` is lost in rounding.
+// Strictly above `v`, even when `step` is lost in rounding: max(v + step, nextafter(v)), which is
+// v + step whenever that is above v (the next double is then at most v + step).
 double above(double v, double step) {
-  return std::max(v + step, std::nextafter(v, std::numeric_limits<double>::infinity()));
+  const double sum = v + step;
+  return sum > v ? sum : std::max(sum, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
 // Everything both PaperRamp implementations share, so they cannot drift apart.
@@ -164,6 +166,18 @@ class RampFill {
     best[m_goal - 1] = f[m_goal - 1];
     open.emplace(best[m_goal - 1], m_goal);
     const double s = m_blocks.blockSize();
+    const double wStraight = std::max(m_gap, m_slope * s * 1.0);
+    const double wDiagonal = std::max(m_gap, m_slope * s * std::sqrt(2.0));
+    const int cols = m_blocks.cols();
+    // Whether blocks a and b (8-neighbours) touch at a corner only: with 3 or more columns the id
+    // difference tells, without a division per edge.
+    auto diagonalStep = [&](int a, int b) {
+      if (cols >= 3) {
+        const int d = b - a;
+        return d != 1 && d != -1 && d != cols && d != -cols;
+      }
+      return m_blocks.rowOf(a) != m_blocks.rowOf(b) && m_blocks.colOf(a) != m_blocks.colOf(b);
+    };
     while (!open.empty()) {
       const auto [fc, c] = open.top();
       open.pop();
@@ -174,9 +188,8 @@ class RampFill {
       for (int m : m_blocks.neighbours(c)) {
         if (done[m - 1] || !isNode(m_blocks, m, m_goal))
           continue;
-        const bool diagonal =
-            m_blocks.rowOf(m) != m_blocks.rowOf(c) && m_blocks.colOf(m) != m_blocks.colOf(c);
-        const double w = std::max(m_gap, m_slope * s * (diagonal ? std::sqrt(2.0) : 1.0));
+        const double w =
+            diagonalStep(m_blocks.blockOf(c), m_blocks.blockOf(m)) ? wDiagonal : wStraight;
         const double candidate = std::max(m_blocks.value(m), above(fc, w));
         if (candidate < best[m - 1]) {
           best[m - 1] = candidate;

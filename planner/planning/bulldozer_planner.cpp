@@ -267,8 +267,21 @@ struct BulldozerPlanner::MapCache {
   FieldParameters field;
   std::shared_ptr<const OccupancyGrid> planningMap;
   FreeComponents components;
-  Grid2D<double> repulsive;
+  std::shared_ptr<const Grid2D<double>> repulsive;  // b * sum G, built when first needed
+  std::vector<double> repulsiveMeans;  // its block means for repulsiveMeansBlockSize
+  int repulsiveMeansBlockSize = 0;
   BlockGrid blocks;  // parts and connections for one block size and connectivity (values unused)
+
+  // The repulsive field and its block means for block size s (per map, not per goal).
+  const std::vector<double>& repulsiveBlockMeans(const FieldParameters& params, int s) {
+    if (!repulsive)
+      repulsive = std::make_shared<const Grid2D<double>>(repulsiveField(*map, params));
+    if (repulsiveMeansBlockSize != s) {
+      repulsiveMeans = blockMeans(*repulsive, s);
+      repulsiveMeansBlockSize = s;
+    }
+    return repulsiveMeans;
+  }
   std::unique_ptr<ClearanceField> clearance;  // of the map as it is, built when first needed
   ClearanceCost cost;                         // for cost.wantPx(), built when first needed
 
@@ -369,27 +382,28 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   }
   const int component = cache.components.label(problem.start);
 
-  // Field: the repulsive part once per map, the attraction per goal.
-  if (m_cache->repulsive.empty())
-    m_cache->repulsive = repulsiveField(*problem.map, settings.field);
+  // Field: the repulsive part and its block means once per map; per goal only the block means of
+  // the attraction (O(1) per block far from the goal, planner/field/distance_means.h), and the
+  // optimizer's samples (samplePotential): no pass over every pixel.
+  const std::vector<double>& repulsiveMeans =
+      cache.repulsiveBlockMeans(settings.field, settings.blockSize);
   auto artifacts = std::make_unique<BulldozerArtifacts>();
   artifacts->planningMap = cache.planningMap;
-  artifacts->field = potentialField(m_cache->repulsive, problem.goal, settings.field);
-  const Grid2D<double>& field = artifacts->field;
+  artifacts->field = GoalField{cache.repulsive, problem.goal, settings.field};
+  const GoalField& field = artifacts->field;
+  const std::vector<double> blockValues = blockPotentialMeans(
+      repulsiveMeans, map.width(), map.height(), settings.blockSize, problem.goal, settings.field);
   timer.lap("field");
   if (stop.shouldStop())
     return stopped();
 
   // The blocks' parts and connections depend only on the map: built once, valued per goal.
-  BlockGrid& cachedBlocks = m_cache->blocks;
+  BlockGrid& cachedBlocks = cache.blocks;
   const bool blocksReused = cachedBlocks.blockSize() == settings.blockSize &&
                             cachedBlocks.connectivity() == settings.connectivity;
-  if (blocksReused) {
-    artifacts->blocks = cachedBlocks.withValues(field);
-  } else {
-    artifacts->blocks = makeBlocks(field, map, settings.blockSize, settings.connectivity);
-    cachedBlocks = artifacts->blocks;
-  }
+  if (!blocksReused)
+    cachedBlocks = makeBlockTopology(map, settings.blockSize, settings.connectivity);
+  artifacts->blocks = cachedBlocks.withBlockValues(blockValues);
   result.diagnostics["blocks_cached"] = blocksReused ? 1 : 0;
   const BlockGrid& blocks = artifacts->blocks;
   artifacts->startBlock = blocks.nodeAt(problem.start);
@@ -456,7 +470,7 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
   auto optimizer = makeOptimizer(settings.optimizer);
   Random rng(settings.seed);
   const OptimizerSettings optimizerSettings{settings.population, settings.iterations, 0};
-  const Objective objective = [&field](Point2 p) { return sampleBilinear(field, p); };
+  const Objective objective = [&field](Point2 p) { return field.sample(p); };
   int evaluations = 0;
   int regionFallbacks = 0;
   // The candidates in node k: with Free connectivity the pixels of that free part (a legal step

@@ -23,7 +23,7 @@ namespace bd {
 // player).
 struct BulldozerArtifacts {
   std::shared_ptr<const OccupancyGrid> planningMap;  // after robot-radius inflation
-  Grid2D<double> field;                              // F = a*E + b*sum G at pixel centres
+  GoalField field;  // F = a*E + b*sum G, evaluated on demand (field.full() for every pixel)
   BlockGrid blocks;                                  // block means before the fill
   std::vector<double> filledValues;                  // after the fill, index id - 1
   std::vector<FillEvent> fillTrace;

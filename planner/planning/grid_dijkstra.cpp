@@ -10,7 +10,7 @@
 namespace bd {
 
 void GridDijkstra::prepare(std::size_t cells) {
-  if (m_stamp.size() != cells) {
+  if (m_stamp.size() < cells) {  // grows only: a smaller window reuses the arrays
     m_dist.assign(cells, 0.0);
     m_parent.assign(cells, -1);
     m_stamp.assign(cells, 0);
@@ -34,10 +34,12 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
   if (!window.contains(source) || !window.contains(target) || !map.isFree(source) ||
       !map.isFree(target))
     return result;
-  const int w = map.width();
-  prepare(static_cast<std::size_t>(w) * map.height());
+  // The arrays cover the window, not the map (row-major in the window, so ties by index order the
+  // pixels as a map-wide index would): a detour on a big map costs memory for its window only.
+  const int x0 = window.x0, y0 = window.y0, w = window.x1 - window.x0;
+  prepare(static_cast<std::size_t>(w) * (window.y1 - window.y0));
   const std::uint32_t gen = m_generation;
-  auto idx = [w](int c, int r) { return r * w + c; };
+  auto idx = [=](int c, int r) { return (r - y0) * w + (c - x0); };
 
   // Octile distance to the target: consistent for these step costs, so the first pop of a cell is
   // final and the cost found is the Dijkstra cost (only fewer cells are expanded).
@@ -77,7 +79,7 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
     }
     if (i == t)
       break;
-    const int c = i % w, r = i / w;
+    const int c = x0 + i % w, r = y0 + i / w;
     for (int k = 0; k < 8; ++k) {
       const int nc = c + kDc[k], nr = r + kDr[k];
       if (!window.contains({nc, nr}) || !map.isFree(nc, nr))
@@ -103,7 +105,7 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
   result.outcome = Outcome::Found;
   result.cost = m_dist[t];
   for (std::int32_t i = t; i != -1; i = m_parent[i])
-    result.cells.push_back({i % w, i / w});
+    result.cells.push_back({x0 + i % w, y0 + i / w});
   std::reverse(result.cells.begin(), result.cells.end());
   return result;
 }

@@ -43,7 +43,7 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
-  return makeFillScene(map, field.potential, field.blocks, goalBlock, fill, plan.problem.goal,
+  return makeFillScene(map, field.potential.full(), field.blocks, goalBlock, fill, plan.problem.goal,
                        plan.problem.start);
 }
 

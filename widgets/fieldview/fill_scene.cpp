@@ -137,7 +137,7 @@ FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
   fill.unreachable = artifacts.unreachableBlocks;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  return makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal,
+  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock, fill, goal,
                        start);
 }
 

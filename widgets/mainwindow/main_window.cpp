@@ -427,7 +427,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                 ? tr(" value %1 (filled %2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
                 : tr(" value %1").arg(before, 0, 'f', 2);
   }
-  text += tr("  potential %1").arg(field->potential(c), 0, 'f', 2);
+  text += tr("  potential %1").arg(field->potential.at(c), 0, 'f', 2);
   m_blockLabel->setText(text);
 }
 

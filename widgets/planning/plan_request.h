@@ -8,6 +8,7 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/core/grid2d.h"
+#include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 #include "planner/planning/planner.h"
 
@@ -21,7 +22,7 @@ struct PlanRequest {
 
 // What a field-based planner built, for the status bar's readout under the cursor.
 struct FieldSnapshot {
-  Grid2D<double> potential;          // at pixel centres
+  GoalField potential;               // at pixel centres, on demand (potential.full(): every pixel)
   BlockGrid blocks;                  // block means before the fill
   std::vector<double> filledValues;  // after the fill, index id - 1
   std::vector<FillEvent> fillTrace;  // the fill, step by step (the Fill dock)

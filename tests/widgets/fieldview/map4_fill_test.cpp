@@ -30,7 +30,7 @@ Map4Run runMap4(Connectivity connectivity) {
   Map4Run run;
   run.map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
   Bulldozed b = bulldoze(run.map.grid, *run.map.goal, 10, connectivity, FillOptions{});
-  run.field = std::move(b.field);
+  run.field = b.field.full();
   run.blocks = std::move(b.blocks);
   run.goalBlock = b.goalNode;
   run.fill = std::move(b.fill);
