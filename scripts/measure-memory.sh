@@ -27,7 +27,7 @@ peak() {  # command...: prints "max RSS in MB / wall seconds", or "-" when it fa
   rm -f "$log"
 }
 
-echo "| Size (px) | pixels | plan | plan --robot-radius 0.05 --clearance 0.05 | bulldoze | bulldozer-studio --screenshot |"
+echo "| Size (px) | pixels | plan | plan, robot radius and clearance 3 px | bulldoze | bulldozer-studio --screenshot |"
 echo "|--:|--:|--:|--:|--:|--:|"
 for s in $sizes; do
   map=$out/map4-$s.yaml
@@ -36,7 +36,7 @@ for s in $sizes; do
   radius=$(awk -v r="$res" 'BEGIN { printf "%.6g", 3 * r }')  # 3 px
   row="| $s | $((s * s)) | $(peak "$cli" plan --map "$map" --out "$out/path-$s.csv")"
   row="$row | $(peak "$cli" plan --map "$map" --robot-radius "$radius" --clearance "$radius" --out "$out/path-r-$s.csv")"
-  row="$row | $(peak "$cli" bulldoze --map "$map")"
+  row="$row | $(peak "$cli" bulldoze --map "$map" --trace "$out/trace-$s.json")"
   if [ -x "$studio" ]; then
     row="$row | $(QT_QPA_PLATFORM=offscreen peak "$studio" --screenshot "$out/studio-$s.png" "$map")"
   else

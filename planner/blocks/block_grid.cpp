@@ -322,6 +322,13 @@ BlockGrid makeBlockTopology(const OccupancyGrid& map, int blockSize, Connectivit
     }
   }
 
+  t->adjacencyStart.reserve(t->neighbours.size() + 1);
+  t->adjacencyStart.push_back(0);
+  for (const auto& list : t->neighbours) {
+    t->adjacency.insert(t->adjacency.end(), list.begin(), list.end());
+    t->adjacencyStart.push_back(static_cast<int>(t->adjacency.size()));
+  }
+
   BlockGrid g;
   g.m_values.assign(t->nodeBlock.size(), 0.0);
   g.m_topology = std::move(t);

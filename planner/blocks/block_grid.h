@@ -14,6 +14,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "planner/core/geometry.h"
@@ -72,6 +73,13 @@ class BlockGrid {
   // The connected nodes (ascending id). Geometric: the existing 8 neighbouring blocks. Free: the
   // parts of the 8 neighbouring blocks that one legal step (see the .cpp) joins to this part.
   const std::vector<int>& neighbours(int id) const { return m_topology->neighbours[id - 1]; }
+  // The same list from one contiguous array (for the graph searches of the fill: no pointer to
+  // follow per node).
+  std::span<const int> adjacent(int id) const {
+    const Topology& t = *m_topology;
+    return {t.adjacency.data() + t.adjacencyStart[id - 1],
+            t.adjacency.data() + t.adjacencyStart[id]};
+  }
   bool connected(int a, int b) const;
   Connectivity connectivity() const {
     return m_topology ? m_topology->connectivity : Connectivity::Geometric;
@@ -94,6 +102,8 @@ class BlockGrid {
     std::vector<int> nodeBlock;                // index node - 1
     std::vector<char> passable;                // index node - 1
     std::vector<std::vector<int>> neighbours;  // index node - 1
+    std::vector<int> adjacency;                // every neighbours list, one after the other
+    std::vector<int> adjacencyStart;           // node - 1 -> start in adjacency; one past the end
     std::vector<Point2> centres;               // index node - 1
     std::vector<int> pixelNode;  // Free: node of each pixel of a further part (row-major), else 0;
                                  // empty when no block is cut

@@ -91,11 +91,38 @@ double above(double v, double step) {
   return sum > v ? sum : std::max(sum, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
+// reachableFromGoal with a byte per node (no bit arithmetic in the fill's loops).
+std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
+  const int n = blocks.nodeCount();
+  std::vector<char> seen(n, 0);
+  if (goalBlock < 1 || goalBlock > n)
+    return seen;
+  // 1 seen, 2 never entered; raw pointers in locals (see drainSafeFlood).
+  for (int id = 1; id <= n; ++id)
+    seen[id - 1] = isNode(blocks, id, goalBlock) ? 0 : 2;
+  char* const st = seen.data();
+  std::vector<int> stack{goalBlock};
+  st[goalBlock - 1] = 1;
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    for (int m : blocks.adjacent(c)) {
+      if (st[m - 1] != 0)
+        continue;
+      st[m - 1] = 1;
+      stack.push_back(m);
+    }
+  }
+  for (char& v : seen)
+    v = v == 1 ? 1 : 0;
+  return seen;
+}
+
 // Everything both PaperRamp implementations share, so they cannot drift apart.
 class RampFill {
  public:
   RampFill(const BlockGrid& blocks, int goal, const FillOptions& options)
-      : m_blocks(blocks), m_goal(goal), m_reachable(reachableFromGoal(blocks, goal)) {
+      : m_blocks(blocks), m_goal(goal), m_reachable(reachableNodes(blocks, goal)) {
     m_result.values = blocks.values();
     m_result.initialMinima = localMinima(blocks, m_result.values, goal);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -127,7 +154,7 @@ class RampFill {
     if (id == m_goal || !m_reachable[id - 1])
       return false;
     const double v = m_result.values[id - 1];
-    for (int n : m_blocks.neighbours(id))
+    for (int n : m_blocks.adjacent(id))
       if (isNode(m_blocks, n, m_goal) && m_result.values[n - 1] < v)
         return false;
     return true;
@@ -142,7 +169,7 @@ class RampFill {
     e.k = int(k);
     e.block = id;
     e.before = m_result.values[id - 1];
-    for (int n : m_blocks.neighbours(id))
+    for (int n : m_blocks.adjacent(id))
       e.neighbours.emplace_back(n, m_result.values[n - 1]);
     const double rho = m_reach / (2.0 * (m_reach + double(k - 1)));
     e.after = m_base[id - 1] + m_lift + m_gap * rho;
@@ -162,13 +189,23 @@ class RampFill {
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    std::vector<char> done(n, 0);
-    best[m_goal - 1] = f[m_goal - 1];
-    open.emplace(best[m_goal - 1], m_goal);
+    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's). Raw
+    // pointers in locals: a store through a char may alias anything, so members would be reloaded
+    // after every store.
+    std::vector<char> state(n, 0);
+    for (int id = 1; id <= n; ++id)
+      state[id - 1] = isNode(m_blocks, id, m_goal) ? 0 : 2;
+    char* const st = state.data();
+    double* const bestOf = best.data();
+    const double* const value = m_blocks.values().data();
+    const int blocks = m_blocks.count();
+    bestOf[m_goal - 1] = f[m_goal - 1];
+    open.emplace(bestOf[m_goal - 1], m_goal);
     const double s = m_blocks.blockSize();
     const double wStraight = std::max(m_gap, m_slope * s * 1.0);
     const double wDiagonal = std::max(m_gap, m_slope * s * std::sqrt(2.0));
     const int cols = m_blocks.cols();
+    auto blockOf = [&](int node) { return node <= blocks ? node : m_blocks.blockOf(node); };
     // Whether blocks a and b (8-neighbours) touch at a corner only: with 3 or more columns the id
     // difference tells, without a division per edge.
     auto diagonalStep = [&](int a, int b) {
@@ -181,18 +218,18 @@ class RampFill {
     while (!open.empty()) {
       const auto [fc, c] = open.top();
       open.pop();
-      if (done[c - 1] || fc != best[c - 1])
+      if (st[c - 1] == 1 || fc != bestOf[c - 1])
         continue;
-      done[c - 1] = 1;
+      st[c - 1] = 1;
       f[c - 1] = fc;
-      for (int m : m_blocks.neighbours(c)) {
-        if (done[m - 1] || !isNode(m_blocks, m, m_goal))
+      const int bc = blockOf(c);
+      for (int m : m_blocks.adjacent(c)) {
+        if (st[m - 1] != 0)
           continue;
-        const double w =
-            diagonalStep(m_blocks.blockOf(c), m_blocks.blockOf(m)) ? wDiagonal : wStraight;
-        const double candidate = std::max(m_blocks.value(m), above(fc, w));
-        if (candidate < best[m - 1]) {
-          best[m - 1] = candidate;
+        const double w = diagonalStep(bc, blockOf(m)) ? wDiagonal : wStraight;
+        const double candidate = std::max(value[m - 1], above(fc, w));
+        if (candidate < bestOf[m - 1]) {
+          bestOf[m - 1] = candidate;
           open.emplace(candidate, m);
         }
       }
@@ -202,7 +239,7 @@ class RampFill {
 
   const BlockGrid& m_blocks;
   int m_goal;
-  std::vector<bool> m_reachable;
+  std::vector<char> m_reachable;
   double m_top = 0.0;    // V1
   double m_reach = 1.0;  // K
   double m_gap = 0.0;    // g
@@ -240,7 +277,7 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
     fill.raise(id);
     // Only the raised block and its neighbours can have changed status.
     refresh(id);
-    for (int n : blocks.neighbours(id))
+    for (int n : blocks.adjacent(id))
       refresh(n);
   }
   return std::move(fill.result());
@@ -273,7 +310,7 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
   FillResult result;
   result.values = blocks.values();
   result.initialMinima = localMinima(blocks, result.values, goal);
-  const std::vector<bool> reachable = reachableFromGoal(blocks, goal);
+  const std::vector<char> reachable = reachableNodes(blocks, goal);
   for (int id = 1; id <= blocks.nodeCount(); ++id)
     if (!reachable[id - 1] && blocks.passable(id))
       result.unreachable.push_back(id);
@@ -290,7 +327,7 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
     }
     const int c = open.top().second;
     open.pop();
-    for (int n : blocks.neighbours(c)) {
+    for (int n : blocks.adjacent(c)) {
       if (visited[n - 1] || !isNode(blocks, n, goal))
         continue;
       visited[n - 1] = 1;
@@ -299,7 +336,7 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
         e.k = int(result.trace.size()) + 1;
         e.block = n;
         e.before = v[n - 1];
-        for (int m : blocks.neighbours(n))
+        for (int m : blocks.adjacent(n))
           e.neighbours.emplace_back(m, v[m - 1]);
         e.after = above(v[c - 1], options.epsilon);
         v[n - 1] = e.after;
@@ -314,28 +351,14 @@ FillResult priorityFlood(const BlockGrid& blocks, int goal, const FillOptions& o
 }  // namespace
 
 std::vector<bool> reachableFromGoal(const BlockGrid& blocks, int goalBlock) {
-  std::vector<bool> seen(blocks.nodeCount(), false);
-  if (goalBlock < 1 || goalBlock > blocks.nodeCount())
-    return seen;
-  std::vector<int> stack{goalBlock};
-  seen[goalBlock - 1] = true;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int n : blocks.neighbours(c)) {
-      if (seen[n - 1] || !isNode(blocks, n, goalBlock))
-        continue;
-      seen[n - 1] = true;
-      stack.push_back(n);
-    }
-  }
-  return seen;
+  const std::vector<char> seen = reachableNodes(blocks, goalBlock);
+  return std::vector<bool>(seen.begin(), seen.end());
 }
 
 std::vector<int> localMinima(const BlockGrid& blocks, const std::vector<double>& values,
                              int goalBlock) {
   return descentTraps(
-      blocks.nodeCount(), goalBlock, values, [&](int id) { return blocks.neighbours(id); },
+      blocks.nodeCount(), goalBlock, values, [&](int id) { return blocks.adjacent(id); },
       [&](int id) { return isNode(blocks, id, goalBlock); });
 }
 

@@ -36,7 +36,7 @@ TEST(DistanceMean, DerivativePolynomialsAreTheDerivativesOfTheDistance) {
   // Q_2 = 1 - s^2, Q_3 = 3 s^3 - 3 s; and d^n/dt^n sqrt(t^2 + h^2) by finite differences.
   EXPECT_EQ(DistanceMean::derivativePolynomial(2), (std::vector<double>{1, 0, -1}));
   EXPECT_EQ(DistanceMean::derivativePolynomial(3), (std::vector<double>{0, -3, 0, 3}));
-  const double h = 1.3, step = 1e-3;
+  const double h = 1.3, step = 1e-2;  // truncation O(step^2), rounding O(eps / step^4)
   auto f = [&](double t) { return std::sqrt(t * t + h * h); };
   for (double t : {-2.0, -0.4, 0.0, 0.7, 3.0}) {
     const double r = f(t), s = t / r;
@@ -50,18 +50,19 @@ TEST(DistanceMean, DerivativePolynomialsAreTheDerivativesOfTheDistance) {
 }
 
 TEST(DistanceMean, TheConstantK10BoundsQ10OnMinusOneToOne) {
-  // Max over a grid of spacing g plus the Lipschitz margin L g / 2, L = sum |k c_k| >= max |Q'|.
+  // Max of |Q| over a grid of spacing g plus L2 g^2 / 8, L2 = sum k (k - 1) |c_k| >= max |Q''|:
+  // between two grid points Q is within L2 g^2 / 8 of the chord, which is within the grid's max.
   const std::vector<double> q = DistanceMean::derivativePolynomial(10);
-  double lipschitz = 0.0;
-  for (std::size_t k = 1; k < q.size(); ++k)
-    lipschitz += k * std::abs(q[k]);
+  double curvature = 0.0;
+  for (std::size_t k = 2; k < q.size(); ++k)
+    curvature += double(k) * double(k - 1) * std::abs(q[k]);
   const int n = 2000000;
   const double g = 2.0 / n;
   double best = 0.0;
   for (int i = 0; i <= n; ++i)
     best = std::max(best, std::abs(evalPoly(q, -1.0 + i * g)));
   EXPECT_NEAR(best, 99225.0, 1e-6 * 99225.0);  // at s = 0: 315^2
-  EXPECT_LE(best + lipschitz * g / 2, DistanceMean::kK10);
+  EXPECT_LE(best + curvature * g * g / 8, DistanceMean::kK10);
 }
 
 TEST(DistanceMean, ExpansionIsWithinItsBoundOfTheDirectMean) {
