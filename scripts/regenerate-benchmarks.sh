@@ -41,7 +41,7 @@ run() {  # name, then the bench arguments
 if [ -z "${SPLICE_ONLY:-}" ]; then
 run paper paper --runs "$RUNS" --timeout "$TIMEOUT"
 run optimizers optimizers --runs "$RUNS" --timeout "$TIMEOUT"
-run scaling scaling --runs "$(( RUNS < 3 ? RUNS : 3 ))" --timeout 30
+run scaling scaling --runs "$(( RUNS < 3 ? RUNS : 3 ))" --timeout 60
 for scen in "$MOVINGAI"/*.scen; do
   [ -e "$scen" ] || { echo "no .scen files in $MOVINGAI" >&2; exit 1; }
   name=movingai-$(basename "$scen" .map.scen)
