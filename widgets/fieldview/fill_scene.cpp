@@ -138,7 +138,7 @@ FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
   fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  return makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal,
+  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock, fill, goal,
                        start);
 }
 

@@ -568,7 +568,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                 ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
                 : tr(" value %L1").arg(before, 0, 'f', 2);
   }
-  text += tr("  potential %L1").arg(field->potential(c), 0, 'f', 2);
+  text += tr("  potential %L1").arg(field->potential.at(c), 0, 'f', 2);
   m_blockLabel->setText(text);
 }
 
