@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Sanitizer builds of the test suite (ISSUE15), gcc, -O1 -g, ccache, two jobs.
+#   asan: build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), everything
+#         built, the whole ctest suite run.
+#   tsan: build-tsan/, ThreadSanitizer, only the test binaries whose tests start threads (planning
+#         worker, main window, robot link, tracking panel, link session), those tests run.
+# Any sanitizer report fails the test; suppressions (third-party code only) in tests/sanitizers/.
+# Usage: scripts/sanitize.sh asan|tsan [CTEST_REGEX]   (CTEST_REGEX: asan only, e.g. 'Link|Upload')
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+supp=$root/tests/sanitizers
+mode=${1:-}
+common="-fno-omit-frame-pointer -O1 -g -DNDEBUG"
+
+configure() {  # configure BUILD_DIR SANITIZER_FLAGS [CMAKE_ARGS...]
+  local dir=$1 flags=$2
+  shift 2
+  CC=gcc CXX=g++ cmake -S "$root" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$common" \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+    -DCMAKE_SHARED_LINKER_FLAGS="$flags" "$@" >/dev/null
+}
+
+nodeDeps() {  # node-mavlink for the link interop tests, as scripts/install-deps.sh installs it
+  mkdir -p "$1/node"
+  cp tests/interop/package.json tests/interop/package-lock.json "$1/node/"
+  [ -d "$1/node/node_modules/node-mavlink" ] || npm ci --prefix "$1/node" --no-audit --no-fund >/dev/null
+}
+
+stamp() { echo "== sanitize.sh $mode: $1 $(date -u +%T), load $(cut -d' ' -f1-3 /proc/loadavg)"; }
+
+export QT_QPA_PLATFORM=offscreen
+stamp start
+case "$mode" in
+  asan)
+    # Set before the build too: gtest_discover_tests runs the test binaries at build time.
+    export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1
+    export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp
+    export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
+    configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+    cmake --build build-asan -j2
+    nodeDeps build-asan
+    stamp built
+    cd build-asan
+    ctest -j2 --timeout 1800 --output-on-failure ${2:+-R "$2"}
+    stamp tested
+    ;;
+  tsan)
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp
+    configure build-tsan "-fsanitize=thread"
+    cmake --build build-tsan -j2 --target widgets_tests transport_tests
+    stamp built
+    # The tests whose code starts a thread: the planning worker (PlanController, main window),
+    # the robot link's worker (RobotPanel, LinkSession), the tracking panel's QtConcurrent run.
+    build-tsan/tests/widgets_tests \
+      --gtest_filter='PlanController*:MainWindowTest*:FilesTest*:Translation*:RobotPanelTest*:TrackingPanel*'
+    build-tsan/tests/transport_tests
+    stamp tested
+    ;;
+  *)
+    echo "usage: scripts/sanitize.sh asan|tsan [CTEST_REGEX]" >&2
+    exit 2
+    ;;
+esac
