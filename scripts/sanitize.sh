@@ -2,15 +2,22 @@
 # Sanitizer builds of the test suite (ISSUE15), gcc, -O1 -g, ccache, two jobs.
 #   asan: build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), everything
 #         built, the whole ctest suite run.
-#   tsan: build-tsan/, ThreadSanitizer, only the test binaries whose tests start threads (planning
-#         worker, main window, robot link, tracking panel, link session), those tests run.
+#   tsan: build-tsan/, ThreadSanitizer, only the test binaries whose tests start threads
+#         (transport_tests: the link session; widgets_tests: planning worker, main window, robot
+#         link, tracking panel), those tests run.
 # Any sanitizer report fails the test; suppressions (third-party code only) in tests/sanitizers/.
-# Usage: scripts/sanitize.sh asan|tsan [CTEST_REGEX]   (CTEST_REGEX: asan only, e.g. 'Link|Upload')
+# Usage: scripts/sanitize.sh asan|tsan [TEST_BINARY...]
+#   With test binaries (e.g. transport_tests planner_tests) only those are built and run, whole.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 supp=$root/tests/sanitizers
 mode=${1:-}
+case "$mode" in
+  asan | tsan) shift ;;
+  *) echo "usage: scripts/sanitize.sh asan|tsan [TEST_BINARY...]" >&2 && exit 2 ;;
+esac
+binaries=("$@")
 common="-fno-omit-frame-pointer -O1 -g -DNDEBUG"
 
 configure() {  # configure BUILD_DIR SANITIZER_FLAGS [CMAKE_ARGS...]
@@ -39,27 +46,33 @@ case "$mode" in
     export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp
     export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
     configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
-    cmake --build build-asan -j2
-    nodeDeps build-asan
-    stamp built
-    cd build-asan
-    ctest -j2 --timeout 1800 --output-on-failure ${2:+-R "$2"}
+    if [ ${#binaries[@]} -eq 0 ]; then
+      cmake --build build-asan -j2
+      nodeDeps build-asan
+      stamp built
+      (cd build-asan && ctest -j2 --timeout 1800 --output-on-failure)
+    else
+      cmake --build build-asan -j2 --target "${binaries[@]}"
+      nodeDeps build-asan
+      stamp built
+      for b in "${binaries[@]}"; do build-asan/tests/"$b"; done
+    fi
     stamp tested
     ;;
   tsan)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$supp/tsan.supp
     configure build-tsan "-fsanitize=thread"
-    cmake --build build-tsan -j2 --target widgets_tests transport_tests
+    [ ${#binaries[@]} -gt 0 ] || binaries=(transport_tests widgets_tests)
+    cmake --build build-tsan -j2 --target "${binaries[@]}"
     stamp built
-    # The tests whose code starts a thread: the planning worker (PlanController, main window),
-    # the robot link's worker (RobotPanel, LinkSession), the tracking panel's QtConcurrent run.
-    build-tsan/tests/widgets_tests \
-      --gtest_filter='PlanController*:MainWindowTest*:FilesTest*:Translation*:RobotPanelTest*:TrackingPanel*'
-    build-tsan/tests/transport_tests
+    for b in "${binaries[@]}"; do
+      # Of the widget tests, those whose code starts a thread: the planning worker (PlanController,
+      # main window), the robot link's worker (RobotPanel), the tracking panel's QtConcurrent run.
+      filter='*'
+      [ "$b" != widgets_tests ] ||
+        filter='PlanController*:MainWindowTest*:FilesTest*:Translation*:RobotPanelTest*:TrackingPanel*'
+      build-tsan/tests/"$b" --gtest_filter="$filter"
+    done
     stamp tested
-    ;;
-  *)
-    echo "usage: scripts/sanitize.sh asan|tsan [CTEST_REGEX]" >&2
-    exit 2
     ;;
 esac
