@@ -4,5 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-cd build
-QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 --timeout 900
+(cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 --timeout 900)
+# The whole suite under ASan/UBSan is estimated at about 20-25 min on a fresh 2-core machine but has
+# not yet run to its end (BENCHMARKS.md, SANITIZERS); the link's Qt side has, and runs here.
+echo "run-tests.sh: the link session and transports (transport_tests) under ASan + UBSan + LSan"
+bash scripts/sanitize.sh asan transport_tests
