@@ -48,3 +48,9 @@ add_subdirectory(tests)
 if(BULLDOZER_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Desktop integration (icons, desktop entry, AppStream metainfo, MIME types) and the Debian package.
+if(BULLDOZER_BUILD_GUI)
+  add_subdirectory(resources)
+endif()
+add_subdirectory(packaging)

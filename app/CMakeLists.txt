@@ -6,6 +6,8 @@ target_include_directories(bulldozer_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bulldozer_cli PUBLIC bulldozer_planner bulldozer_transport Qt6::Core nlohmann_json::nlohmann_json)
 add_executable(bulldozer cli/main.cpp)
 target_link_libraries(bulldozer PRIVATE bulldozer_cli)
+include(GNUInstallDirs)
+install(TARGETS bulldozer RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The robot simulator `bulldozer-robot-sim` (the vehicle side of the robot link).
 file(GLOB ROBOT_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robot_sim/*.cpp)

@@ -16,6 +16,9 @@ apt-get install -y -q --no-install-recommends \
   qt6-declarative-dev qt6-datavisualization-dev qt6-serialport-dev \
   libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev \
   xvfb xauth libgl1-mesa-dri
+# The Debian package and the desktop files (tests/app/packaging; scripts/render-icons.sh).
+apt-get install -y -q --no-install-recommends \
+  dpkg-dev lintian appstream desktop-file-utils shared-mime-info libglib2.0-bin librsvg2-bin
 
 # node-mavlink, the independent MAVLink implementation of the link's interop tests, pinned by
 # tests/interop/package-lock.json and installed into build/node (BULLDOZER_NODE_DIR of the tests).

@@ -72,3 +72,11 @@ if(BENCH_SOURCES)
   target_link_libraries(planner_benchmarks PRIVATE bulldozer_planner bulldozer_test_support benchmark::benchmark benchmark::benchmark_main)
   target_compile_definitions(planner_benchmarks PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The packaging tests (tests/app/packaging): install this build tree, build its .deb with CPack.
+if(TARGET app_tests)
+  include(GNUInstallDirs)
+  target_compile_definitions(app_tests PRIVATE BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    BULLDOZER_CMAKE="${CMAKE_COMMAND}" BULLDOZER_CPACK="${CMAKE_CPACK_COMMAND}"
+    BULLDOZER_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
+endif()

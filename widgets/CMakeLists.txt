@@ -29,3 +29,15 @@ find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
 qt_add_translations(bulldozer_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_de.ts
   LUPDATE_OPTIONS -no-obsolete)
+# The source tree is a fallback for an executable inside this build tree only (default_paths.h).
+target_compile_definitions(bulldozer_widgets PRIVATE BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# The application icon (the PNG sizes scripts/render-icons.sh renders from
+# resources/icons/bulldozer-studio.svg: Qt's SVG renderer lacks clip paths) and the tool icons,
+# embedded under :/icons (widgets/mainwindow/app_icons.h).
+file(GLOB BULLDOZER_TOOL_ICONS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/icons/tools/*.svg)
+file(GLOB BULLDOZER_APP_ICONS CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/resources/icons/hicolor/*/apps/bulldozer-studio.png)
+qt_add_resources(bulldozer_widgets "bulldozer_icons"
+  PREFIX "/icons"
+  BASE ${PROJECT_SOURCE_DIR}/resources/icons
+  FILES ${BULLDOZER_TOOL_ICONS} ${BULLDOZER_APP_ICONS})

@@ -13,6 +13,7 @@
 
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
+#include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
@@ -56,6 +57,9 @@ int main(int argc, char* argv[]) {
   QApplication::setApplicationName(QStringLiteral("bulldozer-studio"));
   QApplication::setApplicationDisplayName(QStringLiteral("Bulldozer Studio"));
   QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  // The desktop entry (resources/io.github.bulldozerstudio.BulldozerStudio.desktop) and its icon.
+  QGuiApplication::setDesktopFileName(QStringLiteral("io.github.bulldozerstudio.BulldozerStudio"));
+  QApplication::setWindowIcon(bd::applicationIcon());
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
@@ -130,8 +134,12 @@ int main(int argc, char* argv[]) {
     restored = window.offerRecovery();
   if (!restored) {
     const bool opened = files.isEmpty() ? window.openDefaultMap() : window.openFile(files.front());
-    if (!opened && shot && !files.isEmpty())
+    if (!opened && shot) {
+      // A screenshot of no map shows nothing (without FILE: the maps are not installed).
+      if (files.isEmpty())
+        std::fprintf(stderr, "bulldozer-studio: the default map maps/map4.yaml was not found\n");
       return 1;
+    }
   }
   if (parser.isSet(measure)) {
     window.show();

@@ -1,14 +1,27 @@
 // SPDX-License-Identifier: MIT
-// Where the application finds its shipped data (the maps/ folder): next to the executable's
-// installed share directory first, then the source tree it was built from.
+// Where the application finds its shipped data (the maps/ folder): $BULLDOZER_DATA_DIR, then the
+// share directory beside the executable (../share/bulldozer-studio, wherever it is installed), then
+// the install prefix it was configured for, and, for an executable inside its build tree only, the
+// source tree it was built from (an installed copy never reads the build machine's sources).
 #pragma once
 
 #include <QString>
+#include <QStringList>
 
 namespace bd {
+
+// The data directories in the order they are searched (existing or not).
+QStringList dataDirectories();
 
 // The absolute path of `relative` (e.g. "maps/map4.yaml") in the first data directory holding it,
 // or an empty string.
 QString findDataFile(const QString& relative);
+
+// The absolute path of the directory `relative` (e.g. "maps") in the first data directory holding
+// it, or an empty string.
+QString findDataDirectory(const QString& relative);
+
+// The example maps and scenarios (*.yaml in the maps directory found), sorted by name.
+QStringList exampleMaps();
 
 }  // namespace bd

@@ -22,6 +22,7 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
+#include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/prompter.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
@@ -73,6 +74,8 @@ MainWindow::MainWindow(Options options)
   createDocks();
   createMenus();
   createStatusBar();
+  setWindowIcon(applicationIcon());
+  applyActionIcons(this);
 
   connect(m_document, &MapDocument::cellsChanged, this, &MainWindow::requestLivePlan);
   connect(m_document, &MapDocument::startGoalChanged, this, &MainWindow::requestLivePlan);
@@ -212,6 +215,7 @@ void MainWindow::createMenus() {
     if (maybeSave())
       openDefaultMap();
   });
+  createExampleMenu(file->addMenu(tr("Open &Example")));
   file->addSeparator();
   file->addAction(m_saveAction);
   connect(file->addAction(tr("Save &As..."), QKeySequence::SaveAs), &QAction::triggered, this,
@@ -228,8 +232,10 @@ void MainWindow::createMenus() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_document->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName(QStringLiteral("undo"));
   QAction* redo = m_document->undoStack()->createRedoAction(this, tr("&Redo"));
   redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName(QStringLiteral("redo"));
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
@@ -277,6 +283,7 @@ void MainWindow::createMenus() {
 
   QToolBar* bar = addToolBar(tr("Main"));
   bar->setObjectName(QStringLiteral("mainToolBar"));
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   bar->addAction(undo);
   bar->addAction(redo);
   bar->addSeparator();

@@ -18,7 +18,7 @@ ToolsPanel::ToolsPanel(const QList<QAction*>& toolActions, QWidget* parent) : QW
   for (QAction* action : toolActions) {
     auto* button = new QToolButton(this);
     button->setDefaultAction(action);
-    button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     grid->addWidget(button, i / 2, i % 2);
     ++i;

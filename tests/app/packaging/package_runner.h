@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// For the packaging tests: run a program with a few environment variables set, find the
+// packaging tools, and install the build tree into a prefix the way a user would
+// (`cmake --install BUILD --prefix PREFIX`).
+#pragma once
+
+#include <QProcess>
+#include <QProcessEnvironment>
+#include <QStandardPaths>
+#include <QString>
+#include <QStringList>
+#include <utility>
+#include <vector>
+
+#include "tests/app/cli/cli_runner.h"
+
+namespace bd::test {
+
+// The desktop entry's and the metainfo's name (resources/).
+inline const QString kAppId = QStringLiteral("io.github.bulldozerstudio.BulldozerStudio");
+
+// `program arguments...` with `env` added to this process's environment.
+inline CliRun runWithEnv(const QString& program, const QStringList& arguments,
+                         const std::vector<std::pair<QString, QString>>& env = {},
+                         int timeoutMs = 300000) {
+  QProcess p;
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  for (const auto& [name, value] : env)
+    environment.insert(name, value);
+  p.setProcessEnvironment(environment);
+  p.start(program, arguments);
+  if (!p.waitForStarted(timeoutMs))
+    return {-1, {}, "could not start " + program.toStdString()};
+  p.closeWriteChannel();
+  CliRun run;
+  if (!p.waitForFinished(timeoutMs)) {
+    p.kill();
+    p.waitForFinished();
+    run.err = "timed out after " + std::to_string(timeoutMs) + " ms\n";
+  } else if (p.exitStatus() == QProcess::NormalExit) {
+    run.exitCode = p.exitCode();
+  }
+  run.out = p.readAllStandardOutput().toStdString();
+  run.err += p.readAllStandardError().toStdString();
+  return run;
+}
+
+// The names of the tools in `tools` that are not on PATH, space separated (empty: all there).
+inline std::string missingTools(const QStringList& tools) {
+  std::string missing;
+  for (const QString& tool : tools)
+    if (QStandardPaths::findExecutable(tool).isEmpty())
+      missing += (missing.empty() ? "" : " ") + tool.toStdString();
+  return missing;
+}
+
+// `cmake --install <this build tree> --prefix prefix`.
+inline CliRun installBuildTree(const QString& prefix) {
+  return runWithEnv(QStringLiteral(BULLDOZER_CMAKE),
+                    {QStringLiteral("--install"), QStringLiteral(BULLDOZER_BINARY_DIR),
+                     QStringLiteral("--prefix"), prefix});
+}
+
+}  // namespace bd::test
