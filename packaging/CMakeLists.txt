@@ -14,15 +14,25 @@ execute_process(COMMAND gzip -9nc ${CMAKE_CURRENT_BINARY_DIR}/changelog
 install(FILES debian/copyright ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz
         DESTINATION ${BULLDOZER_DOC_DIR})
 
+# The manual pages, compressed as Debian wants them.
+foreach(page bulldozer bulldozer-studio bulldozer-robot-sim)
+  execute_process(COMMAND gzip -9nc ${CMAKE_CURRENT_SOURCE_DIR}/man/${page}.1
+                  OUTPUT_FILE ${CMAKE_CURRENT_BINARY_DIR}/${page}.1.gz COMMAND_ERROR_IS_FATAL ANY)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${page}.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  debian/changelog.in man/bulldozer.1 man/bulldozer-studio.1 man/bulldozer-robot-sim.1)
+
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME bulldozer-studio)
 set(CPACK_PACKAGE_VENDOR "Bulldozer Studio contributors")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "mobile-robot path planner with the Bulldozer potential-field technique")
 set(CPACK_PACKAGE_DESCRIPTION
-    "Bulldozer Studio plans paths for mobile robots with the Bulldozer technique: an
-artificial potential field over the whole map, cut into blocks, whose local
-minima are backfilled until no trap remains, then a path planned block by block.
+    "Bulldozer Studio plans paths for mobile robots with the Bulldozer technique:
+an artificial potential field over the whole map, cut into blocks, whose local
+minima are backfilled until no trap remains, then a path planned block by
+block.
 
 The package holds the application bulldozer-studio (draw and edit maps, plan,
 step through the fill, simulate tracking, send the path to a robot), the

@@ -98,12 +98,12 @@ TEST(DebianPackage, HoldsTheProgramsAndDataWithDependsFromShlibdepsAndPassesLint
   for (const char* library : {"libc6", "libqt6widgets6", "libqt6core6", "libopencv-core"})
     EXPECT_TRUE(contains(field, library)) << library << " missing from Depends: " << field;
 
-  // lintian: no errors (its warnings are listed in README.md, "Install the package").
-  const CliRun lintian = runWithEnv("lintian", {"--no-tag-display-limit", deb});
+  // lintian: no errors.
+  const CliRun lintian = runWithEnv("lintian", {"--tag-display-limit", "0", deb});
   std::istringstream lines(lintian.out);
   for (std::string line; std::getline(lines, line);)
     EXPECT_FALSE(startsWith(line, "E: ")) << line;
-  EXPECT_TRUE(lintian.exitCode == 0 || lintian.exitCode == 1) << lintian.err;
+  EXPECT_EQ(lintian.exitCode, 0) << lintian.out << lintian.err;  // 1: errors (--fail-on error)
 }
 
 TEST(DesktopFiles, DesktopEntryAndMetainfoPassTheirValidators) {
@@ -143,13 +143,16 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   EXPECT_FALSE(contains(update.err, "rror")) << update.err;
   EXPECT_FALSE(contains(update.err, "arning")) << update.err;
 
-  // A scenario as the application saves it, the ROS map it names, and a Moving AI map.
+  // A scenario as the application saves it (named as its Save As suggests, or with no .yaml
+  // name), the ROS map it names, and a Moving AI map and query list.
   ScenarioFile scenario;
   scenario.map = BULLDOZER_SOURCE_DIR "/maps/map4.yaml";
-  saveScenarioFile((dir / "lesson.yaml").string(), scenario);
+  saveScenarioFile((dir / "map4_scenario.yaml").string(), scenario);
+  saveScenarioFile((dir / "lesson").string(), scenario);
   std::ofstream(dir / "arena.map") << "type octile\nheight 1\nwidth 2\nmap\n..\n";
   std::ofstream(dir / "arena.map.scen") << "version 1\n";
-  EXPECT_EQ(contentType(data, data + "/lesson.yaml"), "application/x-bulldozer-scenario");
+  EXPECT_EQ(contentType(data, data + "/map4_scenario.yaml"), "application/x-bulldozer-scenario");
+  EXPECT_EQ(contentType(data, data + "/lesson"), "application/x-bulldozer-scenario");
   EXPECT_EQ(contentType(data, BULLDOZER_SOURCE_DIR "/maps/map4.yaml"), "application/x-yaml");
   EXPECT_EQ(contentType(data, data + "/arena.map"), "application/x-movingai-map");
   EXPECT_EQ(contentType(data, data + "/arena.map.scen"), "application/x-movingai-scenario");
