@@ -73,10 +73,21 @@ if(BENCH_SOURCES)
   target_compile_definitions(planner_benchmarks PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
-# The packaging tests (tests/app/packaging): install this build tree, build its .deb with CPack.
-if(TARGET app_tests)
+# The packaging tests (tests/packaging): install this build tree into a temporary prefix and run the
+# installed programs, build its .deb with CPack and check it (dpkg-deb, lintian), validate the
+# desktop entry, the metainfo and the MIME types. Their own executable, so that the other tests'
+# objects do not depend on these paths.
+file(GLOB PACKAGING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/*_test.cpp)
+if(PACKAGING_TEST_SOURCES AND TARGET bulldozer-studio)
   include(GNUInstallDirs)
-  target_compile_definitions(app_tests PRIVATE BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    BULLDOZER_CMAKE="${CMAKE_COMMAND}" BULLDOZER_CPACK="${CMAKE_CPACK_COMMAND}"
+  add_executable(packaging_tests ${PACKAGING_TEST_SOURCES})
+  target_link_libraries(packaging_tests PRIVATE bulldozer_planner Qt6::Gui GTest::gtest GTest::gtest_main)
+  target_compile_definitions(packaging_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}" BULLDOZER_CMAKE="${CMAKE_COMMAND}"
+    BULLDOZER_CPACK="${CMAKE_CPACK_COMMAND}" BULLDOZER_STUDIO="$<TARGET_FILE:bulldozer-studio>"
+    BULLDOZER_CLI="$<TARGET_FILE:bulldozer>"
     BULLDOZER_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
+  # `cmake --install` needs everything it installs built.
+  add_dependencies(packaging_tests bulldozer bulldozer-studio bulldozer-robot-sim)
+  gtest_discover_tests(packaging_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/mainwindow/default_paths.h"
 
+#include <QAction>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QMenu>
+#include <utility>
 
 namespace bd {
 
@@ -61,6 +64,17 @@ QStringList exampleMaps() {
   for (const QString& name : maps.entryList({QStringLiteral("*.yaml")}, QDir::Files, QDir::Name))
     files << maps.absoluteFilePath(name);
   return files;
+}
+
+void addExampleMenu(QMenu* menu, std::function<void(const QString&)> open) {
+  menu->setObjectName(QStringLiteral("exampleMenu"));
+  const QStringList examples = exampleMaps();
+  for (const QString& path : examples) {
+    QAction* action = menu->addAction(QFileInfo(path).completeBaseName());
+    action->setToolTip(QDir::toNativeSeparators(path));
+    QObject::connect(action, &QAction::triggered, menu, [open, path] { open(path); });
+  }
+  menu->setEnabled(!examples.isEmpty());
 }
 
 }  // namespace bd

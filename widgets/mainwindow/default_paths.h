@@ -7,6 +7,9 @@
 
 #include <QString>
 #include <QStringList>
+#include <functional>
+
+class QMenu;
 
 namespace bd {
 
@@ -23,5 +26,9 @@ QString findDataDirectory(const QString& relative);
 
 // The example maps and scenarios (*.yaml in the maps directory found), sorted by name.
 QStringList exampleMaps();
+
+// Fills `menu` (File > Open Example) with exampleMaps(), one entry per file named by its base
+// name; picking one calls `open` with its path. Disabled when there are none.
+void addExampleMenu(QMenu* menu, std::function<void(const QString&)> open);
 
 }  // namespace bd

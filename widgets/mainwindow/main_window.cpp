@@ -23,6 +23,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/mainwindow/app_icons.h"
+#include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/prompter.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
@@ -215,7 +216,10 @@ void MainWindow::createMenus() {
     if (maybeSave())
       openDefaultMap();
   });
-  createExampleMenu(file->addMenu(tr("Open &Example")));
+  addExampleMenu(file->addMenu(tr("Open &Example")), [this](const QString& path) {
+    if (maybeSave())
+      openFile(path);
+  });
   file->addSeparator();
   file->addAction(m_saveAction);
   connect(file->addAction(tr("Save &As..."), QKeySequence::SaveAs), &QAction::triggered, this,

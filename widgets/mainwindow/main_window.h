@@ -116,7 +116,6 @@ class MainWindow : public QMainWindow {
   void resizeMapWithDialog();
   void addRecentFile(const QString& path);
   void updateRecentMenu();
-  void createExampleMenu(QMenu* menu);  // the shipped maps (default_paths.h exampleMaps)
   void updateTitle();
   void error(const QString& title, const QString& text);
 

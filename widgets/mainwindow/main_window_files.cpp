@@ -281,20 +281,6 @@ void MainWindow::updateRecentMenu() {
   }
 }
 
-void MainWindow::createExampleMenu(QMenu* menu) {
-  menu->setObjectName(QStringLiteral("exampleMenu"));
-  const QStringList examples = exampleMaps();
-  for (const QString& path : examples) {
-    QAction* action = menu->addAction(QFileInfo(path).completeBaseName());
-    action->setToolTip(QDir::toNativeSeparators(path));
-    connect(action, &QAction::triggered, this, [this, path] {
-      if (maybeSave())
-        openFile(path);
-    });
-  }
-  menu->setEnabled(!examples.isEmpty());
-}
-
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
   const auto urls = event->mimeData()->urls();
   if (urls.size() == 1 && urls.front().isLocalFile() && isMapFile(urls.front().toLocalFile()))

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "planner/map/scenario_io.h"
-#include "tests/app/packaging/package_runner.h"
+#include "tests/packaging/package_runner.h"
 
 namespace bd {
 namespace {

@@ -10,7 +10,7 @@
 #include <QFileInfo>
 #include <QImage>
 
-#include "tests/app/packaging/package_runner.h"
+#include "tests/packaging/package_runner.h"
 
 namespace bd {
 namespace {
