@@ -67,7 +67,8 @@ TEST(DebianPackage, HoldsTheProgramsAndDataWithDependsFromShlibdepsAndPassesLint
   }
   const std::string id = kAppId.toStdString();
   for (const std::string& file :
-       {"./usr/share/bulldozer-studio/maps/map4.yaml", "./usr/share/bulldozer-studio/maps/map4.pgm",
+       {std::string("./usr/share/bulldozer-studio/maps/map4.yaml"),
+        std::string("./usr/share/bulldozer-studio/maps/map4.pgm"),
         "./usr/share/applications/" + id + ".desktop",
         "./usr/share/metainfo/" + id + ".metainfo.xml",
         std::string("./usr/share/mime/packages/bulldozer-studio.xml"),

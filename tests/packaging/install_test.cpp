@@ -47,12 +47,13 @@ TEST(InstalledTree, HoldsTheProgramsMapsIconsAndDesktopFiles) {
   const CliRun install = installBuildTree(prefix);
   ASSERT_EQ(install.exitCode, 0) << install.out << install.err;
 
-  for (const QString& program : {"bulldozer", "bulldozer-studio", "bulldozer-robot-sim"}) {
+  for (const char* program : {"bulldozer", "bulldozer-studio", "bulldozer-robot-sim"}) {
     const QFileInfo info(prefix + "/bin/" + program);
-    EXPECT_TRUE(info.isFile() && info.isExecutable()) << program.toStdString();
+    EXPECT_TRUE(info.isFile() && info.isExecutable()) << program;
   }
   for (const QString& file :
-       {"share/bulldozer-studio/maps/map4.yaml", "share/bulldozer-studio/maps/map4.pgm",
+       {QString("share/bulldozer-studio/maps/map4.yaml"),
+        QString("share/bulldozer-studio/maps/map4.pgm"),
         "share/applications/" + kAppId + ".desktop", "share/metainfo/" + kAppId + ".metainfo.xml",
         QString("share/mime/packages/bulldozer-studio.xml"),
         QString("share/icons/hicolor/scalable/apps/bulldozer-studio.svg"),
