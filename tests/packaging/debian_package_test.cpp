@@ -46,8 +46,8 @@ TEST(DebianPackage, HoldsTheProgramsAndDataWithDependsFromShlibdepsAndPassesLint
   const std::string missing = missingTools({"dpkg-deb", "dpkg-shlibdeps", "lintian"});
   if (!missing.empty())
     GTEST_SKIP() << "not installed: " << missing << " (scripts/install-deps.sh)";
-  const auto dir = scratchDir("bd_deb");
-  const QString out = QString::fromStdString(dir.string());
+  const ScopedScratchDir scratch("bd_deb");
+  const QString out = scratch.qpath();
   const CliRun cpack =
       runWithEnv(QStringLiteral(BULLDOZER_CPACK),
                  {"--config", BULLDOZER_BINARY_DIR "/CPackConfig.cmake", "-B", out});
@@ -134,8 +134,9 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   const std::string missing = missingTools({"update-mime-database", "gio"});
   if (!missing.empty())
     GTEST_SKIP() << "not installed: " << missing;
-  const auto dir = scratchDir("bd_mime");
-  const QString data = QString::fromStdString(dir.string());
+  const ScopedScratchDir scratch("bd_mime");
+  const auto& dir = scratch.path();
+  const QString data = scratch.qpath();
   ASSERT_TRUE(QDir().mkpath(data + "/mime/packages"));
   ASSERT_TRUE(QFile::copy(BULLDOZER_SOURCE_DIR "/resources/bulldozer-studio-mime.xml",
                           data + "/mime/packages/bulldozer-studio.xml"));

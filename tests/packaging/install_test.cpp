@@ -42,7 +42,8 @@ void expectWindowPicture(const QString& png) {
 }
 
 TEST(InstalledTree, HoldsTheProgramsMapsIconsAndDesktopFiles) {
-  const auto dir = scratchDir("bd_install");
+  const ScopedScratchDir scratch("bd_install");
+  const auto& dir = scratch.path();
   const QString prefix = QString::fromStdString((dir / "prefix").string());
   const CliRun install = installBuildTree(prefix);
   ASSERT_EQ(install.exitCode, 0) << install.out << install.err;
@@ -72,8 +73,8 @@ TEST(InstalledTree, HoldsTheProgramsMapsIconsAndDesktopFiles) {
 }
 
 TEST(InstalledTree, RunsTheCommandLineAndTheApplicationFromAMovedPrefix) {
-  const auto dir = scratchDir("bd_install_run");
-  const QString home = QString::fromStdString(dir.string());
+  const ScopedScratchDir scratch("bd_install_run");
+  const QString home = scratch.qpath();
   const QString built = home + "/built", moved = home + "/moved";
   const CliRun install = installBuildTree(built);
   ASSERT_EQ(install.exitCode, 0) << install.out << install.err;

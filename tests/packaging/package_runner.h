@@ -9,6 +9,8 @@
 #include <QStandardPaths>
 #include <QString>
 #include <QStringList>
+#include <filesystem>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -53,6 +55,23 @@ inline std::string missingTools(const QStringList& tools) {
       missing += (missing.empty() ? "" : " ") + tool.toStdString();
   return missing;
 }
+
+// scratchDir(prefix), removed again when the test ends (installs and packages are megabytes).
+class ScopedScratchDir {
+ public:
+  explicit ScopedScratchDir(const std::string& prefix) : m_path(scratchDir(prefix)) {}
+  ~ScopedScratchDir() {
+    std::error_code ignored;
+    std::filesystem::remove_all(m_path, ignored);
+  }
+  ScopedScratchDir(const ScopedScratchDir&) = delete;
+  ScopedScratchDir& operator=(const ScopedScratchDir&) = delete;
+  const std::filesystem::path& path() const { return m_path; }
+  QString qpath() const { return QString::fromStdString(m_path.string()); }
+
+ private:
+  std::filesystem::path m_path;
+};
 
 // `cmake --install <this build tree> --prefix prefix`.
 inline CliRun installBuildTree(const QString& prefix) {
