@@ -49,11 +49,11 @@ inline CliRun runWithEnv(const QString& program, const QStringList& arguments,
 
 // The names of the tools in `tools` that are not on PATH, space separated (empty: all there).
 inline std::string missingTools(const QStringList& tools) {
-  std::string missing;
+  QStringList missing;
   for (const QString& tool : tools)
     if (QStandardPaths::findExecutable(tool).isEmpty())
-      missing += (missing.empty() ? "" : " ") + tool.toStdString();
-  return missing;
+      missing << tool;
+  return missing.join(QLatin1Char(' ')).toStdString();
 }
 
 // scratchDir(prefix), removed again when the test ends (installs and packages are megabytes).
