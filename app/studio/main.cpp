@@ -17,8 +17,9 @@
 #include "app/studio/recovery_hooks.h"
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
-#include "bulldozer/version.h"
 #include "app/studio/stroke_benchmark.h"
+#include "bulldozer/version.h"
+#include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
@@ -62,6 +63,9 @@ int main(int argc, char* argv[]) {
   QApplication::setApplicationName(QStringLiteral("bulldozer-studio"));
   QApplication::setApplicationDisplayName(QStringLiteral("Bulldozer Studio"));
   QApplication::setApplicationVersion(QString::fromLatin1(bd::kVersionString));
+  // The desktop entry (resources/io.github.bulldozerstudio.BulldozerStudio.desktop) and its icon.
+  QGuiApplication::setDesktopFileName(QStringLiteral("io.github.bulldozerstudio.BulldozerStudio"));
+  QApplication::setWindowIcon(bd::applicationIcon());
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral(
@@ -190,8 +194,12 @@ int main(int argc, char* argv[]) {
   openClock.start();
   if (!restored) {
     const bool opened = files.isEmpty() ? window.openDefaultMap() : window.openFile(files.front());
-    if (!opened && shot && !files.isEmpty())
+    if (!opened && shot) {
+      // A screenshot of no map shows nothing (without FILE: the maps are not installed).
+      if (files.isEmpty())
+        std::fprintf(stderr, "bulldozer-studio: the default map maps/map4.yaml was not found\n");
       return 1;
+    }
   }
   const double openMs = openClock.nsecsElapsed() / 1e6;
   if (parser.isSet(paintObstacleAt) && !bd::paintObstacle(window, parser.value(paintObstacleAt)))

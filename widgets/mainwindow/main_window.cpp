@@ -23,6 +23,8 @@
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/mainwindow/about_dialog.h"
+#include "widgets/mainwindow/app_icons.h"
+#include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/prompter.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/mainwindow/translation.h"
@@ -78,6 +80,8 @@ MainWindow::MainWindow(Options options)
   createDocks();
   createMenus();
   createStatusBar();
+  setWindowIcon(applicationIcon());
+  applyActionIcons(this);
 
   connect(m_document, &MapDocument::cellsChanged, this, &MainWindow::requestLivePlan);
   connect(m_document, &MapDocument::startGoalChanged, this, &MainWindow::requestLivePlan);
@@ -245,6 +249,10 @@ void MainWindow::createMenus() {
             if (maybeSave())
               openDefaultMap();
           });
+  addExampleMenu(addMenu(file, [] { return tr("Open &Example"); }), [this](const QString& path) {
+    if (maybeSave())
+      openFile(path);
+  });
   file->addSeparator();
   file->addAction(m_saveAction);
   connect(addMenuAction(
@@ -320,6 +328,7 @@ void MainWindow::createMenus() {
   QToolBar* bar = addToolBar(QString());
   m_texts.bind([bar] { bar->setWindowTitle(tr("Main")); });
   bar->setObjectName(QStringLiteral("mainToolBar"));
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   bar->addAction(undo);
   bar->addAction(redo);
   bar->addSeparator();
