@@ -15,6 +15,24 @@
     </message>
 </context>
 <context>
+    <name>DocumentFiles</name>
+    <message>
+        <location filename="../widgets/document/document_files.cpp" line="+46"/>
+        <source>The start %1 lies in an obstacle.</source>
+        <translation>نقطة البداية %1 تقع داخل عائق.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The goal %1 lies in an obstacle.</source>
+        <translation>الهدف %1 يقع داخل عائق.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The goal %1 equals the start.</source>
+        <translation>الهدف %1 مطابق لنقطة البداية.</translation>
+    </message>
+</context>
+<context>
     <name>DocumentRobot</name>
     <message>
         <location filename="../widgets/document/document_robot.cpp" line="+64"/>
@@ -45,7 +63,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+39"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+40"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -503,7 +521,7 @@ Kuffner and LaValle 2000.</source>
         <translation>خريطة جديدة %1 × %2</translation>
     </message>
     <message>
-        <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
+        <location filename="../widgets/document/paint_cells.cpp" line="+15"/>
         <source>Erase Cells</source>
         <translation>مسح خلايا</translation>
     </message>
@@ -921,24 +939,24 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+95"/>
-        <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
-        <translation>الوضع الحيّ متوقف للخرائط الأكبر من 500 × 500؛ اضغط F5 للتخطيط.</translation>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+100"/>
+        <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
+        <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location line="+20"/>
-        <location line="+303"/>
+        <location line="+29"/>
+        <location line="+308"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location line="-214"/>
-        <location line="+101"/>
+        <location line="-219"/>
+        <location line="+105"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-102"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -983,7 +1001,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>فتح الخريطة الا&amp;فتراضية</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
+        <source>Open &amp;Example</source>
+        <translation>فتح &amp;مثال</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>Save &amp;As...</source>
         <translation>حفظ &amp;باسم...</translation>
     </message>
@@ -1073,7 +1096,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>الشريط الرئيسي</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>&amp;Language</source>
         <translation>ال&amp;لغة</translation>
     </message>
@@ -1138,7 +1161,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+65"/>
         <source>outside the map</source>
         <translation>خارج الخريطة</translation>
     </message>
@@ -1174,7 +1197,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>  الجهد %L1</translation>
     </message>
     <message>
-        <location line="+110"/>
+        <location line="+44"/>
+        <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
+        <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
+    </message>
+    <message>
+        <location line="+97"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>
@@ -1196,7 +1224,19 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>فُتح %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
+        <source>Cannot Plan on This Map Yet</source>
+        <translation>لا يمكن التخطيط على هذه الخريطة بعد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: %2
+Move the start (S) or the goal (G) to a free place to plan.</source>
+        <translation>%1: %2
+انقل نقطة البداية (S) أو الهدف (G) إلى مكان حرّ للتخطيط.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>The default map maps/map4.yaml was not found; showing an empty map.</source>
         <translation>لم يُعثر على الخريطة الافتراضية maps/map4.yaml؛ تُعرض خريطة فارغة.</translation>
     </message>
@@ -1326,7 +1366,17 @@ The previous file, if any, is unchanged.</source>
         <translation>تغيير حجم الخريطة</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+20"/>
+        <source>New size</source>
+        <translation>الحجم الجديد</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Map Too Large</source>
+        <translation>الخريطة كبيرة جدًا</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>Clear Recent Files</source>
         <translation>مسح قائمة الملفات الأخيرة</translation>
     </message>
@@ -1401,7 +1451,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+481"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+552"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>
@@ -1465,6 +1515,19 @@ The previous file, if any, is unchanged.</source>
         <location line="+1"/>
         <source>This planner has no parameters.</source>
         <translation>لا توجد معاملات لهذا المخطِّط.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::PlanProgressBar</name>
+    <message>
+        <location filename="../widgets/planning/plan_progress_bar.cpp" line="+29"/>
+        <source>Planning...</source>
+        <translation>جارٍ التخطيط...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1/%2 %3</source>
+        <translation>%1/%2 %3</translation>
     </message>
 </context>
 <context>

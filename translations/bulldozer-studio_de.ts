@@ -15,6 +15,24 @@
     </message>
 </context>
 <context>
+    <name>DocumentFiles</name>
+    <message>
+        <location filename="../widgets/document/document_files.cpp" line="+46"/>
+        <source>The start %1 lies in an obstacle.</source>
+        <translation>Der Start %1 liegt in einem Hindernis.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The goal %1 lies in an obstacle.</source>
+        <translation>Das Ziel %1 liegt in einem Hindernis.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The goal %1 equals the start.</source>
+        <translation>Das Ziel %1 ist gleich dem Start.</translation>
+    </message>
+</context>
+<context>
     <name>DocumentRobot</name>
     <message>
         <location filename="../widgets/document/document_robot.cpp" line="+64"/>
@@ -45,7 +63,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+39"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+40"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -498,7 +516,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Neue Karte %1 x %2</translation>
     </message>
     <message>
-        <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
+        <location filename="../widgets/document/paint_cells.cpp" line="+15"/>
         <source>Erase Cells</source>
         <translation>Zellen radieren</translation>
     </message>
@@ -921,24 +939,19 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+95"/>
-        <source>Live mode is off for maps larger than 500 x 500; press F5 to plan.</source>
-        <translation>Der Live-Modus ist bei Karten größer als 500 x 500 ausgeschaltet; drücken Sie F5 zum Planen.</translation>
-    </message>
-    <message>
-        <location line="+20"/>
-        <location line="+303"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+129"/>
+        <location line="+308"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="-214"/>
-        <location line="+101"/>
+        <location line="-219"/>
+        <location line="+105"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-98"/>
+        <location line="-102"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -983,7 +996,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>S&amp;tandardkarte öffnen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <source>Save &amp;As...</source>
         <translation>Speichern &amp;unter...</translation>
     </message>
@@ -1008,7 +1021,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+83"/>
+        <location line="+84"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -1023,12 +1036,22 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-92"/>
         <source>Re&amp;size Map...</source>
         <translation>Karten&amp;größe ändern...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-177"/>
+        <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
+        <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
+    </message>
+    <message>
+        <location line="+152"/>
+        <source>Open &amp;Example</source>
+        <translation>&amp;Beispiel öffnen</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>&amp;Clear Map</source>
         <translation>Karte &amp;leeren</translation>
     </message>
@@ -1088,7 +1111,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+65"/>
         <source>System</source>
         <translation>System</translation>
     </message>
@@ -1138,7 +1161,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+72"/>
         <source>px (%L1, %L2)  world (%L3, %L4) m</source>
         <translation>px (%L1, %L2)  Welt (%L3, %L4) m</translation>
     </message>
@@ -1174,7 +1197,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>außerhalb der Karte</translation>
     </message>
     <message>
-        <location line="+145"/>
+        <location line="+79"/>
+        <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
+        <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
+    </message>
+    <message>
+        <location line="+97"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1196,7 +1224,19 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+6"/>
+        <source>Cannot Plan on This Map Yet</source>
+        <translation>Auf dieser Karte kann noch nicht geplant werden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: %2
+Move the start (S) or the goal (G) to a free place to plan.</source>
+        <translation>%1: %2
+Verschieben Sie den Start (S) oder das Ziel (G) an einen freien Ort, um zu planen.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>The default map maps/map4.yaml was not found; showing an empty map.</source>
         <translation>Die Standardkarte maps/map4.yaml wurde nicht gefunden; eine leere Karte wird angezeigt.</translation>
     </message>
@@ -1326,7 +1366,17 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Kartengröße ändern</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+20"/>
+        <source>New size</source>
+        <translation>Neue Größe</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Map Too Large</source>
+        <translation>Karte zu groß</translation>
+    </message>
+    <message>
+        <location line="+34"/>
         <source>Clear Recent Files</source>
         <translation>Liste leeren</translation>
     </message>
@@ -1401,7 +1451,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+481"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+552"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -1465,6 +1515,19 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <location line="+1"/>
         <source>This planner has no parameters.</source>
         <translation>Dieser Planer hat keine Parameter.</translation>
+    </message>
+</context>
+<context>
+    <name>bd::PlanProgressBar</name>
+    <message>
+        <location filename="../widgets/planning/plan_progress_bar.cpp" line="+29"/>
+        <source>Planning...</source>
+        <translation>Planung läuft...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1/%2 %3</source>
+        <translation>%1/%2 %3</translation>
     </message>
 </context>
 <context>

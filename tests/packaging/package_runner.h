@@ -25,26 +25,7 @@ inline const QString kAppId = QStringLiteral("io.github.bulldozerstudio.Bulldoze
 inline CliRun runWithEnv(const QString& program, const QStringList& arguments,
                          const std::vector<std::pair<QString, QString>>& env = {},
                          int timeoutMs = 300000) {
-  QProcess p;
-  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-  for (const auto& [name, value] : env)
-    environment.insert(name, value);
-  p.setProcessEnvironment(environment);
-  p.start(program, arguments);
-  if (!p.waitForStarted(timeoutMs))
-    return {-1, {}, "could not start " + program.toStdString()};
-  p.closeWriteChannel();
-  CliRun run;
-  if (!p.waitForFinished(timeoutMs)) {
-    p.kill();
-    p.waitForFinished();
-    run.err = "timed out after " + std::to_string(timeoutMs) + " ms\n";
-  } else if (p.exitStatus() == QProcess::NormalExit) {
-    run.exitCode = p.exitCode();
-  }
-  run.out = p.readAllStandardOutput().toStdString();
-  run.err += p.readAllStandardError().toStdString();
-  return run;
+  return runProgram(program, arguments, {}, timeoutMs, env);
 }
 
 // The names of the tools in `tools` that are not on PATH, space separated (empty: all there).

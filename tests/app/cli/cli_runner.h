@@ -8,6 +8,7 @@
 
 #include <QByteArray>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QString>
 #include <QStringList>
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace bd::test {
 
@@ -23,9 +26,17 @@ struct CliRun {
   std::string out, err;
 };
 
+// `program arguments...` fed `input`, with `env` added to this process's environment.
 inline CliRun runProgram(const QString& program, const QStringList& arguments,
-                         const std::string& input, int timeoutMs) {
+                         const std::string& input, int timeoutMs,
+                         const std::vector<std::pair<QString, QString>>& env = {}) {
   QProcess p;
+  if (!env.empty()) {
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    for (const auto& [name, value] : env)
+      environment.insert(name, value);
+    p.setProcessEnvironment(environment);
+  }
   p.start(program, arguments);
   if (!p.waitForStarted(timeoutMs))
     return {-1, {}, "could not start " + program.toStdString()};
