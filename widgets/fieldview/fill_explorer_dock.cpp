@@ -43,6 +43,7 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   FillResult fill;
   fill.values = field.filledValues;
   fill.trace = field.fillTrace;
+  fill.cycle = field.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);

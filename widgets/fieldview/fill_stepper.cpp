@@ -50,6 +50,7 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   });
   m_label = new QLabel(this);
   m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  m_label->setWordWrap(true);  // the literal ramp's cycle sentence must not widen the window
   m_timer = new QTimer(this);
 
   auto* row = new QHBoxLayout;

@@ -4,6 +4,7 @@
 
 #include <QMetaType>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "planner/blocks/block_grid.h"
@@ -26,6 +27,7 @@ struct FieldSnapshot {
   BlockGrid blocks;                  // block means before the fill
   std::vector<double> filledValues;  // after the fill, index id - 1
   std::vector<FillEvent> fillTrace;  // the fill, step by step (the Fill dock)
+  std::optional<FillCycle> fillCycle;  // where the literal ramp stopped, if it cycled
 };
 
 struct PlanResponse {

@@ -36,8 +36,7 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
       response.result = planner->solve(request.problem, observed);
       if (auto* bulldozer = dynamic_cast<BulldozerPlanner*>(planner.get()))
         if (const BulldozerArtifacts* a = bulldozer->lastArtifacts())
-          response.field = std::make_shared<const FieldSnapshot>(
-              FieldSnapshot{a->field, a->blocks, a->filledValues, a->fillTrace});
+          response.field = fieldSnapshotOf(*a);
     } catch (const std::exception& e) {
       response.result = Result{};
       response.result.status = PlanStatus::InvalidParameters;
@@ -47,6 +46,11 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
   response.wallMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   emit finished(response);
+}
+
+std::shared_ptr<const FieldSnapshot> fieldSnapshotOf(const BulldozerArtifacts& a) {
+  return std::make_shared<const FieldSnapshot>(
+      FieldSnapshot{a.field, a.blocks, a.filledValues, a.fillTrace, a.fillCycle});
 }
 
 }  // namespace bd

@@ -10,25 +10,29 @@
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"
+#include "widgets/planning/plan_worker.h"
 
 namespace bd {
 namespace {
 
-PlanResponse planMap4() {
-  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+// A real Bulldozer plan of maps/NAME, as the worker hands it to the GUI.
+PlanResponse plan(const std::string& name, ParameterSet parameters = {}) {
+  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name);
   PlanResponse response;
   response.plannerName = "bulldozer";
   response.problem.map = std::make_shared<const OccupancyGrid>(map.grid);
   response.problem.start = *map.start;
   response.problem.goal = *map.goal;
+  response.problem.parameters = std::move(parameters);
   BulldozerPlanner planner;
   response.result = planner.solve(response.problem, StopCondition::never());
-  const BulldozerArtifacts* a = planner.lastArtifacts();
-  if (a) {
-    response.field = std::make_shared<const FieldSnapshot>(
-        FieldSnapshot{a->field, a->blocks, a->filledValues, a->fillTrace});
-  }
+  if (const BulldozerArtifacts* a = planner.lastArtifacts())
+    response.field = fieldSnapshotOf(*a);
   return response;
+}
+
+PlanResponse planMap4() {
+  return plan("map4.yaml");
 }
 
 TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
@@ -51,6 +55,22 @@ TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
   dock.setPlan(other);
   QTest::qWait(300);
   EXPECT_EQ(dock.shownField(), plan.field.get());
+}
+
+// The literal ramp cycles on maps/narrow_gap: the dock's stepper, fed as the worker feeds it, ends
+// on the sentence that says where.
+TEST(FillExplorerDock, TheLiteralRampsCycleReachesTheStepper) {
+  const PlanResponse literal = plan("narrow_gap.yaml", {{"fill", "literal"}});
+  ASSERT_TRUE(literal.field);
+  ASSERT_TRUE(literal.field->fillCycle.has_value());
+  FillExplorerDock dock;
+  dock.show();
+  dock.setPlan(literal);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownField() != nullptr; }, 5000));
+  const QString text = dock.explorer()->stepper()->text();
+  EXPECT_TRUE(text.contains(QStringLiteral("The literal ramp cycles at iteration %1")
+                                .arg(literal.field->fillCycle->iteration)))
+      << text.toStdString();
 }
 
 }  // namespace
