@@ -20,9 +20,9 @@ Usage: scripts/make-paper-maps.py [--out maps] [--render DIR]
 import argparse
 import collections
 import os
-import struct
 import sys
-import zlib
+
+from png_writer import RGB, write_png
 
 FREE, OCC = 254, 0
 
@@ -235,17 +235,6 @@ def write_ros(m, out):
         f.write(yaml)
 
 
-def write_png(path, width, height, rgb_rows):
-    raw = b"".join(b"\x00" + bytes(row) for row in rgb_rows)
-    def chunk(kind, data):
-        return struct.pack(">I", len(data)) + kind + data + struct.pack(
-            ">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
-    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
-    png += chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
-    with open(path, "wb") as f:
-        f.write(png)
-
-
 def render(m, out):
     scale = 6 if m.width <= 100 else 2
     rows = []
@@ -263,7 +252,7 @@ def render(m, out):
                     colour = list(c)
             row += bytes(colour)
         rows.append(row)
-    write_png(os.path.join(out, m.name + ".png"), m.width * scale, m.height * scale, rows)
+    write_png(os.path.join(out, m.name + ".png"), m.width * scale, m.height * scale, rows, RGB)
 
 
 def main():
