@@ -2,15 +2,46 @@
 #include "widgets/fieldview/fill_explorer.h"
 
 #include <QEvent>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <limits>
 
+#include "widgets/fieldview/block_search_view.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
 #include "widgets/fieldview/field_view_3d.h"
 #include "widgets/fieldview/fill_stepper.h"
+#include "widgets/fieldview/path_construction_view.h"
 
 namespace bd {
+
+namespace {
+
+// The finished path (all shortcuts applied), for the construction tab before any stepping.
+PathConstructionState pathAtEnd(const ConstructionRecord& record) {
+  PathConstructionState s;
+  s.chosen = chosenPoints(record, static_cast<int>(record.searches.size()));
+  s.path = pathAfterShortcuts(record, static_cast<int>(record.shortcuts.size()));
+  return s;
+}
+
+// The scene's potential over a block, at its pixel centres (obstacles NaN: drawn dark).
+Grid2D<double> sampleBlock(const FillScene& scene, const BlockGrid::Rect& r) {
+  Grid2D<double> out(std::max(1, r.x1 - r.x0), std::max(1, r.y1 - r.y0),
+                     std::numeric_limits<double>::quiet_NaN());
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const bool inside = x >= 0 && y >= 0 && x < scene.field.width() && y < scene.field.height();
+      const bool blocked = !scene.obstacles.empty() && inside && scene.obstacles(x, y);
+      if (inside && !blocked)
+        out(x - r.x0, y - r.y0) = scene.field(x, y);
+    }
+  return out;
+}
+
+}  // namespace
 
 FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   m_stepper = new FillStepper(this);
@@ -22,10 +53,20 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   m_tabs->addTab(m_blocks, QString());
   m_tabs->addTab(m_field2D, QString());
   m_tabs->addTab(m_field3D, QString());
+  m_construction = new QStackedWidget(m_tabs);
+  m_search = new BlockSearchView(m_construction);
+  m_path = new PathConstructionView(m_construction);
+  m_construction->addWidget(m_search);
+  m_construction->addWidget(m_path);
+  m_tabs->addTab(m_construction, QString());
   m_texts.bind([this] {
     m_tabs->setTabText(0, tr("Blocks"));
     m_tabs->setTabText(1, tr("Field 2-D"));
     m_tabs->setTabText(2, tr("Field 3-D"));
+    m_tabs->setTabText(kConstructionTab, tr("Path construction"));
+    m_tabs->setTabToolTip(kConstructionTab,
+                          tr("After the fill: the search for a point inside each block (the "
+                             "pack and its convergence), the Dijkstra detours and the shortcuts"));
   });
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -48,11 +89,21 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_blocks->setDescentStart(scene.startBlock());
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
+  m_path->setMap(scene.obstacles, scene.start, scene.goal);
+  m_path->setState(scene.construction ? pathAtEnd(*scene.construction) : PathConstructionState{});
+  m_shownSearch = -1;
+  m_lastStage.reset();
+  m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
   // emits stepChanged -> showStep
-  m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks);
+  m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
 }
 
 void FillExplorer::showStep(int k) {
+  if (const auto c = m_stepper->constructionStep()) {
+    showConstructionStep(*c);
+    return;
+  }
+  m_lastStage.reset();
   const TraceCursor& cursor = m_stepper->cursor();
   const FillEvent* event = cursor.event(k);
   std::vector<int> neighbours;
@@ -65,6 +116,39 @@ void FillExplorer::showStep(int k) {
   m_blocks->setHighlight(raised, neighbours);
   m_field2D->setStepValues(cursor.values(), raised, neighbours);
   m_field3D->setStepValues(cursor.values());
+}
+
+void FillExplorer::showConstructionStep(const ConstructionStep& step) {
+  const ConstructionRecord& record = *m_stepper->construction();
+  const TraceCursor& cursor = m_stepper->cursor();
+  m_blocks->setValues(cursor.values());
+  m_field2D->setStepValues(cursor.values(), 0, {});
+  m_field3D->setStepValues(cursor.values());
+  if (step.stage == ConstructionStage::Descent) {
+    const DescentStep& d = record.descent[step.item];
+    std::vector<int> neighbours;
+    for (const DescentNeighbour& n : d.neighbours)
+      neighbours.push_back(n.node);
+    m_blocks->setHighlight(d.to ? d.to : d.from, neighbours);
+  } else {
+    m_blocks->setHighlight(0, {});
+  }
+  if (step.stage == ConstructionStage::Search) {
+    if (m_shownSearch != step.item) {
+      const BlockSearch& search = record.searches[step.item];
+      m_search->setSearch(search, sampleBlock(m_scene, search.rect));
+      m_shownSearch = step.item;
+    }
+    m_search->setRound(step.sub);
+    m_construction->setCurrentWidget(m_search);
+  } else if (step.stage != ConstructionStage::Descent) {
+    m_path->setState(constructionStateAt(record, step));
+    m_construction->setCurrentWidget(m_path);
+  }
+  // A new stage brings its tab forward; within a stage the user's choice of tab stays.
+  if (m_lastStage != step.stage)
+    m_tabs->setCurrentIndex(step.stage == ConstructionStage::Descent ? 0 : kConstructionTab);
+  m_lastStage = step.stage;
 }
 
 void FillExplorer::changeEvent(QEvent* event) {

@@ -1,21 +1,29 @@
 // SPDX-License-Identifier: MIT
-// One panel to watch the fill step by step: the stepper on top, below it the block figure, the
-// 2-D heat map and the 3-D surface as tabs, all following the stepper.
+// One panel to watch the method step by step: the stepper on top, below it the block figure, the
+// 2-D heat map, the 3-D surface and the path's construction (the search inside a block, the
+// detours and shortcuts on the map) as tabs, all following the stepper. A construction step
+// brings its tab forward: the descent on the blocks, the rest on the construction tab.
 #pragma once
 
 #include <QWidget>
+#include <optional>
+
+#include "planner/planning/construction_steps.h"
 
 #include "widgets/fieldview/fill_scene.h"
 #include "widgets/mainwindow/retranslator.h"
 
+class QStackedWidget;
 class QTabWidget;
 
 namespace bd {
 
+class BlockSearchView;
 class BlockView;
 class FieldView2D;
 class FieldView3D;
 class FillStepper;
+class PathConstructionView;
 
 class FillExplorer : public QWidget {
   Q_OBJECT
@@ -31,7 +39,10 @@ class FillExplorer : public QWidget {
   BlockView* blockView() const { return m_blocks; }
   FieldView2D* fieldView2D() const { return m_field2D; }
   FieldView3D* fieldView3D() const { return m_field3D; }
+  BlockSearchView* blockSearchView() const { return m_search; }
+  PathConstructionView* pathView() const { return m_path; }
   QTabWidget* tabs() const { return m_tabs; }
+  static constexpr int kConstructionTab = 3;
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -39,6 +50,7 @@ class FillExplorer : public QWidget {
  private:
   Retranslator m_texts;  // the texts that follow the language
   void showStep(int k);
+  void showConstructionStep(const ConstructionStep& step);
 
   FillScene m_scene;
   FillStepper* m_stepper = nullptr;
@@ -46,6 +58,11 @@ class FillExplorer : public QWidget {
   BlockView* m_blocks = nullptr;
   FieldView2D* m_field2D = nullptr;
   FieldView3D* m_field3D = nullptr;
+  QStackedWidget* m_construction = nullptr;  // the search view or the path view
+  BlockSearchView* m_search = nullptr;
+  PathConstructionView* m_path = nullptr;
+  int m_shownSearch = -1;  // the search loaded into m_search
+  std::optional<ConstructionStage> m_lastStage;
 };
 
 }  // namespace bd

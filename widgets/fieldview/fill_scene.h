@@ -12,6 +12,7 @@
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/fill/fill.h"
+#include "planner/planning/construction_record.h"
 
 namespace bd {
 
@@ -85,6 +86,7 @@ struct FillScene {
   Point2 goal{-1.0, -1.0};  // in pixels; negative = not shown
   Point2 start{-1.0, -1.0};
   int startNode = 0;  // the node holding the start (its part of a split block); 0 = its block
+  std::optional<ConstructionRecord> construction;  // how the path was built, when recorded
   int startBlock() const { return startNode ? startNode : hasStart() ? blocks.blockAt(start) : 0; }
 
   bool hasGoal() const { return goal.x >= 0.0 && goal.y >= 0.0; }

@@ -11,7 +11,10 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <functional>
+
+#include "widgets/fieldview/construction_step_text.h"
 
 namespace bd {
 
@@ -35,7 +38,7 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   m_play = button(QStyle::SP_MediaPlay, Qt::Key_Space, [] { return tr("Play / pause"); });
   m_forward = button(QStyle::SP_MediaSeekForward, Qt::Key_Right, [] { return tr("Step forward"); });
   m_last = button(QStyle::SP_MediaSkipForward, Qt::Key_End,
-                  [] { return tr("Last step: the filled field"); });
+                  [] { return tr("Last step: the filled field, or the finished path"); });
   setFocusPolicy(Qt::StrongFocus);
   m_slider = new QSlider(Qt::Horizontal, this);
   m_slider->setRange(0, 0);
@@ -44,9 +47,11 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   m_speed->setRange(1, 200);
   m_speed->setValue(4);
   m_texts.bind([this] {
-    m_slider->setToolTip(tr("The fill's step: 0 is the field before the fill"));
+    m_slider->setToolTip(
+        tr("The step: 0 is the field before the fill; the fill's steps come first, then the "
+           "path's construction (descent, the search in each block, detours, shortcuts)"));
     m_speed->setSuffix(tr(" steps/s"));
-    m_speed->setToolTip(tr("How fast Play walks through the fill"));
+    m_speed->setToolTip(tr("How fast Play walks through the steps"));
   });
   m_label = new QLabel(this);
   m_label->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -83,14 +88,25 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
 }
 
 void FillStepper::setTrace(const std::vector<double>& initialValues, const FillResult& fill,
-                           const BlockLayout& layout) {
+                           const BlockLayout& layout,
+                           const std::optional<ConstructionRecord>& construction) {
   m_layout = layout;
   m_cycle = fill.cycle;
   pause();
   m_cursor = TraceCursor(initialValues, fill.trace);
   m_cursor.setStep(m_cursor.stepCount());
+  m_construction = construction;
+  m_steps = construction ? constructionSteps(*construction) : std::vector<ConstructionStep>{};
+  m_step = stepCount();
   refresh();
-  emit stepChanged(m_cursor.step());
+  emit stepChanged(m_step);
+}
+
+std::optional<ConstructionStep> FillStepper::constructionStep() const {
+  const int k = m_step - fillStepCount() - 1;
+  if (k < 0 || k >= static_cast<int>(m_steps.size()))
+    return std::nullopt;
+  return m_steps[k];
 }
 
 QString FillStepper::text() const {
@@ -110,14 +126,15 @@ void FillStepper::setSpeed(int stepsPerSecond) {
 }
 
 void FillStepper::setStep(int k) {
-  const int before = m_cursor.step();
-  m_cursor.setStep(k);
-  if (m_cursor.step() == before) {
+  const int before = m_step;
+  m_step = std::clamp(k, 0, stepCount());
+  m_cursor.setStep(std::min(m_step, fillStepCount()));
+  if (m_step == before) {
     refresh();  // keeps the slider on a clamped value
     return;
   }
   refresh();
-  emit stepChanged(m_cursor.step());
+  emit stepChanged(m_step);
 }
 
 void FillStepper::play() {
@@ -181,11 +198,18 @@ void FillStepper::refresh() {
   m_play->setEnabled(n > 0);
   m_play->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  if (const auto c = constructionStep()) {
+    m_label->setText(tr("Path step %1 of %2: %3")
+                         .arg(k - fillStepCount())
+                         .arg(m_steps.size())
+                         .arg(describeConstructionStep(*m_construction, *c, m_layout)));
+    return;
+  }
   const FillEvent* event = m_cursor.event(m_cursor.step());
   const int block =
       event && m_layout.containsNode(event->block) ? m_layout.blockOf(event->block) : 0;
   QString text = describeStep(m_cursor, block);
-  if (m_cycle && k == n) {
+  if (m_cycle && k == fillStepCount()) {
     const int cycling = m_layout.containsNode(m_cycle->block) ? m_layout.blockOf(m_cycle->block)
                                                                : m_cycle->block;
     text += QStringLiteral("\n") + describeCycle(*m_cycle, cycling);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Controls to walk a fill's trace: first / back / play-pause / forward / last, a slider and a
-// speed, with a line that says what happened ("Step 3 of 12: block 56 raised 40.4 -> 997.5").
-// Holds the TraceCursor; views follow it through stepChanged().
+// Controls to walk a fill's trace and then the path's construction: first / back / play-pause /
+// forward / last, a slider and a speed, with a line that says what happened ("Step 3 of 12: block
+// 56 raised 40.4 -> 997.5", "Descent 2 of 9: block 45 (40.6) -> block 35 ..."). Steps 0..N are
+// the fill's (TraceCursor), steps N+1.. the construction's (constructionSteps of the record, when
+// the plan recorded one). Views follow it through stepChanged().
 #pragma once
 
 #include <QWidget>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "planner/fill/fill.h"
+#include "planner/planning/construction_steps.h"
 #include "widgets/fieldview/fill_scene.h"
 #include "widgets/fieldview/trace_step_text.h"
 #include "widgets/mainwindow/retranslator.h"
@@ -30,13 +33,19 @@ class FillStepper : public QWidget {
   // The block values before the fill (index id - 1) and the fill's trace; goes to the last step,
   // so a new plan shows its result at once.
   // `layout` names the block of a raised node that is a part of a block cut by a wall.
+  // `construction` (optional) adds the path construction's steps after the fill's.
   void setTrace(const std::vector<double>& initialValues, const FillResult& fill,
-                const BlockLayout& layout = {});
+                const BlockLayout& layout = {},
+                const std::optional<ConstructionRecord>& construction = std::nullopt);
 
-  int step() const { return m_cursor.step(); }
-  int stepCount() const { return m_cursor.stepCount(); }
+  int step() const { return m_step; }
+  int stepCount() const { return fillStepCount() + static_cast<int>(m_steps.size()); }
+  int fillStepCount() const { return m_cursor.stepCount(); }
+  // The construction step shown (nullopt during the fill's steps).
+  std::optional<ConstructionStep> constructionStep() const;
+  const std::optional<ConstructionRecord>& construction() const { return m_construction; }
   const TraceCursor& cursor() const { return m_cursor; }
-  // The block values after events 1..step().
+  // The block values after fill events 1..min(step(), fillStepCount()).
   const std::vector<double>& values() const { return m_cursor.values(); }
   QString text() const;
   bool isPlaying() const;
@@ -68,6 +77,9 @@ class FillStepper : public QWidget {
   void refresh();
 
   TraceCursor m_cursor;
+  int m_step = 0;
+  std::optional<ConstructionRecord> m_construction;
+  std::vector<ConstructionStep> m_steps;
   BlockLayout m_layout;
   std::optional<FillCycle> m_cycle;  // the literal ramp's, shown at the last step
   QToolButton* m_first = nullptr;

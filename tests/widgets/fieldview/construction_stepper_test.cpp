@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: MIT
+// The Fill dock's stepper going on through the path construction: every construction step shows
+// its stage's recorded data (the descent's blocks, the pack of one round, the detour window, the
+// path after a drop), and stepping back restores what the earlier step showed.
+#include <gtest/gtest.h>
+
+#include <QTabWidget>
+#include <algorithm>
+
+#include "tests/support/construction_fixture.h"
+#include "tests/widgets/fieldview/fieldview_fixture.h"
+#include "widgets/fieldview/block_search_view.h"
+#include "widgets/fieldview/block_view.h"
+#include "widgets/fieldview/fill_explorer.h"
+#include "widgets/fieldview/fill_stepper.h"
+#include "widgets/fieldview/path_construction_view.h"
+
+namespace bd {
+namespace {
+
+FillScene sceneWithConstruction() {
+  FillScene scene = testing::uScene();
+  scene.construction = testing::handRecord();
+  return scene;
+}
+
+// The step number of construction step `index` (0-based) after the fill's steps.
+int stepOf(const FillScene& scene, int index) {
+  return static_cast<int>(scene.fill.trace.size()) + 1 + index;
+}
+
+TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
+  const FillScene scene = sceneWithConstruction();
+  FillStepper stepper;
+  stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
+  EXPECT_EQ(stepper.fillStepCount(), 12);
+  EXPECT_EQ(stepper.stepCount(), 12 + 13);
+  EXPECT_EQ(stepper.step(), stepper.stepCount());
+  stepper.setStep(12);
+  EXPECT_FALSE(stepper.constructionStep().has_value());
+  EXPECT_TRUE(stepper.text().startsWith(QStringLiteral("Step 12 of 12")));
+  stepper.forward();
+  ASSERT_TRUE(stepper.constructionStep().has_value());
+  EXPECT_EQ(*stepper.constructionStep(), (ConstructionStep{ConstructionStage::Descent, 0, 0}));
+  EXPECT_TRUE(stepper.text().contains(QStringLiteral("block 45 (40.6) -> block 46 (38.2)")))
+      << stepper.text().toStdString();
+  EXPECT_TRUE(stepper.text().contains(QStringLiteral("3 passable neighbours")));
+  // The fill's values stay the filled ones during the construction.
+  EXPECT_EQ(stepper.values(), testing::replay(scene.blockValues, scene.fill.trace, 12));
+  stepper.back();
+  EXPECT_TRUE(stepper.text().startsWith(QStringLiteral("Step 12 of 12")));
+}
+
+TEST(ConstructionStepper, WithoutARecordOnlyTheFillIsStepped) {
+  const FillScene scene = testing::uScene();
+  FillStepper stepper;
+  stepper.setTrace(scene.blockValues, scene.fill, scene.blocks);
+  EXPECT_EQ(stepper.stepCount(), 12);
+  stepper.setStep(40);
+  EXPECT_EQ(stepper.step(), 12);
+  EXPECT_FALSE(stepper.constructionStep().has_value());
+}
+
+TEST(ConstructionStepper, TheDescentStepOutlinesTheChosenBlockAndItsNeighbours) {
+  const FillScene scene = sceneWithConstruction();
+  FillExplorer explorer;
+  explorer.setScene(scene);
+  explorer.stepper()->setStep(stepOf(scene, 1));  // descent 46 -> 56
+  EXPECT_EQ(explorer.tabs()->currentIndex(), 0);
+  EXPECT_EQ(explorer.blockView()->highlightedBlock(), 56);
+  EXPECT_EQ(explorer.blockView()->highlightedNeighbours(), (std::vector<int>{45, 56, 47}));
+}
+
+TEST(ConstructionStepper, EachRoundShowsTheRecordedPackAndLeaders) {
+  const FillScene scene = sceneWithConstruction();
+  const BlockSearch& search = scene.construction->searches[1];
+  FillExplorer explorer;
+  explorer.setScene(scene);
+  for (int r = 0; r < 3; ++r) {
+    explorer.stepper()->setStep(stepOf(scene, 3 + 3 + r));  // block 56's round r
+    EXPECT_EQ(explorer.tabs()->currentIndex(), FillExplorer::kConstructionTab);
+    const OptimizerRound& round = search.history.rounds[r];
+    EXPECT_EQ(explorer.blockSearchView()->round(), r);
+    EXPECT_EQ(explorer.blockSearchView()->shownLeaders(), round.leaders);
+    // The pack drawn lighter: every agent that is not a leader, none lost, none added.
+    std::vector<Point2> expected;
+    for (const Point2& p : round.agents)
+      if (std::find(round.leaders.begin(), round.leaders.end(), p) == round.leaders.end())
+        expected.push_back(p);
+    EXPECT_EQ(explorer.blockSearchView()->shownPack(), expected);
+    EXPECT_EQ(explorer.blockSearchView()->shownBest(), round.best);
+    EXPECT_TRUE(explorer.stepper()->text().contains(QStringLiteral("Block 56 (search 2 of 2)")));
+  }
+  const auto& curve = explorer.blockSearchView()->convergence();
+  ASSERT_EQ(curve.size(), 3u);
+  for (int r = 0; r < 3; ++r)
+    EXPECT_DOUBLE_EQ(curve[r].second, search.history.rounds[r].bestValue);
+  // Back to the first block's last round: its data again.
+  explorer.stepper()->setStep(stepOf(scene, 3 + 2));
+  EXPECT_EQ(explorer.blockSearchView()->shownLeaders(),
+            scene.construction->searches[0].history.rounds[2].leaders);
+  EXPECT_TRUE(explorer.stepper()->text().contains(QStringLiteral("The block's point")));
+}
+
+TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
+  const FillScene scene = sceneWithConstruction();
+  const ConstructionRecord& rec = *scene.construction;
+  FillExplorer explorer;
+  explorer.setScene(scene);
+  explorer.stepper()->setStep(stepOf(scene, 9));  // the detour's first window: not found
+  const PathConstructionState& first = explorer.pathView()->state();
+  ASSERT_TRUE(first.window.has_value());
+  EXPECT_EQ(*first.window, rec.detours[0].windows[0].window);
+  EXPECT_EQ(first.expanded.size(), 3u);
+  EXPECT_TRUE(first.detour.empty());
+  EXPECT_EQ(first.path, rec.joined);
+  EXPECT_TRUE(explorer.stepper()->text().contains(QStringLiteral("it grows")));
+  explorer.stepper()->forward();  // the second window: the detour found
+  const PathConstructionState& second = explorer.pathView()->state();
+  EXPECT_EQ(*second.window, rec.detours[0].windows[1].window);
+  EXPECT_EQ(second.detour, rec.detours[0].detour);
+  EXPECT_EQ(second.path, rec.detoured);
+  explorer.stepper()->forward();  // the first shortcut
+  const PathConstructionState& drop = explorer.pathView()->state();
+  ASSERT_TRUE(drop.drop.has_value());
+  EXPECT_EQ(drop.drop->dropped, rec.shortcuts[0].dropped);
+  EXPECT_EQ(drop.path.size(), rec.detoured.size() - 1);
+  EXPECT_EQ(std::count(drop.path.begin(), drop.path.end(), rec.shortcuts[0].dropped), 0);
+  explorer.stepper()->back();
+  EXPECT_EQ(explorer.pathView()->state().path, rec.detoured);
+}
+
+}  // namespace
+}  // namespace bd

@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/fieldview/block_search_view.h"
+
+#include <QEvent>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "qcustomplot.h"
+#include "widgets/fieldview/field_palette.h"
+
+namespace bd {
+
+struct BlockSearchView::Impl {
+  BlockSearch search;
+  int round = 0;
+  std::vector<Point2> pack, leaders;
+  Point2 best;
+  std::vector<std::pair<double, double>> curve;
+
+  QCustomPlot* field = nullptr;
+  QCPColorMap* map = nullptr;
+  QCPGraph* packGraph = nullptr;
+  std::vector<QCPGraph*> leaderGraphs;  // alpha, beta, delta (or the one leader)
+  std::vector<QCPItemText*> leaderLabels;
+  QCPGraph* bestGraph = nullptr;
+  QCustomPlot* plot = nullptr;
+  QCPGraph* curveGraph = nullptr;
+  QCPGraph* nowGraph = nullptr;
+};
+
+namespace {
+
+QCPGraph* scatter(QCustomPlot* plot, const QCPScatterStyle& style) {
+  QCPGraph* g = plot->addGraph();
+  g->setLineStyle(QCPGraph::lsNone);
+  g->setScatterStyle(style);
+  g->setSelectable(QCP::stNone);
+  return g;
+}
+
+QCPColorGradient gradient() {
+  QCPColorGradient g;
+  g.clearColorStops();
+  for (const auto& [at, colour] : palette::fieldStops())
+    g.setColorStopAt(at, colour);
+  g.setNanHandling(QCPColorGradient::nhNanColor);
+  g.setNanColor(palette::obstacle());
+  return g;
+}
+
+// The leaders' colours and names: alpha red, beta orange, delta yellow (GWO); one leader in red.
+QColor leaderColour(int k) {
+  static const QColor colours[] = {QColor(0xd6, 0x27, 0x28), QColor(0xff, 0x7f, 0x0e),
+                                   QColor(0xff, 0xd7, 0x00)};
+  return colours[std::min(k, 2)];
+}
+
+}  // namespace
+
+BlockSearchView::BlockSearchView(QWidget* parent)
+    : QWidget(parent), m_impl(std::make_unique<Impl>()) {
+  Impl& d = *m_impl;
+  d.field = new QCustomPlot(this);
+  d.field->setMinimumSize(240, 200);
+  d.field->setLayoutDirection(Qt::LeftToRight);
+  d.field->yAxis->setRangeReversed(true);  // pixel frame, y down as on the map
+  d.field->axisRect()->setupFullAxesBox(true);
+  d.map = new QCPColorMap(d.field->xAxis, d.field->yAxis);
+  d.map->setInterpolate(true);
+  d.map->setGradient(gradient());
+  d.packGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(40, 40, 40, 160),
+                                                 QColor(255, 255, 255, 150), 7));
+  for (int k = 0; k < 3; ++k) {
+    d.leaderGraphs.push_back(scatter(
+        d.field, QCPScatterStyle(QCPScatterStyle::ssDiamond, Qt::black, leaderColour(k), 12)));
+    auto* label = new QCPItemText(d.field);
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    label->setColor(Qt::white);
+    label->setFont(QFont(font().family(), 10, QFont::Bold));
+    d.leaderLabels.push_back(label);
+  }
+  d.bestGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssStar, Qt::white, 16));
+
+  d.plot = new QCustomPlot(this);
+  d.plot->setMinimumSize(240, 110);
+  d.plot->setMaximumHeight(170);
+  d.plot->setLayoutDirection(Qt::LeftToRight);
+  d.curveGraph = d.plot->addGraph();
+  d.curveGraph->setPen(QPen(QColor(0x1f, 0x4e, 0xd8), 2));
+  d.curveGraph->setLineStyle(QCPGraph::lsStepLeft);
+  d.nowGraph = scatter(d.plot, QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0xd6, 0x27, 0x28), 9));
+  m_texts.bind([this] {
+    m_impl->field->xAxis->setLabel(tr("x (px)"));
+    m_impl->field->yAxis->setLabel(tr("y (px)"));
+    m_impl->plot->xAxis->setLabel(tr("round"));
+    m_impl->plot->yAxis->setLabel(tr("best potential"));
+    m_impl->field->replot();
+    m_impl->plot->replot();
+  });
+
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(d.field, 1);
+  layout->addWidget(d.plot);
+}
+
+BlockSearchView::~BlockSearchView() = default;
+
+void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>& background) {
+  Impl& d = *m_impl;
+  d.search = search;
+  const BlockGrid::Rect& r = search.rect;
+  const int cols = std::max(1, background.width()), rows = std::max(1, background.height());
+  const double cw = double(r.x1 - r.x0) / cols, ch = double(r.y1 - r.y0) / rows;
+  d.map->data()->setSize(cols, rows);
+  d.map->data()->setRange(QCPRange(r.x0 + cw / 2, r.x1 - cw / 2), QCPRange(r.y0 + ch / 2, r.y1 - ch / 2));
+  double low = INFINITY, high = -INFINITY;
+  for (int j = 0; j < background.height(); ++j)
+    for (int i = 0; i < background.width(); ++i) {
+      const double v = background(i, j);
+      d.map->data()->setCell(i, j, v);
+      if (std::isfinite(v)) {
+        low = std::min(low, v);
+        high = std::max(high, v);
+      }
+    }
+  if (std::isfinite(low))
+    d.map->setDataRange(QCPRange(low, high > low ? high : low + 1));
+  d.field->xAxis->setRange(r.x0, r.x1);
+  d.field->yAxis->setRange(r.y0, r.y1);
+
+  d.curve.clear();
+  QVector<double> xs, ys;
+  for (std::size_t k = 0; k < search.history.rounds.size(); ++k) {
+    const double v = search.history.rounds[k].bestValue;
+    d.curve.push_back({double(k), v});
+    if (std::isfinite(v)) {
+      xs.push_back(double(k));
+      ys.push_back(v);
+    }
+  }
+  d.curveGraph->setData(xs, ys, true);
+  d.plot->rescaleAxes();
+  d.plot->xAxis->setRange(-0.5, std::max<double>(1, search.history.rounds.size()) - 0.5);
+  d.plot->yAxis->scaleRange(1.15);
+  d.round = 0;
+  refresh();
+}
+
+void BlockSearchView::setRound(int r) {
+  const int last = std::max<int>(0, m_impl->search.history.rounds.size() - 1);
+  m_impl->round = std::clamp(r, 0, last);
+  refresh();
+}
+
+int BlockSearchView::round() const { return m_impl->round; }
+const std::vector<Point2>& BlockSearchView::shownPack() const { return m_impl->pack; }
+const std::vector<Point2>& BlockSearchView::shownLeaders() const { return m_impl->leaders; }
+Point2 BlockSearchView::shownBest() const { return m_impl->best; }
+const std::vector<std::pair<double, double>>& BlockSearchView::convergence() const {
+  return m_impl->curve;
+}
+
+void BlockSearchView::refresh() {
+  Impl& d = *m_impl;
+  d.pack.clear();
+  d.leaders.clear();
+  const auto& rounds = d.search.history.rounds;
+  const OptimizerRound* r = rounds.empty() ? nullptr : &rounds[d.round];
+  if (r) {
+    d.leaders = r->leaders;
+    for (const Point2& p : r->agents)
+      if (std::find(d.leaders.begin(), d.leaders.end(), p) == d.leaders.end())
+        d.pack.push_back(p);
+    d.best = r->best;
+  }
+  auto set = [](QCPGraph* g, const std::vector<Point2>& points) {
+    QVector<double> xs, ys;
+    for (const Point2& p : points) {
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+    }
+    g->setData(xs, ys, true);
+  };
+  set(d.packGraph, d.pack);
+  const bool gwo = d.search.history.optimizer == "gwo";
+  static const char* greek[] = {"\u03b1", "\u03b2", "\u03b4"};
+  for (int k = 0; k < 3; ++k) {
+    const bool has = k < static_cast<int>(d.leaders.size());
+    set(d.leaderGraphs[k], has ? std::vector<Point2>{d.leaders[k]} : std::vector<Point2>{});
+    d.leaderLabels[k]->setVisible(has && gwo);
+    if (has)
+      d.leaderLabels[k]->position->setCoords(d.leaders[k].x, d.leaders[k].y);
+    d.leaderLabels[k]->setText(QString::fromUtf8(greek[k]));
+  }
+  set(d.bestGraph, r ? std::vector<Point2>{d.best} : std::vector<Point2>{});
+  QVector<double> nx, ny;
+  if (r && std::isfinite(r->bestValue)) {
+    nx.push_back(d.round);
+    ny.push_back(r->bestValue);
+  }
+  d.nowGraph->setData(nx, ny, true);
+  d.field->replot();
+  d.plot->replot();
+}
+
+QImage BlockSearchView::renderPlots(QSize size) const {
+  QImage image(size, QImage::Format_ARGB32);
+  image.fill(Qt::white);
+  const int plotHeight = std::min(170, size.height() / 3);
+  QPainter painter(&image);
+  painter.drawPixmap(0, 0, m_impl->field->toPixmap(size.width(), size.height() - plotHeight));
+  painter.drawPixmap(0, size.height() - plotHeight,
+                     m_impl->plot->toPixmap(size.width(), plotHeight));
+  return image;
+}
+
+void BlockSearchView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange)
+    m_texts.retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace bd
