@@ -78,6 +78,7 @@
 
 #include "planner/blocks/block_descent.h"
 #include "planner/core/input_error.h"
+#include "planner/fill/radix_heap.h"
 
 namespace bd {
 namespace {
@@ -134,10 +135,28 @@ std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
   return seen;
 }
 
+// std::priority_queue with RadixHeap's push / pop: the reference's flood.
+class BinaryHeap {
+ public:
+  bool empty() const { return m_heap.empty(); }
+  void push(double v, int item) { m_heap.emplace(v, item); }
+  std::pair<double, int> pop() {
+    const auto top = m_heap.top();
+    m_heap.pop();
+    return top;
+  }
+
+ private:
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>>
+      m_heap;
+};
+
 // Everything both implementations of the two ramps share, so they cannot drift apart.
 class RampFill {
  public:
-  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options)
+  // `plainFlood`: the drain-safe base by Dijkstra with std::priority_queue (the reference), else
+  // with the radix heap (the same values, faster).
+  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options, bool plainFlood)
       : m_blocks(blocks),
         m_goal(goal),
         m_reachable(reachableNodes(blocks, goal)),
@@ -161,7 +180,12 @@ class RampFill {
     m_reach = double(reachable);
     m_gap = std::max(options.epsilon, span / m_reach);
     m_slope = options.slope;
-    m_base = m_literal ? blocks.values() : drainSafeFlood();
+    if (m_literal)
+      m_base = blocks.values();
+    else if (plainFlood)
+      m_base = drainSafeFlood<BinaryHeap>();
+    else
+      m_base = drainSafeFlood<RadixHeap>();
     double top = hi;
     for (int id = 1; id <= blocks.nodeCount(); ++id)
       if (m_reachable[id - 1])
@@ -225,12 +249,12 @@ class RampFill {
 
   // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), w = max(g, slope * distance
   // between the block centres), by Dijkstra from the goal.
+  template <class Queue>
   std::vector<double> drainSafeFlood() const {
     std::vector<double> f = m_blocks.values();
     const int n = m_blocks.nodeCount();
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    Queue open;
     // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's). Raw
     // pointers in locals: a store through a char may alias anything, so members would be reloaded
     // after every store.
@@ -242,7 +266,7 @@ class RampFill {
     const double* const value = m_blocks.values().data();
     const int blocks = m_blocks.count();
     bestOf[m_goal - 1] = f[m_goal - 1];
-    open.emplace(bestOf[m_goal - 1], m_goal);
+    open.push(bestOf[m_goal - 1], m_goal);
     const double s = m_blocks.blockSize();
     const double wStraight = std::max(m_gap, m_slope * s * 1.0);
     const double wDiagonal = std::max(m_gap, m_slope * s * std::sqrt(2.0));
@@ -258,8 +282,7 @@ class RampFill {
       return m_blocks.rowOf(a) != m_blocks.rowOf(b) && m_blocks.colOf(a) != m_blocks.colOf(b);
     };
     while (!open.empty()) {
-      const auto [fc, c] = open.top();
-      open.pop();
+      const auto [fc, c] = open.pop();
       if (st[c - 1] == 1 || fc != bestOf[c - 1])
         continue;
       st[c - 1] = 1;
@@ -272,7 +295,7 @@ class RampFill {
         const double candidate = std::max(value[m - 1], above(fc, w));
         if (candidate < bestOf[m - 1]) {
           bestOf[m - 1] = candidate;
-          open.emplace(candidate, m);
+          open.push(candidate, m);
         }
       }
     }
@@ -297,7 +320,7 @@ class RampFill {
 
 FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& options,
                          const StopCondition& stop) {
-  RampFill fill(blocks, goal, options);
+  RampFill fill(blocks, goal, options, false);
   std::set<std::pair<double, int>> traps;  // (value, id): begin() is the paper's choice
   std::vector<char> queued(blocks.nodeCount(), 0);
   auto refresh = [&](int id) {
@@ -310,7 +333,9 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
       queued[id - 1] = 0;
     }
   };
-  for (int id = 1; id <= blocks.nodeCount(); ++id)
+  // The first traps: the initial local minima the goal can reach (isTrap's definition), without a
+  // second pass over every node.
+  for (int id : fill.result().initialMinima)
     refresh(id);
   while (!traps.empty()) {
     if (stop.shouldStop()) {
@@ -333,7 +358,7 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
 
 FillResult paperRampReference(const BlockGrid& blocks, int goal, const FillOptions& options,
                               const StopCondition& stop) {
-  RampFill fill(blocks, goal, options);
+  RampFill fill(blocks, goal, options, true);
   for (;;) {
     if (stop.shouldStop()) {
       fill.result().stopped = true;
