@@ -54,27 +54,33 @@ QString endpointProblem(const OccupancyGrid& map, Point2 start, Point2 goal) {
   return {};
 }
 
-bool openDocumentFile(MapDocument& document, const QString& path,
-                      const std::string& defaultPlanner) {
+DocumentContents readDocumentFile(const QString& path, const std::string& defaultPlanner) {
 #ifndef BULLDOZER_HAVE_MAP_IO
   throw InputError(path.toStdString() + ": this build has no map file support");
 #else
   LoadedMap loaded = loadMap(path.toStdString());
+  DocumentContents c;
   const OccupancyGrid& map = loaded.grid;
-  const Point2 start =
-      loaded.start.value_or(nearestFreePoint(map, {0.1 * map.width(), 0.9 * map.height()}));
-  const Point2 goal =
-      loaded.goal.value_or(nearestFreePoint(map, {0.9 * map.width(), 0.1 * map.height()}));
-  std::string planner = loaded.planner.empty() ? defaultPlanner : loaded.planner;
-  const bool scenario = loaded.format == MapFormat::Scenario;
-  if (scenario) {
-    if (auto problem = checkPlannerParameters(planner, loaded.parameters, map))
+  c.start = loaded.start.value_or(nearestFreePoint(map, {0.1 * map.width(), 0.9 * map.height()}));
+  c.goal = loaded.goal.value_or(nearestFreePoint(map, {0.9 * map.width(), 0.1 * map.height()}));
+  c.plannerName = loaded.planner.empty() ? defaultPlanner : loaded.planner;
+  c.scenario = loaded.format == MapFormat::Scenario;
+  if (c.scenario) {
+    if (auto problem = checkPlannerParameters(c.plannerName, loaded.parameters, map))
       throw InputError(path.toStdString() + ": parameters: " + *problem);
   }
-  document.load(std::move(loaded.grid), start, goal, std::move(planner),
-                std::move(loaded.parameters), path);
-  return scenario;
+  c.map = std::move(loaded.grid);
+  c.parameters = std::move(loaded.parameters);
+  return c;
 #endif
+}
+
+bool openDocumentFile(MapDocument& document, const QString& path,
+                      const std::string& defaultPlanner) {
+  DocumentContents c = readDocumentFile(path, defaultPlanner);
+  document.load(std::move(c.map), c.start, c.goal, std::move(c.plannerName),
+                std::move(c.parameters), path);
+  return c.scenario;
 }
 
 void saveDocumentFile(const MapDocument& document, const QString& path) {

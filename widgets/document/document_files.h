@@ -10,6 +10,19 @@
 
 namespace bd {
 
+// What a map or scenario file holds, read without touching any document: plain values, so a worker
+// thread can read it (MainWindow::openFileInBackground).
+struct DocumentContents {
+  OccupancyGrid map;
+  Point2 start, goal;
+  std::string plannerName;
+  ParameterSet parameters;
+  bool scenario = false;
+};
+
+// Reads `path` as openDocumentFile does (the same defaults and checks); throws InputError.
+DocumentContents readDocumentFile(const QString& path, const std::string& defaultPlanner);
+
 // Opens `path` into `document` (clearing its history). Without a start or goal in the file, they
 // go to free cells near opposite corners. `defaultPlanner` is used when the file names none.
 // Returns true when the file is a scenario (it can be saved in place). A scenario's parameters

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/mainwindow/main_window.h"
 
+#include <QProgressBar>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -251,7 +253,7 @@ void MainWindow::createMenus() {
           });
   addExampleMenu(addMenu(file, [] { return tr("Open &Example"); }), [this](const QString& path) {
     if (maybeSave())
-      openFile(path);
+      openFileInBackground(path);
   });
   file->addSeparator();
   file->addAction(m_saveAction);
@@ -526,6 +528,12 @@ void MainWindow::createStatusBar() {
   m_planLabel->setObjectName(QStringLiteral("planStatus"));
   m_progress = new PlanProgressBar(m_cancelAction, this);
   m_progress->hide();
+  auto* opening = new QProgressBar(this);  // busy while a file is read (openFileInBackground)
+  opening->setRange(0, 0);
+  opening->setMaximumWidth(120);
+  opening->hide();
+  m_openingIndicator = opening;
+  statusBar()->addPermanentWidget(m_openingIndicator);
   statusBar()->addWidget(m_cursorLabel);
   statusBar()->addWidget(m_blockLabel);
   statusBar()->addPermanentWidget(m_planLabel);

@@ -30,7 +30,9 @@ struct DocumentRobot;
 class ParametersPanel;
 class PlanController;
 class PlanProgressBar;
+class FileOpener;
 class Prompter;
+struct DocumentContents;
 class RobotPanel;
 class ToolsPanel;
 class TrackingPanel;
@@ -69,6 +71,11 @@ class MainWindow : public QMainWindow {
 
   // Files. Each returns false when it failed or the user cancelled; errors went to the prompter.
   bool openFile(const QString& path);
+  // The same, reading the file in a worker (the menus, recent files, drag and drop): the window
+  // stays responsive, the status bar says what is being opened; errors in a dialog as openFile's.
+  // false when another file is still being read.
+  bool openFileInBackground(const QString& path);
+  bool isOpening() const;
   bool saveTo(const QString& path);
   bool save();  // in place when the document is a scenario file, otherwise asks for a name
   bool exportPath(const QString& path);    // .csv, .json or .yaml by extension
@@ -96,6 +103,8 @@ class MainWindow : public QMainWindow {
 
  signals:
   void planShown(bool ok);  // a newest plan's result reached the canvas
+  // openFileInBackground finished: `ok` when the file is shown now.
+  void fileOpened(const QString& path, bool ok);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -127,6 +136,9 @@ class MainWindow : public QMainWindow {
   void writeSettings();
 
   bool maybeSave();  // asks about unsaved changes: true means go ahead
+  // Shows what a file held (openFile, openFileInBackground); `path` as given.
+  bool showOpened(const QString& path, DocumentContents contents);
+  void reportOpenError(const QString& path, const QString& message);
   void openWithDialog();
   bool saveAsWithDialog();
   void exportPathWithDialog();
@@ -157,6 +169,9 @@ class MainWindow : public QMainWindow {
   std::vector<AbstractTool*> m_tools;
   QActionGroup* m_toolGroup = nullptr;
   std::unique_ptr<PlanController> m_planner;
+  FileOpener* m_opener = nullptr;
+  QWidget* m_openingIndicator = nullptr;  // in the status bar while a file is read
+  int m_undoIndexAtOpen = 0;              // to tell whether the user edited while it was read
   ParametersPanel* m_parametersPanel = nullptr;
   ToolsPanel* m_toolsPanel = nullptr;
   TrackingPanel* m_trackingPanel = nullptr;

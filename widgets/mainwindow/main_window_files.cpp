@@ -25,6 +25,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/export/canvas_export.h"
 #include "widgets/export/path_export.h"
+#include "widgets/mainwindow/file_opener.h"
 #include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/prompter.h"
@@ -52,24 +53,60 @@ bool isMapFile(const QString& path) {
 }  // namespace
 
 bool MainWindow::openFile(const QString& path) {
-  const std::string planner = m_document->plannerName();
-  const ParameterSet parameters = m_document->parameters();
-  // Load into a scratch document first: a bad file must leave the open one untouched.
-  MapDocument scratch;
-  bool scenario = false;
   try {
-    scenario = openDocumentFile(scratch, path, planner);
+    return showOpened(path, readDocumentFile(path, m_document->plannerName()));
   } catch (const std::exception& e) {
-    error(
-        tr("Cannot Open Map"),
-        tr("Cannot open %1:\n%2").arg(QDir::toNativeSeparators(path), QString::fromUtf8(e.what())));
+    reportOpenError(path, QString::fromUtf8(e.what()));
     return false;
   }
+}
+
+bool MainWindow::isOpening() const {
+  return m_opener && m_opener->isBusy();
+}
+
+bool MainWindow::openFileInBackground(const QString& path) {
+  if (!m_opener) {
+    m_opener = new FileOpener(this);
+    connect(m_opener, &FileOpener::opened, this,
+            [this](const QString& file, std::shared_ptr<DocumentContents> contents) {
+              m_openingIndicator->hide();
+              statusBar()->clearMessage();
+              // Edited while the file was read: ask again before replacing those edits.
+              const bool go = m_document->undoStack()->index() == m_undoIndexAtOpen || maybeSave();
+              emit fileOpened(file, go && showOpened(file, std::move(*contents)));
+            });
+    connect(m_opener, &FileOpener::failed, this, [this](const QString& file, const QString& why) {
+      m_openingIndicator->hide();
+      statusBar()->clearMessage();
+      reportOpenError(file, why);
+      emit fileOpened(file, false);
+    });
+  }
+  if (!m_opener->open(path, m_document->plannerName())) {
+    statusBar()->showMessage(tr("Still opening %1; try again when it is shown.")
+                                 .arg(QDir::toNativeSeparators(m_opener->pendingPath())),
+                             4000);
+    return false;
+  }
+  m_undoIndexAtOpen = m_document->undoStack()->index();
+  statusBar()->showMessage(tr("Opening %1...").arg(QDir::toNativeSeparators(path)));
+  m_openingIndicator->show();
+  return true;
+}
+
+void MainWindow::reportOpenError(const QString& path, const QString& message) {
+  error(tr("Cannot Open Map"),
+        tr("Cannot open %1:\n%2").arg(QDir::toNativeSeparators(path), message));
+}
+
+bool MainWindow::showOpened(const QString& path, DocumentContents c) {
+  const std::string planner = m_document->plannerName();
+  const ParameterSet parameters = m_document->parameters();
   // A plain map keeps the planner settings in use; a scenario brings its own.
-  m_document->load(
-      scratch.map(), scratch.start(), scratch.goal(), scenario ? scratch.plannerName() : planner,
-      scenario ? scratch.parameters() : parameters, QFileInfo(path).absoluteFilePath());
-  m_isScenario = scenario;
+  m_document->load(std::move(c.map), c.start, c.goal, c.scenario ? c.plannerName : planner,
+                   c.scenario ? c.parameters : parameters, QFileInfo(path).absoluteFilePath());
+  m_isScenario = c.scenario;
   m_autosavedIndex = -1;
   m_lastDirectory = QFileInfo(path).absolutePath();
   addRecentFile(QFileInfo(path).absoluteFilePath());
@@ -137,7 +174,7 @@ void MainWindow::openWithDialog() {
   const QString path =
       QFileDialog::getOpenFileName(this, tr("Open Map"), m_lastDirectory, mapFilter());
   if (!path.isEmpty())
-    openFile(path);
+    openFileInBackground(path);
 }
 
 bool MainWindow::maybeSave() {
@@ -284,7 +321,7 @@ void MainWindow::updateRecentMenu() {
         action, &QAction::triggered, this,
         [this, path] {
           if (maybeSave())
-            openFile(path);
+            openFileInBackground(path);
         },
         Qt::QueuedConnection);
   }
@@ -313,7 +350,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     return;
   event->acceptProposedAction();
   if (maybeSave())
-    openFile(urls.front().toLocalFile());
+    openFileInBackground(urls.front().toLocalFile());
 }
 
 // ---- autosave and recovery ------------------------------------------------------------------

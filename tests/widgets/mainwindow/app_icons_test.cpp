@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <QSignalSpy>
+
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
@@ -98,9 +100,11 @@ TEST_F(AppIconsTest, OpenExampleListsTheShippedMapsAndOpensThePickedOne) {
   EXPECT_EQ(listed, expected);
   EXPECT_TRUE(menu->isEnabled());
 
+  QSignalSpy opened(window.get(), &MainWindow::fileOpened);
   for (QAction* action : menu->actions())
     if (action->text() == QLatin1String("map1"))
       action->trigger();
+  ASSERT_TRUE(opened.wait(20000));  // read in the background
   EXPECT_EQ(QFileInfo(window->document()->filePath()).canonicalFilePath(),
             QFileInfo(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map1.yaml")).canonicalFilePath());
 }

@@ -159,7 +159,9 @@ TEST_F(FilesTest, DroppingAMapFileOpensIt) {
   QMimeData mime;
   mime.setUrls({QUrl::fromLocalFile(file("dropped.yaml"))});
   QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QSignalSpy opened(window.get(), &MainWindow::fileOpened);
   QCoreApplication::sendEvent(window.get(), &drop);
+  ASSERT_TRUE(opened.wait(20000));  // read in the background
   EXPECT_EQ(window->document()->filePath(), QFileInfo(file("dropped.yaml")).absoluteFilePath());
   EXPECT_EQ(window->document()->map().cells(), saved->document()->map().cells());
 }
@@ -188,10 +190,12 @@ TEST_F(FilesTest, RecentFilesMenuOpensAndClears) {
   EXPECT_EQ(entries[1], first);
   EXPECT_EQ(entries.back(), QStringLiteral("Clear Recent Files"));
 
+  QSignalSpy opened(window.get(), &MainWindow::fileOpened);
   for (QAction* a : recent->actions())
     if (a->text() == first)
       a->trigger();
-  QCoreApplication::processEvents();  // the menu's handlers are queued (they rebuild the menu)
+  // The menu's handlers are queued (they rebuild the menu); the file is read in the background.
+  ASSERT_TRUE(opened.wait(20000));
   EXPECT_EQ(window->document()->filePath(), QFileInfo(file("first.yaml")).absoluteFilePath());
   ASSERT_FALSE(recent->actions().isEmpty());
   EXPECT_EQ(recent->actions().front()->text(), first);  // reopened: first again
