@@ -13,6 +13,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/optimizers/random.h"
 #include "tests/support/path_checks.h"
 
 namespace bd::test {
@@ -28,14 +29,14 @@ inline void fillRect(OccupancyGrid& map, int x0, int y0, int x1, int y1) {
         map.setState(x, y, CellState::Occupied);
 }
 
-// Random obstacles at `density`, with the border free.
+// Random obstacles at `density`, with the border free. The product's own generator (not a
+// std::*_distribution, whose numbers differ between standard libraries): the same map everywhere.
 inline std::shared_ptr<OccupancyGrid> randomMap(int w, int h, double density, unsigned seed) {
   auto map = emptyMap(w, h);
-  std::mt19937 rng(seed);
-  std::bernoulli_distribution blocked(density);
+  Random rng(seed);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      if (blocked(rng))
+      if (rng.uniform() < density)
         map->setState(x, y, CellState::Occupied);
   return map;
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 
+#include "planner/optimizers/random.h"
 #include "planner/planning/planner_registry.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
@@ -203,20 +204,19 @@ TEST(BulldozerPlanner, GeometricDescentStuckAtASealedPocketIsALocalMinimum) {
 // pixel is only one Gaussian bump high, so it can be the lowest point of a block's field; the
 // points chosen inside the blocks must still be free, and every solvable query solved.
 TEST(BulldozerPlanner, ScatteredPixelObstaclesNeverHoldAChosenPoint) {
-  std::mt19937 rng(7);
+  Random rng(7);  // the product's generator: the same map with every standard library
   OccupancyGrid map(160, 160, 0.05);
-  std::bernoulli_distribution blocked(0.25);
   for (int r = 0; r < map.height(); ++r)
     for (int c = 0; c < map.width(); ++c)
-      if (blocked(rng))
+      if (rng.uniform() < 0.25)
         map.setState(c, r, CellState::Occupied);
   const auto shared = share(map);
   BulldozerPlanner planner;
-  std::uniform_int_distribution<int> coord(0, 159);
+  auto coord = [&rng] { return static_cast<int>(rng.below(160)); };
   int solved = 0;
   for (int q = 0; q < 40; ++q) {
-    const Point2 start{coord(rng) + 0.5, coord(rng) + 0.5},
-        goal{coord(rng) + 0.5, coord(rng) + 0.5};
+    const Point2 start{coord() + 0.5, coord() + 0.5},
+        goal{coord() + 0.5, coord() + 0.5};
     if (!map.isFree(start) || !map.isFree(goal) || !test::reachable(map, start, goal))
       continue;
     const Result r = planner.solve({shared, start, goal, {}}, StopCondition::never());
