@@ -42,6 +42,7 @@ PathMetrics computePathMetrics(const OccupancyGrid& map, const ClearanceField& c
     prevDir = d;
     havePrev = true;
   }
+  m.turningPerMetre = m.lengthM > 0.0 ? m.totalTurningRad / m.lengthM : 0.0;
   return m;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Metrics on every path: length (px and m), minimum clearance, number of turns, total turning.
+// Metrics on every path: length (px and m), minimum clearance, number of turns, total turning and
+// smoothness (turning per metre).
 #pragma once
 
 #include "planner/core/geometry.h"
@@ -19,6 +20,10 @@ struct PathMetrics {
   Point2 minClearanceAt;
   int turns = 0;                 // interior waypoints where the heading changes (by > 1e-6 rad)
   double totalTurningRad = 0.0;  // sum of the absolute heading changes
+  // Smoothness: totalTurningRad / lengthM, radians of heading change per metre travelled (lower is
+  // smoother; 0 for a straight path or one of no length). Unlike the number of turns it does not
+  // grow when a planner samples a curve densely, so planners with few and many waypoints compare.
+  double turningPerMetre = 0.0;
 };
 
 PathMetrics computePathMetrics(const OccupancyGrid& map, const Path& path);
