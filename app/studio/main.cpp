@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/studio/compare_screenshot.h"
 #include "app/studio/recovery_hooks.h"
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
@@ -234,6 +235,8 @@ int main(int argc, char* argv[]) {
     }
     window.show();
     waitForPlan(window);
+    if (parser.value(dock) == QLatin1String("compare") && !bd::runCompareForScreenshot(window))
+      return 1;
     const bool drove = !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
     const int grabbed = grabWindow(window, parser.value(screenshot));
     return grabbed != 0 ? grabbed : drove ? 0 : 2;

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "planner/map/inflation.h"
+#include "widgets/canvas/overlay_painter.h"
 #include "widgets/document/map_document.h"
 #include "widgets/planning/plan_summary.h"
 #include "widgets/tools/abstract_tool.h"
@@ -91,6 +92,11 @@ void MapCanvas::setTool(AbstractTool* tool) {
 void MapCanvas::setPlan(const PlanResponse& response) {
   m_plan = response;
   m_driven.clear();
+  update();
+}
+
+void MapCanvas::setOverlayPaths(OverlayPaths paths) {
+  m_overlays = std::move(paths);
   update();
 }
 
@@ -309,6 +315,7 @@ void MapCanvas::paintEvent(QPaintEvent* event) {
   painter.scale(m_zoom, m_zoom);
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, m_zoom, visibleMap(event->rect()));
+  paintOverlayPaths(painter, m_overlays, m_zoom);
   paintMarkers(painter, m_zoom);
   paintRobot(painter, m_zoom);
   if (m_tool) {
@@ -316,6 +323,7 @@ void MapCanvas::paintEvent(QPaintEvent* event) {
     m_tool->paintPreview(painter);
   }
   painter.restore();
+  paintOverlayLegend(painter, m_overlays, rect());
   paintFailure(painter, rect());
 }
 
@@ -376,6 +384,7 @@ void MapCanvas::renderScene(QPainter& painter, const QRectF& target) const {
   painter.scale(scale, scale);
   paintScene(painter, scale, QRectF(0, 0, map.width(), map.height()));
   painter.restore();
+  paintOverlayLegend(painter, m_overlays, target);
   paintFailure(painter, target);
 }
 
@@ -391,6 +400,7 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
     paintGrid(painter, block, kBlockGridColour, visibleMap);
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, scale, visibleMap);
+  paintOverlayPaths(painter, m_overlays, scale);
   paintMarkers(painter, scale);
   paintRobot(painter, scale);
 }

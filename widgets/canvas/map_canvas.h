@@ -11,6 +11,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/tracking/pose.h"
+#include "widgets/canvas/overlay_path.h"
 #include "widgets/planning/plan_request.h"
 
 namespace bd {
@@ -33,6 +34,11 @@ class MapCanvas : public QWidget {
   void clearPlan();
   const std::optional<PlanResponse>& plan() const { return m_plan; }
   void setBusy(bool busy);
+  // Extra paths over the plan, each in its colour, with a legend (the Compare dock); an empty
+  // list hides them and the legend.
+  void setOverlayPaths(OverlayPaths paths);
+  void clearOverlayPaths() { setOverlayPaths({}); }
+  const OverlayPaths& overlayPaths() const { return m_overlays; }
   // A robot's driven trajectory (pixels) drawn over the path; empty hides it.
   void setDrivenTrajectory(const Path& pixels);
 
@@ -135,6 +141,7 @@ class MapCanvas : public QWidget {
   mutable double m_inflationRadius = 0.0;  // what m_inflation was drawn for; 0: not drawn
   std::optional<PlanResponse> m_plan;
   Path m_driven;
+  OverlayPaths m_overlays;
   std::optional<Pose2> m_robotPose;
   double m_robotFootprint = 0.25;  // metres
   std::vector<Point2> m_trail;     // world

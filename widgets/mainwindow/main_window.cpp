@@ -21,6 +21,7 @@
 #include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
+#include "widgets/compare/compare_dock.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/mainwindow/about_dialog.h"
 #include "widgets/mainwindow/app_icons.h"
@@ -510,6 +511,12 @@ void MainWindow::createDocks() {
   fillDock->hide();
   connect(this, &MainWindow::planShown, fillDock,
           [this, fillDock] { fillDock->setPlan(m_canvas->plan()); });
+  // The planners side by side on the current map (issue 12), on demand (View menu).
+  auto* compareDock =
+      new CompareDock(m_document, m_canvas, m_prompter, m_options.plannerFactory, this);
+  addDockWidget(Qt::BottomDockWidgetArea, compareDock);
+  tabifyDockWidget(fillDock, compareDock);
+  compareDock->hide();
   connect(trackingDock, &QDockWidget::visibilityChanged, this,
           [this, updateTracking](bool visible) {
             if (visible)

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/canvas/overlay_painter.h"
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPolygonF>
+#include <algorithm>
+
+namespace bd {
+
+namespace {
+
+QPen overlayPen(const OverlayPath& overlay, double width) {
+  QPen pen(overlay.colour, width);
+  pen.setStyle(overlay.style);
+  pen.setCapStyle(Qt::RoundCap);
+  pen.setJoinStyle(Qt::RoundJoin);
+  return pen;
+}
+
+void paintTrap(QPainter& painter, const OverlayPath& overlay, double scale) {
+  const double t = 7.0 / scale;
+  const QPointF c(overlay.trap->x, overlay.trap->y);
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(Qt::white, 5.0 / scale, Qt::SolidLine, Qt::RoundCap));
+  painter.drawLine(c + QPointF(-t, -t), c + QPointF(t, t));
+  painter.drawLine(c + QPointF(-t, t), c + QPointF(t, -t));
+  painter.setPen(QPen(overlay.colour, 3.0 / scale, Qt::SolidLine, Qt::RoundCap));
+  painter.drawLine(c + QPointF(-t, -t), c + QPointF(t, t));
+  painter.drawLine(c + QPointF(-t, t), c + QPointF(t, -t));
+}
+
+}  // namespace
+
+void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scale) {
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  const double width = std::clamp(scale * 0.45, 2.0, 3.5) / scale;
+  for (const OverlayPath& overlay : paths) {
+    if (overlay.path.size() >= 2) {
+      QPolygonF line;
+      line.reserve(static_cast<int>(overlay.path.size()));
+      for (const Point2& p : overlay.path)
+        line << QPointF(p.x, p.y);
+      painter.setBrush(Qt::NoBrush);
+      painter.setPen(overlayPen(overlay, width));
+      painter.drawPolyline(line);
+    }
+    if (overlay.trap)
+      paintTrap(painter, overlay, scale);
+  }
+  painter.restore();
+}
+
+void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area) {
+  if (paths.empty())
+    return;
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  QFont font = painter.font();
+  font.setPixelSize(12);
+  painter.setFont(font);
+  const QFontMetricsF metrics(font);
+  constexpr double kPad = 6, kSwatch = 22, kGap = 6;
+  const double rowHeight = metrics.height() + 2;
+  double textWidth = 0;
+  for (const OverlayPath& overlay : paths)
+    textWidth = std::max(textWidth, metrics.horizontalAdvance(overlay.label));
+  const QRectF box(area.left() + 8, area.top() + 8, kPad * 2 + kSwatch + kGap + textWidth,
+                   kPad * 2 + rowHeight * static_cast<double>(paths.size()));
+  painter.setPen(QPen(QColor(0, 0, 0, 90), 1));
+  painter.setBrush(QColor(255, 255, 255, 225));
+  painter.drawRoundedRect(box, 4, 4);
+  double y = box.top() + kPad + rowHeight / 2;
+  for (const OverlayPath& overlay : paths) {
+    const double x = box.left() + kPad;
+    painter.setPen(overlayPen(overlay, 3.0));
+    painter.drawLine(QPointF(x, y), QPointF(x + kSwatch, y));
+    painter.setPen(Qt::black);
+    painter.drawText(QRectF(x + kSwatch + kGap, y - rowHeight / 2, textWidth + 1, rowHeight),
+                     Qt::AlignLeft | Qt::AlignVCenter, overlay.label);
+    y += rowHeight;
+  }
+  painter.restore();
+}
+
+}  // namespace bd

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// Extra paths the canvas draws over the plan, each in its own colour and named in a legend (the
+// Compare dock's planners), with a cross where a potential-field method got trapped.
+#pragma once
+
+#include <QColor>
+#include <QString>
+#include <optional>
+#include <vector>
+
+#include "planner/core/geometry.h"
+
+namespace bd {
+
+struct OverlayPath {
+  QString label;  // the legend's text, e.g. "APF: trapped"
+  QColor colour;
+  Qt::PenStyle style = Qt::SolidLine;
+  Path path;                  // map pixels; may be empty (a planner that found none)
+  std::optional<Point2> trap;  // Result::trap: drawn as a cross in the path's colour
+};
+
+using OverlayPaths = std::vector<OverlayPath>;
+
+}  // namespace bd

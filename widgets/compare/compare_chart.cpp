@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/compare/compare_chart.h"
+
+#include <qcustomplot.h>
+
+#include <QEvent>
+#include <QPicture>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+namespace bd {
+
+namespace {
+
+constexpr double kBarWidth = 0.7;
+
+QCPAxisRect* addRect(QCustomPlot* plot, int column, const QString& title, const QString& unit) {
+  auto* rect = new QCPAxisRect(plot);
+  plot->plotLayout()->addElement(1, column, rect);
+  rect->axis(QCPAxis::atLeft)->setLabel(unit);
+  rect->axis(QCPAxis::atBottom)->setTickLabelRotation(40);
+  rect->axis(QCPAxis::atBottom)->grid()->setVisible(false);
+  rect->axis(QCPAxis::atBottom)->setSubTicks(false);
+  rect->axis(QCPAxis::atBottom)->setTickLength(0, 3);
+  QFont font = plot->font();
+  font.setBold(true);
+  plot->plotLayout()->addElement(0, column, new QCPTextElement(plot, title, font));
+  return rect;
+}
+
+QSharedPointer<QCPAxisTickerText> labelTicker(const std::vector<CompareRow>& rows) {
+  auto ticker = QSharedPointer<QCPAxisTickerText>::create();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    QString label = compareEntryLabel(rows[i].entry);
+    if (!rows[i].ok())
+      label += QStringLiteral(" (%1)").arg(compareStatusText(rows[i].result().status));
+    ticker->addTick(static_cast<double>(i + 1), label);
+  }
+  return ticker;
+}
+
+QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row,
+                double base) {
+  auto* bars = new QCPBars(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+  bars->setWidth(kBarWidth);
+  bars->setBaseValue(base);
+  bars->setPen(QPen(row.colour.darker(130)));
+  bars->setBrush(row.colour);
+  bars->addData(key, value);
+  bars->setName(compareEntryLabel(row.entry));
+  return bars;
+}
+
+}  // namespace
+
+CompareChart::CompareChart(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlot(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(m_plot);
+  m_plot->setObjectName(QStringLiteral("compareChartPlot"));
+  rebuild();
+}
+
+void CompareChart::setRows(const std::vector<CompareRow>& rows) {
+  m_rows = rows;
+  rebuild();
+}
+
+void CompareChart::rebuild() {
+  m_plot->clearPlottables();
+  m_plot->plotLayout()->clear();
+  QCPAxisRect* length = addRect(m_plot, 0, tr("Path length"), tr("Length (px)"));
+  QCPAxisRect* time = addRect(m_plot, 1, tr("Planning time"), tr("Time (ms, log scale)"));
+  QCPAxis* timeAxis = time->axis(QCPAxis::atLeft);
+  timeAxis->setScaleType(QCPAxis::stLogarithmic);
+  timeAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+  timeAxis->setNumberFormat(QStringLiteral("gb"));
+  const double n = static_cast<double>(m_rows.size());
+  double longest = 1.0, slowest = 1.0, fastest = 1.0;
+  for (const CompareRow& row : m_rows) {
+    if (row.ok())
+      longest = std::max(longest, row.metrics.lengthPx);
+    slowest = std::max(slowest, row.result().totalMs);
+  }
+  fastest = slowest;
+  for (const CompareRow& row : m_rows)
+    if (row.result().totalMs > 0)
+      fastest = std::min(fastest, row.result().totalMs);
+  // Log bars start a decade below the fastest plan, so the fastest still shows a bar.
+  const double base = std::pow(10.0, std::floor(std::log10(fastest)) - 1.0);
+  for (std::size_t i = 0; i < m_rows.size(); ++i) {
+    const CompareRow& row = m_rows[i];
+    const double key = static_cast<double>(i + 1);
+    if (row.ok())
+      addBar(length, key, row.metrics.lengthPx, row, 0.0);
+    addBar(time, key, std::max(row.result().totalMs, base), row, base);
+  }
+  for (QCPAxisRect* rect : {length, time}) {
+    rect->axis(QCPAxis::atBottom)->setTicker(labelTicker(m_rows));
+    rect->axis(QCPAxis::atBottom)->setRange(0.3, std::max(1.0, n) + 0.7);
+  }
+  length->axis(QCPAxis::atLeft)->setRange(0.0, longest * 1.1);
+  timeAxis->setRange(base, std::max(slowest * 2.0, base * 10.0));
+  m_plot->replot();
+}
+
+std::vector<CompareChart::Bar> CompareChart::bars() const {
+  std::vector<Bar> result(m_rows.size());
+  QCPAxisRect* lengthRect = m_plot->axisRectCount() > 0 ? m_plot->axisRect(0) : nullptr;
+  for (int i = 0; i < m_plot->plottableCount(); ++i) {
+    auto* bars = qobject_cast<QCPBars*>(m_plot->plottable(i));
+    if (!bars || bars->data()->isEmpty())
+      continue;
+    const QCPBarsData& d = *bars->data()->constBegin();
+    const auto index = static_cast<std::size_t>(std::lround(d.key)) - 1;
+    if (index >= result.size())
+      continue;
+    Bar& bar = result[index];
+    bar.colour = bars->brush().color();
+    bar.label = bars->keyAxis()->ticker().dynamicCast<QCPAxisTickerText>()->ticks().value(d.key);
+    if (bars->keyAxis()->axisRect() == lengthRect)
+      bar.lengthPx = d.value;
+    else
+      bar.timeMs = d.value;
+  }
+  return result;
+}
+
+void CompareChart::paint(QPainter& painter, const QRectF& target) const {
+  const int w = std::max(1, static_cast<int>(std::lround(target.width())));
+  const int h = std::max(1, static_cast<int>(std::lround(target.height())));
+  QPicture picture;
+  {
+    QCPPainter recorder(&picture);
+    m_plot->toPainter(&recorder, w, h);
+  }
+  painter.save();
+  painter.translate(target.topLeft());
+  painter.scale(target.width() / w, target.height() / h);
+  painter.drawPicture(0, 0, picture);
+  painter.restore();
+}
+
+void CompareChart::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange)
+    rebuild();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace bd

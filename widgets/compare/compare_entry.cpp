@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/compare/compare_entry.h"
+
+#include <QCoreApplication>
+
+namespace bd {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("CompareEntry", text); }
+
+}  // namespace
+
+const std::vector<CompareEntry>& compareEntries() {
+  static const std::vector<CompareEntry> entries = {
+      {"bulldozer-gwo", "bulldozer", "gwo", true},
+      {"bulldozer-pso", "bulldozer", "pso", false},
+      {"bulldozer-ga", "bulldozer", "ga", false},
+      {"bulldozer-abc", "bulldozer", "abc", false},
+      {"bulldozer-exact", "bulldozer", "exact", false},
+      {"apf", "apf", {}, true},
+      {"adaptive-apf", "adaptive-apf", {}, true},
+      {"fluid", "fluid", {}, true},
+      {"astar", "astar", {}, true},
+      {"prm", "prm", {}, true},
+      {"rrt", "rrt", {}, false},
+      {"rrt-connect", "rrt-connect", {}, true},
+      {"rrt-star", "rrt-star", {}, false},
+  };
+  return entries;
+}
+
+const CompareEntry* findCompareEntry(const std::string& id) {
+  for (const CompareEntry& entry : compareEntries())
+    if (entry.id == id)
+      return &entry;
+  return nullptr;
+}
+
+QString compareEntryLabel(const CompareEntry& entry) {
+  if (entry.plannerName == "bulldozer") {
+    if (entry.optimizer == "exact")
+      return tr("Bulldozer (exact)");
+    return tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
+  }
+  if (entry.id == "apf")
+    return tr("APF");
+  if (entry.id == "adaptive-apf")
+    return tr("Adaptive APF");
+  if (entry.id == "fluid")
+    return tr("Fluid");
+  if (entry.id == "astar")
+    return tr("A*");
+  if (entry.id == "prm")
+    return tr("PRM");
+  if (entry.id == "rrt")
+    return tr("RRT");
+  if (entry.id == "rrt-connect")
+    return tr("RRT-Connect");
+  if (entry.id == "rrt-star")
+    return tr("RRT*");
+  return QString::fromStdString(entry.id);
+}
+
+ParameterSet compareParameters(const CompareEntry& entry, const ParameterSpecs& specs,
+                               const std::string& documentPlanner,
+                               const ParameterSet& documentParameters) {
+  ParameterSet set;
+  if (entry.plannerName == documentPlanner) {
+    set = documentParameters;
+  } else {
+    for (const char* shared : {"robot-radius", "clearance"})
+      if (findSpec(specs, shared))
+        if (auto value = documentParameters.raw(shared))
+          set.set(shared, *value);
+  }
+  if (!entry.optimizer.empty() && findSpec(specs, "optimizer"))
+    set.set("optimizer", entry.optimizer);
+  if (const ParameterSpec* seed = findSpec(specs, "seed"); seed && !set.has("seed"))
+    set.set("seed", seed->defaultValue);
+  return set;
+}
+
+}  // namespace bd

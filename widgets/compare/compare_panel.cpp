@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/compare/compare_panel.h"
+
+#include <QDir>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "widgets/canvas/map_canvas.h"
+#include "widgets/compare/compare_chart.h"
+#include "widgets/compare/compare_csv.h"
+#include "widgets/compare/compare_figure.h"
+#include "widgets/compare/compare_run.h"
+#include "widgets/compare/compare_table_model.h"
+#include "widgets/document/map_document.h"
+#include "widgets/export/figure_export.h"
+#include "widgets/mainwindow/prompter.h"
+
+namespace bd {
+
+namespace {
+
+constexpr int kIdRole = Qt::UserRole;
+
+QPushButton* newButton(QWidget* parent, const char* objectName) {
+  auto* button = new QPushButton(parent);
+  button->setObjectName(QString::fromLatin1(objectName));
+  return button;
+}
+
+}  // namespace
+
+ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* prompter,
+                           PlanWorker::Factory factory, QWidget* parent)
+    : QWidget(parent),
+      m_document(document),
+      m_canvas(canvas),
+      m_prompter(prompter),
+      m_run(new CompareRun(std::move(factory), this)),
+      m_model(new CompareTableModel(this)) {
+  if (!m_prompter) {
+    m_ownPrompter = std::make_unique<MessageBoxPrompter>();
+    m_prompter = m_ownPrompter.get();
+  }
+  m_planners = new QListWidget(this);
+  m_planners->setObjectName(QStringLiteral("comparePlanners"));
+  for (const CompareEntry& entry : compareEntries()) {
+    auto* item = new QListWidgetItem(m_planners);
+    item->setData(kIdRole, QString::fromStdString(entry.id));
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    item->setCheckState(entry.tickedByDefault ? Qt::Checked : Qt::Unchecked);
+    m_texts.bind([item, entry] { item->setText(compareEntryLabel(entry)); });
+  }
+  m_planners->setMinimumWidth(150);
+  m_runButton = newButton(this, "compareRun");
+  m_cancelButton = newButton(this, "compareCancel");
+  m_csvButton = newButton(this, "compareExportCsv");
+  m_figureButton = newButton(this, "compareExportFigure");
+  m_progress = new QProgressBar(this);
+  m_progress->setObjectName(QStringLiteral("compareProgress"));
+  m_progress->setTextVisible(true);
+  m_status = new QLabel(this);
+  m_status->setObjectName(QStringLiteral("compareStatus"));
+  m_status->setWordWrap(true);
+  m_table = new QTableView(this);
+  m_table->setObjectName(QStringLiteral("compareTable"));
+  m_table->setModel(m_model);
+  m_table->verticalHeader()->hide();
+  m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_chart = new CompareChart(this);
+  m_chart->setObjectName(QStringLiteral("compareChart"));
+
+  m_texts.bind([this] {
+    m_runButton->setText(tr("Run"));
+    m_runButton->setToolTip(tr("Plan with every ticked planner on the current map, start and goal"));
+    m_cancelButton->setText(tr("Cancel"));
+    m_csvButton->setText(tr("Export table..."));
+    m_figureButton->setText(tr("Export figure..."));
+    m_planners->setToolTip(tr("The planners to compare; Bulldozer with the Parameters panel's "
+                              "values, the others with their defaults, all with fixed seeds"));
+  });
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_runButton);
+  buttons->addWidget(m_cancelButton);
+  auto* exports = new QHBoxLayout;
+  exports->addWidget(m_csvButton);
+  exports->addWidget(m_figureButton);
+  auto* left = new QVBoxLayout;
+  left->addWidget(m_planners, 1);
+  left->addLayout(buttons);
+  left->addWidget(m_progress);
+  left->addWidget(m_status);
+  left->addLayout(exports);
+  auto* splitter = new QSplitter(Qt::Horizontal, this);
+  splitter->addWidget(m_table);
+  splitter->addWidget(m_chart);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 2);
+  auto* layout = new QHBoxLayout(this);
+  layout->addLayout(left);
+  layout->addWidget(splitter, 1);
+
+  connect(m_runButton, &QPushButton::clicked, this, [this] { run(); });
+  connect(m_cancelButton, &QPushButton::clicked, this, &ComparePanel::cancel);
+  connect(m_csvButton, &QPushButton::clicked, this, &ComparePanel::exportCsvWithDialog);
+  connect(m_figureButton, &QPushButton::clicked, this, &ComparePanel::exportFigureWithDialog);
+  connect(m_run, &CompareRun::plannerStarted, this, &ComparePanel::onPlannerStarted);
+  connect(m_run, &CompareRun::rowAdded, this, &ComparePanel::onRowAdded);
+  connect(m_run, &CompareRun::finished, this, &ComparePanel::onFinished);
+  connect(document, &MapDocument::cellsChanged, this, &ComparePanel::onDocumentChanged);
+  connect(document, &MapDocument::startGoalChanged, this, &ComparePanel::onDocumentChanged);
+  connect(document, &MapDocument::mapReplaced, this, &ComparePanel::onDocumentChanged);
+  m_progress->setRange(0, 1);
+  m_progress->setValue(0);
+  m_progress->setFormat(QString());
+  updateButtons();
+}
+
+ComparePanel::~ComparePanel() = default;
+
+std::vector<std::string> ComparePanel::tickedIds() const {
+  std::vector<std::string> ids;
+  for (int i = 0; i < m_planners->count(); ++i)
+    if (m_planners->item(i)->checkState() == Qt::Checked)
+      ids.push_back(m_planners->item(i)->data(kIdRole).toString().toStdString());
+  return ids;
+}
+
+void ComparePanel::setTicked(const std::vector<std::string>& ids) {
+  for (int i = 0; i < m_planners->count(); ++i) {
+    QListWidgetItem* item = m_planners->item(i);
+    const std::string id = item->data(kIdRole).toString().toStdString();
+    const bool on = std::find(ids.begin(), ids.end(), id) != ids.end();
+    item->setCheckState(on ? Qt::Checked : Qt::Unchecked);
+  }
+}
+
+QString ComparePanel::problemWithInputs() const {
+  const OccupancyGrid& map = m_document->map();
+  if (map.width() <= 0 || map.height() <= 0)
+    return tr("There is no map to plan on: open a map or make a new one first.");
+  if (!map.isFree(m_document->start()))
+    return tr("The start is outside the map or on an obstacle: drag S to a free pixel.");
+  if (!map.isFree(m_document->goal()))
+    return tr("The goal is outside the map or on an obstacle: drag G to a free pixel.");
+  if (tickedIds().empty())
+    return tr("No planner is ticked: tick at least one planner to compare.");
+  return {};
+}
+
+bool ComparePanel::run() {
+  if (m_run->isRunning())
+    return false;
+  if (const QString problem = problemWithInputs(); !problem.isEmpty()) {
+    m_status->setText(problem);
+    error(problem);
+    return false;
+  }
+  std::vector<CompareEntry> entries;
+  for (const std::string& id : tickedIds())
+    if (const CompareEntry* entry = findCompareEntry(id))
+      entries.push_back(*entry);
+  m_model->setRows({});
+  m_chart->setRows({});
+  m_canvas->clearOverlayPaths();
+  m_stale = false;
+  Problem base{m_document->snapshot(), m_document->start(), m_document->goal(),
+               m_document->parameters()};
+  m_run->start(std::move(entries), base, m_document->plannerName());
+  updateButtons();
+  return true;
+}
+
+void ComparePanel::cancel() { m_run->cancel(); }
+
+bool ComparePanel::isRunning() const { return m_run->isRunning(); }
+
+const std::vector<CompareRow>& ComparePanel::rows() const { return m_model->rows(); }
+
+QString ComparePanel::statusText() const { return m_status->text(); }
+
+void ComparePanel::onPlannerStarted(int index, int total, const QString& label) {
+  m_progress->setRange(0, total);
+  m_progress->setValue(index);
+  m_progress->setFormat(tr("%1 of %2: %3").arg(index + 1).arg(total).arg(label));
+  m_status->setText(tr("Planning with %1...").arg(label));
+}
+
+void ComparePanel::onRowAdded(int index) {
+  m_model->appendRow(m_run->rows()[static_cast<std::size_t>(index)]);
+  m_progress->setValue(index + 1);
+  showOverlays();
+}
+
+void ComparePanel::onFinished(bool cancelled) {
+  const int done = static_cast<int>(m_run->rows().size());
+  const int ok = static_cast<int>(std::count_if(m_run->rows().begin(), m_run->rows().end(),
+                                                [](const CompareRow& r) { return r.ok(); }));
+  m_chart->setRows(m_run->rows());
+  if (cancelled) {
+    m_progress->setFormat(tr("Cancelled"));
+    m_status->setText(tr("Cancelled after %1 of %2 planners.").arg(done).arg(m_run->total()));
+  } else {
+    m_progress->setFormat(tr("Done"));
+    m_status->setText(tr("%1 of %2 planners found a path.").arg(ok).arg(done));
+  }
+  updateButtons();
+  emit runFinished(cancelled);
+}
+
+void ComparePanel::onDocumentChanged() {
+  if (m_model->rows().empty() || m_stale)
+    return;
+  m_stale = true;
+  m_canvas->clearOverlayPaths();
+  m_status->setText(tr("The map, start or goal changed: Run again to compare on it."));
+}
+
+void ComparePanel::showOverlays() {
+  if (m_stale)
+    return;
+  OverlayPaths overlays;
+  for (const CompareRow& row : m_model->rows()) {
+    OverlayPath overlay;
+    overlay.label = compareEntryLabel(row.entry);
+    if (!row.ok())
+      overlay.label += QStringLiteral(": ") + compareStatusText(row.result().status);
+    overlay.colour = row.colour;
+    overlay.style = row.style;
+    if (row.ok())
+      overlay.path = row.result().path;
+    overlay.trap = row.result().trap;
+    overlays.push_back(std::move(overlay));
+  }
+  m_canvas->setOverlayPaths(std::move(overlays));
+}
+
+void ComparePanel::updateButtons() {
+  const bool running = m_run->isRunning();
+  m_runButton->setEnabled(!running);
+  m_cancelButton->setEnabled(running);
+  m_planners->setEnabled(!running);
+  const bool haveRows = !running && !m_model->rows().empty();
+  m_csvButton->setEnabled(haveRows);
+  m_figureButton->setEnabled(haveRows);
+}
+
+bool ComparePanel::exportCsv(const QString& file) {
+  if (const QString problem = saveCompareCsv(m_model->rows(), file); !problem.isEmpty()) {
+    error(problem);
+    return false;
+  }
+  return true;
+}
+
+bool ComparePanel::exportFigure(const QString& file) {
+  if (const QString problem = exportCompareFigure(*m_canvas, *m_chart, file); !problem.isEmpty()) {
+    error(tr("Cannot export %1: %2").arg(file, problem));
+    return false;
+  }
+  return true;
+}
+
+void ComparePanel::exportCsvWithDialog() {
+  const QString dir = m_lastDirectory.isEmpty() ? QDir::homePath() : m_lastDirectory;
+  const QString file = QFileDialog::getSaveFileName(this, tr("Export Comparison Table"),
+                                                    dir + QStringLiteral("/comparison.csv"),
+                                                    tr("CSV table (*.csv)"));
+  if (file.isEmpty())
+    return;
+  m_lastDirectory = QFileInfo(file).absolutePath();
+  exportCsv(file);
+}
+
+void ComparePanel::exportFigureWithDialog() {
+  const QString dir = m_lastDirectory.isEmpty() ? QDir::homePath() : m_lastDirectory;
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Export Comparison Figure"),
+                                   dir + QStringLiteral("/comparison.png"), figureFileFilter());
+  if (file.isEmpty())
+    return;
+  m_lastDirectory = QFileInfo(file).absolutePath();
+  exportFigure(file);
+}
+
+void ComparePanel::error(const QString& text) {
+  m_prompter->showError(this, tr("Compare planners"), text);
+}
+
+void ComparePanel::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange)
+    m_texts.retranslate();
+  QWidget::changeEvent(event);
+}
+
+}  // namespace bd

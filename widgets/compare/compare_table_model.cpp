@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+#include "widgets/compare/compare_table_model.h"
+
+#include <QLocale>
+#include <cmath>
+
+#include "widgets/planning/plan_summary.h"
+
+namespace bd {
+
+CompareTableModel::CompareTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void CompareTableModel::setRows(std::vector<CompareRow> rows) {
+  beginResetModel();
+  m_rows = std::move(rows);
+  endResetModel();
+}
+
+void CompareTableModel::appendRow(CompareRow row) {
+  const int at = static_cast<int>(m_rows.size());
+  beginInsertRows({}, at, at);
+  m_rows.push_back(std::move(row));
+  endInsertRows();
+}
+
+int CompareTableModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(m_rows.size());
+}
+
+int CompareTableModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant CompareTableModel::value(const CompareRow& row, int column) {
+  if (column == TimeMs)
+    return row.result().totalMs;  // failed plans took time too
+  if (!row.ok())
+    return {};
+  const PathMetrics& m = row.metrics;
+  switch (column) {
+    case LengthPx:
+      return m.lengthPx;
+    case LengthM:
+      return m.lengthM;
+    case ClearanceM:
+      return m.minClearanceM;
+    case Turns:
+      return m.turns;
+    case Smoothness:
+      return m.turningPerMetre;
+    default:
+      return {};
+  }
+}
+
+QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount())
+    return {};
+  const CompareRow& row = m_rows[static_cast<std::size_t>(index.row())];
+  const int column = index.column();
+  if (role == Qt::UserRole)
+    return value(row, column);
+  if (role == Qt::DecorationRole && column == Planner)
+    return row.colour;
+  if (role == Qt::ToolTipRole && column == Status)
+    return row.ok() ? compareStatusText(PlanStatus::Success) : failureText(row.response);
+  if (role == Qt::TextAlignmentRole && column >= LengthPx)
+    return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role != Qt::DisplayRole)
+    return {};
+  if (column == Planner)
+    return compareEntryLabel(row.entry);
+  if (column == Status)
+    return compareStatusText(row.result().status);
+  const QVariant v = value(row, column);
+  if (!v.isValid())
+    return QString();
+  if (column == Turns)
+    return QLocale().toString(v.toInt());
+  if (std::isinf(v.toDouble()))
+    return QStringLiteral("∞");
+  return QLocale().toString(v.toDouble(), 'f', column == TimeMs ? 3 : 2);
+}
+
+QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    return QAbstractTableModel::headerData(section, orientation, role);
+  switch (section) {
+    case Planner:
+      return tr("Planner");
+    case Status:
+      return tr("Status");
+    case LengthPx:
+      return tr("Length (px)");
+    case LengthM:
+      return tr("Length (m)");
+    case TimeMs:
+      return tr("Time (ms)");
+    case ClearanceM:
+      return tr("Clearance (m)");
+    case Turns:
+      return tr("Turns");
+    case Smoothness:
+      return tr("Smoothness (rad/m)");
+    default:
+      return {};
+  }
+}
+
+}  // namespace bd

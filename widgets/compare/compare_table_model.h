@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+// The comparison as a table: one row per planner run, the columns below. DisplayRole is the text
+// shown (two decimals, the locale's separators), Qt::UserRole the exact value (a double, or an
+// invalid QVariant where a failed plan has no figure), ToolTipRole the full status sentence.
+#pragma once
+
+#include <QAbstractTableModel>
+#include <vector>
+
+#include "widgets/compare/compare_row.h"
+
+namespace bd {
+
+class CompareTableModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column {
+    Planner,
+    Status,
+    LengthPx,
+    LengthM,
+    TimeMs,
+    ClearanceM,
+    Turns,
+    Smoothness,
+    ColumnCount
+  };
+
+  explicit CompareTableModel(QObject* parent = nullptr);
+
+  void setRows(std::vector<CompareRow> rows);
+  void appendRow(CompareRow row);
+  const std::vector<CompareRow>& rows() const { return m_rows; }
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
+
+  // The exact figure of `column` for `row` (what UserRole gives): nothing for a failed plan's
+  // path columns, and for Planner / Status.
+  static QVariant value(const CompareRow& row, int column);
+
+ private:
+  std::vector<CompareRow> m_rows;
+};
+
+}  // namespace bd
