@@ -66,8 +66,10 @@ void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRec
   double textWidth = 0;
   for (const OverlayPath& overlay : paths)
     textWidth = std::max(textWidth, metrics.horizontalAdvance(overlay.label));
-  const QRectF box(area.left() + 8, area.top() + 8, kPad * 2 + kSwatch + kGap + textWidth,
-                   kPad * 2 + rowHeight * static_cast<double>(paths.size()));
+  const QSizeF size(kPad * 2 + kSwatch + kGap + textWidth,
+                    kPad * 2 + rowHeight * static_cast<double>(paths.size()));
+  // Bottom left: the top is where the canvas says why a plan failed.
+  const QRectF box(QPointF(area.left() + 8, area.bottom() - 8 - size.height()), size);
   painter.setPen(QPen(QColor(0, 0, 0, 90), 1));
   painter.setBrush(QColor(255, 255, 255, 225));
   painter.drawRoundedRect(box, 4, 4);

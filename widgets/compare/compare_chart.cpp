@@ -15,14 +15,18 @@ namespace {
 
 constexpr double kBarWidth = 0.7;
 
+// A rect of horizontal bars: the planners down the left axis (first at the top), the values
+// along the bottom. Only the first rect names the planners; the second shares its rows.
 QCPAxisRect* addRect(QCustomPlot* plot, int column, const QString& title, const QString& unit) {
   auto* rect = new QCPAxisRect(plot);
   plot->plotLayout()->addElement(1, column, rect);
-  rect->axis(QCPAxis::atLeft)->setLabel(unit);
-  rect->axis(QCPAxis::atBottom)->setTickLabelRotation(40);
-  rect->axis(QCPAxis::atBottom)->grid()->setVisible(false);
-  rect->axis(QCPAxis::atBottom)->setSubTicks(false);
-  rect->axis(QCPAxis::atBottom)->setTickLength(0, 3);
+  rect->axis(QCPAxis::atBottom)->setLabel(unit);
+  QCPAxis* keys = rect->axis(QCPAxis::atLeft);
+  keys->setRangeReversed(true);
+  keys->grid()->setVisible(false);
+  keys->setSubTicks(false);
+  keys->setTickLength(0, 3);
+  keys->setTickLabels(column == 0);
   QFont font = plot->font();
   font.setBold(true);
   plot->plotLayout()->addElement(0, column, new QCPTextElement(plot, title, font));
@@ -42,7 +46,7 @@ QSharedPointer<QCPAxisTickerText> labelTicker(const std::vector<CompareRow>& row
 
 QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row,
                 double base) {
-  auto* bars = new QCPBars(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+  auto* bars = new QCPBars(rect->axis(QCPAxis::atLeft), rect->axis(QCPAxis::atBottom));
   bars->setWidth(kBarWidth);
   bars->setBaseValue(base);
   bars->setPen(QPen(row.colour.darker(130)));
@@ -72,9 +76,11 @@ void CompareChart::rebuild() {
   m_plot->plotLayout()->clear();
   QCPAxisRect* length = addRect(m_plot, 0, tr("Path length"), tr("Length (px)"));
   QCPAxisRect* time = addRect(m_plot, 1, tr("Planning time"), tr("Time (ms, log scale)"));
-  QCPAxis* timeAxis = time->axis(QCPAxis::atLeft);
+  QCPAxis* timeAxis = time->axis(QCPAxis::atBottom);
   timeAxis->setScaleType(QCPAxis::stLogarithmic);
-  timeAxis->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
+  auto logTicker = QSharedPointer<QCPAxisTickerLog>::create();
+  logTicker->setTickCount(3);  // a narrow column: every other decade when they crowd
+  timeAxis->setTicker(logTicker);
   timeAxis->setNumberFormat(QStringLiteral("gb"));
   const double n = static_cast<double>(m_rows.size());
   double longest = 1.0, slowest = 1.0, fastest = 1.0;
@@ -94,13 +100,18 @@ void CompareChart::rebuild() {
     const double key = static_cast<double>(i + 1);
     if (row.ok())
       addBar(length, key, row.metrics.lengthPx, row, 0.0);
-    addBar(time, key, std::max(row.result().totalMs, base), row, base);
+    if (row.result().totalMs > 0)  // a planner that refused at once has no time to show
+      addBar(time, key, row.result().totalMs, row, base);
   }
+  // The first column also holds the planners' names.
+  m_plot->plotLayout()->setColumnStretchFactor(0, 1.6);
+  m_plot->plotLayout()->setColumnStretchFactor(1, 1.0);
   for (QCPAxisRect* rect : {length, time}) {
-    rect->axis(QCPAxis::atBottom)->setTicker(labelTicker(m_rows));
-    rect->axis(QCPAxis::atBottom)->setRange(0.3, std::max(1.0, n) + 0.7);
+    rect->axis(QCPAxis::atLeft)->setTicker(labelTicker(m_rows));
+    rect->axis(QCPAxis::atLeft)->setRange(0.3, std::max(1.0, n) + 0.7);
   }
-  length->axis(QCPAxis::atLeft)->setRange(0.0, longest * 1.1);
+  length->axis(QCPAxis::atBottom)->setRange(0.0, longest * 1.1);
+  length->axis(QCPAxis::atBottom)->ticker()->setTickCount(4);
   timeAxis->setRange(base, std::max(slowest * 2.0, base * 10.0));
   m_plot->replot();
 }
@@ -113,7 +124,7 @@ std::vector<CompareChart::Bar> CompareChart::bars() const {
     if (!bars || bars->data()->isEmpty())
       continue;
     const QCPBarsData& d = *bars->data()->constBegin();
-    const auto index = static_cast<std::size_t>(std::lround(d.key)) - 1;
+    const auto index = static_cast<std::size_t>(std::lround(d.key) - 1);
     if (index >= result.size())
       continue;
     Bar& bar = result[index];

@@ -31,7 +31,7 @@ class CompareChart : public QWidget {
     QString label;
     QColor colour;
     std::optional<double> lengthPx;
-    double timeMs = 0.0;
+    double timeMs = 0.0;  // 0: no bar (the planner reported no time)
   };
   std::vector<Bar> bars() const;
 

@@ -77,9 +77,11 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   m_table->setModel(m_model);
   m_table->verticalHeader()->hide();
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_table->setWordWrap(false);
+  m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
   m_chart = new CompareChart(this);
   m_chart->setObjectName(QStringLiteral("compareChart"));
+  m_chart->setMinimumWidth(460);
 
   m_texts.bind([this] {
     m_runButton->setText(tr("Run"));
@@ -106,8 +108,9 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   splitter->addWidget(m_table);
   splitter->addWidget(m_chart);
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 2);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 1);
+  splitter->setSizes({700, 420});  // the table's eight columns without scrolling, where it fits
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left);
   layout->addWidget(splitter, 1);
@@ -200,6 +203,7 @@ void ComparePanel::onPlannerStarted(int index, int total, const QString& label) 
 
 void ComparePanel::onRowAdded(int index) {
   m_model->appendRow(m_run->rows()[static_cast<std::size_t>(index)]);
+  m_table->resizeColumnsToContents();
   m_progress->setValue(index + 1);
   showOverlays();
 }

@@ -40,8 +40,6 @@ QVariant CompareTableModel::value(const CompareRow& row, int column) {
   switch (column) {
     case LengthPx:
       return m.lengthPx;
-    case LengthM:
-      return m.lengthM;
     case ClearanceM:
       return m.minClearanceM;
     case Turns:
@@ -79,10 +77,22 @@ QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
     return QLocale().toString(v.toInt());
   if (std::isinf(v.toDouble()))
     return QStringLiteral("∞");
-  return QLocale().toString(v.toDouble(), 'f', column == TimeMs ? 3 : 2);
+  return QLocale().toString(v.toDouble(), 'f', column == TimeMs || column == ClearanceM ? 3 : 2);
 }
 
 QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation == Qt::Horizontal && role == Qt::ToolTipRole) {
+    if (section == LengthPx)
+      return tr("Path length in map pixels, as the paper's tables give it");
+    if (section == TimeMs)
+      return tr("Planning time as the planner reported it (Result::totalMs)");
+    if (section == ClearanceM)
+      return tr("The least distance from the path to an obstacle, on the map as drawn");
+    if (section == Turns)
+      return tr("Waypoints where the heading changes");
+    if (section == Smoothness)
+      return tr("Heading change per metre travelled, in radians: lower is smoother");
+  }
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
     return QAbstractTableModel::headerData(section, orientation, role);
   switch (section) {
@@ -92,8 +102,6 @@ QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation,
       return tr("Status");
     case LengthPx:
       return tr("Length (px)");
-    case LengthM:
-      return tr("Length (m)");
     case TimeMs:
       return tr("Time (ms)");
     case ClearanceM:

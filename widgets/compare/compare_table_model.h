@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The comparison as a table: one row per planner run, the columns below. DisplayRole is the text
-// shown (two decimals, the locale's separators), Qt::UserRole the exact value (a double, or an
+// The comparison as a table: one row per planner run, the columns below (the CSV has the length
+// in metres too). DisplayRole is the text
+// shown (two decimals, three for time and clearance, the locale's separators), Qt::UserRole the exact value (a double, or an
 // invalid QVariant where a failed plan has no figure), ToolTipRole the full status sentence.
 #pragma once
 
@@ -19,7 +20,6 @@ class CompareTableModel : public QAbstractTableModel {
     Planner,
     Status,
     LengthPx,
-    LengthM,
     TimeMs,
     ClearanceM,
     Turns,

@@ -176,7 +176,7 @@ TEST_F(ComparePanelTest, TheCsvReadsBackToTheTablesFigures) {
     auto value = [&](int column) { return model.data(model.index(i, column), Qt::UserRole); };
     EXPECT_EQ(f[2].toDouble(), value(CompareTableModel::LengthPx).toDouble());
     EXPECT_EQ(f[2].toDouble(), test::summedLength(row.result().path));
-    EXPECT_EQ(f[3].toDouble(), value(CompareTableModel::LengthM).toDouble());
+    EXPECT_EQ(f[3].toDouble(), row.metrics.lengthM);
     EXPECT_EQ(f[4].toDouble(), row.result().totalMs);
     EXPECT_EQ(f[5], QStringLiteral("inf"));  // the free map has no obstacle
     EXPECT_EQ(f[7].toInt(), value(CompareTableModel::Turns).toInt());

@@ -94,7 +94,6 @@ TEST_F(CompareRealPlanners, EveryPlannerGetsARowWithExactlyItsResultsFigures) {
     const Path& path = row.result().path;
     const double length = test::summedLength(path);
     EXPECT_NEAR(cell(CompareTableModel::LengthPx).toDouble(), length, 1e-9);
-    EXPECT_NEAR(cell(CompareTableModel::LengthM).toDouble(), length * map.resolution(), 1e-9);
     EXPECT_EQ(cell(CompareTableModel::LengthPx, Qt::DisplayRole).toString(),
               QLocale().toString(length, 'f', 2));
     const test::Turning turning = test::turningOf(path);
