@@ -49,8 +49,7 @@ bool runCompareForScreenshot(MainWindow& window, int timeoutMs) {
     loop.quit();
   });
   if (!panel->run()) {
-    std::fprintf(stderr, "bulldozer-studio: cannot compare: %s\n",
-                 qPrintable(panel->statusText()));
+    std::fprintf(stderr, "bulldozer-studio: cannot compare: %s\n", qPrintable(panel->statusText()));
     return false;
   }
   QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);

@@ -13,7 +13,8 @@ namespace bd {
 
 // `painter` maps map pixels; `scale` is output pixels per map pixel (for cosmetic widths).
 void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scale);
-// A box in the bottom-left corner of `area`: a short line in each path's colour and style, its label.
+// A box in the bottom-left corner of `area`: a short line in each path's colour and style, its
+// label.
 void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area);
 
 }  // namespace bd

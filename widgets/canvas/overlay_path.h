@@ -16,7 +16,7 @@ struct OverlayPath {
   QString label;  // the legend's text, e.g. "APF: trapped"
   QColor colour;
   Qt::PenStyle style = Qt::SolidLine;
-  Path path;                  // map pixels; may be empty (a planner that found none)
+  Path path;                   // map pixels; may be empty (a planner that found none)
   std::optional<Point2> trap;  // Result::trap: drawn as a cross in the path's colour
 };
 

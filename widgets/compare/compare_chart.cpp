@@ -44,8 +44,7 @@ QSharedPointer<QCPAxisTickerText> labelTicker(const std::vector<CompareRow>& row
   return ticker;
 }
 
-QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row,
-                double base) {
+QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row, double base) {
   auto* bars = new QCPBars(rect->axis(QCPAxis::atLeft), rect->axis(QCPAxis::atBottom));
   bars->setWidth(kBarWidth);
   bars->setBaseValue(base);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The comparison's bar chart: path length (px) and planning time (ms, logarithmic: the planners
-// span four orders of magnitude) side by side, one bar per planner in its path's colour. QCustomPlot
-// stays inside the .cpp.
+// span four orders of magnitude) side by side, one bar per planner in its path's colour.
+// QCustomPlot stays inside the .cpp.
 #pragma once
 
 #include <QColor>

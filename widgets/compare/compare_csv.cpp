@@ -53,9 +53,7 @@ QString compareCsv(const std::vector<CompareRow>& rows) {
 }
 
 QString saveCompareCsv(const std::vector<CompareRow>& rows, const QString& file) {
-  const auto tr = [](const char* text) {
-    return QCoreApplication::translate("CompareCsv", text);
-  };
+  const auto tr = [](const char* text) { return QCoreApplication::translate("CompareCsv", text); };
   QSaveFile out(file);
   if (!out.open(QIODevice::WriteOnly | QIODevice::Text))
     return tr("cannot write %1: %2").arg(file, out.errorString());

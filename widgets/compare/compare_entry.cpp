@@ -7,7 +7,9 @@ namespace bd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("CompareEntry", text); }
+QString tr(const char* text) {
+  return QCoreApplication::translate("CompareEntry", text);
+}
 
 }  // namespace
 

@@ -11,8 +11,8 @@
 
 namespace bd {
 
-QString exportCompareFigure(const MapCanvas& canvas, const CompareChart& chart,
-                            const QString& file, QSize size) {
+QString exportCompareFigure(const MapCanvas& canvas, const CompareChart& chart, const QString& file,
+                            QSize size) {
   const auto paint = [&canvas, &chart](QPainter& painter, const QRectF& target) {
     painter.fillRect(target, Qt::white);
     // The map square on the left (as tall as the figure), the chart in the rest.

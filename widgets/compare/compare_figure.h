@@ -15,7 +15,7 @@ class MapCanvas;
 inline constexpr QSize kCompareFigureSize{1500, 640};
 
 // Empty on success, else the problem (translated).
-QString exportCompareFigure(const MapCanvas& canvas, const CompareChart& chart,
-                            const QString& file, QSize size = kCompareFigureSize);
+QString exportCompareFigure(const MapCanvas& canvas, const CompareChart& chart, const QString& file,
+                            QSize size = kCompareFigureSize);
 
 }  // namespace bd

@@ -85,12 +85,14 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
 
   m_texts.bind([this] {
     m_runButton->setText(tr("Run"));
-    m_runButton->setToolTip(tr("Plan with every ticked planner on the current map, start and goal"));
+    m_runButton->setToolTip(
+        tr("Plan with every ticked planner on the current map, start and goal"));
     m_cancelButton->setText(tr("Cancel"));
     m_csvButton->setText(tr("Export table..."));
     m_figureButton->setText(tr("Export figure..."));
-    m_planners->setToolTip(tr("The planners to compare; Bulldozer with the Parameters panel's "
-                              "values, the others with their defaults, all with fixed seeds"));
+    m_planners->setToolTip(
+        tr("The planners to compare; Bulldozer with the Parameters panel's "
+           "values, the others with their defaults, all with fixed seeds"));
   });
 
   auto* buttons = new QHBoxLayout;
@@ -186,13 +188,21 @@ bool ComparePanel::run() {
   return true;
 }
 
-void ComparePanel::cancel() { m_run->cancel(); }
+void ComparePanel::cancel() {
+  m_run->cancel();
+}
 
-bool ComparePanel::isRunning() const { return m_run->isRunning(); }
+bool ComparePanel::isRunning() const {
+  return m_run->isRunning();
+}
 
-const std::vector<CompareRow>& ComparePanel::rows() const { return m_model->rows(); }
+const std::vector<CompareRow>& ComparePanel::rows() const {
+  return m_model->rows();
+}
 
-QString ComparePanel::statusText() const { return m_status->text(); }
+QString ComparePanel::statusText() const {
+  return m_status->text();
+}
 
 void ComparePanel::onPlannerStarted(int index, int total, const QString& label) {
   m_progress->setRange(0, total);

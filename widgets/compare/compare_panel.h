@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The Compare dock's contents: tick planners, Run them on the document's map, start and goal in a
-// worker (CompareRun), watch the progress (planner k of n) and Cancel; then every path on the canvas
-// in its colour with a legend, a table of the figures and a bar chart of length and time; export
-// the table as CSV and the map with the chart as PNG, SVG or PDF.
+// worker (CompareRun), watch the progress (planner k of n) and Cancel; then every path on the
+// canvas in its colour with a legend, a table of the figures and a bar chart of length and time;
+// export the table as CSV and the map with the chart as PNG, SVG or PDF.
 #pragma once
 
 #include <QStringList>

@@ -20,9 +20,7 @@ CompareRow makeCompareRow(const CompareEntry& entry, const PlanResponse& respons
 }
 
 QString compareStatusText(PlanStatus status) {
-  const auto tr = [](const char* text) {
-    return QCoreApplication::translate("CompareRow", text);
-  };
+  const auto tr = [](const char* text) { return QCoreApplication::translate("CompareRow", text); };
   switch (status) {
     case PlanStatus::Success:
       return tr("Success");

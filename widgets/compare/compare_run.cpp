@@ -56,8 +56,8 @@ void CompareRun::onResult(const PlanResponse& response) {
   if (!m_running)
     return;
   const int index = static_cast<int>(m_rows.size());
-  m_rows.push_back(makeCompareRow(m_entries[static_cast<std::size_t>(index)], response,
-                                  *m_clearance, index));
+  m_rows.push_back(
+      makeCompareRow(m_entries[static_cast<std::size_t>(index)], response, *m_clearance, index));
   emit rowAdded(index);
   startNext();
 }

@@ -57,7 +57,8 @@ inline Turning turningOf(const Path& path) {
     if (path[i].x != path[i - 1].x || path[i].y != path[i - 1].y)
       headings.push_back(std::atan2(path[i].y - path[i - 1].y, path[i].x - path[i - 1].x));
   for (std::size_t i = 1; i < headings.size(); ++i) {
-    const double turn = std::abs(std::remainder(headings[i] - headings[i - 1], 2 * std::numbers::pi));
+    const double turn =
+        std::abs(std::remainder(headings[i] - headings[i - 1], 2 * std::numbers::pi));
     if (turn > 1e-6) {
       ++t.turns;
       t.totalRad += turn;

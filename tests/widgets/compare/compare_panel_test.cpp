@@ -4,7 +4,6 @@
 // CSV reads back to the table's figures; a failed export reports and keeps the old file; the bad
 // states (no planner ticked, start or goal blocked, no map) say so and plan nothing.
 #include <gtest/gtest.h>
-
 #include <sys/stat.h>
 
 #include <QAction>
@@ -65,8 +64,8 @@ class ComparePanelTest : public ::testing::Test {
     m_canvas = std::make_unique<MapCanvas>(&m_doc);
     m_canvas->resize(416, 316);
     m_canvas->fitToWindow();
-    m_panel = std::make_unique<ComparePanel>(&m_doc, m_canvas.get(), &m_prompter,
-                                             std::move(factory));
+    m_panel =
+        std::make_unique<ComparePanel>(&m_doc, m_canvas.get(), &m_prompter, std::move(factory));
   }
   void runToEnd(const std::vector<std::string>& ids) {
     m_panel->setTicked(ids);
@@ -112,7 +111,8 @@ TEST_F(ComparePanelTest, CancelStopsTheRunningPlannerAndNeverStartsTheRest) {
   ASSERT_EQ(m_canvas->overlayPaths().size(), 2u);
   EXPECT_FALSE(m_canvas->overlayPaths()[0].path.empty());
   EXPECT_TRUE(m_canvas->overlayPaths()[1].path.empty());
-  EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("2 of 4"))) << m_panel->statusText().toStdString();
+  EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("2 of 4")))
+      << m_panel->statusText().toStdString();
   // And a new run starts from scratch.
   runToEnd({"apf", "prm"});
   ASSERT_EQ(m_panel->rows().size(), 2u);
@@ -131,8 +131,12 @@ TEST_F(ComparePanelTest, TheCanvasDrawsEveryPathInItsColour) {
   }
   // Pixels: two paths apart on the map, each sampled along its length in the rendered scene.
   OverlayPaths paths(2);
-  paths[0] = {QStringLiteral("a"), QColor(0x00, 0x72, 0xB2), Qt::SolidLine, {{2, 10}, {38, 10}}, {}};
-  paths[1] = {QStringLiteral("b"), QColor(0xD5, 0x5E, 0x00), Qt::SolidLine, {{20, 14}, {20, 27}},
+  paths[0] = {
+      QStringLiteral("a"), QColor(0x00, 0x72, 0xB2), Qt::SolidLine, {{2, 10}, {38, 10}}, {}};
+  paths[1] = {QStringLiteral("b"),
+              QColor(0xD5, 0x5E, 0x00),
+              Qt::SolidLine,
+              {{20, 14}, {20, 27}},
               Point2{30, 22}};
   m_canvas->clearPlan();
   m_canvas->setBlockGridVisible(false);
@@ -149,7 +153,7 @@ TEST_F(ComparePanelTest, TheCanvasDrawsEveryPathInItsColour) {
     EXPECT_EQ(at(x, 10), paths[0].colour) << x;
   for (double y = 15; y <= 26; y += 2)
     EXPECT_EQ(at(20, y), paths[1].colour) << y;
-  EXPECT_EQ(at(30, 22), paths[1].colour);  // the trap's cross
+  EXPECT_EQ(at(30, 22), paths[1].colour);       // the trap's cross
   EXPECT_EQ(at(30, 5), QColor(250, 250, 247));  // and the free map elsewhere
   m_canvas->clearOverlayPaths();
   EXPECT_TRUE(m_canvas->overlayPaths().empty());
@@ -266,7 +270,8 @@ TEST_F(ComparePanelTest, BadStatesSayWhatIsWrongAndPlanNothing) {
   m_panel->setTicked({"apf"});
   m_doc.paintCells({{1, 28}}, CellState::Occupied, m_doc.beginStroke());  // under the start
   EXPECT_FALSE(m_panel->run());
-  EXPECT_TRUE(m_prompter.errors.back().contains(QStringLiteral("start"))) << m_prompter.errors.back().toStdString();
+  EXPECT_TRUE(m_prompter.errors.back().contains(QStringLiteral("start")))
+      << m_prompter.errors.back().toStdString();
   m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
   m_doc.paintCells({{38, 1}}, CellState::Occupied, m_doc.beginStroke());  // under the goal
   EXPECT_FALSE(m_panel->run());

@@ -78,10 +78,10 @@ TEST_F(CompareRealPlanners, EveryPlannerGetsARowWithExactlyItsResultsFigures) {
     EXPECT_EQ(cell(CompareTableModel::TimeMs).toDouble(), row.result().totalMs);
 
     // The same entry planned here, outside the dock: the same status and path (fixed seeds).
-    const Result again = makePlanner(entry.plannerName)
-                             ->solve({m_doc.snapshot(), m_doc.start(), m_doc.goal(),
-                                      expectedParameters(entry)},
-                                     StopCondition::never());
+    const Result again =
+        makePlanner(entry.plannerName)
+            ->solve({m_doc.snapshot(), m_doc.start(), m_doc.goal(), expectedParameters(entry)},
+                    StopCondition::never());
     EXPECT_EQ(row.result().status, again.status);
     EXPECT_EQ(row.result().path, again.path);
 
@@ -120,8 +120,9 @@ TEST_F(CompareRealPlanners, EveryPlannerGetsARowWithExactlyItsResultsFigures) {
     EXPECT_EQ(overlays[i].trap, row.result().trap);
     EXPECT_EQ(bars[i].colour, row.colour);
     EXPECT_EQ(bars[i].lengthPx.has_value(), row.ok());
-    if (row.ok())
+    if (row.ok()) {
       EXPECT_DOUBLE_EQ(*bars[i].lengthPx, test::summedLength(row.result().path));
+    }
     EXPECT_DOUBLE_EQ(bars[i].timeMs, row.result().totalMs);
     EXPECT_TRUE(bars[i].label.startsWith(compareEntryLabel(row.entry)));
   }
