@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The comparison as a table: one row per planner run, the columns below (the CSV has the length
-// in metres too). DisplayRole is the text
-// shown (two decimals, three for time and clearance, the locale's separators), Qt::UserRole the
-// exact value (a double, or an invalid QVariant where a failed plan has no figure), ToolTipRole the
-// full status sentence.
+// in metres too). DisplayRole is the text shown (two decimals, three for time and clearance, the
+// locale's separators), Qt::UserRole the exact value (a double, or an invalid QVariant where a
+// failed plan has no figure), ToolTipRole the full status sentence.
 #pragma once
 
 #include <QAbstractTableModel>
