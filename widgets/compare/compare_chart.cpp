@@ -62,6 +62,7 @@ CompareChart::CompareChart(QWidget* parent) : QWidget(parent), m_plot(new QCusto
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(m_plot);
   m_plot->setObjectName(QStringLiteral("compareChartPlot"));
+  m_plot->setLayoutDirection(Qt::LeftToRight);  // values to the right in every language
   rebuild();
 }
 
