@@ -65,10 +65,22 @@ if(BULLDOZER_BUILD_GUI)
     target_compile_definitions(widgets_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
+    # The 3-D view on a real X server (Q3DSurface crashes under offscreen): xvfb-run, xcb, llvmpipe.
+    find_program(XVFB_RUN xvfb-run)
+    if(XVFB_RUN)
+      add_test(NAME FieldView3D.OpenGL
+               COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                       env QT_QPA_PLATFORM=xcb $<TARGET_FILE:widgets_tests>
+                       --gtest_filter=FieldView3DOpenGL.*)
+      set_tests_properties(FieldView3D.OpenGL PROPERTIES TIMEOUT 120)
+    endif()
   endif()
   # Dev program, not a test: renders the field views of one fill to PNG (see its header).
   add_executable(fieldview_render ${CMAKE_CURRENT_SOURCE_DIR}/widgets/fieldview/render_field_views.cpp)
   target_link_libraries(fieldview_render PRIVATE bulldozer_widgets)
+  # Benchmark, not a test: the Fill dock's refresh on a big map (BENCHMARKS.md).
+  add_executable(fill_refresh_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/widgets/fieldview/fill_refresh_benchmark.cpp)
+  target_link_libraries(fill_refresh_benchmark PRIVATE bulldozer_widgets)
 endif()
 
 # Micro-benchmarks (Google Benchmark): built, not run by ctest. Speed is measured here, never asserted.

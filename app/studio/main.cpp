@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]]
+// bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]
+// [--tab blocks|field2d|field3d] [--step K]]
 // [--measure-replans SECONDS | --measure-strokes SECONDS]
 // [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
 // --autosave-seconds, --paint-obstacle and --restore-recovery-to: see recovery_hooks.h.
@@ -14,6 +15,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/studio/dock_screenshot.h"
 #include "app/studio/recovery_hooks.h"
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
@@ -122,7 +124,18 @@ int main(int argc, char* argv[]) {
       QStringLiteral("Restore the work a crash left (what the next start offers), save it to "
                      "<file> as a scenario and exit; exit 3 when there is none."),
       QStringLiteral("file"));
+  QCommandLineOption tab(
+      QStringLiteral("tab"),
+      QStringLiteral("With --screenshot --dock fill: render only the Fill dock's view <name> "
+                     "(blocks, field2d, field3d)."),
+      QStringLiteral("name"));
+  QCommandLineOption step(
+      QStringLiteral("step"),
+      QStringLiteral("With --screenshot --dock fill: show fill step <k> (0 = before the fill)."),
+      QStringLiteral("k"));
   parser.addOption(dock);
+  parser.addOption(tab);
+  parser.addOption(step);
   parser.addOption(connectTo);
   parser.addOption(language);
   parser.addOption(autosaveSeconds);
@@ -217,16 +230,16 @@ int main(int argc, char* argv[]) {
     const QStringList wh = parser.value(size).split('x');
     window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
                   wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
-    if (parser.isSet(dock)) {
-      auto* d = window.findChild<QDockWidget*>(parser.value(dock) + QStringLiteral("Dock"));
-      if (!d) {
-        std::fprintf(stderr,
-                     "bulldozer-studio: --dock: no dock '%s' (fill, tracking, history, robot)\n",
-                     qPrintable(parser.value(dock)));
+    bd::DockShot dockShot;
+    if (parser.isSet(dock) || parser.isSet(tab) || parser.isSet(step)) {
+      QString problem;
+      if (!bd::parseDockShot(parser.value(dock), parser.value(tab), parser.isSet(step),
+                             parser.value(step), &dockShot, &problem) ||
+          !bd::showDockForScreenshot(window, dockShot, window.width(), window.height(),
+                                     &problem)) {
+        std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
         return 1;
       }
-      d->show();
-      d->raise();
       // The Robot panel's log needs the column's height: History makes room for it.
       auto* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
       if (parser.value(dock) == QLatin1String("robot") && history)
@@ -234,6 +247,8 @@ int main(int argc, char* argv[]) {
     }
     window.show();
     waitForPlan(window);
+    if (dockShot.viewOnly())
+      return bd::grabDockView(window, dockShot, parser.value(screenshot));
     const bool drove = !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
     const int grabbed = grabWindow(window, parser.value(screenshot));
     return grabbed != 0 ? grabbed : drove ? 0 : 2;

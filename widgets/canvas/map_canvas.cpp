@@ -11,6 +11,7 @@
 
 #include "planner/map/inflation.h"
 #include "widgets/document/map_document.h"
+#include "widgets/marker_style.h"
 #include "widgets/planning/plan_summary.h"
 #include "widgets/tools/abstract_tool.h"
 
@@ -36,8 +37,7 @@ QRgb colourOf(CellState s) {
 const QColor kStraight(25, 110, 235);
 const QColor kDetour(235, 60, 150);
 const QColor kKeyPoint(20, 160, 120);
-const QColor kStart(30, 170, 60);
-const QColor kGoal(220, 45, 45);
+const QColor kGoal = markers::goalColour();  // the trap's cross
 const QColor kPixelGridColour(0, 0, 0, 28);
 const QColor kBlockGridColour(40, 90, 200, 110);
 const QColor kRobot(245, 140, 20);
@@ -477,25 +477,16 @@ void MapCanvas::paintPath(QPainter& painter, double scale, const QRectF& visible
 }
 
 void MapCanvas::paintMarkers(QPainter& painter, double scale) const {
-  const double r = kMarkerRadius / scale;
-  QFont font = painter.font();
-  font.setBold(true);
-  font.setPixelSize(std::max(1, static_cast<int>(std::lround(10.0))));
-  auto marker = [&](Point2 p, const QColor& colour, const QString& letter) {
-    painter.setPen(QPen(Qt::white, 2.0 / scale));
-    painter.setBrush(colour);
-    painter.drawEllipse(QPointF(p.x, p.y), r, r);
+  // The markers keep their screen size at every zoom (widgets/marker_style.h: every view's).
+  auto marker = [&](Point2 p, markers::Marker kind) {
     painter.save();
     painter.translate(p.x, p.y);
     painter.scale(1.0 / scale, 1.0 / scale);
-    painter.setFont(font);
-    painter.setPen(Qt::white);
-    painter.drawText(QRectF(-kMarkerRadius, -kMarkerRadius, 2 * kMarkerRadius, 2 * kMarkerRadius),
-                     Qt::AlignCenter, letter);
+    markers::paintMarker(painter, kind, QPointF(0, 0), kMarkerRadius);
     painter.restore();
   };
-  marker(m_document->start(), kStart, QStringLiteral("S"));
-  marker(m_document->goal(), kGoal, QStringLiteral("G"));
+  marker(m_document->start(), markers::Marker::Start);
+  marker(m_document->goal(), markers::Marker::Goal);
 }
 
 void MapCanvas::paintRobot(QPainter& painter, double scale) const {

@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
+#include "widgets/fieldview/view_export.h"
+#include "widgets/marker_style.h"
 
 namespace bd {
 
@@ -47,27 +50,11 @@ QString formatValue(double v) {
   return QString::number(v, 'f', 1);
 }
 
-void drawStar(QPainter& p, QPointF centre, double radius, QColor colour) {
-  QPainterPath path;
-  for (int i = 0; i < 10; ++i) {
-    const double r = (i % 2 == 0) ? radius : radius * 0.45;
-    const double a = -M_PI / 2 + i * M_PI / 5;
-    const QPointF q(centre.x() + r * std::cos(a), centre.y() + r * std::sin(a));
-    if (i == 0) {
-      path.moveTo(q);
-    } else {
-      path.lineTo(q);
-    }
-  }
-  path.closeSubpath();
-  p.setPen(QPen(Qt::white, 1.0));
-  p.setBrush(colour);
-  p.drawPath(path);
-}
-
 }  // namespace
 
 BlockView::BlockView(QWidget* parent) : QWidget(parent) {
+  installExportMenu(this, QStringLiteral("blocks"),
+                    [this](const QString& file) { return exportFigure(file); });
   setMouseTracking(true);
   setAttribute(Qt::WA_OpaquePaintEvent, false);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -81,6 +68,7 @@ void BlockView::setBlockLayout(const BlockLayout& layout) {
   m_neighbours.clear();
   m_descentStart = 0;
   m_descent.clear();
+  m_selected = 0;
   m_low = std::numeric_limits<double>::infinity();
   m_high = -std::numeric_limits<double>::infinity();
   updateGeometry();
@@ -164,6 +152,84 @@ QRectF BlockView::blockRect(int id) const {
   const BlockGrid::Rect r = m_layout.rect(id);
   return {area.x() + r.x0 * scale, area.y() + r.y0 * scale, (r.x1 - r.x0) * scale,
           (r.y1 - r.y0) * scale};
+}
+
+QString BlockView::exportFigure(const QString& file) {
+  if (size().isEmpty() || !isVisible())
+    resize(sizeHint());  // a hidden tab was never laid out
+  return exportWidgetFigure(*this, file, tr("Blocks"));
+}
+
+void BlockView::setMarkers(Point2 start, Point2 goal, const Path& path) {
+  m_start = start;
+  m_goal = goal;
+  m_path = path;
+  update();
+}
+
+QPointF BlockView::toWidget(Point2 p) const {
+  const QRectF area = gridArea();
+  const double scale = cellSize() / std::max(1, m_layout.blockSize);
+  return {area.x() + p.x * scale, area.y() + p.y * scale};
+}
+
+int BlockView::nodeAtPosition(QPointF position) const {
+  const QRectF area = gridArea();
+  if (m_layout.count() == 0 || !area.contains(position))
+    return 0;
+  const double scale = cellSize() / m_layout.blockSize;
+  return m_layout.nodeAt({(position.x() - area.x()) / scale, (position.y() - area.y()) / scale});
+}
+
+QString BlockView::explanation(int id) const {
+  if (!m_layout.containsNode(id) || m_values.size() < static_cast<std::size_t>(id))
+    return {};
+  const double value = m_values[id - 1];
+  const int block = m_layout.blockOf(id);
+  QString text = id == block ? tr("Block %1: %2").arg(block).arg(formatValue(value))
+                             : tr("Block %1, part %2: %3").arg(block).arg(id).arg(formatValue(value));
+  auto enterable = [&](int n) { return m_layout.isPassable(n) || n == m_layout.goalBlock; };
+  const std::vector<int> neighbours = m_layout.neighboursOf(id);
+  QStringList listed;
+  int lowest = 0;  // the lowest enterable neighbour
+  int enterableCount = 0;
+  for (int n : neighbours) {
+    const double v = m_values[n - 1];
+    QString entry = m_layout.blockOf(n) == n
+                        ? tr("%1 (%2)").arg(n).arg(formatValue(v))
+                        : tr("%1, part of %2 (%3)").arg(n).arg(m_layout.blockOf(n)).arg(formatValue(v));
+    if (!enterable(n)) {
+      entry += tr(" impassable");
+    } else {
+      ++enterableCount;
+      if (!lowest || v < m_values[lowest - 1])
+        lowest = n;
+    }
+    listed << entry;
+  }
+  text += QLatin1Char('\n') +
+          (listed.isEmpty() ? tr("No neighbours.")
+                            : tr("Neighbours: %1.").arg(listed.join(QStringLiteral(", "))));
+  QString verdict;
+  if (id == m_layout.goalBlock) {
+    verdict = tr("Not a local minimum: it is the goal's block.");
+  } else if (!m_layout.isPassable(id)) {
+    verdict = tr("Not a local minimum: it is impassable.");
+  } else if (lowest && m_values[lowest - 1] < value) {
+    verdict = tr("Not a local minimum: neighbour %1 is lower (%2 < %3).")
+                  .arg(lowest)
+                  .arg(formatValue(m_values[lowest - 1]))
+                  .arg(formatValue(value));
+  } else {
+    verdict = enterableCount == 0
+                  ? tr("A local minimum: it has no enterable neighbour.")
+                  : tr("A local minimum: none of its %n enterable neighbour(s) is lower.", "",
+                       enterableCount);
+  }
+  text += QLatin1Char('\n') + verdict;
+  if (m_highlight == id)
+    text += QLatin1Char('\n') + tr("Raised at this step.");
+  return text;
 }
 
 int BlockView::blockAtPosition(QPointF position) const {
@@ -265,9 +331,15 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     p.setPen(QPen(palette::goal(), std::max(2.0, cell * 0.06)));
     p.setBrush(Qt::NoBrush);
     p.drawRect(g.adjusted(inset, inset, -inset, -inset));
-    const double radius = std::max(3.0, cell * 0.10);
-    drawStar(p, QPointF(g.right() - radius - inset - 3, g.top() + radius + inset + 3), radius,
-             palette::goal());
+  }
+  for (int id : m_selected ? m_layout.neighboursOf(m_selected) : std::vector<int>{}) {
+    p.setPen(QPen(palette::selected(), std::max(1.5, cell * 0.05), Qt::DotLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(blockRect(id).adjusted(inset, inset, -inset, -inset));
+  }
+  if (m_selected) {
+    p.setPen(QPen(palette::selected(), std::max(2.5, cell * 0.08)));
+    p.drawRect(blockRect(m_selected));
   }
 
   if (!m_descent.empty()) {
@@ -296,6 +368,8 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     }
   }
 
+  paintOverlay(p, cell);
+
   // Legend.
   QFont legendFont = font();
   legendFont.setPixelSize(12);
@@ -304,7 +378,7 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
   double x = kMargin;
   double y = height() - kLegendHeight + 4;
   if (!m_descent.empty()) {
-    p.setPen(descentTrapped() ? palette::minimum() : palette::goal());
+    p.setPen(descentTrapped() ? palette::minimum() : palette::reached());
     p.drawText(QPointF(x, y + 12), descentText());
   }
   y += 20;
@@ -330,10 +404,38 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
   entry(palette::impassable(), Qt::SolidLine, true, tr("impassable"));
 }
 
+void BlockView::paintOverlay(QPainter& p, double cell) const {
+  if (m_path.size() >= 2) {
+    QPolygonF line;
+    for (const Point2& q : m_path)
+      line << toWidget(q);
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(QColor(255, 255, 255, 200), std::max(4.0, cell * 0.08), Qt::SolidLine,
+                  Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setPen(QPen(markers::pathColour(), std::max(2.0, cell * 0.04), Qt::SolidLine, Qt::RoundCap,
+                  Qt::RoundJoin));
+    p.drawPolyline(line);
+  }
+  const double radius = std::clamp(cell * 0.16, 6.0, 11.0);
+  if (m_start.x >= 0 && m_start.y >= 0)
+    markers::paintMarker(p, markers::Marker::Start, toWidget(m_start), radius);
+  if (m_goal.x >= 0 && m_goal.y >= 0)
+    markers::paintMarker(p, markers::Marker::Goal, toWidget(m_goal), radius);
+}
+
 void BlockView::mousePressEvent(QMouseEvent* event) {
-  const int id = blockAtPosition(event->position());
-  if (id)
-    emit blockClicked(id);
+  const int node = nodeAtPosition(event->position());
+  if (node && event->button() == Qt::LeftButton) {
+    m_selected = node == m_selected ? 0 : node;  // a second click on it clears the selection
+    update();
+    emit blockClicked(m_layout.blockOf(node));
+    if (m_selected) {
+      const QString text = explanation(m_selected);
+      QToolTip::showText(event->globalPosition().toPoint(), text, this);
+      emit blockExplained(m_selected, text);
+    }
+  }
   QWidget::mousePressEvent(event);
 }
 
@@ -346,26 +448,17 @@ bool BlockView::event(QEvent* event) {
       event->ignore();
       return true;
     }
-    QString text = tr("Block %1: %2").arg(id).arg(formatValue(m_values[id - 1]));
+    QString text = explanation(nodeAtPosition(help->pos()));
     const std::vector<int> parts = m_layout.partsOf(id);
     if (parts.size() > 1) {
       QStringList values;
       for (int part : parts)
         values << tr("node %1: %2").arg(part).arg(formatValue(m_values[part - 1]));
-      text = tr("Block %1, cut by a wall into %2 parts: %3")
-                 .arg(id)
-                 .arg(parts.size())
-                 .arg(values.join(QStringLiteral(", ")));
+      text += QLatin1Char('\n') + tr("Block %1 is cut by a wall into %2 parts: %3")
+                                     .arg(id)
+                                     .arg(parts.size())
+                                     .arg(values.join(QStringLiteral(", ")));
     }
-    if (!m_layout.isPassable(id))
-      text += tr(" (impassable)");
-    if (id == m_layout.goalBlock)
-      text += tr(" (goal)");
-    if (std::find(m_minima.begin(), m_minima.end(), id) != m_minima.end()) {
-      text += tr(" (local minimum)");
-    }
-    if (m_highlight && m_layout.blockOf(m_highlight) == id)
-      text += tr(" (raised at this step)");
     QToolTip::showText(help->globalPos(), text, this);
     return true;
   }

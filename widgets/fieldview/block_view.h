@@ -36,15 +36,34 @@ class BlockView : public QWidget {
   // "Descent from block 5: trapped in block 55 after 3 steps" (empty without a start).
   QString descentText() const;
 
-  // Where block `id` is drawn, and which block is under a widget position (0 = none).
+  // The start and goal (map pixels; negative = none) and the planned path, drawn as in every view.
+  void setMarkers(Point2 start, Point2 goal, const Path& path);
+  const Path& path() const { return m_path; }
+
+  // Where block `id` is drawn, and which block (which node: a cut block's part) is under a widget
+  // position (0 = none).
   QRectF blockRect(int id) const;
   int blockAtPosition(QPointF position) const;
+  int nodeAtPosition(QPointF position) const;
+  // Node `id`'s value, its neighbours with theirs, and why it is or is not a local minimum (the
+  // fill's definition: passable, not the goal's, no strictly lower enterable neighbour): the
+  // tooltip's and a click's text.
+  QString explanation(int id) const;
+  // The node clicked last (its neighbours outlined) and its explanation; 0 / empty = none.
+  int selectedNode() const { return m_selected; }
+  QString selectedText() const { return m_selected ? explanation(m_selected) : QString(); }
+
+  // Writes the figure to `file` (PNG, SVG or PDF by extension, vectors kept); the problem, or
+  // empty on success.
+  QString exportFigure(const QString& file);
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
  signals:
   void blockClicked(int id);
+  // A click explained node `id` (the text of explanation(id)).
+  void blockExplained(int id, const QString& text);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -59,6 +78,8 @@ class BlockView : public QWidget {
   QRectF gridArea() const;
   double cellSize() const;
   QColor fillFor(int id) const;
+  QPointF toWidget(Point2 p) const;  // a map pixel point, where it is drawn
+  void paintOverlay(QPainter& p, double cell) const;
 
   BlockLayout m_layout;
   std::vector<double> m_values;
@@ -67,6 +88,10 @@ class BlockView : public QWidget {
   std::vector<int> m_neighbours;
   int m_descentStart = 0;
   std::vector<int> m_descent;
+  int m_selected = 0;
+  Point2 m_start{-1.0, -1.0};
+  Point2 m_goal{-1.0, -1.0};
+  Path m_path;
   double m_low = 0.0;  // the colour range of the passable blocks
   double m_high = 1.0;
 };

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "widgets/marker_style.h"
+
 namespace bd::palette {
 
 // Viridis-like stops (position 0..1, colour): dark blue bowl at the goal, yellow ridges, as the
@@ -33,12 +35,19 @@ inline QColor neighbour() {
 inline QColor minimum() {
   return QColor(0xd6, 0x27, 0x28);
 }  // red: a local minimum
+// The start and goal markers are every view's (widgets/marker_style.h).
 inline QColor goal() {
-  return QColor(0x1a, 0x9e, 0x3a);
-}  // green star, as in the paper
+  return markers::goalColour();
+}
 inline QColor start() {
-  return QColor(0xd6, 0x27, 0x28);
-}  // red circle, as in the paper
+  return markers::startColour();
+}
+inline QColor reached() {
+  return QColor(0x1a, 0x9e, 0x3a);
+}  // green: the descent reaches the goal's block
+inline QColor selected() {
+  return QColor(0x0e, 0x74, 0x90);
+}  // teal: the block clicked and its neighbours
 inline QColor idText() {
   return QColor(0x1f, 0x4e, 0xd8);
 }  // block ids in blue

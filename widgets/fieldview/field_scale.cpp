@@ -66,4 +66,55 @@ Grid2D<double> blockValueField(const BlockLayout& layout, const std::vector<doub
   return out;
 }
 
+SampleGrid sampleGridFor(int width, int height, int samplesPerSide) {
+  SampleGrid grid;
+  grid.width = std::max(0, width);
+  grid.height = std::max(0, height);
+  const int longer = std::max(grid.width, grid.height);
+  const int most = std::max(1, samplesPerSide);
+  grid.stride = std::max(1, (longer + most - 1) / most);
+  grid.cols = (grid.width + grid.stride - 1) / grid.stride;
+  grid.rows = (grid.height + grid.stride - 1) / grid.stride;
+  return grid;
+}
+
+Grid2D<double> sampleField(const SceneField& field, const SampleGrid& grid) {
+  if (grid.empty() || field.width() != grid.width || field.height() != grid.height)
+    return {};
+  Grid2D<double> out(grid.cols, grid.rows, 0.0);
+  for (int j = 0; j < grid.rows; ++j) {
+    const int y = grid.pixelY(j);
+    for (int i = 0; i < grid.cols; ++i)
+      out(i, j) = field.at(grid.pixelX(i), y);
+  }
+  return out;
+}
+
+Grid2D<double> sampleBlockValues(const BlockLayout& layout, const std::vector<double>& values,
+                                 const SampleGrid& grid) {
+  if (grid.empty() || layout.blockSize <= 0 ||
+      values.size() < static_cast<std::size_t>(layout.nodeCount()) ||
+      layout.widthPx != grid.width || layout.heightPx != grid.height)
+    return {};
+  Grid2D<double> out(grid.cols, grid.rows, 0.0);
+  for (int j = 0; j < grid.rows; ++j) {
+    const int y = grid.pixelY(j);
+    for (int i = 0; i < grid.cols; ++i)
+      out(i, j) = values[layout.nodeAtCell(grid.pixelX(i), y) - 1];  // a cut block's part: its own
+  }
+  return out;
+}
+
+Grid2D<std::uint8_t> sampleMask(const Grid2D<std::uint8_t>& mask, const SampleGrid& grid) {
+  if (grid.empty() || mask.width() != grid.width || mask.height() != grid.height)
+    return {};
+  Grid2D<std::uint8_t> out(grid.cols, grid.rows, 0);
+  for (int j = 0; j < grid.rows; ++j) {
+    const int y = grid.pixelY(j);
+    for (int i = 0; i < grid.cols; ++i)
+      out(i, j) = mask(grid.pixelX(i), y);
+  }
+  return out;
+}
+
 }  // namespace bd

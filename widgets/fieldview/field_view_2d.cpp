@@ -6,12 +6,17 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPicture>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "qcustomplot.h"
+#include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
+#include "widgets/fieldview/view_export.h"
+#include "widgets/marker_style.h"
 
 namespace bd {
 
@@ -23,7 +28,9 @@ struct FieldView2D::Impl {
   std::vector<double> stepValues;
   int raisedBlock = 0;
   std::vector<int> neighbours;
-  Grid2D<double> shown;  // the field currently drawn
+  SampleGrid samples;             // where the field is sampled (the view's own resolution)
+  Grid2D<double> shown;           // the field currently drawn, at the samples
+  Grid2D<std::uint8_t> mask;      // the obstacles at the samples
   ValueRange range;
 
   QComboBox* stageBox = nullptr;
@@ -35,6 +42,10 @@ struct FieldView2D::Impl {
   QCPColorScale* colourScale = nullptr;
   QCPGraph* goal = nullptr;
   QCPGraph* start = nullptr;
+  QCPItemText* goalLetter = nullptr;
+  QCPItemText* startLetter = nullptr;
+  QCPCurve* pathCasing = nullptr;  // white under the path, so it reads on every colour
+  QCPCurve* path = nullptr;
   std::vector<QCPItemLine*> gridLines;
   std::vector<QCPItemRect*> highlight;
   QCPCurve* descent = nullptr;
@@ -58,30 +69,44 @@ QCPColorGradient fieldGradient() {
   return g;
 }
 
-// A five-pointed star in QCustomPlot's custom-shape frame, for the goal (the paper marks it with a
-// green star).
-QPainterPath starPath() {
-  QPainterPath path;
-  for (int i = 0; i < 10; ++i) {
-    const double r = (i % 2 == 0) ? 3.2 : 1.4;
-    const double a = -M_PI / 2 + i * M_PI / 5;
-    const QPointF q(r * std::cos(a), r * std::sin(a));
-    if (i == 0) {
-      path.moveTo(q);
-    } else {
-      path.lineTo(q);
-    }
-  }
-  path.closeSubpath();
-  return path;
-}
-
 QCPGraph* markerGraph(QCustomPlot* plot, const QCPScatterStyle& style) {
   QCPGraph* g = plot->addGraph();
   g->setLineStyle(QCPGraph::lsNone);
   g->setScatterStyle(style);
   g->setSelectable(QCP::stNone);
   return g;
+}
+
+// The start and goal as every view draws them (widgets/marker_style.h): a disc with a white rim
+// and its letter.
+QCPGraph* markerOf(QCustomPlot* plot, markers::Marker kind, QCPItemText** letter) {
+  QCPGraph* g = markerGraph(plot, QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::white, 2.0),
+                                                  QBrush(markers::colourOf(kind)), 17));
+  auto* text = new QCPItemText(plot);
+  text->setText(markers::letterOf(kind));
+  QFont font = text->font();
+  font.setBold(true);
+  font.setPixelSize(10);
+  text->setFont(font);
+  text->setColor(Qt::white);
+  text->setPositionAlignment(Qt::AlignCenter);
+  text->setSelectable(false);
+  text->setVisible(false);
+  *letter = text;
+  return g;
+}
+
+QCPCurve* pathCurve(QCustomPlot* plot, QPen pen) {
+  auto* curve = new QCPCurve(plot->xAxis, plot->yAxis);
+  curve->setPen(pen);
+  curve->setSelectable(QCP::stNone);
+  return curve;
+}
+
+// Samples per side for a plot area of `area` device pixels: one per pixel, within bounds.
+int samplesFor(QSize area, double devicePixelRatio) {
+  const double longer = std::max(area.width(), area.height()) * devicePixelRatio;
+  return std::clamp(static_cast<int>(std::ceil(longer)), 256, 2048);
 }
 
 }  // namespace
@@ -143,8 +168,10 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   plot->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
   m_impl->colourScale->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
 
-  // QCustomPlot draws a custom path in a frame where size 6 is 1:1, pen included.
-  QCPScatterStyle star(starPath(), QPen(Qt::white, 0.45), QBrush(palette::goal()), 17);
+  m_impl->pathCasing = pathCurve(plot, QPen(QColor(255, 255, 255, 200), 4.5, Qt::SolidLine,
+                                              Qt::RoundCap, Qt::RoundJoin));
+  m_impl->path =
+      pathCurve(plot, QPen(markers::pathColour(), 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   m_impl->descent = new QCPCurve(plot->xAxis, plot->yAxis);
   m_impl->descent->setPen(QPen(QColor(255, 255, 255, 230), 2.2));
   m_impl->descent->setScatterStyle(
@@ -153,14 +180,15 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   m_impl->trapMark = markerGraph(
       plot,
       QCPScatterStyle(QCPScatterStyle::ssCross, QPen(palette::minimum(), 3.0), Qt::NoBrush, 16));
-  m_impl->goal = markerGraph(plot, star);
-  m_impl->start = markerGraph(plot, QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::white, 1.5),
-                                                    QBrush(palette::start()), 11));
+  m_impl->start = markerOf(plot, markers::Marker::Start, &m_impl->startLetter);
+  m_impl->goal = markerOf(plot, markers::Marker::Goal, &m_impl->goalLetter);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(controls);
   layout->addWidget(plot, 1);
+  installExportMenu(this, QStringLiteral("field-2d"),
+                    [this](const QString& file) { return exportFigure(file); });
 
   connect(m_impl->stageBox, &QComboBox::currentIndexChanged, this,
           [this](int i) { setStage(static_cast<FieldStage>(i)); });
@@ -201,6 +229,8 @@ void FieldView2D::setScene(const FillScene& scene) {
   m_impl->stepValues = scene.fill.values.empty() ? scene.blockValues : scene.fill.values;
   m_impl->raisedBlock = 0;
   m_impl->neighbours.clear();
+  m_impl->samples = sampleGridFor(scene.field.width(), scene.field.height(),
+                                  samplesFor(m_impl->plot->size(), devicePixelRatioF()));
 
   QCustomPlot* plot = m_impl->plot;
   for (QCPItemLine* line : m_impl->gridLines)
@@ -209,8 +239,8 @@ void FieldView2D::setScene(const FillScene& scene) {
   const BlockLayout& blocks = scene.blocks;
   const int w = scene.field.width();
   const int h = scene.field.height();
-  // Lines closer than 3 map pixels would only grey the map out: the grid is left off then.
-  if (blocks.blockSize >= 3 && blocks.count() > 0) {
+  // Lines closer than 3 samples would only grey the map out: the grid is left off then.
+  if (blocks.blockSize >= 3 * m_impl->samples.stride && blocks.count() > 0) {
     auto addLine = [&](double x0, double y0, double x1, double y1) {
       auto* line = new QCPItemLine(plot);
       line->setPen(QPen(palette::blockGrid(), 1.0));
@@ -231,6 +261,18 @@ void FieldView2D::setScene(const FillScene& scene) {
     m_impl->goal->addData(scene.goal.x, scene.goal.y);
   if (scene.hasStart())
     m_impl->start->addData(scene.start.x, scene.start.y);
+  m_impl->goalLetter->position->setCoords(scene.goal.x, scene.goal.y);
+  m_impl->goalLetter->setVisible(scene.hasGoal());
+  m_impl->startLetter->position->setCoords(scene.start.x, scene.start.y);
+  m_impl->startLetter->setVisible(scene.hasStart());
+  QVector<double> t, x, y;
+  for (const Point2& p : scene.path) {
+    t << t.size();
+    x << p.x;
+    y << p.y;
+  }
+  m_impl->path->setData(t, x, y);
+  m_impl->pathCasing->setData(t, x, y);
   rebuild();
   fitAxes();
 }
@@ -317,15 +359,63 @@ ValueRange FieldView2D::colourRange() const {
 }
 
 double FieldView2D::shownValue(double x, double y) const {
-  const Grid2D<double>& f = m_impl->shown;
-  if (x < 0 || y < 0 || x >= f.width() || y >= f.height()) {
+  const FillScene& scene = m_impl->scene;
+  if (x < 0 || y < 0 || x >= scene.field.width() || y >= scene.field.height())
     return std::numeric_limits<double>::quiet_NaN();
-  }
-  return f(static_cast<int>(x), static_cast<int>(y));
+  const int c = static_cast<int>(x), r = static_cast<int>(y);
+  // Exact at the pixel (not the sample drawn around it): the readout reads the field itself.
+  if (showsBlockValues())
+    return m_impl->stepValues[scene.blocks.nodeAtCell(c, r) - 1];
+  return scene.field.at(c, r);
+}
+
+bool FieldView2D::showsBlockValues() const {
+  const FillScene& scene = m_impl->scene;
+  return m_impl->stage == FieldStage::AfterFill && scene.blocks.count() > 0 &&
+         scene.blocks.widthPx == scene.field.width() &&
+         scene.blocks.heightPx == scene.field.height() &&
+         m_impl->stepValues.size() >= static_cast<std::size_t>(scene.blocks.nodeCount());
+}
+
+QSize FieldView2D::sampleSize() const {
+  return {m_impl->shown.width(), m_impl->shown.height()};
+}
+
+QVector<QPointF> FieldView2D::drawnPath() const {
+  QVector<QPointF> points;
+  for (const QCPCurveData& d : *m_impl->path->data())
+    points << QPointF(d.key, d.value);
+  return points;
+}
+
+QColor FieldView2D::markerColour(markers::Marker kind) const {
+  const QCPGraph* g = kind == markers::Marker::Start ? m_impl->start : m_impl->goal;
+  return g->scatterStyle().brush().color();
 }
 
 QPointF FieldView2D::plotPosition(double x, double y) const {
   return {m_impl->plot->xAxis->coordToPixel(x), m_impl->plot->yAxis->coordToPixel(y)};
+}
+
+QString FieldView2D::exportFigure(const QString& file) {
+  QCustomPlot* plot = m_impl->plot;
+  if (plot->width() < 100 || plot->height() < 100 || !isVisible())
+    renderPlot(QSize(900, 700));  // a hidden tab was never laid out
+  const QSize size = plot->size();
+  return bd::exportFigure(
+      [plot](QPainter& painter, const QRectF& target) {
+        // QCustomPlot paints with its own QCPPainter; a QPicture carries its vectors over.
+        QPicture picture;
+        {
+          QCPPainter qcp(&picture);
+          qcp.setMode(QCPPainter::pmVectorized);
+          qcp.setMode(QCPPainter::pmNoCaching);
+          plot->toPainter(&qcp, static_cast<int>(target.width()),
+                          static_cast<int>(target.height()));
+        }
+        painter.drawPicture(target.topLeft(), picture);
+      },
+      size, file, tr("Field 2-D"));
 }
 
 QImage FieldView2D::renderPlot(QSize size) const {
@@ -337,26 +427,29 @@ QImage FieldView2D::renderPlot(QSize size) const {
 
 void FieldView2D::rebuild() {
   const FillScene& scene = m_impl->scene;
-  const bool after =
-      m_impl->stage == FieldStage::AfterFill &&
-      m_impl->stepValues.size() >= static_cast<std::size_t>(scene.blocks.nodeCount()) &&
-      scene.blocks.count() > 0;
-  m_impl->shown = after ? blockValueField(scene.blocks, m_impl->stepValues) : scene.field;
+  const SampleGrid& samples = m_impl->samples;
+  const bool after = showsBlockValues();
+  m_impl->shown = after ? sampleBlockValues(scene.blocks, m_impl->stepValues, samples)
+                        : sampleField(scene.field, samples);
+  m_impl->mask = sampleMask(scene.obstacles, samples);
   // After the fill the colours stay fixed while stepping: the range is that of the final values.
   if (after) {
     const std::vector<double>& final =
         scene.fill.values.empty() ? m_impl->stepValues : scene.fill.values;
-    m_impl->range =
-        bd::colourRange(blockValueField(scene.blocks, final), scene.obstacles, m_impl->scale);
+    m_impl->range = bd::colourRange(sampleBlockValues(scene.blocks, final, samples), m_impl->mask,
+                                    m_impl->scale);
   } else {
-    m_impl->range = bd::colourRange(m_impl->shown, scene.obstacles, m_impl->scale);
+    m_impl->range = bd::colourRange(m_impl->shown, m_impl->mask, m_impl->scale);
   }
 
   const Grid2D<double>& f = m_impl->shown;
   QCPColorMapData* data = m_impl->map->data();
   data->setSize(f.width(), f.height());
-  data->setRange(QCPRange(0.5, f.width() - 0.5), QCPRange(0.5, f.height() - 0.5));
-  const Grid2D<std::uint8_t>& mask = scene.obstacles;
+  // Cell (i, j) is drawn over the pixels it stands for, centred on their middle.
+  const double half = samples.stride / 2.0;
+  data->setRange(QCPRange(half, std::max(half, (f.width() - 1) * samples.stride + half)),
+                 QCPRange(half, std::max(half, (f.height() - 1) * samples.stride + half)));
+  const Grid2D<std::uint8_t>& mask = m_impl->mask;
   const bool masked = mask.width() == f.width() && mask.height() == f.height();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (int r = 0; r < f.height(); ++r) {
@@ -412,6 +505,14 @@ void FieldView2D::fitAxes() {
   plot->replot(QCustomPlot::rpImmediateRefresh);  // lays out, so the axis rect has its size
   const QRect area = plot->axisRect()->rect();
   m_impl->fittedArea = area.size();
+  // The samples follow the plot's size: resampled when it needs a different stride.
+  const SampleGrid wanted = sampleGridFor(m_impl->scene.field.width(),
+                                          m_impl->scene.field.height(),
+                                          samplesFor(area.size(), devicePixelRatioF()));
+  if (!m_impl->scene.field.empty() && wanted.stride != m_impl->samples.stride) {
+    m_impl->samples = wanted;
+    rebuild();
+  }
   // Square map pixels: fit the map's longer side (relative to the plot area) and scale the other.
   if (area.width() > 0 && area.height() > 0) {
     // setScaleRatio keeps the centre, so both axes stay centred on the map.
@@ -432,7 +533,7 @@ void FieldView2D::resizeEvent(QResizeEvent* event) {
 void FieldView2D::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
-    if (m_impl->scene.field.width() > 0)
+    if (!m_impl->scene.field.empty())
       rebuild();  // the colour scale's title says what is shown
     else
       m_impl->colourScale->axis()->setLabel(tr("potential"));

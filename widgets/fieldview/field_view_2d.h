@@ -13,6 +13,7 @@
 #include "widgets/fieldview/field_scale.h"
 #include "widgets/fieldview/fill_scene.h"
 #include "widgets/mainwindow/retranslator.h"
+#include "widgets/marker_style.h"
 
 namespace bd {
 
@@ -44,10 +45,19 @@ class FieldView2D : public QWidget {
 
   // The colour range in use (after the scale's clipping).
   ValueRange colourRange() const;
-  // The value shown at pixel point p (the current stage's field), NaN outside the map.
+  // The value of the current stage's field at pixel point p (exact, not the sample drawn there),
+  // NaN outside the map.
   double shownValue(double x, double y) const;
+  // The samples drawn (the view's own resolution, at most about its size in device pixels).
+  QSize sampleSize() const;
+  // The path drawn (map pixels) and the colour a marker is drawn in.
+  QVector<QPointF> drawnPath() const;
+  QColor markerColour(markers::Marker kind) const;
   // Where map pixel point (x, y) is drawn, in the coordinates of renderPlot()'s last image.
   QPointF plotPosition(double x, double y) const;
+  // Writes the plot to `file` (PNG, SVG or PDF by extension; SVG and PDF keep the axes and
+  // markers as vectors); the problem, or empty on success.
+  QString exportFigure(const QString& file);
   // The plot alone, rendered at `size` (for screenshots and tests).
   QImage renderPlot(QSize size) const;
 
@@ -64,6 +74,7 @@ class FieldView2D : public QWidget {
   struct Impl;
   std::unique_ptr<Impl> m_impl;
   void rebuild();
+  bool showsBlockValues() const;
   void updateHighlight();
   void updateDescent();
   void fitAxes();

@@ -2,6 +2,7 @@
 #include "widgets/fieldview/fill_explorer.h"
 
 #include <QEvent>
+#include <QPainter>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
@@ -46,10 +47,51 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_scene = scene;
   m_blocks->setBlockLayout(scene.blocks);
   m_blocks->setDescentStart(scene.startBlock());
+  m_blocks->setMarkers(scene.start, scene.goal, scene.path);
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
   // emits stepChanged -> showStep
   m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks);
+}
+
+QStringList FillExplorer::tabNames() {
+  return {QStringLiteral("blocks"), QStringLiteral("field2d"), QStringLiteral("field3d")};
+}
+
+bool FillExplorer::showTab(const QString& name) {
+  const int i = tabNames().indexOf(name);
+  if (i < 0)
+    return false;
+  m_tabs->setCurrentIndex(i);
+  return true;
+}
+
+QString FillExplorer::currentViewName() const {
+  return tabNames().value(m_tabs->currentIndex());
+}
+
+QString FillExplorer::exportCurrentView(const QString& file) {
+  switch (m_tabs->currentIndex()) {
+    case 0:
+      return m_blocks->exportFigure(file);
+    case 1:
+      return m_field2D->exportFigure(file);
+    default:
+      return m_field3D->exportFigure(file);
+  }
+}
+
+QImage FillExplorer::grabCurrentView() {
+  if (m_tabs->currentIndex() == 2) {
+    // The surface is a native window: painted into the grab of the panel where it sits.
+    QImage image = grab().toImage();
+    const QImage view = m_field3D->grabView();
+    QPainter painter(&image);
+    const QPoint at = m_field3D->mapTo(this, QPoint(0, 0));
+    painter.drawImage(QRectF(at, QSizeF(m_field3D->size())), view);
+    return image;
+  }
+  return grab().toImage();
 }
 
 void FillExplorer::showStep(int k) {

@@ -3,6 +3,8 @@
 // 2-D heat map and the 3-D surface as tabs, all following the stepper.
 #pragma once
 
+#include <QImage>
+#include <QStringList>
 #include <QWidget>
 
 #include "widgets/fieldview/fill_scene.h"
@@ -32,6 +34,14 @@ class FillExplorer : public QWidget {
   FieldView2D* fieldView2D() const { return m_field2D; }
   FieldView3D* fieldView3D() const { return m_field3D; }
   QTabWidget* tabs() const { return m_tabs; }
+  // The tabs by name ("blocks", "field2d", "field3d"): shows it, false for another name.
+  static QStringList tabNames();
+  bool showTab(const QString& name);
+  // Exports the current tab's view (File > Export View); the problem, empty on success.
+  QString exportCurrentView(const QString& file);
+  QString currentViewName() const;
+  // The current tab's view as on screen (the 3-D surface included).
+  QImage grabCurrentView();
 
  protected:
   void changeEvent(QEvent* event) override;

@@ -47,8 +47,10 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
-  return makeFillScene(map, field.potential.full(), field.blocks, goalBlock, fill, plan.problem.goal,
-                       plan.problem.start);
+  scene = makeFillScene(map, field.potential, field.blocks, goalBlock, fill, plan.problem.goal,
+                        plan.problem.start);
+  scene.path = plan.result.path;
+  return scene;
 }
 
 void FillExplorerDock::changeEvent(QEvent* event) {

@@ -112,7 +112,7 @@ Grid2D<std::uint8_t> obstacleMask(const OccupancyGrid& map) {
   return mask;
 }
 
-FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
+FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field,
                         const BlockGrid& blocks, int goalBlock, const FillResult& fill, Point2 goal,
                         std::optional<Point2> start) {
   FillScene scene;
@@ -130,7 +130,7 @@ FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
 }
 
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
-                      std::optional<Point2> start) {
+                      std::optional<Point2> start, const Path& path) {
   FillResult fill;
   fill.values = artifacts.filledValues;
   fill.trace = artifacts.fillTrace;
@@ -138,8 +138,10 @@ FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
   fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock, fill, goal,
-                       start);
+  FillScene scene =
+      makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal, start);
+  scene.path = path;
+  return scene;
 }
 
 }  // namespace bd

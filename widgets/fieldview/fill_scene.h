@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "planner/core/geometry.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 
 namespace bd {
@@ -75,15 +77,38 @@ std::vector<int> localMinima(const BlockLayout& layout, const std::vector<double
 std::vector<int> greedyDescent(const BlockLayout& layout, const std::vector<double>& values,
                                int startBlock);
 
+// The potential at pixel centres, evaluated where a view asks for it: a plan's GoalField (the
+// per-map repulsive field, shared, plus a*E per sample) or a grid made by hand (tests, small
+// scenes; shared too). A view samples it at its own resolution (field_scale.h, sampleField), so a
+// 4000 x 4000 map never becomes a 16 M-pixel per-goal grid for a 600-pixel view.
+class SceneField {
+ public:
+  SceneField() = default;
+  SceneField(GoalField field) : m_goal(std::move(field)) {}  // NOLINT: a plan's field is one
+  SceneField(Grid2D<double> grid)                            // NOLINT: so is a hand-made grid
+      : m_grid(std::make_shared<const Grid2D<double>>(std::move(grid))) {}
+
+  int width() const { return m_grid ? m_grid->width() : m_goal.width(); }
+  int height() const { return m_grid ? m_grid->height() : m_goal.height(); }
+  bool empty() const { return width() == 0 || height() == 0; }
+  // The potential at pixel (c, r), inside the map.
+  double at(int c, int r) const { return m_grid ? (*m_grid)(c, r) : m_goal.at({c, r}); }
+
+ private:
+  GoalField m_goal;
+  std::shared_ptr<const Grid2D<double>> m_grid;
+};
+
 // Everything the field views show about one fill.
 struct FillScene {
-  Grid2D<double> field;            // the potential at pixel centres, before the fill
+  SceneField field;                // the potential at pixel centres, before the fill
   Grid2D<std::uint8_t> obstacles;  // 1 = blocked (occupied or unknown); empty = none drawn
   BlockLayout blocks;
   std::vector<double> blockValues;  // block means before the fill, index id - 1
   FillResult fill;
   Point2 goal{-1.0, -1.0};  // in pixels; negative = not shown
   Point2 start{-1.0, -1.0};
+  Path path;          // the planned path in pixels (empty = none drawn)
   int startNode = 0;  // the node holding the start (its part of a split block); 0 = its block
   int startBlock() const { return startNode ? startNode : hasStart() ? blocks.blockAt(start) : 0; }
 
@@ -96,13 +121,14 @@ Grid2D<std::uint8_t> obstacleMask(const OccupancyGrid& map);
 
 // The scene of one planner run: the map, its field, its blocks (values before the fill) and the
 // fill's result. Plain copies; nothing is computed here.
-FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
+FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field,
                         const BlockGrid& blocks, int goalBlock, const FillResult& fill, Point2 goal,
                         std::optional<Point2> start = std::nullopt);
 
 struct BulldozerArtifacts;
 // The scene of a BulldozerPlanner run (BulldozerPlanner::lastArtifacts()).
+// `path`: the run's Result::path, drawn on the views.
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
-                      std::optional<Point2> start = std::nullopt);
+                      std::optional<Point2> start = std::nullopt, const Path& path = {});
 
 }  // namespace bd

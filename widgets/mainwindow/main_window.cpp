@@ -263,6 +263,8 @@ void MainWindow::createMenus() {
           &MainWindow::exportPathWithDialog);
   connect(addMenuAction(file, [] { return tr("Export &Image..."); }), &QAction::triggered, this,
           &MainWindow::exportCanvasWithDialog);
+  connect(addMenuAction(file, [] { return tr("Export &View..."); }), &QAction::triggered, this,
+          &MainWindow::exportFillViewWithDialog);
   file->addSeparator();
   connect(addMenuAction(
               file, [] { return tr("&Quit"); }, QKeySequence::Quit),

@@ -131,6 +131,7 @@ class MainWindow : public QMainWindow {
   bool saveAsWithDialog();
   void exportPathWithDialog();
   void exportCanvasWithDialog();
+  void exportFillViewWithDialog();  // the Fill dock's current tab (Blocks, Field 2-D or 3-D)
   void newMapWithDialog();
   void resizeMapWithDialog();
   // false (after an error through the prompter) above planner/map/map_limits.h's limits.

@@ -25,6 +25,9 @@
 #include "widgets/document/map_document.h"
 #include "widgets/export/canvas_export.h"
 #include "widgets/export/path_export.h"
+#include "widgets/fieldview/fill_explorer.h"
+#include "widgets/fieldview/fill_explorer_dock.h"
+#include "widgets/fieldview/view_export.h"
 #include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/prompter.h"
@@ -193,6 +196,17 @@ void MainWindow::exportPathWithDialog() {
       tr("CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)"));
   if (!path.isEmpty())
     exportPath(path);
+}
+
+void MainWindow::exportFillViewWithDialog() {
+  auto* dock = findChild<FillExplorerDock*>();
+  if (!dock)
+    return;
+  dock->show();  // the view exported is the one the user sees
+  dock->raise();
+  FillExplorer* explorer = dock->explorer();
+  exportViewWithDialog(this, explorer->currentViewName(),
+                       [explorer](const QString& file) { return explorer->exportCurrentView(file); });
 }
 
 void MainWindow::exportCanvasWithDialog() {

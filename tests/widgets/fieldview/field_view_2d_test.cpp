@@ -22,7 +22,7 @@ TEST(FieldView2D, ShowsThePixelFieldBeforeAndBlockValuesAfter) {
   FieldView2D view;
   view.setScene(scene);
   EXPECT_EQ(view.stage(), FieldStage::BeforeFill);
-  EXPECT_DOUBLE_EQ(view.shownValue(12.5, 3.5), scene.field(12, 3));
+  EXPECT_DOUBLE_EQ(view.shownValue(12.5, 3.5), scene.field.at(12, 3));
   view.setStage(FieldStage::AfterFill);
   // At the last step, every pixel shows its block's filled value.
   const int block = scene.blocks.blockAt({12.5, 3.5});

@@ -57,13 +57,14 @@ inline FillScene uScene() {
   }
   scene.goal = {45.5, 85.5};
   scene.start = {50.5, 45.5};
-  scene.field = Grid2D<double>(n, n, 0.0);
+  Grid2D<double> field(n, n, 0.0);
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) {
       const double d = distance(centreOf({c, r}), scene.goal);
-      scene.field(c, r) = d + (scene.obstacles(c, r) ? 5000.0 : 0.0);
+      field(c, r) = d + (scene.obstacles(c, r) ? 5000.0 : 0.0);
     }
   }
+  scene.field = field;
   scene.blocks = makeBlockLayout(n, n, 10, 85);
   scene.blocks.passable.assign(scene.blocks.count(), 1);
   scene.blockValues.assign(scene.blocks.count(), 0.0);
@@ -72,7 +73,7 @@ inline FillScene uScene() {
     double sum = 0.0;
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x)
-        sum += scene.field(x, y);
+        sum += scene.field.at(x, y);
     }
     scene.blockValues[id - 1] = sum / ((r.x1 - r.x0) * (r.y1 - r.y0));
   }

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
                                                            : bd::FillStrategy::PaperRamp,
                            params),
         params);
-    scene = bd::makeFillScene(loaded.grid, run.field.full(), run.blocks, run.goalNode, run.fill,
+    scene = bd::makeFillScene(loaded.grid, run.field, run.blocks, run.goalNode, run.fill,
                               *loaded.goal, loaded.start);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fieldview_render: %s\n", e.what());
