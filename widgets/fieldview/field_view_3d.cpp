@@ -78,6 +78,7 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
   controls->addStretch(1);
 
   m_placeholder = new QLabel(this);
+  m_placeholder->setObjectName(QStringLiteral("placeholder"));
   m_placeholder->setAlignment(Qt::AlignCenter);
   m_placeholder->setWordWrap(true);
   m_texts.bind([this] {
@@ -346,7 +347,7 @@ void FieldView3D::rebuild() {
 void FieldView3D::rebuildItems(const ValueRange& range) {
   // The lines ride a little above the surface, so the surface does not swallow them.
   const float lift = 0.02f * (surfaceHeight(range.upper, range) - surfaceHeight(range.lower, range));
-  const double step = std::max(m_samples.width, m_samples.height) / 120.0;
+  const double step = std::max(m_samples.width, m_samples.height) / 260.0;  // beads touch
   auto lineOf = [&](const std::vector<Point2>& corners) {
     std::vector<QVector3D> line;
     for (const Point2& p : densify(corners, std::max(1.0, step)))
@@ -371,15 +372,15 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
     m_graph->addCustomItem(item);
   };
   for (const QVector3D& p : m_pathLine)
-    bead(p, markers::pathColour(), 0.012f);
+    bead(p, markers::pathColour(), 0.02f);
   for (const QVector3D& p : m_descentLine)
-    bead(p, QColor(255, 255, 255), 0.010f);
+    bead(p, QColor(255, 255, 255), 0.017f);
   auto marker = [&](Point2 p, markers::Marker kind) {
     const QVector3D at(static_cast<float>(p.x), heightUnder(p) + 2 * lift,
                        static_cast<float>(p.y));
-    bead(at, markers::colourOf(kind), 0.035f);
+    bead(at, markers::colourOf(kind), 0.09f);
     auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(),
-                                     at + QVector3D(0, 6 * lift, 0), QVector3D(0.06f, 0.06f, 0.06f),
+                                     at + QVector3D(0, 5 * lift, 0), QVector3D(0.1f, 0.1f, 0.1f),
                                      QQuaternion());
     label->setFacingCamera(true);
     label->setBorderEnabled(false);

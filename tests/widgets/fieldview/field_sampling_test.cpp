@@ -65,7 +65,7 @@ TEST(FieldSampling, ABigMapIsDrawnAtTheViewsResolution) {
   const QSize samples = view.sampleSize();
   EXPECT_LE(samples.width(), 2048);
   EXPECT_LT(samples.width() * samples.height(), 3000 * 2400 / 4);
-  EXPECT_GE(samples.width(), 256);
+  EXPECT_GE(samples.width(), 200);  // at least 256 asked, a whole stride each
   // The aspect ratio is kept, and the readout is the field itself at every pixel.
   EXPECT_NEAR(static_cast<double>(samples.height()) / samples.width(), 0.8, 0.01);
   EXPECT_DOUBLE_EQ(view.shownValue(1234.5, 777.5), grid(1234, 777));

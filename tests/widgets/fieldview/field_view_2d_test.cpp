@@ -83,8 +83,10 @@ TEST(FieldView2D, DrawsObstaclesGoalAndTheBowl) {
   const QColor far = at(2.5, 2.5);
   EXPECT_LT(colourDistance(nearGoal, palette::fieldStops().front().second), 60);
   EXPECT_GT(colourDistance(far, palette::fieldStops().front().second), 200);
-  // The goal's green star is drawn on the goal.
-  EXPECT_LT(colourDistance(at(scene.goal.x, scene.goal.y), palette::goal()), 60);
+  // The goal's marker (red, its letter white in the middle) is drawn on the goal.
+  const QPointF goal = view.plotPosition(scene.goal.x, scene.goal.y);
+  EXPECT_LT(colourDistance(image.pixelColor((goal + QPointF(-6, 0)).toPoint()), palette::goal()),
+            60);
 }
 
 TEST(FieldView2D, OutlinesTheRaisedBlock) {

@@ -36,8 +36,8 @@ TEST(FieldView3DFields, RawAveragesAndFilledShowTheirValues) {
   view.setScene(scene);
   ASSERT_EQ(view.sampleCols(), 100);  // 100 x 100: every pixel is a sample
   ASSERT_EQ(view.sampleRows(), 100);
-  const int block = 37;  // at (70..80, 30..40): the right arm's wall runs through it
-  const int x = 73, y = 35;
+  const int block = 37;  // at (60..70, 30..40): the right arm's wall (x 67..69) runs through it
+  const int x = 68, y = 35;
   ASSERT_EQ(scene.blocks.blockAt({x + 0.5, y + 0.5}), block);
 
   EXPECT_EQ(view.field(), SurfaceField::Raw);
@@ -46,7 +46,7 @@ TEST(FieldView3DFields, RawAveragesAndFilledShowTheirValues) {
 
   view.setField(SurfaceField::BlockAverages);
   EXPECT_NEAR(view.valueAt(x, y), blockMean(scene, block), 1e-9);
-  EXPECT_NEAR(view.valueAt(x + 5, y - 3), blockMean(scene, block), 1e-9);  // the same block
+  EXPECT_NEAR(view.valueAt(x - 5, y - 3), blockMean(scene, block), 1e-9);  // the same block
   EXPECT_NEAR(view.valueAt(5, 95), blockMean(scene, 91), 1e-9);
 
   // Filled, at step 4 of the trace: the values replayed here from the trace itself.

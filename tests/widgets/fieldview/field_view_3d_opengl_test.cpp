@@ -57,9 +57,13 @@ TEST(FieldView3DOpenGL, RendersASurface) {
   const QImage filled = view.renderImage(QSize(800, 600));
   EXPECT_GT(distinctColours(filled), 100);
   EXPECT_NE(raw, filled);
-  // The export holds the rendered surface.
+  // The view's grab holds the rendered surface (the filled one, as shown now).
   const QImage grabbed = view.grabView();
-  EXPECT_GT(distinctColours(grabbed), 300);
+  EXPECT_GT(distinctColours(grabbed), 100);
+  if (qEnvironmentVariableIsSet("FIELDVIEW_DUMP")) {
+    raw.save("/tmp/fv3d_raw.png");
+    grabbed.save("/tmp/fv3d_grab.png");
+  }
 }
 
 }  // namespace

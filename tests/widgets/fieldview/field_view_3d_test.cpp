@@ -22,7 +22,7 @@ TEST(FieldView3D, OffscreenShowsALabelInsteadOfCrashing) {
   EXPECT_FALSE(view.hasGraph());
   EXPECT_FALSE(view.ensureGraph());
   EXPECT_TRUE(view.renderImage(QSize(200, 200)).isNull());
-  auto* label = view.findChild<QLabel*>();
+  auto* label = view.findChild<QLabel*>(QStringLiteral("placeholder"));
   ASSERT_NE(label, nullptr);
   EXPECT_TRUE(label->text().contains(QStringLiteral("offscreen")));
 }
