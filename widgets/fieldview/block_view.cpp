@@ -281,7 +281,8 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
   QFont valueFont = font();
   valueFont.setPixelSize(std::max(8, static_cast<int>(cell * 0.25)));
 
-  const QPen gridPen(QColor(0x9a, 0x9a, 0xa6), 1.0);
+  // Below a few pixels a block's outline would hide its colour (a 4000 x 4000 map): no outlines.
+  const QPen gridPen = cell >= 6.0 ? QPen(QColor(0x9a, 0x9a, 0xa6), 1.0) : QPen(Qt::NoPen);
   for (int id = 1; id <= m_layout.count(); ++id) {
     const QRectF r = blockRect(id);
     p.setPen(gridPen);

@@ -335,8 +335,10 @@ void FieldView3D::rebuild() {
     return;
   m_graph->axisX()->setRange(0, m_samples.width);
   m_graph->axisZ()->setRange(0, m_samples.height);
-  m_graph->axisY()->setRange(surfaceHeight(m_range.lower, m_range),
-                             surfaceHeight(m_range.upper, m_range) + 1e-3f);
+  // Room above the surface for the lines and markers (items outside the axes are not drawn).
+  const float low = surfaceHeight(m_range.lower, m_range);
+  const float high = surfaceHeight(m_range.upper, m_range);
+  m_graph->axisY()->setRange(low, high + 0.12f * (high - low) + 1e-3f);
   m_graph->axisY()->setLabelFormat(m_scale == FieldScale::Logarithmic ? QStringLiteral("%.1f")
                                                                       : QStringLiteral("%.0f"));
   m_graph->setHorizontalAspectRatio(static_cast<float>(m_samples.width) /
@@ -380,7 +382,7 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
                        static_cast<float>(p.y));
     bead(at, markers::colourOf(kind), 0.09f);
     auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(),
-                                     at + QVector3D(0, 5 * lift, 0), QVector3D(0.1f, 0.1f, 0.1f),
+                                     at + QVector3D(0, 7 * lift, 0), QVector3D(1.1f, 1.1f, 1.1f),
                                      QQuaternion());
     label->setFacingCamera(true);
     label->setBorderEnabled(false);
