@@ -11,8 +11,8 @@ namespace bd {
 class MainWindow;
 
 struct DockShot {
-  QString dock;  // "fill", "tracking", ...; empty = none
-  QString tab;   // empty = the dock's current tab
+  QString dock;   // "fill", "tracking", ...; empty = none
+  QString tab;    // empty = the dock's current tab
   int step = -1;  // < 0 = the last step (the stepper's default)
   bool viewOnly() const { return !tab.isEmpty() || step >= 0; }
 };

@@ -186,8 +186,9 @@ QString BlockView::explanation(int id) const {
     return {};
   const double value = m_values[id - 1];
   const int block = m_layout.blockOf(id);
-  QString text = id == block ? tr("Block %1: %2").arg(block).arg(formatValue(value))
-                             : tr("Block %1, part %2: %3").arg(block).arg(id).arg(formatValue(value));
+  QString text = id == block
+                     ? tr("Block %1: %2").arg(block).arg(formatValue(value))
+                     : tr("Block %1, part %2: %3").arg(block).arg(id).arg(formatValue(value));
   auto enterable = [&](int n) { return m_layout.isPassable(n) || n == m_layout.goalBlock; };
   const std::vector<int> neighbours = m_layout.neighboursOf(id);
   QStringList listed;
@@ -195,9 +196,10 @@ QString BlockView::explanation(int id) const {
   int enterableCount = 0;
   for (int n : neighbours) {
     const double v = m_values[n - 1];
-    QString entry = m_layout.blockOf(n) == n
-                        ? tr("%1 (%2)").arg(n).arg(formatValue(v))
-                        : tr("%1, part of %2 (%3)").arg(n).arg(m_layout.blockOf(n)).arg(formatValue(v));
+    QString entry =
+        m_layout.blockOf(n) == n
+            ? tr("%1 (%2)").arg(n).arg(formatValue(v))
+            : tr("%1, part of %2 (%3)").arg(n).arg(m_layout.blockOf(n)).arg(formatValue(v));
     if (!enterable(n)) {
       entry += tr(" impassable");
     } else {
@@ -207,9 +209,9 @@ QString BlockView::explanation(int id) const {
     }
     listed << entry;
   }
-  text += QLatin1Char('\n') +
-          (listed.isEmpty() ? tr("No neighbours.")
-                            : tr("Neighbours: %1.").arg(listed.join(QStringLiteral(", "))));
+  text += QLatin1Char('\n') + (listed.isEmpty()
+                                   ? tr("No neighbours.")
+                                   : tr("Neighbours: %1.").arg(listed.join(QStringLiteral(", "))));
   QString verdict;
   if (id == m_layout.goalBlock) {
     verdict = tr("Not a local minimum: it is the goal's block.");
@@ -456,9 +458,9 @@ bool BlockView::event(QEvent* event) {
       for (int part : parts)
         values << tr("node %1: %2").arg(part).arg(formatValue(m_values[part - 1]));
       text += QLatin1Char('\n') + tr("Block %1 is cut by a wall into %2 parts: %3")
-                                     .arg(id)
-                                     .arg(parts.size())
-                                     .arg(values.join(QStringLiteral(", ")));
+                                      .arg(id)
+                                      .arg(parts.size())
+                                      .arg(values.join(QStringLiteral(", ")));
     }
     QToolTip::showText(help->globalPos(), text, this);
     return true;

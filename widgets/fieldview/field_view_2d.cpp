@@ -28,9 +28,9 @@ struct FieldView2D::Impl {
   std::vector<double> stepValues;
   int raisedBlock = 0;
   std::vector<int> neighbours;
-  SampleGrid samples;             // where the field is sampled (the view's own resolution)
-  Grid2D<double> shown;           // the field currently drawn, at the samples
-  Grid2D<std::uint8_t> mask;      // the obstacles at the samples
+  SampleGrid samples;         // where the field is sampled (the view's own resolution)
+  Grid2D<double> shown;       // the field currently drawn, at the samples
+  Grid2D<std::uint8_t> mask;  // the obstacles at the samples
   ValueRange range;
 
   QComboBox* stageBox = nullptr;
@@ -168,8 +168,8 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   plot->axisRect()->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
   m_impl->colourScale->setMarginGroup(QCP::msBottom | QCP::msTop, margins);
 
-  m_impl->pathCasing = pathCurve(plot, QPen(QColor(255, 255, 255, 200), 4.5, Qt::SolidLine,
-                                              Qt::RoundCap, Qt::RoundJoin));
+  m_impl->pathCasing = pathCurve(
+      plot, QPen(QColor(255, 255, 255, 200), 4.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   m_impl->path =
       pathCurve(plot, QPen(markers::pathColour(), 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   m_impl->descent = new QCPCurve(plot->xAxis, plot->yAxis);
@@ -506,8 +506,7 @@ void FieldView2D::fitAxes() {
   const QRect area = plot->axisRect()->rect();
   m_impl->fittedArea = area.size();
   // The samples follow the plot's size: resampled when it needs a different stride.
-  const SampleGrid wanted = sampleGridFor(m_impl->scene.field.width(),
-                                          m_impl->scene.field.height(),
+  const SampleGrid wanted = sampleGridFor(m_impl->scene.field.width(), m_impl->scene.field.height(),
                                           samplesFor(area.size(), devicePixelRatioF()));
   if (!m_impl->scene.field.empty() && wanted.stride != m_impl->samples.stride) {
     m_impl->samples = wanted;

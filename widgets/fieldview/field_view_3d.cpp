@@ -85,14 +85,16 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
     m_fieldBox->setItemText(0, tr("Raw potential"));
     m_fieldBox->setItemText(1, tr("Block averages"));
     m_fieldBox->setItemText(2, tr("Filled blocks"));
-    m_fieldBox->setToolTip(tr("Raw: the potential at every pixel.\nBlock averages: each block's "
-                              "mean before the fill.\nFilled: the block values at the current "
-                              "step of the fill, as the planner sees them."));
+    m_fieldBox->setToolTip(
+        tr("Raw: the potential at every pixel.\nBlock averages: each block's "
+           "mean before the fill.\nFilled: the block values at the current "
+           "step of the fill, as the planner sees them."));
     m_scaleBox->setItemText(0, tr("Linear"));
     m_scaleBox->setItemText(1, tr("Clipped (95 %)"));
     m_scaleBox->setItemText(2, tr("Logarithmic"));
-    m_clampSlider->setToolTip(tr("Clamp the heights: the bumps on the obstacles dwarf the bowl "
-                                 "around the goal."));
+    m_clampSlider->setToolTip(
+        tr("Clamp the heights: the bumps on the obstacles dwarf the bowl "
+           "around the goal."));
     m_clampLabel->setText(tr("Clamp %1 %").arg(std::lround(m_clamp * 100)));
     m_placeholder->setText(platformSupports3D()
                                ? tr("The 3-D view appears when this panel is shown.")
@@ -271,9 +273,9 @@ QString FieldView3D::exportFigure(const QString& file) {
   const QImage image = renderImage(size);
   if (image.isNull())
     return tr("The 3-D view could not be rendered.");
-  return bd::exportFigure([image](QPainter& painter,
-                                  const QRectF& target) { painter.drawImage(target, image); },
-                          size, file, tr("Field 3-D"));
+  return bd::exportFigure(
+      [image](QPainter& painter, const QRectF& target) { painter.drawImage(target, image); }, size,
+      file, tr("Field 3-D"));
 }
 
 float FieldView3D::surfaceHeight(double value, const ValueRange& range) const {
@@ -302,8 +304,8 @@ void FieldView3D::rebuild() {
              : averages ? sampleBlockValues(blocks, m_scene.blockValues, m_samples)
                         : sampleField(m_scene.field, m_samples);
   // The descent over the block values the surface shows (the raw field's blocks: their means).
-  m_descent = greedyDescent(blocks, filled ? m_stepValues : m_scene.blockValues,
-                            m_scene.startBlock());
+  m_descent =
+      greedyDescent(blocks, filled ? m_stepValues : m_scene.blockValues, m_scene.startBlock());
   if (m_values.empty()) {
     m_series->dataProxy()->resetArray(nullptr);
     m_descentLine.clear();
@@ -348,7 +350,8 @@ void FieldView3D::rebuild() {
 
 void FieldView3D::rebuildItems(const ValueRange& range) {
   // The lines ride a little above the surface, so the surface does not swallow them.
-  const float lift = 0.02f * (surfaceHeight(range.upper, range) - surfaceHeight(range.lower, range));
+  const float lift =
+      0.02f * (surfaceHeight(range.upper, range) - surfaceHeight(range.lower, range));
   const double step = std::max(m_samples.width, m_samples.height) / 260.0;  // beads touch
   auto lineOf = [&](const std::vector<Point2>& corners) {
     std::vector<QVector3D> line;
@@ -378,8 +381,7 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
   for (const QVector3D& p : m_descentLine)
     bead(p, QColor(255, 255, 255), 0.017f);
   auto marker = [&](Point2 p, markers::Marker kind) {
-    const QVector3D at(static_cast<float>(p.x), heightUnder(p) + 2 * lift,
-                       static_cast<float>(p.y));
+    const QVector3D at(static_cast<float>(p.x), heightUnder(p) + 2 * lift, static_cast<float>(p.y));
     bead(at, markers::colourOf(kind), 0.09f);
     auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(),
                                      at + QVector3D(0, 7 * lift, 0), QVector3D(1.1f, 1.1f, 1.1f),

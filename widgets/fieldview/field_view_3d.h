@@ -54,7 +54,8 @@ class FieldView3D : public QWidget {
   FieldStage stage() const;
   void setScale(FieldScale scale);
   FieldScale scale() const { return m_scale; }
-  // The heights are clamped at lower + clamp * (upper - lower) of the scale's range, 0 < clamp <= 1.
+  // The heights are clamped at lower + clamp * (upper - lower) of the scale's range, 0 < clamp
+  // <= 1.
   void setHeightClamp(double clamp);
   double heightClamp() const { return m_clamp; }
   void setStepValues(const std::vector<double>& values);
@@ -113,7 +114,7 @@ class FieldView3D : public QWidget {
   QLabel* m_clampLabel = nullptr;
   QStackedLayout* m_stack = nullptr;
   QLabel* m_placeholder = nullptr;
-  Q3DSurface* m_graph = nullptr;       // owned by its window container
+  Q3DSurface* m_graph = nullptr;         // owned by its window container
   QSurface3DSeries* m_series = nullptr;  // the data, kept without a graph too (tests)
 };
 

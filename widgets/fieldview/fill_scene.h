@@ -121,8 +121,8 @@ Grid2D<std::uint8_t> obstacleMask(const OccupancyGrid& map);
 
 // The scene of one planner run: the map, its field, its blocks (values before the fill) and the
 // fill's result. Plain copies; nothing is computed here.
-FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field,
-                        const BlockGrid& blocks, int goalBlock, const FillResult& fill, Point2 goal,
+FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field, const BlockGrid& blocks,
+                        int goalBlock, const FillResult& fill, Point2 goal,
                         std::optional<Point2> start = std::nullopt);
 
 struct BulldozerArtifacts;

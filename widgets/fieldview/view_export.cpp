@@ -14,13 +14,14 @@ namespace bd {
 
 void exportViewWithDialog(QWidget* parent, const QString& name, const ViewExporter& exporter) {
   const QString file = QFileDialog::getSaveFileName(
-      parent, QCoreApplication::translate("ViewExport", "Export View"), QDir::home().filePath(name + QStringLiteral(".png")),
-      figureFileFilter());
+      parent, QCoreApplication::translate("ViewExport", "Export View"),
+      QDir::home().filePath(name + QStringLiteral(".png")), figureFileFilter());
   if (file.isEmpty())
     return;
   const QString problem = exporter(file);
   if (!problem.isEmpty())
-    QMessageBox::warning(parent, QCoreApplication::translate("ViewExport", "Cannot Export View"), problem);
+    QMessageBox::warning(parent, QCoreApplication::translate("ViewExport", "Cannot Export View"),
+                         problem);
 }
 
 void installExportMenu(QWidget* view, const QString& name, ViewExporter exporter) {
@@ -28,7 +29,8 @@ void installExportMenu(QWidget* view, const QString& name, ViewExporter exporter
   QObject::connect(view, &QWidget::customContextMenuRequested, view,
                    [view, name, exporter = std::move(exporter)](const QPoint& at) {
                      QMenu menu(view);
-                     QAction* action = menu.addAction(QCoreApplication::translate("ViewExport", "Export View..."));
+                     QAction* action = menu.addAction(
+                         QCoreApplication::translate("ViewExport", "Export View..."));
                      if (menu.exec(view->mapToGlobal(at)) == action)
                        exportViewWithDialog(view, name, exporter);
                    });

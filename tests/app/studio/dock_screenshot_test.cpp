@@ -83,7 +83,8 @@ TEST(StudioDockScreenshot, BadValuesExitOneWithOneLine) {
       {{"--dock", "tracking", "--tab", "blocks"}, "need --dock fill"},
   };
   for (const Case& c : cases) {
-    const CliRun run = runStudio(dir, QStringList{"--screenshot", png} + c.args + QStringList{kMap});
+    const CliRun run =
+        runStudio(dir, QStringList{"--screenshot", png} + c.args + QStringList{kMap});
     EXPECT_EQ(run.exitCode, 1) << c.args.join(' ').toStdString();
     EXPECT_EQ(lineCount(run.err), 1) << run.err;
     EXPECT_TRUE(contains(run.err, c.says)) << run.err;

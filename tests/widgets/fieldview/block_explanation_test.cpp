@@ -48,12 +48,12 @@ TEST(BlockExplanation, NamesTheNeighboursAndTheRightVerdictForEveryBlock) {
   int minima = 0, notMinima = 0;
   for (int id = 1; id <= 100; ++id) {
     const QString text = view.explanation(id);
-    ASSERT_TRUE(text.startsWith(QStringLiteral("Block %1: %2").arg(id).arg(
-        valueText(scene.blockValues[id - 1]))))
+    ASSERT_TRUE(text.startsWith(
+        QStringLiteral("Block %1: %2").arg(id).arg(valueText(scene.blockValues[id - 1]))))
         << text.toStdString();
     for (int n : testing::paperNeighbours(10, 10, id))
-      EXPECT_TRUE(text.contains(QStringLiteral("%1 (%2)").arg(n).arg(
-          valueText(scene.blockValues[n - 1]))))
+      EXPECT_TRUE(
+          text.contains(QStringLiteral("%1 (%2)").arg(n).arg(valueText(scene.blockValues[n - 1]))))
           << id << ": " << text.toStdString();
     const Verdict v = verdictOf(scene, scene.blockValues, id);
     if (v.minimum) {

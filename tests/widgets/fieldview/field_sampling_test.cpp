@@ -46,7 +46,7 @@ TEST(FieldSampling, SamplesTakeTheMiddlePixelOfTheirStride) {
   ASSERT_EQ(s.width(), 143);
   EXPECT_EQ(s(0, 0), 3 * 1000.0 + 3);
   EXPECT_EQ(s(10, 5), (10 * 7 + 3) * 1000.0 + (5 * 7 + 3));
-  EXPECT_EQ(s(142, 42), 997 * 1000.0 + 297);  // the last, partial ones: clipped to the map
+  EXPECT_EQ(s(142, 42), 997 * 1000.0 + 297);         // the last, partial ones: clipped to the map
   EXPECT_EQ(sampleGridFor(100, 80, 160).stride, 1);  // smaller than asked: every pixel
 }
 
@@ -73,8 +73,7 @@ TEST(FieldSampling, ABigMapIsDrawnAtTheViewsResolution) {
   FieldView3D surface;
   surface.setScene(scene);
   EXPECT_LE(surface.sampleCols(), 160);
-  EXPECT_EQ(surface.valueAt(3, 2),
-            grid(surface.samples().pixelX(3), surface.samples().pixelY(2)));
+  EXPECT_EQ(surface.valueAt(3, 2), grid(surface.samples().pixelX(3), surface.samples().pixelY(2)));
 }
 
 }  // namespace

@@ -59,9 +59,9 @@ TEST(FieldView3DFields, RawAveragesAndFilledShowTheirValues) {
   EXPECT_DOUBLE_EQ(view.valueAt(x, y), step4[block - 1]);
   // The height drawn is the value (linear scale, no clamp) within the colour range.
   EXPECT_FLOAT_EQ(view.heightAt(r.x0 + 1, r.y0 + 1),
-                  static_cast<float>(std::min(scene.fill.trace[3].after,
-                                              *std::max_element(scene.fill.values.begin(),
-                                                                scene.fill.values.end()))));
+                  static_cast<float>(std::min(
+                      scene.fill.trace[3].after,
+                      *std::max_element(scene.fill.values.begin(), scene.fill.values.end()))));
 }
 
 TEST(FieldView3DFields, TheClampCapsTheHeights) {

@@ -102,7 +102,8 @@ TEST(FieldViewPaths, TheBlockViewDrawsThePathAndTheMarkers) {
   EXPECT_EQ(pixelsNear(image, start, 8, markers::goalColour()), 0);
   EXPECT_EQ(pixelsNear(image, goal, 8, markers::startColour()), 0);
   // Some of the path's colour along its second leg (above the U, row 20.5).
-  const QPointF leg(startBlock.left() + (65.0 - 50) * scale, startBlock.top() + (20.5 - 40) * scale);
+  const QPointF leg(startBlock.left() + (65.0 - 50) * scale,
+                    startBlock.top() + (20.5 - 40) * scale);
   EXPECT_GT(pixelsNear(image, leg, 4, markers::pathColour()), 3);
 }
 

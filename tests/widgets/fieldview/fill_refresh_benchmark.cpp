@@ -83,8 +83,7 @@ int main(int argc, char** argv) {
               map.height(), plan.field->blocks.count(), plan.field->fillTrace.size(), runs);
   std::printf("scene (fillSceneOf)   median %8.1f ms\n", medianOf(sceneMs));
   std::printf("explorer.setScene     median %8.1f ms\n", medianOf(showMs));
-  std::printf("refresh total         median %8.1f ms\n",
-              medianOf(sceneMs) + medianOf(showMs));
+  std::printf("refresh total         median %8.1f ms\n", medianOf(sceneMs) + medianOf(showMs));
   std::printf("peak RSS after the plan %.0f MB, after the refreshes %.0f MB\n", afterPlan,
               peakMb());
   return 0;
