@@ -6,11 +6,16 @@
 
 #include <QImage>
 
+#include "planner/map/map_io.h"
+#include "planner/planning/bulldozer_planner.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
 #include "widgets/fieldview/field_view_3d.h"
+#include "widgets/fieldview/fill_explorer.h"
+#include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/marker_style.h"
+#include "widgets/planning/plan_worker.h"
 
 namespace bd {
 namespace {
@@ -128,6 +133,34 @@ TEST(FieldViewPaths, StartAndGoalHaveTheCanvasColoursInEveryView) {
   EXPECT_GT(pixelsNear(image, goal, 8, markers::goalColour()), 20);
   EXPECT_EQ(pixelsNear(image, start, 8, markers::goalColour()), 0);
   EXPECT_EQ(pixelsNear(image, goal, 8, markers::startColour()), 0);
+}
+
+TEST(FieldViewPaths, TheDocksSceneCarriesThePlannedPathAndTheFieldOnDemand) {
+  // A real Bulldozer plan of map 4, as the worker hands it to the Fill dock.
+  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  PlanResponse plan;
+  plan.problem.map = std::make_shared<const OccupancyGrid>(map.grid);
+  plan.problem.start = *map.start;
+  plan.problem.goal = *map.goal;
+  BulldozerPlanner planner;
+  plan.result = planner.solve(plan.problem, StopCondition::never());
+  ASSERT_EQ(plan.result.status, PlanStatus::Success);
+  plan.field = fieldSnapshotOf(*planner.lastArtifacts());
+  const FillScene scene = fillSceneOf(plan);
+  EXPECT_EQ(scene.path, plan.result.path);
+  // The scene's field is the plan's, pixel for pixel (the planner's own full field).
+  const Grid2D<double> full = plan.field->potential.full();
+  ASSERT_EQ(scene.field.width(), full.width());
+  for (int r = 0; r < full.height(); r += 7)
+    for (int c = 0; c < full.width(); c += 7)
+      ASSERT_EQ(scene.field.at(c, r), full(c, r));
+  // And the views draw that path.
+  FillExplorer explorer;
+  explorer.setScene(scene);
+  EXPECT_EQ(explorer.fieldView2D()->drawnPath().size(), static_cast<int>(plan.result.path.size()));
+  EXPECT_EQ(explorer.blockView()->path(), plan.result.path);
+  EXPECT_EQ(explorer.fieldView3D()->pathLine().front().x(),
+            static_cast<float>(plan.result.path.front().x));
 }
 
 }  // namespace
