@@ -3,11 +3,13 @@
 
 #include <QEvent>
 #include <QStackedWidget>
+#include <QPainter>
 #include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <limits>
 
+#include "widgets/export/figure_export.h"
 #include "widgets/fieldview/block_search_view.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
@@ -36,7 +38,7 @@ Grid2D<double> sampleBlock(const FillScene& scene, const BlockGrid::Rect& r) {
       const bool inside = x >= 0 && y >= 0 && x < scene.field.width() && y < scene.field.height();
       const bool blocked = !scene.obstacles.empty() && inside && scene.obstacles(x, y);
       if (inside && !blocked)
-        out(x - r.x0, y - r.y0) = scene.field(x, y);
+        out(x - r.x0, y - r.y0) = scene.field.at(x, y);
     }
   return out;
 }
@@ -87,6 +89,7 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_scene = scene;
   m_blocks->setBlockLayout(scene.blocks);
   m_blocks->setDescentStart(scene.startBlock());
+  m_blocks->setMarkers(scene.start, scene.goal, scene.path);
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
   m_path->setMap(scene.obstacles, scene.start, scene.goal);
@@ -96,6 +99,50 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
   // emits stepChanged -> showStep
   m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
+}
+
+QStringList FillExplorer::tabNames() {
+  return {QStringLiteral("blocks"), QStringLiteral("field2d"), QStringLiteral("field3d"),
+          QStringLiteral("construction")};
+}
+
+bool FillExplorer::showTab(const QString& name) {
+  const int i = tabNames().indexOf(name);
+  if (i < 0)
+    return false;
+  m_tabs->setCurrentIndex(i);
+  return true;
+}
+
+QString FillExplorer::currentViewName() const {
+  return tabNames().value(m_tabs->currentIndex());
+}
+
+QString FillExplorer::exportCurrentView(const QString& file) {
+  switch (m_tabs->currentIndex()) {
+    case 0:
+      return m_blocks->exportFigure(file);
+    case 1:
+      return m_field2D->exportFigure(file);
+    case kConstructionTab:
+      return exportWidgetFigure(*m_construction->currentWidget(), file,
+                                QStringLiteral("Bulldozer Studio path construction"));
+    default:
+      return m_field3D->exportFigure(file);
+  }
+}
+
+QImage FillExplorer::grabCurrentView() {
+  if (m_tabs->currentIndex() == 2) {
+    // The surface is a native window: painted into the grab of the panel where it sits.
+    QImage image = grab().toImage();
+    const QImage view = m_field3D->grabView();
+    QPainter painter(&image);
+    const QPoint at = m_field3D->mapTo(this, QPoint(0, 0));
+    painter.drawImage(QRectF(at, QSizeF(m_field3D->size())), view);
+    return image;
+  }
+  return grab().toImage();
 }
 
 void FillExplorer::showStep(int k) {

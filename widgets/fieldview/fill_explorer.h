@@ -5,6 +5,8 @@
 // brings its tab forward: the descent on the blocks, the rest on the construction tab.
 #pragma once
 
+#include <QImage>
+#include <QStringList>
 #include <QWidget>
 #include <optional>
 
@@ -43,6 +45,15 @@ class FillExplorer : public QWidget {
   PathConstructionView* pathView() const { return m_path; }
   QTabWidget* tabs() const { return m_tabs; }
   static constexpr int kConstructionTab = 3;
+  // The tabs by name ("blocks", "field2d", "field3d", "construction"): shows it, false for
+  // another name.
+  static QStringList tabNames();
+  bool showTab(const QString& name);
+  // Exports the current tab's view (File > Export View); the problem, empty on success.
+  QString exportCurrentView(const QString& file);
+  QString currentViewName() const;
+  // The current tab's view as on screen (the 3-D surface included).
+  QImage grabCurrentView();
 
  protected:
   void changeEvent(QEvent* event) override;

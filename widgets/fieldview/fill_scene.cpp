@@ -105,14 +105,15 @@ std::vector<int> greedyDescent(const BlockLayout& layout, const std::vector<doub
 
 Grid2D<std::uint8_t> obstacleMask(const OccupancyGrid& map) {
   Grid2D<std::uint8_t> mask(map.width(), map.height(), 0);
-  for (int r = 0; r < map.height(); ++r) {
-    for (int c = 0; c < map.width(); ++c)
-      mask(c, r) = map.isFree(c, r) ? 0 : 1;
-  }
+  // One pass over the cells in storage order (both grids row-major): 16 M pixels in a few ms.
+  const std::vector<CellState>& cells = map.cells().data();
+  std::vector<std::uint8_t>& out = mask.data();
+  for (std::size_t i = 0; i < cells.size(); ++i)
+    out[i] = cells[i] == CellState::Free ? 0 : 1;
   return mask;
 }
 
-FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
+FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field,
                         const BlockGrid& blocks, int goalBlock, const FillResult& fill, Point2 goal,
                         std::optional<Point2> start) {
   FillScene scene;
@@ -130,7 +131,7 @@ FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
 }
 
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
-                      std::optional<Point2> start) {
+                      std::optional<Point2> start, const Path& path) {
   FillResult fill;
   fill.values = artifacts.filledValues;
   fill.trace = artifacts.fillTrace;
@@ -138,8 +139,10 @@ FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
   fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock, fill, goal,
-                       start);
+  FillScene scene =
+      makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal, start);
+  scene.path = path;
+  return scene;
 }
 
 }  // namespace bd

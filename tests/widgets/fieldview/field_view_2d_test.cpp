@@ -22,7 +22,7 @@ TEST(FieldView2D, ShowsThePixelFieldBeforeAndBlockValuesAfter) {
   FieldView2D view;
   view.setScene(scene);
   EXPECT_EQ(view.stage(), FieldStage::BeforeFill);
-  EXPECT_DOUBLE_EQ(view.shownValue(12.5, 3.5), scene.field(12, 3));
+  EXPECT_DOUBLE_EQ(view.shownValue(12.5, 3.5), scene.field.at(12, 3));
   view.setStage(FieldStage::AfterFill);
   // At the last step, every pixel shows its block's filled value.
   const int block = scene.blocks.blockAt({12.5, 3.5});
@@ -83,8 +83,10 @@ TEST(FieldView2D, DrawsObstaclesGoalAndTheBowl) {
   const QColor far = at(2.5, 2.5);
   EXPECT_LT(colourDistance(nearGoal, palette::fieldStops().front().second), 60);
   EXPECT_GT(colourDistance(far, palette::fieldStops().front().second), 200);
-  // The goal's green star is drawn on the goal.
-  EXPECT_LT(colourDistance(at(scene.goal.x, scene.goal.y), palette::goal()), 60);
+  // The goal's marker (red, its letter white in the middle) is drawn on the goal.
+  const QPointF goal = view.plotPosition(scene.goal.x, scene.goal.y);
+  EXPECT_LT(colourDistance(image.pixelColor((goal + QPointF(-6, 0)).toPoint()), palette::goal()),
+            60);
 }
 
 TEST(FieldView2D, OutlinesTheRaisedBlock) {
