@@ -1,36 +1,48 @@
 // SPDX-License-Identifier: MIT
 #include "planner/fill/bulldoze.h"
 
-#include <chrono>
+#include "planner/planning/pipeline/map_cache.h"
+#include "planner/planning/pipeline/stages.h"
 
 namespace bd {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+double msOf(const Result& result, const char* stage) {
+  for (const PhaseTiming& t : result.timings)
+    if (t.phase == stage)
+      return t.ms;
+  return 0.0;
 }
 
 }  // namespace
 
 Bulldozed bulldoze(const OccupancyGrid& map, Point2 goal, int blockSize, Connectivity connectivity,
-                   const FillOptions& fill, const FieldParameters& field) {
+                   const FillOptions& fill, const FieldParameters& field,
+                   PipelineObserver* observer) {
+  // The planner's field, blocks and fill stages over a fresh cache (nothing inflated: the map as
+  // it is).
+  const Problem problem{std::make_shared<const OccupancyGrid>(map), goal, goal, {}};
+  MapCache cache(problem.map, 0.0, field);
+  GridDijkstra unused;
+  const StopCondition never = StopCondition::never();
+  PipelineState state(problem, never, unused);
+  state.settings.blockSize = blockSize;
+  state.settings.connectivity = connectivity;
+  state.settings.field = field;
+  state.fillOptions = fill;
+  state.cache = &cache;
+  static constexpr Stage kStages[] = {
+      {"field", fieldStage}, {"blocks", blocksStage}, {"fill", fillStage}};
+  runStages(kStages, state, observer);
+
   Bulldozed out;
-  auto t = Clock::now();
-  out.field = GoalField{std::make_shared<const Grid2D<double>>(repulsiveField(map, field)), goal,
-                        field};
-  const std::vector<double> values =
-      blockPotentialMeans(blockMeans(*out.field.repulsive, blockSize), map.width(), map.height(),
-                          blockSize, goal, field);
-  out.fieldMs = msSince(t);
-  t = Clock::now();
-  out.blocks = makeBlockTopology(map, blockSize, connectivity).withBlockValues(values);
-  out.goalNode = out.blocks.nodeAt(goal);
-  out.blocksMs = msSince(t);
-  t = Clock::now();
-  out.fill = fillBlocks(out.blocks, out.goalNode, fill);
-  out.fillMs = msSince(t);
+  out.field = std::move(state.artifacts->field);
+  out.blocks = std::move(state.artifacts->blocks);
+  out.goalNode = state.artifacts->goalBlock;
+  out.fill = std::move(state.artifacts->fill);
+  out.fieldMs = msOf(state.result, "field");
+  out.blocksMs = msOf(state.result, "blocks");
+  out.fillMs = msOf(state.result, "fill");
   return out;
 }
 

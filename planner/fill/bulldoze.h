@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The first three phases for one goal, without the planner's per-map caches: the potential field
-// (the repulsive part over every pixel, the block values as the planner computes them: no
-// per-goal pass over the pixels), the blocks and the fill. What `bulldozer bulldoze` writes and the view renderer shows; the
-// planner runs the same steps (bulldozer_planner.cpp) reusing what depends only on the map.
+// The pipeline's field, blocks and fill stages for one goal (planner/planning/pipeline/stages.h,
+// the same functions the planner runs), over a fresh per-map cache and the map as it is: what
+// `bulldozer bulldoze` writes and the view renderer shows.
 #pragma once
 
 #include "planner/blocks/block_grid.h"
@@ -12,6 +11,8 @@
 
 namespace bd {
 
+class PipelineObserver;
+
 struct Bulldozed {
   GoalField field;       // F = a*E + b*sum G on demand (field.full() for every pixel)
   BlockGrid blocks;      // block means before the fill
@@ -20,8 +21,10 @@ struct Bulldozed {
   double fieldMs = 0.0, blocksMs = 0.0, fillMs = 0.0;
 };
 
-// Throws InputError for a bad block size or fill option.
+// Throws InputError for a bad block size or fill option. `observer` (optional) sees the state
+// after each stage.
 Bulldozed bulldoze(const OccupancyGrid& map, Point2 goal, int blockSize, Connectivity connectivity,
-                   const FillOptions& fill, const FieldParameters& field = {});
+                   const FillOptions& fill, const FieldParameters& field = {},
+                   PipelineObserver* observer = nullptr);
 
 }  // namespace bd

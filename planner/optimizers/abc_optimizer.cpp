@@ -5,11 +5,14 @@
 #include <cmath>
 
 #include "planner/optimizers/budgeted_objective.h"
+#include "planner/optimizers/history_recorder.h"
 
 namespace bd {
 
 OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                       const OptimizerSettings& settings, Random& rng) const {
+                                       const OptimizerSettings& settings, Random& rng,
+                                       OptimizerHistory* history) const {
+  HistoryRecorder recorder(history, "abc");
   if (region.empty())
     return {};
   BudgetedObjective eval(f, region, settings.budget());
@@ -19,10 +22,17 @@ OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& r
   std::vector<Point2> food(sources);
   std::vector<double> value(sources);
   std::vector<int> trials(sources, 0);
-  for (int i = 0; i < sources && !eval.exhausted(); ++i) {
-    food[i] = region.randomPoint(rng);
-    value[i] = eval(food[i]);
+  int placed = 0;
+  for (; placed < sources && !eval.exhausted(); ++placed) {
+    food[placed] = region.randomPoint(rng);
+    value[placed] = eval(food[placed]);
   }
+  // The best food source: what the bees' search is steered by.
+  auto bestSource = [&] {
+    return food[std::min_element(value.begin(), value.begin() + placed) - value.begin()];
+  };
+  if (recorder)
+    recorder.round(food, value, placed, {bestSource()}, eval);
   // Karaboga's fitness for minimisation: 1 / (1 + f) for f >= 0, 1 + |f| otherwise.
   auto fitness = [](double v) {
     if (!std::isfinite(v))
@@ -74,6 +84,8 @@ OptimizerResult AbcOptimizer::minimise(const Objective& f, const SearchRegion& r
       value[worst] = eval(food[worst]);
       trials[worst] = 0;
     }
+    if (recorder)
+      recorder.round(food, value, placed, {bestSource()}, eval);
   }
   return eval.result();
 }

@@ -3,11 +3,14 @@
 
 #include <limits>
 
+#include "planner/optimizers/history_recorder.h"
+
 namespace bd {
 
 OptimizerResult ExactOptimizer::minimise(const Objective& f, const SearchRegion& region,
                                          const OptimizerSettings& /*settings*/,
-                                         Random& /*rng*/) const {
+                                         Random& /*rng*/, OptimizerHistory* history) const {
+  HistoryRecorder recorder(history, "exact");
   OptimizerResult result;
   result.value = std::numeric_limits<double>::infinity();
   for (Cell c : region.freeCells()) {
@@ -19,6 +22,8 @@ OptimizerResult ExactOptimizer::minimise(const Objective& f, const SearchRegion&
       result.best = p;
       result.found = true;
     }
+    if (recorder)  // one round per pixel centre: the scan, the best so far
+      recorder.record({p}, {v}, 1, {result.best}, result.best, result.value, result.evaluations);
   }
   return result;
 }

@@ -11,7 +11,8 @@ class ExactOptimizer final : public Optimizer {
  public:
   std::string name() const override { return "exact"; }
   OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                           const OptimizerSettings& settings, Random& rng) const override;
+                           const OptimizerSettings& settings, Random& rng,
+                           OptimizerHistory* history) const override;
 };
 
 }  // namespace bd

@@ -6,11 +6,14 @@
 #include <numeric>
 
 #include "planner/optimizers/budgeted_objective.h"
+#include "planner/optimizers/history_recorder.h"
 
 namespace bd {
 
 OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                      const OptimizerSettings& settings, Random& rng) const {
+                                      const OptimizerSettings& settings, Random& rng,
+                                      OptimizerHistory* history) const {
+  HistoryRecorder recorder(history, "ga");
   if (region.empty())
     return {};
   constexpr double kCrossover = 0.9, kMutation = 0.1, kBlend = 0.5, kMutationSigma = 0.1;
@@ -22,10 +25,17 @@ OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& re
 
   std::vector<Point2> pop(n);
   std::vector<double> fit(n);
-  for (int i = 0; i < n && !eval.exhausted(); ++i) {
-    pop[i] = region.randomPoint(rng);
-    fit[i] = eval(pop[i]);
+  int placed = 0;
+  for (; placed < n && !eval.exhausted(); ++placed) {
+    pop[placed] = region.randomPoint(rng);
+    fit[placed] = eval(pop[placed]);
   }
+  // The elite: the fittest individual, carried into the next generation unchanged.
+  auto fittest = [&] {
+    return pop[std::min_element(fit.begin(), fit.begin() + placed) - fit.begin()];
+  };
+  if (recorder)
+    recorder.round(pop, fit, placed, {fittest()}, eval);
   auto tournament = [&]() {
     const int a = pick(rng), b = pick(rng);
     return fit[a] <= fit[b] ? a : b;
@@ -57,6 +67,8 @@ OptimizerResult GaOptimizer::minimise(const Objective& f, const SearchRegion& re
       pop[i] = next[i];
       fit[i] = nextFit[i];
     }
+    if (recorder)
+      recorder.round(pop, fit, placed, {fittest()}, eval);
   }
   return eval.result();
 }

@@ -11,7 +11,8 @@ class GaOptimizer final : public Optimizer {
  public:
   std::string name() const override { return "ga"; }
   OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                           const OptimizerSettings& settings, Random& rng) const override;
+                           const OptimizerSettings& settings, Random& rng,
+                           OptimizerHistory* history) const override;
 };
 
 }  // namespace bd

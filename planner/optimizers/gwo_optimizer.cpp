@@ -6,11 +6,14 @@
 #include <limits>
 
 #include "planner/optimizers/budgeted_objective.h"
+#include "planner/optimizers/history_recorder.h"
 
 namespace bd {
 
 OptimizerResult GwoOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                       const OptimizerSettings& settings, Random& rng) const {
+                                       const OptimizerSettings& settings, Random& rng,
+                                       OptimizerHistory* history) const {
+  HistoryRecorder recorder(history, "gwo");
   if (region.empty())
     return {};
   BudgetedObjective eval(f, region, settings.budget());
@@ -37,15 +40,18 @@ OptimizerResult GwoOptimizer::minimise(const Objective& f, const SearchRegion& r
     }
   };
 
-  for (int i = 0; i < n && !eval.exhausted(); ++i) {
-    wolves[i] = region.randomPoint(rng);
-    fitness[i] = eval(wolves[i]);
-    rank(wolves[i], fitness[i]);
+  int placed = 0;
+  for (; placed < n && !eval.exhausted(); ++placed) {
+    wolves[placed] = region.randomPoint(rng);
+    fitness[placed] = eval(wolves[placed]);
+    rank(wolves[placed], fitness[placed]);
   }
   // With fewer than three distinct leaders, the missing ones follow the alpha.
   for (int k = 1; k < 3; ++k)
     if (!std::isfinite(leaderScore[k]))
       leader[k] = leader[k - 1];
+  if (recorder)
+    recorder.round(wolves, fitness, placed, {leader.begin(), leader.end()}, eval);
 
   const int iterations = std::max(1, settings.iterations);
   for (int t = 0; t < iterations && !eval.exhausted(); ++t) {
@@ -66,6 +72,8 @@ OptimizerResult GwoOptimizer::minimise(const Objective& f, const SearchRegion& r
     for (int k = 1; k < 3; ++k)
       if (!std::isfinite(leaderScore[k]))
         leader[k] = leader[k - 1];
+    if (recorder)
+      recorder.round(wolves, fitness, placed, {leader.begin(), leader.end()}, eval);
   }
   return eval.result();
 }

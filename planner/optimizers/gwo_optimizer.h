@@ -12,7 +12,8 @@ class GwoOptimizer final : public Optimizer {
  public:
   std::string name() const override { return "gwo"; }
   OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                           const OptimizerSettings& settings, Random& rng) const override;
+                           const OptimizerSettings& settings, Random& rng,
+                           OptimizerHistory* history) const override;
 };
 
 }  // namespace bd

@@ -16,6 +16,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/optimizers/optimizer_history.h"
 #include "planner/optimizers/random.h"
 
 namespace bd {
@@ -74,8 +75,11 @@ class Optimizer {
  public:
   virtual ~Optimizer() = default;
   virtual std::string name() const = 0;
+  // `history` (optional, for teaching) receives every round; without it nothing is recorded.
+  // Recording does not change the result.
   virtual OptimizerResult minimise(const Objective& f, const SearchRegion& region,
-                                   const OptimizerSettings& settings, Random& rng) const = 0;
+                                   const OptimizerSettings& settings, Random& rng,
+                                   OptimizerHistory* history = nullptr) const = 0;
 };
 
 // "gwo", "pso", "ga", "abc", "exact"; nullptr for another name.

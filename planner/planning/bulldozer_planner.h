@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "planner/core/grid2d.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
+#include "planner/planning/construction_record.h"
 #include "planner/planning/grid_dijkstra.h"
 #include "planner/planning/planner.h"
 #include "planner/planning/problem_checks.h"
@@ -20,18 +22,19 @@
 namespace bd {
 
 // Everything the pipeline built on its last run, for the GUI (field view, block view, trace
-// player).
+// player, path-construction stepper).
 struct BulldozerArtifacts {
   std::shared_ptr<const OccupancyGrid> planningMap;  // after robot-radius inflation
   GoalField field;  // F = a*E + b*sum G, evaluated on demand (field.full() for every pixel)
-  BlockGrid blocks;                                  // block means before the fill
-  std::vector<double> filledValues;                  // after the fill, index id - 1
-  std::vector<FillEvent> fillTrace;
-  std::vector<int> unreachableBlocks;
-  std::optional<FillCycle> fillCycle;  // the literal ramp stopped where it cycled
+  BlockGrid blocks;  // block means before the fill
+  // The fill: fill.values (after the fill, index id - 1), its trace, the unreachable blocks and
+  // where the literal ramp cycled, if it did.
+  FillResult fill;
   std::vector<int> descent;  // block ids from the start's block to the goal's block
   int startBlock = 0;
   int goalBlock = 0;
+  // How the path was built after the fill, when the planner was asked to record it.
+  std::optional<ConstructionRecord> construction;
 };
 
 // All settings of one run, read from the ParameterSet (see bulldozerParameterSpecs for defaults).
@@ -55,6 +58,10 @@ struct BulldozerSettings {
 
 ParameterSpecs bulldozerParameterSpecs();
 
+class MapCache;
+class PipelineObserver;
+
+// Runs the pipeline's stages (planner/planning/pipeline/stages.h) in order over one state.
 class BulldozerPlanner final : public Planner {
  public:
   BulldozerPlanner();
@@ -69,14 +76,22 @@ class BulldozerPlanner final : public Planner {
   // the field was built (invalid start or goal, NoPath).
   const BulldozerArtifacts* lastArtifacts() const { return m_artifacts.get(); }
 
+  // On: the next runs fill lastArtifacts()->construction (for teaching). Off (the default):
+  // nothing is recorded. The path is the same either way.
+  void setRecording(bool on) { m_recording = on; }
+  bool recording() const { return m_recording; }
+  // Shown the pipeline's state after every stage (not owned; nullptr: none).
+  void setObserver(PipelineObserver* observer) { m_observer = observer; }
+
  private:
-  struct MapCache;
   MapCache& mapCache(const std::shared_ptr<const OccupancyGrid>& map,
                      const BulldozerSettings& settings, bool* reused);
 
   std::unique_ptr<MapCache> m_cache;
   std::unique_ptr<BulldozerArtifacts> m_artifacts;
   GridDijkstra m_dijkstra;
+  bool m_recording = false;
+  PipelineObserver* m_observer = nullptr;
 };
 
 }  // namespace bd

@@ -59,11 +59,12 @@ struct DetourRecord {
   std::vector<DetourWindow> windows;  // the windows tried, growing, the last one accepted
   Path detour;                        // from `from` to `to`
   bool keptStraight = false;  // free but short of clearance, and no detour cost less
+  Path rejected;  // keptStraight: the detour found, which cost more than the straight segment
 };
 
 // A waypoint the shortcuts dropped: its neighbours `from` and `to` see each other.
 struct ShortcutDrop {
-  int pass = 0;     // 1-based pass over the path
+  int pass = 0;     // 1-based pass over the path; 0: a consecutive duplicate, removed first
   Point2 dropped;
   Point2 from, to;
 };

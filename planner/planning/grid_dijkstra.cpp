@@ -25,7 +25,8 @@ void GridDijkstra::prepare(std::size_t cells) {
 
 GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell source, Cell target,
                                                 CellWindow window, const StopCondition& stop,
-                                                Guide guide, const Grid2D<float>* weights) {
+                                                Guide guide, const Grid2D<float>* weights,
+                                                const ExpansionRecorder* recorder) {
   Search result;
   window.x0 = std::max(window.x0, 0);
   window.y0 = std::max(window.y0, 0);
@@ -73,6 +74,8 @@ GridDijkstra::Search GridDijkstra::shortestPath(const OccupancyGrid& map, Cell s
     const double d = m_dist[i];
     m_closed[i] = 1;
     ++result.expanded;
+    if (recorder && recorder->cells->size() < recorder->limit)
+      recorder->cells->push_back({x0 + i % w, y0 + i / w});
     if (((result.expanded - 1) & 1023u) == 0 && stop.shouldStop()) {
       result.outcome = Outcome::Stopped;
       return result;

@@ -38,14 +38,23 @@ class GridDijkstra {
     std::size_t expanded = 0;
   };
 
+  // Receives the pixels in the order they are expanded, for teaching (at most `limit`; Search::
+  // expanded counts all of them).
+  struct ExpansionRecorder {
+    std::vector<Cell>* cells = nullptr;
+    std::size_t limit = 0;
+  };
+
   // Shortest 8-connected path between two free pixels inside `window`. Ties are broken by the
   // pixel index, so the result is deterministic. The stop condition is polled every 1024 pops.
   // `weights` (optional, one per pixel, each >= 1) makes a step cost its length times the mean
   // weight of its two pixels: the clearance penalty (clearance_cost.h). The cost stays at least
-  // the length, so the octile guide and a Euclidean bound on the cost remain valid.
+  // the length, so the octile guide and a Euclidean bound on the cost remain valid. `recorder`
+  // (optional) receives the expanded pixels.
   Search shortestPath(const OccupancyGrid& map, Cell source, Cell target, CellWindow window,
                       const StopCondition& stop = StopCondition::never(),
-                      Guide guide = Guide::Octile, const Grid2D<float>* weights = nullptr);
+                      Guide guide = Guide::Octile, const Grid2D<float>* weights = nullptr,
+                      const ExpansionRecorder* recorder = nullptr);
 
   // The same between two continuous points: the polyline source point, the pixel centres of the
   // cell path strictly between the end pixels, and the target point. The first and last segments

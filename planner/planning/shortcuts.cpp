@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "planner/planning/shortcuts.h"
 
+#include "planner/planning/construction_record.h"
 #include "planner/planning/line_of_sight.h"
 
 namespace bd {
 
 std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>* kinds,
-                           const StopCondition& stop, const ClearanceCost* cost) {
+                           const StopCondition& stop, const ClearanceCost* cost,
+                           std::vector<ShortcutDrop>* drops) {
   const std::size_t before = path.size();
   std::vector<SegmentKind> localKinds;
   std::vector<SegmentKind>& k = kinds ? *kinds : localKinds;
@@ -16,6 +18,8 @@ std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<Seg
   // Consecutive duplicates first (keep the first point's outgoing segment kind).
   for (std::size_t i = 1; i < path.size();) {
     if (path[i] == path[i - 1]) {
+      if (drops)
+        drops->push_back({0, path[i], path[i - 1], i + 1 < path.size() ? path[i + 1] : path[i]});
       path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
       k.erase(k.begin() + static_cast<std::ptrdiff_t>(i - 1));
     } else {
@@ -23,8 +27,10 @@ std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<Seg
     }
   }
   bool changed = true;
+  int pass = 0;
   while (changed && path.size() > 2 && !stop.shouldStop()) {
     changed = false;
+    ++pass;
     for (std::size_t i = 1; i + 1 < path.size();) {
       auto worthIt = [&] {
         return !cost ||
@@ -32,6 +38,8 @@ std::size_t applyShortcuts(const OccupancyGrid& map, Path& path, std::vector<Seg
                    cost->segment(path[i - 1], path[i]) + cost->segment(path[i], path[i + 1]) + 1e-9;
       };
       if (segmentFree(map, path[i - 1], path[i + 1]) && worthIt()) {
+        if (drops)
+          drops->push_back({pass, path[i], path[i - 1], path[i + 1]});
         path.erase(path.begin() + static_cast<std::ptrdiff_t>(i));
         k.erase(k.begin() + static_cast<std::ptrdiff_t>(i));
         k[i - 1] = SegmentKind::Straight;

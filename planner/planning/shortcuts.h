@@ -13,15 +13,19 @@
 
 namespace bd {
 
+struct ShortcutDrop;  // construction_record.h
+
 // Removes, pass after pass, each interior waypoint i whose neighbours path[i-1] and path[i+1] see
 // each other. Also removes consecutive duplicates. `kinds` (optional, one per segment) is kept in
 // step: a merged segment is Straight. With a clearance cost (optional), a waypoint goes only when
 // the shortcut costs no more than the two segments it replaces, so a shortcut never trades the
-// clearance away for length. Returns the number of waypoints removed.
+// clearance away for length. `drops` (optional, for teaching) receives every waypoint removed, in
+// order, with its neighbours at the time. Returns the number of waypoints removed.
 std::size_t applyShortcuts(const OccupancyGrid& map, Path& path,
                            std::vector<SegmentKind>* kinds = nullptr,
                            const StopCondition& stop = StopCondition::never(),
-                           const ClearanceCost* cost = nullptr);
+                           const ClearanceCost* cost = nullptr,
+                           std::vector<ShortcutDrop>* drops = nullptr);
 
 // Greedy string pulling: from each kept waypoint, advance while the next waypoint is in sight.
 // Used for the any-angle reference length (the 8-connected Dijkstra path shortened by sight).

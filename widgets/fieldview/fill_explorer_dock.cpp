@@ -40,15 +40,11 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   if (!plan.field)
     return scene;
   const FieldSnapshot& field = *plan.field;
-  FillResult fill;
-  fill.values = field.filledValues;
-  fill.trace = field.fillTrace;
-  fill.cycle = field.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
-  return makeFillScene(map, field.potential.full(), field.blocks, goalBlock, fill, plan.problem.goal,
-                       plan.problem.start);
+  return makeFillScene(map, field.potential.full(), field.blocks, goalBlock, field.fill,
+                       plan.problem.goal, plan.problem.start);
 }
 
 void FillExplorerDock::changeEvent(QEvent* event) {

@@ -131,15 +131,10 @@ FillScene makeFillScene(const OccupancyGrid& map, const Grid2D<double>& field,
 
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
                       std::optional<Point2> start) {
-  FillResult fill;
-  fill.values = artifacts.filledValues;
-  fill.trace = artifacts.fillTrace;
-  fill.unreachable = artifacts.unreachableBlocks;
-  fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock, fill, goal,
-                       start);
+  return makeFillScene(map, artifacts.field.full(), artifacts.blocks, artifacts.goalBlock,
+                       artifacts.fill, goal, start);
 }
 
 }  // namespace bd

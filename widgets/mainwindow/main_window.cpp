@@ -570,8 +570,8 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                                : tr("block %L1").arg(block);
   if (block > 0) {
     const double before = field->blocks.value(node);
-    const double after = node - 1 < static_cast<int>(field->filledValues.size())
-                             ? field->filledValues[node - 1]
+    const double after = node - 1 < static_cast<int>(field->fill.values.size())
+                             ? field->fill.values[node - 1]
                              : before;
     text += after != before
                 ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)

@@ -11,6 +11,7 @@
 #include "planner/core/grid2d.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
+#include "planner/planning/construction_record.h"
 #include "planner/planning/planner.h"
 
 namespace bd {
@@ -19,15 +20,17 @@ struct PlanRequest {
   quint64 id = 0;  // increasing; the controller shows only the newest request's result
   std::string plannerName;
   Problem problem;
+  bool record = false;  // a Bulldozer run records its path construction (FieldSnapshot::construction)
 };
 
 // What a field-based planner built, for the status bar's readout under the cursor.
 struct FieldSnapshot {
   GoalField potential;               // at pixel centres, on demand (potential.full(): every pixel)
   BlockGrid blocks;                  // block means before the fill
-  std::vector<double> filledValues;  // after the fill, index id - 1
-  std::vector<FillEvent> fillTrace;  // the fill, step by step (the Fill dock)
-  std::optional<FillCycle> fillCycle;  // where the literal ramp stopped, if it cycled
+  // fill.values after the fill (index id - 1), fill.trace step by step (the Fill dock), the
+  // unreachable blocks, fill.cycle where the literal ramp stopped, if it cycled.
+  FillResult fill;
+  std::optional<ConstructionRecord> construction;  // when the request asked to record
 };
 
 struct PlanResponse {

@@ -33,8 +33,11 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
       observed.setProgressObserver([this, id = request.id](const PlanProgress& p) {
         emit progressed(id, p.done, p.total, QString::fromStdString(p.phase));
       });
+      auto* bulldozer = dynamic_cast<BulldozerPlanner*>(planner.get());
+      if (bulldozer)
+        bulldozer->setRecording(request.record);
       response.result = planner->solve(request.problem, observed);
-      if (auto* bulldozer = dynamic_cast<BulldozerPlanner*>(planner.get()))
+      if (bulldozer)
         if (const BulldozerArtifacts* a = bulldozer->lastArtifacts())
           response.field = fieldSnapshotOf(*a);
     } catch (const std::exception& e) {
@@ -50,7 +53,7 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
 
 std::shared_ptr<const FieldSnapshot> fieldSnapshotOf(const BulldozerArtifacts& a) {
   return std::make_shared<const FieldSnapshot>(
-      FieldSnapshot{a.field, a.blocks, a.filledValues, a.fillTrace, a.fillCycle});
+      FieldSnapshot{a.field, a.blocks, a.fill, a.construction});
 }
 
 }  // namespace bd

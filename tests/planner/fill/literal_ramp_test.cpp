@@ -188,7 +188,7 @@ TEST(LiteralRamp, PlanningWithItReportsTheCycle) {
       << stuck.message;
   EXPECT_EQ(stuck.diagnostics.at("fill_cycled"), 1.0);
   ASSERT_TRUE(planner.lastArtifacts());
-  EXPECT_TRUE(planner.lastArtifacts()->fillCycle.has_value());
+  EXPECT_TRUE(planner.lastArtifacts()->fill.cycle.has_value());
   const Result fine = planner.solve({map, *m.start, *m.goal, {}}, StopCondition::never());
   EXPECT_EQ(fine.status, PlanStatus::Success);
   EXPECT_EQ(fine.diagnostics.at("fill_cycled"), 0.0);

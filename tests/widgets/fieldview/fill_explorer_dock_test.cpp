@@ -46,8 +46,8 @@ TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
   ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownField() != nullptr; }, 5000));
   EXPECT_EQ(dock.shownField(), plan.field.get());
   FillExplorer* explorer = dock.explorer();
-  EXPECT_EQ(explorer->stepper()->stepCount(), static_cast<int>(plan.field->fillTrace.size()));
-  EXPECT_EQ(explorer->blockView()->values(), plan.field->filledValues);
+  EXPECT_EQ(explorer->stepper()->stepCount(), static_cast<int>(plan.field->fill.trace.size()));
+  EXPECT_EQ(explorer->blockView()->values(), plan.field->fill.values);
   EXPECT_EQ(explorer->blockView()->blockLayout().goalBlock, 85);
 
   PlanResponse other;  // another planner's result keeps the last fill on screen
@@ -62,14 +62,14 @@ TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
 TEST(FillExplorerDock, TheLiteralRampsCycleReachesTheStepper) {
   const PlanResponse literal = plan("narrow_gap.yaml", {{"fill", "literal"}});
   ASSERT_TRUE(literal.field);
-  ASSERT_TRUE(literal.field->fillCycle.has_value());
+  ASSERT_TRUE(literal.field->fill.cycle.has_value());
   FillExplorerDock dock;
   dock.show();
   dock.setPlan(literal);
   ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownField() != nullptr; }, 5000));
   const QString text = dock.explorer()->stepper()->text();
   EXPECT_TRUE(text.contains(QStringLiteral("The literal ramp cycles at iteration %1")
-                                .arg(literal.field->fillCycle->iteration)))
+                                .arg(literal.field->fill.cycle->iteration)))
       << text.toStdString();
 }
 

@@ -141,11 +141,11 @@ TEST(FieldViewsOnMap4, SceneOfTheBulldozerPlannersArtifacts) {
   EXPECT_EQ(scene.obstacles.width(), map.grid.width());
   FillExplorer explorer;
   explorer.setScene(scene);
-  EXPECT_EQ(explorer.blockView()->values(), artifacts->filledValues);
+  EXPECT_EQ(explorer.blockView()->values(), artifacts->fill.values);
   // The widget's descent over the filled values and the planner's are both the test's own walk
   // over the planner's graph of block parts (the default: free connectivity).
   const std::vector<int> expected = testing::partDescent(
-      artifacts->blocks, artifacts->startBlock, artifacts->goalBlock, artifacts->filledValues);
+      artifacts->blocks, artifacts->startBlock, artifacts->goalBlock, artifacts->fill.values);
   EXPECT_EQ(expected.back(), artifacts->goalBlock);
   EXPECT_EQ(explorer.blockView()->descent(), expected);
   EXPECT_EQ(artifacts->descent, expected);

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: MIT
+#include "planner/planning/pipeline/detour_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bd {
+namespace {
+
+CellWindow grown(CellWindow w, int m) {
+  return CellWindow{w.x0 - m, w.y0 - m, w.x1 + m, w.y1 + m};
+}
+
+}  // namespace
+
+double costBoundOutside(const CellWindow& w, int width, int height, Point2 s, Point2 t) {
+  double bound = std::numeric_limits<double>::infinity();
+  auto viaVertical = [&](double x) { return distance(s, {2 * x - t.x, t.y}); };
+  auto viaHorizontal = [&](double y) { return distance(s, {t.x, 2 * y - t.y}); };
+  if (w.x0 > 0)
+    bound = std::min(bound, viaVertical(w.x0 - 0.5));
+  if (w.x1 < width)
+    bound = std::min(bound, viaVertical(w.x1 + 0.5));
+  if (w.y0 > 0)
+    bound = std::min(bound, viaHorizontal(w.y0 - 0.5));
+  if (w.y1 < height)
+    bound = std::min(bound, viaHorizontal(w.y1 + 0.5));
+  return bound;
+}
+
+DetourWindows::DetourWindows(const BlockGrid::Rect& ra, const BlockGrid::Rect& rb, int margin,
+                             int width, int height)
+    : m_margin(margin), m_width(width), m_height(height) {
+  m_window = clip(grown({std::min(ra.x0, rb.x0), std::min(ra.y0, rb.y0), std::max(ra.x1, rb.x1),
+                         std::max(ra.y1, rb.y1)},
+                        m_margin));
+}
+
+CellWindow DetourWindows::clip(CellWindow w) const {
+  return CellWindow{std::max(0, w.x0), std::max(0, w.y0), std::min(m_width, w.x1),
+                    std::min(m_height, w.y1)};
+}
+
+void DetourWindows::grow(bool found, double foundCost, Point2 sa, Point2 sb) {
+  CellWindow next = m_window;
+  if (found) {
+    // A path of cost c was found, but a shorter one might leave the window: any such path lies
+    // in the ellipse |q - a| + |q - b| <= c, so the next window takes in its bounding box (plus
+    // 2 px) at once instead of doubling several times.
+    const double semiMajor = foundCost / 2, half = distance(sa, sb) / 2;
+    const double semiMinor = std::sqrt(std::max(0.0, semiMajor * semiMajor - half * half));
+    const Point2 u = half > 0 ? (sb - sa) * (0.5 / half) : Point2{1, 0};
+    const double ex = std::hypot(semiMajor * u.x, semiMinor * u.y) + 2;
+    const double ey = std::hypot(semiMajor * u.y, semiMinor * u.x) + 2;
+    const Point2 m = (sa + sb) * 0.5;
+    next = clip({std::min(m_window.x0, static_cast<int>(std::floor(m.x - ex))),
+                 std::min(m_window.y0, static_cast<int>(std::floor(m.y - ey))),
+                 std::max(m_window.x1, static_cast<int>(std::ceil(m.x + ex)) + 1),
+                 std::max(m_window.y1, static_cast<int>(std::ceil(m.y + ey)) + 1)});
+  }
+  if (next == m_window) {  // not found, or the ellipse fits already: double the margin
+    m_margin *= 2;
+    next = clip(grown(m_window, m_margin));
+  }
+  m_window = next;
+}
+
+}  // namespace bd
