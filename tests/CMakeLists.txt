@@ -15,6 +15,10 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 # Dev program, not a test: every path of the property test's maps, for comparing two versions.
 add_executable(bulldozer_path_dump ${CMAKE_CURRENT_SOURCE_DIR}/planner/planning/path_dump.cpp)
 target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_test_support)
+# Dev program, not a test: solve() with and without recording the path construction, timed.
+add_executable(bulldozer_recording_bench ${CMAKE_CURRENT_SOURCE_DIR}/planner/planning/recording_bench.cpp)
+target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner)
+target_compile_definitions(bulldozer_recording_bench PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 if(APP_TEST_SOURCES)

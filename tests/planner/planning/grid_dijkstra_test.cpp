@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <random>
 
@@ -115,6 +117,40 @@ TEST(GridDijkstra, StopConditionStopsTheSearch) {
   GridDijkstra d;
   EXPECT_EQ(d.shortestPath(g, Cell{0, 0}, Cell{299, 299}, CellWindow::whole(g), stop).outcome,
             GridDijkstra::Outcome::Stopped);
+}
+
+// The recorder sees the pixels as they are expanded (the teaching view of a detour); recording
+// changes nothing of the search.
+TEST(GridDijkstra, RecorderListsTheExpandedPixelsInOrderUpToItsLimit) {
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    auto sc = test::makeScenario(test::MapFamily::Maze, seed);
+    const Cell a = cellOf(sc.start), b = cellOf(sc.goal);
+    GridDijkstra d;
+    const auto plain = d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map));
+    std::vector<Cell> cells;
+    const GridDijkstra::ExpansionRecorder all{&cells, 1000000};
+    const auto recorded = d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map),
+                                         StopCondition::never(), GridDijkstra::Guide::Octile,
+                                         nullptr, &all);
+    ASSERT_EQ(recorded.outcome, GridDijkstra::Outcome::Found) << sc.describe();
+    EXPECT_EQ(recorded.cells, plain.cells);
+    EXPECT_EQ(recorded.expanded, plain.expanded);
+    ASSERT_EQ(cells.size(), recorded.expanded);
+    EXPECT_EQ(cells.front(), a);
+    EXPECT_EQ(cells.back(), b);
+    std::set<std::pair<int, int>> seen;
+    for (Cell c : cells) {
+      EXPECT_TRUE(sc.map.isFree(c));
+      EXPECT_TRUE(seen.insert({c.col, c.row}).second) << "expanded twice";
+    }
+    for (Cell c : recorded.cells)  // the path's pixels were all expanded
+      EXPECT_TRUE(seen.count({c.col, c.row}));
+    std::vector<Cell> few;
+    const GridDijkstra::ExpansionRecorder capped{&few, 7};
+    d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map), StopCondition::never(),
+                   GridDijkstra::Guide::Octile, nullptr, &capped);
+    EXPECT_EQ(few, std::vector<Cell>(cells.begin(), cells.begin() + 7));
+  }
 }
 
 }  // namespace

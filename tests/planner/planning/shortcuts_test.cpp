@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "planner/planning/construction_record.h"
 #include "planner/planning/grid_dijkstra.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
@@ -55,6 +56,34 @@ TEST(Shortcuts, NeverLengthensAndStaysFree) {
     Path pulled = stringPull(sc.map, s.path);
     EXPECT_FALSE(test::findCollision(sc.map, pulled).has_value()) << sc.describe();
   }
+}
+
+// The drops (for teaching) are the waypoints removed, in order, with the neighbours that saw each
+// other; applying them to the input gives the output.
+TEST(Shortcuts, ReportsEveryDropWithTheNeighboursThatSeeEachOther) {
+  OccupancyGrid g(20, 20);
+  for (int r = 0; r < 12; ++r)
+    g.setState(8, r, CellState::Occupied);  // a wall the path goes round
+  const Path input{{2.5, 2.5}, {2.5, 2.5}, {4.5, 8.5}, {6.5, 13.5}, {9.5, 14.5},
+                   {12.5, 12.5}, {14.5, 6.5}, {16.5, 2.5}};
+  Path p = input;
+  std::vector<ShortcutDrop> drops;
+  const std::size_t removed = applyShortcuts(g, p, nullptr, StopCondition::never(), nullptr, &drops);
+  ASSERT_EQ(drops.size(), removed);
+  ASSERT_GE(drops.size(), 3u);
+  EXPECT_EQ(drops[0].pass, 0);  // the duplicate first
+  Path replay = input;
+  for (const ShortcutDrop& d : drops) {
+    EXPECT_FALSE(test::findCollision(g, {d.from, d.to}).has_value());
+    bool erased = false;
+    for (std::size_t i = 1; i + 1 < replay.size() && !erased; ++i)
+      if (replay[i - 1] == d.from && replay[i] == d.dropped && replay[i + 1] == d.to) {
+        replay.erase(replay.begin() + static_cast<std::ptrdiff_t>(i));
+        erased = true;
+      }
+    EXPECT_TRUE(erased) << d.dropped.x << "," << d.dropped.y;
+  }
+  EXPECT_EQ(replay, p);
 }
 
 }  // namespace
