@@ -8,8 +8,8 @@
 namespace bd {
 
 OptimizerResult ExactOptimizer::minimise(const Objective& f, const SearchRegion& region,
-                                         const OptimizerSettings& /*settings*/,
-                                         Random& /*rng*/, OptimizerHistory* history) const {
+                                         const OptimizerSettings& /*settings*/, Random& /*rng*/,
+                                         OptimizerHistory* history) const {
   HistoryRecorder recorder(history, "exact");
   OptimizerResult result;
   result.value = std::numeric_limits<double>::infinity();

@@ -20,13 +20,14 @@ struct PlanRequest {
   quint64 id = 0;  // increasing; the controller shows only the newest request's result
   std::string plannerName;
   Problem problem;
-  bool record = false;  // a Bulldozer run records its path construction (FieldSnapshot::construction)
+  // A Bulldozer run records how it built the path (FieldSnapshot::construction).
+  bool record = false;
 };
 
 // What a field-based planner built, for the status bar's readout under the cursor.
 struct FieldSnapshot {
-  GoalField potential;               // at pixel centres, on demand (potential.full(): every pixel)
-  BlockGrid blocks;                  // block means before the fill
+  GoalField potential;  // at pixel centres, on demand (potential.full(): every pixel)
+  BlockGrid blocks;     // block means before the fill
   // fill.values after the fill (index id - 1), fill.trace step by step (the Fill dock), the
   // unreachable blocks, fill.cycle where the literal ramp stopped, if it cycled.
   FillResult fill;

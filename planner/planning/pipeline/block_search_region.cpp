@@ -74,15 +74,13 @@ SearchRegion reachableRegion(PipelineState& s, int node, Point2 previous,
                      std::max(r.y1, p.y1)};
   reachableInBlocks(s.map(), r, p, u, cellOf(previous), reached);
   const int uw = u.x1 - u.x0;
-  SearchRegion region(r.x0, r.y0, r.x1, r.y1, [&](Cell c) {
-    return reached[(c.row - u.y0) * uw + (c.col - u.x0)] != 0;
-  });
+  SearchRegion region(r.x0, r.y0, r.x1, r.y1,
+                      [&](Cell c) { return reached[(c.row - u.y0) * uw + (c.col - u.x0)] != 0; });
   if (!region.empty())
     return region;
   *fallback = true;
   const Grid2D<int>& labels = s.cache->components().labels();
-  return SearchRegion(r.x0, r.y0, r.x1, r.y1,
-                      [&](Cell c) { return labels(c) == s.component; });
+  return SearchRegion(r.x0, r.y0, r.x1, r.y1, [&](Cell c) { return labels(c) == s.component; });
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ class MapCache {
   // Parts and connections for one block size and connectivity (values unused); `reused` says
   // whether they were built before.
   const BlockGrid& blockTopology(int blockSize, Connectivity connectivity, bool* reused);
-  const ClearanceField& clearanceField();     // of the map as given
+  const ClearanceField& clearanceField();  // of the map as given
   const ClearanceCost& clearanceCost(double wantPx);
 
  private:

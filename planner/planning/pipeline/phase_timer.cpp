@@ -14,8 +14,7 @@ double msBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_cl
 
 }  // namespace
 
-PhaseTimer::PhaseTimer(Result& result, const StopCondition& stop)
-    : m_result(result), m_stop(stop) {
+PhaseTimer::PhaseTimer(Result& result, const StopCondition& stop) : m_result(result), m_stop(stop) {
   for (const char* name : kStageNames)
     m_result.timings.push_back({name, 0.0});
 }

@@ -39,16 +39,16 @@ struct PipelineState {
   std::function<MapCache&(bool* reused)> acquireCache;
 
   // ---- Built by the stages
-  MapCache* cache = nullptr;        // inflate
+  MapCache* cache = nullptr;            // inflate
   const ClearanceCost* cost = nullptr;  // inflate: the clearance beyond the radius as a cost
   double radiusPx = 0.0, wantPx = 0.0;  // inflate: the radius, the radius plus the clearance
   int component = 0;                    // inflate: the start's free component
   std::unique_ptr<BulldozerArtifacts> artifacts;  // field, blocks, fill, descent
-  std::vector<double> blockValues;  // field: the potential's block means, for the blocks stage
+  std::vector<double> blockValues;       // field: the potential's block means, for the blocks stage
   ConstructionRecord* record = nullptr;  // field: artifacts->construction when recording
   bool stuck = false;                    // descent: it ended short of the goal's block
   Result result;                         // every stage: timings, diagnostics; the path
-  bool keepArtifacts = false;  // the run ended where the artifacts are worth showing
+  bool keepArtifacts = false;            // the run ended where the artifacts are worth showing
   PhaseTimer timer;
 
   const OccupancyGrid& map() const { return *cache->planningMap(); }  // after the inflation

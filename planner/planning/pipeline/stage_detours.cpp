@@ -55,10 +55,9 @@ Joined joinSegment(PipelineState& s, int segment, Point2 a, Point2 b, double* ex
   for (;;) {
     const CellWindow& window = windows.window();
     cells.clear();
-    const auto search =
-        s.dijkstra.shortestPath(map, ca, cb, window, s.stop, GridDijkstra::Guide::Octile,
-                                cost.active() ? &cost.weights() : nullptr,
-                                record ? &recorder : nullptr);
+    const auto search = s.dijkstra.shortestPath(
+        map, ca, cb, window, s.stop, GridDijkstra::Guide::Octile,
+        cost.active() ? &cost.weights() : nullptr, record ? &recorder : nullptr);
     *expanded += static_cast<double>(search.expanded);
     if (search.outcome == GridDijkstra::Outcome::Stopped)
       return Joined::Stopped;
@@ -69,7 +68,8 @@ Joined joinSegment(PipelineState& s, int segment, Point2 a, Point2 b, double* ex
           window, search, costBoundOutside(window, map.width(), map.height(), sa, sb),
           std::move(cells)));
     if (found &&
-        (whole || search.cost < costBoundOutside(window, map.width(), map.height(), sa, sb) - 1e-9)) {
+        (whole ||
+         search.cost < costBoundOutside(window, map.width(), map.height(), sa, sb) - 1e-9)) {
       Path detour{a};
       for (std::size_t k = 1; k + 1 < search.cells.size(); ++k)
         detour.push_back(centreOf(search.cells[k]));
@@ -114,8 +114,8 @@ StageOutcome detoursStage(PipelineState& s) {
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     if (s.stop.shouldStop())
       return s.stopped("detours");
-    switch (joinSegment(s, static_cast<int>(i - 1), waypoints[i - 1], waypoints[i],
-                        &detourExpanded)) {
+    switch (
+        joinSegment(s, static_cast<int>(i - 1), waypoints[i - 1], waypoints[i], &detourExpanded)) {
       case Joined::Straight:
         break;
       case Joined::Detour:

@@ -46,9 +46,9 @@ StageOutcome inflateStage(PipelineState& s) {
       if (s.stop.shouldStop())  // the search gave up: neither TooNarrow nor NoPath is known
         return s.stopped("inflate");
       if (s.result.narrowest)
-        return s.finish(PlanStatus::TooNarrow, tooNarrowMessage(*s.result.narrowest,
-                                                                s.settings.robotRadius,
-                                                                *problem.map));
+        return s.finish(
+            PlanStatus::TooNarrow,
+            tooNarrowMessage(*s.result.narrowest, s.settings.robotRadius, *problem.map));
     }
     return s.finish(failure->status, failure->message);
   }

@@ -35,8 +35,9 @@ StageOutcome shortcutsStage(PipelineState& s) {
                     result.diagnostics);
   s.keepArtifacts = true;
   return s.finish(PlanStatus::Success,
-                  s.stuck ? "path found; the block descent got stuck and a grid Dijkstra finished it"
-                          : "path found");
+                  s.stuck
+                      ? "path found; the block descent got stuck and a grid Dijkstra finished it"
+                      : "path found");
 }
 
 }  // namespace bd

@@ -33,9 +33,8 @@ struct Stage {
 };
 
 inline constexpr Stage kBulldozerStages[] = {
-    {"inflate", inflateStage}, {"field", fieldStage},
-    {"blocks", blocksStage},   {"fill", fillStage},
-    {"descent", descentStage}, {"optimisation", optimisationStage},
+    {"inflate", inflateStage}, {"field", fieldStage},         {"blocks", blocksStage},
+    {"fill", fillStage},       {"descent", descentStage},     {"optimisation", optimisationStage},
     {"detours", detoursStage}, {"shortcuts", shortcutsStage},
 };
 

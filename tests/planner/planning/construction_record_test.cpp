@@ -72,8 +72,11 @@ std::vector<Case> cases() {
   for (int x = 20; x <= 29; ++x)
     pocket.setState(x, 20, CellState::Occupied);
   pocket.setResolution(0.05);
-  out.push_back({"sealed pocket, geometric", std::make_shared<const OccupancyGrid>(pocket),
-                 {15.5, 5.5}, {35.5, 5.5}, {{"connectivity", "geometric"}}});
+  out.push_back({"sealed pocket, geometric",
+                 std::make_shared<const OccupancyGrid>(pocket),
+                 {15.5, 5.5},
+                 {35.5, 5.5},
+                 {{"connectivity", "geometric"}}});
   for (int f = 0; f < test::kMapFamilyCount; ++f)
     for (std::uint64_t seed = 0; seed < 3; ++seed) {
       test::Scenario s = test::makeScenario(static_cast<test::MapFamily>(f), seed);
@@ -299,14 +302,13 @@ TEST(ConstructionRecord, DetoursEndInAnAcceptedWindowAndMakeUpTheDetouredPath) {
           const DetourWindow& win = d.windows[w];
           ++windows;
           expanded += static_cast<double>(win.expandedCount);
-          const bool accepted =
-              win.outcome == GridDijkstra::Outcome::Found &&
-              (win.window == whole || win.cost < win.boundOutside - 1e-9);
+          const bool accepted = win.outcome == GridDijkstra::Outcome::Found &&
+                                (win.window == whole || win.cost < win.boundOutside - 1e-9);
           EXPECT_EQ(accepted, w + 1 == d.windows.size()) << "window " << w;
           if (w > 0) {  // each window holds the one before
             const CellWindow& p = d.windows[w - 1].window;
-            EXPECT_TRUE(win.window.x0 <= p.x0 && win.window.y0 <= p.y0 &&
-                        win.window.x1 >= p.x1 && win.window.y1 >= p.y1);
+            EXPECT_TRUE(win.window.x0 <= p.x0 && win.window.y0 <= p.y0 && win.window.x1 >= p.x1 &&
+                        win.window.y1 >= p.y1);
             EXPECT_FALSE(win.window == p);
           }
           EXPECT_EQ(win.window == whole, std::isinf(win.boundOutside));

@@ -3,10 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <set>
-
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "planner/planning/line_of_sight.h"
 #include "tests/support/path_checks.h"
@@ -129,9 +128,9 @@ TEST(GridDijkstra, RecorderListsTheExpandedPixelsInOrderUpToItsLimit) {
     const auto plain = d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map));
     std::vector<Cell> cells;
     const GridDijkstra::ExpansionRecorder all{&cells, 1000000};
-    const auto recorded = d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map),
-                                         StopCondition::never(), GridDijkstra::Guide::Octile,
-                                         nullptr, &all);
+    const auto recorded =
+        d.shortestPath(sc.map, a, b, CellWindow::whole(sc.map), StopCondition::never(),
+                       GridDijkstra::Guide::Octile, nullptr, &all);
     ASSERT_EQ(recorded.outcome, GridDijkstra::Outcome::Found) << sc.describe();
     EXPECT_EQ(recorded.cells, plain.cells);
     EXPECT_EQ(recorded.expanded, plain.expanded);

@@ -46,11 +46,13 @@ int main(int argc, char** argv) {
   if (maps.empty())
     for (const char* m : {"map1", "map2", "map3", "map4"})
       maps.push_back(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + m + ".yaml");
-  std::printf("| Map | Optimizer | off: median ms | on: median ms | off: fastest ms | on: fastest "
-              "ms | recorded rounds | expanded pixels |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| Map | Optimizer | off: median ms | on: median ms | off: fastest ms | on: fastest "
+      "ms | recorded rounds | expanded pixels |\n|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : maps) {
     const bd::LoadedMap m = bd::loadMap(path);
-    const bd::Problem base{std::make_shared<const bd::OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
+    const bd::Problem base{
+        std::make_shared<const bd::OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
     for (const char* optimizer : {"gwo", "pso", "ga", "abc", "exact"}) {
       bd::Problem problem = base;
       problem.parameters.set("optimizer", optimizer);

@@ -64,11 +64,12 @@ TEST(Shortcuts, ReportsEveryDropWithTheNeighboursThatSeeEachOther) {
   OccupancyGrid g(20, 20);
   for (int r = 0; r < 12; ++r)
     g.setState(8, r, CellState::Occupied);  // a wall the path goes round
-  const Path input{{2.5, 2.5}, {2.5, 2.5}, {4.5, 8.5}, {6.5, 13.5}, {9.5, 14.5},
-                   {12.5, 12.5}, {14.5, 6.5}, {16.5, 2.5}};
+  const Path input{{2.5, 2.5},  {2.5, 2.5},   {4.5, 8.5},  {6.5, 13.5},
+                   {9.5, 14.5}, {12.5, 12.5}, {14.5, 6.5}, {16.5, 2.5}};
   Path p = input;
   std::vector<ShortcutDrop> drops;
-  const std::size_t removed = applyShortcuts(g, p, nullptr, StopCondition::never(), nullptr, &drops);
+  const std::size_t removed =
+      applyShortcuts(g, p, nullptr, StopCondition::never(), nullptr, &drops);
   ASSERT_EQ(drops.size(), removed);
   ASSERT_GE(drops.size(), 3u);
   EXPECT_EQ(drops[0].pass, 0);  // the duplicate first

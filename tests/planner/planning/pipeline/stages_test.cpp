@@ -22,8 +22,8 @@ class StageLog : public PipelineObserver {
   struct Entry {
     std::string stage;
     bool hasArtifacts = false;
-    std::size_t filled = 0;      // fill.values
-    std::size_t descent = 0;     // descent's nodes
+    std::size_t filled = 0;   // fill.values
+    std::size_t descent = 0;  // descent's nodes
     std::size_t keyPoints = 0;
     std::size_t pathPoints = 0;
     PlanStatus status = PlanStatus::NoPath;
@@ -59,13 +59,12 @@ TEST(PipelineStages, AnObserverSeesEveryStageInOrderWithWhatItBuilt) {
   BulldozerPlanner planner;
   StageLog log;
   planner.setObserver(&log);
-  const Result r = planner.solve(
-      {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}},
-      StopCondition::never());
+  const Result r =
+      planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}},
+                    StopCondition::never());
   ASSERT_EQ(r.status, PlanStatus::Success) << r.message;
-  EXPECT_EQ(log.stages(), (std::vector<std::string>{"inflate", "field", "blocks", "fill",
-                                                     "descent", "optimisation", "detours",
-                                                     "shortcuts"}));
+  EXPECT_EQ(log.stages(), (std::vector<std::string>{"inflate", "field", "blocks", "fill", "descent",
+                                                    "optimisation", "detours", "shortcuts"}));
   // The timings name the same stages in the same order.
   ASSERT_EQ(r.timings.size(), log.entries.size());
   for (std::size_t k = 0; k < r.timings.size(); ++k)
@@ -106,8 +105,10 @@ TEST(PipelineStages, TheObserverSeesTheStageWhereTheRunEnded) {
     pocket.setState(x, 20, CellState::Occupied);
   StageLog stuck;
   planner.setObserver(&stuck);
-  const Result r = planner.solve({std::make_shared<const OccupancyGrid>(pocket), {15.5, 5.5},
-                                  {35.5, 5.5}, {{"connectivity", "geometric"}, {"fallback", "false"}}},
+  const Result r = planner.solve({std::make_shared<const OccupancyGrid>(pocket),
+                                  {15.5, 5.5},
+                                  {35.5, 5.5},
+                                  {{"connectivity", "geometric"}, {"fallback", "false"}}},
                                  StopCondition::never());
   ASSERT_EQ(r.status, PlanStatus::LocalMinimum) << r.message;
   EXPECT_EQ(stuck.stages().back(), "descent");
