@@ -15,8 +15,8 @@ double msBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_cl
 }  // namespace
 
 PhaseTimer::PhaseTimer(Result& result, const StopCondition& stop) : m_result(result), m_stop(stop) {
-  for (const char* name : kStageNames)
-    m_result.timings.push_back({name, 0.0});
+  for (const Stage& stage : kBulldozerStages)
+    m_result.timings.push_back({stage.name, 0.0});
 }
 
 void PhaseTimer::lap(const char* stage) {
@@ -25,7 +25,7 @@ void PhaseTimer::lap(const char* stage) {
     if (m_result.timings[k].phase == stage) {
       m_result.timings[k].ms += msBetween(m_last, now);
       m_stop.reportProgress(
-          {static_cast<int>(k) + 1, static_cast<int>(std::size(kStageNames)), stage});
+          {static_cast<int>(k) + 1, static_cast<int>(std::size(kBulldozerStages)), stage});
     }
   m_last = now;
 }

@@ -12,7 +12,7 @@ namespace bd {
 
 class PhaseTimer {
  public:
-  // Lists every stage of kStageNames in `result.timings`.
+  // Lists every stage of kBulldozerStages in `result.timings`.
   PhaseTimer(Result& result, const StopCondition& stop);
   // Adds the time since the last call (or construction) to `stage`, reports it done.
   void lap(const char* stage);

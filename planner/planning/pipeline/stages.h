@@ -32,14 +32,19 @@ struct Stage {
   StageOutcome (*run)(PipelineState&);
 };
 
+// The planner's run, in order (also Result::timings' order and the progress bar's "k of 8").
+// clang-format off
 inline constexpr Stage kBulldozerStages[] = {
-    {"inflate", inflateStage}, {"field", fieldStage},         {"blocks", blocksStage},
-    {"fill", fillStage},       {"descent", descentStage},     {"optimisation", optimisationStage},
-    {"detours", detoursStage}, {"shortcuts", shortcutsStage},
+    {"inflate", inflateStage},
+    {"field", fieldStage},
+    {"blocks", blocksStage},
+    {"fill", fillStage},
+    {"descent", descentStage},
+    {"optimisation", optimisationStage},
+    {"detours", detoursStage},
+    {"shortcuts", shortcutsStage},
 };
-
-inline constexpr const char* kStageNames[] = {"inflate", "field",        "blocks",  "fill",
-                                              "descent", "optimisation", "detours", "shortcuts"};
+// clang-format on
 
 // Runs `stages` in order until one ends the run (or all ran); after each one, hands the state to
 // `observer` (optional).
