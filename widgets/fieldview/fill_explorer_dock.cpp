@@ -40,16 +40,13 @@ FillScene fillSceneOf(const PlanResponse& plan) {
   if (!plan.field)
     return scene;
   const FieldSnapshot& field = *plan.field;
-  FillResult fill;
-  fill.values = field.filledValues;
-  fill.trace = field.fillTrace;
-  fill.cycle = field.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
-  scene = makeFillScene(map, field.potential, field.blocks, goalBlock, fill, plan.problem.goal,
-                        plan.problem.start);
+  scene = makeFillScene(map, field.potential, field.blocks, goalBlock, field.fill,
+                        plan.problem.goal, plan.problem.start);
   scene.path = plan.result.path;
+  scene.construction = field.construction;
   return scene;
 }
 

@@ -132,16 +132,12 @@ FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field,
 
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
                       std::optional<Point2> start, const Path& path) {
-  FillResult fill;
-  fill.values = artifacts.filledValues;
-  fill.trace = artifacts.fillTrace;
-  fill.unreachable = artifacts.unreachableBlocks;
-  fill.cycle = artifacts.fillCycle;
   const OccupancyGrid empty;
   const OccupancyGrid& map = artifacts.planningMap ? *artifacts.planningMap : empty;
-  FillScene scene =
-      makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock, fill, goal, start);
+  FillScene scene = makeFillScene(map, artifacts.field, artifacts.blocks, artifacts.goalBlock,
+                                  artifacts.fill, goal, start);
   scene.path = path;
+  scene.construction = artifacts.construction;
   return scene;
 }
 

@@ -515,6 +515,14 @@ void MainWindow::createDocks() {
   fillDock->hide();
   connect(this, &MainWindow::planShown, fillDock,
           [this, fillDock] { fillDock->setPlan(m_canvas->plan()); });
+  // The dock's path-construction steps need a recorded plan: record while it is shown, and plan
+  // again when it opens on a Bulldozer plan that did not record.
+  connect(fillDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    m_planner->setRecording(visible);
+    const auto& shown = m_canvas->plan();
+    if (visible && shown && shown->field && !shown->field->construction && !m_planner->isBusy())
+      plan();
+  });
   // The planners side by side on the current map (issue 12), on demand (View menu).
   auto* compareDock =
       new CompareDock(m_document, m_canvas, m_prompter, m_options.plannerFactory, this);
@@ -587,8 +595,8 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                                : tr("block %L1").arg(block);
   if (block > 0) {
     const double before = field->blocks.value(node);
-    const double after = node - 1 < static_cast<int>(field->filledValues.size())
-                             ? field->filledValues[node - 1]
+    const double after = node - 1 < static_cast<int>(field->fill.values.size())
+                             ? field->fill.values[node - 1]
                              : before;
     text += after != before
                 ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)

@@ -22,6 +22,10 @@ class PlanController : public QObject {
   // Queues a plan of `problem`; returns its id.
   quint64 request(const std::string& plannerName, Problem problem);
   void cancel();  // cancels the running and the queued plan
+  // The next requests ask a Bulldozer run to record how it built the path (PlanRequest::record):
+  // on while the Fill dock is shown.
+  void setRecording(bool on) { m_record = on; }
+  bool isRecording() const { return m_record; }
   bool isBusy() const { return m_running.has_value(); }
   quint64 latestId() const { return m_nextId - 1; }
   // Plans finished (shown or superseded) since construction: for the re-plan rate.
@@ -47,6 +51,7 @@ class PlanController : public QObject {
   quint64 m_runningId = 0;
   std::optional<PlanRequest> m_queued;
   bool m_busyShown = false;
+  bool m_record = false;
 };
 
 }  // namespace bd

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   }
   const bd::OccupancyGrid& map = *plan.problem.map;
   std::printf("%s: %dx%d, %d blocks, %zu fill steps, %d runs\n", qPrintable(args[1]), map.width(),
-              map.height(), plan.field->blocks.count(), plan.field->fillTrace.size(), runs);
+              map.height(), plan.field->blocks.count(), plan.field->fill.trace.size(), runs);
   std::printf("scene (fillSceneOf)   median %8.1f ms\n", medianOf(sceneMs));
   std::printf("explorer.setScene     median %8.1f ms\n", medianOf(showMs));
   std::printf("refresh total         median %8.1f ms\n", medianOf(sceneMs) + medianOf(showMs));
