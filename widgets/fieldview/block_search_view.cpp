@@ -24,6 +24,7 @@ struct BlockSearchView::Impl {
   std::vector<QCPGraph*> leaderGraphs;  // alpha, beta, delta (or the one leader)
   std::vector<QCPItemText*> leaderLabels;
   QCPGraph* bestGraph = nullptr;
+  QCPItemRect* outline = nullptr;
   QCustomPlot* plot = nullptr;
   QCPGraph* curveGraph = nullptr;
   QCPGraph* nowGraph = nullptr;
@@ -69,18 +70,23 @@ BlockSearchView::BlockSearchView(QWidget* parent)
   d.map = new QCPColorMap(d.field->xAxis, d.field->yAxis);
   d.map->setInterpolate(true);
   d.map->setGradient(gradient());
-  d.packGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(40, 40, 40, 160),
-                                                 QColor(255, 255, 255, 150), 7));
+  d.outline = new QCPItemRect(d.field);
+  d.outline->setPen(QPen(Qt::white, 1.5, Qt::DashLine));
+  d.outline->setBrush(Qt::NoBrush);
+  d.packGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 30, 30, 200),
+                                                 QColor(255, 255, 255, 170), 9));
   for (int k = 0; k < 3; ++k) {
     d.leaderGraphs.push_back(scatter(
-        d.field, QCPScatterStyle(QCPScatterStyle::ssDiamond, Qt::black, leaderColour(k), 12)));
+        d.field, QCPScatterStyle(QCPScatterStyle::ssDiamond, Qt::black, leaderColour(k), 15 - 2 * k)));
     auto* label = new QCPItemText(d.field);
     label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    label->setPadding(QMargins(6 + 4 * k, 0, 0, 2 + 10 * k));  // apart when the leaders meet
     label->setColor(Qt::white);
     label->setFont(QFont(font().family(), 10, QFont::Bold));
     d.leaderLabels.push_back(label);
   }
   d.bestGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssStar, Qt::white, 16));
+  connect(d.field, &QCustomPlot::afterLayout, this, &BlockSearchView::fitSquare);
 
   d.plot = new QCustomPlot(this);
   d.plot->setMinimumSize(240, 110);
@@ -107,10 +113,28 @@ BlockSearchView::BlockSearchView(QWidget* parent)
 
 BlockSearchView::~BlockSearchView() = default;
 
-void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>& background) {
+// The block and a margin around it, map pixels square: the ranges are set after every layout of
+// the plot (its axis rect's size is known only then), before it is drawn.
+void BlockSearchView::fitSquare() {
+  QCustomPlot* plot = m_impl->field;
+  const BlockGrid::Rect& b = m_impl->search.rect;
+  const double m = 0.3 * std::max(b.x1 - b.x0, b.y1 - b.y0);
+  QCPRange x(b.x0 - m, b.x1 + m), y(b.y0 - m, b.y1 + m);
+  const QRect a = plot->axisRect()->rect();
+  if (a.width() > 0 && a.height() > 0 && x.size() > 0 && y.size() > 0) {
+    const double perPixel = std::max(x.size() / a.width(), y.size() / a.height());
+    x = QCPRange(x.center() - perPixel * a.width() / 2, x.center() + perPixel * a.width() / 2);
+    y = QCPRange(y.center() - perPixel * a.height() / 2, y.center() + perPixel * a.height() / 2);
+  }
+  plot->xAxis->setRange(x);
+  plot->yAxis->setRange(y);
+}
+
+void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>& background,
+                                const BlockGrid::Rect& area) {
   Impl& d = *m_impl;
   d.search = search;
-  const BlockGrid::Rect& r = search.rect;
+  const BlockGrid::Rect& r = area;
   const int cols = std::max(1, background.width()), rows = std::max(1, background.height());
   const double cw = double(r.x1 - r.x0) / cols, ch = double(r.y1 - r.y0) / rows;
   d.map->data()->setSize(cols, rows);
@@ -127,8 +151,9 @@ void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>&
     }
   if (std::isfinite(low))
     d.map->setDataRange(QCPRange(low, high > low ? high : low + 1));
-  d.field->xAxis->setRange(r.x0, r.x1);
-  d.field->yAxis->setRange(r.y0, r.y1);
+  const BlockGrid::Rect& b = search.rect;  // the block itself, outlined
+  d.outline->topLeft->setCoords(b.x0, b.y0);
+  d.outline->bottomRight->setCoords(b.x1, b.y1);
 
   d.curve.clear();
   QVector<double> xs, ys;

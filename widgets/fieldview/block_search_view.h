@@ -23,9 +23,10 @@ class BlockSearchView : public QWidget {
   explicit BlockSearchView(QWidget* parent = nullptr);
   ~BlockSearchView() override;
 
-  // The search to show and its block's field: `background` samples the potential over
-  // search.rect, cell (i, j) at x0 + (i + 0.5) * width / cols, likewise for y.
-  void setSearch(const BlockSearch& search, const Grid2D<double>& background);
+  // The search to show and the field around its block: `background` samples the potential over
+  // `area` (the block and a margin), cell (i, j) at x0 + (i + 0.5) * width / cols, likewise for y.
+  void setSearch(const BlockSearch& search, const Grid2D<double>& background,
+                 const BlockGrid::Rect& area);
   // Round r of the search's history (clamped).
   void setRound(int r);
   int round() const;
@@ -43,6 +44,7 @@ class BlockSearchView : public QWidget {
   void changeEvent(QEvent* event) override;
 
  private:
+  void fitSquare();
   Retranslator m_texts;
   struct Impl;
   std::unique_ptr<Impl> m_impl;

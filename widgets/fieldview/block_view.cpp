@@ -401,7 +401,8 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
   p.drawText(QPointF(x, y + 12), tr("value"));
   x += fm.horizontalAdvance(tr("value")) + 14;
   entry(palette::minimum(), Qt::SolidLine, false, tr("local minimum"));
-  entry(palette::raised(), Qt::SolidLine, false, tr("raised at this step"));
+  entry(palette::raised(), Qt::SolidLine, false,
+        m_highlightIsDescent ? tr("the descent's next block") : tr("raised at this step"));
   entry(palette::neighbour(), Qt::DashLine, false, tr("its neighbours"));
   entry(palette::goal(), Qt::SolidLine, false, tr("goal"));
   entry(palette::impassable(), Qt::SolidLine, true, tr("impassable"));

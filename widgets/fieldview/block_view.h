@@ -25,6 +25,12 @@ class BlockView : public QWidget {
   const std::vector<double>& values() const { return m_values; }
   // Outline `block` (raised at the current step; 0 = none) and `neighbours`.
   void setHighlight(int block, const std::vector<int>& neighbours);
+  // The outlined block is the descent's next one (a path-construction step), not a raised one:
+  // the legend says so.
+  void setHighlightIsDescent(bool descent) {
+    m_highlightIsDescent = descent;
+    update();
+  }
   int highlightedBlock() const { return m_highlight; }
   const std::vector<int>& highlightedNeighbours() const { return m_neighbours; }
   const std::vector<int>& localMinima() const { return m_minima; }
@@ -85,6 +91,7 @@ class BlockView : public QWidget {
   std::vector<double> m_values;
   std::vector<int> m_minima;
   int m_highlight = 0;
+  bool m_highlightIsDescent = false;
   std::vector<int> m_neighbours;
   int m_descentStart = 0;
   std::vector<int> m_descent;

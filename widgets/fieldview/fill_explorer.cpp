@@ -29,7 +29,14 @@ PathConstructionState pathAtEnd(const ConstructionRecord& record) {
   return s;
 }
 
-// The scene's potential over a block, at its pixel centres (obstacles NaN: drawn dark).
+// A block and a margin of a third of its side around it, within the map.
+BlockGrid::Rect aroundBlock(const BlockGrid::Rect& r, int width, int height) {
+  const int m = std::max(1, std::max(r.x1 - r.x0, r.y1 - r.y0) / 3);
+  return {std::max(0, r.x0 - m), std::max(0, r.y0 - m), std::min(width, r.x1 + m),
+          std::min(height, r.y1 + m)};
+}
+
+// The scene's potential over a rectangle, at its pixel centres (obstacles NaN: drawn dark).
 Grid2D<double> sampleBlock(const FillScene& scene, const BlockGrid::Rect& r) {
   Grid2D<double> out(std::max(1, r.x1 - r.x0), std::max(1, r.y1 - r.y0),
                      std::numeric_limits<double>::quiet_NaN());
@@ -151,6 +158,7 @@ void FillExplorer::showStep(int k) {
     return;
   }
   m_lastStage.reset();
+  m_blocks->setHighlightIsDescent(false);
   const TraceCursor& cursor = m_stepper->cursor();
   const FillEvent* event = cursor.event(k);
   std::vector<int> neighbours;
@@ -177,13 +185,16 @@ void FillExplorer::showConstructionStep(const ConstructionStep& step) {
     for (const DescentNeighbour& n : d.neighbours)
       neighbours.push_back(n.node);
     m_blocks->setHighlight(d.to ? d.to : d.from, neighbours);
+    m_blocks->setHighlightIsDescent(true);
   } else {
     m_blocks->setHighlight(0, {});
   }
   if (step.stage == ConstructionStage::Search) {
     if (m_shownSearch != step.item) {
       const BlockSearch& search = record.searches[step.item];
-      m_search->setSearch(search, sampleBlock(m_scene, search.rect));
+      const BlockGrid::Rect area = aroundBlock(search.rect, m_scene.field.width(),
+                                               m_scene.field.height());
+      m_search->setSearch(search, sampleBlock(m_scene, area), area);
       m_shownSearch = step.item;
     }
     m_search->setRound(step.sub);
