@@ -7,6 +7,8 @@
 #include <QTabWidget>
 #include <algorithm>
 
+#include "planner/map/map_io.h"
+#include "planner/planning/bulldozer_planner.h"
 #include "tests/support/construction_fixture.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/block_search_view.h"
@@ -128,6 +130,46 @@ TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
   EXPECT_EQ(std::count(drop.path.begin(), drop.path.end(), rec.shortcuts[0].dropped), 0);
   explorer.stepper()->back();
   EXPECT_EQ(explorer.pathView()->state().path, rec.detoured);
+}
+
+// Planned for real (map 4, GWO, the recording on): the stepper has the fill's steps and then one per
+// recorded descent step, round, window and drop; at every round of every block the pack and the
+// leaders drawn are the optimizer's recorded ones, and the last step shows the planner's path.
+TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
+  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  BulldozerPlanner planner;
+  planner.setRecording(true);
+  const Result result = planner.solve(
+      {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}}, StopCondition::never());
+  ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
+  ASSERT_TRUE(planner.lastArtifacts() && planner.lastArtifacts()->construction);
+  const FillScene scene = fillSceneOf(*planner.lastArtifacts(), *m.goal, *m.start, result.path);
+  const ConstructionRecord& rec = *scene.construction;
+  FillExplorer explorer;
+  explorer.setScene(scene);
+  FillStepper* stepper = explorer.stepper();
+  const int fillSteps = static_cast<int>(scene.fill.trace.size());
+  int expected = fillSteps + static_cast<int>(rec.descent.size() + rec.shortcuts.size());
+  for (const BlockSearch& search : rec.searches)
+    expected += std::max<int>(1, search.history.rounds.size());
+  for (const DetourRecord& detour : rec.detours)
+    expected += std::max<int>(1, detour.windows.size());
+  EXPECT_EQ(stepper->stepCount(), expected);
+  ASSERT_FALSE(rec.searches.empty());
+  int k = fillSteps + static_cast<int>(rec.descent.size());
+  for (const BlockSearch& search : rec.searches)
+    for (const OptimizerRound& round : search.history.rounds) {
+      stepper->setStep(++k);
+      ASSERT_EQ(explorer.blockSearchView()->shownLeaders(), round.leaders) << "step " << k;
+      EXPECT_EQ(explorer.blockSearchView()->shownBest(), round.best) << "step " << k;
+      std::vector<Point2> pack;  // the rest of the pack: every recorded agent that is not a leader
+      for (const Point2& p : round.agents)
+        if (std::find(round.leaders.begin(), round.leaders.end(), p) == round.leaders.end())
+          pack.push_back(p);
+      EXPECT_EQ(explorer.blockSearchView()->shownPack(), pack) << "step " << k;
+    }
+  stepper->last();
+  EXPECT_EQ(explorer.pathView()->state().path, result.path);
 }
 
 }  // namespace
