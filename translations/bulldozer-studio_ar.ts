@@ -2,16 +2,11 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ar">
 <context>
-    <name>CanvasExport</name>
+    <name>CompareFigure</name>
     <message>
-        <location filename="../widgets/export/canvas_export.cpp" line="+35"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>could not encode the PNG image</source>
-        <translation>تعذّر ترميز صورة PNG</translation>
+        <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
+        <source>Planner comparison</source>
+        <translation>مقارنة المخطِّطات</translation>
     </message>
 </context>
 <context>
@@ -63,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+40"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -537,6 +532,264 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>ViewExport</name>
+    <message>
+        <location filename="../widgets/fieldview/view_export.cpp" line="+17"/>
+        <source>Export View</source>
+        <translation>تصدير العرض</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot Export View</source>
+        <translation>تعذّر تصدير العرض</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Export View...</source>
+        <translation>تصدير العرض...</translation>
+    </message>
+</context>
+<context>
+    <name>bd</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+59"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>تتعذّر الكتابة في %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
+        <source>Bulldozer (exact)</source>
+        <translation>البلدوزر (دقيق)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>البلدوزر (%1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adaptive APF</source>
+        <translation>APF متكيّف</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fluid</source>
+        <translation>الموائع</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+26"/>
+        <source>Success</source>
+        <translation>نجاح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>لا يوجد مسار</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>البداية غير صالحة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>الهدف غير صالح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>محاصَر</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>ضيّق جدًا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>انتهت المهلة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>أُلغي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>معاملات غير صالحة</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
+        <source>could not encode the PNG image</source>
+        <translation>تعذّر ترميز صورة PNG</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>الشكل فارغ (0 × 0 بكسل)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+26"/>
+        <source>Descent %1 of %2: </source>
+        <translation>الانحدار %1 من %2: </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
+        <translation>الكتلة %1 (%2) عالقة: لا أحد من جيرانها القابلة للعبور وعددها %3 أدنى منها. يُكمِل البديلُ الاحتياطي المسارَ بخوارزمية دايكسترا على الشبكة.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
+        <translation>الكتلة %1 (%2) -&gt; الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>, the goal&apos;s block</source>
+        <translation>، وهي كتلة الهدف</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Block %1 (search %2 of %3)</source>
+        <translation>الكتلة %1 (البحث %2 من %3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>: no allowed pixel in this block, no point chosen</source>
+        <translation>: لا يوجد بكسل مسموح به في هذه الكتلة، فلم تُختَر أي نقطة</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
+        <translation>، تهيئة %1: %2 من الوكلاء في مواضع عشوائية، وأفضل قيمة %3 عند %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
+        <translation>، الجولة %2 من %3 في %1: أفضل قيمة %4 عند %5 بعد %6 من التقييمات</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>. The block&apos;s point: %1 (potential %2)</source>
+        <translation>. نقطة الكتلة: %1 (الجهد %2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Detour %1 of %2, %3 -&gt; %4</source>
+        <translation>التحويلة %1 من %2، %3 -&gt; %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>: kept straight</source>
+        <translation>: أُبقي المقطع مستقيمًا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
+        <translation>، النافذة %1 من %2 (%3 × %4 px)، وُسِّع %5 بكسل: </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>no way inside the window; it grows</source>
+        <translation>لا يوجد طريق داخل النافذة؛ فهي تتّسع</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
+        <translation>وُجد طريق كلفته %1 px، لكن طريقًا يغادر النافذة قد لا تتجاوز كلفته %2 px؛ فهي تتّسع</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the straight segment is free and no detour costs less: kept straight</source>
+        <translation>القطعة المستقيمة حرّة ولا توجد تحويلة أقلّ كلفة: أُبقيت مستقيمة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
+        <translation>التحويلة (%1 px) أقصر من أي طريق يغادر النافذة (%2 px على الأقل)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the detour (%1 px), searched over the whole map</source>
+        <translation>التحويلة (%1 px)، بعد البحث في الخريطة كلها</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
+        <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the pack follows its three best wolves, alpha, beta and delta</source>
+        <translation>يتبع القطيعُ أفضلَ ثلاثة ذئاب فيه: ألفا وبيتا ودلتا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
+        <translation>يُجذَب كل جسيم نحو أفضل موضع له ونحو أفضل موضع للسرب</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the fittest individuals breed and the elite survives</source>
+        <translation>يتكاثر الأفراد الأصلح وتبقى النخبة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the bees search around the best food sources</source>
+        <translation>يبحث النحل حول أفضل مصادر الغذاء</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>every pixel centre of the block is valued</source>
+        <translation>يُقيَّم مركز كل بكسل في الكتلة</translation>
+    </message>
+</context>
+<context>
     <name>bd::AboutDialog</name>
     <message>
         <location filename="../widgets/mainwindow/about_dialog.cpp" line="+86"/>
@@ -586,9 +839,32 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>bd::BlockSearchView</name>
+    <message>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+100"/>
+        <source>x (px)</source>
+        <translation>x (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (بكسل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>round</source>
+        <translation>الجولة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>best potential</source>
+        <translation>أفضل جهد</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+126"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -608,12 +884,84 @@ Kuffner and LaValle 2000.</source>
         <translation>الانحدار الأشدّ من الكتلة %1: يصل إلى كتلة الهدف %2 في %3</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+39"/>
+        <source>Blocks</source>
+        <translation>الكتل</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Block %1, part %2: %3</source>
+        <translation>الكتلة %1، الجزء %2: %3</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, part of %2 (%3)</source>
+        <translation>%1، جزء من %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> impassable</source>
+        <translation> غير قابلة للعبور</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>No neighbours.</source>
+        <translation>لا جيران لها.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Neighbours: %1.</source>
+        <translation>الجيران: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not a local minimum: it is the goal&apos;s block.</source>
+        <translation>ليست حدًّا أدنى محليًا: إنها كتلة الهدف.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not a local minimum: it is impassable.</source>
+        <translation>ليست حدًّا أدنى محليًا: إنها غير قابلة للعبور.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not a local minimum: neighbour %1 is lower (%2 &lt; %3).</source>
+        <translation>ليست حدًّا أدنى محليًا: الجارة %1 أدنى منها (%2 &lt; %3).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A local minimum: it has no enterable neighbour.</source>
+        <translation>حدّ أدنى محلي: ليس لها جار يمكن دخوله.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>A local minimum: none of its %n enterable neighbour(s) is lower.</source>
+        <translation>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+            <numerusform>حدّ أدنى محلي: لا أحد من جيرانها التي يمكن دخولها وعددها %n أدنى منها.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Raised at this step.</source>
+        <translation>رُفعت في هذه الخطوة.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>No blocks yet: plan a map to see them.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+123"/>
         <location line="+1"/>
         <source>id</source>
         <translation>المعرّف</translation>
@@ -630,9 +978,14 @@ Kuffner and LaValle 2000.</source>
         <translation>حدّ أدنى محلي</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>raised at this step</source>
         <translation>رُفعت في هذه الخطوة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the descent&apos;s next block</source>
+        <translation>الكتلة التالية في الانحدار</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -650,39 +1003,19 @@ Kuffner and LaValle 2000.</source>
         <translation>غير قابلة للعبور</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+53"/>
+        <source>Block %1 is cut by a wall into %2 parts: %3</source>
+        <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
+    </message>
+    <message>
+        <location line="-271"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+270"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Block %1, cut by a wall into %2 parts: %3</source>
-        <translation>الكتلة %1، يقسمها جدار إلى %2 أجزاء: %3</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source> (impassable)</source>
-        <translation> (غير قابلة للعبور)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (goal)</source>
-        <translation> (الهدف)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (local minimum)</source>
-        <translation> (حدّ أدنى محلي)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> (raised at this step)</source>
-        <translation> (رُفعت في هذه الخطوة)</translation>
     </message>
 </context>
 <context>
@@ -699,6 +1032,213 @@ Kuffner and LaValle 2000.</source>
         <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
         <source>Bucket Fill</source>
         <translation>تعبئة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareChart</name>
+    <message>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+77"/>
+        <source>Path length</source>
+        <translation>طول المسار</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length (px)</source>
+        <translation>الطول (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planning time</source>
+        <translation>زمن التخطيط</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Time (ms, log scale)</source>
+        <translation>الزمن (ms، مقياس لوغاريتمي)</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareDock</name>
+    <message>
+        <location filename="../widgets/compare/compare_dock.cpp" line="+14"/>
+        <source>Compare</source>
+        <translation>المقارنة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ComparePanel</name>
+    <message>
+        <location filename="../widgets/compare/compare_panel.cpp" line="+87"/>
+        <source>Run</source>
+        <translation>تشغيل</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plan with every ticked planner on the current map, start and goal</source>
+        <translation>خطّط بكل مخطِّط محدَّد على الخريطة ونقطتي البداية والهدف الحالية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export table...</source>
+        <translation>تصدير الجدول...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export figure...</source>
+        <translation>تصدير الشكل...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The planners to compare; Bulldozer with the Parameters panel&apos;s values, the others with their defaults, all with fixed seeds</source>
+        <translation>المخطِّطات المراد مقارنتها؛ البلدوزر بقيم لوحة المعاملات، والبقية بقيمها الافتراضية، وجميعها ببذور ثابتة</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>There is no map to plan on: open a map or make a new one first.</source>
+        <translation>لا توجد خريطة للتخطيط عليها: افتح خريطة أو أنشئ خريطة جديدة أولًا.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The start is outside the map or on an obstacle: drag S to a free pixel.</source>
+        <translation>نقطة البداية خارج الخريطة أو على عائق: اسحب S إلى بكسل حرّ.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The goal is outside the map or on an obstacle: drag G to a free pixel.</source>
+        <translation>الهدف خارج الخريطة أو على عائق: اسحب G إلى بكسل حرّ.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No planner is ticked: tick at least one planner to compare.</source>
+        <translation>لم يُحدَّد أي مخطِّط: حدّد مخطِّطًا واحدًا على الأقل للمقارنة.</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 of %2: %3</source>
+        <translation>%1 من %2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planning with %1...</source>
+        <translation>جارٍ التخطيط باستخدام %1...</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Cancelled</source>
+        <translation>أُلغي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancelled after %1 of %2 planners.</source>
+        <translation>أُلغي بعد %1 من %2 من المخطِّطات.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Done</source>
+        <translation>تمّ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 of %2 planners found a path.</source>
+        <translation>وجد %1 من %2 من المخطِّطات مسارًا.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The map, start or goal changed: Run again to compare on it.</source>
+        <translation>تغيّرت الخريطة أو البداية أو الهدف: اضغط «تشغيل» مجدّدًا للمقارنة عليها.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Cannot export %1: %2</source>
+        <translation>تعذّر تصدير %1: %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Export Comparison Table</source>
+        <translation>تصدير جدول المقارنة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>CSV table (*.csv)</source>
+        <translation>جدول CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Export Comparison Figure</source>
+        <translation>تصدير شكل المقارنة</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Compare planners</source>
+        <translation>مقارنة المخطِّطات</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareTableModel</name>
+    <message>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+86"/>
+        <source>Path length in map pixels, as the paper&apos;s tables give it</source>
+        <translation>طول المسار ببكسلات الخريطة، كما تورده جداول البحث</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Planning time as the planner reported it (Result::totalMs)</source>
+        <translation>زمن التخطيط كما أبلغ عنه المخطِّط (Result::totalMs)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The least distance from the path to an obstacle, on the map as drawn</source>
+        <translation>أقل مسافة بين المسار وأي عائق، على الخريطة كما رُسمت</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Waypoints where the heading changes</source>
+        <translation>نقاط الطريق التي يتغيّر عندها الاتجاه</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading change per metre travelled, in radians: lower is smoother</source>
+        <translation>تغيّر الاتجاه لكل متر مقطوع، بالراديان: القيمة الأدنى أكثر سلاسة</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Planner</source>
+        <translation>المخطِّط</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>الحالة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Length (px)</source>
+        <translation>الطول (px)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time (ms)</source>
+        <translation>الزمن (ms)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Clearance (m)</source>
+        <translation>الخلوص (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Turns</source>
+        <translation>المنعطفات</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Smoothness (rad/m)</source>
+        <translation>السلاسة (rad/m)</translation>
     </message>
 </context>
 <context>
@@ -720,7 +1260,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+98"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
         <source>Before fill</source>
         <translation>قبل الردم</translation>
     </message>
@@ -773,13 +1313,13 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+12"/>
-        <location line="+235"/>
-        <location line="+64"/>
+        <location line="+303"/>
+        <location line="+71"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-251"/>
+        <location line="-323"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>
@@ -789,7 +1329,12 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>(%1، %2)  %3</translation>
     </message>
     <message>
-        <location line="+182"/>
+        <location line="+198"/>
+        <source>Field 2-D</source>
+        <translation>الحقل ثنائي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+49"/>
         <source>block value</source>
         <translation>قيمة الكتلة</translation>
     </message>
@@ -797,17 +1342,31 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+44"/>
-        <source>Before fill</source>
-        <translation>قبل الردم</translation>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <source>Raw potential</source>
+        <translation>الجهد الخام</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>بعد الردم (الكتل)</translation>
+        <source>Block averages</source>
+        <translation>متوسطات الكتل</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Filled blocks</source>
+        <translation>الكتل بعد الردم</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Raw: the potential at every pixel.
+Block averages: each block&apos;s mean before the fill.
+Filled: the block values at the current step of the fill, as the planner sees them.</source>
+        <translation>الخام: الجهد عند كل بكسل.
+متوسطات الكتل: متوسط كل كتلة قبل الردم.
+بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>خطّي</translation>
     </message>
@@ -823,6 +1382,17 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+2"/>
+        <source>Clamp the heights: the bumps on the obstacles dwarf the bowl around the goal.</source>
+        <translation>قصّ الارتفاعات: النتوءات على العوائق تُقزِّم الحوض المحيط بالهدف.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+129"/>
+        <source>Clamp %1 %</source>
+        <translation>القصّ %1 %</translation>
+    </message>
+    <message>
+        <location line="-127"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -832,19 +1402,32 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+35"/>
+        <location line="+167"/>
+        <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
+        <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The 3-D view could not be rendered.</source>
+        <translation>تعذّر تصيير العرض ثلاثي الأبعاد.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Field 3-D</source>
+        <translation>الحقل ثلاثي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+126"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <location line="+35"/>
+        <location line="+1"/>
         <source>y (px)</source>
         <translation>y (بكسل)</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+3"/>
         <source>log10 value</source>
         <translation>القيمة (log10)</translation>
     </message>
@@ -862,7 +1445,7 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+26"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
@@ -876,6 +1459,16 @@ After fill: the block values at the current step of the fill, as the planner see
         <source>Field 3-D</source>
         <translation>الحقل ثلاثي الأبعاد</translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>بناء المسار</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>After the fill: the search for a point inside each block (the pack and its convergence), the Dijkstra detours and the shortcuts</source>
+        <translation>بعد الردم: البحث عن نقطة داخل كل كتلة (القطيع وتقاربه)، وتحويلات دايكسترا، والاختصارات</translation>
+    </message>
 </context>
 <context>
     <name>bd::FillExplorerDock</name>
@@ -888,7 +1481,7 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+33"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
         <source>First step: before the fill</source>
         <translation>الخطوة الأولى: قبل الردم</translation>
     </message>
@@ -909,23 +1502,28 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+2"/>
-        <source>Last step: the filled field</source>
-        <translation>الخطوة الأخيرة: الحقل بعد الردم</translation>
+        <source>Last step: the filled field, or the finished path</source>
+        <translation>الخطوة الأخيرة: الحقل بعد الردم، أو المسار المكتمل</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>The fill&apos;s step: 0 is the field before the fill</source>
-        <translation>خطوة الردم: الصفر هو الحقل قبل الردم</translation>
+        <location line="+10"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
+        <translation>الخطوة: 0 هي الحقل قبل الردم؛ تأتي خطوات الردم أولًا، ثم بناء المسار (الانحدار، والبحث في كل كتلة، والتحويلات، والاختصارات)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <source>How fast Play walks through the steps</source>
+        <translation>سرعة المرور على الخطوات عند التشغيل</translation>
+    </message>
+    <message>
+        <location line="+148"/>
+        <source>Path step %1 of %2: %3</source>
+        <translation>خطوة المسار %1 من %2: %3</translation>
+    </message>
+    <message>
+        <location line="-149"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How fast Play walks through the fill</source>
-        <translation>سرعة مرور «تشغيل» على خطوات الردم</translation>
     </message>
 </context>
 <context>
@@ -939,24 +1537,24 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+100"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+103"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
         <location line="+29"/>
-        <location line="+308"/>
+        <location line="+310"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location line="-219"/>
-        <location line="+105"/>
+        <location line="-221"/>
+        <location line="+107"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-102"/>
+        <location line="-104"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -1019,6 +1617,11 @@ After fill: the block values at the current step of the fill, as the planner see
         <location line="+2"/>
         <source>Export &amp;Image...</source>
         <translation>تصدير ال&amp;صورة...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;View...</source>
+        <translation>تصدير ال&amp;عرض...</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1161,7 +1764,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+85"/>
         <source>outside the map</source>
         <translation>خارج الخريطة</translation>
     </message>
@@ -1207,7 +1810,17 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>بلا عنوان</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+24"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+46"/>
+        <source>Still opening %1; try again when it is shown.</source>
+        <translation>ما زال %1 قيد الفتح؛ حاول مجدّدًا عند ظهوره.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Opening %1...</source>
+        <translation>جارٍ فتح %1...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Cannot Open Map</source>
         <translation>تعذّر فتح الخريطة</translation>
     </message>
@@ -1219,7 +1832,7 @@ After fill: the block values at the current step of the fill, as the planner see
 %2</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Opened %1</source>
         <translation>فُتح %1</translation>
     </message>
@@ -1324,7 +1937,7 @@ The previous file, if any, is unchanged.</source>
         <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+18"/>
         <source>Export Image</source>
         <translation>تصدير الصورة</translation>
     </message>
@@ -1451,7 +2064,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+552"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+553"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>

@@ -2,16 +2,11 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>CanvasExport</name>
+    <name>CompareFigure</name>
     <message>
-        <location filename="../widgets/export/canvas_export.cpp" line="+35"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>could not encode the PNG image</source>
-        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
+        <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
+        <source>Planner comparison</source>
+        <translation>Planervergleich</translation>
     </message>
 </context>
 <context>
@@ -63,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+40"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -537,6 +532,264 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>ViewExport</name>
+    <message>
+        <location filename="../widgets/fieldview/view_export.cpp" line="+17"/>
+        <source>Export View</source>
+        <translation>Ansicht exportieren</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot Export View</source>
+        <translation>Ansicht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Export View...</source>
+        <translation>Ansicht exportieren...</translation>
+    </message>
+</context>
+<context>
+    <name>bd</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+59"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
+        <source>Bulldozer (exact)</source>
+        <translation>Bulldozer (exakt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>Bulldozer (%1)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adaptive APF</source>
+        <translation>Adaptives APF</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fluid</source>
+        <translation>Fluid</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+26"/>
+        <source>Success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>Kein Pfad</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>Start ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>Ziel ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>Gefangen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>Zu eng</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>Ungültige Parameter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
+        <source>could not encode the PNG image</source>
+        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>die Abbildung ist leer (0 x 0 Pixel)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+26"/>
+        <source>Descent %1 of %2: </source>
+        <translation>Abstieg %1 von %2: </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
+        <translation>Block %1 (%2) steckt fest: keiner seiner %3 passierbaren Nachbarn liegt tiefer. Die Rückfallebene beendet den Pfad mit einem Raster-Dijkstra.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
+        <translation>Block %1 (%2) -&gt; Block %3 (%4): der tiefste seiner %5 passierbaren Nachbarn</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>, the goal&apos;s block</source>
+        <translation>, der Zielblock</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Block %1 (search %2 of %3)</source>
+        <translation>Block %1 (Suche %2 von %3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>: no allowed pixel in this block, no point chosen</source>
+        <translation>: kein zulässiges Pixel in diesem Block, kein Punkt gewählt</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
+        <translation>, %1-Initialisierung: %2 zufällige Agenten, bester Wert %3 bei %4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
+        <translation>, %1 Runde %2 von %3: bester Wert %4 bei %5 nach %6 Auswertungen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>. The block&apos;s point: %1 (potential %2)</source>
+        <translation>. Der Punkt des Blocks: %1 (Potential %2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Detour %1 of %2, %3 -&gt; %4</source>
+        <translation>Umweg %1 von %2, %3 -&gt; %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>: kept straight</source>
+        <translation>: gerade belassen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
+        <translation>, Fenster %1 von %2 (%3 x %4 px), %5 Pixel expandiert: </translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>no way inside the window; it grows</source>
+        <translation>kein Weg innerhalb des Fensters; es wächst</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
+        <translation>einer mit Kosten %1 px gefunden, aber ein Weg, der das Fenster verlässt, könnte nur %2 px kosten; es wächst</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>the straight segment is free and no detour costs less: kept straight</source>
+        <translation>das gerade Segment ist frei und kein Umweg kostet weniger: gerade belassen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
+        <translation>der Umweg (%1 px) ist kürzer als jeder Weg, der das Fenster verlässt (mindestens %2 px)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the detour (%1 px), searched over the whole map</source>
+        <translation>der Umweg (%1 px), über die ganze Karte gesucht</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
+        <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>the pack follows its three best wolves, alpha, beta and delta</source>
+        <translation>das Rudel folgt seinen drei besten Wölfen, Alpha, Beta und Delta</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
+        <translation>jedes Partikel wird zu seinem eigenen Bestwert und zum Bestwert des Schwarms gezogen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the fittest individuals breed and the elite survives</source>
+        <translation>die fittesten Individuen pflanzen sich fort und die Elite überlebt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the bees search around the best food sources</source>
+        <translation>die Bienen suchen um die besten Futterquellen herum</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>every pixel centre of the block is valued</source>
+        <translation>jeder Pixelmittelpunkt des Blocks wird bewertet</translation>
+    </message>
+</context>
+<context>
     <name>bd::AboutDialog</name>
     <message>
         <location filename="../widgets/mainwindow/about_dialog.cpp" line="+86"/>
@@ -586,9 +839,32 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>bd::BlockSearchView</name>
+    <message>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+100"/>
+        <source>x (px)</source>
+        <translation>x (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>y (px)</source>
+        <translation>y (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>round</source>
+        <translation>Runde</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>best potential</source>
+        <translation>bestes Potential</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+126"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -608,12 +884,80 @@ Kuffner und LaValle 2000.</translation>
         <translation>Steilster Abstieg von Block %1: erreicht den Zielblock %2 in %3</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+39"/>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Block %1, part %2: %3</source>
+        <translation>Block %1, Teil %2: %3</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, part of %2 (%3)</source>
+        <translation>%1, Teil von %2 (%3)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> impassable</source>
+        <translation> unpassierbar</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>No neighbours.</source>
+        <translation>Keine Nachbarn.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Neighbours: %1.</source>
+        <translation>Nachbarn: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not a local minimum: it is the goal&apos;s block.</source>
+        <translation>Kein lokales Minimum: Es ist der Zielblock.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not a local minimum: it is impassable.</source>
+        <translation>Kein lokales Minimum: Er ist unpassierbar.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not a local minimum: neighbour %1 is lower (%2 &lt; %3).</source>
+        <translation>Kein lokales Minimum: Nachbar %1 liegt tiefer (%2 &lt; %3).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>A local minimum: it has no enterable neighbour.</source>
+        <translation>Ein lokales Minimum: Er hat keinen betretbaren Nachbarn.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+1"/>
+        <source>A local minimum: none of its %n enterable neighbour(s) is lower.</source>
+        <translation>
+            <numerusform>Ein lokales Minimum: Keiner seiner %n betretbaren Nachbarn liegt tiefer.</numerusform>
+            <numerusform>Ein lokales Minimum: Keiner seiner %n betretbaren Nachbarn liegt tiefer.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Raised at this step.</source>
+        <translation>In diesem Schritt angehoben.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>No blocks yet: plan a map to see them.</source>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+114"/>
+        <location line="+123"/>
         <location line="+1"/>
         <source>id</source>
         <translation>ID</translation>
@@ -630,9 +974,14 @@ Kuffner und LaValle 2000.</translation>
         <translation>lokales Minimum</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>raised at this step</source>
         <translation>in diesem Schritt angehoben</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>the descent&apos;s next block</source>
+        <translation>der nächste Block des Abstiegs</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -650,39 +999,19 @@ Kuffner und LaValle 2000.</translation>
         <translation>unpassierbar</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+53"/>
+        <source>Block %1 is cut by a wall into %2 parts: %3</source>
+        <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
+    </message>
+    <message>
+        <location line="-271"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+270"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Block %1, cut by a wall into %2 parts: %3</source>
-        <translation>Block %1, durch eine Wand in %2 Teile geteilt: %3</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source> (impassable)</source>
-        <translation> (unpassierbar)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (goal)</source>
-        <translation> (Ziel)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source> (local minimum)</source>
-        <translation> (lokales Minimum)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source> (raised at this step)</source>
-        <translation> (in diesem Schritt angehoben)</translation>
     </message>
 </context>
 <context>
@@ -699,6 +1028,213 @@ Kuffner und LaValle 2000.</translation>
         <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
         <source>Bucket Fill</source>
         <translation>Füllwerkzeug</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareChart</name>
+    <message>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+77"/>
+        <source>Path length</source>
+        <translation>Pfadlänge</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Length (px)</source>
+        <translation>Länge (px)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planning time</source>
+        <translation>Planungszeit</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Time (ms, log scale)</source>
+        <translation>Zeit (ms, logarithmische Skala)</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareDock</name>
+    <message>
+        <location filename="../widgets/compare/compare_dock.cpp" line="+14"/>
+        <source>Compare</source>
+        <translation>Vergleich</translation>
+    </message>
+</context>
+<context>
+    <name>bd::ComparePanel</name>
+    <message>
+        <location filename="../widgets/compare/compare_panel.cpp" line="+87"/>
+        <source>Run</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plan with every ticked planner on the current map, start and goal</source>
+        <translation>Mit jedem angehakten Planer auf der aktuellen Karte, mit aktuellem Start und Ziel planen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export table...</source>
+        <translation>Tabelle exportieren...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export figure...</source>
+        <translation>Abbildung exportieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The planners to compare; Bulldozer with the Parameters panel&apos;s values, the others with their defaults, all with fixed seeds</source>
+        <translation>Die zu vergleichenden Planer; Bulldozer mit den Werten aus dem Parameter-Bereich, die anderen mit ihren Standardwerten, alle mit festen Startwerten</translation>
+    </message>
+    <message>
+        <location line="+64"/>
+        <source>There is no map to plan on: open a map or make a new one first.</source>
+        <translation>Es gibt keine Karte zum Planen: Öffnen Sie zuerst eine Karte oder erstellen Sie eine neue.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The start is outside the map or on an obstacle: drag S to a free pixel.</source>
+        <translation>Der Start liegt außerhalb der Karte oder auf einem Hindernis: Ziehen Sie S auf ein freies Pixel.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The goal is outside the map or on an obstacle: drag G to a free pixel.</source>
+        <translation>Das Ziel liegt außerhalb der Karte oder auf einem Hindernis: Ziehen Sie G auf ein freies Pixel.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No planner is ticked: tick at least one planner to compare.</source>
+        <translation>Kein Planer ist angehakt: Haken Sie mindestens einen Planer zum Vergleichen an.</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>%1 of %2: %3</source>
+        <translation>%1 von %2: %3</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Planning with %1...</source>
+        <translation>Planung mit %1...</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancelled after %1 of %2 planners.</source>
+        <translation>Abgebrochen nach %1 von %2 Planern.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Done</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 of %2 planners found a path.</source>
+        <translation>%1 von %2 Planern haben einen Pfad gefunden.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>The map, start or goal changed: Run again to compare on it.</source>
+        <translation>Karte, Start oder Ziel wurden geändert: Klicken Sie erneut auf „Starten“, um darauf zu vergleichen.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Cannot export %1: %2</source>
+        <translation>%1 kann nicht exportiert werden: %2</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Export Comparison Table</source>
+        <translation>Vergleichstabelle exportieren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>CSV table (*.csv)</source>
+        <translation>CSV-Tabelle (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Export Comparison Figure</source>
+        <translation>Vergleichsabbildung exportieren</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Compare planners</source>
+        <translation>Planer vergleichen</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareTableModel</name>
+    <message>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+86"/>
+        <source>Path length in map pixels, as the paper&apos;s tables give it</source>
+        <translation>Pfadlänge in Kartenpixeln, wie in den Tabellen des Papers angegeben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Planning time as the planner reported it (Result::totalMs)</source>
+        <translation>Planungszeit, wie vom Planer gemeldet (Result::totalMs)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The least distance from the path to an obstacle, on the map as drawn</source>
+        <translation>Der kleinste Abstand des Pfads zu einem Hindernis, auf der Karte wie gezeichnet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Waypoints where the heading changes</source>
+        <translation>Wegpunkte, an denen sich der Kurs ändert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Heading change per metre travelled, in radians: lower is smoother</source>
+        <translation>Kursänderung je gefahrenem Meter, in Radiant: niedriger ist glatter</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Planner</source>
+        <translation>Planer</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Length (px)</source>
+        <translation>Länge (px)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Time (ms)</source>
+        <translation>Zeit (ms)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Clearance (m)</source>
+        <translation>Abstand (m)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Turns</source>
+        <translation>Richtungswechsel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Smoothness (rad/m)</source>
+        <translation>Glattheit (rad/m)</translation>
     </message>
 </context>
 <context>
@@ -720,7 +1256,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+98"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -773,13 +1309,13 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+12"/>
-        <location line="+235"/>
-        <location line="+64"/>
+        <location line="+303"/>
+        <location line="+71"/>
         <source>potential</source>
         <translation>Potential</translation>
     </message>
     <message>
-        <location line="-251"/>
+        <location line="-323"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1, %2)  Block %3  %4</translation>
     </message>
@@ -789,7 +1325,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>(%1, %2)  %3</translation>
     </message>
     <message>
-        <location line="+182"/>
+        <location line="+198"/>
+        <source>Field 2-D</source>
+        <translation>Feld 2-D</translation>
+    </message>
+    <message>
+        <location line="+49"/>
         <source>block value</source>
         <translation>Blockwert</translation>
     </message>
@@ -797,17 +1338,31 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+44"/>
-        <source>Before fill</source>
-        <translation>Vor dem Auffüllen</translation>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <source>Raw potential</source>
+        <translation>Rohes Potential</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>Nach dem Auffüllen (Blöcke)</translation>
+        <source>Block averages</source>
+        <translation>Blockmittelwerte</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Filled blocks</source>
+        <translation>Aufgefüllte Blöcke</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Raw: the potential at every pixel.
+Block averages: each block&apos;s mean before the fill.
+Filled: the block values at the current step of the fill, as the planner sees them.</source>
+        <translation>Roh: das Potential an jedem Pixel.
+Blockmittelwerte: der Mittelwert jedes Blocks vor dem Auffüllen.
+Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>Linear</translation>
     </message>
@@ -823,6 +1378,17 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+2"/>
+        <source>Clamp the heights: the bumps on the obstacles dwarf the bowl around the goal.</source>
+        <translation>Die Höhen begrenzen: Die Beulen auf den Hindernissen lassen die Mulde um das Ziel winzig erscheinen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+129"/>
+        <source>Clamp %1 %</source>
+        <translation>Begrenzung %1 %</translation>
+    </message>
+    <message>
+        <location line="-127"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -832,19 +1398,32 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <location line="+35"/>
+        <location line="+167"/>
+        <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
+        <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The 3-D view could not be rendered.</source>
+        <translation>Die 3-D-Ansicht konnte nicht gerendert werden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Field 3-D</source>
+        <translation>Feld 3-D</translation>
+    </message>
+    <message>
+        <location line="+126"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
     <message>
-        <location line="-34"/>
-        <location line="+35"/>
+        <location line="+1"/>
         <source>y (px)</source>
         <translation>y (px)</translation>
     </message>
     <message>
-        <location line="+101"/>
+        <location line="+3"/>
         <source>log10 value</source>
         <translation>log10-Wert</translation>
     </message>
@@ -862,7 +1441,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+26"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -876,6 +1455,16 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <source>Field 3-D</source>
         <translation>Feld 3-D</translation>
     </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>Pfadaufbau</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>After the fill: the search for a point inside each block (the pack and its convergence), the Dijkstra detours and the shortcuts</source>
+        <translation>Nach dem Auffüllen: die Suche nach einem Punkt in jedem Block (das Rudel und seine Konvergenz), die Dijkstra-Umwege und die Abkürzungen</translation>
+    </message>
 </context>
 <context>
     <name>bd::FillExplorerDock</name>
@@ -888,7 +1477,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+33"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
         <source>First step: before the fill</source>
         <translation>Erster Schritt: vor dem Auffüllen</translation>
     </message>
@@ -909,23 +1498,28 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+2"/>
-        <source>Last step: the filled field</source>
-        <translation>Letzter Schritt: das aufgefüllte Feld</translation>
+        <source>Last step: the filled field, or the finished path</source>
+        <translation>Letzter Schritt: das aufgefüllte Feld oder der fertige Pfad</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>The fill&apos;s step: 0 is the field before the fill</source>
-        <translation>Schritt des Auffüllens: 0 ist das Feld vor dem Auffüllen</translation>
+        <location line="+10"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
+        <translation>Der Schritt: 0 ist das Feld vor dem Auffüllen; zuerst kommen die Schritte des Auffüllens, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <source>How fast Play walks through the steps</source>
+        <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
+    </message>
+    <message>
+        <location line="+148"/>
+        <source>Path step %1 of %2: %3</source>
+        <translation>Pfadschritt %1 von %2: %3</translation>
+    </message>
+    <message>
+        <location line="-149"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>How fast Play walks through the fill</source>
-        <translation>Wie schnell „Abspielen“ das Auffüllen durchläuft</translation>
     </message>
 </context>
 <context>
@@ -939,19 +1533,19 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+129"/>
-        <location line="+308"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+132"/>
+        <location line="+310"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="-219"/>
-        <location line="+105"/>
+        <location line="-221"/>
+        <location line="+107"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-102"/>
+        <location line="-104"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -1011,7 +1605,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>B&amp;ild exportieren...</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -1041,7 +1635,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Karten&amp;größe ändern...</translation>
     </message>
     <message>
-        <location line="-177"/>
+        <location line="-179"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
     </message>
@@ -1051,7 +1645,12 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>&amp;Beispiel öffnen</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+14"/>
+        <source>Export &amp;View...</source>
+        <translation>&amp;Ansicht exportieren...</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>&amp;Clear Map</source>
         <translation>Karte &amp;leeren</translation>
     </message>
@@ -1161,7 +1760,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+72"/>
+        <location line="+92"/>
         <source>px (%L1, %L2)  world (%L3, %L4) m</source>
         <translation>px (%L1, %L2)  Welt (%L3, %L4) m</translation>
     </message>
@@ -1207,7 +1806,17 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+24"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+46"/>
+        <source>Still opening %1; try again when it is shown.</source>
+        <translation>%1 wird noch geöffnet; versuchen Sie es erneut, sobald es angezeigt wird.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Opening %1...</source>
+        <translation>%1 wird geöffnet...</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Cannot Open Map</source>
         <translation>Karte kann nicht geöffnet werden</translation>
     </message>
@@ -1219,7 +1828,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 %2</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
@@ -1324,7 +1933,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+18"/>
         <source>Export Image</source>
         <translation>Bild exportieren</translation>
     </message>
@@ -1451,7 +2060,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+552"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+553"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>

@@ -35,7 +35,7 @@ namespace {
 QSet<QString> translatedSources(const QString& code) {
   QFile file(QStringLiteral(BULLDOZER_SOURCE_DIR "/translations/bulldozer-studio_%1.ts").arg(code));
   EXPECT_TRUE(file.open(QIODevice::ReadOnly));
-  QXmlStreamReader xml(&file);
+  QXmlStreamReader xml(&file);  // a plural message's translation holds its forms as children
   QSet<QString> sources;
   QString source;
   while (!xml.atEnd()) {
@@ -43,7 +43,8 @@ QSet<QString> translatedSources(const QString& code) {
       continue;
     if (xml.name() == QLatin1String("source"))
       source = xml.readElementText();
-    else if (xml.name() == QLatin1String("translation") && xml.readElementText() != source)
+    else if (xml.name() == QLatin1String("translation") &&
+             xml.readElementText(QXmlStreamReader::IncludeChildElements) != source)
       sources.insert(source);
   }
   return sources;
