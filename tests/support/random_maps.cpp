@@ -332,4 +332,15 @@ Scenario makeScenario(MapFamily family, std::uint64_t seed, int blockSize) {
   return s;
 }
 
+OccupancyGrid sealedPocketMap() {
+  OccupancyGrid map(50, 30, 0.05);
+  for (int y = 0; y <= 20; ++y) {
+    map.setState(20, y, CellState::Occupied);
+    map.setState(29, y, CellState::Occupied);
+  }
+  for (int x = 20; x <= 29; ++x)
+    map.setState(x, 20, CellState::Occupied);
+  return map;
+}
+
 }  // namespace bd::test

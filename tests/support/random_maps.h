@@ -41,4 +41,10 @@ Scenario makeScenario(MapFamily family, std::uint64_t seed, int blockSize = 10);
 // A U-trap with a given orientation (0: opening to -x, 1: to -y, 2: to +x, 3: to +y) of size w x h.
 Scenario makeUTrap(int width, int height, int orientation, bool startInside, std::uint64_t seed);
 
+// 50 x 30 px at 0.05 m: a pocket walled on three sides against the top edge (columns 20 and 29,
+// row 20), its own free component. At s = 10 the geometric neighbourhood sees the pocket's blocks 3
+// and 8 through the walls as the lowest neighbours of block 2: a descent from (15.5, 5.5) towards
+// (35.5, 5.5) is stuck there.
+OccupancyGrid sealedPocketMap();
+
 }  // namespace bd::test

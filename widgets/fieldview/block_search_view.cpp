@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "qcustomplot.h"
+#include "widgets/fieldview/plot_marks.h"
 #include "widgets/fieldview/field_palette.h"
 
 namespace bd {
@@ -31,14 +32,6 @@ struct BlockSearchView::Impl {
 };
 
 namespace {
-
-QCPGraph* scatter(QCustomPlot* plot, const QCPScatterStyle& style) {
-  QCPGraph* g = plot->addGraph();
-  g->setLineStyle(QCPGraph::lsNone);
-  g->setScatterStyle(style);
-  g->setSelectable(QCP::stNone);
-  return g;
-}
 
 QCPColorGradient gradient() {
   QCPColorGradient g;
@@ -73,10 +66,10 @@ BlockSearchView::BlockSearchView(QWidget* parent)
   d.outline = new QCPItemRect(d.field);
   d.outline->setPen(QPen(Qt::white, 1.5, Qt::DashLine));
   d.outline->setBrush(Qt::NoBrush);
-  d.packGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 30, 30, 200),
+  d.packGraph = markerGraph(d.field, QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(30, 30, 30, 200),
                                                  QColor(255, 255, 255, 170), 9));
   for (int k = 0; k < 3; ++k) {
-    d.leaderGraphs.push_back(scatter(
+    d.leaderGraphs.push_back(markerGraph(
         d.field, QCPScatterStyle(QCPScatterStyle::ssDiamond, Qt::black, leaderColour(k), 15 - 2 * k)));
     auto* label = new QCPItemText(d.field);
     label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
@@ -85,7 +78,7 @@ BlockSearchView::BlockSearchView(QWidget* parent)
     label->setFont(QFont(font().family(), 10, QFont::Bold));
     d.leaderLabels.push_back(label);
   }
-  d.bestGraph = scatter(d.field, QCPScatterStyle(QCPScatterStyle::ssStar, Qt::white, 16));
+  d.bestGraph = markerGraph(d.field, QCPScatterStyle(QCPScatterStyle::ssStar, Qt::white, 16));
   connect(d.field, &QCustomPlot::afterLayout, this, &BlockSearchView::fitSquare);
 
   d.plot = new QCustomPlot(this);
@@ -95,7 +88,7 @@ BlockSearchView::BlockSearchView(QWidget* parent)
   d.curveGraph = d.plot->addGraph();
   d.curveGraph->setPen(QPen(QColor(0x1f, 0x4e, 0xd8), 2));
   d.curveGraph->setLineStyle(QCPGraph::lsStepLeft);
-  d.nowGraph = scatter(d.plot, QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0xd6, 0x27, 0x28), 9));
+  d.nowGraph = markerGraph(d.plot, QCPScatterStyle(QCPScatterStyle::ssDisc, QColor(0xd6, 0x27, 0x28), 9));
   m_texts.bind([this] {
     m_impl->field->xAxis->setLabel(tr("x (px)"));
     m_impl->field->yAxis->setLabel(tr("y (px)"));

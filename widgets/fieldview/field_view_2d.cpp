@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "qcustomplot.h"
+#include "widgets/fieldview/plot_marks.h"
 #include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
 #include "widgets/fieldview/view_export.h"
@@ -66,14 +67,6 @@ QCPColorGradient fieldGradient() {
   // Obstacle cells are stored as NaN and drawn in the obstacle colour, aligned with the cells.
   g.setNanHandling(QCPColorGradient::nhNanColor);
   g.setNanColor(palette::obstacle());
-  return g;
-}
-
-QCPGraph* markerGraph(QCustomPlot* plot, const QCPScatterStyle& style) {
-  QCPGraph* g = plot->addGraph();
-  g->setLineStyle(QCPGraph::lsNone);
-  g->setScatterStyle(style);
-  g->setSelectable(QCP::stNone);
   return g;
 }
 

@@ -166,14 +166,7 @@ TEST(BulldozerPlanner, GeometricModeThroughAThinWallIsRepairedByDetours) {
 // Without the fallback that is LocalMinimum, with the trap's location; with it, a grid search
 // finishes the path.
 TEST(BulldozerPlanner, GeometricDescentStuckAtASealedPocketIsALocalMinimum) {
-  OccupancyGrid map(50, 30);
-  for (int y = 0; y <= 20; ++y) {
-    map.setState(20, y, CellState::Occupied);
-    map.setState(29, y, CellState::Occupied);
-  }
-  for (int x = 20; x <= 29; ++x)
-    map.setState(x, 20, CellState::Occupied);
-  map.setResolution(0.05);
+  const OccupancyGrid map = test::sealedPocketMap();
   const Point2 start{15.5, 5.5}, goal{35.5, 5.5};
   ParameterSet p{{"connectivity", "geometric"}, {"fallback", "false"}};
   BulldozerPlanner planner;

@@ -62,16 +62,9 @@ std::vector<Case> cases() {
     l.parameters.set("fill", "literal");
     out.push_back(l);
   }
-  // A pocket the geometric descent sees through a wall (bulldozer_planner_test.cpp): stuck in
+  // A pocket the geometric descent sees through a wall (test::sealedPocketMap): stuck in
   // block 2, the fallback's detour finishes the path.
-  OccupancyGrid pocket(50, 30);
-  for (int y = 0; y <= 20; ++y) {
-    pocket.setState(20, y, CellState::Occupied);
-    pocket.setState(29, y, CellState::Occupied);
-  }
-  for (int x = 20; x <= 29; ++x)
-    pocket.setState(x, 20, CellState::Occupied);
-  pocket.setResolution(0.05);
+  const OccupancyGrid pocket = test::sealedPocketMap();
   out.push_back({"sealed pocket, geometric",
                  std::make_shared<const OccupancyGrid>(pocket),
                  {15.5, 5.5},

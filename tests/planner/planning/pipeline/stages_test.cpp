@@ -12,6 +12,7 @@
 #include "planner/fill/bulldoze.h"
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
+#include "tests/support/random_maps.h"
 
 namespace bd {
 namespace {
@@ -95,14 +96,8 @@ TEST(PipelineStages, TheObserverSeesTheStageWhereTheRunEnded) {
             PlanStatus::Success);
   EXPECT_EQ(blocked.stages(), std::vector<std::string>{"inflate"});
 
-  // A pocket the geometric descent sees through a wall (bulldozer_planner_test.cpp): stuck.
-  OccupancyGrid pocket(50, 30);
-  for (int y = 0; y <= 20; ++y) {
-    pocket.setState(20, y, CellState::Occupied);
-    pocket.setState(29, y, CellState::Occupied);
-  }
-  for (int x = 20; x <= 29; ++x)
-    pocket.setState(x, 20, CellState::Occupied);
+  // A pocket the geometric descent sees through a wall (test::sealedPocketMap): stuck.
+  const OccupancyGrid pocket = test::sealedPocketMap();
   StageLog stuck;
   planner.setObserver(&stuck);
   const Result r = planner.solve({std::make_shared<const OccupancyGrid>(pocket),
