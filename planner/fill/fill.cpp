@@ -223,6 +223,7 @@ class RampFill {
     e.k = int(k);
     e.block = id;
     e.before = m_result.values[id - 1];
+    e.neighbours.reserve(m_blocks.adjacent(id).size());  // one allocation per event, not four
     for (int n : m_blocks.adjacent(id))
       e.neighbours.emplace_back(n, m_result.values[n - 1]);
     e.after = m_literal ? literalValue(k) : drainSafeValue(id, k);
