@@ -21,6 +21,7 @@
 #include "app/studio/replan_benchmark.h"
 #include "app/studio/robot_screenshot.h"
 #include "app/studio/stroke_benchmark.h"
+#include "app/studio/studio_options.h"
 #include "bulldozer/version.h"
 #include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/main_window.h"
@@ -58,9 +59,50 @@ int grabWindow(bd::MainWindow& window, const QString& out) {
   return 0;
 }
 
+// --screenshot: the window (or with --dock/--tab/--step a dock or one of its views) once the plan
+// is shown, then exit: 0, 1 for bad options or a failed grab, 2 when --connect's robot did not
+// drive.
+int takeScreenshot(bd::MainWindow& window, const QCommandLineParser& parser,
+                   const bd::StudioOptions& o, const bd::LinkConfig& link) {
+  const QStringList wh = parser.value(o.size).split('x');
+  window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
+                wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
+  bd::DockShot dockShot;
+  if (parser.isSet(o.dock) || parser.isSet(o.tab) || parser.isSet(o.step)) {
+    QString problem;
+    if (!bd::parseDockShot(parser.value(o.dock), parser.value(o.tab), parser.isSet(o.step),
+                           parser.value(o.step), &dockShot, &problem) ||
+        !bd::showDockForScreenshot(window, dockShot, window.width(), window.height(), &problem)) {
+      std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
+      return 1;
+    }
+    // The Robot panel's log needs the column's height: History makes room for it.
+    auto* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
+    if (parser.value(o.dock) == QLatin1String("robot") && history)
+      history->hide();
+  }
+  window.show();
+  waitForPlan(window);
+  if (parser.value(o.dock) == QLatin1String("compare") && !bd::runCompareForScreenshot(window))
+    return 1;
+  if (dockShot.viewOnly())
+    return bd::grabDockView(window, dockShot, parser.value(o.screenshot));
+  const bool drove = !parser.isSet(o.connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
+  const int grabbed = grabWindow(window, parser.value(o.screenshot));
+  return grabbed != 0 ? grabbed : drove ? 0 : 2;
+}
+
 }  // namespace
 
 int main(int argc, char* argv[]) {
+  // --help and --version print and exit: they need no display (over ssh, in a terminal).
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray arg(argv[i]);
+    if ((arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" ||
+         arg == "--version") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("BulldozerStudio"));
   QApplication::setApplicationName(QStringLiteral("bulldozer-studio"));
@@ -75,74 +117,8 @@ int main(int argc, char* argv[]) {
       "Draw and edit maps, place start and goal, plan with the Bulldozer technique."));
   parser.addHelpOption();
   parser.addVersionOption();
-  QCommandLineOption screenshot(
-      QStringLiteral("screenshot"),
-      QStringLiteral("Render the window with FILE planned to <png> and exit."),
-      QStringLiteral("png"));
-  QCommandLineOption size(QStringLiteral("size"),
-                          QStringLiteral("Window size for --screenshot (default 1400x900)."),
-                          QStringLiteral("WxH"), QStringLiteral("1400x900"));
-  QCommandLineOption measure(
-      QStringLiteral("measure-replans"),
-      QStringLiteral(
-          "Drag the goal around FILE for <seconds> in live mode, print re-plans per second, exit."),
-      QStringLiteral("seconds"));
-  QCommandLineOption strokes(
-      QStringLiteral("measure-strokes"),
-      QStringLiteral("Open FILE, drag a brush over it at 100% zoom for <seconds>, print the open "
-                     "time and strokes and repaints per second, exit."),
-      QStringLiteral("seconds"));
-  QCommandLineOption dock(
-      QStringLiteral("dock"),
-      QStringLiteral(
-          "With --screenshot: also open the dock <name> (fill, tracking, history, robot)."),
-      QStringLiteral("name"));
-  QCommandLineOption connectTo(
-      QStringLiteral("connect"),
-      QStringLiteral("Connect the Robot panel to <link>: udp:HOST:PORT (listen there, e.g. "
-                     "udp:127.0.0.1:14550) or serial:DEVICE[@BAUD]. With --screenshot: wait for "
-                     "the robot, send the planned path, start it, and grab after 3 s of driving."),
-      QStringLiteral("link"));
-  parser.addOption(screenshot);
-  parser.addOption(measure);
-  parser.addOption(strokes);
-  parser.addOption(size);
-  QCommandLineOption language(
-      QStringLiteral("language"),
-      QStringLiteral("The language of the window: en, de, ar or system (default: the one chosen "
-                     "in View > Language, else the system's; English for --screenshot)."),
-      QStringLiteral("code"));
-  QCommandLineOption autosaveSeconds(
-      QStringLiteral("autosave-seconds"),
-      QStringLiteral("Autosave unsaved work every <n> seconds (default 60)."), QStringLiteral("n"));
-  QCommandLineOption paintObstacleAt(
-      QStringLiteral("paint-obstacle"),
-      QStringLiteral("After opening FILE, paint pixel COL,ROW as an obstacle (one undoable edit; "
-                     "for scripts and tests)."),
-      QStringLiteral("COL,ROW"));
-  QCommandLineOption restoreTo(
-      QStringLiteral("restore-recovery-to"),
-      QStringLiteral("Restore the work a crash left (what the next start offers), save it to "
-                     "<file> as a scenario and exit; exit 3 when there is none."),
-      QStringLiteral("file"));
-  QCommandLineOption tab(
-      QStringLiteral("tab"),
-      QStringLiteral("With --screenshot --dock fill: render only the Fill dock's view <name> "
-                     "(blocks, field2d, field3d, construction)."),
-      QStringLiteral("name"));
-  QCommandLineOption step(
-      QStringLiteral("step"),
-      QStringLiteral("With --screenshot --dock fill: show step <k> (0 = before the fill; the "
-                     "fill's steps, then the path construction's)."),
-      QStringLiteral("k"));
-  parser.addOption(dock);
-  parser.addOption(tab);
-  parser.addOption(step);
-  parser.addOption(connectTo);
-  parser.addOption(language);
-  parser.addOption(autosaveSeconds);
-  parser.addOption(paintObstacleAt);
-  parser.addOption(restoreTo);
+  const bd::StudioOptions o;
+  o.addTo(parser);
   parser.addPositionalArgument(QStringLiteral("FILE"),
                                QStringLiteral("A map or scenario file (default: maps/map4.yaml)."));
   parser.process(app);
@@ -153,11 +129,11 @@ int main(int argc, char* argv[]) {
   }
 
   const bool shot =
-      parser.isSet(screenshot) || parser.isSet(measure) || parser.isSet(strokes);
+      parser.isSet(o.screenshot) || parser.isSet(o.measure) || parser.isSet(o.strokes);
   // A screenshot is English unless asked otherwise, so it looks the same on every machine. The
   // command line's choice is for this run only; the Language menu's is kept.
-  if (parser.isSet(language)) {
-    const QString code = parser.value(language);
+  if (parser.isSet(o.language)) {
+    const QString code = parser.value(o.language);
     if (code != QLatin1String("system") && !bd::offeredLanguages().contains(code)) {
       std::fprintf(stderr, "bulldozer-studio: --language: '%s' is not one of en, de, ar, system\n",
                    qPrintable(code));
@@ -168,9 +144,9 @@ int main(int argc, char* argv[]) {
     bd::setLanguage(shot ? QStringLiteral("en") : bd::storedLanguage());
   }
   bd::LinkConfig link;
-  if (parser.isSet(connectTo)) {
+  if (parser.isSet(o.connectTo)) {
     QString error;
-    if (!bd::parseConnectOption(parser.value(connectTo), &link, &error)) {
+    if (!bd::parseConnectOption(parser.value(o.connectTo), &link, &error)) {
       std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(error));
       return 1;
     }
@@ -181,27 +157,27 @@ int main(int argc, char* argv[]) {
   options.restoreSettings = !shot;  // a screenshot looks the same on every machine
   if (shot)
     options.prompter = &screenshotPrompter;  // no dialog may wait for an answer
-  if (parser.isSet(autosaveSeconds)) {
+  if (parser.isSet(o.autosaveSeconds)) {
     bool ok = false;
-    const double seconds = parser.value(autosaveSeconds).toDouble(&ok);
+    const double seconds = parser.value(o.autosaveSeconds).toDouble(&ok);
     if (!ok || !(seconds > 0.0) || seconds > 86400.0) {
       std::fprintf(stderr, "bulldozer-studio: --autosave-seconds: '%s' is not 0..86400 seconds\n",
-                   qPrintable(parser.value(autosaveSeconds)));
+                   qPrintable(parser.value(o.autosaveSeconds)));
       return 1;
     }
     options.autosaveMs = static_cast<int>(seconds * 1000.0);
   }
-  if (parser.isSet(restoreTo)) {
+  if (parser.isSet(o.restoreTo)) {
     options.prompter = &recoveryPrompter;
     options.restoreSettings = false;
     bd::MainWindow window(options);
-    return bd::restoreRecoveryTo(window, recoveryPrompter, parser.value(restoreTo));
+    return bd::restoreRecoveryTo(window, recoveryPrompter, parser.value(o.restoreTo));
   }
   bd::MainWindow window(options);
   bool restored = false;
   if (!shot)
     restored = window.offerRecovery();
-  if (parser.isSet(strokes)) {
+  if (parser.isSet(o.strokes)) {
     window.resize(1400, 900);
     window.show();
   }
@@ -217,48 +193,22 @@ int main(int argc, char* argv[]) {
     }
   }
   const double openMs = openClock.nsecsElapsed() / 1e6;
-  if (parser.isSet(paintObstacleAt) && !bd::paintObstacle(window, parser.value(paintObstacleAt)))
+  if (parser.isSet(o.paintObstacleAt) &&
+      !bd::paintObstacle(window, parser.value(o.paintObstacleAt)))
     return 1;
-  if (parser.isSet(strokes)) {
-    const double seconds = parser.value(strokes).toDouble();
+  if (parser.isSet(o.strokes)) {
+    const double seconds = parser.value(o.strokes).toDouble();
     return bd::measureStrokes(window, seconds > 0 ? seconds : 3.0, openMs);
   }
-  if (parser.isSet(measure)) {
+  if (parser.isSet(o.measure)) {
     window.show();
     return bd::measureReplans(
-        window, parser.value(measure).toDouble() > 0 ? parser.value(measure).toDouble() : 3.0);
+        window, parser.value(o.measure).toDouble() > 0 ? parser.value(o.measure).toDouble() : 3.0);
   }
-  if (shot) {
-    const QStringList wh = parser.value(size).split('x');
-    window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
-                  wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
-    bd::DockShot dockShot;
-    if (parser.isSet(dock) || parser.isSet(tab) || parser.isSet(step)) {
-      QString problem;
-      if (!bd::parseDockShot(parser.value(dock), parser.value(tab), parser.isSet(step),
-                             parser.value(step), &dockShot, &problem) ||
-          !bd::showDockForScreenshot(window, dockShot, window.width(), window.height(),
-                                     &problem)) {
-        std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
-        return 1;
-      }
-      // The Robot panel's log needs the column's height: History makes room for it.
-      auto* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
-      if (parser.value(dock) == QLatin1String("robot") && history)
-        history->hide();
-    }
-    window.show();
-    waitForPlan(window);
-    if (parser.value(dock) == QLatin1String("compare") && !bd::runCompareForScreenshot(window))
-      return 1;
-    if (dockShot.viewOnly())
-      return bd::grabDockView(window, dockShot, parser.value(screenshot));
-    const bool drove = !parser.isSet(connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
-    const int grabbed = grabWindow(window, parser.value(screenshot));
-    return grabbed != 0 ? grabbed : drove ? 0 : 2;
-  }
+  if (shot)
+    return takeScreenshot(window, parser, o, link);
   window.show();
-  if (parser.isSet(connectTo)) {
+  if (parser.isSet(o.connectTo)) {
     if (auto* d = window.findChild<QDockWidget*>(QStringLiteral("robotDock")))
       d->show();
     window.robotPanel()->connectTo(link);

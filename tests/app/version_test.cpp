@@ -16,10 +16,16 @@ struct Run {
   QString out, err;
 };
 
-Run run(const QString& program, const QStringList& arguments) {
+// `display` false: no X display and no platform chosen, as in a terminal over ssh.
+Run run(const QString& program, const QStringList& arguments, bool display = true) {
   QProcess p;
   QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  if (display) {
+    env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  } else {
+    for (const char* name : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+      env.remove(QString::fromLatin1(name));
+  }
   p.setProcessEnvironment(env);
   p.start(program, arguments);
   Run r;
@@ -78,6 +84,17 @@ TEST(Version, StudioAndSimulatorPrintTheSameVersion) {
                                  run(QStringLiteral(BULLDOZER_ROBOT_SIM), {"--version"}));
   EXPECT_EQ(sim, cli);
 #endif
+}
+
+// --help and --version need no display: they print and exit 0 in a terminal without one.
+TEST(Version, StudioHelpAndVersionWorkWithoutADisplay) {
+  const auto help = run(QStringLiteral(BULLDOZER_STUDIO), {"--help"}, false);
+  EXPECT_EQ(help.exitCode, 0) << help.err.toStdString();
+  EXPECT_TRUE(help.out.contains(QStringLiteral("--screenshot"))) << help.out.toStdString();
+  const auto version = run(QStringLiteral(BULLDOZER_STUDIO), {"--version"}, false);
+  EXPECT_EQ(version.exitCode, 0) << version.err.toStdString();
+  EXPECT_TRUE(version.out.startsWith(QStringLiteral("bulldozer-studio ")))
+      << version.out.toStdString();
 }
 #endif
 
