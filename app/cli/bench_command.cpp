@@ -62,7 +62,9 @@ std::string defaultOf(const std::string& planner, const std::string& parameter) 
   auto p = makePlanner(planner);
   if (!p)
     return "";
-  const ParameterSpec* spec = findSpec(p->parameters(), parameter);
+  // Kept alive here: findSpec points into the list (parameters() returns a new one each call).
+  const ParameterSpecs specs = p->parameters();
+  const ParameterSpec* spec = findSpec(specs, parameter);
   return spec ? spec->defaultValue : "";
 }
 
