@@ -42,7 +42,8 @@ stamp start
 case "$mode" in
   asan)
     # Set before the build too: gtest_discover_tests runs the test binaries at build time.
-    export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:abort_on_error=0:strict_string_checks=1
+    asan=halt_on_error=1:abort_on_error=0:strict_string_checks=1:suppressions=$supp/asan.supp
+    export ASAN_OPTIONS=$asan:detect_leaks=1
     export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$supp/ubsan.supp
     export LSAN_OPTIONS=suppressions=$supp/lsan.supp:print_suppressions=0
     configure build-asan "-fsanitize=address,undefined -fno-sanitize-recover=undefined"
@@ -50,7 +51,12 @@ case "$mode" in
       cmake --build build-asan -j2
       nodeDeps build-asan
       stamp built
-      (cd build-asan && ctest -j2 --timeout 1800 --output-on-failure)
+      (cd build-asan && ctest -j2 --timeout 1800 --output-on-failure -E '^FieldView3D\.OpenGL$')
+      # The one test on a real GL driver (xvfb, Mesa llvmpipe) runs with ASan and UBSan but without
+      # LeakSanitizer: Mesa unloads its driver at exit, so the driver's and libdbus's allocations are
+      # reported from an "<unknown module>" that no suppression can name.
+      (cd build-asan && ASAN_OPTIONS=$asan:detect_leaks=0 ctest --timeout 1800 --output-on-failure \
+        -R '^FieldView3D\.OpenGL$')
     else
       cmake --build build-asan -j2 --target "${binaries[@]}"
       nodeDeps build-asan
