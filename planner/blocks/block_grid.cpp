@@ -25,6 +25,38 @@
 #include "planner/core/input_error.h"
 
 namespace bd {
+namespace {
+
+// BlockGrid::component(): the components of the graph of passable nodes, labelled 1, 2, ... in
+// order of their least node id, by one depth-first search each; 0 for an impassable node.
+std::vector<int> passableComponents(const std::vector<char>& passable,
+                                    const std::vector<int>& adjacency,
+                                    const std::vector<int>& adjacencyStart) {
+  const int n = int(passable.size());
+  std::vector<int> label(n, 0), stack;
+  int next = 0;
+  for (int first = 0; first < n; ++first) {
+    if (!passable[first] || label[first] != 0)
+      continue;
+    label[first] = ++next;
+    stack.push_back(first);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      for (int k = adjacencyStart[c]; k < adjacencyStart[c + 1]; ++k) {
+        const int m = adjacency[k] - 1;
+        if (passable[m] && label[m] == 0) {
+          label[m] = next;
+          stack.push_back(m);
+        }
+      }
+    }
+  }
+  return label;
+}
+
+}  // namespace
+
 std::vector<double> blockMeans(const Grid2D<double>& field, int blockSize) {
   if (blockSize < 1)
     throw InputError("block size must be >= 1 pixel, got " + std::to_string(blockSize));
@@ -328,6 +360,7 @@ BlockGrid makeBlockTopology(const OccupancyGrid& map, int blockSize, Connectivit
     t->adjacency.insert(t->adjacency.end(), list.begin(), list.end());
     t->adjacencyStart.push_back(static_cast<int>(t->adjacency.size()));
   }
+  t->component = passableComponents(t->passable, t->adjacency, t->adjacencyStart);
 
   BlockGrid g;
   g.m_values.assign(t->nodeBlock.size(), 0.0);

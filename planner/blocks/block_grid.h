@@ -81,6 +81,10 @@ class BlockGrid {
             t.adjacency.data() + t.adjacencyStart[id]};
   }
   bool connected(int a, int b) const;
+  // The connected component of a passable node in the graph of passable nodes (1, 2, ...; 0 for an
+  // impassable node), labelled once per map: two passable nodes are joined by some route iff their
+  // components are equal. What the fill's reachability reads instead of a search per goal.
+  int component(int id) const { return m_topology->component[id - 1]; }
   Connectivity connectivity() const {
     return m_topology ? m_topology->connectivity : Connectivity::Geometric;
   }
@@ -105,6 +109,7 @@ class BlockGrid {
     std::vector<int> adjacency;                // every neighbours list, one after the other
     std::vector<int> adjacencyStart;           // node - 1 -> start in adjacency; one past the end
     std::vector<Point2> centres;               // index node - 1
+    std::vector<int> component;                // index node - 1, see component()
     std::vector<int> pixelNode;  // Free: node of each pixel of a further part (row-major), else 0;
                                  // empty when no block is cut
   };

@@ -70,15 +70,15 @@
 #include "planner/fill/fill.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <set>
 #include <string>
+#include <tuple>
 
 #include "planner/blocks/block_descent.h"
 #include "planner/core/input_error.h"
-#include "planner/fill/radix_heap.h"
 
 namespace bd {
 namespace {
@@ -108,13 +108,14 @@ double above(double v, double step) {
   return sum > v ? sum : std::max(sum, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
-// reachableFromGoal with a byte per node (no bit arithmetic in the fill's loops).
-std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
+// reachableFromGoal with a byte per node, by a search over the graph from the goal's node: the
+// reference fill's way.
+std::vector<char> reachableBySearch(const BlockGrid& blocks, int goalBlock) {
   const int n = blocks.nodeCount();
   std::vector<char> seen(n, 0);
   if (goalBlock < 1 || goalBlock > n)
     return seen;
-  // 1 seen, 2 never entered; raw pointers in locals (see drainSafeFlood).
+  // 1 seen, 2 never entered.
   for (int id = 1; id <= n; ++id)
     seen[id - 1] = isNode(blocks, id, goalBlock) ? 0 : 2;
   char* const st = seen.data();
@@ -135,11 +136,40 @@ std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
   return seen;
 }
 
-// std::priority_queue with RadixHeap's push / pop: the reference's flood.
+// The same from the map's component labels (BlockGrid::component), one pass without a search:
+// the goal's node and the passable nodes of its component. An impassable goal node (the planner's
+// goal is free, a caller's need not be) joins the components of its passable neighbours.
+std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
+  const int n = blocks.nodeCount();
+  std::vector<char> seen(n, 0);
+  if (goalBlock < 1 || goalBlock > n)
+    return seen;
+  std::vector<int> labels;
+  if (blocks.passable(goalBlock))
+    labels.push_back(blocks.component(goalBlock));
+  else
+    for (int m : blocks.adjacent(goalBlock))
+      if (blocks.passable(m))
+        labels.push_back(blocks.component(m));
+  if (labels.size() == 1) {
+    const int label = labels.front();
+    for (int id = 1; id <= n; ++id)
+      seen[id - 1] = blocks.component(id) == label;
+  } else {
+    for (int id = 1; id <= n; ++id)
+      seen[id - 1] = blocks.passable(id) && std::find(labels.begin(), labels.end(),
+                                                      blocks.component(id)) != labels.end();
+  }
+  seen[goalBlock - 1] = 1;
+  return seen;
+}
+
+// std::priority_queue with push / top / pop of (value, node).
 class BinaryHeap {
  public:
   bool empty() const { return m_heap.empty(); }
   void push(double v, int item) { m_heap.emplace(v, item); }
+  const std::pair<double, int>& top() const { return m_heap.top(); }
   std::pair<double, int> pop() {
     const auto top = m_heap.top();
     m_heap.pop();
@@ -151,15 +181,38 @@ class BinaryHeap {
       m_heap;
 };
 
+// A first-in first-out queue of (key, node) for keys pushed in nondecreasing order, so front() is
+// the least. The consumed front is dropped in one move once it is half the storage.
+class SortedFifo {
+ public:
+  bool empty() const { return m_head == m_items.size(); }
+  const std::pair<double, int>& front() const { return m_items[m_head]; }
+  void push(double key, int node) {
+    assert(m_items.size() == m_head || key >= m_items.back().first);
+    m_items.emplace_back(key, node);
+  }
+  void pop() {
+    if (++m_head >= 4096 && 2 * m_head >= m_items.size()) {
+      m_items.erase(m_items.begin(), m_items.begin() + std::ptrdiff_t(m_head));
+      m_head = 0;
+    }
+  }
+
+ private:
+  std::vector<std::pair<double, int>> m_items;
+  std::size_t m_head = 0;
+};
+
 // Everything both implementations of the two ramps share, so they cannot drift apart.
 class RampFill {
  public:
-  // `plainFlood`: the drain-safe base by Dijkstra with std::priority_queue (the reference), else
-  // with the radix heap (the same values, faster).
+  // `plainFlood`: reachability by a search and the drain-safe base by Dijkstra with
+  // std::priority_queue (the reference), else from the map's component labels and with a queue
+  // per edge weight (the same values, faster).
   RampFill(const BlockGrid& blocks, int goal, const FillOptions& options, bool plainFlood)
       : m_blocks(blocks),
         m_goal(goal),
-        m_reachable(reachableNodes(blocks, goal)),
+        m_reachable(plainFlood ? reachableBySearch(blocks, goal) : reachableNodes(blocks, goal)),
         m_literal(options.strategy == FillStrategy::LiteralRamp),
         m_raisedAt(blocks.nodeCount(), 0) {
     m_result.values = blocks.values();
@@ -183,9 +236,9 @@ class RampFill {
     if (m_literal)
       m_base = blocks.values();
     else if (plainFlood)
-      m_base = drainSafeFlood<BinaryHeap>();
+      m_base = drainSafeFloodPlain();
     else
-      m_base = drainSafeFlood<RadixHeap>();
+      m_base = drainSafeFloodFast();
     double top = hi;
     for (int id = 1; id <= blocks.nodeCount(); ++id)
       if (m_reachable[id - 1])
@@ -248,55 +301,134 @@ class RampFill {
     return m_last;
   }
 
-  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), w = max(g, slope * distance
-  // between the block centres), by Dijkstra from the goal.
-  template <class Queue>
-  std::vector<double> drainSafeFlood() const {
+  // The flood's edge weight w(c, m) = max(g, slope * distance between the block centres): s or
+  // s * sqrt 2.
+  class StepWeight {
+   public:
+    StepWeight(const BlockGrid& blocks, double gap, double slope)
+        : m_blocks(blocks),
+          m_count(blocks.count()),
+          m_cols(blocks.cols()),
+          m_straight(std::max(gap, slope * blocks.blockSize() * 1.0)),
+          m_diagonal(std::max(gap, slope * blocks.blockSize() * std::sqrt(2.0))) {}
+    int blockOf(int node) const { return node <= m_count ? node : m_blocks.blockOf(node); }
+    // From a node of block `from` to node `to`.
+    double operator()(int from, int to) const {
+      return diagonal(from, to) ? m_diagonal : m_straight;
+    }
+    // Whether the step from a node of block `from` to node `to` is diagonal.
+    bool diagonal(int from, int to) const { return cornerOnly(from, blockOf(to)); }
+    double straightWeight() const { return m_straight; }
+    double diagonalWeight() const { return m_diagonal; }
+
+   private:
+    // Whether blocks a and b (8-neighbours) touch at a corner only: with 3 or more columns the id
+    // difference tells, without a division per edge.
+    bool cornerOnly(int a, int b) const {
+      if (m_cols >= 3) {
+        const int d = b - a;
+        return d != 1 && d != -1 && d != m_cols && d != -m_cols;
+      }
+      return m_blocks.rowOf(a) != m_blocks.rowOf(b) && m_blocks.colOf(a) != m_blocks.colOf(b);
+    }
+    const BlockGrid& m_blocks;
+    int m_count, m_cols;
+    double m_straight, m_diagonal;
+  };
+
+  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), by Dijkstra from the goal: the
+  // reference, with std::priority_queue and a state per node.
+  std::vector<double> drainSafeFloodPlain() const {
     std::vector<double> f = m_blocks.values();
     const int n = m_blocks.nodeCount();
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    Queue open;
-    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's). Raw
-    // pointers in locals: a store through a char may alias anything, so members would be reloaded
-    // after every store.
+    BinaryHeap open;
+    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's).
+    std::vector<char> state(n, 0);
+    for (int id = 1; id <= n; ++id)
+      state[id - 1] = isNode(m_blocks, id, m_goal) ? 0 : 2;
+    const StepWeight weight(m_blocks, m_gap, m_slope);
+    best[m_goal - 1] = f[m_goal - 1];
+    open.push(best[m_goal - 1], m_goal);
+    while (!open.empty()) {
+      const auto [fc, c] = open.pop();
+      if (state[c - 1] == 1 || fc != best[c - 1])
+        continue;
+      state[c - 1] = 1;
+      f[c - 1] = fc;
+      const int bc = weight.blockOf(c);
+      for (int m : m_blocks.adjacent(c)) {
+        if (state[m - 1] != 0)
+          continue;
+        const double candidate = std::max(m_blocks.value(m), above(fc, weight(bc, m)));
+        if (candidate < best[m - 1]) {
+          best[m - 1] = candidate;
+          open.push(candidate, m);
+        }
+      }
+    }
+    return f;
+  }
+
+  // The same F, faster. Every candidate is either stepped, above(F(c), w) with w one of the two
+  // weights, or a node's own value. above() is monotone in F(c), and the flood pops F(c) in
+  // nondecreasing order, so the stepped candidates of each weight come in nondecreasing order: a
+  // first-in first-out queue per weight holds them sorted (Dijkstra with few distinct edge
+  // lengths). Only the candidates set by their own value need a priority queue. The next node is the
+  // least of the three fronts.
+  std::vector<double> drainSafeFloodFast() const {
+    std::vector<double> f = m_blocks.values();
+    const int n = m_blocks.nodeCount();
+    std::vector<double> best(n, std::numeric_limits<double>::infinity());
+    // As in the reference; raw pointers in locals: a store through a char may alias anything, so
+    // members would be reloaded after every store.
     std::vector<char> state(n, 0);
     for (int id = 1; id <= n; ++id)
       state[id - 1] = isNode(m_blocks, id, m_goal) ? 0 : 2;
     char* const st = state.data();
     double* const bestOf = best.data();
     const double* const value = m_blocks.values().data();
-    const int blocks = m_blocks.count();
-    bestOf[m_goal - 1] = f[m_goal - 1];
-    open.push(bestOf[m_goal - 1], m_goal);
-    const double s = m_blocks.blockSize();
-    const double wStraight = std::max(m_gap, m_slope * s * 1.0);
-    const double wDiagonal = std::max(m_gap, m_slope * s * std::sqrt(2.0));
-    const int cols = m_blocks.cols();
-    auto blockOf = [&](int node) { return node <= blocks ? node : m_blocks.blockOf(node); };
-    // Whether blocks a and b (8-neighbours) touch at a corner only: with 3 or more columns the id
-    // difference tells, without a division per edge.
-    auto diagonalStep = [&](int a, int b) {
-      if (cols >= 3) {
-        const int d = b - a;
-        return d != 1 && d != -1 && d != cols && d != -cols;
-      }
-      return m_blocks.rowOf(a) != m_blocks.rowOf(b) && m_blocks.colOf(a) != m_blocks.colOf(b);
-    };
-    while (!open.empty()) {
-      const auto [fc, c] = open.pop();
+    const StepWeight weight(m_blocks, m_gap, m_slope);
+    BinaryHeap byValue;
+    SortedFifo straight, diagonal;
+    bestOf[m_goal - 1] = value[m_goal - 1];
+    byValue.push(bestOf[m_goal - 1], m_goal);
+    for (;;) {
+      SortedFifo* fifo = nullptr;
+      double fc = std::numeric_limits<double>::infinity();
+      int c = 0;
+      if (!byValue.empty())
+        std::tie(fc, c) = byValue.top();
+      for (SortedFifo* q : {&straight, &diagonal})
+        if (!q->empty() && (c == 0 || q->front().first < fc)) {
+          std::tie(fc, c) = q->front();
+          fifo = q;
+        }
+      if (c == 0)
+        break;
+      if (fifo)
+        fifo->pop();
+      else
+        byValue.pop();
       if (st[c - 1] == 1 || fc != bestOf[c - 1])
         continue;
       st[c - 1] = 1;
       f[c - 1] = fc;
-      const int bc = blockOf(c);
+      const int bc = weight.blockOf(c);
       for (int m : m_blocks.adjacent(c)) {
         if (st[m - 1] != 0)
           continue;
-        const double w = diagonalStep(bc, blockOf(m)) ? wDiagonal : wStraight;
-        const double candidate = std::max(value[m - 1], above(fc, w));
-        if (candidate < bestOf[m - 1]) {
-          bestOf[m - 1] = candidate;
-          open.push(candidate, m);
+        const bool corner = weight.diagonal(bc, m);
+        const double stepped = above(fc, corner ? weight.diagonalWeight() : weight.straightWeight());
+        const double own = value[m - 1];
+        if (own < stepped) {  // std::max(own, stepped) is stepped
+          if (stepped < bestOf[m - 1]) {
+            bestOf[m - 1] = stepped;
+            (corner ? diagonal : straight).push(stepped, m);
+          }
+        } else if (own < bestOf[m - 1]) {  // own (never true for a NaN, as with std::max)
+          bestOf[m - 1] = own;
+          byValue.push(own, m);
         }
       }
     }
@@ -322,7 +454,13 @@ class RampFill {
 FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& options,
                          const StopCondition& stop) {
   RampFill fill(blocks, goal, options, false);
-  std::set<std::pair<double, int>> traps;  // (value, id): begin() is the paper's choice
+  // The queued traps: entries (value, id) in a min-heap, top() the paper's choice. A trap that stops
+  // being one is unmarked, not erased; its entry is dropped when it comes to the top. An entry is
+  // current iff its node is queued at that value (a queued node's value only changes when it is
+  // raised, after it left the queue), so the current entries are exactly the ordered set of
+  // queued traps, and the lowest of them comes out first, lowest id on ties.
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> traps;
   std::vector<char> queued(blocks.nodeCount(), 0);
   auto refresh = [&](int id) {
     const bool trap = fill.isTrap(id);
@@ -330,23 +468,27 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
       traps.emplace(fill.value(id), id);
       queued[id - 1] = 1;
     } else if (!trap && queued[id - 1]) {
-      traps.erase({fill.value(id), id});
       queued[id - 1] = 0;
     }
+  };
+  auto dropStale = [&] {
+    while (!traps.empty() &&
+           (!queued[traps.top().second - 1] || fill.value(traps.top().second) != traps.top().first))
+      traps.pop();
   };
   // The first traps: the initial local minima the goal can reach (isTrap's definition), without a
   // second pass over every node.
   for (int id : fill.result().initialMinima)
     refresh(id);
-  while (!traps.empty()) {
+  for (dropStale(); !traps.empty(); dropStale()) {
     if (stop.shouldStop()) {
       fill.result().stopped = true;
       break;
     }
-    const int id = traps.begin()->second;
+    const int id = traps.top().second;
     if (fill.cycles(id))
       break;
-    traps.erase(traps.begin());
+    traps.pop();
     queued[id - 1] = 0;
     fill.raise(id);
     // Only the raised block and its neighbours can have changed status.

@@ -84,7 +84,7 @@ struct FillResult {
 };
 
 // The fast fill: a raised block's status can only change its own and its neighbours' status, so
-// the candidates live in an ordered set keyed by (value, id); O(log B) per iteration.
+// the candidates live in a min-heap keyed by (value, id); O(log B) per iteration.
 FillResult fillBlocks(const BlockGrid& blocks, int goalBlock, const FillOptions& options,
                       const StopCondition& stop = StopCondition::never());
 

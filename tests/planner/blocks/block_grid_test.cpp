@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <map>
 #include <queue>
 #include <random>
 #include <string>
 
 #include "planner/core/input_error.h"
+#include "planner/optimizers/random.h"
 
 namespace bd {
 namespace {
@@ -260,6 +263,56 @@ TEST(BlockGrid, FreeConnectivityAgreesWithAFloodFillInTheUnion) {
     }
   }
   EXPECT_GT(splitBlocks, 20);  // the maps do cut blocks into parts
+}
+
+// The test's own labelling: a breadth-first search over neighbours() from every unlabelled passable
+// node.
+std::vector<int> searchedComponents(const BlockGrid& b) {
+  std::vector<int> label(b.nodeCount(), 0);
+  int next = 0;
+  for (int first = 1; first <= b.nodeCount(); ++first) {
+    if (!b.passable(first) || label[first - 1] != 0)
+      continue;
+    label[first - 1] = ++next;
+    std::queue<int> open;
+    open.push(first);
+    while (!open.empty()) {
+      const int c = open.front();
+      open.pop();
+      for (int m : b.neighbours(c))
+        if (b.passable(m) && label[m - 1] == 0) {
+          label[m - 1] = next;
+          open.push(m);
+        }
+    }
+  }
+  return label;
+}
+
+TEST(BlockGrid, ComponentsAreTheConnectedPassableNodes) {
+  int maps = 0, separated = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    Random rng(seed);
+    const int s = 2 + int(rng.below(6));
+    const int w = 5 + int(rng.below(40)), h = 5 + int(rng.below(40));
+    OccupancyGrid map(w, h);
+    const double density = 0.2 + 0.5 * rng.uniform();
+    for (int r = 0; r < h; ++r)
+      for (int c = 0; c < w; ++c)
+        if (rng.uniform() < density)
+          map.setState(c, r, CellState::Occupied);
+    for (Connectivity conn : {Connectivity::Free, Connectivity::Geometric}) {
+      const BlockGrid b = makeBlocks(Grid2D<double>(w, h, 0.0), map, s, conn);
+      const std::vector<int> expected = searchedComponents(b);
+      std::vector<int> got(b.nodeCount());
+      for (int id = 1; id <= b.nodeCount(); ++id)
+        got[id - 1] = b.component(id);
+      ASSERT_EQ(got, expected) << "seed " << seed;
+      ++maps;
+      separated += *std::max_element(got.begin(), got.end()) > 1;
+    }
+  }
+  EXPECT_GT(separated, maps / 4);  // the maps do fall apart into several components
 }
 
 TEST(BlockGrid, WithValuesKeepsTheGraphAndRecomputesTheMeans) {

@@ -311,6 +311,26 @@ TEST(Fill, UnreachablePocketsAreReportedAndLeftAlone) {
   }
 }
 
+// The goal's block is a solid wall block between two rooms that no other route joins: the fill
+// reaches both rooms through the goal's node (the fast fill reads the map's component labels, and
+// an impassable goal node must join the components of its neighbours, as the search does).
+TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
+  OccupancyGrid map(30, 30);
+  testmaps::fillRect(map, 10, 0, 15, 30);  // a wall one block (s = 5) wide, top to bottom
+  const testmaps::Scene scene{map, {12.5, 12.5}, "wall"};
+  const Filled s = prepare(scene, 5, Connectivity::Geometric);
+  ASSERT_FALSE(s.blocks.passable(s.goal));
+  const int left = s.blocks.id(2, 1), right = s.blocks.id(2, 3);
+  ASSERT_NE(s.blocks.component(left), s.blocks.component(right));
+  for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood}) {
+    const FillResult r = fillBlocks(s.blocks, s.goal, options(st));
+    EXPECT_TRUE(r.unreachable.empty()) << nameOf(st);
+    expectGuarantee(s, r, "wall");
+  }
+  EXPECT_EQ(fillBlocks(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values,
+            fillBlocksReference(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values);
+}
+
 TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
   OccupancyGrid box(30, 30);
   testmaps::drawU(box, 0, 10, 10, 20, 20, 1);
