@@ -1,11 +1,21 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds, and runs the whole test suite with ctest.
+# Installs the dependencies, builds, and runs the whole test suite with ctest, then the whole suite
+# again under ASan + UBSan + LSan (scripts/sanitize.sh asan).
+# The sanitizer suite costs a second build (about 30 min cold on 2 cores, a minute with a warm
+# ccache) and about 6-8 min of tests (BENCHMARKS.md, SANITIZERS). It runs whole when the first part
+# took less than RUN_TESTS_ASAN_BUDGET seconds (default 35 min), so that a cold machine still ends
+# inside CI's 90 minutes; otherwise only the link's part (transport_tests) runs, and this says so.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+budget=${RUN_TESTS_ASAN_BUDGET:-2100}
 bash scripts/install-deps.sh
 bash scripts/build.sh
 (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 --timeout 900)
-# The whole suite under ASan/UBSan is estimated at about 20-25 min on a fresh 2-core machine but has
-# not yet run to its end (BENCHMARKS.md, SANITIZERS); the link's Qt side has, and runs here.
-echo "run-tests.sh: the link session and transports (transport_tests) under ASan + UBSan + LSan"
-bash scripts/sanitize.sh asan transport_tests
+if [ "$SECONDS" -lt "$budget" ]; then
+  echo "run-tests.sh: the whole suite under ASan + UBSan + LSan (after ${SECONDS} s)"
+  bash scripts/sanitize.sh asan
+else
+  echo "run-tests.sh: ${SECONDS} s used (budget ${budget} s): only the link session and transports" \
+    "(transport_tests) under ASan + UBSan + LSan, the whole sanitizer suite would not fit CI's time"
+  bash scripts/sanitize.sh asan transport_tests
+fi
