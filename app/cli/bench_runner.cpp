@@ -50,7 +50,8 @@ double timedSolve(Planner& planner, const Problem& problem, double timeoutSecond
 
 Measurement measure(Planner& planner, const Problem& problem, const BenchSettings& settings,
                     const std::function<void()>& tick) {
-  const bool seeded = findSpec(planner.parameters(), "seed") != nullptr;
+  const ParameterSpecs specs = planner.parameters();
+  const bool seeded = findSpec(specs, "seed") != nullptr;
   Measurement m;
   Result result;
   Problem p = problem;

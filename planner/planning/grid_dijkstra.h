@@ -36,6 +36,11 @@ class GridDijkstra {
     std::vector<Cell> cells;  // from the source cell to the target cell, inclusive
     double cost = 0.0;        // in pixels
     std::size_t expanded = 0;
+    // A lower bound on the cost of every path from the source to the target that leaves the
+    // window (infinity when none can; see the .cpp): when `cost` is below it, the path found is
+    // the whole map's, and a search in a larger window finds the same one.
+    double leaveBound = 0.0;
+    std::size_t boundExpanded = 0;  // pixels the bound's own search (from the target) expanded
   };
 
   // Receives the pixels in the order they are expanded, for teaching (at most `limit`; Search::
@@ -50,7 +55,8 @@ class GridDijkstra {
   // `weights` (optional, one per pixel, each >= 1) makes a step cost its length times the mean
   // weight of its two pixels: the clearance penalty (clearance_cost.h). The cost stays at least
   // the length, so the octile guide and a Euclidean bound on the cost remain valid. `recorder`
-  // (optional) receives the expanded pixels.
+  // (optional) receives the expanded pixels. Search::leaveBound says whether a larger window could
+  // do better.
   Search shortestPath(const OccupancyGrid& map, Cell source, Cell target, CellWindow window,
                       const StopCondition& stop = StopCondition::never(),
                       Guide guide = Guide::Octile, const Grid2D<float>* weights = nullptr,
@@ -70,6 +76,15 @@ class GridDijkstra {
 
  private:
   void prepare(std::size_t cells);
+  template <class IsGoal>
+  std::int32_t search(const OccupancyGrid& map, const CellWindow& window, Cell source,
+                      Cell guideTarget, Guide guide, const Grid2D<float>* weights,
+                      const StopCondition& stop, const ExpansionRecorder* recorder, IsGoal isGoal,
+                      Search& result, bool resume);
+  double boundOnLeaving(const OccupancyGrid& map, const CellWindow& window, Cell target,
+                        Guide guide, const Grid2D<float>* weights, const StopCondition& stop,
+                        Search& found);
+  static double octile(int c, int r, Cell target);
 
   std::vector<double> m_dist;
   std::vector<std::int32_t> m_parent;
@@ -77,6 +92,7 @@ class GridDijkstra {
   std::vector<std::uint8_t> m_closed;
   std::vector<std::pair<double, std::int32_t>> m_heap;
   std::uint32_t m_generation = 0;
+  std::int32_t m_returned = -1;  // where the last search stopped (expanded, not relaxed), or -1
 };
 
 }  // namespace bd

@@ -54,6 +54,10 @@ int getInt(const ParameterSpecs& specs, const ParameterSet& set, const std::stri
 bool getBool(const ParameterSpecs& specs, const ParameterSet& set, const std::string& name);
 std::string getChoice(const ParameterSpecs& specs, const ParameterSet& set, const std::string& name);
 
+// The spec named `name` in `specs`, or nullptr. The pointer points into `specs`, so a temporary
+// list (Planner::parameters() returns a new one each call) is refused at compile time: keep the
+// list in a variable first.
 const ParameterSpec* findSpec(const ParameterSpecs& specs, const std::string& name);
+const ParameterSpec* findSpec(ParameterSpecs&& specs, const std::string& name) = delete;
 
 }  // namespace bd

@@ -3,7 +3,10 @@
 // planner, recovery files in the test's own directory, no persisted settings.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <QString>
+#include <QTemporaryDir>
 #include <memory>
 
 #include "tests/widgets/fake_planner.h"
@@ -20,5 +23,19 @@ inline MainWindow::Options windowOptions(ScriptedPrompter& prompter, const QStri
   options.restoreSettings = false;
   return options;
 }
+
+// The fixture of the window tests: a temporary folder (recovery files under recovery/), the
+// scripted prompter, and a window made with both.
+class WindowTest : public ::testing::Test {
+ protected:
+  std::unique_ptr<MainWindow> makeWindow() {
+    return std::make_unique<MainWindow>(
+        windowOptions(m_prompter, m_dir.filePath(QStringLiteral("recovery"))));
+  }
+  QString file(const QString& name) const { return m_dir.filePath(name); }
+
+  QTemporaryDir m_dir;
+  ScriptedPrompter m_prompter;
+};
 
 }  // namespace bd::test

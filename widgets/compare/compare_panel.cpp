@@ -93,6 +93,10 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
     m_planners->setToolTip(
         tr("The planners to compare; Bulldozer with the Parameters panel's "
            "values, the others with their defaults, all with fixed seeds"));
+    if (m_statusMessage)
+      m_status->setText(m_statusMessage());
+    if (m_progressText)
+      m_progress->setFormat(m_progressText());
   });
 
   auto* buttons = new QHBoxLayout;
@@ -169,7 +173,7 @@ bool ComparePanel::run() {
   if (m_run->isRunning())
     return false;
   if (const QString problem = problemWithInputs(); !problem.isEmpty()) {
-    m_status->setText(problem);
+    showStatus([problem] { return problem; });  // said in the language it was found in
     error(problem);
     return false;
   }
@@ -207,8 +211,8 @@ QString ComparePanel::statusText() const {
 void ComparePanel::onPlannerStarted(int index, int total, const QString& label) {
   m_progress->setRange(0, total);
   m_progress->setValue(index);
-  m_progress->setFormat(tr("%1 of %2: %3").arg(index + 1).arg(total).arg(label));
-  m_status->setText(tr("Planning with %1...").arg(label));
+  showProgressText([=] { return tr("%1 of %2: %3").arg(index + 1).arg(total).arg(label); });
+  showStatus([label] { return tr("Planning with %1...").arg(label); });
 }
 
 void ComparePanel::onRowAdded(int index) {
@@ -224,11 +228,13 @@ void ComparePanel::onFinished(bool cancelled) {
                                                 [](const CompareRow& r) { return r.ok(); }));
   m_chart->setRows(m_run->rows());
   if (cancelled) {
-    m_progress->setFormat(tr("Cancelled"));
-    m_status->setText(tr("Cancelled after %1 of %2 planners.").arg(done).arg(m_run->total()));
+    showProgressText([] { return tr("Cancelled"); });
+    showStatus([done, total = m_run->total()] {
+      return tr("Cancelled after %1 of %2 planners.").arg(done).arg(total);
+    });
   } else {
-    m_progress->setFormat(tr("Done"));
-    m_status->setText(tr("%1 of %2 planners found a path.").arg(ok).arg(done));
+    showProgressText([] { return tr("Done"); });
+    showStatus([ok, done] { return tr("%1 of %2 planners found a path.").arg(ok).arg(done); });
   }
   updateButtons();
   emit runFinished(cancelled);
@@ -239,7 +245,7 @@ void ComparePanel::onDocumentChanged() {
     return;
   m_stale = true;
   m_canvas->clearOverlayPaths();
-  m_status->setText(tr("The map, start or goal changed: Run again to compare on it."));
+  showStatus([] { return tr("The map, start or goal changed: Run again to compare on it."); });
 }
 
 void ComparePanel::showOverlays() {
@@ -311,6 +317,16 @@ void ComparePanel::exportFigureWithDialog() {
 
 void ComparePanel::error(const QString& text) {
   m_prompter->showError(this, tr("Compare planners"), text);
+}
+
+void ComparePanel::showStatus(std::function<QString()> message) {
+  m_statusMessage = std::move(message);
+  m_status->setText(m_statusMessage());
+}
+
+void ComparePanel::showProgressText(std::function<QString()> text) {
+  m_progressText = std::move(text);
+  m_progress->setFormat(m_progressText());
 }
 
 void ComparePanel::changeEvent(QEvent* event) {

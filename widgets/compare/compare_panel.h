@@ -75,6 +75,10 @@ class ComparePanel : public QWidget {
   void exportCsvWithDialog();
   void exportFigureWithDialog();
   void error(const QString& text);
+  // The status line and the progress bar's text, kept as what makes them, so that a language
+  // change says them again in the new language.
+  void showStatus(std::function<QString()> message);
+  void showProgressText(std::function<QString()> text);
 
   MapDocument* m_document;
   MapCanvas* m_canvas;
@@ -91,6 +95,8 @@ class ComparePanel : public QWidget {
   QPushButton* m_figureButton = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
+  std::function<QString()> m_statusMessage;
+  std::function<QString()> m_progressText;
   QTableView* m_table = nullptr;
   QString m_lastDirectory;
   bool m_stale = false;  // the map, start or goal changed since the rows were planned

@@ -6,19 +6,17 @@
 #include <algorithm>
 
 #include "widgets/fieldview/field_palette.h"
+#include "widgets/marker_style.h"
 
 namespace bd {
 
 namespace {
 
-const QColor kPath(25, 110, 235);
 const QColor kDetour(235, 60, 150);
 const QColor kChosen(20, 160, 120);
 const QColor kWindow(245, 140, 20);
 const QColor kExpanded(245, 140, 20, 90);
 const QColor kSight(20, 20, 20);
-const QColor kStart(30, 170, 60);  // as the canvas draws them
-const QColor kGoal(220, 45, 45);
 
 // The polyline before the detours: start, the points chosen in the first `searches` blocks.
 Path joinedSoFar(const ConstructionRecord& record, int searches) {
@@ -150,7 +148,7 @@ void PathConstructionView::paintEvent(QPaintEvent*) {
     painter.drawRect(QRectF(toWidget({double(w.x0), double(w.y0)}),
                             toWidget({double(w.x1), double(w.y1)})));
   }
-  paintPath(painter, m_state.path, kPath, 2.0);
+  paintPath(painter, m_state.path, markers::pathColour(), 2.0);
   paintPath(painter, m_state.detour, kDetour, 3.0);
   painter.setPen(QPen(Qt::white, 1));
   painter.setBrush(kChosen);
@@ -164,18 +162,10 @@ void PathConstructionView::paintEvent(QPaintEvent*) {
     painter.drawLine(c + QPointF(-6, -6), c + QPointF(6, 6));
     painter.drawLine(c + QPointF(-6, 6), c + QPointF(6, -6));
   }
-  auto marker = [&](Point2 p, const QColor& colour, const QString& letter) {
-    if (p.x < 0 || p.y < 0)
-      return;
-    const QPointF c = toWidget(p);
-    painter.setPen(QPen(Qt::white, 1.5));
-    painter.setBrush(colour);
-    painter.drawEllipse(c, 8, 8);
-    painter.setPen(Qt::white);
-    painter.drawText(QRectF(c - QPointF(8, 8), QSizeF(16, 16)), Qt::AlignCenter, letter);
-  };
-  marker(m_start, kStart, QStringLiteral("S"));
-  marker(m_goal, kGoal, QStringLiteral("G"));
+  for (const auto& [p, kind] : {std::pair{m_start, markers::Marker::Start},
+                                std::pair{m_goal, markers::Marker::Goal}})
+    if (p.x >= 0 && p.y >= 0)
+      markers::paintMarker(painter, kind, toWidget(p), 8.0);
 }
 
 }  // namespace bd

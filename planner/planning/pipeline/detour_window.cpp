@@ -12,6 +12,10 @@ CellWindow grown(CellWindow w, int m) {
   return CellWindow{w.x0 - m, w.y0 - m, w.x1 + m, w.y1 + m};
 }
 
+long area(const CellWindow& w) {
+  return long(w.x1 - w.x0) * long(w.y1 - w.y0);
+}
+
 }  // namespace
 
 double costBoundOutside(const CellWindow& w, int width, int height, Point2 s, Point2 t) {
@@ -43,25 +47,28 @@ CellWindow DetourWindows::clip(CellWindow w) const {
 }
 
 void DetourWindows::grow(bool found, double foundCost, Point2 sa, Point2 sb) {
-  CellWindow next = m_window;
+  // The margin doubled; when a path of cost c was found, at most the box of the ellipse
+  // |q - a| + |q - b| <= c (plus 2 px), where a shorter path leaving the window would lie: the
+  // smaller of the two that takes in more than the window. With the clearance weights c is far
+  // above the Euclidean length and the ellipse covers the map, while the search's own bound on
+  // leaving (grid_dijkstra.cpp) is usually met a little further out.
+  m_margin *= 2;
+  const CellWindow doubled = clip(grown(m_window, m_margin));
+  CellWindow next = doubled;
   if (found) {
-    // A path of cost c was found, but a shorter one might leave the window: any such path lies
-    // in the ellipse |q - a| + |q - b| <= c, so the next window takes in its bounding box (plus
-    // 2 px) at once instead of doubling several times.
     const double semiMajor = foundCost / 2, half = distance(sa, sb) / 2;
     const double semiMinor = std::sqrt(std::max(0.0, semiMajor * semiMajor - half * half));
     const Point2 u = half > 0 ? (sb - sa) * (0.5 / half) : Point2{1, 0};
     const double ex = std::hypot(semiMajor * u.x, semiMinor * u.y) + 2;
     const double ey = std::hypot(semiMajor * u.y, semiMinor * u.x) + 2;
     const Point2 m = (sa + sb) * 0.5;
-    next = clip({std::min(m_window.x0, static_cast<int>(std::floor(m.x - ex))),
-                 std::min(m_window.y0, static_cast<int>(std::floor(m.y - ey))),
-                 std::max(m_window.x1, static_cast<int>(std::ceil(m.x + ex)) + 1),
-                 std::max(m_window.y1, static_cast<int>(std::ceil(m.y + ey)) + 1)});
-  }
-  if (next == m_window) {  // not found, or the ellipse fits already: double the margin
-    m_margin *= 2;
-    next = clip(grown(m_window, m_margin));
+    const CellWindow ellipse =
+        clip({std::min(m_window.x0, static_cast<int>(std::floor(m.x - ex))),
+              std::min(m_window.y0, static_cast<int>(std::floor(m.y - ey))),
+              std::max(m_window.x1, static_cast<int>(std::ceil(m.x + ex)) + 1),
+              std::max(m_window.y1, static_cast<int>(std::ceil(m.y + ey)) + 1)});
+    if (!(ellipse == m_window) && area(ellipse) < area(doubled))
+      next = ellipse;
   }
   m_window = next;
 }

@@ -23,7 +23,8 @@ class DetourWindows {
   const CellWindow& window() const { return m_window; }
   bool whole() const { return m_window == CellWindow{0, 0, m_width, m_height}; }
   // After a search from sa to sb that found nothing or a path of `foundCost` that a path leaving
-  // the window might beat: the ellipse such a path lies in (when found), else the margin doubled.
+  // the window might beat: the margin doubled, or the box of the ellipse such a path lies in (when
+  // found) if that is smaller.
   void grow(bool found, double foundCost, Point2 sa, Point2 sb);
 
  private:

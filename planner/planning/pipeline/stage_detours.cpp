@@ -30,7 +30,13 @@ DetourWindow recordedWindow(const CellWindow& window, const GridDijkstra::Search
 // Joins a to b (the path ends at a): straight when the segment is free and keeps the clearance,
 // else by the shortest 8-connected detour, searched in windows that grow until no path leaving
 // the window could be shorter.
-Joined joinSegment(PipelineState& s, int segment, Point2 a, Point2 b, double* expanded) {
+// `expanded`: the pixels the detour searches expanded, and those their bounds on leaving did.
+struct Expanded {
+  double searches = 0;
+  double bounds = 0;
+};
+
+Joined joinSegment(PipelineState& s, int segment, Point2 a, Point2 b, Expanded* expanded) {
   const OccupancyGrid& map = s.map();
   const ClearanceCost& cost = *s.cost;
   const bool straightFree = segmentFree(map, a, b);
@@ -58,18 +64,19 @@ Joined joinSegment(PipelineState& s, int segment, Point2 a, Point2 b, double* ex
     const auto search = s.dijkstra.shortestPath(
         map, ca, cb, window, s.stop, GridDijkstra::Guide::Octile,
         cost.active() ? &cost.weights() : nullptr, record ? &recorder : nullptr);
-    *expanded += static_cast<double>(search.expanded);
+    expanded->searches += static_cast<double>(search.expanded);
+    expanded->bounds += static_cast<double>(search.boundExpanded);
     if (search.outcome == GridDijkstra::Outcome::Stopped)
       return Joined::Stopped;
     const bool whole = windows.whole();
     const bool found = search.outcome == GridDijkstra::Outcome::Found;
+    // Two lower bounds on a path that leaves the window: the Euclidean one by reflection, and
+    // the search's own (grid_dijkstra.cpp), which counts the clearance weights paid inside it.
+    const double bound =
+        std::max(costBoundOutside(window, map.width(), map.height(), sa, sb), search.leaveBound);
     if (record)
-      record->windows.push_back(recordedWindow(
-          window, search, costBoundOutside(window, map.width(), map.height(), sa, sb),
-          std::move(cells)));
-    if (found &&
-        (whole ||
-         search.cost < costBoundOutside(window, map.width(), map.height(), sa, sb) - 1e-9)) {
+      record->windows.push_back(recordedWindow(window, search, bound, std::move(cells)));
+    if (found && (whole || search.cost < bound - 1e-9)) {
       Path detour{a};
       for (std::size_t k = 1; k + 1 < search.cells.size(); ++k)
         detour.push_back(centreOf(search.cells[k]));
@@ -110,7 +117,7 @@ StageOutcome detoursStage(PipelineState& s) {
     s.record->joined = waypoints;
   s.result.path.push_back(s.problem.start);
   int detours = 0;
-  double detourExpanded = 0;
+  Expanded detourExpanded;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     if (s.stop.shouldStop())
       return s.stopped("detours");
@@ -128,7 +135,8 @@ StageOutcome detoursStage(PipelineState& s) {
     }
   }
   s.result.diagnostics["detours"] = detours;
-  s.result.diagnostics["detour_expanded"] = detourExpanded;
+  s.result.diagnostics["detour_expanded"] = detourExpanded.searches;
+  s.result.diagnostics["detour_bound_expanded"] = detourExpanded.bounds;
   if (s.record)
     s.record->detoured = s.result.path;
   s.timer.lap("detours");

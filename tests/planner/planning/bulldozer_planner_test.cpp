@@ -29,8 +29,9 @@ TEST(BulldozerPlanner, IsRegisteredFirst) {
   auto p = makePlanner("bulldozer");
   ASSERT_TRUE(p);
   EXPECT_EQ(p->name(), "bulldozer");
-  EXPECT_TRUE(findSpec(p->parameters(), "optimizer"));
-  EXPECT_EQ(findSpec(p->parameters(), "connectivity")->defaultValue, "free");
+  const ParameterSpecs specs = p->parameters();
+  EXPECT_TRUE(findSpec(specs, "optimizer"));
+  EXPECT_EQ(findSpec(specs, "connectivity")->defaultValue, "free");
 }
 
 TEST(BulldozerPlanner, EscapesAUTrapFromInside) {

@@ -3,10 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
+#include <queue>
 #include <random>
 #include <set>
 
+#include "planner/optimizers/random.h"
+#include "planner/planning/clearance.h"
+#include "planner/planning/clearance_cost.h"
 #include "planner/planning/line_of_sight.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
@@ -94,6 +101,107 @@ TEST(GridDijkstra, GuidedSearchFindsThePlainDijkstraCostWithFewerExpansions) {
     EXPECT_NEAR(guided.cost, cellPathCost(guided.cells), 1e-9);
     EXPECT_LE(guided.expanded, plain.expanded);
   }
+}
+
+// The test's own cheapest path from s to t that steps outside `window` at least once: a plain
+// Dijkstra over (pixel, has left) on the whole map, with the search's step rule and costs.
+double cheapestLeavingPath(const OccupancyGrid& map, const Grid2D<float>& weights, Cell s, Cell t,
+                           const CellWindow& window) {
+  const int w = map.width(), h = map.height();
+  std::vector<double> dist(std::size_t(2) * w * h, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto state = [&](int c, int r, int left) { return (left * h + r) * w + c; };
+  dist[state(s.col, s.row, 0)] = 0;
+  open.push({0.0, state(s.col, s.row, 0)});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (d > dist[i])
+      continue;
+    const int c = i % w, r = (i / w) % h, left = i / (w * h);
+    if (left && c == t.col && r == t.row)
+      return d;
+    for (int dc = -1; dc <= 1; ++dc)
+      for (int dr = -1; dr <= 1; ++dr) {
+        const int nc = c + dc, nr = r + dr;
+        if ((dc == 0 && dr == 0) || !map.isFree(nc, nr))
+          continue;
+        if (dc != 0 && dr != 0 && (!map.isFree(nc, r) || !map.isFree(c, nr)))
+          continue;
+        const double step = (dc != 0 && dr != 0) ? std::sqrt(2.0) : 1.0;
+        const double nd = d + step * 0.5 * (weights(c, r) + weights(nc, nr));
+        const int j = state(nc, nr, left || !window.contains({nc, nr}) ? 1 : 0);
+        if (nd < dist[j]) {
+          dist[j] = nd;
+          open.push({nd, j});
+        }
+      }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// Search::leaveBound is a lower bound on every path that leaves the window (checked against the
+// test's own search), and when the cost found is below it, the whole map's search finds the same
+// cells at the same cost. On random maps with and without the guide, three kinds of weights (none,
+// expensive patches, the planner's clearance penalty), long searches in their bounding box and
+// short ones near walls in tight windows, as the detours between two key points are.
+TEST(GridDijkstra, TheBoundOnLeavingHoldsAndAPathBelowItIsTheWholeMapsPath) {
+  GridDijkstra d;
+  int belowBound = 0, searched = 0;
+  for (std::uint64_t seed = 0; seed < 150; ++seed) {
+    const auto sc = test::makeScenario(static_cast<test::MapFamily>(seed % test::kMapFamilyCount),
+                                       seed);
+    const OccupancyGrid& map = sc.map;
+    Random rng(seed);
+    Grid2D<float> weights(map.width(), map.height(), 1.0f);
+    const ClearanceField field(map);
+    const ClearanceCost clearance(field, 2.0 + double(rng.below(5)));
+    if (seed % 3 == 1)
+      weights = clearance.weights();
+    if (seed % 3 == 2)  // a few expensive patches
+      for (int patch = 0; patch < 6; ++patch) {
+        const int cx = int(rng.below(std::uint64_t(map.width())));
+        const int cy = int(rng.below(std::uint64_t(map.height())));
+        const float wgt = 1.0f + float(rng.below(400));
+        for (int y = std::max(0, cy - 6); y < std::min(map.height(), cy + 6); ++y)
+          for (int x = std::max(0, cx - 6); x < std::min(map.width(), cx + 6); ++x)
+            weights(x, y) = wgt;
+      }
+    Cell s = cellOf(sc.start), t = cellOf(sc.goal);
+    if (seed % 2) {  // short: t a free pixel near s
+      for (int tries = 0; tries < 50; ++tries) {
+        const Cell c{s.col - 8 + int(rng.below(17)), s.row - 8 + int(rng.below(17))};
+        if (map.isFree(c) && !(c == s)) {
+          t = c;
+          break;
+        }
+      }
+    }
+    const int m = int(rng.below(seed % 2 ? 4 : 12));
+    const CellWindow window{std::min(s.col, t.col) - m, std::min(s.row, t.row) - m,
+                            std::max(s.col, t.col) + 1 + m, std::max(s.row, t.row) + 1 + m};
+    for (auto guide : {GridDijkstra::Guide::Octile, GridDijkstra::Guide::None}) {
+      const auto inWindow = d.shortestPath(map, s, t, window, StopCondition::never(), guide,
+                                           &weights);
+      if (inWindow.outcome != GridDijkstra::Outcome::Found)
+        continue;
+      ++searched;
+      const double leaving = cheapestLeavingPath(map, weights, s, t, window);
+      EXPECT_LE(inWindow.leaveBound, leaving + 1e-9) << sc.describe();
+      if (inWindow.cost < inWindow.leaveBound - 1e-9) {
+        ++belowBound;
+        const auto whole = d.shortestPath(map, s, t, CellWindow::whole(map),
+                                          StopCondition::never(), guide, &weights);
+        EXPECT_EQ(whole.cost, inWindow.cost) << sc.describe();
+        EXPECT_EQ(whole.cells, inWindow.cells) << sc.describe();
+      }
+    }
+  }
+  std::printf("%d searches found a path in their window, %d below the bound\n", searched,
+              belowBound);
+  EXPECT_GT(searched, 100);
+  EXPECT_GT(belowBound, searched / 4);  // the bound does say "the whole map's" often
 }
 
 TEST(GridDijkstra, PointPathIsCollisionFreeAndExact) {

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include <QAction>
+#include <QApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -24,6 +25,7 @@
 #include "widgets/compare/compare_csv.h"
 #include "widgets/compare/compare_figure.h"
 #include "widgets/compare/compare_table_model.h"
+#include "widgets/mainwindow/translation.h"
 
 namespace bd {
 namespace {
@@ -78,6 +80,20 @@ class ComparePanelTest : public ::testing::Test {
   test::ScriptedPrompter m_prompter;
   std::unique_ptr<ComparePanel> m_panel;
 };
+
+// The status line and the progress bar's text are said again in a language chosen after the run.
+TEST_F(ComparePanelTest, TheStatusLineFollowsALanguageChange) {
+  make(fakes());
+  runToEnd({"apf", "astar"});
+  ASSERT_EQ(m_panel->statusText(), QStringLiteral("2 of 2 planners found a path."));
+  setLanguage(QStringLiteral("de"));
+  QApplication::processEvents();
+  const QString german = m_panel->statusText();
+  setLanguage(QStringLiteral("en"));
+  QApplication::processEvents();
+  EXPECT_EQ(german, QStringLiteral("2 von 2 Planern haben einen Pfad gefunden."));
+  EXPECT_EQ(m_panel->statusText(), QStringLiteral("2 of 2 planners found a path."));
+}
 
 TEST_F(ComparePanelTest, CancelStopsTheRunningPlannerAndNeverStartsTheRest) {
   make(fakes());

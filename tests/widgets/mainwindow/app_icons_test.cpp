@@ -35,15 +35,7 @@ int paintedPixels(const QIcon& icon) {
   return painted;
 }
 
-class AppIconsTest : public ::testing::Test {
- protected:
-  std::unique_ptr<MainWindow> makeWindow() {
-    return std::make_unique<MainWindow>(
-        test::windowOptions(m_prompter, m_dir.filePath(QStringLiteral("recovery"))));
-  }
-  QTemporaryDir m_dir;
-  test::ScriptedPrompter m_prompter;
-};
+class AppIconsTest : public test::WindowTest {};
 
 TEST_F(AppIconsTest, EveryToolAndToolbarActionHasAnIconWithItsTextBesideIt) {
   auto window = makeWindow();

@@ -38,13 +38,8 @@ QByteArray readAll(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-class FilesTest : public ::testing::Test {
+class FilesTest : public test::WindowTest {
  protected:
-  std::unique_ptr<MainWindow> makeWindow() {
-    const MainWindow::Options options =
-        test::windowOptions(m_prompter, m_dir.filePath(QStringLiteral("recovery")));
-    return std::make_unique<MainWindow>(options);
-  }
   // A small edited document: a wall, markers, a parameter.
   void edit(MapDocument* doc) {
     doc->load(OccupancyGrid(32, 24, 0.1), {2.5, 20.5}, {29.5, 3.5}, "fake",
@@ -57,10 +52,6 @@ class FilesTest : public ::testing::Test {
     doc->moveGoal({27.5, 5.5});
     doc->changeParameter("block", "6");
   }
-  QString file(const QString& name) const { return m_dir.filePath(name); }
-
-  QTemporaryDir m_dir;
-  ScriptedPrompter m_prompter;
 };
 
 TEST_F(FilesTest, SaveThenOpenRoundTripsMapStartGoalAndParameters) {

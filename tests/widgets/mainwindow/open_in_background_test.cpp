@@ -17,15 +17,7 @@
 namespace bd {
 namespace {
 
-class OpenInBackground : public ::testing::Test {
- protected:
-  std::unique_ptr<MainWindow> makeWindow() {
-    return std::make_unique<MainWindow>(
-        test::windowOptions(m_prompter, m_dir.filePath(QStringLiteral("recovery"))));
-  }
-  QTemporaryDir m_dir;
-  test::ScriptedPrompter m_prompter;
-};
+class OpenInBackground : public test::WindowTest {};
 
 TEST_F(OpenInBackground, TheWindowProcessesEventsWhileABigMapIsRead) {
   auto window = makeWindow();
