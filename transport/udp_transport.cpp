@@ -5,6 +5,7 @@
 
 #include <QHostInfo>
 #include <QNetworkDatagram>
+#include <QNetworkProxy>
 
 namespace bd {
 namespace {
@@ -30,6 +31,9 @@ UdpTransport::UdpTransport(Role role, QString host, quint16 port, QObject* paren
       m_host(std::move(host)),
       m_port(port),
       m_socket(new QUdpSocket(this)) {
+  // A robot's link goes straight to it, never through a system proxy (without this Qt asks
+  // libproxy for one on bind, on a thread of its own).
+  m_socket->setProxy(QNetworkProxy::NoProxy);
   connect(m_socket, &QUdpSocket::readyRead, this, &UdpTransport::onReadyRead);
 }
 
