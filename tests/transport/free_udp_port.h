@@ -3,12 +3,14 @@
 // (transport, command-line and widget tests).
 #pragma once
 
+#include <QNetworkProxy>
 #include <QUdpSocket>
 
 namespace bd::test {
 
 inline quint16 freeUdpPort() {
   QUdpSocket probe;
+  probe.setProxy(QNetworkProxy::NoProxy);  // as UdpTransport: no libproxy lookup on bind
   probe.bind(QHostAddress::LocalHost, 0);
   return probe.localPort();
 }
