@@ -7,10 +7,8 @@ if(NOT WIDGET_SOURCES)
 endif()
 add_library(bulldozer_widgets STATIC ${WIDGET_SOURCES})
 target_include_directories(bulldozer_widgets PUBLIC ${PROJECT_SOURCE_DIR})
-# Qt Concurrent (in qt6-base-dev): the Tracking panel simulates in a worker thread.
-find_package(Qt6 REQUIRED COMPONENTS Concurrent)
 target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner bulldozer_transport bulldozer_version Qt6::Widgets
-                                               Qt6::Gui Qt6::Svg Qt6::Concurrent)
+                                               Qt6::Gui Qt6::Svg)
 # QCustomPlot built for Qt 6 (the tracking plots); it needs Qt6::PrintSupport found first.
 find_package(Qt6 REQUIRED COMPONENTS PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)

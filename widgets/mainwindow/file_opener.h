@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Reads a map or scenario file in a worker thread (readDocumentFile), so opening a 4000 x 4000 map
-// keeps the window responsive; the GUI thread only takes the result. One file at a time.
+// keeps the window responsive; the GUI thread only takes the result, through its inbox. One file at
+// a time.
 #pragma once
 
-#include <QFutureWatcher>
 #include <QObject>
 #include <QString>
 #include <memory>
@@ -11,6 +11,8 @@
 #include <string>
 
 #include "widgets/document/document_files.h"
+#include "widgets/threading/thread_inbox.h"
+#include "widgets/threading/worker_thread.h"
 
 namespace bd {
 
@@ -19,11 +21,11 @@ class FileOpener : public QObject {
 
  public:
   explicit FileOpener(QObject* parent = nullptr);
-  ~FileOpener() override;
+  ~FileOpener() override;  // waits for a file being read
 
   // Starts reading `path`; false (nothing started) while another file is being read.
   bool open(const QString& path, const std::string& defaultPlanner);
-  bool isBusy() const { return m_watcher.isRunning(); }
+  bool isBusy() const { return m_busy; }
   QString pendingPath() const { return m_path; }
 
  signals:
@@ -36,8 +38,12 @@ class FileOpener : public QObject {
     std::shared_ptr<DocumentContents> contents;
     QString error;
   };
-  QFutureWatcher<Outcome> m_watcher;
+  void deliver(const Outcome& outcome);
+
+  ThreadInbox m_inbox;  // the GUI thread's: the reader posts its outcome here
+  WorkerThread m_reader{QStringLiteral("map reader")};  // ends (destroyed) before m_inbox
   QString m_path;
+  bool m_busy = false;
 };
 
 }  // namespace bd

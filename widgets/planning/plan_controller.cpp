@@ -4,21 +4,31 @@
 namespace bd {
 
 PlanController::PlanController(PlanWorker::Factory factory, QObject* parent)
-    : QObject(parent), m_worker(new PlanWorker(std::move(factory))) {
+    : QObject(parent),
+      m_worker(new PlanWorker(std::move(factory))),
+      m_workerInbox(new ThreadInbox(m_worker)) {
   qRegisterMetaType<bd::PlanRequest>();
   qRegisterMetaType<bd::PlanResponse>();
   qRegisterMetaType<bd::StopCondition>();
   m_thread.setObjectName(QStringLiteral("planner"));
   m_worker->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-  connect(m_worker, &PlanWorker::finished, this, &PlanController::onFinished, Qt::QueuedConnection);
+  // The worker's signals, emitted in the worker thread, post to this thread's inbox.
   connect(
-      m_worker, &PlanWorker::progressed, this,
-      [this](quint64 id, int done, int total, const QString& phase) {
-        if (m_running && id == m_runningId && id == latestId())
-          emit progressChanged(id, done, total, phase);
+      m_worker, &PlanWorker::finished, m_worker,
+      [this](const PlanResponse& response) {
+        m_inbox.post([this, response] { onFinished(response); });
       },
-      Qt::QueuedConnection);
+      Qt::DirectConnection);
+  connect(
+      m_worker, &PlanWorker::progressed, m_worker,
+      [this](quint64 id, int done, int total, const QString& phase) {
+        m_inbox.post([this, id, done, total, phase] {
+          if (m_running && id == m_runningId && id == latestId())
+            emit progressChanged(id, done, total, phase);
+        });
+      },
+      Qt::DirectConnection);
   m_thread.start();
 }
 
@@ -53,10 +63,8 @@ void PlanController::dispatch(PlanRequest request) {
   const StopCondition stop = *m_running;
   const quint64 id = request.id;
   m_runningId = id;
-  QMetaObject::invokeMethod(
-      m_worker,
-      [worker = m_worker, request = std::move(request), stop] { worker->plan(request, stop); },
-      Qt::QueuedConnection);
+  m_workerInbox->post(
+      [worker = m_worker, request = std::move(request), stop] { worker->plan(request, stop); });
   emit started(id);
   if (!m_busyShown) {
     m_busyShown = true;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Runs plans in a worker thread so the GUI never waits. At most one plan runs; a new request
 // cancels the running one (through its StopCondition) and replaces any queued one: the newest
-// request wins. Everything here runs in the GUI thread, so no locks.
+// request wins. Everything here runs in the GUI thread, so no locks: requests and results cross
+// through the two threads' inboxes.
 #pragma once
 
 #include <QObject>
@@ -9,6 +10,7 @@
 #include <optional>
 
 #include "widgets/planning/plan_worker.h"
+#include "widgets/threading/thread_inbox.h"
 
 namespace bd {
 
@@ -45,6 +47,8 @@ class PlanController : public QObject {
 
   QThread m_thread;
   PlanWorker* m_worker;
+  ThreadInbox* m_workerInbox;  // the worker's (a child of m_worker): requests go there
+  ThreadInbox m_inbox;         // this (the GUI) thread's: the worker's results come here
   quint64 m_nextId = 1;
   quint64 m_completed = 0;
   std::optional<StopCondition> m_running;

@@ -6,33 +6,52 @@
 
 namespace bd {
 
+template <typename... Args, typename Slot>
+void RobotLink::relay(void (LinkSession::*signal)(Args...), Slot slot) {
+  // Direct: the lambda runs in the worker as the session emits, and posts a copy of the arguments.
+  connect(
+      m_session, signal, m_session,
+      [this, slot](Args... args) {
+        m_inbox.post([slot, ... copies = std::decay_t<Args>(args)] { slot(copies...); });
+      },
+      Qt::DirectConnection);
+}
+
 RobotLink::RobotLink(QObject* parent)
-    : QObject(parent), m_thread(new QThread(this)), m_session(new LinkSession) {
+    : QObject(parent),
+      m_thread(new QThread(this)),
+      m_session(new LinkSession),
+      m_sessionInbox(new ThreadInbox(m_session)) {
   m_thread->setObjectName(QStringLiteral("robot link"));
   m_session->moveToThread(m_thread);
   connect(m_thread, &QThread::finished, m_session, &QObject::deleteLater);
-  // Signal to signal across threads: queued, delivered on this (the GUI) thread.
-  connect(m_session, &LinkSession::stateChanged, this, [this](LinkState state, const QString& d) {
+  relay(&LinkSession::stateChanged, [this](LinkState state, const QString& d) {
     m_state = state;
     if (state == LinkState::Disconnected || state == LinkState::Lost)
       m_uploadBusy = false;
     emit stateChanged(state, d);
   });
-  connect(m_session, &LinkSession::statsChanged, this, [this](const LinkStats& stats) {
+  relay(&LinkSession::statsChanged, [this](const LinkStats& stats) {
     m_stats = stats;
     emit statsChanged(stats);
   });
-  connect(m_session, &LinkSession::uploadProgress, this, &RobotLink::uploadProgress);
-  connect(m_session, &LinkSession::uploadFinished, this, [this](bool ok, const QString& message) {
+  relay(&LinkSession::uploadProgress,
+        [this](int done, int total) { emit uploadProgress(done, total); });
+  relay(&LinkSession::uploadFinished, [this](bool ok, const QString& message) {
     m_uploadBusy = false;
     emit uploadFinished(ok, message);
   });
-  connect(m_session, &LinkSession::commandFinished, this, &RobotLink::commandFinished);
-  connect(m_session, &LinkSession::poseReceived, this, &RobotLink::poseReceived);
-  connect(m_session, &LinkSession::missionCurrentChanged, this, &RobotLink::missionCurrentChanged);
-  connect(m_session, &LinkSession::itemReached, this, &RobotLink::itemReached);
-  connect(m_session, &LinkSession::statusText, this, &RobotLink::statusText);
-  connect(m_session, &LinkSession::logLine, this, &RobotLink::logLine);
+  relay(&LinkSession::commandFinished, [this](int command, int result, const QString& message) {
+    emit commandFinished(command, result, message);
+  });
+  relay(&LinkSession::poseReceived,
+        [this](double x, double y, double theta) { emit poseReceived(x, y, theta); });
+  relay(&LinkSession::missionCurrentChanged,
+        [this](int seq, int total) { emit missionCurrentChanged(seq, total); });
+  relay(&LinkSession::itemReached, [this](int seq) { emit itemReached(seq); });
+  relay(&LinkSession::statusText,
+        [this](int severity, const QString& text) { emit statusText(severity, text); });
+  relay(&LinkSession::logLine, [this](const QString& line) { emit logLine(line); });
   m_thread->start();
 }
 
@@ -40,11 +59,6 @@ RobotLink::~RobotLink() {
   // The session closes its transport in its destructor, which runs in the worker on `finished`.
   m_thread->quit();
   m_thread->wait();
-}
-
-template <typename F>
-void RobotLink::queue(F&& call) {
-  QMetaObject::invokeMethod(m_session, std::forward<F>(call), Qt::QueuedConnection);
 }
 
 void RobotLink::connectLink(const LinkConfig& config) {

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The GUI thread's handle on the robot link: a LinkSession living in its own worker QThread. Every
-// call is queued to the worker and returns at once; the session's signals arrive queued on the GUI
-// thread. The window never waits for the link.
+// call is posted to the worker's inbox and returns at once; the session's signals, emitted in the
+// worker, are posted to the GUI thread's inbox and re-emitted there. The window never waits for the
+// link.
 #pragma once
 
 #include <QObject>
@@ -11,6 +12,7 @@
 #include "planner/link/messages.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
+#include "widgets/threading/thread_inbox.h"
 
 class QThread;
 
@@ -53,11 +55,16 @@ class RobotLink : public QObject {
   void logLine(const QString& line);
 
  private:
-  template <typename F>
-  void queue(F&& call);
+  void queue(ThreadInbox::Task call) { m_sessionInbox->post(std::move(call)); }
+  // Connects a session signal (in the worker) to `slot`, run with the signal's arguments (copied)
+  // in the GUI thread.
+  template <typename... Args, typename Slot>
+  void relay(void (LinkSession::*signal)(Args...), Slot slot);
 
   QThread* m_thread;
-  LinkSession* m_session;  // owned by the worker thread: deleted there when it finishes
+  LinkSession* m_session;       // owned by the worker thread: deleted there when it finishes
+  ThreadInbox* m_sessionInbox;  // the worker's (a child of m_session)
+  ThreadInbox m_inbox;          // the GUI thread's
   LinkState m_state = LinkState::Disconnected;
   LinkStats m_stats;
   bool m_uploadBusy = false;

@@ -21,7 +21,6 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentRun>
 #include <cmath>
 #include <utility>
 
@@ -311,16 +310,6 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   layout->addWidget(splitter, 1);
 
   connect(ui.runButton, &QPushButton::clicked, this, &TrackingPanel::onRunClicked);
-  connect(&m_watcher, &QFutureWatcher<Outcome>::finished, this, [this] {
-    if (m_started != m_generation)
-      return;  // stale: the problem changed, or run() ran meanwhile
-    setRunning(false);
-    const bool userRun = std::exchange(m_userRun, false);
-    Outcome outcome = m_watcher.result();
-    const std::string error = outcome.error;
-    if (!present(std::move(outcome)) && userRun)
-      QMessageBox::warning(this, tr("Tracking"), QString::fromStdString(error));
-  });
   connect(ui.exportPlots, &QPushButton::clicked, this, &TrackingPanel::onExportPlotsClicked);
   connect(ui.exportLog, &QPushButton::clicked, this, &TrackingPanel::onExportLogClicked);
   clearResult();
@@ -433,9 +422,23 @@ void TrackingPanel::start() {
     emit failed(tr("There is no path to follow: plan one first."));
     return;
   }
-  m_started = ++m_generation;
+  const quint64 generation = ++m_generation;
   setRunning(true);
-  m_watcher.setFuture(QtConcurrent::run(&TrackingPanel::simulate, m_map, m_path, setup()));
+  m_simulator.post([this, generation, map = m_map, path = m_path, setup = setup()] {
+    Outcome outcome = simulate(map, path, setup);
+    m_inbox.post(
+        [this, generation, outcome = std::move(outcome)] { receive(generation, outcome); });
+  });
+}
+
+void TrackingPanel::receive(quint64 generation, Outcome outcome) {
+  if (generation != m_generation)
+    return;  // stale: the problem changed, or run() ran meanwhile
+  setRunning(false);
+  const bool userRun = std::exchange(m_userRun, false);
+  const std::string error = outcome.error;
+  if (!present(std::move(outcome)) && userRun)
+    QMessageBox::warning(this, tr("Tracking"), QString::fromStdString(error));
 }
 
 void TrackingPanel::setRunning(bool running) {

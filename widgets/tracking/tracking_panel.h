@@ -7,7 +7,6 @@
 // The plotting library stays inside tracking_panel.cpp: nothing here names it.
 #pragma once
 
-#include <QFutureWatcher>
 #include <QString>
 #include <QWidget>
 #include <functional>
@@ -19,6 +18,8 @@
 #include "planner/core/occupancy_grid.h"
 #include "planner/tracking/track_path.h"
 #include "widgets/mainwindow/retranslator.h"
+#include "widgets/threading/thread_inbox.h"
+#include "widgets/threading/worker_thread.h"
 
 class QTableWidget;
 
@@ -106,10 +107,11 @@ class TrackingPanel : public QWidget {
   OccupancyGrid m_map;
   Path m_path;
   std::optional<TrackingRun> m_run;
-  std::vector<Point2> m_liveTrail;  // world
-  QFutureWatcher<Outcome> m_watcher;
-  quint64 m_generation = 0;  // of the problem and the run in flight
-  quint64 m_started = 0;     // the generation the worker's run belongs to
+  std::vector<Point2> m_liveTrail;                    // world
+  void receive(quint64 generation, Outcome outcome);  // a run's outcome, in the GUI thread
+  quint64 m_generation = 0;                           // of the problem and the run in flight
+  ThreadInbox m_inbox;  // the GUI thread's: the simulator posts its outcomes here
+  WorkerThread m_simulator{QStringLiteral("tracking")};  // ends (destroyed) before m_inbox
   bool m_running = false;
   bool m_userRun = false;  // started by the button: a failure gets a dialog
 };
