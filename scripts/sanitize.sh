@@ -3,8 +3,8 @@
 #   asan: build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), everything
 #         built, the whole ctest suite run.
 #   tsan: build-tsan/, ThreadSanitizer, only the test binaries whose tests start threads
-#         (transport_tests: the link session; widgets_tests: planning worker, compare runner,
-#         background map reader, main window, robot link, tracking panel), those tests run.
+#         (transport_tests: the link session; widgets_tests: thread inbox, planning worker, compare
+#         runner, background map reader, main window, robot link, tracking panel), those tests run.
 # Any sanitizer report fails the test; suppressions (third-party code only) in tests/sanitizers/.
 # Usage: scripts/sanitize.sh asan|tsan [TEST_BINARY...]
 #   With test binaries (e.g. transport_tests planner_tests) only those are built and run, whole.
@@ -72,13 +72,13 @@ case "$mode" in
     cmake --build build-tsan -j2 --target "${binaries[@]}"
     stamp built
     for b in "${binaries[@]}"; do
-      # Of the widget tests, those whose code starts a thread: the planning worker (PlanController,
-      # the real Bulldozer planner in it, main window), the compare runner (its PlanController), the
-      # background map reader (FileOpener), the robot link's worker (RobotPanel), the tracking
-      # panel's QtConcurrent run.
+      # Of the widget tests, those whose code starts a thread: the thread inbox and worker thread
+      # themselves, the planning worker (PlanController, the real Bulldozer planner in it, main
+      # window), the compare runner (its PlanController), the background map reader (FileOpener),
+      # the robot link's worker (RobotPanel), the tracking panel's simulator.
       filter='*'
       [ "$b" != widgets_tests ] ||
-        filter='PlanController*:RealPlanner*:MainWindowTest*:FilesTest*:Translation*:Compare*:OpenInBackground*:RobotPanelTest*:TrackingPanel*'
+        filter='ThreadInbox*:WorkerThread*:PlanController*:RealPlanner*:MainWindowTest*:FilesTest*:Translation*:Compare*:OpenInBackground*:RobotPanelTest*:TrackingPanel*'
       build-tsan/tests/"$b" --gtest_filter="$filter"
     done
     stamp tested
