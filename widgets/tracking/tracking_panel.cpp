@@ -425,6 +425,8 @@ void TrackingPanel::start() {
   const quint64 generation = ++m_generation;
   setRunning(true);
   m_simulator.post([this, generation, map = m_map, path = m_path, setup = setup()] {
+    if (generation != m_generation)
+      return;  // a newer run or problem came while this one waited: only the newest counts
     Outcome outcome = simulate(map, path, setup);
     m_inbox.post(
         [this, generation, outcome = std::move(outcome)] { receive(generation, outcome); });

@@ -9,6 +9,7 @@
 
 #include <QString>
 #include <QWidget>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -94,6 +95,7 @@ class TrackingPanel : public QWidget {
   static Outcome simulate(const OccupancyGrid& map, const Path& path, const TrackingSetup& setup);
   bool present(Outcome outcome);
   void setRunning(bool running);
+  void receive(quint64 generation, Outcome outcome);  // a run's outcome, in the GUI thread
   void showRun();
   void clearResult();
   void showLiveTrail();
@@ -107,9 +109,9 @@ class TrackingPanel : public QWidget {
   OccupancyGrid m_map;
   Path m_path;
   std::optional<TrackingRun> m_run;
-  std::vector<Point2> m_liveTrail;                    // world
-  void receive(quint64 generation, Outcome outcome);  // a run's outcome, in the GUI thread
-  quint64 m_generation = 0;                           // of the problem and the run in flight
+  std::vector<Point2> m_liveTrail;  // world
+  // Of the problem and the run in flight; the simulator reads it too, to skip a stale queued run.
+  std::atomic<quint64> m_generation = 0;
   ThreadInbox m_inbox;  // the GUI thread's: the simulator posts its outcomes here
   WorkerThread m_simulator{QStringLiteral("tracking")};  // ends (destroyed) before m_inbox
   bool m_running = false;
