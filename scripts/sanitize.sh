@@ -2,9 +2,9 @@
 # Sanitizer builds of the test suite (ISSUE15), gcc, -O1 -g, ccache, two jobs.
 #   asan: build-asan/, AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer), everything
 #         built, the whole ctest suite run.
-#   tsan: build-tsan/, ThreadSanitizer, only the test binaries whose tests start threads
-#         (transport_tests: the link session; widgets_tests: thread inbox, planning worker, compare
-#         runner, background map reader, main window, robot link, tracking panel), those tests run.
+#   tsan: build-tsan/, ThreadSanitizer, the test binaries of the code that starts threads, whole
+#         (transport_tests: the link session; widgets_tests: every main window has a planning
+#         worker, a map reader, a robot link and a tracking simulator; the planner has no threads).
 # Any sanitizer report fails the test; suppressions (third-party code only) in tests/sanitizers/.
 # Usage: scripts/sanitize.sh asan|tsan [TEST_BINARY...]
 #   With test binaries (e.g. transport_tests planner_tests) only those are built and run, whole.
@@ -71,16 +71,7 @@ case "$mode" in
     [ ${#binaries[@]} -gt 0 ] || binaries=(transport_tests widgets_tests)
     cmake --build build-tsan -j2 --target "${binaries[@]}"
     stamp built
-    for b in "${binaries[@]}"; do
-      # Of the widget tests, those whose code starts a thread: the thread inbox and worker thread
-      # themselves, the planning worker (PlanController, the real Bulldozer planner in it, main
-      # window), the compare runner (its PlanController), the background map reader (FileOpener),
-      # the robot link's worker (RobotPanel), the tracking panel's simulator.
-      filter='*'
-      [ "$b" != widgets_tests ] ||
-        filter='ThreadInbox*:WorkerThread*:PlanController*:RealPlanner*:MainWindowTest*:FilesTest*:Translation*:Compare*:OpenInBackground*:RobotPanelTest*:TrackingPanel*'
-      build-tsan/tests/"$b" --gtest_filter="$filter"
-    done
+    for b in "${binaries[@]}"; do build-tsan/tests/"$b"; done
     stamp tested
     ;;
 esac
