@@ -5,6 +5,7 @@
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QThread>
 
 #include "tests/widgets/fake_planner.h"
 
@@ -19,8 +20,13 @@ TEST(PlanController, ReturnsTheResultThroughATypedSignal) {
   PlanController controller(
       [](const std::string&) { return std::make_unique<test::FakePlanner>(); });
   QSignalSpy spy(&controller, &PlanController::resultReady);
+  const QThread* emittedIn = nullptr;  // the worker plans; the result arrives in this thread
+  QObject::connect(
+      &controller, &PlanController::resultReady, &controller,
+      [&](const PlanResponse&) { emittedIn = QThread::currentThread(); }, Qt::DirectConnection);
   const quint64 id = controller.request("fake", problem(30.5));
   ASSERT_TRUE(spy.wait(5000));
+  EXPECT_EQ(emittedIn, QThread::currentThread());
   const auto response = spy.at(0).at(0).value<PlanResponse>();
   EXPECT_EQ(response.id, id);
   EXPECT_TRUE(response.result.ok());

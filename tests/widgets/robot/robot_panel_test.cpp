@@ -23,6 +23,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "planner/link/mission_items.h"
 #include "tests/widgets/robot/udp_vehicle.h"
@@ -340,9 +341,18 @@ TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffT
   EXPECT_NE(m_window->findChild<QToolButton*>(QStringLiteral("emergencyToolButton")), nullptr);
   // No robot at all: connected (listening), waiting for a heartbeat, and the stop is available.
   QSignalSpy states(m_panel, &RobotPanel::linkStateChanged);
+  // The session's signals, emitted in the worker, reach the GUI thread's objects in the GUI thread.
+  std::vector<const QThread*> emittedIn;
+  QObject::connect(
+      m_panel->link(), &RobotLink::stateChanged, m_panel,
+      [&](LinkState, const QString&) { emittedIn.push_back(QThread::currentThread()); },
+      Qt::DirectConnection);
   m_panel->connectTo(udp());
   ASSERT_TRUE(
       QTest::qWaitFor([&] { return m_panel->state() == LinkState::WaitingForVehicle; }, kLong));
+  ASSERT_FALSE(emittedIn.empty());
+  for (const QThread* thread : emittedIn)
+    EXPECT_EQ(thread, QThread::currentThread());
   EXPECT_TRUE(emergency->isEnabled());
   EXPECT_FALSE(button("sendPath")->isEnabled());
   QThread* worker = m_panel->link()->workerThread();
