@@ -4,38 +4,20 @@
 namespace bd {
 
 PlanController::PlanController(PlanWorker::Factory factory, QObject* parent)
-    : QObject(parent),
-      m_worker(new PlanWorker(std::move(factory))),
-      m_workerInbox(new ThreadInbox(m_worker)) {
-  qRegisterMetaType<bd::PlanRequest>();
+    : QObject(parent), m_worker(new PlanWorker(std::move(factory))) {
   qRegisterMetaType<bd::PlanResponse>();
-  qRegisterMetaType<bd::StopCondition>();
-  m_thread.setObjectName(QStringLiteral("planner"));
-  m_worker->moveToThread(&m_thread);
-  connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-  // The worker's signals, emitted in the worker thread, post to this thread's inbox.
-  connect(
-      m_worker, &PlanWorker::finished, m_worker,
-      [this](const PlanResponse& response) {
-        m_inbox.post([this, response] { onFinished(response); });
-      },
-      Qt::DirectConnection);
-  connect(
-      m_worker, &PlanWorker::progressed, m_worker,
-      [this](quint64 id, int done, int total, const QString& phase) {
-        m_inbox.post([this, id, done, total, phase] {
-          if (m_running && id == m_runningId && id == latestId())
-            emit progressChanged(id, done, total, phase);
-        });
-      },
-      Qt::DirectConnection);
-  m_thread.start();
+  m_thread.adopt(m_worker);
+  m_inbox.relay(m_worker, &PlanWorker::finished,
+                [this](const PlanResponse& response) { onFinished(response); });
+  m_inbox.relay(m_worker, &PlanWorker::progressed,
+                [this](quint64 id, int done, int total, const QString& phase) {
+                  if (m_running && id == m_runningId && id == latestId())
+                    emit progressChanged(id, done, total, phase);
+                });
 }
 
 PlanController::~PlanController() {
-  cancel();
-  m_thread.quit();
-  m_thread.wait();
+  cancel();  // m_thread's end waits for the running plan, stopped now
 }
 
 quint64 PlanController::request(const std::string& plannerName, Problem problem) {
@@ -63,7 +45,7 @@ void PlanController::dispatch(PlanRequest request) {
   const StopCondition stop = *m_running;
   const quint64 id = request.id;
   m_runningId = id;
-  m_workerInbox->post(
+  m_thread.post(
       [worker = m_worker, request = std::move(request), stop] { worker->plan(request, stop); });
   emit started(id);
   if (!m_busyShown) {

@@ -6,11 +6,11 @@
 #pragma once
 
 #include <QObject>
-#include <QThread>
 #include <optional>
 
 #include "widgets/planning/plan_worker.h"
 #include "widgets/threading/thread_inbox.h"
+#include "widgets/threading/worker_thread.h"
 
 namespace bd {
 
@@ -45,10 +45,9 @@ class PlanController : public QObject {
   void dispatch(PlanRequest request);
   void onFinished(const PlanResponse& response);
 
-  QThread m_thread;
-  PlanWorker* m_worker;
-  ThreadInbox* m_workerInbox;  // the worker's (a child of m_worker): requests go there
-  ThreadInbox m_inbox;         // this (the GUI) thread's: the worker's results come here
+  ThreadInbox m_inbox;  // this (the GUI) thread's: the worker's results come here
+  WorkerThread m_thread{QStringLiteral("planner")};  // ends (destroyed) before m_inbox
+  PlanWorker* m_worker;  // lives and is deleted in m_thread; requests are posted to it
   quint64 m_nextId = 1;
   quint64 m_completed = 0;
   std::optional<StopCondition> m_running;

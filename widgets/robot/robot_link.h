@@ -13,8 +13,7 @@
 #include "transport/link_config.h"
 #include "transport/link_session.h"
 #include "widgets/threading/thread_inbox.h"
-
-class QThread;
+#include "widgets/threading/worker_thread.h"
 
 namespace bd {
 
@@ -30,7 +29,7 @@ class RobotLink : public QObject {
   const LinkStats& stats() const { return m_stats; }
   bool uploadBusy() const { return m_uploadBusy; }
   // The thread the session runs in (for tests: it is not the GUI thread).
-  QThread* workerThread() const { return m_thread; }
+  QThread* workerThread() { return m_thread.thread(); }
 
   void connectLink(const LinkConfig& config);
   void disconnectLink();
@@ -55,16 +54,11 @@ class RobotLink : public QObject {
   void logLine(const QString& line);
 
  private:
-  void queue(ThreadInbox::Task call) { m_sessionInbox->post(std::move(call)); }
-  // Connects a session signal (in the worker) to `slot`, run with the signal's arguments (copied)
-  // in the GUI thread.
-  template <typename... Args, typename Slot>
-  void relay(void (LinkSession::*signal)(Args...), Slot slot);
+  void queue(ThreadInbox::Task call) { m_thread.post(std::move(call)); }
 
-  QThread* m_thread;
-  LinkSession* m_session;       // owned by the worker thread: deleted there when it finishes
-  ThreadInbox* m_sessionInbox;  // the worker's (a child of m_session)
-  ThreadInbox m_inbox;          // the GUI thread's
+  ThreadInbox m_inbox;  // the GUI thread's: the session's signals come here
+  WorkerThread m_thread{QStringLiteral("robot link")};  // ends (destroyed) before m_inbox
+  LinkSession* m_session;  // lives in m_thread, deleted there when it ends (closing the link)
   LinkState m_state = LinkState::Disconnected;
   LinkStats m_stats;
   bool m_uploadBusy = false;

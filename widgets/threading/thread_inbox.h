@@ -14,6 +14,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <type_traits>
 
 namespace bd {
 
@@ -29,6 +30,18 @@ class ThreadInbox : public QObject {
   // parent). Tasks still waiting when the inbox is deleted are dropped, as Qt drops the queued
   // calls of a deleted object.
   void post(Task task);
+
+  // Connects `signal` of `sender`, emitted in any thread, to `slot`, run in this inbox's thread
+  // with copies of the signal's arguments. The inbox must outlive the sender's emissions.
+  template <typename Sender, typename... Args, typename Slot>
+  void relay(Sender* sender, void (Sender::*signal)(Args...), Slot slot) {
+    QObject::connect(
+        sender, signal, sender,
+        [this, slot](Args... args) {  // runs in the emitting thread, as the sender emits
+          post([slot, ... copies = std::decay_t<Args>(args)] { slot(copies...); });
+        },
+        Qt::DirectConnection);
+  }
 
  private:
   Q_INVOKABLE void drain();  // in this object's thread: runs what has been posted, in order

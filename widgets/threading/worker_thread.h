@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // A thread of its own with an inbox: closures posted to it run there, one after another, in order.
-// For work that must not hold up the GUI thread (reading a map file, simulating the robot); a
-// closure gives its result back by posting to the GUI thread's inbox. Unlike QtConcurrent's thread
-// pool, every hand-off (the closure in, the result out, the thread's end) is one ThreadSanitizer
-// sees (thread_inbox.h says why that matters).
+// For work that must not hold up the GUI thread (planning, the robot link, reading a map file,
+// simulating the robot); a closure gives its result back by posting to the GUI thread's inbox.
+// Unlike QtConcurrent's thread pool, every hand-off (the closure in, the result out, the thread's
+// end) is one ThreadSanitizer sees (thread_inbox.h says why that matters).
 #pragma once
 
 #include <QString>
@@ -21,6 +21,10 @@ class WorkerThread {
   WorkerThread& operator=(const WorkerThread&) = delete;
 
   void post(ThreadInbox::Task task) { m_inbox->post(std::move(task)); }
+  // Moves `object` (parentless, of the calling thread) into this thread, where it is deleted when
+  // the thread ends: for a worker with signals, timers or sockets, reached through post().
+  void adopt(QObject* object);
+  QThread* thread() { return &m_thread; }
 
  private:
   QThread m_thread;
