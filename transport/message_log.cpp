@@ -22,9 +22,19 @@ const char* severityName(std::uint8_t severity) {
   return severity < 8 ? kNames[severity] : "?";
 }
 
+QString degE7(std::int32_t v) {
+  return QString::number(v / 1e7, 'f', 7);
+}
+
 struct Describer {
   QString operator()(const mav::Heartbeat& m) const {
     return QStringLiteral("type=%1 status=%2").arg(m.type).arg(m.systemStatus);
+  }
+  QString operator()(const mav::Attitude& m) const {
+    return QStringLiteral("yaw=%1").arg(m.yaw, 0, 'f', 3);
+  }
+  QString operator()(const mav::GlobalPositionInt& m) const {
+    return QStringLiteral("lat=%1 lon=%2").arg(degE7(m.lat), degE7(m.lon));
   }
   QString operator()(const mav::LocalPositionNed& m) const {
     return QStringLiteral("n=%1 e=%2").arg(metres(m.x), metres(m.y));
@@ -48,6 +58,12 @@ struct Describer {
     return QStringLiteral("seq=%1").arg(m.seq);
   }
   QString operator()(const mav::MissionItemInt& m) const {
+    if (mav::isGlobalFrame(m.frame))
+      return QStringLiteral("seq=%1 cmd=%2 frame=%3 lat=%4 lon=%5")
+          .arg(m.seq)
+          .arg(m.command)
+          .arg(m.frame)
+          .arg(degE7(m.x), degE7(m.y));
     const Point2 p = mav::worldPointOf(m);
     return QStringLiteral("seq=%1 map x=%2 y=%3").arg(m.seq).arg(metres(p.x), metres(p.y));
   }
@@ -82,6 +98,8 @@ bool isPeriodicTelemetry(const mav::Message& message) {
   return std::holds_alternative<mav::Heartbeat>(message) ||
          std::holds_alternative<mav::Odometry>(message) ||
          std::holds_alternative<mav::LocalPositionNed>(message) ||
+         std::holds_alternative<mav::GlobalPositionInt>(message) ||
+         std::holds_alternative<mav::Attitude>(message) ||
          std::holds_alternative<mav::MissionCurrent>(message);
 }
 

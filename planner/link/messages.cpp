@@ -18,7 +18,9 @@ namespace {
 // recomputes every value from the XML field lists); lengths: base fields / with extensions.
 constexpr std::array<MessageInfo, std::variant_size_v<Message>> kInfos{{
     {0, "HEARTBEAT", 50, 9, 9},
+    {30, "ATTITUDE", 39, 28, 28},
     {32, "LOCAL_POSITION_NED", 185, 28, 28},
+    {33, "GLOBAL_POSITION_INT", 104, 28, 28},
     {40, "MISSION_REQUEST", 230, 4, 5},
     {42, "MISSION_CURRENT", 28, 2, 18},
     {43, "MISSION_REQUEST_LIST", 132, 2, 3},
@@ -126,6 +128,14 @@ void wire(Io& io, M& m) {
 template <class Io, Is<LocalPositionNed> M>
 void wire(Io& io, M& m) {
   io(m.timeBootMs, m.x, m.y, m.z, m.vx, m.vy, m.vz);
+}
+template <class Io, Is<Attitude> M>
+void wire(Io& io, M& m) {
+  io(m.timeBootMs, m.roll, m.pitch, m.yaw, m.rollspeed, m.pitchspeed, m.yawspeed);
+}
+template <class Io, Is<GlobalPositionInt> M>
+void wire(Io& io, M& m) {
+  io(m.timeBootMs, m.lat, m.lon, m.alt, m.relativeAlt, m.vx, m.vy, m.vz, m.hdg);
 }
 template <class Io, Is<MissionRequest> M>
 void wire(Io& io, M& m) {

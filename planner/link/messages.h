@@ -27,7 +27,17 @@
 namespace bd::mav {
 
 // Enum values used by the link (common.xml / minimal.xml).
-enum MavFrame : std::uint8_t { MAV_FRAME_LOCAL_NED = 1, MAV_FRAME_LOCAL_ENU = 4 };
+enum MavFrame : std::uint8_t {
+  MAV_FRAME_GLOBAL = 0,
+  MAV_FRAME_LOCAL_NED = 1,
+  MAV_FRAME_MISSION = 2,
+  MAV_FRAME_GLOBAL_RELATIVE_ALT = 3,
+  MAV_FRAME_LOCAL_ENU = 4,
+  MAV_FRAME_GLOBAL_INT = 5,
+  MAV_FRAME_GLOBAL_RELATIVE_ALT_INT = 6,
+  MAV_FRAME_GLOBAL_TERRAIN_ALT = 10,
+  MAV_FRAME_GLOBAL_TERRAIN_ALT_INT = 11,
+};
 enum MavMissionType : std::uint8_t { MAV_MISSION_TYPE_MISSION = 0, MAV_MISSION_TYPE_ALL = 255 };
 enum MavMissionResult : std::uint8_t {
   MAV_MISSION_ACCEPTED = 0,
@@ -49,10 +59,24 @@ enum MavMissionResult : std::uint8_t {
 };
 enum MavCmd : std::uint16_t {
   MAV_CMD_NAV_WAYPOINT = 16,
+  MAV_CMD_DO_SET_MODE = 176,
   MAV_CMD_DO_PAUSE_CONTINUE = 193,
   MAV_CMD_MISSION_START = 300,
   MAV_CMD_COMPONENT_ARM_DISARM = 400,
   MAV_CMD_DO_SET_MISSION_CURRENT = 224,
+  MAV_CMD_SET_MESSAGE_INTERVAL = 511,
+  MAV_CMD_REQUEST_MESSAGE = 512,
+};
+// HEARTBEAT.base_mode bits (MAV_MODE_FLAG).
+enum MavModeFlag : std::uint8_t {
+  MAV_MODE_FLAG_CUSTOM_MODE_ENABLED = 1,
+  MAV_MODE_FLAG_TEST_ENABLED = 2,
+  MAV_MODE_FLAG_AUTO_ENABLED = 4,
+  MAV_MODE_FLAG_GUIDED_ENABLED = 8,
+  MAV_MODE_FLAG_STABILIZE_ENABLED = 16,
+  MAV_MODE_FLAG_HIL_ENABLED = 32,
+  MAV_MODE_FLAG_MANUAL_INPUT_ENABLED = 64,
+  MAV_MODE_FLAG_SAFETY_ARMED = 128,
 };
 enum MavResult : std::uint8_t {
   MAV_RESULT_ACCEPTED = 0,
@@ -63,8 +87,22 @@ enum MavResult : std::uint8_t {
   MAV_RESULT_IN_PROGRESS = 5,
   MAV_RESULT_CANCELLED = 6,
 };
-enum MavType : std::uint8_t { MAV_TYPE_GCS = 6, MAV_TYPE_GROUND_ROVER = 10 };
-enum MavAutopilot : std::uint8_t { MAV_AUTOPILOT_GENERIC = 0, MAV_AUTOPILOT_INVALID = 8 };
+enum MavType : std::uint8_t {
+  MAV_TYPE_GENERIC = 0,
+  MAV_TYPE_GCS = 6,
+  MAV_TYPE_GROUND_ROVER = 10,
+  MAV_TYPE_SURFACE_BOAT = 11,
+  MAV_TYPE_ANTENNA_TRACKER = 5,
+  MAV_TYPE_GIMBAL = 26,
+  MAV_TYPE_ONBOARD_CONTROLLER = 18,
+  MAV_TYPE_CAMERA = 30,
+};
+enum MavAutopilot : std::uint8_t {
+  MAV_AUTOPILOT_GENERIC = 0,
+  MAV_AUTOPILOT_ARDUPILOTMEGA = 3,
+  MAV_AUTOPILOT_INVALID = 8,
+  MAV_AUTOPILOT_PX4 = 12,
+};
 enum MavState : std::uint8_t {
   MAV_STATE_UNINIT = 0,
   MAV_STATE_BOOT = 1,
@@ -97,11 +135,28 @@ struct Heartbeat {  // HEARTBEAT (0), minimal.xml
   friend bool operator==(const Heartbeat&, const Heartbeat&) = default;
 };
 
+struct Attitude {  // ATTITUDE (30)
+  std::uint32_t timeBootMs = 0;
+  float roll = 0, pitch = 0, yaw = 0;                 // rad; yaw from north towards east
+  float rollspeed = 0, pitchspeed = 0, yawspeed = 0;  // rad/s
+  friend bool operator==(const Attitude&, const Attitude&) = default;
+};
+
 struct LocalPositionNed {  // LOCAL_POSITION_NED (32)
   std::uint32_t timeBootMs = 0;
   float x = 0, y = 0, z = 0;     // m
   float vx = 0, vy = 0, vz = 0;  // m/s
   friend bool operator==(const LocalPositionNed&, const LocalPositionNed&) = default;
+};
+
+struct GlobalPositionInt {  // GLOBAL_POSITION_INT (33)
+  std::uint32_t timeBootMs = 0;
+  std::int32_t lat = 0, lon = 0;  // degE7
+  std::int32_t alt = 0;           // mm above mean sea level
+  std::int32_t relativeAlt = 0;   // mm above home
+  std::int16_t vx = 0, vy = 0, vz = 0;  // cm/s north, east, down
+  std::uint16_t hdg = 65535;            // cdeg, 0..35999; 65535 unknown
+  friend bool operator==(const GlobalPositionInt&, const GlobalPositionInt&) = default;
 };
 
 struct MissionRequest {  // MISSION_REQUEST (40), deprecated but still sent by some vehicles
@@ -177,8 +232,8 @@ struct MissionItemInt {  // MISSION_ITEM_INT (73)
   std::uint8_t current = 0;
   std::uint8_t autocontinue = 1;
   float param1 = 0, param2 = 0, param3 = 0, param4 = 0;
-  std::int32_t x = 0;  // local frames: metres * 1e4
-  std::int32_t y = 0;
+  std::int32_t x = 0;  // local frames: metres * 1e4; global frames: latitude degE7
+  std::int32_t y = 0;  // global frames: longitude degE7
   float z = 0;
   std::uint8_t missionType = MAV_MISSION_TYPE_MISSION;  // extension
   friend bool operator==(const MissionItemInt&, const MissionItemInt&) = default;
@@ -228,7 +283,7 @@ struct Odometry {  // ODOMETRY (331)
 };
 
 using Message =
-    std::variant<Heartbeat, LocalPositionNed, MissionRequest, MissionCurrent, MissionRequestList,
+    std::variant<Heartbeat, Attitude, LocalPositionNed, GlobalPositionInt, MissionRequest, MissionCurrent, MissionRequestList,
                  MissionCount, MissionClearAll, MissionItemReached, MissionAck, MissionRequestInt,
                  MissionItemInt, CommandLong, CommandAck, StatusText, Odometry>;
 

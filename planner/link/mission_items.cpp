@@ -42,7 +42,48 @@ MissionItemInt waypoint(Point2 world, std::size_t index, std::uint8_t targetSyst
   return item;
 }
 
+// Degrees -> degE7 (rounded to the nearest step, about 1.1 cm of latitude).
+std::int32_t encodeDegrees(double degrees) {
+  return static_cast<std::int32_t>(std::lround(degrees * kDegE7));
+}
+
+MissionItemInt globalWaypoint(Point2 world, const LocalTangentPlane& plane) {
+  const GeoPoint g = plane.toGeodetic(world);
+  MissionItemInt item;
+  item.frame = MAV_FRAME_GLOBAL_RELATIVE_ALT_INT;
+  item.command = MAV_CMD_NAV_WAYPOINT;
+  item.x = encodeDegrees(g.latitude);
+  item.y = encodeDegrees(g.longitude);
+  item.z = 0.0f;  // m above home: a ground robot
+  return item;
+}
+
+void checkCount(std::size_t items, std::size_t points) {
+  if (items > kMaxMissionItems) {
+    throw InputError("a mission holds at most " + std::to_string(kMaxMissionItems) +
+                     " items; the path has " + std::to_string(points) + " points");
+  }
+}
+
 }  // namespace
+
+const char* missionFrameName(MissionFrame frame) {
+  return frame == MissionFrame::Global ? "global" : "local";
+}
+
+bool isGlobalFrame(std::uint8_t frame) {
+  switch (frame) {
+    case MAV_FRAME_GLOBAL:
+    case MAV_FRAME_GLOBAL_RELATIVE_ALT:
+    case MAV_FRAME_GLOBAL_INT:
+    case MAV_FRAME_GLOBAL_RELATIVE_ALT_INT:
+    case MAV_FRAME_GLOBAL_TERRAIN_ALT:
+    case MAV_FRAME_GLOBAL_TERRAIN_ALT_INT:
+      return true;
+    default:
+      return false;
+  }
+}
 
 const Eigen::Isometry2d& mapToNed() {
   static const Eigen::Isometry2d transform = [] {
@@ -108,6 +149,88 @@ std::vector<MissionItemInt> missionFromPixelPath(const OccupancyGrid& map, const
 
 Point2 worldPointOf(const MissionItemInt& item) {
   return mapFromNed(Eigen::Vector2d(item.x / kLocalIntScale, item.y / kLocalIntScale));
+}
+
+std::vector<MissionItemInt> encodeMission(const std::vector<Point2>& worldPath,
+                                          const MissionEncoding& encoding) {
+  const std::size_t offset = encoding.homeItem ? 1 : 0;
+  checkCount(worldPath.size() + offset, worldPath.size());
+  std::optional<LocalTangentPlane> plane;
+  if (encoding.frame == MissionFrame::Global) {
+    if (!encoding.datum)
+      throw InputError(
+          "a global mission needs the map's geodetic datum (set it in the map, or give --datum "
+          "LAT,LON[,HEADING])");
+    plane.emplace(*encoding.datum);
+  }
+  std::vector<MissionItemInt> items;
+  items.reserve(worldPath.size() + offset);
+  const auto add = [&](Point2 world, std::size_t index) {
+    MissionItemInt item = plane ? globalWaypoint(world, *plane)
+                                : waypoint(world, index, encoding.targetSystem,
+                                           encoding.targetComponent, encoding.acceptanceRadius);
+    item.targetSystem = encoding.targetSystem;
+    item.targetComponent = encoding.targetComponent;
+    item.seq = static_cast<std::uint16_t>(items.size());
+    item.current = items.empty() ? 1 : 0;
+    item.autocontinue = 1;
+    item.param2 = encoding.acceptanceRadius;
+    item.missionType = MAV_MISSION_TYPE_MISSION;
+    items.push_back(item);
+  };
+  if (encoding.homeItem && !worldPath.empty())
+    add(worldPath.front(), 0);
+  for (std::size_t i = 0; i < worldPath.size(); ++i)
+    add(worldPath[i], i);
+  return items;
+}
+
+Point2 worldPointOf(const MissionItemInt& item, const std::optional<GeoDatum>& datum) {
+  if (!isGlobalFrame(item.frame))
+    return worldPointOf(item);
+  if (!datum)
+    throw InputError("mission item " + std::to_string(item.seq) +
+                     " is global (latitude / longitude) and the map has no geodetic datum");
+  return LocalTangentPlane(*datum).toMap(GeoPoint{item.x / kDegE7, item.y / kDegE7});
+}
+
+std::vector<Point2> decodeMissionPath(const std::vector<MissionItemInt>& items,
+                                      const MissionEncoding& encoding) {
+  std::vector<Point2> path;
+  for (const MissionItemInt& item : items)
+    if (pathIndexOfSeq(item.seq, encoding) >= 0)
+      path.push_back(worldPointOf(item, encoding.datum));
+  return path;
+}
+
+int pathIndexOfSeq(int seq, const MissionEncoding& encoding) {
+  return encoding.homeItem ? seq - 1 : seq;
+}
+
+int seqOfPathIndex(int index, const MissionEncoding& encoding) {
+  return encoding.homeItem ? index + 1 : index;
+}
+
+std::string firstDifference(const std::vector<MissionItemInt>& sent,
+                            const std::vector<MissionItemInt>& held,
+                            const MissionEncoding& encoding) {
+  if (sent.size() != held.size())
+    return "the vehicle holds " + std::to_string(held.size()) + " items, " +
+           std::to_string(sent.size()) + " were sent";
+  for (std::size_t i = encoding.homeItem ? 1 : 0; i < sent.size(); ++i) {
+    const MissionItemInt& a = sent[i];
+    const MissionItemInt& b = held[i];
+    const std::string at = "item " + std::to_string(i) + ": ";
+    if (a.command != b.command)
+      return at + "command " + std::to_string(a.command) + " != " + std::to_string(b.command);
+    if (a.frame != b.frame && !(isGlobalFrame(a.frame) && isGlobalFrame(b.frame)))
+      return at + "frame " + std::to_string(a.frame) + " != " + std::to_string(b.frame);
+    if (a.x != b.x)
+      return at + "x " + std::to_string(a.x) + " != " + std::to_string(b.x);
+    if (a.y != b.y)
+      return at + "y " + std::to_string(a.y) + " != " + std::to_string(b.y);
+  }
+  return {};
 }
 
 std::vector<Point2> worldPathOf(const std::vector<MissionItemInt>& items) {

@@ -1,13 +1,25 @@
 // SPDX-License-Identifier: MIT
-// Waypoints in the map's metric frame <-> MISSION_ITEM_INT in MAV_FRAME_LOCAL_NED (PROTOCOL.md).
-// Map frame (ROS, metres, x right, y up) -> local NED: north = map y, east = map x, down = 0
-// (the MAVROS / REP 147 convention); x and y are encoded as metres * 1e4 (0.1 mm steps).
+// Waypoints in the map's metric frame <-> MISSION_ITEM_INT (PROTOCOL.md, "Frames"), in one of two
+// encodings:
+// - local: MAV_FRAME_LOCAL_NED, north = map y, east = map x, down = 0 (the MAVROS / REP 147
+//   convention); x and y are metres * 1e4 (0.1 mm steps). For custom receivers (the generic
+//   simulator); ArduPilot and PX4 refuse it.
+// - global: MAV_FRAME_GLOBAL_RELATIVE_ALT_INT, x = latitude degE7, y = longitude degE7, z = 0 m
+//   above home, through the map's geodetic datum (planner/core/geo_datum.h). ArduPilot
+//   (AP_Mission::mavlink_int_to_mission_cmd) and PX4 (MavlinkMissionManager::
+//   parse_mavlink_mission_item) accept it for NAV_WAYPOINT.
+// ArduPilot keeps its home position at seq 0 and starts a mission at seq 1: with `homeItem` the
+// mission gets a seq-0 item (the path's first point; the vehicle ignores what it holds) and every
+// path point moves up by one.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "planner/core/geo_datum.h"
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/link/messages.h"
@@ -21,6 +33,25 @@ inline constexpr double kLocalIntScale = 1e4;
 inline constexpr float kDefaultAcceptanceRadius = 0.0f;
 // MISSION_COUNT's count is a uint16.
 inline constexpr std::size_t kMaxMissionItems = 65535;
+
+// MISSION_ITEM_INT's x and y in the global _INT frames are degrees * 1e7.
+inline constexpr double kDegE7 = 1e7;
+
+enum class MissionFrame { Local, Global };
+const char* missionFrameName(MissionFrame frame);  // "local", "global"
+
+// How a path becomes mission items for one vehicle.
+struct MissionEncoding {
+  MissionFrame frame = MissionFrame::Local;
+  std::optional<GeoDatum> datum;  // required by the global frame
+  bool homeItem = false;          // seq 0 is the vehicle's home (ArduPilot)
+  float acceptanceRadius = kDefaultAcceptanceRadius;
+  std::uint8_t targetSystem = 1, targetComponent = 1;
+  friend bool operator==(const MissionEncoding&, const MissionEncoding&) = default;
+};
+
+// The frames ArduPilot and PX4 read as latitude / longitude (MAV_FRAME_GLOBAL*, _INT or not).
+bool isGlobalFrame(std::uint8_t frame);
 
 // The map -> NED transform (a reflection across y = x: north = y, east = x); it is its own inverse.
 const Eigen::Isometry2d& mapToNed();
@@ -56,5 +87,28 @@ std::vector<MissionItemInt> missionFromPixelPath(const OccupancyGrid& map, const
 // Back to the map frame (metres); the item is assumed LOCAL_NED.
 Point2 worldPointOf(const MissionItemInt& item);
 std::vector<Point2> worldPathOf(const std::vector<MissionItemInt>& items);
+
+// The path as the encoding's items: the home item first when asked for, then one NAV_WAYPOINT
+// per point (current = 1 on the first item). Throws InputError for a global encoding without a
+// datum, a point that does not fit the int32 encoding, or more items than MISSION_COUNT holds.
+std::vector<MissionItemInt> encodeMission(const std::vector<Point2>& worldPath,
+                                          const MissionEncoding& encoding);
+// One item's position in the map frame: local items as worldPointOf, global ones through the
+// datum (InputError when the item is global and there is none).
+Point2 worldPointOf(const MissionItemInt& item, const std::optional<GeoDatum>& datum);
+// The path points of a mission the vehicle holds: the home item left out.
+std::vector<Point2> decodeMissionPath(const std::vector<MissionItemInt>& items,
+                                      const MissionEncoding& encoding);
+// A vehicle's mission seq (MISSION_CURRENT, MISSION_ITEM_REACHED) as an index into the path, and
+// back; -1 for the home item.
+int pathIndexOfSeq(int seq, const MissionEncoding& encoding);
+int seqOfPathIndex(int index, const MissionEncoding& encoding);
+// Where the mission a vehicle holds differs from the one sent, for the read-back check: "" when
+// every item has the same command and position (in their integer units: exact) and a frame of the
+// same kind (ArduPilot reads GLOBAL_RELATIVE_ALT_INT back as GLOBAL_RELATIVE_ALT), else
+// "item 7: x 481371540 != 481371541". The home item is not compared (the vehicle keeps its own).
+std::string firstDifference(const std::vector<MissionItemInt>& sent,
+                            const std::vector<MissionItemInt>& held,
+                            const MissionEncoding& encoding);
 
 }  // namespace bd::mav

@@ -52,17 +52,42 @@ void MissionReceiver::tick(Millis now) {
     m_finalAckDue = now + m_options.itemTimeout;
     sendAck(m_lastUploader, MAV_MISSION_ACCEPTED);
   }
-  if (m_receiving && now >= m_deadline) {
-    if (m_retries < m_options.maxRetries) {
+  if (m_receiving && m_options.giveUpAfter > 0 && now - m_lastAccepted >= m_options.giveUpAfter) {
+    giveUp();
+  } else if (m_receiving && now >= m_deadline) {
+    if (m_options.giveUpAfter > 0 || m_retries < m_options.maxRetries) {
       ++m_retries;
       requestExpected(now);
     } else {
       // The uploader went silent: cancel, as the mission protocol asks, and keep the old mission.
-      abortReceiving(m_uploader, MAV_MISSION_OPERATION_CANCELLED);
+      giveUp();
     }
   }
   if (m_serving && now >= m_serveDeadline)
     m_serving = false;
+}
+
+void MissionReceiver::giveUp() {
+  m_receiving = false;
+  m_incoming.clear();
+  if (m_options.cancelAckOnTimeout)
+    sendAck(m_uploader, MAV_MISSION_OPERATION_CANCELLED);
+  if (*m_options.timeoutText != '\0')
+    m_outbox.emplace_back(StatusText{MAV_SEVERITY_WARNING, m_options.timeoutText, 0, 0});
+}
+
+bool MissionReceiver::acceptsFrame(std::uint8_t frame) const {
+  if (frame == MAV_FRAME_LOCAL_NED)
+    return m_options.acceptLocalFrame;
+  switch (frame) {
+    case MAV_FRAME_GLOBAL:
+    case MAV_FRAME_GLOBAL_RELATIVE_ALT:
+    case MAV_FRAME_GLOBAL_INT:
+    case MAV_FRAME_GLOBAL_RELATIVE_ALT_INT:
+      return m_options.acceptGlobalFrames;
+    default:
+      return false;
+  }
 }
 
 std::vector<Message> MissionReceiver::takeOutbox() {
@@ -74,6 +99,10 @@ void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) 
     sendAck(from, MAV_MISSION_UNSUPPORTED, count.missionType);
     return;
   }
+  if (m_receiving && m_options.denyOtherUploader && !(from == m_uploader)) {
+    sendAck(from, MAV_MISSION_DENIED);  // one upload at a time (ArduPilot)
+    return;
+  }
   m_serving = false;
   m_finalAckRepeats = 0;
   // A new COUNT while receiving restarts: the partial mission is dropped.
@@ -81,10 +110,17 @@ void MissionReceiver::onCount(const MissionCount& count, Peer from, Millis now) 
   m_incoming.clear();
   if (count.count > m_options.capacity) {
     sendAck(from, MAV_MISSION_NO_SPACE);
+    m_outbox.emplace_back(StatusText{
+        MAV_SEVERITY_WARNING,
+        "Only " + std::to_string(m_options.capacity) + " items are supported", 0, 0});
     return;
   }
   m_uploader = from;
   m_count = count.count;
+  m_lastAccepted = now;
+  if (m_options.storage == ReceiverOptions::Storage::InPlace &&
+      m_mission.size() > static_cast<std::size_t>(m_count))
+    m_mission.resize(static_cast<std::size_t>(m_count));  // truncated at once (ArduPilot)
   if (m_count == 0) {
     accept(now);
     return;
@@ -100,26 +136,19 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
   if (item.missionType != MAV_MISSION_TYPE_MISSION)
     return;
   if (!m_receiving) {
-    // The uploader resends the last item when our final ACK was lost: say it again. Anything
-    // else outside an upload is stale (and a restarted vehicle holds no partial mission).
-    if (m_haveLastUploader && from == m_lastUploader && !m_mission.empty() &&
-        item == m_mission.back())
-      sendAck(from, MAV_MISSION_ACCEPTED);
+    onLateItem(item, from);
     return;
   }
-  if (!(from == m_uploader))
-    return;
   if (item.seq != m_expected) {
-    // Out of sequence (a duplicate, or a resend that crossed our request): dropped, and the
-    // expected item requested again, as the mission protocol says, unless we just did (else one
-    // duplicate would echo back and forth for ever). The uploader is alive: the retry count
-    // starts again, and the timer keeps its own beat.
-    m_retries = 0;
-    if (now - m_lastRequest >= m_options.itemTimeout / 2)
-      sendRequest(now);
+    onOutOfSequence(from, now);
     return;
   }
-  if (item.frame != MAV_FRAME_LOCAL_NED) {
+  if (!(from == m_uploader)) {
+    if (m_options.denyOtherUploader)
+      sendAck(from, MAV_MISSION_DENIED);
+    return;
+  }
+  if (!acceptsFrame(item.frame)) {
     abortReceiving(from, MAV_MISSION_UNSUPPORTED_FRAME);
     return;
   }
@@ -127,13 +156,66 @@ void MissionReceiver::onItem(const MissionItemInt& item, Peer from, Millis now) 
     abortReceiving(from, MAV_MISSION_UNSUPPORTED);
     return;
   }
-  m_incoming.push_back(item);
+  store(item);
   ++m_expected;
   m_retries = 0;
+  m_lastAccepted = now;
   if (m_expected == m_count)
     accept(now);
   else
     requestExpected(now);
+}
+
+void MissionReceiver::store(const MissionItemInt& item) {
+  if (m_options.storage == ReceiverOptions::Storage::SwapWhenComplete) {
+    m_incoming.push_back(item);
+    return;
+  }
+  const auto slot = static_cast<std::size_t>(item.seq);
+  if (m_mission.size() <= slot)
+    m_mission.resize(slot + 1);
+  m_mission[slot] = item;
+}
+
+// An item while no upload is open.
+void MissionReceiver::onLateItem(const MissionItemInt& item, Peer from) {
+  // The uploader resends the last item when our final ACK was lost: say it again. Anything
+  // else outside an upload is stale (and a restarted vehicle holds no partial mission).
+  const bool repeatOfLast = m_haveLastUploader && from == m_lastUploader && !m_mission.empty() &&
+                            item == m_mission.back();
+  switch (m_options.lateItem) {
+    case ReceiverOptions::LateItem::AckLastElseIgnore:
+      if (repeatOfLast)
+        sendAck(from, MAV_MISSION_ACCEPTED);
+      break;
+    case ReceiverOptions::LateItem::AckLastElseError:
+      sendAck(from, repeatOfLast ? MAV_MISSION_ACCEPTED : MAV_MISSION_ERROR);
+      break;
+    case ReceiverOptions::LateItem::Error:
+      sendAck(from, MAV_MISSION_ERROR);
+      break;
+  }
+}
+
+void MissionReceiver::onOutOfSequence(Peer from, Millis now) {
+  switch (m_options.outOfSequence) {
+    case ReceiverOptions::OutOfSequence::Rerequest:
+      // Out of sequence (a duplicate, or a resend that crossed our request): dropped, and the
+      // expected item requested again, as the mission protocol says, unless we just did (else one
+      // duplicate would echo back and forth for ever). The uploader is alive: the retry count
+      // starts again, and the timer keeps its own beat.
+      if (!(from == m_uploader))
+        return;
+      m_retries = 0;
+      if (now - m_lastRequest >= m_options.itemTimeout / 2)
+        sendRequest(now);
+      return;
+    case ReceiverOptions::OutOfSequence::NackInvalidSequence:
+      sendAck(from, MAV_MISSION_INVALID_SEQUENCE);  // the transfer stays open
+      return;
+    case ReceiverOptions::OutOfSequence::Ignore:
+      return;
+  }
 }
 
 void MissionReceiver::onAck(const MissionAck& ack, Peer from) {
@@ -172,7 +254,9 @@ void MissionReceiver::onRequest(int seq, Peer from, Millis now) {
     m_serving = false;
     return;
   }
-  MissionItemInt item = m_mission[static_cast<std::size_t>(seq)];
+  MissionItemInt item = m_options.homeAtZero && seq == 0 ? m_home
+                                                          : m_mission[static_cast<std::size_t>(seq)];
+  item.seq = static_cast<std::uint16_t>(seq);
   item.targetSystem = from.system;
   item.targetComponent = from.component;
   m_outbox.emplace_back(item);
@@ -196,11 +280,11 @@ void MissionReceiver::requestExpected(Millis now) {
 
 void MissionReceiver::sendRequest(Millis now) {
   m_lastRequest = now;
-  MissionRequestInt request;
-  request.targetSystem = m_uploader.system;
-  request.targetComponent = m_uploader.component;
-  request.seq = static_cast<std::uint16_t>(m_expected);
-  m_outbox.emplace_back(request);
+  const auto seq = static_cast<std::uint16_t>(m_expected);
+  if (m_options.requestWithMissionRequest)
+    m_outbox.emplace_back(MissionRequest{m_uploader.system, m_uploader.component, seq});
+  else
+    m_outbox.emplace_back(MissionRequestInt{m_uploader.system, m_uploader.component, seq});
 }
 
 void MissionReceiver::abortReceiving(Peer to, std::uint8_t result) {
@@ -210,7 +294,10 @@ void MissionReceiver::abortReceiving(Peer to, std::uint8_t result) {
 }
 
 void MissionReceiver::accept(Millis now) {
-  m_mission = std::exchange(m_incoming, {});
+  if (m_options.storage == ReceiverOptions::Storage::SwapWhenComplete)
+    m_mission = std::exchange(m_incoming, {});
+  else
+    m_mission.resize(static_cast<std::size_t>(m_count));
   m_receiving = false;
   ++m_acceptedCount;
   m_lastUploader = m_uploader;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The vehicle side of the mission protocol: receives an upload into a new buffer and swaps it in
-// only when complete (the previous mission survives any failed upload), serves downloads, clears.
-// Accepts only MAV_FRAME_LOCAL_NED + MAV_CMD_NAV_WAYPOINT items. The reference for a robot's
-// onboard receiver (PROTOCOL.md).
+// The vehicle side of the mission protocol: receives an upload, serves downloads, clears. By
+// default (the generic vehicle, the reference for a robot's onboard receiver in PROTOCOL.md) it
+// receives into a new buffer and swaps it in only when complete (the previous mission survives
+// any failed upload) and accepts MAV_FRAME_LOCAL_NED + MAV_CMD_NAV_WAYPOINT items. The options'
+// behaviour fields make it receive as ArduPilot or PX4 do (receiverOptionsFor in autopilot.h's
+// simulator counterpart, simulated_autopilot.h; each behaviour is cited there).
 #pragma once
 
 #include <cstdint>
@@ -22,9 +24,37 @@ namespace bd::mav {
 struct ReceiverOptions {
   Millis itemTimeout = 125;    // request sent -> the item, else the request again
   int maxRetries = 39;         // requests in a row with no word from the uploader, then cancel
+  // > 0: give up this long after the last accepted item instead (ArduPilot 8 s, PX4 5 s).
+  Millis giveUpAfter = 0;
   int capacity = 65535;        // more items -> MISSION_ACK(NO_SPACE)
   Millis serveTimeout = 5000;  // download served: silence longer than this ends it
   int finalAckRepeats = 3;     // the final ACK said again, unasked, itemTimeout apart
+
+  // How the receiver behaves where the autopilots differ.
+  enum class OutOfSequence {
+    Rerequest,            // request the expected item again at once (generic)
+    NackInvalidSequence,  // MISSION_ACK INVALID_SEQUENCE, the transfer stays open (ArduPilot)
+    Ignore,               // silently dropped; the retry timer asks again (PX4)
+  };
+  OutOfSequence outOfSequence = OutOfSequence::Rerequest;
+  // SwapWhenComplete: the previous mission survives a failed upload (generic, PX4). InPlace:
+  // MISSION_COUNT truncates the mission to the new count and each item overwrites its slot as it
+  // arrives, so a failed upload leaves a mixed mission (ArduPilot).
+  enum class Storage { SwapWhenComplete, InPlace };
+  Storage storage = Storage::SwapWhenComplete;
+  // An item after the transfer ended: a repeat of the mission's last item is ACKed ACCEPTED again
+  // (generic, PX4), anything else is ignored (generic) or answered MAV_MISSION_ERROR (PX4); or
+  // every such item is answered MAV_MISSION_ERROR (ArduPilot).
+  enum class LateItem { AckLastElseIgnore, AckLastElseError, Error };
+  LateItem lateItem = LateItem::AckLastElseIgnore;
+  bool cancelAckOnTimeout = true;  // MISSION_ACK OPERATION_CANCELLED when giving up (not PX4)
+  const char* timeoutText = "";    // STATUSTEXT when giving up ("" none)
+  bool requestWithMissionRequest = false;  // ask with the deprecated MISSION_REQUEST (ArduPilot)
+  bool denyOtherUploader = false;  // a second station's COUNT or item while receiving: DENIED
+  bool acceptLocalFrame = true;    // MAV_FRAME_LOCAL_NED waypoints
+  bool acceptGlobalFrames = false;  // the GLOBAL (relative alt) frames, _INT or not
+  // Seq 0 is home: the item uploaded there is stored but a download of seq 0 returns home().
+  bool homeAtZero = false;
 };
 
 class MissionReceiver {
@@ -37,7 +67,10 @@ class MissionReceiver {
   void tick(Millis now);
   std::vector<Message> takeOutbox();
 
-  const std::vector<MissionItemInt>& mission() const { return m_mission; }  // last accepted
+  // The mission held: the last accepted one (InPlace storage: also what a failed upload left).
+  const std::vector<MissionItemInt>& mission() const { return m_mission; }
+  // The item a download of seq 0 returns when options.homeAtZero (the vehicle's home).
+  void setHome(const MissionItemInt& home) { m_home = home; }
   std::uint64_t acceptedCount() const { return m_acceptedCount; }  // +1 per upload or clear
   bool receiving() const { return m_receiving; }
   bool serving() const { return m_serving; }
@@ -50,6 +83,9 @@ class MissionReceiver {
   };
   void onCount(const MissionCount& count, Peer from, Millis now);
   void onItem(const MissionItemInt& item, Peer from, Millis now);
+  void onLateItem(const MissionItemInt& item, Peer from);
+  void onOutOfSequence(Peer from, Millis now);
+  void store(const MissionItemInt& item);
   void onAck(const MissionAck& ack, Peer from);
   void onRequestList(Peer from, Millis now);
   void onRequest(int seq, Peer from, Millis now);
@@ -61,8 +97,13 @@ class MissionReceiver {
   void sendAck(Peer to, std::uint8_t result, std::uint8_t missionType = MAV_MISSION_TYPE_MISSION);
   bool addressedToMe(std::uint8_t targetSystem, std::uint8_t targetComponent) const;
 
+  bool acceptsFrame(std::uint8_t frame) const;
+  void giveUp();
+
   std::uint8_t m_ownSystem, m_ownComponent;
   ReceiverOptions m_options;
+  MissionItemInt m_home;
+  Millis m_lastAccepted = 0;  // the last item accepted (giveUpAfter counts from it)
   std::vector<MissionItemInt> m_mission;  // the last accepted mission
   std::uint64_t m_acceptedCount = 0;
   std::vector<Message> m_outbox;

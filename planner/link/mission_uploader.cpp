@@ -19,6 +19,10 @@ std::string describe(const UploadStatus& s) {
       return "uploading: " + std::to_string(s.acknowledged) + ofTotal + " items acknowledged";
     case UploadState::Accepted:
       return "accepted by the vehicle: " + std::to_string(s.total) + " items";
+    case UploadState::Unconfirmed:
+      return "all " + std::to_string(s.total) +
+             " items sent, no final MISSION_ACK ACCEPTED (the vehicle may hold the mission: read "
+             "it back)";
     case UploadState::Failed:
       break;
   }
@@ -27,12 +31,8 @@ std::string describe(const UploadStatus& s) {
       return "timeout: the vehicle did not answer MISSION_COUNT (" + std::to_string(s.resends + 1) +
              " attempts)";
     case UploadError::ItemTimeout:
-      if (s.failedItem == s.total - 1) {  // the protocol's blind spot: the ACK may be what was lost
-        return "timeout at item " + std::to_string(s.failedItem) + ofTotal +
-               " (no final MISSION_ACK; the vehicle may have accepted: read the mission back)";
-      }
       return "timeout at item " + std::to_string(s.failedItem) + ofTotal +
-             " (no request for the next item after all retries)";
+             " (the vehicle stopped asking for items)";
     case UploadError::Rejected:
       return "rejected by the vehicle: " + missionResultName(s.result);
     case UploadError::Cancelled:
@@ -84,28 +84,29 @@ void MissionUploader::handle(const Message& message, std::uint8_t fromSystem, st
       onRequest(r->seq, now);
   } else if (const auto* a = std::get_if<MissionAck>(&message)) {
     if (fromVehicle(fromSystem, a->targetSystem) && a->missionType == MAV_MISSION_TYPE_MISSION)
-      onAck(*a);
+      onAck(*a, now);
   }
 }
 
 void MissionUploader::tick(Millis now) {
   if (!busy() || now < m_deadline)
     return;
-  if (m_retries >= m_options.maxRetries) {
-    if (m_phase == Phase::Handshake)
-      fail(UploadError::HandshakeTimeout);
+  if (m_phase == Phase::Items) {
+    // Items are never re-sent unasked: the vehicle re-requests what it misses.
+    if (m_lastItemSent)
+      m_status.state = UploadState::Unconfirmed;
     else
       fail(UploadError::ItemTimeout, m_lastSent);
     return;
   }
+  if (m_retries >= m_options.maxRetries) {
+    fail(UploadError::HandshakeTimeout);
+    return;
+  }
   ++m_retries;
   ++m_status.resends;
-  if (m_phase == Phase::Handshake)
-    sendCount();
-  else
-    sendItem(m_lastSent);
-  m_deadline =
-      now + (m_phase == Phase::Handshake ? m_options.handshakeTimeout : m_options.itemTimeout);
+  sendCount();
+  m_deadline = now + m_options.handshakeTimeout;
 }
 
 void MissionUploader::cancel(Millis) {
@@ -139,24 +140,34 @@ void MissionUploader::onRequest(int seq, Millis now) {
     fail(UploadError::InvalidRequest, seq);
     return;
   }
-  const bool repeat = m_phase == Phase::Items && seq == m_lastSent;
+  if (m_phase == Phase::Items && seq <= m_lastSent)
+    ++m_status.repeats;
   m_phase = Phase::Items;
   m_status.acknowledged = std::max(m_status.acknowledged, seq);
-  m_retries = 0;  // the vehicle is alive: each request gets the full retry budget
   sendItem(seq);
-  // A repeated request is answered at once but leaves the resend timer on its own beat: the
-  // vehicle's re-requests and our resends would otherwise lock in phase and merge into one
-  // chance per period instead of two.
-  if (!repeat)
-    m_deadline = now + m_options.itemTimeout;
+  m_deadline = now + (m_lastItemSent ? m_options.finalAckTimeout : m_options.itemTimeout);
 }
 
-void MissionUploader::onAck(const MissionAck& ack) {
+void MissionUploader::onAck(const MissionAck& ack, Millis now) {
+  if (ack.type == MAV_MISSION_INVALID_SEQUENCE && m_phase == Phase::Items) {
+    // A duplicate item (or one that crossed a re-request): the vehicle keeps the transfer open
+    // and asks again for what it needs.
+    ++m_status.nacks;
+    return;
+  }
+  if (ack.type == MAV_MISSION_ERROR && m_lastItemSent) {
+    // ArduPilot's answer to an item that arrives after it completed the transfer: our last item
+    // came twice and the first ACK was lost; the mission may well be stored.
+    m_status.result = ack.type;
+    m_status.state = UploadState::Unconfirmed;
+    return;
+  }
   if (ack.type != MAV_MISSION_ACCEPTED) {
     m_status.result = ack.type;
     fail(UploadError::Rejected);
     return;
   }
+  (void)now;
   // An ACCEPTED before the last item went out is a stale ACK of an earlier transfer.
   if (!m_lastItemSent && m_status.total > 0)
     return;

@@ -65,9 +65,19 @@ const char* vehicleModeName(VehicleMode mode) {
 SimulatedVehicle::SimulatedVehicle(VehicleOptions options)
     : m_options(std::move(options)),
       m_controller(m_options.gains, m_options.profile),
-      m_receiver(m_options.system, m_options.component, m_options.receiver),
+      m_receiver(m_options.system, m_options.component,
+                 m_options.receiver.value_or(receiverOptionsFor(m_options.autopilot))),
       m_pose(m_options.initialPose.value_or(Pose2{})) {
   requirePositive(m_options.speedFactor, "speed factor");
+  if (m_options.autopilot != Autopilot::Generic && !m_options.datum)
+    throw InputError(std::string("the ") + autopilotName(m_options.autopilot) +
+                     " vehicle takes global waypoints only: it needs the map's geodetic datum "
+                     "(a map with one, or --datum LAT,LON[,HEADING])");
+  if (m_options.datum)
+    m_plane.emplace(*m_options.datum);
+  setDefaultStreams();
+  if (!std::isfinite(m_options.gcsFailsafeTimeout) || m_options.gcsFailsafeTimeout < 0.0)
+    throw InputError("GCS failsafe timeout must be zero or positive");
   if (!std::isfinite(m_pose.x) || !std::isfinite(m_pose.y) || !std::isfinite(m_pose.theta))
     throw InputError("initial pose must be finite");
   if (!m_options.initialPose) {
@@ -95,6 +105,8 @@ void SimulatedVehicle::handle(const Message& message, std::uint8_t fromSystem,
   advance(now);
   if (const auto* command = std::get_if<CommandLong>(&message))
     onCommand(*command, fromSystem, fromComponent);
+  else if (const auto* heartbeat = std::get_if<Heartbeat>(&message))
+    onGroundStationHeartbeat(*heartbeat, fromSystem, now);
   else
     m_receiver.handle(message, fromSystem, fromComponent, now);
   takeReceiverOutput();
@@ -105,6 +117,7 @@ void SimulatedVehicle::tick(Millis now) {
   advance(now);
   m_receiver.tick(now);
   takeReceiverOutput();
+  checkGcsFailsafe(now);
   publishMissionCurrentIfChanged(now);
   sendTelemetry(now);
 }
@@ -113,6 +126,8 @@ void SimulatedVehicle::advance(Millis now) {
   if (!m_epoch) {
     m_epoch = now;
     m_nextHeartbeat = m_nextPose = m_nextMissionCurrent = now;
+    for (Stream& stream : m_streams)
+      stream.next = now;
   }
   // Whole steps of simulated time since the epoch; the tiny slack keeps 30 ms x 1.0 from flooring
   // to 2.999... steps.
@@ -206,18 +221,39 @@ void SimulatedVehicle::afterBrakingMove(const Pose2& before) {
 }
 
 void SimulatedVehicle::reportReached(const std::vector<std::size_t>& seqs) {
-  for (std::size_t seq : seqs) {
-    m_outbox.push_back(MissionItemReached{static_cast<std::uint16_t>(seq)});
-    record(VehicleEvent::Kind::Reached, "Reached waypoint " + std::to_string(seq),
-           static_cast<int>(seq), MAV_SEVERITY_DEBUG);
+  for (std::size_t index : seqs) {
+    const std::uint16_t seq = wireSeq(index);
+    m_outbox.push_back(MissionItemReached{seq});
+    record(VehicleEvent::Kind::Reached, "Reached waypoint " + std::to_string(seq), seq,
+           MAV_SEVERITY_DEBUG);
   }
 }
 
 void SimulatedVehicle::finish() {
   m_mode = VehicleMode::Finished;
   m_tracking = false;
-  record(VehicleEvent::Kind::Finished,
-         "Mission complete: " + std::to_string(m_active.size()) + " waypoints");
+  // PX4 holds when the mission ends (Commander::checkForMissionUpdate); ArduPilot stays in AUTO
+  // and stops (ModeAuto::exit_mission, MIS_DONE_BEHAVE 0).
+  if (m_options.autopilot == Autopilot::Px4)
+    m_autopilotMode = ModeKind::Hold;
+  record(VehicleEvent::Kind::Finished, missionCompleteText(), -1,
+         m_options.autopilot == Autopilot::ArduPilot ? MAV_SEVERITY_NOTICE : MAV_SEVERITY_INFO);
+}
+
+std::uint16_t SimulatedVehicle::wireSeq(std::size_t pathIndex) const {
+  return static_cast<std::uint16_t>(seqOfPathIndex(static_cast<int>(pathIndex), missionEncoding()));
+}
+
+MissionEncoding SimulatedVehicle::missionEncoding() const {
+  MissionEncoding e = missionEncodingFor(m_options.autopilot, m_options.datum);
+  e.targetSystem = m_options.system;
+  e.targetComponent = m_options.component;
+  return e;
+}
+
+// The accepted mission's path points in the map frame (the home item left out).
+std::vector<Point2> SimulatedVehicle::missionPath() const {
+  return decodeMissionPath(m_receiver.mission(), missionEncoding());
 }
 
 // A reference from the robot's pose through the active mission's waypoints from `first` on;
@@ -255,18 +291,24 @@ void SimulatedVehicle::onCommand(const CommandLong& command, std::uint8_t fromSy
       command.confirmation > 0 && m_lastCommand && m_lastCommand->system == fromSystem &&
       m_lastCommand->component == fromComponent && sameRequest(m_lastCommand->command, command);
   const CommandResult result = resend ? m_lastCommand->result : execute(command);
+  // The reason goes out before the ACK, as the autopilots send their checks' texts while they
+  // run the command (AP_Arming::check_failed; PX4's arming checks).
+  if (!result.reason.empty() && !resend)
+    record(VehicleEvent::Kind::Refused, result.reason, -1, MAV_SEVERITY_WARNING);
   CommandAck ack;
   ack.command = command.command;
   ack.result = result.result;
   ack.targetSystem = fromSystem;
   ack.targetComponent = fromComponent;
   m_outbox.push_back(ack);
-  if (!result.reason.empty() && !resend)
-    record(VehicleEvent::Kind::Refused, result.reason, -1, MAV_SEVERITY_WARNING);
   m_lastCommand = LastCommand{command, fromSystem, fromComponent, result};
 }
 
 SimulatedVehicle::CommandResult SimulatedVehicle::execute(const CommandLong& c) {
+  if (m_options.autopilot == Autopilot::ArduPilot)
+    return executeArduPilot(c);
+  if (m_options.autopilot == Autopilot::Px4)
+    return executePx4(c);
   switch (c.command) {
     case MAV_CMD_MISSION_START:
       return startMission(static_cast<int>(std::lround(c.param1)));
@@ -291,18 +333,25 @@ SimulatedVehicle::CommandResult SimulatedVehicle::execute(const CommandLong& c) 
 
 SimulatedVehicle::CommandResult SimulatedVehicle::startMission(int first) {
   const std::vector<MissionItemInt>& mission = m_receiver.mission();
-  if (mission.empty())
+  const MissionEncoding encoding = missionEncoding();
+  std::vector<Point2> active;
+  try {
+    active = missionPath();
+  } catch (const InputError& e) {
+    return {MAV_RESULT_DENIED, std::string("Start denied: ") + e.what()};
+  }
+  if (active.empty())
     return {MAV_RESULT_DENIED, "Start denied: no mission"};
   if (m_receiver.receiving())
     return {MAV_RESULT_TEMPORARILY_REJECTED, "Start rejected: upload in progress"};
   if (m_mode == VehicleMode::Driving)
     return {MAV_RESULT_TEMPORARILY_REJECTED, "Start rejected: driving, pause or stop first"};
-  if (first < 0 || first >= static_cast<int>(mission.size()))
+  if (first < 0 || first >= static_cast<int>(active.size()))
     return {MAV_RESULT_DENIED, "Start denied: no item " + std::to_string(first)};
-  std::vector<Point2> active = worldPathOf(mission);
   std::vector<double> tolerance;
   for (const MissionItemInt& item : mission)
-    tolerance.push_back(item.param2 > 0.0f ? item.param2 : m_options.reachTolerance);
+    if (pathIndexOfSeq(item.seq, encoding) >= 0)
+      tolerance.push_back(item.param2 > 0.0f ? item.param2 : m_options.reachTolerance);
   std::swap(m_active, active);
   std::swap(m_tolerance, tolerance);
   // Built now even when the robot still moves, so a bad mission is denied at once; a moving robot
@@ -360,6 +409,8 @@ SimulatedVehicle::CommandResult SimulatedVehicle::stopAndHold() {
   m_armed = false;
   if (m_mode == VehicleMode::EmergencyStopped)
     return {};
+  if (m_tracking)
+    m_pendingFirst = m_progress.next();
   m_tracking = false;
   m_brakingOnReference = false;
   m_mode = VehicleMode::Holding;
@@ -368,6 +419,8 @@ SimulatedVehicle::CommandResult SimulatedVehicle::stopAndHold() {
 }
 
 SimulatedVehicle::CommandResult SimulatedVehicle::emergencyStop() {
+  if (m_tracking)
+    m_pendingFirst = m_progress.next();  // where a resume drives on to
   m_velocity = {};
   m_tracking = false;
   m_brakingOnReference = false;
@@ -375,6 +428,24 @@ SimulatedVehicle::CommandResult SimulatedVehicle::emergencyStop() {
   m_mode = VehicleMode::EmergencyStopped;
   record(VehicleEvent::Kind::EmergencyStopped, "EMERGENCY STOP: wheels stopped", -1,
          MAV_SEVERITY_EMERGENCY);
+  return {};
+}
+
+SimulatedVehicle::CommandResult SimulatedVehicle::resumeFromCurrent() {
+  if (m_mode == VehicleMode::Paused)
+    return resume();
+  if (!m_started || m_mode == VehicleMode::Finished || m_mode == VehicleMode::Idle)
+    return startMission(0);
+  if (m_mode == VehicleMode::Driving)
+    return {};
+  const std::size_t next = std::min(m_pendingFirst, m_active.empty() ? 0 : m_active.size() - 1);
+  if (const auto error = beginReference(next))
+    return {MAV_RESULT_DENIED, "Continue denied: " + *error};
+  m_tracking = atRest();
+  m_pendingFirst = next;
+  m_armed = true;
+  m_mode = VehicleMode::Driving;
+  record(VehicleEvent::Kind::Continued, "Continuing to waypoint " + std::to_string(wireSeq(next)));
   return {};
 }
 
@@ -406,7 +477,14 @@ void SimulatedVehicle::takeReceiverOutput() {
 // robot that was never told where it stands would start at the map frame's origin, often a map
 // corner off the free space.
 void SimulatedVehicle::placeForMission() {
-  const std::vector<Point2> waypoints = worldPathOf(m_receiver.mission());
+  std::vector<Point2> waypoints;
+  try {
+    waypoints = missionPath();
+  } catch (const InputError&) {
+    return;  // a global mission and no datum: nothing to place on
+  }
+  if (waypoints.empty())
+    return;
   if (m_placePosition) {
     m_pose.x = waypoints.front().x;
     m_pose.y = waypoints.front().y;
@@ -435,8 +513,10 @@ int SimulatedVehicle::currentWaypoint() const {
 
 MissionCurrent SimulatedVehicle::missionCurrent() const {
   MissionCurrent c;
-  const std::size_t total = m_started ? m_active.size() : m_receiver.mission().size();
-  c.seq = static_cast<std::uint16_t>(currentWaypoint());
+  const std::size_t held = m_receiver.mission().size();
+  const std::size_t home = missionEncoding().homeItem && held > 0 ? 1 : 0;
+  const std::size_t total = m_started ? m_active.size() : held - home;
+  c.seq = wireSeq(static_cast<std::size_t>(currentWaypoint()));
   c.total = static_cast<std::uint16_t>(total);
   c.missionMode = m_mode == VehicleMode::Driving || m_mode == VehicleMode::Paused
                       ? kMissionModeInMission
@@ -469,16 +549,35 @@ void SimulatedVehicle::publishMissionCurrentIfChanged(Millis now) {
 Heartbeat SimulatedVehicle::heartbeat() const {
   Heartbeat h;
   h.type = MAV_TYPE_GROUND_ROVER;
-  h.autopilot = MAV_AUTOPILOT_GENERIC;
+  h.autopilot = heartbeatAutopilotOf(m_options.autopilot);
+  if (m_options.autopilot != Autopilot::Generic) {
+    // ArduPilot: GCS_MAVLINK_Rover::base_mode, vehicle_system_status; PX4: HEARTBEAT.hpp.
+    h.baseMode = MAV_MODE_FLAG_CUSTOM_MODE_ENABLED;
+    if (m_armed)
+      h.baseMode |= MAV_MODE_FLAG_SAFETY_ARMED;
+    if (m_options.autopilot == Autopilot::ArduPilot && m_autopilotMode == ModeKind::Auto)
+      h.baseMode |= MAV_MODE_FLAG_GUIDED_ENABLED;
+    if (m_autopilotMode == ModeKind::Manual)
+      h.baseMode |= MAV_MODE_FLAG_MANUAL_INPUT_ENABLED;
+    h.customMode = customModeFor(m_options.autopilot, m_autopilotMode).value_or(0);
+    if (m_failsafe)
+      h.systemStatus = MAV_STATE_CRITICAL;
+    else if (m_options.autopilot == Autopilot::ArduPilot)
+      h.systemStatus = m_autopilotMode == ModeKind::Hold ? MAV_STATE_STANDBY : MAV_STATE_ACTIVE;
+    else
+      h.systemStatus = m_armed ? MAV_STATE_ACTIVE : MAV_STATE_STANDBY;
+    return h;
+  }
   h.baseMode = kModeFlagCustomModeEnabled;
   if (m_armed)
     h.baseMode |= kModeFlagSafetyArmed;
   if (m_mode == VehicleMode::Driving || m_mode == VehicleMode::Paused)
     h.baseMode |= kModeFlagAutoEnabled;
   h.customMode = static_cast<std::uint32_t>(m_mode);
-  h.systemStatus = m_mode == VehicleMode::EmergencyStopped ? MAV_STATE_EMERGENCY
-                   : m_mode == VehicleMode::Driving        ? MAV_STATE_ACTIVE
-                                                           : MAV_STATE_STANDBY;
+  h.systemStatus = m_failsafe                               ? MAV_STATE_CRITICAL
+                   : m_mode == VehicleMode::EmergencyStopped ? MAV_STATE_EMERGENCY
+                   : m_mode == VehicleMode::Driving          ? MAV_STATE_ACTIVE
+                                                             : MAV_STATE_STANDBY;
   return h;
 }
 
@@ -492,7 +591,9 @@ void SimulatedVehicle::sendTelemetry(Millis now) {
   };
   if (due(m_nextHeartbeat, kHeartbeatPeriod))
     m_outbox.push_back(heartbeat());
-  if (due(m_nextPose, kPosePeriod)) {
+  if (m_options.autopilot != Autopilot::Generic) {
+    sendAutopilotTelemetry(now);
+  } else if (due(m_nextPose, kPosePeriod)) {
     const auto usec = static_cast<std::uint64_t>(std::llround(simulatedTime() * 1e6));
     m_outbox.push_back(odometryOf(m_pose, m_velocity, usec));
     m_outbox.push_back(

@@ -5,6 +5,11 @@
 // LOCAL_POSITION_NED, MISSION_CURRENT, MISSION_ITEM_REACHED and STATUSTEXT. Messages in, messages
 // out and a clock: the same messages at the same times give the same poses. PROTOCOL.md (section
 // "The robot simulator") says what it implements.
+//
+// VehicleOptions::autopilot makes it behave as that autopilot's source does (PROTOCOL.md,
+// "Autopilots"): the generic vehicle speaks this project's own command set; ArduPilot Rover and
+// PX4 take global waypoints, arm and switch modes as they do, and stream GLOBAL_POSITION_INT and
+// ATTITUDE (simulated_autopilot.cpp holds what differs, with the citations).
 #pragma once
 
 #include <cstdint>
@@ -12,8 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/geo_datum.h"
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/link/autopilot.h"
 #include "planner/link/link_clock.h"
 #include "planner/link/messages.h"
 #include "planner/link/mission_receiver.h"
@@ -53,7 +60,18 @@ struct VehicleOptions {
   std::optional<Point2> initialPosition;
   // With a map the corners keep the robot's clearance on it, as the tracking panel's do.
   std::optional<OccupancyGrid> map;
-  ReceiverOptions receiver;
+  // The mission receiver's timing and behaviour; nullopt: the autopilot's (receiverOptionsFor).
+  std::optional<ReceiverOptions> receiver;
+  Autopilot autopilot = Autopilot::Generic;
+  // Where the map lies on the Earth: global waypoints and GLOBAL_POSITION_INT go through it.
+  // Required by the ArduPilot and PX4 vehicles (they take global waypoints only).
+  std::optional<GeoDatum> datum;
+  // Not empty: every arming is refused with this reason, sent as the autopilot words it
+  // ("PreArm: ..." on ArduPilot, "Preflight Fail: ..." on PX4).
+  std::string prearmFailure;
+  // > 0: s (wall clock) without a ground-station HEARTBEAT, after one was seen, before the vehicle
+  // holds (ArduPilot's FS_GCS_ENABLE with FS_ACTION Hold); 0: off, as the autopilots' default.
+  double gcsFailsafeTimeout = 0.0;
   // m: a waypoint is reached within this of its pass point (waypoint_progress.h), unless the
   // item's own acceptance radius (MISSION_ITEM_INT param2) is larger than 0.
   double reachTolerance = 0.05;
@@ -77,11 +95,15 @@ struct VehicleEvent {
     Failed,   // a reference could not be built (e.g. a waypoint outside the map)
     Refused,  // a command answered other than ACCEPTED (the text says why)
     Placed,   // put where the first mission starts (or turned to face it) before any start
+    Failsafe,  // the GCS-loss failsafe triggered or cleared
   };
   Kind kind = Kind::MissionAccepted;
   int seq = -1;  // Reached: the waypoint; MissionAccepted: the waypoint count
   std::string text;
 };
+
+// The mission receiver as the autopilot's own (simulated_autopilot.cpp cites each behaviour).
+ReceiverOptions receiverOptionsFor(Autopilot autopilot);
 
 class SimulatedVehicle {
  public:
@@ -102,6 +124,14 @@ class SimulatedVehicle {
   const std::vector<MissionItemInt>& mission() const { return m_receiver.mission(); }
   VehicleMode mode() const { return m_mode; }
   bool armed() const { return m_armed; }
+  // ArduPilot / PX4: the autopilot's own mode (Auto, Hold, Manual); generic: from mode().
+  ModeKind autopilotMode() const;
+  bool failsafe() const { return m_failsafe; }
+  Autopilot autopilot() const { return m_options.autopilot; }
+  // How this vehicle reads a mission (its home item, its datum).
+  MissionEncoding missionEncoding() const;
+  // The message interval (ms of wall time) of a streamed message id; 0 when not streamed.
+  Millis messageInterval(std::uint32_t messageId) const;
   double simulatedTime() const { return static_cast<double>(m_steps) * kPhysicsStep; }  // s
   // The mission index being driven to (MISSION_CURRENT's seq).
   int currentWaypoint() const;
@@ -128,12 +158,29 @@ class SimulatedVehicle {
 
   void onCommand(const CommandLong& command, std::uint8_t fromSystem, std::uint8_t fromComponent);
   CommandResult execute(const CommandLong& command);
+  // simulated_autopilot.cpp: the ArduPilot and PX4 command sets, and what they share.
+  CommandResult executeArduPilot(const CommandLong& command);
+  CommandResult executePx4(const CommandLong& command);
+  CommandResult setAutopilotMode(ModeKind mode);
+  CommandResult armForAutopilot();
+  CommandResult setMessageInterval(const CommandLong& command);
+  Millis defaultInterval(std::uint32_t messageId) const;
+  void setDefaultStreams();
+  void applyAutopilotState();
+  void onGroundStationHeartbeat(const Heartbeat& heartbeat, std::uint8_t fromSystem, Millis now);
+  void checkGcsFailsafe(Millis now);
+  void sendAutopilotTelemetry(Millis now);
+  std::string missionCompleteText() const;
   CommandResult startMission(int first);
   CommandResult pause();
   CommandResult resume();
   CommandResult stopAndHold();
   CommandResult emergencyStop();
+  // Drives on from the waypoint it was heading for (after a pause, stop or emergency stop).
+  CommandResult resumeFromCurrent();
   std::optional<std::string> beginReference(std::size_t first);
+  std::vector<Point2> missionPath() const;
+  std::uint16_t wireSeq(std::size_t pathIndex) const;
   void finish();
 
   void takeReceiverOutput();
@@ -181,6 +228,18 @@ class SimulatedVehicle {
   double m_braked = 0.0;  // m since the pause
 
   Millis m_nextHeartbeat = 0, m_nextPose = 0, m_nextMissionCurrent = 0;
+  // ArduPilot / PX4: the mode the autopilot is in, the streams' intervals and next times.
+  ModeKind m_autopilotMode = ModeKind::Manual;
+  struct Stream {
+    std::uint32_t id = 0;
+    Millis interval = 0;  // 0: off
+    Millis next = 0;
+  };
+  std::vector<Stream> m_streams;
+  std::optional<LocalTangentPlane> m_plane;
+  // The GCS-loss failsafe: the last ground-station heartbeat (wall ms), whether it triggered.
+  std::optional<Millis> m_lastGcsHeartbeat;
+  bool m_failsafe = false;
   std::optional<MissionCurrent> m_lastMissionCurrent;
   std::optional<LastCommand> m_lastCommand;
 };

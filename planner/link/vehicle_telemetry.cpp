@@ -39,4 +39,38 @@ LocalPositionNed localPositionOf(const Pose2& pose, const VelocityCommand& veloc
   return p;
 }
 
+GlobalPositionInt globalPositionOf(const Pose2& pose, const VelocityCommand& velocity,
+                                   const LocalTangentPlane& plane, std::uint32_t timeBootMs) {
+  const GeoPoint g = plane.toGeodetic(Point2{pose.x, pose.y});
+  const double bearing = plane.bearingFromMapTheta(pose.theta);  // from north towards east
+  GlobalPositionInt m;
+  m.timeBootMs = timeBootMs;
+  m.lat = static_cast<std::int32_t>(std::lround(g.latitude * 1e7));
+  m.lon = static_cast<std::int32_t>(std::lround(g.longitude * 1e7));
+  m.vx = static_cast<std::int16_t>(std::lround(velocity.v * std::cos(bearing) * 100.0));
+  m.vy = static_cast<std::int16_t>(std::lround(velocity.v * std::sin(bearing) * 100.0));
+  double cdeg = std::fmod(bearing * 18000.0 / M_PI, 36000.0);
+  if (cdeg < 0)
+    cdeg += 36000.0;
+  m.hdg = static_cast<std::uint16_t>(std::lround(cdeg) % 36000);
+  return m;
+}
+
+Attitude attitudeOf(const Pose2& pose, const VelocityCommand& velocity,
+                    const LocalTangentPlane& plane, std::uint32_t timeBootMs) {
+  Attitude a;
+  a.timeBootMs = timeBootMs;
+  a.yaw = static_cast<float>(wrapAngle(plane.bearingFromMapTheta(pose.theta)));
+  a.yawspeed = static_cast<float>(-velocity.w);
+  return a;
+}
+
+Point2 mapPointOf(const GlobalPositionInt& position, const LocalTangentPlane& plane) {
+  return plane.toMap(GeoPoint{position.lat / 1e7, position.lon / 1e7});
+}
+
+double mapThetaOf(const Attitude& attitude, const LocalTangentPlane& plane) {
+  return wrapAngle(plane.mapThetaFromBearing(attitude.yaw));
+}
+
 }  // namespace bd::mav

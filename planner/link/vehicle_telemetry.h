@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
-// The simulated robot's pose as MAVLink telemetry: ODOMETRY (pose in LOCAL_NED, velocities in the
-// body frame FRD) and LOCAL_POSITION_NED, from a map-frame pose and the unicycle's speeds.
+// The simulated robot's pose as MAVLink telemetry, from a map-frame pose and the unicycle's
+// speeds: ODOMETRY (pose in LOCAL_NED, velocities in the body frame FRD) and LOCAL_POSITION_NED
+// for the generic vehicle; GLOBAL_POSITION_INT and ATTITUDE, through the map's geodetic datum,
+// as ArduPilot and PX4 stream them (PROTOCOL.md, "Telemetry"). And the station's way back.
 #pragma once
 
 #include <cstdint>
+
+#include "planner/core/geo_datum.h"
 
 #include "planner/link/messages.h"
 #include "planner/tracking/kanayama_controller.h"
@@ -25,5 +29,18 @@ Odometry odometryOf(const Pose2& pose, const VelocityCommand& velocity, std::uin
 // Position as above, velocity in NED (north, east, down).
 LocalPositionNed localPositionOf(const Pose2& pose, const VelocityCommand& velocity,
                                  std::uint32_t timeBootMs);
+
+// lat / lon degE7 of the pose (the local tangent plane of the datum), alt and relative_alt 0 (a
+// ground robot at home's height), velocity north / east in cm/s, hdg the compass bearing in cdeg.
+GlobalPositionInt globalPositionOf(const Pose2& pose, const VelocityCommand& velocity,
+                                   const LocalTangentPlane& plane, std::uint32_t timeBootMs);
+// yaw the compass bearing in (-pi, pi], yawspeed = -w (clockwise about down); roll, pitch 0.
+Attitude attitudeOf(const Pose2& pose, const VelocityCommand& velocity,
+                    const LocalTangentPlane& plane, std::uint32_t timeBootMs);
+
+// The station's side: GLOBAL_POSITION_INT's position in the map frame; ATTITUDE's yaw as a map
+// heading.
+Point2 mapPointOf(const GlobalPositionInt& position, const LocalTangentPlane& plane);
+double mapThetaOf(const Attitude& attitude, const LocalTangentPlane& plane);
 
 }  // namespace bd::mav

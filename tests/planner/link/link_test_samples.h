@@ -43,7 +43,9 @@ inline std::vector<Message> sampleMessages() {
   return {
       Heartbeat{0xDEADBEEF, MAV_TYPE_GROUND_ROVER, MAV_AUTOPILOT_GENERIC, 0x81, MAV_STATE_ACTIVE,
                 3},
+      Attitude{987654, 0.015625f, -0.03125f, -2.5f, 0.125f, -0.0625f, 1.75f},
       LocalPositionNed{123456, 1.5f, -2.75f, 0.125f, 0.5f, -0.25f, 4.0f},
+      GlobalPositionInt{4242, 481371540, -1157612400, 519000, -1250, -321, 1234, -7, 35999},
       MissionRequest{1, 190, 0xBEEF, 1},
       MissionCurrent{17, 1000, 3, 1, 0x11223344, 0x55667788, 0x99AABBCC},
       MissionRequestList{1, 1, 2},

@@ -187,7 +187,9 @@ TEST(MissionOverFaultyLink, AVehicleRestartedMidUploadKeepsNoPartialMission) {
   EXPECT_EQ(gcs.status().state, UploadState::Failed);
   EXPECT_EQ(gcs.status().error, UploadError::ItemTimeout);
   EXPECT_GE(gcs.status().failedItem, 399);
-  EXPECT_LE(done - restart, (options.maxRetries + 1) * options.itemTimeout);
+  // The uploader never re-sends an item unasked: it gives up one itemTimeout after the last
+  // request it answered, which came before the restart.
+  EXPECT_LE(done - restart, options.itemTimeout);
   EXPECT_NE(describe(gcs.status()).find("timeout at item"), std::string::npos);
   EXPECT_TRUE(vehicle->mission().empty());
   EXPECT_FALSE(vehicle->receiving());

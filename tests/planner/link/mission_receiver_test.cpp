@@ -253,7 +253,10 @@ TEST_F(MissionReceiverTest, TooManyItemsForTheCapacityGetNoSpace) {
     small.handle(item, kGcs, kPlanner, 0);
   small.takeOutbox();
   small.handle(countOf(5), kGcs, kPlanner, 0);
-  EXPECT_EQ(single<MissionAck>(small.takeOutbox()).type, MAV_MISSION_NO_SPACE);
+  const std::vector<Message> answer = small.takeOutbox();
+  ASSERT_EQ(answer.size(), 2u);  // the ACK, and the capacity in words (as ArduPilot says it)
+  EXPECT_EQ(std::get<MissionAck>(answer[0]).type, MAV_MISSION_NO_SPACE);
+  EXPECT_EQ(std::get<StatusText>(answer[1]).text, "Only 4 items are supported");
   EXPECT_FALSE(small.receiving());
   EXPECT_EQ(small.mission(), previous);
   EXPECT_EQ(small.acceptedCount(), 1u);

@@ -130,84 +130,94 @@ TEST_F(MissionUploaderTest, ARequestPastTheEndCancelsWithAnError) {
   EXPECT_EQ(describe(uploader.status()), "the vehicle requested item 4 of a mission of 4 items");
 }
 
-TEST_F(MissionUploaderTest, ItemTimeoutResendsTheItemThenFailsAtThatItem) {
+TEST_F(MissionUploaderTest, ItemsAreNeverResentUnaskedAndSilenceFailsAtTheLastItemSent) {
   startFour();
   now = 100;
   fromVehicle(requestFor(0));
   fromVehicle(requestFor(1));
   out();
-  for (int retry = 1; retry <= 5; ++retry) {
-    at(100 + retry * 250 - 1);
-    EXPECT_TRUE(out().empty());
-    at(100 + retry * 250);
-    EXPECT_EQ(single<MissionItemInt>(out()).seq, 1) << retry;
-  }
-  at(100 + 6 * 250);
+  // The vehicle re-requests what it misses (ArduPilot after 1 s): the uploader only waits.
+  at(100 + 9999);
+  EXPECT_TRUE(out().empty());
+  EXPECT_TRUE(uploader.busy());
+  at(100 + 10000);
   EXPECT_EQ(uploader.status().state, UploadState::Failed);
   EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
   EXPECT_EQ(uploader.status().failedItem, 1);
   EXPECT_EQ(uploader.status().acknowledged, 1);
+  EXPECT_EQ(uploader.status().resends, 0);
   EXPECT_EQ(describe(uploader.status()),
-            "timeout at item 1 of 4 (no request for the next item after all retries)");
+            "timeout at item 1 of 4 (the vehicle stopped asking for items)");
 }
 
-TEST_F(MissionUploaderTest, ARequestRestoresTheRetryBudget) {
+TEST_F(MissionUploaderTest, EveryRequestIsAnsweredAtOnceAndRestartsTheWait) {
   startFour();
   fromVehicle(requestFor(0));
-  for (int retry = 1; retry <= 4; ++retry)
-    at(retry * 250);
-  fromVehicle(requestFor(1));  // at 1000, after 4 resends of item 0
   out();
-  for (int retry = 1; retry <= 5; ++retry) {
-    at(1000 + retry * 250);
-    EXPECT_EQ(single<MissionItemInt>(out()).seq, 1);
-  }
+  now = 9000;
+  fromVehicle(requestFor(0));  // the vehicle asks again (its item was lost)
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
+  EXPECT_EQ(uploader.status().repeats, 1);
+  at(9000 + 9999);
   EXPECT_TRUE(uploader.busy());
-  at(1000 + 6 * 250);
-  EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
-  EXPECT_EQ(uploader.status().resends, 9);
-}
-
-TEST_F(MissionUploaderTest, ARepeatedRequestIsAnsweredButLeavesTheResendTimerOnItsBeat) {
-  startFour();
-  fromVehicle(requestFor(0));  // t = 0: item 0 sent, resend due at 250
-  out();
-  now = 200;
-  fromVehicle(requestFor(0));  // the vehicle asks again
-  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
-  at(250);  // not pushed back to 450
-  EXPECT_EQ(single<MissionItemInt>(out()).seq, 0);
-  now = 300;
-  fromVehicle(requestFor(1));  // a new request re-arms it: due at 550
-  out();
-  at(549);
-  EXPECT_TRUE(out().empty());
-  at(550);
+  now = 18000;
+  fromVehicle(requestFor(1));
   EXPECT_EQ(single<MissionItemInt>(out()).seq, 1);
+  at(18000 + 10000);
+  EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
 }
 
-TEST_F(MissionUploaderTest, TheLastItemIsResentUntilTheFinalAck) {
+TEST_F(MissionUploaderTest, AnInvalidSequenceNackDoesNotEndTheUpload) {
+  startFour();
+  fromVehicle(requestFor(0));
+  fromVehicle(requestFor(1));
+  fromVehicle(ackOf(MAV_MISSION_INVALID_SEQUENCE));  // ArduPilot, to a duplicate of item 0
+  EXPECT_TRUE(uploader.busy());
+  EXPECT_EQ(uploader.status().nacks, 1);
+  out();
+  fromVehicle(requestFor(2));
+  EXPECT_EQ(single<MissionItemInt>(out()).seq, 2);
+  fromVehicle(requestFor(3));
+  fromVehicle(ackOf(MAV_MISSION_ACCEPTED));
+  EXPECT_EQ(uploader.status().state, UploadState::Accepted);
+}
+
+TEST_F(MissionUploaderTest, TheLastItemIsSentAgainOnlyWhenTheVehicleAsks) {
   startFour();
   for (int k = 0; k < 4; ++k)
     fromVehicle(requestFor(k));
   out();
   at(250);
+  EXPECT_TRUE(out().empty());
+  fromVehicle(requestFor(3));
   EXPECT_EQ(single<MissionItemInt>(out()).seq, 3);
   fromVehicle(ackOf(MAV_MISSION_ACCEPTED));
   EXPECT_EQ(uploader.status().state, UploadState::Accepted);
 }
 
-TEST_F(MissionUploaderTest, NoFinalAckIsATimeoutAtTheLastItemThatSaysSo) {
+TEST_F(MissionUploaderTest, NoFinalAckLeavesTheUploadUnconfirmed) {
   startFour();
   for (int k = 0; k < 4; ++k)
     fromVehicle(requestFor(k));
-  for (int retry = 1; retry <= 6; ++retry)
-    at(retry * 250);
-  EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
-  EXPECT_EQ(uploader.status().failedItem, 3);
+  at(2999);
+  EXPECT_TRUE(uploader.busy());
+  at(3000);
+  EXPECT_EQ(uploader.status().state, UploadState::Unconfirmed);
+  EXPECT_FALSE(uploader.busy());
   EXPECT_EQ(describe(uploader.status()),
-            "timeout at item 3 of 4 (no final MISSION_ACK; the vehicle may have accepted: read the "
-            "mission back)");
+            "all 4 items sent, no final MISSION_ACK ACCEPTED (the vehicle may hold the mission: "
+            "read it back)");
+}
+
+TEST_F(MissionUploaderTest, AnErrorAnsweringTheLastItemLeavesTheUploadUnconfirmed) {
+  // ArduPilot answers an item that arrives after it completed the transfer with MAV_MISSION_ERROR
+  // (GCS_MAVLINK::handle_mission_item): our last item came twice and the ACCEPTED was lost.
+  startFour();
+  for (int k = 0; k < 4; ++k)
+    fromVehicle(requestFor(k));
+  fromVehicle(ackOf(MAV_MISSION_ERROR));
+  EXPECT_EQ(uploader.status().state, UploadState::Unconfirmed);
+  EXPECT_EQ(uploader.status().result, MAV_MISSION_ERROR);
 }
 
 TEST_F(MissionUploaderTest, AnAckWithAnErrorRejectsTheUpload) {
@@ -316,9 +326,9 @@ TEST(MissionUploader, TimeoutsFollowTheOptions) {
   EXPECT_EQ(uploader.status().error, UploadError::HandshakeTimeout);
   uploader.start(straightMission(2), 1000);
   uploader.handle(requestFor(0), 1, 1, 1000);
-  uploader.tick(1020);
+  uploader.tick(1019);
   EXPECT_TRUE(uploader.busy());
-  uploader.tick(1040);
+  uploader.tick(1020);
   EXPECT_EQ(uploader.status().error, UploadError::ItemTimeout);
   EXPECT_EQ(uploader.status().failedItem, 0);
 }

@@ -93,6 +93,18 @@ json fields(const Heartbeat& m) {
           {"autopilot", m.autopilot},        {"base_mode", m.baseMode},
           {"system_status", m.systemStatus}, {"mavlink_version", m.mavlinkVersion}};
 }
+json fields(const Attitude& m) {
+  return {{"time_boot_ms", m.timeBootMs}, {"roll", m.roll},
+          {"pitch", m.pitch},             {"yaw", m.yaw},
+          {"rollspeed", m.rollspeed},     {"pitchspeed", m.pitchspeed},
+          {"yawspeed", m.yawspeed}};
+}
+json fields(const GlobalPositionInt& m) {
+  return {{"time_boot_ms", m.timeBootMs}, {"lat", m.lat}, {"lon", m.lon},
+          {"alt", m.alt},                 {"relative_alt", m.relativeAlt},
+          {"vx", m.vx},                   {"vy", m.vy},   {"vz", m.vz},
+          {"hdg", m.hdg}};
+}
 json fields(const LocalPositionNed& m) {
   return {{"time_boot_ms", m.timeBootMs},
           {"x", m.x},
