@@ -14,8 +14,14 @@ std::optional<HostPort> parseHostPort(const QString& text) {
 }
 
 QString describe(const LinkConfig& config) {
-  if (config.kind == LinkConfig::Kind::Udp)
-    return QStringLiteral("udp %1:%2").arg(config.host).arg(config.port);
+  switch (config.kind) {
+    case LinkConfig::Kind::Serial:
+      break;
+    case LinkConfig::Kind::Udp:
+      return QStringLiteral("udp %1:%2").arg(config.host).arg(config.port);
+    case LinkConfig::Kind::Tcp:
+      return QStringLiteral("tcp %1:%2").arg(config.host).arg(config.port);
+  }
   return QStringLiteral("serial %1 @ %2").arg(config.device).arg(config.baud);
 }
 

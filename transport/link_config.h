@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Which link to open: a serial device at a baud rate, or a UDP endpoint (value type, queued across
-// threads).
+// Which link to open: a serial device at a baud rate, a UDP endpoint or a TCP server (value type,
+// queued across threads).
 #pragma once
 
 #include <QMetaType>
@@ -10,12 +10,14 @@
 namespace bd {
 
 struct LinkConfig {
-  enum class Kind { Serial, Udp };
+  enum class Kind { Serial, Udp, Tcp };
   Kind kind = Kind::Serial;
   QString device;  // serial: "/dev/ttyUSB0", or a pseudo-terminal's slave path
   int baud = 115200;
   // UDP, as MAVLink's usual pair: the workstation (send, studio) LISTENS on host:port and replies
-  // to whoever spoke last; the vehicle (robot sim) SENDS to host:port from an ephemeral port.
+  // to the first peer that spoke; the vehicle (robot sim) SENDS to host:port from an ephemeral
+  // port. TCP: the workstation CONNECTS to host:port, where the vehicle listens (ArduPilot SITL's
+  // first port is 127.0.0.1:5760, `bulldozer-robot-sim --tcp-listen`).
   QString host = QStringLiteral("127.0.0.1");
   quint16 port = 14550;
 
@@ -30,7 +32,8 @@ struct HostPort {
 };
 std::optional<HostPort> parseHostPort(const QString& text);
 
-// "serial /dev/ttyUSB0 @ 115200" or "udp 127.0.0.1:14550", for logs and messages.
+// "serial /dev/ttyUSB0 @ 115200", "udp 127.0.0.1:14550" or "tcp 127.0.0.1:5760", for logs and
+// messages.
 QString describe(const LinkConfig& config);
 
 }  // namespace bd

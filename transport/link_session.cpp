@@ -16,6 +16,7 @@
 #include "planner/link/mission_uploader.h"
 #include "transport/message_log.h"
 #include "transport/transport.h"
+#include "transport/udp_transport.h"
 
 namespace bd {
 namespace {
@@ -106,11 +107,8 @@ struct LinkSession::Impl {
     emit q->stateChanged(next, detail);
   }
 
-  // UDP as the listener can only answer once the vehicle has spoken.
-  bool canSend() const {
-    return transport && transport->state() == Transport::State::Open &&
-           (config.kind != LinkConfig::Kind::Udp || transport->bytesIn() > 0);
-  }
+  // Open, and with a peer: UDP as the listener can only answer once the vehicle has spoken.
+  bool canSend() const { return transport && transport->canWrite(); }
 
   void send(const mav::Message& message) {
     if (!canSend())
@@ -290,7 +288,9 @@ struct LinkSession::Impl {
       afterEvent();
     } else if (transportState == Transport::State::Open && state == LinkState::Lost) {
       // The decoder resynchronises by itself; resetting it would zero the link's counters.
-      setState(LinkState::WaitingForVehicle, QStringLiteral("device back"));
+      // "back on serial /dev/ttyUSB0 @ 115200": the device is back, or the TCP peer accepted again.
+      setState(LinkState::WaitingForVehicle,
+               QStringLiteral("back on %1").arg(transport->description()));
     }
   }
   QString lastTransportError;
@@ -372,6 +372,9 @@ void LinkSession::connectLink(const LinkConfig& config) {
           [this](const QString& message) { m_impl->lastTransportError = message; });
   connect(t, &Transport::stateChanged, this,
           [this](Transport::State s) { m_impl->onTransportState(s); });
+  // A second vehicle (or anyone) sending to our UDP port is dropped; the log says so once.
+  if (auto* udp = qobject_cast<UdpTransport*>(t))
+    connect(udp, &UdpTransport::senderIgnored, this, &LinkSession::logLine);
   if (!t->open()) {
     const QString why = d.lastTransportError;
     d.transport.release()->deleteLater();

@@ -27,7 +27,7 @@ struct LinkStats {
 
 // Disconnected: no transport. Connecting: opening it. WaitingForVehicle: open, no vehicle
 // heartbeat in the last 3 s. Online: a vehicle heartbeat within 3 s. Lost: the transport lost its
-// device (serial reconnects by itself and goes back to WaitingForVehicle).
+// device or connection (serial and TCP reconnect by themselves and go back to WaitingForVehicle).
 enum class LinkState { Disconnected, Connecting, WaitingForVehicle, Online, Lost };
 const char* linkStateName(LinkState state);  // "Disconnected", ..., "Lost"
 

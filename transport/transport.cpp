@@ -3,6 +3,7 @@
 #include "transport/transport.h"
 
 #include "transport/serial_transport.h"
+#include "transport/tcp_transport.h"
 #include "transport/udp_transport.h"
 
 namespace bd {
@@ -31,9 +32,16 @@ const char* stateName(Transport::State state) {
 }
 
 std::unique_ptr<Transport> makeTransport(const LinkConfig& config, QObject* parent) {
-  if (config.kind == LinkConfig::Kind::Udp)
-    return std::make_unique<UdpTransport>(UdpTransport::Role::Listen, config.host, config.port,
-                                          parent);
+  switch (config.kind) {
+    case LinkConfig::Kind::Serial:
+      break;
+    case LinkConfig::Kind::Udp:
+      return std::make_unique<UdpTransport>(UdpTransport::Role::Listen, config.host, config.port,
+                                            parent);
+    case LinkConfig::Kind::Tcp:
+      return std::make_unique<TcpTransport>(TcpTransport::Role::Client, config.host, config.port,
+                                            parent);
+  }
   return std::make_unique<SerialTransport>(config.device, config.baud, parent);
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The byte pipe under the MAVLink link: an abstract QObject that opens, closes, writes, counts the
-// bytes both ways and reports what arrives and what goes wrong (serial and UDP implement it).
+// bytes both ways and reports what arrives and what goes wrong (serial, UDP and TCP implement it).
 #pragma once
 
 #include <QByteArray>
@@ -15,8 +15,8 @@ namespace bd {
 class Transport : public QObject {
   Q_OBJECT
  public:
-  // Lost: the device vanished (a USB cable pulled); a transport that can reconnect keeps trying
-  // and goes back to Open by itself. close() always ends in Closed.
+  // Lost: the device vanished (a USB cable pulled, a TCP peer closed the connection); a transport
+  // that can reconnect keeps trying and goes back to Open by itself. close() always ends in Closed.
   enum class State { Closed, Open, Lost };
   Q_ENUM(State)
 
@@ -26,9 +26,14 @@ class Transport : public QObject {
   // true when open; false with errorOccurred(message) saying why (state stays Closed).
   virtual bool open() = 0;
   virtual void close() = 0;
-  // Queues the bytes for sending; false (and errorOccurred) when the transport is not open.
+  // Queues the bytes for sending; false (and errorOccurred) when the transport is not open, or
+  // open with nobody to send to (see canWrite).
   virtual bool write(const QByteArray& bytes) = 0;
-  // "serial /dev/ttyUSB0 @ 115200", "udp listen 127.0.0.1:14550", for logs.
+  // true when write() would send now: open and, for a listening side, with a peer to send to (a
+  // UDP listener before any datagram came, a TCP listener with no client: false). Callers that
+  // send on a timer ask this first, so that "nobody there yet" is not an error every tick.
+  virtual bool canWrite() const { return m_state == State::Open; }
+  // "serial /dev/ttyUSB0 @ 115200", "udp listen 127.0.0.1:14550", "tcp 127.0.0.1:5760", for logs.
   virtual QString description() const = 0;
 
   State state() const { return m_state; }
@@ -53,8 +58,8 @@ class Transport : public QObject {
 
 const char* stateName(Transport::State state);  // "Closed", "Open", "Lost"
 
-// A SerialTransport or a UdpTransport (Role::Listen, the workstation's side) for `config`, not yet
-// open.
+// For `config`, not yet open: a SerialTransport, a UdpTransport (Role::Listen) or a TcpTransport
+// (Role::Client): the workstation's side of each.
 std::unique_ptr<Transport> makeTransport(const LinkConfig& config, QObject* parent = nullptr);
 
 }  // namespace bd

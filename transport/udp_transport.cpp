@@ -1,26 +1,18 @@
 // SPDX-License-Identifier: MIT
-// UdpTransport: a QUdpSocket bound as MAVLink's listener (replies to the last sender) or as a
-// sender from an ephemeral port.
+// UdpTransport: a QUdpSocket bound as MAVLink's listener (bound to its first sender, or to the
+// peer its caller names) or as a sender from an ephemeral port.
 #include "transport/udp_transport.h"
 
-#include <QHostInfo>
 #include <QNetworkDatagram>
 #include <QNetworkProxy>
+
+#include "transport/resolve_host.h"
 
 namespace bd {
 namespace {
 
-QHostAddress resolveHost(const QString& host) {
-  QHostAddress address(host);
-  if (!address.isNull())
-    return address;
-  if (host.compare(QStringLiteral("localhost"), Qt::CaseInsensitive) == 0)
-    return QHostAddress(QHostAddress::LocalHost);
-  for (const QHostAddress& candidate : QHostInfo::fromName(host).addresses()) {
-    if (candidate.protocol() == QAbstractSocket::IPv4Protocol)
-      return candidate;
-  }
-  return {};
+QString endpoint(const QHostAddress& address, quint16 port) {
+  return QStringLiteral("%1:%2").arg(address.toString()).arg(port);
 }
 
 }  // namespace
@@ -66,12 +58,16 @@ bool UdpTransport::open() {
 void UdpTransport::close() {
   m_socket->close();
   if (m_role == Role::Listen)
-    m_peerPort = 0;
+    unbindPeer();
   setState(State::Closed);
 }
 
+bool UdpTransport::canWrite() const {
+  return state() == State::Open && m_peerPort != 0;
+}
+
 bool UdpTransport::write(const QByteArray& bytes) {
-  if (state() != State::Open || m_peerPort == 0) {
+  if (!canWrite()) {
     emit errorOccurred(QStringLiteral("%1: %2").arg(
         description(), state() == State::Open ? QStringLiteral("no peer has spoken yet")
                                               : QStringLiteral("not open")));
@@ -84,13 +80,49 @@ bool UdpTransport::write(const QByteArray& bytes) {
 }
 
 QString UdpTransport::description() const {
+  // A listener on port 0 names the port the system chose, once bound.
+  const bool bound = m_role == Role::Listen && m_socket->state() == QAbstractSocket::BoundState;
   return QStringLiteral("udp %1 %2:%3")
       .arg(m_role == Role::Listen ? QStringLiteral("listen") : QStringLiteral("send"), m_host)
-      .arg(m_port);
+      .arg(bound ? m_socket->localPort() : m_port);
 }
 
 quint16 UdpTransport::localPort() const {
   return m_socket->localPort();
+}
+
+void UdpTransport::bindPeer(const QHostAddress& address, quint16 port) {
+  if (m_role != Role::Listen)
+    return;
+  m_peer = address;
+  m_peerPort = port;
+  m_reportedSenders.clear();
+}
+
+void UdpTransport::unbindPeer() {
+  if (m_role != Role::Listen)
+    return;
+  m_peer.clear();
+  m_peerPort = 0;
+  m_reportedSenders.clear();
+}
+
+bool UdpTransport::accept(const QHostAddress& address, quint16 port) {
+  if (m_peerPort == 0) {
+    if (m_binding == PeerBinding::FirstSender)
+      bindPeer(address, port);
+    return true;  // Manual: everyone is heard until the caller binds
+  }
+  if (address.isEqual(m_peer) && port == m_peerPort)
+    return true;
+  ++m_ignoredDatagrams;
+  const QString sender = endpoint(address, port);
+  if (!m_reportedSenders.contains(sender)) {
+    m_reportedSenders.insert(sender);
+    emit senderIgnored(QStringLiteral("%1: ignoring datagrams from %2 (bound to %3)")
+                           .arg(description(), sender, endpoint(m_peer, m_peerPort)));
+  }
+  return false;
 }
 
 void UdpTransport::onReadyRead() {
@@ -98,10 +130,12 @@ void UdpTransport::onReadyRead() {
     const QNetworkDatagram datagram = m_socket->receiveDatagram();
     if (!datagram.isValid())
       continue;  // e.g. an ICMP "port unreachable" surfacing on Linux; not fatal for UDP
-    if (m_role == Role::Listen) {
-      m_peer = datagram.senderAddress();
-      m_peerPort = static_cast<quint16>(datagram.senderPort());
-    }
+    const QHostAddress sender = datagram.senderAddress();
+    const auto senderPort = static_cast<quint16>(datagram.senderPort());
+    if (m_role == Role::Listen && !accept(sender, senderPort))
+      continue;
+    m_lastSender = sender;
+    m_lastSenderPort = senderPort;
     const QByteArray bytes = datagram.data();
     countIn(bytes.size());
     if (!bytes.isEmpty())

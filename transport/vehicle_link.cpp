@@ -55,8 +55,9 @@ void VehicleLink::flush() {
   std::vector<std::uint8_t> out;
   for (const mav::Message& m : m_vehicle.takeOutbox())
     m_encoder.encode(m, out);
-  // A closed or lost transport drops them, as a serial line with nobody listening would.
-  if (!out.empty() && m_transport->state() == Transport::State::Open)
+  // A closed or lost transport drops them, as a serial line with nobody listening would; so does
+  // a TCP listener with no client connected.
+  if (!out.empty() && m_transport->canWrite())
     m_transport->write(
         QByteArray(reinterpret_cast<const char*>(out.data()), static_cast<qsizetype>(out.size())));
   for (const mav::VehicleEvent& e : m_vehicle.takeEvents()) {

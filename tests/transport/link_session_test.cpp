@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// LinkSession against an in-process vehicle (the planner's MissionReceiver) over a pseudo-terminal
-// serial line, through the fault relay, and over UDP: states, uploads, commands, telemetry, a lost
-// device, and a session living in a worker thread.
+// LinkSession against an in-process vehicle (the planner's MissionReceiver, or the simulator's
+// VehicleLink) over a pseudo-terminal serial line, through the fault relay, over UDP and over TCP:
+// states, uploads, commands, telemetry, a lost device or connection, and a session living in a
+// worker thread.
 #include "transport/link_session.h"
 
 #include <gtest/gtest.h>
@@ -18,19 +19,39 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
 #include "tests/transport/fault_relay.h"
+#include "tests/transport/free_tcp_port.h"
 #include "tests/transport/free_udp_port.h"
 #include "tests/transport/test_vehicle.h"
 #include "tests/transport/transport_test_support.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
+#include "transport/tcp_transport.h"
 #include "transport/udp_transport.h"
+#include "transport/vehicle_link.h"
 
 namespace bd {
 namespace {
 
+using test::freeTcpPort;
 using test::freeUdpPort;
 using test::TestVehicle;
 using test::waitFor;
+
+LinkConfig tcpConfig(quint16 port) {
+  LinkConfig c;
+  c.kind = LinkConfig::Kind::Tcp;
+  c.port = port;
+  return c;
+}
+
+// The simulator's vehicle listening on TCP 127.0.0.1:port, as `bulldozer-robot-sim --tcp-listen`.
+std::unique_ptr<VehicleLink> tcpVehicle(quint16 port) {
+  auto vehicle = std::make_unique<VehicleLink>(
+      mav::VehicleOptions{}, std::make_unique<TcpTransport>(TcpTransport::Role::Listen,
+                                                            QStringLiteral("127.0.0.1"), port));
+  EXPECT_TRUE(vehicle->start());
+  return vehicle;
+}
 
 LinkConfig serialConfig(const QString& device, int baud = 115200) {
   LinkConfig c;
@@ -315,6 +336,99 @@ TEST(LinkSession, UploadsOverUdpAsTheListeningSide) {
   ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
   EXPECT_TRUE(finished.at(0).at(0).toBool());
   EXPECT_EQ(vehicle.receiver().mission(), mission);
+}
+
+// The first vehicle to speak is the one the session talks to; a second one is dropped, and
+// the log says so once.
+TEST(LinkSession, OverUdpASecondVehicleIsIgnoredAndLoggedOnce) {
+  LinkConfig config;
+  config.kind = LinkConfig::Kind::Udp;
+  config.port = freeUdpPort();
+  LinkSession session;
+  QSignalSpy finished(&session, &LinkSession::uploadFinished);
+  QSignalSpy log(&session, &LinkSession::logLine);
+  session.connectLink(config);
+  UdpTransport firstSocket(UdpTransport::Role::Send, QStringLiteral("127.0.0.1"), config.port);
+  ASSERT_TRUE(firstSocket.open());
+  TestVehicle first(firstSocket);
+  ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
+  UdpTransport secondSocket(UdpTransport::Role::Send, QStringLiteral("127.0.0.1"), config.port);
+  ASSERT_TRUE(secondSocket.open());
+  TestVehicle second(secondSocket);
+  const auto mission = missionOf(20);
+  session.sendMission(mission);
+  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
+  EXPECT_TRUE(finished.at(0).at(0).toBool());
+  EXPECT_EQ(first.receiver().mission(), mission);
+  const auto ignored = [&] {
+    QStringList lines;
+    for (const auto& args : log)
+      if (args.at(0).toString().contains(QStringLiteral("ignoring datagrams from")))
+        lines << args.at(0).toString();
+    return lines;
+  };
+  ASSERT_TRUE(waitFor([&] { return !ignored().isEmpty(); }));
+  waitFor([] { return false; }, 1100);  // a GCS heartbeat and the second's next one
+  EXPECT_GT(secondSocket.bytesOut(), 0);
+  EXPECT_TRUE(second.received().empty());  // the session answers the first vehicle only
+  ASSERT_EQ(ignored().size(), 1);
+  EXPECT_EQ(ignored().front(),
+            QStringLiteral("udp listen 127.0.0.1:%1: ignoring datagrams from 127.0.0.1:%2 (bound "
+                           "to 127.0.0.1:%3)")
+                .arg(config.port)
+                .arg(secondSocket.localPort())
+                .arg(firstSocket.localPort()));
+}
+
+// As to ArduPilot SITL's TCP 5760: the session connects, the simulator's vehicle listens.
+TEST(LinkSession, UploadsOverTcpToTheSimulatorsVehicleListening) {
+  const std::unique_ptr<VehicleLink> vehicle = tcpVehicle(0);
+  const quint16 port = static_cast<TcpTransport&>(vehicle->transport()).localPort();
+  LinkSession session;
+  QSignalSpy finished(&session, &LinkSession::uploadFinished);
+  session.connectLink(tcpConfig(port));
+  ASSERT_EQ(session.state(), LinkState::WaitingForVehicle);
+  ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
+  const auto mission = missionOf(50);
+  session.sendMission(mission);
+  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
+  EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(1).toString().toStdString();
+  EXPECT_EQ(vehicle->vehicle().mission(), mission);
+}
+
+TEST(LinkSession, ARefusedTcpConnectionIsDisconnectedWithOneClearReason) {
+  const quint16 port = freeTcpPort();
+  LinkSession session;
+  QSignalSpy states(&session, &LinkSession::stateChanged);
+  session.connectLink(tcpConfig(port));
+  EXPECT_EQ(session.state(), LinkState::Disconnected);
+  ASSERT_EQ(states.count(), 2);  // Connecting, Disconnected
+  EXPECT_EQ(states.at(1).at(1).toString(),
+            QStringLiteral("tcp 127.0.0.1:%1: connection refused").arg(port));
+}
+
+// The simulator stops and starts again on the same port: the session is Lost, then reconnects by
+// itself, and the next upload goes through.
+TEST(LinkSession, ALostTcpConnectionComesBackWhenTheVehicleListensAgain) {
+  const quint16 port = freeTcpPort();
+  std::unique_ptr<VehicleLink> vehicle = tcpVehicle(port);
+  LinkSession session;
+  QSignalSpy finished(&session, &LinkSession::uploadFinished);
+  QSignalSpy states(&session, &LinkSession::stateChanged);
+  session.connectLink(tcpConfig(port));
+  ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
+  vehicle.reset();
+  ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Lost; }));
+  EXPECT_EQ(states.last().at(1).toString(),
+            QStringLiteral("tcp 127.0.0.1:%1: connection lost (the peer closed the connection)")
+                .arg(port));
+  vehicle = tcpVehicle(port);
+  ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
+  const auto mission = missionOf(10);
+  session.sendMission(mission);
+  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
+  EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(1).toString().toStdString();
+  EXPECT_EQ(vehicle->vehicle().mission(), mission);
 }
 
 TEST(LinkSession, WorksFromAWorkerThreadThroughQueuedCalls) {

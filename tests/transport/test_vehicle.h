@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
-// Test support: an in-process vehicle on a transport (a pty master or a UDP sender): the planner's
-// MissionReceiver behind the MAVLink codec, 1 Hz heartbeats, COMMAND_ACKs with a chosen result,
-// and whatever else a test sends by hand. Header-only so that any Qt test binary can use it.
+// Test support: an in-process vehicle on a transport (a pty master, a UDP sender or a TCP
+// listener): the planner's MissionReceiver behind the MAVLink codec, 1 Hz heartbeats,
+// COMMAND_ACKs with a chosen result, and whatever else a test sends by hand. Header-only so that
+// any Qt test binary can use it.
 #pragma once
 
 #include <QElapsedTimer>
@@ -33,7 +34,7 @@ class TestVehicle : public QObject {
   void setCommandResult(std::uint8_t result) { m_commandResult = result; }
 
   void send(const mav::Message& message) {
-    if (m_transport.state() != Transport::State::Open)
+    if (!m_transport.canWrite())
       return;
     const std::vector<std::uint8_t> frame = m_encoder.encode(message);
     m_transport.write(QByteArray(reinterpret_cast<const char*>(frame.data()),
