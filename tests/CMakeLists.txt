@@ -21,6 +21,10 @@ target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner)
 target_compile_definitions(bulldozer_recording_bench PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
+if(NOT BULLDOZER_BUILD_GUI)
+  # The application's tests read its pictures with QImage (Qt Gui, not looked for without the GUI).
+  list(FILTER APP_TEST_SOURCES EXCLUDE REGEX "/app/studio/")
+endif()
 if(APP_TEST_SOURCES)
   add_executable(app_tests ${APP_TEST_SOURCES})
   target_link_libraries(app_tests PRIVATE bulldozer_cli bulldozer_test_support GTest::gtest GTest::gtest_main)
