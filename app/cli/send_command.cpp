@@ -42,8 +42,8 @@ long parseInteger(const QCommandLineParser& args, const QString& option, long mi
 }
 
 LinkConfig parseLink(const QCommandLineParser& args) {
-  if (args.isSet("port") == args.isSet("udp"))
-    throw InputError("give exactly one of --port DEVICE and --udp HOST:PORT");
+  if (int(args.isSet("port")) + int(args.isSet("udp")) + int(args.isSet("tcp")) != 1)
+    throw InputError("give exactly one of --port DEVICE, --udp HOST:PORT and --tcp HOST:PORT");
   LinkConfig link;
   if (args.isSet("port")) {
     link.kind = LinkConfig::Kind::Serial;
@@ -53,11 +53,13 @@ LinkConfig parseLink(const QCommandLineParser& args) {
     link.baud = static_cast<int>(parseInteger(args, "baud", 50, 4000000));
     return link;
   }
-  const QString text = args.value("udp");
+  const QString option = args.isSet("udp") ? QStringLiteral("udp") : QStringLiteral("tcp");
+  const QString text = args.value(option);
   const std::optional<HostPort> address = parseHostPort(text);
   if (!address)
-    throw InputError("--udp: '" + text.toStdString() + "' is not HOST:PORT");
-  link.kind = LinkConfig::Kind::Udp;
+    throw InputError("--" + option.toStdString() + ": '" + text.toStdString() +
+                     "' is not HOST:PORT");
+  link.kind = args.isSet("udp") ? LinkConfig::Kind::Udp : LinkConfig::Kind::Tcp;
   link.host = address->host;
   link.port = address->port;
   return link;
@@ -133,7 +135,10 @@ Outcome runUpload(const SendOptions& o) {
     if (state == LinkState::Online)
       startUpload();
     else if (state == LinkState::Disconnected && outcome.code < 0)
-      finish(kPlannerFailed, "cannot open " + describe(o.link) + ": " + why);
+      // "cannot open tcp 127.0.0.1:5760: connection refused": the link named once.
+      finish(kPlannerFailed,
+             "cannot open " +
+                 (why.startsWith(describe(o.link) + ": ") ? why : describe(o.link) + ": " + why));
     else if (state == LinkState::Lost && !uploadStarted)
       finish(kPlannerFailed, "link lost: " + why);
   });
@@ -186,7 +191,8 @@ int runSend(const QStringList& arguments) {
   QCommandLineParser args;
   args.setApplicationDescription(
       "Uploads a path to a robot as a MAVLink 2 mission (MISSION_ITEM_INT waypoints in "
-      "MAV_FRAME_LOCAL_NED) over a serial port or UDP. Exit code 0 only when the vehicle accepted "
+      "MAV_FRAME_LOCAL_NED) over a serial port, UDP or TCP. Exit code 0 only when the vehicle "
+      "accepted "
       "the whole mission (and, with --start, the start command); 2 when the upload failed (one "
       "line says why); 1 for bad input.");
   args.addHelpOption();
@@ -194,6 +200,10 @@ int runSend(const QStringList& arguments) {
       {"port", "Serial device of the telemetry link, e.g. /dev/ttyUSB0.", "DEVICE"},
       {"baud", "Baud rate of the serial link, 8N1 (default 115200).", "B", "115200"},
       {"udp", "Listen on HOST:PORT for the vehicle (MAVLink's usual 127.0.0.1:14550).",
+       "HOST:PORT"},
+      {"tcp",
+       "Connect to the vehicle listening on TCP HOST:PORT (ArduPilot SITL: 127.0.0.1:5760; "
+       "bulldozer-robot-sim --tcp-listen).",
        "HOST:PORT"},
       {"path", "The path: CSV with header x,y in pixel units (metres with --world).", "CSV"},
       {"map", "Map or scenario file; converts a pixel path into the map's metric frame.", "FILE"},
@@ -212,8 +222,8 @@ int runSend(const QStringList& arguments) {
     throw InputError(args.errorText().toStdString());
   if (args.isSet("help")) {
     printCommandHelp(args,
-                     "bulldozer send --port DEVICE [--baud B] | --udp HOST:PORT --path CSV "
-                     "[--map FILE] [--world] [--start] [options]");
+                     "bulldozer send --port DEVICE [--baud B] | --udp HOST:PORT | --tcp HOST:PORT "
+                     "--path CSV [--map FILE] [--world] [--start] [options]");
     return kOk;
   }
   if (!args.positionalArguments().isEmpty())

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// `bulldozer send`: uploads a path to a robot as a MAVLink mission over a serial port or UDP, with
-// a progress bar; exit 0 only when the vehicle accepted the whole mission.
+// `bulldozer send`: uploads a path to a robot as a MAVLink mission over a serial port, UDP or
+// TCP, with a progress bar; exit 0 only when the vehicle accepted the whole mission.
 #pragma once
 
 #include <QStringList>

@@ -18,6 +18,7 @@
 #include "planner/tracking/robot_profile.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
+#include "transport/tcp_transport.h"
 #include "transport/udp_transport.h"
 #include "transport/vehicle_link.h"
 
@@ -48,10 +49,27 @@ bd::Pose2 parsePose(const QString& text) {
           parseNumber(parts[2], "start-pose")};
 }
 
+// --tcp-listen PORT (on 127.0.0.1) or HOST:PORT.
+std::unique_ptr<bd::Transport> makeTcpListener(const QString& text) {
+  bool ok = false;
+  const uint port = text.toUInt(&ok);
+  std::optional<bd::HostPort> address;
+  if (ok && port <= 65535)
+    address = bd::HostPort{QStringLiteral("127.0.0.1"), static_cast<quint16>(port)};
+  else
+    address = bd::parseHostPort(text);
+  if (!address)
+    throw InputError(("--tcp-listen: '" + text + "' is not PORT or HOST:PORT").toStdString());
+  return std::make_unique<bd::TcpTransport>(bd::TcpTransport::Role::Listen, address->host,
+                                            address->port);
+}
+
 std::unique_ptr<bd::Transport> makeSimTransport(const QCommandLineParser& args) {
-  const int chosen = int(args.isSet("port")) + int(args.isSet("udp")) + int(args.isSet("pty"));
+  const int chosen = int(args.isSet("port")) + int(args.isSet("udp")) + int(args.isSet("pty")) +
+                     int(args.isSet("tcp-listen"));
   if (chosen != 1)
-    throw InputError("give exactly one of --port DEVICE, --udp HOST:PORT or --pty");
+    throw InputError(
+        "give exactly one of --port DEVICE, --udp HOST:PORT, --pty or --tcp-listen PORT");
   if (args.isSet("port")) {
     const double baud = parseNumber(args.value("baud"), "baud");
     if (baud < 1 || baud != std::floor(baud))
@@ -66,6 +84,8 @@ std::unique_ptr<bd::Transport> makeSimTransport(const QCommandLineParser& args) 
     return std::make_unique<bd::UdpTransport>(bd::UdpTransport::Role::Send, address->host,
                                               address->port);
   }
+  if (args.isSet("tcp-listen"))
+    return makeTcpListener(args.value("tcp-listen"));
   return std::make_unique<bd::PtyMasterTransport>();
 }
 
@@ -113,6 +133,10 @@ void addOptions(QCommandLineParser& p) {
       {"pty",
        "Make a pseudo-terminal and print its device path as the first line: open it "
        "with --port elsewhere."},
+      {"tcp-listen",
+       "Listen on TCP 127.0.0.1:PORT (or HOST:PORT; 0: any free port) for one ground station at "
+       "a time, as ArduPilot SITL does on 5760 (connect with `bulldozer send --tcp`).",
+       "PORT"},
       {"map",
        "Map file: corners keep the robot's clearance on it; the robot starts on the file's "
        "default start when it gives one.",
@@ -158,7 +182,8 @@ int main(int argc, char* argv[]) {
   if (parser.isSet("help")) {
     // Qt's first line names the executable's path and no option; say how it is called instead.
     const QString help = parser.helpText();
-    std::cout << "Usage: bulldozer-robot-sim --port DEVICE [--baud B] | --udp HOST:PORT | --pty\n"
+    std::cout << "Usage: bulldozer-robot-sim --port DEVICE [--baud B] | --udp HOST:PORT | --pty |\n"
+                 "       --tcp-listen PORT\n"
                  "       [--map FILE] [--profile NAME] [--speed-factor F] [--mission-out FILE]\n"
                  "       [--start-pose X,Y,THETA] [--quiet]\n"
               << help.mid(help.indexOf('\n') + 1).toStdString();
@@ -180,6 +205,14 @@ int main(int argc, char* argv[]) {
     QObject::connect(&*link, &bd::VehicleLink::eventOccurred, [](int, int, const QString& text) {
       std::cout << text.toStdString() << std::endl;
     });
+  if (auto* tcp = qobject_cast<bd::TcpTransport*>(&link->transport()); tcp && !options.quiet) {
+    QObject::connect(tcp, &bd::TcpTransport::clientConnected, [](const QString& peer) {
+      std::cout << "ground station " << peer.toStdString() << " connected" << std::endl;
+    });
+    QObject::connect(tcp, &bd::TcpTransport::clientDisconnected, [](const QString& peer) {
+      std::cout << "ground station " << peer.toStdString() << " disconnected" << std::endl;
+    });
+  }
   if (!options.missionOut.isEmpty())
     QObject::connect(
         &*link, &bd::VehicleLink::missionAccepted,

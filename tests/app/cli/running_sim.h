@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The robot simulator `bulldozer-robot-sim` as a child process, for the tests that run the command
-// line or the application against it, and a free UDP port for a link on 127.0.0.1.
+// line or the application against it, and a free UDP or TCP port for a link on 127.0.0.1.
 #pragma once
 
 #include <QProcess>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "tests/app/cli/cli_runner.h"
+#include "tests/transport/free_tcp_port.h"
 #include "tests/transport/free_udp_port.h"
 
 namespace bd::test {
@@ -40,8 +41,12 @@ class RunningSim {
       m_process.waitForFinished(5000);
     }
   }
-  const std::string& firstLine() const { return m_firstLine; }
-  std::string errors() { return m_process.readAllStandardError().toStdString(); }
+  const std::string& firstLine() const {
+    return m_firstLine;
+  }
+  std::string errors() {
+    return m_process.readAllStandardError().toStdString();
+  }
 
  private:
   QProcess m_process;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `bulldozer send` against the robot simulator (`bulldozer-robot-sim`), run as a user runs both:
-// over the simulator's pseudo-terminal, over UDP, over a lossy relayed serial line; a dead port
-// and bad input.
+// over the simulator's pseudo-terminal, over UDP, over TCP (as to ArduPilot SITL), over a lossy
+// relayed serial line; a dead port, a refused connection and bad input.
 #include <gtest/gtest.h>
 #include <poll.h>
 
@@ -157,6 +157,52 @@ TEST_F(SendCommand, UploadsAndStartsOverUdp) {
   expectMissionIs(file("mission.csv"), path, 1e-9);
 }
 
+// As against ArduPilot SITL's TCP 5760: the simulator listens, `send` connects.
+TEST_F(SendCommand, UploadsOverTcpToTheSimulatorListening) {
+  const LoadedMap map = loadMap(kMap4.toStdString());
+  std::vector<Point2> pixels, expected;
+  for (int i = 0; i < 30; ++i)
+    pixels.push_back({12.5 + 2.0 * i, 30.25 + 0.5 * (i % 5)});
+  for (const Point2& p : pixels)
+    expected.push_back(map.grid.toWorld(p));
+  writeFile("path.csv", pathCsv(pixels));
+  const quint16 port = freeTcpPort();
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--tcp-listen", QString::number(port), "--map", kMap4, "--mission-out",
+                         qfile("mission.csv")}));
+  EXPECT_EQ(sim.firstLine(), "tcp listen 127.0.0.1:" + std::to_string(port));
+  const CliRun run = runBulldozer({"send", "--tcp", QStringLiteral("127.0.0.1:%1").arg(port),
+                                   "--map", kMap4, "--path", qfile("path.csv")});
+  ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
+  EXPECT_TRUE(contains(run.out, "accepted by the vehicle: 30 items")) << run.out;
+  expectMissionIs(file("mission.csv"), expected, 0.5e-4);  // the 0.1 mm encoding
+}
+
+TEST_F(SendCommand, ARefusedTcpConnectionIsOneLine) {
+  writeFile("path.csv", pathCsv(worldPath(5)));
+  const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(freeTcpPort());  // nobody there
+  const CliRun run =
+      runBulldozer({"send", "--tcp", endpoint, "--path", qfile("path.csv"), "--world"});
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_EQ(run.err,
+            "bulldozer send: cannot open tcp " + endpoint.toStdString() + ": connection refused\n");
+}
+
+TEST_F(SendCommand, TheSimulatorTakesExactlyOneLink) {
+#ifdef BULLDOZER_ROBOT_SIM
+  for (const QStringList& arguments : {QStringList{"--pty", "--tcp-listen", "5760"},
+                                       QStringList{"--tcp-listen", "0.0.0.0"}, QStringList{}}) {
+    const CliRun run = runProgram(QStringLiteral(BULLDOZER_ROBOT_SIM), arguments, {}, 30000);
+    EXPECT_EQ(run.exitCode, 1) << arguments.join(' ').toStdString() << "\n" << run.err;
+    EXPECT_EQ(lineCount(run.err), 1) << run.err;
+    EXPECT_TRUE(contains(run.err, arguments.size() == 2 ? "--tcp-listen: '0.0.0.0' is not PORT"
+                                                        : "give exactly one of --port DEVICE, "
+                                                          "--udp HOST:PORT, --pty or --tcp-listen"))
+        << run.err;
+  }
+#endif
+}
+
 // Nobody at the other end of the line: the handshake's retries run out.
 TEST_F(SendCommand, ADeadPortFailsWithTheTimeoutLine) {
   writeFile("path.csv", pathCsv(worldPath(5)));
@@ -245,6 +291,10 @@ TEST_F(SendCommand, BadInputExitsOneWithOneLineNamingTheProblem) {
       {{"send", "--port", qfile("nothing"), "--path", csv, "--world"}, "does not exist"},
       {{"send", "--port", device, "--baud", "fast", "--path", csv, "--world"}, "--baud"},
       {{"send", "--udp", "localhost", "--path", csv, "--world"}, "is not HOST:PORT"},
+      {{"send", "--udp", "127.0.0.1:14550", "--tcp", "127.0.0.1:5760", "--path", csv, "--world"},
+       "give exactly one of --port DEVICE, --udp HOST:PORT and --tcp HOST:PORT"},
+      {{"send", "--tcp", "localhost", "--path", csv, "--world"},
+       "--tcp: 'localhost' is not HOST:PORT"},
       {{"send", "--port", device, "--path", qfile("broken.csv"), "--world"}, "broken.csv"},
       {{"send", "--port", device, "--path", qfile("missing.csv"), "--world"}, "missing.csv"},
       {{"send", "--port", device, "--path", csv, "--world", "--retries", "-1"}, "--retries"},
@@ -263,8 +313,8 @@ TEST_F(SendCommand, HelpListsTheOptions) {
   const CliRun run = runBulldozer({"send", "--help"});
   ASSERT_EQ(run.exitCode, 0);
   for (const char* option :
-       {"--port", "--baud", "--udp", "--path", "--map", "--world", "--start", "--handshake-timeout",
-        "--item-timeout", "--retries", "--wait-vehicle"})
+       {"--port", "--baud", "--udp", "--tcp", "--path", "--map", "--world", "--start",
+        "--handshake-timeout", "--item-timeout", "--retries", "--wait-vehicle"})
     EXPECT_TRUE(contains(run.out, option)) << option;
 }
 
