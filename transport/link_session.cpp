@@ -6,14 +6,18 @@
 
 #include <QElapsedTimer>
 #include <QMap>
+#include <QSet>
 #include <QTimer>
 #include <cmath>
 #include <span>
 
+#include "planner/link/autopilot.h"
 #include "planner/link/command_client.h"
 #include "planner/link/frame_codec.h"
 #include "planner/link/mission_items.h"
+#include "planner/link/mission_control.h"
 #include "planner/link/mission_uploader.h"
+#include "planner/link/vehicle_telemetry.h"
 #include "transport/message_log.h"
 #include "transport/transport.h"
 #include "transport/udp_transport.h"
@@ -60,6 +64,8 @@ void registerLinkMetaTypes() {
   qRegisterMetaType<bd::LinkConfig>("bd::LinkConfig");
   qRegisterMetaType<bd::LinkState>("bd::LinkState");
   qRegisterMetaType<bd::LinkStats>("bd::LinkStats");
+  qRegisterMetaType<bd::VehicleInfo>("bd::VehicleInfo");
+  qRegisterMetaType<bd::PathUpload>("bd::PathUpload");
   qRegisterMetaType<std::vector<bd::mav::MissionItemInt>>("std::vector<bd::mav::MissionItemInt>");
 }
 
@@ -76,20 +82,25 @@ struct LinkSession::Impl {
 
   mav::FrameEncoder encoder{kOwnSystem, kOwnComponent};
   mav::FrameDecoder decoder;
-  mav::UploadOptions uploadOptions;
-  mav::CommandOptions commandOptions;
-  mav::MissionUploader uploader;
-  mav::CommandClient commands;
-  bool uploadReported = true;  // uploadFinished emitted for the current upload
+  mav::ControlOptions controlOptions;
+  mav::MissionControl control;
   int lastAcknowledged = -1;
+  int shownMissionState = -1;
+  VehicleInfo shownVehicle;
 
   // The vehicle, from its heartbeats.
   std::uint8_t vehicleSystem = 0, vehicleComponent = 0;
+  mav::Autopilot autopilot = mav::Autopilot::Generic;
   Millis lastHeartbeat = -1;
   Millis nextHeartbeat = 0;
   Millis lastOdometry = -kOdometryPreferred;
   double lastTheta = 0.0;
   int missionSeq = -1, missionTotal = -1;
+  bool intervalsRequested = false;
+  QSet<QString> ignoredSenders;  // said once each in the log
+  // The map's place on the Earth, for GLOBAL_POSITION_INT (set with the path sent).
+  std::optional<LocalTangentPlane> plane;
+  bool saidNoDatum = false;
 
   // Periodic telemetry, summarised in the log.
   QMap<QString, int> telemetryIn, telemetryOut;
@@ -149,42 +160,39 @@ struct LinkSession::Impl {
     telemetryOut.clear();
   }
 
-  void flushOutboxes() {
-    for (const mav::Message& m : uploader.takeOutbox())
+  // What mission control queued goes out; its results and state become signals.
+  void afterEvent() {
+    for (const mav::Message& m : control.takeOutbox())
       send(m);
-    for (const mav::Message& m : commands.takeOutbox())
-      send(m);
-  }
-
-  void reportUpload() {
-    const mav::UploadStatus& s = uploader.status();
-    if (uploadReported)
-      return;
-    if (s.acknowledged != lastAcknowledged) {
+    const mav::UploadStatus& s = control.uploadStatus();
+    if (control.uploadBusy() && s.acknowledged != lastAcknowledged) {
       lastAcknowledged = s.acknowledged;
       emit q->uploadProgress(s.acknowledged, s.total);
     }
-    if (s.state == mav::UploadState::Accepted || s.state == mav::UploadState::Failed) {
-      uploadReported = true;
-      const QString message = QString::fromStdString(mav::describe(s));
-      emit q->logLine(QStringLiteral("upload %1").arg(message));
-      emit q->uploadFinished(s.state == mav::UploadState::Accepted, message);
+    for (const mav::ActionResult& r : control.takeResults())
+      report(r);
+    const int missionState = static_cast<int>(control.state());
+    if (missionState != shownMissionState) {
+      shownMissionState = missionState;
+      emit q->logLine(QStringLiteral("mission %1").arg(QLatin1String(
+          mav::missionStateName(static_cast<mav::MissionState>(missionState)))));
+      emit q->missionStateChanged(missionState);
     }
   }
 
-  void reportCommands() {
-    for (const mav::CommandStatus& s : commands.takeFinished()) {
-      const bool answered =
-          s.state == mav::CommandState::Done || s.error == mav::CommandError::Rejected;
-      emit q->commandFinished(s.command, answered ? s.result : -1,
-                              QString::fromStdString(mav::describe(s)));
+  void report(const mav::ActionResult& r) {
+    const QString message = QString::fromStdString(r.message);
+    emit q->logLine(QStringLiteral("%1 %2: %3")
+                        .arg(QLatin1String(mav::actionName(r.action)),
+                             r.ok ? QStringLiteral("done") : QStringLiteral("failed"), message));
+    if (r.action == mav::Action::Upload) {
+      emit q->uploadFinished(r.ok, message);
+      return;
     }
-  }
-
-  void afterEvent() {
-    flushOutboxes();
-    reportUpload();
-    reportCommands();
+    if (!r.ok && r.action == mav::Action::Start &&
+        control.startCheck() == mav::MissionControl::StartCheck::NeedsChoice)
+      emit q->startNeedsChoice(message);
+    emit q->actionFinished(static_cast<int>(r.action), r.ok, message);
   }
 
   void onBytes(const QByteArray& bytes) {
@@ -195,50 +203,139 @@ struct LinkSession::Impl {
       if (!message)
         continue;
       logMessage(QStringLiteral("<-"), *message, telemetryIn);
-      uploader.handle(*message, frame.sysid, frame.compid, t);
-      commands.handle(*message, frame.sysid, frame.compid, t);
+      if (const auto* h = std::get_if<mav::Heartbeat>(&*message))
+        onHeartbeat(*h, frame, t);
+      if (vehicleSystem == 0 || frame.sysid != vehicleSystem)
+        continue;  // only the vehicle we talk to
+      control.handle(*message, frame.sysid, frame.compid, t);
       std::visit([&](const auto& m) { onMessage(m, frame, t); }, *message);
     }
     afterEvent();
   }
 
-  void onMessage(const mav::Heartbeat& m, const mav::Frame& frame, Millis t) {
-    if (m.type == mav::MAV_TYPE_GCS)
-      return;  // another ground station on the link, not the vehicle
+  void ignoreOnce(const mav::Frame& frame, const QString& why) {
+    const QString who = QStringLiteral("%1/%2").arg(frame.sysid).arg(frame.compid);
+    if (ignoredSenders.contains(who))
+      return;
+    ignoredSenders.insert(who);
+    emit q->logLine(QStringLiteral("ignoring %1: %2").arg(who, why));
+  }
+
+  // The vehicle is the first sender whose HEARTBEAT is an autopilot's (not a ground station, a
+  // gimbal, a camera or a companion computer); it stays the vehicle until disconnected.
+  void onHeartbeat(const mav::Heartbeat& m, const mav::Frame& frame, Millis t) {
+    if (!mav::isAutopilotHeartbeat(m)) {
+      if (m.type != mav::MAV_TYPE_GCS)
+        ignoreOnce(frame, QStringLiteral("its HEARTBEAT (type %1, autopilot %2) is not a vehicle's")
+                              .arg(m.type)
+                              .arg(m.autopilot));
+      return;
+    }
+    if (vehicleSystem != 0 && (frame.sysid != vehicleSystem || frame.compid != vehicleComponent)) {
+      ignoreOnce(frame, QStringLiteral("a second vehicle on the link (talking to %1/%2)")
+                            .arg(vehicleSystem)
+                            .arg(vehicleComponent));
+      return;
+    }
     vehicleSystem = frame.sysid;
     vehicleComponent = frame.compid;
+    autopilot = mav::autopilotOf(m);
     lastHeartbeat = t;
-    if (state == LinkState::WaitingForVehicle)
-      setState(LinkState::Online,
-               QStringLiteral("vehicle %1/%2").arg(frame.sysid).arg(frame.compid));
+    control.onVehicleHeartbeat(m, frame.sysid, frame.compid, t);
+    if (state == LinkState::WaitingForVehicle) {
+      control.linkBack(t);
+      setState(LinkState::Online, QStringLiteral("vehicle %1/%2 (%3)")
+                                      .arg(frame.sysid)
+                                      .arg(frame.compid)
+                                      .arg(QLatin1String(mav::autopilotName(autopilot))));
+    }
+    requestPositionRates();
+    showVehicle(m);
+  }
+
+  // ArduPilot streams its position at 1 Hz by default (SRx_POSITION), PX4 at 5 Hz: ask for 10 Hz
+  // of GLOBAL_POSITION_INT and ATTITUDE (MAV_CMD_SET_MESSAGE_INTERVAL, microseconds).
+  void requestPositionRates() {
+    if (intervalsRequested || autopilot == mav::Autopilot::Generic)
+      return;
+    intervalsRequested = true;
+    for (float id : {33.0f, 30.0f}) {
+      mav::CommandLong c;
+      c.targetSystem = vehicleSystem;
+      c.targetComponent = vehicleComponent;
+      c.command = mav::MAV_CMD_SET_MESSAGE_INTERVAL;
+      c.param1 = id;
+      c.param2 = 100000.0f;
+      send(c);
+    }
+  }
+
+  void showVehicle(const mav::Heartbeat& m) {
+    const mav::VehicleStatus s = mav::vehicleStatusOf(m);
+    VehicleInfo info;
+    info.autopilot = QLatin1String(mav::autopilotName(s.autopilot));
+    info.armed = s.armed;
+    info.mode = QString::fromStdString(s.modeName);
+    info.failsafe = s.systemStatus == mav::MAV_STATE_CRITICAL;
+    info.system = vehicleSystem;
+    info.component = vehicleComponent;
+    if (info.autopilot == shownVehicle.autopilot && info.armed == shownVehicle.armed &&
+        info.mode == shownVehicle.mode && info.failsafe == shownVehicle.failsafe &&
+        info.system == shownVehicle.system)
+      return;
+    shownVehicle = info;
+    emit q->vehicleChanged(info);
+  }
+
+  void emitPose(Point2 p, double theta) {
+    emit q->poseReceived(p.x, p.y, theta);
   }
   void onMessage(const mav::Odometry& m, const mav::Frame&, Millis t) {
-    if (m.frameId != mav::MAV_FRAME_LOCAL_NED)
+    if (m.frameId != mav::MAV_FRAME_LOCAL_NED || autopilot != mav::Autopilot::Generic)
       return;
     lastOdometry = t;
     const Pose2 pose = mav::mapFromNed(mav::NedPose{m.x, m.y, yawOf(m.q)});
     lastTheta = pose.theta;
-    emit q->poseReceived(pose.x, pose.y, pose.theta);
+    emitPose({pose.x, pose.y}, pose.theta);
   }
   void onMessage(const mav::LocalPositionNed& m, const mav::Frame&, Millis t) {
-    if (t - lastOdometry < kOdometryPreferred)
+    // ArduPilot and PX4 give it in their EKF origin's frame: their position is
+    // GLOBAL_POSITION_INT's.
+    if (autopilot != mav::Autopilot::Generic || t - lastOdometry < kOdometryPreferred)
       return;  // ODOMETRY carries the heading as well; this one only the position
     const Point2 p = mav::mapFromNed(Eigen::Vector2d(m.x, m.y));
     const double speed = std::hypot(m.vx, m.vy);
     if (speed > 0.05)
       lastTheta = mav::mapThetaFromNedYaw(std::atan2(m.vy, m.vx));
-    emit q->poseReceived(p.x, p.y, lastTheta);
+    emitPose(p, lastTheta);
+  }
+  void onMessage(const mav::GlobalPositionInt& m, const mav::Frame&, Millis) {
+    if (!plane) {
+      if (!saidNoDatum)
+        emit q->logLine(QStringLiteral(
+            "GLOBAL_POSITION_INT not drawn: the map has no geodetic datum to place it"));
+      saidNoDatum = true;
+      return;
+    }
+    emitPose(mav::mapPointOf(m, *plane), lastTheta);
+  }
+  void onMessage(const mav::Attitude& m, const mav::Frame&, Millis) {
+    if (plane)
+      lastTheta = mav::mapThetaOf(m, *plane);
   }
   void onMessage(const mav::MissionCurrent& m, const mav::Frame&, Millis) {
-    if (m.seq == missionSeq && m.total == missionTotal)
+    const int index = std::max(0, mav::pathIndexOfSeq(m.seq, control.encoding()));
+    if (index == missionSeq && m.total == missionTotal)
       return;
-    missionSeq = m.seq;
+    missionSeq = index;
     missionTotal = m.total;
     emit q->logLine(QStringLiteral("<- ") + describeMessage(m));
-    emit q->missionCurrentChanged(m.seq, m.total);
+    emit q->missionCurrentChanged(index, m.total);
   }
   void onMessage(const mav::MissionItemReached& m, const mav::Frame&, Millis) {
-    emit q->itemReached(m.seq);
+    const int index = mav::pathIndexOfSeq(m.seq, control.encoding());
+    if (index >= 0)
+      emit q->itemReached(index);
   }
   void onMessage(const mav::StatusText& m, const mav::Frame&, Millis) {
     emit q->statusText(m.severity, QString::fromStdString(m.text));
@@ -248,8 +345,7 @@ struct LinkSession::Impl {
 
   void onTick() {
     const Millis t = now();
-    uploader.tick(t);
-    commands.tick(t);
+    control.tick(t);
     if (t >= nextHeartbeat) {
       nextHeartbeat = t + kHeartbeatPeriod;
       mav::Heartbeat hb;
@@ -258,9 +354,11 @@ struct LinkSession::Impl {
       hb.systemStatus = mav::MAV_STATE_ACTIVE;
       send(hb);
     }
-    if (state == LinkState::Online && t - lastHeartbeat > kVehicleTimeout)
+    if (state == LinkState::Online && t - lastHeartbeat > kVehicleTimeout) {
+      control.linkLost(t);
       setState(LinkState::WaitingForVehicle,
                QStringLiteral("no vehicle heartbeat for %1 s").arg(kVehicleTimeout / 1000));
+    }
     summariseTelemetry(t);
     afterEvent();
   }
@@ -282,8 +380,7 @@ struct LinkSession::Impl {
   void onTransportState(Transport::State transportState) {
     const Millis t = now();
     if (transportState == Transport::State::Lost) {
-      uploader.linkLost(t);
-      commands.linkLost(t);
+      control.linkLost(t);
       setState(LinkState::Lost, lastTransportError);
       afterEvent();
     } else if (transportState == Transport::State::Open && state == LinkState::Lost) {
@@ -295,31 +392,39 @@ struct LinkSession::Impl {
   }
   QString lastTransportError;
 
-  // Targets the vehicle we have heard from (else the options' ids).
-  template <typename Options>
-  Options targeted(Options options) const {
-    if (vehicleSystem != 0) {
-      options.targetSystem = vehicleSystem;
-      options.targetComponent = vehicleComponent;
-    }
-    options.ownSystem = kOwnSystem;
-    options.ownComponent = kOwnComponent;
-    return options;
+  // An action needs a link; says why not.
+  bool ready(mav::Action action) {
+    if (transport && state != LinkState::Lost)
+      return true;
+    emit q->actionFinished(static_cast<int>(action), false,
+                           transport ? QStringLiteral("link lost") : QStringLiteral("not connected"));
+    return false;
   }
 
-  void sendCommand(std::uint16_t command, float param1, float param2 = 0) {
-    if (!transport || state == LinkState::Lost) {
-      emit q->commandFinished(
-          command, -1, transport ? QStringLiteral("link lost") : QStringLiteral("not connected"));
+  template <class Call>
+  void act(mav::Action action, Call call) {
+    if (!ready(action))
+      return;
+    call(control, now());
+    afterEvent();
+  }
+
+  void upload(const std::vector<mav::MissionItemInt>& items, const mav::MissionEncoding& encoding) {
+    QString refusal;
+    if (!transport)
+      refusal = QStringLiteral("not connected");
+    else if (state == LinkState::Lost)
+      refusal = QStringLiteral("link lost");
+    if (!refusal.isEmpty()) {
+      emit q->uploadFinished(false, refusal);
       return;
     }
-    if (!commands.busy())
-      commands = mav::CommandClient(targeted(commandOptions));
-    mav::CommandLong c;
-    c.command = command;
-    c.param1 = param1;
-    c.param2 = param2;
-    commands.send(c, now());
+    lastAcknowledged = -1;
+    emit q->logLine(QStringLiteral("upload of %1 items started (%2 frame%3)")
+                        .arg(items.size())
+                        .arg(QLatin1String(mav::missionFrameName(encoding.frame)),
+                             encoding.homeItem ? QStringLiteral(", home at 0") : QString()));
+    control.upload(items, encoding, now());
     afterEvent();
   }
 };
@@ -339,11 +444,18 @@ LinkSession::LinkSession(QObject* parent) : QObject(parent), m_impl(std::make_un
 LinkSession::~LinkSession() = default;
 
 void LinkSession::setUploadOptions(const mav::UploadOptions& options) {
-  m_impl->uploadOptions = options;
+  m_impl->controlOptions.upload = options;
+  m_impl->control = mav::MissionControl(m_impl->controlOptions);
 }
 
 void LinkSession::setCommandOptions(const mav::CommandOptions& options) {
-  m_impl->commandOptions = options;
+  m_impl->controlOptions.command = options;
+  m_impl->control = mav::MissionControl(m_impl->controlOptions);
+}
+
+void LinkSession::setControlOptions(const mav::ControlOptions& options) {
+  m_impl->controlOptions = options;
+  m_impl->control = mav::MissionControl(m_impl->controlOptions);
 }
 
 LinkState LinkSession::state() const {
@@ -353,7 +465,13 @@ LinkStats LinkSession::stats() const {
   return m_impl->stats();
 }
 bool LinkSession::uploadBusy() const {
-  return m_impl->uploader.busy();
+  return m_impl->control.uploadBusy();
+}
+int LinkSession::missionState() const {
+  return static_cast<int>(m_impl->control.state());
+}
+VehicleInfo LinkSession::vehicle() const {
+  return m_impl->shownVehicle;
 }
 
 void LinkSession::connectLink(const LinkConfig& config) {
@@ -363,7 +481,13 @@ void LinkSession::connectLink(const LinkConfig& config) {
   d.decoder.reset();
   d.lastHeartbeat = -1;
   d.vehicleSystem = d.vehicleComponent = 0;
+  d.autopilot = mav::Autopilot::Generic;
+  d.intervalsRequested = false;
+  d.ignoredSenders.clear();
   d.missionSeq = d.missionTotal = -1;
+  d.control = mav::MissionControl(d.controlOptions);
+  d.shownVehicle = VehicleInfo{};
+  d.shownMissionState = -1;
   d.setState(LinkState::Connecting, describe(config));
   d.transport = makeTransport(config);
   Transport* t = d.transport.get();
@@ -383,6 +507,7 @@ void LinkSession::connectLink(const LinkConfig& config) {
   }
   d.nextHeartbeat = d.now();
   d.setState(LinkState::WaitingForVehicle, t->description());
+  d.afterEvent();
   d.tickTimer->start();
   d.statsTimer->start();
 }
@@ -391,12 +516,10 @@ void LinkSession::disconnectLink() {
   Impl& d = *m_impl;
   if (!d.transport)
     return;
-  if (d.uploader.busy()) {
-    d.uploader.cancel(d.now());
-    d.afterEvent();
-  }
-  d.commands.linkLost(d.now());
-  d.reportCommands();
+  d.control.cancelUpload(d.now());
+  d.afterEvent();
+  d.control.linkLost(d.now());
+  d.afterEvent();
   d.tickTimer->stop();
   d.statsTimer->stop();
   emit statsChanged(d.stats());
@@ -405,57 +528,59 @@ void LinkSession::disconnectLink() {
   d.transport->close();
   d.transport.release()->deleteLater();
   d.setState(LinkState::Disconnected, QString());
+  d.shownVehicle = VehicleInfo{};
+  emit vehicleChanged(d.shownVehicle);
 }
 
-void LinkSession::sendMission(const std::vector<mav::MissionItemInt>& items) {
+void LinkSession::sendPath(const PathUpload& path) {
   Impl& d = *m_impl;
-  QString refusal;
-  if (!d.transport)
-    refusal = QStringLiteral("not connected");
-  else if (d.state == LinkState::Lost)
-    refusal = QStringLiteral("link lost");
-  else if (d.uploader.busy())
-    refusal = QStringLiteral("an upload is already in progress");
-  if (!refusal.isEmpty()) {
-    emit uploadFinished(false, refusal);
-    return;
-  }
-  d.uploader = mav::MissionUploader(d.targeted(d.uploadOptions));
-  d.uploadReported = false;
-  d.lastAcknowledged = -1;
-  emit logLine(QStringLiteral("upload of %1 items started").arg(items.size()));
+  if (path.datum)
+    d.plane.emplace(*path.datum);
+  mav::MissionEncoding encoding = mav::missionEncodingFor(d.autopilot, path.datum, path.frame);
+  encoding.acceptanceRadius = path.acceptanceRadius;
+  encoding.targetSystem = d.vehicleSystem != 0 ? d.vehicleSystem : 1;
+  encoding.targetComponent = d.vehicleComponent != 0 ? d.vehicleComponent : 1;
+  std::vector<mav::MissionItemInt> items;
   try {
-    d.uploader.start(items, d.now());
+    items = mav::encodeMission(path.worldPath, encoding);
   } catch (const std::exception& e) {
-    d.uploadReported = true;
     emit uploadFinished(false, QString::fromUtf8(e.what()));
     return;
   }
-  d.afterEvent();
+  d.upload(items, encoding);
+}
+
+void LinkSession::sendMission(const std::vector<mav::MissionItemInt>& items) {
+  m_impl->upload(items, mav::MissionEncoding{});
 }
 
 void LinkSession::cancelUpload() {
   Impl& d = *m_impl;
-  if (!d.uploader.busy())
-    return;
-  d.uploader.cancel(d.now());
+  d.control.cancelUpload(d.now());
   d.afterEvent();
 }
 
 void LinkSession::startMission() {
-  m_impl->sendCommand(mav::MAV_CMD_MISSION_START, 0);
+  m_impl->act(mav::Action::Start, [](mav::MissionControl& c, Millis t) { c.start(t); });
+}
+void LinkSession::restartMission() {
+  m_impl->act(mav::Action::Start, [](mav::MissionControl& c, Millis t) { c.restart(t); });
+}
+void LinkSession::resumeMission() {
+  m_impl->act(mav::Action::Resume, [](mav::MissionControl& c, Millis t) { c.resume(t); });
 }
 void LinkSession::pauseMission() {
-  m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 0);
+  m_impl->act(mav::Action::Pause, [](mav::MissionControl& c, Millis t) { c.pause(t); });
 }
 void LinkSession::continueMission() {
-  m_impl->sendCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, 1);
+  m_impl->act(mav::Action::Continue, [](mav::MissionControl& c, Millis t) { c.proceed(t); });
 }
 void LinkSession::stopMission() {
-  m_impl->sendCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, 0);
+  m_impl->act(mav::Action::Stop, [](mav::MissionControl& c, Millis t) { c.stop(t); });
 }
 void LinkSession::emergencyStop() {
-  m_impl->sendCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, 0, mav::kForceDisarmMagic);
+  m_impl->act(mav::Action::EmergencyStop,
+      [](mav::MissionControl& c, Millis t) { c.emergencyStop(t); });
 }
 
 }  // namespace bd

@@ -1,20 +1,30 @@
 // SPDX-License-Identifier: MIT
-// The workstation's side of the robot link: a transport, the MAVLink codec and the mission and
-// command state machines, driven by a monotonic clock and a 10 ms tick; value-typed signals.
+// The workstation's side of the robot link: a transport, the MAVLink codec and the station's
+// mission control (planner/link/mission_control.h: the upload with its read-back, the actions as
+// the vehicle's autopilot needs them, the mission state), driven by a monotonic clock and a 10 ms
+// tick; value-typed signals. It picks the vehicle (the first HEARTBEAT of an autopilot: a gimbal,
+// a camera, a companion computer or another station is not one), asks ArduPilot and PX4 for their
+// position at 10 Hz, and turns the telemetry into map-frame poses (GLOBAL_POSITION_INT and
+// ATTITUDE through the map's datum; ODOMETRY or LOCAL_POSITION_NED from a generic vehicle).
 #pragma once
 
 #include <QMetaType>
 #include <QObject>
 #include <QString>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "planner/core/geo_datum.h"
+#include "planner/core/geometry.h"
 #include "planner/link/messages.h"
+#include "planner/link/mission_items.h"
 #include "transport/link_config.h"
 
 namespace bd::mav {
 struct UploadOptions;
 struct CommandOptions;
+struct ControlOptions;
 }  // namespace bd::mav
 
 namespace bd {
@@ -31,29 +41,57 @@ struct LinkStats {
 enum class LinkState { Disconnected, Connecting, WaitingForVehicle, Online, Lost };
 const char* linkStateName(LinkState state);  // "Disconnected", ..., "Lost"
 
+// The vehicle as its heartbeat shows it.
+struct VehicleInfo {
+  QString autopilot;  // "ardupilot", "px4", "generic"; empty: no vehicle yet
+  bool armed = false;
+  QString mode;        // "AUTO", "HOLD", "AUTO MISSION", "Driving", ...
+  bool failsafe = false;  // system_status CRITICAL or EMERGENCY: the vehicle reports a failsafe
+  int system = 0, component = 0;
+};
+
+// How a path goes to the vehicle: through this datum (required by global waypoints), in the frame
+// the vehicle's autopilot needs unless `frame` says otherwise (--frame).
+struct PathUpload {
+  std::vector<Point2> worldPath;  // map frame, metres
+  std::optional<GeoDatum> datum;
+  std::optional<mav::MissionFrame> frame;
+  float acceptanceRadius = 0.0f;
+};
+
 class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   Q_OBJECT
  public:
   explicit LinkSession(QObject* parent = nullptr);
   ~LinkSession() override;
 
-  // For the next upload (timeouts, retries, target ids); call before sendMission.
+  // For the next upload (timeouts, retries) and the next actions; call before sendMission.
   void setUploadOptions(const mav::UploadOptions& options);
   void setCommandOptions(const mav::CommandOptions& options);
+  void setControlOptions(const mav::ControlOptions& options);
 
   // Read from the session's own thread only (the CLI and tests); the GUI uses the signals.
   LinkState state() const;
   LinkStats stats() const;
   bool uploadBusy() const;
+  int missionState() const;  // mav::MissionState
+  VehicleInfo vehicle() const;
 
  public slots:  // all callable across threads (queued)
   void connectLink(const bd::LinkConfig& config);
   void disconnectLink();
-  // Uploads the mission; uploadProgress while it goes, uploadFinished once at the end.
+  // Encodes the path for the vehicle heard from (missionEncodingFor its autopilot) and uploads
+  // it; uploadProgress while it goes, uploadFinished once at the end (after the read-back).
+  void sendPath(const bd::PathUpload& path);
+  // Uploads items as they are, read as the local frame (the generic vehicle; tests).
   void sendMission(const std::vector<bd::mav::MissionItemInt>& items);
   void cancelUpload();
-  // Robot commands (PROTOCOL.md, "Commands"); commandFinished once for each.
+  // Robot actions (PROTOCOL.md, "Starting, pausing, stopping"); actionFinished once for each.
+  // startMission after a stop, an emergency stop or the end asks (startNeedsChoice) instead of
+  // driving: then resumeMission (from the current waypoint), or a new path, or restartMission.
   void startMission();
+  void restartMission();
+  void resumeMission();
   void pauseMission();
   void continueMission();
   void stopMission();
@@ -64,9 +102,13 @@ class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   void statsChanged(const bd::LinkStats& stats);  // about 4 Hz while connected
   void uploadProgress(int acknowledged, int total);
   void uploadFinished(bool ok, const QString& message);  // message: describe(status)
-  // command: MAV_CMD; result: MAV_RESULT, or -1 when no COMMAND_ACK came within the retries.
-  void commandFinished(int command, int result, const QString& message);
+  // action: mav::Action; message: one line for the user (the vehicle's reason when it gave one).
+  void actionFinished(int action, bool ok, const QString& message);
+  void startNeedsChoice(const QString& question);
+  void missionStateChanged(int state);  // mav::MissionState
+  void vehicleChanged(const bd::VehicleInfo& vehicle);
   void poseReceived(double x, double y, double theta);  // map frame, metres, rad
+  // The waypoint being driven to and reached, as path indices (ArduPilot's home item taken off).
   void missionCurrentChanged(int seq, int total);
   void itemReached(int seq);
   void statusText(int severity, const QString& text);
@@ -85,4 +127,6 @@ void registerLinkMetaTypes();
 
 Q_DECLARE_METATYPE(bd::LinkState)
 Q_DECLARE_METATYPE(bd::LinkStats)
+Q_DECLARE_METATYPE(bd::VehicleInfo)
+Q_DECLARE_METATYPE(bd::PathUpload)
 Q_DECLARE_METATYPE(std::vector<bd::mav::MissionItemInt>)

@@ -11,7 +11,9 @@
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "app/cli/upload_progress.h"
+#include "planner/core/geo_datum.h"
 #include "planner/core/input_error.h"
+#include "planner/link/mission_actions.h"
 #include "planner/link/command_client.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
@@ -23,7 +25,7 @@ namespace {
 
 struct SendOptions {
   LinkConfig link;
-  std::vector<mav::MissionItemInt> mission;
+  PathUpload path;  // the world path, the datum, the frame override
   mav::UploadOptions upload;
   double waitVehicleSeconds = 5;
   bool start = false;
@@ -65,7 +67,9 @@ LinkConfig parseLink(const QCommandLineParser& args) {
   return link;
 }
 
-std::vector<mav::MissionItemInt> readMission(const QCommandLineParser& args) {
+// The path in the map frame (metres), checked against the map when one is given; the map's
+// datum, if it has one.
+PathUpload readPath(const QCommandLineParser& args) {
   if (!args.isSet("path"))
     throw InputError("--path is required");
   const bool world = args.isSet("world");
@@ -78,24 +82,50 @@ std::vector<mav::MissionItemInt> readMission(const QCommandLineParser& args) {
   std::optional<LoadedMap> map;
   if (args.isSet("map"))
     map = loadMapForCli(args.value("map"));
-  for (std::size_t i = 0; map && i < path.size(); ++i) {
-    const Point2 pixel = world ? map->grid.toPixel(path[i]) : path[i];
-    if (!map->grid.contains(pixel))
+  PathUpload upload;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Point2 pixel = world ? map ? map->grid.toPixel(path[i]) : path[i] : path[i];
+    if (map && !map->grid.contains(pixel))
       throw InputError(file + ": waypoint " + std::to_string(i + 1) + " (" +
                        std::to_string(path[i].x) + ", " + std::to_string(path[i].y) +
                        ") is outside the map " + map->path);
+    upload.worldPath.push_back(world ? path[i] : map->grid.toWorld(path[i]));
   }
-  // The target ids are the uploader's (the vehicle heard from); 1/1 until then.
-  return world ? mav::missionFromWorldPath(path, 1, 1)
-               : mav::missionFromPixelPath(map->grid, path, 1, 1);
+  if (map)
+    upload.datum = map->grid.datum();
+  if (args.isSet("datum"))
+    upload.datum = parseDatum(args.value("datum").toStdString(), "--datum");
+  // Fails early, before any link is opened: every point must fit the encoding.
+  mav::MissionEncoding check;
+  check.datum = upload.datum;
+  check.frame = upload.datum ? mav::MissionFrame::Global : mav::MissionFrame::Local;
+  mav::encodeMission(upload.worldPath, check);
+  return upload;
+}
+
+std::optional<mav::MissionFrame> parseFrame(const QCommandLineParser& args) {
+  if (!args.isSet("frame"))
+    return std::nullopt;
+  const QString frame = args.value("frame");
+  if (frame == QLatin1String("global"))
+    return mav::MissionFrame::Global;
+  if (frame == QLatin1String("local"))
+    return mav::MissionFrame::Local;
+  throw InputError("--frame: '" + frame.toStdString() + "' is not global or local");
 }
 
 SendOptions parseOptions(const QCommandLineParser& args) {
   SendOptions o;
   o.link = parseLink(args);
-  o.mission = readMission(args);
+  o.path = readPath(args);
+  o.path.frame = parseFrame(args);
+  if (o.path.frame == mav::MissionFrame::Global && !o.path.datum)
+    throw InputError(
+        "--frame global needs the map's geodetic datum: the map has none; give --datum "
+        "LAT,LON[,HEADING]");
   o.upload.handshakeTimeout = parseInteger(args, "handshake-timeout", 1, 600000);
   o.upload.itemTimeout = parseInteger(args, "item-timeout", 1, 600000);
+  o.upload.finalAckTimeout = std::min<mav::Millis>(o.upload.finalAckTimeout, o.upload.itemTimeout);
   o.upload.maxRetries = static_cast<int>(parseInteger(args, "retries", 0, 1000));
   bool ok = false;
   o.waitVehicleSeconds = args.value("wait-vehicle").toDouble(&ok);
@@ -111,7 +141,8 @@ struct Outcome {
   QString line;
 };
 
-// Connects, waits for the vehicle, uploads, optionally starts; the first failure ends it.
+// Connects, waits for the vehicle, uploads (and reads back), optionally starts; the first failure
+// ends it. The vehicle's own texts (STATUSTEXT: "PreArm: ...") go to stderr as they come.
 Outcome runUpload(const SendOptions& o) {
   LinkSession session;
   session.setUploadOptions(o.upload);
@@ -119,6 +150,7 @@ Outcome runUpload(const SendOptions& o) {
   QEventLoop loop;
   Outcome outcome;
   bool uploadStarted = false;
+  QString accepted;
   const auto finish = [&](int code, const QString& line) {
     if (outcome.code >= 0)
       return;
@@ -129,7 +161,7 @@ Outcome runUpload(const SendOptions& o) {
     if (uploadStarted)
       return;
     uploadStarted = true;
-    session.sendMission(o.mission);
+    session.sendPath(o.path);
   };
   QObject::connect(&session, &LinkSession::stateChanged, [&](LinkState state, const QString& why) {
     if (state == LinkState::Online)
@@ -142,10 +174,15 @@ Outcome runUpload(const SendOptions& o) {
     else if (state == LinkState::Lost && !uploadStarted)
       finish(kPlannerFailed, "link lost: " + why);
   });
+  QObject::connect(&session, &LinkSession::statusText, [&](int, const QString& text) {
+    progress.finish();
+    std::fprintf(stderr, "vehicle: %s\n", qPrintable(text));
+  });
   QObject::connect(&session, &LinkSession::uploadProgress,
                    [&](int acknowledged, int total) { progress.update(acknowledged, total); });
   QObject::connect(&session, &LinkSession::uploadFinished, [&](bool ok, const QString& message) {
     progress.finish();
+    accepted = message;
     if (!ok)
       finish(kPlannerFailed, "upload failed: " + message);
     else if (o.start)
@@ -153,14 +190,12 @@ Outcome runUpload(const SendOptions& o) {
     else
       finish(kOk, message);
   });
-  QObject::connect(&session, &LinkSession::commandFinished,
-                   [&](int command, int result, const QString& message) {
-                     if (command != mav::MAV_CMD_MISSION_START)
+  QObject::connect(&session, &LinkSession::actionFinished,
+                   [&](int action, bool ok, const QString& message) {
+                     if (action != static_cast<int>(mav::Action::Start))
                        return;
-                     if (result == mav::MAV_RESULT_ACCEPTED)
-                       finish(kOk,
-                              QStringLiteral("accepted by the vehicle: %1 items; mission started")
-                                  .arg(o.mission.size()));
+                     if (ok)
+                       finish(kOk, accepted + "; started: " + message);
                      else
                        finish(kPlannerFailed, "start failed: " + message);
                    });
@@ -190,11 +225,12 @@ Outcome runUpload(const SendOptions& o) {
 int runSend(const QStringList& arguments) {
   QCommandLineParser args;
   args.setApplicationDescription(
-      "Uploads a path to a robot as a MAVLink 2 mission (MISSION_ITEM_INT waypoints in "
-      "MAV_FRAME_LOCAL_NED) over a serial port, UDP or TCP. Exit code 0 only when the vehicle "
-      "accepted "
-      "the whole mission (and, with --start, the start command); 2 when the upload failed (one "
-      "line says why); 1 for bad input.");
+      "Uploads a path to a robot as a MAVLink 2 mission over a serial port, UDP or TCP, in the frame "
+      "its autopilot takes (ArduPilot and PX4: global waypoints through the map's geodetic "
+      "datum, ArduPilot's home at seq 0; others: MAV_FRAME_LOCAL_NED), reads it back and "
+      "compares. Exit code 0 only when the vehicle holds the whole mission exact (and, with "
+      "--start, its heartbeat shows it armed and driving the mission); 2 when that failed (one "
+      "line says why; the vehicle's own texts go to stderr as 'vehicle: ...'); 1 for bad input.");
   args.addHelpOption();
   args.addOptions({
       {"port", "Serial device of the telemetry link, e.g. /dev/ttyUSB0.", "DEVICE"},
@@ -208,11 +244,24 @@ int runSend(const QStringList& arguments) {
       {"path", "The path: CSV with header x,y in pixel units (metres with --world).", "CSV"},
       {"map", "Map or scenario file; converts a pixel path into the map's metric frame.", "FILE"},
       {"world", "The path is already in metres in the map's frame."},
-      {"start", "Start the mission (MAV_CMD_MISSION_START) once it is accepted."},
+      {"start",
+       "Start the mission once it is accepted: ArduPilot AUTO and arm, PX4 MISSION_START, "
+       "others MISSION_START; done when the vehicle's heartbeat shows it."},
+      {"datum",
+       "The map frame's origin on the Earth, degrees: latitude, longitude and the heading of the "
+       "map's +y axis from true north (default 0); overrides the map's own datum.",
+       "LAT,LON[,HEADING]"},
+      {"frame",
+       "global (latitude / longitude, needs a datum) or local (MAV_FRAME_LOCAL_NED); default: "
+       "what the vehicle's autopilot takes.",
+       "global|local"},
       {"handshake-timeout", "MISSION_COUNT -> first request timeout, ms (default 1500).", "MS",
        "1500"},
-      {"item-timeout", "Item -> next request timeout, ms (default 250).", "MS", "250"},
-      {"retries", "Resends of one message before the upload fails (default 5).", "N", "5"},
+      {"item-timeout",
+       "Give up when the vehicle has not asked for an item this long, ms (default 10000; "
+       "ArduPilot itself gives up after 8 s).",
+       "MS", "10000"},
+      {"retries", "MISSION_COUNT resends before the upload fails (default 5).", "N", "5"},
       {"wait-vehicle",
        "Wait this long for the vehicle's heartbeat before uploading (default 5; 0: "
        "upload at once).",

@@ -11,7 +11,9 @@
 #include <string>
 
 #include "bulldozer/version.h"
+#include "planner/core/geo_datum.h"
 #include "planner/core/input_error.h"
+#include "planner/link/autopilot.h"
 #include "planner/link/mission_csv.h"
 #include "planner/map/atomic_file.h"
 #include "planner/map/map_io.h"
@@ -110,8 +112,27 @@ SimOptions parseOptions(const QCommandLineParser& args) {
   if (args.isSet("map")) {
     const bd::LoadedMap map = bd::loadMap(args.value("map").toStdString());
     o.vehicle.map = map.grid;
+    o.vehicle.datum = map.grid.datum();
     if (map.start)
       o.vehicle.initialPosition = map.grid.toWorld(*map.start);
+  }
+  if (args.isSet("datum"))
+    o.vehicle.datum = bd::parseDatum(args.value("datum").toStdString(), "--datum");
+  const std::string autopilot = args.value("autopilot").toStdString();
+  const std::optional<bd::mav::Autopilot> chosen = bd::mav::parseAutopilot(autopilot);
+  if (!chosen)
+    throw InputError("--autopilot: '" + autopilot + "' is not ardupilot, px4 or generic");
+  o.vehicle.autopilot = *chosen;
+  if (*chosen != bd::mav::Autopilot::Generic && !o.vehicle.datum)
+    throw InputError("--autopilot " + autopilot +
+                     " takes global waypoints: give --datum LAT,LON[,HEADING] or a --map with a "
+                     "datum");
+  if (args.isSet("prearm-fail"))
+    o.vehicle.prearmFailure = args.value("prearm-fail").toStdString();
+  if (args.isSet("gcs-failsafe")) {
+    o.vehicle.gcsFailsafeTimeout = parseNumber(args.value("gcs-failsafe"), "gcs-failsafe");
+    if (o.vehicle.gcsFailsafeTimeout < 0)
+      throw InputError("--gcs-failsafe: must be 0 (off) or a positive number of seconds");
   }
   o.missionOut = args.value("mission-out");
   o.quiet = args.isSet("quiet");
@@ -152,13 +173,31 @@ void addOptions(QCommandLineParser& p) {
        "placed on the first waypoint of the first accepted mission, facing the next, as if "
        "carried there (at 0,0,0 until then).",
        "X,Y,THETA"},
+      {"autopilot",
+       "Behave as this autopilot's source does (planner/link/PROTOCOL.md, \"Autopilots\"): "
+       "ardupilot (Rover: global waypoints, home at seq 0, modes AUTO/HOLD, arm to drive), px4, "
+       "or generic (this project's own command set; the default).",
+       "NAME", "generic"},
+      {"datum",
+       "The map frame's origin on the Earth (degrees latitude, longitude, and the heading of the "
+       "map's +y axis from true north); overrides the --map file's. Needed by ardupilot and px4.",
+       "LAT,LON[,HEADING]"},
+      {"prearm-fail",
+       "Refuse every arming with this reason (\"PreArm: TEXT\" as ArduPilot says it, "
+       "\"Preflight Fail: TEXT\" as PX4 does).",
+       "TEXT"},
+      {"gcs-failsafe",
+       "Hold after this many seconds without a ground-station heartbeat, once one was seen (as "
+       "ArduPilot's FS_GCS_ENABLE with FS_ACTION Hold); 0: off, the default.",
+       "SEC"},
       {"quiet", "Print no event lines."},
   });
 }
 
-void writeMission(const QString& path, const std::vector<bd::mav::MissionItemInt>& mission) {
+void writeMission(const QString& path, const std::vector<bd::mav::MissionItemInt>& mission,
+                  const bd::mav::MissionEncoding& encoding) {
   try {
-    bd::writeFileAtomically(path.toStdString(), bd::mav::formatMissionCsv(mission));
+    bd::writeFileAtomically(path.toStdString(), bd::mav::formatMissionCsv(mission, encoding));
   } catch (const InputError& e) {
     std::cerr << "bulldozer-robot-sim: " << e.what() << std::endl;
   }
@@ -185,7 +224,8 @@ int main(int argc, char* argv[]) {
     std::cout << "Usage: bulldozer-robot-sim --port DEVICE [--baud B] | --udp HOST:PORT | --pty |\n"
                  "       --tcp-listen PORT\n"
                  "       [--map FILE] [--profile NAME] [--speed-factor F] [--mission-out FILE]\n"
-                 "       [--start-pose X,Y,THETA] [--quiet]\n"
+                 "       [--start-pose X,Y,THETA] [--autopilot ardupilot|px4|generic]\n"
+                 "       [--datum LAT,LON[,HEADING]] [--prearm-fail TEXT] [--gcs-failsafe SEC] [--quiet]\n"
               << help.mid(help.indexOf('\n') + 1).toStdString();
     return 0;
   }
@@ -216,7 +256,8 @@ int main(int argc, char* argv[]) {
   if (!options.missionOut.isEmpty())
     QObject::connect(
         &*link, &bd::VehicleLink::missionAccepted,
-        [path = options.missionOut](const auto& mission) { writeMission(path, mission); });
+        [path = options.missionOut, encoding = link->vehicle().missionEncoding()](
+            const auto& mission) { writeMission(path, mission, encoding); });
   if (!link->start())
     return 1;  // errorOccurred printed why
   if (auto* pty = qobject_cast<bd::PtyMasterTransport*>(&link->transport()))

@@ -17,15 +17,18 @@ void appendNumber(std::string& out, double value) {
 
 }  // namespace
 
-std::string formatMissionCsv(const std::vector<MissionItemInt>& mission) {
+std::string formatMissionCsv(const std::vector<MissionItemInt>& mission,
+                             const MissionEncoding& encoding) {
   std::string out = "seq,x,y\n";
-  const std::vector<Point2> points = worldPathOf(mission);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    out += std::to_string(mission[i].seq);
+  for (const MissionItemInt& item : mission) {
+    if (pathIndexOfSeq(item.seq, encoding) < 0)
+      continue;  // ArduPilot's home
+    const Point2 p = worldPointOf(item, encoding.datum);
+    out += std::to_string(item.seq);
     out += ',';
-    appendNumber(out, points[i].x);
+    appendNumber(out, p.x);
     out += ',';
-    appendNumber(out, points[i].y);
+    appendNumber(out, p.y);
     out += '\n';
   }
   return out;
