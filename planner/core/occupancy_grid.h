@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
+#include "planner/core/geo_datum.h"
 #include "planner/core/geometry.h"
 #include "planner/core/grid2d.h"
 
@@ -30,6 +32,9 @@ class OccupancyGrid {
   const MapOrigin& origin() const { return m_origin; }
   void setResolution(double metresPerPixel) { m_resolution = metresPerPixel; }
   void setOrigin(MapOrigin origin) { m_origin = origin; }
+  // Where the world frame lies on the Earth (planner/core/geo_datum.h), when the map says.
+  const std::optional<GeoDatum>& datum() const { return m_datum; }
+  void setDatum(std::optional<GeoDatum> datum) { m_datum = datum; }
 
   bool inBounds(int col, int row) const { return m_cells.inBounds(col, row); }
   bool inBounds(Cell c) const { return m_cells.inBounds(c); }
@@ -62,6 +67,7 @@ class OccupancyGrid {
   Grid2D<CellState> m_cells;
   double m_resolution = 0.05;
   MapOrigin m_origin;
+  std::optional<GeoDatum> m_datum;
 };
 
 }  // namespace bd

@@ -90,6 +90,7 @@ RosMapMetadata readRosMapMetadata(const std::string& yamlPath) {
   meta.mode = parseMode(root["mode"], yamlPath);
   meta.start = yamlio::readOptionalPoint(root, yamlPath, "start");
   meta.goal = yamlio::readOptionalPoint(root, yamlPath, "goal");
+  meta.datum = yamlio::readOptionalDatum(root, yamlPath, "datum");
   return meta;
 }
 
@@ -144,6 +145,7 @@ LoadedMap loadRosMap(const std::string& yamlPath, const MapLoadOptions& options)
   }();
   LoadedMap loaded;
   loaded.grid = OccupancyGrid(image.width(), image.height(), meta.resolution, meta.origin);
+  loaded.grid.setDatum(meta.datum);
   const bool hasAlpha = image.hasAlpha();
   for (int r = 0; r < image.height(); ++r) {
     for (int c = 0; c < image.width(); ++c) {
@@ -181,8 +183,8 @@ std::vector<PendingFile> rosMapFiles(const OccupancyGrid& grid, const std::strin
   yaml += "image: " + imagePath.filename().string() + "\n";
   yaml += "mode: trinary\n";
   yaml += "resolution: " + yamlio::exact(grid.resolution()) + "\n";
-  yaml += "origin: [" + yamlio::exact(grid.origin().x) + ", " + yamlio::exact(grid.origin().y) +
-          ", " + yamlio::exact(grid.origin().yaw) + "]\n";
+  const MapOrigin& origin = grid.origin();
+  yaml += "origin: " + yamlio::numbersText({origin.x, origin.y, origin.yaw}) + "\n";
   yaml += "negate: 0\n";
   yaml += "occupied_thresh: 0.65\n";
   yaml += "free_thresh: 0.196\n";
@@ -193,6 +195,12 @@ std::vector<PendingFile> rosMapFiles(const OccupancyGrid& grid, const std::strin
     yaml += "start: " + yamlio::pointText(*start) + "\n";
   if (goal)
     yaml += "goal: " + yamlio::pointText(*goal) + "\n";
+  if (grid.datum()) {
+    yaml +=
+        "# Bulldozer Studio: WGS-84 latitude, longitude of world (0, 0) and the compass heading\n"
+        "# of world +y, degrees\n";
+    yaml += "datum: " + yamlio::datumText(*grid.datum()) + "\n";
+  }
   return {PendingFile{imagePath.string(), imageio::encodePgm(grid.width(), grid.height(), pixels)},
           PendingFile{yamlPath, yaml}};
 }

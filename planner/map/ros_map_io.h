@@ -18,7 +18,10 @@
 // v >= MapLoadOptions::occupiedAtOrAbove (default 100) Occupied, else Free.
 // Bulldozer Studio's extra keys (ROS ignores unknown keys): `start: [x, y]` and `goal: [x, y]`,
 // the map's default start and goal in continuous pixel units (x right, y down, from the image's
-// top-left corner).
+// top-left corner); and `datum: [LAT, LON, HEADING]`, where the world frame lies on the Earth:
+// the WGS-84 latitude and longitude (degrees) of world (0, 0) and the compass heading (degrees
+// clockwise from true north) of the world's +y axis (planner/core/geo_datum.h). A map without it
+// has no datum.
 #pragma once
 
 #include <optional>
@@ -41,6 +44,7 @@ struct RosMapMetadata {
   double freeThresh = 0.196;
   RosMapMode mode = RosMapMode::Trinary;
   std::optional<Point2> start, goal;
+  std::optional<GeoDatum> datum;
 };
 
 // Reads and checks the YAML only (InputError for a missing/ill-typed/out-of-range field).
@@ -55,7 +59,8 @@ LoadedMap loadRosMap(const std::string& yamlPath, const MapLoadOptions& options 
 
 // Writes `yamlPath` and an 8-bit PGM beside it (same stem, `.pgm`): trinary, negate 0,
 // occupied_thresh 0.65, free_thresh 0.196; Free 254, Occupied 0, Unknown 205 (as ROS map_saver);
-// plus the start/goal keys when given. Atomic: on failure the previous files are intact.
+// plus the start/goal keys when given and the grid's datum when it has one. Atomic: on failure the
+// previous files are intact.
 void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath,
                 std::optional<Point2> start = std::nullopt,
                 std::optional<Point2> goal = std::nullopt);

@@ -35,6 +35,8 @@ std::string scenarioText(const ScenarioFile& s) {
     text += "start: " + yamlio::pointText(*s.start) + "\n";
   if (s.goal)
     text += "goal: " + yamlio::pointText(*s.goal) + "\n";
+  if (s.datum)
+    text += "datum: " + yamlio::datumText(*s.datum) + "\n";
   if (!s.planner.empty())
     text += "planner: " + quoted(s.planner) + "\n";
   if (!s.parameters.values().empty()) {
@@ -52,10 +54,10 @@ ScenarioFile readScenarioFile(const std::string& path) {
   const YAML::Node root = yamlio::loadMappingFile(path);
   for (const auto& entry : root) {
     const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-    if (key != "map" && key != "start" && key != "goal" && key != "planner" &&
+    if (key != "map" && key != "start" && key != "goal" && key != "datum" && key != "planner" &&
         key != "parameters") {
       throw InputError(yamlio::where(path, entry.first) + "unknown key '" + key +
-                       "' (expected map, start, goal, planner, parameters)");
+                       "' (expected map, start, goal, datum, planner, parameters)");
     }
   }
   ScenarioFile s;
@@ -64,6 +66,7 @@ ScenarioFile readScenarioFile(const std::string& path) {
     throw InputError(yamlio::where(path, root["map"]) + "map: empty file name");
   s.start = yamlio::readOptionalPoint(root, path, "start");
   s.goal = yamlio::readOptionalPoint(root, path, "goal");
+  s.datum = yamlio::readOptionalDatum(root, path, "datum");
   if (root["planner"].IsDefined() && !root["planner"].IsNull()) {
     s.planner = yamlio::readString(root["planner"], path, "planner");
   }
@@ -104,6 +107,8 @@ LoadedMap loadScenario(const std::string& scenarioPath, const MapLoadOptions& op
     checkInsideMap(loaded.grid, *s.goal, scenarioPath, "goal");
     loaded.goal = s.goal;
   }
+  if (s.datum)
+    loaded.grid.setDatum(s.datum);
   loaded.planner = s.planner;
   loaded.parameters = s.parameters;
   loaded.path = scenarioPath;

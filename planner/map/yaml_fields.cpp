@@ -51,6 +51,16 @@ void refuseDuplicateKeys(const YAML::Node& node, const std::string& path) {
   }
 }
 
+// `arity` numbers, or nothing when the key is absent or null.
+std::optional<std::vector<double>> readOptionalNumbers(const YAML::Node& node,
+                                                       const std::string& file,
+                                                       const std::string& field,
+                                                       std::size_t arity) {
+  if (!node.IsDefined() || node.IsNull())
+    return std::nullopt;
+  return readNumbers(node, file, field, arity);
+}
+
 }  // namespace
 
 YAML::Node loadMappingFile(const std::string& path) {
@@ -145,11 +155,17 @@ std::vector<double> readNumbers(const YAML::Node& node, const std::string& file,
 
 std::optional<Point2> readOptionalPoint(const YAML::Node& map, const std::string& file,
                                         const std::string& field) {
+  const auto v = readOptionalNumbers(map[field], file, field, 2);
+  return v ? std::optional<Point2>(Point2{(*v)[0], (*v)[1]}) : std::nullopt;
+}
+
+std::optional<GeoDatum> readOptionalDatum(const YAML::Node& map, const std::string& file,
+                                          const std::string& field) {
   const YAML::Node node = map[field];
-  if (!node.IsDefined() || node.IsNull())
+  const auto v = readOptionalNumbers(node, file, field, 3);
+  if (!v)
     return std::nullopt;
-  const std::vector<double> v = readNumbers(node, file, field, 2);
-  return Point2{v[0], v[1]};
+  return validatedDatum(GeoDatum{(*v)[0], (*v)[1], (*v)[2]}, where(file, node) + field);
 }
 
 std::string exact(double value) {
@@ -159,13 +175,23 @@ std::string exact(double value) {
   return std::string(buffer, ptr);
 }
 
-std::string pointText(Point2 p) {
+std::string numbersText(std::initializer_list<double> values) {
   std::string text(1, '[');
-  text += exact(p.x);
-  text += ", ";
-  text += exact(p.y);
+  for (const double v : values) {
+    if (text.size() > 1)
+      text += ", ";
+    text += exact(v);
+  }
   text += ']';
   return text;
+}
+
+std::string pointText(Point2 p) {
+  return numbersText({p.x, p.y});
+}
+
+std::string datumText(const GeoDatum& datum) {
+  return numbersText({datum.latitude, datum.longitude, datum.heading});
 }
 
 }  // namespace bd::yamlio

@@ -5,10 +5,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "planner/core/geo_datum.h"
 #include "planner/core/geometry.h"
 
 namespace bd::yamlio {
@@ -29,10 +31,17 @@ std::vector<double> readNumbers(const YAML::Node& node, const std::string& file,
 // `[x, y]`, or nothing when the key is absent or null.
 std::optional<Point2> readOptionalPoint(const YAML::Node& map, const std::string& file,
                                         const std::string& field);
+// `[LAT, LON, HEADING]` (degrees, checked by validatedDatum), or nothing when absent or null.
+std::optional<GeoDatum> readOptionalDatum(const YAML::Node& map, const std::string& file,
+                                          const std::string& field);
 
 // Formats a double so that reading it back gives the same value.
 std::string exact(double value);
+// "[a, b, ...]" with exact numbers.
+std::string numbersText(std::initializer_list<double> values);
 // "[x, y]" with exact numbers.
 std::string pointText(Point2 p);
+// "[LAT, LON, HEADING]" with exact numbers.
+std::string datumText(const GeoDatum& datum);
 
 }  // namespace bd::yamlio

@@ -36,5 +36,16 @@ TEST(OccupancyGrid, OutsideAndUnknownAreNotFree) {
   EXPECT_EQ(grid.count(CellState::Free), 7u);
 }
 
+TEST(OccupancyGrid, TheDatumIsPartOfTheMap) {
+  OccupancyGrid a(3, 3), b(3, 3);
+  EXPECT_FALSE(a.datum().has_value());
+  a.setDatum(GeoDatum{48.1, 11.5, 0.0});
+  EXPECT_NE(a, b);
+  b.setDatum(GeoDatum{48.1, 11.5, 90.0});
+  EXPECT_NE(a, b);
+  b.setDatum(a.datum());
+  EXPECT_EQ(a, b);
+}
+
 }  // namespace
 }  // namespace bd

@@ -165,6 +165,60 @@ TEST(RosMapIo, SaveThenLoadGivesTheSameGridStartAndGoal) {
   EXPECT_EQ(dir.entries().size(), 4u);
 }
 
+TEST(RosMapIo, SaveThenLoadKeepsTheDatumExactly) {
+  TempDir dir;
+  OccupancyGrid grid(5, 4, 0.1, MapOrigin{1.25, -2.5, 0.3});
+  grid.setState(1, 2, O);
+  for (const GeoDatum datum :
+       {GeoDatum{48.137154123456789, 11.576124987654321, 37.25},
+        GeoDatum{-33.9, 0.1 + 0.2, 359.99999999999994}, GeoDatum{-89.89, -180.0, 0.0}}) {
+    grid.setDatum(datum);
+    saveRosMap(grid, dir.file("geo.yaml"));
+    const LoadedMap m = loadMap(dir.file("geo.yaml"));
+    ASSERT_TRUE(m.grid.datum().has_value());
+    EXPECT_EQ(*m.grid.datum(), datum);
+    EXPECT_EQ(m.grid, grid);
+  }
+}
+
+TEST(RosMapIo, TheDatumIsWrittenAsOriginIs) {
+  TempDir dir;
+  OccupancyGrid grid(2, 2);
+  grid.setDatum(GeoDatum{48.1, 11.5, 90.0});
+  saveRosMap(grid, dir.file("geo.yaml"));
+  const std::string yaml = testing::readText(dir.file("geo.yaml"));
+  EXPECT_NE(yaml.find("\norigin: [0, 0, 0]\n"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("\ndatum: [48.1, 11.5, 90]\n"), std::string::npos) << yaml;
+}
+
+TEST(RosMapIo, AMapWithoutTheDatumKeyHasNone) {
+  TempDir dir;
+  EXPECT_FALSE(loadRow(dir, {0, 255}, "").grid.datum().has_value());
+  EXPECT_FALSE(loadRow(dir, {0, 255}, "datum:\n").grid.datum().has_value()) << "null: absent";
+  saveRosMap(OccupancyGrid(2, 2), dir.file("plain.yaml"));
+  EXPECT_EQ(testing::readText(dir.file("plain.yaml")).find("datum"), std::string::npos);
+  EXPECT_EQ(loadRow(dir, {0, 255}, "datum: [48.1, 11.5, -90]\n").grid.datum(),
+            (GeoDatum{48.1, 11.5, 270.0}))
+      << "the heading is wrapped into [0, 360)";
+}
+
+TEST(RosMapIo, ABadDatumIsOneLineNamingTheFileAndTheKey) {
+  TempDir dir;
+  const auto errorFor = [&](const std::string& datum) {
+    return inputErrorOf([&] { loadRow(dir, {0, 255}, "datum: " + datum + "\n"); });
+  };
+  const std::string at = dir.file("row.yaml") + ": line 4: ";
+  EXPECT_EQ(
+      errorFor("[91, 11.5, 0]"),
+      at + "datum: latitude 91 is outside (-89.9, 89.9) degrees (the poles are not supported)");
+  EXPECT_EQ(errorFor("[48.1, 181, 0]"), at + "datum: longitude 181 is outside [-180, 180] degrees");
+  EXPECT_EQ(errorFor("[48.1, 11.5]"),
+            at + "datum: expected a list of 3 numbers, found a list of 2");
+  EXPECT_EQ(errorFor("here"), at + "datum: expected a list of 3 numbers, found 'here'");
+  EXPECT_EQ(errorFor("[48.1, east, 0]"), at + "datum[1]: 'east' is not a number");
+  EXPECT_EQ(errorFor("[.nan, 11.5, 0]"), at + "datum[0]: '.nan' is not a number");
+}
+
 TEST(RosMapIo, SavedFileIsWhatMapServerExpects) {
   TempDir dir;
   OccupancyGrid grid(3, 1);

@@ -40,6 +40,62 @@ TEST(ScenarioIo, SaveThenLoadRoundTripsEverything) {
   EXPECT_EQ(dir.entries().size(), 3u);
 }
 
+TEST(ScenarioIo, SaveThenLoadKeepsTheGridsDatumInTheMapFile) {
+  TempDir dir;
+  OccupancyGrid grid(6, 5, 0.05, MapOrigin{-1.0, 2.0, 0.5});
+  const GeoDatum datum{-33.86785192837465, 151.20732, 37.000000000000007};
+  grid.setDatum(datum);
+  saveScenario(dir.file("geo.yaml"), grid, std::nullopt, std::nullopt, "", {});
+  const LoadedMap m = loadMap(dir.file("geo.yaml"));
+  EXPECT_EQ(m.grid, grid);
+  EXPECT_EQ(m.grid.datum(), datum);
+  EXPECT_EQ(loadMap(dir.file("geo_map.yaml")).grid.datum(), datum) << "written in the map";
+  EXPECT_EQ(readScenarioFile(dir.file("geo.yaml")).datum, std::nullopt) << "not repeated";
+}
+
+TEST(ScenarioIo, TheScenariosDatumOverridesTheMaps) {
+  TempDir dir;
+  OccupancyGrid geo(10, 10);
+  geo.setDatum(GeoDatum{48.1, 11.5, 0.0});
+  saveRosMap(geo, dir.file("geo.yaml"));
+  saveRosMap(OccupancyGrid(10, 10), dir.file("plain.yaml"));
+  const auto datumOf = [&](const std::string& scenario) {
+    writeText(dir.file("s.yaml"), scenario);
+    return loadMap(dir.file("s.yaml")).grid.datum();
+  };
+  EXPECT_EQ(datumOf("map: geo.yaml\n"), (GeoDatum{48.1, 11.5, 0.0})) << "the map's";
+  EXPECT_EQ(datumOf("map: geo.yaml\ndatum: [-33.9, 151.2, -90]\n"),
+            (GeoDatum{-33.9, 151.2, 270.0}));
+  EXPECT_EQ(datumOf("map: plain.yaml\ndatum: [0, 180, 45]\n"), (GeoDatum{0.0, 180.0, 45.0}));
+  EXPECT_EQ(datumOf("map: plain.yaml\n"), std::nullopt);
+}
+
+TEST(ScenarioIo, TheScenarioFilesDatumRoundTrips) {
+  TempDir dir;
+  ScenarioFile s;
+  s.map = "m.yaml";
+  s.datum = GeoDatum{0.1 + 0.2, -179.99999999999997, 123.456};
+  saveScenarioFile(dir.file("s.yaml"), s);
+  EXPECT_EQ(readScenarioFile(dir.file("s.yaml")).datum, s.datum);
+}
+
+TEST(ScenarioIo, ABadDatumIsOneLineNamingTheScenarioAndTheKey) {
+  TempDir dir;
+  saveRosMap(OccupancyGrid(10, 10), dir.file("m.yaml"));
+  const auto errorFor = [&](const std::string& datum) {
+    writeText(dir.file("s.yaml"), "map: m.yaml\ndatum: " + datum + "\n");
+    return inputErrorOf([&] { loadMap(dir.file("s.yaml")); });
+  };
+  const std::string at = dir.file("s.yaml") + ": line 2: ";
+  EXPECT_EQ(errorFor("[48.1, 200, 0]"), at + "datum: longitude 200 is outside [-180, 180] degrees");
+  EXPECT_EQ(
+      errorFor("[-90, 0, 0]"),
+      at + "datum: latitude -90 is outside (-89.9, 89.9) degrees (the poles are not supported)");
+  EXPECT_EQ(errorFor("[1, 2, 3, 4]"),
+            at + "datum: expected a list of 3 numbers, found a list of 4");
+  EXPECT_EQ(errorFor("[1, 2, north]"), at + "datum[2]: 'north' is not a number");
+}
+
 TEST(ScenarioIo, ScenarioOverridesTheMapDefaults) {
   TempDir dir;
   std::filesystem::create_directories(dir.path() / "maps");
