@@ -10,6 +10,7 @@ namespace {
 
 OccupancyGrid resized(const OccupancyGrid& old, int width, int height) {
   OccupancyGrid map(width, height, old.resolution(), old.origin());
+  map.setDatum(old.datum());  // the world frame does not move: the kept cells stay where they were
   for (int r = 0; r < std::min(height, old.height()); ++r)
     for (int c = 0; c < std::min(width, old.width()); ++c)
       map.setState(c, r, old.state(c, r));
