@@ -1,80 +1,219 @@
-// TEMPORARY (replaced by the geo branch): minimal local tangent plane for development.
+// SPDX-License-Identifier: MIT
 #include "planner/core/geo_datum.h"
 
+#include <array>
+#include <charconv>
 #include <cmath>
-#include <stdexcept>
+#include <numbers>
+#include <vector>
 
 #include "planner/core/input_error.h"
 
 namespace bd {
+
 namespace {
+
+// WGS-84.
 constexpr double kA = 6378137.0;
 constexpr double kF = 1.0 / 298.257223563;
-constexpr double kE2 = kF * (2 - kF);
-constexpr double kDeg = M_PI / 180.0;
-void ecefOf(double lat, double lon, double h, double out[3]) {
-  const double s = std::sin(lat), c = std::cos(lat);
-  const double n = kA / std::sqrt(1 - kE2 * s * s);
-  out[0] = (n + h) * c * std::cos(lon);
-  out[1] = (n + h) * c * std::sin(lon);
-  out[2] = (n * (1 - kE2) + h) * s;
+constexpr double kE2 = kF * (2.0 - kF);  // first eccentricity squared
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kMaxLatitude = 89.9;
+
+using Vec3 = std::array<double, 3>;
+
+double radians(double degrees) {
+  return degrees * kPi / 180.0;
 }
+double degrees(double radians) {
+  return radians * 180.0 / kPi;
+}
+
+double dot(const double (&a)[3], const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// x wrapped into [0, period).
+double wrapPositive(double x, double period) {
+  double r = std::fmod(x, period);
+  if (r < 0.0)
+    r += period;
+  return r >= period ? 0.0 : r;  // -tiny + period rounds to period
+}
+
+// x wrapped into (-half, half].
+double wrapSigned(double x, double half) {
+  const double r = wrapPositive(x + half, 2.0 * half) - half;
+  return r == -half ? half : r;
+}
+
+// Prime vertical radius of curvature at geodetic latitude `lat` (radians).
+double primeVerticalRadius(double lat) {
+  const double s = std::sin(lat);
+  return kA / std::sqrt(1.0 - kE2 * s * s);
+}
+
+// The ellipsoid's point (height 0) at geodetic latitude / longitude (radians).
+Vec3 surfacePoint(double lat, double lon) {
+  const double n = primeVerticalRadius(lat);
+  return {n * std::cos(lat) * std::cos(lon), n * std::cos(lat) * std::sin(lon),
+          n * (1.0 - kE2) * std::sin(lat)};
+}
+
+// The outward ellipsoid normal (unit) at geodetic latitude / longitude (radians).
+Vec3 surfaceNormal(double lat, double lon) {
+  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+}
+
+// ECEF -> geodetic latitude (radians) by the fixed point lat = atan2(z + e^2 N(lat) sin lat, p):
+// it contracts by about e^2 (0.0067) per step near the surface, so 1e-15 rad takes 6 to 8 steps,
+// and it has no 1/cos(lat) (unlike the form through the height), so it holds near the poles too.
+double geodeticLatitude(const Vec3& ecef) {
+  const double p = std::hypot(ecef[0], ecef[1]);
+  double lat = std::atan2(ecef[2], p * (1.0 - kE2));
+  for (int i = 0; i < 20; ++i) {
+    const double next = std::atan2(ecef[2] + kE2 * primeVerticalRadius(lat) * std::sin(lat), p);
+    const bool converged = std::abs(next - lat) < 1e-15;
+    lat = next;
+    if (converged)
+      break;
+  }
+  return lat;
+}
+
+std::string numberText(double value) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  (void)ec;
+  return std::string(buffer, end);
+}
+
+std::string_view trimmed(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t");
+  if (first == std::string_view::npos)
+    return {};
+  const auto last = text.find_last_not_of(" \t");
+  return text.substr(first, last - first + 1);
+}
+
+std::vector<std::string_view> splitCommas(std::string_view text) {
+  std::vector<std::string_view> parts;
+  std::size_t begin = 0;
+  for (std::size_t comma; (comma = text.find(',', begin)) != std::string_view::npos;) {
+    parts.push_back(trimmed(text.substr(begin, comma - begin)));
+    begin = comma + 1;
+  }
+  parts.push_back(trimmed(text.substr(begin)));
+  return parts;
+}
+
+// A finite number written as the whole of `text` (a leading '+' allowed), or nothing.
+std::optional<double> finiteNumber(std::string_view text) {
+  if (!text.empty() && text.front() == '+')
+    text.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    return std::nullopt;
+  return value;
+}
+
 }  // namespace
 
-GeoDatum validatedDatum(GeoDatum d, const std::string&) { return d; }
-GeoDatum parseDatum(std::string_view text, const std::string& option) {
-  GeoDatum d;
-  if (std::sscanf(std::string(text).c_str(), "%lf,%lf,%lf", &d.latitude, &d.longitude, &d.heading) < 2)
-    throw InputError(option + ": bad datum");
-  return d;
-}
-std::string formatDatum(const GeoDatum& d) {
-  char b[96];
-  std::snprintf(b, sizeof b, "%.9f,%.9f,%.9g", d.latitude, d.longitude, d.heading);
-  return b;
-}
-
-LocalTangentPlane::LocalTangentPlane(const GeoDatum& datum) : m_datum(datum) {
-  const double lat = datum.latitude * kDeg, lon = datum.longitude * kDeg;
-  ecefOf(lat, lon, 0, m_ecef0);
-  const double sl = std::sin(lat), cl = std::cos(lat), so = std::sin(lon), co = std::cos(lon);
-  const double r[3][3] = {{-so, co, 0}, {-sl * co, -sl * so, cl}, {cl * co, cl * so, sl}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m_r[i][j] = r[i][j];
-  m_cosH = std::cos(datum.heading * kDeg);
-  m_sinH = std::sin(datum.heading * kDeg);
-}
-
-GeoPoint LocalTangentPlane::toGeodetic(Point2 w) const {
-  const double e = w.x * m_cosH + w.y * m_sinH, n = -w.x * m_sinH + w.y * m_cosH;
-  double p[3];
-  for (int j = 0; j < 3; ++j) p[j] = m_ecef0[j] + m_r[0][j] * e + m_r[1][j] * n;
-  const double lon = std::atan2(p[1], p[0]);
-  const double rho = std::hypot(p[0], p[1]);
-  double lat = std::atan2(p[2], rho * (1 - kE2));
-  for (int i = 0; i < 6; ++i) {
-    const double s = std::sin(lat);
-    const double nn = kA / std::sqrt(1 - kE2 * s * s);
-    const double h = rho / std::cos(lat) - nn;
-    lat = std::atan2(p[2], rho * (1 - kE2 * nn / (nn + h)));
+GeoDatum validatedDatum(GeoDatum datum, const std::string& where) {
+  const auto fail = [&](const std::string& what) { throw InputError(where + ": " + what); };
+  if (!std::isfinite(datum.latitude))
+    fail("latitude " + numberText(datum.latitude) + " is not a number");
+  if (!std::isfinite(datum.longitude))
+    fail("longitude " + numberText(datum.longitude) + " is not a number");
+  if (!std::isfinite(datum.heading))
+    fail("heading " + numberText(datum.heading) + " is not a number");
+  if (std::abs(datum.latitude) >= kMaxLatitude) {
+    fail("latitude " + numberText(datum.latitude) +
+         " is outside (-89.9, 89.9) degrees (the poles are not supported)");
   }
-  return {lat / kDeg, lon / kDeg};
+  if (std::abs(datum.longitude) > 180.0)
+    fail("longitude " + numberText(datum.longitude) + " is outside [-180, 180] degrees");
+  datum.heading = wrapPositive(datum.heading, 360.0);
+  return datum;
 }
 
-Point2 LocalTangentPlane::toMap(const GeoPoint& g) const {
-  double p[3];
-  ecefOf(g.latitude * kDeg, g.longitude * kDeg, 0, p);
-  double d[3] = {p[0] - m_ecef0[0], p[1] - m_ecef0[1], p[2] - m_ecef0[2]};
-  const double e = m_r[0][0] * d[0] + m_r[0][1] * d[1] + m_r[0][2] * d[2];
-  const double n = m_r[1][0] * d[0] + m_r[1][1] * d[1] + m_r[1][2] * d[2];
-  return {e * m_cosH - n * m_sinH, e * m_sinH + n * m_cosH};
+GeoDatum parseDatum(std::string_view text, const std::string& option) {
+  const std::vector<std::string_view> parts = splitCommas(text);
+  if (parts.size() != 2 && parts.size() != 3) {
+    throw InputError(option + ": '" + std::string(text) + "' is not LAT,LON[,HEADING] in degrees");
+  }
+  static constexpr const char* kNames[] = {"latitude", "longitude", "heading"};
+  double values[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::optional<double> value = finiteNumber(parts[i]);
+    if (!value) {
+      throw InputError(option + ": " + kNames[i] + " '" + std::string(parts[i]) +
+                       "' is not a number (expected LAT,LON[,HEADING] in degrees)");
+    }
+    values[i] = *value;
+  }
+  return validatedDatum(GeoDatum{values[0], values[1], values[2]}, option);
+}
+
+std::string formatDatum(const GeoDatum& datum) {
+  return numberText(datum.latitude) + "," + numberText(datum.longitude) + "," +
+         numberText(datum.heading);
+}
+
+LocalTangentPlane::LocalTangentPlane(const GeoDatum& datum)
+    : m_datum(datum),
+      m_cosH(std::cos(radians(datum.heading))),
+      m_sinH(std::sin(radians(datum.heading))) {
+  const double lat = radians(datum.latitude), lon = radians(datum.longitude);
+  const Vec3 origin = surfacePoint(lat, lon);
+  const double sLat = std::sin(lat), cLat = std::cos(lat);
+  const double sLon = std::sin(lon), cLon = std::cos(lon);
+  const double rows[3][3] = {{-sLon, cLon, 0.0},                  // east
+                             {-sLat * cLon, -sLat * sLon, cLat},  // north
+                             {cLat * cLon, cLat * sLon, sLat}};   // up
+  for (int i = 0; i < 3; ++i) {
+    m_ecef0[i] = origin[i];
+    for (int j = 0; j < 3; ++j)
+      m_r[i][j] = rows[i][j];
+  }
+}
+
+GeoPoint LocalTangentPlane::toGeodetic(Point2 world) const {
+  const double east = world.x * m_cosH + world.y * m_sinH;
+  const double north = -world.x * m_sinH + world.y * m_cosH;
+  Vec3 ecef;
+  for (int i = 0; i < 3; ++i)
+    ecef[i] = m_ecef0[i] + east * m_r[0][i] + north * m_r[1][i];
+  const double longitude = degrees(std::atan2(ecef[1], ecef[0]));
+  return {degrees(geodeticLatitude(ecef)), wrapSigned(longitude, 180.0)};
+}
+
+Point2 LocalTangentPlane::toMap(const GeoPoint& point) const {
+  // The exact inverse of toGeodetic: the plane's point whose ellipsoid normal has this latitude
+  // and longitude, i.e. the surface point moved along its normal until it meets the plane. (The
+  // orthogonal projection of the surface point, dropping ENU's up, is not the inverse: it is off
+  // by about d^3 / (2 R^2), 1.2 cm at 10 km.)
+  const double lat = radians(point.latitude), lon = radians(point.longitude);
+  const Vec3 surface = surfacePoint(lat, lon);
+  const Vec3 normal = surfaceNormal(lat, lon);
+  Vec3 offset;  // from the datum, in ECEF
+  for (int i = 0; i < 3; ++i)
+    offset[i] = surface[i] - m_ecef0[i];
+  const double height = -dot(m_r[2], offset) / dot(m_r[2], normal);
+  for (int i = 0; i < 3; ++i)
+    offset[i] += height * normal[i];
+  const double east = dot(m_r[0], offset), north = dot(m_r[1], offset);
+  return {east * m_cosH - north * m_sinH, east * m_sinH + north * m_cosH};
 }
 
 double LocalTangentPlane::bearingFromMapTheta(double theta) const {
-  return std::remainder(m_datum.heading * kDeg + M_PI / 2 - theta, 2 * M_PI);
+  return wrapPositive(radians(m_datum.heading) + kPi / 2.0 - theta, 2.0 * kPi);
 }
-double LocalTangentPlane::mapThetaFromBearing(double b) const {
-  return std::remainder(m_datum.heading * kDeg + M_PI / 2 - b, 2 * M_PI);
+
+double LocalTangentPlane::mapThetaFromBearing(double bearing) const {
+  return wrapSigned(radians(m_datum.heading) + kPi / 2.0 - bearing, kPi);
 }
 
 }  // namespace bd

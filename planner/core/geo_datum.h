@@ -42,7 +42,8 @@ GeoDatum validatedDatum(GeoDatum datum, const std::string& where);
 // "LAT,LON" or "LAT,LON,HEADING" (degrees; the command lines' --datum). Throws InputError with
 // `option` in the message ("--datum: 'abc' is not LAT,LON[,HEADING] in degrees").
 GeoDatum parseDatum(std::string_view text, const std::string& option);
-// "48.1371540,11.5761240,0" (enough digits to round-trip a double through text).
+// "48.1371540,11.5761240,0" (enough digits to round-trip a double through text: the shortest
+// such form, so this one is written "48.137154,11.576124,0"); parseDatum reads it back exactly.
 std::string formatDatum(const GeoDatum& datum);
 
 class LocalTangentPlane {
@@ -51,10 +52,17 @@ class LocalTangentPlane {
 
   const GeoDatum& datum() const { return m_datum; }
   // Map frame metres -> WGS-84; and back (the inverse projects onto the tangent plane).
+  // toMap moves the latitude / longitude's surface point along its ellipsoid normal onto the
+  // plane, so it is the exact inverse of toGeodetic (to rounding: 6e-9 m within 10 km); the
+  // orthogonal projection (dropping ENU's up) would be off by about d^3 / (2 R^2), 1.2 cm at 10 km.
   GeoPoint toGeodetic(Point2 world) const;
   Point2 toMap(const GeoPoint& point) const;
   // A heading in the map frame (theta, radians counter-clockwise from map +x) <-> a compass
-  // bearing (radians clockwise from true north at the datum), and back.
+  // bearing (radians clockwise from true north at the datum), and back:
+  // bearing = heading + pi/2 - theta, wrapped into [0, 2 pi); theta wrapped into (-pi, pi].
+  // True north at the datum, not at the point: the meridian convergence (north turns by about
+  // d tan(lat) / R radians over a distance d east or west: 0.009 deg at 1 km and 45 deg) is
+  // ignored.
   double bearingFromMapTheta(double theta) const;
   double mapThetaFromBearing(double bearing) const;
 
