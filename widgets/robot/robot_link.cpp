@@ -25,8 +25,18 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), m_session(new LinkSessi
   // The others are passed on as they are.
   m_inbox.relay(m_session, &LinkSession::uploadProgress,
                 std::bind_front(&RobotLink::uploadProgress, this));
-  m_inbox.relay(m_session, &LinkSession::commandFinished,
-                std::bind_front(&RobotLink::commandFinished, this));
+  m_inbox.relay(m_session, &LinkSession::missionStateChanged, [this](int state) {
+    m_missionState = state;
+    emit missionStateChanged(state);
+  });
+  m_inbox.relay(m_session, &LinkSession::vehicleChanged, [this](const VehicleInfo& vehicle) {
+    m_vehicle = vehicle;
+    emit vehicleChanged(vehicle);
+  });
+  m_inbox.relay(m_session, &LinkSession::actionFinished,
+                std::bind_front(&RobotLink::actionFinished, this));
+  m_inbox.relay(m_session, &LinkSession::startNeedsChoice,
+                std::bind_front(&RobotLink::startNeedsChoice, this));
   m_inbox.relay(m_session, &LinkSession::poseReceived,
                 std::bind_front(&RobotLink::poseReceived, this));
   m_inbox.relay(m_session, &LinkSession::missionCurrentChanged,
@@ -53,12 +63,25 @@ void RobotLink::sendMission(std::vector<mav::MissionItemInt> items) {
   queue([s = m_session, items = std::move(items)] { s->sendMission(items); });
 }
 
+void RobotLink::sendPath(PathUpload path) {
+  m_uploadBusy = true;
+  queue([s = m_session, path = std::move(path)] { s->sendPath(path); });
+}
+
 void RobotLink::cancelUpload() {
   queue([s = m_session] { s->cancelUpload(); });
 }
 
 void RobotLink::startMission() {
   queue([s = m_session] { s->startMission(); });
+}
+
+void RobotLink::restartMission() {
+  queue([s = m_session] { s->restartMission(); });
+}
+
+void RobotLink::resumeMission() {
+  queue([s = m_session] { s->resumeMission(); });
 }
 
 void RobotLink::pauseMission() {

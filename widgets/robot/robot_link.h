@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/link/messages.h"
+#include "planner/link/mission_control.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
 #include "widgets/threading/thread_inbox.h"
@@ -28,14 +29,19 @@ class RobotLink : public QObject {
   LinkState state() const { return m_state; }
   const LinkStats& stats() const { return m_stats; }
   bool uploadBusy() const { return m_uploadBusy; }
+  mav::MissionState missionState() const { return static_cast<mav::MissionState>(m_missionState); }
+  const VehicleInfo& vehicle() const { return m_vehicle; }
   // The thread the session runs in (for tests: it is not the GUI thread).
   QThread* workerThread() { return m_thread.thread(); }
 
   void connectLink(const LinkConfig& config);
   void disconnectLink();
   void sendMission(std::vector<mav::MissionItemInt> items);
+  void sendPath(PathUpload path);
   void cancelUpload();
   void startMission();
+  void restartMission();
+  void resumeMission();
   void pauseMission();
   void continueMission();
   void stopMission();
@@ -46,7 +52,10 @@ class RobotLink : public QObject {
   void statsChanged(const bd::LinkStats& stats);
   void uploadProgress(int acknowledged, int total);
   void uploadFinished(bool ok, const QString& message);
-  void commandFinished(int command, int result, const QString& message);
+  void actionFinished(int action, bool ok, const QString& message);
+  void startNeedsChoice(const QString& question);
+  void missionStateChanged(int state);
+  void vehicleChanged(const bd::VehicleInfo& vehicle);
   void poseReceived(double x, double y, double theta);
   void missionCurrentChanged(int seq, int total);
   void itemReached(int seq);
@@ -62,6 +71,8 @@ class RobotLink : public QObject {
   LinkState m_state = LinkState::Disconnected;
   LinkStats m_stats;
   bool m_uploadBusy = false;
+  int m_missionState = 0;
+  VehicleInfo m_vehicle;
 };
 
 }  // namespace bd
