@@ -841,7 +841,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+100"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1098,7 +1098,7 @@ Kuffner and LaValle 2000.</source>
         <translation>المخطِّطات المراد مقارنتها؛ البلدوزر بقيم لوحة المعاملات، والبقية بقيمها الافتراضية، وجميعها ببذور ثابتة</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+68"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>لا توجد خريطة للتخطيط عليها: افتح خريطة أو أنشئ خريطة جديدة أولًا.</translation>
     </message>
@@ -1133,12 +1133,12 @@ Kuffner and LaValle 2000.</source>
         <translation>أُلغي</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancelled after %1 of %2 planners.</source>
         <translation>أُلغي بعد %1 من %2 من المخطِّطات.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Done</source>
         <translation>تمّ</translation>
     </message>
@@ -1260,7 +1260,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
         <source>Before fill</source>
         <translation>قبل الردم</translation>
     </message>
@@ -2177,7 +2177,7 @@ The previous file, if any, is unchanged.</source>
         <translation>السجلّ</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+57"/>
         <source>Link</source>
         <translation>الاتصال</translation>
     </message>
@@ -2190,6 +2190,11 @@ The previous file, if any, is unchanged.</source>
         <location line="+1"/>
         <source>UDP</source>
         <translation>UDP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>TCP</source>
+        <translation>TCP</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -2208,6 +2213,11 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+2"/>
+        <source>host:port the robot or simulator listens on; this workstation connects to it (ArduPilot SITL: 127.0.0.1:5760)</source>
+        <translation>host:port الذي يستمع عليه الروبوت أو المحاكي؛ تتصل محطة العمل هذه به (ArduPilot SITL: 127.0.0.1:5760)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>The document&apos;s robot (Parameters &gt; Robot): the path is planned for its footprint and checked against it before it is sent</source>
         <translation>روبوت المستند (المعاملات &gt; الروبوت): يُخطَّط المسار لبصمته ويُتحقَّق منه قبل الإرسال</translation>
     </message>
@@ -2237,7 +2247,7 @@ The previous file, if any, is unchanged.</source>
         <translation>معدّل الباود</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+47"/>
         <source>Status</source>
         <translation>الحالة</translation>
     </message>
@@ -2298,30 +2308,30 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+253"/>
+        <location line="+258"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
     <message>
-        <location line="-252"/>
-        <location line="+258"/>
+        <location line="-257"/>
+        <location line="+263"/>
         <source>Pause</source>
         <translation>إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="-257"/>
-        <location line="+262"/>
+        <location line="-262"/>
+        <location line="+267"/>
         <source>Continue</source>
         <translation>متابعة</translation>
     </message>
     <message>
-        <location line="-261"/>
-        <location line="+266"/>
+        <location line="-266"/>
+        <location line="+271"/>
         <source>Stop</source>
         <translation>إيقاف</translation>
     </message>
     <message>
-        <location line="-265"/>
+        <location line="-270"/>
         <source>Brake, hold, and end the mission</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
@@ -2342,12 +2352,17 @@ The previous file, if any, is unchanged.</source>
         <translation>اختر منفذًا تسلسليًا.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>&apos;%1&apos; is not a UDP address: write host:port, e.g. 127.0.0.1:14550</source>
         <translation>‏&apos;%1&apos; ليس عنوان UDP: اكتب host:port، مثل 127.0.0.1:14550</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+1"/>
+        <source>&apos;%1&apos; is not a TCP address: write host:port, e.g. 127.0.0.1:5760</source>
+        <translation>‏&apos;%1&apos; ليس عنوان TCP: اكتب host:port، مثل 127.0.0.1:5760</translation>
+    </message>
+    <message>
+        <location line="+30"/>
         <source>Robot: %1</source>
         <translation>الروبوت: %1</translation>
     </message>
@@ -2467,7 +2482,7 @@ The previous file, if any, is unchanged.</source>
         <translation>فشل %1: %2</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Connecting to %1</source>
         <translation>جارٍ الاتصال بـ %1</translation>
     </message>
@@ -2520,7 +2535,7 @@ Space+drag or middle button: pan.</source>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+145"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+144"/>
         <source>Robot and controller</source>
         <translation>الروبوت والمتحكّم</translation>
     </message>
@@ -2741,13 +2756,13 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+33"/>
-        <location line="+305"/>
+        <location line="+155"/>
+        <location line="+189"/>
         <source>Tracking</source>
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="-337"/>
+        <location line="-343"/>
         <source>Commands</source>
         <translation>الأوامر</translation>
     </message>
@@ -2788,7 +2803,7 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+59"/>
+        <location line="+49"/>
         <source>Set a path, then Run.</source>
         <translation>حدّد مسارًا، ثم اضغط «تشغيل».</translation>
     </message>
@@ -2800,7 +2815,7 @@ Space+drag or middle button: pan.</source>
     <message>
         <location line="+67"/>
         <location line="+10"/>
-        <location line="+194"/>
+        <location line="+210"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>لا يوجد مسار لتتبّعه: خطّط مسارًا أولًا.</translation>
     </message>

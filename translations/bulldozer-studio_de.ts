@@ -841,7 +841,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+100"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1094,7 +1094,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Die zu vergleichenden Planer; Bulldozer mit den Werten aus dem Parameter-Bereich, die anderen mit ihren Standardwerten, alle mit festen Startwerten</translation>
     </message>
     <message>
-        <location line="+64"/>
+        <location line="+68"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>Es gibt keine Karte zum Planen: Öffnen Sie zuerst eine Karte oder erstellen Sie eine neue.</translation>
     </message>
@@ -1129,12 +1129,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>Abgebrochen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Cancelled after %1 of %2 planners.</source>
         <translation>Abgebrochen nach %1 von %2 Planern.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Done</source>
         <translation>Fertig</translation>
     </message>
@@ -1256,7 +1256,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -2173,7 +2173,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+57"/>
         <source>Link</source>
         <translation>Verbindung</translation>
     </message>
@@ -2188,7 +2188,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>UDP</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Refresh</source>
         <translation>Aktualisieren</translation>
     </message>
@@ -2203,7 +2203,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem dieser Rechner lauscht; der Roboter sendet dorthin</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>Connect</source>
         <translation>Verbinden</translation>
     </message>
@@ -2233,7 +2233,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Den Roboter im Parameter-Bereich wählen</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+50"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
@@ -2294,35 +2294,35 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+253"/>
+        <location line="+258"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-252"/>
-        <location line="+258"/>
+        <location line="-257"/>
+        <location line="+263"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-257"/>
-        <location line="+262"/>
+        <location line="-262"/>
+        <location line="+267"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-261"/>
-        <location line="+266"/>
+        <location line="-266"/>
+        <location line="+271"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-265"/>
+        <location line="-270"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location line="+151"/>
+        <location line="+156"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
     </message>
@@ -2337,12 +2337,22 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>vor %L1 s</translation>
     </message>
     <message>
-        <location line="-168"/>
+        <location line="-173"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-145"/>
+        <source>TCP</source>
+        <translation>TCP</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>host:port the robot or simulator listens on; this workstation connects to it (ArduPilot SITL: 127.0.0.1:5760)</source>
+        <translation>host:port, an dem der Roboter oder Simulator lauscht; dieser Rechner verbindet sich dorthin (ArduPilot SITL: 127.0.0.1:5760)</translation>
+    </message>
+    <message>
+        <location line="+143"/>
         <location line="+2"/>
         <source>The robot says: %1</source>
         <translation>Der Roboter meldet: %1</translation>
@@ -2353,12 +2363,17 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Eine serielle Schnittstelle wählen.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <source>&apos;%1&apos; is not a UDP address: write host:port, e.g. 127.0.0.1:14550</source>
         <translation>„%1“ ist keine UDP-Adresse: host:port schreiben, z. B. 127.0.0.1:14550</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+1"/>
+        <source>&apos;%1&apos; is not a TCP address: write host:port, e.g. 127.0.0.1:5760</source>
+        <translation>„%1“ ist keine TCP-Adresse: host:port schreiben, z. B. 127.0.0.1:5760</translation>
+    </message>
+    <message>
+        <location line="+30"/>
         <source>Robot: %1</source>
         <translation>Roboter: %1</translation>
     </message>
@@ -2463,7 +2478,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+40"/>
         <source>Connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
@@ -2516,7 +2531,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+145"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+144"/>
         <source>Robot and controller</source>
         <translation>Roboter und Regler</translation>
     </message>
@@ -2681,13 +2696,13 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+59"/>
-        <location line="+33"/>
-        <location line="+305"/>
+        <location line="+155"/>
+        <location line="+189"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-391"/>
+        <location line="-397"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
@@ -2784,7 +2799,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+59"/>
+        <location line="+49"/>
         <source>Set a path, then Run.</source>
         <translation>Legen Sie einen Pfad fest und klicken Sie dann auf „Starten“.</translation>
     </message>
@@ -2796,7 +2811,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     <message>
         <location line="+67"/>
         <location line="+10"/>
-        <location line="+194"/>
+        <location line="+210"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>Es gibt keinen Pfad zum Folgen: Planen Sie zuerst einen.</translation>
     </message>

@@ -2,7 +2,8 @@
 // bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]
 // [--tab blocks|field2d|field3d|construction] [--step K]]
 // [--measure-replans SECONDS | --measure-strokes SECONDS]
-// [--connect udp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one rendered frame of it.
+// [--connect udp:HOST:PORT | tcp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one
+// rendered frame of it.
 // --autosave-seconds, --paint-obstacle and --restore-recovery-to: see recovery_hooks.h.
 // A screenshot with --connect exits 2 when the robot did not come online or refused the path (the
 // frame is written all the same, showing why).

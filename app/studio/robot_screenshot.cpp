@@ -37,14 +37,16 @@ void pause(int ms) {
 
 bool parseConnectOption(const QString& text, LinkConfig* config, QString* error) {
   LinkConfig c;
-  if (text.startsWith(QLatin1String("udp:"))) {
+  const bool udp = text.startsWith(QLatin1String("udp:"));
+  if (udp || text.startsWith(QLatin1String("tcp:"))) {
     const std::optional<HostPort> address = parseHostPort(text.mid(4));
     if (!address) {
-      *error =
-          QStringLiteral("--connect %1: write udp:HOST:PORT, e.g. udp:127.0.0.1:14550").arg(text);
+      *error = QStringLiteral("--connect %1: write %2:HOST:PORT, e.g. %2:127.0.0.1:%3")
+                   .arg(text, text.left(3))
+                   .arg(udp ? 14550 : 5760);
       return false;
     }
-    c.kind = LinkConfig::Kind::Udp;
+    c.kind = udp ? LinkConfig::Kind::Udp : LinkConfig::Kind::Tcp;
     c.host = address->host;
     c.port = address->port;
   } else if (text.startsWith(QLatin1String("serial:")) && text.size() > 7) {
@@ -61,7 +63,9 @@ bool parseConnectOption(const QString& text, LinkConfig* config, QString* error)
       }
     }
   } else {
-    *error = QStringLiteral("--connect %1: write udp:HOST:PORT or serial:DEVICE[@BAUD]").arg(text);
+    *error =
+        QStringLiteral("--connect %1: write udp:HOST:PORT, tcp:HOST:PORT or serial:DEVICE[@BAUD]")
+            .arg(text);
     return false;
   }
   *config = c;

@@ -12,7 +12,8 @@ namespace bd {
 
 class MainWindow;
 
-// "udp:HOST:PORT" or "serial:DEVICE[@BAUD]"; false with `error` set for anything else.
+// "udp:HOST:PORT", "tcp:HOST:PORT" or "serial:DEVICE[@BAUD]"; false with `error` set for anything
+// else.
 bool parseConnectOption(const QString& text, LinkConfig* config, QString* error);
 
 // Connects the window's Robot panel, waits (bounded) until the robot is online, sends the shown

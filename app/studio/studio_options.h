@@ -32,8 +32,9 @@ struct StudioOptions {
   QCommandLineOption connectTo{
       QStringLiteral("connect"),
       QStringLiteral("Connect the Robot panel to <link>: udp:HOST:PORT (listen there, e.g. "
-                     "udp:127.0.0.1:14550) or serial:DEVICE[@BAUD]. With --screenshot: wait for "
-                     "the robot, send the planned path, start it, and grab after 3 s of driving."),
+                     "udp:127.0.0.1:14550), tcp:HOST:PORT (connect there, e.g. tcp:127.0.0.1:5760) "
+                     "or serial:DEVICE[@BAUD]. With --screenshot: wait for the robot, send the "
+                     "planned path, start it, and grab after 3 s of driving."),
       QStringLiteral("link")};
   QCommandLineOption language{
       QStringLiteral("language"),

@@ -120,6 +120,8 @@ QWidget* RobotPanel::makeLinkBox() {
   m_udp = new QRadioButton;
   m_udp->setObjectName(QStringLiteral("udpChoice"));
   m_udp->setChecked(true);
+  m_tcp = new QRadioButton;
+  m_tcp->setObjectName(QStringLiteral("tcpChoice"));
   m_port = new QComboBox;
   m_port->setObjectName(QStringLiteral("portList"));
   m_port->setEditable(true);  // a device the list does not show, e.g. a pseudo-terminal
@@ -137,6 +139,8 @@ QWidget* RobotPanel::makeLinkBox() {
   m_baud->setCurrentIndex(m_baud->findData(115200));
   m_address = new QLineEdit(QStringLiteral("127.0.0.1:14550"));
   m_address->setObjectName(QStringLiteral("udpAddress"));
+  m_tcpAddress = new QLineEdit(QStringLiteral("127.0.0.1:5760"));
+  m_tcpAddress->setObjectName(QStringLiteral("tcpAddress"));
   m_robot = valueLabel(QStringLiteral("robotDescription"));
   m_changeRobot = button(QStringLiteral("changeRobot"));
   m_connect = button(QStringLiteral("connectLink"));
@@ -146,9 +150,13 @@ QWidget* RobotPanel::makeLinkBox() {
     box->setTitle(tr("Link"));
     m_serial->setText(tr("Serial"));
     m_udp->setText(tr("UDP"));
+    m_tcp->setText(tr("TCP"));
     m_refresh->setText(tr("Refresh"));
     m_refresh->setToolTip(tr("Look for serial ports again"));
     m_address->setToolTip(tr("host:port this workstation listens on; the robot sends to it"));
+    m_tcpAddress->setToolTip(
+        tr("host:port the robot or simulator listens on; this workstation connects to it "
+           "(ArduPilot SITL: 127.0.0.1:5760)"));
     m_robot->setToolTip(
         tr("The document's robot (Parameters > Robot): the path is planned for its footprint and "
            "checked against it before it is sent"));
@@ -166,19 +174,22 @@ QWidget* RobotPanel::makeLinkBox() {
   grid->addWidget(m_baud, 1, 1, 1, 2);
   grid->addWidget(m_udp, 2, 0);
   grid->addWidget(m_address, 2, 1, 1, 2);
+  grid->addWidget(m_tcp, 3, 0);
+  grid->addWidget(m_tcpAddress, 3, 1, 1, 2);
   auto* robot = new QHBoxLayout;
   robot->addWidget(m_robot, 1);
   robot->addWidget(m_changeRobot, 0, Qt::AlignTop);
-  grid->addLayout(robot, 3, 0, 1, 3);
+  grid->addLayout(robot, 4, 0, 1, 3);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_connect);
   buttons->addWidget(m_disconnect);
-  grid->addLayout(buttons, 4, 0, 1, 3);
+  grid->addLayout(buttons, 5, 0, 1, 3);
 
   connect(m_refresh, &QToolButton::clicked, this, &RobotPanel::refreshPorts);
   connect(m_connect, &QPushButton::clicked, this, &RobotPanel::connectLink);
   connect(m_disconnect, &QPushButton::clicked, this, &RobotPanel::disconnectLink);
-  connect(m_serial, &QRadioButton::toggled, this, &RobotPanel::updateEnabled);
+  for (QRadioButton* choice : {m_serial, m_udp, m_tcp})
+    connect(choice, &QRadioButton::toggled, this, &RobotPanel::updateEnabled);
   connect(m_changeRobot, &QPushButton::clicked, this, &RobotPanel::changeRobotRequested);
   return box;
 }
@@ -309,12 +320,15 @@ bool RobotPanel::linkConfig(LinkConfig* config, QString* error) const {
       return false;
     }
   } else {
-    c.kind = LinkConfig::Kind::Udp;
-    const QString text = m_address->text().trimmed();
+    const bool udp = m_udp->isChecked();
+    c.kind = udp ? LinkConfig::Kind::Udp : LinkConfig::Kind::Tcp;
+    const QString text = (udp ? m_address : m_tcpAddress)->text().trimmed();
     const std::optional<HostPort> address = parseHostPort(text);
     if (!address) {
       if (error)
-        *error = tr("'%1' is not a UDP address: write host:port, e.g. 127.0.0.1:14550").arg(text);
+        *error =
+            udp ? tr("'%1' is not a UDP address: write host:port, e.g. 127.0.0.1:14550").arg(text)
+                : tr("'%1' is not a TCP address: write host:port, e.g. 127.0.0.1:5760").arg(text);
       return false;
     }
     c.host = address->host;
@@ -325,9 +339,11 @@ bool RobotPanel::linkConfig(LinkConfig* config, QString* error) const {
 }
 
 void RobotPanel::setLinkConfig(const LinkConfig& config) {
-  if (config.kind == LinkConfig::Kind::Udp) {
-    m_udp->setChecked(true);
-    m_address->setText(QStringLiteral("%1:%2").arg(config.host).arg(config.port));
+  if (config.kind == LinkConfig::Kind::Udp || config.kind == LinkConfig::Kind::Tcp) {
+    const bool udp = config.kind == LinkConfig::Kind::Udp;
+    (udp ? m_udp : m_tcp)->setChecked(true);
+    (udp ? m_address : m_tcpAddress)
+        ->setText(QStringLiteral("%1:%2").arg(config.host).arg(config.port));
   } else {
     m_serial->setChecked(true);
     m_port->setEditText(config.device);
@@ -550,12 +566,13 @@ void RobotPanel::updateEnabled() {
   const bool online = isOnline();
   const bool busy = uploadBusy();
   const bool serial = m_serial->isChecked();
-  for (QWidget* w : std::initializer_list<QWidget*>{m_serial, m_udp})
+  for (QWidget* w : std::initializer_list<QWidget*>{m_serial, m_udp, m_tcp})
     w->setEnabled(!connected);
   m_port->setEnabled(!connected && serial);
   m_refresh->setEnabled(!connected && serial);
   m_baud->setEnabled(!connected && serial);
-  m_address->setEnabled(!connected && !serial);
+  m_address->setEnabled(!connected && m_udp->isChecked());
+  m_tcpAddress->setEnabled(!connected && m_tcp->isChecked());
   m_connect->setEnabled(!connected);
   m_disconnect->setEnabled(connected);
   m_send->setEnabled(online && !busy);

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
-// The Robot dock: choose a link (a serial port at a baud rate, or UDP host:port), connect, watch
-// the link (state, heartbeat age, frames lost, bytes, bad CRC), send the path with a progress bar,
-// drive the mission (Start, Pause, Continue, Stop, the always-visible Emergency stop) and read a
-// bounded log of what went each way, and the document's robot (read-only: one robot, chosen in
-// the Parameters panel). The link itself runs in a worker thread (RobotLink).
+// The Robot dock: choose a link (a serial port at a baud rate, UDP host:port to listen on, or TCP
+// host:port to connect to, e.g. ArduPilot SITL's 5760), connect, watch the link (state, heartbeat
+// age, frames lost, bytes, bad CRC), send the path with a progress bar, drive the mission (Start,
+// Pause, Continue, Stop, the always-visible Emergency stop) and read a bounded log of what went
+// each way, and the document's robot (read-only: one robot, chosen in the Parameters panel). The
+// link itself runs in a worker thread (RobotLink).
 // Emergency stop: Ctrl+Space, or the Pause key, from anywhere in the application while connected.
 #pragma once
 
@@ -40,7 +41,7 @@ class RobotPanel : public QWidget {
   explicit RobotPanel(QWidget* parent = nullptr);
   ~RobotPanel() override;
 
-  // The link as the controls describe it; false (and `error`) for a malformed UDP address.
+  // The link as the controls describe it; false (and `error`) for a malformed UDP or TCP address.
   bool linkConfig(LinkConfig* config, QString* error = nullptr) const;
   // Sets the controls (kind, device or host:port, baud) without connecting.
   void setLinkConfig(const LinkConfig& config);
@@ -113,10 +114,12 @@ class RobotPanel : public QWidget {
   RobotLink* m_link;
   QRadioButton* m_serial = nullptr;
   QRadioButton* m_udp = nullptr;
+  QRadioButton* m_tcp = nullptr;
   QComboBox* m_port = nullptr;
   QToolButton* m_refresh = nullptr;
   QComboBox* m_baud = nullptr;
-  QLineEdit* m_address = nullptr;
+  QLineEdit* m_address = nullptr;     // UDP: host:port this workstation listens on
+  QLineEdit* m_tcpAddress = nullptr;  // TCP: host:port it connects to
   QLabel* m_robot = nullptr;
   QPushButton* m_changeRobot = nullptr;
   QPushButton* m_connect = nullptr;

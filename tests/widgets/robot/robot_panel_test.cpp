@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The Robot panel in the main window, against an in-process simulated robot over UDP on 127.0.0.1:
-// the real Bulldozer planner plans map 4, the panel sends the path, the robot drives it, and the
-// canvas shows its pose, trail and current waypoint. Waits are on signals and conditions with
-// generous timeouts; nothing here measures time.
+// The Robot panel in the main window, against an in-process simulated robot over UDP (and TCP) on
+// 127.0.0.1: the real Bulldozer planner plans map 4, the panel sends the path, the robot drives
+// it, and the canvas shows its pose, trail and current waypoint. Waits are on signals and
+// conditions with generous timeouts; nothing here measures time.
 #include "widgets/robot/robot_panel.h"
 
 #include <gtest/gtest.h>
@@ -11,8 +11,10 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRadioButton>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -26,9 +28,11 @@
 #include <vector>
 
 #include "planner/link/mission_items.h"
+#include "tests/transport/free_tcp_port.h"
 #include "tests/widgets/robot/udp_vehicle.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
+#include "transport/tcp_transport.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
@@ -88,14 +92,17 @@ class RobotPanelTest : public ::testing::Test {
 
   // A robot standing on the map's start, facing down the map (towards the goal).
   // Twice real time: quick, and the mission still lasts seconds (Pause must find it driving).
-  std::unique_ptr<VehicleLink> startVehicle() {
+  mav::VehicleOptions vehicleOptions() const {
     mav::VehicleOptions options;
     options.speedFactor = 2.0;
     const OccupancyGrid& map = m_window->document()->map();
     options.map = map;
     const Point2 start = map.toWorld(m_window->document()->start());
     options.initialPose = {start.x, start.y, -M_PI / 2};
-    auto vehicle = test::makeUdpVehicle(m_port, options);
+    return options;
+  }
+  std::unique_ptr<VehicleLink> startVehicle() {
+    auto vehicle = test::makeUdpVehicle(m_port, vehicleOptions());
     EXPECT_TRUE(vehicle->start());
     return vehicle;
   }
@@ -207,6 +214,42 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   // The log shows both directions of the upload.
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_COUNT")));
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_ACK")));
+}
+
+// As to ArduPilot SITL's TCP 5760: the robot listens, the panel connects, chosen as a user does.
+TEST_F(RobotPanelTest, ConnectsOverTcpToARobotListeningAndSendsThePath) {
+  const quint16 port = test::freeTcpPort();
+  VehicleLink vehicle(vehicleOptions(),
+                      std::make_unique<TcpTransport>(TcpTransport::Role::Listen,
+                                                     QStringLiteral("127.0.0.1"), port));
+  ASSERT_TRUE(vehicle.start());
+  auto* tcp = m_panel->findChild<QRadioButton*>(QStringLiteral("tcpChoice"));
+  auto* address = m_panel->findChild<QLineEdit*>(QStringLiteral("tcpAddress"));
+  ASSERT_NE(tcp, nullptr);
+  ASSERT_NE(address, nullptr);
+  EXPECT_EQ(address->text(), QStringLiteral("127.0.0.1:5760"));
+  tcp->click();
+  EXPECT_TRUE(address->isEnabled());
+  EXPECT_FALSE(m_panel->findChild<QLineEdit*>(QStringLiteral("udpAddress"))->isEnabled());
+  address->setText(QStringLiteral("nowhere"));
+  button("connectLink")->click();
+  EXPECT_TRUE(m_panel->errorText().contains(QStringLiteral("'nowhere' is not a TCP address")))
+      << m_panel->errorText().toStdString();
+  EXPECT_FALSE(m_panel->isConnected());
+
+  address->setText(QStringLiteral("127.0.0.1:%1").arg(port));
+  LinkConfig config;
+  ASSERT_TRUE(m_panel->linkConfig(&config));
+  EXPECT_EQ(config.kind, LinkConfig::Kind::Tcp);
+  EXPECT_EQ(config.port, port);
+  button("connectLink")->click();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return m_panel->isOnline(); }, kLong))
+      << m_panel->stateText().toStdString();
+  EXPECT_FALSE(address->isEnabled());
+  m_prompter.proceedAnswer = false;
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_EQ(vehicle.vehicle().mission().size(), plannedPath().size());
+  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("tcp 127.0.0.1:%1").arg(port)));
 }
 
 // #11: one robot. A point robot's path never reaches real hardware without a question.
