@@ -216,8 +216,8 @@ void TcpTransport::onConnected() {
 void TcpTransport::onNewConnection() {
   while (QTcpSocket* socket = m_server->nextPendingConnection()) {
     if (m_client) {
-      // One client at a time, as ArduPilot SITL's serial-over-TCP port: a second ground station
-      // is closed at once (its link goes Lost and retries until the first one has left).
+      // One client at a time: the link is one ground station's, as a serial line is. A second
+      // one is closed at once (its link goes Lost and retries until the first one has left).
       ++m_refusedClients;
       const QString peer = peerOf(*socket);
       const QString host = socket->peerAddress().toString();
