@@ -27,7 +27,16 @@ class ScriptedPrompter : public Prompter {
     return proceedAnswer;
   }
 
+  RestartChoice askRestart(QWidget*, const QString& question, bool canResume) override {
+    restartQuestions << question;
+    lastCanResume = canResume;
+    return restartAnswer;
+  }
+
   SaveChoice saveAnswer = SaveChoice::Discard;
+  RestartChoice restartAnswer = RestartChoice::Cancel;
+  QStringList restartQuestions;
+  bool lastCanResume = false;
   bool restoreAnswer = true;
   int saveQuestions = 0, restoreQuestions = 0;
   QString restoreOriginal;

@@ -671,6 +671,7 @@ void MainWindow::onPlanResult(const PlanResponse& response) {
   if (response.result.ok())
     m_trackingUpdate.start();  // debounced: live mode plans many times a second
   showPlanStatus(response);
+  sendReplannedPath(response);
   emit planShown(response.result.ok());
 }
 

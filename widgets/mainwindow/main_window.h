@@ -9,9 +9,11 @@
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "planner/core/geometry.h"
+#include "planner/tracking/pose.h"
 #include "widgets/mainwindow/retranslator.h"
 #include "widgets/planning/plan_worker.h"
 
@@ -100,6 +102,9 @@ class MainWindow : public QMainWindow {
   // the document's robot is a point or larger than the radius the path was planned for. false
   // when nothing was sent (no path, no robot, or the user cancelled the warning).
   bool sendPathToRobot();
+  void askHowToRestart(const QString& question);
+  void replanFromRobot();
+  void sendReplannedPath(const PlanResponse& response);
 
  signals:
   void planShown(bool ok);  // a newest plan's result reached the canvas
@@ -178,6 +183,9 @@ class MainWindow : public QMainWindow {
   TrackingPanel* m_trackingPanel = nullptr;
   RobotPanel* m_robotPanel = nullptr;
   Path m_sendingPath;        // pixels, the path of the upload in flight
+  std::optional<Pose2> m_robotPose;  // the robot's last reported pose (map frame)
+  bool m_replanThenDrive = false;    // the next plan goes to the robot (re-plan from here)
+  bool m_startAfterUpload = false;   // ... and starts once the robot holds it
   QTimer m_trailToTracking;  // the live trail reaches the tracking plot a few times a second
   QTimer m_trackingUpdate;
   Path m_trackedPath;

@@ -14,14 +14,13 @@
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/prompter.h"
 #include "widgets/panels/parameters_panel.h"
+#include "widgets/robot/robot_link.h"
 #include "widgets/robot/robot_panel.h"
 #include "widgets/tracking/tracking_panel.h"
 
 namespace bd {
 
 namespace {
-
-constexpr std::uint8_t kVehicleSystem = 1, kVehicleComponent = 1;  // PROTOCOL.md's vehicle ids
 
 // The robot radius (metres) the plan's obstacles were inflated by; 0 for a planner without one.
 double plannedRobotRadius(const PlanResponse& plan) {
@@ -57,7 +56,9 @@ void MainWindow::createRobotDock() {
   connect(m_robotPanel, &RobotPanel::changeRobotRequested, this, &MainWindow::showRobotSelector);
 
   connect(m_robotPanel, &RobotPanel::sendRequested, this, &MainWindow::sendPathToRobot);
+  connect(m_robotPanel, &RobotPanel::startNeedsChoice, this, &MainWindow::askHowToRestart);
   connect(m_robotPanel, &RobotPanel::poseChanged, this, [this](const Pose2& pose) {
+    m_robotPose = pose;
     m_canvas->setRobotPose(pose);
     m_canvas->appendTrail({pose.x, pose.y});
     if (!m_trailToTracking.isActive())
@@ -74,10 +75,15 @@ void MainWindow::createRobotDock() {
     if (ok)
       m_canvas->setMissionPath(m_sendingPath);
     m_sendingPath.clear();
+    // The user chose "re-plan from here" and drive: the new mission starts once it is held.
+    if (std::exchange(m_startAfterUpload, false) && ok)
+      m_robotPanel->startMission();
   });
   connect(m_robotPanel, &RobotPanel::linkStateChanged, this, [this](LinkState state) {
-    if (state == LinkState::Disconnected)
+    if (state == LinkState::Disconnected) {
       m_canvas->clearRobotPose();
+      m_robotPose.reset();
+    }
   });
   connect(m_robotPanel, &RobotPanel::problem, this,
           [this](const QString& text) { statusBar()->showMessage(text, 15000); });
@@ -139,18 +145,75 @@ bool MainWindow::sendPathToRobot() {
     m_robotPanel->note(tr("Not sent: the path was not planned for the robot's footprint."));
     return false;
   }
-  std::vector<mav::MissionItemInt> items;
-  try {
-    items = mav::missionFromPixelPath(*plan->problem.map, plan->result.path, kVehicleSystem,
-                                      kVehicleComponent);
-  } catch (const InputError& e) {
-    m_robotPanel->showProblem(tr("Not sent: %1").arg(QString::fromUtf8(e.what())));
+  const OccupancyGrid& map = *plan->problem.map;
+  PathUpload upload;
+  for (const Point2& p : plan->result.path)
+    upload.worldPath.push_back(map.toWorld(p));
+  upload.datum = map.datum();
+  const QString autopilot = m_robotPanel->link()->vehicle().autopilot;
+  if (!upload.datum && autopilot != QLatin1String("generic") && !autopilot.isEmpty()) {
+    m_robotPanel->showProblem(
+        tr("Not sent: %1 takes latitude / longitude waypoints, and this map has no geodetic "
+           "datum. Give the map its place on the Earth (Map > Geodetic Datum...) first.")
+            .arg(autopilot == QLatin1String("px4") ? QStringLiteral("PX4")
+                                                   : QStringLiteral("ArduPilot")));
     return false;
   }
-  if (!m_robotPanel->sendMission(std::move(items)))
+  if (!m_robotPanel->sendPath(std::move(upload)))
     return false;
   m_sendingPath = plan->result.path;
   return true;
+}
+
+// Start after a stop, an emergency stop or the end of the mission: never a silent drive back to
+// waypoint 1. Resume drives on from the waypoint it was heading for; re-plan moves the start to
+// where the robot stands (an undoable edit), plans, sends, and starts the new mission; "from
+// waypoint 1" is the old mission again, asked for by name.
+void MainWindow::askHowToRestart(const QString& question) {
+  const bool canResume = m_robotPanel->missionState() != mav::MissionState::Done;
+  switch (m_prompter->askRestart(this, question, canResume)) {
+    case Prompter::RestartChoice::Resume:
+      m_robotPanel->resumeMission();
+      break;
+    case Prompter::RestartChoice::Restart:
+      m_robotPanel->restartMission();
+      break;
+    case Prompter::RestartChoice::Replan:
+      replanFromRobot();
+      break;
+    case Prompter::RestartChoice::Cancel:
+      m_robotPanel->note(tr("Start cancelled: the robot stays where it is."));
+      break;
+  }
+}
+
+void MainWindow::replanFromRobot() {
+  if (!m_robotPose) {
+    m_robotPanel->showProblem(tr("Not re-planned: the robot has not reported where it is."));
+    return;
+  }
+  const Point2 pixel = m_document->map().toPixel({m_robotPose->x, m_robotPose->y});
+  if (!m_document->map().contains(pixel)) {
+    m_robotPanel->showProblem(tr("Not re-planned: the robot stands outside the map."));
+    return;
+  }
+  m_document->moveStart(pixel);
+  m_replanThenDrive = true;
+  m_robotPanel->note(tr("Re-planning from the robot's position (%1, %2)")
+                         .arg(pixel.x, 0, 'f', 1)
+                         .arg(pixel.y, 0, 'f', 1));
+  plan();
+}
+
+// A plan asked for by replanFromRobot goes to the robot, and starts once it is held.
+void MainWindow::sendReplannedPath(const PlanResponse& response) {
+  if (!std::exchange(m_replanThenDrive, false))
+    return;
+  if (!response.result.ok()) {
+    m_robotPanel->showProblem(tr("Re-planning from the robot's position failed: the robot stays."));
+    return;
+  }
+  m_startAfterUpload = sendPathToRobot();
 }
 
 }  // namespace bd

@@ -47,4 +47,24 @@ bool MessageBoxPrompter::askProceed(QWidget* parent, const QString& title, const
   return box.clickedButton() == go;
 }
 
+Prompter::RestartChoice MessageBoxPrompter::askRestart(QWidget* parent, const QString& question,
+                                                       bool canResume) {
+  QMessageBox box(QMessageBox::Question, QCoreApplication::translate("Prompter", "Start the Robot Again"), question,
+                  QMessageBox::Cancel, parent);
+  QPushButton* resume =
+      canResume ? box.addButton(QCoreApplication::translate("Prompter", "Resume"), QMessageBox::AcceptRole) : nullptr;
+  QPushButton* replan = box.addButton(QCoreApplication::translate("Prompter", "Re-plan From Here"), QMessageBox::AcceptRole);
+  QPushButton* restart =
+      box.addButton(QCoreApplication::translate("Prompter", "From Waypoint 1"), QMessageBox::DestructiveRole);
+  box.setDefaultButton(QMessageBox::Cancel);
+  box.exec();
+  if (resume && box.clickedButton() == resume)
+    return RestartChoice::Resume;
+  if (box.clickedButton() == replan)
+    return RestartChoice::Replan;
+  if (box.clickedButton() == restart)
+    return RestartChoice::Restart;
+  return RestartChoice::Cancel;
+}
+
 }  // namespace bd

@@ -12,6 +12,8 @@ namespace bd {
 class Prompter {
  public:
   enum class SaveChoice { Save, Discard, Cancel };
+  // Start after the robot was stopped part way (or finished): how to go on.
+  enum class RestartChoice { Resume, Replan, Restart, Cancel };
   virtual ~Prompter() = default;
   virtual SaveChoice askSaveChanges(QWidget* parent, const QString& documentName) = 0;
   virtual bool askRestoreRecovery(QWidget* parent, const QString& when,
@@ -20,6 +22,8 @@ class Prompter {
   // A warning the user may override: true means go ahead (`proceed` names that button).
   virtual bool askProceed(QWidget* parent, const QString& title, const QString& text,
                           const QString& proceed) = 0;
+  // `question` says where the robot stopped; Resume is offered only when `canResume`.
+  virtual RestartChoice askRestart(QWidget* parent, const QString& question, bool canResume) = 0;
 };
 
 class MessageBoxPrompter : public Prompter {
@@ -29,6 +33,7 @@ class MessageBoxPrompter : public Prompter {
   void showError(QWidget* parent, const QString& title, const QString& text) override;
   bool askProceed(QWidget* parent, const QString& title, const QString& text,
                   const QString& proceed) override;
+  RestartChoice askRestart(QWidget* parent, const QString& question, bool canResume) override;
 };
 
 }  // namespace bd

@@ -202,9 +202,14 @@ QWidget* RobotPanel::makeStatusBox() {
   m_framesLost = valueLabel(QStringLiteral("framesLost"));
   m_bytes = valueLabel(QStringLiteral("bytesInOut"));
   m_badCrc = valueLabel(QStringLiteral("badCrc"));
-  QLabel* labels[5];
+  m_mission = valueLabel(QStringLiteral("missionState"));
+  m_vehicle = valueLabel(QStringLiteral("vehicleStatus"));
+  m_mission->setStyleSheet(QStringLiteral("font-weight: bold;"));
+  QLabel* labels[7];
   for (QLabel*& label : labels)
     label = new QLabel;
+  form->addRow(labels[5], m_mission);
+  form->addRow(labels[6], m_vehicle);
   form->addRow(labels[0], m_state);
   form->addRow(labels[1], m_heartbeat);
   form->addRow(labels[2], m_framesLost);
@@ -217,6 +222,8 @@ QWidget* RobotPanel::makeStatusBox() {
     labels[2]->setText(tr("Frames lost"));
     labels[3]->setText(tr("Bytes in / out"));
     labels[4]->setText(tr("Bad CRC"));
+    labels[5]->setText(tr("Mission"));
+    labels[6]->setText(tr("Vehicle"));
   });
   m_error = new QLabel;
   m_error->setObjectName(QStringLiteral("linkError"));
@@ -284,7 +291,13 @@ void RobotPanel::wireLink() {
   connect(m_link, &RobotLink::statsChanged, this, &RobotPanel::onStatsChanged);
   connect(m_link, &RobotLink::uploadProgress, this, &RobotPanel::onUploadProgress);
   connect(m_link, &RobotLink::uploadFinished, this, &RobotPanel::onUploadFinished);
-  connect(m_link, &RobotLink::commandFinished, this, &RobotPanel::onCommandFinished);
+  connect(m_link, &RobotLink::actionFinished, this, &RobotPanel::onActionFinished);
+  connect(m_link, &RobotLink::startNeedsChoice, this, &RobotPanel::startNeedsChoice);
+  connect(m_link, &RobotLink::missionStateChanged, this, [this] {
+    showMission();
+    updateEnabled();
+  });
+  connect(m_link, &RobotLink::vehicleChanged, this, &RobotPanel::showVehicle);
   connect(m_link, &RobotLink::logLine, this, &RobotPanel::note);
   connect(m_link, &RobotLink::poseReceived, this, [this](double x, double y, double theta) {
     emit poseChanged(Pose2{x, y, theta});
@@ -462,6 +475,9 @@ void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
     showProblem(tr("Link lost: no heartbeat from the robot"));
   else if (state == LinkState::Disconnected && !detail.isEmpty() && before == LinkState::Connecting)
     showProblem(tr("Cannot connect: %1").arg(detail));
+  if (state == LinkState::Disconnected && before != LinkState::Connecting)
+    clearStale();
+  showMission();
   updateEnabled();
   emit linkStateChanged(state);
 }
@@ -475,6 +491,25 @@ void RobotPanel::onStatsChanged(const LinkStats& stats) {
 }
 
 // ---- mission -------------------------------------------------------------------------------
+
+bool RobotPanel::sendPath(PathUpload path) {
+  if (!isOnline()) {
+    showProblem(tr("Not sent: no robot online. Connect first."));
+    return false;
+  }
+  if (uploadBusy()) {
+    showProblem(tr("Not sent: an upload is still running."));
+    return false;
+  }
+  m_error->hide();
+  const int total = static_cast<int>(path.worldPath.size());
+  m_progress->setRange(0, std::max(1, total));
+  m_progress->setValue(0);
+  note(tr("Sending a path of %1 waypoints").arg(total));
+  m_link->sendPath(std::move(path));
+  updateEnabled();
+  return true;
+}
 
 bool RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
   if (!isOnline()) {
@@ -501,10 +536,12 @@ void RobotPanel::onUploadProgress(int acknowledged, int total) {
 }
 
 void RobotPanel::onUploadFinished(bool ok, const QString& message) {
-  if (ok)
-    note(tr("The robot accepted the path (%1 waypoints).").arg(m_progress->maximum()));
-  else
-    showProblem(tr("Upload failed: %1. The robot keeps its previous path.").arg(message));
+  if (ok) {
+    m_progress->setValue(m_progress->maximum());
+    note(tr("The robot holds the path: %1").arg(message));
+  } else {
+    showProblem(tr("Upload failed: %1").arg(message));
+  }
   updateEnabled();
   emit uploadFinished(ok, message);
 }
@@ -513,52 +550,133 @@ void RobotPanel::cancelUpload() {
   m_link->cancelUpload();
 }
 
-void RobotPanel::requestCommand(int command, const QString& name) {
-  m_pendingCommands.emplace_back(command, name);
-  note(tr("%1 requested").arg(name));
+static QString actionText(mav::Action action) {
+  switch (action) {
+    case mav::Action::Upload: return RobotPanel::tr("Send");
+    case mav::Action::Start: return RobotPanel::tr("Start");
+    case mav::Action::Resume: return RobotPanel::tr("Resume");
+    case mav::Action::Pause: return RobotPanel::tr("Pause");
+    case mav::Action::Continue: return RobotPanel::tr("Continue");
+    case mav::Action::Stop: return RobotPanel::tr("Stop");
+    case mav::Action::EmergencyStop: return RobotPanel::tr("Emergency stop");
+  }
+  return {};
+}
+
+void RobotPanel::request(mav::Action action) {
+  note(tr("%1 requested").arg(actionText(action)));
 }
 
 void RobotPanel::startMission() {
-  requestCommand(mav::MAV_CMD_MISSION_START, tr("Start"));
+  request(mav::Action::Start);
   m_link->startMission();
-  emit missionStarted();
+}
+
+void RobotPanel::resumeMission() {
+  request(mav::Action::Resume);
+  m_link->resumeMission();
+}
+
+void RobotPanel::restartMission() {
+  request(mav::Action::Start);
+  m_link->restartMission();
 }
 
 void RobotPanel::pauseMission() {
-  requestCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, tr("Pause"));
+  request(mav::Action::Pause);
   m_link->pauseMission();
 }
 
 void RobotPanel::continueMission() {
-  requestCommand(mav::MAV_CMD_DO_PAUSE_CONTINUE, tr("Continue"));
+  request(mav::Action::Continue);
   m_link->continueMission();
 }
 
 void RobotPanel::stopMission() {
-  requestCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, tr("Stop"));
+  request(mav::Action::Stop);
   m_link->stopMission();
 }
 
 void RobotPanel::emergencyStop() {
   if (!isConnected())
     return;
-  requestCommand(mav::MAV_CMD_COMPONENT_ARM_DISARM, tr("Emergency stop"));
+  request(mav::Action::EmergencyStop);
   m_link->emergencyStop();
 }
 
-void RobotPanel::onCommandFinished(int command, int result, const QString& message) {
-  QString name = tr("Command %1").arg(command);
-  const auto it = std::find_if(m_pendingCommands.begin(), m_pendingCommands.end(),
-                               [command](const auto& p) { return p.first == command; });
-  if (it != m_pendingCommands.end()) {
-    name = it->second;
-    m_pendingCommands.erase(it);
-  }
-  if (result == mav::MAV_RESULT_ACCEPTED)
-    note(tr("%1 acknowledged").arg(name));
+void RobotPanel::onActionFinished(int action, bool ok, const QString& message) {
+  const auto a = static_cast<mav::Action>(action);
+  if (ok)
+    note(tr("%1 done: %2").arg(actionText(a), message));
+  else if (a == mav::Action::Start && missionState() != mav::MissionState::Ready &&
+           message.contains(QLatin1Char('?')))
+    note(tr("%1: %2").arg(actionText(a), message));  // the question: the window asks it
   else
-    showProblem(tr("%1 failed: %2").arg(name, message));
-  emit commandFinished(command, result, message);
+    showProblem(tr("%1 failed: %2").arg(actionText(a), message));
+  if (ok && a == mav::Action::Start)
+    emit missionStarted();
+  updateEnabled();
+  emit actionFinished(action, ok, message);
+}
+
+mav::MissionState RobotPanel::missionState() const {
+  return m_link->missionState();
+}
+
+QString RobotPanel::missionText() const {
+  return m_mission->text();
+}
+
+QString RobotPanel::vehicleText() const {
+  return m_vehicle->text();
+}
+
+void RobotPanel::showMission() {
+  using S = mav::MissionState;
+  QString text;
+  switch (missionState()) {
+    case S::Idle: text = tr("No mission"); break;
+    case S::Uploading: text = tr("Uploading"); break;
+    case S::Ready: text = tr("Ready: press Start"); break;
+    case S::Running: text = tr("Running"); break;
+    case S::Paused: text = tr("Paused"); break;
+    case S::Holding: text = tr("Holding (stopped)"); break;
+    case S::EStopped: text = tr("Emergency-stopped"); break;
+    case S::Done: text = tr("Done"); break;
+    case S::LinkLost: text = tr("Link lost"); break;
+  }
+  m_mission->setText(isConnected() ? text : tr("Not connected"));
+}
+
+void RobotPanel::showVehicle(const VehicleInfo& v) {
+  if (v.autopilot.isEmpty()) {
+    m_vehicle->setText(tr("none"));
+    m_vehicle->setStyleSheet(QString());
+    return;
+  }
+  const QString name = v.autopilot == QLatin1String("ardupilot") ? QStringLiteral("ArduPilot")
+                       : v.autopilot == QLatin1String("px4")     ? QStringLiteral("PX4")
+                                                                 : tr("generic");
+  QString text = tr("%1, %2, %3").arg(name, v.armed ? tr("armed") : tr("disarmed"), v.mode);
+  if (v.failsafe)
+    text += tr(": FAILSAFE");
+  m_vehicle->setText(text);
+  m_vehicle->setStyleSheet(v.failsafe ? QStringLiteral("color: #b71c1c; font-weight: bold;")
+                                      : QString());
+}
+
+void RobotPanel::clearStale() {
+  m_heartbeat->setText(QStringLiteral("-"));
+  m_framesLost->setText(QStringLiteral("-"));
+  m_bytes->setText(QStringLiteral("-"));
+  m_badCrc->setText(QStringLiteral("-"));
+  m_error->hide();
+  m_currentItem = {0, 0};
+  m_progress->setRange(0, 1);
+  m_progress->setValue(0);
+  showCurrent();
+  showVehicle({});
+  showMission();
 }
 
 void RobotPanel::updateEnabled() {
@@ -575,10 +693,17 @@ void RobotPanel::updateEnabled() {
   m_tcpAddress->setEnabled(!connected && m_tcp->isChecked());
   m_connect->setEnabled(!connected);
   m_disconnect->setEnabled(connected);
-  m_send->setEnabled(online && !busy);
+  using S = mav::MissionState;
+  const S mission = missionState();
+  const bool driving = mission == S::Running || mission == S::Paused;
+  m_send->setEnabled(online && !busy && !driving);
   m_cancel->setEnabled(busy);
-  for (QPushButton* b : {m_start, m_pause, m_continue, m_stop})
-    b->setEnabled(online);
+  m_start->setEnabled(online && !busy &&
+                      (mission == S::Ready || mission == S::Holding || mission == S::EStopped ||
+                       mission == S::Done));
+  m_pause->setEnabled(online && mission == S::Running);
+  m_continue->setEnabled(online && mission == S::Paused);
+  m_stop->setEnabled(online && driving);
   m_emergencyAction->setEnabled(connected);
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "planner/link/messages.h"
+#include "planner/link/mission_control.h"
 #include "planner/tracking/pose.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
@@ -62,9 +63,15 @@ class RobotPanel : public QWidget {
   QString errorText() const;
   QString logText() const;
 
-  // Uploads a mission the window made from the path; Send path asks for it (sendRequested).
-  // false (and a problem shown) when no robot is online or an upload runs.
+  // Uploads the window's path, encoded for the vehicle's autopilot by the link; Send path asks for
+  // it (sendRequested). false (and a problem shown) when no robot is online or an upload runs.
+  bool sendPath(PathUpload path);
+  // Items as they are (local frame): tests and the generic vehicle.
   bool sendMission(std::vector<mav::MissionItemInt> items);
+  // The mission's state as the link's mission control has it, and what the panel shows of it.
+  mav::MissionState missionState() const;
+  QString missionText() const;
+  QString vehicleText() const;
   // A line in the log and, for a problem, in the panel's error line and the status bar.
   void note(const QString& line);
   void showProblem(const QString& text);
@@ -75,7 +82,9 @@ class RobotPanel : public QWidget {
   void disconnectLink();
   void refreshPorts();
   void cancelUpload();
-  void startMission();
+  void startMission();    // after a stop, an e-stop or the end: asks (startNeedsChoice)
+  void resumeMission();   // from the current waypoint
+  void restartMission();  // from waypoint 1, asked for explicitly
   void pauseMission();
   void continueMission();
   void stopMission();
@@ -86,9 +95,12 @@ class RobotPanel : public QWidget {
   void linkStateChanged(bd::LinkState state);
   void poseChanged(const bd::Pose2& world);
   void missionCurrentChanged(int seq);
-  void missionStarted();  // Start pressed: a new trail begins
+  void missionStarted();  // the vehicle drives a mission from its first waypoint: a new trail
   void uploadFinished(bool ok, const QString& message);
-  void commandFinished(int command, int result, const QString& message);
+  void actionFinished(int action, bool ok, const QString& message);  // action: mav::Action
+  // Start after a stop, an emergency stop or the end: the window asks the user (resume, re-plan
+  // from the robot's pose, or drive again from waypoint 1).
+  void startNeedsChoice(const QString& question);
   void changeRobotRequested();        // Change...: the window shows the Parameters' Robot selector
   void problem(const QString& text);  // upload failed, link lost, ...: for the status bar
 
@@ -107,8 +119,11 @@ class RobotPanel : public QWidget {
   void onStatsChanged(const LinkStats& stats);
   void onUploadProgress(int acknowledged, int total);
   void onUploadFinished(bool ok, const QString& message);
-  void onCommandFinished(int command, int result, const QString& message);
-  void requestCommand(int command, const QString& name);
+  void onActionFinished(int action, bool ok, const QString& message);
+  void request(mav::Action action);
+  void showMission();
+  void showVehicle(const VehicleInfo& vehicle);
+  void clearStale();  // on disconnect: nothing of the old link stays on show
   void updateEnabled();
 
   RobotLink* m_link;
@@ -144,8 +159,8 @@ class RobotPanel : public QWidget {
   LinkState m_shownState = LinkState::Disconnected;
   QString m_stateDetail;
   std::pair<int, int> m_currentItem{0, 0};  // the current waypoint and the count (0: none)
-  // The name of the last request per MAV_CMD (Stop and Emergency stop share one command).
-  std::vector<std::pair<int, QString>> m_pendingCommands;
+  QLabel* m_mission = nullptr;
+  QLabel* m_vehicle = nullptr;
 };
 
 }  // namespace bd

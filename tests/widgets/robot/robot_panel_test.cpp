@@ -128,13 +128,14 @@ class RobotPanelTest : public ::testing::Test {
       return false;
     return finished.front().at(0).toBool();
   }
-  // Waits for the COMMAND_ACK of `command`; its MAV_RESULT, or -2 when none came.
-  static int waitForCommand(QSignalSpy& spy, int command) {
+  // Waits for the end of `action`: 1 done (the vehicle's heartbeat showed it), 0 failed, -2 none
+  // came.
+  static int waitForAction(QSignalSpy& spy, mav::Action action) {
     for (int seen = 0;; ++seen) {
       if (seen >= spy.count() && !spy.wait(kLong))
         return -2;
-      if (spy.at(seen).at(0).toInt() == command)
-        return spy.at(seen).at(1).toInt();
+      if (spy.at(seen).at(0).toInt() == static_cast<int>(action))
+        return spy.at(seen).at(1).toBool() ? 1 : 0;
     }
   }
   const Path& plannedPath() const { return m_window->canvas()->plan()->result.path; }
@@ -173,12 +174,13 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   }
 
   // Start: the pose marker moves away from the start and the trail grows on the canvas.
-  QSignalSpy commands(m_panel, &RobotPanel::commandFinished);
+  QSignalSpy commands(m_panel, &RobotPanel::actionFinished);
   MapCanvas* canvas = m_window->canvas();
   ASSERT_TRUE(QTest::qWaitFor([&] { return canvas->robotPose().has_value(); }, kLong));
   const Pose2 before = *canvas->robotPose();
   button("startMission")->click();
-  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_MISSION_START), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(waitForAction(commands, mav::Action::Start), 1) << m_panel->errorText().toStdString();
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::Running);
   ASSERT_TRUE(QTest::qWaitFor(
       [&] {
         const Pose2 p = *canvas->robotPose();
@@ -196,11 +198,14 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
 
   // Pause and Continue reach the robot and are acknowledged.
   button("pauseMission")->click();
-  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_DO_PAUSE_CONTINUE), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(waitForAction(commands, mav::Action::Pause), 1);
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::Paused);
+  EXPECT_FALSE(button("pauseMission")->isEnabled());
+  EXPECT_TRUE(button("continueMission")->isEnabled());
   EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::Paused);
   commands.clear();
   button("continueMission")->click();
-  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_DO_PAUSE_CONTINUE), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(waitForAction(commands, mav::Action::Continue), 1);
   EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::Driving);
 
   // Emergency stop from the window (the toolbar's action) is acknowledged and stops the robot.
@@ -208,9 +213,13 @@ TEST_F(RobotPanelTest, SendsThePlannedPathAndTheRobotDrivesIt) {
   ASSERT_NE(emergency, nullptr);
   ASSERT_TRUE(emergency->isEnabled());
   emergency->trigger();
-  EXPECT_EQ(waitForCommand(commands, mav::MAV_CMD_COMPONENT_ARM_DISARM), mav::MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(waitForAction(commands, mav::Action::EmergencyStop), 1);
   EXPECT_EQ(vehicle->vehicle().mode(), mav::VehicleMode::EmergencyStopped);
-  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("Emergency stop acknowledged")));
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::EStopped);
+  EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("Emergency stop done")));
+  EXPECT_TRUE(m_panel->missionText().contains(QStringLiteral("Emergency-stopped")));
+  EXPECT_TRUE(button("startMission")->isEnabled());
+  EXPECT_FALSE(button("pauseMission")->isEnabled());
   // The log shows both directions of the upload.
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_COUNT")));
   EXPECT_TRUE(m_panel->logText().contains(QStringLiteral("MISSION_ACK")));
