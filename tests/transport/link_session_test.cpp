@@ -37,6 +37,13 @@ using test::freeUdpPort;
 using test::TestVehicle;
 using test::waitFor;
 
+LinkConfig udpConfig(quint16 port) {
+  LinkConfig c;
+  c.kind = LinkConfig::Kind::Udp;
+  c.port = port;
+  return c;
+}
+
 LinkConfig tcpConfig(quint16 port) {
   LinkConfig c;
   c.kind = LinkConfig::Kind::Tcp;
@@ -66,6 +73,17 @@ std::vector<mav::MissionItemInt> missionOf(int n) {
   for (int i = 0; i < n; ++i)
     path.push_back({0.25 * i - 3.1234567, 0.1 * std::sin(0.3 * i) + 7.0000123});
   return mav::missionFromWorldPath(path, 1, 1);
+}
+
+// Uploads an n-waypoint mission over an Online session: accepted, and `held()` is it exactly.
+template <typename Held>
+void expectUploadArrivesExact(LinkSession& session, int n, Held held) {
+  QSignalSpy finished(&session, &LinkSession::uploadFinished);
+  const auto mission = missionOf(n);
+  session.sendMission(mission);
+  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
+  EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(1).toString().toStdString();
+  EXPECT_EQ(held(), mission);
 }
 
 // The vehicle at a pty master, the session on its slave path.
@@ -320,32 +338,22 @@ TEST(LinkSession, AMissionArrivesExactOverALossyLine) {
 }
 
 TEST(LinkSession, UploadsOverUdpAsTheListeningSide) {
-  LinkConfig config;
-  config.kind = LinkConfig::Kind::Udp;
-  config.port = freeUdpPort();
+  const LinkConfig config = udpConfig(freeUdpPort());
   LinkSession session;
-  QSignalSpy finished(&session, &LinkSession::uploadFinished);
   session.connectLink(config);
   ASSERT_EQ(session.state(), LinkState::WaitingForVehicle);
   UdpTransport vehicleSocket(UdpTransport::Role::Send, QStringLiteral("127.0.0.1"), config.port);
   ASSERT_TRUE(vehicleSocket.open());
   TestVehicle vehicle(vehicleSocket);
   ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
-  const auto mission = missionOf(25);
-  session.sendMission(mission);
-  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
-  EXPECT_TRUE(finished.at(0).at(0).toBool());
-  EXPECT_EQ(vehicle.receiver().mission(), mission);
+  expectUploadArrivesExact(session, 25, [&] { return vehicle.receiver().mission(); });
 }
 
 // The first vehicle to speak is the one the session talks to; a second one is dropped, and
 // the log says so once.
 TEST(LinkSession, OverUdpASecondVehicleIsIgnoredAndLoggedOnce) {
-  LinkConfig config;
-  config.kind = LinkConfig::Kind::Udp;
-  config.port = freeUdpPort();
+  const LinkConfig config = udpConfig(freeUdpPort());
   LinkSession session;
-  QSignalSpy finished(&session, &LinkSession::uploadFinished);
   QSignalSpy log(&session, &LinkSession::logLine);
   session.connectLink(config);
   UdpTransport firstSocket(UdpTransport::Role::Send, QStringLiteral("127.0.0.1"), config.port);
@@ -355,11 +363,7 @@ TEST(LinkSession, OverUdpASecondVehicleIsIgnoredAndLoggedOnce) {
   UdpTransport secondSocket(UdpTransport::Role::Send, QStringLiteral("127.0.0.1"), config.port);
   ASSERT_TRUE(secondSocket.open());
   TestVehicle second(secondSocket);
-  const auto mission = missionOf(20);
-  session.sendMission(mission);
-  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
-  EXPECT_TRUE(finished.at(0).at(0).toBool());
-  EXPECT_EQ(first.receiver().mission(), mission);
+  expectUploadArrivesExact(session, 20, [&] { return first.receiver().mission(); });
   const auto ignored = [&] {
     QStringList lines;
     for (const auto& args : log)
@@ -385,15 +389,10 @@ TEST(LinkSession, UploadsOverTcpToTheSimulatorsVehicleListening) {
   const std::unique_ptr<VehicleLink> vehicle = tcpVehicle(0);
   const quint16 port = static_cast<TcpTransport&>(vehicle->transport()).localPort();
   LinkSession session;
-  QSignalSpy finished(&session, &LinkSession::uploadFinished);
   session.connectLink(tcpConfig(port));
   ASSERT_EQ(session.state(), LinkState::WaitingForVehicle);
   ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
-  const auto mission = missionOf(50);
-  session.sendMission(mission);
-  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
-  EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(1).toString().toStdString();
-  EXPECT_EQ(vehicle->vehicle().mission(), mission);
+  expectUploadArrivesExact(session, 50, [&] { return vehicle->vehicle().mission(); });
 }
 
 TEST(LinkSession, ARefusedTcpConnectionIsDisconnectedWithOneClearReason) {
@@ -413,7 +412,6 @@ TEST(LinkSession, ALostTcpConnectionComesBackWhenTheVehicleListensAgain) {
   const quint16 port = freeTcpPort();
   std::unique_ptr<VehicleLink> vehicle = tcpVehicle(port);
   LinkSession session;
-  QSignalSpy finished(&session, &LinkSession::uploadFinished);
   QSignalSpy states(&session, &LinkSession::stateChanged);
   session.connectLink(tcpConfig(port));
   ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
@@ -424,11 +422,10 @@ TEST(LinkSession, ALostTcpConnectionComesBackWhenTheVehicleListensAgain) {
                 .arg(port));
   vehicle = tcpVehicle(port);
   ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));
-  const auto mission = missionOf(10);
-  session.sendMission(mission);
-  ASSERT_TRUE(waitFor([&] { return finished.count() == 1; }));
-  EXPECT_TRUE(finished.at(0).at(0).toBool()) << finished.at(0).at(1).toString().toStdString();
-  EXPECT_EQ(vehicle->vehicle().mission(), mission);
+  ASSERT_GE(states.count(), 2);  // ..., Lost, WaitingForVehicle, Online
+  EXPECT_EQ(states.at(states.count() - 2).at(1).toString(),
+            QStringLiteral("back on tcp 127.0.0.1:%1").arg(port));
+  expectUploadArrivesExact(session, 10, [&] { return vehicle->vehicle().mission(); });
 }
 
 TEST(LinkSession, WorksFromAWorkerThreadThroughQueuedCalls) {
