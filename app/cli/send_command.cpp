@@ -195,7 +195,8 @@ Outcome runUpload(const SendOptions& o) {
                      if (action != static_cast<int>(mav::Action::Start))
                        return;
                      if (ok)
-                       finish(kOk, accepted + "; started: " + message);
+                       finish(kOk, accepted + "; mission started (" +
+                                       message.section(QStringLiteral(": "), 1) + ")");
                      else
                        finish(kPlannerFailed, "start failed: " + message);
                    });

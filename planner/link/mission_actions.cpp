@@ -36,8 +36,12 @@ ActionPlan expect(ActionPlan plan, Autopilot autopilot, std::optional<bool> arme
   std::string text;
   if (armed)
     text = *armed ? "armed" : "disarmed";
+  // "armed in AUTO" where the autopilot names its modes, "armed and driving" where it does not.
   if (mode)
-    text += (text.empty() ? "" : " in ") + modeWord(autopilot, *mode);
+    text += (text.empty() ? ""
+             : customModeFor(autopilot, *mode) ? " in "
+                                                : " and ") +
+            modeWord(autopilot, *mode);
   plan.expected = text;
   return plan;
 }

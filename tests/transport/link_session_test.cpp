@@ -16,6 +16,7 @@
 #include <numbers>
 
 #include "planner/link/command_client.h"
+#include "planner/link/mission_control.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
 #include "tests/transport/fault_relay.h"
@@ -178,27 +179,40 @@ TEST(LinkSession, ReportsAnOpenFailureAsDisconnectedWithTheReason) {
   EXPECT_TRUE(states.at(1).at(1).toString().contains(QStringLiteral("ttyNone")));
 }
 
-TEST(LinkSession, CommandsAreAcknowledgedOrRejected) {
+// An action is done when the vehicle's heartbeat shows it, not on a COMMAND_ACK: this vehicle
+// acknowledges every command but never arms.
+TEST(LinkSession, ActionsSucceedOnlyWhenTheVehiclesHeartbeatShowsThem) {
   SerialBench bench;
-  QSignalSpy commands(&bench.session, &LinkSession::commandFinished);
+  mav::ControlOptions control;
+  control.confirmTimeout = 300;
+  bench.session.setControlOptions(control);
+  QSignalSpy actions(&bench.session, &LinkSession::actionFinished);
   bench.connect();
   ASSERT_TRUE(waitFor([&] { return bench.session.state() == LinkState::Online; }));
+  expectUploadArrivesExact(bench.session, 5, [&] { return bench.vehicle->receiver().mission(); });
+  EXPECT_EQ(bench.session.missionState(), static_cast<int>(mav::MissionState::Ready));
   bench.session.startMission();
-  ASSERT_TRUE(waitFor([&] { return commands.count() == 1; }));
-  EXPECT_EQ(commands.at(0).at(0).toInt(), mav::MAV_CMD_MISSION_START);
-  EXPECT_EQ(commands.at(0).at(1).toInt(), mav::MAV_RESULT_ACCEPTED);
+  ASSERT_TRUE(waitFor([&] { return actions.count() == 1; }));
+  EXPECT_EQ(actions.at(0).at(0).toInt(), static_cast<int>(mav::Action::Start));
+  EXPECT_FALSE(actions.at(0).at(1).toBool());
+  EXPECT_TRUE(actions.at(0).at(2).toString().contains(
+      QStringLiteral("heartbeat shows disarmed in Idle, not armed and driving")))
+      << actions.at(0).at(2).toString().toStdString();
   bench.vehicle->setCommandResult(mav::MAV_RESULT_DENIED);
   bench.session.emergencyStop();
-  ASSERT_TRUE(waitFor([&] { return commands.count() == 2; }));
-  EXPECT_EQ(commands.at(1).at(0).toInt(), mav::MAV_CMD_COMPONENT_ARM_DISARM);
-  EXPECT_EQ(commands.at(1).at(1).toInt(), mav::MAV_RESULT_DENIED);
+  ASSERT_TRUE(waitFor([&] { return actions.count() == 2; }));
+  EXPECT_EQ(actions.at(1).at(0).toInt(), static_cast<int>(mav::Action::EmergencyStop));
+  EXPECT_FALSE(actions.at(1).at(1).toBool());
+  EXPECT_TRUE(actions.at(1).at(2).toString().contains(QStringLiteral("MAV_RESULT_DENIED")));
   // What the vehicle got: start from the first item; disarm with the force magic.
   std::vector<mav::CommandLong> sent;
   for (const mav::Message& m : bench.vehicle->received())
     if (const auto* c = std::get_if<mav::CommandLong>(&m))
       sent.push_back(*c);
   ASSERT_EQ(sent.size(), 2u);
+  EXPECT_EQ(sent[0].command, mav::MAV_CMD_MISSION_START);
   EXPECT_EQ(sent[0].param1, 0.0f);
+  EXPECT_EQ(sent[1].command, mav::MAV_CMD_COMPONENT_ARM_DISARM);
   EXPECT_EQ(sent[1].param1, 0.0f);
   EXPECT_EQ(sent[1].param2, mav::kForceDisarmMagic);
 }
@@ -319,11 +333,8 @@ TEST(LinkSession, AMissionArrivesExactOverALossyLine) {
   rates.dropFrame = 0.05;
   relay.setFaults(test::FaultRelay::AToB, rates, 11);
   relay.setFaults(test::FaultRelay::BToA, rates, 12);
-  TestVehicle vehicle(vehiclePort, {.itemTimeout = 100});
+  TestVehicle vehicle(vehiclePort, {.itemTimeout = 100});  // it asks again every 100 ms
   LinkSession session;
-  mav::UploadOptions options;
-  options.itemTimeout = 100;  // the unpaced line answers within milliseconds
-  session.setUploadOptions(options);
   QSignalSpy finished(&session, &LinkSession::uploadFinished);
   session.connectLink(serialConfig(sessionEnd.slavePath()));
   ASSERT_TRUE(waitFor([&] { return session.state() == LinkState::Online; }));

@@ -539,8 +539,11 @@ void RobotPanel::onUploadFinished(bool ok, const QString& message) {
   if (ok) {
     m_progress->setValue(m_progress->maximum());
     note(tr("The robot holds the path: %1").arg(message));
-  } else {
+  } else if (m_link->vehicle().autopilot == QLatin1String("ardupilot")) {
+    // ArduPilot stores items as they come: the message says what became of its mission.
     showProblem(tr("Upload failed: %1").arg(message));
+  } else {
+    showProblem(tr("Upload failed: %1. The robot keeps its previous path.").arg(message));
   }
   updateEnabled();
   emit uploadFinished(ok, message);

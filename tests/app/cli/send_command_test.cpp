@@ -103,7 +103,7 @@ TEST_F(SendCommand, UploadsOverTheSimulatorsSerialDeviceAndTheMissionIsThePath) 
   const CliRun run = runBulldozer({"send", "--port", QString::fromStdString(sim.firstLine()),
                                    "--path", qfile("path.csv"), "--world"});
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
-  EXPECT_TRUE(contains(run.out, "accepted by the vehicle: 60 items")) << run.out;
+  EXPECT_TRUE(contains(run.out, "accepted by the vehicle and read back exact: 60 waypoints")) << run.out;
   EXPECT_TRUE(contains(run.err, "60/60 items acknowledged")) << run.err;  // plain lines: no TTY
   EXPECT_FALSE(contains(run.err, "\r"));
   expectMissionIs(file("mission.csv"), path, 1e-9);
@@ -140,7 +140,7 @@ TEST_F(SendCommand, StartsOnAMapWithoutAStartPose) {
   const CliRun run = runBulldozer({"send", "--port", QString::fromStdString(sim.firstLine()),
                                    "--path", qfile("path.csv"), "--map", kMap4, "--start"});
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
-  EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
+  EXPECT_TRUE(contains(run.out, "mission started (the vehicle is armed and driving)")) << run.out;
   EXPECT_FALSE(contains(run.err, "off the map")) << run.err;
 }
 
@@ -153,7 +153,7 @@ TEST_F(SendCommand, UploadsAndStartsOverUdp) {
   const CliRun run =
       runBulldozer({"send", "--udp", endpoint, "--path", qfile("path.csv"), "--world", "--start"});
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
-  EXPECT_TRUE(contains(run.out, "mission started")) << run.out;
+  EXPECT_TRUE(contains(run.out, "mission started (the vehicle is armed and driving)")) << run.out;
   expectMissionIs(file("mission.csv"), path, 1e-9);
 }
 
@@ -174,7 +174,7 @@ TEST_F(SendCommand, UploadsOverTcpToTheSimulatorListening) {
   const CliRun run = runBulldozer({"send", "--tcp", QStringLiteral("127.0.0.1:%1").arg(port),
                                    "--map", kMap4, "--path", qfile("path.csv")});
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
-  EXPECT_TRUE(contains(run.out, "accepted by the vehicle: 30 items")) << run.out;
+  EXPECT_TRUE(contains(run.out, "accepted by the vehicle and read back exact: 30 waypoints")) << run.out;
   expectMissionIs(file("mission.csv"), expected, 0.5e-4);  // the 0.1 mm encoding
 }
 
