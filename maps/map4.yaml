@@ -10,3 +10,6 @@ free_thresh: 0.196
 # Bulldozer Studio: default start and goal, pixel units (x right, y down, top-left)
 start: [45.5, 8.5]
 goal: [45.5, 85.5]
+# Where the map lies on the Earth (latitude, longitude of the world origin; heading of +y from
+# north): PX4 SITL's default home, so that ArduPilot or PX4 vehicles take its global waypoints.
+datum: [47.397742, 8.545594, 0]
