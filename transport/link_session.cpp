@@ -550,6 +550,14 @@ void LinkSession::sendPath(const PathUpload& path) {
   d.upload(items, encoding);
 }
 
+void LinkSession::setDatum(const std::optional<GeoDatum>& datum) {
+  if (datum)
+    m_impl->plane.emplace(*datum);
+  else
+    m_impl->plane.reset();
+  m_impl->saidNoDatum = false;
+}
+
 void LinkSession::sendMission(const std::vector<mav::MissionItemInt>& items) {
   m_impl->upload(items, mav::MissionEncoding{});
 }

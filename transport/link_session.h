@@ -83,6 +83,9 @@ class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   // Encodes the path for the vehicle heard from (missionEncodingFor its autopilot) and uploads
   // it; uploadProgress while it goes, uploadFinished once at the end (after the read-back).
   void sendPath(const bd::PathUpload& path);
+  // The map's datum, for drawing GLOBAL_POSITION_INT before any path was sent (sendPath sets it
+  // too).
+  void setDatum(const std::optional<bd::GeoDatum>& datum);
   // Uploads items as they are, read as the local frame (the generic vehicle; tests).
   void sendMission(const std::vector<bd::mav::MissionItemInt>& items);
   void cancelUpload();

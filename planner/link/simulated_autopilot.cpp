@@ -269,6 +269,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::setMessageInterval(const Comma
   } else {
     return {MAV_RESULT_DENIED, ""};
   }
+  stream->next = m_wallNow;  // the new rate from now on
   return {};
 }
 

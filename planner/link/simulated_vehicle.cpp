@@ -123,6 +123,7 @@ void SimulatedVehicle::tick(Millis now) {
 }
 
 void SimulatedVehicle::advance(Millis now) {
+  m_wallNow = now;
   if (!m_epoch) {
     m_epoch = now;
     m_nextHeartbeat = m_nextPose = m_nextMissionCurrent = now;

@@ -236,6 +236,7 @@ class SimulatedVehicle {
     Millis next = 0;
   };
   std::vector<Stream> m_streams;
+  Millis m_wallNow = 0;  // the latest handle / tick time
   std::optional<LocalTangentPlane> m_plane;
   // The GCS-loss failsafe: the last ground-station heartbeat (wall ms), whether it triggered.
   std::optional<Millis> m_lastGcsHeartbeat;

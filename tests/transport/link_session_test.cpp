@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QThread>
 #include <QUdpSocket>
 #include <cmath>
@@ -116,6 +117,31 @@ TEST(LinkSession, GoesOnlineOnAVehicleHeartbeatAndWaitsAgainWhenTheyStop) {
   EXPECT_EQ(states.at(2).at(0).value<LinkState>(), LinkState::Online);
   EXPECT_TRUE(states.at(3).at(1).toString().contains(QStringLiteral("no vehicle heartbeat")));
   EXPECT_GE(bench.session.stats().heartbeatAge, 3.0);
+}
+
+// A gimbal's or a companion computer's HEARTBEAT (autopilot MAV_AUTOPILOT_INVALID) is not the
+// vehicle: the session waits for an autopilot's and says once what it ignored.
+TEST(LinkSession, AGimbalsHeartbeatIsNotTheVehicle) {
+  SerialBench bench;
+  bench.vehicle->setHeartbeats(false);
+  QSignalSpy log(&bench.session, &LinkSession::logLine);
+  bench.connect();
+  mav::Heartbeat gimbal;
+  gimbal.type = mav::MAV_TYPE_GIMBAL;
+  gimbal.autopilot = mav::MAV_AUTOPILOT_INVALID;
+  for (int i = 0; i < 3; ++i) {
+    bench.vehicle->send(gimbal);
+    QTest::qWait(100);
+  }
+  EXPECT_EQ(bench.session.state(), LinkState::WaitingForVehicle);
+  QStringList lines;
+  for (const auto& args : log)
+    lines << args.at(0).toString();
+  EXPECT_EQ(lines.filter(QStringLiteral("is not a vehicle's")).size(), 1)
+      << lines.join('\n').toStdString();
+  bench.vehicle->setHeartbeats(true);
+  ASSERT_TRUE(waitFor([&] { return bench.session.state() == LinkState::Online; }));
+  EXPECT_EQ(bench.session.vehicle().autopilot, QStringLiteral("generic"));
 }
 
 TEST(LinkSession, UploadsAMissionThatArrivesExact) {

@@ -8,6 +8,7 @@
 #include "planner/core/input_error.h"
 #include "widgets/document/change_parameter.h"
 #include "widgets/document/clear_map.h"
+#include "widgets/document/set_datum.h"
 #include "widgets/document/move_marker.h"
 #include "widgets/document/new_map.h"
 #include "widgets/document/paint_cells.h"
@@ -123,6 +124,20 @@ void MapDocument::resizeMap(int width, int height) {
   if (width == m_map.width() && height == m_map.height())
     return;
   m_undoStack->push(new ResizeMap(this, width, height));
+}
+
+void MapDocument::setDatum(std::optional<GeoDatum> datum) {
+  if (datum)
+    datum = validatedDatum(*datum, "datum");
+  if (datum == m_map.datum())
+    return;
+  m_undoStack->push(new SetDatum(this, datum));
+}
+
+void MapDocument::applyDatum(const std::optional<GeoDatum>& datum) {
+  m_map.setDatum(datum);
+  invalidateSnapshot();
+  emit datumChanged();
 }
 
 void MapDocument::clearMap() {

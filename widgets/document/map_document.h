@@ -68,6 +68,8 @@ class MapDocument : public QObject {
   // The robot's parameters (robot-radius, clearance) at once, one undo step named after it.
   void changeRobot(ParameterSet parameters, const QString& robotName);
   void resizeMap(int width, int height);
+  // Where the map lies on the Earth (nullopt: nowhere); does nothing when it would not change.
+  void setDatum(std::optional<GeoDatum> datum);
   void clearMap();
   void newMap(int width, int height, double resolution);
 
@@ -77,12 +79,14 @@ class MapDocument : public QObject {
   void applyGoal(Point2 p);
   void applyParameters(const std::string& plannerName, const ParameterSet& parameters);
   void applyMap(const OccupancyGrid& map, Point2 start, Point2 goal);
+  void applyDatum(const std::optional<GeoDatum>& datum);
 
  signals:
   void cellsChanged(const QRect& region);  // in pixels
   void startGoalChanged();
   void parametersChanged();
   void mapReplaced();  // size or whole content changed
+  void datumChanged();
   void filePathChanged(const QString& path);
   void modifiedChanged(bool modified);
 

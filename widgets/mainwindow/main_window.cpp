@@ -283,6 +283,8 @@ void MainWindow::createMenus() {
           &MainWindow::resizeMapWithDialog);
   connect(addMenuAction(edit, [] { return tr("&Clear Map"); }), &QAction::triggered, m_document,
           &MapDocument::clearMap);
+  connect(addMenuAction(edit, [] { return tr("Geodetic &Datum..."); }), &QAction::triggered, this,
+          &MainWindow::editDatumWithDialog);
   edit->addSeparator();
   auto* smaller = addMenuAction(
       edit, [] { return tr("Smaller Brush"); }, QKeySequence(Qt::Key_BracketLeft));

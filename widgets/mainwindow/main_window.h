@@ -102,6 +102,7 @@ class MainWindow : public QMainWindow {
   // the document's robot is a point or larger than the radius the path was planned for. false
   // when nothing was sent (no path, no robot, or the user cancelled the warning).
   bool sendPathToRobot();
+  void editDatumWithDialog();
   void askHowToRestart(const QString& question);
   void replanFromRobot();
   void sendReplannedPath(const PlanResponse& response);

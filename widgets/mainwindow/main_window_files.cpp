@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // MainWindow: opening, saving, exporting, recent files, drag and drop, autosave and recovery.
+#include <QCheckBox>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDialog>
@@ -303,6 +304,53 @@ void MainWindow::resizeMapWithDialog() {
   connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
   if (dialog.exec() == QDialog::Accepted && mapSizeAllowed(width->value(), height->value()))
     m_document->resizeMap(width->value(), height->value());
+}
+
+// Where the map lies on the Earth: latitude and longitude of its world origin and the heading of
+// its +y axis, saved with the map; ArduPilot and PX4 robots take their waypoints through it.
+void MainWindow::editDatumWithDialog() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Geodetic Datum"));
+  auto* form = new QFormLayout(&dialog);
+  auto* none = new QCheckBox(tr("The map has no place on the Earth"), &dialog);
+  const auto degrees = [&dialog](double min, double max, int decimals, double value) {
+    auto* box = new QDoubleSpinBox(&dialog);
+    box->setRange(min, max);
+    box->setDecimals(decimals);
+    box->setValue(value);
+    box->setSuffix(QStringLiteral(" \u00b0"));
+    return box;
+  };
+  const std::optional<GeoDatum> current = m_document->map().datum();
+  const GeoDatum shown = current.value_or(GeoDatum{});
+  QDoubleSpinBox* latitude = degrees(-89.9, 89.9, 7, shown.latitude);
+  QDoubleSpinBox* longitude = degrees(-180.0, 180.0, 7, shown.longitude);
+  QDoubleSpinBox* heading = degrees(0.0, 359.999, 3, shown.heading);
+  latitude->setObjectName(QStringLiteral("datumLatitude"));
+  longitude->setObjectName(QStringLiteral("datumLongitude"));
+  heading->setObjectName(QStringLiteral("datumHeading"));
+  heading->setToolTip(tr("The compass bearing of the map's up (+y) axis, clockwise from true north"));
+  none->setChecked(!current);
+  form->addRow(none);
+  form->addRow(tr("Latitude of the world origin"), latitude);
+  form->addRow(tr("Longitude of the world origin"), longitude);
+  form->addRow(tr("Heading of the map's up axis"), heading);
+  const auto enable = [=] {
+    for (QWidget* w : std::initializer_list<QWidget*>{latitude, longitude, heading})
+      w->setEnabled(!none->isChecked());
+  };
+  connect(none, &QCheckBox::toggled, &dialog, enable);
+  enable();
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  form->addRow(buttons);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  if (dialog.exec() != QDialog::Accepted)
+    return;
+  if (none->isChecked())
+    m_document->setDatum(std::nullopt);
+  else
+    m_document->setDatum(GeoDatum{latitude->value(), longitude->value(), heading->value()});
 }
 
 bool MainWindow::mapSizeAllowed(int width, int height) {

@@ -56,6 +56,11 @@ void MainWindow::createRobotDock() {
   connect(m_robotPanel, &RobotPanel::changeRobotRequested, this, &MainWindow::showRobotSelector);
 
   connect(m_robotPanel, &RobotPanel::sendRequested, this, &MainWindow::sendPathToRobot);
+  // The robot's reported latitude / longitude is drawn through the map's datum.
+  const auto datumToLink = [this] { m_robotPanel->link()->setDatum(m_document->map().datum()); };
+  connect(m_document, &MapDocument::datumChanged, this, datumToLink);
+  connect(m_document, &MapDocument::mapReplaced, this, datumToLink);
+  datumToLink();
   connect(m_robotPanel, &RobotPanel::startNeedsChoice, this, &MainWindow::askHowToRestart);
   connect(m_robotPanel, &RobotPanel::poseChanged, this, [this](const Pose2& pose) {
     m_robotPose = pose;
@@ -154,7 +159,7 @@ bool MainWindow::sendPathToRobot() {
   if (!upload.datum && autopilot != QLatin1String("generic") && !autopilot.isEmpty()) {
     m_robotPanel->showProblem(
         tr("Not sent: %1 takes latitude / longitude waypoints, and this map has no geodetic "
-           "datum. Give the map its place on the Earth (Map > Geodetic Datum...) first.")
+           "datum. Give the map its place on the Earth (Edit > Geodetic Datum...) first.")
             .arg(autopilot == QLatin1String("px4") ? QStringLiteral("PX4")
                                                    : QStringLiteral("ArduPilot")));
     return false;

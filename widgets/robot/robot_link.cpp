@@ -68,6 +68,10 @@ void RobotLink::sendPath(PathUpload path) {
   queue([s = m_session, path = std::move(path)] { s->sendPath(path); });
 }
 
+void RobotLink::setDatum(std::optional<GeoDatum> datum) {
+  queue([s = m_session, datum] { s->setDatum(datum); });
+}
+
 void RobotLink::cancelUpload() {
   queue([s = m_session] { s->cancelUpload(); });
 }

@@ -38,6 +38,7 @@ class RobotLink : public QObject {
   void disconnectLink();
   void sendMission(std::vector<mav::MissionItemInt> items);
   void sendPath(PathUpload path);
+  void setDatum(std::optional<GeoDatum> datum);
   void cancelUpload();
   void startMission();
   void restartMission();

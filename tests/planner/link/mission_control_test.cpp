@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "planner/link/simulated_vehicle.h"
+#include "planner/link/vehicle_telemetry.h"
 
 namespace bd::mav {
 namespace {
@@ -378,6 +379,44 @@ TEST(MissionControl, TheVehicleHoldsWhenTheStationsHeartbeatStops) {
     const auto heartbeats = only<Heartbeat>(bench.received);
     EXPECT_EQ(heartbeats.back().systemStatus, MAV_STATE_CRITICAL);
   }
+}
+
+// ArduPilot streams its position at 1 Hz (AP_MAV_DEFAULT_STREAM_RATE_POSITION) until asked for
+// more with SET_MESSAGE_INTERVAL; it never sends ODOMETRY and denies a rate for it.
+TEST(SimulatedAutopilot, StreamsTheRequestedRatesAndThePoseThroughTheDatum) {
+  StationBench bench(Autopilot::ArduPilot);
+  const auto countIn = [&](Millis wall) {
+    const std::size_t before = bench.received.size();
+    bench.runFor(wall);
+    const std::vector<Message> window(bench.received.begin() + static_cast<std::ptrdiff_t>(before),
+                                      bench.received.end());
+    return only<GlobalPositionInt>(window).size();
+  };
+  bench.runFor(500);
+  EXPECT_NEAR(static_cast<double>(countIn(3000)), 3.0, 1.0);
+  EXPECT_TRUE(only<Odometry>(bench.received).empty());
+  const auto ask = [&](std::uint32_t id) {
+    const std::size_t before = bench.received.size();
+    bench.vehicle.handle(CommandLong{1, 1, MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                                     static_cast<float>(id), 100000.0f},
+                         255, 190, bench.now);
+    bench.deliver();
+    const std::vector<Message> answer(bench.received.begin() + static_cast<std::ptrdiff_t>(before),
+                                      bench.received.end());
+    const auto acks = only<CommandAck>(answer);
+    return acks.empty() ? -1 : acks.front().result;
+  };
+  EXPECT_EQ(ask(33), MAV_RESULT_ACCEPTED);
+  EXPECT_EQ(ask(331), MAV_RESULT_DENIED);
+  EXPECT_NEAR(static_cast<double>(countIn(3000)), 30.0, 1.0);
+  // The pose reported is the vehicle's, through the datum: to the degE7 step (~1 cm).
+  const LocalTangentPlane plane(kDatum);
+  const GlobalPositionInt last = only<GlobalPositionInt>(bench.received).back();
+  const Point2 p = mapPointOf(last, plane);
+  EXPECT_NEAR(p.x, bench.vehicle.pose().x, 0.012);
+  EXPECT_NEAR(p.y, bench.vehicle.pose().y, 0.012);
+  const Attitude attitude = only<Attitude>(bench.received).back();
+  EXPECT_NEAR(wrapAngle(mapThetaOf(attitude, plane) - bench.vehicle.pose().theta), 0.0, 1e-6);
 }
 
 TEST(Autopilot, OnlyAnAutopilotsHeartbeatIsTheVehicle) {

@@ -16,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "planner/link/autopilot.h"
 #include "planner/link/frame_codec.h"
+#include "planner/link/mission_actions.h"
 #include "tests/planner/link/link_test_samples.h"
 
 namespace bd::mav {
@@ -242,6 +244,19 @@ std::vector<Message> interopMessages() {
   messages.push_back(MissionCount{1, 1, 3, 0, 0});
   messages.push_back(Odometry{});
   messages.push_back(StatusText{MAV_SEVERITY_INFO, std::string(50, 'z'), 0, 0});
+  // The commands the station sends ArduPilot and PX4, as the station builds them.
+  for (Autopilot a : {Autopilot::ArduPilot, Autopilot::Px4})
+    for (ModeKind mode : {ModeKind::Auto, ModeKind::Hold})
+      messages.push_back(*setModeCommand(a, mode));  // 176
+  for (Action action : {Action::Start, Action::Stop, Action::EmergencyStop})
+    for (const CommandLong& c : planAction(Autopilot::ArduPilot, action).commands)
+      messages.push_back(c);  // 224, 176, 400 (arm, disarm, forced)
+  messages.push_back(CommandLong{1, 1, MAV_CMD_SET_MESSAGE_INTERVAL, 0, 33, 100000});  // 511
+  GlobalPositionInt south;  // negative latitude, west longitude, a heading of 359.99 deg
+  south.lat = -353632610;
+  south.lon = -1491652300;
+  south.hdg = 35999;
+  messages.push_back(south);
   return messages;
 }
 
