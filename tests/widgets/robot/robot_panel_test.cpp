@@ -416,6 +416,94 @@ TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffT
   EXPECT_TRUE(button("connectLink")->isEnabled());
 }
 
+// After an emergency stop Start asks, and the robot does not move until the user chooses: resume
+// drives on from the waypoint it was heading for (never back to waypoint 1); re-plan moves the
+// start to the robot (one undo step), plans with the real planner, sends and starts that path.
+// The robot is an ArduPilot Rover (global waypoints through map 4's datum, AUTO and arm).
+TEST_F(RobotPanelTest, AfterAnEmergencyStopStartAsksAndNeverDrivesBackUnasked) {
+  mav::VehicleOptions options = vehicleOptions();
+  options.autopilot = mav::Autopilot::ArduPilot;
+  options.datum = m_window->document()->map().datum();
+  ASSERT_TRUE(options.datum.has_value());
+  options.speedFactor = 3.0;
+  auto vehicle = test::makeUdpVehicle(m_port, options);
+  ASSERT_TRUE(vehicle->start());
+  ASSERT_TRUE(connectAndWaitOnline());
+  ASSERT_TRUE(
+      QTest::qWaitFor([&] { return m_panel->vehicleText().startsWith(QLatin1String("ArduPilot")); },
+                      kLong))
+      << m_panel->vehicleText().toStdString();
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::Ready);
+  QSignalSpy actions(m_panel, &RobotPanel::actionFinished);
+  button("startMission")->click();
+  ASSERT_EQ(waitForAction(actions, mav::Action::Start), 1) << m_panel->errorText().toStdString();
+  EXPECT_TRUE(vehicle->vehicle().armed());
+  MapCanvas* canvas = m_window->canvas();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return canvas->missionCurrent() >= 2; }, kLong));
+  m_panel->emergencyStop();
+  ASSERT_EQ(waitForAction(actions, mav::Action::EmergencyStop), 1);
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::EStopped);
+  const int stoppedBefore = canvas->missionCurrent();
+  const Pose2 stoppedAt = vehicle->vehicle().pose();
+
+  // Start asks; cancelled, the robot stays.
+  m_prompter.restartAnswer = Prompter::RestartChoice::Cancel;
+  button("startMission")->click();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !m_prompter.restartQuestions.isEmpty(); }, kLong));
+  EXPECT_TRUE(m_prompter.restartQuestions.front().contains(
+      QStringLiteral("Resume from waypoint %1").arg(stoppedBefore + 1)))
+      << m_prompter.restartQuestions.front().toStdString();
+  EXPECT_TRUE(m_prompter.lastCanResume);
+  QTest::qWait(1500);
+  EXPECT_LT(distance({vehicle->vehicle().pose().x, vehicle->vehicle().pose().y},
+                     {stoppedAt.x, stoppedAt.y}),
+            1e-9);
+  EXPECT_FALSE(vehicle->vehicle().armed());
+
+  // Resume: on from the waypoint it was heading for.
+  m_prompter.restartAnswer = Prompter::RestartChoice::Resume;
+  actions.clear();
+  button("startMission")->click();
+  ASSERT_EQ(waitForAction(actions, mav::Action::Resume), 1) << m_panel->errorText().toStdString();
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::Running);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        const Pose2 p = vehicle->vehicle().pose();
+        return distance({p.x, p.y}, {stoppedAt.x, stoppedAt.y}) > 0.2;
+      },
+      kLong));
+  EXPECT_GE(canvas->missionCurrent(), stoppedBefore);
+
+  // Re-plan from here: the start marker moves to the robot, the new path starts there.
+  m_panel->emergencyStop();
+  ASSERT_EQ(waitForAction(actions, mav::Action::EmergencyStop), 1);
+  const Pose2 here = vehicle->vehicle().pose();
+  m_prompter.restartAnswer = Prompter::RestartChoice::Replan;
+  actions.clear();
+  button("startMission")->click();
+  // The first Start is the question; the one after the new path's upload drives.
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] {
+        for (const auto& args : actions)
+          if (args.at(0).toInt() == static_cast<int>(mav::Action::Start) && args.at(1).toBool())
+            return true;
+        return false;
+      },
+      kLong))
+      << m_panel->errorText().toStdString();
+  EXPECT_EQ(m_panel->missionState(), mav::MissionState::Running);
+  const OccupancyGrid& map = m_window->document()->map();
+  const Point2 start = map.toWorld(m_window->document()->start());
+  EXPECT_LT(distance(start, {here.x, here.y}), map.resolution());
+  EXPECT_EQ(m_window->findChild<QUndoStack*>()->undoText(), QStringLiteral("Move Start"));
+  // The vehicle's mission is the new path: its first waypoint is where the robot stood.
+  const std::vector<Point2> held =
+      mav::decodeMissionPath(vehicle->vehicle().mission(), vehicle->vehicle().missionEncoding());
+  ASSERT_FALSE(held.empty());
+  EXPECT_LT(distance(held.front(), {here.x, here.y}), 0.05);
+}
+
 TEST_F(RobotPanelTest, TheDrivenTrailReachesTheTrackingPlot) {
   auto vehicle = startVehicle();
   m_window->findChild<QDockWidget*>(QStringLiteral("trackingDock"))->show();
