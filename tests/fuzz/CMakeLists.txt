@@ -13,7 +13,7 @@ endif()
 
 set(BULLDOZER_FUZZ_TARGETS
   frame_decoder mission_receiver mission_uploader path_csv movingai_map movingai_scen
-  ros_map image_map scenario)
+  ros_map image_map scenario mission_file)
 
 foreach(target IN LISTS BULLDOZER_FUZZ_TARGETS)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)

@@ -96,6 +96,27 @@ int main(int argc, char** argv) {
   write("path_csv", "three_points", "x,y\n1.5,2.5\n10,20\n3e1,-4.25\n");
   write("path_csv", "crlf", "x,y\r\n0,0\r\n1,1\r\n");
 
+  // mission_file: the first byte picks the name (0 .plan, 1 .waypoints, 2 .txt).
+  write("mission_file", "plan",
+        std::string(1, '\0') +
+            R"({"fileType": "Plan", "groundStation": "QGroundControl", "version": 1,
+ "geoFence": {"circles": [], "polygons": [], "version": 2},
+ "rallyPoints": {"points": [], "version": 2},
+ "mission": {"firmwareType": 3, "version": 2, "plannedHomePosition": [47.39, 8.54, 0], "items": [
+  {"autoContinue": true, "command": 178, "frame": 2, "type": "SimpleItem",
+   "params": [1, 5, -1, 0, 0, 0, 0]},
+  {"AMSLAltAboveTerrain": null, "Altitude": 0, "AltitudeMode": 1, "autoContinue": true,
+   "command": 16, "doJumpId": 2, "frame": 3, "type": "SimpleItem",
+   "params": [0, 0, 0, null, 47.3981017, 8.5459914, 0]}]}}
+)");
+  write("mission_file", "waypoints",
+        "\x01QGC WPL 110\n0\t1\t0\t16\t0\t0\t0\t0\t47.397742\t8.545594\t0.000000\t1\n"
+        "1\t0\t3\t16\t0.00000000\t0.00000000\t0.00000000\t0.00000000\t47.39810180\t8.54599140"
+        "\t0.000000\t1\n2\t0\t3\t20\t0\t0\t0\t0\t0\t0\t0\t1\n");
+  write("mission_file", "txt_by_content",
+        "\x02# comment\nQGC WPL 110\r\n0 1 0 16 0 0 0 0 47.39 8.54 0 1\r\n"
+        "1,0,3,16,0,0,0,0,47.3981,8.5459,0,1\r\n");
+
   write("movingai_map", "tiny", "type octile\nheight 2\nwidth 4\nmap\n.GS@\nOTW.\n");
   write("movingai_scen", "two_queries",
         "version 1\n0\tm.map\t4\t2\t0\t0\t3\t1\t3.41421356\n1\tm.map\t4\t2\t1\t0\t0\t1\t1.41421356\n");
