@@ -10,7 +10,10 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "planner/core/geo_datum.h"
 #include "planner/core/input_error.h"
+#include "planner/link/autopilot.h"
+#include "planner/link/plan_files.h"
 #include "planner/planning/parameter_checks.h"
 #include "planner/planning/path_metrics.h"
 #include "planner/planning/planner_registry.h"
@@ -21,8 +24,9 @@ namespace bd::cli {
 namespace {
 
 // The options every planner gets; its own parameters are added from its table.
-const char* const kFixedOptions[] = {"map",    "start",   "goal", "planner", "world",  "out",
-                                     "report", "timeout", "help", "h",       "profile"};
+const char* const kFixedOptions[] = {"map",     "start",  "goal",     "planner", "world",
+                                     "out",     "report", "timeout",  "help",    "h",
+                                     "profile", "datum",  "autopilot"};
 
 std::string joinedProfileNames() {
   std::string list;
@@ -102,6 +106,14 @@ std::string formatCoordinate(double v) {
   return s;
 }
 
+std::vector<Point2> worldPathOf(const Path& path, const OccupancyGrid& grid) {
+  std::vector<Point2> world;
+  world.reserve(path.size());
+  for (const Point2& p : path)
+    world.push_back(grid.toWorld(p));
+  return world;
+}
+
 std::string pathCsv(const Path& path, const OccupancyGrid& grid, bool world) {
   std::string out = "x,y\n";
   for (const Point2& p : path) {
@@ -145,7 +157,9 @@ int runPlanCommand(const QStringList& arguments) {
   QCommandLineParser parser;
   parser.setApplicationDescription(
       "Plans a path from start to goal on a map and writes it as CSV (header x,y; one waypoint per "
-      "line, pixel units, or metres with --world), with an optional JSON report. Exit code 0: path "
+      "line, pixel units, or metres with --world), or as a mission file QGroundControl and Mission "
+      "Planner open (--out x.plan, --out x.waypoints: latitude / longitude through --datum), with "
+      "an optional JSON report. Exit code 0: path "
       "found; 2: the planner found no path (stderr says why); 1: invalid input.\n"
       "Planners: " +
       QString::fromStdString(joinedPlannerNames()) +
@@ -161,7 +175,19 @@ int runPlanCommand(const QStringList& arguments) {
            " (default: the scenario's, else bulldozer).",
        "NAME"},
       {"world", "Coordinates in metres in the map's frame (--start, --goal and path.csv)."},
-      {"out", "Write the path as CSV.", "path.csv"},
+      {"out",
+       "Write the path: CSV; by the extension .plan a QGroundControl plan, .waypoints a QGC WPL "
+       "110 mission (Mission Planner), both in latitude / longitude through --datum.",
+       "path.csv"},
+      {"datum",
+       "The map's geodetic datum, for a .plan or .waypoints --out: the WGS-84 latitude and "
+       "longitude (degrees) of the map frame's origin and the compass heading of its +y axis "
+       "(degrees clockwise from north, default 0).",
+       "LAT,LON[,HEADING]"},
+      {"autopilot",
+       "The vehicle's autopilot a .plan names (its firmwareType): ardupilot, px4 or generic "
+       "(default generic).",
+       "NAME"},
       {"report", "Write a JSON report.", "report.json"},
       {"timeout", "Give up after this many seconds (status Timeout).", "SECONDS"},
       {"profile",
@@ -211,6 +237,27 @@ int runPlanCommand(const QStringList& arguments) {
     specs = planner->parameters();
   }
   const bool world = parser.isSet("world");
+
+  // The output: a path CSV, or a mission file in latitude / longitude through the datum.
+  const std::string out = parser.value("out").toStdString();
+  const std::optional<mav::MissionFileKind> missionFile = mav::missionFileKindOf(out);  // none: ""
+  std::optional<GeoDatum> datum;
+  if (parser.isSet("datum"))
+    datum = parseDatum(parser.value("datum").toStdString(), "--datum");
+  // TODO(datum): fall back to the map's datum once OccupancyGrid carries one
+  if (missionFile && !datum)
+    throw InputError("--out " + out + ": a " + mav::missionFileKindName(*missionFile) +
+                     " is in latitude / longitude and needs the map's geodetic datum (give --datum "
+                     "LAT,LON[,HEADING])");
+  mav::Autopilot autopilot = mav::Autopilot::Generic;
+  if (parser.isSet("autopilot")) {
+    const auto named = mav::parseAutopilot(parser.value("autopilot").toStdString());
+    if (!named)
+      throw InputError("--autopilot: unknown autopilot '" +
+                       parser.value("autopilot").toStdString() + "' (ardupilot, px4 or generic)");
+    autopilot = *named;
+  }
+
   const StartGoal sg = resolveStartGoal(loaded, parser.value("start"), parser.value("goal"), world);
 
   // A scenario's own parameters are checked against its own planner first, so that a bad value
@@ -325,9 +372,14 @@ int runPlanCommand(const QStringList& arguments) {
                  result.message.c_str());
     return kPlannerFailed;
   }
-  if (parser.isSet("out"))
-    writeTextFileAtomically(parser.value("out").toStdString(),
-                            pathCsv(result.path, loaded.grid, world));
+  if (missionFile) {
+    const std::vector<Point2> worldPath = worldPathOf(result.path, loaded.grid);
+    if (*missionFile == mav::MissionFileKind::QgcPlan)
+      mav::writeQgcPlan(out, worldPath, *datum, autopilot);
+    else
+      mav::writeWaypointFile(out, worldPath, *datum);
+  } else if (parser.isSet("out"))
+    writeTextFileAtomically(out, pathCsv(result.path, loaded.grid, world));
   std::printf("%s: %s, %zu waypoints, %.2f px (%.3f m), %.3f ms\n", planner->name().c_str(),
               toString(result.status), result.path.size(), metrics.lengthPx, metrics.lengthM,
               result.totalMs);

@@ -255,6 +255,16 @@ TEST_F(BadInput, APathCsvWithNanOrText) {
   }
 }
 
+TEST_F(BadInput, AMissionFileOutWithoutADatum) {
+  const QString map4 = QString::fromStdString(kMap4);
+  for (const char* name : {"m.plan", "m.waypoints"}) {
+    expectRefused(run({"plan", "--map", map4, "--out", file(name)}),
+                  {"--out " + path(name) + ": ", "needs the map's geodetic datum", "--datum"},
+                  name);
+    EXPECT_FALSE(fs::exists(path(name)));
+  }
+}
+
 TEST_F(BadInput, SixteenBitAndAlphaPngsAreMaps) {
   cv::Mat grey16(2, 3, CV_16UC1, cv::Scalar(65535));
   grey16.at<std::uint16_t>(1, 1) = 1000;  // dark: occupied
@@ -288,6 +298,19 @@ TEST_F(BadInput, ASaveOntoAFullDiskFailsWithOneLineAndKeepsTheOldFile) {
                        {.fullDisk = true});
   expectRefused(m, {"No space left on device"}, "map --save, full disk");
   EXPECT_EQ(readText(path("old.csv")), "x,y\n1,2\n");
+}
+
+TEST_F(BadInput, AMissionFileSaveOntoAFullDiskFailsWithOneLineAndKeepsTheOldFile) {
+  for (const char* name : {"old.plan", "old.waypoints"}) {
+    write(name, "old\n");
+    const CliRun r = run({"plan", "--map", QString::fromStdString(kMap4), "--datum", "48.1,11.5",
+                          "--out", file(name)},
+                         {.fullDisk = true});
+    expectRefused(r, {path(name), "No space left on device"}, name);
+    EXPECT_EQ(readText(path(name)), "old\n");
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(m_dir), fs::directory_iterator()), 2)
+      << "no temporary file left";
 }
 
 TEST_F(BadInput, ASaveIntoAReadOnlyFolderFailsWithOneLineAndKeepsTheOldFile) {

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planner/core/geo_datum.h"
+#include "planner/link/plan_files.h"
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
 #include "planner/planning/line_of_sight.h"
@@ -100,6 +102,60 @@ TEST_F(PlanCommand, WorldCoordinatesInAndOut) {
   const Path path = readCsv(readText(m_dir / "w.csv"));
   EXPECT_NEAR(path.front().x, ws.x, 1e-5);
   EXPECT_NEAR(path.back().y, wg.y, 1e-5);
+}
+
+// --out x.plan / x.waypoints: the same path as a mission file, latitude / longitude through
+// --datum; read back, it is the --world CSV's path to within the degE7 rounding (7.9 mm,
+// tests/planner/link/plan_files_test.cpp) and the CSV's 6 decimals.
+TEST_F(PlanCommand, WritesMissionFilesThroughTheDatum) {
+  const QString datum = "48.137154,11.576124,30";
+  const CliRun csv = runBulldozer({"plan", "--map", kMap4, "--world", "--out", file("w.csv")});
+  ASSERT_EQ(csv.exitCode, 0) << csv.err;
+  const Path world = readCsv(readText(m_dir / "w.csv"));
+  ASSERT_GE(world.size(), 2u);
+  const CliRun plan = runBulldozer(
+      {"plan", "--map", kMap4, "--datum", datum, "--autopilot", "px4", "--out", file("m.plan")});
+  ASSERT_EQ(plan.exitCode, 0) << plan.err;
+  const auto json = nlohmann::json::parse(readText(m_dir / "m.plan"));
+  EXPECT_EQ(json["fileType"], "Plan");
+  EXPECT_EQ(json["groundStation"], "Bulldozer Studio");
+  EXPECT_EQ(json["mission"]["firmwareType"], 12);
+  EXPECT_EQ(json["mission"]["vehicleType"], 10);
+  const CliRun wpl =
+      runBulldozer({"plan", "--map", kMap4, "--datum", datum, "--out", file("m.waypoints")});
+  ASSERT_EQ(wpl.exitCode, 0) << wpl.err;
+  EXPECT_TRUE(startsWith(readText(m_dir / "m.waypoints"), "QGC WPL 110\n0\t1\t0\t16\t"));
+  for (const char* name : {"m.plan", "m.waypoints"}) {
+    SCOPED_TRACE(name);
+    const mav::MissionFile read =
+        mav::readMissionFile(file(name).toStdString(), parseDatum(datum.toStdString(), "datum"));
+    ASSERT_EQ(read.worldPath.size(), world.size());
+    for (std::size_t i = 0; i < world.size(); ++i)
+      EXPECT_LE(distance(read.worldPath[i], world[i]), 0.0079 + 1e-6) << i;
+  }
+}
+
+TEST_F(PlanCommand, AMissionFileWithoutADatumExitsOneWithOneLine) {
+  const QString out = file("m.plan");
+  CliRun r = runBulldozer({"plan", "--map", kMap4, "--out", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, "bulldozer plan: --out " + out.toStdString() +
+                       ": a QGroundControl plan is in latitude / longitude and needs the map's "
+                       "geodetic datum (give --datum LAT,LON[,HEADING])\n");
+  EXPECT_FALSE(std::filesystem::exists(m_dir / "m.plan"));
+  r = runBulldozer({"plan", "--map", kMap4, "--out", file("m.waypoints")});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_TRUE(contains(r.err, ": a QGC WPL 110 is in latitude / longitude")) << r.err;
+  r = runBulldozer(
+      {"plan", "--map", kMap4, "--datum", "48.1,11.5", "--autopilot", "inav", "--out", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err,
+            "bulldozer plan: --autopilot: unknown autopilot 'inav' (ardupilot, px4 or generic)\n");
+  r = runBulldozer({"plan", "--map", kMap4, "--datum", "north", "--out", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(lineCount(r.err), 1) << r.err;
+  EXPECT_TRUE(startsWith(r.err, "bulldozer plan: --datum: ")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(m_dir / "m.plan"));
 }
 
 TEST_F(PlanCommand, NoPathExitsTwoAndSaysWhy) {
