@@ -31,6 +31,7 @@ class Map:
     def __init__(self, name, width, height, start, goal, comment):
         self.name, self.width, self.height = name, width, height
         self.start, self.goal, self.comment = start, goal, comment
+        self.datum = None  # (latitude, longitude, heading) as text, or None
         self.pixels = bytearray([FREE]) * (width * height)
 
     def rect(self, x0, x1, y0, y1):
@@ -147,6 +148,7 @@ def map4():
     m.rect(30, 33, 25, 65)    # left arm
     m.rect(60, 63, 25, 65)    # right arm
     m.rect(30, 63, 60, 65)    # bottom wall across blocks 64-66
+    m.datum = ("47.397742", "8.545594", "0")
     return m
 
 
@@ -231,6 +233,10 @@ def write_ros(m, out):
         "# Bulldozer Studio: default start and goal, pixel units (x right, y down, top-left)\n"
         "start: [%g, %g]\ngoal: [%g, %g]\n"
         % (m.comment, m.name, m.start[0], m.start[1], m.goal[0], m.goal[1]))
+    if m.datum:
+        yaml += ("# Where the map lies on the Earth (latitude, longitude of the world origin; heading "
+                 "of +y from\n# north): PX4 SITL's default home, so that ArduPilot or PX4 vehicles "
+                 "take its global waypoints.\ndatum: [%s, %s, %s]\n" % m.datum)
     with open(os.path.join(out, m.name + ".yaml"), "w") as f:
         f.write(yaml)
 

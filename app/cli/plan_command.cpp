@@ -241,14 +241,13 @@ int runPlanCommand(const QStringList& arguments) {
   // The output: a path CSV, or a mission file in latitude / longitude through the datum.
   const std::string out = parser.value("out").toStdString();
   const std::optional<mav::MissionFileKind> missionFile = mav::missionFileKindOf(out);  // none: ""
-  std::optional<GeoDatum> datum;
+  std::optional<GeoDatum> datum = loaded.grid.datum();  // the map's own, if it has one
   if (parser.isSet("datum"))
     datum = parseDatum(parser.value("datum").toStdString(), "--datum");
-  // TODO(datum): fall back to the map's datum once OccupancyGrid carries one
   if (missionFile && !datum)
     throw InputError("--out " + out + ": a " + mav::missionFileKindName(*missionFile) +
-                     " is in latitude / longitude and needs the map's geodetic datum (give --datum "
-                     "LAT,LON[,HEADING])");
+                     " is in latitude / longitude and needs the map's geodetic datum (the map has "
+                     "none: give --datum LAT,LON[,HEADING])");
   mav::Autopilot autopilot = mav::Autopilot::Generic;
   if (parser.isSet("autopilot")) {
     const auto named = mav::parseAutopilot(parser.value("autopilot").toStdString());

@@ -17,6 +17,7 @@
 #include "planner/link/command_client.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
+#include "planner/link/plan_files.h"
 #include "planner/tracking/path_csv.h"
 #include "transport/link_session.h"
 
@@ -73,16 +74,27 @@ PathUpload readPath(const QCommandLineParser& args) {
   if (!args.isSet("path"))
     throw InputError("--path is required");
   const bool world = args.isSet("world");
-  if (!world && !args.isSet("map"))
+  const bool missionFile = mav::missionFileKindOf(args.value("path").toStdString()).has_value();
+  if (!world && !missionFile && !args.isSet("map"))
     throw InputError(
         "--path is in pixel units: give --map to convert it, or --world if it is "
         "already in metres in the map's frame");
   const std::string file = args.value("path").toStdString();
-  const Path path = readPathCsv(file);
   std::optional<LoadedMap> map;
   if (args.isSet("map"))
     map = loadMapForCli(args.value("map"));
   PathUpload upload;
+  if (map)
+    upload.datum = map->grid.datum();
+  if (args.isSet("datum"))
+    upload.datum = parseDatum(args.value("datum").toStdString(), "--datum");
+  // A QGroundControl plan or a Mission Planner waypoint file: latitude / longitude, back to the
+  // map frame through the datum.
+  if (mav::missionFileKindOf(file)) {
+    upload.worldPath = mav::readMissionFile(file, upload.datum).worldPath;
+    return upload;
+  }
+  const Path path = readPathCsv(file);
   for (std::size_t i = 0; i < path.size(); ++i) {
     const Point2 pixel = world ? map ? map->grid.toPixel(path[i]) : path[i] : path[i];
     if (map && !map->grid.contains(pixel))
@@ -91,10 +103,6 @@ PathUpload readPath(const QCommandLineParser& args) {
                        ") is outside the map " + map->path);
     upload.worldPath.push_back(world ? path[i] : map->grid.toWorld(path[i]));
   }
-  if (map)
-    upload.datum = map->grid.datum();
-  if (args.isSet("datum"))
-    upload.datum = parseDatum(args.value("datum").toStdString(), "--datum");
   // Fails early, before any link is opened: every point must fit the encoding.
   mav::MissionEncoding check;
   check.datum = upload.datum;
@@ -242,7 +250,10 @@ int runSend(const QStringList& arguments) {
        "Connect to the vehicle listening on TCP HOST:PORT (ArduPilot SITL: 127.0.0.1:5760; "
        "bulldozer-robot-sim --tcp-listen).",
        "HOST:PORT"},
-      {"path", "The path: CSV with header x,y in pixel units (metres with --world).", "CSV"},
+      {"path",
+       "The path: CSV with header x,y in pixel units (metres with --world), or a QGroundControl "
+       ".plan / Mission Planner .waypoints file (latitude / longitude, through the datum).",
+       "FILE"},
       {"map", "Map or scenario file; converts a pixel path into the map's metric frame.", "FILE"},
       {"world", "The path is already in metres in the map's frame."},
       {"start",

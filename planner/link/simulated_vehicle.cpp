@@ -458,7 +458,8 @@ void SimulatedVehicle::takeReceiverOutput() {
   if (m_receiver.acceptedCount() == m_acceptedSeen)
     return;
   m_acceptedSeen = m_receiver.acceptedCount();
-  const std::size_t n = m_receiver.mission().size();
+  const std::size_t held = m_receiver.mission().size();
+  const std::size_t n = missionEncoding().homeItem && held > 0 ? held - 1 : held;  // waypoints
   // The mission being driven goes on; the new one is driven from the next start.
   if (m_mode != VehicleMode::Driving && m_mode != VehicleMode::Paused) {
     m_started = false;

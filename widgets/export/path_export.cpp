@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/export/path_export.h"
 
+#include "planner/link/plan_files.h"
+
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -74,6 +76,32 @@ QByteArray pathToNavYaml(const Path& path, const OccupancyGrid& map, const QStri
   return out.toUtf8();
 }
 
+namespace {
+
+// A QGroundControl plan or a Mission Planner waypoint file: latitude / longitude through the
+// map's datum (planner/link/plan_files.h).
+QString writeMissionFile(const QString& file, const Path& path, const OccupancyGrid& map) {
+  if (!map.datum())
+    return QCoreApplication::translate(
+        "PathExport",
+        "a mission file is in latitude / longitude: give the map its geodetic datum first (Edit > "
+        "Geodetic Datum...)");
+  std::vector<Point2> world;
+  for (const Point2& p : path)
+    world.push_back(map.toWorld(p));
+  try {
+    if (QFileInfo(file).suffix().toLower() == QLatin1String("plan"))
+      mav::writeQgcPlan(file.toStdString(), world, *map.datum(), mav::Autopilot::Generic);
+    else
+      mav::writeWaypointFile(file.toStdString(), world, *map.datum());
+  } catch (const std::exception& e) {
+    return QString::fromUtf8(e.what());
+  }
+  return {};
+}
+
+}  // namespace
+
 QString writePathFile(const QString& file, const Path& path, const OccupancyGrid& map) {
   const QString suffix = QFileInfo(file).suffix().toLower();
   QByteArray content;
@@ -83,9 +111,11 @@ QString writePathFile(const QString& file, const Path& path, const OccupancyGrid
     content = pathToNavJson(path, map);
   else if (suffix == QLatin1String("yaml") || suffix == QLatin1String("yml"))
     content = pathToNavYaml(path, map);
+  else if (suffix == QLatin1String("plan") || suffix == QLatin1String("waypoints"))
+    return writeMissionFile(file, path, map);
   else
-    return QCoreApplication::translate("PathExport",
-                                       "unknown path format '.%1' (use .csv, .json or .yaml)")
+    return QCoreApplication::translate(
+               "PathExport", "unknown path format '.%1' (use .csv, .json, .yaml, .plan or .waypoints)")
         .arg(suffix);
   QSaveFile out(file);
   if (!out.open(QIODevice::WriteOnly) || out.write(content) != content.size() || !out.commit())

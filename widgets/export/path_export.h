@@ -18,7 +18,8 @@ QByteArray pathToNavJson(const Path& path, const OccupancyGrid& map,
 QByteArray pathToNavYaml(const Path& path, const OccupancyGrid& map,
                          const QString& frameId = "map");
 
-// Writes `path` by the extension of `file` (.csv, .json, .yaml/.yml) atomically (QSaveFile).
+// Writes `path` by the extension of `file` (.csv, .json, .yaml/.yml; .plan and .waypoints, the
+// QGroundControl and Mission Planner mission files, through the map's datum) atomically.
 // Returns an empty string on success, else the problem.
 QString writePathFile(const QString& file, const Path& path, const OccupancyGrid& map);
 

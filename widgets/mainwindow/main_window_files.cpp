@@ -231,7 +231,8 @@ void MainWindow::exportPathWithDialog() {
   const QString dir = m_lastDirectory.isEmpty() ? QDir::homePath() : m_lastDirectory;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Export Path"), dir + "/path.csv",
-      tr("CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)"));
+      tr("CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;"
+         "QGroundControl plan (*.plan);;Mission Planner waypoints (*.waypoints)"));
   if (!path.isEmpty())
     exportPath(path);
 }

@@ -256,9 +256,9 @@ TEST_F(BadInput, APathCsvWithNanOrText) {
 }
 
 TEST_F(BadInput, AMissionFileOutWithoutADatum) {
-  const QString map4 = QString::fromStdString(kMap4);
+  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // map4 has a datum
   for (const char* name : {"m.plan", "m.waypoints"}) {
-    expectRefused(run({"plan", "--map", map4, "--out", file(name)}),
+    expectRefused(run({"plan", "--map", map3, "--out", file(name)}),
                   {"--out " + path(name) + ": ", "needs the map's geodetic datum", "--datum"},
                   name);
     EXPECT_FALSE(fs::exists(path(name)));

@@ -135,15 +135,27 @@ TEST_F(PlanCommand, WritesMissionFilesThroughTheDatum) {
   }
 }
 
+// map4 carries its datum: a mission file needs no --datum, and is the map's place on the Earth.
+TEST_F(PlanCommand, AMissionFileUsesTheMapsOwnDatum) {
+  CliRun r = runBulldozer({"plan", "--map", kMap4, "--out", file("own.plan")});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto read = mav::readMissionFile(file("own.plan").toStdString(),
+                                         parseDatum("47.397742,8.545594,0", "datum"));
+  ASSERT_FALSE(read.waypoints.empty());
+  EXPECT_NEAR(read.waypoints.front().latitude, 47.397742, 0.001);  // map4 is 5 m across
+  EXPECT_NEAR(read.waypoints.front().longitude, 8.545594, 0.001);
+}
+
 TEST_F(PlanCommand, AMissionFileWithoutADatumExitsOneWithOneLine) {
   const QString out = file("m.plan");
-  CliRun r = runBulldozer({"plan", "--map", kMap4, "--out", out});
+  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // no datum
+  CliRun r = runBulldozer({"plan", "--map", map3, "--out", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.err, "bulldozer plan: --out " + out.toStdString() +
                        ": a QGroundControl plan is in latitude / longitude and needs the map's "
-                       "geodetic datum (give --datum LAT,LON[,HEADING])\n");
+                       "geodetic datum (the map has none: give --datum LAT,LON[,HEADING])\n");
   EXPECT_FALSE(std::filesystem::exists(m_dir / "m.plan"));
-  r = runBulldozer({"plan", "--map", kMap4, "--out", file("m.waypoints")});
+  r = runBulldozer({"plan", "--map", map3, "--out", file("m.waypoints")});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_TRUE(contains(r.err, ": a QGC WPL 110 is in latitude / longitude")) << r.err;
   r = runBulldozer(
