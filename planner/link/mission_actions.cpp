@@ -58,17 +58,24 @@ ActionPlan planForAutopilot(Autopilot a, Action action, int resumeIndex) {
         p.commands = {command(MAV_CMD_MISSION_START, 0)};  // PX4: switches to MISSION and arms
       return expect(p, a, true, ModeKind::Auto);
     case Action::Resume:
+      // ArduPilot resets its mission on a disarm outside AUTO (AP_Arming_Rover::disarm) and AUTO
+      // restarts it unless MIS_RESTART is 0: the current item is set first, explicitly (item
+      // k + 1: home is 0), so the robot drives on from where it stopped whatever the vehicle kept.
       if (a == Autopilot::ArduPilot)
-        p.commands = {toAuto, arm()};  // disarmed in AUTO, the mission kept its current item
+        p.commands = {command(MAV_CMD_DO_SET_MISSION_CURRENT, static_cast<float>(resumeIndex + 1)),
+                      toAuto, arm()};
       else
         p.commands = {command(MAV_CMD_MISSION_START, -1)};  // -1: the current item
-      (void)resumeIndex;
       return expect(p, a, true, ModeKind::Auto);
     case Action::Pause:
       p.commands = {toHold};
       return expect(p, a, std::nullopt, ModeKind::Hold);
     case Action::Continue:
-      p.commands = {toAuto};
+      if (a == Autopilot::ArduPilot)  // as for resume: HOLD -> AUTO restarts with MIS_RESTART 1
+        p.commands = {command(MAV_CMD_DO_SET_MISSION_CURRENT, static_cast<float>(resumeIndex + 1)),
+                      toAuto};
+      else
+        p.commands = {toAuto};
       return expect(p, a, true, ModeKind::Auto);
     case Action::Stop:
       p.commands = {toHold, disarm()};

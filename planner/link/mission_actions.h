@@ -7,9 +7,11 @@
 // |----------|------------------------------------------|-----------------------------|----------------------|
 // | start    | DO_SET_MISSION_CURRENT 1, DO_SET_MODE    | MISSION_START 0 (arms)      | MISSION_START 0      |
 // |          | AUTO (10), ARM                           |                             |                      |
-// | resume   | DO_SET_MODE AUTO, ARM (AUTO resumes)     | MISSION_START -1 (current)  | MISSION_START k      |
+// | resume   | DO_SET_MISSION_CURRENT k+1, DO_SET_MODE  | MISSION_START -1 (current)  | MISSION_START k      |
+// |          | AUTO, ARM                                |                             |                      |
 // | pause    | DO_SET_MODE HOLD (4)                     | DO_SET_MODE AUTO LOITER     | DO_PAUSE_CONTINUE 0  |
-// | continue | DO_SET_MODE AUTO                         | DO_SET_MODE AUTO MISSION    | DO_PAUSE_CONTINUE 1  |
+// | continue | DO_SET_MISSION_CURRENT k+1, DO_SET_MODE  | DO_SET_MODE AUTO MISSION    | DO_PAUSE_CONTINUE 1  |
+// |          | AUTO                                     |                             |                      |
 // | stop     | DO_SET_MODE HOLD, DISARM                 | DO_SET_MODE LOITER, DISARM  | DISARM               |
 // | e-stop   | DISARM forced (param2 21196) on all three                                              |
 #pragma once
@@ -34,7 +36,8 @@ struct ActionPlan {
   std::string expected;  // "armed in AUTO", for a message when it does not come
 };
 
-// resumeIndex: the path index to resume from (the generic vehicle's MISSION_START param1).
+// resumeIndex: the path index k to resume or continue from (the generic vehicle's MISSION_START
+// param1; ArduPilot's DO_SET_MISSION_CURRENT k + 1, past its home item).
 ActionPlan planAction(Autopilot autopilot, Action action, int resumeIndex = 0);
 
 // True when the vehicle's status shows what the plan expects.

@@ -139,7 +139,12 @@ void MissionControl::linkBack(Millis) {
 void MissionControl::onMissionCurrent(const MissionCurrent& current) {
   if (m_phase != Phase::None)
     return;
-  m_currentIndex = std::max(0, pathIndexOfSeq(current.seq, m_encoding));
+  // Stopped, the index never goes back: it stays the waypoint the robot was heading for, which
+  // braking may still pass, while ArduPilot resets its mission on a disarm outside AUTO
+  // (AP_Arming_Rover::disarm) and reports item 0 or 1 from then on.
+  const int index = std::max(0, pathIndexOfSeq(current.seq, m_encoding));
+  if (!isStopped(m_state) || index > m_currentIndex)
+    m_currentIndex = index;
   if (current.total > 0)
     m_pathLength = current.total;
   if (current.missionState == kMissionStateComplete && m_started && !m_action)
@@ -336,7 +341,7 @@ void MissionControl::pause(Millis now) {
 void MissionControl::proceed(Millis now) {
   if (m_state != MissionState::Paused || m_action)
     return refuse(Action::Continue, std::string("the mission is ") + missionStateName(state()));
-  beginAction(Action::Continue, MissionState::Running, now);
+  beginAction(Action::Continue, MissionState::Running, now, std::max(0, m_currentIndex));
 }
 
 void MissionControl::stop(Millis now) {

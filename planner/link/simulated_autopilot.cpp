@@ -137,12 +137,16 @@ SimulatedVehicle::CommandResult SimulatedVehicle::executeArduPilot(const Command
       const int count = static_cast<int>(missionPath().size());
       if (seq < 0 || seq > count)
         return {MAV_RESULT_DENIED, ""};
-      if (seq <= 1 || !m_started)
-        m_started = m_started && seq > 1;
+      // The next AUTO drives from this item (AP_Mission::set_current_cmd; 0 means 1).
+      const std::size_t index = static_cast<std::size_t>(std::max(seq, 1) - 1);
+      if (m_started && m_mode != VehicleMode::Finished)
+        m_pendingFirst = index;
       else
-        m_pendingFirst = static_cast<std::size_t>(seq - 1);
-      if (m_mode == VehicleMode::Finished && seq <= 1)
+        m_startFrom = index;
+      if (m_mode == VehicleMode::Finished) {
+        m_started = false;
         m_mode = VehicleMode::Idle;
+      }
       return {};
     }
     case MAV_CMD_SET_MESSAGE_INTERVAL:

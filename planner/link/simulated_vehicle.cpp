@@ -436,7 +436,7 @@ SimulatedVehicle::CommandResult SimulatedVehicle::resumeFromCurrent() {
   if (m_mode == VehicleMode::Paused)
     return resume();
   if (!m_started || m_mode == VehicleMode::Finished || m_mode == VehicleMode::Idle)
-    return startMission(0);
+    return startMission(static_cast<int>(std::exchange(m_startFrom, 0)));
   if (m_mode == VehicleMode::Driving)
     return {};
   const std::size_t next = std::min(m_pendingFirst, m_active.empty() ? 0 : m_active.size() - 1);
@@ -463,6 +463,7 @@ void SimulatedVehicle::takeReceiverOutput() {
   // The mission being driven goes on; the new one is driven from the next start.
   if (m_mode != VehicleMode::Driving && m_mode != VehicleMode::Paused) {
     m_started = false;
+    m_startFrom = 0;
     if (m_mode == VehicleMode::Finished)
       m_mode = VehicleMode::Idle;
   }

@@ -220,6 +220,8 @@ class SimulatedVehicle {
   // brakes to rest and a reference from m_pendingFirst starts there.
   bool m_tracking = false;
   std::size_t m_pendingFirst = 0;
+  // Not started: the waypoint the next start drives from (ArduPilot's DO_SET_MISSION_CURRENT).
+  std::size_t m_startFrom = 0;
   MissionReference m_reference;
   WaypointProgress m_progress;
   std::int64_t m_referenceStart = 0;

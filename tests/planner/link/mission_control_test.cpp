@@ -316,9 +316,10 @@ TEST(MissionControl, ARefusedArmingSaysTheVehiclesPreArmReason) {
   }
 }
 
-TEST(MissionControl, AfterAnEmergencyStopStartAsksAndResumeDrivesOnNotBackToWaypoint1) {
-  for (Autopilot autopilot : {Autopilot::ArduPilot, Autopilot::Px4, Autopilot::Generic}) {
-    SCOPED_TRACE(autopilotName(autopilot));
+TEST(MissionControl, AfterAStopOrAnEmergencyStopStartAsksAndResumeDrivesOnNotBackToWaypoint1) {
+  for (Autopilot autopilot : {Autopilot::ArduPilot, Autopilot::Px4, Autopilot::Generic})
+  for (Action stopping : {Action::EmergencyStop, Action::Stop}) {
+    SCOPED_TRACE(std::string(autopilotName(autopilot)) + ", " + actionName(stopping));
     StationBench bench(autopilot);
     const std::vector<Point2> path = route(16);
     ASSERT_TRUE(bench.upload(path).ok);
@@ -327,10 +328,15 @@ TEST(MissionControl, AfterAnEmergencyStopStartAsksAndResumeDrivesOnNotBackToWayp
     ASSERT_TRUE(bench.await(Action::Start).ok);
     ASSERT_TRUE(bench.runUntil([&] { return bench.control.currentIndex() >= 6; }, 60'000));
     bench.mark = bench.results.size();
-    bench.control.emergencyStop(bench.now);
-    const ActionResult stopped = bench.await(Action::EmergencyStop);
+    if (stopping == Action::Stop)
+      bench.control.stop(bench.now);
+    else
+      bench.control.emergencyStop(bench.now);
+    const ActionResult stopped = bench.await(stopping);
     ASSERT_TRUE(stopped.ok) << stopped.message;
-    EXPECT_EQ(bench.control.state(), MissionState::EStopped);
+    EXPECT_EQ(bench.control.state(),
+              stopping == Action::Stop ? MissionState::Holding : MissionState::EStopped);
+    bench.runFor(1500);  // a stop brakes: wait until the robot stands
     const int stoppedBefore = bench.control.currentIndex();
     const Pose2 where = bench.vehicle.pose();
     // Start asks instead of driving.
