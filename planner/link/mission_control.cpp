@@ -139,12 +139,11 @@ void MissionControl::linkBack(Millis) {
 void MissionControl::onMissionCurrent(const MissionCurrent& current) {
   if (m_phase != Phase::None)
     return;
-  // Stopped, the index never goes back: it stays the waypoint the robot was heading for, which
-  // braking may still pass, while ArduPilot resets its mission on a disarm outside AUTO
-  // (AP_Arming_Rover::disarm) and reports item 0 or 1 from then on.
-  const int index = std::max(0, pathIndexOfSeq(current.seq, m_encoding));
-  if (!isStopped(m_state) || index > m_currentIndex)
-    m_currentIndex = index;
+  // The index only goes forward (a start from waypoint 1 and a new mission set it to 0): it stays
+  // the waypoint the robot was heading for when it stopped, which braking may still pass, while
+  // ArduPilot resets its mission on a disarm outside AUTO (AP_Arming_Rover::disarm) and reports
+  // item 0 or 1 from then on.
+  m_currentIndex = std::max(m_currentIndex, pathIndexOfSeq(current.seq, m_encoding));
   if (current.total > 0)
     m_pathLength = current.total;
   if (current.missionState == kMissionStateComplete && m_started && !m_action)
@@ -360,6 +359,8 @@ void MissionControl::emergencyStop(Millis now) {
 
 void MissionControl::beginAction(Action action, MissionState onSuccess, Millis now,
                                  int resumeIndex) {
+  if (action == Action::Start)
+    m_currentIndex = 0;  // from waypoint 1
   if (!m_commands.busy())
     m_commands = CommandClient(targeted(m_options.command));
   m_action = RunningAction{action, planAction(m_vehicle.autopilot, action, resumeIndex)};

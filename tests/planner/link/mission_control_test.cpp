@@ -327,6 +327,10 @@ TEST(MissionControl, AfterAStopOrAnEmergencyStopStartAsksAndResumeDrivesOnNotBac
     bench.control.start(bench.now);
     ASSERT_TRUE(bench.await(Action::Start).ok);
     ASSERT_TRUE(bench.runUntil([&] { return bench.control.currentIndex() >= 6; }, 60'000));
+    // Heading for this waypoint when stopped (the vehicle's own count, from MISSION_CURRENT).
+    const int headingFor = pathIndexOfSeq(bench.vehicle.currentWaypoint() +
+                                              (bench.encoding().homeItem ? 1 : 0),
+                                          bench.encoding());
     bench.mark = bench.results.size();
     if (stopping == Action::Stop)
       bench.control.stop(bench.now);
@@ -360,6 +364,9 @@ TEST(MissionControl, AfterAStopOrAnEmergencyStopStartAsksAndResumeDrivesOnNotBac
                                      bench.received.end());
     const std::vector<MissionItemReached> reached = only<MissionItemReached>(after);
     ASSERT_FALSE(reached.empty());
+    // Braking may pass one more waypoint; none before the one it was heading for is driven to.
+    EXPECT_GE(pathIndexOfSeq(reached.front().seq, bench.encoding()), headingFor);
+    EXPECT_LE(pathIndexOfSeq(reached.front().seq, bench.encoding()), headingFor + 1);
     EXPECT_EQ(pathIndexOfSeq(reached.front().seq, bench.encoding()), stoppedBefore);
     EXPECT_EQ(pathIndexOfSeq(reached.back().seq, bench.encoding()),
               static_cast<int>(path.size()) - 1);
