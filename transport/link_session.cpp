@@ -242,6 +242,7 @@ struct LinkSession::Impl {
     autopilot = mav::autopilotOf(m);
     lastHeartbeat = t;
     control.onVehicleHeartbeat(m, frame.sysid, frame.compid, t);
+    showVehicle(m);  // before Online: a listener may send at once and ask what the vehicle is
     if (state == LinkState::WaitingForVehicle) {
       control.linkBack(t);
       setState(LinkState::Online, QStringLiteral("vehicle %1/%2 (%3)")
@@ -250,7 +251,6 @@ struct LinkSession::Impl {
                                       .arg(QLatin1String(mav::autopilotName(autopilot))));
     }
     requestPositionRates();
-    showVehicle(m);
   }
 
   // ArduPilot streams its position at 1 Hz by default (SRx_POSITION), PX4 at 5 Hz: ask for 10 Hz

@@ -46,7 +46,7 @@ struct VehicleInfo {
   QString autopilot;  // "ardupilot", "px4", "generic"; empty: no vehicle yet
   bool armed = false;
   QString mode;        // "AUTO", "HOLD", "AUTO MISSION", "Driving", ...
-  bool failsafe = false;  // system_status CRITICAL or EMERGENCY: the vehicle reports a failsafe
+  bool failsafe = false;  // system_status CRITICAL: the vehicle reports a failsafe
   int system = 0, component = 0;
 };
 

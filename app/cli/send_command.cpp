@@ -191,7 +191,15 @@ Outcome runUpload(const SendOptions& o) {
   QObject::connect(&session, &LinkSession::uploadFinished, [&](bool ok, const QString& message) {
     progress.finish();
     accepted = message;
-    if (!ok)
+    const QString autopilot = session.vehicle().autopilot;
+    if (!ok && !o.path.datum && o.path.frame != mav::MissionFrame::Local &&
+        (autopilot == QLatin1String("ardupilot") || autopilot == QLatin1String("px4")))
+      finish(kInvalidInput,  // the input lacks what this vehicle needs: not a link failure
+             QStringLiteral("the vehicle is %1, which takes latitude / longitude waypoints only: "
+                            "give the map a datum or --datum LAT,LON[,HEADING]")
+                 .arg(autopilot == QLatin1String("px4") ? QStringLiteral("PX4")
+                                                        : QStringLiteral("ArduPilot")));
+    else if (!ok)
       finish(kPlannerFailed, "upload failed: " + message);
     else if (o.start)
       session.startMission();

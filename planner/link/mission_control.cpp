@@ -205,8 +205,13 @@ void MissionControl::onUploadDone(Millis now) {
     return endUpload(true, describe(s));
   // ArduPilot truncated its mission on MISSION_COUNT and stored every item it got: it now holds
   // part of this mission (MissionItemProtocol_Waypoints::truncate, replace_item).
-  const bool partial = m_vehicle.autopilot == Autopilot::ArduPilot && s.acknowledged > 0 &&
-                       !(s.error == UploadError::Rejected && s.result == MAV_MISSION_NO_SPACE);
+  // It truncates as soon as MISSION_COUNT arrives, so anything but an unanswered COUNT, NO_SPACE
+  // (checked first) or DENIED (another station's transfer) left it changed.
+  const bool refusedCount =
+      s.error == UploadError::HandshakeTimeout ||
+      (s.error == UploadError::Rejected &&
+       (s.result == MAV_MISSION_NO_SPACE || s.result == MAV_MISSION_DENIED) && s.acknowledged == 0);
+  const bool partial = m_vehicle.autopilot == Autopilot::ArduPilot && !refusedCount;
   const std::string why = describe(s) + (s.error == UploadError::Rejected &&
                                                  s.result == MAV_MISSION_NO_SPACE
                                              ? " (the vehicle has no room for " +

@@ -17,7 +17,7 @@ namespace bd::mav {
 
 // The vehicle's own timing (the workstation side keeps the mission protocol's 250 ms and 5
 // retries): it asks twice per uploader period and gives up only after 5 s without a word from the
-// uploader, as PX4 does (250 ms retry, 5 s protocol timeout). With the protocol's 250 ms x 5
+// uploader (PX4 re-requests every 500 ms and gives up after 5 s: receiverOptionsFor). With the protocol's 250 ms x 5
 // retries here too, a 1,000-item upload at 1% corrupted bytes and 5% dropped frames failed in about
 // one run in three (a model of the link over 400 seeds); with these values 1 in 4,000
 // (PROTOCOL.md).

@@ -530,8 +530,9 @@ MissionCurrent SimulatedVehicle::missionCurrent() const {
     c.missionState = kMissionStateNotStarted;
   else if (m_mode == VehicleMode::Driving)
     c.missionState = kMissionStateActive;
-  else if (m_mode == VehicleMode::Paused)
-    c.missionState = kMissionStatePaused;
+  else if (m_mode == VehicleMode::Paused)  // ArduPilot never says PAUSED (mission_state)
+    c.missionState = m_options.autopilot == Autopilot::ArduPilot ? kMissionStateActive
+                                                                 : kMissionStatePaused;
   else if (m_mode == VehicleMode::Finished)
     c.missionState = kMissionStateComplete;
   else

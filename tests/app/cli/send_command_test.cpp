@@ -63,12 +63,13 @@ std::string pathCsv(const std::vector<Point2>& path) {
   return out.str();
 }
 
+// firstSeq: the vehicle's number of the first waypoint (ArduPilot's home is seq 0).
 void expectMissionIs(const std::filesystem::path& file, const std::vector<Point2>& path,
-                     double tolerance) {
+                     double tolerance, int firstSeq = 0) {
   const std::vector<MissionRow> rows = readMissionCsv(file);
   ASSERT_EQ(rows.size(), path.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_EQ(rows[i].seq, static_cast<int>(i));
+    EXPECT_EQ(rows[i].seq, static_cast<int>(i) + firstSeq);
     EXPECT_NEAR(rows[i].x, path[i].x, tolerance) << "waypoint " << i;
     EXPECT_NEAR(rows[i].y, path[i].y, tolerance) << "waypoint " << i;
   }
@@ -176,6 +177,55 @@ TEST_F(SendCommand, UploadsOverTcpToTheSimulatorListening) {
   ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
   EXPECT_TRUE(contains(run.out, "accepted by the vehicle and read back exact: 30 waypoints")) << run.out;
   expectMissionIs(file("mission.csv"), expected, 0.5e-4);  // the 0.1 mm encoding
+}
+
+// The "done when": a geo-referenced map (map4 carries its datum), `bulldozer send --tcp
+// ... --start` against the simulator as ArduPilot (or PX4) listening on TCP like SITL: the
+// mission is accepted in global waypoints and read back exact, the vehicle arms and drives it,
+// and what it holds is the path (through the datum, to the degE7 step).
+TEST_F(SendCommand, StartsAnArduPilotOrPx4RoverOverTcpWithGlobalWaypoints) {
+  const LoadedMap map = loadMap(kMap4.toStdString());
+  ASSERT_TRUE(map.grid.datum().has_value());
+  std::vector<Point2> pixels, expected;
+  for (int i = 0; i < 12; ++i)
+    pixels.push_back({45.5 + 1.5 * (i % 4), 8.5 + 1.0 * i});
+  for (const Point2& p : pixels)
+    expected.push_back(map.grid.toWorld(p));
+  writeFile("path.csv", pathCsv(pixels));
+  for (const char* autopilot : {"ardupilot", "px4"}) {
+    SCOPED_TRACE(autopilot);
+    const quint16 port = freeTcpPort();
+    RunningSim sim;
+    ASSERT_TRUE(sim.start({"--autopilot", autopilot, "--tcp-listen", QString::number(port),
+                           "--map", kMap4, "--mission-out", qfile("mission.csv")}));
+    const CliRun run =
+        runBulldozer({"send", "--tcp", QStringLiteral("127.0.0.1:%1").arg(port), "--map", kMap4,
+                      "--path", qfile("path.csv"), "--start"});
+    ASSERT_EQ(run.exitCode, 0) << run.err << sim.errors();
+    EXPECT_TRUE(contains(run.out, "accepted by the vehicle and read back exact: 12 waypoints"))
+        << run.out;
+    const std::string mode = std::string(autopilot) == "px4" ? "AUTO MISSION" : "AUTO";
+    EXPECT_TRUE(contains(run.out, "mission started (the vehicle is armed in " + mode + ")"))
+        << run.out;
+    // degE7: about 1.1 cm; ArduPilot's waypoints from seq 1 (home is 0).
+    expectMissionIs(file("mission.csv"), expected, 0.012,
+                    std::string(autopilot) == "ardupilot" ? 1 : 0);
+  }
+}
+
+TEST_F(SendCommand, AGlobalVehicleWithoutADatumIsBadInput) {
+  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // no datum
+  writeFile("path.csv", pathCsv({{10.5, 10.5}, {20.5, 10.5}}));
+  const quint16 port = freeTcpPort();
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--autopilot", "ardupilot", "--datum", "47.4,8.5", "--tcp-listen",
+                         QString::number(port)}));
+  const CliRun run = runBulldozer({"send", "--tcp", QStringLiteral("127.0.0.1:%1").arg(port),
+                                   "--map", map3, "--path", qfile("path.csv")});
+  EXPECT_EQ(run.exitCode, 1) << run.err;
+  EXPECT_EQ(run.err,
+            "bulldozer send: the vehicle is ArduPilot, which takes latitude / longitude waypoints "
+            "only: give the map a datum or --datum LAT,LON[,HEADING]\n");
 }
 
 TEST_F(SendCommand, ARefusedTcpConnectionIsOneLine) {
