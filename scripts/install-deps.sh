@@ -9,7 +9,7 @@ apt-get update -q
 apt-get install -y -q --no-install-recommends \
   build-essential cmake ninja-build pkg-config ccache \
   libeigen3-dev libopencv-dev \
-  libyaml-cpp-dev nlohmann-json3-dev \
+  libyaml-cpp-dev nlohmann-json3-dev libssl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools \

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// The MAVLink 2 frame encoder and decodeMessage (the decoder is in frame_decoder.cpp).
+// The MAVLink 2 frame encoder (signing included) and decodeMessage (the decoder is in
+// frame_decoder.cpp).
 #include "planner/link/frame_codec.h"
+
+#include <stdexcept>
 
 #include "planner/link/crc.h"
 
@@ -22,8 +25,9 @@ void FrameEncoder::encode(const Message& m, std::vector<std::uint8_t>& out) {
   while (length > 1 && payload[length - 1] == 0)  // MAVLink 2 truncation keeps one byte
     --length;
   const std::size_t start = out.size();
+  const std::uint8_t incompat = m_key ? kIncompatSigned : 0;
   out.insert(out.end(),
-             {kMagicV2, static_cast<std::uint8_t>(length), 0, 0, m_seq++, m_sysid, m_compid,
+             {kMagicV2, static_cast<std::uint8_t>(length), incompat, 0, m_seq++, m_sysid, m_compid,
               static_cast<std::uint8_t>(id & 0xFF), static_cast<std::uint8_t>((id >> 8) & 0xFF),
               static_cast<std::uint8_t>((id >> 16) & 0xFF)});
   out.insert(out.end(), payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(length));
@@ -31,6 +35,24 @@ void FrameEncoder::encode(const Message& m, std::vector<std::uint8_t>& out) {
   crc = crcAccumulate(findMessageInfo(id)->crcExtra, crc);
   out.push_back(static_cast<std::uint8_t>(crc & 0xFF));
   out.push_back(static_cast<std::uint8_t>(crc >> 8));
+  if (m_key) {
+    const auto block =
+        signatureBlock(*m_key, std::span(out).subspan(start), m_linkId, m_clock->next());
+    out.insert(out.end(), block.begin(), block.end());
+  }
+}
+
+void FrameEncoder::setSigning(const SigningKey& key, std::uint8_t linkId, SigningClock* clock) {
+  if (clock == nullptr)
+    throw std::invalid_argument("FrameEncoder::setSigning: a signing clock is required");
+  m_key = key;
+  m_linkId = linkId;
+  m_clock = clock;
+}
+
+void FrameEncoder::clearSigning() {
+  m_key.reset();
+  m_clock = nullptr;
 }
 
 std::optional<Message> decodeMessage(const Frame& f) {

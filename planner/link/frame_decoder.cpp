@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // The MAVLink frame decoder: scans its buffer for a magic byte, checks the candidate frame there
 // and, when it is not a frame, drops only that magic byte and scans on, so that no good frame
-// hidden behind garbage is skipped.
+// hidden behind garbage is skipped. The signing policy comes after the framing: it drops whole
+// frames the framing accepted, so the resynchronisation is the same with or without a key.
 #include <algorithm>
+#include <stdexcept>
 
 #include "planner/link/crc.h"
 #include "planner/link/frame_codec.h"
@@ -78,6 +80,14 @@ void FrameDecoder::reset() {
   m_start = 0;
   m_stats = {};
   m_lastSeq.clear();
+}
+
+void FrameDecoder::setVerification(std::optional<SigningKey> key, SigningClock* clock) {
+  if (key && clock == nullptr)
+    throw std::invalid_argument("FrameDecoder::setVerification: a key needs a signing clock");
+  m_key = std::move(key);
+  m_clock = clock;
+  m_replay.clear();
 }
 
 std::vector<Frame> FrameDecoder::push(std::span<const std::uint8_t> bytes) {
@@ -208,17 +218,51 @@ FrameDecoder::Candidate FrameDecoder::parseV1(std::span<const std::uint8_t> byte
 }
 
 void FrameDecoder::accept(Candidate& candidate, std::vector<Frame>& out) {
+  const auto bytes = std::span(m_buffer).subspan(m_start, candidate.size);
   m_start += candidate.size;
   if (candidate.kind == Kind::V1) {
     ++m_stats.mavlink1Skipped;
     return;
   }
   Frame& frame = candidate.frame;
+  if (!passesVerification(frame, bytes))
+    return;
   ++m_stats.frames;
   m_stats.unknownMessages += frame.crcChecked ? 0 : 1;
   m_stats.signedFrames += (frame.incompatFlags & kIncompatSigned) ? 1 : 0;
   countSequence(frame);
   out.push_back(std::move(frame));
+}
+
+bool FrameDecoder::passesVerification(const Frame& frame, std::span<const std::uint8_t> bytes) {
+  const bool isSigned = (frame.incompatFlags & kIncompatSigned) != 0;
+  if (!m_key) {
+    m_stats.signedDropped += isSigned ? 1 : 0;
+    return !isSigned;
+  }
+  if (!isSigned) {
+    const bool allowed = frame.msgid == kRadioStatusId;
+    m_stats.unsignedDropped += allowed ? 0 : 1;
+    return allowed;
+  }
+  if (!signatureMatches(*m_key, bytes)) {
+    ++m_stats.badSignature;
+    return false;
+  }
+  const SigningTime timestamp = signatureTimestamp(bytes);
+  const std::uint8_t linkId = bytes[bytes.size() - kSignatureLength];
+  switch (m_replay.accept(linkId, frame.sysid, frame.compid, timestamp, m_clock->now())) {
+    case ReplayGuard::Verdict::Replayed:
+      ++m_stats.replayed;
+      return false;
+    case ReplayGuard::Verdict::TooOld:
+      ++m_stats.staleTimestamp;
+      return false;
+    case ReplayGuard::Verdict::Fresh:
+      break;
+  }
+  m_clock->observe(timestamp);
+  return true;
 }
 
 void FrameDecoder::countSequence(const Frame& frame) {

@@ -27,3 +27,16 @@ export function fieldsOf(data, clazz) {
   for (const f of clazz.FIELDS) fields[f.source] = data[f.name]
   return fields
 }
+
+function valueFor(field, value) {
+  return field.type.startsWith('uint64') || field.type.startsWith('int64') ? BigInt(value) : value
+}
+
+// One message {msgid, sysid, compid, seq, fields: {xml_name: value}} as a MAVLink 2 frame
+// serialised by node-mavlink (MavLinkProtocolV2, with these incompatibility flags).
+export function serializeV2(m, incompatibilityFlags = 0) {
+  const clazz = subsetRegistry[m.msgid]
+  const data = new clazz()
+  for (const f of clazz.FIELDS) data[f.name] = valueFor(f, m.fields[f.source])
+  return new mavlink.MavLinkProtocolV2(m.sysid, m.compid, incompatibilityFlags).serialize(data, m.seq)
+}

@@ -285,7 +285,11 @@ TEST(MavFrameDecoder, ARepeatOfTheLastSequenceNumberIsADuplicateNotAWholeLapLost
   EXPECT_EQ(decoder.stats().framesLost, 2u);  // the gap after a duplicate is still a gap
 }
 
-TEST(MavFrameDecoder, SignedFramesAreReturnedWithTheSignatureSkipped) {
+// Was SignedFramesAreReturnedWithTheSignatureSkipped: signed frames were returned unverified.
+// Now a decoder without a key drops them (the signing guide: an implementation that does not
+// verify must not accept signed packets), still whole, signature included (signing_test.cpp
+// covers verification with a key).
+TEST(MavFrameDecoder, WithoutAKeySignedFramesAreDroppedWholeSignatureIncluded) {
   FrameEncoder encoder(1, 1);
   Bytes frame = encoder.encode(MissionItemReached{77});
   frame[2] = kIncompatSigned;
@@ -294,11 +298,10 @@ TEST(MavFrameDecoder, SignedFramesAreReturnedWithTheSignatureSkipped) {
   append(frame, encoder.encode(MissionItemReached{78}));
   FrameDecoder decoder;
   const std::vector<Frame> frames = decoder.push(frame);
-  ASSERT_EQ(frames.size(), 2u);
-  EXPECT_EQ(frames[0].incompatFlags, kIncompatSigned);
-  EXPECT_TRUE(decodeAll(frames) ==
-              (std::vector<Message>{MissionItemReached{77}, MissionItemReached{78}}));
-  EXPECT_EQ(decoder.stats().signedFrames, 1u);
+  EXPECT_TRUE(decodeAll(frames) == (std::vector<Message>{MissionItemReached{78}}));
+  EXPECT_EQ(decoder.stats().signedDropped, 1u);
+  EXPECT_EQ(decoder.stats().signedFrames, 0u);
+  EXPECT_EQ(decoder.stats().frames, 1u);
   EXPECT_EQ(decoder.stats().bytesDiscarded, 0u);
 }
 

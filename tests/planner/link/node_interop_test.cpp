@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Interoperability with an independent MAVLink implementation, node-mavlink (pinned by
 // tests/interop/package-lock.json, installed into build/node by scripts/install-deps.sh): the
-// registry, frames in both directions field by field, and the real captures the package ships.
+// registry, frames in both directions field by field, the real captures the package ships, and
+// signed frames both ways (node-mavlink's MavLinkProtocolV2.sign and MavLinkPacketSignature).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -18,6 +19,7 @@
 
 #include "planner/link/frame_codec.h"
 #include "tests/planner/link/link_test_samples.h"
+#include "tests/planner/link/signing_test_support.h"
 
 namespace bd::mav {
 namespace {
@@ -388,6 +390,188 @@ Bytes packetsOfTlog(const Bytes& tlog) {
 TEST(MavInteropNode, ReadsTheVtolTlogWithNodesFrameCountAndNoCrcError) {
   const fs::path capture = kExamples / "vtol.tlog";
   expectSameCountAsNode(capture, packetsOfTlog(readFile(capture)), " --tlog");
+}
+
+// --- signing, both ways -----------------------------------------------------------------------
+// node-mavlink checks a signature (MavLinkPacketSignature.matches) but keeps no replay table and
+// no clock: replays and old timestamps are checked one way, on node's frames arriving here.
+
+// 2025-01-01 00:00:00 UTC: in node's unit (ms since 1970) and in signing time (10 us since 2015).
+constexpr std::int64_t kNodeEpochMs = 1'735'689'600'000;
+constexpr SigningTime kSigning2025 = 31'561'920'000'000;
+constexpr SigningTime kTicksPerMs = 100;
+
+// Our frames of the interop messages, signed with `key` on link 7 at one tick per frame from 2025.
+Bytes ourSignedFrames(const SigningKey& key) {
+  SigningClock clock([] { return kSigning2025; });
+  FrameEncoder encoder(255, 190);
+  encoder.setSigning(key, 7, &clock);
+  Bytes stream;
+  for (const Message& m : interopMessages())
+    encoder.encode(m, stream);
+  return stream;
+}
+
+json nodeDecodes(const Bytes& stream, const SigningKey& key, const std::string& name) {
+  const fs::path file = tempPath(name);
+  writeFile(file, stream);
+  return runNodeJson("decode.mjs", quoted(file) + " " + key.hex());
+}
+
+TEST(MavInteropNode, NodeVerifiesTheSignaturesWeWrite) {
+  const std::vector<Message> messages = interopMessages();
+  const json decoded = nodeDecodes(ourSignedFrames(testing::testKey(1)), testing::testKey(1),
+                                   "bd_signed_to_node.bin");
+  ASSERT_TRUE(decoded.contains("packets"));
+  EXPECT_EQ(decoded["invalid"], 0);
+  ASSERT_EQ(decoded["packets"].size(), messages.size());
+  for (std::size_t i = 0; i < messages.size(); ++i) {
+    const json& packet = decoded["packets"][i];
+    SCOPED_TRACE(messageName(messages[i]));
+    ASSERT_TRUE(packet["signature"].is_object());
+    EXPECT_EQ(packet["signature"]["matches"], true);
+    EXPECT_EQ(packet["signature"]["linkId"], 7);
+    EXPECT_EQ(packet["signature"]["timestamp"], kSigning2025 + i);
+    expectSameFields(fieldsOf(messages[i]), packet["fields"], messageName(messages[i]));
+  }
+}
+
+TEST(MavInteropNode, NodeRejectsOurSignaturesWithAWrongKeyOrAFlippedBit) {
+  const json wrongKey = nodeDecodes(ourSignedFrames(testing::testKey(1)), testing::testKey(2),
+                                    "bd_signed_wrong_key.bin");
+  ASSERT_EQ(wrongKey["packets"].size(), interopMessages().size());
+  for (const json& packet : wrongKey["packets"])
+    EXPECT_EQ(packet["signature"]["matches"], false);
+
+  Bytes stream = ourSignedFrames(testing::testKey(1));
+  testing::forgePayload(stream, 2);         // a payload bit, the CRC resealed
+  testing::flipSignatureBit(stream, 5, 9);  // a bit of the hash
+  testing::flipSignatureBit(stream, 8, 2);  // a bit of the timestamp
+  const json edited = nodeDecodes(stream, testing::testKey(1), "bd_signed_flipped.bin");
+  EXPECT_EQ(edited["invalid"], 0);  // the CRCs are right: only the signatures tell
+  ASSERT_EQ(edited["packets"].size(), interopMessages().size());
+  for (std::size_t i = 0; i < edited["packets"].size(); ++i)
+    EXPECT_EQ(edited["packets"][i]["signature"]["matches"], !(i == 2 || i == 5 || i == 8)) << i;
+}
+
+// The interop messages signed by node-mavlink: with `key` (hex) or a passphrase, from sysid 1
+// compid 1 on link 5, at node time 2025-01-01 + `startMs` + i ms. Returns the key node used.
+std::string nodeSigns(const json& keyOrPassphrase, std::int64_t startMs, Bytes& stream) {
+  const std::vector<Message> messages = interopMessages();
+  json input = keyOrPassphrase;
+  input["frames"] = json::array();
+  for (std::size_t i = 0; i < messages.size(); ++i)
+    input["frames"].push_back({{"msgid", messageId(messages[i])},
+                               {"sysid", 1},
+                               {"compid", 1},
+                               {"seq", i},
+                               {"linkId", 5},
+                               {"timestampMs", kNodeEpochMs + startMs + std::int64_t(i)},
+                               {"fields", fieldsOf(messages[i])}});
+  const fs::path in = tempPath("bd_sign_input.json"), out = tempPath("bd_node_signed.bin");
+  std::ofstream(in) << input.dump();
+  std::string output;
+  EXPECT_TRUE(runNode("sign.mjs", quoted(in) + " " + quoted(out), output));
+  stream = readFile(out);
+  return output.empty() ? "" : json::parse(output).value("key", "");
+}
+
+struct Receiver {  // our decoder with a key, its clock at 2025-01-01 + `atMs`
+  SigningTime wall;
+  SigningClock clock{[this] { return wall; }};
+  FrameDecoder decoder;
+  Receiver(const SigningKey& key, std::int64_t atMs)
+      : wall(kSigning2025 + static_cast<SigningTime>(atMs) * kTicksPerMs) {
+    decoder.setVerification(key, &clock);
+  }
+};
+
+TEST(MavInteropNode, WeVerifyTheSignaturesNodeWrites) {
+  const std::vector<Message> messages = interopMessages();
+  Bytes stream;
+  nodeSigns({{"key", testing::testKey(1).hex()}}, 0, stream);
+  Receiver ours(testing::testKey(1), 0);
+  const std::vector<Frame> frames = ours.decoder.push(stream);
+  ASSERT_EQ(frames.size(), messages.size());
+  EXPECT_EQ(ours.decoder.stats().signedFrames, messages.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::optional<Message> m = decodeMessage(frames[i]);
+    ASSERT_TRUE(m.has_value()) << i;
+    EXPECT_TRUE(*m == messages[i]) << messageName(messages[i]);
+  }
+  // Our clock follows node's timestamps: 2025 + (n - 1) ms.
+  EXPECT_EQ(ours.clock.now(), kSigning2025 + (messages.size() - 1) * kTicksPerMs);
+  FrameDecoder plain;  // no key: not one of them is accepted
+  EXPECT_TRUE(plain.push(stream).empty());
+  EXPECT_EQ(plain.stats().signedDropped, messages.size());
+}
+
+TEST(MavInteropNode, WeRejectNodesFramesWithAWrongKeyOrAFlippedBit) {
+  const std::size_t n = interopMessages().size();
+  Bytes stream;
+  nodeSigns({{"key", testing::testKey(2).hex()}}, 0, stream);
+  Receiver wrongKey(testing::testKey(1), 0);
+  EXPECT_TRUE(wrongKey.decoder.push(stream).empty());
+  EXPECT_EQ(wrongKey.decoder.stats().badSignature, n);
+
+  nodeSigns({{"key", testing::testKey(1).hex()}}, 0, stream);
+  testing::forgePayload(stream, 3);
+  testing::flipSignatureBit(stream, 6, 11);
+  testing::flipSignatureBit(stream, 9, 0);  // the link id
+  Receiver ours(testing::testKey(1), 0);
+  EXPECT_EQ(ours.decoder.push(stream).size(), n - 3);
+  EXPECT_EQ(ours.decoder.stats().badSignature, 3u);
+  EXPECT_EQ(ours.decoder.stats().badCrc, 0u);
+}
+
+TEST(MavInteropNode, WeRejectNodesFramesReplayedOrTooOld) {
+  const std::size_t n = interopMessages().size();
+  Bytes stream;
+  nodeSigns({{"key", testing::testKey(1).hex()}}, 0, stream);
+  Receiver ours(testing::testKey(1), 0);
+  EXPECT_EQ(ours.decoder.push(stream).size(), n);
+  EXPECT_TRUE(ours.decoder.push(stream).empty());  // the same frames again
+  EXPECT_EQ(ours.decoder.stats().replayed, n);
+  Bytes older;  // signed by node half a second before the ones already seen: replays too
+  nodeSigns({{"key", testing::testKey(1).hex()}}, -500, older);
+  EXPECT_TRUE(ours.decoder.push(older).empty());
+  EXPECT_EQ(ours.decoder.stats().replayed, 2 * n);
+
+  // A new stream: 61 s behind our clock is refused, 59 s accepted.
+  Receiver late(testing::testKey(1), 61'000 + std::int64_t(n));
+  EXPECT_TRUE(late.decoder.push(stream).empty());
+  EXPECT_EQ(late.decoder.stats().staleTimestamp, n);  // a refused frame opens no stream
+  Receiver inTime(testing::testKey(1), 59'000);
+  EXPECT_EQ(inTime.decoder.push(stream).size(), n);
+}
+
+TEST(MavInteropNode, OurPassphraseKeyIsNodeMavlinks) {
+  for (const std::string passphrase :
+       {"abc", "correct horse battery staple", "Bulldozer Stra\u00dfe \u2713 \U0001F69C"}) {
+    SCOPED_TRACE(passphrase);
+    Bytes stream;
+    const std::string nodeKey = nodeSigns({{"passphrase", passphrase}}, 0, stream);
+    EXPECT_EQ(keyFromPassphrase(passphrase).hex(), nodeKey);
+    Receiver ours(keyFromPassphrase(passphrase), 0);
+    EXPECT_EQ(ours.decoder.push(stream).size(), interopMessages().size());
+  }
+}
+
+TEST(MavInteropNode, WithAKeyOnlyNodesUnsignedRadioStatusIsAccepted) {
+  const json radio = {{"rssi", 200},    {"remrssi", 180}, {"txbuf", 90}, {"noise", 40},
+                      {"remnoise", 30}, {"rxerrors", 1},  {"fixed", 2}};
+  const json input = json::array(
+      {{{"msgid", kRadioStatusId}, {"sysid", 51}, {"compid", 68}, {"seq", 0}, {"fields", radio}},
+       {{"msgid", 0}, {"sysid", 1}, {"compid", 1}, {"seq", 1}, {"fields", fieldsOf(Heartbeat{})}}});
+  const fs::path in = tempPath("bd_unsigned_input.json"), out = tempPath("bd_node_unsigned.bin");
+  std::ofstream(in) << input.dump();
+  std::string ignored;
+  ASSERT_TRUE(runNode("encode.mjs", quoted(in) + " " + quoted(out), ignored));
+  Receiver ours(testing::testKey(1), 0);
+  const std::vector<Frame> frames = ours.decoder.push(readFile(out));
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_EQ(frames[0].msgid, kRadioStatusId);
+  EXPECT_EQ(ours.decoder.stats().unsignedDropped, 1u);  // the heartbeat
 }
 
 }  // namespace
