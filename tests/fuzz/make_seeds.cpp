@@ -11,6 +11,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "fuzz_signing.h"
 #include "planner/link/frame_codec.h"
 #include "planner/link/messages.h"
 
@@ -76,6 +77,21 @@ int main(int argc, char** argv) {
   gcs.encode(item, dialogue);
   vehicle.encode(ack, dialogue);
   write("frame_decoder", "upload_dialogue", str(dialogue));
+  // The same dialogue signed with the fuzz target's key at its clock's time (fuzz_signing.h): the
+  // frames its keyed decoders accept.
+  SigningClock signingClock([] { return bd::fuzz::kSigningFuzzTime; });
+  FrameEncoder signedGcs(255, 190), signedVehicle(1, 1);
+  signedGcs.setSigning(bd::fuzz::signingFuzzKey(), 0, &signingClock);
+  signedVehicle.setSigning(bd::fuzz::signingFuzzKey(), 0, &signingClock);
+  std::vector<std::uint8_t> signedDialogue;
+  request.seq = 0;
+  item.seq = 0;
+  signedGcs.encode(count, signedDialogue);
+  signedVehicle.encode(request, signedDialogue);
+  signedGcs.encode(item, signedDialogue);
+  signedVehicle.encode(ack, signedDialogue);
+  signedVehicle.encode(Heartbeat{}, signedDialogue);
+  write("frame_decoder", "signed_dialogue", str(signedDialogue));
   write("frame_decoder", "heartbeat", str(vehicle.encode(Heartbeat{})));
   StatusText text;
   text.text = "fuzz seed";
