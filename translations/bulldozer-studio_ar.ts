@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -83,9 +83,14 @@ Default %1</source>
 <context>
     <name>PathExport</name>
     <message>
-        <location filename="../widgets/export/path_export.cpp" line="+87"/>
-        <source>unknown path format &apos;.%1&apos; (use .csv, .json or .yaml)</source>
-        <translation>صيغة مسار غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.csv‎ أو ‎.json‎ أو ‎.yaml‎)</translation>
+        <location filename="../widgets/export/path_export.cpp" line="+85"/>
+        <source>a mission file is in latitude / longitude: give the map its geodetic datum first (Edit &gt; Geodetic Datum...)</source>
+        <translation>يستخدم ملف المهمّة خط العرض / خط الطول: حدّد للخريطة مرجعها الجيوديسي أولًا (تحرير &gt; المرجع الجيوديسي...)</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>unknown path format &apos;.%1&apos; (use .csv, .json, .yaml, .plan or .waypoints)</source>
+        <translation>صيغة مسار غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.csv‎ أو ‎.json‎ أو ‎.yaml‎ أو ‎.plan‎ أو ‎.waypoints‎)</translation>
     </message>
 </context>
 <context>
@@ -449,6 +454,26 @@ Kuffner and LaValle 2000.</source>
         <source>Bulldozer Studio did not close cleanly. Restore the work on %1 autosaved at %2?</source>
         <translation>لم يُغلَق Bulldozer Studio بشكل سليم. هل تريد استعادة العمل على %1 المحفوظ تلقائيًا في %2؟</translation>
     </message>
+    <message>
+        <location line="+23"/>
+        <source>Start the Robot Again</source>
+        <translation>تشغيل الروبوت مجدّدًا</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Resume</source>
+        <translation>استئناف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-plan From Here</source>
+        <translation>إعادة التخطيط من هنا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From Waypoint 1</source>
+        <translation>من نقطة الطريق 1</translation>
+    </message>
 </context>
 <context>
     <name>TraceCursor</name>
@@ -491,12 +516,12 @@ Kuffner and LaValle 2000.</source>
         <translation>تغيير المخطِّط إلى %1</translation>
     </message>
     <message>
-        <location filename="../widgets/document/clear_map.cpp" line="+13"/>
+        <location filename="../widgets/document/clear_map.cpp" line="+21"/>
         <source>Clear Map</source>
         <translation>مسح الخريطة</translation>
     </message>
     <message>
-        <location filename="../widgets/document/map_document.cpp" line="+116"/>
+        <location filename="../widgets/document/map_document.cpp" line="+117"/>
         <source>Change Robot to %1</source>
         <translation>تغيير الروبوت إلى %1</translation>
     </message>
@@ -526,9 +551,19 @@ Kuffner and LaValle 2000.</source>
         <translation>رسم خلايا</translation>
     </message>
     <message>
-        <location filename="../widgets/document/resize_map.cpp" line="+26"/>
+        <location filename="../widgets/document/resize_map.cpp" line="+27"/>
         <source>Resize Map to %1 x %2</source>
         <translation>تغيير حجم الخريطة إلى %1 × %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/set_datum.cpp" line="+12"/>
+        <source>Set Geodetic Datum</source>
+        <translation>تعيين المرجع الجيوديسي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove Geodetic Datum</source>
+        <translation>إزالة المرجع الجيوديسي</translation>
     </message>
 </context>
 <context>
@@ -1543,18 +1578,18 @@ Filled: the block values at the current step of the fill, as the planner sees th
     </message>
     <message>
         <location line="+29"/>
-        <location line="+310"/>
+        <location line="+312"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location line="-221"/>
-        <location line="+107"/>
+        <location line="-223"/>
+        <location line="+109"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-104"/>
+        <location line="-106"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -1642,6 +1677,11 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <location line="+2"/>
         <source>&amp;Clear Map</source>
         <translation>م&amp;سح الخريطة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Geodetic &amp;Datum...</source>
+        <translation>ال&amp;مرجع الجيوديسي...</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1805,7 +1845,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+98"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>
@@ -1933,11 +1973,11 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</source>
-        <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
+        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;QGroundControl plan (*.plan);;Mission Planner waypoints (*.waypoints)</source>
+        <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;خطة QGroundControl (*.plan);;نقاط طريق Mission Planner (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Export Image</source>
         <translation>تصدير الصورة</translation>
     </message>
@@ -1979,7 +2019,37 @@ The previous file, if any, is unchanged.</source>
         <translation>تغيير حجم الخريطة</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
+        <source>Geodetic Datum</source>
+        <translation>المرجع الجيوديسي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The map has no place on the Earth</source>
+        <translation>ليس للخريطة موقع على الأرض</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The compass bearing of the map&apos;s up (+y) axis, clockwise from true north</source>
+        <translation>اتجاه البوصلة لمحور الخريطة العلوي (+y)، في اتجاه عقارب الساعة من الشمال الحقيقي</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Latitude of the world origin</source>
+        <translation>خط عرض نقطة أصل العالم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longitude of the world origin</source>
+        <translation>خط طول نقطة أصل العالم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heading of the map&apos;s up axis</source>
+        <translation>اتجاه محور الخريطة العلوي</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>New size</source>
         <translation>الحجم الجديد</translation>
     </message>
@@ -2016,12 +2086,12 @@ The previous file, if any, is unchanged.</source>
         <translation>استُعيد العمل المحفوظ تلقائيًا؛ احفظه للاحتفاظ به.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+45"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+80"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>خُطِّط المسار لروبوت نقطي؛ والروبوت الحقيقي يحتاج إلى حساب بصمته (المعاملات &gt; الروبوت). هل تريد الإرسال على أي حال؟</translation>
     </message>
@@ -2056,9 +2126,34 @@ The previous file, if any, is unchanged.</source>
         <translation>لم يُرسَل: لم يُخطَّط المسار لبصمة الروبوت.</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Not sent: %1</source>
-        <translation>لم يُرسَل: %1</translation>
+        <location line="+11"/>
+        <source>Not sent: %1 takes latitude / longitude waypoints, and this map has no geodetic datum. Give the map its place on the Earth (Edit &gt; Geodetic Datum...) first.</source>
+        <translation>لم يُرسَل: يأخذ %1 نقاط الطريق بخط العرض / خط الطول، وليس لهذه الخريطة مرجع جيوديسي. حدّد للخريطة موقعها على الأرض (تحرير &gt; المرجع الجيوديسي...) أولًا.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Start cancelled: the robot stays where it is.</source>
+        <translation>أُلغي البدء: يبقى الروبوت في مكانه.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Not re-planned: the robot has not reported where it is.</source>
+        <translation>لم يُعَد التخطيط: لم يُبلغ الروبوت عن موضعه.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Not re-planned: the robot stands outside the map.</source>
+        <translation>لم يُعَد التخطيط: يقف الروبوت خارج الخريطة.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re-planning from the robot&apos;s position (%1, %2)</source>
+        <translation>جارٍ إعادة التخطيط من موضع الروبوت (%1، %2)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Re-planning from the robot&apos;s position failed: the robot stays.</source>
+        <translation>فشلت إعادة التخطيط من موضع الروبوت: يبقى الروبوت في مكانه.</translation>
     </message>
 </context>
 <context>
@@ -2247,7 +2342,7 @@ The previous file, if any, is unchanged.</source>
         <translation>معدّل الباود</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+52"/>
         <source>Status</source>
         <translation>الحالة</translation>
     </message>
@@ -2277,12 +2372,18 @@ The previous file, if any, is unchanged.</source>
         <translation>أخطاء CRC</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+1"/>
+        <location line="+40"/>
         <source>Mission</source>
         <translation>المهمّة</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-39"/>
+        <source>Vehicle</source>
+        <translation>المركبة</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Send Path</source>
         <translation>إرسال المسار</translation>
     </message>
@@ -2308,35 +2409,35 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+258"/>
+        <location line="+288"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
     <message>
-        <location line="-257"/>
-        <location line="+263"/>
+        <location line="-287"/>
+        <location line="+289"/>
         <source>Pause</source>
         <translation>إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="-262"/>
-        <location line="+267"/>
+        <location line="-288"/>
+        <location line="+289"/>
         <source>Continue</source>
         <translation>متابعة</translation>
     </message>
     <message>
-        <location line="-266"/>
-        <location line="+271"/>
+        <location line="-288"/>
+        <location line="+289"/>
         <source>Stop</source>
         <translation>إيقاف</translation>
     </message>
     <message>
-        <location line="-270"/>
+        <location line="-288"/>
         <source>Brake, hold, and end the mission</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+36"/>
         <source>Waypoint %1 reached</source>
         <translation>بلغ الروبوت نقطة الطريق %1</translation>
     </message>
@@ -2398,11 +2499,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+3"/>
+        <location line="+190"/>
         <source>Link lost</source>
         <translation>انقطع الاتصال</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-176"/>
         <source>Link lost: %1</source>
         <translation>انقطع الاتصال: %1</translation>
     </message>
@@ -2422,7 +2524,7 @@ The previous file, if any, is unchanged.</source>
         <translation>تعذّر الاتصال: %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>none yet</source>
         <translation>لا شيء بعد</translation>
     </message>
@@ -2433,56 +2535,149 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+10"/>
+        <location line="+19"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-15"/>
+        <location line="+19"/>
         <source>Not sent: an upload is still running.</source>
         <translation>لم يُرسَل: ما زال رفعٌ قيد التنفيذ.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-12"/>
+        <location line="+19"/>
         <source>Sending a path of %1 waypoints</source>
         <translation>جارٍ إرسال مسار من %1 نقطة طريق</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>The robot accepted the path (%1 waypoints).</source>
-        <translation>قَبِل الروبوت المسار (%1 نقطة طريق).</translation>
+        <location line="+14"/>
+        <source>The robot holds the path: %1</source>
+        <translation>يحتفظ الروبوت بالمسار: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
+        <source>Upload failed: %1</source>
+        <translation>فشل الرفع: %1</translation>
+    </message>
+    <message>
+        <location line="+69"/>
+        <source>%1 done: %2</source>
+        <translation>تمّ %1: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="-70"/>
         <source>Upload failed: %1. The robot keeps its previous path.</source>
         <translation>فشل الرفع: %1. يحتفظ الروبوت بمساره السابق.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
+        <source>Send</source>
+        <translation>إرسال</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Resume</source>
+        <translation>استئناف</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1 requested</source>
         <translation>طُلب %1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="-6"/>
         <source>Emergency stop</source>
         <translation>إيقاف طارئ</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>Command %1</source>
-        <translation>الأمر %1</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 acknowledged</source>
-        <translation>أُكِّد %1</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+54"/>
         <source>%1 failed: %2</source>
         <translation>فشل %1: %2</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+23"/>
+        <source>No mission</source>
+        <translation>لا مهمّة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uploading</source>
+        <translation>جارٍ الرفع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ready: press Start</source>
+        <translation>جاهزة: اضغط بدء</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running</source>
+        <translation>قيد التنفيذ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paused</source>
+        <translation>متوقّفة مؤقتًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holding (stopped)</source>
+        <translation>تثبيت الموضع (متوقّفة)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Emergency-stopped</source>
+        <translation>أُوقفت إيقافًا طارئًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Done</source>
+        <translation>مكتملة</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not connected</source>
+        <translation>غير متّصل</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>none</source>
+        <translation>لا شيء</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>generic</source>
+        <translation>عام</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, %2, %3</source>
+        <translation>%1، %2، %3</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>armed</source>
+        <translation>المحرّكات مُفعَّلة</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>disarmed</source>
+        <translation>المحرّكات مُعطَّلة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>: FAILSAFE</source>
+        <translation>: وضع الأمان (FAILSAFE)</translation>
+    </message>
+    <message>
+        <location line="+63"/>
         <source>Connecting to %1</source>
         <translation>جارٍ الاتصال بـ %1</translation>
     </message>

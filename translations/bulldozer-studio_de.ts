@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -83,9 +83,14 @@ Standard %1</translation>
 <context>
     <name>PathExport</name>
     <message>
-        <location filename="../widgets/export/path_export.cpp" line="+87"/>
-        <source>unknown path format &apos;.%1&apos; (use .csv, .json or .yaml)</source>
-        <translation>unbekanntes Pfadformat „.%1“ (verwenden Sie .csv, .json oder .yaml)</translation>
+        <location filename="../widgets/export/path_export.cpp" line="+85"/>
+        <source>a mission file is in latitude / longitude: give the map its geodetic datum first (Edit &gt; Geodetic Datum...)</source>
+        <translation>eine Missionsdatei verwendet Breite / Länge: geben Sie der Karte zuerst ihr geodätisches Datum (Bearbeiten &gt; Geodätisches Datum...)</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <source>unknown path format &apos;.%1&apos; (use .csv, .json, .yaml, .plan or .waypoints)</source>
+        <translation>unbekanntes Pfadformat „.%1“ (verwenden Sie .csv, .json, .yaml, .plan oder .waypoints)</translation>
     </message>
 </context>
 <context>
@@ -449,6 +454,26 @@ Kuffner und LaValle 2000.</translation>
         <source>Bulldozer Studio did not close cleanly. Restore the work on %1 autosaved at %2?</source>
         <translation>Bulldozer Studio wurde nicht ordnungsgemäß beendet. Die um %2 automatisch gesicherte Arbeit an %1 wiederherstellen?</translation>
     </message>
+    <message>
+        <location line="+23"/>
+        <source>Start the Robot Again</source>
+        <translation>Roboter erneut starten</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Resume</source>
+        <translation>Wiederaufnehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-plan From Here</source>
+        <translation>Von hier neu planen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>From Waypoint 1</source>
+        <translation>Ab Wegpunkt 1</translation>
+    </message>
 </context>
 <context>
     <name>TraceCursor</name>
@@ -491,7 +516,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Planer zu %1 wechseln</translation>
     </message>
     <message>
-        <location filename="../widgets/document/clear_map.cpp" line="+13"/>
+        <location filename="../widgets/document/clear_map.cpp" line="+21"/>
         <source>Clear Map</source>
         <translation>Karte leeren</translation>
     </message>
@@ -521,14 +546,24 @@ Kuffner und LaValle 2000.</translation>
         <translation>Zellen malen</translation>
     </message>
     <message>
-        <location filename="../widgets/document/resize_map.cpp" line="+26"/>
+        <location filename="../widgets/document/resize_map.cpp" line="+27"/>
         <source>Resize Map to %1 x %2</source>
         <translation>Kartengröße auf %1 x %2 ändern</translation>
     </message>
     <message>
-        <location filename="../widgets/document/map_document.cpp" line="+116"/>
+        <location filename="../widgets/document/map_document.cpp" line="+117"/>
         <source>Change Robot to %1</source>
         <translation>Roboter zu %1 ändern</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/set_datum.cpp" line="+12"/>
+        <source>Set Geodetic Datum</source>
+        <translation>Geodätisches Datum festlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove Geodetic Datum</source>
+        <translation>Geodätisches Datum entfernen</translation>
     </message>
 </context>
 <context>
@@ -1534,18 +1569,18 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
     <name>bd::MainWindow</name>
     <message>
         <location filename="../widgets/mainwindow/main_window.cpp" line="+132"/>
-        <location line="+310"/>
+        <location line="+312"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="-221"/>
-        <location line="+107"/>
+        <location line="-223"/>
+        <location line="+109"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-104"/>
+        <location line="-106"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -1615,7 +1650,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+86"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
@@ -1630,7 +1665,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="-92"/>
+        <location line="-94"/>
         <source>Re&amp;size Map...</source>
         <translation>Karten&amp;größe ändern...</translation>
     </message>
@@ -1653,6 +1688,11 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <location line="+15"/>
         <source>&amp;Clear Map</source>
         <translation>Karte &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Geodetic &amp;Datum...</source>
+        <translation>Geodätisches &amp;Datum...</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1801,7 +1841,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location line="+97"/>
+        <location line="+98"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -1929,11 +1969,11 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</source>
-        <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml)</translation>
+        <source>CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;QGroundControl plan (*.plan);;Mission Planner waypoints (*.waypoints)</source>
+        <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;QGroundControl-Plan (*.plan);;Mission-Planner-Wegpunkte (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Export Image</source>
         <translation>Bild exportieren</translation>
     </message>
@@ -1975,7 +2015,37 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Kartengröße ändern</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
+        <source>Geodetic Datum</source>
+        <translation>Geodätisches Datum</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The map has no place on the Earth</source>
+        <translation>Die Karte hat keinen Ort auf der Erde</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>The compass bearing of the map&apos;s up (+y) axis, clockwise from true north</source>
+        <translation>Die Kompassrichtung der Aufwärtsachse (+y) der Karte, im Uhrzeigersinn ab geografisch Nord</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Latitude of the world origin</source>
+        <translation>Breitengrad des Weltursprungs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Longitude of the world origin</source>
+        <translation>Längengrad des Weltursprungs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Heading of the map&apos;s up axis</source>
+        <translation>Kurs der Aufwärtsachse der Karte</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <source>New size</source>
         <translation>Neue Größe</translation>
     </message>
@@ -2012,12 +2082,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+45"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+80"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>Der Pfad wurde für einen Punktroboter geplant; ein echter Roboter braucht seine Grundfläche (Parameter &gt; Roboter). Trotzdem senden?</translation>
     </message>
@@ -2047,14 +2117,39 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Nicht gesendet: Der Pfad wurde nicht für die Grundfläche des Roboters geplant.</translation>
     </message>
     <message>
-        <location line="-1"/>
-        <source>Send Anyway</source>
-        <translation>Trotzdem senden</translation>
+        <location line="+11"/>
+        <source>Not sent: %1 takes latitude / longitude waypoints, and this map has no geodetic datum. Give the map its place on the Earth (Edit &gt; Geodetic Datum...) first.</source>
+        <translation>Nicht gesendet: %1 erwartet Wegpunkte in Breite / Länge, und diese Karte hat kein geodätisches Datum. Geben Sie der Karte zuerst ihren Ort auf der Erde (Bearbeiten &gt; Geodätisches Datum...).</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>Not sent: %1</source>
-        <translation>Nicht gesendet: %1</translation>
+        <location line="+29"/>
+        <source>Start cancelled: the robot stays where it is.</source>
+        <translation>Start abgebrochen: Der Roboter bleibt, wo er ist.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Not re-planned: the robot has not reported where it is.</source>
+        <translation>Nicht neu geplant: Der Roboter hat nicht gemeldet, wo er ist.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Not re-planned: the robot stands outside the map.</source>
+        <translation>Nicht neu geplant: Der Roboter steht außerhalb der Karte.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Re-planning from the robot&apos;s position (%1, %2)</source>
+        <translation>Neuplanung ab der Position des Roboters (%1, %2)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Re-planning from the robot&apos;s position failed: the robot stays.</source>
+        <translation>Neuplanung ab der Position des Roboters fehlgeschlagen: Der Roboter bleibt stehen.</translation>
+    </message>
+    <message>
+        <location line="-69"/>
+        <source>Send Anyway</source>
+        <translation>Trotzdem senden</translation>
     </message>
 </context>
 <context>
@@ -2233,7 +2328,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Den Roboter im Parameter-Bereich wählen</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location line="+55"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
@@ -2263,12 +2358,18 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>CRC-Fehler</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+1"/>
+        <location line="+40"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-39"/>
+        <source>Vehicle</source>
+        <translation>Fahrzeug</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Send Path</source>
         <translation>Pfad senden</translation>
     </message>
@@ -2294,35 +2395,35 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+258"/>
+        <location line="+288"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-257"/>
-        <location line="+263"/>
+        <location line="-287"/>
+        <location line="+289"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-262"/>
-        <location line="+267"/>
+        <location line="-288"/>
+        <location line="+289"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-266"/>
-        <location line="+271"/>
+        <location line="-288"/>
+        <location line="+289"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-270"/>
+        <location line="-288"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location line="+156"/>
+        <location line="+162"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
     </message>
@@ -2332,17 +2433,37 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Keine Mission aktiv</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+47"/>
         <source>%L1 s ago</source>
         <translation>vor %L1 s</translation>
     </message>
     <message>
-        <location line="-173"/>
+        <location line="+54"/>
+        <source>The robot holds the path: %1</source>
+        <translation>Der Roboter hat den Pfad gespeichert: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Upload failed: %1</source>
+        <translation>Übertragung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location line="+69"/>
+        <source>%1 done: %2</source>
+        <translation>%1 ausgeführt: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="-305"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-158"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2352,7 +2473,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem der Roboter oder Simulator lauscht; dieser Rechner verbindet sich dorthin (ArduPilot SITL: 127.0.0.1:5760)</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+156"/>
         <location line="+2"/>
         <source>The robot says: %1</source>
         <translation>Der Roboter meldet: %1</translation>
@@ -2399,11 +2520,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+3"/>
+        <location line="+190"/>
         <source>Link lost</source>
         <translation>Verbindung verloren</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="-176"/>
         <source>Link lost: %1</source>
         <translation>Verbindung verloren: %1</translation>
     </message>
@@ -2423,62 +2545,135 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Verbindung nicht möglich: %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
         <source>none yet</source>
         <translation>noch keiner</translation>
     </message>
     <message>
         <location line="+11"/>
+        <location line="+19"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="-15"/>
+        <location line="+19"/>
         <source>Not sent: an upload is still running.</source>
         <translation>Nicht gesendet: Eine Übertragung läuft noch.</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="-12"/>
+        <location line="+19"/>
         <source>Sending a path of %1 waypoints</source>
         <translation>Sende einen Pfad mit %1 Wegpunkten</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>The robot accepted the path (%1 waypoints).</source>
-        <translation>Der Roboter hat den Pfad angenommen (%1 Wegpunkte).</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+19"/>
         <source>Upload failed: %1. The robot keeps its previous path.</source>
         <translation>Übertragung fehlgeschlagen: %1. Der Roboter behält seinen bisherigen Pfad.</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
+        <source>Send</source>
+        <translation>Senden</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Resume</source>
+        <translation>Wiederaufnehmen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1 requested</source>
         <translation>%1 angefordert</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="-6"/>
         <source>Emergency stop</source>
         <translation>Not-Halt</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <source>Command %1</source>
-        <translation>Befehl %1</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>%1 acknowledged</source>
-        <translation>%1 bestätigt</translation>
-    </message>
-    <message>
-        <location line="+2"/>
+        <location line="+54"/>
         <source>%1 failed: %2</source>
         <translation>%1 fehlgeschlagen: %2</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+23"/>
+        <source>No mission</source>
+        <translation>Keine Mission</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uploading</source>
+        <translation>Wird übertragen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ready: press Start</source>
+        <translation>Bereit: Start drücken</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Running</source>
+        <translation>Läuft</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paused</source>
+        <translation>Pausiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Holding (stopped)</source>
+        <translation>Hält Position (gestoppt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Emergency-stopped</source>
+        <translation>Not-Halt ausgelöst</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Done</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Not connected</source>
+        <translation>Nicht verbunden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>none</source>
+        <translation>keines</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>generic</source>
+        <translation>generisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1, %2, %3</source>
+        <translation>%1, %2, %3</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>armed</source>
+        <translation>scharfgeschaltet</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>disarmed</source>
+        <translation>entschärft</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>: FAILSAFE</source>
+        <translation>: FAILSAFE</translation>
+    </message>
+    <message>
+        <location line="+63"/>
         <source>Connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>
