@@ -20,6 +20,8 @@
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
 #include "transport/vehicle_link.h"
+#include "planner/link/autopilot.h"
+#include "planner/link/mission_control.h"
 
 namespace bd {
 namespace {
@@ -28,6 +30,8 @@ struct Setup {
   int items = 1000;
   int baud = 115200;
   bool simVehicle = true;
+  mav::Autopilot autopilot = mav::Autopilot::Generic;  // the simulator's (sim only)
+  bool readBack = true;  // the station reads the mission back and compares (its default)
   FaultRates rates;
   std::uint64_t seed = 1;
 };
@@ -40,11 +44,13 @@ struct Measured {
   int itemsSent = 0;
 };
 
-std::vector<mav::MissionItemInt> missionOf(int n) {
+const GeoDatum kDatum{47.397742, 8.545594, 0.0};
+
+std::vector<Point2> pathOf(int n) {
   std::vector<Point2> path;
   for (int i = 0; i < n; ++i)
     path.push_back({0.05 * i, 0.02 * (i % 50)});
-  return mav::missionFromWorldPath(path, 1, 1);
+  return path;
 }
 
 Measured runOnce(const Setup& s) {
@@ -59,8 +65,10 @@ Measured runOnce(const Setup& s) {
   std::optional<SerialTransport> receiverPort;
   std::optional<test::TestVehicle> receiver;
   if (s.simVehicle) {
-    sim.emplace(mav::VehicleOptions{},
-                std::make_unique<SerialTransport>(vehicleEnd.slavePath(), s.baud));
+    mav::VehicleOptions options;
+    options.autopilot = s.autopilot;
+    options.datum = kDatum;
+    sim.emplace(options, std::make_unique<SerialTransport>(vehicleEnd.slavePath(), s.baud));
     sim->start();
   } else {
     receiverPort.emplace(vehicleEnd.slavePath(), s.baud);
@@ -68,6 +76,9 @@ Measured runOnce(const Setup& s) {
     receiver.emplace(*receiverPort);
   }
   LinkSession session;
+  mav::ControlOptions control;
+  control.readBack = s.readBack;
+  session.setControlOptions(control);
   LinkConfig config;
   config.device = stationEnd.slavePath();
   config.baud = s.baud;
@@ -78,7 +89,7 @@ Measured runOnce(const Setup& s) {
     m.message = message;
   });
   QObject::connect(&session, &LinkSession::logLine, [&](const QString& line) {
-    m.itemsSent += line.startsWith(QStringLiteral("-> MISSION_ITEM_INT")) ? 1 : 0;
+    m.itemsSent += line.startsWith(QStringLiteral("-> MISSION_ITEM_INT")) ? 1 : 0;  // upload only
   });
   session.connectLink(config);
   test::waitFor([&] { return session.state() == LinkState::Online; }, 10000);
@@ -86,7 +97,7 @@ Measured runOnce(const Setup& s) {
   const qint64 toStation0 = relay.delivered(test::FaultRelay::BToA);
   QElapsedTimer clock;
   clock.start();
-  session.sendMission(missionOf(s.items));
+  session.sendPath(PathUpload{pathOf(s.items), kDatum, std::nullopt, 0.0f});
   test::waitFor([&] { return finished.has_value(); }, 3600 * 1000);
   m.ms = clock.nsecsElapsed() / 1e6;
   m.ok = finished.value_or(false);
@@ -107,6 +118,9 @@ int main(int argc, char** argv) {
                 {"corrupt", "Corrupted byte rate per direction.", "P", "0"},
                 {"drop-frame", "Dropped frame rate per direction.", "P", "0"},
                 {"seed", "Seed of the faults.", "S", "1"},
+                {"autopilot", "The simulator as ardupilot, px4 or generic.", "NAME", "generic"},
+                {"read-back", "1: read the mission back and compare (the default), 0: not.", "0|1",
+                 "1"},
                 {"runs", "Repetitions.", "R", "3"}});
   p.process(app);
   bd::Setup s;
@@ -116,14 +130,16 @@ int main(int argc, char** argv) {
   s.rates.corruptByte = p.value("corrupt").toDouble();
   s.rates.dropFrame = p.value("drop-frame").toDouble();
   s.seed = p.value("seed").toULongLong();
+  s.autopilot = mav::parseAutopilot(p.value("autopilot").toStdString()).value_or(s.autopilot);
+  s.readBack = p.value("read-back") != QStringLiteral("0");
   std::printf(
-      "items baud vehicle corrupt drop  ok  ms       to_vehicle to_station bound_ms ratio"
+      "items baud vehicle   corrupt drop  ok  ms       to_vehicle to_station bound_ms ratio"
       "  items_sent\n");
   for (int run = 0; run < p.value("runs").toInt(); ++run) {
     const bd::Measured m = bd::runOnce(s);
     const double bound = (m.bytesToVehicle + m.bytesToStation) * 10.0 * 1000.0 / s.baud;
-    std::printf("%5d %6d %-8s %.3f %.3f %d %8.0f %10lld %10lld %8.0f %5.3f %d  %s\n", s.items,
-                s.baud, s.simVehicle ? "sim" : "receiver", s.rates.corruptByte, s.rates.dropFrame,
+    std::printf("%5d %6d %-10s %.3f %.3f %d %8.0f %10lld %10lld %8.0f %5.3f %d  %s\n", s.items,
+                s.baud, s.simVehicle ? mav::autopilotName(s.autopilot) : "receiver", s.rates.corruptByte, s.rates.dropFrame,
                 m.ok ? 1 : 0, m.ms, static_cast<long long>(m.bytesToVehicle),
                 static_cast<long long>(m.bytesToStation), bound, m.ms / bound, m.itemsSent,
                 qPrintable(m.message));

@@ -6,11 +6,13 @@
 #include <iostream>
 #include <memory>
 
+#include "planner/link/autopilot.h"
 #include "planner/link/frame_codec.h"
 #include "planner/link/mission_downloader.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_receiver.h"
 #include "planner/link/mission_uploader.h"
+#include "planner/link/simulated_vehicle.h"
 #include "planner/optimizers/random.h"
 #include "tests/support/fault_injector.h"
 
@@ -215,6 +217,41 @@ TEST(MissionOverFaultyLink, ARejectedUploadLeavesThePreviousMission) {
   EXPECT_EQ(describe(gcs.status()), "rejected by the vehicle: MAV_MISSION_NO_SPACE (4)");
   EXPECT_EQ(vehicle.mission(), first);
   EXPECT_EQ(vehicle.acceptedCount(), 1u);
+}
+
+}  // namespace
+}  // namespace bd::mav
+
+namespace bd::mav {
+namespace {
+
+// The same link to a receiver that behaves as ArduPilot's (receiverOptionsFor: re-requests after
+// 1 s, INVALID_SEQUENCE for a repeat, gives up 8 s after its last good item, global items and a
+// home at seq 0, stored in place): 500 global waypoints through corrupted bytes and dropped frames
+// arrive exact, and a read-back (home aside) is what was sent. Milder faults than kHarsh: with 42 %
+// of item frames lost, ArduPilot's own 8 s give-up would end most 1,000-item uploads.
+TEST(MissionOverFaultyLink, GlobalWaypointsReachAnArduPilotReceiverExact) {
+  const GeoDatum datum{-35.363261, 149.165230, 15.0};  // ArduPilot SITL's home
+  MissionEncoding encoding = missionEncodingFor(Autopilot::ArduPilot, datum);
+  std::vector<Point2> path = worldPathOf(randomMission(500, 41));
+  const std::vector<MissionItemInt> items = encodeMission(path, encoding);
+  FaultyLink link({.corruptByte = 0.002, .dropFrame = 0.01}, 41);
+  MissionUploader gcs;
+  MissionReceiver vehicle(kVehicleSystem, kVehicleComponent,
+                          receiverOptionsFor(Autopilot::ArduPilot));
+  gcs.start(items, 0);
+  const Millis done = runUntilDone(link, gcs, vehicle, 0, 3'600'000);
+  ASSERT_EQ(gcs.status().state, UploadState::Accepted) << describe(gcs.status());
+  EXPECT_EQ(vehicle.mission(), items);
+  EXPECT_GT(link.badCrc(), 0u);
+  MissionDownloader reader;
+  reader.start(done + 2);
+  runUntilDone(link, reader, vehicle, done + 2, done + 3'600'000);
+  ASSERT_EQ(reader.status().state, DownloadState::Accepted) << describe(reader.status());
+  EXPECT_EQ(firstDifference(items, reader.items(), encoding), "");
+  std::cout << "[ measured ] ArduPilot receiver, 500 global waypoints: accepted after " << done
+            << " ms (fake clock), " << gcs.status().nacks << " INVALID_SEQUENCE, "
+            << gcs.status().repeats << " re-requests answered\n";
 }
 
 }  // namespace
