@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
   s.rates.corruptByte = p.value("corrupt").toDouble();
   s.rates.dropFrame = p.value("drop-frame").toDouble();
   s.seed = p.value("seed").toULongLong();
-  s.autopilot = mav::parseAutopilot(p.value("autopilot").toStdString()).value_or(s.autopilot);
+  s.autopilot = bd::mav::parseAutopilot(p.value("autopilot").toStdString()).value_or(s.autopilot);
   s.readBack = p.value("read-back") != QStringLiteral("0");
   std::printf(
       "items baud vehicle   corrupt drop  ok  ms       to_vehicle to_station bound_ms ratio"
@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
     const bd::Measured m = bd::runOnce(s);
     const double bound = (m.bytesToVehicle + m.bytesToStation) * 10.0 * 1000.0 / s.baud;
     std::printf("%5d %6d %-10s %.3f %.3f %d %8.0f %10lld %10lld %8.0f %5.3f %d  %s\n", s.items,
-                s.baud, s.simVehicle ? mav::autopilotName(s.autopilot) : "receiver", s.rates.corruptByte, s.rates.dropFrame,
+                s.baud, s.simVehicle ? bd::mav::autopilotName(s.autopilot) : "receiver", s.rates.corruptByte, s.rates.dropFrame,
                 m.ok ? 1 : 0, m.ms, static_cast<long long>(m.bytesToVehicle),
                 static_cast<long long>(m.bytesToStation), bound, m.ms / bound, m.itemsSent,
                 qPrintable(m.message));
