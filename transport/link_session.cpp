@@ -5,12 +5,15 @@
 #include "transport/link_session.h"
 
 #include <QElapsedTimer>
+#include <QHostAddress>
 #include <QMap>
 #include <QSet>
 #include <QTimer>
 #include <cmath>
+#include <map>
 #include <span>
 
+#include "planner/core/input_error.h"
 #include "planner/link/autopilot.h"
 #include "planner/link/command_client.h"
 #include "planner/link/frame_codec.h"
@@ -35,6 +38,25 @@ constexpr Millis kOdometryPreferred = 1000;  // LOCAL_POSITION_NED only when no 
 constexpr Millis kTelemetrySummaryPeriod = 10000;
 constexpr std::uint8_t kOwnSystem = 255;
 constexpr std::uint8_t kOwnComponent = 190;  // MAV_COMP_ID_MISSIONPLANNER
+constexpr std::uint8_t kOwnLinkId = 0;       // the signature's link id: this station's one link
+// A UDP listener decodes each sender apart until one is the vehicle; beyond this many senders
+// before that, new ones are not decoded (a flood of source addresses costs no memory).
+constexpr std::size_t kMaxUnboundSenders = 32;
+
+QString endpoint(const QHostAddress& address, quint16 port) {
+  return QStringLiteral("%1:%2").arg(address.toString()).arg(port);
+}
+
+void addDecoderStats(LinkStats& s, const mav::DecoderStats& d) {
+  s.frames += d.frames;
+  s.framesLost += d.framesLost;
+  s.badCrc += d.badCrc;
+  s.signedDropped += d.signedDropped;
+  s.unsignedDropped += d.unsignedDropped;
+  s.badSignature += d.badSignature;
+  s.replayed += d.replayed;
+  s.staleTimestamp += d.staleTimestamp;
+}
 
 // ODOMETRY's quaternion (w, x, y, z; body to NED) -> yaw about down.
 double yawOf(const std::array<float, 4>& q) {
@@ -81,7 +103,20 @@ struct LinkSession::Impl {
   QTimer* statsTimer = nullptr;
 
   mav::FrameEncoder encoder{kOwnSystem, kOwnComponent};
-  mav::FrameDecoder decoder;
+  mav::FrameDecoder decoder;  // serial, TCP
+  // UDP listening: the transport binds nobody by itself (PeerBinding::Manual); each sender's
+  // datagrams go through a decoder of their own until one sends the vehicle's HEARTBEAT (verified,
+  // with a key), whose address the transport is then bound to; the others are then dropped.
+  UdpTransport* udpListener = nullptr;
+  std::map<QString, mav::FrameDecoder> senderDecoders;  // key: "address:port"
+  bool vehicleAdopted = false;  // set by onHeartbeat when it takes a vehicle
+
+  // Signing (setSigning): the key, the clock's state file, and the clock the encoder and the
+  // decoders share (rebuilt at connectLink after a setSigning).
+  std::optional<mav::SigningKey> signingKey;
+  QString signingClockFile;
+  std::unique_ptr<mav::SigningClock> signingClock;
+  bool signingChanged = false;
   mav::ControlOptions controlOptions;
   mav::MissionControl control;
   int lastAcknowledged = -1;
@@ -195,10 +230,68 @@ struct LinkSession::Impl {
     emit q->actionFinished(static_cast<int>(r.action), r.ok, message);
   }
 
+  static std::span<const std::uint8_t> spanOf(const QByteArray& bytes) {
+    return {reinterpret_cast<const std::uint8_t*>(bytes.constData()),
+            static_cast<std::size_t>(bytes.size())};
+  }
+
   void onBytes(const QByteArray& bytes) {
-    const auto* data = reinterpret_cast<const std::uint8_t*>(bytes.constData());
+    handleFrames(decoder.push(spanOf(bytes)));
+  }
+
+  // A UDP listener's datagram: decoded with its sender's decoder; the sender whose frames make a
+  // vehicle of it becomes the transport's only peer.
+  void onDatagram(const QByteArray& bytes, const QHostAddress& address, quint16 port) {
+    const QString sender = endpoint(address, port);
+    auto it = senderDecoders.find(sender);
+    if (it == senderDecoders.end()) {
+      if (senderDecoders.size() >= kMaxUnboundSenders)
+        return;
+      it = senderDecoders.emplace(sender, newDecoder()).first;
+    }
+    vehicleAdopted = false;
+    handleFrames(it->second.push(spanOf(bytes)));
+    if (vehicleAdopted && udpListener && !udpListener->hasPeer()) {
+      udpListener->bindPeer(address, port);
+      emit q->logLine(QStringLiteral("%1: bound to %2, the vehicle %3/%4's address")
+                          .arg(udpListener->description(), sender)
+                          .arg(vehicleSystem)
+                          .arg(vehicleComponent));
+      afterEvent();  // what waited for a peer (the first GCS heartbeat) can go now
+    }
+  }
+
+  mav::FrameDecoder newDecoder() const {
+    mav::FrameDecoder d;
+    d.setVerification(signingKey, signingClock.get());
+    return d;
+  }
+
+  // Builds the signing clock after a setSigning (a state-file error is the connection's failure)
+  // and sets the encoder and the decoder to the key.
+  void applySigning() {
+    if (signingKey && (signingChanged || !signingClock)) {
+      std::unique_ptr<mav::SigningClock> clock;
+      if (signingClockFile.isEmpty())
+        clock = std::make_unique<mav::SigningClock>(&mav::wallSigningTime);
+      else
+        clock = std::make_unique<mav::SigningClock>(&mav::wallSigningTime,
+                                                    signingClockFile.toStdString());
+      signingClock = std::move(clock);  // nothing points to the old one: disconnected
+    }
+    if (!signingKey)
+      signingClock.reset();
+    signingChanged = false;
+    if (signingKey)
+      encoder.setSigning(*signingKey, kOwnLinkId, signingClock.get());
+    else
+      encoder.clearSigning();
+    decoder.setVerification(signingKey, signingClock.get());
+  }
+
+  void handleFrames(const std::vector<mav::Frame>& frames) {
     const Millis t = now();
-    for (const mav::Frame& frame : decoder.push(std::span(data, bytes.size()))) {
+    for (const mav::Frame& frame : frames) {
       const std::optional<mav::Message> message = mav::decodeMessage(frame);
       if (!message)
         continue;
@@ -237,6 +330,7 @@ struct LinkSession::Impl {
                             .arg(vehicleComponent));
       return;
     }
+    vehicleAdopted = vehicleAdopted || vehicleSystem == 0;
     vehicleSystem = frame.sysid;
     vehicleComponent = frame.compid;
     autopilot = mav::autopilotOf(m);
@@ -369,10 +463,11 @@ struct LinkSession::Impl {
       s.bytesIn = transport->bytesIn();
       s.bytesOut = transport->bytesOut();
     }
-    const mav::DecoderStats& d = decoder.stats();
-    s.frames = d.frames;
-    s.framesLost = d.framesLost;
-    s.badCrc = d.badCrc;
+    addDecoderStats(s, decoder.stats());
+    for (const auto& [sender, senderDecoder] : senderDecoders)
+      addDecoderStats(s, senderDecoder.stats());
+    if (udpListener)
+      s.ignoredDatagrams = udpListener->ignoredDatagrams();
     s.heartbeatAge = lastHeartbeat < 0 ? -1.0 : (now() - lastHeartbeat) / 1000.0;
     return s;
   }
@@ -458,6 +553,16 @@ void LinkSession::setControlOptions(const mav::ControlOptions& options) {
   m_impl->control = mav::MissionControl(m_impl->controlOptions);
 }
 
+void LinkSession::setSigning(const std::optional<mav::SigningKey>& key, const QString& clockFile) {
+  m_impl->signingKey = key;
+  m_impl->signingClockFile = clockFile;
+  m_impl->signingChanged = true;
+}
+
+bool LinkSession::signing() const {
+  return m_impl->signingKey.has_value();
+}
+
 LinkState LinkSession::state() const {
   return m_impl->state;
 }
@@ -479,6 +584,8 @@ void LinkSession::connectLink(const LinkConfig& config) {
   Impl& d = *m_impl;
   d.config = config;
   d.decoder.reset();
+  d.senderDecoders.clear();
+  d.udpListener = nullptr;
   d.lastHeartbeat = -1;
   d.vehicleSystem = d.vehicleComponent = 0;
   d.autopilot = mav::Autopilot::Generic;
@@ -489,23 +596,46 @@ void LinkSession::connectLink(const LinkConfig& config) {
   d.shownVehicle = VehicleInfo{};
   d.shownMissionState = -1;
   d.setState(LinkState::Connecting, describe(config));
+  try {
+    d.applySigning();
+  } catch (const InputError& e) {
+    d.setState(LinkState::Disconnected, QString::fromStdString(e.what()));
+    return;
+  }
   d.transport = makeTransport(config);
   Transport* t = d.transport.get();
-  connect(t, &Transport::bytesReceived, this, [this](const QByteArray& b) { m_impl->onBytes(b); });
+  auto* udp = qobject_cast<UdpTransport*>(t);
+  if (udp && udp->role() == UdpTransport::Role::Listen) {
+    // Bound on the vehicle's first (verified) HEARTBEAT, not on the first datagram: a gimbal, a
+    // stray tool or a sender without the key cannot take the port (PROTOCOL.md, "Transports").
+    d.udpListener = udp;
+    udp->setPeerBinding(UdpTransport::PeerBinding::Manual);
+    connect(udp, &UdpTransport::datagramReceived, this,
+            [this](const QByteArray& b, const QHostAddress& address, quint16 port) {
+              m_impl->onDatagram(b, address, port);
+            });
+  } else {
+    connect(t, &Transport::bytesReceived, this,
+            [this](const QByteArray& b) { m_impl->onBytes(b); });
+  }
   connect(t, &Transport::errorOccurred, this,
           [this](const QString& message) { m_impl->lastTransportError = message; });
   connect(t, &Transport::stateChanged, this,
           [this](Transport::State s) { m_impl->onTransportState(s); });
   // A second vehicle (or anyone) sending to our UDP port is dropped; the log says so once.
-  if (auto* udp = qobject_cast<UdpTransport*>(t))
+  if (udp)
     connect(udp, &UdpTransport::senderIgnored, this, &LinkSession::logLine);
   if (!t->open()) {
     const QString why = d.lastTransportError;
     d.transport.release()->deleteLater();
+    d.udpListener = nullptr;
     d.setState(LinkState::Disconnected, why);
     return;
   }
   d.nextHeartbeat = d.now();
+  if (d.signingKey)
+    emit logLine(QStringLiteral("signing: every frame is signed, and only frames signed with the "
+                                "key are read"));
   d.setState(LinkState::WaitingForVehicle, t->description());
   d.afterEvent();
   d.tickTimer->start();
@@ -527,6 +657,7 @@ void LinkSession::disconnectLink() {
   d.transport->disconnect(this);
   d.transport->close();
   d.transport.release()->deleteLater();
+  d.udpListener = nullptr;
   d.setState(LinkState::Disconnected, QString());
   d.shownVehicle = VehicleInfo{};
   emit vehicleChanged(d.shownVehicle);

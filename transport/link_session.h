@@ -19,6 +19,7 @@
 #include "planner/core/geometry.h"
 #include "planner/link/messages.h"
 #include "planner/link/mission_items.h"
+#include "planner/link/signing.h"
 #include "transport/link_config.h"
 
 namespace bd::mav {
@@ -33,6 +34,15 @@ struct LinkStats {
   qint64 bytesIn = 0, bytesOut = 0;
   quint64 frames = 0, framesLost = 0, badCrc = 0;
   double heartbeatAge = -1;  // s since the vehicle's last heartbeat, -1 none yet
+  // Frames the signing policy dropped (DecoderStats, planner/link/frame_codec.h), from every
+  // sender heard: without a key, signed ones; with one, unsigned ones (RADIO_STATUS excepted),
+  // those signed with another key, replays and new streams a minute behind.
+  quint64 signedDropped = 0, unsignedDropped = 0, badSignature = 0, replayed = 0,
+          staleTimestamp = 0;
+  qint64 ignoredDatagrams = 0;  // UDP: datagrams from an address other than the vehicle's
+  quint64 rejectedFrames() const {
+    return signedDropped + unsignedDropped + badSignature + replayed + staleTimestamp;
+  }
 };
 
 // Disconnected: no transport. Connecting: opening it. WaitingForVehicle: open, no vehicle
@@ -69,6 +79,14 @@ class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   void setUploadOptions(const mav::UploadOptions& options);
   void setCommandOptions(const mav::CommandOptions& options);
   void setControlOptions(const mav::ControlOptions& options);
+  // MAVLink 2 signing from the next connectLink on (PROTOCOL.md, "Security"): with a key, every
+  // frame sent is signed and only frames signed with it are read (RADIO_STATUS excepted); without
+  // one (the default), signed frames are dropped. `clockFile` keeps the signing timestamp across
+  // restarts (signingClockFile in transport/link_signing.h; empty: in memory only); a clock file
+  // that cannot be read or written makes connectLink fail (Disconnected, the reason as detail).
+  // Call from the session's thread (RobotLink posts it there); the key is never logged.
+  void setSigning(const std::optional<mav::SigningKey>& key, const QString& clockFile = {});
+  bool signing() const;
 
   // Read from the session's own thread only (the CLI and tests); the GUI uses the signals.
   LinkState state() const;

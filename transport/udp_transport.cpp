@@ -138,8 +138,10 @@ void UdpTransport::onReadyRead() {
     m_lastSenderPort = senderPort;
     const QByteArray bytes = datagram.data();
     countIn(bytes.size());
-    if (!bytes.isEmpty())
-      emit bytesReceived(bytes);
+    if (bytes.isEmpty())
+      continue;
+    emit datagramReceived(bytes, sender, senderPort);
+    emit bytesReceived(bytes);
   }
 }
 

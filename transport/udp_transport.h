@@ -56,6 +56,9 @@ class UdpTransport : public Transport {
   // "udp listen 127.0.0.1:14550: ignoring datagrams from 127.0.0.1:40123 (bound to
   // 127.0.0.1:40111)".
   void senderIgnored(const QString& message);
+  // Every datagram delivered, with its sender, just before the same bytes go out on
+  // bytesReceived: a Manual listener's caller decodes per sender until it binds one.
+  void datagramReceived(const QByteArray& bytes, const QHostAddress& sender, quint16 senderPort);
 
  private:
   void onReadyRead();

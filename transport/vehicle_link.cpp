@@ -8,6 +8,7 @@ namespace bd {
 namespace {
 
 constexpr int kTickMs = 10;  // the physics runs at 100 Hz of simulated time in any case
+constexpr std::uint8_t kVehicleLinkId = 0;  // the signature's link id: the vehicle's one link
 
 }  // namespace
 
@@ -26,6 +27,21 @@ VehicleLink::VehicleLink(mav::VehicleOptions options, std::unique_ptr<Transport>
 }
 
 VehicleLink::~VehicleLink() = default;
+
+void VehicleLink::setSigning(const std::optional<mav::SigningKey>& key,
+                             const std::string& clockFile) {
+  std::unique_ptr<mav::SigningClock> clock;
+  if (key && clockFile.empty())
+    clock = std::make_unique<mav::SigningClock>(&mav::wallSigningTime);
+  else if (key)
+    clock = std::make_unique<mav::SigningClock>(&mav::wallSigningTime, clockFile);
+  if (key)
+    m_encoder.setSigning(*key, kVehicleLinkId, clock.get());
+  else
+    m_encoder.clearSigning();
+  m_decoder.setVerification(key, clock.get());
+  m_signingClock = std::move(clock);
+}
 
 bool VehicleLink::start() {
   if (!m_transport->open())

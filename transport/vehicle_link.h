@@ -9,6 +9,8 @@
 #include <QString>
 #include <QTimer>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "planner/link/frame_codec.h"
@@ -24,6 +26,12 @@ class VehicleLink : public QObject {
   VehicleLink(mav::VehicleOptions options, std::unique_ptr<Transport> transport,
               QObject* parent = nullptr);
   ~VehicleLink() override;
+
+  // MAVLink 2 signing (PROTOCOL.md, "Security"), before start(): with a key, every frame sent is
+  // signed and only frames signed with it reach the vehicle (RADIO_STATUS excepted); without one
+  // (the default), signed frames are dropped. `clockFile`: the signing clock's state file (empty:
+  // in memory only); InputError when it cannot be read or written.
+  void setSigning(const std::optional<mav::SigningKey>& key, const std::string& clockFile = {});
 
   // Opens the transport and starts the 10 ms tick; false when the transport cannot be opened
   // (errorOccurred said why).
@@ -50,6 +58,7 @@ class VehicleLink : public QObject {
   std::unique_ptr<Transport> m_transport;
   mav::FrameDecoder m_decoder;
   mav::FrameEncoder m_encoder;
+  std::unique_ptr<mav::SigningClock> m_signingClock;  // shared by the encoder and the decoder
   QElapsedTimer m_clock;
   QTimer m_tick;
 };

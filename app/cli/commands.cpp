@@ -2,6 +2,7 @@
 #include "app/cli/commands.h"
 
 #include "app/cli/bench_command.h"
+#include "app/cli/key_command.h"
 #include "app/cli/map_command.h"
 #include "app/cli/plan_command.h"
 #include "app/cli/send_command.h"
@@ -19,7 +20,8 @@ const std::vector<Command>& commands() {
        &runTrack},
       {"map", "show a map file; inflate it; save it as ROS YAML or a scenario", &runMapCommand},
       {"plan", "plan a path (Bulldozer or a baseline) and write it as CSV", &runPlanCommand},
-      {"send", "upload a path to a robot as a MAVLink mission (serial port or UDP)", &runSend},
+      {"send", "upload a path to a robot as a MAVLink mission (serial port, UDP or TCP)", &runSend},
+      {"key", "make a MAVLink 2 signing key file for the robot link (key new FILE)", &runKey},
   };
   return table;
 }

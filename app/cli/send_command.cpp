@@ -20,6 +20,7 @@
 #include "planner/link/plan_files.h"
 #include "planner/tracking/path_csv.h"
 #include "transport/link_session.h"
+#include "transport/link_signing.h"
 
 namespace bd::cli {
 namespace {
@@ -30,6 +31,7 @@ struct SendOptions {
   mav::UploadOptions upload;
   double waitVehicleSeconds = 5;
   bool start = false;
+  std::optional<mav::SigningKey> signingKey;
 };
 
 long parseInteger(const QCommandLineParser& args, const QString& option, long min, long max) {
@@ -141,6 +143,7 @@ SendOptions parseOptions(const QCommandLineParser& args) {
     throw InputError("--wait-vehicle: '" + args.value("wait-vehicle").toStdString() +
                      "' is not a number of seconds in [0, 3600]");
   o.start = args.isSet("start");
+  o.signingKey = readSigningOption(args.value("signing-key"), args.value("signing-passphrase-file"));
   return o;
 }
 
@@ -149,11 +152,31 @@ struct Outcome {
   QString line;
 };
 
+// Why no vehicle HEARTBEAT was accepted, when the signing policy dropped what came: one clause,
+// empty when nothing was dropped.
+QString signingHint(const LinkStats& s, bool keyGiven) {
+  if (keyGiven && s.badSignature + s.replayed + s.staleTimestamp > 0)
+    return QStringLiteral(" (%1 frames signed with another key were dropped: the vehicle may use "
+                          "another signing key)")
+        .arg(s.badSignature + s.replayed + s.staleTimestamp);
+  if (keyGiven && s.unsignedDropped > 0)
+    return QStringLiteral(" (%1 unsigned frames were dropped: the vehicle does not sign; give it "
+                          "the same key)")
+        .arg(s.unsignedDropped);
+  if (!keyGiven && s.signedDropped > 0)
+    return QStringLiteral(" (%1 signed frames were dropped: the vehicle signs; give "
+                          "--signing-key with its key)")
+        .arg(s.signedDropped);
+  return {};
+}
+
 // Connects, waits for the vehicle, uploads (and reads back), optionally starts; the first failure
 // ends it. The vehicle's own texts (STATUSTEXT: "PreArm: ...") go to stderr as they come.
 Outcome runUpload(const SendOptions& o) {
   LinkSession session;
   session.setUploadOptions(o.upload);
+  if (o.signingKey)
+    session.setSigning(o.signingKey, signingClockFile(QStringLiteral("bulldozer-send")));
   UploadProgress progress(stderr);
   QEventLoop loop;
   Outcome outcome;
@@ -220,9 +243,11 @@ Outcome runUpload(const SendOptions& o) {
   vehicleWait.setSingleShot(true);
   QObject::connect(&vehicleWait, &QTimer::timeout, [&] {
     if (!uploadStarted)
-      finish(kPlannerFailed, QStringLiteral("no vehicle heartbeat within %1 s on %2")
+      finish(kPlannerFailed, QStringLiteral("no vehicle heartbeat %1within %2 s on %3%4")
+                                 .arg(o.signingKey ? QStringLiteral("accepted ") : QString())
                                  .arg(o.waitVehicleSeconds)
-                                 .arg(describe(o.link)));
+                                 .arg(describe(o.link),
+                                      signingHint(session.stats(), o.signingKey.has_value())));
   });
 
   session.connectLink(o.link);
@@ -282,6 +307,17 @@ int runSend(const QStringList& arguments) {
        "ArduPilot itself gives up after 8 s).",
        "MS", "10000"},
       {"retries", "MISSION_COUNT resends before the upload fails (default 5).", "N", "5"},
+      {"signing-key",
+       "MAVLink 2 signing with the key in FILE (made by `bulldozer key new FILE`, mode 0600; the "
+       "vehicle holds the same key): every frame sent is signed, only frames signed with the key "
+       "are read. The signing clock's state is kept in "
+       "$XDG_STATE_HOME/bulldozer/bulldozer-send.signing-clock. Without a key, signed frames are "
+       "dropped.",
+       "FILE"},
+      {"signing-passphrase-file",
+       "As --signing-key, with the key derived from the passphrase on the first line of FILE "
+       "(SHA-256, as MAVProxy and Mission Planner derive it; mode 0600).",
+       "FILE"},
       {"wait-vehicle",
        "Wait this long for the vehicle's heartbeat before uploading (default 5; 0: "
        "upload at once).",
@@ -292,7 +328,7 @@ int runSend(const QStringList& arguments) {
   if (args.isSet("help")) {
     printCommandHelp(args,
                      "bulldozer send --port DEVICE [--baud B] | --udp HOST:PORT | --tcp HOST:PORT "
-                     "--path CSV [--map FILE] [--world] [--start] [options]");
+                     "--path CSV [--map FILE] [--world] [--start] [--signing-key FILE] [options]");
     return kOk;
   }
   if (!args.positionalArguments().isEmpty())

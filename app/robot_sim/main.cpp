@@ -18,6 +18,7 @@
 #include "planner/map/atomic_file.h"
 #include "planner/map/map_io.h"
 #include "planner/tracking/robot_profile.h"
+#include "transport/link_signing.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
 #include "transport/tcp_transport.h"
@@ -33,6 +34,7 @@ struct SimOptions {
   std::unique_ptr<bd::Transport> transport;
   QString missionOut;
   bool quiet = false;
+  std::optional<bd::mav::SigningKey> signingKey;
 };
 
 double parseNumber(const QString& text, const QString& option) {
@@ -134,6 +136,8 @@ SimOptions parseOptions(const QCommandLineParser& args) {
     if (o.vehicle.gcsFailsafeTimeout < 0)
       throw InputError("--gcs-failsafe: must be 0 (off) or a positive number of seconds");
   }
+  o.signingKey = bd::readSigningOption(args.value("signing-key"),
+                                       args.value("signing-passphrase-file"));
   o.missionOut = args.value("mission-out");
   o.quiet = args.isSet("quiet");
   return o;
@@ -190,6 +194,16 @@ void addOptions(QCommandLineParser& p) {
        "Hold after this many seconds without a ground-station heartbeat, once one was seen (as "
        "ArduPilot's FS_GCS_ENABLE with FS_ACTION Hold); 0: off, the default.",
        "SEC"},
+      {"signing-key",
+       "MAVLink 2 signing with the key in FILE (made by `bulldozer key new FILE`, mode 0600): "
+       "every frame sent is signed, only frames signed with the key are obeyed. The signing "
+       "clock's state is kept in $XDG_STATE_HOME/bulldozer/bulldozer-robot-sim.signing-clock. "
+       "Without a key, signed frames are dropped.",
+       "FILE"},
+      {"signing-passphrase-file",
+       "As --signing-key, with the key derived from the passphrase on the first line of FILE "
+       "(SHA-256, as MAVProxy and Mission Planner derive it; mode 0600).",
+       "FILE"},
       {"quiet", "Print no event lines."},
   });
 }
@@ -225,7 +239,8 @@ int main(int argc, char* argv[]) {
                  "       --tcp-listen PORT\n"
                  "       [--map FILE] [--profile NAME] [--speed-factor F] [--mission-out FILE]\n"
                  "       [--start-pose X,Y,THETA] [--autopilot ardupilot|px4|generic]\n"
-                 "       [--datum LAT,LON[,HEADING]] [--prearm-fail TEXT] [--gcs-failsafe SEC] [--quiet]\n"
+                 "       [--datum LAT,LON[,HEADING]] [--prearm-fail TEXT] [--gcs-failsafe SEC]\n"
+                 "       [--signing-key FILE | --signing-passphrase-file FILE] [--quiet]\n"
               << help.mid(help.indexOf('\n') + 1).toStdString();
     return 0;
   }
@@ -234,6 +249,9 @@ int main(int argc, char* argv[]) {
   try {
     options = parseOptions(parser);
     link.emplace(options.vehicle, std::move(options.transport));
+    if (options.signingKey)
+      link->setSigning(options.signingKey,
+                       bd::signingClockFile(QStringLiteral("bulldozer-robot-sim")).toStdString());
   } catch (const InputError& e) {
     std::cerr << "bulldozer-robot-sim: " << e.what() << std::endl;
     return 1;

@@ -50,6 +50,12 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), m_session(new LinkSessi
 // The session closes its transport in its destructor, which runs in the worker as m_thread ends.
 RobotLink::~RobotLink() = default;
 
+void RobotLink::setSigning(std::optional<mav::SigningKey> key, QString clockFile) {
+  queue([s = m_session, key = std::move(key), clockFile = std::move(clockFile)] {
+    s->setSigning(key, clockFile);
+  });
+}
+
 void RobotLink::connectLink(const LinkConfig& config) {
   queue([s = m_session, config] { s->connectLink(config); });
 }

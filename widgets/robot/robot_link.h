@@ -34,6 +34,9 @@ class RobotLink : public QObject {
   // The thread the session runs in (for tests: it is not the GUI thread).
   QThread* workerThread() { return m_thread.thread(); }
 
+  // LinkSession::setSigning, from the next connectLink on: the key is copied into the worker's
+  // task (a value; SigningKey wipes its copies) and never shown or logged.
+  void setSigning(std::optional<mav::SigningKey> key, QString clockFile = {});
   void connectLink(const LinkConfig& config);
   void disconnectLink();
   void sendMission(std::vector<mav::MissionItemInt> items);

@@ -202,10 +202,11 @@ QWidget* RobotPanel::makeStatusBox() {
   m_framesLost = valueLabel(QStringLiteral("framesLost"));
   m_bytes = valueLabel(QStringLiteral("bytesInOut"));
   m_badCrc = valueLabel(QStringLiteral("badCrc"));
+  m_rejected = valueLabel(QStringLiteral("rejectedFrames"));
   m_mission = valueLabel(QStringLiteral("missionState"));
   m_vehicle = valueLabel(QStringLiteral("vehicleStatus"));
   m_mission->setStyleSheet(QStringLiteral("font-weight: bold;"));
-  QLabel* labels[7];
+  QLabel* labels[8];
   for (QLabel*& label : labels)
     label = new QLabel;
   form->addRow(labels[5], m_mission);
@@ -215,6 +216,7 @@ QWidget* RobotPanel::makeStatusBox() {
   form->addRow(labels[2], m_framesLost);
   form->addRow(labels[3], m_bytes);
   form->addRow(labels[4], m_badCrc);
+  form->addRow(labels[7], m_rejected);
   m_texts.bind([box, labels] {
     box->setTitle(tr("Status"));
     labels[0]->setText(tr("State"));
@@ -224,6 +226,9 @@ QWidget* RobotPanel::makeStatusBox() {
     labels[4]->setText(tr("Bad CRC"));
     labels[5]->setText(tr("Mission"));
     labels[6]->setText(tr("Vehicle"));
+    labels[7]->setText(tr("Rejected frames"));
+    labels[7]->setToolTip(
+        tr("Frames dropped by MAVLink 2 signing: unsigned, signed with another key, or replayed"));
   });
   m_error = new QLabel;
   m_error->setObjectName(QStringLiteral("linkError"));
@@ -488,6 +493,19 @@ void RobotPanel::onStatsChanged(const LinkStats& stats) {
   m_framesLost->setText(QLocale().toString(stats.framesLost));
   m_bytes->setText(QStringLiteral("%L1 / %L2").arg(stats.bytesIn).arg(stats.bytesOut));
   m_badCrc->setText(QLocale().toString(stats.badCrc));
+  // "0"; with a key "12 (unsigned 10, bad signature 2, replayed 0)"; without one, the signed
+  // frames dropped (the two never mix in one session).
+  const quint64 rejected = stats.rejectedFrames();
+  if (rejected == 0)
+    m_rejected->setText(QLocale().toString(rejected));
+  else if (stats.signedDropped > 0)
+    m_rejected->setText(tr("%L1 signed (no signing key set)").arg(stats.signedDropped));
+  else
+    m_rejected->setText(tr("%L1 (unsigned %L2, bad signature %L3, replayed %L4)")
+                            .arg(rejected)
+                            .arg(stats.unsignedDropped)
+                            .arg(stats.badSignature)
+                            .arg(stats.replayed + stats.staleTimestamp));
 }
 
 // ---- mission -------------------------------------------------------------------------------

@@ -144,6 +144,7 @@ class RobotPanel : public QWidget {
   QLabel* m_framesLost = nullptr;
   QLabel* m_bytes = nullptr;
   QLabel* m_badCrc = nullptr;
+  QLabel* m_rejected = nullptr;  // frames the signing policy dropped
   QLabel* m_error = nullptr;
   QPushButton* m_send = nullptr;
   QProgressBar* m_progress = nullptr;
