@@ -2342,7 +2342,7 @@ The previous file, if any, is unchanged.</source>
         <translation>معدّل الباود</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+54"/>
         <source>Status</source>
         <translation>الحالة</translation>
     </message>
@@ -2373,14 +2373,24 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>Mission</source>
         <translation>المهمّة</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-42"/>
         <source>Vehicle</source>
         <translation>المركبة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected frames</source>
+        <translation>الإطارات المرفوضة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames dropped by MAVLink 2 signing: unsigned, signed with another key, or replayed</source>
+        <translation>إطارات أسقطها توقيع MAVLink 2: غير موقّعة، أو موقّعة بمفتاح آخر، أو مُعادة</translation>
     </message>
     <message>
         <location line="+40"/>
@@ -2409,30 +2419,30 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+288"/>
+        <location line="+301"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
     <message>
-        <location line="-287"/>
-        <location line="+289"/>
+        <location line="-300"/>
+        <location line="+302"/>
         <source>Pause</source>
         <translation>إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="-288"/>
-        <location line="+289"/>
+        <location line="-301"/>
+        <location line="+302"/>
         <source>Continue</source>
         <translation>متابعة</translation>
     </message>
     <message>
-        <location line="-288"/>
-        <location line="+289"/>
+        <location line="-301"/>
+        <location line="+302"/>
         <source>Stop</source>
         <translation>إيقاف</translation>
     </message>
     <message>
-        <location line="-288"/>
+        <location line="-301"/>
         <source>Brake, hold, and end the mission</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
@@ -2499,12 +2509,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+190"/>
+        <location line="+203"/>
         <source>Link lost</source>
         <translation>انقطع الاتصال</translation>
     </message>
     <message>
-        <location line="-176"/>
+        <location line="-189"/>
         <source>Link lost: %1</source>
         <translation>انقطع الاتصال: %1</translation>
     </message>
@@ -2535,6 +2545,16 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+10"/>
+        <source>%L1 signed (no signing key set)</source>
+        <translation>%L1 موقّعة (لم يُضبط مفتاح توقيع)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%L1 (unsigned %L2, bad signature %L3, replayed %L4)</source>
+        <translation>%L1 (غير موقّعة %L2، توقيع خاطئ %L3، مُعادة %L4)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <location line="+19"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>

@@ -2328,7 +2328,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Den Roboter im Parameter-Bereich wählen</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+57"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
@@ -2359,14 +2359,24 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+40"/>
+        <location line="+43"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location line="-39"/>
+        <location line="-42"/>
         <source>Vehicle</source>
         <translation>Fahrzeug</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rejected frames</source>
+        <translation>Abgewiesene Frames</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Frames dropped by MAVLink 2 signing: unsigned, signed with another key, or replayed</source>
+        <translation>Von der MAVLink-2-Signierung verworfene Frames: unsigniert, mit einem anderen Schlüssel signiert oder wiederholt</translation>
     </message>
     <message>
         <location line="+40"/>
@@ -2395,30 +2405,30 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+288"/>
+        <location line="+301"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-287"/>
-        <location line="+289"/>
+        <location line="-300"/>
+        <location line="+302"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-288"/>
-        <location line="+289"/>
+        <location line="-301"/>
+        <location line="+302"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-288"/>
-        <location line="+289"/>
+        <location line="-301"/>
+        <location line="+302"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-288"/>
+        <location line="-301"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
@@ -2438,7 +2448,17 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>vor %L1 s</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+10"/>
+        <source>%L1 signed (no signing key set)</source>
+        <translation>%L1 signiert (kein Signierschlüssel gesetzt)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%L1 (unsigned %L2, bad signature %L3, replayed %L4)</source>
+        <translation>%L1 (unsigniert %L2, falsche Signatur %L3, wiederholt %L4)</translation>
+    </message>
+    <message>
+        <location line="+55"/>
         <source>The robot holds the path: %1</source>
         <translation>Der Roboter hat den Pfad gespeichert: %1</translation>
     </message>
@@ -2458,12 +2478,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-305"/>
+        <location line="-318"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location line="-158"/>
+        <location line="-163"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2473,7 +2493,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem der Roboter oder Simulator lauscht; dieser Rechner verbindet sich dorthin (ArduPilot SITL: 127.0.0.1:5760)</translation>
     </message>
     <message>
-        <location line="+156"/>
+        <location line="+161"/>
         <location line="+2"/>
         <source>The robot says: %1</source>
         <translation>Der Roboter meldet: %1</translation>
@@ -2520,12 +2540,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+190"/>
+        <location line="+203"/>
         <source>Link lost</source>
         <translation>Verbindung verloren</translation>
     </message>
     <message>
-        <location line="-176"/>
+        <location line="-189"/>
         <source>Link lost: %1</source>
         <translation>Verbindung verloren: %1</translation>
     </message>
@@ -2550,7 +2570,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>noch keiner</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+24"/>
         <location line="+19"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
