@@ -216,10 +216,8 @@ struct LinkSession::Impl {
   }
 
   void report(const mav::ActionResult& r) {
+    // The result goes to its listeners (the Robot panel notes it in the user's language).
     const QString message = QString::fromStdString(r.message);
-    emit q->logLine(QStringLiteral("%1 %2: %3")
-                        .arg(QLatin1String(mav::actionName(r.action)),
-                             r.ok ? QStringLiteral("done") : QStringLiteral("failed"), message));
     if (r.action == mav::Action::Upload) {
       emit q->uploadFinished(r.ok, message);
       return;
