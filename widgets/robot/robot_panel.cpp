@@ -511,25 +511,23 @@ void RobotPanel::onStatsChanged(const LinkStats& stats) {
 // ---- mission -------------------------------------------------------------------------------
 
 bool RobotPanel::sendPath(PathUpload path) {
-  if (!isOnline()) {
-    showProblem(tr("Not sent: no robot online. Connect first."));
+  if (!readyToSend(static_cast<int>(path.worldPath.size())))
     return false;
-  }
-  if (uploadBusy()) {
-    showProblem(tr("Not sent: an upload is still running."));
-    return false;
-  }
-  m_error->hide();
-  const int total = static_cast<int>(path.worldPath.size());
-  m_progress->setRange(0, std::max(1, total));
-  m_progress->setValue(0);
-  note(tr("Sending a path of %1 waypoints").arg(total));
   m_link->sendPath(std::move(path));
   updateEnabled();
   return true;
 }
 
 bool RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
+  if (!readyToSend(static_cast<int>(items.size())))
+    return false;
+  m_link->sendMission(std::move(items));
+  updateEnabled();
+  return true;
+}
+
+// A robot online and no upload running: the progress bar is set for `total` waypoints.
+bool RobotPanel::readyToSend(int total) {
   if (!isOnline()) {
     showProblem(tr("Not sent: no robot online. Connect first."));
     return false;
@@ -539,12 +537,9 @@ bool RobotPanel::sendMission(std::vector<mav::MissionItemInt> items) {
     return false;
   }
   m_error->hide();
-  const int total = static_cast<int>(items.size());
   m_progress->setRange(0, std::max(1, total));
   m_progress->setValue(0);
   note(tr("Sending a path of %1 waypoints").arg(total));
-  m_link->sendMission(std::move(items));
-  updateEnabled();
   return true;
 }
 

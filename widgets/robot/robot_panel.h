@@ -121,6 +121,7 @@ class RobotPanel : public QWidget {
   void onUploadFinished(bool ok, const QString& message);
   void onActionFinished(int action, bool ok, const QString& message);
   void request(mav::Action action);
+  bool readyToSend(int total);
   void showMission();
   void showVehicle(const VehicleInfo& vehicle);
   void clearStale();  // on disconnect: nothing of the old link stays on show

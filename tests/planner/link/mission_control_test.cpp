@@ -15,6 +15,7 @@
 
 #include "planner/link/simulated_vehicle.h"
 #include "planner/link/vehicle_telemetry.h"
+#include "tests/planner/link/message_helpers.h"
 
 namespace bd::mav {
 namespace {
@@ -155,11 +156,7 @@ Filter dropFirst(std::function<bool(const Message&)> match) {
 
 template <class T>
 std::vector<T> only(const std::vector<Message>& messages) {
-  std::vector<T> out;
-  for (const Message& m : messages)
-    if (const auto* t = std::get_if<T>(&m))
-      out.push_back(*t);
-  return out;
+  return testing::allOf<T>(messages);
 }
 
 class EveryAutopilot : public ::testing::TestWithParam<Autopilot> {};
@@ -263,35 +260,32 @@ TEST(MissionControl, NoSpaceSaysHowManyItemsAndChangesNothing) {
   EXPECT_EQ(bench.vehicle.mission(), held);
 }
 
-// Mission A is held; mission B's upload breaks after its tenth item.
-void breakSecondUploadAfterItem10(StationBench& bench) {
+// Mission A (12 waypoints) is held; then mission B (30 others) is uploaded and its upload breaks
+// after B's tenth item. The result of B's upload.
+ActionResult uploadAThenBreakB(StationBench& bench) {
+  EXPECT_TRUE(bench.upload(route(12)).ok);
   bench.toVehicle = [](const Message& m) {
     const auto* item = std::get_if<MissionItemInt>(&m);
     return item && item->seq >= 10 ? Fate::Drop : Fate::Deliver;
   };
+  std::vector<Point2> b = route(30);
+  for (Point2& p : b)
+    p.y += 0.2;
+  return bench.upload(b);
 }
 
 TEST(MissionControl, Px4KeepsThePreviousMissionExactlyWhenAnUploadFails) {
   StationBench bench(Autopilot::Px4);
-  ASSERT_TRUE(bench.upload(route(12)).ok);
-  const std::vector<MissionItemInt> a = bench.vehicle.mission();
-  breakSecondUploadAfterItem10(bench);
-  std::vector<Point2> b = route(30);
-  for (Point2& p : b)
-    p.y += 0.2;
-  const ActionResult up = bench.upload(b);
+  const std::vector<MissionItemInt> a = bench.mission(route(12));
+  const ActionResult up = uploadAThenBreakB(bench);
   EXPECT_FALSE(up.ok);
-  EXPECT_EQ(bench.vehicle.mission(), a);  // atomic swap: A, exactly
+  EXPECT_EQ(bench.vehicle.mission().size(), a.size());
+  EXPECT_TRUE(firstDifference(a, bench.vehicle.mission(), bench.encoding()).empty());  // A exactly
 }
 
 TEST(MissionControl, AnArduPilotLeftWithAPartialMissionIsCleared) {
   StationBench bench(Autopilot::ArduPilot);
-  ASSERT_TRUE(bench.upload(route(12)).ok);
-  breakSecondUploadAfterItem10(bench);
-  std::vector<Point2> b = route(30);
-  for (Point2& p : b)
-    p.y += 0.2;
-  const ActionResult up = bench.upload(b);
+  const ActionResult up = uploadAThenBreakB(bench);
   EXPECT_FALSE(up.ok);
   EXPECT_NE(up.message.find("partial mission was cleared"), std::string::npos) << up.message;
   EXPECT_TRUE(bench.vehicle.mission().empty());
