@@ -200,6 +200,34 @@ TEST(MissionOverFaultyLink, AVehicleRestartedMidUploadKeepsNoPartialMission) {
             << done - restart << " ms after the restart\n";
 }
 
+// All or nothing, as the generic receiver promises: mission A is held; mission B's upload stops
+// after item 300 (the station goes silent: its uploader is replaced by an idle one); the vehicle
+// gives up on B and holds A, item for item.
+TEST(MissionOverFaultyLink, AnUploadBrokenAfterItem300LeavesThePreviousMissionExactly) {
+  FaultyLink link({.corruptByte = 0.002, .dropFrame = 0.01}, 51);
+  MissionReceiver vehicle(kVehicleSystem, kVehicleComponent);
+  MissionUploader gcs;
+  const auto a = randomMission(200, 51);
+  gcs.start(a, 0);
+  Millis now = runUntilDone(link, gcs, vehicle, 0, 600'000);
+  ASSERT_EQ(gcs.status().state, UploadState::Accepted) << describe(gcs.status());
+  ASSERT_EQ(vehicle.mission(), a);
+  const auto b = randomMission(1000, 52);
+  gcs.start(b, ++now);
+  while (gcs.busy() && vehicle.expectedItem() < 300)
+    link.step(gcs, vehicle, now++);
+  ASSERT_TRUE(vehicle.receiving());
+  ASSERT_GE(vehicle.expectedItem(), 300);
+  MissionUploader silent;  // the station is gone: nobody answers the vehicle's requests
+  const Millis silentFrom = now;
+  while (vehicle.receiving() && now < silentFrom + 60'000)
+    link.step(silent, vehicle, now++);
+  EXPECT_FALSE(vehicle.receiving());
+  EXPECT_LE(now - silentFrom, 6000);  // 39 re-requests 125 ms apart, then the cancel
+  EXPECT_EQ(vehicle.mission(), a);    // A, exactly: nothing of B
+  EXPECT_EQ(vehicle.acceptedCount(), 1u);
+}
+
 TEST(MissionOverFaultyLink, ARejectedUploadLeavesThePreviousMission) {
   FaultyLink link(kHarsh, 31);
   MissionReceiver vehicle(kVehicleSystem, kVehicleComponent, ReceiverOptions{.capacity = 200});

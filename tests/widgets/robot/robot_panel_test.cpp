@@ -73,6 +73,18 @@ class RobotPanelTest : public ::testing::Test {
         },
         kLong);
   }
+  // Moves the goal and waits for the new plan: a path that differs from the one sent before.
+  bool planToAnotherGoal() {
+    const Path before = m_window->canvas()->plan()->result.path;
+    m_window->document()->moveGoal({20.5, 90.5});
+    return QTest::qWaitFor(
+        [&] {
+          const auto& plan = m_window->canvas()->plan();
+          return plan && plan->result.ok() && !m_window->planController()->isBusy() &&
+                 plan->result.path != before;
+        },
+        kLong);
+  }
   // Sets robot-radius without an undo step and without waiting for the plan.
   void setRobotRadius(const std::string& radius) {
     ParameterSet parameters = m_window->document()->parameters();
@@ -351,6 +363,7 @@ TEST_F(RobotPanelTest, AFailedUploadSaysTheRobotKeepsItsPreviousPath) {
   m_prompter.proceedAnswer = true;
   ASSERT_TRUE(sendAndWait());
   const auto first = vehicle->vehicle().mission();
+  ASSERT_TRUE(planToAnotherGoal());
   // The robot goes silent just after the request leaves: the handshake times out.
   QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
   vehicle->transport().close();
@@ -359,7 +372,7 @@ TEST_F(RobotPanelTest, AFailedUploadSaysTheRobotKeepsItsPreviousPath) {
   EXPECT_FALSE(finished.front().at(0).toBool());
   EXPECT_TRUE(m_panel->errorText().contains(QLatin1String("keeps its previous path")))
       << m_panel->errorText().toStdString();
-  EXPECT_EQ(vehicle->vehicle().mission().size(), first.size());
+  EXPECT_EQ(vehicle->vehicle().mission(), first);  // the first path, item for item
 }
 
 TEST_F(RobotPanelTest, CancelEndsAnUploadInFlight) {
@@ -368,6 +381,7 @@ TEST_F(RobotPanelTest, CancelEndsAnUploadInFlight) {
   m_prompter.proceedAnswer = true;
   ASSERT_TRUE(sendAndWait());
   const auto first = vehicle->vehicle().mission();
+  ASSERT_TRUE(planToAnotherGoal());
   // A silent robot keeps the upload waiting for its handshake, long enough to cancel it.
   vehicle->transport().close();
   QSignalSpy finished(m_panel, &RobotPanel::uploadFinished);
@@ -383,7 +397,7 @@ TEST_F(RobotPanelTest, CancelEndsAnUploadInFlight) {
       << finished.front().at(1).toString().toStdString();
   EXPECT_TRUE(m_panel->errorText().contains(QLatin1String("keeps its previous path")));
   EXPECT_FALSE(cancel->isEnabled());
-  EXPECT_EQ(vehicle->vehicle().mission().size(), first.size());
+  EXPECT_EQ(vehicle->vehicle().mission(), first);  // the first path, item for item
 }
 
 TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffTheGuiThread) {
