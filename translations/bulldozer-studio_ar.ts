@@ -2257,7 +2257,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+64"/>
         <source>Emergency Stop</source>
         <translation>إيقاف طارئ</translation>
     </message>
@@ -2272,7 +2272,28 @@ The previous file, if any, is unchanged.</source>
         <translation>السجلّ</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+63"/>
+        <source>Signing key</source>
+        <translation>مفتاح التوقيع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none (unsigned)</source>
+        <translation>لا شيء (غير موقَّع)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>A MAVLink 2 signing key file (bulldozer key new FILE): the link is signed with it and only frames signed with it are accepted</source>
+        <translation>ملف مفتاح توقيع MAVLink 2 ‏(bulldozer key new FILE): يُوقَّع الاتصال به ولا تُقبل إلا الإطارات الموقَّعة به</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+42"/>
+        <source>Choose the signing key file</source>
+        <translation>اختيار ملف مفتاح التوقيع</translation>
+    </message>
+    <message>
+        <location line="-41"/>
         <source>Link</source>
         <translation>الاتصال</translation>
     </message>
@@ -2342,7 +2363,7 @@ The previous file, if any, is unchanged.</source>
         <translation>معدّل الباود</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+63"/>
         <source>Status</source>
         <translation>الحالة</translation>
     </message>
@@ -2419,30 +2440,30 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+301"/>
+        <location line="+296"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
     <message>
-        <location line="-300"/>
-        <location line="+302"/>
+        <location line="-295"/>
+        <location line="+297"/>
         <source>Pause</source>
         <translation>إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+302"/>
+        <location line="-296"/>
+        <location line="+297"/>
         <source>Continue</source>
         <translation>متابعة</translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+302"/>
+        <location line="-296"/>
+        <location line="+297"/>
         <source>Stop</source>
         <translation>إيقاف</translation>
     </message>
     <message>
-        <location line="-301"/>
+        <location line="-296"/>
         <source>Brake, hold, and end the mission</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
@@ -2509,12 +2530,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+203"/>
+        <location line="+198"/>
         <source>Link lost</source>
         <translation>انقطع الاتصال</translation>
     </message>
     <message>
-        <location line="-189"/>
+        <location line="-184"/>
         <source>Link lost: %1</source>
         <translation>انقطع الاتصال: %1</translation>
     </message>
@@ -2554,25 +2575,22 @@ The previous file, if any, is unchanged.</source>
         <translation>%L1 (غير موقّعة %L2، توقيع خاطئ %L3، مُعادة %L4)</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
     </message>
     <message>
-        <location line="-15"/>
-        <location line="+19"/>
+        <location line="+4"/>
         <source>Not sent: an upload is still running.</source>
         <translation>لم يُرسَل: ما زال رفعٌ قيد التنفيذ.</translation>
     </message>
     <message>
-        <location line="-12"/>
-        <location line="+19"/>
+        <location line="+6"/>
         <source>Sending a path of %1 waypoints</source>
         <translation>جارٍ إرسال مسار من %1 نقطة طريق</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+12"/>
         <source>The robot holds the path: %1</source>
         <translation>يحتفظ الروبوت بالمسار: %1</translation>
     </message>
@@ -2697,7 +2715,12 @@ The previous file, if any, is unchanged.</source>
         <translation>: وضع الأمان (FAILSAFE)</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+71"/>
+        <source>Not connected: %1</source>
+        <translation>غير متصل: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Connecting to %1</source>
         <translation>جارٍ الاتصال بـ %1</translation>
     </message>

@@ -2253,7 +2253,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+64"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
@@ -2268,7 +2268,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+69"/>
         <source>Link</source>
         <translation>Verbindung</translation>
     </message>
@@ -2318,7 +2318,28 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Der Roboter des Dokuments (Parameter &gt; Roboter): Der Pfad wird für seine Grundfläche geplant und vor dem Senden damit verglichen</translation>
     </message>
     <message>
+        <location line="-17"/>
+        <source>Signing key</source>
+        <translation>Signaturschlüssel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>none (unsigned)</source>
+        <translation>keiner (unsigniert)</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>A MAVLink 2 signing key file (bulldozer key new FILE): the link is signed with it and only frames signed with it are accepted</source>
+        <translation>Eine MAVLink-2-Schlüsseldatei (bulldozer key new DATEI): die Verbindung wird damit signiert, und nur damit signierte Rahmen werden angenommen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+42"/>
+        <source>Choose the signing key file</source>
+        <translation>Die Schlüsseldatei wählen</translation>
+    </message>
+    <message>
+        <location line="-28"/>
         <source>Change...</source>
         <translation>Ändern...</translation>
     </message>
@@ -2328,7 +2349,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Den Roboter im Parameter-Bereich wählen</translation>
     </message>
     <message>
-        <location line="+57"/>
+        <location line="+66"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
@@ -2405,30 +2426,30 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+301"/>
+        <location line="+296"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-300"/>
-        <location line="+302"/>
+        <location line="-295"/>
+        <location line="+297"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+302"/>
+        <location line="-296"/>
+        <location line="+297"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-301"/>
-        <location line="+302"/>
+        <location line="-296"/>
+        <location line="+297"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-301"/>
+        <location line="-296"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
@@ -2458,7 +2479,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%L1 (unsigniert %L2, falsche Signatur %L3, wiederholt %L4)</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+50"/>
         <source>The robot holds the path: %1</source>
         <translation>Der Roboter hat den Pfad gespeichert: %1</translation>
     </message>
@@ -2478,12 +2499,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-318"/>
+        <location line="-313"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location line="-163"/>
+        <location line="-172"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2493,7 +2514,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem der Roboter oder Simulator lauscht; dieser Rechner verbindet sich dorthin (ArduPilot SITL: 127.0.0.1:5760)</translation>
     </message>
     <message>
-        <location line="+161"/>
+        <location line="+170"/>
         <location line="+2"/>
         <source>The robot says: %1</source>
         <translation>Der Roboter meldet: %1</translation>
@@ -2540,12 +2561,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+203"/>
+        <location line="+198"/>
         <source>Link lost</source>
         <translation>Verbindung verloren</translation>
     </message>
     <message>
-        <location line="-189"/>
+        <location line="-184"/>
         <source>Link lost: %1</source>
         <translation>Verbindung verloren: %1</translation>
     </message>
@@ -2570,25 +2591,22 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>noch keiner</translation>
     </message>
     <message>
-        <location line="+24"/>
-        <location line="+19"/>
+        <location line="+41"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
     <message>
-        <location line="-15"/>
-        <location line="+19"/>
+        <location line="+4"/>
         <source>Not sent: an upload is still running.</source>
         <translation>Nicht gesendet: Eine Übertragung läuft noch.</translation>
     </message>
     <message>
-        <location line="-12"/>
-        <location line="+19"/>
+        <location line="+6"/>
         <source>Sending a path of %1 waypoints</source>
         <translation>Sende einen Pfad mit %1 Wegpunkten</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+17"/>
         <source>Upload failed: %1. The robot keeps its previous path.</source>
         <translation>Übertragung fehlgeschlagen: %1. Der Roboter behält seinen bisherigen Pfad.</translation>
     </message>
@@ -2693,7 +2711,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>: FAILSAFE</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+71"/>
+        <source>Not connected: %1</source>
+        <translation>Nicht verbunden: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Connecting to %1</source>
         <translation>Verbinde mit %1</translation>
     </message>

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFormLayout>
+#include <QFileDialog>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <utility>
 
+#include "transport/link_signing.h"
 #include "transport/serial_transport.h"
 #include "widgets/robot/robot_link.h"
 
@@ -141,12 +143,24 @@ QWidget* RobotPanel::makeLinkBox() {
   m_address->setObjectName(QStringLiteral("udpAddress"));
   m_tcpAddress = new QLineEdit(QStringLiteral("127.0.0.1:5760"));
   m_tcpAddress->setObjectName(QStringLiteral("tcpAddress"));
+  m_signingKey = new QLineEdit;
+  m_signingKey->setObjectName(QStringLiteral("signingKeyFile"));
+  m_chooseKey = new QToolButton;
+  m_chooseKey->setObjectName(QStringLiteral("chooseSigningKey"));
+  m_chooseKey->setText(QStringLiteral("..."));
+  auto* keyLabel = new QLabel;
   m_robot = valueLabel(QStringLiteral("robotDescription"));
   m_changeRobot = button(QStringLiteral("changeRobot"));
   m_connect = button(QStringLiteral("connectLink"));
   m_disconnect = button(QStringLiteral("disconnectLink"));
   auto* baud = new QLabel;
-  m_texts.bind([this, box, baud] {
+  m_texts.bind([this, box, baud, keyLabel] {
+    keyLabel->setText(tr("Signing key"));
+    m_signingKey->setPlaceholderText(tr("none (unsigned)"));
+    m_signingKey->setToolTip(
+        tr("A MAVLink 2 signing key file (bulldozer key new FILE): the link is signed with it and "
+           "only frames signed with it are accepted"));
+    m_chooseKey->setToolTip(tr("Choose the signing key file"));
     box->setTitle(tr("Link"));
     m_serial->setText(tr("Serial"));
     m_udp->setText(tr("UDP"));
@@ -176,14 +190,23 @@ QWidget* RobotPanel::makeLinkBox() {
   grid->addWidget(m_address, 2, 1, 1, 2);
   grid->addWidget(m_tcp, 3, 0);
   grid->addWidget(m_tcpAddress, 3, 1, 1, 2);
+  grid->addWidget(keyLabel, 4, 0);
+  grid->addWidget(m_signingKey, 4, 1);
+  grid->addWidget(m_chooseKey, 4, 2);
   auto* robot = new QHBoxLayout;
   robot->addWidget(m_robot, 1);
   robot->addWidget(m_changeRobot, 0, Qt::AlignTop);
-  grid->addLayout(robot, 4, 0, 1, 3);
+  grid->addLayout(robot, 5, 0, 1, 3);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_connect);
   buttons->addWidget(m_disconnect);
-  grid->addLayout(buttons, 5, 0, 1, 3);
+  grid->addLayout(buttons, 6, 0, 1, 3);
+  connect(m_chooseKey, &QToolButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Choose the signing key file"),
+                                                      m_signingKey->text());
+    if (!path.isEmpty())
+      setSigningKeyFile(path);
+  });
 
   connect(m_refresh, &QToolButton::clicked, this, &RobotPanel::refreshPorts);
   connect(m_connect, &QPushButton::clicked, this, &RobotPanel::connectLink);
@@ -707,6 +730,8 @@ void RobotPanel::updateEnabled() {
   m_baud->setEnabled(!connected && serial);
   m_address->setEnabled(!connected && m_udp->isChecked());
   m_tcpAddress->setEnabled(!connected && m_tcp->isChecked());
+  m_signingKey->setEnabled(!connected);
+  m_chooseKey->setEnabled(!connected);
   m_connect->setEnabled(!connected);
   m_disconnect->setEnabled(connected);
   using S = mav::MissionState;
@@ -738,8 +763,23 @@ void RobotPanel::connectLink() {
 void RobotPanel::connectTo(const LinkConfig& config) {
   setLinkConfig(config);
   m_error->hide();
-  note(tr("Connecting to %1").arg(describe(config)));
+  // The key is read now, from a file only its owner may read; the panel keeps only the path.
+  std::optional<mav::SigningKey> key;
+  const QString keyFile = m_signingKey->text().trimmed();
+  try {
+    key = readSigningOption(keyFile, {});
+  } catch (const std::exception& e) {
+    showProblem(tr("Not connected: %1").arg(QString::fromUtf8(e.what())));
+    return;
+  }
+  m_link->setSigning(key, key ? signingClockFile(QStringLiteral("bulldozer-studio")) : QString());
+  note(tr("Connecting to %1").arg(describe(config)) +
+       (key ? QStringLiteral(" (signed)") : QString()));
   m_link->connectLink(config);
+}
+
+void RobotPanel::setSigningKeyFile(const QString& path) {
+  m_signingKey->setText(path);
 }
 
 void RobotPanel::disconnectLink() {

@@ -79,6 +79,9 @@ class RobotPanel : public QWidget {
  public slots:
   void connectLink();  // with the controls' settings
   void connectTo(const LinkConfig& config);
+  // The MAVLink 2 signing key file the next connection signs with and checks against (a file of
+  // `bulldozer key new`); empty: unsigned. Only the path is kept, never the key's text.
+  void setSigningKeyFile(const QString& path);
   void disconnectLink();
   void refreshPorts();
   void cancelUpload();
@@ -136,6 +139,8 @@ class RobotPanel : public QWidget {
   QComboBox* m_baud = nullptr;
   QLineEdit* m_address = nullptr;     // UDP: host:port this workstation listens on
   QLineEdit* m_tcpAddress = nullptr;  // TCP: host:port it connects to
+  QLineEdit* m_signingKey = nullptr;  // the signing key file (empty: an unsigned link)
+  QToolButton* m_chooseKey = nullptr;
   QLabel* m_robot = nullptr;
   QPushButton* m_changeRobot = nullptr;
   QPushButton* m_connect = nullptr;

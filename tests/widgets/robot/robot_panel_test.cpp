@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
@@ -28,6 +30,7 @@
 #include <vector>
 
 #include "planner/link/mission_items.h"
+#include "planner/link/signing.h"
 #include "tests/transport/free_tcp_port.h"
 #include "tests/widgets/robot/udp_vehicle.h"
 #include "tests/widgets/scripted_prompter.h"
@@ -516,6 +519,40 @@ TEST_F(RobotPanelTest, AfterAnEmergencyStopStartAsksAndNeverDrivesBackUnasked) {
       mav::decodeMissionPath(vehicle->vehicle().mission(), vehicle->vehicle().missionEncoding());
   ASSERT_FALSE(held.empty());
   EXPECT_LT(distance(held.front(), {here.x, here.y}), 0.05);
+}
+
+// The panel's signing key: the robot signs with the owner's key; with another key the station
+// hears no vehicle, with the owner's it goes online and the path arrives; a key file others may
+// read is refused before anything is sent.
+TEST_F(RobotPanelTest, ASignedRobotIsReachedOnlyWithItsKey) {
+  const std::string owner = m_dir.filePath(QStringLiteral("owner.key")).toStdString();
+  const std::string other = m_dir.filePath(QStringLiteral("other.key")).toStdString();
+  mav::writeNewKeyFile(owner);
+  mav::writeNewKeyFile(other);
+  auto vehicle = test::makeUdpVehicle(m_port, vehicleOptions());
+  vehicle->setSigning(mav::readKeyFile(owner));
+  ASSERT_TRUE(vehicle->start());
+  m_panel->setSigningKeyFile(QString::fromStdString(other));
+  m_panel->connectTo(udp());
+  QTest::qWait(2500);  // several of the robot's heartbeats: none verifies with the other key
+  EXPECT_FALSE(m_panel->isOnline());
+  m_panel->disconnectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !m_panel->isConnected(); }, kLong));
+  m_panel->setSigningKeyFile(QString::fromStdString(owner));
+  ASSERT_TRUE(connectAndWaitOnline()) << m_panel->stateText().toStdString();
+  m_prompter.proceedAnswer = true;
+  ASSERT_TRUE(sendAndWait()) << m_panel->errorText().toStdString();
+  EXPECT_EQ(vehicle->vehicle().mission().size(), plannedPath().size());
+  m_panel->disconnectLink();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !m_panel->isConnected(); }, kLong));
+  // A key file others may read is refused: nothing is opened.
+  std::filesystem::permissions(owner, std::filesystem::perms::others_read,
+                               std::filesystem::perm_options::add);
+  m_panel->connectTo(udp());
+  EXPECT_TRUE(m_panel->errorText().contains(QStringLiteral("readable by others")))
+      << m_panel->errorText().toStdString();
+  QTest::qWait(300);
+  EXPECT_FALSE(m_panel->isConnected());
 }
 
 TEST_F(RobotPanelTest, TheDrivenTrailReachesTheTrackingPlot) {
