@@ -557,6 +557,25 @@ void LinkSession::setSigning(const std::optional<mav::SigningKey>& key, const QS
   m_impl->signingChanged = true;
 }
 
+bool LinkSession::provisionSigning(const mav::SigningKey& key, const QString& clockFile) {
+  Impl& d = *m_impl;
+  if (!d.transport || d.state != LinkState::Online)
+    return false;
+  mav::SetupSigning setup;
+  setup.targetSystem = d.vehicleSystem;
+  setup.targetComponent = d.vehicleComponent;
+  setup.secretKey = key.bytes();
+  setup.initialTimestamp = mav::wallSigningTime();
+  d.send(setup);  // signed with the old key, if any, or not at all
+  d.signingKey = key;
+  d.signingClockFile = clockFile;
+  d.signingChanged = true;
+  d.applySigning();
+  emit logLine(QStringLiteral("signing key sent to the vehicle (SETUP_SIGNING); the link is signed "
+                              "from now on"));
+  return true;
+}
+
 bool LinkSession::signing() const {
   return m_impl->signingKey.has_value();
 }

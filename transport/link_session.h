@@ -86,6 +86,10 @@ class LinkSession : public QObject {  // lives in a worker QThread in the GUI
   // that cannot be read or written makes connectLink fail (Disconnected, the reason as detail).
   // Call from the session's thread (RobotLink posts it there); the key is never logged.
   void setSigning(const std::optional<mav::SigningKey>& key, const QString& clockFile = {});
+  // SETUP_SIGNING: sends the key to the vehicle heard from, in clear text (only over a link the
+  // user trusts, a USB cable), then signs with it and accepts only frames it signed, at once.
+  // False when no vehicle is online.
+  bool provisionSigning(const mav::SigningKey& key, const QString& clockFile = {});
   bool signing() const;
 
   // Read from the session's own thread only (the CLI and tests); the GUI uses the signals.

@@ -81,6 +81,7 @@ struct Describer {
   QString operator()(const mav::StatusText& m) const {
     return QStringLiteral("[%1] %2").arg(QLatin1String(severityName(m.severity)), q(m.text));
   }
+  QString operator()(const mav::SetupSigning&) const { return QStringLiteral("(key not shown)"); }
   QString operator()(const mav::Odometry& m) const {
     return QStringLiteral("n=%1 e=%2").arg(metres(m.x), metres(m.y));
   }

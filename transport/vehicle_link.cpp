@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "transport/vehicle_link.h"
 
+#include <algorithm>
+
 #include <span>
 
 namespace bd {
@@ -41,6 +43,22 @@ void VehicleLink::setSigning(const std::optional<mav::SigningKey>& key,
     m_encoder.clearSigning();
   m_decoder.setVerification(key, clock.get());
   m_signingClock = std::move(clock);
+  m_signingClockFile = clockFile;
+}
+
+// SETUP_SIGNING: sign with its key from the next frame on (the answer to the station included),
+// or stop signing for the all-zero key. The clock starts at the station's initial timestamp.
+void VehicleLink::applySigningSetup(const mav::SetupSigning& setup) {
+  const bool off = setup.initialTimestamp == 0 &&
+                   std::all_of(setup.secretKey.begin(), setup.secretKey.end(),
+                               [](std::uint8_t b) { return b == 0; });
+  if (off) {
+    setSigning(std::nullopt);
+    return;
+  }
+  setSigning(mav::SigningKey(setup.secretKey), m_signingClockFile);
+  if (m_signingClock)
+    m_signingClock->observe(setup.initialTimestamp);
 }
 
 bool VehicleLink::start() {
@@ -59,6 +77,8 @@ void VehicleLink::onBytes(const QByteArray& bytes) {
     if (const auto message = mav::decodeMessage(frame))
       m_vehicle.handle(*message, frame.sysid, frame.compid, now());
   }
+  if (const std::optional<mav::SetupSigning> setup = m_vehicle.takeSigningSetup())
+    applySigningSetup(*setup);
   flush();
 }
 

@@ -51,6 +51,7 @@ class VehicleLink : public QObject {
  private:
   mav::Millis now() const { return m_clock.elapsed(); }
   void onBytes(const QByteArray& bytes);
+  void applySigningSetup(const mav::SetupSigning& setup);
   void onTick();
   void flush();
 
@@ -59,6 +60,7 @@ class VehicleLink : public QObject {
   mav::FrameDecoder m_decoder;
   mav::FrameEncoder m_encoder;
   std::unique_ptr<mav::SigningClock> m_signingClock;  // shared by the encoder and the decoder
+  std::string m_signingClockFile;
   QElapsedTimer m_clock;
   QTimer m_tick;
 };

@@ -6,6 +6,7 @@
 
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
+#include "app/cli/send_command.h"
 #include "planner/core/input_error.h"
 #include "planner/link/signing.h"
 
@@ -21,10 +22,12 @@ int runKey(const QStringList& arguments) {
   args.addHelpOption();
   args.addPositionalArgument("new", "Make a new key.");
   args.addPositionalArgument("FILE", "Where to write it (must not exist).");
+  if (arguments.size() > 1 && arguments.at(1) == QLatin1String("provision"))
+    return runKeyProvision(arguments);
   if (!args.parse(arguments))
     throw InputError(args.errorText().toStdString());
   if (args.isSet("help")) {
-    printCommandHelp(args, "bulldozer key new FILE");
+    printCommandHelp(args, "bulldozer key new FILE | bulldozer key provision ... (--help)");
     return kOk;
   }
   const QStringList positional = args.positionalArguments();

@@ -2,6 +2,7 @@
 #include "app/cli/send_command.h"
 
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QTimer>
@@ -262,7 +263,114 @@ Outcome runUpload(const SendOptions& o) {
   return outcome;
 }
 
+// Connects, waits for the vehicle's heartbeat (unsigned, or signed with the old key), sends
+// SETUP_SIGNING with the new key, then waits for a heartbeat signed with it: the proof that the
+// vehicle took it.
+Outcome runProvision(const LinkConfig& link, const std::optional<mav::SigningKey>& oldKey,
+                     const mav::SigningKey& key, double waitSeconds) {
+  LinkSession session;
+  if (oldKey)
+    session.setSigning(oldKey, signingClockFile(QStringLiteral("bulldozer-send")));
+  QEventLoop loop;
+  Outcome outcome;
+  bool sent = false;
+  const auto finish = [&](int code, const QString& line) {
+    if (outcome.code >= 0)
+      return;
+    outcome = {code, line};
+    loop.quit();
+  };
+  QElapsedTimer sinceSent;
+  QObject::connect(&session, &LinkSession::stateChanged, [&](LinkState state, const QString& why) {
+    if (state == LinkState::Online && !sent) {
+      sent = session.provisionSigning(key, signingClockFile(QStringLiteral("bulldozer-send")));
+      sinceSent.start();
+    } else if (state == LinkState::Disconnected && outcome.code < 0) {
+      finish(kPlannerFailed, "cannot open " + describe(link) + ": " + why);
+    }
+  });
+  QTimer check;
+  check.setInterval(100);
+  QObject::connect(&check, &QTimer::timeout, [&] {
+    // A heartbeat that arrived after the key went out: from then on only frames signed with the
+    // new key verify, so it was signed with it.
+    const double age = session.stats().heartbeatAge;
+    if (sent && age >= 0 && age < sinceSent.elapsed() / 1000.0 - 0.05)
+      finish(kOk, QStringLiteral("the vehicle signs with the new key: use --signing-key with it "
+                                 "from now on"));
+  });
+  QTimer deadline;
+  deadline.setSingleShot(true);
+  QObject::connect(&deadline, &QTimer::timeout, [&] {
+    finish(kPlannerFailed,
+           sent ? QStringLiteral("the key was sent, but no heartbeat signed with it came within "
+                                 "%1 s: the vehicle may not take SETUP_SIGNING on this link")
+                      .arg(waitSeconds)
+                : QStringLiteral("no vehicle heartbeat within %1 s on %2")
+                      .arg(waitSeconds)
+                      .arg(describe(link)));
+  });
+  session.connectLink(link);
+  if (outcome.code < 0) {
+    deadline.start(static_cast<int>(waitSeconds * 1000));
+    check.start();
+    loop.exec();
+  }
+  session.disconnectLink();
+  return outcome;
+}
+
 }  // namespace
+
+int runKeyProvision(const QStringList& arguments) {
+  QCommandLineParser args;
+  args.setApplicationDescription(
+      "Gives the vehicle a MAVLink 2 signing key (SETUP_SIGNING) and checks that it then signs "
+      "with it. The key travels in clear text: do it only over a link you trust, a USB cable to "
+      "the robot, and say so with --yes. Exit 0 when a heartbeat signed with the new key arrived; "
+      "2 when not; 1 for bad input.");
+  args.addHelpOption();
+  args.addPositionalArgument("provision", "Send the key to the vehicle.");
+  args.addOptions({
+      {"port", "Serial device of the link, e.g. /dev/ttyACM0 (the robot's USB port).", "DEVICE"},
+      {"baud", "Baud rate of the serial link (default 115200).", "B", "115200"},
+      {"udp", "Listen on HOST:PORT for the vehicle.", "HOST:PORT"},
+      {"tcp", "Connect to the vehicle at HOST:PORT.", "HOST:PORT"},
+      {"signing-key", "The key file to give the vehicle (bulldozer key new FILE).", "FILE"},
+      {"old-signing-key", "The key the vehicle signs with now, if any.", "FILE"},
+      {"yes", "The link is trusted: send the key in clear text over it."},
+      {"wait-vehicle", "Seconds to wait for the vehicle and its answer (default 10).", "SEC",
+       "10"},
+  });
+  if (!args.parse(arguments))
+    throw InputError(args.errorText().toStdString());
+  if (args.isSet("help")) {
+    printCommandHelp(args, "bulldozer key provision --port DEVICE | --udp HOST:PORT | --tcp "
+                           "HOST:PORT --signing-key FILE --yes");
+    return kOk;
+  }
+  if (!args.isSet("signing-key"))
+    throw InputError("--signing-key FILE is required (bulldozer key new FILE makes one)");
+  const LinkConfig link = parseLink(args);
+  const std::optional<mav::SigningKey> key = readSigningOption(args.value("signing-key"), {});
+  const std::optional<mav::SigningKey> oldKey =
+      readSigningOption(args.value("old-signing-key"), {});
+  if (!args.isSet("yes"))
+    throw InputError(
+        "SETUP_SIGNING sends the secret key in clear text over the link: do it only over a cable "
+        "you trust (USB), and confirm with --yes");
+  bool ok = false;
+  const double wait = args.value("wait-vehicle").toDouble(&ok);
+  if (!ok || wait <= 0 || wait > 3600)
+    throw InputError("--wait-vehicle: '" + args.value("wait-vehicle").toStdString() +
+                     "' is not a number of seconds in (0, 3600]");
+  const Outcome outcome = runProvision(link, oldKey, *key, wait);
+  if (outcome.code == kOk)
+    std::printf("%s\n", qPrintable(outcome.line));
+  else
+    std::fprintf(stderr, "bulldozer key provision: %s\n", qPrintable(outcome.line));
+  return outcome.code;
+}
 
 int runSend(const QStringList& arguments) {
   QCommandLineParser args;

@@ -8,5 +8,8 @@
 namespace bd::cli {
 
 int runSend(const QStringList& arguments);
+// `bulldozer key provision`: SETUP_SIGNING to the vehicle over a trusted link (send's link
+// options), checked by a heartbeat signed with the new key.
+int runKeyProvision(const QStringList& arguments);
 
 }  // namespace bd::cli

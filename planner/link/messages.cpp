@@ -33,6 +33,7 @@ constexpr std::array<MessageInfo, std::variant_size_v<Message>> kInfos{{
     {76, "COMMAND_LONG", 152, 33, 33},
     {77, "COMMAND_ACK", 143, 3, 10},
     {253, "STATUSTEXT", 83, 51, 54},
+    {256, "SETUP_SIGNING", 71, 42, 42},
     {331, "ODOMETRY", 91, 230, 233},
 }};
 
@@ -187,6 +188,10 @@ template <class Io, Is<StatusText> M>
 void wire(Io& io, M& m) {
   CharArray<std::remove_reference_t<decltype((m.text))>> text{m.text, kStatusTextLength};
   io(m.severity, text, m.id, m.chunkSeq);
+}
+template <class Io, Is<SetupSigning> M>
+void wire(Io& io, M& m) {
+  io(m.initialTimestamp, m.targetSystem, m.targetComponent, m.secretKey);
 }
 template <class Io, Is<Odometry> M>
 void wire(Io& io, M& m) {

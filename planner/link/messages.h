@@ -258,6 +258,14 @@ struct CommandAck {  // COMMAND_ACK (77)
   friend bool operator==(const CommandAck&, const CommandAck&) = default;
 };
 
+struct SetupSigning {  // SETUP_SIGNING (256): the key in clear text, for a trusted link only
+  std::uint8_t targetSystem = 0;
+  std::uint8_t targetComponent = 0;
+  std::array<std::uint8_t, 32> secretKey{};  // all zero with initialTimestamp 0: signing off
+  std::uint64_t initialTimestamp = 0;        // 10 us units since 2015-01-01 UTC
+  friend bool operator==(const SetupSigning&, const SetupSigning&) = default;
+};
+
 struct StatusText {  // STATUSTEXT (253)
   std::uint8_t severity = MAV_SEVERITY_INFO;
   std::string text;      // at most 50 bytes on the wire (not NUL-terminated when it fills them)
@@ -285,7 +293,7 @@ struct Odometry {  // ODOMETRY (331)
 using Message =
     std::variant<Heartbeat, Attitude, LocalPositionNed, GlobalPositionInt, MissionRequest, MissionCurrent, MissionRequestList,
                  MissionCount, MissionClearAll, MissionItemReached, MissionAck, MissionRequestInt,
-                 MissionItemInt, CommandLong, CommandAck, StatusText, Odometry>;
+                 MissionItemInt, CommandLong, CommandAck, StatusText, SetupSigning, Odometry>;
 
 // What the codec needs to know of one message id.
 struct MessageInfo {

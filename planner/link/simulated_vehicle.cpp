@@ -107,6 +107,8 @@ void SimulatedVehicle::handle(const Message& message, std::uint8_t fromSystem,
     onCommand(*command, fromSystem, fromComponent);
   else if (const auto* heartbeat = std::get_if<Heartbeat>(&message))
     onGroundStationHeartbeat(*heartbeat, fromSystem, now);
+  else if (const auto* setup = std::get_if<SetupSigning>(&message))
+    onSigningSetup(*setup);
   else
     m_receiver.handle(message, fromSystem, fromComponent, now);
   takeReceiverOutput();
@@ -448,6 +450,21 @@ SimulatedVehicle::CommandResult SimulatedVehicle::resumeFromCurrent() {
   m_mode = VehicleMode::Driving;
   record(VehicleEvent::Kind::Continued, "Continuing to waypoint " + std::to_string(wireSeq(next)));
   return {};
+}
+
+// The station provisions the link's key (it came over the link the operator trusts: the link
+// layer cannot tell, so the simulator takes it from any station addressing it, as a vehicle on a
+// USB cable would).
+void SimulatedVehicle::onSigningSetup(const SetupSigning& setup) {
+  if ((setup.targetSystem != 0 && setup.targetSystem != m_options.system) ||
+      (setup.targetComponent != 0 && setup.targetComponent != m_options.component))
+    return;
+  m_signingSetup = setup;
+  const bool off = setup.initialTimestamp == 0 &&
+                   std::all_of(setup.secretKey.begin(), setup.secretKey.end(),
+                               [](std::uint8_t b) { return b == 0; });
+  record(VehicleEvent::Kind::MissionAccepted, off ? "Signing off: the link is unsigned"
+                                                  : "Signing key set: the link is signed now");
 }
 
 // ---- outgoing ----

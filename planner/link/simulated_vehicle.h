@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "planner/core/geo_datum.h"
@@ -118,6 +119,10 @@ class SimulatedVehicle {
   void tick(Millis now);
   std::vector<Message> takeOutbox();
   std::vector<VehicleEvent> takeEvents();
+  // A SETUP_SIGNING addressed to this vehicle since the last call: the key its link signs with
+  // and checks from now on (all zero with timestamp 0: signing off, as the signing spec says).
+  // The link (transport/vehicle_link.h) applies it; the vehicle itself never signs.
+  std::optional<SetupSigning> takeSigningSetup() { return std::exchange(m_signingSetup, {}); }
 
   Pose2 pose() const { return m_pose; }  // map frame
   VelocityCommand velocity() const { return m_velocity; }
@@ -157,6 +162,7 @@ class SimulatedVehicle {
   bool atRest() const { return m_velocity.v == 0.0 && m_velocity.w == 0.0; }
 
   void onCommand(const CommandLong& command, std::uint8_t fromSystem, std::uint8_t fromComponent);
+  void onSigningSetup(const SetupSigning& setup);
   CommandResult execute(const CommandLong& command);
   // simulated_autopilot.cpp: the ArduPilot and PX4 command sets, and what they share.
   CommandResult executeArduPilot(const CommandLong& command);
@@ -245,6 +251,7 @@ class SimulatedVehicle {
   bool m_failsafe = false;
   std::optional<MissionCurrent> m_lastMissionCurrent;
   std::optional<LastCommand> m_lastCommand;
+  std::optional<SetupSigning> m_signingSetup;
 };
 
 }  // namespace bd::mav

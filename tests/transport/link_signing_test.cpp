@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QSignalSpy>
+#include <QNetworkProxy>
 #include <QUdpSocket>
 #include <memory>
 #include <optional>
@@ -68,6 +69,7 @@ class Sender {
   Sender(std::uint8_t system, std::uint8_t component,
          const std::optional<mav::SigningKey>& key = std::nullopt, std::uint8_t linkId = 7)
       : m_encoder(system, component), m_clock(&mav::wallSigningTime) {
+    m_socket.setProxy(QNetworkProxy::NoProxy);  // as UdpTransport: no libproxy lookup on bind
     EXPECT_TRUE(m_socket.bind(QHostAddress::LocalHost, 0));
     if (key)
       m_encoder.setSigning(*key, linkId, &m_clock);

@@ -130,5 +130,35 @@ TEST_F(Signing, SendWithAnotherKeyFailsInOneLineNamingTheKey) {
   EXPECT_TRUE(contains(unsigned_.err, "the vehicle signs; give --signing-key")) << unsigned_.err;
 }
 
+// SETUP_SIGNING: a robot that does not sign yet takes the owner's key over the (trusted) link,
+// proves it with a heartbeat signed with it, and from then on hears only that key.
+TEST_F(Signing, KeyProvisionGivesTheRobotTheKeyAndThenOnlyItWorks) {
+  const QString key = newKey("robot.key");
+  writePath();
+  const quint16 port = freeTcpPort();
+  RunningSim sim;
+  ASSERT_TRUE(sim.start({"--tcp-listen", QString::number(port)}));  // unsigned
+  const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(port);
+  // Without --yes nothing is sent: the key would cross the link in clear text.
+  const CliRun unconfirmed =
+      runBulldozer({"key", "provision", "--tcp", endpoint, "--signing-key", key});
+  EXPECT_EQ(unconfirmed.exitCode, 1);
+  EXPECT_EQ(lineCount(unconfirmed.err), 1) << unconfirmed.err;
+  EXPECT_TRUE(contains(unconfirmed.err, "confirm with --yes")) << unconfirmed.err;
+  const CliRun provision =
+      runBulldozer({"key", "provision", "--tcp", endpoint, "--signing-key", key, "--yes"});
+  ASSERT_EQ(provision.exitCode, 0) << provision.err << sim.errors();
+  EXPECT_EQ(provision.out,
+            "the vehicle signs with the new key: use --signing-key with it from now on\n");
+  // Unsigned, the station no longer hears the robot; with the key it uploads.
+  const CliRun unsigned_ = runBulldozer({"send", "--tcp", endpoint, "--path", qfile("path.csv"),
+                                         "--world", "--wait-vehicle", "2"});
+  EXPECT_EQ(unsigned_.exitCode, 2);
+  EXPECT_TRUE(contains(unsigned_.err, "the vehicle signs; give --signing-key")) << unsigned_.err;
+  const CliRun signed_ = runBulldozer({"send", "--tcp", endpoint, "--path", qfile("path.csv"),
+                                       "--world", "--signing-key", key});
+  EXPECT_EQ(signed_.exitCode, 0) << signed_.err;
+}
+
 }  // namespace
 }  // namespace bd

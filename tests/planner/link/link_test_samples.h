@@ -28,6 +28,15 @@ inline Odometry sampleOdometry() {
   return o;
 }
 
+inline SetupSigning sampleSetupSigning() {
+  SetupSigning s;
+  s.targetSystem = 1, s.targetComponent = 1;
+  for (int i = 0; i < 32; ++i)
+    s.secretKey[i] = static_cast<std::uint8_t>(7 * i + 3);
+  s.initialTimestamp = 0x0000123456789ABCull;
+  return s;
+}
+
 inline MissionItemInt sampleMissionItem() {
   MissionItemInt m;
   m.targetSystem = 1, m.targetComponent = 1, m.seq = 513;
@@ -59,6 +68,7 @@ inline std::vector<Message> sampleMessages() {
                   -123.25f, 65536.0f},
       CommandAck{MAV_CMD_MISSION_START, MAV_RESULT_IN_PROGRESS, 42, -123456, 255, 190},
       StatusText{MAV_SEVERITY_WARNING, "Mission item 12 reached; holding 0.5 m off goal", 513, 3},
+      sampleSetupSigning(),
       sampleOdometry(),
   };
 }

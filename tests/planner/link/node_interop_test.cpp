@@ -207,6 +207,12 @@ json fields(const CommandAck& m) {
 json fields(const StatusText& m) {
   return {{"severity", m.severity}, {"text", m.text}, {"id", m.id}, {"chunk_seq", m.chunkSeq}};
 }
+json fields(const SetupSigning& m) {
+  return {{"target_system", m.targetSystem},
+          {"target_component", m.targetComponent},
+          {"secret_key", array(m.secretKey)},
+          {"initial_timestamp", std::to_string(m.initialTimestamp)}};
+}
 json fields(const Odometry& m) {
   return {{"time_usec", std::to_string(m.timeUsec)},
           {"frame_id", m.frameId},
