@@ -6,6 +6,8 @@
 // real vehicle.
 #include <gtest/gtest.h>
 
+#include "tests/planner/link/message_helpers.h"
+
 #include <QSignalSpy>
 #include <QNetworkProxy>
 #include <QUdpSocket>
@@ -95,13 +97,7 @@ std::vector<mav::MissionItemInt> missionOf(int n, double offset) {
 }
 
 mav::CommandLong command(std::uint16_t id, float param1 = 0, float param2 = 0) {
-  mav::CommandLong c;
-  c.targetSystem = 1;
-  c.targetComponent = 1;
-  c.command = id;
-  c.param1 = param1;
-  c.param2 = param2;
-  return c;
+  return mav::testing::commandTo(id, param1, param2);
 }
 
 // A whole mission upload sent blind (the vehicle's requests go to the station), then MISSION_START.

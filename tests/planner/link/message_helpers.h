@@ -30,6 +30,17 @@ std::vector<T> allOf(const std::vector<Message>& out) {
   return found;
 }
 
+// A COMMAND_LONG to the vehicle 1/1.
+inline CommandLong commandTo(std::uint16_t id, float param1 = 0, float param2 = 0) {
+  CommandLong c;
+  c.targetSystem = 1;
+  c.targetComponent = 1;
+  c.command = id;
+  c.param1 = param1;
+  c.param2 = param2;
+  return c;
+}
+
 inline std::vector<MissionItemInt> straightMission(int n) {
   std::vector<MissionItemInt> items(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/planner/link/message_helpers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -31,13 +33,7 @@ std::vector<T> only(const std::vector<Message>& messages) {
 }
 
 CommandLong command(std::uint16_t id, float param1 = 0, float param2 = 0) {
-  CommandLong c;
-  c.targetSystem = 1;
-  c.targetComponent = 1;
-  c.command = id;
-  c.param1 = param1;
-  c.param2 = param2;
-  return c;
+  return testing::commandTo(id, param1, param2);
 }
 
 // A workstation (MissionUploader, sysid 255 / compid 190) and the simulated vehicle, joined in
