@@ -204,8 +204,8 @@ struct LinkSession::Impl {
       lastAcknowledged = s.acknowledged;
       emit q->uploadProgress(s.acknowledged, s.total);
     }
-    for (const mav::ActionResult& r : control.takeResults())
-      report(r);
+    // The state first: a listener of uploadFinished or actionFinished finds it already current
+    // (the Robot panel enables Start on Ready).
     const int missionState = static_cast<int>(control.state());
     if (missionState != shownMissionState) {
       shownMissionState = missionState;
@@ -213,6 +213,8 @@ struct LinkSession::Impl {
           mav::missionStateName(static_cast<mav::MissionState>(missionState)))));
       emit q->missionStateChanged(missionState);
     }
+    for (const mav::ActionResult& r : control.takeResults())
+      report(r);
   }
 
   void report(const mav::ActionResult& r) {
