@@ -76,6 +76,17 @@ SimulatedVehicle::SimulatedVehicle(VehicleOptions options)
   if (m_options.datum)
     m_plane.emplace(*m_options.datum);
   setDefaultStreams();
+  // ArduPilot reads seq 0 back as its home (AP_Mission::read_cmd_from_storage): where the robot
+  // stands when the simulator starts, as a NAV_WAYPOINT in MAV_FRAME_GLOBAL.
+  if (m_options.autopilot == Autopilot::ArduPilot) {
+    MissionEncoding global;
+    global.frame = MissionFrame::Global;
+    global.datum = m_options.datum;
+    MissionItemInt home = encodeMission({Point2{m_pose.x, m_pose.y}}, global).front();
+    home.frame = MAV_FRAME_GLOBAL;
+    home.current = 0;
+    m_receiver.setHome(home);
+  }
   if (!std::isfinite(m_options.gcsFailsafeTimeout) || m_options.gcsFailsafeTimeout < 0.0)
     throw InputError("GCS failsafe timeout must be zero or positive");
   if (!std::isfinite(m_pose.x) || !std::isfinite(m_pose.y) || !std::isfinite(m_pose.theta))
