@@ -49,9 +49,7 @@ void VehicleLink::setSigning(const std::optional<mav::SigningKey>& key,
 // SETUP_SIGNING: sign with its key from the next frame on (the answer to the station included),
 // or stop signing for the all-zero key. The clock starts at the station's initial timestamp.
 void VehicleLink::applySigningSetup(const mav::SetupSigning& setup) {
-  const bool off = setup.initialTimestamp == 0 &&
-                   std::all_of(setup.secretKey.begin(), setup.secretKey.end(),
-                               [](std::uint8_t b) { return b == 0; });
+  const bool off = mav::turnsSigningOff(setup);
   if (off) {
     setSigning(std::nullopt);
     return;

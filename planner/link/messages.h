@@ -265,6 +265,15 @@ struct SetupSigning {  // SETUP_SIGNING (256): the key in clear text, for a trus
   std::uint64_t initialTimestamp = 0;        // 10 us units since 2015-01-01 UTC
   friend bool operator==(const SetupSigning&, const SetupSigning&) = default;
 };
+// The signing guide's "signing off": an all-zero key with initial timestamp 0.
+inline bool turnsSigningOff(const SetupSigning& setup) {
+  if (setup.initialTimestamp != 0)
+    return false;
+  for (std::uint8_t b : setup.secretKey)
+    if (b != 0)
+      return false;
+  return true;
+}
 
 struct StatusText {  // STATUSTEXT (253)
   std::uint8_t severity = MAV_SEVERITY_INFO;

@@ -84,7 +84,7 @@ void MissionUploader::handle(const Message& message, std::uint8_t fromSystem, st
       onRequest(r->seq, now);
   } else if (const auto* a = std::get_if<MissionAck>(&message)) {
     if (fromVehicle(fromSystem, a->targetSystem) && a->missionType == MAV_MISSION_TYPE_MISSION)
-      onAck(*a, now);
+      onAck(*a);
   }
 }
 
@@ -148,7 +148,7 @@ void MissionUploader::onRequest(int seq, Millis now) {
   m_deadline = now + (m_lastItemSent ? m_options.finalAckTimeout : m_options.itemTimeout);
 }
 
-void MissionUploader::onAck(const MissionAck& ack, Millis now) {
+void MissionUploader::onAck(const MissionAck& ack) {
   if (ack.type == MAV_MISSION_INVALID_SEQUENCE && m_phase == Phase::Items) {
     // A duplicate item (or one that crossed a re-request): the vehicle keeps the transfer open
     // and asks again for what it needs.
@@ -167,7 +167,6 @@ void MissionUploader::onAck(const MissionAck& ack, Millis now) {
     fail(UploadError::Rejected);
     return;
   }
-  (void)now;
   // An ACCEPTED before the last item went out is a stale ACK of an earlier transfer.
   if (!m_lastItemSent && m_status.total > 0)
     return;

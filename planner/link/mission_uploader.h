@@ -88,7 +88,7 @@ class MissionUploader {
  private:
   enum class Phase { Handshake, Items };
   void onRequest(int seq, Millis now);
-  void onAck(const MissionAck& ack, Millis now);
+  void onAck(const MissionAck& ack);
   void sendItem(int seq);
   void sendCount();
   void fail(UploadError error, int item = -1);

@@ -471,9 +471,7 @@ void SimulatedVehicle::onSigningSetup(const SetupSigning& setup) {
       (setup.targetComponent != 0 && setup.targetComponent != m_options.component))
     return;
   m_signingSetup = setup;
-  const bool off = setup.initialTimestamp == 0 &&
-                   std::all_of(setup.secretKey.begin(), setup.secretKey.end(),
-                               [](std::uint8_t b) { return b == 0; });
+  const bool off = turnsSigningOff(setup);
   record(VehicleEvent::Kind::MissionAccepted, off ? "Signing off: the link is unsigned"
                                                   : "Signing key set: the link is signed now");
 }
