@@ -57,6 +57,22 @@ ParameterSpecs bulldozerParameterSpecs() {
        {},
        "metres beyond the robot radius the path keeps from obstacles where the map has room"},
       {"shortcuts", T::Bool, 0, 0, "true", {}, "drop waypoints whose neighbours see each other"},
+      {"taut",
+       T::Bool,
+       0,
+       0,
+       "true",
+       {},
+       "after the shortcuts, pull the path taut around the obstacle corners in its own corridor "
+       "(not in the paper)"},
+      {"stages",
+       T::Choice,
+       0,
+       0,
+       "full",
+       {"full", "paper"},
+       "full (the paper's stages and the taut path) or paper (exactly the paper's construction: "
+       "no taut path whatever --taut says)"},
       {"fallback",
        T::Bool,
        0,
@@ -105,6 +121,8 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.robotRadius = getDouble(specs, set, "robot-radius");
   s.clearance = getDouble(specs, set, "clearance");
   s.shortcuts = getBool(specs, set, "shortcuts");
+  s.paperStages = getChoice(specs, set, "stages") == "paper";
+  s.taut = !s.paperStages && getBool(specs, set, "taut");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");
   s.field.attraction = getDouble(specs, set, "attraction");

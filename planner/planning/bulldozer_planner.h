@@ -49,6 +49,9 @@ struct BulldozerSettings {
   double robotRadius = 0.0;  // metres
   double clearance = 0.0;    // metres beyond the radius, kept where the map has room
   bool shortcuts = true;
+  // Departures from the paper, each on by default; paperStages turns them all off.
+  bool paperStages = false;
+  bool taut = true;  // the taut-path stage after the shortcuts (stage_taut.cpp)
   bool fallback = true;
   int detourMargin = 1;  // first detour window margin, in blocks
   FieldParameters field;

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // How the Bulldozer pipeline built the path after the fill, stage by stage, for teaching: the
 // descent through the filled blocks, the search for a point inside each block, the Dijkstra
-// detours and the shortcuts. Recorded only when asked (BulldozerPlanner::setRecording); normal
-// planning records nothing. Plain value types; node ids as in BlockGrid (1-based).
+// detours, the shortcuts and the taut path. Recorded only when asked
+// (BulldozerPlanner::setRecording); normal planning records nothing. Plain value types; node ids
+// as in BlockGrid (1-based).
 #pragma once
 
 #include <cstddef>
@@ -69,11 +70,21 @@ struct ShortcutDrop {
   Point2 from, to;
 };
 
+// The taut-path stage (not in the paper; planner/paths/taut_path.h): the path as the shortcuts
+// left it and as it was pulled taut in its corridor.
+struct TautRecord {
+  bool ran = false;  // false with --stages paper or --taut false
+  Path before, after;
+  int moves = 0;  // waypoints replaced by a shorter chain round the corners
+  double lengthBefore = 0.0, lengthAfter = 0.0;  // px
+};
+
 struct ConstructionRecord {
   std::vector<DescentStep> descent;    // in order, the last one stuck or into the goal's block
   std::vector<BlockSearch> searches;   // one per block between the start's and the goal's
   std::vector<DetourRecord> detours;   // in the order of the segments
   std::vector<ShortcutDrop> shortcuts; // in the order they were dropped
+  TautRecord taut;                     // after the shortcuts
   Path joined;   // start, the chosen points, goal: before detours
   Path detoured; // after detours, before shortcuts
 };

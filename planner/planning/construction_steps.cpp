@@ -21,6 +21,8 @@ std::vector<ConstructionStep> constructionSteps(const ConstructionRecord& record
   }
   for (std::size_t i = 0; i < record.shortcuts.size(); ++i)
     steps.push_back({ConstructionStage::Shortcut, static_cast<int>(i), 0});
+  if (record.taut.ran)
+    steps.push_back({ConstructionStage::Taut, 0, 0});
   return steps;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // A ConstructionRecord (construction_record.h) as a sequence of steps a viewer walks one at a time:
 // one step per descent step, one per round of each block's search, one per detour window, one per
-// dropped waypoint; and the path as it stands at any of them. Plain C++, no Qt: the GUI's stepper
+// dropped waypoint, one for the taut path when that stage ran; and the path as it stands at any of them. Plain C++, no Qt: the GUI's stepper
 // and any other viewer share it.
 #pragma once
 
@@ -11,11 +11,11 @@
 
 namespace bd {
 
-enum class ConstructionStage { Descent, Search, Detour, Shortcut };
+enum class ConstructionStage { Descent, Search, Detour, Shortcut, Taut };
 
 struct ConstructionStep {
   ConstructionStage stage = ConstructionStage::Descent;
-  int item = 0;  // index into the record's descent, searches, detours or shortcuts
+  int item = 0;  // index into the record's descent, searches, detours or shortcuts; Taut: 0
   int sub = 0;   // Search: the round (0 = initialisation); Detour: the window; else 0
   friend bool operator==(const ConstructionStep&, const ConstructionStep&) = default;
 };
@@ -28,8 +28,8 @@ std::vector<ConstructionStep> constructionSteps(const ConstructionRecord& record
 Path pathAfterDetours(const ConstructionRecord& record, int count);
 
 // `detoured` with the first `count` shortcut drops applied in order (each drop removes the
-// waypoint equal to `dropped` whose neighbours are `from` and `to`). All of them give the final
-// path.
+// waypoint equal to `dropped` whose neighbours are `from` and `to`). All of them give the path
+// before the taut stage (record.taut.before when it ran), the final path when it did not.
 Path pathAfterShortcuts(const ConstructionRecord& record, int count);
 
 // The points chosen in the first `count` block searches (those that found one), in order.

@@ -29,6 +29,13 @@ StageOutcome shortcutsStage(PipelineState& s) {
   if (s.stop.shouldStop())
     return s.stopped("shortcuts");
   s.timer.lap("shortcuts");
+  if (s.settings.taut)
+    return StageOutcome::Continue;
+  return succeed(s);
+}
+
+StageOutcome succeed(PipelineState& s) {
+  Result& result = s.result;
   result.diagnostics["waypoints"] = static_cast<double>(result.path.size());
   if (s.radiusPx > 0.0 || s.cost->active())
     reportClearance(s.cache->clearanceField(), result.path, s.radiusPx, s.wantPx,

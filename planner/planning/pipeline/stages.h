@@ -24,15 +24,20 @@ StageOutcome descentStage(PipelineState& s);
 StageOutcome optimisationStage(PipelineState& s);
 // The points joined; a blocked segment gets the shortest Dijkstra detour.
 StageOutcome detoursStage(PipelineState& s);
-// Waypoints whose neighbours see each other dropped; the run's Success.
+// Waypoints whose neighbours see each other dropped; the run's Success when the taut stage is off.
 StageOutcome shortcutsStage(PipelineState& s);
+// Not in the paper: the path pulled taut in its corridor (planner/paths/taut_path.h); the run's
+// Success. Skipped (the run ends with the shortcuts) with --stages paper or --taut false.
+StageOutcome tautStage(PipelineState& s);
+// The run's Success after the last stage that ran: the clearance reported, the artifacts kept.
+StageOutcome succeed(PipelineState& s);
 
 struct Stage {
   const char* name;
   StageOutcome (*run)(PipelineState&);
 };
 
-// The planner's run, in order (also Result::timings' order and the progress bar's "k of 8").
+// The planner's run, in order (also Result::timings' order and the progress bar's "k of 9").
 // clang-format off
 inline constexpr Stage kBulldozerStages[] = {
     {"inflate", inflateStage},
@@ -43,6 +48,7 @@ inline constexpr Stage kBulldozerStages[] = {
     {"optimisation", optimisationStage},
     {"detours", detoursStage},
     {"shortcuts", shortcutsStage},
+    {"taut", tautStage},
 };
 // clang-format on
 

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#include "planner/paths/taut_path.h"
+#include "planner/planning/pipeline/stages.h"
+
+namespace bd {
+
+// Not in the paper (issue #25): the shortcuts only delete waypoints, so a path bent round a
+// waypoint the optimiser put beyond an obstacle stays bent. Pulled taut it touches the corners
+// it goes round and is straight between them, in the corridor the descent chose.
+StageOutcome tautStage(PipelineState& s) {
+  Result& result = s.result;
+  if (s.record) {
+    s.record->taut.ran = true;
+    s.record->taut.before = result.path;
+  }
+  const TautStats stats = pullTaut(s.map(), result.path, &result.segmentKinds, s.stop,
+                                   s.cost->active() ? s.cost : nullptr);
+  if (s.stop.shouldStop())
+    return s.stopped("taut");
+  s.timer.lap("taut");
+  result.diagnostics["taut_moves"] = stats.moves;
+  result.diagnostics["taut_rejected"] = stats.rejected;
+  result.diagnostics["taut_gained_px"] = stats.lengthBefore - stats.lengthAfter;
+  if (s.record) {
+    TautRecord& t = s.record->taut;
+    t.after = result.path;
+    t.moves = stats.moves;
+    t.lengthBefore = stats.lengthBefore;
+    t.lengthAfter = stats.lengthAfter;
+  }
+  return succeed(s);
+}
+
+}  // namespace bd

@@ -1,0 +1,287 @@
+// SPDX-License-Identifier: MIT
+#include "planner/paths/taut_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "planner/planning/line_of_sight.h"
+
+namespace bd {
+namespace {
+
+double cross(Point2 u, Point2 v) { return u.x * v.y - u.y * v.x; }
+double dot(Point2 u, Point2 v) { return u.x * v.x + u.y * v.y; }
+Point2 unit(Point2 v) {
+  const double n = v.norm();
+  return n > 0.0 ? v * (1.0 / n) : Point2{};
+}
+
+// What the pulling treats as an obstacle: pixels not free on the map (outside it too) and, in a
+// comfortable stretch, the pixels short of the wanted clearance.
+struct Obstacles {
+  const OccupancyGrid& map;
+  const ClearanceCost* comfort = nullptr;  // non-null: pixels lacking clearance are obstacles
+
+  bool blocked(int c, int r) const {
+    if (!map.isFree(c, r))
+      return true;
+    return comfort && comfort->lack({c, r}) > 0.0;
+  }
+  // A grid vertex is an obstacle point when it is a corner of a blocked square.
+  bool corner(int x, int y) const {
+    return blocked(x - 1, y - 1) || blocked(x, y - 1) || blocked(x - 1, y) || blocked(x, y);
+  }
+};
+
+// The triangle a, p, b, with sigma = +1 when p lies left of a -> b, -1 when right.
+struct Triangle {
+  Point2 a, p, b;
+  double sigma;
+
+  bool contains(Point2 q) const {
+    const double tol = 1e-9;
+    return sigma * cross(b - a, q - a) >= -tol * distance(a, b) &&
+           sigma * cross(p - b, q - b) >= -tol * distance(p, b) &&
+           sigma * cross(a - p, q - p) >= -tol * distance(a, p);
+  }
+  // The x-range of the triangle on the horizontal line y = Y (empty when lo > hi).
+  void span(double Y, double& lo, double& hi) const {
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    const Point2 v[3] = {a, p, b};
+    for (int k = 0; k < 3; ++k) {
+      const Point2 P = v[k], Q = v[(k + 1) % 3];
+      if (P.y == Q.y) {
+        if (P.y == Y) {
+          lo = std::min({lo, P.x, Q.x});
+          hi = std::max({hi, P.x, Q.x});
+        }
+        continue;
+      }
+      if ((P.y - Y) * (Q.y - Y) > 0.0)
+        continue;
+      const double x = P.x + (Y - P.y) * (Q.x - P.x) / (Q.y - P.y);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+};
+
+// The blocked corners in the closed triangle that can lie on its hull: per grid row, the leftmost
+// and the rightmost one (those between them are inside the hull of the two).
+std::vector<Point2> cornersInTriangle(const Obstacles& obstacles, const Triangle& t) {
+  std::vector<Point2> corners;
+  const int y0 = static_cast<int>(std::ceil(std::min({t.a.y, t.p.y, t.b.y})));
+  const int y1 = static_cast<int>(std::floor(std::max({t.a.y, t.p.y, t.b.y})));
+  for (int y = y0; y <= y1; ++y) {
+    double lo = 0.0, hi = 0.0;
+    t.span(y, lo, hi);
+    if (lo > hi)
+      continue;
+    const int x0 = static_cast<int>(std::ceil(lo - 1e-9));
+    const int x1 = static_cast<int>(std::floor(hi + 1e-9));
+    int first = x1 + 1, last = x0 - 1;
+    for (int x = x0; x <= x1; ++x) {
+      if (!obstacles.corner(x, y) || !t.contains({double(x), double(y)}))
+        continue;
+      first = std::min(first, x);
+      last = x;
+    }
+    if (first <= last) {
+      corners.push_back({double(first), double(y)});
+      if (last != first)
+        corners.push_back({double(last), double(y)});
+    }
+  }
+  return corners;
+}
+
+// The convex chain from a to b on p's side around `corners` (all in the triangle): a Graham scan
+// about a, the points in order of angle from a -> p towards a -> b (nearer first on one ray).
+// Collinear points stay (each becomes a turning point of its own, nudged off its corner).
+Path hullChain(const Triangle& t, std::vector<Point2> corners) {
+  const Point2 chord = t.b - t.a;
+  struct Keyed {
+    double angle, dist;
+    Point2 q;
+  };
+  std::vector<Keyed> keyed;
+  keyed.reserve(corners.size() + 1);
+  // Angles from the chord, p's side positive; a corner on the chord within the rounding gets 0,
+  // and b sorts last among the points on the chord.
+  for (Point2 q : corners) {
+    if (distance(q, t.a) <= 1e-12 || distance(q, t.b) <= 1e-12)
+      continue;
+    const Point2 d = q - t.a;
+    keyed.push_back(
+        {std::max(0.0, std::atan2(t.sigma * cross(chord, d), dot(chord, d))), dot(d, d), q});
+  }
+  keyed.push_back({0.0, std::numeric_limits<double>::infinity(), t.b});
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& u, const Keyed& v) {
+    return u.angle != v.angle ? u.angle > v.angle : u.dist < v.dist;
+  });
+  Path chain{t.a};
+  for (const Keyed& k : keyed) {
+    while (chain.size() >= 2 &&
+           t.sigma * cross(chain.back() - chain[chain.size() - 2], k.q - chain.back()) > 0.0)
+      chain.pop_back();
+    chain.push_back(k.q);
+  }
+  return chain;
+}
+
+// The corner v nudged into the free pixel beside it that faces away from the turn (the turn's
+// inside, where the obstacle is, lies along the bisector of v -> prev and v -> next).
+std::optional<Point2> nudged(const Obstacles& obstacles, Point2 v, Point2 prev, Point2 next,
+                             Point2 fallbackOutward) {
+  Point2 outward = (unit(prev - v) + unit(next - v)) * -1.0;
+  if (outward.norm() < 1e-9)
+    outward = fallbackOutward;
+  const int x = static_cast<int>(v.x), y = static_cast<int>(v.y);
+  std::optional<Point2> best;
+  double bestDot = -std::numeric_limits<double>::infinity();
+  for (int dy : {-1, 1})
+    for (int dx : {-1, 1}) {
+      if (obstacles.blocked(dx < 0 ? x - 1 : x, dy < 0 ? y - 1 : y))
+        continue;
+      const double d = dot({double(dx), double(dy)}, outward);
+      if (d > bestDot) {
+        bestDot = d;
+        best = Point2{v.x + dx * kCornerOffsetPx, v.y + dy * kCornerOffsetPx};
+      }
+    }
+  return best;
+}
+
+class Puller {
+ public:
+  Puller(const OccupancyGrid& map, const ClearanceCost* cost) : m_map(map), m_cost(cost) {}
+
+  // The interior points of a chain shorter than a -> p -> b that may replace it, or nothing.
+  std::optional<Path> pull(Point2 a, Point2 p, Point2 b, TautStats& stats) const {
+    const double before = distance(a, p) + distance(p, b);
+    const double area = cross(b - a, p - a);
+    const bool comfortable =
+        m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b);
+    const Obstacles obstacles{m_map, comfortable ? m_cost : nullptr};
+    Path chain;
+    if (std::abs(area) <= 1e-12 * std::max(1.0, distance(a, b) * distance(a, p))) {
+      chain = {a, b};  // a, p, b on one line: the chord is all there is
+    } else {
+      const Triangle t{a, p, b, area > 0.0 ? 1.0 : -1.0};
+      const Path corners = hullChain(t, cornersInTriangle(obstacles, t));
+      const Point2 normal = unit(Point2{-(b - a).y, (b - a).x} * t.sigma);
+      chain = {a};
+      for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
+        const auto q = nudged(obstacles, corners[k], corners[k - 1], corners[k + 1], normal);
+        if (!q)
+          return std::nullopt;
+        chain.push_back(*q);
+      }
+      chain.push_back(b);
+    }
+    if (pathLength(chain) >= before - 1e-9)
+      return std::nullopt;
+    for (std::size_t k = 1; k < chain.size(); ++k)
+      if (!segmentFree(m_map, chain[k - 1], chain[k]) ||
+          (comfortable && !m_cost->comfortable(chain[k - 1], chain[k]))) {
+        ++stats.rejected;
+        return std::nullopt;
+      }
+    if (m_cost && !comfortable &&
+        m_cost->path(chain) > m_cost->segment(a, p) + m_cost->segment(p, b) + 1e-9) {
+      ++stats.rejected;
+      return std::nullopt;
+    }
+    return Path(chain.begin() + 1, chain.end() - 1);
+  }
+
+  const ClearanceCost* cost() const { return m_cost; }
+
+ private:
+  const OccupancyGrid& m_map;
+  const ClearanceCost* m_cost;
+};
+
+// Collinear corners each became a turning point of their own: drop every waypoint whose neighbours
+// see each other (and, with a cost, when that costs no more), the shortcuts' rule.
+void dropStraightThrough(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>& kinds,
+                         const ClearanceCost* cost) {
+  for (std::size_t i = 1; i + 1 < path.size();) {
+    const Point2 a = path[i - 1], p = path[i], b = path[i + 1];
+    const bool cheaper =
+        !cost || cost->segment(a, b) <= cost->segment(a, p) + cost->segment(p, b) + 1e-9;
+    if (cheaper && segmentFree(map, a, b)) {
+      const auto at = static_cast<std::ptrdiff_t>(i);
+      const SegmentKind kind = kinds[i - 1] == SegmentKind::Detour || kinds[i] == SegmentKind::Detour
+                                   ? SegmentKind::Detour
+                                   : SegmentKind::Straight;
+      path.erase(path.begin() + at);
+      kinds.erase(kinds.begin() + at);
+      kinds[i - 1] = kind;
+    } else {
+      ++i;
+    }
+  }
+}
+
+}  // namespace
+
+TautStats pullTaut(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>* kinds,
+                   const StopCondition& stop, const ClearanceCost* cost) {
+  TautStats stats;
+  stats.lengthBefore = stats.lengthAfter = pathLength(path);
+  if (path.size() < 3)
+    return stats;
+  std::vector<SegmentKind> localKinds;
+  std::vector<SegmentKind>& k = kinds ? *kinds : localKinds;
+  if (k.size() + 1 != path.size())
+    k.assign(path.size() - 1, SegmentKind::Straight);
+  const Puller puller(map, cost && cost->active() ? cost : nullptr);
+
+  // A waypoint is looked at again only when a neighbour moved. Every accepted move shortens the
+  // path by more than 1e-9 px; the guard bounds the work on adversarial input all the same.
+  std::vector<char> dirty(path.size(), 1);
+  const int guard = 200 * static_cast<int>(path.size()) + 100000;
+  bool moved = true;
+  while (moved && stats.checks < guard) {
+    moved = false;
+    for (std::size_t i = 1; i + 1 < path.size() && stats.checks < guard;) {
+      if (stop.shouldStop())
+        return stats;
+      if (!dirty[i]) {
+        ++i;
+        continue;
+      }
+      dirty[i] = 0;
+      ++stats.checks;
+      const auto chain = puller.pull(path[i - 1], path[i], path[i + 1], stats);
+      if (!chain) {
+        ++i;
+        continue;
+      }
+      const SegmentKind kind = k[i - 1] == SegmentKind::Detour || k[i] == SegmentKind::Detour
+                                   ? SegmentKind::Detour
+                                   : SegmentKind::Straight;
+      const auto at = static_cast<std::ptrdiff_t>(i);
+      path.erase(path.begin() + at);
+      path.insert(path.begin() + at, chain->begin(), chain->end());
+      k.erase(k.begin() + at - 1, k.begin() + at + 1);
+      k.insert(k.begin() + at - 1, chain->size() + 1, kind);
+      dirty.erase(dirty.begin() + at);
+      dirty.insert(dirty.begin() + at, chain->size(), 1);
+      dirty[i - 1] = 1;
+      dirty[i + chain->size()] = 1;
+      ++stats.moves;
+      moved = true;
+      i = i > 1 ? i - 1 : 1;
+    }
+  }
+  dropStraightThrough(map, path, k, puller.cost());
+  stats.lengthAfter = pathLength(path);
+  return stats;
+}
+
+}  // namespace bd
