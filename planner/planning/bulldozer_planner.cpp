@@ -65,14 +65,22 @@ ParameterSpecs bulldozerParameterSpecs() {
        {},
        "after the shortcuts, pull the path taut around the obstacle corners in its own corridor "
        "(not in the paper)"},
+      {"corridor",
+       T::Bool,
+       0,
+       0,
+       "true",
+       {},
+       "after the descent, build the path through the shortest chain of blocks instead when the "
+       "descent's is more than 10% longer (not in the paper)"},
       {"stages",
        T::Choice,
        0,
        0,
        "full",
        {"full", "paper"},
-       "full (the paper's stages and the taut path) or paper (exactly the paper's construction: "
-       "no taut path whatever --taut says)"},
+       "full (the paper's stages, the corridor check and the taut path) or paper (exactly the paper's construction: "
+       "no corridor check, no taut path, whatever --corridor and --taut say)"},
       {"fallback",
        T::Bool,
        0,
@@ -123,6 +131,7 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.shortcuts = getBool(specs, set, "shortcuts");
   s.paperStages = getChoice(specs, set, "stages") == "paper";
   s.taut = !s.paperStages && getBool(specs, set, "taut");
+  s.corridor = !s.paperStages && getBool(specs, set, "corridor");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");
   s.field.attraction = getDouble(specs, set, "attraction");

@@ -31,6 +31,9 @@ struct BulldozerArtifacts {
   // where the literal ramp cycled, if it did.
   FillResult fill;
   std::vector<int> descent;  // block ids from the start's block to the goal's block
+  // The blocks the path is built through when the corridor stage chose other than the descent's
+  // (empty: the descent's).
+  std::vector<int> corridor;
   int startBlock = 0;
   int goalBlock = 0;
   // How the path was built after the fill, when the planner was asked to record it.
@@ -51,7 +54,8 @@ struct BulldozerSettings {
   bool shortcuts = true;
   // Departures from the paper, each on by default; paperStages turns them all off.
   bool paperStages = false;
-  bool taut = true;  // the taut-path stage after the shortcuts (stage_taut.cpp)
+  bool taut = true;      // the taut-path stage after the shortcuts (stage_taut.cpp)
+  bool corridor = true;  // the corridor check after the descent (stage_corridor.cpp)
   bool fallback = true;
   int detourMargin = 1;  // first detour window margin, in blocks
   FieldParameters field;

@@ -135,6 +135,14 @@ StageOutcome detoursStage(PipelineState& s) {
     }
   }
   s.result.diagnostics["detours"] = detours;
+  // How much of the joined path the detours make (a descent that skips blocks shows here, before
+  // the shortcuts and the taut path straighten it).
+  double detourLength = 0.0;
+  for (std::size_t k = 0; k + 1 < s.result.path.size(); ++k)
+    if (s.result.segmentKinds[k] == SegmentKind::Detour)
+      detourLength += distance(s.result.path[k], s.result.path[k + 1]);
+  s.result.diagnostics["detour_length_px"] = detourLength;
+  s.result.diagnostics["detoured_length_px"] = pathLength(s.result.path);
   s.result.diagnostics["detour_expanded"] = detourExpanded.searches;
   s.result.diagnostics["detour_bound_expanded"] = detourExpanded.bounds;
   if (s.record)

@@ -12,7 +12,7 @@ namespace bd {
 // last one reached when the descent is stuck: the fallback's detour goes on from there).
 StageOutcome optimisationStage(PipelineState& s) {
   const BulldozerArtifacts& a = *s.artifacts;
-  const std::vector<int>& descent = a.descent;
+  const std::vector<int>& descent = a.corridor.empty() ? a.descent : a.corridor;
   auto optimizer = makeOptimizer(s.settings.optimizer);
   Random rng(s.settings.seed);
   const OptimizerSettings optimizerSettings{s.settings.population, s.settings.iterations, 0};

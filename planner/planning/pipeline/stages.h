@@ -20,7 +20,13 @@ StageOutcome blocksStage(PipelineState& s);
 StageOutcome fillStage(PipelineState& s);
 // The steepest descent through the filled blocks; LocalMinimum when stuck without the fallback.
 StageOutcome descentStage(PipelineState& s);
-// The point of lowest potential inside every block of the descent (Result::keyPoints).
+// Not in the paper: the descent's corridor against the shortest chain on the block graph; the
+// shorter one when the descent's is longer by more than kCorridorMargin (artifacts->corridor).
+// Skipped with --stages paper or --corridor false.
+StageOutcome corridorStage(PipelineState& s);
+inline constexpr double kCorridorMargin = 0.10;
+// The point of lowest potential inside every block of the corridor (the descent's, unless the
+// corridor stage chose another; Result::keyPoints).
 StageOutcome optimisationStage(PipelineState& s);
 // The points joined; a blocked segment gets the shortest Dijkstra detour.
 StageOutcome detoursStage(PipelineState& s);
@@ -37,7 +43,7 @@ struct Stage {
   StageOutcome (*run)(PipelineState&);
 };
 
-// The planner's run, in order (also Result::timings' order and the progress bar's "k of 9").
+// The planner's run, in order (also Result::timings' order and the progress bar's "k of 10").
 // clang-format off
 inline constexpr Stage kBulldozerStages[] = {
     {"inflate", inflateStage},
@@ -45,6 +51,7 @@ inline constexpr Stage kBulldozerStages[] = {
     {"blocks", blocksStage},
     {"fill", fillStage},
     {"descent", descentStage},
+    {"corridor", corridorStage},
     {"optimisation", optimisationStage},
     {"detours", detoursStage},
     {"shortcuts", shortcutsStage},

@@ -1,27 +1,44 @@
 // SPDX-License-Identifier: MIT
 // The product's promise, checked on maps the tests make: on every solvable random map the Bulldozer
 // planner returns a collision-free path from start to goal (checked by dense sampling, not by the
-// planner's own test), and NoPath on every unsolvable one. Also reports the path length relative
-// to an any-angle reference (8-connected Dijkstra shortened by line of sight).
+// planner's own test), and NoPath on every unsolvable one. The path length is held against the
+// exact any-angle optimum (tests/support/any_angle_oracle.h: a visibility graph with its own
+// segment test, no planner code; issue #25), no block search may fall back to a Dijkstra region,
+// and the share of the joined path made of detours is bounded.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "planner/planning/bulldozer_planner.h"
+#include "tests/support/any_angle_oracle.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
 
 namespace bd {
 namespace {
 
+struct Case {
+  double ratio = 0.0;
+  std::string what;
+};
+
 struct Outcome {
   int solvable = 0, unsolvable = 0;
   std::vector<double> ratios;
-  std::vector<std::string> worst;
+  std::vector<Case> cases;
+  double worstDetourShare = 0.0;
+  std::string worstDetourShareAt;
+  double oracleMs = 0.0;
 };
+
+double diagnostic(const Result& r, const char* name) {
+  const auto it = r.diagnostics.find(name);
+  return it == r.diagnostics.end() ? 0.0 : it->second;
+}
 
 void runFamily(test::MapFamily family, int count, const ParameterSet& parameters, Outcome& out) {
   BulldozerPlanner planner;
@@ -62,14 +79,28 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
     // The radius holds against the obstacles' squares on the map as it is.
     const auto tooClose = test::findClearanceBelow(s.map, r.path, radiusPx - 1e-9, 0.05);
     EXPECT_FALSE(tooClose.has_value()) << s.describe() << ": " << tooClose.value_or("");
-    const auto reference = test::anyAngleReferenceLength(inflated, s.start, s.goal);
-    ASSERT_TRUE(reference.has_value());
-    const double ratio = *reference > 1e-9 ? pathLength(r.path) / *reference : 1.0;
+    // Every block of the descent offered its own pixels to the optimiser (no Dijkstra region).
+    EXPECT_EQ(diagnostic(r, "region_fallbacks"), 0.0) << s.describe();
+    const double detoured = diagnostic(r, "detoured_length_px");
+    const double share = detoured > 0.0 ? diagnostic(r, "detour_length_px") / detoured : 0.0;
+    if (share > out.worstDetourShare) {
+      out.worstDetourShare = share;
+      out.worstDetourShareAt = s.describe();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto optimum = test::anyAngleOptimumLength(inflated, s.start, s.goal);
+    out.oracleMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                        .count();
+    ASSERT_TRUE(optimum.has_value()) << s.describe();
+    // No path is shorter than the optimum (up to the taut path's corner offsets).
+    EXPECT_GE(pathLength(r.path), *optimum - 1e-6) << s.describe();
+    const double ratio = *optimum > 1e-9 ? pathLength(r.path) / *optimum : 1.0;
     out.ratios.push_back(ratio);
-    if (ratio > 1.3)
-      out.worst.push_back(s.describe() + " ratio " + std::to_string(ratio));
+    out.cases.push_back({ratio, s.describe() + (radiusPx > 0 ? " radius 1.5 px" : "")});
   }
 }
+
+constexpr double kMaxDetourShare = 1.0;
 
 // Runs every family with `parameters`, checks success, collision-freedom and NoPath (in
 // runFamily), prints the length ratios and returns them sorted.
@@ -84,20 +115,35 @@ std::vector<double> runAll(const ParameterSet& parameters, const char* what) {
   if (out.ratios.empty())
     return out.ratios;
   std::printf(
-      "[bulldozer %s] %d solvable, %d unsolvable maps; length / any-angle reference: median "
-      "%.4f, 90%% %.4f, worst %.4f\n",
+      "[bulldozer %s] %d solvable, %d unsolvable maps; length / any-angle optimum: median "
+      "%.4f, 90%% %.4f, worst %.4f; largest detour share %.3f (%s); oracle %.0f ms\n",
       what, out.solvable, out.unsolvable, out.ratios[out.ratios.size() / 2],
-      out.ratios[out.ratios.size() * 9 / 10], out.ratios.back());
-  for (const auto& w : out.worst)
-    std::printf("  %s\n", w.c_str());
+      out.ratios[out.ratios.size() * 9 / 10], out.ratios.back(), out.worstDetourShare,
+      out.worstDetourShareAt.c_str(), out.oracleMs);
+  std::sort(out.cases.begin(), out.cases.end(),
+            [](const Case& a, const Case& b) { return a.ratio > b.ratio; });
+  for (std::size_t k = 0; k < std::min<std::size_t>(10, out.cases.size()); ++k)
+    std::printf("  %.4f %s\n", out.cases[k].ratio, out.cases[k].what.c_str());
+  // Measured (BENCHMARKS.md, issue #25) and held with a margin: detours make at most this share
+  // of the joined path.
+  EXPECT_LE(out.worstDetourShare, kMaxDetourShare) << out.worstDetourShareAt;
   return out.ratios;
 }
 
-// The defaults (paper ramp, free connectivity, GWO): what the planner achieves plus a margin,
-// median within 1.05 and worst within 1.30 of the any-angle reference, is asserted (measured in
+// The defaults (paper ramp, free connectivity, GWO, the taut path): issue #25's targets, median
+// within 1.02 and worst within 1.05 of the exact any-angle optimum, are asserted (measured in
 // BENCHMARKS.md; a descent that leaves the way, or a detour that is not the shortest, shows here).
 TEST(BulldozerProperty, SolvesEverySolvableRandomMapWithACollisionFreePath) {
   const std::vector<double> ratios = runAll({}, "defaults");
+  ASSERT_FALSE(ratios.empty());
+  EXPECT_LE(ratios[ratios.size() / 2], 1.02);
+  EXPECT_LE(ratios.back(), 1.05);
+}
+
+// The paper's construction alone (--stages paper): what it achieved before issue #25, held where it
+// was (median within 1.05, worst within 1.30).
+TEST(BulldozerProperty, ThePaperStagesAloneSolveEverySolvableMap) {
+  const std::vector<double> ratios = runAll({{"stages", "paper"}}, "paper stages");
   ASSERT_FALSE(ratios.empty());
   EXPECT_LE(ratios[ratios.size() / 2], 1.05);
   EXPECT_LE(ratios.back(), 1.30);

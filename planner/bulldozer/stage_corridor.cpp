@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "planner/planning/pipeline/stages.h"
+
+namespace bd {
+namespace {
+
+// Where a corridor passes a node: the start and the goal in their own nodes, else the mean of
+// the node's free pixels.
+Point2 nodePoint(const PipelineState& s, int node) {
+  const BulldozerArtifacts& a = *s.artifacts;
+  if (node == a.startBlock)
+    return s.problem.start;
+  if (node == a.goalBlock)
+    return s.problem.goal;
+  return a.blocks.centre(node);
+}
+
+double corridorLength(const PipelineState& s, const std::vector<int>& nodes) {
+  double length = 0.0;
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+    length += distance(nodePoint(s, nodes[k - 1]), nodePoint(s, nodes[k]));
+  return length;
+}
+
+// The shortest chain of nodes from the start's to the goal's on the block graph, an edge costing
+// the distance between the two nodes' points: A* with the straight-line distance to the goal.
+// Empty when stopped.
+std::vector<int> shortestCorridor(const PipelineState& s) {
+  const BulldozerArtifacts& a = *s.artifacts;
+  const BlockGrid& blocks = a.blocks;
+  const auto count = static_cast<std::size_t>(blocks.nodeCount());
+  std::vector<double> g(count + 1, std::numeric_limits<double>::infinity());
+  std::vector<int> parent(count + 1, 0);
+  std::vector<char> closed(count + 1, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  g[a.startBlock] = 0.0;
+  open.push({distance(s.problem.start, s.problem.goal), a.startBlock});
+  while (!open.empty()) {
+    if (s.stop.shouldStop())
+      return {};
+    const int u = open.top().second;
+    open.pop();
+    if (closed[u])
+      continue;
+    closed[u] = 1;
+    if (u == a.goalBlock)
+      break;
+    const Point2 pu = nodePoint(s, u);
+    for (int v : blocks.neighbours(u)) {
+      if (closed[v] || !blocks.passable(v))
+        continue;
+      const Point2 pv = nodePoint(s, v);
+      const double tentative = g[u] + distance(pu, pv);
+      if (tentative >= g[v])
+        continue;
+      g[v] = tentative;
+      parent[v] = u;
+      open.push({tentative + distance(pv, s.problem.goal), v});
+    }
+  }
+  if (!closed[a.goalBlock])
+    return {};
+  std::vector<int> chain;
+  for (int n = a.goalBlock; n != 0; n = parent[n])
+    chain.push_back(n);
+  std::reverse(chain.begin(), chain.end());
+  return chain;
+}
+
+}  // namespace
+
+// Not in the paper (issue #25): the descent fixes the corridor before any length is known, and a
+// taut path cannot leave its corridor. The shortest chain on the block graph (a lower bound for the
+// corridor's length, up to the nodes' points) is compared with the descent's; when the descent's is
+// longer by more than kCorridorMargin the path is built through the shorter chain instead (the
+// descent itself stays in the artifacts, for the views). Free connectivity only: there a step joins
+// two nodes by free space, so any chain is a corridor.
+StageOutcome corridorStage(PipelineState& s) {
+  if (!s.settings.corridor)
+    return StageOutcome::Continue;
+  BulldozerArtifacts& a = *s.artifacts;
+  if (s.stuck || a.blocks.connectivity() != Connectivity::Free || a.descent.size() < 3) {
+    s.timer.lap("corridor");
+    return StageOutcome::Continue;
+  }
+  const std::vector<int> shortest = shortestCorridor(s);
+  if (s.stop.shouldStop())
+    return s.stopped("corridor");
+  const double descentLength = corridorLength(s, a.descent);
+  const double bound = shortest.empty() ? descentLength : corridorLength(s, shortest);
+  s.result.diagnostics["corridor_descent_px"] = descentLength;
+  s.result.diagnostics["corridor_bound_px"] = bound;
+  const bool switched = descentLength > bound * (1.0 + kCorridorMargin);
+  s.result.diagnostics["corridor_switched"] = switched ? 1 : 0;
+  if (switched)
+    a.corridor = shortest;
+  s.timer.lap("corridor");
+  return StageOutcome::Continue;
+}
+
+}  // namespace bd
