@@ -72,7 +72,7 @@ ParameterSpecs bulldozerParameterSpecs() {
        "true",
        {},
        "after the descent, build the path through the shortest chain of blocks instead when the "
-       "descent's is more than 10% longer (not in the paper)"},
+       "descent's is more than 3% longer (not in the paper)"},
       {"stages",
        T::Choice,
        0,

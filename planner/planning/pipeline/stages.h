@@ -24,7 +24,7 @@ StageOutcome descentStage(PipelineState& s);
 // shorter one when the descent's is longer by more than kCorridorMargin (artifacts->corridor).
 // Skipped with --stages paper or --corridor false.
 StageOutcome corridorStage(PipelineState& s);
-inline constexpr double kCorridorMargin = 0.10;
+inline constexpr double kCorridorMargin = 0.03;
 // The point of lowest potential inside every block of the corridor (the descent's, unless the
 // corridor stage chose another; Result::keyPoints).
 StageOutcome optimisationStage(PipelineState& s);

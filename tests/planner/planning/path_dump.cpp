@@ -6,13 +6,33 @@
 // (scripts/compare-paths.sh).
 //   bulldozer_path_dump [N=75] [MAP.yaml ...]   (the maps with their own start and goal, defaults,
 //                                               paper and flood fill, point robot and 0.05 m)
+// BULLDOZER_DUMP_SET="name=value,..." adds planner parameters to every plan (e.g. stages=paper, to
+// compare the paper's construction against a build from before issue #25).
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
 #include "tests/support/random_maps.h"
+
+namespace {
+
+// The parameters BULLDOZER_DUMP_SET names, on top of `p`.
+void addDumpParameters(bd::ParameterSet& p) {
+  const char* env = std::getenv("BULLDOZER_DUMP_SET");
+  if (!env)
+    return;
+  std::stringstream list(env);
+  std::string item;
+  while (std::getline(list, item, ','))
+    if (const auto eq = item.find('='); eq != std::string::npos)
+      p.set(item.substr(0, eq), item.substr(eq + 1));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const int perFamily = argc > 1 ? std::atoi(argv[1]) : 75;
@@ -27,6 +47,7 @@ int main(int argc, char** argv) {
         bd::ParameterSet p;
         p.set("fill", fill);
         p.set("robot-radius", std::to_string(i % 4 == 3 ? 1.5 * 0.05 : 0.0));
+        addDumpParameters(p);
         const bd::Result r = planner.solve({map, s.start, s.goal, p}, bd::StopCondition::never());
         std::printf("%s %s %s", fill, s.describe().c_str(), bd::toString(r.status));
         for (const bd::Point2& q : r.path)
@@ -43,6 +64,7 @@ int main(int argc, char** argv) {
         bd::ParameterSet p;
         p.set("fill", fill);
         p.set("robot-radius", radius);
+        addDumpParameters(p);
         const bd::Result r = planner.solve({map, *m.start, *m.goal, p}, bd::StopCondition::never());
         std::printf("%s %s radius %s %s", fill, argv[a], radius, bd::toString(r.status));
         for (const bd::Point2& q : r.path)
