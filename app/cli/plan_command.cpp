@@ -339,7 +339,8 @@ int runPlanCommand(const QStringList& arguments) {
   nlohmann::ordered_json times;
   times["total"] = result.totalMs;
   for (const char* phase :
-       {"field", "blocks", "fill", "descent", "optimisation", "detours", "shortcuts"})
+       {"field", "blocks", "fill", "descent", "corridor", "optimisation", "detours", "shortcuts",
+        "taut"})
     times[phase] = 0.0;
   for (const auto& t : result.timings)
     times[t.phase] = t.ms;

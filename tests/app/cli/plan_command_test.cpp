@@ -73,7 +73,8 @@ TEST_F(PlanCommand, PlansOnMap4WithTheMapsDefaultStartAndGoal) {
   EXPECT_NEAR(report["length_px"].get<double>(), pathLength(path), 1e-3);
   EXPECT_NEAR(report["length_m"].get<double>(), pathLength(path) * map.grid.resolution(), 1e-4);
   for (const char* phase :
-       {"total", "field", "blocks", "fill", "descent", "optimisation", "detours", "shortcuts"})
+       {"total", "field", "blocks", "fill", "descent", "corridor", "optimisation", "detours",
+        "shortcuts", "taut"})
     EXPECT_TRUE(report["time_ms"].contains(phase)) << phase;
   EXPECT_GT(report["fill_iterations"].get<double>(), 0);  // map4's U is a trap
   EXPECT_EQ(report["parameters"]["block"], "10");

@@ -241,7 +241,8 @@ TEST(BulldozerPlanner, ReportsEveryPhase) {
   for (const auto& t : r.timings)
     phases.push_back(t.phase);
   for (const char* phase :
-       {"field", "blocks", "fill", "descent", "optimisation", "detours", "shortcuts"})
+       {"field", "blocks", "fill", "descent", "corridor", "optimisation", "detours", "shortcuts",
+        "taut"})
     EXPECT_NE(std::find(phases.begin(), phases.end(), phase), phases.end()) << phase;
 }
 

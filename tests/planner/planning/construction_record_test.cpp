@@ -360,7 +360,11 @@ TEST(ConstructionRecord, ShortcutDropsAreFreeAndTurnTheDetouredPathIntoTheFinalO
                                     << " between the drop's neighbours";
       path.erase(it);
     }
-    EXPECT_EQ(path, rec.run.result.path);
+    // The taut stage (on by default) takes the path from there; its record says so.
+    ASSERT_TRUE(record.taut.ran);
+    EXPECT_EQ(path, record.taut.before);
+    EXPECT_EQ(record.taut.after, rec.run.result.path);
+    EXPECT_LE(record.taut.lengthAfter, record.taut.lengthBefore);
   }
   EXPECT_GT(drops, 50);
 }

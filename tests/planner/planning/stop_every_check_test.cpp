@@ -85,8 +85,9 @@ TEST(StopEveryCheck, BulldozerEndsCancelledWithNoPathAtEveryCheckOfEveryPhase) {
   for (const auto& [phase, n] : phases)
     std::printf(" %s %d", phase.c_str(), n);
   std::printf("\n");
-  const std::set<std::string> pipeline{"inflate", "field",        "blocks",  "fill",
-                                       "descent", "optimisation", "detours", "shortcuts"};
+  const std::set<std::string> pipeline{"inflate",      "field",   "blocks",    "fill",
+                                       "descent",      "corridor", "optimisation", "detours",
+                                       "shortcuts",    "taut"};
   for (const std::string& phase : pipeline)
     EXPECT_GT(phases.count(phase) ? phases.at(phase) : 0, 0) << "no check in the " << phase;
   for (const auto& [phase, n] : phases)

@@ -64,8 +64,9 @@ TEST(PipelineStages, AnObserverSeesEveryStageInOrderWithWhatItBuilt) {
       planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}},
                     StopCondition::never());
   ASSERT_EQ(r.status, PlanStatus::Success) << r.message;
-  EXPECT_EQ(log.stages(), (std::vector<std::string>{"inflate", "field", "blocks", "fill", "descent",
-                                                    "optimisation", "detours", "shortcuts"}));
+  EXPECT_EQ(log.stages(),
+            (std::vector<std::string>{"inflate", "field", "blocks", "fill", "descent", "corridor",
+                                      "optimisation", "detours", "shortcuts", "taut"}));
   // The timings name the same stages in the same order.
   ASSERT_EQ(r.timings.size(), log.entries.size());
   for (std::size_t k = 0; k < r.timings.size(); ++k)
@@ -78,11 +79,31 @@ TEST(PipelineStages, AnObserverSeesEveryStageInOrderWithWhatItBuilt) {
   EXPECT_EQ(e[3].descent, 0u);
   EXPECT_GT(e[4].descent, 1u);  // descent
   EXPECT_EQ(e[4].keyPoints, 0u);
-  EXPECT_EQ(e[5].keyPoints, r.keyPoints.size());  // optimisation
-  EXPECT_EQ(e[5].pathPoints, 0u);
-  EXPECT_GT(e[6].pathPoints, r.path.size());  // detours, before the shortcuts
-  EXPECT_EQ(e[7].pathPoints, r.path.size());
-  EXPECT_EQ(e[7].status, PlanStatus::Success);
+  EXPECT_EQ(e[5].keyPoints, 0u);                  // corridor
+  EXPECT_EQ(e[6].keyPoints, r.keyPoints.size());  // optimisation
+  EXPECT_EQ(e[6].pathPoints, 0u);
+  EXPECT_GT(e[7].pathPoints, r.path.size());  // detours, before the shortcuts
+  EXPECT_NE(e[8].status, PlanStatus::Success);  // shortcuts: the taut stage is still to come
+  EXPECT_EQ(e[9].pathPoints, r.path.size());  // taut
+  EXPECT_EQ(e[9].status, PlanStatus::Success);
+}
+
+// --stages paper: exactly the paper's stages, the run ends with the shortcuts.
+TEST(PipelineStages, ThePaperStagesEndWithTheShortcuts) {
+  const LoadedMap m = paperMap("map3");
+  BulldozerPlanner planner;
+  StageLog log;
+  planner.setObserver(&log);
+  const Result r = planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
+                                  {{"stages", "paper"}}},
+                                 StopCondition::never());
+  ASSERT_EQ(r.status, PlanStatus::Success) << r.message;
+  EXPECT_EQ(log.stages(), (std::vector<std::string>{"inflate", "field", "blocks", "fill", "descent",
+                                                    "corridor", "optimisation", "detours",
+                                                    "shortcuts"}));
+  EXPECT_EQ(log.entries.back().status, PlanStatus::Success);
+  EXPECT_EQ(r.diagnostics.count("taut_moves"), 0u);
+  EXPECT_EQ(r.diagnostics.count("corridor_switched"), 0u);
 }
 
 TEST(PipelineStages, TheObserverSeesTheStageWhereTheRunEnded) {
