@@ -18,6 +18,23 @@ Point2 unit(Point2 v) {
   return n > 0.0 ? v * (1.0 / n) : Point2{};
 }
 
+// segmentFree, and also for the segment moved sideways by kSideMarginPx either way. The taut path's
+// points are arbitrary doubles, so a segment may pass exactly through a blocked square's corner
+// (two nudged corners whose offsets cancel there), where segmentFree's tie is decided by one
+// rounding (line_of_sight.h); moved sideways it crosses the square by far more than a rounding.
+constexpr double kSideMarginPx = 1e-7;
+bool freeWithMargin(const OccupancyGrid& map, Point2 a, Point2 b) {
+  if (!segmentFree(map, a, b))
+    return false;
+  const Point2 d = b - a;
+  const double n = d.norm();
+  if (n == 0.0)
+    return true;
+  const Point2 side{-d.y / n * kSideMarginPx, d.x / n * kSideMarginPx};
+  return segmentFree(map, a + side, b + side) &&
+         segmentFree(map, a - side, b - side);
+}
+
 // What the pulling treats as an obstacle: pixels not free on the map (outside it too) and, in a
 // comfortable stretch, the pixels short of the wanted clearance.
 struct Obstacles {
@@ -185,7 +202,7 @@ class Puller {
     if (pathLength(chain) >= before - 1e-9)
       return std::nullopt;
     for (std::size_t k = 1; k < chain.size(); ++k)
-      if (!segmentFree(m_map, chain[k - 1], chain[k]) ||
+      if (!freeWithMargin(m_map, chain[k - 1], chain[k]) ||
           (comfortable && !m_cost->comfortable(chain[k - 1], chain[k]))) {
         ++stats.rejected;
         return std::nullopt;
@@ -213,7 +230,7 @@ void dropStraightThrough(const OccupancyGrid& map, Path& path, std::vector<Segme
     const Point2 a = path[i - 1], p = path[i], b = path[i + 1];
     const bool cheaper =
         !cost || cost->segment(a, b) <= cost->segment(a, p) + cost->segment(p, b) + 1e-9;
-    if (cheaper && segmentFree(map, a, b)) {
+    if (cheaper && freeWithMargin(map, a, b)) {
       const auto at = static_cast<std::ptrdiff_t>(i);
       const SegmentKind kind = kinds[i - 1] == SegmentKind::Detour || kinds[i] == SegmentKind::Detour
                                    ? SegmentKind::Detour

@@ -103,6 +103,16 @@ QString describeDetour(const ConstructionRecord& record, int i, int window) {
   return head + text;
 }
 
+QString describeTaut(const ConstructionRecord& record) {
+  const TautRecord& t = record.taut;
+  return tr("Taut path (not in the paper): pulled tight round the corners in its corridor, "
+            "%1 px before, %2 px after, %3 px shorter (%4 waypoints moved)")
+      .arg(t.lengthBefore, 0, 'f', 1)
+      .arg(t.lengthAfter, 0, 'f', 1)
+      .arg(t.lengthBefore - t.lengthAfter, 0, 'f', 2)
+      .arg(t.moves);
+}
+
 QString describeShortcut(const ConstructionRecord& record, int i) {
   const ShortcutDrop& s = record.shortcuts[i];
   return tr("Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other")
@@ -139,6 +149,8 @@ QString describeConstructionStep(const ConstructionRecord& record, const Constru
       return describeDetour(record, step.item, step.sub);
     case ConstructionStage::Shortcut:
       return describeShortcut(record, step.item);
+    case ConstructionStage::Taut:
+      return describeTaut(record);
   }
   return {};
 }

@@ -65,6 +65,11 @@ PathConstructionState constructionStateAt(const ConstructionRecord& record,
       s.path = pathAfterShortcuts(record, step.item + 1);
       s.drop = record.shortcuts[step.item];
       break;
+    case ConstructionStage::Taut:
+      s.chosen = chosenPoints(record, allSearches);
+      s.path = record.taut.after;
+      s.slack = record.taut.before;
+      break;
   }
   return s;
 }
@@ -147,6 +152,14 @@ void PathConstructionView::paintEvent(QPaintEvent*) {
     painter.setBrush(Qt::NoBrush);
     painter.drawRect(QRectF(toWidget({double(w.x0), double(w.y0)}),
                             toWidget({double(w.x1), double(w.y1)})));
+  }
+  if (m_state.slack.size() >= 2) {  // the path before the taut step, dashed under the new one
+    QPainterPath slack(toWidget(m_state.slack.front()));
+    for (std::size_t i = 1; i < m_state.slack.size(); ++i)
+      slack.lineTo(toWidget(m_state.slack[i]));
+    painter.setPen(QPen(kSight, 1.5, Qt::DashLine));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPath(slack);
   }
   paintPath(painter, m_state.path, markers::pathColour(), 2.0);
   paintPath(painter, m_state.detour, kDetour, 3.0);

@@ -23,6 +23,7 @@ struct PathConstructionState {
   std::vector<Cell> expanded;         // the pixels that search expanded
   Path detour;                        // the detour found (when accepted)
   std::optional<ShortcutDrop> drop;   // the waypoint dropped at this step
+  Path slack;                         // the taut step: the path before it was pulled taut
 };
 
 // The state after construction step `step` of `record` (constructionSteps order).

@@ -100,7 +100,9 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
   }
 }
 
-constexpr double kMaxDetourShare = 1.0;
+// Measured 0.606 (Maze seed 37, the defaults and --stages paper alike: the share is taken when the
+// detours are joined, before the shortcuts and the taut path could hide it).
+constexpr double kMaxDetourShare = 0.65;
 
 // Runs every family with `parameters`, checks success, collision-freedom and NoPath (in
 // runFamily), prints the length ratios and returns them sorted.
