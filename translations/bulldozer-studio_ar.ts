@@ -795,6 +795,11 @@ Kuffner and LaValle 2000.</source>
     </message>
     <message>
         <location line="+6"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>المسار المشدود (ليس في الورقة البحثية): شُدّ حول الزوايا داخل ممرّه، %1 بكسل قبل، %2 بكسل بعد، أقصر بمقدار %3 بكسل (نُقلت %4 من نقاط الطريق)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
     </message>

@@ -795,6 +795,11 @@ Kuffner und LaValle 2000.</translation>
     </message>
     <message>
         <location line="+6"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>Gespannter Pfad (nicht im Paper): um die Ecken in seinem Korridor straff gezogen, vorher %1 px, nachher %2 px, %3 px kürzer (%4 Wegpunkte verschoben)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
     </message>
