@@ -48,6 +48,12 @@ if(BULLDOZER_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(tests)
+
+# The planner's declared folder dependencies (planner/CMakeLists.txt), for the layering check
+# (tools/check_layers.py, run by ctest as Architecture.Layers).
+get_property(BULLDOZER_LAYERS GLOBAL PROPERTY BULLDOZER_LAYERS)
+list(JOIN BULLDOZER_LAYERS "\n" BULLDOZER_LAYERS_TEXT)
+file(WRITE ${PROJECT_BINARY_DIR}/planner-layers.txt "${BULLDOZER_LAYERS_TEXT}\n")
 if(BULLDOZER_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -7,7 +7,7 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends \
-  build-essential cmake ninja-build pkg-config ccache \
+  build-essential cmake ninja-build pkg-config ccache python3 \
   libeigen3-dev libopencv-dev \
   libyaml-cpp-dev nlohmann-json3-dev libssl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \

@@ -2,6 +2,10 @@
 file(GLOB_RECURSE PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)
 # Shared test helpers (random maps, independent path checks), also used by the benchmarks.
 file(GLOB TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+list(FILTER TEST_SUPPORT_SOURCES EXCLUDE REGEX "_test\\.cpp$")
+# The support's own tests (the random maps' checksums) run with the planner's.
+file(GLOB SUPPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*_test.cpp)
+list(APPEND PLANNER_TEST_SOURCES ${SUPPORT_TEST_SOURCES})
 add_library(bulldozer_test_support STATIC ${TEST_SUPPORT_SOURCES})
 target_link_libraries(bulldozer_test_support PUBLIC bulldozer_planner)
 add_executable(planner_tests ${PLANNER_TEST_SOURCES})
@@ -13,10 +17,10 @@ target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 
 # Dev program, not a test: every path of the property test's maps, for comparing two versions.
-add_executable(bulldozer_path_dump ${CMAKE_CURRENT_SOURCE_DIR}/planner/planning/path_dump.cpp)
+add_executable(bulldozer_path_dump ${PROJECT_SOURCE_DIR}/tools/path_dump.cpp)
 target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_test_support)
 # Dev program, not a test: solve() with and without recording the path construction, timed.
-add_executable(bulldozer_recording_bench ${CMAKE_CURRENT_SOURCE_DIR}/planner/planning/recording_bench.cpp)
+add_executable(bulldozer_recording_bench ${PROJECT_SOURCE_DIR}/tools/recording_bench.cpp)
 target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner)
 target_compile_definitions(bulldozer_recording_bench PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -124,3 +128,12 @@ if(PACKAGING_TEST_SOURCES AND TARGET bulldozer-studio)
   add_dependencies(packaging_tests bulldozer bulldozer-studio bulldozer-robot-sim)
   gtest_discover_tests(packaging_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
+
+# The layering (ARCHITECTURE.md): no planner folder includes one it does not declare, no cycle
+# among the folders of planner/, transport/, widgets/ or app/; and the check catches each kind.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Architecture.Layers
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+                 --source ${PROJECT_SOURCE_DIR} --layers ${PROJECT_BINARY_DIR}/planner-layers.txt)
+add_test(NAME Architecture.LayersCheckCatchesEachViolation
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py --self-test)

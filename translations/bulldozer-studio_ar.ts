@@ -430,7 +430,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>Prompter</name>
     <message>
-        <location filename="../widgets/mainwindow/prompter.cpp" line="+13"/>
+        <location filename="../widgets/common/prompter.cpp" line="+13"/>
         <source>Unsaved Changes</source>
         <translation>تغييرات غير محفوظة</translation>
     </message>

@@ -430,7 +430,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>Prompter</name>
     <message>
-        <location filename="../widgets/mainwindow/prompter.cpp" line="+13"/>
+        <location filename="../widgets/common/prompter.cpp" line="+13"/>
         <source>Unsaved Changes</source>
         <translation>Ungespeicherte Änderungen</translation>
     </message>

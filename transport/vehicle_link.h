@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "planner/link/frame_codec.h"
-#include "planner/link/simulated_vehicle.h"
+#include "planner/vehicle_sim/simulated_vehicle.h"
 #include "transport/transport.h"
 
 namespace bd {

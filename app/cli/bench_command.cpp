@@ -19,7 +19,7 @@
 #include "app/cli/commands.h"
 #include "planner/core/input_error.h"
 #include "planner/map/movingai_io.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 
 namespace bd::cli {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::cli {
 

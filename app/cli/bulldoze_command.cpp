@@ -15,10 +15,10 @@
 #include "planner/blocks/block_grid.h"
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
-#include "planner/fill/bulldoze.h"
+#include "planner/bulldozer/bulldoze.h"
 #include "planner/fill/fill.h"
 #include "planner/fill/trace_cursor.h"
-#include "planner/planning/parameter_checks.h"
+#include "planner/registry/parameter_checks.h"
 
 namespace bd::cli {
 namespace {

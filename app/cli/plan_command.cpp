@@ -14,9 +14,9 @@
 #include "planner/core/input_error.h"
 #include "planner/link/autopilot.h"
 #include "planner/link/plan_files.h"
-#include "planner/planning/parameter_checks.h"
-#include "planner/planning/path_metrics.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/parameter_checks.h"
+#include "planner/paths/path_metrics.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 
 namespace bd::cli {

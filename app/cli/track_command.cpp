@@ -11,7 +11,7 @@
 #include "app/cli/cli_common.h"
 #include "app/cli/commands.h"
 #include "planner/core/input_error.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/path_csv.h"
 #include "planner/tracking/track_path.h"
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // `bulldozer-robot-sim`: the vehicle side of the robot link (planner/link/PROTOCOL.md). Command
-// line and wiring only: the vehicle is planner/link/simulated_vehicle.h, the link transport/.
+// line and wiring only: the vehicle is planner/vehicle_sim/simulated_vehicle.h, the link transport/.
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QStringList>

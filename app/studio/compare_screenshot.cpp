@@ -6,7 +6,7 @@
 #include <QTimer>
 #include <cstdio>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/compare/compare_panel.h"
 #include "widgets/document/map_document.h"

@@ -11,7 +11,7 @@
 
 #include <QString>
 
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 
 namespace bd {
 

@@ -6,7 +6,7 @@
 #include <QString>
 
 #include "transport/link_config.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 
 namespace bd {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <deque>
 
-#include "planner/planning/line_of_sight.h"
+#include "planner/paths/line_of_sight.h"
 
 namespace bd::baselines {
 

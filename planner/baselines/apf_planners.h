@@ -21,7 +21,7 @@
 #include "planner/baselines/baseline_support.h"
 #include "planner/core/grid2d.h"
 #include "planner/field/potential_field.h"
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::baselines {
 

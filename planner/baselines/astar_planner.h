@@ -10,7 +10,7 @@
 
 #include "planner/baselines/baseline_support.h"
 #include "planner/baselines/coarse_grid.h"
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::baselines {
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "planner/core/occupancy_grid.h"
-#include "planner/planning/parameters.h"
-#include "planner/planning/planner.h"
-#include "planner/planning/problem_checks.h"
+#include "planner/core/parameters.h"
+#include "planner/core/planner.h"
+#include "planner/paths/problem_checks.h"
 
 namespace bd::baselines {
 

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "planner/baselines/baseline_support.h"
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::baselines {
 

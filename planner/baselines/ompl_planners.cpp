@@ -19,8 +19,8 @@
 #include <functional>
 #include <limits>
 
-#include "planner/planning/line_of_sight.h"
-#include "planner/planning/shortcuts.h"
+#include "planner/paths/line_of_sight.h"
+#include "planner/paths/shortcuts.h"
 
 namespace bd::baselines {
 

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "planner/baselines/baseline_support.h"
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::baselines {
 

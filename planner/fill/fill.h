@@ -20,7 +20,7 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/field/potential_field.h"
-#include "planner/planning/stop_condition.h"
+#include "planner/core/stop_condition.h"
 
 namespace bd {
 

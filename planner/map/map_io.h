@@ -14,7 +14,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
-#include "planner/planning/parameters.h"
+#include "planner/core/parameters.h"
 
 namespace bd {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planning/parameters.h"
+#include "planner/core/parameters.h"
 
 namespace bd {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // One control period of the tracking loop: the reference at time t, the error the controller sees,
 // the feed-forward speeds and the saturated command. simulateTracking and the robot simulator
-// (planner/link/simulated_vehicle.h) both step with it.
+// (planner/vehicle_sim/simulated_vehicle.h) both step with it.
 #pragma once
 
 #include "planner/tracking/kanayama_controller.h"

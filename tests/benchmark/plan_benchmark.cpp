@@ -11,7 +11,7 @@
 #include <string>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/support/random_maps.h"
 
 namespace {

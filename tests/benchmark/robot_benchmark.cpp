@@ -14,8 +14,8 @@
 
 #include "planner/map/map_io.h"
 #include "planner/map/movingai_io.h"
-#include "planner/planning/bulldozer_planner.h"
-#include "planner/planning/path_metrics.h"
+#include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/paths/path_metrics.h"
 
 namespace {
 

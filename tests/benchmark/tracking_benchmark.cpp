@@ -14,7 +14,7 @@
 #include <string>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/track_path.h"
 
 namespace {

@@ -7,7 +7,7 @@
 
 #include <limits>
 
-#include "planner/planning/construction_record.h"
+#include "planner/bulldozer/construction_record.h"
 
 namespace bd::testing {
 

@@ -9,7 +9,7 @@
 #include <queue>
 #include <vector>
 
-#include "planner/planning/line_of_sight.h"
+#include "planner/paths/line_of_sight.h"
 
 namespace bd::test {
 

@@ -8,7 +8,7 @@
 #include <chrono>
 #include <thread>
 
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 
 namespace bd::test {
 

@@ -6,7 +6,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 
 namespace bd::test {
 

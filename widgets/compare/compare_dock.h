@@ -4,7 +4,7 @@
 
 #include <QDockWidget>
 
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/planning/plan_worker.h"
 
 namespace bd {

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "planner/planning/parameters.h"
+#include "planner/core/parameters.h"
 
 namespace bd {
 
 struct CompareEntry {
   std::string id;           // "bulldozer-gwo", "apf", "rrt-star", ...
-  std::string plannerName;  // the registry's name (planner/planning/planner_registry.h)
+  std::string plannerName;  // the registry's name (planner/registry/planner_registry.h)
   std::string optimizer;    // Bulldozer: gwo, pso, ga, abc or exact; empty for the others
   bool tickedByDefault = false;
 

@@ -24,7 +24,7 @@
 #include "widgets/compare/compare_table_model.h"
 #include "widgets/document/map_document.h"
 #include "widgets/export/figure_export.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 
 namespace bd {
 

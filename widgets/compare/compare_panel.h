@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "widgets/compare/compare_row.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/planning/plan_worker.h"
 
 class QLabel;

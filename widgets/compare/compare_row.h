@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 // One planner's line in a comparison: what ran, the worker's response (its Result) and the path's
-// metrics (planner/planning/path_metrics.h), measured once when the plan comes back.
+// metrics (planner/paths/path_metrics.h), measured once when the plan comes back.
 #pragma once
 
 #include <QColor>
 #include <QString>
 #include <vector>
 
-#include "planner/planning/path_metrics.h"
+#include "planner/paths/path_metrics.h"
 #include "widgets/compare/compare_entry.h"
 #include "widgets/planning/plan_request.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/compare/compare_run.h"
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "widgets/planning/plan_controller.h"
 
 namespace bd {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planning/clearance.h"
+#include "planner/paths/clearance.h"
 #include "widgets/compare/compare_row.h"
 #include "widgets/planning/plan_worker.h"
 

@@ -11,7 +11,7 @@
 #define BULLDOZER_HAVE_MAP_IO 1
 #endif
 #include "planner/core/input_error.h"
-#include "planner/planning/parameter_checks.h"
+#include "planner/registry/parameter_checks.h"
 
 namespace bd {
 

@@ -3,7 +3,7 @@
 
 #include <QCoreApplication>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/document/map_document.h"
 

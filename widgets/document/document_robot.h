@@ -7,7 +7,7 @@
 #include <QString>
 #include <string>
 
-#include "planner/planning/parameters.h"
+#include "planner/core/parameters.h"
 
 namespace bd {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "planner/core/grid2d.h"
-#include "planner/planning/construction_record.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "planner/bulldozer/construction_record.h"
+#include "widgets/common/retranslator.h"
 
 namespace bd {
 

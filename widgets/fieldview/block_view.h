@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "widgets/fieldview/fill_scene.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 
 namespace bd {
 

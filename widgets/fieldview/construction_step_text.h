@@ -6,7 +6,7 @@
 
 #include <QString>
 
-#include "planner/planning/construction_steps.h"
+#include "planner/bulldozer/construction_steps.h"
 #include "widgets/fieldview/fill_scene.h"
 
 namespace bd {

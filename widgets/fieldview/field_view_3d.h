@@ -14,7 +14,7 @@
 
 #include "widgets/fieldview/field_scale.h"
 #include "widgets/fieldview/fill_scene.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/marker_style.h"
 
 class Q3DSurface;

@@ -10,10 +10,10 @@
 #include <QWidget>
 #include <optional>
 
-#include "planner/planning/construction_steps.h"
+#include "planner/bulldozer/construction_steps.h"
 
 #include "widgets/fieldview/fill_scene.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 
 class QStackedWidget;
 class QTabWidget;

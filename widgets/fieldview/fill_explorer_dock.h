@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "widgets/fieldview/fill_scene.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/planning/plan_request.h"
 
 namespace bd {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "planner/blocks/block_descent.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 
 namespace bd {
 

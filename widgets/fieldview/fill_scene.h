@@ -14,7 +14,7 @@
 #include "planner/core/occupancy_grid.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
-#include "planner/planning/construction_record.h"
+#include "planner/bulldozer/construction_record.h"
 
 namespace bd {
 

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "planner/fill/fill.h"
-#include "planner/planning/construction_steps.h"
+#include "planner/bulldozer/construction_steps.h"
 #include "widgets/fieldview/fill_scene.h"
 #include "widgets/fieldview/trace_step_text.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 
 class QLabel;
 class QSlider;

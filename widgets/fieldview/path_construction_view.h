@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "planner/core/grid2d.h"
-#include "planner/planning/construction_steps.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "planner/bulldozer/construction_steps.h"
+#include "widgets/common/retranslator.h"
 
 namespace bd {
 

@@ -19,7 +19,7 @@
 #include <QUndoView>
 #include <cmath>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/compare/compare_dock.h"
@@ -28,7 +28,7 @@
 #include "widgets/mainwindow/about_dialog.h"
 #include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/default_paths.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/panels/parameters_panel.h"

@@ -14,7 +14,7 @@
 
 #include "planner/core/geometry.h"
 #include "planner/tracking/pose.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/planning/plan_worker.h"
 
 class QAction;

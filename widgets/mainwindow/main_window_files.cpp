@@ -32,7 +32,7 @@
 #include "widgets/fieldview/view_export.h"
 #include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/main_window.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 #include "widgets/planning/plan_controller.h"
 
 namespace bd {

@@ -15,7 +15,7 @@
 #include <climits>
 #include <cmath>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"

@@ -9,8 +9,8 @@
 #include <map>
 #include <string>
 
-#include "planner/planning/parameters.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "planner/core/parameters.h"
+#include "widgets/common/retranslator.h"
 
 class QComboBox;
 class QFormLayout;

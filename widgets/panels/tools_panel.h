@@ -6,7 +6,7 @@
 #include <QList>
 #include <QWidget>
 
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 
 class QAction;
 class QSpinBox;

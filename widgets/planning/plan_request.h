@@ -11,8 +11,8 @@
 #include "planner/core/grid2d.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
-#include "planner/planning/construction_record.h"
-#include "planner/planning/planner.h"
+#include "planner/bulldozer/construction_record.h"
+#include "planner/core/planner.h"
 
 namespace bd {
 

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <exception>
 
-#include "planner/planning/bulldozer_planner.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/registry/planner_registry.h"
 
 namespace bd {
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <memory>
 
-#include "planner/planning/planner.h"
+#include "planner/core/planner.h"
 #include "widgets/planning/plan_request.h"
 
 namespace bd {

@@ -18,7 +18,7 @@
 #include "planner/tracking/pose.h"
 #include "transport/link_config.h"
 #include "transport/link_session.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 
 class QAction;
 class QButtonGroup;

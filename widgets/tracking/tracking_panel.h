@@ -18,7 +18,7 @@
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/tracking/track_path.h"
-#include "widgets/mainwindow/retranslator.h"
+#include "widgets/common/retranslator.h"
 #include "widgets/threading/thread_inbox.h"
 #include "widgets/threading/worker_thread.h"
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "tests/app/cli/cli_runner.h"
 
 namespace {

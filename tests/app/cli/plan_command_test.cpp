@@ -12,7 +12,7 @@
 #include "planner/link/plan_files.h"
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
-#include "planner/planning/line_of_sight.h"
+#include "planner/paths/line_of_sight.h"
 #include "tests/app/cli/cli_runner.h"
 
 namespace bd {

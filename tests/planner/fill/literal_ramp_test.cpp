@@ -12,7 +12,7 @@
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/planner/fill/random_maps.h"
 
 namespace bd {

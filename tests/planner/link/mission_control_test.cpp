@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/link/simulated_vehicle.h"
+#include "planner/vehicle_sim/simulated_vehicle.h"
 #include "planner/link/vehicle_telemetry.h"
 #include "tests/planner/link/message_helpers.h"
 

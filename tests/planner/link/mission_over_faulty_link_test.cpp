@@ -12,7 +12,7 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_receiver.h"
 #include "planner/link/mission_uploader.h"
-#include "planner/link/simulated_vehicle.h"
+#include "planner/vehicle_sim/simulated_vehicle.h"
 #include "planner/optimizers/random.h"
 #include "tests/support/fault_injector.h"
 

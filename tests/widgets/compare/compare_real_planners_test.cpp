@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "tests/widgets/compare/compare_fixture.h"
 #include "widgets/compare/compare_chart.h"
 #include "widgets/compare/compare_entry.h"

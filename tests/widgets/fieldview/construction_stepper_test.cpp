@@ -8,7 +8,7 @@
 #include <algorithm>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/support/construction_fixture.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/block_search_view.h"

@@ -6,7 +6,7 @@
 #include <QTest>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"

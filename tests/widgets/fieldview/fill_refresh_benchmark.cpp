@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/planning/plan_worker.h"

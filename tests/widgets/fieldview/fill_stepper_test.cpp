@@ -9,7 +9,7 @@
 #include <QToolButton>
 
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 
 namespace bd {

@@ -6,10 +6,10 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/field/potential_field.h"
-#include "planner/fill/bulldoze.h"
+#include "planner/bulldozer/bulldoze.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/widgets/fieldview/independent_descent.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"

@@ -12,7 +12,7 @@
 #include <exception>
 
 #include "planner/core/input_error.h"
-#include "planner/fill/bulldoze.h"
+#include "planner/bulldozer/bulldoze.h"
 #include "planner/map/map_io.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"

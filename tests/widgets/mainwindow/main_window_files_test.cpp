@@ -25,7 +25,7 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 #include "widgets/planning/plan_controller.h"
 
 namespace bd {

@@ -14,7 +14,7 @@
 #include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 #include "widgets/planning/plan_controller.h"
 #include "widgets/tools/abstract_tool.h"
 

@@ -8,7 +8,7 @@
 #include <QDoubleSpinBox>
 #include <QSpinBox>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {

@@ -11,7 +11,7 @@
 #include <chrono>
 #include <thread>
 
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"

@@ -7,7 +7,7 @@
 
 #include <QApplication>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "widgets/mainwindow/translation.h"
 
 namespace bd {

@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "tests/support/path_checks.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"

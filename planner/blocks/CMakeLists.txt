@@ -1,0 +1,2 @@
+# The field cut into blocks, their neighbours and the block descent.
+bulldozer_planner_library(blocks DEPENDS core)

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// A ConstructionRecord (construction_record.h) as a sequence of steps a viewer walks one at a time:
+// one step per descent step, one per round of each block's search, one per detour window, one per
+// dropped waypoint; and the path as it stands at any of them. Plain C++, no Qt: the GUI's stepper
+// and any other viewer share it.
+#pragma once
+
+#include <vector>
+
+#include "planner/bulldozer/construction_record.h"
+
+namespace bd {
+
+enum class ConstructionStage { Descent, Search, Detour, Shortcut };
+
+struct ConstructionStep {
+  ConstructionStage stage = ConstructionStage::Descent;
+  int item = 0;  // index into the record's descent, searches, detours or shortcuts
+  int sub = 0;   // Search: the round (0 = initialisation); Detour: the window; else 0
+  friend bool operator==(const ConstructionStep&, const ConstructionStep&) = default;
+};
+
+// Every step of the record, in the order the pipeline took them.
+std::vector<ConstructionStep> constructionSteps(const ConstructionRecord& record);
+
+// The joined points (start, chosen points, goal) with the first `count` detours put in place of
+// their segments (a kept-straight one leaves its segment). All of them give record.detoured.
+Path pathAfterDetours(const ConstructionRecord& record, int count);
+
+// `detoured` with the first `count` shortcut drops applied in order (each drop removes the
+// waypoint equal to `dropped` whose neighbours are `from` and `to`). All of them give the final
+// path.
+Path pathAfterShortcuts(const ConstructionRecord& record, int count);
+
+// The points chosen in the first `count` block searches (those that found one), in order.
+Path chosenPoints(const ConstructionRecord& record, int count);
+
+}  // namespace bd
