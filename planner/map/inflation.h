@@ -11,30 +11,16 @@
 // cells, and Unknown cells when `fromUnknown` (planning treats Unknown as blocked). Unknown cells
 // stay Unknown. The map border is not an obstacle.
 //
-// Square-to-square distance is a centre-to-centre distance in disguise: the squares of cells at
-// offsets (dx, dy) are max(|dx| - 1, 0), max(|dy| - 1, 0) apart per axis, which is the centre
-// distance to the nearest cell of the blocked set grown by its 8 neighbours. So an exact squared
-// Euclidean distance transform (Felzenszwalb and Huttenlocher 2012) on integers decides every cell
-// exactly; a cell exactly r away keeps the radius and stays free (a relative tolerance of 1e-9 on
-// r^2 absorbs the rounding of radiusMetres / resolution).
+// The square-to-square distance is the one distance field's (distance_field.h, exact on integers),
+// so every cell is decided exactly; a cell exactly r away keeps the radius and stays free (a
+// relative tolerance of 1e-9 on r^2 absorbs the rounding of radiusMetres / resolution).
 #pragma once
 
-#include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 
 namespace bd {
 
 // Throws InputError for a negative or non-finite radius. Radius 0 returns the map unchanged.
 OccupancyGrid inflate(const OccupancyGrid& map, double radiusMetres, bool fromUnknown = true);
-
-// Squared distance, in cells^2, from each cell's centre to the nearest blocked cell's centre
-// (a huge value when the map has none).
-Grid2D<double> squaredDistanceToBlocked(const OccupancyGrid& map, bool fromUnknown = true);
-
-// Squared distance, in cells^2, between each cell's closed square and the nearest blocked cell's
-// closed square (0 on and next to blocked cells, a huge value when the map has none). Every point
-// of a cell's square is at least the square root of this from every obstacle: the planner's
-// clearance per pixel.
-Grid2D<double> squaredSquareDistanceToBlocked(const OccupancyGrid& map, bool fromUnknown = true);
 
 }  // namespace bd

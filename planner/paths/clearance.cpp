@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "planner/map/inflation.h"
+#include "planner/map/distance_field.h"
 #include "planner/paths/line_of_sight.h"
 
 namespace bd {
@@ -32,7 +32,7 @@ ClearanceField::ClearanceField(const OccupancyGrid& map)
       m_blocked(c, r) = map.isFree(c, r) ? 0 : 1;
       m_anyBlocked = m_anyBlocked || m_blocked(c, r);
     }
-  const Grid2D<double> squared = squaredSquareDistanceToBlocked(map);
+  const Grid2D<double> squared = squaredSquareDistance(map);
   for (std::size_t i = 0; i < squared.data().size(); ++i)
     m_pixel.data()[i] = m_anyBlocked ? static_cast<float>(std::sqrt(squared.data()[i]))
                                      : std::numeric_limits<float>::infinity();

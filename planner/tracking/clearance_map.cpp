@@ -3,22 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+
+#include "planner/map/distance_field.h"
 
 namespace bd {
 
 ClearanceMap::ClearanceMap(const OccupancyGrid& map) : m_distance(map.width(), map.height(), 0.f) {
-  // One blocked pixel of border all round: the outside of the map is blocked.
-  cv::Mat free(map.height() + 2, map.width() + 2, CV_8U, cv::Scalar(0));
-  for (int r = 0; r < map.height(); ++r)
-    for (int c = 0; c < map.width(); ++c)
-      if (map.isFree(c, r))
-        free.at<std::uint8_t>(r + 1, c + 1) = 255;
-  cv::Mat distance;
-  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  for (int r = 0; r < map.height(); ++r)
-    for (int c = 0; c < map.width(); ++c)
-      m_distance(c, r) = distance.at<float>(r + 1, c + 1);
+  // The outside of the map is blocked: a tracked robot must not leave it.
+  const Grid2D<double> squared = squaredCentreDistance(map, {true, MapBorder::Blocked});
+  for (std::size_t i = 0; i < squared.data().size(); ++i)
+    m_distance.data()[i] = static_cast<float>(std::sqrt(squared.data()[i]));
 }
 
 double ClearanceMap::at(Point2 p) const {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Distance from every pixel to the nearest blocked one (unknown and the outside of the map count
-// as blocked), in pixels: how far a path may move sideways before it touches an obstacle.
+// as blocked), in pixels: how far a path may move sideways before it touches an obstacle. The one
+// distance field's centre distances (map/distance_field.h) with the border blocked.
 #pragma once
 
 #include "planner/core/geometry.h"

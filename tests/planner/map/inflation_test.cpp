@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "planner/map/inflation.h"
+#include "planner/map/distance_field.h"
 
 #include <gtest/gtest.h>
 
@@ -100,7 +101,7 @@ TEST(Inflation, SquareDistancesMatchBruteForce) {
   OccupancyGrid map(9, 7);
   map.setState(1, 1, CellState::Occupied);
   map.setState(8, 6, CellState::Occupied);
-  const Grid2D<double> d = squaredSquareDistanceToBlocked(map);
+  const Grid2D<double> d = squaredSquareDistance(map);
   for (int r = 0; r < 7; ++r)
     for (int c = 0; c < 9; ++c) {
       const double g = std::min(squareGap(c, r, 1, 1), squareGap(c, r, 8, 6));
@@ -112,7 +113,7 @@ TEST(Inflation, SquaredDistancesMatchBruteForce) {
   OccupancyGrid map(9, 7);
   map.setState(1, 1, CellState::Occupied);
   map.setState(8, 6, CellState::Occupied);
-  const Grid2D<double> d = squaredDistanceToBlocked(map);
+  const Grid2D<double> d = squaredCentreDistance(map);
   for (int r = 0; r < 7; ++r) {
     for (int c = 0; c < 9; ++c) {
       const double a = (c - 1) * (c - 1) + (r - 1) * (r - 1);
@@ -120,7 +121,7 @@ TEST(Inflation, SquaredDistancesMatchBruteForce) {
       EXPECT_EQ(d(c, r), std::min(a, b)) << c << "," << r;
     }
   }
-  EXPECT_GT(squaredDistanceToBlocked(OccupancyGrid(3, 3))(1, 1), 1e12) << "no obstacle";
+  EXPECT_GT(squaredCentreDistance(OccupancyGrid(3, 3))(1, 1), 1e12) << "no obstacle";
 }
 
 TEST(Inflation, KeepsUnknownAndRejectsBadRadii) {
