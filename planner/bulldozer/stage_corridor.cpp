@@ -4,7 +4,7 @@
 #include <queue>
 #include <vector>
 
-#include "planner/planning/pipeline/stages.h"
+#include "planner/bulldozer/stages.h"
 
 namespace bd {
 namespace {

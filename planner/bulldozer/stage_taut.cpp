@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "planner/paths/taut_path.h"
-#include "planner/planning/pipeline/stages.h"
+#include "planner/bulldozer/stages.h"
 
 namespace bd {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <optional>
 
-#include "planner/planning/line_of_sight.h"
+#include "planner/paths/line_of_sight.h"
 
 namespace bd {
 namespace {

@@ -14,7 +14,7 @@
 
 #include "planner/baselines/astar_planner.h"
 #include "planner/map/movingai_io.h"
-#include "planner/planning/bulldozer_planner.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/support/path_checks.h"
 
 namespace bd {

@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "planner/paths/taut_path.h"
-#include "planner/planning/clearance.h"
-#include "planner/planning/clearance_cost.h"
+#include "planner/paths/clearance.h"
+#include "planner/paths/clearance_cost.h"
 #include "tests/support/any_angle_oracle.h"
 #include "tests/support/path_checks.h"
 
