@@ -29,8 +29,9 @@ double corridorLength(const PipelineState& s, const std::vector<int>& nodes) {
 
 // The shortest chain of nodes from the start's to the goal's on the block graph, an edge costing
 // the distance between the two nodes' points: A* with the straight-line distance to the goal.
-// Empty when stopped.
-std::vector<int> shortestCorridor(const PipelineState& s) {
+// Chains that cannot be shorter than `worthIt` are not followed: empty when there is none (or when
+// stopped), so the search only covers the ellipse of the chains that would be taken.
+std::vector<int> shortestCorridor(const PipelineState& s, double worthIt) {
   const BulldozerArtifacts& a = *s.artifacts;
   const BlockGrid& blocks = a.blocks;
   const auto count = static_cast<std::size_t>(blocks.nodeCount());
@@ -59,9 +60,12 @@ std::vector<int> shortestCorridor(const PipelineState& s) {
       const double tentative = g[u] + distance(pu, pv);
       if (tentative >= g[v])
         continue;
+      const double f = tentative + distance(pv, s.problem.goal);
+      if (f >= worthIt)
+        continue;
       g[v] = tentative;
       parent[v] = u;
-      open.push({tentative + distance(pv, s.problem.goal), v});
+      open.push({f, v});
     }
   }
   if (!closed[a.goalBlock])
@@ -89,14 +93,18 @@ StageOutcome corridorStage(PipelineState& s) {
     s.timer.lap("corridor");
     return StageOutcome::Continue;
   }
-  const std::vector<int> shortest = shortestCorridor(s);
+  const double descentLength = corridorLength(s, a.descent);
+  const double worthIt = descentLength / (1.0 + kCorridorMargin);
+  // No chain is shorter than the straight line: when even that is not worth it, no search.
+  const std::vector<int> shortest =
+      distance(s.problem.start, s.problem.goal) < worthIt ? shortestCorridor(s, worthIt)
+                                                         : std::vector<int>{};
   if (s.stop.shouldStop())
     return s.stopped("corridor");
-  const double descentLength = corridorLength(s, a.descent);
   const double bound = shortest.empty() ? descentLength : corridorLength(s, shortest);
   s.result.diagnostics["corridor_descent_px"] = descentLength;
   s.result.diagnostics["corridor_bound_px"] = bound;
-  const bool switched = descentLength > bound * (1.0 + kCorridorMargin);
+  const bool switched = !shortest.empty() && descentLength > bound * (1.0 + kCorridorMargin);
   s.result.diagnostics["corridor_switched"] = switched ? 1 : 0;
   if (switched)
     a.corridor = shortest;

@@ -99,13 +99,14 @@ std::vector<Point2> cornersInTriangle(const Obstacles& obstacles, const Triangle
       continue;
     const int x0 = static_cast<int>(std::ceil(lo - 1e-9));
     const int x1 = static_cast<int>(std::floor(hi + 1e-9));
-    int first = x1 + 1, last = x0 - 1;
-    for (int x = x0; x <= x1; ++x) {
-      if (!obstacles.corner(x, y) || !t.contains({double(x), double(y)}))
-        continue;
-      first = std::min(first, x);
-      last = x;
-    }
+    // From either end inwards, so a big obstacle in the triangle costs its border, not its area.
+    auto hit = [&](int x) { return obstacles.corner(x, y) && t.contains({double(x), double(y)}); };
+    int first = x0;
+    while (first <= x1 && !hit(first))
+      ++first;
+    int last = x1;
+    while (last > first && !hit(last))
+      --last;
     if (first <= last) {
       corners.push_back({double(first), double(y)});
       if (last != first)
