@@ -56,19 +56,21 @@ int main(int argc, char** argv) {
     for (const char* optimizer : {"gwo", "pso", "ga", "abc", "exact"}) {
       bd::Problem problem = base;
       problem.parameters.set("optimizer", optimizer);
+      bd::Problem recorded = problem;
+      recorded.record = true;
       bd::BulldozerPlanner off, on;
-      on.setRecording(true);
       solveMs(off, problem);  // warm: the per-map cache
-      solveMs(on, problem);
+      solveMs(on, recorded);
       std::vector<double> offMs, onMs;
       for (int k = 0; k < runs; ++k) {  // alternating, so a slow spell hits both
         offMs.push_back(solveMs(off, problem));
-        onMs.push_back(solveMs(on, problem));
+        onMs.push_back(solveMs(on, recorded));
       }
+      const bd::Result last = on.solve(recorded, bd::StopCondition::never());
       std::size_t rounds = 0, expanded = 0;
-      for (const bd::BlockSearch& s : on.lastArtifacts()->construction->searches)
+      for (const bd::BlockSearch& s : last.artifacts->construction->searches)
         rounds += s.history.rounds.size();
-      for (const bd::DetourRecord& d : on.lastArtifacts()->construction->detours)
+      for (const bd::DetourRecord& d : last.artifacts->construction->detours)
         for (const bd::DetourWindow& w : d.windows)
           expanded += w.expanded.size();
       const std::string name = path.substr(path.find_last_of('/') + 1);

@@ -159,13 +159,14 @@ int runBulldoze(const QStringList& arguments) {
   if (auto problem = checkBlockSize(blockSize, grid))
     throw InputError("--" + *problem);
 
-  const Bulldozed run =
+  const Result run =
       bulldoze(grid, goal, blockSize, free ? Connectivity::Free : Connectivity::Geometric,
                fillOptions, fieldParams);
-  const BlockGrid& blocks = run.blocks;
-  const int goalBlock = run.goalNode;
-  const FillResult& result = run.fill;
-  const double fieldMs = run.fieldMs, blocksMs = run.blocksMs, fillMs = run.fillMs;
+  const BlockGrid& blocks = run.artifacts->blocks;
+  const int goalBlock = run.artifacts->goalBlock;
+  const FillResult& result = run.artifacts->fill;
+  const double fieldMs = run.phaseMs("field"), blocksMs = run.phaseMs("blocks"),
+               fillMs = run.phaseMs("fill");
 
   int passable = 0;
   for (int id = 1; id <= blocks.count(); ++id)

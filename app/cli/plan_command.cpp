@@ -12,6 +12,8 @@
 #include "app/cli/commands.h"
 #include "planner/core/geo_datum.h"
 #include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/link/autopilot.h"
 #include "planner/link/plan_files.h"
 #include "planner/registry/parameter_checks.h"
@@ -318,10 +320,8 @@ int runPlanCommand(const QStringList& arguments) {
     params[spec.name] = parameters.raw(spec.name).value_or(spec.defaultValue);
   report["parameters"] = params;
   const PathMetrics metrics = computePathMetrics(loaded.grid, result.path);
-  auto parameterOr0 = [&](const char* name) {
-    return findSpec(specs, name) ? getDouble(specs, parameters, name) : 0.0;
-  };
-  const double radiusM = parameterOr0("robot-radius"), clearanceM = parameterOr0("clearance");
+  const RobotFootprint footprint = robotFootprint(parameters);
+  const double radiusM = footprint.radius, clearanceM = footprint.clearance;
   const bool custom =
       parser.optionNames().contains("robot-radius") || parser.optionNames().contains("clearance");
   report["robot"] = {{"profile", custom ? profileName + " (custom)" : profileName},
@@ -338,8 +338,7 @@ int runPlanCommand(const QStringList& arguments) {
   report["length_m"] = metrics.lengthM;
   nlohmann::ordered_json times;
   times["total"] = result.totalMs;
-  for (const char* phase :
-       {"field", "blocks", "fill", "descent", "optimisation", "detours", "shortcuts"})
+  for (const std::string& phase : bulldozerStageNames())  // the same keys for every planner
     times[phase] = 0.0;
   for (const auto& t : result.timings)
     times[t.phase] = t.ms;

@@ -86,9 +86,9 @@ int grabDockView(MainWindow& window, const DockShot& shot, const QString& out) {
   }
   QElapsedTimer clock;
   clock.start();
-  while (!dock->shownField() && clock.elapsed() < 20000)
+  while (!dock->shownArtifacts() && clock.elapsed() < 20000)
     pause(50);  // the dock follows the plan after a short debounce
-  if (!dock->shownField()) {
+  if (!dock->shownArtifacts()) {
     std::fprintf(stderr, "bulldozer-studio: --dock fill: no Bulldozer fill to show\n");
     return 1;
   }

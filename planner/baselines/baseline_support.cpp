@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "planner/core/robot_footprint.h"
+
 namespace bd::baselines {
 
 ParameterSpec robotRadiusSpec() {
@@ -67,7 +69,7 @@ std::optional<Result> checkProblem(const Problem& problem, const ParameterSpecs&
     return r;
   }
   const OccupancyGrid& map =
-      inflated.get(problem.map, getDouble(specs, problem.parameters, "robot-radius"));
+      inflated.get(problem.map, robotFootprint(problem.parameters).radius);
   if (auto invalid = endpointFailure(map, problem.start, problem.goal, problem.map.get()))
     return invalid;
   if (components) {

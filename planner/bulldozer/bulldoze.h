@@ -4,8 +4,9 @@
 // `bulldozer bulldoze` writes and the view renderer shows.
 #pragma once
 
-#include "planner/blocks/block_grid.h"
+#include "planner/bulldozer/artifacts.h"
 #include "planner/core/occupancy_grid.h"
+#include "planner/core/planner.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 
@@ -13,18 +14,11 @@ namespace bd {
 
 class PipelineObserver;
 
-struct Bulldozed {
-  GoalField field;       // F = a*E + b*sum G on demand (field.full() for every pixel)
-  BlockGrid blocks;      // block means before the fill
-  int goalNode = 0;      // the block graph node holding the goal
-  FillResult fill;
-  double fieldMs = 0.0, blocksMs = 0.0, fillMs = 0.0;
-};
-
-// Throws InputError for a bad block size or fill option. `observer` (optional) sees the state
-// after each stage.
-Bulldozed bulldoze(const OccupancyGrid& map, Point2 goal, int blockSize, Connectivity connectivity,
-                   const FillOptions& fill, const FieldParameters& field = {},
-                   PipelineObserver* observer = nullptr);
+// A Success without a path: Result::artifacts holds the field, the blocks (goalBlock: the node
+// holding the goal) and the fill; Result::timings the three stages. Throws InputError for a bad
+// block size or fill option. `observer` (optional) sees the state after each stage.
+Result bulldoze(const OccupancyGrid& map, Point2 goal, int blockSize, Connectivity connectivity,
+                const FillOptions& fill, const FieldParameters& field = {},
+                PipelineObserver* observer = nullptr);
 
 }  // namespace bd

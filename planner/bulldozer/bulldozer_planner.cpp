@@ -4,6 +4,7 @@
 #include <string>
 
 #include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "planner/bulldozer/map_cache.h"
 #include "planner/bulldozer/stages.h"
 
@@ -102,8 +103,9 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.population = getInt(specs, set, "population");
   s.iterations = getInt(specs, set, "iterations");
   s.seed = static_cast<std::uint64_t>(getDouble(specs, set, "seed"));
-  s.robotRadius = getDouble(specs, set, "robot-radius");
-  s.clearance = getDouble(specs, set, "clearance");
+  const RobotFootprint footprint = robotFootprint(set);
+  s.robotRadius = footprint.radius;
+  s.clearance = footprint.clearance;
   s.shortcuts = getBool(specs, set, "shortcuts");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");
@@ -111,6 +113,13 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.field.repulsion = getDouble(specs, set, "repulsion");
   s.field.sigmaX = s.field.sigmaY = getDouble(specs, set, "sigma");
   return s;
+}
+
+std::vector<std::string> bulldozerStageNames() {
+  std::vector<std::string> names;
+  for (const Stage& stage : kBulldozerStages)
+    names.push_back(stage.name);
+  return names;
 }
 
 BulldozerPlanner::BulldozerPlanner() = default;
@@ -133,8 +142,7 @@ MapCache& BulldozerPlanner::mapCache(const std::shared_ptr<const OccupancyGrid>&
 }
 
 Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop) {
-  m_artifacts.reset();
-  PipelineState state(problem, stop, m_dijkstra);
+  PipelineState state(problem, stop, m_dijkstra, kBulldozerStages);
   try {
     state.settings = BulldozerSettings::from(problem.parameters);
   } catch (const InputError& e) {
@@ -146,15 +154,14 @@ Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop
     return std::move(state.result);
   }
   state.fillOptions = fillOptionsFor(state.settings.fill, state.settings.field);
-  state.recording = m_recording;
   state.acquireCache = [&](bool* reused) -> MapCache& {
     return mapCache(problem.map, state.settings, reused);
   };
 
-  runStages(kBulldozerStages, state, m_observer);
+  runStages(state, m_observer);
 
   if (state.keepArtifacts)
-    m_artifacts = std::move(state.artifacts);
+    state.result.artifacts = std::move(state.artifacts);
   return std::move(state.result);
 }
 

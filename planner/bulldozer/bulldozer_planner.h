@@ -10,32 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "planner/blocks/block_grid.h"
+#include "planner/bulldozer/artifacts.h"
 #include "planner/core/grid2d.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
-#include "planner/bulldozer/construction_record.h"
 #include "planner/paths/grid_dijkstra.h"
 #include "planner/core/planner.h"
 #include "planner/paths/problem_checks.h"
 
 namespace bd {
-
-// Everything the pipeline built on its last run, for the GUI (field view, block view, trace
-// player, path-construction stepper).
-struct BulldozerArtifacts {
-  std::shared_ptr<const OccupancyGrid> planningMap;  // after robot-radius inflation
-  GoalField field;  // F = a*E + b*sum G, evaluated on demand (field.full() for every pixel)
-  BlockGrid blocks;  // block means before the fill
-  // The fill: fill.values (after the fill, index id - 1), its trace, the unreachable blocks and
-  // where the literal ramp cycled, if it did.
-  FillResult fill;
-  std::vector<int> descent;  // block ids from the start's block to the goal's block
-  int startBlock = 0;
-  int goalBlock = 0;
-  // How the path was built after the fill, when the planner was asked to record it.
-  std::optional<ConstructionRecord> construction;
-};
 
 // All settings of one run, read from the ParameterSet (see bulldozerParameterSpecs for defaults).
 struct BulldozerSettings {
@@ -58,6 +41,9 @@ struct BulldozerSettings {
 
 ParameterSpecs bulldozerParameterSpecs();
 
+// The names of the planner's stages in the order they run (Result::timings' phases).
+std::vector<std::string> bulldozerStageNames();
+
 class MapCache;
 class PipelineObserver;
 
@@ -72,14 +58,6 @@ class BulldozerPlanner final : public Planner {
   ParameterSpecs parameters() const override { return bulldozerParameterSpecs(); }
   Result solve(const Problem& problem, const StopCondition& stop) override;
 
-  // The last run's intermediate results; nullptr before the first run or when it stopped before
-  // the field was built (invalid start or goal, NoPath).
-  const BulldozerArtifacts* lastArtifacts() const { return m_artifacts.get(); }
-
-  // On: the next runs fill lastArtifacts()->construction (for teaching). Off (the default):
-  // nothing is recorded. The path is the same either way.
-  void setRecording(bool on) { m_recording = on; }
-  bool recording() const { return m_recording; }
   // Shown the pipeline's state after every stage (not owned; nullptr: none).
   void setObserver(PipelineObserver* observer) { m_observer = observer; }
 
@@ -88,9 +66,7 @@ class BulldozerPlanner final : public Planner {
                      const BulldozerSettings& settings, bool* reused);
 
   std::unique_ptr<MapCache> m_cache;
-  std::unique_ptr<BulldozerArtifacts> m_artifacts;
   GridDijkstra m_dijkstra;
-  bool m_recording = false;
   PipelineObserver* m_observer = nullptr;
 };
 

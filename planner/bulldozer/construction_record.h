@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // How the Bulldozer pipeline built the path after the fill, stage by stage, for teaching: the
 // descent through the filled blocks, the search for a point inside each block, the Dijkstra
-// detours and the shortcuts. Recorded only when asked (BulldozerPlanner::setRecording); normal
+// detours and the shortcuts. Recorded only when asked (Problem::record); normal
 // planning records nothing. Plain value types; node ids as in BlockGrid (1-based).
 #pragma once
 

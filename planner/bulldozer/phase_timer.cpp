@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "planner/bulldozer/phase_timer.h"
 
-#include <iterator>
-
 #include "planner/bulldozer/stages.h"
 
 namespace bd {
@@ -14,19 +12,18 @@ double msBetween(std::chrono::steady_clock::time_point a, std::chrono::steady_cl
 
 }  // namespace
 
-PhaseTimer::PhaseTimer(Result& result, const StopCondition& stop) : m_result(result), m_stop(stop) {
-  for (const Stage& stage : kBulldozerStages)
+PhaseTimer::PhaseTimer(Result& result, const StopCondition& stop, std::span<const Stage> stages)
+    : m_result(result), m_stop(stop), m_stageCount(stages.size()) {
+  for (const Stage& stage : stages)
     m_result.timings.push_back({stage.name, 0.0});
 }
 
-void PhaseTimer::lap(const char* stage) {
+void PhaseTimer::lap(std::size_t k, bool report) {
   const auto now = Clock::now();
-  for (std::size_t k = 0; k < m_result.timings.size(); ++k)
-    if (m_result.timings[k].phase == stage) {
-      m_result.timings[k].ms += msBetween(m_last, now);
-      m_stop.reportProgress(
-          {static_cast<int>(k) + 1, static_cast<int>(std::size(kBulldozerStages)), stage});
-    }
+  m_result.timings[k].ms += msBetween(m_last, now);
+  if (report)
+    m_stop.reportProgress({static_cast<int>(k) + 1, static_cast<int>(m_stageCount),
+                           m_result.timings[k].phase});
   m_last = now;
 }
 

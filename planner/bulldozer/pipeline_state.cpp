@@ -5,8 +5,9 @@
 
 namespace bd {
 
-PipelineState::PipelineState(const Problem& p, const StopCondition& s, GridDijkstra& d)
-    : problem(p), stop(s), dijkstra(d), timer(result, s) {}
+PipelineState::PipelineState(const Problem& p, const StopCondition& s, GridDijkstra& d,
+                             std::span<const Stage> st)
+    : stages(st), problem(p), stop(s), dijkstra(d), timer(result, s, st) {}
 
 StageOutcome PipelineState::finish(PlanStatus status, std::string message) {
   result.status = status;
@@ -20,7 +21,7 @@ StageOutcome PipelineState::finish(PlanStatus status, std::string message) {
   return StageOutcome::Finished;
 }
 
-StageOutcome PipelineState::stopped(const char* stage) {
+StageOutcome PipelineState::stopped() {
   result.stoppedIn = stage;
   return finish(stop.reason() == StopCondition::Reason::Cancelled ? PlanStatus::Cancelled
                                                                   : PlanStatus::Timeout,
@@ -28,14 +29,18 @@ StageOutcome PipelineState::stopped(const char* stage) {
                                                                   : "the time limit was reached");
 }
 
-void runStages(std::span<const Stage> stages, PipelineState& state, PipelineObserver* observer) {
-  for (const Stage& stage : stages) {
+void runStages(PipelineState& state, PipelineObserver* observer) {
+  for (std::size_t k = 0; k < state.stages.size(); ++k) {
+    const Stage& stage = state.stages[k];
+    state.stage = stage.name;
     const StageOutcome outcome = stage.run(state);
+    state.timer.lap(k, state.result.stoppedIn.empty());  // a stopped stage is not done
     if (observer)
       observer->stageDone(stage.name, state);
     if (outcome == StageOutcome::Finished)
-      return;
+      break;
   }
+  state.timer.finish();
 }
 
 }  // namespace bd

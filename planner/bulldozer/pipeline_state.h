@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -24,16 +25,20 @@ namespace bd {
 // status and message are set).
 enum class StageOutcome { Continue, Finished };
 
+struct Stage;
+
 struct PipelineState {
-  PipelineState(const Problem& problem, const StopCondition& stop, GridDijkstra& dijkstra);
+  // `stages`: the stages that will run over this state (Result::timings lists them, in order).
+  PipelineState(const Problem& problem, const StopCondition& stop, GridDijkstra& dijkstra,
+                std::span<const Stage> stages);
 
   // ---- Given
+  std::span<const Stage> stages;
   const Problem& problem;
   const StopCondition& stop;
   GridDijkstra& dijkstra;  // its buffers outlive the run (the planner's)
   BulldozerSettings settings;
   FillOptions fillOptions;  // the planner's: fillOptionsFor(settings); bulldoze(): the caller's
-  bool recording = false;   // fill artifacts->construction (ConstructionRecord)
   // The per-map cache for the problem's map and settings; `reused` says whether it was built
   // before. Asked once, by the inflate stage (or set directly: `cache`).
   std::function<MapCache&(bool* reused)> acquireCache;
@@ -43,19 +48,20 @@ struct PipelineState {
   const ClearanceCost* cost = nullptr;  // inflate: the clearance beyond the radius as a cost
   double radiusPx = 0.0, wantPx = 0.0;  // inflate: the radius, the radius plus the clearance
   int component = 0;                    // inflate: the start's free component
-  std::unique_ptr<BulldozerArtifacts> artifacts;  // field, blocks, fill, descent
+  std::shared_ptr<BulldozerArtifacts> artifacts;  // field, blocks, fill, descent
   std::vector<double> blockValues;       // field: the potential's block means, for the blocks stage
-  ConstructionRecord* record = nullptr;  // field: artifacts->construction when recording
+  ConstructionRecord* record = nullptr;  // field: artifacts->construction when Problem::record
   bool stuck = false;                    // descent: it ended short of the goal's block
   Result result;                         // every stage: timings, diagnostics; the path
   bool keepArtifacts = false;            // the run ended where the artifacts are worth showing
   PhaseTimer timer;
+  const char* stage = "";  // the stage running now (runStages sets it)
 
   const OccupancyGrid& map() const { return *cache->planningMap(); }  // after the inflation
   // Ends the run: sets status and message (no path unless Success), the total time.
   StageOutcome finish(PlanStatus status, std::string message);
-  // Ends the run because the stop condition fired during `stage`.
-  StageOutcome stopped(const char* stage);
+  // Ends the run because the stop condition fired (in the stage running now).
+  StageOutcome stopped();
 };
 
 // Looks at the pipeline's state after every stage (for a viewer; normal planning has none).

@@ -15,9 +15,8 @@ StageOutcome blocksStage(PipelineState& s) {
   a.goalBlock = a.blocks.nodeAt(s.problem.goal);
   s.result.diagnostics["blocks"] = a.blocks.count();
   s.result.diagnostics["block_nodes"] = a.blocks.nodeCount();
-  s.timer.lap("blocks");
   if (s.stop.shouldStop())
-    return s.stopped("blocks");
+    return s.stopped();
   return StageOutcome::Continue;
 }
 

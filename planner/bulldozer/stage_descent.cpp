@@ -58,13 +58,11 @@ StageOutcome descentStage(PipelineState& s) {
       [&](int id) -> const std::vector<int>& { return blocks.neighbours(id); }, enterable,
       [&] { return s.stop.shouldStop(); });
   if (s.stop.shouldStop())
-    return s.stopped("descent");
+    return s.stopped();
   s.stuck = a.descent.back() != a.goalBlock;
   s.result.diagnostics["descent_blocks"] = static_cast<double>(a.descent.size());
   if (s.record)
     s.record->descent = descentSteps(blocks, a.fill.values, a.descent, s.stuck, enterable);
-  s.timer.lap("descent");
-
   if (s.stuck && !s.settings.fallback) {
     const auto r = blocks.rect(a.descent.back());
     s.result.trap = Point2{(r.x0 + r.x1) / 2.0, (r.y0 + r.y1) / 2.0};

@@ -120,7 +120,7 @@ StageOutcome detoursStage(PipelineState& s) {
   Expanded detourExpanded;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     if (s.stop.shouldStop())
-      return s.stopped("detours");
+      return s.stopped();
     switch (
         joinSegment(s, static_cast<int>(i - 1), waypoints[i - 1], waypoints[i], &detourExpanded)) {
       case Joined::Straight:
@@ -129,7 +129,7 @@ StageOutcome detoursStage(PipelineState& s) {
         ++detours;
         break;
       case Joined::Stopped:
-        return s.stopped("detours");
+        return s.stopped();
       case Joined::NoPath:
         return s.finish(PlanStatus::NoPath, "no detour found between two points of the path");
     }
@@ -139,9 +139,8 @@ StageOutcome detoursStage(PipelineState& s) {
   s.result.diagnostics["detour_bound_expanded"] = detourExpanded.bounds;
   if (s.record)
     s.record->detoured = s.result.path;
-  s.timer.lap("detours");
   if (s.stop.shouldStop())
-    return s.stopped("detours");
+    return s.stopped();
   return StageOutcome::Continue;
 }
 

@@ -9,18 +9,17 @@ namespace bd {
 StageOutcome fieldStage(PipelineState& s) {
   MapCache& cache = *s.cache;
   const std::vector<double>& repulsiveMeans = cache.repulsiveBlockMeans(s.settings.blockSize);
-  s.artifacts = std::make_unique<BulldozerArtifacts>();
+  s.artifacts = std::make_shared<BulldozerArtifacts>();
   BulldozerArtifacts& a = *s.artifacts;
   a.planningMap = cache.planningMap();
   a.field = GoalField{cache.repulsive(), s.problem.goal, s.settings.field};
-  if (s.recording)
+  if (s.problem.record)
     s.record = &a.construction.emplace();
   const OccupancyGrid& map = s.map();
   s.blockValues = blockPotentialMeans(repulsiveMeans, map.width(), map.height(),
                                       s.settings.blockSize, s.problem.goal, s.settings.field);
-  s.timer.lap("field");
   if (s.stop.shouldStop())
-    return s.stopped("field");
+    return s.stopped();
   return StageOutcome::Continue;
 }
 

@@ -7,11 +7,10 @@ StageOutcome fillStage(PipelineState& s) {
   BulldozerArtifacts& a = *s.artifacts;
   a.fill = fillBlocks(a.blocks, a.goalBlock, s.fillOptions, s.stop);
   if (a.fill.stopped)
-    return s.stopped("fill");
+    return s.stopped();
   s.result.diagnostics["fill_cycled"] = a.fill.cycle ? 1 : 0;
   s.result.diagnostics["fill_iterations"] = static_cast<double>(a.fill.trace.size());
   s.result.diagnostics["unreachable_blocks"] = static_cast<double>(a.fill.unreachable.size());
-  s.timer.lap("fill");
   return StageOutcome::Continue;
 }
 

@@ -24,7 +24,7 @@ std::string tooNarrowMessage(const NarrowPassage& n, double radiusMetres,
 
 StageOutcome inflateStage(PipelineState& s) {
   if (s.stop.shouldStop())
-    return s.stopped("inflate");
+    return s.stopped();
   bool reused = false;
   s.cache = &s.acquireCache(&reused);
   MapCache& cache = *s.cache;
@@ -34,8 +34,6 @@ StageOutcome inflateStage(PipelineState& s) {
   s.wantPx = (s.settings.robotRadius + s.settings.clearance) / problem.map->resolution();
   // The radius alone is the inflation's business: the cost only with a clearance beyond it.
   s.cost = &cache.clearanceCost(s.settings.clearance > 0.0 ? s.wantPx : 0.0);
-  s.timer.lap("inflate");
-
   const OccupancyGrid& map = s.map();
   if (auto failure = checkEndpoints(map, problem.start, problem.goal, problem.map.get()))
     return s.finish(failure->status, failure->message);
@@ -44,7 +42,7 @@ StageOutcome inflateStage(PipelineState& s) {
       s.result.narrowest = narrowestPassage(cache.clearanceField(), problem.start, problem.goal,
                                             s.radiusPx + 2.0, s.stop);
       if (s.stop.shouldStop())  // the search gave up: neither TooNarrow nor NoPath is known
-        return s.stopped("inflate");
+        return s.stopped();
       if (s.result.narrowest)
         return s.finish(
             PlanStatus::TooNarrow,
@@ -54,7 +52,7 @@ StageOutcome inflateStage(PipelineState& s) {
   }
   s.component = cache.components().label(problem.start);
   if (s.stop.shouldStop())
-    return s.stopped("inflate");
+    return s.stopped();
   return StageOutcome::Continue;
 }
 

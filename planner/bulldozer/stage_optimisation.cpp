@@ -24,7 +24,7 @@ StageOutcome optimisationStage(PipelineState& s) {
   Point2 previous = s.problem.start;
   for (std::size_t k = 1; k + 1 < descent.size() || (s.stuck && k < descent.size()); ++k) {
     if (s.stop.shouldStop())
-      return s.stopped("optimisation");
+      return s.stopped();
     const int node = descent[k];
     bool fallback = false;
     const SearchRegion region = blockSearchRegion(s, node, previous, reached, &fallback);
@@ -50,9 +50,8 @@ StageOutcome optimisationStage(PipelineState& s) {
   }
   s.result.diagnostics["region_fallbacks"] = regionFallbacks;
   s.result.diagnostics["evaluations"] = evaluations;
-  s.timer.lap("optimisation");
   if (s.stop.shouldStop())
-    return s.stopped("optimisation");
+    return s.stopped();
   return StageOutcome::Continue;
 }
 

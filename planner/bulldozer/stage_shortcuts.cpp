@@ -27,8 +27,7 @@ StageOutcome shortcutsStage(PipelineState& s) {
     applyShortcuts(s.map(), result.path, &result.segmentKinds, s.stop, cost,
                    s.record ? &s.record->shortcuts : nullptr);
   if (s.stop.shouldStop())
-    return s.stopped("shortcuts");
-  s.timer.lap("shortcuts");
+    return s.stopped();
   result.diagnostics["waypoints"] = static_cast<double>(result.path.size());
   if (s.radiusPx > 0.0 || s.cost->active())
     reportClearance(s.cache->clearanceField(), result.path, s.radiusPx, s.wantPx,

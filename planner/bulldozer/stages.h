@@ -46,9 +46,9 @@ inline constexpr Stage kBulldozerStages[] = {
 };
 // clang-format on
 
-// Runs `stages` in order until one ends the run (or all ran); after each one, hands the state to
-// `observer` (optional).
-void runStages(std::span<const Stage> stages, PipelineState& state,
-               PipelineObserver* observer = nullptr);
+// Runs the state's stages in order until one ends the run (or all ran). It times each one under
+// its name (Result::timings), reports "k of n done" through the stop condition, and after each
+// one hands the state to `observer` (optional); the stages themselves only do their work.
+void runStages(PipelineState& state, PipelineObserver* observer = nullptr);
 
 }  // namespace bd

@@ -18,4 +18,11 @@ const char* toString(PlanStatus status) {
   return "Unknown";
 }
 
+double Result::phaseMs(const std::string& phase) const {
+  for (const PhaseTiming& t : timings)
+    if (t.phase == phase)
+      return t.ms;
+  return 0.0;
+}
+
 }  // namespace bd

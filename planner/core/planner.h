@@ -16,6 +16,8 @@
 
 namespace bd {
 
+struct BulldozerArtifacts;  // planner/bulldozer/artifacts.h
+
 enum class PlanStatus {
   Success,       // path from start to goal, collision-free
   NoPath,        // start and goal are not connected
@@ -43,6 +45,9 @@ struct Problem {
   Point2 start;
   Point2 goal;
   ParameterSet parameters;
+  // Ask the planner to record how it built the path (Bulldozer: Result::artifacts->construction,
+  // for teaching). The path is the same either way.
+  bool record = false;
 };
 
 struct PhaseTiming {
@@ -68,8 +73,14 @@ struct Result {
   std::string stoppedIn;
   double totalMs = 0.0;
   std::map<std::string, double> diagnostics;  // e.g. "fill_iterations", "expanded_nodes"
+  // What the planner built on the way, for the views and the command line: Bulldozer's field,
+  // blocks, fill, descent and construction record (planner/bulldozer/artifacts.h); null for the
+  // other planners, and when the run ended before the field was built.
+  std::shared_ptr<const BulldozerArtifacts> artifacts;
 
   bool ok() const { return status == PlanStatus::Success; }
+  // The time of phase `phase` (timings), 0 when the planner has no such phase.
+  double phaseMs(const std::string& phase) const;
 };
 
 class Planner {

@@ -10,6 +10,8 @@
 #include <cmath>
 
 #include "planner/map/inflation.h"
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "widgets/canvas/overlay_painter.h"
 #include "widgets/document/map_document.h"
 #include "widgets/marker_style.h"
@@ -181,8 +183,8 @@ void MapCanvas::updateImage(const QRect& region) {
 
 double MapCanvas::robotRadius() const {
   try {
-    return std::stod(m_document->parameters().raw("robot-radius").value_or("0"));
-  } catch (const std::exception&) {
+    return bd::robotFootprint(m_document->parameters()).radius;
+  } catch (const InputError&) {
     return 0.0;
   }
 }

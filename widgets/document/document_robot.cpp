@@ -5,27 +5,21 @@
 
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
 
-namespace {
-
-// The parameter's value as a number: its value in `parameters`, else its default; 0 when the
-// planner does not have it.
-double valueOf(const ParameterSpecs& specs, const ParameterSet& parameters, const char* name) {
-  const ParameterSpec* spec = findSpec(specs, name);
-  if (!spec)
-    return 0.0;
-  return QString::fromStdString(parameters.raw(name).value_or(spec->defaultValue)).toDouble();
-}
-
-}  // namespace
-
 DocumentRobot robotOf(const ParameterSpecs& specs, const ParameterSet& parameters) {
   DocumentRobot robot;
-  robot.radius = valueOf(specs, parameters, "robot-radius");
-  robot.clearance = valueOf(specs, parameters, "clearance");
+  RobotFootprint footprint;
+  try {
+    footprint = robotFootprint(parameters);
+  } catch (const InputError&) {  // a malformed number reads as none, as before
+  }
+  robot.radius = findSpec(specs, "robot-radius") ? footprint.radius : 0.0;
+  robot.clearance = findSpec(specs, "clearance") ? footprint.clearance : 0.0;
   robot.kind = robot.radius == 0.0 && robot.clearance == 0.0 ? DocumentRobot::Kind::Point
                                                              : DocumentRobot::Kind::Custom;
   const bool hasClearance = findSpec(specs, "clearance") != nullptr;

@@ -22,28 +22,28 @@ FillExplorerDock::FillExplorerDock(QWidget* parent) : QDockWidget(parent) {
 }
 
 void FillExplorerDock::setPlan(const std::optional<PlanResponse>& plan) {
-  if (!plan || !plan->field)
+  if (!plan || !plan->result.artifacts)
     return;  // another planner's result: keep showing the last fill
   m_pending = plan;
   m_debounce.start();
 }
 
 void FillExplorerDock::refresh() {
-  if (!isVisible() || !m_pending || m_pending->field == m_shown)
+  if (!isVisible() || !m_pending || m_pending->result.artifacts == m_shown)
     return;
-  m_shown = m_pending->field;
+  m_shown = m_pending->result.artifacts;
   m_explorer->setScene(fillSceneOf(*m_pending));
 }
 
 FillScene fillSceneOf(const PlanResponse& plan) {
   FillScene scene;
-  if (!plan.field)
+  if (!plan.result.artifacts)
     return scene;
-  const FieldSnapshot& field = *plan.field;
+  const BulldozerArtifacts& field = *plan.result.artifacts;
   const OccupancyGrid empty;
   const OccupancyGrid& map = plan.problem.map ? *plan.problem.map : empty;
   const int goalBlock = field.blocks.nodeAt(plan.problem.goal);
-  scene = makeFillScene(map, field.potential, field.blocks, goalBlock, field.fill,
+  scene = makeFillScene(map, field.field, field.blocks, goalBlock, field.fill,
                         plan.problem.goal, plan.problem.start);
   scene.path = plan.result.path;
   scene.construction = field.construction;

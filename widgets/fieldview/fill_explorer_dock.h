@@ -25,8 +25,8 @@ class FillExplorerDock : public QDockWidget {
   // The newest plan (any planner; only a Bulldozer plan carries a fill to show).
   void setPlan(const std::optional<PlanResponse>& plan);
   FillExplorer* explorer() const { return m_explorer; }
-  // The snapshot shown now (null before the first Bulldozer plan).
-  const FieldSnapshot* shownField() const { return m_shown.get(); }
+  // The Bulldozer run shown now (null before the first Bulldozer plan).
+  const BulldozerArtifacts* shownArtifacts() const { return m_shown.get(); }
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -38,10 +38,10 @@ class FillExplorerDock : public QDockWidget {
   FillExplorer* m_explorer = nullptr;
   QTimer m_debounce;
   std::optional<PlanResponse> m_pending;
-  std::shared_ptr<const FieldSnapshot> m_shown;
+  std::shared_ptr<const BulldozerArtifacts> m_shown;
 };
 
-// The scene of one Bulldozer plan (its map, goal and start, and its field snapshot).
+// The scene of one Bulldozer plan (its map, goal and start, and its artifacts).
 FillScene fillSceneOf(const PlanResponse& plan);
 
 }  // namespace bd

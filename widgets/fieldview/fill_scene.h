@@ -128,7 +128,7 @@ FillScene makeFillScene(const OccupancyGrid& map, const SceneField& field, const
                         std::optional<Point2> start = std::nullopt);
 
 struct BulldozerArtifacts;
-// The scene of a BulldozerPlanner run (BulldozerPlanner::lastArtifacts()).
+// The scene of a BulldozerPlanner run (Result::artifacts).
 // `path`: the run's Result::path, drawn on the views.
 FillScene fillSceneOf(const BulldozerArtifacts& artifacts, Point2 goal,
                       std::optional<Point2> start = std::nullopt, const Path& path = {});

@@ -21,6 +21,8 @@
 
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/compare/compare_dock.h"
 #include "widgets/document/map_document.h"
@@ -505,8 +507,11 @@ void MainWindow::createDocks() {
     if (plan->result.path == m_trackedPath)
       return;
     m_trackedPath = plan->result.path;
-    const std::string radius = plan->problem.parameters.raw("robot-radius").value_or("0");
-    m_trackingPanel->setRobotRadius(QString::fromStdString(radius).toDouble());
+    try {
+      m_trackingPanel->setRobotRadius(robotFootprint(plan->problem.parameters).radius);
+    } catch (const InputError&) {
+      m_trackingPanel->setRobotRadius(0.0);
+    }
     m_trackingPanel->setProblem(*plan->problem.map, plan->result.path);
   };
   connect(&m_trackingUpdate, &QTimer::timeout, this, updateTracking);
@@ -522,7 +527,8 @@ void MainWindow::createDocks() {
   connect(fillDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     m_planner->setRecording(visible);
     const auto& shown = m_canvas->plan();
-    if (visible && shown && shown->field && !shown->field->construction && !m_planner->isBusy())
+    if (visible && shown && shown->result.artifacts && !shown->result.artifacts->construction &&
+        !m_planner->isBusy())
       plan();
   });
   // The planners side by side on the current map (issue 12), on demand (View menu).
@@ -582,10 +588,11 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                              .arg(w.x, 0, 'f', 2)
                              .arg(w.y, 0, 'f', 2));
   const auto& plan = m_canvas->plan();
-  const FieldSnapshot* field = plan && plan->field && m_document->isSnapshot(plan->problem.map)
-                                   ? plan->field.get()
-                                   : nullptr;
-  if (!field || !field->potential.inBounds(c)) {
+  const BulldozerArtifacts* field =
+      plan && plan->result.artifacts && m_document->isSnapshot(plan->problem.map)
+          ? plan->result.artifacts.get()
+          : nullptr;
+  if (!field || !field->field.inBounds(c)) {
     const int s = m_document->blockSize();
     const int cols = (map.width() + s - 1) / s;
     m_blockLabel->setText(tr("block %L1").arg((c.row / s) * cols + c.col / s + 1));
@@ -604,7 +611,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                 ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
                 : tr(" value %L1").arg(before, 0, 'f', 2);
   }
-  text += tr("  potential %L1").arg(field->potential.at(c), 0, 'f', 2);
+  text += tr("  potential %L1").arg(field->field.at(c), 0, 'f', 2);
   m_blockLabel->setText(text);
 }
 

@@ -8,6 +8,7 @@
 #include "planner/core/input_error.h"
 #include "planner/link/mission_items.h"
 #include "planner/registry/planner_registry.h"
+#include "planner/core/robot_footprint.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"
@@ -24,14 +25,8 @@ namespace {
 
 // The robot radius (metres) the plan's obstacles were inflated by; 0 for a planner without one.
 double plannedRobotRadius(const PlanResponse& plan) {
-  const auto planner = makePlanner(plan.plannerName);
-  if (!planner)
-    return 0.0;
-  const ParameterSpecs specs = planner->parameters();
-  const bool has = std::any_of(specs.begin(), specs.end(),
-                               [](const ParameterSpec& s) { return s.name == "robot-radius"; });
   try {
-    return has ? getDouble(specs, plan.problem.parameters, "robot-radius") : 0.0;
+    return robotFootprint(plan.problem.parameters).radius;
   } catch (const InputError&) {
     return 0.0;
   }

@@ -22,7 +22,7 @@ PlanController::~PlanController() {
 
 quint64 PlanController::request(const std::string& plannerName, Problem problem) {
   PlanRequest request{m_nextId++, plannerName, std::move(problem)};
-  request.record = m_record;
+  request.problem.record = m_record;
   const quint64 id = request.id;
   if (m_running) {
     m_running->cancel();  // the newest wins: stop the running plan, replace the queued one

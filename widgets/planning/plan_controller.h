@@ -24,7 +24,7 @@ class PlanController : public QObject {
   // Queues a plan of `problem`; returns its id.
   quint64 request(const std::string& plannerName, Problem problem);
   void cancel();  // cancels the running and the queued plan
-  // The next requests ask a Bulldozer run to record how it built the path (PlanRequest::record):
+  // The next requests ask a Bulldozer run to record how it built the path (Problem::record):
   // on while the Fill dock is shown.
   void setRecording(bool on) { m_record = on; }
   bool isRecording() const { return m_record; }

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <exception>
 
-#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/registry/planner_registry.h"
 
 namespace bd {
@@ -33,13 +32,7 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
       observed.setProgressObserver([this, id = request.id](const PlanProgress& p) {
         emit progressed(id, p.done, p.total, QString::fromStdString(p.phase));
       });
-      auto* bulldozer = dynamic_cast<BulldozerPlanner*>(planner.get());
-      if (bulldozer)
-        bulldozer->setRecording(request.record);
       response.result = planner->solve(request.problem, observed);
-      if (bulldozer)
-        if (const BulldozerArtifacts* a = bulldozer->lastArtifacts())
-          response.field = fieldSnapshotOf(*a);
     } catch (const std::exception& e) {
       response.result = Result{};
       response.result.status = PlanStatus::InvalidParameters;
@@ -49,11 +42,6 @@ void PlanWorker::plan(const PlanRequest& request, const StopCondition& stop) {
   response.wallMs =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
   emit finished(response);
-}
-
-std::shared_ptr<const FieldSnapshot> fieldSnapshotOf(const BulldozerArtifacts& a) {
-  return std::make_shared<const FieldSnapshot>(
-      FieldSnapshot{a.field, a.blocks, a.fill, a.construction});
 }
 
 }  // namespace bd

@@ -35,10 +35,6 @@ class PlanWorker : public QObject {
   std::map<std::string, std::unique_ptr<Planner>> m_planners;
 };
 
-struct BulldozerArtifacts;
-// What the GUI keeps of a Bulldozer run (the status bar's readout, the Fill dock).
-std::shared_ptr<const FieldSnapshot> fieldSnapshotOf(const BulldozerArtifacts& artifacts);
-
 }  // namespace bd
 
 Q_DECLARE_METATYPE(bd::StopCondition)

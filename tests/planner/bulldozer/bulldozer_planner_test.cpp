@@ -48,8 +48,8 @@ TEST(BulldozerPlanner, EscapesAUTrapFromInside) {
     EXPECT_FALSE(r.keyPoints.empty());
     for (Point2 k : r.keyPoints)
       EXPECT_TRUE(s.map.isFree(k));
-    ASSERT_TRUE(planner.lastArtifacts());
-    EXPECT_EQ(planner.lastArtifacts()->descent.back(), planner.lastArtifacts()->goalBlock);
+    ASSERT_TRUE(r.artifacts);
+    EXPECT_EQ(r.artifacts->descent.back(), r.artifacts->goalBlock);
   }
 }
 

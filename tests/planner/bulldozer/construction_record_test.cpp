@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The path-construction record (BulldozerPlanner::setRecording, construction_record.h): recording
+// The path-construction record (Problem::record, construction_record.h): recording
 // changes nothing of the result, and what it recorded agrees with the run, checked against the
 // artifacts, the map and the final path rather than against the recording code.
 #include "planner/bulldozer/construction_record.h"
@@ -82,16 +82,16 @@ std::vector<Case> cases() {
 
 struct PlanRun {
   Result result;
-  std::unique_ptr<BulldozerArtifacts> artifacts;  // a copy of the planner's, when it kept them
+  std::shared_ptr<const BulldozerArtifacts> artifacts;  // the result's, when it has them
 };
 
 PlanRun plan(const Case& c, bool record) {
   BulldozerPlanner planner;
-  planner.setRecording(record);
   PlanRun run;
-  run.result = planner.solve({c.map, c.start, c.goal, c.parameters}, StopCondition::never());
-  if (const BulldozerArtifacts* a = planner.lastArtifacts())
-    run.artifacts = std::make_unique<BulldozerArtifacts>(*a);
+  Problem problem{c.map, c.start, c.goal, c.parameters};
+  problem.record = record;
+  run.result = planner.solve(problem, StopCondition::never());
+  run.artifacts = run.result.artifacts;
   return run;
 }
 
@@ -142,14 +142,14 @@ TEST(ConstructionRecord, RecordingChangesNothingOfTheResult) {
 TEST(ConstructionRecord, OneInstanceTurnedOnAndOffAgain) {
   const Case c = mapCases()[2];  // map3: detours and shortcuts
   BulldozerPlanner planner;
-  const Problem problem{c.map, c.start, c.goal, c.parameters};
+  Problem problem{c.map, c.start, c.goal, c.parameters};
   const Result first = planner.solve(problem, StopCondition::never());
-  planner.setRecording(true);
+  problem.record = true;
   const Result recorded = planner.solve(problem, StopCondition::never());
-  ASSERT_TRUE(planner.lastArtifacts()->construction.has_value());
-  planner.setRecording(false);
+  ASSERT_TRUE(recorded.artifacts->construction.has_value());
+  problem.record = false;
   const Result again = planner.solve(problem, StopCondition::never());
-  EXPECT_FALSE(planner.lastArtifacts()->construction.has_value());
+  EXPECT_FALSE(again.artifacts->construction.has_value());
   EXPECT_EQ(recorded.path, first.path);
   EXPECT_EQ(again.path, first.path);
 }

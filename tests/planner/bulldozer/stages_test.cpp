@@ -119,14 +119,17 @@ TEST(PipelineStages, BulldozeBuildsWhatThePlannerBuilds) {
         const LoadedMap m = paperMap(name);
         BulldozerPlanner planner;
         const ParameterSet p{{"fill", fill}, {"connectivity", connectivity}, {"fallback", "false"}};
-        planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, p},
-                      StopCondition::never());
-        const BulldozerArtifacts* a = planner.lastArtifacts();
+        const Result r = planner.solve(
+            {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, p},
+            StopCondition::never());
+        const BulldozerArtifacts* a = r.artifacts.get();
         ASSERT_TRUE(a);
         const BulldozerSettings settings = BulldozerSettings::from(p);
-        const Bulldozed b = bulldoze(m.grid, *m.goal, settings.blockSize, settings.connectivity,
-                                     fillOptionsFor(settings.fill, settings.field), settings.field);
-        EXPECT_EQ(b.goalNode, a->goalBlock);
+        const Result run = bulldoze(m.grid, *m.goal, settings.blockSize, settings.connectivity,
+                                    fillOptionsFor(settings.fill, settings.field), settings.field);
+        ASSERT_TRUE(run.artifacts);
+        const BulldozerArtifacts& b = *run.artifacts;
+        EXPECT_EQ(b.goalBlock, a->goalBlock);
         EXPECT_EQ(b.blocks.values(), a->blocks.values());
         EXPECT_EQ(b.blocks.nodeCount(), a->blocks.nodeCount());
         EXPECT_EQ(b.fill.values, a->fill.values);
@@ -142,6 +145,45 @@ TEST(PipelineStages, BulldozeBuildsWhatThePlannerBuilds) {
         }
         EXPECT_EQ(b.field.full().data(), a->field.full().data());
       }
+}
+
+}  // namespace
+}  // namespace bd
+
+namespace bd {
+namespace {
+
+std::vector<std::string> phasesOf(const Result& r) {
+  std::vector<std::string> out;
+  for (const PhaseTiming& t : r.timings)
+    out.push_back(t.phase);
+  return out;
+}
+
+// runStages keeps the books from the list it runs: the timings name exactly those stages, and the
+// progress counts them ("k of n" with n the list's length), for the planner's eight and for
+// bulldoze()'s three alike; a stage stopped in is named and not reported done.
+TEST(PipelineStages, TimingsAndProgressFollowTheListBeingRun) {
+  const LoadedMap m = paperMap("map3");
+  const Result three = bulldoze(m.grid, *m.goal, 10, Connectivity::Free, FillOptions{});
+  EXPECT_EQ(phasesOf(three), (std::vector<std::string>{"field", "blocks", "fill"}));
+  ASSERT_TRUE(three.artifacts);
+  EXPECT_FALSE(three.artifacts->fill.values.empty());
+
+  std::vector<PlanProgress> seen;
+  StopCondition stop = StopCondition::never();
+  stop.setProgressObserver([&](const PlanProgress& p) { seen.push_back(p); });
+  BulldozerPlanner planner;
+  const Result all = planner.solve(
+      {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}}, stop);
+  ASSERT_TRUE(all.ok()) << all.message;
+  EXPECT_EQ(phasesOf(all), bulldozerStageNames());
+  ASSERT_EQ(seen.size(), bulldozerStageNames().size());
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k].done, static_cast<int>(k) + 1);
+    EXPECT_EQ(seen[k].total, static_cast<int>(seen.size()));
+    EXPECT_EQ(seen[k].phase, bulldozerStageNames()[k]);
+  }
 }
 
 }  // namespace

@@ -187,8 +187,8 @@ TEST(LiteralRamp, PlanningWithItReportsTheCycle) {
   EXPECT_NE(stuck.message.find("literal ramp cycled at iteration"), std::string::npos)
       << stuck.message;
   EXPECT_EQ(stuck.diagnostics.at("fill_cycled"), 1.0);
-  ASSERT_TRUE(planner.lastArtifacts());
-  EXPECT_TRUE(planner.lastArtifacts()->fill.cycle.has_value());
+  ASSERT_TRUE(stuck.artifacts);
+  EXPECT_TRUE(stuck.artifacts->fill.cycle.has_value());
   const Result fine = planner.solve({map, *m.start, *m.goal, {}}, StopCondition::never());
   EXPECT_EQ(fine.status, PlanStatus::Success);
   EXPECT_EQ(fine.diagnostics.at("fill_cycled"), 0.0);

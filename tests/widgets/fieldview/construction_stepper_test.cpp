@@ -138,12 +138,12 @@ TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
 TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
   const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
   BulldozerPlanner planner;
-  planner.setRecording(true);
-  const Result result = planner.solve(
-      {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}}, StopCondition::never());
+  Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
+  problem.record = true;
+  const Result result = planner.solve(problem, StopCondition::never());
   ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-  ASSERT_TRUE(planner.lastArtifacts() && planner.lastArtifacts()->construction);
-  const FillScene scene = fillSceneOf(*planner.lastArtifacts(), *m.goal, *m.start, result.path);
+  ASSERT_TRUE(result.artifacts && result.artifacts->construction);
+  const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
   const ConstructionRecord& rec = *scene.construction;
   FillExplorer explorer;
   explorer.setScene(scene);

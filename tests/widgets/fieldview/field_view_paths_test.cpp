@@ -145,11 +145,10 @@ TEST(FieldViewPaths, TheDocksSceneCarriesThePlannedPathAndTheFieldOnDemand) {
   BulldozerPlanner planner;
   plan.result = planner.solve(plan.problem, StopCondition::never());
   ASSERT_EQ(plan.result.status, PlanStatus::Success);
-  plan.field = fieldSnapshotOf(*planner.lastArtifacts());
   const FillScene scene = fillSceneOf(plan);
   EXPECT_EQ(scene.path, plan.result.path);
   // The scene's field is the plan's, pixel for pixel (the planner's own full field).
-  const Grid2D<double> full = plan.field->potential.full();
+  const Grid2D<double> full = plan.result.artifacts->field.full();
   ASSERT_EQ(scene.field.width(), full.width());
   for (int r = 0; r < full.height(); r += 7)
     for (int c = 0; c < full.width(); c += 7)

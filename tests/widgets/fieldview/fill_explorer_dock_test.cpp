@@ -26,8 +26,6 @@ PlanResponse plan(const std::string& name, ParameterSet parameters = {}) {
   response.problem.parameters = std::move(parameters);
   BulldozerPlanner planner;
   response.result = planner.solve(response.problem, StopCondition::never());
-  if (const BulldozerArtifacts* a = planner.lastArtifacts())
-    response.field = fieldSnapshotOf(*a);
   return response;
 }
 
@@ -37,39 +35,39 @@ PlanResponse planMap4() {
 
 TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
   const PlanResponse plan = planMap4();
-  ASSERT_TRUE(plan.field);
+  ASSERT_TRUE(plan.result.artifacts);
   FillExplorerDock dock;
   dock.setPlan(plan);  // hidden: nothing is built yet
   QTest::qWait(300);
-  EXPECT_EQ(dock.shownField(), nullptr);
+  EXPECT_EQ(dock.shownArtifacts(), nullptr);
   dock.show();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownField() != nullptr; }, 5000));
-  EXPECT_EQ(dock.shownField(), plan.field.get());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownArtifacts() != nullptr; }, 5000));
+  EXPECT_EQ(dock.shownArtifacts(), plan.result.artifacts.get());
   FillExplorer* explorer = dock.explorer();
-  EXPECT_EQ(explorer->stepper()->stepCount(), static_cast<int>(plan.field->fill.trace.size()));
-  EXPECT_EQ(explorer->blockView()->values(), plan.field->fill.values);
+  EXPECT_EQ(explorer->stepper()->stepCount(), static_cast<int>(plan.result.artifacts->fill.trace.size()));
+  EXPECT_EQ(explorer->blockView()->values(), plan.result.artifacts->fill.values);
   EXPECT_EQ(explorer->blockView()->blockLayout().goalBlock, 85);
 
   PlanResponse other;  // another planner's result keeps the last fill on screen
   other.plannerName = "astar";
   dock.setPlan(other);
   QTest::qWait(300);
-  EXPECT_EQ(dock.shownField(), plan.field.get());
+  EXPECT_EQ(dock.shownArtifacts(), plan.result.artifacts.get());
 }
 
 // The literal ramp cycles on maps/narrow_gap: the dock's stepper, fed as the worker feeds it, ends
 // on the sentence that says where.
 TEST(FillExplorerDock, TheLiteralRampsCycleReachesTheStepper) {
   const PlanResponse literal = plan("narrow_gap.yaml", {{"fill", "literal"}});
-  ASSERT_TRUE(literal.field);
-  ASSERT_TRUE(literal.field->fill.cycle.has_value());
+  ASSERT_TRUE(literal.result.artifacts);
+  ASSERT_TRUE(literal.result.artifacts->fill.cycle.has_value());
   FillExplorerDock dock;
   dock.show();
   dock.setPlan(literal);
-  ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownField() != nullptr; }, 5000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownArtifacts() != nullptr; }, 5000));
   const QString text = dock.explorer()->stepper()->text();
   EXPECT_TRUE(text.contains(QStringLiteral("The literal ramp cycles at iteration %1")
-                                .arg(literal.field->fill.cycle->iteration)))
+                                .arg(literal.result.artifacts->fill.cycle->iteration)))
       << text.toStdString();
 }
 

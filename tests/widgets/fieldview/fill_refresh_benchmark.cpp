@@ -56,7 +56,6 @@ int main(int argc, char** argv) {
     plan.problem.parameters = loaded.parameters;
     bd::BulldozerPlanner planner;
     plan.result = planner.solve(plan.problem, bd::StopCondition());
-    plan.field = bd::fieldSnapshotOf(*planner.lastArtifacts());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fill_refresh_benchmark: %s\n", e.what());
     return 1;
@@ -80,7 +79,7 @@ int main(int argc, char** argv) {
   }
   const bd::OccupancyGrid& map = *plan.problem.map;
   std::printf("%s: %dx%d, %d blocks, %zu fill steps, %d runs\n", qPrintable(args[1]), map.width(),
-              map.height(), plan.field->blocks.count(), plan.field->fill.trace.size(), runs);
+              map.height(), plan.result.artifacts->blocks.count(), plan.result.artifacts->fill.trace.size(), runs);
   std::printf("scene (fillSceneOf)   median %8.1f ms\n", medianOf(sceneMs));
   std::printf("explorer.setScene     median %8.1f ms\n", medianOf(showMs));
   std::printf("refresh total         median %8.1f ms\n", medianOf(sceneMs) + medianOf(showMs));

@@ -135,11 +135,11 @@ TEST(FillStepper, ARaisedPartIsNamedByItsBlock) {
 TEST(FillStepper, TheLiteralRampsLastStepExplainsTheCycle) {
   const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml");
   BulldozerPlanner planner;
-  planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
-                 {{"fill", "literal"}}},
-                StopCondition::never());
-  ASSERT_TRUE(planner.lastArtifacts());
-  const FillScene scene = fillSceneOf(*planner.lastArtifacts(), *m.goal, *m.start);
+  const Result r = planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start,
+                                  *m.goal, {{"fill", "literal"}}},
+                                 StopCondition::never());
+  ASSERT_TRUE(r.artifacts);
+  const FillScene scene = fillSceneOf(*r.artifacts, *m.goal, *m.start);
   ASSERT_TRUE(scene.fill.cycle.has_value());
   const FillCycle& c = *scene.fill.cycle;
   FillStepper stepper;

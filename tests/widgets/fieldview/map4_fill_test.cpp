@@ -30,11 +30,11 @@ struct Map4Run {
 Map4Run runMap4(Connectivity connectivity) {
   Map4Run run;
   run.map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
-  Bulldozed b = bulldoze(run.map.grid, *run.map.goal, 10, connectivity, FillOptions{});
-  run.field = b.field.full();
-  run.blocks = std::move(b.blocks);
-  run.goalBlock = b.goalNode;
-  run.fill = std::move(b.fill);
+  const Result r = bulldoze(run.map.grid, *run.map.goal, 10, connectivity, FillOptions{});
+  run.field = r.artifacts->field.full();
+  run.blocks = r.artifacts->blocks;
+  run.goalBlock = r.artifacts->goalBlock;
+  run.fill = r.artifacts->fill;
   return run;
 }
 
@@ -132,8 +132,8 @@ TEST(FieldViewsOnMap4, SceneOfTheBulldozerPlannersArtifacts) {
   problem.map = std::make_shared<const OccupancyGrid>(map.grid);
   problem.start = *map.start;
   problem.goal = *map.goal;
-  planner.solve(problem, StopCondition::never());
-  const BulldozerArtifacts* artifacts = planner.lastArtifacts();
+  const Result result = planner.solve(problem, StopCondition::never());
+  const BulldozerArtifacts* artifacts = result.artifacts.get();
   ASSERT_NE(artifacts, nullptr);
   const FillScene scene = fillSceneOf(*artifacts, *map.goal, *map.start);
   EXPECT_EQ(scene.blocks.goalBlock, artifacts->goalBlock);

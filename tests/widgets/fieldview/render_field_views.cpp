@@ -56,14 +56,15 @@ int main(int argc, char** argv) {
     const bd::Connectivity connectivity = parser.value("connectivity") == "free"
                                               ? bd::Connectivity::Free
                                               : bd::Connectivity::Geometric;
-    const bd::Bulldozed run = bd::bulldoze(
+    const bd::Result run = bd::bulldoze(
         loaded.grid, *loaded.goal, s, connectivity,
         bd::fillOptionsFor(parser.value("fill") == "flood" ? bd::FillStrategy::PriorityFlood
                                                            : bd::FillStrategy::PaperRamp,
                            params),
         params);
-    scene = bd::makeFillScene(loaded.grid, run.field, run.blocks, run.goalNode, run.fill,
-                              *loaded.goal, loaded.start);
+    const bd::BulldozerArtifacts& a = *run.artifacts;
+    scene = bd::makeFillScene(loaded.grid, a.field, a.blocks, a.goalBlock, a.fill, *loaded.goal,
+                              loaded.start);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fieldview_render: %s\n", e.what());
     return 1;

@@ -34,26 +34,26 @@ TEST(PlanWorker, RecordsThePathConstructionOnlyWhenTheRequestAsks) {
   request.id = 1;
   const PlanResponse plain = planOnce(worker, request);
   ASSERT_TRUE(plain.result.ok()) << plain.result.message;
-  ASSERT_TRUE(plain.field);
-  EXPECT_FALSE(plain.field->construction.has_value());
-  EXPECT_FALSE(plain.field->fill.values.empty());
-  EXPECT_EQ(plain.field->fill.trace.size(),
+  ASSERT_TRUE(plain.result.artifacts);
+  EXPECT_FALSE(plain.result.artifacts->construction.has_value());
+  EXPECT_FALSE(plain.result.artifacts->fill.values.empty());
+  EXPECT_EQ(plain.result.artifacts->fill.trace.size(),
             static_cast<std::size_t>(plain.result.diagnostics.at("fill_iterations")));
 
   request.id = 2;
-  request.record = true;
+  request.problem.record = true;
   const PlanResponse recorded = planOnce(worker, request);  // the same planner instance
-  ASSERT_TRUE(recorded.field);
-  ASSERT_TRUE(recorded.field->construction.has_value());
-  EXPECT_EQ(recorded.field->construction->joined.size(), recorded.result.keyPoints.size() + 2);
-  EXPECT_FALSE(recorded.field->construction->searches.empty());
+  ASSERT_TRUE(recorded.result.artifacts);
+  ASSERT_TRUE(recorded.result.artifacts->construction.has_value());
+  EXPECT_EQ(recorded.result.artifacts->construction->joined.size(), recorded.result.keyPoints.size() + 2);
+  EXPECT_FALSE(recorded.result.artifacts->construction->searches.empty());
   EXPECT_EQ(recorded.result.path, plain.result.path);
 
   request.id = 3;
-  request.record = false;  // and off again
+  request.problem.record = false;  // and off again
   const PlanResponse again = planOnce(worker, request);
-  ASSERT_TRUE(again.field);
-  EXPECT_FALSE(again.field->construction.has_value());
+  ASSERT_TRUE(again.result.artifacts);
+  EXPECT_FALSE(again.result.artifacts->construction.has_value());
 }
 
 }  // namespace
