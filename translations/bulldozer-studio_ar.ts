@@ -30,7 +30,7 @@
 <context>
     <name>DocumentRobot</name>
     <message>
-        <location filename="../widgets/document/document_robot.cpp" line="+64"/>
+        <location filename="../widgets/document/document_robot.cpp" line="+58"/>
         <source>Point robot (the paper)</source>
         <translation>روبوت نقطي (كما في البحث)</translation>
     </message>
@@ -242,6 +242,21 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>after the shortcuts, pull the path taut around the obstacle corners in its own corridor (not in the paper)</source>
+        <translation>بعد الاختصارات، شدّ المسار حول زوايا العوائق داخل ممرّه نفسه (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
+        <translation>بعد الانحدار، ابنِ المسار عبر أقصر سلسلة من الكتل بدلًا من سلسلة الانحدار إذا كانت هذه أطول بأكثر من 3% (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
+        <translation>full (مراحل البحث مع فحص الممرّ والمسار المشدود) أو paper (بناء البحث بعينه: لا فحص للممرّ ولا مسار مشدود، أيًّا كانت قيمتا ‎--corridor و‎--taut)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
         <translation>إذا علِق الانحدار عبر الكتل، يُكمَل المسار بخوارزمية دايكسترا على الشبكة (يُذكر ذلك في التشخيص)</translation>
     </message>
@@ -1577,7 +1592,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+103"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+105"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
@@ -1809,7 +1824,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location line="+89"/>
         <source>outside the map</source>
         <translation>خارج الخريطة</translation>
     </message>
@@ -1819,7 +1834,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>بكسل (%L1، %L2)  العالم (%L3، %L4) م</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <location line="+6"/>
         <source>block %L1</source>
         <translation>الكتلة %L1</translation>
@@ -2091,7 +2106,7 @@ The previous file, if any, is unchanged.</source>
         <translation>استُعيد العمل المحفوظ تلقائيًا؛ احفظه للاحتفاظ به.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+39"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>
@@ -2164,7 +2179,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+553"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+555"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>

@@ -30,7 +30,7 @@
 <context>
     <name>DocumentRobot</name>
     <message>
-        <location filename="../widgets/document/document_robot.cpp" line="+64"/>
+        <location filename="../widgets/document/document_robot.cpp" line="+58"/>
         <source>Point robot (the paper)</source>
         <translation>Punktroboter (wie im Paper)</translation>
     </message>
@@ -242,6 +242,21 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>after the shortcuts, pull the path taut around the obstacle corners in its own corridor (not in the paper)</source>
+        <translation>nach den Abkürzungen den Pfad in seinem eigenen Korridor straff um die Hindernisecken ziehen (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
+        <translation>nach dem Abstieg den Pfad stattdessen durch die kürzeste Blockkette bauen, wenn die des Abstiegs mehr als 3 % länger ist (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
+        <translation>full (die Stufen des Papers, die Korridorprüfung und der gespannte Pfad) oder paper (genau die Konstruktion des Papers: keine Korridorprüfung, kein gespannter Pfad, unabhängig von --corridor und --taut)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
         <translation>bleibt der Blockabstieg stecken, mit einem Raster-Dijkstra beenden (in der Diagnose vermerkt)</translation>
     </message>
@@ -1573,7 +1588,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+132"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+134"/>
         <location line="+312"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
@@ -1805,12 +1820,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+96"/>
         <source>px (%L1, %L2)  world (%L3, %L4) m</source>
         <translation>px (%L1, %L2)  Welt (%L3, %L4) m</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <location line="+6"/>
         <source>block %L1</source>
         <translation>Block %L1</translation>
@@ -1836,12 +1851,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>  Potential %L1</translation>
     </message>
     <message>
-        <location line="-35"/>
+        <location line="-36"/>
         <source>outside the map</source>
         <translation>außerhalb der Karte</translation>
     </message>
     <message>
-        <location line="+79"/>
+        <location line="+80"/>
         <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
@@ -2087,7 +2102,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+39"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
@@ -2160,7 +2175,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+553"/>
+        <location filename="../widgets/canvas/map_canvas.cpp" line="+555"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "planner/bulldozer/bulldozer_planner.h"
 
+#include <optional>
+#include <span>
 #include <string>
 
 #include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "planner/bulldozer/map_cache.h"
 #include "planner/bulldozer/stages.h"
 
@@ -126,8 +129,9 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.population = getInt(specs, set, "population");
   s.iterations = getInt(specs, set, "iterations");
   s.seed = static_cast<std::uint64_t>(getDouble(specs, set, "seed"));
-  s.robotRadius = getDouble(specs, set, "robot-radius");
-  s.clearance = getDouble(specs, set, "clearance");
+  const RobotFootprint footprint = robotFootprint(set);
+  s.robotRadius = footprint.radius;
+  s.clearance = footprint.clearance;
   s.shortcuts = getBool(specs, set, "shortcuts");
   s.paperStages = getChoice(specs, set, "stages") == "paper";
   s.taut = !s.paperStages && getBool(specs, set, "taut");
@@ -138,6 +142,13 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.field.repulsion = getDouble(specs, set, "repulsion");
   s.field.sigmaX = s.field.sigmaY = getDouble(specs, set, "sigma");
   return s;
+}
+
+std::vector<std::string> bulldozerStageNames() {
+  std::vector<std::string> names;
+  for (const Stage& stage : kBulldozerStages)
+    names.push_back(stage.name);
+  return names;
 }
 
 BulldozerPlanner::BulldozerPlanner() = default;
@@ -160,28 +171,35 @@ MapCache& BulldozerPlanner::mapCache(const std::shared_ptr<const OccupancyGrid>&
 }
 
 Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop) {
-  m_artifacts.reset();
-  PipelineState state(problem, stop, m_dijkstra);
+  // The settings first: they choose the stage list (--stages paper runs the paper's).
+  BulldozerSettings settings;
+  std::optional<std::string> invalid;
   try {
-    state.settings = BulldozerSettings::from(problem.parameters);
+    settings = BulldozerSettings::from(problem.parameters);
   } catch (const InputError& e) {
-    state.finish(PlanStatus::InvalidParameters, e.what());
+    invalid = e.what();
+  }
+  PipelineState state(problem, stop, m_dijkstra,
+                      settings.paperStages ? std::span<const Stage>(kPaperStages)
+                                           : std::span<const Stage>(kBulldozerStages));
+  if (invalid) {
+    state.finish(PlanStatus::InvalidParameters, *invalid);
     return std::move(state.result);
   }
+  state.settings = settings;
   if (!problem.map || problem.map->width() == 0 || problem.map->height() == 0) {
     state.finish(PlanStatus::InvalidParameters, "the problem has no map");
     return std::move(state.result);
   }
   state.fillOptions = fillOptionsFor(state.settings.fill, state.settings.field);
-  state.recording = m_recording;
   state.acquireCache = [&](bool* reused) -> MapCache& {
     return mapCache(problem.map, state.settings, reused);
   };
 
-  runStages(kBulldozerStages, state, m_observer);
+  runStages(state, m_observer);
 
   if (state.keepArtifacts)
-    m_artifacts = std::move(state.artifacts);
+    state.result.artifacts = std::move(state.artifacts);
   return std::move(state.result);
 }
 

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 // How the Bulldozer pipeline built the path after the fill, stage by stage, for teaching: the
 // descent through the filled blocks, the search for a point inside each block, the Dijkstra
-// detours, the shortcuts and the taut path. Recorded only when asked
-// (BulldozerPlanner::setRecording); normal planning records nothing. Plain value types; node ids
-// as in BlockGrid (1-based).
+// detours, the shortcuts and the taut path. Recorded only when asked (Problem::record); normal
+// planning records nothing. Plain value types; node ids as in BlockGrid (1-based).
 #pragma once
 
 #include <cstddef>

@@ -89,10 +89,8 @@ StageOutcome corridorStage(PipelineState& s) {
   if (!s.settings.corridor)
     return StageOutcome::Continue;
   BulldozerArtifacts& a = *s.artifacts;
-  if (s.stuck || a.blocks.connectivity() != Connectivity::Free || a.descent.size() < 3) {
-    s.timer.lap("corridor");
+  if (s.stuck || a.blocks.connectivity() != Connectivity::Free || a.descent.size() < 3)
     return StageOutcome::Continue;
-  }
   const double descentLength = corridorLength(s, a.descent);
   const double worthIt = descentLength / (1.0 + kCorridorMargin);
   // No chain is shorter than the straight line: when even that is not worth it, no search.
@@ -100,7 +98,7 @@ StageOutcome corridorStage(PipelineState& s) {
       distance(s.problem.start, s.problem.goal) < worthIt ? shortestCorridor(s, worthIt)
                                                          : std::vector<int>{};
   if (s.stop.shouldStop())
-    return s.stopped("corridor");
+    return s.stopped();
   const double bound = shortest.empty() ? descentLength : corridorLength(s, shortest);
   s.result.diagnostics["corridor_descent_px"] = descentLength;
   s.result.diagnostics["corridor_bound_px"] = bound;
@@ -108,7 +106,6 @@ StageOutcome corridorStage(PipelineState& s) {
   s.result.diagnostics["corridor_switched"] = switched ? 1 : 0;
   if (switched)
     a.corridor = shortest;
-  s.timer.lap("corridor");
   return StageOutcome::Continue;
 }
 

@@ -27,8 +27,7 @@ StageOutcome shortcutsStage(PipelineState& s) {
     applyShortcuts(s.map(), result.path, &result.segmentKinds, s.stop, cost,
                    s.record ? &s.record->shortcuts : nullptr);
   if (s.stop.shouldStop())
-    return s.stopped("shortcuts");
-  s.timer.lap("shortcuts");
+    return s.stopped();
   if (s.settings.taut)
     return StageOutcome::Continue;
   return succeed(s);

@@ -16,8 +16,7 @@ StageOutcome tautStage(PipelineState& s) {
   const TautStats stats = pullTaut(s.map(), result.path, &result.segmentKinds, s.stop,
                                    s.cost->active() ? s.cost : nullptr);
   if (s.stop.shouldStop())
-    return s.stopped("taut");
-  s.timer.lap("taut");
+    return s.stopped();
   result.diagnostics["taut_moves"] = stats.moves;
   result.diagnostics["taut_rejected"] = stats.rejected;
   result.diagnostics["taut_gained_px"] = stats.lengthBefore - stats.lengthAfter;

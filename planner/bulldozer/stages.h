@@ -22,7 +22,7 @@ StageOutcome fillStage(PipelineState& s);
 StageOutcome descentStage(PipelineState& s);
 // Not in the paper: the descent's corridor against the shortest chain on the block graph; the
 // shorter one when the descent's is longer by more than kCorridorMargin (artifacts->corridor).
-// Skipped with --stages paper or --corridor false.
+// Not in --stages paper's list; does nothing with --corridor false.
 StageOutcome corridorStage(PipelineState& s);
 inline constexpr double kCorridorMargin = 0.03;
 // The point of lowest potential inside every block of the corridor (the descent's, unless the
@@ -33,7 +33,7 @@ StageOutcome detoursStage(PipelineState& s);
 // Waypoints whose neighbours see each other dropped; the run's Success when the taut stage is off.
 StageOutcome shortcutsStage(PipelineState& s);
 // Not in the paper: the path pulled taut in its corridor (planner/paths/taut_path.h); the run's
-// Success. Skipped (the run ends with the shortcuts) with --stages paper or --taut false.
+// Success. Not in --stages paper's list; with --taut false the run ends with the shortcuts.
 StageOutcome tautStage(PipelineState& s);
 // The run's Success after the last stage that ran: the clearance reported, the artifacts kept.
 StageOutcome succeed(PipelineState& s);
@@ -57,11 +57,22 @@ inline constexpr Stage kBulldozerStages[] = {
     {"shortcuts", shortcutsStage},
     {"taut", tautStage},
 };
+// --stages paper: exactly the paper's construction ("k of 8"); the run ends with the shortcuts.
+inline constexpr Stage kPaperStages[] = {
+    {"inflate", inflateStage},
+    {"field", fieldStage},
+    {"blocks", blocksStage},
+    {"fill", fillStage},
+    {"descent", descentStage},
+    {"optimisation", optimisationStage},
+    {"detours", detoursStage},
+    {"shortcuts", shortcutsStage},
+};
 // clang-format on
 
-// Runs `stages` in order until one ends the run (or all ran); after each one, hands the state to
-// `observer` (optional).
-void runStages(std::span<const Stage> stages, PipelineState& state,
-               PipelineObserver* observer = nullptr);
+// Runs the state's stages in order until one ends the run (or all ran). It times each one under
+// its name (Result::timings), reports "k of n done" through the stop condition, and after each
+// one hands the state to `observer` (optional); the stages themselves only do their work.
+void runStages(PipelineState& state, PipelineObserver* observer = nullptr);
 
 }  // namespace bd

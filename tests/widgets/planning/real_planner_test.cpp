@@ -28,7 +28,8 @@ namespace {
 constexpr int kLong = 30000;  // ms: generous, for a loaded 2-core machine
 
 // Where the worker's plan is held: every plan's stop checks are counted; when armed, the plan's
-// last-but-one check (after the points in the blocks are chosen: the detours' or the shortcuts')
+// last-but-one check (after the points in the blocks are chosen: the detours', the shortcuts' or
+// the taut path's)
 // waits until the test releases it, then answers with the GUI's own stop condition.
 struct Hold {
   std::atomic<bool> armed{false};
@@ -131,7 +132,8 @@ TEST_F(RealPlannerTest, PlansCancelsMidPlanAndReplans) {
   m_hold->released = true;
   ASSERT_TRUE(waitForShown(PlanStatus::Cancelled));
   EXPECT_TRUE(m_window->canvas()->plan()->result.stoppedIn == "detours" ||
-              m_window->canvas()->plan()->result.stoppedIn == "shortcuts")
+              m_window->canvas()->plan()->result.stoppedIn == "shortcuts" ||
+              m_window->canvas()->plan()->result.stoppedIn == "taut")
       << m_window->canvas()->plan()->result.stoppedIn;
   const Result& cancelled = m_window->canvas()->plan()->result;
   EXPECT_TRUE(cancelled.path.empty()) << cancelled.path.size() << " waypoints shown";
