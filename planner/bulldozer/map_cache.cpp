@@ -2,6 +2,7 @@
 #include "planner/bulldozer/map_cache.h"
 
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/paths/taut_path.h"
 
 namespace bd {
 
@@ -58,6 +59,21 @@ const ClearanceCost& MapCache::clearanceCost(double wantPx) {
   if (m_cost.wantPx() != wantPx)
     m_cost = ClearanceCost(clearanceField(), wantPx);
   return m_cost;
+}
+
+const CornerIndex& MapCache::corners() {
+  if (!m_corners)
+    m_corners = std::make_unique<CornerIndex>(mapCornerIndex(*m_planningMap));
+  return *m_corners;
+}
+
+const CornerIndex& MapCache::comfortCorners(double wantPx) {
+  if (!m_comfortCorners || m_comfortCornersWantPx != wantPx) {
+    m_comfortCorners =
+        std::make_unique<CornerIndex>(comfortCornerIndex(*m_planningMap, clearanceCost(wantPx)));
+    m_comfortCornersWantPx = wantPx;
+  }
+  return *m_comfortCorners;
 }
 
 }  // namespace bd

@@ -13,6 +13,7 @@
 #include "planner/field/potential_field.h"
 #include "planner/paths/clearance.h"
 #include "planner/paths/clearance_cost.h"
+#include "planner/paths/corner_index.h"
 #include "planner/paths/problem_checks.h"
 
 namespace bd {
@@ -42,6 +43,10 @@ class MapCache {
   const BlockGrid& blockTopology(int blockSize, Connectivity connectivity, bool* reused);
   const ClearanceField& clearanceField();  // of the map as given
   const ClearanceCost& clearanceCost(double wantPx);
+  // The taut path's corner indexes (planner/paths/taut_path.h) on the planning map: its blocked
+  // pixels, and those with the pixels short of clearanceCost(wantPx)'s clearance.
+  const CornerIndex& corners();
+  const CornerIndex& comfortCorners(double wantPx);
 
  private:
   std::shared_ptr<const OccupancyGrid> m_map;  // held, so the key's address cannot be reused
@@ -55,6 +60,9 @@ class MapCache {
   BlockGrid m_blocks;
   std::unique_ptr<ClearanceField> m_clearance;
   ClearanceCost m_cost;
+  std::unique_ptr<CornerIndex> m_corners;
+  std::unique_ptr<CornerIndex> m_comfortCorners;
+  double m_comfortCornersWantPx = 0.0;
 };
 
 }  // namespace bd

@@ -13,8 +13,11 @@ StageOutcome tautStage(PipelineState& s) {
     s.record->taut.ran = true;
     s.record->taut.before = result.path;
   }
+  const bool comfort = s.cost->active();
+  const TautCorners corners{&s.cache->corners(),
+                            comfort ? &s.cache->comfortCorners(s.cost->wantPx()) : nullptr};
   const TautStats stats = pullTaut(s.map(), result.path, &result.segmentKinds, s.stop,
-                                   s.cost->active() ? s.cost : nullptr);
+                                   comfort ? s.cost : nullptr, corners);
   if (s.stop.shouldStop())
     return s.stopped();
   result.diagnostics["taut_moves"] = stats.moves;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "planner/paths/corner_index.h"
 #include "planner/paths/line_of_sight.h"
 
 namespace bd {
@@ -36,19 +37,16 @@ bool freeWithMargin(const OccupancyGrid& map, Point2 a, Point2 b) {
 }
 
 // What the pulling treats as an obstacle: pixels not free on the map (outside it too) and, in a
-// comfortable stretch, the pixels short of the wanted clearance.
+// comfortable stretch, the pixels short of the wanted clearance; `corners` indexes the same set.
 struct Obstacles {
   const OccupancyGrid& map;
   const ClearanceCost* comfort = nullptr;  // non-null: pixels lacking clearance are obstacles
+  const CornerIndex& corners;
 
   bool blocked(int c, int r) const {
     if (!map.isFree(c, r))
       return true;
     return comfort && comfort->lack({c, r}) > 0.0;
-  }
-  // A grid vertex is an obstacle point when it is a corner of a blocked square.
-  bool corner(int x, int y) const {
-    return blocked(x - 1, y - 1) || blocked(x, y - 1) || blocked(x - 1, y) || blocked(x, y);
   }
 };
 
@@ -99,14 +97,18 @@ std::vector<Point2> cornersInTriangle(const Obstacles& obstacles, const Triangle
       continue;
     const int x0 = static_cast<int>(std::ceil(lo - 1e-9));
     const int x1 = static_cast<int>(std::floor(hi + 1e-9));
-    // From either end inwards, so a big obstacle in the triangle costs its border, not its area.
-    auto hit = [&](int x) { return obstacles.corner(x, y) && t.contains({double(x), double(y)}); };
-    int first = x0;
-    while (first <= x1 && !hit(first))
-      ++first;
-    int last = x1;
-    while (last > first && !hit(last))
-      --last;
+    // The first and the last corner of the row in the span (the index's binary searches); a
+    // corner the span's tolerance let in but the triangle does not hold is passed over.
+    auto inside = [&](int x) { return t.contains({double(x), double(y)}); };
+    std::optional<int> from = obstacles.corners.firstFrom(y, x0, x1);
+    while (from && !inside(*from))
+      from = obstacles.corners.firstFrom(y, *from + 1, x1);
+    if (!from)
+      continue;
+    std::optional<int> to = obstacles.corners.lastUpTo(y, *from, x1);
+    while (to && *to > *from && !inside(*to))
+      to = obstacles.corners.lastUpTo(y, *from, *to - 1);
+    const int first = *from, last = to ? *to : first;
     if (first <= last) {
       corners.push_back({double(first), double(y)});
       if (last != first)
@@ -175,15 +177,17 @@ std::optional<Point2> nudged(const Obstacles& obstacles, Point2 v, Point2 prev, 
 
 class Puller {
  public:
-  Puller(const OccupancyGrid& map, const ClearanceCost* cost) : m_map(map), m_cost(cost) {}
+  Puller(const OccupancyGrid& map, const ClearanceCost* cost, TautCorners corners)
+      : m_map(map), m_cost(cost), m_corners(corners) {}
 
   // The interior points of a chain shorter than a -> p -> b that may replace it, or nothing.
-  std::optional<Path> pull(Point2 a, Point2 p, Point2 b, TautStats& stats) const {
+  std::optional<Path> pull(Point2 a, Point2 p, Point2 b, TautStats& stats) {
     const double before = distance(a, p) + distance(p, b);
     const double area = cross(b - a, p - a);
     const bool comfortable =
         m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b);
-    const Obstacles obstacles{m_map, comfortable ? m_cost : nullptr};
+    const Obstacles obstacles{m_map, comfortable ? m_cost : nullptr,
+                              comfortable ? comfortCorners() : mapCorners()};
     Path chain;
     if (std::abs(area) <= 1e-12 * std::max(1.0, distance(a, b) * distance(a, p))) {
       chain = {a, b};  // a, p, b on one line: the chord is all there is
@@ -219,8 +223,22 @@ class Puller {
   const ClearanceCost* cost() const { return m_cost; }
 
  private:
+  // The caller's indexes, else built here on first use (a pass over the whole map).
+  const CornerIndex& mapCorners() {
+    if (!m_corners.map)
+      m_corners.map = &m_ownMap.emplace(mapCornerIndex(m_map));
+    return *m_corners.map;
+  }
+  const CornerIndex& comfortCorners() {
+    if (!m_corners.comfort)
+      m_corners.comfort = &m_ownComfort.emplace(comfortCornerIndex(m_map, *m_cost));
+    return *m_corners.comfort;
+  }
+
   const OccupancyGrid& m_map;
   const ClearanceCost* m_cost;
+  TautCorners m_corners;
+  std::optional<CornerIndex> m_ownMap, m_ownComfort;
 };
 
 // Collinear corners each became a turning point of their own: drop every waypoint whose neighbours
@@ -247,8 +265,19 @@ void dropStraightThrough(const OccupancyGrid& map, Path& path, std::vector<Segme
 
 }  // namespace
 
+CornerIndex mapCornerIndex(const OccupancyGrid& map) {
+  return CornerIndex(map.width(), map.height(), [&](int c, int r) { return !map.isFree(c, r); });
+}
+
+CornerIndex comfortCornerIndex(const OccupancyGrid& map, const ClearanceCost& cost) {
+  return CornerIndex(map.width(), map.height(), [&](int c, int r) {
+    return !map.isFree(c, r) || cost.lack({c, r}) > 0.0;
+  });
+}
+
 TautStats pullTaut(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>* kinds,
-                   const StopCondition& stop, const ClearanceCost* cost) {
+                   const StopCondition& stop, const ClearanceCost* cost,
+                   const TautCorners& corners) {
   TautStats stats;
   stats.lengthBefore = stats.lengthAfter = pathLength(path);
   if (path.size() < 3)
@@ -257,7 +286,7 @@ TautStats pullTaut(const OccupancyGrid& map, Path& path, std::vector<SegmentKind
   std::vector<SegmentKind>& k = kinds ? *kinds : localKinds;
   if (k.size() + 1 != path.size())
     k.assign(path.size() - 1, SegmentKind::Straight);
-  const Puller puller(map, cost && cost->active() ? cost : nullptr);
+  Puller puller(map, cost && cost->active() ? cost : nullptr, corners);
 
   // A waypoint is looked at again only when a neighbour moved. Every accepted move shortens the
   // path by more than 1e-9 px; the guard bounds the work on adversarial input all the same.

@@ -27,6 +27,7 @@
 #include "planner/paths/clearance_cost.h"
 #include "planner/core/planner.h"
 #include "planner/core/stop_condition.h"
+#include "planner/paths/corner_index.h"
 
 namespace bd {
 
@@ -41,11 +42,21 @@ struct TautStats {
 // How far into the free pixel beside a blocked corner a turning point is put, px.
 inline constexpr double kCornerOffsetPx = 1e-5;
 
+// The blocked corners a triangle is searched for (corner_index.h): of the map, and of the map with
+// the pixels short of the cost's clearance blocked too. A planner that plans often on one map
+// keeps them (MapCache); a missing one is built by the call that needs it.
+struct TautCorners {
+  const CornerIndex* map = nullptr;
+  const CornerIndex* comfort = nullptr;
+};
+CornerIndex mapCornerIndex(const OccupancyGrid& map);
+CornerIndex comfortCornerIndex(const OccupancyGrid& map, const ClearanceCost& cost);
+
 // Pulls `path` (free on `map`, endpoints kept) taut in its homotopy class. `kinds` (optional, one
 // per segment) is kept in step: a new segment is a Detour when a segment it replaces was one.
-// `cost` (optional, active): the clearance rule above.
+// `cost` (optional, active): the clearance rule above. `corners`: the indexes, when kept.
 TautStats pullTaut(const OccupancyGrid& map, Path& path, std::vector<SegmentKind>* kinds = nullptr,
                    const StopCondition& stop = StopCondition::never(),
-                   const ClearanceCost* cost = nullptr);
+                   const ClearanceCost* cost = nullptr, const TautCorners& corners = {});
 
 }  // namespace bd
