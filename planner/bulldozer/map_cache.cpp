@@ -44,9 +44,18 @@ const std::vector<double>& MapCache::repulsiveBlockMeans(int s) {
 
 const BlockGrid& MapCache::blockTopology(int blockSize, Connectivity connectivity, bool* reused) {
   *reused = m_blocks.blockSize() == blockSize && m_blocks.connectivity() == connectivity;
-  if (!*reused)
+  if (!*reused) {
     m_blocks = makeBlockTopology(*m_planningMap, blockSize, connectivity);
+    m_landmarks.reset();
+  }
   return m_blocks;
+}
+
+const BlockLandmarks& MapCache::blockLandmarks() {
+  // 8: the bound is the best of them; more cost a pass each when first asked, fewer bound less.
+  if (!m_landmarks)
+    m_landmarks = std::make_unique<BlockLandmarks>(m_blocks, 8);
+  return *m_landmarks;
 }
 
 const ClearanceField& MapCache::clearanceField() {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/blocks/block_grid.h"
+#include "planner/blocks/block_landmarks.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/field/potential_field.h"
@@ -41,6 +42,8 @@ class MapCache {
   // Parts and connections for one block size and connectivity (values unused); `reused` says
   // whether they were built before.
   const BlockGrid& blockTopology(int blockSize, Connectivity connectivity, bool* reused);
+  // Landmark lower bounds on the block graph of the last blockTopology (the corridor stage's).
+  const BlockLandmarks& blockLandmarks();
   const ClearanceField& clearanceField();  // of the map as given
   const ClearanceCost& clearanceCost(double wantPx);
   // The taut path's corner indexes (planner/paths/taut_path.h) on the planning map: its blocked
@@ -58,6 +61,7 @@ class MapCache {
   std::vector<double> m_repulsiveMeans;
   int m_repulsiveMeansBlockSize = 0;
   BlockGrid m_blocks;
+  std::unique_ptr<BlockLandmarks> m_landmarks;  // of m_blocks
   std::unique_ptr<ClearanceField> m_clearance;
   ClearanceCost m_cost;
   std::unique_ptr<CornerIndex> m_corners;

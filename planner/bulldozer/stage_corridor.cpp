@@ -4,6 +4,8 @@
 #include <queue>
 #include <vector>
 
+#include "planner/blocks/block_landmarks.h"
+#include "planner/bulldozer/map_cache.h"
 #include "planner/bulldozer/stages.h"
 
 namespace bd {
@@ -27,11 +29,25 @@ double corridorLength(const PipelineState& s, const std::vector<int>& nodes) {
   return length;
 }
 
+// What no chain from a node to the goal's node can be shorter than: the straight line, and the
+// landmarks' bound on the centre-to-centre chain less how far the goal is from its node's centre
+// (the last edge ends at the goal, not at the centre). Consistent, as each of the two is.
+struct ToGoal {
+  const PipelineState& s;
+  const BlockLandmarks& landmarks;
+  double goalOffset;  // |goal - centre of the goal's node|
+
+  double operator()(int node, Point2 at) const {
+    return std::max(distance(at, s.problem.goal),
+                    landmarks.lowerBound(node, s.artifacts->goalBlock) - goalOffset);
+  }
+};
+
 // The shortest chain of nodes from the start's to the goal's on the block graph, an edge costing
-// the distance between the two nodes' points: A* with the straight-line distance to the goal.
-// Chains that cannot be shorter than `worthIt` are not followed: empty when there is none (or when
-// stopped), so the search only covers the ellipse of the chains that would be taken.
-std::vector<int> shortestCorridor(const PipelineState& s, double worthIt) {
+// the distance between the two nodes' points: A* with `h`. Chains that cannot be shorter than
+// `worthIt` are not followed: empty when there is none (or when stopped), so the search only covers
+// the chains that would be taken.
+std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt) {
   const BulldozerArtifacts& a = *s.artifacts;
   const BlockGrid& blocks = a.blocks;
   const auto count = static_cast<std::size_t>(blocks.nodeCount());
@@ -41,7 +57,7 @@ std::vector<int> shortestCorridor(const PipelineState& s, double worthIt) {
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   g[a.startBlock] = 0.0;
-  open.push({distance(s.problem.start, s.problem.goal), a.startBlock});
+  open.push({h(a.startBlock, s.problem.start), a.startBlock});
   while (!open.empty()) {
     if (s.stop.shouldStop())
       return {};
@@ -60,7 +76,7 @@ std::vector<int> shortestCorridor(const PipelineState& s, double worthIt) {
       const double tentative = g[u] + distance(pu, pv);
       if (tentative >= g[v])
         continue;
-      const double f = tentative + distance(pv, s.problem.goal);
+      const double f = tentative + h(v, pv);
       if (f >= worthIt)
         continue;
       g[v] = tentative;
@@ -93,10 +109,18 @@ StageOutcome corridorStage(PipelineState& s) {
     return StageOutcome::Continue;
   const double descentLength = corridorLength(s, a.descent);
   const double worthIt = descentLength / (1.0 + kCorridorMargin);
-  // No chain is shorter than the straight line: when even that is not worth it, no search.
+  // A lower bound for every chain (the landmarks', less how far start and goal are from their
+  // nodes' centres): when even that is not worth it, no search (the same answer, for the price of
+  // one look at the landmarks).
+  const ToGoal h{s, s.cache->blockLandmarks(),
+                 distance(s.problem.goal, a.blocks.centre(a.goalBlock))};
+  const double startOffset = distance(s.problem.start, a.blocks.centre(a.startBlock));
+  const double lowerBound =
+      std::max(distance(s.problem.start, s.problem.goal),
+               h.landmarks.lowerBound(a.startBlock, a.goalBlock) - h.goalOffset - startOffset);
+  s.result.diagnostics["corridor_lower_bound_px"] = lowerBound;
   const std::vector<int> shortest =
-      distance(s.problem.start, s.problem.goal) < worthIt ? shortestCorridor(s, worthIt)
-                                                         : std::vector<int>{};
+      lowerBound < worthIt ? shortestCorridor(s, h, worthIt) : std::vector<int>{};
   if (s.stop.shouldStop())
     return s.stopped();
   const double bound = shortest.empty() ? descentLength : corridorLength(s, shortest);
