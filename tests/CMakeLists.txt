@@ -19,6 +19,9 @@ gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
 # Dev program, not a test: every path of the property test's maps, for comparing two versions.
 add_executable(bulldozer_path_dump ${PROJECT_SOURCE_DIR}/tools/path_dump.cpp)
 target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_test_support)
+# Dev program: warm CPU time of the default stages against --stages paper (BENCHMARKS.md, #25).
+add_executable(bulldozer_stage_cpu_bench ${PROJECT_SOURCE_DIR}/tools/stage_cpu_bench.cpp)
+target_link_libraries(bulldozer_stage_cpu_bench PRIVATE bulldozer_planner)
 # Dev program, not a test: solve() with and without recording the path construction, timed.
 add_executable(bulldozer_recording_bench ${PROJECT_SOURCE_DIR}/tools/recording_bench.cpp)
 target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner)

@@ -41,6 +41,13 @@ void dijkstra(const BlockGrid& g, int source, double* dist) {
 }  // namespace
 
 BlockLandmarks::BlockLandmarks(const BlockGrid& g, int count) : m_nodes(g.nodeCount()) {
+  m_edgeStart.reserve(static_cast<std::size_t>(m_nodes) + 1);
+  m_edgeStart.push_back(0);
+  for (int u = 1; u <= m_nodes; ++u) {
+    for (int v : g.adjacent(u))
+      m_edges.push_back(g.passable(v) ? distance(g.centre(u), g.centre(v)) : kInf);
+    m_edgeStart.push_back(m_edges.size());
+  }
   if (m_nodes == 0 || count <= 0)
     return;
   // The largest component, and one of its nodes to start from.
@@ -63,43 +70,35 @@ BlockLandmarks::BlockLandmarks(const BlockGrid& g, int count) : m_nodes(g.nodeCo
     return;
   // Farthest-first: each landmark is the node farthest (by the least distance to those chosen)
   // from the ones before; the seed only picks the first.
-  std::vector<double> nearest(static_cast<std::size_t>(m_nodes), kInf), scratch(nearest.size());
-  dijkstra(g, seed, scratch.data());
-  auto farthest = [&](const std::vector<double>& d) {
+  std::vector<double> nearest(static_cast<std::size_t>(m_nodes), kInf), d(nearest.size());
+  dijkstra(g, seed, d.data());
+  auto farthest = [&](const std::vector<double>& from) {
     int best = 0;
     double far = -1.0;
     for (int id = 1; id <= m_nodes; ++id)
-      if (d[id - 1] < kInf && d[id - 1] > far) {
-        far = d[id - 1];
+      if (from[id - 1] < kInf && from[id - 1] > far) {
+        far = from[id - 1];
         best = id;
       }
     return best;
   };
-  int next = farthest(scratch);
-  m_distance.reserve(static_cast<std::size_t>(count) * m_nodes);
-  for (int k = 0; k < count && next; ++k) {
+  int next = farthest(d);
+  std::vector<std::vector<double>> columns;
+  while (static_cast<int>(columns.size()) < count && next) {
     m_landmarks.push_back(next);
-    m_distance.resize(static_cast<std::size_t>(k + 1) * m_nodes);
-    double* d = m_distance.data() + static_cast<std::size_t>(k) * m_nodes;
-    dijkstra(g, next, d);
-    for (int i = 0; i < m_nodes; ++i)
+    dijkstra(g, next, d.data());
+    columns.push_back(d);
+    for (std::size_t i = 0; i < nearest.size(); ++i)
       nearest[i] = std::min(nearest[i], d[i]);
     next = farthest(nearest);
     if (next && nearest[next - 1] == 0.0)
       break;  // every reached node is a landmark already
   }
-}
-
-double BlockLandmarks::lowerBound(int u, int v) const {
-  double bound = 0.0;
-  for (std::size_t k = 0; k < m_landmarks.size(); ++k) {
-    const double* d = m_distance.data() + k * static_cast<std::size_t>(m_nodes);
-    const double du = d[u - 1], dv = d[v - 1];
-    if (du < kInf && dv < kInf)
-      bound = std::max(bound, std::abs(du - dv));
-  }
-  // The sums were added in another order than the chain's own: a hair below, never above.
-  return std::max(0.0, bound * (1.0 - 1e-12) - 1e-9);
+  m_count = static_cast<int>(columns.size());
+  m_distance.resize(static_cast<std::size_t>(m_nodes) * m_count);
+  for (int k = 0; k < m_count; ++k)
+    for (int i = 0; i < m_nodes; ++i)
+      m_distance[static_cast<std::size_t>(i) * m_count + k] = columns[k][i];
 }
 
 }  // namespace bd

@@ -21,6 +21,28 @@ namespace bd {
 
 struct BulldozerSettings;
 
+// The corridor stage's search buffers, one entry per block graph node, kept between runs so a
+// search costs the nodes it reaches, not a pass over all of them: an entry counts only when its
+// stamp is the run's (begin() moves the stamp on).
+struct CorridorBuffers {
+  std::vector<double> g, h;
+  std::vector<int> parent;
+  std::vector<unsigned> reached, closed;  // stamps
+  unsigned stamp = 0;
+
+  void begin(std::size_t nodes) {
+    if (reached.size() != nodes || stamp == ~0u) {
+      g.assign(nodes, 0.0);
+      h.assign(nodes, 0.0);
+      parent.assign(nodes, 0);
+      reached.assign(nodes, 0);
+      closed.assign(nodes, 0);
+      stamp = 0;
+    }
+    ++stamp;
+  }
+};
+
 class MapCache {
  public:
   // Inflates `map` by `robotRadius` (metres) for planning; the rest is built on demand.
@@ -44,6 +66,7 @@ class MapCache {
   const BlockGrid& blockTopology(int blockSize, Connectivity connectivity, bool* reused);
   // Landmark lower bounds on the block graph of the last blockTopology (the corridor stage's).
   const BlockLandmarks& blockLandmarks();
+  CorridorBuffers& corridorBuffers() { return m_corridorBuffers; }
   const ClearanceField& clearanceField();  // of the map as given
   const ClearanceCost& clearanceCost(double wantPx);
   // The taut path's corner indexes (planner/paths/taut_path.h) on the planning map: its blocked
@@ -62,6 +85,7 @@ class MapCache {
   int m_repulsiveMeansBlockSize = 0;
   BlockGrid m_blocks;
   std::unique_ptr<BlockLandmarks> m_landmarks;  // of m_blocks
+  CorridorBuffers m_corridorBuffers;
   std::unique_ptr<ClearanceField> m_clearance;
   ClearanceCost m_cost;
   std::unique_ptr<CornerIndex> m_corners;

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <algorithm>
+#include <cmath>
+#include <span>
 #include <limits>
 #include <queue>
 #include <vector>
@@ -33,61 +35,75 @@ double corridorLength(const PipelineState& s, const std::vector<int>& nodes) {
 // landmarks' bound on the centre-to-centre chain less how far the goal is from its node's centre
 // (the last edge ends at the goal, not at the centre). Consistent, as each of the two is.
 struct ToGoal {
-  const PipelineState& s;
   const BlockLandmarks& landmarks;
+  int goalNode;
+  Point2 goal;
   double goalOffset;  // |goal - centre of the goal's node|
 
   double operator()(int node, Point2 at) const {
-    return std::max(distance(at, s.problem.goal),
-                    landmarks.lowerBound(node, s.artifacts->goalBlock) - goalOffset);
+    const double dx = at.x - goal.x, dy = at.y - goal.y;
+    return std::max(std::sqrt(dx * dx + dy * dy),
+                    landmarks.lowerBound(node, goalNode) - goalOffset);
   }
 };
 
 // The shortest chain of nodes from the start's to the goal's on the block graph, an edge costing
 // the distance between the two nodes' points: A* with `h`. Chains that cannot be shorter than
 // `worthIt` are not followed: empty when there is none (or when stopped), so the search only covers
-// the chains that would be taken.
-std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt) {
+// the chains that would be taken. `expanded`: the nodes taken from the queue.
+std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt,
+                                  CorridorBuffers& b, int& expanded) {
   const BulldozerArtifacts& a = *s.artifacts;
   const BlockGrid& blocks = a.blocks;
-  const auto count = static_cast<std::size_t>(blocks.nodeCount());
-  std::vector<double> g(count + 1, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(count + 1, 0);
-  std::vector<char> closed(count + 1, 0);
+  b.begin(static_cast<std::size_t>(blocks.nodeCount()) + 1);
+  const unsigned now = b.stamp;
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  g[a.startBlock] = 0.0;
+  b.g[a.startBlock] = 0.0;
+  b.parent[a.startBlock] = 0;
+  b.reached[a.startBlock] = now;
   open.push({h(a.startBlock, s.problem.start), a.startBlock});
   while (!open.empty()) {
     if (s.stop.shouldStop())
       return {};
     const int u = open.top().second;
     open.pop();
-    if (closed[u])
+    if (b.closed[u] == now)
       continue;
-    closed[u] = 1;
+    b.closed[u] = now;
+    ++expanded;
     if (u == a.goalBlock)
       break;
-    const Point2 pu = nodePoint(s, u);
-    for (int v : blocks.neighbours(u)) {
-      if (closed[v] || !blocks.passable(v))
+    const std::span<const int> next = blocks.adjacent(u);
+    const std::span<const double> length = h.landmarks.edgeLengths(u);
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      const int v = next[i];
+      if (b.closed[v] == now || !(length[i] < std::numeric_limits<double>::infinity()))
+        continue;  // done, or impassable
+      // Centre to centre, but from the start and into the goal, as corridorLength measures.
+      const double step = u == a.startBlock || v == a.goalBlock
+                              ? distance(nodePoint(s, u), nodePoint(s, v))
+                              : length[i];
+      const double tentative = b.g[u] + step;
+      if (b.reached[v] != now) {
+        b.reached[v] = now;
+        b.g[v] = std::numeric_limits<double>::infinity();
+        b.h[v] = h(v, nodePoint(s, v));  // once per node reached
+      } else if (tentative >= b.g[v]) {
         continue;
-      const Point2 pv = nodePoint(s, v);
-      const double tentative = g[u] + distance(pu, pv);
-      if (tentative >= g[v])
-        continue;
-      const double f = tentative + h(v, pv);
+      }
+      const double f = tentative + b.h[v];
       if (f >= worthIt)
         continue;
-      g[v] = tentative;
-      parent[v] = u;
+      b.g[v] = tentative;
+      b.parent[v] = u;
       open.push({f, v});
     }
   }
-  if (!closed[a.goalBlock])
+  if (b.closed[a.goalBlock] != now)
     return {};
   std::vector<int> chain;
-  for (int n = a.goalBlock; n != 0; n = parent[n])
+  for (int n = a.goalBlock; n != 0; n = b.parent[n])
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   return chain;
@@ -112,15 +128,19 @@ StageOutcome corridorStage(PipelineState& s) {
   // A lower bound for every chain (the landmarks', less how far start and goal are from their
   // nodes' centres): when even that is not worth it, no search (the same answer, for the price of
   // one look at the landmarks).
-  const ToGoal h{s, s.cache->blockLandmarks(),
+  const ToGoal h{s.cache->blockLandmarks(), a.goalBlock, s.problem.goal,
                  distance(s.problem.goal, a.blocks.centre(a.goalBlock))};
   const double startOffset = distance(s.problem.start, a.blocks.centre(a.startBlock));
   const double lowerBound =
       std::max(distance(s.problem.start, s.problem.goal),
                h.landmarks.lowerBound(a.startBlock, a.goalBlock) - h.goalOffset - startOffset);
   s.result.diagnostics["corridor_lower_bound_px"] = lowerBound;
+  int expanded = 0;
   const std::vector<int> shortest =
-      lowerBound < worthIt ? shortestCorridor(s, h, worthIt) : std::vector<int>{};
+      lowerBound < worthIt
+          ? shortestCorridor(s, h, worthIt, s.cache->corridorBuffers(), expanded)
+          : std::vector<int>{};
+  s.result.diagnostics["corridor_expanded"] = expanded;
   if (s.stop.shouldStop())
     return s.stopped();
   const double bound = shortest.empty() ? descentLength : corridorLength(s, shortest);
