@@ -3,9 +3,9 @@
 // --stages paper, in one process, the two interleaved run by run, so that a loaded machine (other
 // processes taking the cores) moves both alike; `bulldozer bench` measures wall time, which on a
 // shared machine mostly measures the others. Maps: map4 resized (nearest neighbour, as bench
-// scaling) to the sizes given, maps/warehouse.yaml, and the Moving AI .scen files given (every
+// scaling) to the sizes given, maps/warehouse.yaml (the size 'warehouse'), and the Moving AI .scen files given (every
 // k-th query).
-//   bulldozer_stage_cpu_bench RUNS SIZES(comma) [FILE.scen ...]
+//   bulldozer_stage_cpu_bench RUNS SIZES [FILE.scen ...]   (e.g. 7 1000,4000,warehouse)
 // Prints per map: the medians over its queries of the per-query median CPU ms, and their ratio.
 #include <algorithm>
 #include <cmath>
@@ -74,11 +74,15 @@ int main(int argc, char** argv) {
   std::vector<Case> cases;
   const bd::LoadedMap map4 = bd::loadMap("maps/map4.yaml");
   std::stringstream sizes(argv[2]);
-  for (std::string s; std::getline(sizes, s, ',');)
-    cases.push_back(scaled(map4, std::stoi(s)));
-  const bd::LoadedMap warehouse = bd::loadMap("maps/warehouse.yaml");
-  cases.push_back({"warehouse", std::make_shared<const bd::OccupancyGrid>(warehouse.grid),
-                   {{*warehouse.start, *warehouse.goal}}});
+  for (std::string s; std::getline(sizes, s, ',');) {
+    if (s != "warehouse") {
+      cases.push_back(scaled(map4, std::stoi(s)));
+      continue;
+    }
+    const bd::LoadedMap warehouse = bd::loadMap("maps/warehouse.yaml");
+    cases.push_back({"warehouse", std::make_shared<const bd::OccupancyGrid>(warehouse.grid),
+                     {{*warehouse.start, *warehouse.goal}}});
+  }
   for (int a = 3; a < argc; ++a) {
     const std::string scen = argv[a];
     const auto all = bd::loadMovingAiScenarios(scen);
@@ -104,6 +108,12 @@ int main(int argc, char** argv) {
           const bd::Result r = planner.solve({c.map, q.start, q.goal, variant ? paperSet : fullSet},
                                              bd::StopCondition::never());
           (variant ? p : f).push_back(cpuMs() - t0);
+          if (std::getenv("BULLDOZER_BENCH_DIAG") && i == 0 && variant == 0) {
+            for (const auto& [k, v] : r.diagnostics)
+              std::printf("  %s %g\n", k.c_str(), v);
+            for (const auto& t : r.timings)
+              std::printf("  time %s %g\n", t.phase.c_str(), t.ms);
+          }
         }
       full.push_back(median(f));
       paper.push_back(median(p));

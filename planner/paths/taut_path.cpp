@@ -118,6 +118,52 @@ std::vector<Point2> cornersInTriangle(const Obstacles& obstacles, const Triangle
   return corners;
 }
 
+// Of `corners` (in row order, ascending x within a row: as cornersInTriangle gives them), those on
+// the boundary of the convex hull of a, b and the corners, collinear ones kept, and a few near it:
+// two monotone chains over the row order, O(n), popping a point only when it is clearly inside
+// (the corners are whole vertices, so the tolerance only covers a and b's rounding). The chain
+// from a to b round them (hullChain) is a part of that boundary, so it is the same for these few
+// as for all; hullChain's angle sort then has a handful of points instead of two per row.
+std::vector<Point2> onHull(const Triangle& t, const std::vector<Point2>& corners) {
+  if (corners.size() < 3)
+    return corners;
+  struct Item {
+    Point2 q;
+    int corner;  // index into corners, -1 for a and b
+  };
+  std::vector<Item> items;
+  items.reserve(corners.size() + 2);
+  for (std::size_t k = 0; k < corners.size(); ++k)
+    items.push_back({corners[k], static_cast<int>(k)});
+  auto before = [](const Item& u, const Item& v) {
+    return u.q.y != v.q.y ? u.q.y < v.q.y : u.q.x < v.q.x;
+  };
+  for (Point2 end : {t.a, t.b}) {
+    const Item e{end, -1};
+    items.insert(std::upper_bound(items.begin(), items.end(), e, before), e);
+  }
+  constexpr double kTolerance = 1e-6;
+  std::vector<char> keep(corners.size(), 0);
+  for (const double side : {1.0, -1.0}) {
+    std::vector<const Item*> chain;
+    for (const Item& it : items) {
+      while (chain.size() >= 2 &&
+             side * cross(chain.back()->q - chain[chain.size() - 2]->q, it.q - chain.back()->q) <
+                 -kTolerance)
+        chain.pop_back();
+      chain.push_back(&it);
+    }
+    for (const Item* it : chain)
+      if (it->corner >= 0)
+        keep[it->corner] = 1;
+  }
+  std::vector<Point2> kept;
+  for (std::size_t k = 0; k < corners.size(); ++k)
+    if (keep[k])
+      kept.push_back(corners[k]);
+  return kept;
+}
+
 // The convex chain from a to b on p's side around `corners` (all in the triangle): a Graham scan
 // about a, the points in order of angle from a -> p towards a -> b (nearer first on one ray).
 // Collinear points stay (each becomes a turning point of its own, nudged off its corner).
@@ -193,7 +239,7 @@ class Puller {
       chain = {a, b};  // a, p, b on one line: the chord is all there is
     } else {
       const Triangle t{a, p, b, area > 0.0 ? 1.0 : -1.0};
-      const Path corners = hullChain(t, cornersInTriangle(obstacles, t));
+      const Path corners = hullChain(t, onHull(t, cornersInTriangle(obstacles, t)));
       const Point2 normal = unit(Point2{-(b - a).y, (b - a).x} * t.sigma);
       chain = {a};
       for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
