@@ -1,21 +1,22 @@
 // SPDX-License-Identifier: MIT
-// Dev program, not a test: plans the property test's random maps (7 families x N seeds, every fourth
-// with a robot radius, as bulldozer_property_test.cpp) with the default and the flood fill and
-// prints one line per plan: the scenario, the status and every path point with 17 digits. Built on
-// two versions of the planner, `diff` of the outputs says whether the paths are identical
+// Dev program, not a test: plans the property test's random maps (7 families x N seeds, every
+// fourth with a robot radius, as bulldozer_property_test.cpp) with the default and the flood fill
+// and prints one line per plan: the scenario, the status and every path point with 17 digits. Built
+// on two versions of the planner, `diff` of the outputs says whether the paths are identical
 // (scripts/compare-paths.sh).
 //   bulldozer_path_dump [N=75] [MAP.yaml ...]   (the maps with their own start and goal, defaults,
 //                                               paper and flood fill, point robot and 0.05 m)
 // BULLDOZER_DUMP_SET="name=value,..." adds planner parameters to every plan (e.g. stages=paper, to
-// compare the paper's construction against a build from before issue #25).
+// compare the paper's construction against a build from before issue #25);
+// BULLDOZER_DUMP_DIAGNOSTICS=1 adds the random maps' diagnostics (name=value) after the points.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <string>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
 #include "tests/support/random_maps.h"
 
 namespace {
@@ -40,8 +41,8 @@ int main(int argc, char** argv) {
     bd::BulldozerPlanner planner;
     for (int f = 0; f < bd::test::kMapFamilyCount; ++f)
       for (int i = 0; i < perFamily; ++i) {
-        bd::test::Scenario s =
-            bd::test::makeScenario(static_cast<bd::test::MapFamily>(f), static_cast<std::uint64_t>(i));
+        bd::test::Scenario s = bd::test::makeScenario(static_cast<bd::test::MapFamily>(f),
+                                                      static_cast<std::uint64_t>(i));
         s.map.setResolution(0.05);
         auto map = std::make_shared<const bd::OccupancyGrid>(s.map);
         bd::ParameterSet p;
@@ -52,6 +53,10 @@ int main(int argc, char** argv) {
         std::printf("%s %s %s", fill, s.describe().c_str(), bd::toString(r.status));
         for (const bd::Point2& q : r.path)
           std::printf(" %.17g,%.17g", q.x, q.y);
+        // After the points (compare-paths.sh does not ask for them).
+        if (std::getenv("BULLDOZER_DUMP_DIAGNOSTICS"))
+          for (const auto& [name, value] : r.diagnostics)
+            std::printf(" %s=%g", name.c_str(), value);
         std::printf("\n");
       }
   }

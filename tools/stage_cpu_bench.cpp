@@ -3,8 +3,8 @@
 // --stages paper, in one process, the two interleaved run by run, so that a loaded machine (other
 // processes taking the cores) moves both alike; `bulldozer bench` measures wall time, which on a
 // shared machine mostly measures the others. Maps: map4 resized (nearest neighbour, as bench
-// scaling) to the sizes given, maps/warehouse.yaml (the size 'warehouse'), and the Moving AI .scen files given (every
-// k-th query).
+// scaling) to the sizes given, maps/warehouse.yaml (the size 'warehouse'), and the Moving AI .scen
+// files given (every k-th query).
 //   bulldozer_stage_cpu_bench RUNS SIZES [FILE.scen ...]   (e.g. 7 1000,4000,warehouse)
 // Prints per map: the medians over its queries of the per-query median CPU ms, and their ratio.
 #include <algorithm>
@@ -31,7 +31,9 @@ double cpuMs() {
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
-  return v.empty() ? NAN : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+  return v.empty()      ? NAN
+         : v.size() % 2 ? v[v.size() / 2]
+                        : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 struct Query {
@@ -59,7 +61,8 @@ Case scaled(const bd::LoadedMap& base, int size) {
     const bd::Point2 q = p * f;
     return bd::Point2{std::floor(q.x) + 0.5, std::floor(q.y) + 0.5};
   };
-  return {"map4@" + std::to_string(size), std::make_shared<const bd::OccupancyGrid>(out),
+  return {"map4@" + std::to_string(size),
+          std::make_shared<const bd::OccupancyGrid>(out),
           {{inside(*base.start), inside(*base.goal)}}};
 }
 
@@ -80,7 +83,8 @@ int main(int argc, char** argv) {
       continue;
     }
     const bd::LoadedMap warehouse = bd::loadMap("maps/warehouse.yaml");
-    cases.push_back({"warehouse", std::make_shared<const bd::OccupancyGrid>(warehouse.grid),
+    cases.push_back({"warehouse",
+                     std::make_shared<const bd::OccupancyGrid>(warehouse.grid),
                      {{*warehouse.start, *warehouse.goal}}});
   }
   for (int a = 3; a < argc; ++a) {

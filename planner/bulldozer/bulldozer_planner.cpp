@@ -82,7 +82,8 @@ ParameterSpecs bulldozerParameterSpecs() {
        0,
        "full",
        {"full", "paper"},
-       "full (the paper's stages, the corridor check and the taut path) or paper (exactly the paper's construction: "
+       "full (the paper's stages, the corridor check and the taut path) or paper (exactly the "
+       "paper's construction: "
        "no corridor check, no taut path, whatever --corridor and --taut say)"},
       {"fallback",
        T::Bool,

@@ -52,8 +52,11 @@ struct PipelineState {
   std::vector<double> blockValues;       // field: the potential's block means, for the blocks stage
   ConstructionRecord* record = nullptr;  // field: artifacts->construction when Problem::record
   bool stuck = false;                    // descent: it ended short of the goal's block
-  Result result;                         // every stage: timings, diagnostics; the path
-  bool keepArtifacts = false;            // the run ended where the artifacts are worth showing
+  // corridor: it switched by a margin small enough that the taut paths may rank the other way; the
+  // taut stage then builds the path through the descent's blocks too and keeps the shorter.
+  bool retryDescent = false;
+  Result result;               // every stage: timings, diagnostics; the path
+  bool keepArtifacts = false;  // the run ended where the artifacts are worth showing
   PhaseTimer timer;
   const char* stage = "";  // the stage running now (runStages sets it)
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <algorithm>
 #include <cmath>
-#include <span>
 #include <limits>
 #include <queue>
+#include <span>
 #include <vector>
 
 #include "planner/blocks/block_landmarks.h"
@@ -137,9 +137,8 @@ StageOutcome corridorStage(PipelineState& s) {
   s.result.diagnostics["corridor_lower_bound_px"] = lowerBound;
   int expanded = 0;
   const std::vector<int> shortest =
-      lowerBound < worthIt
-          ? shortestCorridor(s, h, worthIt, s.cache->corridorBuffers(), expanded)
-          : std::vector<int>{};
+      lowerBound < worthIt ? shortestCorridor(s, h, worthIt, s.cache->corridorBuffers(), expanded)
+                           : std::vector<int>{};
   s.result.diagnostics["corridor_expanded"] = expanded;
   if (s.stop.shouldStop())
     return s.stopped();
@@ -150,6 +149,10 @@ StageOutcome corridorStage(PipelineState& s) {
   s.result.diagnostics["corridor_switched"] = switched ? 1 : 0;
   if (switched)
     a.corridor = shortest;
+  // The chains' lengths rank the corridors, not their taut paths: within kCorridorRetryMargin the
+  // taut stage builds both and keeps the shorter (the switch can be undone).
+  s.retryDescent =
+      switched && s.settings.taut && descentLength <= bound * (1.0 + kCorridorRetryMargin);
   return StageOutcome::Continue;
 }
 

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-#include "planner/paths/taut_path.h"
+#include <utility>
+
 #include "planner/bulldozer/stages.h"
+#include "planner/paths/taut_path.h"
 
 namespace bd {
+namespace {
 
-// Not in the paper (issue #25): the shortcuts only delete waypoints, so a path bent round a
-// waypoint the optimiser put beyond an obstacle stays bent. Pulled taut it touches the corners
-// it goes round and is straight between them, in the corridor the descent chose.
-StageOutcome tautStage(PipelineState& s) {
+// The path pulled taut (the diagnostics and the record say by how much).
+StageOutcome pull(PipelineState& s) {
   Result& result = s.result;
   if (s.record) {
     s.record->taut.ran = true;
@@ -30,6 +31,65 @@ StageOutcome tautStage(PipelineState& s) {
     t.lengthBefore = stats.lengthBefore;
     t.lengthAfter = stats.lengthAfter;
   }
+  return StageOutcome::Continue;
+}
+
+// The corridor stage's switch undone when it did not pay: the path built again through the
+// descent's blocks (optimisation, detours, shortcuts, taut) and the shorter of the two kept, with
+// its own record. Continue whichever is kept; Finished only when stopped.
+StageOutcome retryThroughTheDescent(PipelineState& s) {
+  BulldozerArtifacts& a = *s.artifacts;
+  Result switched = s.result;
+  std::optional<ConstructionRecord> switchedRecord;
+  if (s.record) {
+    switchedRecord = *s.record;
+    ConstructionRecord fresh;
+    fresh.descent = s.record->descent;  // the descent is the same; what was built after it is not
+    *s.record = std::move(fresh);
+  }
+  std::vector<int> corridor = std::move(a.corridor);
+  a.corridor.clear();
+  s.result.path.clear();
+  s.result.segmentKinds.clear();
+  s.result.keyPoints.clear();
+  auto keepSwitched = [&] {
+    s.result = std::move(switched);
+    if (s.record)
+      *s.record = std::move(*switchedRecord);
+    a.corridor = std::move(corridor);
+  };
+  for (StageOutcome (*stage)(PipelineState&) : {optimisationStage, detoursStage, shortcutsStage}) {
+    if (stage(s) == StageOutcome::Continue)
+      continue;
+    if (s.stop.shouldStop())
+      return StageOutcome::Finished;
+    keepSwitched();  // the descent's corridor failed (no detour found): the switched path stands
+    s.result.diagnostics["corridor_undone"] = 0;
+    return StageOutcome::Continue;
+  }
+  if (pull(s) == StageOutcome::Finished)
+    return StageOutcome::Finished;
+  const double descentPx = pathLength(s.result.path);
+  const double switchedPx = pathLength(switched.path);
+  const bool undo = descentPx < switchedPx - 1e-9;
+  if (!undo)
+    keepSwitched();
+  s.result.diagnostics["corridor_undone"] = undo ? 1 : 0;
+  s.result.diagnostics["corridor_retry_descent_px"] = descentPx;
+  s.result.diagnostics["corridor_retry_switched_px"] = switchedPx;
+  return StageOutcome::Continue;
+}
+
+}  // namespace
+
+// Not in the paper (issue #25): the shortcuts only delete waypoints, so a path bent round a
+// waypoint the optimiser put beyond an obstacle stays bent. Pulled taut it touches the corners
+// it goes round and is straight between them, in the corridor the descent chose.
+StageOutcome tautStage(PipelineState& s) {
+  if (pull(s) == StageOutcome::Finished)
+    return StageOutcome::Finished;
+  if (s.retryDescent && retryThroughTheDescent(s) == StageOutcome::Finished)
+    return StageOutcome::Finished;
   return succeed(s);
 }
 

@@ -25,6 +25,10 @@ StageOutcome descentStage(PipelineState& s);
 // Not in --stages paper's list; does nothing with --corridor false.
 StageOutcome corridorStage(PipelineState& s);
 inline constexpr double kCorridorMargin = 0.03;
+// When the descent's chain is longer by at most this, the path is built through both corridors and
+// the shorter kept (the taut stage does it; the cost is the optimisation, detours, shortcuts and
+// taut path once more on those queries).
+inline constexpr double kCorridorRetryMargin = 0.10;
 // The point of lowest potential inside every block of the corridor (the descent's, unless the
 // corridor stage chose another; Result::keyPoints).
 StageOutcome optimisationStage(PipelineState& s);

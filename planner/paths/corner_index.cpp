@@ -41,8 +41,7 @@ std::optional<int> CornerIndex::firstFrom(int y, int x0, int x1) const {
     return x0;
   if (x0 <= m_width) {
     const auto begin = m_runs.begin() + m_rowStart[y], end = m_runs.begin() + m_rowStart[y + 1];
-    const auto run =
-        std::lower_bound(begin, end, x0, [](const Run& r, int x) { return r.to < x; });
+    const auto run = std::lower_bound(begin, end, x0, [](const Run& r, int x) { return r.to < x; });
     if (run != end && std::max(run->from, x0) <= x1)
       return std::max(run->from, x0);
   }

@@ -12,8 +12,12 @@
 namespace bd {
 namespace {
 
-double cross(Point2 u, Point2 v) { return u.x * v.y - u.y * v.x; }
-double dot(Point2 u, Point2 v) { return u.x * v.x + u.y * v.y; }
+double cross(Point2 u, Point2 v) {
+  return u.x * v.y - u.y * v.x;
+}
+double dot(Point2 u, Point2 v) {
+  return u.x * v.x + u.y * v.y;
+}
 Point2 unit(Point2 v) {
   const double n = v.norm();
   return n > 0.0 ? v * (1.0 / n) : Point2{};
@@ -32,8 +36,7 @@ bool freeWithMargin(const OccupancyGrid& map, Point2 a, Point2 b) {
   if (n == 0.0)
     return true;
   const Point2 side{-d.y / n * kSideMarginPx, d.x / n * kSideMarginPx};
-  return segmentFree(map, a + side, b + side) &&
-         segmentFree(map, a - side, b - side);
+  return segmentFree(map, a + side, b + side) && segmentFree(map, a - side, b - side);
 }
 
 // What the pulling treats as an obstacle: pixels not free on the map (outside it too) and, in a
@@ -230,8 +233,7 @@ class Puller {
   std::optional<Path> pull(Point2 a, Point2 p, Point2 b, TautStats& stats) {
     const double before = distance(a, p) + distance(p, b);
     const double area = cross(b - a, p - a);
-    const bool comfortable =
-        m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b);
+    const bool comfortable = m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b);
     const Obstacles obstacles{m_map, comfortable ? m_cost : nullptr,
                               comfortable ? comfortCorners() : mapCorners()};
     Path chain;
@@ -297,9 +299,10 @@ void dropStraightThrough(const OccupancyGrid& map, Path& path, std::vector<Segme
         !cost || cost->segment(a, b) <= cost->segment(a, p) + cost->segment(p, b) + 1e-9;
     if (cheaper && freeWithMargin(map, a, b)) {
       const auto at = static_cast<std::ptrdiff_t>(i);
-      const SegmentKind kind = kinds[i - 1] == SegmentKind::Detour || kinds[i] == SegmentKind::Detour
-                                   ? SegmentKind::Detour
-                                   : SegmentKind::Straight;
+      const SegmentKind kind =
+          kinds[i - 1] == SegmentKind::Detour || kinds[i] == SegmentKind::Detour
+              ? SegmentKind::Detour
+              : SegmentKind::Straight;
       path.erase(path.begin() + at);
       kinds.erase(kinds.begin() + at);
       kinds[i - 1] = kind;

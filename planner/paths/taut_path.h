@@ -24,9 +24,9 @@
 
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
-#include "planner/paths/clearance_cost.h"
 #include "planner/core/planner.h"
 #include "planner/core/stop_condition.h"
+#include "planner/paths/clearance_cost.h"
 #include "planner/paths/corner_index.h"
 
 namespace bd {

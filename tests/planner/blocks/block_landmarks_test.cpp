@@ -2,14 +2,14 @@
 // The corridor stage's landmark bounds (planner/blocks/block_landmarks.h): never above the true
 // centre-to-centre chain length, found here by a plain Dijkstra of the test's own; exact from a
 // landmark; 0 between nodes no landmark reaches.
+#include "planner/blocks/block_landmarks.h"
+
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <limits>
 #include <queue>
 #include <random>
-
-#include "planner/blocks/block_landmarks.h"
 
 namespace bd {
 namespace {
@@ -57,8 +57,8 @@ TEST(BlockLandmarks, TheBoundIsNeverAboveTheChainAndExactFromALandmark) {
       if (!g.passable(u))
         continue;
       const std::vector<double> d = chainLengthsFrom(g, u);
-      const bool isLandmark = std::find(landmarks.landmarks().begin(),
-                                        landmarks.landmarks().end(), u) != landmarks.landmarks().end();
+      const bool isLandmark = std::find(landmarks.landmarks().begin(), landmarks.landmarks().end(),
+                                        u) != landmarks.landmarks().end();
       for (int v = 1; v <= g.nodeCount(); ++v) {
         if (!g.passable(v))
           continue;

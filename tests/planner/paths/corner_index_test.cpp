@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The corner index the taut path searches its triangles with (planner/paths/corner_index.h): its
 // first and last corner of a row's range agree with a scan of the four squares at every vertex.
+#include "planner/paths/corner_index.h"
+
 #include <gtest/gtest.h>
 
 #include <optional>
 #include <random>
 
-#include "planner/paths/corner_index.h"
 #include "planner/paths/taut_path.h"
 
 namespace bd {
@@ -41,8 +42,10 @@ TEST(CornerIndex, FirstAndLastCornerOfARangeAgreeWithAScanOfTheSquares) {
                 first = x;
               last = x;
             }
-          ASSERT_EQ(index.firstFrom(y, x0, x1), first) << "row " << y << " [" << x0 << ", " << x1 << "]";
-          ASSERT_EQ(index.lastUpTo(y, x0, x1), last) << "row " << y << " [" << x0 << ", " << x1 << "]";
+          ASSERT_EQ(index.firstFrom(y, x0, x1), first)
+              << "row " << y << " [" << x0 << ", " << x1 << "]";
+          ASSERT_EQ(index.lastUpTo(y, x0, x1), last)
+              << "row " << y << " [" << x0 << ", " << x1 << "]";
           ++checked;
           found += first.has_value();
         }
