@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -89,8 +90,8 @@ void runFamily(test::MapFamily family, int count, const ParameterSet& parameters
     }
     const auto t0 = std::chrono::steady_clock::now();
     const auto optimum = test::anyAngleOptimumLength(inflated, s.start, s.goal);
-    out.oracleMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                        .count();
+    out.oracleMs +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(optimum.has_value()) << s.describe();
     // No path is shorter than the optimum (up to the taut path's corner offsets).
     EXPECT_GE(pathLength(r.path), *optimum - 1e-6) << s.describe();
@@ -157,6 +158,81 @@ TEST(BulldozerProperty, ThePaperStagesAloneSolveEverySolvableMap) {
 TEST(BulldozerProperty, FloodFillAlsoSolvesEverySolvableMap) {
   const std::vector<double> ratios = runAll({{"fill", "flood"}}, "flood");
   ASSERT_FALSE(ratios.empty());
+}
+
+// The P3-DX profile (robot-radius 0.25 m + clearance 0.10 m: 5 + 2 px at 0.05 m/px) against the
+// optimum where the robot keeps radius + clearance, on the maps where the start and the goal are
+// joined there. The radius is kept as the inflation measures it (pixel squares), the clearance as
+// the clearance field does (from the path's points, test-checked here with the test's own
+// distance): the exact optimum of that space lies between the optima on the map inflated (pixel
+// squares, the test's brute force) by 7 - sqrt(2) px and by 7 px, so the ratio is taken against
+// both: against 7 - sqrt(2) px it is never below the true one, against 7 px never above. Issue
+// #25's aim (median within 1.02, worst within 1.05) is not met here: measured (BENCHMARKS.md) the
+// true median lies in [1.0024, 1.0221], the worst in [1.0885, 1.1324] (Clutter seed 73), so the
+// upper figures are held where they are (1.03, 1.15). Paths lacking the clearance somewhere (the
+// cost lets the path through a narrow stretch) are counted, not compared.
+TEST(BulldozerProperty, TheP3dxProfileAgainstTheOptimumWithRadiusAndClearance) {
+  BulldozerPlanner planner;
+  constexpr double kRadiusPx = 5.0, kWantPx = 7.0;
+  ParameterSet p;
+  p.set("robot-radius", "0.25");
+  p.set("clearance", "0.10");
+  std::vector<double> high, low;  // against 7 - sqrt(2) px (>= the true ratio) and 7 px (<=)
+  std::vector<Case> cases;
+  int compared = 0, lacking = 0;
+  for (int f = 0; f < test::kMapFamilyCount; ++f)
+    for (int i = 0; i < 75; ++i) {
+      test::Scenario s =
+          test::makeScenario(static_cast<test::MapFamily>(f), static_cast<std::uint64_t>(i));
+      s.map.setResolution(0.05);
+      const OccupancyGrid radius = test::inflateBruteForce(s.map, kRadiusPx);
+      if (!radius.isFree(s.start) || !radius.isFree(s.goal) ||
+          !test::reachable(radius, s.start, s.goal))
+        continue;  // the radius alone closes it (the defaults' test covers TooNarrow)
+      const Result r =
+          planner.solve({std::make_shared<const OccupancyGrid>(s.map), s.start, s.goal, p},
+                        StopCondition::never());
+      ASSERT_EQ(r.status, PlanStatus::Success) << s.describe() << ": " << r.message;
+      const auto collision = test::findCollision(radius, r.path);
+      ASSERT_FALSE(collision.has_value()) << s.describe() << ": " << collision.value_or("");
+      EXPECT_EQ(diagnostic(r, "region_fallbacks"), 0.0) << s.describe();
+      const OccupancyGrid wide = test::inflateBruteForce(s.map, kWantPx);
+      if (!wide.isFree(s.start) || !wide.isFree(s.goal) || !test::reachable(wide, s.start, s.goal))
+        continue;  // no room for the clearance somewhere on every way
+      ++compared;
+      if (diagnostic(r, "clearance_met") != 1.0) {
+        ++lacking;
+        continue;
+      }
+      // The planner's claim, checked with the test's own distance to the obstacles' squares.
+      const auto close = test::findClearanceBelow(s.map, r.path, kWantPx - 1e-6, 0.05);
+      EXPECT_FALSE(close.has_value()) << s.describe() << ": " << close.value_or("");
+      const OccupancyGrid narrow = test::inflateBruteForce(s.map, kWantPx - std::sqrt(2.0));
+      const auto below = test::anyAngleOptimumLength(narrow, s.start, s.goal);
+      const auto above = test::anyAngleOptimumLength(wide, s.start, s.goal);
+      ASSERT_TRUE(below && above) << s.describe();
+      const double length = pathLength(r.path);
+      EXPECT_GE(length, *below - 1e-6) << s.describe();
+      high.push_back(length / *below);
+      low.push_back(length / *above);
+      cases.push_back({high.back(), s.describe()});
+    }
+  ASSERT_FALSE(high.empty());
+  std::sort(high.begin(), high.end());
+  std::sort(low.begin(), low.end());
+  std::sort(cases.begin(), cases.end(),
+            [](const Case& a, const Case& b) { return a.ratio > b.ratio; });
+  std::printf(
+      "[bulldozer p3dx] %d maps joined with the clearance, %d paths lacking it somewhere; length / "
+      "optimum with radius + clearance, at most (against 7 - sqrt 2 px): median %.4f, 90%% %.4f, "
+      "worst %.4f; at least (against 7 px): median %.4f, worst %.4f\n",
+      compared, lacking, high[high.size() / 2], high[high.size() * 9 / 10], high.back(),
+      low[low.size() / 2], low.back());
+  for (std::size_t k = 0; k < std::min<std::size_t>(10, cases.size()); ++k)
+    std::printf("  %.4f %s\n", cases[k].ratio, cases[k].what.c_str());
+  EXPECT_GT(compared, 100);
+  EXPECT_LE(high[high.size() / 2], 1.03);
+  EXPECT_LE(high.back(), 1.15);
 }
 
 }  // namespace
