@@ -174,5 +174,54 @@ TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
   EXPECT_EQ(explorer.pathView()->state().path, result.path);
 }
 
+// The taut step (issue #25, not in the paper), planned for real on map 4: the last step draws the
+// pulled path over the one the shortcuts left (dashed), says how much shorter it is, and stepping
+// back shows the shortcuts' path alone. With --stages paper there is no such step.
+TEST(ConstructionStepper, TheTautStepShowsThePathBeforeAndAfterAndTheLengthGained) {
+  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  for (const bool paper : {false, true}) {
+    SCOPED_TRACE(paper ? "--stages paper" : "defaults");
+    BulldozerPlanner planner;
+    Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
+    if (paper)
+      problem.parameters.set("stages", "paper");
+    problem.record = true;
+    const Result result = planner.solve(problem, StopCondition::never());
+    ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
+    ASSERT_TRUE(result.artifacts && result.artifacts->construction);
+    const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
+    const ConstructionRecord& rec = *scene.construction;
+    FillExplorer explorer;
+    explorer.setScene(scene);
+    FillStepper* stepper = explorer.stepper();
+    stepper->last();
+    ASSERT_TRUE(stepper->constructionStep().has_value());
+    const PathConstructionState& last = explorer.pathView()->state();
+    EXPECT_EQ(last.path, result.path);
+    if (paper) {
+      EXPECT_FALSE(rec.taut.ran);
+      EXPECT_EQ(stepper->constructionStep()->stage, ConstructionStage::Shortcut);
+      EXPECT_TRUE(last.slack.empty());
+      EXPECT_FALSE(stepper->text().contains(QStringLiteral("Taut path")));
+      continue;
+    }
+    ASSERT_TRUE(rec.taut.ran);
+    EXPECT_EQ(*stepper->constructionStep(), (ConstructionStep{ConstructionStage::Taut, 0, 0}));
+    EXPECT_EQ(last.slack, rec.taut.before);
+    EXPECT_LT(pathLength(rec.taut.after), pathLength(rec.taut.before));  // map 4's path gains
+    const QString gained = QString::number(rec.taut.lengthBefore - rec.taut.lengthAfter, 'f', 2);
+    EXPECT_TRUE(stepper->text().contains(QStringLiteral("Taut path (not in the paper)")))
+        << stepper->text().toStdString();
+    EXPECT_TRUE(stepper->text().contains(gained + QStringLiteral(" px shorter")))
+        << stepper->text().toStdString();
+    stepper->back();  // the last shortcut: the path before the taut step, nothing dashed
+    const PathConstructionState& before = explorer.pathView()->state();
+    EXPECT_EQ(before.path, rec.taut.before);
+    EXPECT_TRUE(before.slack.empty());
+    stepper->forward();
+    EXPECT_EQ(explorer.pathView()->state().path, result.path);
+  }
+}
+
 }  // namespace
 }  // namespace bd
