@@ -47,10 +47,17 @@ struct ToGoal {
   }
 };
 
-// The shortest chain of nodes from the start's to the goal's on the block graph, an edge costing
-// the distance between the two nodes' points: A* with `h`. Chains that cannot be shorter than
-// `worthIt` are not followed: empty when there is none (or when stopped), so the search only covers
-// the chains that would be taken. `expanded`: the nodes taken from the queue.
+// The queue's weight on the heuristic (weighted A*): the chain found is at most 2 % longer than the
+// shortest (the landmarks' bound is a few percent low on a big map, so the plain A* expands most
+// of the ellipse; weighted, about 40 % of it on the warehouse). Pruning keeps the plain bound, so
+// every chain worth taking can still be found.
+constexpr double kHeuristicWeight = 1.02;
+
+// A short chain of nodes from the start's to the goal's on the block graph (within
+// kHeuristicWeight of the shortest), an edge costing the distance between the two nodes' points:
+// weighted A* with `h`. Chains that cannot be shorter than `worthIt` are not followed: empty when
+// there is none (or when stopped), so the search only covers the chains that would be taken.
+// `expanded`: the nodes taken from the queue.
 std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt,
                                   CorridorBuffers& b, int& expanded) {
   const BulldozerArtifacts& a = *s.artifacts;
@@ -92,12 +99,11 @@ std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, doubl
       } else if (tentative >= b.g[v]) {
         continue;
       }
-      const double f = tentative + b.h[v];
-      if (f >= worthIt)
-        continue;
+      if (tentative + b.h[v] >= worthIt)
+        continue;  // no chain through v is worth taking
       b.g[v] = tentative;
       b.parent[v] = u;
-      open.push({f, v});
+      open.push({tentative + kHeuristicWeight * b.h[v], v});
     }
   }
   if (b.closed[a.goalBlock] != now)
