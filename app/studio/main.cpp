@@ -9,91 +9,21 @@
 // frame is written all the same, showing why).
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
-#include <QEventLoop>
-#include <QTimer>
 #include <cstdio>
 
-#include "app/studio/compare_screenshot.h"
-#include "app/studio/dock_screenshot.h"
-#include "app/studio/recovery_hooks.h"
-#include "app/studio/replan_benchmark.h"
-#include "app/studio/robot_screenshot.h"
-#include "app/studio/stroke_benchmark.h"
+#include "app/studio/harness/recovery_hooks.h"
+#include "app/studio/harness/replan_benchmark.h"
+#include "app/studio/harness/robot_screenshot.h"
+#include "app/studio/harness/screenshot.h"
+#include "app/studio/harness/stroke_benchmark.h"
 #include "app/studio/studio_options.h"
 #include "bulldozer/version.h"
 #include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
-#include "widgets/planning/plan_controller.h"
 #include "widgets/robot/robot_panel.h"
-
-namespace {
-
-// Waits until the window shows the newest plan (or `timeoutMs` passes).
-void waitForPlan(bd::MainWindow& window) {
-  QEventLoop loop;
-  QTimer timeout;
-  timeout.setSingleShot(true);
-  QObject::connect(&timeout, &QTimer::timeout, &loop, &QEventLoop::quit);
-  QObject::connect(&window, &bd::MainWindow::planShown, &loop, [&] {
-    if (!window.planController()->isBusy())
-      loop.quit();
-  });
-  window.plan();
-  timeout.start(30000);
-  loop.exec();
-}
-
-// Saves a grab of the window, once the last repaint and the docks that follow the plan after a
-// short debounce have landed.
-int grabWindow(bd::MainWindow& window, const QString& out) {
-  QEventLoop loop;
-  QTimer::singleShot(600, &loop, &QEventLoop::quit);
-  loop.exec();
-  if (!window.grab().save(out)) {
-    std::fprintf(stderr, "bulldozer-studio: cannot write the screenshot %s\n", qPrintable(out));
-    return 1;
-  }
-  return 0;
-}
-
-// --screenshot: the window (or with --dock/--tab/--step a dock or one of its views) once the plan
-// is shown, then exit: 0, 1 for bad options or a failed grab, 2 when --connect's robot did not
-// drive.
-int takeScreenshot(bd::MainWindow& window, const QCommandLineParser& parser,
-                   const bd::StudioOptions& o, const bd::LinkConfig& link) {
-  const QStringList wh = parser.value(o.size).split('x');
-  window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
-                wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
-  bd::DockShot dockShot;
-  if (parser.isSet(o.dock) || parser.isSet(o.tab) || parser.isSet(o.step)) {
-    QString problem;
-    if (!bd::parseDockShot(parser.value(o.dock), parser.value(o.tab), parser.isSet(o.step),
-                           parser.value(o.step), &dockShot, &problem) ||
-        !bd::showDockForScreenshot(window, dockShot, window.width(), window.height(), &problem)) {
-      std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
-      return 1;
-    }
-    // The Robot panel's log needs the column's height: History makes room for it.
-    auto* history = window.findChild<QDockWidget*>(QStringLiteral("historyDock"));
-    if (parser.value(o.dock) == QLatin1String("robot") && history)
-      history->hide();
-  }
-  window.show();
-  waitForPlan(window);
-  if (parser.value(o.dock) == QLatin1String("compare") && !bd::runCompareForScreenshot(window))
-    return 1;
-  if (dockShot.viewOnly())
-    return bd::grabDockView(window, dockShot, parser.value(o.screenshot));
-  const bool drove = !parser.isSet(o.connectTo) || bd::driveRobotForScreenshot(window, link, 3000);
-  const int grabbed = grabWindow(window, parser.value(o.screenshot));
-  return grabbed != 0 ? grabbed : drove ? 0 : 2;
-}
-
-}  // namespace
 
 int main(int argc, char* argv[]) {
   // --help and --version print and exit: they need no display (over ssh, in a terminal).
@@ -206,8 +136,20 @@ int main(int argc, char* argv[]) {
     return bd::measureReplans(
         window, parser.value(o.measure).toDouble() > 0 ? parser.value(o.measure).toDouble() : 3.0);
   }
-  if (shot)
-    return takeScreenshot(window, parser, o, link);
+  if (shot) {
+    bd::ScreenshotRequest request;
+    request.out = parser.value(o.screenshot);
+    request.size = parser.value(o.size);
+    if (parser.isSet(o.dock))
+      request.dock = parser.value(o.dock);
+    if (parser.isSet(o.tab))
+      request.tab = parser.value(o.tab);
+    if (parser.isSet(o.step))
+      request.step = parser.value(o.step);
+    if (parser.isSet(o.connectTo))
+      request.link = link;
+    return bd::takeScreenshot(window, request);
+  }
   window.show();
   if (parser.isSet(o.connectTo)) {
     if (auto* d = window.findChild<QDockWidget*>(QStringLiteral("robotDock")))

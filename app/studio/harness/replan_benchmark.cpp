@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/replan_benchmark.h"
+#include "app/studio/harness/replan_benchmark.h"
 
 #include <QElapsedTimer>
 #include <QEventLoop>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/recovery_hooks.h"
+#include "app/studio/harness/recovery_hooks.h"
 
 #include <QStringList>
 #include <cstdio>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/dock_screenshot.h"
+#include "app/studio/harness/dock_screenshot.h"
 
 #include <QDockWidget>
 #include <QElapsedTimer>

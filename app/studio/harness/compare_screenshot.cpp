@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/compare_screenshot.h"
+#include "app/studio/harness/compare_screenshot.h"
 
 #include <QComboBox>
 #include <QEventLoop>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/robot_screenshot.h"
+#include "app/studio/harness/robot_screenshot.h"
 
 #include <QEventLoop>
 #include <QTimer>

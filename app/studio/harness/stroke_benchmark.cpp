@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "app/studio/stroke_benchmark.h"
+#include "app/studio/harness/stroke_benchmark.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
