@@ -28,6 +28,12 @@ find_package(Qt6 REQUIRED COMPONENTS Core)
 find_package(Qt6 REQUIRED COMPONENTS SerialPort Network)
 # Qt Test: the transport tests use it even without the GUI (BULLDOZER_BUILD_GUI=OFF).
 find_package(Qt6 REQUIRED COMPONENTS Test)
+# Qt Test hands every object that links it QT_TESTCASE_BUILDDIR and QT_TESTCASE_SOURCEDIR, the
+# target's absolute folders, for QFINDTESTDATA and QTEST_MAIN, which no test here uses: dropped, so
+# that no compile command carries the clone's path (tests find it in build_tree.h).
+get_target_property(qt_test_definitions Qt6::Test INTERFACE_COMPILE_DEFINITIONS)
+list(FILTER qt_test_definitions EXCLUDE REGEX "^QT_TESTCASE_")
+set_target_properties(Qt6::Test PROPERTIES INTERFACE_COMPILE_DEFINITIONS "${qt_test_definitions}")
 if(BULLDOZER_BUILD_GUI)
   find_package(Qt6 REQUIRED COMPONENTS Gui Widgets PrintSupport Svg)
 endif()
@@ -48,6 +54,8 @@ if(BULLDOZER_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(tests)
+# Developer programs (they use the tests' shared support: random maps, the build tree's paths).
+add_subdirectory(tools)
 
 # The planner's declared folder dependencies (planner/CMakeLists.txt), for the layering check
 # (tools/check_layers.py, run by ctest as Architecture.Layers).
@@ -63,3 +71,6 @@ if(BULLDOZER_BUILD_GUI)
   add_subdirectory(resources)
 endif()
 add_subdirectory(packaging)
+
+# The paths of this clone, for programs run inside this build tree (cmake/BuildTreePaths.cmake).
+include(cmake/BuildTreePaths.cmake)

@@ -10,8 +10,10 @@ cd "$(dirname "$0")/.."
 old=$1 new=$2 seeds=${3:-75}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$old/tests/bulldozer_path_dump" "$seeds" maps/*.yaml >"$tmp/old.txt"
-"$new/tests/bulldozer_path_dump" "$seeds" maps/*.yaml >"$tmp/new.txt"
+# tools/ since issue #24; a build from before it has the program in tests/.
+dump() { if [ -x "$1/tools/bulldozer_path_dump" ]; then echo "$1/tools/bulldozer_path_dump"; else echo "$1/tests/bulldozer_path_dump"; fi; }
+"$(dump "$old")" "$seeds" maps/*.yaml >"$tmp/old.txt"
+"$(dump "$new")" "$seeds" maps/*.yaml >"$tmp/new.txt"
 total=$(wc -l <"$tmp/new.txt")
 changed=$(diff "$tmp/old.txt" "$tmp/new.txt" | grep -c '^>' || true)
 echo "$total plans, $((total - changed)) identical paths, $changed different"

@@ -1,6 +1,7 @@
 # Tests mirror the source tree: tests/planner/... test planner/..., and so on.
 file(GLOB_RECURSE PLANNER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/planner/*_test.cpp)
-# Shared test helpers (random maps, independent path checks), also used by the benchmarks.
+# Shared test helpers (random maps, independent path checks, the build tree's paths: build_tree.h),
+# also used by the benchmarks and the developer programs.
 file(GLOB TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 list(FILTER TEST_SUPPORT_SOURCES EXCLUDE REGEX "_test\\.cpp$")
 # The support's own tests (the random maps' checksums) run with the planner's.
@@ -12,17 +13,7 @@ add_executable(planner_tests ${PLANNER_TEST_SOURCES})
 target_link_libraries(planner_tests PRIVATE bulldozer_planner bulldozer_test_support nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # The map tests write small PNG/BMP fixtures.
 target_link_libraries(planner_tests PRIVATE opencv_imgcodecs)
-target_compile_definitions(planner_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BULLDOZER_NODE_DIR="${PROJECT_BINARY_DIR}/node")  # node-mavlink for the link interop tests
 gtest_discover_tests(planner_tests DISCOVERY_TIMEOUT 60)
-
-# Dev program, not a test: every path of the property test's maps, for comparing two versions.
-add_executable(bulldozer_path_dump ${PROJECT_SOURCE_DIR}/tools/path_dump.cpp)
-target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_test_support)
-# Dev program, not a test: solve() with and without recording the path construction, timed.
-add_executable(bulldozer_recording_bench ${PROJECT_SOURCE_DIR}/tools/recording_bench.cpp)
-target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner)
-target_compile_definitions(bulldozer_recording_bench PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 if(NOT BULLDOZER_BUILD_GUI)
@@ -32,16 +23,15 @@ endif()
 if(APP_TEST_SOURCES)
   add_executable(app_tests ${APP_TEST_SOURCES})
   target_link_libraries(app_tests PRIVATE bulldozer_cli bulldozer_test_support GTest::gtest GTest::gtest_main)
-  target_compile_definitions(app_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BULLDOZER_CLI="$<TARGET_FILE:bulldozer>" BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
+  target_compile_definitions(app_tests PRIVATE BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
   add_dependencies(app_tests bulldozer)
   if(TARGET bulldozer-robot-sim)
-    target_compile_definitions(app_tests PRIVATE BULLDOZER_ROBOT_SIM="$<TARGET_FILE:bulldozer-robot-sim>")
+    target_compile_definitions(app_tests PRIVATE BULLDOZER_HAS_ROBOT_SIM)
     add_dependencies(app_tests bulldozer-robot-sim)
   endif()
   if(TARGET bulldozer-studio)
     # The application run as a user runs it (tests/app/studio), its pictures read with QImage.
-    target_compile_definitions(app_tests PRIVATE BULLDOZER_STUDIO="$<TARGET_FILE:bulldozer-studio>")
+    target_compile_definitions(app_tests PRIVATE BULLDOZER_HAS_STUDIO)
     target_link_libraries(app_tests PRIVATE Qt6::Gui)
     add_dependencies(app_tests bulldozer-studio)
   endif()
@@ -50,22 +40,17 @@ endif()
 
 # The robot link's Qt side (transports, link session, simulator): a QCoreApplication main.
 file(GLOB_RECURSE TRANSPORT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/transport/*_test.cpp)
-# The fault-injecting, pacing relay (Qt), shared by the transport tests and the CLI's send tests.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
-  add_library(bulldozer_transport_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/transport/fault_relay.cpp)
+# The Qt side's fixtures (tests/support/transport: the fault-injecting, pacing relay, the test
+# vehicle, byte sinks), shared by the transport tests and the upload benchmark.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/support/transport/fault_relay.cpp)
+  add_library(bulldozer_transport_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/transport/fault_relay.cpp)
   set_target_properties(bulldozer_transport_test_support PROPERTIES AUTOMOC ON)
   target_link_libraries(bulldozer_transport_test_support PUBLIC bulldozer_transport bulldozer_test_support)
 endif()
 if(TRANSPORT_TEST_SOURCES)
   add_executable(transport_tests ${TRANSPORT_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/transport/core_test_main.cpp)
   target_link_libraries(transport_tests PRIVATE bulldozer_transport bulldozer_transport_test_support bulldozer_test_support Qt6::Test GTest::gtest)
-  target_compile_definitions(transport_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(transport_tests DISCOVERY_TIMEOUT 60)
-endif()
-# Benchmark, not a test: a mission upload over the pacing relay (BENCHMARKS.md).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/transport/upload_benchmark.cpp)
-  add_executable(transport_upload_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/transport/upload_benchmark.cpp)
-  target_link_libraries(transport_upload_benchmark PRIVATE bulldozer_transport bulldozer_transport_test_support)
 endif()
 
 if(BULLDOZER_BUILD_GUI)
@@ -74,8 +59,7 @@ if(BULLDOZER_BUILD_GUI)
     add_executable(widgets_tests ${WIDGET_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/qt_test_main.cpp)
     # bulldozer_test_support: the independent path checks, for the test planning for real.
     target_link_libraries(widgets_tests PRIVATE bulldozer_widgets bulldozer_test_support Qt6::Test GTest::gtest)
-    target_compile_definitions(widgets_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
+    target_compile_definitions(widgets_tests PRIVATE BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
     # The 3-D view on a real X server (Q3DSurface crashes under offscreen): xvfb-run, xcb, llvmpipe.
     find_program(XVFB_RUN xvfb-run)
@@ -87,20 +71,28 @@ if(BULLDOZER_BUILD_GUI)
       set_tests_properties(FieldView3D.OpenGL PROPERTIES TIMEOUT 120)
     endif()
   endif()
-  # Dev program, not a test: renders the field views of one fill to PNG (see its header).
-  add_executable(fieldview_render ${CMAKE_CURRENT_SOURCE_DIR}/widgets/fieldview/render_field_views.cpp)
-  target_link_libraries(fieldview_render PRIVATE bulldozer_widgets)
-  # Benchmark, not a test: the Fill dock's refresh on a big map (BENCHMARKS.md).
-  add_executable(fill_refresh_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/widgets/fieldview/fill_refresh_benchmark.cpp)
-  target_link_libraries(fill_refresh_benchmark PRIVATE bulldozer_widgets)
 endif()
 
-# Micro-benchmarks (Google Benchmark): built, not run by ctest. Speed is measured here, never asserted.
+# The benchmarks (tests/benchmark, BENCHMARKS.md): built, not run by ctest. Speed is measured here,
+# never asserted. They stay beside the tests because they run on the tests' fixtures (the random
+# maps, the pacing relay and the test vehicle).
+# The micro-benchmarks (Google Benchmark): every tests/benchmark/*.cpp but the two programs below.
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
+list(REMOVE_ITEM BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/upload_benchmark.cpp
+                               ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/fill_refresh_benchmark.cpp)
 if(BENCH_SOURCES)
   add_executable(planner_benchmarks ${BENCH_SOURCES})
   target_link_libraries(planner_benchmarks PRIVATE bulldozer_planner bulldozer_test_support benchmark::benchmark benchmark::benchmark_main)
-  target_compile_definitions(planner_benchmarks PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+# A mission upload over the pacing relay.
+if(TARGET bulldozer_transport_test_support)
+  add_executable(transport_upload_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/upload_benchmark.cpp)
+  target_link_libraries(transport_upload_benchmark PRIVATE bulldozer_transport bulldozer_transport_test_support)
+endif()
+# The Fill dock's refresh on a big map.
+if(BULLDOZER_BUILD_GUI)
+  add_executable(fill_refresh_benchmark ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/fill_refresh_benchmark.cpp)
+  target_link_libraries(fill_refresh_benchmark PRIVATE bulldozer_widgets)
 endif()
 
 # The translations: no unfinished or obsolete entry in translations/*.ts, and no string in the
@@ -112,18 +104,13 @@ endif()
 
 # The packaging tests (tests/packaging): install this build tree into a temporary prefix and run the
 # installed programs, build its .deb with CPack and check it (dpkg-deb, lintian), validate the
-# desktop entry, the metainfo and the MIME types. Their own executable, so that the other tests'
-# objects do not depend on these paths.
+# desktop entry, the metainfo and the MIME types. Their own executable.
 file(GLOB PACKAGING_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/*_test.cpp)
 if(PACKAGING_TEST_SOURCES AND TARGET bulldozer-studio)
-  include(GNUInstallDirs)
   add_executable(packaging_tests ${PACKAGING_TEST_SOURCES})
-  target_link_libraries(packaging_tests PRIVATE bulldozer_planner Qt6::Gui GTest::gtest GTest::gtest_main)
-  target_compile_definitions(packaging_tests PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}" BULLDOZER_CMAKE="${CMAKE_COMMAND}"
-    BULLDOZER_CPACK="${CMAKE_CPACK_COMMAND}" BULLDOZER_STUDIO="$<TARGET_FILE:bulldozer-studio>"
-    BULLDOZER_CLI="$<TARGET_FILE:bulldozer>"
-    BULLDOZER_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
+  target_link_libraries(packaging_tests PRIVATE bulldozer_planner bulldozer_test_support Qt6::Gui GTest::gtest
+                                                GTest::gtest_main)
+  target_compile_definitions(packaging_tests PRIVATE BULLDOZER_HAS_STUDIO)
   # `cmake --install` needs everything it installs built.
   add_dependencies(packaging_tests bulldozer bulldozer-studio bulldozer-robot-sim)
   gtest_discover_tests(packaging_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 
 namespace {
 
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
     maps.emplace_back(argv[a]);
   if (maps.empty())
     for (const char* m : {"map1", "map2", "map3", "map4"})
-      maps.push_back(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + m + ".yaml");
+      maps.push_back(bd::test::sourceDir() + "/maps/" + m + ".yaml");
   std::printf(
       "| Map | Optimizer | off: median ms | on: median ms | off: fastest ms | on: fastest "
       "ms | recorded rounds | expanded pixels |\n|---|---|---|---|---|---|---|---|\n");

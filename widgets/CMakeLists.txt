@@ -13,11 +13,12 @@ target_link_libraries(bulldozer_widgets PUBLIC bulldozer_planner bulldozer_trans
 find_package(Qt6 REQUIRED COMPONENTS PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
 target_link_libraries(bulldozer_widgets PRIVATE QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport)
-# Where the shipped maps are: the installed share directory, then the source tree (for a build tree).
+# Where the shipped maps are: the installed share directory, then the source tree for an executable
+# inside its build tree (read at run time from bulldozer-build-tree.txt, cmake/BuildTreePaths.cmake).
+# The configured install prefix's share directory is the one path compiled in, into one file.
 include(GNUInstallDirs)
-target_compile_definitions(bulldozer_widgets PRIVATE
-  BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BULLDOZER_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
+set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mainwindow/default_paths.cpp APPEND PROPERTY
+  COMPILE_DEFINITIONS BULLDOZER_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
 # Qt Data Visualization (the field views' 3-D surface).
 find_package(Qt6 REQUIRED COMPONENTS DataVisualization)
 target_link_libraries(bulldozer_widgets PRIVATE Qt6::DataVisualization)
@@ -29,8 +30,6 @@ qt_add_translations(bulldozer_widgets
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_ar.ts
            ${PROJECT_SOURCE_DIR}/translations/bulldozer-studio_de.ts
   LUPDATE_OPTIONS -no-obsolete)
-# The source tree is a fallback for an executable inside this build tree only (default_paths.h).
-target_compile_definitions(bulldozer_widgets PRIVATE BULLDOZER_BINARY_DIR="${PROJECT_BINARY_DIR}")
 # The application icon (the PNG sizes scripts/render-icons.sh renders from
 # resources/icons/bulldozer-studio.svg: Qt's SVG renderer lacks clip paths) and the tool icons,
 # embedded under :/icons (widgets/mainwindow/app_icons.h).

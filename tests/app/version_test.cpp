@@ -9,6 +9,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "tests/support/build_tree_qt.h"
+
 namespace {
 
 struct Run {
@@ -59,7 +61,7 @@ void expectRealRevision(const QString& revision) {
   ASSERT_TRUE(match.hasMatch()) << revision.toStdString();
   const Run git =
       run(QStringLiteral("git"),
-          {QStringLiteral("-C"), QStringLiteral(BULLDOZER_SOURCE_DIR), QStringLiteral("cat-file"),
+          {QStringLiteral("-C"), bd::test::qPath(bd::test::sourceDir()), QStringLiteral("cat-file"),
            QStringLiteral("-e"), match.captured(1) + QStringLiteral("^{commit}")});
   if (git.exitCode == -1)
     GTEST_SKIP() << "git is not available";
@@ -67,31 +69,31 @@ void expectRealRevision(const QString& revision) {
 }
 
 TEST(Version, BulldozerPrintsVersionAndRevision) {
-  const QString revision =
-      revisionOf(QStringLiteral("bulldozer"), run(QStringLiteral(BULLDOZER_CLI), {"--version"}));
+  const QString revision = revisionOf(QStringLiteral("bulldozer"),
+                                      run(bd::test::qPath(bd::test::cliProgram()), {"--version"}));
   expectRealRevision(revision);
 }
 
-#ifdef BULLDOZER_STUDIO
+#ifdef BULLDOZER_HAS_STUDIO
 TEST(Version, StudioAndSimulatorPrintTheSameVersion) {
-  const QString cli =
-      revisionOf(QStringLiteral("bulldozer"), run(QStringLiteral(BULLDOZER_CLI), {"--version"}));
+  const QString cli = revisionOf(QStringLiteral("bulldozer"),
+                                 run(bd::test::qPath(bd::test::cliProgram()), {"--version"}));
   const QString studio = revisionOf(QStringLiteral("bulldozer-studio"),
-                                    run(QStringLiteral(BULLDOZER_STUDIO), {"--version"}));
+                                    run(bd::test::qPath(bd::test::studioProgram()), {"--version"}));
   EXPECT_EQ(studio, cli);
-#ifdef BULLDOZER_ROBOT_SIM
+#ifdef BULLDOZER_HAS_ROBOT_SIM
   const QString sim = revisionOf(QStringLiteral("bulldozer-robot-sim"),
-                                 run(QStringLiteral(BULLDOZER_ROBOT_SIM), {"--version"}));
+                                 run(bd::test::qPath(bd::test::robotSimProgram()), {"--version"}));
   EXPECT_EQ(sim, cli);
 #endif
 }
 
 // --help and --version need no display: they print and exit 0 in a terminal without one.
 TEST(Version, StudioHelpAndVersionWorkWithoutADisplay) {
-  const auto help = run(QStringLiteral(BULLDOZER_STUDIO), {"--help"}, false);
+  const auto help = run(bd::test::qPath(bd::test::studioProgram()), {"--help"}, false);
   EXPECT_EQ(help.exitCode, 0) << help.err.toStdString();
   EXPECT_TRUE(help.out.contains(QStringLiteral("--screenshot"))) << help.out.toStdString();
-  const auto version = run(QStringLiteral(BULLDOZER_STUDIO), {"--version"}, false);
+  const auto version = run(bd::test::qPath(bd::test::studioProgram()), {"--version"}, false);
   EXPECT_EQ(version.exitCode, 0) << version.err.toStdString();
   EXPECT_TRUE(version.out.startsWith(QStringLiteral("bulldozer-studio ")))
       << version.out.toStdString();

@@ -10,8 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/random_maps.h"
 
 namespace {
@@ -28,8 +29,7 @@ const Case& paperMap(int index) {
   auto it = cache.find(index);
   if (it != cache.end())
     return it->second;
-  const LoadedMap m =
-      loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map" + std::to_string(index) + ".yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map" + std::to_string(index) + ".yaml");
   Case c{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal};
   return cache.emplace(index, c).first->second;
 }

@@ -12,10 +12,11 @@
 #include <memory>
 #include <string>
 
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/map/map_io.h"
 #include "planner/map/movingai_io.h"
-#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/paths/path_metrics.h"
+#include "tests/support/build_tree.h"
 
 namespace {
 
@@ -38,7 +39,7 @@ const Case& mapCase(int index) {
   Case c;
   c.name = name;
   if (index <= 4) {
-    const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name + ".yaml");
+    const LoadedMap m = loadMap(test::sourceDir() + "/maps/" + name + ".yaml");
     c = {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, name};
   } else {
     const std::string dir = "/work/shared/benchmarks/movingai/";

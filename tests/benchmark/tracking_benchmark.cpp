@@ -16,6 +16,7 @@
 #include "planner/map/map_io.h"
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/track_path.h"
+#include "tests/support/build_tree.h"
 
 namespace {
 
@@ -33,8 +34,7 @@ const PlannedMap& plannedMap(int index, bool robot = false) {
   const int key = index + (robot ? 100 : 0);
   if (auto it = cache.find(key); it != cache.end())
     return it->second;
-  const LoadedMap m =
-      loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map" + std::to_string(index) + ".yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map" + std::to_string(index) + ".yaml");
   std::string name = "bulldozer";
   std::unique_ptr<Planner> planner = makePlanner(name);
   if (!planner) {

@@ -14,6 +14,7 @@
 
 #include "planner/map/scenario_io.h"
 #include "tests/packaging/package_runner.h"
+#include "tests/support/build_tree_qt.h"
 
 namespace bd {
 namespace {
@@ -40,7 +41,7 @@ QString builtPackage(const QString& dir) {
 }
 
 TEST(DebianPackage, HoldsTheProgramsAndDataWithDependsFromShlibdepsAndPassesLintian) {
-#ifndef BULLDOZER_STUDIO
+#ifndef BULLDOZER_HAS_STUDIO
   GTEST_SKIP() << "bulldozer-studio is not part of this build (BULLDOZER_BUILD_GUI=OFF)";
 #endif
   const std::string missing = missingTools({"dpkg-deb", "dpkg-shlibdeps", "lintian"});
@@ -49,8 +50,8 @@ TEST(DebianPackage, HoldsTheProgramsAndDataWithDependsFromShlibdepsAndPassesLint
   const ScopedScratchDir scratch("bd_deb");
   const QString out = scratch.qpath();
   const CliRun cpack =
-      runWithEnv(QStringLiteral(BULLDOZER_CPACK),
-                 {"--config", BULLDOZER_BINARY_DIR "/CPackConfig.cmake", "-B", out});
+      runWithEnv(test::qPath(test::cpackProgram()),
+                 {"--config", test::qPath(test::binaryDir() + "/CPackConfig.cmake"), "-B", out});
   ASSERT_EQ(cpack.exitCode, 0) << cpack.out << cpack.err;
   const QString deb = builtPackage(out);
   ASSERT_FALSE(deb.isEmpty()) << cpack.out;
@@ -111,7 +112,7 @@ TEST(DesktopFiles, DesktopEntryAndMetainfoPassTheirValidators) {
   const std::string missing = missingTools({"desktop-file-validate", "appstreamcli"});
   if (!missing.empty())
     GTEST_SKIP() << "not installed: " << missing << " (scripts/install-deps.sh)";
-  const QString resources = QStringLiteral(BULLDOZER_SOURCE_DIR "/resources/");
+  const QString resources = test::qSourcePath("resources/");
   const CliRun desktop = runWithEnv("desktop-file-validate", {resources + kAppId + ".desktop"});
   EXPECT_EQ(desktop.exitCode, 0) << desktop.out << desktop.err;
   EXPECT_FALSE(contains(desktop.out + desktop.err, "error")) << desktop.out << desktop.err;
@@ -138,7 +139,7 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   const auto& dir = scratch.path();
   const QString data = scratch.qpath();
   ASSERT_TRUE(QDir().mkpath(data + "/mime/packages"));
-  ASSERT_TRUE(QFile::copy(BULLDOZER_SOURCE_DIR "/resources/bulldozer-studio-mime.xml",
+  ASSERT_TRUE(QFile::copy(test::sourcePath("resources/bulldozer-studio-mime.xml"),
                           data + "/mime/packages/bulldozer-studio.xml"));
   const CliRun update = runWithEnv("update-mime-database", {"-V", data + "/mime"});
   ASSERT_EQ(update.exitCode, 0) << update.err;
@@ -148,14 +149,14 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   // A scenario as the application saves it (named as its Save As suggests, or with no .yaml
   // name), the ROS map it names, and a Moving AI map and query list.
   ScenarioFile scenario;
-  scenario.map = BULLDOZER_SOURCE_DIR "/maps/map4.yaml";
+  scenario.map = test::sourcePath("maps/map4.yaml");
   saveScenarioFile((dir / "map4_scenario.yaml").string(), scenario);
   saveScenarioFile((dir / "lesson").string(), scenario);
   std::ofstream(dir / "arena.map") << "type octile\nheight 1\nwidth 2\nmap\n..\n";
   std::ofstream(dir / "arena.map.scen") << "version 1\n";
   EXPECT_EQ(contentType(data, data + "/map4_scenario.yaml"), "application/x-bulldozer-scenario");
   EXPECT_EQ(contentType(data, data + "/lesson"), "application/x-bulldozer-scenario");
-  EXPECT_EQ(contentType(data, BULLDOZER_SOURCE_DIR "/maps/map4.yaml"), "application/x-yaml");
+  EXPECT_EQ(contentType(data, test::sourcePath("maps/map4.yaml")), "application/x-yaml");
   EXPECT_EQ(contentType(data, data + "/arena.map"), "application/x-movingai-map");
   EXPECT_EQ(contentType(data, data + "/arena.map.scen"), "application/x-movingai-scenario");
 }

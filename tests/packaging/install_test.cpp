@@ -11,6 +11,7 @@
 #include <QImage>
 
 #include "tests/packaging/package_runner.h"
+#include "tests/support/build_tree_qt.h"
 
 namespace bd {
 namespace {
@@ -99,9 +100,9 @@ TEST(InstalledTree, RunsTheCommandLineAndTheApplicationFromAMovedPrefix) {
   expectWindowPicture(byDefault);
 
   // Without the installed maps it finds none: it was the installed copy, not the source tree's.
-  if (QFileInfo::exists(QStringLiteral(BULLDOZER_INSTALL_DATA_DIR "/maps/map4.yaml")))
-    GTEST_SKIP() << "maps are installed in " BULLDOZER_INSTALL_DATA_DIR
-                    ", the configured prefix: the application would find those";
+  if (QFileInfo::exists(test::qPath(test::installDataDir() + "/maps/map4.yaml")))
+    GTEST_SKIP() << "maps are installed in " << test::installDataDir()
+                 << ", the configured prefix: the application would find those";
   ASSERT_TRUE(QDir(moved + "/share/bulldozer-studio/maps").removeRecursively());
   const QString none = home + "/none.png";
   const CliRun noMaps = screenshot(moved, none, {}, home);

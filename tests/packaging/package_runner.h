@@ -14,7 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd::test {
 
@@ -56,8 +57,8 @@ class ScopedScratchDir {
 
 // `cmake --install <this build tree> --prefix prefix`.
 inline CliRun installBuildTree(const QString& prefix) {
-  return runWithEnv(QStringLiteral(BULLDOZER_CMAKE),
-                    {QStringLiteral("--install"), QStringLiteral(BULLDOZER_BINARY_DIR),
+  return runWithEnv(test::qPath(test::cmakeProgram()),
+                    {QStringLiteral("--install"), test::qPath(test::binaryDir()),
                      QStringLiteral("--prefix"), prefix});
 }
 

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The test relay itself: two serial ports joined through their pseudo-terminal masters carry bytes
 // both ways, never faster than the paced line rate, with seeded faults, or not at all when dead.
-#include "tests/transport/fault_relay.h"
+#include "tests/support/transport/fault_relay.h"
 
 #include <gtest/gtest.h>
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
 
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/transport/transport_test_support.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
 

@@ -6,10 +6,8 @@
 // real vehicle.
 #include <gtest/gtest.h>
 
-#include "tests/planner/link/message_helpers.h"
-
-#include <QSignalSpy>
 #include <QNetworkProxy>
+#include <QSignalSpy>
 #include <QUdpSocket>
 #include <memory>
 #include <optional>
@@ -18,8 +16,9 @@
 #include "planner/link/mission_control.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/signing.h"
-#include "tests/transport/free_udp_port.h"
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/free_udp_port.h"
+#include "tests/support/message_helpers.h"
+#include "tests/support/transport/transport_test_support.h"
 #include "transport/link_session.h"
 #include "transport/udp_transport.h"
 #include "transport/vehicle_link.h"

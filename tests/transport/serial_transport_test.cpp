@@ -10,7 +10,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/transport/transport_test_support.h"
 #include "transport/pty_master_transport.h"
 
 namespace bd {

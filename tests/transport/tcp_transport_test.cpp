@@ -8,8 +8,8 @@
 
 #include <QSignalSpy>
 
-#include "tests/transport/free_tcp_port.h"
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/free_tcp_port.h"
+#include "tests/support/transport/transport_test_support.h"
 
 namespace bd {
 namespace {

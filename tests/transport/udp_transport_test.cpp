@@ -9,7 +9,7 @@
 #include <QSignalSpy>
 #include <optional>
 
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/transport/transport_test_support.h"
 
 namespace bd {
 namespace {

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QMenu>
 #include <utility>
@@ -12,10 +13,27 @@ namespace bd {
 
 namespace {
 
-// True when `dir` is `root` or lies below it.
-[[maybe_unused]] bool isInside(const QString& dir, const QString& root) {
-  const QString d = QDir(dir).canonicalPath(), r = QDir(root).canonicalPath();
-  return !r.isEmpty() && (d == r || d.startsWith(r + QLatin1Char('/')));
+// The source tree an executable inside its build tree was built from: source_dir in the
+// bulldozer-build-tree.txt (cmake/BuildTreePaths.cmake) of the executable's folder or a folder
+// above it that names that folder as its binary_dir; "" for an installed copy, which has none.
+QString buildTreeSourceDir(const QString& appDir) {
+  for (QDir dir(appDir);;) {
+    QFile file(dir.filePath(QStringLiteral("bulldozer-build-tree.txt")));
+    if (file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+      QString source, binary;
+      while (!file.atEnd()) {
+        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+        if (line.startsWith(QLatin1String("source_dir=")))
+          source = line.mid(11);
+        else if (line.startsWith(QLatin1String("binary_dir=")))
+          binary = line.mid(11);
+      }
+      if (!source.isEmpty() && QDir(binary).canonicalPath() == dir.canonicalPath())
+        return source;
+    }
+    if (!dir.cdUp())
+      return {};
+  }
 }
 
 }  // namespace
@@ -30,10 +48,9 @@ QStringList dataDirectories() {
 #ifdef BULLDOZER_DATA_DIR
   roots << QStringLiteral(BULLDOZER_DATA_DIR);
 #endif
-#if defined(BULLDOZER_SOURCE_DIR) && defined(BULLDOZER_BINARY_DIR)
-  if (isInside(app, QStringLiteral(BULLDOZER_BINARY_DIR)))
-    roots << QStringLiteral(BULLDOZER_SOURCE_DIR);
-#endif
+  const QString source = buildTreeSourceDir(app);
+  if (!source.isEmpty())
+    roots << source;
   return roots;
 }
 

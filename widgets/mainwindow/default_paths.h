@@ -2,7 +2,8 @@
 // Where the application finds its shipped data (the maps/ folder): $BULLDOZER_DATA_DIR, then the
 // share directory beside the executable (../share/bulldozer-studio, wherever it is installed), then
 // the install prefix it was configured for, and, for an executable inside its build tree only, the
-// source tree it was built from (an installed copy never reads the build machine's sources).
+// source tree it was built from, which the build tree's bulldozer-build-tree.txt names (the binary
+// holds no build machine's path; an installed copy never reads the build machine's sources).
 #pragma once
 
 #include <QString>

@@ -15,7 +15,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "planner/map/map_io.h"
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/unprivileged.h"
 
 namespace bd {
@@ -24,7 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
-const std::string kMap4 = BULLDOZER_SOURCE_DIR "/maps/map4.yaml";
+const std::string kMap4 = test::sourcePath("maps/map4.yaml");
 
 struct RunOptions {
   bool asNobody = false;  // run the child as nobody when the test runs as root
@@ -43,7 +44,7 @@ CliRun run(const QStringList& arguments, RunOptions options = {}) {
         ::_exit(99);
     });
   }
-  p.start(QStringLiteral(BULLDOZER_CLI), arguments);
+  p.start(test::qPath(test::cliProgram()), arguments);
   CliRun r;
   if (!p.waitForStarted(30000) || !p.waitForFinished(120000)) {
     p.kill();
@@ -215,7 +216,7 @@ TEST_F(BadInput, NonAsciiAndSpacesInPathsWorkAndAreNamedExactly) {
   const std::string dir = "Kärten mit Leerzeichen/日本 地図";
   fs::create_directories(path(dir));
   for (const char* f : {"map4.yaml", "map4.pgm"})
-    fs::copy_file(BULLDOZER_SOURCE_DIR "/maps/" + std::string(f), path(dir + "/" + f));
+    fs::copy_file(test::sourcePath("maps/") + std::string(f), path(dir + "/" + f));
   const std::string good = path(dir + "/map4.yaml");
   const CliRun ok = run({"plan", "--map", QString::fromStdString(good), "--out",
                          QString::fromStdString(path(dir + "/päth out.csv"))});
@@ -228,7 +229,7 @@ TEST_F(BadInput, NonAsciiAndSpacesInPathsWorkAndAreNamedExactly) {
 }
 
 TEST_F(BadInput, YamlWithDuplicateKeysOrTheWrongTypes) {
-  const std::string image = BULLDOZER_SOURCE_DIR "/maps/map4.pgm";
+  const std::string image = test::sourcePath("maps/map4.pgm");
   write("twice.yaml", "image: " + image + "\nresolution: 0.05\norigin: [0, 0, 0]\nresolution: 1\n");
   write("type.yaml", "image: " + image + "\nresolution: [0.05]\norigin: [0, 0, 0]\n");
   write("negate.yaml", "image: " + image + "\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 2\n");
@@ -256,7 +257,7 @@ TEST_F(BadInput, APathCsvWithNanOrText) {
 }
 
 TEST_F(BadInput, AMissionFileOutWithoutADatum) {
-  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // map4 has a datum
+  const QString map3 = test::qSourcePath("maps/map3.yaml");  // map4 has a datum
   for (const char* name : {"m.plan", "m.waypoints"}) {
     expectRefused(run({"plan", "--map", map3, "--out", file(name)}),
                   {"--out " + path(name) + ": ", "needs the map's geodetic datum", "--datum"},

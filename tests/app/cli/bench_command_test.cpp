@@ -11,7 +11,8 @@
 #include <string>
 
 #include "planner/registry/planner_registry.h"
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree.h"
+#include "tests/support/cli_runner.h"
 
 namespace {
 
@@ -21,7 +22,7 @@ CliRun bulldozer(const std::string& arguments) {
   return bd::test::runBulldozerLine(arguments);
 }
 
-const std::string kMaps = std::string(BULLDOZER_SOURCE_DIR) + "/maps";
+const std::string kMaps = bd::test::sourceDir() + "/maps";
 
 // The cells of the first Markdown row that starts with "| map | technique | parameter |".
 std::vector<std::string> findRow(const std::string& table, const std::string& map,

@@ -10,7 +10,8 @@
 #include <sstream>
 #include <string>
 
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree.h"
+#include "tests/support/cli_runner.h"
 
 namespace {
 
@@ -28,7 +29,7 @@ CliRun bulldoze(const std::string& args) {
 }
 
 std::string map4() {
-  return std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
+  return bd::test::sourceDir() + "/maps/map4.yaml";
 }
 
 int lines(const std::string& s) {
@@ -127,7 +128,7 @@ TEST(BulldozeCommand, LiteralRampGivesThePapersValuesAndReportsItsCycle) {
   EXPECT_EQ(j["iterations"][2]["after"], 996.0);
   EXPECT_FALSE(j.contains("cycle"));
 
-  const std::string gap = std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml";
+  const std::string gap = bd::test::sourceDir() + "/maps/narrow_gap.yaml";
   r = bulldoze("--map '" + gap + "' --fill literal --trace '" + (dir / "c.json").string() + "'");
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
@@ -146,7 +147,7 @@ TEST(BulldozeCommand, LiteralRampGivesThePapersValuesAndReportsItsCycle) {
 // listed in the trace, named in the events and in the CSV, and the stepper says which part rose.
 TEST(BulldozeCommand, BlocksCutByWallsAreListedAsParts) {
   const fs::path dir = scratch();
-  const std::string map3 = std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";
+  const std::string map3 = bd::test::sourceDir() + "/maps/map3.yaml";
   const CliRun r = bulldoze("--map '" + map3 + "' --trace '" + (dir / "t.json").string() +
                             "' --blocks-after '" + (dir / "after.csv").string() + "'");
   ASSERT_EQ(r.exitCode, 0) << r.err;

@@ -8,14 +8,15 @@
 
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
 
 using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
-const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
+const QString kMap4 = test::qSourcePath("maps/map4.yaml");
 
 TEST(MapCommand, SummarisesAMap) {
   const CliRun r = runBulldozer({"map", "--map", kMap4});

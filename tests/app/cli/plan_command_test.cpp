@@ -13,14 +13,15 @@
 #include "planner/map/inflation.h"
 #include "planner/map/map_io.h"
 #include "planner/paths/line_of_sight.h"
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
 
 using namespace bd::test;  // CliRun, runBulldozer, contains, ... (cli_runner.h)
 
-const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
+const QString kMap4 = test::qSourcePath("maps/map4.yaml");
 
 Path readCsv(const std::string& text) {
   Path path;
@@ -148,7 +149,7 @@ TEST_F(PlanCommand, AMissionFileUsesTheMapsOwnDatum) {
 
 TEST_F(PlanCommand, AMissionFileWithoutADatumExitsOneWithOneLine) {
   const QString out = file("m.plan");
-  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // no datum
+  const QString map3 = test::qSourcePath("maps/map3.yaml");  // no datum
   CliRun r = runBulldozer({"plan", "--map", map3, "--out", out});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.err, "bulldozer plan: --out " + out.toStdString() +
@@ -264,7 +265,7 @@ TEST_F(PlanCommand, ProfileP3dxKeepsItsClearanceAndSaysWhereMap3IsTooNarrow) {
   report = nlohmann::json::parse(readText(m_dir / "point.json"));
   EXPECT_EQ(report["robot"]["radius_m"].get<double>(), 0.0);
 
-  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";
+  const QString map3 = test::qSourcePath("maps/map3.yaml");
   r = runBulldozer({"plan", "--map", map3, "--profile", "p3dx", "--report", file("narrow.json")});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_TRUE(contains(r.err, "TooNarrow")) << r.err;

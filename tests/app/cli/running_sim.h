@@ -7,9 +7,10 @@
 #include <QStringList>
 #include <string>
 
-#include "tests/app/cli/cli_runner.h"
-#include "tests/transport/free_tcp_port.h"
-#include "tests/transport/free_udp_port.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/free_tcp_port.h"
+#include "tests/support/free_udp_port.h"
 
 namespace bd::test {
 
@@ -17,8 +18,8 @@ namespace bd::test {
 class RunningSim {
  public:
   bool start(const QStringList& arguments) {
-#ifdef BULLDOZER_ROBOT_SIM
-    m_process.start(QStringLiteral(BULLDOZER_ROBOT_SIM), arguments + QStringList{"--quiet"});
+#ifdef BULLDOZER_HAS_ROBOT_SIM
+    m_process.start(test::qPath(test::robotSimProgram()), arguments + QStringList{"--quiet"});
     if (!m_process.waitForStarted(10000))
       return false;
     while (!m_process.canReadLine()) {

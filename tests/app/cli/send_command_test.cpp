@@ -13,8 +13,9 @@
 #include <sstream>
 
 #include "planner/map/map_io.h"
-#include "tests/app/cli/cli_runner.h"
 #include "tests/app/cli/running_sim.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/fault_injector.h"
 #include "transport/pty_pair.h"
 
@@ -23,7 +24,7 @@ namespace {
 
 using namespace bd::test;  // runBulldozer, contains, scratchDir, ... (cli_runner.h)
 
-const QString kMap4 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml";
+const QString kMap4 = test::qSourcePath("maps/map4.yaml");
 
 struct MissionRow {
   int seq;
@@ -78,7 +79,7 @@ void expectMissionIs(const std::filesystem::path& file, const std::vector<Point2
 class SendCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-#ifndef BULLDOZER_ROBOT_SIM
+#ifndef BULLDOZER_HAS_ROBOT_SIM
     GTEST_SKIP() << "bulldozer-robot-sim is not part of this build";
 #endif
     m_dir = scratchDir("send");
@@ -214,7 +215,7 @@ TEST_F(SendCommand, StartsAnArduPilotOrPx4RoverOverTcpWithGlobalWaypoints) {
 }
 
 TEST_F(SendCommand, AGlobalVehicleWithoutADatumIsBadInput) {
-  const QString map3 = QString(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml";  // no datum
+  const QString map3 = test::qSourcePath("maps/map3.yaml");  // no datum
   writeFile("path.csv", pathCsv({{10.5, 10.5}, {20.5, 10.5}}));
   const quint16 port = freeTcpPort();
   RunningSim sim;
@@ -239,10 +240,10 @@ TEST_F(SendCommand, ARefusedTcpConnectionIsOneLine) {
 }
 
 TEST_F(SendCommand, TheSimulatorTakesExactlyOneLink) {
-#ifdef BULLDOZER_ROBOT_SIM
+#ifdef BULLDOZER_HAS_ROBOT_SIM
   for (const QStringList& arguments : {QStringList{"--pty", "--tcp-listen", "5760"},
                                        QStringList{"--tcp-listen", "0.0.0.0"}, QStringList{}}) {
-    const CliRun run = runProgram(QStringLiteral(BULLDOZER_ROBOT_SIM), arguments, {}, 30000);
+    const CliRun run = runProgram(test::qPath(test::robotSimProgram()), arguments, {}, 30000);
     EXPECT_EQ(run.exitCode, 1) << arguments.join(' ').toStdString() << "\n" << run.err;
     EXPECT_EQ(lineCount(run.err), 1) << run.err;
     EXPECT_TRUE(contains(run.err, arguments.size() == 2 ? "--tcp-listen: '0.0.0.0' is not PORT"
@@ -300,7 +301,7 @@ TEST_F(SendCommand, AMissionArrivesExactOverALossySerialLine) {
   rates.dropFrame = 0.03;
   FaultInjector toSim(rates, 5), toSend(rates, 6);
   QProcess send;
-  send.start(QStringLiteral(BULLDOZER_CLI),
+  send.start(test::qPath(test::cliProgram()),
              {"send", "--port", sendLine.slavePath(), "--path", qfile("path.csv"), "--world"});
   ASSERT_TRUE(send.waitForStarted(10000));
   std::chrono::steady_clock::time_point begin = std::chrono::steady_clock::now();

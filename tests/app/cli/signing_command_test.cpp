@@ -9,8 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "tests/app/cli/cli_runner.h"
 #include "tests/app/cli/running_sim.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
@@ -80,7 +81,7 @@ TEST_F(Signing, AKeyFileOthersCanReadIsRefusedInOneLine) {
   EXPECT_EQ(send.err, "bulldozer send: " + key.toStdString() +
                           ": the signing key is readable by others (mode 0644): chmod 600 " +
                           key.toStdString() + "\n");
-  const CliRun sim = runProgram(QStringLiteral(BULLDOZER_ROBOT_SIM),
+  const CliRun sim = runProgram(test::qPath(test::robotSimProgram()),
                                 {"--udp", "127.0.0.1:1", "--signing-key", key}, {}, 10000);
   EXPECT_EQ(sim.exitCode, 1);
   EXPECT_EQ(lineCount(sim.err), 1) << sim.err;

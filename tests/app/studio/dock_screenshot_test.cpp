@@ -7,16 +7,17 @@
 #include <QTemporaryDir>
 #include <set>
 
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
 
 using namespace bd::test;
 
-#if defined(BULLDOZER_STUDIO)
+#if defined(BULLDOZER_HAS_STUDIO)
 CliRun runStudio(const QTemporaryDir& dir, const QStringList& arguments) {
-  return runProgram(QStringLiteral(BULLDOZER_STUDIO), arguments, {}, 120000,
+  return runProgram(test::qPath(test::studioProgram()), arguments, {}, 120000,
                     {{"QT_QPA_PLATFORM", "offscreen"},
                      {"XDG_CONFIG_HOME", dir.filePath("config")},  // never the user's settings
                      {"XDG_DATA_HOME", dir.filePath("data")},
@@ -31,11 +32,11 @@ int distinctColours(const QImage& image) {
   return static_cast<int>(colours.size());
 }
 
-const QString kMap = QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml");
+const QString kMap = test::qSourcePath("maps/map4.yaml");
 #endif
 
 TEST(StudioDockScreenshot, RendersTheFillDocksViewsAtAStep) {
-#if !defined(BULLDOZER_STUDIO)
+#if !defined(BULLDOZER_HAS_STUDIO)
   GTEST_SKIP() << "bulldozer-studio is not part of this build";
 #else
   QTemporaryDir dir;
@@ -66,7 +67,7 @@ TEST(StudioDockScreenshot, RendersTheFillDocksViewsAtAStep) {
 }
 
 TEST(StudioDockScreenshot, BadValuesExitOneWithOneLine) {
-#if !defined(BULLDOZER_STUDIO)
+#if !defined(BULLDOZER_HAS_STUDIO)
   GTEST_SKIP() << "bulldozer-studio is not part of this build";
 #else
   QTemporaryDir dir;

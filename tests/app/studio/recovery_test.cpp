@@ -2,8 +2,8 @@
 // Nothing lost when the application is killed: a real bulldozer-studio opens map4, makes an edit
 // (--paint-obstacle), autosaves it (--autosave-seconds 1), and is killed with SIGKILL; the next
 // start offers the recovery and restores the edit (--restore-recovery-to, which answers the
-// question the next start asks and saves what it restored). app/studio/recovery_hooks.h has the
-// hooks.
+// question the next start asks and saves what it restored). app/studio/harness/recovery_hooks.h has
+// the hooks.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/types.h>
@@ -17,14 +17,15 @@
 #include <QThread>
 
 #include "planner/map/map_io.h"
-#include "tests/app/cli/cli_runner.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
 
 using namespace bd::test;
 
-#ifdef BULLDOZER_STUDIO
+#ifdef BULLDOZER_HAS_STUDIO
 class StudioProcess {
  public:
   explicit StudioProcess(const QTemporaryDir& dir) {
@@ -36,7 +37,7 @@ class StudioProcess {
   }
   QProcess& process() { return m_process; }
   void start(const QStringList& arguments) {
-    m_process.start(QStringLiteral(BULLDOZER_STUDIO), arguments);
+    m_process.start(test::qPath(test::studioProgram()), arguments);
   }
   // Runs to the end; the exit code, or -1 when it crashed or took over `ms`.
   int run(const QStringList& arguments, int ms = 120000) {
@@ -73,12 +74,12 @@ bool waitForFile(const QString& file, QProcess& process) {
 #endif
 
 TEST(StudioRecovery, AnEditSurvivesSigkillAndTheNextStartRestoresIt) {
-#ifndef BULLDOZER_STUDIO
+#ifndef BULLDOZER_HAS_STUDIO
   GTEST_SKIP() << "bulldozer-studio is not part of this build";
 #else
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
-  const QString map4 = QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml");
+  const QString map4 = test::qSourcePath("maps/map4.yaml");
   const LoadedMap original = loadMap(map4.toStdString());
   const Cell edited{10, 50};
   ASSERT_EQ(original.grid.state(edited.col, edited.row), CellState::Free);

@@ -10,8 +10,9 @@
 #include <QTemporaryDir>
 #include <set>
 
-#include "tests/app/cli/cli_runner.h"
 #include "tests/app/cli/running_sim.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/cli_runner.h"
 
 namespace bd {
 namespace {
@@ -24,14 +25,14 @@ int missionRows(const std::string& text) {
 }
 
 TEST(StudioRobotScreenshot, ConnectsToTheSimulatorSendsThePathAndGrabsTheRobotPanel) {
-#if !defined(BULLDOZER_ROBOT_SIM) || !defined(BULLDOZER_STUDIO)
+#if !defined(BULLDOZER_HAS_ROBOT_SIM) || !defined(BULLDOZER_HAS_STUDIO)
   GTEST_SKIP() << "bulldozer-robot-sim or bulldozer-studio is not part of this build";
 #else
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const QString mission = dir.filePath("mission.csv"), png = dir.filePath("robot.png");
   const QString endpoint = QStringLiteral("127.0.0.1:%1").arg(freeUdpPort());
-  const QString map = QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml");
+  const QString map = test::qSourcePath("maps/map4.yaml");
   RunningSim sim;
   ASSERT_TRUE(sim.start({"--udp", endpoint, "--map", map, "--speed-factor", "2", "--mission-out",
                          mission}));
@@ -42,7 +43,7 @@ TEST(StudioRobotScreenshot, ConnectsToTheSimulatorSendsThePathAndGrabsTheRobotPa
   env.insert("XDG_CONFIG_HOME", dir.filePath("config"));  // never the user's settings
   env.insert("XDG_DATA_HOME", dir.filePath("data"));
   studio.setProcessEnvironment(env);
-  studio.start(QStringLiteral(BULLDOZER_STUDIO),
+  studio.start(test::qPath(test::studioProgram()),
                {"--screenshot", png, "--dock", "robot", "--connect", "udp:" + endpoint, map});
   ASSERT_TRUE(studio.waitForFinished(120000)) << "the application did not finish within 120 s";
   const std::string err = studio.readAllStandardError().toStdString();

@@ -12,9 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/map/map_io.h"
 #include "planner/optimizers/optimizer.h"
-#include "planner/bulldozer/bulldozer_planner.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
 
@@ -31,7 +32,7 @@ struct Case {
 std::vector<Case> mapCases() {
   std::vector<Case> out;
   for (const char* name : {"map1", "map2", "map3", "map4", "nested_u", "narrow_gap"}) {
-    const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name + ".yaml");
+    const LoadedMap m = loadMap(test::sourceDir() + "/maps/" + name + ".yaml");
     out.push_back({name, std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}});
   }
   return out;

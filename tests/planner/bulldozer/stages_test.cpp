@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "planner/bulldozer/bulldoze.h"
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/random_maps.h"
 
 namespace bd {
@@ -52,7 +53,7 @@ class StageLog : public PipelineObserver {
 };
 
 LoadedMap paperMap(const char* name) {
-  return loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name + ".yaml");
+  return loadMap(test::sourceDir() + "/maps/" + name + ".yaml");
 }
 
 TEST(PipelineStages, AnObserverSeesEveryStageInOrderWithWhatItBuilt) {

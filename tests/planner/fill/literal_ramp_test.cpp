@@ -14,6 +14,7 @@
 #include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
 #include "tests/planner/fill/random_maps.h"
+#include "tests/support/build_tree.h"
 
 namespace bd {
 namespace {
@@ -32,7 +33,7 @@ Filled prepare(const OccupancyGrid& map, Point2 goal, Connectivity conn, int blo
 }
 
 Filled shipped(const std::string& name, Connectivity conn) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name);
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/" + name);
   return prepare(m.grid, *m.goal, conn);
 }
 
@@ -177,7 +178,7 @@ TEST(LiteralRamp, TheDefaultRampNeverRaisesABlockTwice) {
 // The planner with fill = literal: where the rule cycles a trap is left, the descent is stuck in it,
 // and without the fallback the status says so and names the cycle.
 TEST(LiteralRamp, PlanningWithItReportsTheCycle) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/narrow_gap.yaml");
   auto map = std::make_shared<const OccupancyGrid>(m.grid);
   BulldozerPlanner planner;
   const Result stuck = planner.solve(

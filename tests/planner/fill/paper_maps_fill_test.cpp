@@ -6,6 +6,7 @@
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 
 namespace bd {
 namespace {
@@ -18,7 +19,7 @@ struct Paper {
 
 Paper load(const std::string& name, Connectivity conn) {
   Paper p;
-  p.map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name);
+  p.map = loadMap(test::sourceDir() + "/maps/" + name);
   const FieldParameters params;
   const Grid2D<double> f = potentialField(repulsiveField(p.map.grid, params), *p.map.goal, params);
   p.blocks = makeBlocks(f, p.map.grid, 10, conn);

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/planner/link/message_helpers.h"
+#include "tests/support/message_helpers.h"
 
 namespace bd::mav {
 namespace {

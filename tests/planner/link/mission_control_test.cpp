@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "planner/vehicle_sim/simulated_vehicle.h"
 #include "planner/link/vehicle_telemetry.h"
-#include "tests/planner/link/message_helpers.h"
+#include "planner/vehicle_sim/simulated_vehicle.h"
+#include "tests/support/message_helpers.h"
 
 namespace bd::mav {
 namespace {

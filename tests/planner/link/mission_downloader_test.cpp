@@ -5,7 +5,7 @@
 
 #include "planner/link/mission_receiver.h"
 #include "planner/link/mission_uploader.h"
-#include "tests/planner/link/message_helpers.h"
+#include "tests/support/message_helpers.h"
 
 namespace bd::mav {
 namespace {

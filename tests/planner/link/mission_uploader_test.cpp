@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "planner/core/input_error.h"
-#include "tests/planner/link/message_helpers.h"
+#include "tests/support/message_helpers.h"
 
 namespace bd::mav {
 namespace {

@@ -22,6 +22,7 @@
 #include "planner/link/mission_actions.h"
 #include "tests/planner/link/link_test_samples.h"
 #include "tests/planner/link/signing_test_support.h"
+#include "tests/support/build_tree.h"
 
 namespace bd::mav {
 namespace {
@@ -30,8 +31,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Bytes = std::vector<std::uint8_t>;
 
-const fs::path kNodeDir = BULLDOZER_NODE_DIR;
-const fs::path kScripts = fs::path(BULLDOZER_SOURCE_DIR) / "tests" / "interop";
+const fs::path kNodeDir = test::nodeDir();
+const fs::path kScripts = fs::path(test::sourceDir()) / "tests" / "interop";
 const fs::path kExamples = kNodeDir / "node_modules" / "node-mavlink" / "examples";
 
 std::string quoted(const fs::path& p) {

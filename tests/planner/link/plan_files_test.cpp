@@ -14,6 +14,7 @@
 #include "planner/core/input_error.h"
 #include "planner/link/mission_items.h"
 #include "tests/planner/map/test_files.h"
+#include "tests/support/build_tree.h"
 
 namespace bd::mav {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 using bd::testing::inputErrorOf;
 using bd::testing::TempDir;
 
-const std::string kData = std::string(BULLDOZER_SOURCE_DIR) + "/tests/planner/link/data/";
+const std::string kData = test::sourceDir() + "/tests/planner/link/data/";
 
 // How far a point may move through a file: the files hold the mission's degE7 latitude /
 // longitude, and printing those (7 decimals in the plan, 8 in the waypoints) adds nothing. Half a

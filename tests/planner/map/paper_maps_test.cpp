@@ -10,12 +10,13 @@
 #include "planner/blocks/block_grid.h"
 #include "planner/field/potential_field.h"
 #include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 
 namespace bd {
 namespace {
 
 std::string shipped(const std::string& name) {
-  return std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name;
+  return test::sourceDir() + "/maps/" + name;
 }
 
 // 8-connected breadth-first search on free cells, a diagonal step needing both side cells free.

@@ -13,9 +13,10 @@
 #include <random>
 #include <vector>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
 #include "planner/paths/path_metrics.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/path_checks.h"
 #include "tests/support/random_maps.h"
 
@@ -79,7 +80,7 @@ TEST(NarrowPassage, TooNarrowForTheRobotSaysWhereAndHowWide) {
 }
 
 TEST(NarrowPassage, PaperMap3IsTooNarrowForAPioneer) {
-  LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml");
+  LoadedMap loaded = loadMap(test::sourceDir() + "/maps/map3.yaml");
   ASSERT_TRUE(loaded.start && loaded.goal);
   const Result r = plan(loaded.grid, *loaded.start, *loaded.goal, {{"robot-radius", "0.25"}});
   ASSERT_EQ(r.status, PlanStatus::TooNarrow) << r.message;
@@ -91,7 +92,7 @@ TEST(NarrowPassage, PaperMap3IsTooNarrowForAPioneer) {
 // 0.245 m from an obstacle pixel's edge. Now every point keeps 0.25 m.
 TEST(RobotRadius, HoldsAgainstThePixelSquaresOnOfficeAndMap2) {
   for (const char* name : {"office.yaml", "map2.yaml"}) {
-    LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name);
+    LoadedMap loaded = loadMap(test::sourceDir() + "/maps/" + name);
     ASSERT_TRUE(loaded.start && loaded.goal);
     const Result r = plan(loaded.grid, *loaded.start, *loaded.goal, {{"robot-radius", "0.25"}});
     ASSERT_EQ(r.status, PlanStatus::Success) << name << ": " << r.message;

@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/planner/link/message_helpers.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,8 @@
 #include "planner/link/vehicle_telemetry.h"
 #include "planner/map/map_io.h"
 #include "planner/registry/planner_registry.h"
+#include "tests/support/build_tree.h"
+#include "tests/support/message_helpers.h"
 
 namespace bd::mav {
 namespace {
@@ -502,7 +502,7 @@ TEST(SimulatedVehicle, WithoutAStartPoseItIsPlacedOnTheFirstMissionsFirstWaypoin
 // The reported problem: on maps/map4.yaml a robot at (0, 0) (the image's lower-left corner) was
 // denied "robot (0.00, 0.00) off the map". With the map's start it stands there instead.
 TEST(SimulatedVehicle, AMapsStartIsWhereItStandsAndTheFirstMissionTurnsItToFaceItsFirstWaypoint) {
-  const LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  const LoadedMap loaded = loadMap(test::sourceDir() + "/maps/map4.yaml");
   ASSERT_TRUE(loaded.start);
   const Point2 start = loaded.grid.toWorld(*loaded.start);
   // A path from the map's start (0.05 mm off it, as after the 0.1 mm encoding), then down the map
@@ -611,7 +611,7 @@ TEST(SimulatedVehicle, APauseJustBeforeAWaypointDoesNotTurnBackToIt) {
 // Planned paths on a paper map, sent as pixel paths: the product's own and grid A*'s (8-connected
 // moves, some of them dropped by the smoothing's simplification), every waypoint reported.
 TEST(SimulatedVehicle, DrivesPlannedPathsOnAPaperMap) {
-  const LoadedMap loaded = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml");
+  const LoadedMap loaded = loadMap(test::sourceDir() + "/maps/map3.yaml");
   for (const char* planner : {"bulldozer", "astar"}) {
     SCOPED_TRACE(planner);
     Problem problem;

@@ -13,6 +13,7 @@
 
 #include "planner/map/map_io.h"
 #include "planner/registry/planner_registry.h"
+#include "tests/support/build_tree.h"
 #include "tests/widgets/compare/compare_fixture.h"
 #include "widgets/compare/compare_chart.h"
 #include "widgets/compare/compare_entry.h"
@@ -24,7 +25,7 @@ namespace {
 class CompareRealPlanners : public ::testing::Test {
  protected:
   void SetUp() override {
-    LoadedMap loaded = loadMap(BULLDOZER_SOURCE_DIR "/maps/map3.yaml");
+    LoadedMap loaded = loadMap(test::sourcePath("maps/map3.yaml"));
     ASSERT_TRUE(loaded.start && loaded.goal);
     m_doc.load(loaded.grid, *loaded.start, *loaded.goal, "bulldozer",
                {{"block", "10"}, {"seed", "7"}, {"robot-radius", "0.05"}}, {});

@@ -7,8 +7,9 @@
 #include <QTabWidget>
 #include <algorithm>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/construction_fixture.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/block_search_view.h"
@@ -136,7 +137,7 @@ TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
 // recorded descent step, round, window and drop; at every round of every block the pack and the
 // leaders drawn are the optimizer's recorded ones, and the last step shows the planner's path.
 TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
   BulldozerPlanner planner;
   planner.setRecording(true);
   const Result result = planner.solve(

@@ -6,8 +6,9 @@
 
 #include <QImage>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
@@ -137,7 +138,7 @@ TEST(FieldViewPaths, StartAndGoalHaveTheCanvasColoursInEveryView) {
 
 TEST(FieldViewPaths, TheDocksSceneCarriesThePlannedPathAndTheFieldOnDemand) {
   // A real Bulldozer plan of map 4, as the worker hands it to the Fill dock.
-  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  const LoadedMap map = loadMap(test::sourceDir() + "/maps/map4.yaml");
   PlanResponse plan;
   plan.problem.map = std::make_shared<const OccupancyGrid>(map.grid);
   plan.problem.start = *map.start;

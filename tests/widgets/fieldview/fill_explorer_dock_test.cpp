@@ -5,8 +5,9 @@
 
 #include <QTest>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"
@@ -17,7 +18,7 @@ namespace {
 
 // A real Bulldozer plan of maps/NAME, as the worker hands it to the GUI.
 PlanResponse plan(const std::string& name, ParameterSet parameters = {}) {
-  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/" + name);
+  const LoadedMap map = loadMap(test::sourceDir() + "/maps/" + name);
   PlanResponse response;
   response.plannerName = "bulldozer";
   response.problem.map = std::make_shared<const OccupancyGrid>(map.grid);

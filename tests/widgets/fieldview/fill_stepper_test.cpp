@@ -8,8 +8,9 @@
 #include <QSlider>
 #include <QToolButton>
 
-#include "planner/map/map_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 
 namespace bd {
@@ -133,7 +134,7 @@ TEST(FillStepper, ARaisedPartIsNamedByItsBlock) {
 // The literal paper ramp planned for real on maps/narrow_gap: the last step says where the rule
 // cycles, with the block and iterations the planner recorded; earlier steps do not.
 TEST(FillStepper, TheLiteralRampsLastStepExplainsTheCycle) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/narrow_gap.yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/narrow_gap.yaml");
   BulldozerPlanner planner;
   planner.solve({std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
                  {{"fill", "literal"}}},

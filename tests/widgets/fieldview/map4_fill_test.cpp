@@ -5,11 +5,12 @@
 #include <utility>
 
 #include "planner/blocks/block_grid.h"
-#include "planner/field/potential_field.h"
 #include "planner/bulldozer/bulldoze.h"
+#include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
-#include "planner/bulldozer/bulldozer_planner.h"
+#include "tests/support/build_tree.h"
 #include "tests/widgets/fieldview/independent_descent.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/field_view_2d.h"
@@ -29,7 +30,7 @@ struct Map4Run {
 
 Map4Run runMap4(Connectivity connectivity) {
   Map4Run run;
-  run.map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  run.map = loadMap(test::sourceDir() + "/maps/map4.yaml");
   Bulldozed b = bulldoze(run.map.grid, *run.map.goal, 10, connectivity, FillOptions{});
   run.field = b.field.full();
   run.blocks = std::move(b.blocks);
@@ -126,7 +127,7 @@ TEST(FieldViewsOnMap4, BlockFigureShowsThePapersTrap) {
 }
 
 TEST(FieldViewsOnMap4, SceneOfTheBulldozerPlannersArtifacts) {
-  const LoadedMap map = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  const LoadedMap map = loadMap(test::sourceDir() + "/maps/map4.yaml");
   BulldozerPlanner planner;
   Problem problem;
   problem.map = std::make_shared<const OccupancyGrid>(map.grid);

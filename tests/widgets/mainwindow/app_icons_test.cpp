@@ -6,17 +6,17 @@
 
 #include <gtest/gtest.h>
 
-#include <QSignalSpy>
-
 #include <QAction>
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
 #include <QMenu>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QToolBar>
 #include <QToolButton>
 
+#include "tests/support/build_tree_qt.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/document/map_document.h"
@@ -85,7 +85,7 @@ TEST_F(AppIconsTest, OpenExampleListsTheShippedMapsAndOpensThePickedOne) {
   // The test runs inside the build tree: the examples are the source tree's maps/*.yaml.
   QStringList expected;
   for (const QFileInfo& info :
-       QDir(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps")).entryInfoList({"*.yaml"}, QDir::Files))
+       QDir(test::qSourcePath("maps")).entryInfoList({"*.yaml"}, QDir::Files))
     expected << info.completeBaseName();
   expected.sort();
   ASSERT_GE(expected.size(), 4);
@@ -98,7 +98,7 @@ TEST_F(AppIconsTest, OpenExampleListsTheShippedMapsAndOpensThePickedOne) {
       action->trigger();
   ASSERT_TRUE(opened.wait(20000));  // read in the background
   EXPECT_EQ(QFileInfo(window->document()->filePath()).canonicalFilePath(),
-            QFileInfo(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map1.yaml")).canonicalFilePath());
+            QFileInfo(test::qSourcePath("maps/map1.yaml")).canonicalFilePath());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include <QTemporaryDir>
 
 #include "planner/map/atomic_file.h"
+#include "tests/support/build_tree_qt.h"
 #include "tests/support/unprivileged.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
@@ -24,7 +25,7 @@ namespace {
 
 using test::ScriptedPrompter;
 
-const QString kMap4 = QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml");
+const QString kMap4 = test::qSourcePath("maps/map4.yaml");
 
 QByteArray readAll(const QString& path) {
   QFile f(path);
@@ -142,8 +143,7 @@ TEST_F(BadInputWindow, AnUnreadableFileIsOneDialog) {
 TEST_F(BadInputWindow, NonAsciiAndSpacePathsOpenAndAreNamedInDialogs) {
   const QString dir = QStringLiteral("Kärten mit Leerzeichen/日本 地図");
   QDir().mkpath(file(dir));
-  ASSERT_TRUE(QFile::copy(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.pgm"),
-                          file(dir + "/map 4 ü.pgm")));
+  ASSERT_TRUE(QFile::copy(test::qSourcePath("maps/map4.pgm"), file(dir + "/map 4 ü.pgm")));
   write(dir + "/map 4.yaml", readAll(kMap4).replace("image: map4.pgm", "image: map 4 ü.pgm"));
   write(dir + "/kaputt ö.yaml", "image: fehlt ä.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
   expectRefused(dir + "/kaputt ö.yaml", "fehlt ä.pgm: image file does not exist");

@@ -22,6 +22,7 @@
 #include <QXmlStreamReader>
 #include <memory>
 
+#include "tests/support/build_tree_qt.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/mainwindow/main_window.h"
@@ -33,7 +34,7 @@ namespace {
 // The English sources that translations/bulldozer-studio_<code>.ts translates into something else,
 // read from the file itself (not through the code under test).
 QSet<QString> translatedSources(const QString& code) {
-  QFile file(QStringLiteral(BULLDOZER_SOURCE_DIR "/translations/bulldozer-studio_%1.ts").arg(code));
+  QFile file(test::qSourcePath("translations/bulldozer-studio_%1.ts").arg(code));
   EXPECT_TRUE(file.open(QIODevice::ReadOnly));
   QXmlStreamReader xml(&file);  // a plural message's translation holds its forms as children
   QSet<QString> sources;

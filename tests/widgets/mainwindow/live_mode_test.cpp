@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "tests/support/build_tree_qt.h"
 #include "tests/widgets/fake_planner.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
@@ -34,7 +35,7 @@ TEST_F(LiveModeTest, TheWarehouseMapPlansWhenTheGoalIsReleased) {  // #13
   MainWindow window(test::windowOptions(m_prompter, m_dir.path()));
   window.resize(900, 700);
   window.show();
-  ASSERT_TRUE(window.openFile(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/warehouse.yaml")))
+  ASSERT_TRUE(window.openFile(test::qSourcePath("maps/warehouse.yaml")))
       << m_prompter.errors.join('\n').toStdString();
   MapDocument* doc = window.document();
   ASSERT_EQ(doc->map().width(), 4000);

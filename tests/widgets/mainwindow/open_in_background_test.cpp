@@ -9,6 +9,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 
+#include "tests/support/build_tree_qt.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/document/map_document.h"
@@ -21,7 +22,7 @@ class OpenInBackground : public test::WindowTest {};
 
 TEST_F(OpenInBackground, TheWindowProcessesEventsWhileABigMapIsRead) {
   auto window = makeWindow();
-  const QString path = QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/warehouse.yaml");
+  const QString path = test::qSourcePath("maps/warehouse.yaml");
   QSignalSpy opened(window.get(), &MainWindow::fileOpened);
   int ticks = 0;
   QTimer timer;
@@ -64,8 +65,7 @@ TEST_F(OpenInBackground, AnEditDuringTheReadAsksBeforeItIsReplaced) {
   window->document()->load(OccupancyGrid(20, 10, 0.1), {1.5, 1.5}, {18.5, 8.5}, "bulldozer", {},
                            {});
   QSignalSpy opened(window.get(), &MainWindow::fileOpened);
-  ASSERT_TRUE(
-      window->openFileInBackground(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/warehouse.yaml")));
+  ASSERT_TRUE(window->openFileInBackground(test::qSourcePath("maps/warehouse.yaml")));
   window->document()->paintCells({{5, 5}}, CellState::Occupied, window->document()->beginStroke());
   m_prompter.saveAnswer = Prompter::SaveChoice::Cancel;
   ASSERT_TRUE(opened.wait(60000));

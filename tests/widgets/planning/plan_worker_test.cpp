@@ -10,6 +10,7 @@
 #include <string>
 
 #include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 
 namespace bd {
 namespace {
@@ -25,7 +26,7 @@ PlanResponse planOnce(PlanWorker& worker, const PlanRequest& request) {
 }
 
 TEST(PlanWorker, RecordsThePathConstructionOnlyWhenTheRequestAsks) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map3.yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map3.yaml");
   PlanRequest request;
   request.plannerName = "bulldozer";
   request.problem = {std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};

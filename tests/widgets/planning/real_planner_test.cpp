@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "planner/registry/planner_registry.h"
+#include "tests/support/build_tree_qt.h"
 #include "tests/support/path_checks.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
@@ -79,7 +80,7 @@ class RealPlannerTest : public ::testing::Test {
     };
     m_window = std::make_unique<MainWindow>(options);
     m_window->show();
-    ASSERT_TRUE(m_window->openFile(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml")));
+    ASSERT_TRUE(m_window->openFile(test::qSourcePath("maps/map4.yaml")));
     ASSERT_EQ(m_window->document()->plannerName(), "bulldozer");
   }
 

@@ -7,8 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
@@ -25,13 +23,15 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "planner/link/mission_items.h"
 #include "planner/link/signing.h"
-#include "tests/transport/free_tcp_port.h"
+#include "tests/support/build_tree_qt.h"
+#include "tests/support/free_tcp_port.h"
 #include "tests/widgets/robot/udp_vehicle.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
@@ -57,7 +57,7 @@ class RobotPanelTest : public ::testing::Test {
     m_window->resize(1400, 900);
     m_window->findChild<QDockWidget*>(QStringLiteral("robotDock"))->show();
     m_window->show();
-    ASSERT_TRUE(m_window->openFile(QStringLiteral(BULLDOZER_SOURCE_DIR "/maps/map4.yaml")));
+    ASSERT_TRUE(m_window->openFile(test::qSourcePath("maps/map4.yaml")));
     // The application's robot, the P3-DX: the first plan keeps its 0.25 m footprint off walls.
     ASSERT_TRUE(waitForPlan(0.25));
     m_panel = m_window->robotPanel();

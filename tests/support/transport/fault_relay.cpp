@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // FaultRelay: faults first (as the bytes arrive), then a per-direction queue that a 1 ms timer
 // drains at the line rate.
-#include "tests/transport/fault_relay.h"
+#include "tests/support/transport/fault_relay.h"
 
 #include <sys/timerfd.h>
 #include <unistd.h>

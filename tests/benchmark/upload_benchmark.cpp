@@ -13,9 +13,9 @@
 
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
-#include "tests/transport/fault_relay.h"
-#include "tests/transport/test_vehicle.h"
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/transport/fault_relay.h"
+#include "tests/support/transport/test_vehicle.h"
+#include "tests/support/transport/transport_test_support.h"
 #include "transport/link_session.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"

@@ -19,6 +19,8 @@
 #include <utility>
 #include <vector>
 
+#include "tests/support/build_tree_qt.h"
+
 namespace bd::test {
 
 struct CliRun {
@@ -59,13 +61,14 @@ inline CliRun runProgram(const QString& program, const QStringList& arguments,
 // `bulldozer ARGUMENTS...`, without a shell.
 inline CliRun runBulldozer(const QStringList& arguments, const std::string& input = {},
                            int timeoutMs = 300000) {
-  return runProgram(QStringLiteral(BULLDOZER_CLI), arguments, input, timeoutMs);
+  return runProgram(test::qPath(test::cliProgram()), arguments, input, timeoutMs);
 }
 
 // `bulldozer` and an argument line as a shell reads it (paths quoted with '...').
 inline CliRun runBulldozerLine(const std::string& line, const std::string& input = {},
                                int timeoutMs = 300000) {
-  const QString command = QStringLiteral("'" BULLDOZER_CLI "' ") + QString::fromStdString(line);
+  const QString command =
+      "'" + test::qPath(test::cliProgram()) + "' " + QString::fromStdString(line);
   return runProgram(QStringLiteral("/bin/sh"), {QStringLiteral("-c"), command}, input, timeoutMs);
 }
 
