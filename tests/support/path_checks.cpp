@@ -73,7 +73,7 @@ static double squareToSquareDistance(int dc, int dr) {
   return std::hypot(std::max(std::abs(dc) - 1, 0), std::max(std::abs(dr) - 1, 0));
 }
 
-OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx) {
+OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx, bool fromUnknown) {
   OccupancyGrid out = map;
   if (radiusPx <= 0)
     return out;
@@ -84,9 +84,13 @@ OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx) {
         continue;
       bool near = false;
       for (int dr = -reach; dr <= reach && !near; ++dr)
-        for (int dc = -reach; dc <= reach && !near; ++dc)
-          near = map.inBounds(c + dc, r + dr) && !map.isFree(c + dc, r + dr) &&
-                 squareToSquareDistance(dc, dr) < radiusPx * (1 - 1e-9);
+        for (int dc = -reach; dc <= reach && !near; ++dc) {
+          if (!map.inBounds(c + dc, r + dr))
+            continue;
+          const CellState s = map.state(c + dc, r + dr);
+          const bool blocked = s == CellState::Occupied || (fromUnknown && s == CellState::Unknown);
+          near = blocked && squareToSquareDistance(dc, dr) < radiusPx * (1 - 1e-9);
+        }
       if (near)
         out.setState(c, r, CellState::Occupied);
     }

@@ -20,8 +20,9 @@ std::optional<std::string> findCollision(const OccupancyGrid& map, const Path& p
                                          double step = 0.02);
 
 // Robot-radius inflation by brute force: a free pixel is blocked when its square is less than
-// radiusPx from a blocked pixel's square (the planner's rule, inflation.h).
-OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx);
+// radiusPx from a blocked pixel's square (the planner's rule, inflation.h). Blocked: Occupied, and
+// Unknown too when `fromUnknown` (inflate()'s default).
+OccupancyGrid inflateBruteForce(const OccupancyGrid& map, double radiusPx, bool fromUnknown = true);
 
 // The distance from p to the nearest blocked pixel's square (the nearest point of each square is
 // p clamped into it), over the blocked pixels within reachPx + 1 of p's pixel: infinity when none

@@ -47,4 +47,21 @@ Scenario makeUTrap(int width, int height, int orientation, bool startInside, std
 // (35.5, 5.5) is stuck there.
 OccupancyGrid sealedPocketMap();
 
+// The fill's small scenes: seeded maps of 30-80 px with a goal only (the fill needs no start), so
+// that a thousand run in seconds: U-traps in four orientations, nested traps, mazes, clutter and
+// walls with narrow gaps, by seed % 6. Another family set than makeScenario's; the fill's
+// property tests have run on these maps since they were written.
+struct SmallScene {
+  OccupancyGrid map;
+  Point2 goal;
+  std::string kind;  // "u0".."u3", "nested", "maze", "clutter", "gaps"
+};
+SmallScene smallScene(unsigned seed);
+
+// For maps drawn by hand: the cells of [x0, x1) x [y0, y1) inside the map set to `s`, and a U with
+// walls `t` thick in the box [x0, x1) x [y0, y1) opening away from a goal on `side` (0 = the goal
+// below, the U opens up; 1 = above; 2 = right, opens left; 3 = left).
+void fillRect(OccupancyGrid& m, int x0, int y0, int x1, int y1, CellState s = CellState::Occupied);
+void drawU(OccupancyGrid& m, int side, int x0, int y0, int x1, int y1, int t);
+
 }  // namespace bd::test

@@ -8,7 +8,7 @@
 
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
-#include "tests/planner/fill/random_maps.h"
+#include "tests/support/random_maps.h"
 
 namespace bd {
 namespace {
@@ -19,7 +19,7 @@ struct Filled {
   int goal = 0;
 };
 
-Filled prepare(const testmaps::Scene& scene, int blockSize, Connectivity conn) {
+Filled prepare(const test::SmallScene& scene, int blockSize, Connectivity conn) {
   FieldParameters p;
   const Grid2D<double> f = potentialField(repulsiveField(scene.map, p), scene.goal, p);
   Filled s{scene.map, makeBlocks(f, scene.map, blockSize, conn), 0};
@@ -104,7 +104,7 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
   std::map<std::string, int> kinds;
   long rampIterations = 0, floodIterations = 0, blocks = 0;
   for (unsigned seed = 1; seed <= 1200; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     if (!scene.map.isFree(scene.goal))
       continue;
     ++kinds[scene.kind];
@@ -141,7 +141,7 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
 
 TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
   for (unsigned seed = 1; seed <= 300; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     if (!scene.map.isFree(scene.goal))
       continue;
     for (Connectivity conn : {Connectivity::Free, Connectivity::Geometric}) {
@@ -301,8 +301,8 @@ TEST(Fill, PriorityFloodRaisesEachTrapOnlyAsFarAsNeeded) {
 
 TEST(Fill, UnreachablePocketsAreReportedAndLeftAlone) {
   OccupancyGrid map(30, 30);
-  testmaps::fillRect(map, 0, 12, 30, 15);  // a wall across the map
-  const testmaps::Scene scene{map, {5.5, 25.5}, "wall"};
+  test::fillRect(map, 0, 12, 30, 15);  // a wall across the map
+  const test::SmallScene scene{map, {5.5, 25.5}, "wall"};
   for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood}) {
     const Filled s = prepare(scene, 3, Connectivity::Free);
     const FillResult r = fillBlocks(s.blocks, s.goal, options(st));
@@ -316,8 +316,8 @@ TEST(Fill, UnreachablePocketsAreReportedAndLeftAlone) {
 // an impassable goal node must join the components of its neighbours, as the search does).
 TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
   OccupancyGrid map(30, 30);
-  testmaps::fillRect(map, 10, 0, 15, 30);  // a wall one block (s = 5) wide, top to bottom
-  const testmaps::Scene scene{map, {12.5, 12.5}, "wall"};
+  test::fillRect(map, 10, 0, 15, 30);  // a wall one block (s = 5) wide, top to bottom
+  const test::SmallScene scene{map, {12.5, 12.5}, "wall"};
   const Filled s = prepare(scene, 5, Connectivity::Geometric);
   ASSERT_FALSE(s.blocks.passable(s.goal));
   const int left = s.blocks.id(2, 1), right = s.blocks.id(2, 3);
@@ -333,14 +333,14 @@ TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
 
 TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
   OccupancyGrid box(30, 30);
-  testmaps::drawU(box, 0, 10, 10, 20, 20, 1);
-  testmaps::fillRect(box, 10, 10, 20, 11);  // close the U: the goal is boxed in
-  const testmaps::Scene enclosed{box, {15.5, 15.5}, "box"};
+  test::drawU(box, 0, 10, 10, 20, 20, 1);
+  test::fillRect(box, 10, 10, 20, 11);  // close the U: the goal is boxed in
+  const test::SmallScene enclosed{box, {15.5, 15.5}, "box"};
   OccupancyGrid one(7, 7);
-  const testmaps::Scene single{one, {3.5, 3.5}, "one"};
+  const test::SmallScene single{one, {3.5, 3.5}, "one"};
   OccupancyGrid solid(20, 20);
-  testmaps::fillRect(solid, 0, 0, 20, 20);
-  const testmaps::Scene walls{solid, {3.5, 3.5}, "solid"};
+  test::fillRect(solid, 0, 0, 20, 20);
+  const test::SmallScene walls{solid, {3.5, 3.5}, "solid"};
   for (const auto& scene : {enclosed, single, walls})
     for (Connectivity c : {Connectivity::Free, Connectivity::Geometric})
       for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood}) {
@@ -356,7 +356,7 @@ TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
 }
 
 TEST(Fill, StopConditionIsCheckedInTheLoop) {
-  const testmaps::Scene scene = testmaps::randomScene(2);  // a maze
+  const test::SmallScene scene = test::smallScene(2);  // a maze
   const Filled s = prepare(scene, 3, Connectivity::Free);
   StopCondition stop;
   stop.cancel();
@@ -383,10 +383,10 @@ TEST(Fill, RejectsABadGoalBlockAndEpsilon) {
 TEST(Fill, GeometricModeStepsThroughAThinWallAKnownLimitOfThePaper) {
   OccupancyGrid map(60, 60);
   // A U opening upwards, walls 1 px thick on block borders, goal right below it.
-  testmaps::fillRect(map, 20, 40, 41, 41);
-  testmaps::fillRect(map, 20, 10, 21, 41);
-  testmaps::fillRect(map, 40, 10, 41, 41);
-  const testmaps::Scene scene{map, {30.5, 50.5}, "thin U"};
+  test::fillRect(map, 20, 40, 41, 41);
+  test::fillRect(map, 20, 10, 21, 41);
+  test::fillRect(map, 40, 10, 41, 41);
+  const test::SmallScene scene{map, {30.5, 50.5}, "thin U"};
   const Filled geo = prepare(scene, 10, Connectivity::Geometric);
   const Filled free = prepare(scene, 10, Connectivity::Free);
   const int inside = geo.blocks.blockAt({30.5, 35.5});

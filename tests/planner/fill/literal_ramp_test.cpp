@@ -8,13 +8,13 @@
 #include <set>
 
 #include "planner/blocks/block_grid.h"
+#include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
 #include "planner/fill/fill.h"
 #include "planner/map/map_io.h"
-#include "planner/bulldozer/bulldozer_planner.h"
-#include "tests/planner/fill/random_maps.h"
 #include "tests/support/build_tree.h"
+#include "tests/support/random_maps.h"
 
 namespace bd {
 namespace {
@@ -132,7 +132,7 @@ TEST(LiteralRamp, TheShippedMapsWhereItCyclesStopWithTheCycle) {
 
 TEST(LiteralRamp, FastAndReferenceAgreeIncludingTheCycle) {
   for (unsigned seed = 1; seed <= 120; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     const Filled m = prepare(scene.map, scene.goal, Connectivity::Free);
     const FillResult fast = fillBlocks(m.blocks, m.goal, literal());
     const FillResult plain = fillBlocksReference(m.blocks, m.goal, literal());
@@ -163,7 +163,7 @@ TEST(LiteralRamp, FastAndReferenceAgreeIncludingTheCycle) {
 
 TEST(LiteralRamp, TheDefaultRampNeverRaisesABlockTwice) {
   for (unsigned seed = 1; seed <= 120; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     const Filled m = prepare(scene.map, scene.goal, Connectivity::Free);
     FillOptions o;
     o.slope = FieldParameters{}.attraction;

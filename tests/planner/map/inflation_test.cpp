@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "planner/map/inflation.h"
-#include "planner/map/distance_field.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +8,8 @@
 #include <random>
 
 #include "planner/core/input_error.h"
+#include "planner/map/distance_field.h"
+#include "tests/support/path_checks.h"
 
 namespace bd {
 namespace {
@@ -19,29 +20,6 @@ double squareGap(int c, int r, int c2, int r2) {
   const double gx = std::max({0.0, double(c2) - (c + 1), double(c) - (c2 + 1)});
   const double gy = std::max({0.0, double(r2) - (r + 1), double(r) - (r2 + 1)});
   return std::hypot(gx, gy);
-}
-
-// The definition, checked by brute force: a free cell is blocked after inflation when its square
-// is less than r cells from some blocked cell's square.
-OccupancyGrid bruteForceInflate(const OccupancyGrid& map, double radiusCells, bool fromUnknown) {
-  OccupancyGrid out = map;
-  for (int r = 0; r < map.height(); ++r) {
-    for (int c = 0; c < map.width(); ++c) {
-      if (map.state(c, r) != CellState::Free)
-        continue;
-      bool near = false;
-      for (int r2 = 0; r2 < map.height() && !near; ++r2) {
-        for (int c2 = 0; c2 < map.width() && !near; ++c2) {
-          const CellState s = map.state(c2, r2);
-          const bool blocked = s == CellState::Occupied || (fromUnknown && s == CellState::Unknown);
-          near = blocked && squareGap(c, r, c2, r2) < radiusCells - 1e-9;
-        }
-      }
-      if (near)
-        out.setState(c, r, CellState::Occupied);
-    }
-  }
-  return out;
 }
 
 TEST(Inflation, IsADiscAroundTheObstaclesSquareNotASquare) {
@@ -89,7 +67,7 @@ TEST(Inflation, MatchesBruteForceOnRandomMaps) {
     for (double radiusCells : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.3, 5.0, 7.0, 12.0}) {
       for (bool fromUnknown : {true, false}) {
         const OccupancyGrid fast = inflate(map, radiusCells * 0.05, fromUnknown);
-        const OccupancyGrid slow = bruteForceInflate(map, radiusCells, fromUnknown);
+        const OccupancyGrid slow = test::inflateBruteForce(map, radiusCells, fromUnknown);
         ASSERT_EQ(fast, slow) << "trial " << trial << " r " << radiusCells << " unknown "
                               << fromUnknown;
       }
