@@ -1,72 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Backfilling local-minimum blocks.
-//
-// The block graph: nodes are the passable nodes of the BlockGrid (blocks, or with Free
-// connectivity the free parts of blocks) and the goal's node; edges are BlockGrid::neighbours()
-// between them (Geometric: every existing 8-neighbour; Free: the connected parts). An impassable
-// block is never compared against, raised or stepped into.
-//
-// Pockets unreachable from the goal: a breadth-first search from the goal's block over the graph
-// marks what can reach it at all. Passable blocks it misses are reported in FillResult::unreachable
-// and left as they are: no amount of filling can give them a route, so they are never candidates
-// (looping on them is what makes a naive fill run forever).
-//
-// A trap is a reachable block, not the goal's, with no strictly lower neighbour. The paper says
-// "strictly lower than all neighbours"; a block equal to its lowest neighbour gives the descent no
-// strictly decreasing step either, so ties count as traps here (on a field without ties the two
-// definitions agree).
-//
-// PaperRamp, as the flowchart: k = 1, 2, ...: take the trap with the lowest value (then the lowest
-// id), raise it, search again, until no trap remains. The first raised block gets the ramp top V1
-// (FillOptions::rampTop, or when 0: the highest reachable block value or base value F (below),
-// whichever is higher, + the reachable value range; the paper raises block 55 to 1000 on a field
-// whose free blocks span 40..100: rampTop = 1000 reproduces that), each later block a strictly
-// smaller boost dV_{k+1} < dV_k.
-//
-// Where this departs from the letter of the paper, and why. Taken literally (block k set to a fixed
-// value a little below block k-1's), a block whose neighbours were all raised before it is set
-// below all of them and is a trap again, for ever: a model of the literal rule looped on nested
-// U's, mazes, clutter and narrow gaps at s = 10. Putting it "just above its lowest neighbour"
-// instead terminates, but inverting a dead-end corridor that way takes O(L^2) raises (measured:
-// 50 raises per block on small mazes). So the boost is added to a drain-safe base instead of to
-// the block's own value:
-//   F    = the least function >= the block values in which every node but the goal's has a
-//          neighbour at least w lower: F(n) = max(value(n), min over neighbours c of F(c) + w(c,
-//          n)), by Dijkstra from the goal. w(c, n) = max(g, slope * d(c, n)), d the distance
-//          between the block centres (s or s * sqrt 2), g = max(epsilon, S / K), S = reachable
-//          value range, K = reachable node count. With slope = a (what the planner passes) a filled
-//          basin slopes towards its exits as the attraction a * distance would, so the descent
-//          leaves it by the exit that is nearest in value plus a * distance, not merely by the
-//          lowest one (this is what keeps the paths short: on the property test's 445 maps the
-//          worst path / any- angle reference ratio went from 1.80 with w = g to 1.24);
-//   after_k = F(v) + D + g * rho_k,  rho_k = K / (2 (K + k - 1)) in (0, 1/2], strictly decreasing;
-//   D    = max(0, V1 - F(v_1) - g / 2), so the first raised block lands exactly on V1 (above it
-//          when a given V1 is below F(v_1) + g / 2).
-// The boost dV_k = D + g rho_k is strictly decreasing. A raised block v stays above its flood
-// parent p (F(p) <= F(v) - w <= F(v) - g) for good: p unraised is <= F(p) <= F(v) - g; p raised is
-// <= F(p) + D + g / 2 < F(v) + D. So a raised block is never a trap again: every block is raised at
-// most once, the fill ends after at most K - 1 iterations, and at the end no trap remains, which is
-// the guarantee: from every reachable block the step to the lowest neighbour strictly decreases and
-// ends at the goal. The shape is the paper's: the trap region becomes a plateau about D above its
-// spill level, sloping down towards its exit (F's steps), with the paper's lowest-first order.
-//
-// LiteralRamp, the published rule taken literally: the same lowest-first order, the first raised
-// block set to V1 (the same V1 as PaperRamp's, without the drain-safe base), each later one to a
-// value a little below the previous one: after_1 = V1, after_k = after_(k-1) - dV_k with
-// dV_k = 1.5 * literalStep / (k - 0.5) (literalStep 0: V1 / 400). That is the paper's 1000, 997.5,
-// 996.0 on map 4 with V1 = 1000 (dV = 2.5, 1.5, then 1.07, 0.83, ...: strictly decreasing, as the
-// paper's boosts; on the re-created map4 the blocks are 55, 45 and 56, where the paper names 55,
-// 56 and 57). A harmonic step rather than a geometric one: the drop grows like log k, so after
-// thousands of raises the values are still distinct in double precision (a geometric series
-// converges and its steps fall below one ulp of V1 within 70 raises on the office map). Nothing
-// stops a block whose neighbours were all raised before it from being set below all of them: it is
-// a trap again, the lowest trap left once the unraised ones are gone, and the flowchart would raise
-// it again, lower, for ever. The guard: when the lowest trap is a block raised before, the fill
-// stops and FillResult::cycle names the block, the iteration and when it was raised.
-//
-// PriorityFlood (Barnes, Lehman, Mulla 2014, with epsilon): from the goal's block, pop the lowest
-// open block, and raise each unvisited neighbour that is not strictly above it to its value +
-// epsilon. Every block is raised at most once; O(B log B).
+// Backfilling local-minimum blocks: the paper's ramp (terminating), the literal ramp and
+// Priority-Flood. The block graph, what a trap is, each strategy's rule, and where and why the
+// product departs from the paper are in FILL.md beside this file.
 #include "planner/fill/fill.h"
 
 #include <algorithm>
