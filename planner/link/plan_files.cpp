@@ -1,4 +1,8 @@
 // SPDX-License-Identifier: MIT
+// Over 500 lines on purpose: both mission-file formats, reader and writer, in one place, because
+// they share every check (item count, finite latitudes / longitudes, frames, the degE7 rounding
+// encodeMission uses) and PROTOCOL.md's "Mission files" reads against this one file; the sections
+// (shared checks, QGC WPL, QGroundControl plan, the public functions) are marked.
 #include "planner/link/plan_files.h"
 
 #include <algorithm>

@@ -1,4 +1,7 @@
 // SPDX-License-Identifier: MIT
+// Over 500 lines on purpose: the simulated vehicle is one state machine (mission storage, arming,
+// modes, the tick that drives the unicycle, the telemetry it streams) whose transitions read each
+// other's state; simulated_autopilot.cpp holds what differs for ArduPilot and PX4.
 #include "planner/vehicle_sim/simulated_vehicle.h"
 
 #include <algorithm>

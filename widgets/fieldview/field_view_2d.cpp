@@ -1,4 +1,7 @@
 // SPDX-License-Identifier: MIT
+// Over 500 lines: the 2-D field view's heat map, its overlays (blocks, path, descent, markers),
+// its controls and its export share one QCustomPlot and its axes; the drawing of each overlay is
+// its own function.
 #include "widgets/fieldview/field_view_2d.h"
 
 #include <QCheckBox>
