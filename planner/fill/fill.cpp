@@ -108,36 +108,8 @@ double above(double v, double step) {
   return sum > v ? sum : std::max(sum, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
-// reachableFromGoal with a byte per node, by a search over the graph from the goal's node: the
-// reference fill's way.
-std::vector<char> reachableBySearch(const BlockGrid& blocks, int goalBlock) {
-  const int n = blocks.nodeCount();
-  std::vector<char> seen(n, 0);
-  if (goalBlock < 1 || goalBlock > n)
-    return seen;
-  // 1 seen, 2 never entered.
-  for (int id = 1; id <= n; ++id)
-    seen[id - 1] = isNode(blocks, id, goalBlock) ? 0 : 2;
-  char* const st = seen.data();
-  std::vector<int> stack{goalBlock};
-  st[goalBlock - 1] = 1;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int m : blocks.adjacent(c)) {
-      if (st[m - 1] != 0)
-        continue;
-      st[m - 1] = 1;
-      stack.push_back(m);
-    }
-  }
-  for (char& v : seen)
-    v = v == 1 ? 1 : 0;
-  return seen;
-}
-
-// The same from the map's component labels (BlockGrid::component), one pass without a search:
-// the goal's node and the passable nodes of its component. An impassable goal node (the planner's
+// reachableFromGoal with a byte per node, from the map's component labels (BlockGrid::component),
+// one pass without a search: the goal's node and the passable nodes of its component. An impassable goal node (the planner's
 // goal is free, a caller's need not be) joins the components of its passable neighbours.
 std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
   const int n = blocks.nodeCount();
@@ -203,16 +175,14 @@ class SortedFifo {
   std::size_t m_head = 0;
 };
 
-// Everything both implementations of the two ramps share, so they cannot drift apart.
+// The state of the two ramps (PaperRamp, LiteralRamp): the values, the drain-safe base, the trace.
+// The tests compare it with an independent plain implementation (tests/support/reference_fill.h).
 class RampFill {
  public:
-  // `plainFlood`: reachability by a search and the drain-safe base by Dijkstra with
-  // std::priority_queue (the reference), else from the map's component labels and with a queue
-  // per edge weight (the same values, faster).
-  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options, bool plainFlood)
+  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options)
       : m_blocks(blocks),
         m_goal(goal),
-        m_reachable(plainFlood ? reachableBySearch(blocks, goal) : reachableNodes(blocks, goal)),
+        m_reachable(reachableNodes(blocks, goal)),
         m_literal(options.strategy == FillStrategy::LiteralRamp),
         m_raisedAt(blocks.nodeCount(), 0) {
     m_result.values = blocks.values();
@@ -233,12 +203,7 @@ class RampFill {
     m_reach = double(reachable);
     m_gap = std::max(options.epsilon, span / m_reach);
     m_slope = options.slope;
-    if (m_literal)
-      m_base = blocks.values();
-    else if (plainFlood)
-      m_base = drainSafeFloodPlain();
-    else
-      m_base = drainSafeFloodFast();
+    m_base = m_literal ? blocks.values() : drainSafeFlood();
     double top = hi;
     for (int id = 1; id <= blocks.nodeCount(); ++id)
       if (m_reachable[id - 1])
@@ -312,10 +277,6 @@ class RampFill {
           m_straight(std::max(gap, slope * blocks.blockSize() * 1.0)),
           m_diagonal(std::max(gap, slope * blocks.blockSize() * std::sqrt(2.0))) {}
     int blockOf(int node) const { return node <= m_count ? node : m_blocks.blockOf(node); }
-    // From a node of block `from` to node `to`.
-    double operator()(int from, int to) const {
-      return diagonal(from, to) ? m_diagonal : m_straight;
-    }
     // Whether the step from a node of block `from` to node `to` is diagonal.
     bool diagonal(int from, int to) const { return cornerOnly(from, blockOf(to)); }
     double straightWeight() const { return m_straight; }
@@ -336,51 +297,19 @@ class RampFill {
     double m_straight, m_diagonal;
   };
 
-  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), by Dijkstra from the goal: the
-  // reference, with std::priority_queue and a state per node.
-  std::vector<double> drainSafeFloodPlain() const {
-    std::vector<double> f = m_blocks.values();
-    const int n = m_blocks.nodeCount();
-    std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    BinaryHeap open;
-    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's).
-    std::vector<char> state(n, 0);
-    for (int id = 1; id <= n; ++id)
-      state[id - 1] = isNode(m_blocks, id, m_goal) ? 0 : 2;
-    const StepWeight weight(m_blocks, m_gap, m_slope);
-    best[m_goal - 1] = f[m_goal - 1];
-    open.push(best[m_goal - 1], m_goal);
-    while (!open.empty()) {
-      const auto [fc, c] = open.pop();
-      if (state[c - 1] == 1 || fc != best[c - 1])
-        continue;
-      state[c - 1] = 1;
-      f[c - 1] = fc;
-      const int bc = weight.blockOf(c);
-      for (int m : m_blocks.adjacent(c)) {
-        if (state[m - 1] != 0)
-          continue;
-        const double candidate = std::max(m_blocks.value(m), above(fc, weight(bc, m)));
-        if (candidate < best[m - 1]) {
-          best[m - 1] = candidate;
-          open.push(candidate, m);
-        }
-      }
-    }
-    return f;
-  }
-
-  // The same F, faster. Every candidate is either stepped, above(F(c), w) with w one of the two
+  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), by Dijkstra from the goal with
+  // few distinct edge lengths. Every candidate is either stepped, above(F(c), w) with w one of the two
   // weights, or a node's own value. above() is monotone in F(c), and the flood pops F(c) in
   // nondecreasing order, so the stepped candidates of each weight come in nondecreasing order: a
   // first-in first-out queue per weight holds them sorted (Dijkstra with few distinct edge
   // lengths). Only the candidates set by their own value need a priority queue. The next node is the
   // least of the three fronts.
-  std::vector<double> drainSafeFloodFast() const {
+  std::vector<double> drainSafeFlood() const {
     std::vector<double> f = m_blocks.values();
     const int n = m_blocks.nodeCount();
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    // As in the reference; raw pointers in locals: a store through a char may alias anything, so
+    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's). Raw
+    // pointers in locals: a store through a char may alias anything, so
     // members would be reloaded after every store.
     std::vector<char> state(n, 0);
     for (int id = 1; id <= n; ++id)
@@ -453,7 +382,7 @@ class RampFill {
 
 FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& options,
                          const StopCondition& stop) {
-  RampFill fill(blocks, goal, options, false);
+  RampFill fill(blocks, goal, options);
   // The queued traps: entries (value, id) in a min-heap, top() the paper's choice. A trap that stops
   // being one is unmarked, not erased; its entry is dropped when it comes to the top. An entry is
   // current iff its node is queued at that value (a queued node's value only changes when it is
@@ -495,28 +424,6 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
     refresh(id);
     for (int n : blocks.adjacent(id))
       refresh(n);
-  }
-  return std::move(fill.result());
-}
-
-FillResult paperRampReference(const BlockGrid& blocks, int goal, const FillOptions& options,
-                              const StopCondition& stop) {
-  RampFill fill(blocks, goal, options, true);
-  for (;;) {
-    if (stop.shouldStop()) {
-      fill.result().stopped = true;
-      break;
-    }
-    int best = 0;
-    for (int id = 1; id <= blocks.nodeCount(); ++id) {
-      if (!fill.isTrap(id))
-        continue;
-      if (best == 0 || fill.value(id) < fill.value(best))
-        best = id;  // ties: lowest id first
-    }
-    if (best == 0 || fill.cycles(best))
-      break;
-    fill.raise(best);
   }
   return std::move(fill.result());
 }
@@ -606,14 +513,6 @@ FillResult fillBlocks(const BlockGrid& blocks, int goalBlock, const FillOptions&
   if (options.strategy == FillStrategy::PriorityFlood)
     return priorityFlood(blocks, goalBlock, options, stop);
   return paperRampFast(blocks, goalBlock, options, stop);
-}
-
-FillResult fillBlocksReference(const BlockGrid& blocks, int goalBlock, const FillOptions& options,
-                               const StopCondition& stop) {
-  checkInput(blocks, goalBlock, options);
-  if (options.strategy == FillStrategy::PriorityFlood)
-    return priorityFlood(blocks, goalBlock, options, stop);
-  return paperRampReference(blocks, goalBlock, options, stop);
 }
 
 }  // namespace bd

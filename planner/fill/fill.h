@@ -88,11 +88,6 @@ struct FillResult {
 FillResult fillBlocks(const BlockGrid& blocks, int goalBlock, const FillOptions& options,
                       const StopCondition& stop = StopCondition::never());
 
-// The plain reference: rescans every block for the lowest minimum at every iteration, O(B) each.
-// Gives exactly the same result and trace as fillBlocks (tests compare them).
-FillResult fillBlocksReference(const BlockGrid& blocks, int goalBlock, const FillOptions& options,
-                               const StopCondition& stop = StopCondition::never());
-
 // Blocks (passable, not the goal's) whose value is not above any of their passable neighbours: no
 // strictly lower step leaves them. Ascending id; includes pockets unreachable from the goal.
 std::vector<int> localMinima(const BlockGrid& blocks, const std::vector<double>& values,

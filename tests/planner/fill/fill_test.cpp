@@ -9,6 +9,7 @@
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
 #include "tests/planner/fill/random_maps.h"
+#include "tests/support/reference_fill.h"
 
 namespace bd {
 namespace {
@@ -139,7 +140,29 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
               rampIterations, floodIterations);
 }
 
-TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
+// The product's fill against tests/support/reference_fill.h, written apart from it (its own
+// reachability, trap test, rescan for the lowest trap, Dijkstra and Priority-Flood): the same
+// values, unreachable blocks, initial minima and trace, event by event, for every strategy.
+void expectSameAsReference(const Filled& setup, const FillOptions& o, const std::string& what) {
+  const FillResult fast = fillBlocks(setup.blocks, setup.goal, o);
+  const FillResult slow = test::referenceFill(setup.blocks, setup.goal, o);
+  ASSERT_EQ(fast.values, slow.values) << what;
+  ASSERT_EQ(fast.unreachable, slow.unreachable) << what;
+  ASSERT_EQ(fast.initialMinima, slow.initialMinima) << what;
+  ASSERT_EQ(fast.rampTop, slow.rampTop) << what;
+  ASSERT_EQ(fast.cycle.has_value(), slow.cycle.has_value()) << what;
+  ASSERT_EQ(fast.trace.size(), slow.trace.size()) << what;
+  for (std::size_t i = 0; i < fast.trace.size(); ++i) {
+    ASSERT_EQ(fast.trace[i].k, slow.trace[i].k) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].block, slow.trace[i].block) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].before, slow.trace[i].before) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].after, slow.trace[i].after) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].neighbours, slow.trace[i].neighbours) << what << " event " << i;
+  }
+}
+
+TEST(Fill, EveryStrategyGivesTheSameResultAndTraceAsTheIndependentReference) {
+  long events = 0;
   for (unsigned seed = 1; seed <= 300; ++seed) {
     const testmaps::Scene scene = testmaps::randomScene(seed);
     if (!scene.map.isFree(scene.goal))
@@ -150,20 +173,15 @@ TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
       if (seed % 3 == 0)
         o.rampTop = 1000.0;
       o.slope = seed % 2 ? 1.0 : 0.0;
-      const FillResult fast = fillBlocks(setup.blocks, setup.goal, o);
-      const FillResult slow = fillBlocksReference(setup.blocks, setup.goal, o);
-      ASSERT_EQ(fast.values, slow.values) << "seed " << seed;
-      ASSERT_EQ(fast.unreachable, slow.unreachable);
-      ASSERT_EQ(fast.trace.size(), slow.trace.size()) << "seed " << seed;
-      for (std::size_t i = 0; i < fast.trace.size(); ++i) {
-        ASSERT_EQ(fast.trace[i].k, slow.trace[i].k);
-        ASSERT_EQ(fast.trace[i].block, slow.trace[i].block) << "seed " << seed << " event " << i;
-        ASSERT_EQ(fast.trace[i].before, slow.trace[i].before);
-        ASSERT_EQ(fast.trace[i].after, slow.trace[i].after);
-        ASSERT_EQ(fast.trace[i].neighbours, slow.trace[i].neighbours);
-      }
+      const std::string what = "seed " + std::to_string(seed);
+      expectSameAsReference(setup, o, "paper " + what);
+      FillOptions flood = options(FillStrategy::PriorityFlood);
+      flood.epsilon = seed % 2 ? 1e-3 : 0.5;
+      expectSameAsReference(setup, flood, "flood " + what);
+      events += long(fillBlocks(setup.blocks, setup.goal, o).trace.size());
     }
   }
+  EXPECT_GT(events, 1000);  // the maps have traps to fill
 }
 
 // A ring (one-pixel blocks, Geometric) whose top row holds a basin between two exits: the left one
@@ -327,8 +345,8 @@ TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
     EXPECT_TRUE(r.unreachable.empty()) << nameOf(st);
     expectGuarantee(s, r, "wall");
   }
-  EXPECT_EQ(fillBlocks(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values,
-            fillBlocksReference(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values);
+  for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood})
+    expectSameAsReference(s, options(st), nameOf(st));
 }
 
 TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The paper's ramp taken literally (FillStrategy::LiteralRamp): the paper's values on map 4, the
-// rule recomputed here independently on every raise, and the guard that stops it where it cycles.
+// The paper's ramp taken literally (FillStrategy::LiteralRamp): the paper's printed blocks and
+// raises, the product's own on the re-created map 4, the rule recomputed here independently on
+// every raise, and the guard that stops it where it cycles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "planner/map/map_io.h"
 #include "planner/planning/bulldozer_planner.h"
 #include "tests/planner/fill/random_maps.h"
+#include "tests/support/reference_fill.h"
 
 namespace bd {
 namespace {
@@ -68,9 +70,81 @@ void expectTheLiteralRule(const FillResult& r) {
   }
 }
 
-// The paper names blocks 55, 56 and 57; on the re-created map4 the second and third lowest traps
-// are 45 (above 55, in the cavity) and 56 (beside it).
-TEST(LiteralRamp, Map4GivesThePapersValues1000_997_5_996) {
+// The paper's own numbers (bulldozer-paper.tex, "The Proposed Heuristic Method" and "Ramp
+// Mechanism"): a 10 x 10 block figure of map 4, the goal in block 85, block 55 at 38.8 between
+// 44 (67.4), 45 (43.4), 46 (45.3), 54 (62.5), 56 (40.4), 64 (96.5), 65 (94.4) and 66 (94.5); then
+// "block 55 ... 1000", "block 56 is now at 997.5, followed by 57 at 996.0". No other value is
+// printed (the figure's image is missing from the source). Here every other block lies above the
+// printed ones and falls towards the goal (100 + its distance to block 85 in blocks), so it has no
+// trap of its own. From the nine values alone: 55 is the one local minimum; once it is raised,
+// 56 is the only trap (45 and 46 see 56 below them), so it is second. The third depends on 57,
+// which the paper does not print: once 56 is raised, 45 (43.4, with 34-36 above it) is a trap, and
+// the lowest trap is 57 only if 57 lies between 40.4 (56 was a trap beside it) and 43.4.
+struct PapersFigure {
+  BlockGrid blocks;
+  int goal = 85;
+};
+
+PapersFigure papersFigure(double block57) {
+  const OccupancyGrid open(10, 10);
+  Grid2D<double> f(10, 10, 0.0);
+  for (int r = 0; r < 10; ++r)
+    for (int c = 0; c < 10; ++c)
+      f(c, r) = 100.0 + std::hypot(c - 4, r - 8);  // block 85: row 8, column 4
+  const std::pair<int, double> printed[] = {{55, 38.8}, {44, 67.4}, {45, 43.4},
+                                            {46, 45.3}, {54, 62.5}, {56, 40.4},
+                                            {64, 96.5}, {65, 94.4}, {66, 94.5}};
+  auto at = [&](int block) -> double& { return f((block - 1) % 10, (block - 1) / 10); };
+  for (const auto& [block, value] : printed)
+    at(block) = value;
+  if (block57 > 0.0)
+    at(57) = block57;
+  return {makeBlocks(f, open, 1, Connectivity::Geometric), 85};
+}
+
+std::vector<int> raised(const FillResult& r, std::size_t count) {
+  std::vector<int> ids;
+  for (std::size_t i = 0; i < std::min(count, r.trace.size()); ++i)
+    ids.push_back(r.trace[i].block);
+  return ids;
+}
+
+TEST(LiteralRamp, ThePapersPrintedBlocksGiveThePapersRaisesAndValues) {
+  for (double block57 : {40.5, 42.0, 43.3}) {
+    SCOPED_TRACE(block57);
+    const PapersFigure p = papersFigure(block57);
+    EXPECT_EQ(localMinima(p.blocks, p.blocks.values(), p.goal), std::vector<int>{55});
+    const FillResult r = fillBlocks(p.blocks, p.goal, literal(1000.0));
+    ASSERT_GE(r.trace.size(), 3u);
+    EXPECT_EQ(raised(r, 3), (std::vector<int>{55, 56, 57}));
+    EXPECT_EQ(r.trace[0].before, 38.8);
+    EXPECT_EQ(r.trace[0].after, 1000.0);
+    EXPECT_EQ(r.trace[1].before, 40.4);
+    EXPECT_EQ(r.trace[1].after, 997.5);
+    EXPECT_EQ(r.trace[2].after, 996.0);
+    expectTheLiteralRule(r);
+  }
+}
+
+// The same figure where 57 is not between 40.4 and 43.4: the third raise is 45, above 55 in the
+// U's cavity, as on the re-created map 4 (next test).
+TEST(LiteralRamp, ThePapersPrintedBlocksWith57Above45RaiseBlock45Third) {
+  for (double block57 : {0.0, 43.5, 60.0}) {
+    SCOPED_TRACE(block57);
+    const PapersFigure p = papersFigure(block57);
+    const FillResult r = fillBlocks(p.blocks, p.goal, literal(1000.0));
+    EXPECT_EQ(raised(r, 3), (std::vector<int>{55, 56, 45}));
+    ASSERT_GE(r.trace.size(), 3u);
+    EXPECT_EQ(r.trace[2].after, 996.0);
+  }
+}
+
+// A golden value, not the paper's: the product's own first three raises on the re-created map 4
+// (maps/map4.yaml, block 10, ramp top 1000). The values are the paper's (they follow from the rule
+// for any map), the blocks are 55, then 45 and 56: on the re-created field 45 (40.6) is 55's
+// lowest neighbour and 56 (47.0) lies above it (README, "The published ramp"), where the paper's
+// figure has 56 at 40.4 below 45 at 43.4.
+TEST(LiteralRamp, OnTheRecreatedMap4RaisesBlocks55_45_56To1000_997_5_996) {
   for (Connectivity conn : {Connectivity::Geometric, Connectivity::Free}) {
     const Filled m = shipped("map4.yaml", conn);
     const FillResult r = fillBlocks(m.blocks, m.goal, literal(1000.0));
@@ -134,7 +208,7 @@ TEST(LiteralRamp, FastAndReferenceAgreeIncludingTheCycle) {
     const testmaps::Scene scene = testmaps::randomScene(seed);
     const Filled m = prepare(scene.map, scene.goal, Connectivity::Free);
     const FillResult fast = fillBlocks(m.blocks, m.goal, literal());
-    const FillResult plain = fillBlocksReference(m.blocks, m.goal, literal());
+    const FillResult plain = test::referenceFill(m.blocks, m.goal, literal());
     ASSERT_EQ(fast.trace.size(), plain.trace.size()) << "seed " << seed;
     for (std::size_t k = 0; k < fast.trace.size(); ++k) {
       EXPECT_EQ(fast.trace[k].block, plain.trace[k].block) << "seed " << seed;
@@ -144,7 +218,10 @@ TEST(LiteralRamp, FastAndReferenceAgreeIncludingTheCycle) {
     if (fast.cycle) {
       EXPECT_EQ(fast.cycle->block, plain.cycle->block);
       EXPECT_EQ(fast.cycle->iteration, plain.cycle->iteration);
+      EXPECT_EQ(fast.cycle->raisedAt, plain.cycle->raisedAt);
+      EXPECT_EQ(fast.cycle->value, plain.cycle->value);
     }
+    EXPECT_EQ(fast.values, plain.values) << "seed " << seed;
     if (!fast.trace.empty()) {
       expectTheLiteralRule(fast);
     }
