@@ -149,8 +149,11 @@ TEST(Clearance, KeptWhereTheMapHasRoomAndTheRadiusAlways) {
       "clearance: median %.4f, 90%% %.4f, worst %.4f\n",
       out.comfortable, out.cramped, out.ratios[out.ratios.size() / 2],
       out.ratios[out.ratios.size() * 9 / 10], out.ratios.back());
-  EXPECT_LE(out.ratios[out.ratios.size() / 2], 1.10);
-  EXPECT_LE(out.ratios.back(), 1.5);
+  // Measured on this build: 107 maps with room, median 1.0142, 90% 1.0329, worst 1.0993. The
+  // bounds sit just above, so a planner that gives up a few per cent of length fails.
+  EXPECT_LE(out.ratios[out.ratios.size() / 2], 1.025);
+  EXPECT_LE(out.ratios[out.ratios.size() * 9 / 10], 1.05);
+  EXPECT_LE(out.ratios.back(), 1.13);
 }
 
 // Where the map has less room than wanted, the path takes as much as there is: through a gap of
