@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QApplication>
+#include <QDialog>
 #include <QRegularExpression>
 #include <QTableWidget>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <memory>
 
 #include "bulldozer/version.h"
@@ -94,14 +97,67 @@ TEST(ShortcutsDialog, ListsEveryToolsKeyFromItsAction) {
             0);
 }
 
+// Triggers `action` and runs `check` on the modal dialog it opens, then closes that dialog. Returns
+// false when no dialog opened (trigger() then returns at once, without a modal dialog to see).
+template <class Check>
+bool inTheDialogItOpens(QAction* action, Check check) {
+  bool opened = false;
+  QTimer poll;
+  poll.setInterval(5);
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    if (!dialog || !dialog->isVisible())
+      return;
+    poll.stop();
+    opened = true;
+    check(*dialog);
+    dialog->reject();
+  });
+  poll.start();
+  action->trigger();  // runs the dialog's exec() until the check above closes it
+  return opened;
+}
+
+// Help > About and Help > Keyboard Shortcuts (F1) each open their dialog, modal over the window,
+// with its content.
 TEST(ShortcutsDialog, HelpMenuOpensBoth) {
   test::ScriptedPrompter prompter;
   QTemporaryDir dir;
   MainWindow window(test::windowOptions(prompter, dir.path()));
-  EXPECT_NE(window.findChild<QAction*>(QStringLiteral("about")), nullptr);
+  window.show();
+  QAction* about = window.findChild<QAction*>(QStringLiteral("about"));
+  ASSERT_NE(about, nullptr);
   QAction* shortcuts = window.findChild<QAction*>(QStringLiteral("keyboardShortcuts"));
   ASSERT_NE(shortcuts, nullptr);
   EXPECT_EQ(shortcuts->shortcut(), QKeySequence(Qt::Key_F1));
+
+  bool sawAbout = false;
+  EXPECT_TRUE(inTheDialogItOpens(about, [&](QDialog& d) {
+    auto* dialog = qobject_cast<AboutDialog*>(&d);
+    ASSERT_NE(dialog, nullptr) << d.metaObject()->className();
+    EXPECT_EQ(dialog->parentWidget(), &window);
+    EXPECT_TRUE(dialog->heading().contains(QStringLiteral(BULLDOZER_PROJECT_VERSION)));
+    EXPECT_TRUE(dialog->body().contains(QStringLiteral("Baziyad")));
+    sawAbout = true;
+  })) << "Help > About opened no dialog";
+  EXPECT_TRUE(sawAbout);
+
+  bool sawShortcuts = false;
+  EXPECT_TRUE(inTheDialogItOpens(shortcuts, [&](QDialog& d) {
+    auto* dialog = qobject_cast<ShortcutsDialog*>(&d);
+    ASSERT_NE(dialog, nullptr) << d.metaObject()->className();
+    EXPECT_EQ(dialog->parentWidget(), &window);
+    const QTableWidget& table = *dialog->table();
+    EXPECT_EQ(table.rowCount(), shortcutList(window).size());
+    bool f1 = false;
+    for (int r = 0; r < table.rowCount(); ++r)
+      f1 |= table.item(r, 1)->text() == QKeySequence(Qt::Key_F1).toString(QKeySequence::NativeText) &&
+            table.item(r, 0)->text() == shortcuts->text().remove(QLatin1Char('&'));
+    EXPECT_TRUE(f1) << "no row for F1, Keyboard Shortcuts";
+    sawShortcuts = true;
+  })) << "Help > Keyboard Shortcuts opened no dialog";
+  EXPECT_TRUE(sawShortcuts);
+  EXPECT_EQ(QApplication::activeModalWidget(), nullptr);  // both closed again
 }
 
 }  // namespace
