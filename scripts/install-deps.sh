@@ -17,6 +17,9 @@ apt-get install -y -q --no-install-recommends \
   qt6-translations-l10n \
   libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev \
   xvfb xauth libgl1-mesa-dri
+# clang and its sanitizer / libFuzzer runtimes: scripts/fuzz.sh (CI), and LLVM's FuzzedDataProvider.h,
+# which the ordinary suite's fuzz corpus replay (FuzzCorpus.*) compiles with gcc.
+apt-get install -y -q --no-install-recommends clang libclang-rt-14-dev
 # The Debian package and the desktop files (tests/app/packaging; scripts/render-icons.sh).
 apt-get install -y -q --no-install-recommends \
   dpkg-dev lintian appstream desktop-file-utils shared-mime-info libglib2.0-bin librsvg2-bin

@@ -74,14 +74,20 @@ if(BULLDOZER_BUILD_GUI)
       BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
     # The 3-D view on a real X server (Q3DSurface crashes under offscreen): xvfb-run, xcb, llvmpipe.
+    # A missing xvfb-run is an install bug (scripts/install-deps.sh installs it): the configure
+    # fails rather than the test vanishing. A skip inside the test (no xcb) reads as Skipped.
     find_program(XVFB_RUN xvfb-run)
-    if(XVFB_RUN)
-      add_test(NAME FieldView3D.OpenGL
-               COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
-                       env QT_QPA_PLATFORM=xcb $<TARGET_FILE:widgets_tests>
-                       --gtest_filter=FieldView3DOpenGL.*)
-      set_tests_properties(FieldView3D.OpenGL PROPERTIES TIMEOUT 120)
+    if(NOT XVFB_RUN)
+      message(FATAL_ERROR "xvfb-run not found: the test FieldView3D.OpenGL needs it. Install the "
+                          "dependencies (bash scripts/install-deps.sh: Debian package xvfb), or "
+                          "configure with -DBULLDOZER_BUILD_GUI=OFF.")
     endif()
+    add_test(NAME FieldView3D.OpenGL
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+                     env QT_QPA_PLATFORM=xcb $<TARGET_FILE:widgets_tests>
+                     --gtest_filter=FieldView3DOpenGL.*)
+    set_tests_properties(FieldView3D.OpenGL PROPERTIES TIMEOUT 120
+                         SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   endif()
   # Dev program, not a test: renders the field views of one fill to PNG (see its header).
   add_executable(fieldview_render ${CMAKE_CURRENT_SOURCE_DIR}/widgets/fieldview/render_field_views.cpp)
@@ -99,9 +105,47 @@ if(BENCH_SOURCES)
   target_compile_definitions(planner_benchmarks PRIVATE BULLDOZER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+# The fuzz corpora replayed (FuzzCorpus.<target>): each fuzz target built again with the normal
+# compiler and flags, without libFuzzer, as a plain driver (fuzz/replay_main.cpp) that feeds it
+# every file of its corpus (fuzz/corpus/<target>/, where a crash's reproducer goes too). The
+# targets read their input through LLVM's header-only FuzzedDataProvider (libclang-rt-14-dev, which
+# scripts/install-deps.sh installs; its absence fails the configure). Not in the libFuzzer build
+# (BULLDOZER_FUZZ), which builds the same sources as fuzzers.
+if(NOT BULLDOZER_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/targets.cmake)
+  file(GLOB FUZZED_DATA_PROVIDER_CANDIDATES
+       /usr/lib/llvm-*/lib/clang/*/include/fuzzer/FuzzedDataProvider.h)
+  if(NOT FUZZED_DATA_PROVIDER_CANDIDATES)
+    message(FATAL_ERROR "fuzzer/FuzzedDataProvider.h not found (looked in /usr/lib/llvm-*): the "
+                        "fuzz corpus replay (FuzzCorpus.*) needs it. Install the dependencies (bash "
+                        "scripts/install-deps.sh: Debian package libclang-rt-14-dev).")
+  endif()
+  list(SORT FUZZED_DATA_PROVIDER_CANDIDATES COMPARE NATURAL ORDER DESCENDING)  # the newest first
+  list(GET FUZZED_DATA_PROVIDER_CANDIDATES 0 FUZZED_DATA_PROVIDER_H)
+  get_filename_component(FUZZED_DATA_PROVIDER_DIR ${FUZZED_DATA_PROVIDER_H} DIRECTORY)
+  get_filename_component(FUZZED_DATA_PROVIDER_DIR ${FUZZED_DATA_PROVIDER_DIR} DIRECTORY)
+  add_library(bulldozer_fuzz_replay_main STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp)
+  foreach(target IN LISTS BULLDOZER_FUZZ_TARGETS)
+    add_executable(${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/${target}_fuzz.cpp)
+    # -idirafter: only the one header is taken from LLVM's include directory, never its
+    # compiler-specific headers (stddef.h, ...), which come first in gcc's own search path.
+    target_compile_options(${target}_replay PRIVATE -idirafter ${FUZZED_DATA_PROVIDER_DIR})
+    target_link_libraries(${target}_replay PRIVATE bulldozer_fuzz_replay_main bulldozer_planner)
+    add_test(NAME FuzzCorpus.${target}
+             COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+    set_tests_properties(FuzzCorpus.${target} PROPERTIES TIMEOUT 120)
+  endforeach()
+endif()
+
 # The translations: no unfinished or obsolete entry in translations/*.ts, and no string in the
 # sources that a .ts lacks (lupdate run into a temporary copy; Qt 6's lupdate, qt6-l10n-tools).
-if(BULLDOZER_BUILD_GUI AND EXISTS /usr/lib/qt6/bin/lupdate)
+# A missing lupdate is an install bug (qt6-l10n-tools, scripts/install-deps.sh): the configure fails.
+if(BULLDOZER_BUILD_GUI)
+  if(NOT EXISTS /usr/lib/qt6/bin/lupdate)
+    message(FATAL_ERROR "/usr/lib/qt6/bin/lupdate not found: the test Translations.CompleteAndCurrent "
+                        "needs Qt 6's lupdate. Install the dependencies (bash scripts/install-deps.sh: "
+                        "Debian package qt6-l10n-tools), or configure with -DBULLDOZER_BUILD_GUI=OFF.")
+  endif()
   add_test(NAME Translations.CompleteAndCurrent
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/i18n/check_translations.sh ${PROJECT_SOURCE_DIR})
 endif()

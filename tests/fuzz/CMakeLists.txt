@@ -3,17 +3,15 @@
 # build compiled under -fsanitize=address,undefined,fuzzer-no-link (so the planner library is
 # instrumented too) and runs every target on a copy of its seed corpus (corpus/<target>/).
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(WARNING "BULLDOZER_FUZZ needs clang (libFuzzer); the fuzz targets are not built")
-  return()
+  message(FATAL_ERROR "BULLDOZER_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ "
+                      "(scripts/fuzz.sh does; scripts/install-deps.sh installs clang)")
 endif()
 if(NOT CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
   message(WARNING "BULLDOZER_FUZZ: CMAKE_CXX_FLAGS lacks -fsanitize=fuzzer-no-link; the planner "
                   "library is not coverage-instrumented (use scripts/fuzz.sh)")
 endif()
 
-set(BULLDOZER_FUZZ_TARGETS
-  frame_decoder mission_receiver mission_uploader path_csv movingai_map movingai_scen
-  ros_map image_map scenario mission_file)
+include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 
 foreach(target IN LISTS BULLDOZER_FUZZ_TARGETS)
   add_executable(${target}_fuzz ${target}_fuzz.cpp)
