@@ -82,8 +82,10 @@ class ComparePanelTest : public ::testing::Test {
 };
 
 // The status line and the progress bar's text are said again in a language chosen after the run.
+// (No slow planner: the run must end before the language changes, and a slow one answers only
+// after its minute.)
 TEST_F(ComparePanelTest, TheStatusLineFollowsALanguageChange) {
-  make(fakes());
+  make(fakes({}));
   runToEnd({"apf", "astar"});
   ASSERT_EQ(m_panel->statusText(), QStringLiteral("2 of 2 planners found a path."));
   setLanguage(QStringLiteral("de"));
