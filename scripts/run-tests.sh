@@ -1,33 +1,17 @@
 #!/usr/bin/env bash
-# Installs the dependencies, builds, and runs the whole test suite with ctest, then the whole suite
-# again under ASan + UBSan + LSan (scripts/sanitize.sh asan), then the threaded tests under
-# ThreadSanitizer (scripts/sanitize.sh tsan) when there is time left.
-# The sanitizer suite costs a second build (about 30 min cold on 2 cores, a minute with a warm
-# ccache) and about 6-8 min of tests (BENCHMARKS.md, SANITIZERS). It runs whole when the first part
-# took less than RUN_TESTS_ASAN_BUDGET seconds (default 35 min), so that a cold machine still ends
-# inside CI's 90 minutes; otherwise only the link's part (transport_tests) runs, and this says so.
-# ThreadSanitizer (a third build, of the link's and the widget tests, about 20 min cold, a minute
-# warm; 4 min of tests) runs when less than RUN_TESTS_TSAN_BUDGET seconds (default 60 min) have
-# passed by then; otherwise this says it was left out.
+# README's test command: installs the dependencies, builds (scripts/build.sh: Release, ./build),
+# and runs the whole ctest suite, which includes the fast checks: every fuzz target replaying its
+# corpus (FuzzCorpus.*), the translations (Translations.CompleteAndCurrent) and the 3-D view on a
+# real X server (FieldView3D.OpenGL). Any failure fails the command; a test that cannot run fails
+# its configure or itself (nothing is left out quietly). The sanitizer suites, a short fuzz run per
+# target and the benchmark tables' freshness check are CI's (.ci/run), each also on its own
+# (scripts/sanitize.sh, scripts/fuzz.sh, scripts/check-benchmarks.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-budget=${RUN_TESTS_ASAN_BUDGET:-2100}
-tsanBudget=${RUN_TESTS_TSAN_BUDGET:-3600}
+stamp() { echo "== run-tests.sh: $1 after ${SECONDS} s ($(date -u +%T), load $(cut -d' ' -f1-3 /proc/loadavg))"; }
 bash scripts/install-deps.sh
+stamp "dependencies installed"
 bash scripts/build.sh
+stamp "built"
 (cd build && QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j2 --timeout 900)
-if [ "$SECONDS" -lt "$budget" ]; then
-  echo "run-tests.sh: the whole suite under ASan + UBSan + LSan (after ${SECONDS} s)"
-  bash scripts/sanitize.sh asan
-else
-  echo "run-tests.sh: ${SECONDS} s used (budget ${budget} s): only the link session and transports" \
-    "(transport_tests) under ASan + UBSan + LSan, the whole sanitizer suite would not fit CI's time"
-  bash scripts/sanitize.sh asan transport_tests
-fi
-if [ "$SECONDS" -lt "$tsanBudget" ]; then
-  echo "run-tests.sh: the threaded tests under ThreadSanitizer (after ${SECONDS} s)"
-  bash scripts/sanitize.sh tsan
-else
-  echo "run-tests.sh: ${SECONDS} s used (budget ${tsanBudget} s): ThreadSanitizer left out," \
-    "it would not fit CI's time (run: bash scripts/sanitize.sh tsan)"
-fi
+stamp "the whole suite passed"
