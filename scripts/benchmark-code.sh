@@ -6,10 +6,15 @@
 #   scripts/benchmark-code.sh dirty   # the paths with changes HEAD does not have (none: nothing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The planner libraries, the command line's bench, the benchmark programs and their maps and test
-# helpers, and the scripts that make the tables.
-paths=(planner app/cli tests/benchmark tests/support maps scripts/regenerate-benchmarks.sh
-  scripts/benchmark_tables.py)
+# The planner's libraries but the robot link's (planner/link, planner/vehicle_sim: no generated
+# table measures them), the command line's bench, the benchmark programs, their maps and random
+# maps, and the scripts that make the tables.
+paths=()
+for p in planner/*; do
+  case "$p" in planner/link | planner/vehicle_sim) ;; *) paths+=("$p") ;; esac
+done
+paths+=(app/cli tests/benchmark tests/support/random_maps.h tests/support/random_maps.cpp maps
+  scripts/regenerate-benchmarks.sh scripts/benchmark_tables.py)
 existing=()
 for p in "${paths[@]}"; do [ -e "$p" ] && existing+=("$p"); done
 case "${1:-}" in
