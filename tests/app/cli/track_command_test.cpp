@@ -151,7 +151,7 @@ TEST_F(TrackCommand, WithoutAPathItPlansOrSaysPathIsRequired) {
 // Issue #11: the tracked robot is the planned one: without --path, track plans for the profile's
 // footprint, so on map3 (0.30 m gaps) a P3-DX has no path, and a smaller custom radius has one.
 TEST_F(TrackCommand, PlansForTheTrackedRobot) {
-  const QString map3 = test::qSourcePath("maps/map3.yaml");
+  const QString map3 = bd::test::qSourcePath("maps/map3.yaml");
   CliRun r = runBulldozer({"track", "--map", map3});
   EXPECT_EQ(r.exitCode, 2) << r.err;
   EXPECT_TRUE(contains(r.err, "TooNarrow")) << r.err;
