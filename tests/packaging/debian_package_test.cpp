@@ -139,7 +139,7 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   const auto& dir = scratch.path();
   const QString data = scratch.qpath();
   ASSERT_TRUE(QDir().mkpath(data + "/mime/packages"));
-  ASSERT_TRUE(QFile::copy(test::sourcePath("resources/bulldozer-studio-mime.xml"),
+  ASSERT_TRUE(QFile::copy(test::qSourcePath("resources/bulldozer-studio-mime.xml"),
                           data + "/mime/packages/bulldozer-studio.xml"));
   const CliRun update = runWithEnv("update-mime-database", {"-V", data + "/mime"});
   ASSERT_EQ(update.exitCode, 0) << update.err;
@@ -156,7 +156,7 @@ TEST(DesktopFiles, MimeTypesNameTheScenarioAndMovingAiFiles) {
   std::ofstream(dir / "arena.map.scen") << "version 1\n";
   EXPECT_EQ(contentType(data, data + "/map4_scenario.yaml"), "application/x-bulldozer-scenario");
   EXPECT_EQ(contentType(data, data + "/lesson"), "application/x-bulldozer-scenario");
-  EXPECT_EQ(contentType(data, test::sourcePath("maps/map4.yaml")), "application/x-yaml");
+  EXPECT_EQ(contentType(data, test::qSourcePath("maps/map4.yaml")), "application/x-yaml");
   EXPECT_EQ(contentType(data, data + "/arena.map"), "application/x-movingai-map");
   EXPECT_EQ(contentType(data, data + "/arena.map.scen"), "application/x-movingai-scenario");
 }
