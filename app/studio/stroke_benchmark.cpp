@@ -14,6 +14,7 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/planning/plan_session.h"
 
 namespace bd {
 
@@ -53,7 +54,7 @@ int measureStrokes(MainWindow& window, double seconds, double openMs) {
   canvas->repaint();
   const double firstPaintMs = clock.nsecsElapsed() / 1e6;
   clock.start();
-  while (!canvas->plan() && clock.elapsed() < 60000)
+  while (!window.planSession()->current() && clock.elapsed() < 60000)
     QApplication::processEvents(QEventLoop::WaitForMoreEvents, 10);
   const double planShownMs = clock.nsecsElapsed() / 1e6;
   clock.start();

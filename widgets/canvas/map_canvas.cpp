@@ -63,8 +63,7 @@ MapCanvas::MapCanvas(MapDocument* document, QWidget* parent)
         m_image.size() != QSize(m_document->map().width(), m_document->map().height());
     m_inflationRadius = 0.0;  // redrawn in full at the next paint
     rebuildImage();
-    if (sizeChanged) {
-      m_plan.reset();
+    if (sizeChanged) {  // the plan session drops its plan of the old size
       m_autoFit = true;
       fitToWindow();
     }

@@ -29,10 +29,10 @@ class MapCanvas : public QWidget {
   AbstractTool* tool() const { return m_tool; }
   MapDocument* document() const { return m_document; }
 
-  // The plan to draw; cleared by clearPlan(). `status` is the line shown while planning.
+  // The plan to draw (the plan session's current one: the canvas only draws it) and its
+  // failure banner; clearPlan() draws none.
   void setPlan(const PlanResponse& response);
   void clearPlan();
-  const std::optional<PlanResponse>& plan() const { return m_plan; }
   void setBusy(bool busy);
   // Extra paths over the plan, each in its colour, with a legend (the Compare dock); an empty
   // list hides them and the legend.

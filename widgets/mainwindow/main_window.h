@@ -31,6 +31,7 @@ class MapDocument;
 struct DocumentRobot;
 class ParametersPanel;
 class PlanController;
+class PlanSession;
 class PlanProgressBar;
 class FileOpener;
 class Prompter;
@@ -63,7 +64,8 @@ class MainWindow : public QMainWindow {
 
   MapDocument* document() const { return m_document; }
   MapCanvas* canvas() const { return m_canvas; }
-  PlanController* planController() const { return m_planner.get(); }
+  PlanSession* planSession() const { return m_session.get(); }
+  PlanController* planController() const;
   ParametersPanel* parametersPanel() const { return m_parametersPanel; }
   RobotPanel* robotPanel() const { return m_robotPanel; }
   TrackingPanel* trackingPanel() const { return m_trackingPanel; }
@@ -92,9 +94,9 @@ class MainWindow : public QMainWindow {
   bool offerRecovery();
   void clearRecovery();  // a clean exit leaves no recovery file
 
-  bool liveMode() const { return m_liveMode; }
-  // Live mode wanted but held back (large map or slow re-plans): plans when a drag ends.
-  bool plansOnRelease() const { return m_liveWanted && !m_liveMode; }
+  // The plan session's live mode (PlanSession::liveMode, plansOnRelease, setLiveMode, plan).
+  bool liveMode() const;
+  bool plansOnRelease() const;
   void setLiveMode(bool on);
   void plan();  // F5
   void cancelPlan();
@@ -159,10 +161,9 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void error(const QString& title, const QString& text);
 
-  void requestLivePlan();
-  void planOnRelease();
-  void checkLiveSpeed(const struct PlanResponse& response);
+  void createPlanSession();  // the session's plans on the canvas, in the status bar, to the robot
   void onPlanResult(const struct PlanResponse& response);
+  void showLiveMode(bool on);  // the Live Mode action's check, as the session applies it
   void onCursorMoved(struct Point2 pixel, bool inside);
   void autosave();
 
@@ -175,7 +176,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<ToolSettings> m_toolSettings;
   std::vector<AbstractTool*> m_tools;
   QActionGroup* m_toolGroup = nullptr;
-  std::unique_ptr<PlanController> m_planner;
+  std::unique_ptr<PlanSession> m_session;
   FileOpener* m_opener = nullptr;
   QWidget* m_openingIndicator = nullptr;  // in the status bar while a file is read
   int m_undoIndexAtOpen = 0;              // to tell whether the user edited while it was read
@@ -188,7 +189,6 @@ class MainWindow : public QMainWindow {
   bool m_replanThenDrive = false;    // the next plan goes to the robot (re-plan from here)
   bool m_startAfterUpload = false;   // ... and starts once the robot holds it
   QTimer m_trailToTracking;  // the live trail reaches the tracking plot a few times a second
-  QTimer m_trackingUpdate;
   Path m_trackedPath;
   QUndoView* m_historyView = nullptr;
   QMenu* m_recentMenu = nullptr;
@@ -196,10 +196,6 @@ class MainWindow : public QMainWindow {
   QStringList m_recentFiles;
   QString m_lastDirectory;
   bool m_isScenario = false;
-  bool m_liveMode = true;
-  bool m_liveWanted = true;  // the user's choice; applied when the map is small enough
-  bool m_changedSincePlan = false;  // on release: something changed during the drag
-  int m_slowLivePlans = 0;          // live re-plans in a row slower than liveMaxMs
   QTimer m_autosaveTimer;
   int m_autosavedIndex = -1;  // undo index at the last autosave
 

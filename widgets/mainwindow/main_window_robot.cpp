@@ -13,6 +13,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/prompter.h"
+#include "widgets/planning/plan_session.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/robot/robot_link.h"
 #include "widgets/robot/robot_panel.h"
@@ -135,7 +136,7 @@ QString MainWindow::footprintWarning(const DocumentRobot& robot, double planned)
 }
 
 bool MainWindow::sendPathToRobot() {
-  const auto& plan = m_canvas->plan();
+  const auto& plan = m_session->current();
   if (!plan || !plan->result.ok() || plan->result.path.empty() || !plan->problem.map) {
     m_robotPanel->showProblem(tr("Not sent: there is no planned path. Plan one first (F5)."));
     return false;

@@ -16,6 +16,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/prompter.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 #include "widgets/tools/abstract_tool.h"
 
 namespace bd {
@@ -69,8 +70,8 @@ TEST_F(MainWindowTest, DraggingTheGoalRePlansInLiveMode) {
   const auto response = spy.last().at(0).value<PlanResponse>();
   EXPECT_EQ(response.problem.goal, (Point2{30.5, 20.5}));
   EXPECT_TRUE(response.result.ok());
-  ASSERT_TRUE(canvas->plan().has_value());
-  EXPECT_EQ(canvas->plan()->result.path.back(), (Point2{30.5, 20.5}));
+  ASSERT_TRUE(window->planSession()->current().has_value());
+  EXPECT_EQ(window->planSession()->current()->result.path.back(), (Point2{30.5, 20.5}));
 }
 
 TEST_F(MainWindowTest, AFailedPlanSaysWhyOnTheCanvas) {
@@ -80,8 +81,8 @@ TEST_F(MainWindowTest, AFailedPlanSaysWhyOnTheCanvas) {
   for (int i = 0; i < 50 && (spy.isEmpty() || spy.last().at(0).value<PlanResponse>().result.ok());
        ++i)
     spy.wait(100);
-  ASSERT_TRUE(window->canvas()->plan().has_value());
-  EXPECT_EQ(window->canvas()->plan()->result.status, PlanStatus::StartInvalid);
+  ASSERT_TRUE(window->planSession()->current().has_value());
+  EXPECT_EQ(window->planSession()->current()->result.status, PlanStatus::StartInvalid);
   // The canvas draws the reason in a red box: look for its colour near the top centre.
   const QImage image = window->canvas()->grab().toImage();
   bool red = false;

@@ -17,6 +17,7 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 #include "widgets/planning/plan_progress_bar.h"
 
 namespace bd {
@@ -116,9 +117,9 @@ TEST_F(PlanProgressTest, CancelStopsTheRunningPlanWithoutAPartialPath) {  // #13
   const auto response = results.last().at(0).value<PlanResponse>();
   EXPECT_EQ(response.result.status, PlanStatus::Cancelled);
   EXPECT_TRUE(response.result.path.empty());
-  ASSERT_TRUE(window->canvas()->plan().has_value());
-  EXPECT_EQ(window->canvas()->plan()->result.status, PlanStatus::Cancelled);
-  EXPECT_TRUE(window->canvas()->plan()->result.path.empty());
+  ASSERT_TRUE(window->planSession()->current().has_value());
+  EXPECT_EQ(window->planSession()->current()->result.status, PlanStatus::Cancelled);
+  EXPECT_TRUE(window->planSession()->current()->result.path.empty());
   EXPECT_FALSE(m_bar->isVisible());
 }
 

@@ -21,6 +21,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 
 namespace bd {
 namespace {
@@ -90,7 +91,7 @@ class RealPlannerTest : public ::testing::Test {
   bool waitForShown(PlanStatus status) {
     return QTest::qWaitFor(
         [&] {
-          const auto& plan = m_window->canvas()->plan();
+          const auto& plan = m_window->planSession()->current();
           return plan && plan->result.status == status && !m_window->planController()->isBusy();
         },
         kLong);
@@ -99,7 +100,7 @@ class RealPlannerTest : public ::testing::Test {
   // The shown path, checked against the planned map grown by the planned robot radius (the
   // tests' own brute-force inflation and exact segment check).
   void expectShownPathCollisionFree() {
-    const PlanResponse& plan = *m_window->canvas()->plan();
+    const PlanResponse& plan = *m_window->planSession()->current();
     const OccupancyGrid& map = *plan.problem.map;
     const double radius = std::stod(plan.problem.parameters.raw("robot-radius").value_or("0"));
     const OccupancyGrid grown = test::inflateBruteForce(map, radius / map.resolution());
@@ -120,7 +121,7 @@ TEST_F(RealPlannerTest, PlansCancelsMidPlanAndReplans) {
   m_window->plan();
   ASSERT_TRUE(waitForShown(PlanStatus::Success));
   expectShownPathCollisionFree();
-  const Path first = m_window->canvas()->plan()->result.path;
+  const Path first = m_window->planSession()->current()->result.path;
   ASSERT_GT(m_hold->lastChecks.load(), 2);
 
   // Hold the next plan at a stop check inside the pipeline, cancel from the GUI, let it go on.
@@ -130,10 +131,10 @@ TEST_F(RealPlannerTest, PlansCancelsMidPlanAndReplans) {
   m_window->cancelPlan();
   m_hold->released = true;
   ASSERT_TRUE(waitForShown(PlanStatus::Cancelled));
-  EXPECT_TRUE(m_window->canvas()->plan()->result.stoppedIn == "detours" ||
-              m_window->canvas()->plan()->result.stoppedIn == "shortcuts")
-      << m_window->canvas()->plan()->result.stoppedIn;
-  const Result& cancelled = m_window->canvas()->plan()->result;
+  EXPECT_TRUE(m_window->planSession()->current()->result.stoppedIn == "detours" ||
+              m_window->planSession()->current()->result.stoppedIn == "shortcuts")
+      << m_window->planSession()->current()->result.stoppedIn;
+  const Result& cancelled = m_window->planSession()->current()->result;
   EXPECT_TRUE(cancelled.path.empty()) << cancelled.path.size() << " waypoints shown";
   EXPECT_TRUE(cancelled.segmentKinds.empty());
   EXPECT_TRUE(cancelled.keyPoints.empty()) << cancelled.keyPoints.size() << " key points shown";
@@ -142,7 +143,7 @@ TEST_F(RealPlannerTest, PlansCancelsMidPlanAndReplans) {
   m_window->plan();
   ASSERT_TRUE(waitForShown(PlanStatus::Success));
   expectShownPathCollisionFree();
-  EXPECT_EQ(m_window->canvas()->plan()->result.path, first);
+  EXPECT_EQ(m_window->planSession()->current()->result.path, first);
 }
 
 }  // namespace

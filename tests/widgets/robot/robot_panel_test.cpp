@@ -40,6 +40,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 #include "widgets/robot/robot_link.h"
 #include "widgets/tracking/tracking_panel.h"
 
@@ -68,7 +69,7 @@ class RobotPanelTest : public ::testing::Test {
   bool waitForPlan(double radius) {
     return QTest::qWaitFor(
         [&] {
-          const auto& plan = m_window->canvas()->plan();
+          const auto& plan = m_window->planSession()->current();
           if (!plan || !plan->result.ok() || m_window->planController()->isBusy())
             return false;
           const std::string planned = plan->problem.parameters.raw("robot-radius").value_or("0");
@@ -78,11 +79,11 @@ class RobotPanelTest : public ::testing::Test {
   }
   // Moves the goal and waits for the new plan: a path that differs from the one sent before.
   bool planToAnotherGoal() {
-    const Path before = m_window->canvas()->plan()->result.path;
+    const Path before = m_window->planSession()->current()->result.path;
     m_window->document()->moveGoal({20.5, 90.5});
     return QTest::qWaitFor(
         [&] {
-          const auto& plan = m_window->canvas()->plan();
+          const auto& plan = m_window->planSession()->current();
           return plan && plan->result.ok() && !m_window->planController()->isBusy() &&
                  plan->result.path != before;
         },
@@ -153,7 +154,7 @@ class RobotPanelTest : public ::testing::Test {
         return spy.at(seen).at(1).toBool() ? 1 : 0;
     }
   }
-  const Path& plannedPath() const { return m_window->canvas()->plan()->result.path; }
+  const Path& plannedPath() const { return m_window->planSession()->current()->result.path; }
 
   QTemporaryDir m_dir;
   test::ScriptedPrompter m_prompter;
