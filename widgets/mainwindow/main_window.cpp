@@ -13,14 +13,14 @@
 #include <QLabel>
 #include <QUndoView>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/compare/compare_dock.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/mainwindow/app_icons.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"

@@ -13,7 +13,7 @@
 #include "widgets/document/document_files.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
-#include "widgets/mainwindow/prompter.h"
+#include "widgets/common/prompter.h"
 
 namespace bd {
 

@@ -5,7 +5,7 @@
 #include <QMenu>
 #include <QSettings>
 
-#include "planner/planning/planner_registry.h"
+#include "planner/registry/planner_registry.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
