@@ -216,7 +216,7 @@ TEST(LinkSession, ActionsSucceedOnlyWhenTheVehiclesHeartbeatShowsThem) {
   bench.connect();
   ASSERT_TRUE(waitFor([&] { return bench.session.state() == LinkState::Online; }));
   expectUploadArrivesExact(bench.session, 5, [&] { return bench.vehicle->receiver().mission(); });
-  EXPECT_EQ(bench.session.missionState(), static_cast<int>(mav::MissionState::Ready));
+  EXPECT_EQ(bench.session.missionState(), mav::MissionState::Ready);
   bench.session.startMission();
   ASSERT_TRUE(waitFor([&] { return actions.count() == 1; }));
   EXPECT_EQ(actions.at(0).at(0).toInt(), static_cast<int>(mav::Action::Start));

@@ -25,6 +25,8 @@
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"
 #include "widgets/planning/plan_session.h"
+#include "widgets/robot/robot_link.h"
+#include "widgets/robot/robot_panel.h"
 #include "widgets/tools/brush_tool.h"
 #include "widgets/tools/bucket_fill_tool.h"
 #include "widgets/tools/ellipse_tool.h"
@@ -93,6 +95,7 @@ MainWindow::MainWindow(Options options)
 
 MainWindow::~MainWindow() {
   m_session->cancel();
+  delete m_robotPanel;  // before the link it talks to (m_robotLink goes with the members)
 }
 
 // ---- tools ---------------------------------------------------------------------------------

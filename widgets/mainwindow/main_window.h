@@ -36,6 +36,7 @@ class PlanProgressBar;
 class FileOpener;
 class Prompter;
 struct DocumentContents;
+class RobotLink;
 class RobotPanel;
 class ToolsPanel;
 class TrackingPanel;
@@ -68,6 +69,7 @@ class MainWindow : public QMainWindow {
   PlanController* planController() const;
   ParametersPanel* parametersPanel() const { return m_parametersPanel; }
   RobotPanel* robotPanel() const { return m_robotPanel; }
+  RobotLink* robotLink() const { return m_robotLink.get(); }  // the window's; the panel drives it
   TrackingPanel* trackingPanel() const { return m_trackingPanel; }
   AbstractTool* toolById(const QString& id) const;
   void selectTool(const QString& id);
@@ -183,6 +185,7 @@ class MainWindow : public QMainWindow {
   ParametersPanel* m_parametersPanel = nullptr;
   ToolsPanel* m_toolsPanel = nullptr;
   TrackingPanel* m_trackingPanel = nullptr;
+  std::unique_ptr<RobotLink> m_robotLink;  // the panel is deleted first (~MainWindow)
   RobotPanel* m_robotPanel = nullptr;
   Path m_sendingPath;        // pixels, the path of the upload in flight
   std::optional<Pose2> m_robotPose;  // the robot's last reported pose (map frame)

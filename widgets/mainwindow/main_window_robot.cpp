@@ -44,7 +44,8 @@ void MainWindow::createRobotDock() {
   auto* dock = new QDockWidget(this);
   m_texts.bind([dock] { dock->setWindowTitle(tr("Robot")); });
   dock->setObjectName(QStringLiteral("robotDock"));
-  m_robotPanel = new RobotPanel(dock);
+  m_robotLink = std::make_unique<RobotLink>();
+  m_robotPanel = new RobotPanel(m_robotLink.get(), dock);
   dock->setWidget(m_robotPanel);
   addDockWidget(Qt::RightDockWidgetArea, dock);
   // A tab beside Parameters: the panel wants the column's full height.

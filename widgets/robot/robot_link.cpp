@@ -6,52 +6,53 @@
 
 namespace bd {
 
-RobotLink::RobotLink(QObject* parent) : QObject(parent), m_session(new LinkSession) {
+RobotLink::RobotLink(QObject* parent) : LinkApi(parent), m_session(new LinkSession) {
   m_thread.adopt(m_session);
-  m_inbox.relay(m_session, &LinkSession::stateChanged, [this](LinkState state, const QString& d) {
+  LinkApi* session = m_session;  // the signals are LinkApi's
+  m_inbox.relay(session, &LinkApi::stateChanged, [this](LinkState state, const QString& d) {
     m_state = state;
     if (state == LinkState::Disconnected || state == LinkState::Lost)
       m_uploadBusy = false;
     emit stateChanged(state, d);
   });
-  m_inbox.relay(m_session, &LinkSession::statsChanged, [this](const LinkStats& stats) {
+  m_inbox.relay(session, &LinkApi::statsChanged, [this](const LinkStats& stats) {
     m_stats = stats;
     emit statsChanged(stats);
   });
-  m_inbox.relay(m_session, &LinkSession::uploadFinished, [this](bool ok, const QString& message) {
+  m_inbox.relay(session, &LinkApi::uploadFinished, [this](bool ok, const QString& message) {
     m_uploadBusy = false;
     emit uploadFinished(ok, message);
   });
   // The others are passed on as they are.
-  m_inbox.relay(m_session, &LinkSession::uploadProgress,
-                std::bind_front(&RobotLink::uploadProgress, this));
-  m_inbox.relay(m_session, &LinkSession::missionStateChanged, [this](int state) {
+  m_inbox.relay(session, &LinkApi::uploadProgress,
+                std::bind_front(&LinkApi::uploadProgress, this));
+  m_inbox.relay(session, &LinkApi::missionStateChanged, [this](int state) {
     m_missionState = state;
     emit missionStateChanged(state);
   });
-  m_inbox.relay(m_session, &LinkSession::vehicleChanged, [this](const VehicleInfo& vehicle) {
+  m_inbox.relay(session, &LinkApi::vehicleChanged, [this](const VehicleInfo& vehicle) {
     m_vehicle = vehicle;
     emit vehicleChanged(vehicle);
   });
-  m_inbox.relay(m_session, &LinkSession::actionFinished,
-                std::bind_front(&RobotLink::actionFinished, this));
-  m_inbox.relay(m_session, &LinkSession::startNeedsChoice,
-                std::bind_front(&RobotLink::startNeedsChoice, this));
-  m_inbox.relay(m_session, &LinkSession::poseReceived,
-                std::bind_front(&RobotLink::poseReceived, this));
-  m_inbox.relay(m_session, &LinkSession::missionCurrentChanged,
-                std::bind_front(&RobotLink::missionCurrentChanged, this));
-  m_inbox.relay(m_session, &LinkSession::itemReached,
-                std::bind_front(&RobotLink::itemReached, this));
-  m_inbox.relay(m_session, &LinkSession::statusText, std::bind_front(&RobotLink::statusText, this));
-  m_inbox.relay(m_session, &LinkSession::logLine, std::bind_front(&RobotLink::logLine, this));
+  m_inbox.relay(session, &LinkApi::actionFinished,
+                std::bind_front(&LinkApi::actionFinished, this));
+  m_inbox.relay(session, &LinkApi::startNeedsChoice,
+                std::bind_front(&LinkApi::startNeedsChoice, this));
+  m_inbox.relay(session, &LinkApi::poseReceived,
+                std::bind_front(&LinkApi::poseReceived, this));
+  m_inbox.relay(session, &LinkApi::missionCurrentChanged,
+                std::bind_front(&LinkApi::missionCurrentChanged, this));
+  m_inbox.relay(session, &LinkApi::itemReached,
+                std::bind_front(&LinkApi::itemReached, this));
+  m_inbox.relay(session, &LinkApi::statusText, std::bind_front(&LinkApi::statusText, this));
+  m_inbox.relay(session, &LinkApi::logLine, std::bind_front(&LinkApi::logLine, this));
 }
 
 // The session closes its transport in its destructor, which runs in the worker as m_thread ends.
 RobotLink::~RobotLink() = default;
 
-void RobotLink::setSigning(std::optional<mav::SigningKey> key, QString clockFile) {
-  queue([s = m_session, key = std::move(key), clockFile = std::move(clockFile)] {
+void RobotLink::setSigning(const std::optional<mav::SigningKey>& key, const QString& clockFile) {
+  queue([s = m_session, key, clockFile] {
     s->setSigning(key, clockFile);
   });
 }
@@ -64,17 +65,17 @@ void RobotLink::disconnectLink() {
   queue([s = m_session] { s->disconnectLink(); });
 }
 
-void RobotLink::sendMission(std::vector<mav::MissionItemInt> items) {
+void RobotLink::sendMission(const std::vector<mav::MissionItemInt>& items) {
   m_uploadBusy = true;
-  queue([s = m_session, items = std::move(items)] { s->sendMission(items); });
+  queue([s = m_session, items] { s->sendMission(items); });
 }
 
-void RobotLink::sendPath(PathUpload path) {
+void RobotLink::sendPath(const PathUpload& path) {
   m_uploadBusy = true;
-  queue([s = m_session, path = std::move(path)] { s->sendPath(path); });
+  queue([s = m_session, path] { s->sendPath(path); });
 }
 
-void RobotLink::setDatum(std::optional<GeoDatum> datum) {
+void RobotLink::setDatum(const std::optional<GeoDatum>& datum) {
   queue([s = m_session, datum] { s->setDatum(datum); });
 }
 

@@ -1,24 +1,21 @@
 // SPDX-License-Identifier: MIT
-// The GUI thread's handle on the robot link: a LinkSession living in its own worker QThread. Every
-// call is posted to the worker's inbox and returns at once; the session's signals, emitted in the
-// worker, are posted to the GUI thread's inbox and re-emitted there. The window never waits for the
-// link.
+// The GUI thread's handle on the robot link (LinkApi): a LinkSession living in its own worker
+// QThread. Every call is posted to the worker's inbox and returns at once; the session's signals,
+// emitted in the worker, are posted to the GUI thread's inbox and re-emitted there. The window
+// never waits for the link.
 #pragma once
 
 #include <QObject>
 #include <QString>
 #include <vector>
 
-#include "planner/link/messages.h"
-#include "planner/link/mission_control.h"
-#include "transport/link_config.h"
 #include "transport/link_session.h"
 #include "widgets/threading/thread_inbox.h"
 #include "widgets/threading/worker_thread.h"
 
 namespace bd {
 
-class RobotLink : public QObject {
+class RobotLink : public LinkApi {
   Q_OBJECT
 
  public:
@@ -26,45 +23,32 @@ class RobotLink : public QObject {
   ~RobotLink() override;  // closes the link in the worker, then stops the worker
 
   // The latest the GUI thread has heard (the session's state is the worker's).
-  LinkState state() const { return m_state; }
-  const LinkStats& stats() const { return m_stats; }
-  bool uploadBusy() const { return m_uploadBusy; }
-  mav::MissionState missionState() const { return static_cast<mav::MissionState>(m_missionState); }
-  const VehicleInfo& vehicle() const { return m_vehicle; }
+  LinkState state() const override { return m_state; }
+  LinkStats stats() const override { return m_stats; }
+  bool uploadBusy() const override { return m_uploadBusy; }
+  mav::MissionState missionState() const override {
+    return static_cast<mav::MissionState>(m_missionState);
+  }
+  VehicleInfo vehicle() const override { return m_vehicle; }
   // The thread the session runs in (for tests: it is not the GUI thread).
   QThread* workerThread() { return m_thread.thread(); }
 
-  // LinkSession::setSigning, from the next connectLink on: the key is copied into the worker's
-  // task (a value; SigningKey wipes its copies) and never shown or logged.
-  void setSigning(std::optional<mav::SigningKey> key, QString clockFile = {});
-  void connectLink(const LinkConfig& config);
-  void disconnectLink();
-  void sendMission(std::vector<mav::MissionItemInt> items);
-  void sendPath(PathUpload path);
-  void setDatum(std::optional<GeoDatum> datum);
-  void cancelUpload();
-  void startMission();
-  void restartMission();
-  void resumeMission();
-  void pauseMission();
-  void continueMission();
-  void stopMission();
-  void emergencyStop();
-
- signals:  // the session's, on the GUI thread
-  void stateChanged(bd::LinkState state, const QString& detail);
-  void statsChanged(const bd::LinkStats& stats);
-  void uploadProgress(int acknowledged, int total);
-  void uploadFinished(bool ok, const QString& message);
-  void actionFinished(int action, bool ok, const QString& message);
-  void startNeedsChoice(const QString& question);
-  void missionStateChanged(int state);
-  void vehicleChanged(const bd::VehicleInfo& vehicle);
-  void poseReceived(double x, double y, double theta);
-  void missionCurrentChanged(int seq, int total);
-  void itemReached(int seq);
-  void statusText(int severity, const QString& text);
-  void logLine(const QString& line);
+  // Each call is posted to the session in the worker (arguments copied: a SigningKey wipes its
+  // copies, and is never shown or logged).
+  void setSigning(const std::optional<mav::SigningKey>& key, const QString& clockFile = {}) override;
+  void connectLink(const LinkConfig& config) override;
+  void disconnectLink() override;
+  void sendMission(const std::vector<mav::MissionItemInt>& items) override;
+  void sendPath(const PathUpload& path) override;
+  void setDatum(const std::optional<GeoDatum>& datum) override;
+  void cancelUpload() override;
+  void startMission() override;
+  void restartMission() override;
+  void resumeMission() override;
+  void pauseMission() override;
+  void continueMission() override;
+  void stopMission() override;
+  void emergencyStop() override;
 
  private:
   void queue(ThreadInbox::Task call) { m_thread.post(std::move(call)); }

@@ -27,7 +27,6 @@
 
 #include "transport/link_signing.h"
 #include "transport/serial_transport.h"
-#include "widgets/robot/robot_link.h"
 
 namespace bd {
 
@@ -52,7 +51,7 @@ QLabel* valueLabel(const QString& name) {
 
 }  // namespace
 
-RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent), m_link(new RobotLink(this)) {
+RobotPanel::RobotPanel(LinkApi* link, QWidget* parent) : QWidget(parent), m_link(link) {
   setObjectName(QStringLiteral("robotPanel"));
   m_emergencyAction = new QAction(this);
   m_emergencyAction->setObjectName(QStringLiteral("emergencyStop"));
@@ -315,29 +314,29 @@ QWidget* RobotPanel::makeMissionBox() {
 }
 
 void RobotPanel::wireLink() {
-  connect(m_link, &RobotLink::stateChanged, this, &RobotPanel::onStateChanged);
-  connect(m_link, &RobotLink::statsChanged, this, &RobotPanel::onStatsChanged);
-  connect(m_link, &RobotLink::uploadProgress, this, &RobotPanel::onUploadProgress);
-  connect(m_link, &RobotLink::uploadFinished, this, &RobotPanel::onUploadFinished);
-  connect(m_link, &RobotLink::actionFinished, this, &RobotPanel::onActionFinished);
-  connect(m_link, &RobotLink::startNeedsChoice, this, &RobotPanel::startNeedsChoice);
-  connect(m_link, &RobotLink::missionStateChanged, this, [this] {
+  connect(m_link, &LinkApi::stateChanged, this, &RobotPanel::onStateChanged);
+  connect(m_link, &LinkApi::statsChanged, this, &RobotPanel::onStatsChanged);
+  connect(m_link, &LinkApi::uploadProgress, this, &RobotPanel::onUploadProgress);
+  connect(m_link, &LinkApi::uploadFinished, this, &RobotPanel::onUploadFinished);
+  connect(m_link, &LinkApi::actionFinished, this, &RobotPanel::onActionFinished);
+  connect(m_link, &LinkApi::startNeedsChoice, this, &RobotPanel::startNeedsChoice);
+  connect(m_link, &LinkApi::missionStateChanged, this, [this] {
     showMission();
     updateEnabled();
   });
-  connect(m_link, &RobotLink::vehicleChanged, this, &RobotPanel::showVehicle);
-  connect(m_link, &RobotLink::logLine, this, &RobotPanel::note);
-  connect(m_link, &RobotLink::poseReceived, this, [this](double x, double y, double theta) {
+  connect(m_link, &LinkApi::vehicleChanged, this, &RobotPanel::showVehicle);
+  connect(m_link, &LinkApi::logLine, this, &RobotPanel::note);
+  connect(m_link, &LinkApi::poseReceived, this, [this](double x, double y, double theta) {
     emit poseChanged(Pose2{x, y, theta});
   });
-  connect(m_link, &RobotLink::missionCurrentChanged, this, [this](int seq, int total) {
+  connect(m_link, &LinkApi::missionCurrentChanged, this, [this](int seq, int total) {
     m_currentItem = {seq, total};
     showCurrent();
     emit missionCurrentChanged(seq);
   });
-  connect(m_link, &RobotLink::itemReached, this,
+  connect(m_link, &LinkApi::itemReached, this,
           [this](int seq) { note(tr("Waypoint %1 reached").arg(seq + 1)); });
-  connect(m_link, &RobotLink::statusText, this, [this](int severity, const QString& text) {
+  connect(m_link, &LinkApi::statusText, this, [this](int severity, const QString& text) {
     if (severity <= mav::MAV_SEVERITY_ERROR)
       showProblem(tr("The robot says: %1").arg(text));
     else

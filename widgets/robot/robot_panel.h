@@ -4,7 +4,8 @@
 // age, frames lost, bytes, bad CRC), send the path with a progress bar, drive the mission (Start,
 // Pause, Continue, Stop, the always-visible Emergency stop) and read a bounded log of what went
 // each way, and the document's robot (read-only: one robot, chosen in the Parameters panel). The
-// link itself runs in a worker thread (RobotLink).
+// panel is handed the link it drives (LinkApi): the window's RobotLink, whose session runs in a
+// worker thread, or a test's.
 // Emergency stop: Ctrl+Space, or the Pause key, from anywhere in the application while connected.
 #pragma once
 
@@ -16,8 +17,8 @@
 #include "planner/link/messages.h"
 #include "planner/link/mission_control.h"
 #include "planner/tracking/pose.h"
+#include "transport/link_api.h"
 #include "transport/link_config.h"
-#include "transport/link_session.h"
 #include "widgets/common/retranslator.h"
 
 class QAction;
@@ -33,13 +34,12 @@ class QToolButton;
 
 namespace bd {
 
-class RobotLink;
-
 class RobotPanel : public QWidget {
   Q_OBJECT
 
  public:
-  explicit RobotPanel(QWidget* parent = nullptr);
+  // `link` is not owned and must outlive the panel.
+  explicit RobotPanel(LinkApi* link, QWidget* parent = nullptr);
   ~RobotPanel() override;
 
   // The link as the controls describe it; false (and `error`) for a malformed UDP or TCP address.
@@ -55,7 +55,7 @@ class RobotPanel : public QWidget {
   bool isConnected() const;  // anything but Disconnected
   bool isOnline() const { return state() == LinkState::Online; }
   bool uploadBusy() const;
-  RobotLink* link() const { return m_link; }
+  LinkApi* link() const { return m_link; }
   // Emergency stop: enabled whenever connected; the window puts it on its toolbar too.
   QAction* emergencyStopAction() const { return m_emergencyAction; }
   // What the panel shows, for tests and the status bar.
@@ -130,7 +130,7 @@ class RobotPanel : public QWidget {
   void clearStale();  // on disconnect: nothing of the old link stays on show
   void updateEnabled();
 
-  RobotLink* m_link;
+  LinkApi* m_link;
   QRadioButton* m_serial = nullptr;
   QRadioButton* m_udp = nullptr;
   QRadioButton* m_tcp = nullptr;

@@ -425,7 +425,7 @@ TEST_F(RobotPanelTest, EmergencyStopIsEnabledWheneverConnectedAndTheLinkRunsOffT
     EXPECT_EQ(thread, QThread::currentThread());
   EXPECT_TRUE(emergency->isEnabled());
   EXPECT_FALSE(button("sendPath")->isEnabled());
-  QThread* worker = m_panel->link()->workerThread();
+  QThread* worker = m_window->robotLink()->workerThread();
   EXPECT_NE(worker, QThread::currentThread());
   EXPECT_TRUE(worker->isRunning());
   m_panel->disconnectLink();
