@@ -1,145 +1,46 @@
 // SPDX-License-Identifier: MIT
+// TrackingPanel: made (the robot and controller form, the figures, the metrics), the problem it
+// follows and the setup its form shows. Beside it by job: tracking_panel_figures.cpp (the three
+// figures and what a run draws in them), _run.cpp (the simulation, here or in the worker) and
+// _export.cpp (figures and log to files).
 #include "widgets/tracking/tracking_panel.h"
 
-#include <qcustomplot.h>
-
-#include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QEvent>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QLabel>
-#include <QMessageBox>
-#include <QPushButton>
-#include <QSaveFile>
-#include <QSpinBox>
 #include <QSplitter>
-#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
 #include <utility>
 
-#include "planner/core/input_error.h"
-#include "planner/tracking/tracking_report.h"
+#include "widgets/tracking/tracking_panel_ui.h"
 
 namespace bd {
 
-namespace {
-
-const QColor kReference(40, 90, 200);
-const QColor kActual(210, 60, 40);
-const QColor kLimit(120, 120, 120);
-const QColor kLive(245, 140, 20);  // the robot on the link, as on the map canvas
-
-using TextFn = std::function<QString()>;  // a text in the language of the moment
-
-QCPAxisRect* addAxisRect(Retranslator& texts, QCustomPlot* plot, int row, int column,
-                         const TextFn& xLabel, const TextFn& yLabel) {
-  auto* rect = new QCPAxisRect(plot);
-  plot->plotLayout()->addElement(row, column, rect);
-  texts.bind([rect, xLabel, yLabel] {
-    rect->axis(QCPAxis::atBottom)->setLabel(xLabel());
-    rect->axis(QCPAxis::atLeft)->setLabel(yLabel());
-  });
-  rect->setupFullAxesBox(true);
-  return rect;
-}
-
-QCPGraph* addGraph(Retranslator& texts, QCPAxisRect* rect, const TextFn& name, const QColor& color,
-                   Qt::PenStyle style = Qt::SolidLine, double width = 1.5) {
-  QCPGraph* g =
-      rect->parentPlot()->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-  texts.bind([g, name] { g->setName(name()); });
-  QPen pen(color, width, style);
-  g->setPen(pen);
-  return g;
-}
-
-void addLegend(QCPAxisRect* rect, std::initializer_list<QCPAbstractPlottable*> items) {
-  auto* legend = new QCPLegend;
-  rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
-  legend->setLayer("legend");
-  legend->setFont(QFont(legend->font().family(), 8));
-  legend->setBrush(QBrush(QColor(255, 255, 255, 200)));
-  for (QCPAbstractPlottable* p : items)
-    p->addToLegend(legend);
-}
-
-QCustomPlot* newPlot() {
-  auto* plot = new QCustomPlot;
-  plot->plotLayout()->clear();
-  plot->setAutoAddPlottableToLegend(false);
-  plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  plot->setMinimumSize(480, 360);
-  plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
-  return plot;
-}
-
-// A number shown to a person: in the language's digits and separators.
-QString number(double v) {
-  return QLocale().toString(v, 'g', 4);
-}
-
-}  // namespace
-
-struct TrackingPanel::Ui {
-  QComboBox* profile = nullptr;
-  QDoubleSpinBox* speed = nullptr;
-  QDoubleSpinBox* k1 = nullptr;
-  QDoubleSpinBox* k2 = nullptr;
-  QDoubleSpinBox* k3 = nullptr;
-  QDoubleSpinBox* offsetX = nullptr;
-  QDoubleSpinBox* offsetY = nullptr;
-  QDoubleSpinBox* offsetTheta = nullptr;
-  QDoubleSpinBox* noise = nullptr;
-  QSpinBox* seed = nullptr;
-  QPushButton* runButton = nullptr;
-  QPushButton* exportPlots = nullptr;
-  QPushButton* exportLog = nullptr;
-  QLabel* summary = nullptr;
-  QTabWidget* tabs = nullptr;
-
-  QCustomPlot* tracking = nullptr;  // the paper's figure: 3 x 2
-  QCustomPlot* commands = nullptr;  // v and w with their limits
-  QCustomPlot* trajectory = nullptr;
-
-  QCPGraph* stateRef[3] = {};
-  QCPGraph* stateActual[3] = {};
-  QCPGraph* stateError[3] = {};
-  QCPGraph* v = nullptr;
-  QCPGraph* vd = nullptr;
-  QCPGraph* vLimits[2] = {};
-  QCPGraph* w = nullptr;
-  QCPGraph* wd = nullptr;
-  QCPGraph* wLimits[2] = {};
-  QCPColorMap* map = nullptr;
-  QCPCurve* refCurve = nullptr;
-  QCPCurve* drivenCurve = nullptr;
-  QCPCurve* liveCurve = nullptr;
-
-  QCustomPlot* figure(Figure f) const {
-    switch (f) {
-      case Figure::Tracking:
-        return tracking;
-      case Figure::Commands:
-        return commands;
-      case Figure::Trajectory:
-        return trajectory;
-    }
-    return tracking;
-  }
-};
-
 TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_unique<Ui>()) {
-  Ui& ui = *m_ui;
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(makeSettings());
+  auto* splitter = new QSplitter(Qt::Vertical);
+  splitter->addWidget(makeFigures());
+  splitter->addWidget(makeMetrics());
+  splitter->setStretchFactor(0, 4);
+  splitter->setStretchFactor(1, 1);
+  layout->addWidget(splitter, 1);
 
-  // Settings.
+  Ui& ui = *m_ui;
+  connect(ui.runButton, &QPushButton::clicked, this, &TrackingPanel::onRunClicked);
+  connect(ui.exportPlots, &QPushButton::clicked, this, &TrackingPanel::onExportPlotsClicked);
+  connect(ui.exportLog, &QPushButton::clicked, this, &TrackingPanel::onExportLogClicked);
+  clearResult();
+}
+
+TrackingPanel::~TrackingPanel() = default;
+
+// The robot and controller form, with Run and the two exports.
+QWidget* TrackingPanel::makeSettings() {
+  Ui& ui = *m_ui;
   auto* settings = new QGroupBox;
   m_texts.bind([settings] { settings->setTitle(tr("Robot and controller")); });
   auto* form = new QHBoxLayout(settings);
@@ -206,73 +107,12 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   form->addWidget(ui.runButton);
   form->addWidget(ui.exportPlots);
   form->addWidget(ui.exportLog);
-  layout->addWidget(settings);
+  return settings;
+}
 
-  // Figures.
-  ui.tabs = new QTabWidget;
-  ui.tracking = newPlot();
-  const TextFn names[3] = {[] { return tr("X (m)"); }, [] { return tr("Y (m)"); },
-                           [] { return tr("θ (rad)"); }};
-  const QString letters[6] = {"(a)", "(b)", "(c)", "(d)", "(e)", "(f)"};
-  const TextFn time = [] { return tr("t (s)"); };
-  for (int i = 0; i < 3; ++i) {
-    QCPAxisRect* left = addAxisRect(m_texts, ui.tracking, i, 0, time,
-                                    [l = letters[2 * i], n = names[i]] { return l + " " + n(); });
-    QCPAxisRect* right = addAxisRect(
-        m_texts, ui.tracking, i, 1, time,
-        [l = letters[2 * i + 1], n = names[i]] { return l + " " + tr("error ") + n(); });
-    ui.stateRef[i] = addGraph(
-        m_texts, left, [] { return tr("reference"); }, kReference, Qt::DashLine, 2.0);
-    ui.stateActual[i] = addGraph(
-        m_texts, left, [] { return tr("robot"); }, kActual);
-    ui.stateError[i] = addGraph(
-        m_texts, right, [] { return tr("error"); }, kActual);
-    addLegend(left, {ui.stateRef[i], ui.stateActual[i]});
-  }
-  ui.tabs->addTab(ui.tracking, QString());
-
-  ui.commands = newPlot();
-  QCPAxisRect* vRect = addAxisRect(m_texts, ui.commands, 0, 0, time, [] { return tr("v (m/s)"); });
-  QCPAxisRect* wRect =
-      addAxisRect(m_texts, ui.commands, 1, 0, time, [] { return tr("ω (rad/s)"); });
-  ui.vd = addGraph(
-      m_texts, vRect, [] { return tr("reference v_d"); }, kReference, Qt::DashLine, 2.0);
-  ui.v = addGraph(
-      m_texts, vRect, [] { return tr("command v"); }, kActual);
-  ui.wd = addGraph(
-      m_texts, wRect, [] { return tr("reference ω_d"); }, kReference, Qt::DashLine, 2.0);
-  ui.w = addGraph(
-      m_texts, wRect, [] { return tr("command ω"); }, kActual);
-  for (int k = 0; k < 2; ++k) {
-    ui.vLimits[k] = addGraph(
-        m_texts, vRect, [] { return tr("limit"); }, kLimit, Qt::DotLine, 1.5);
-    ui.wLimits[k] = addGraph(
-        m_texts, wRect, [] { return tr("limit"); }, kLimit, Qt::DotLine, 1.5);
-  }
-  addLegend(vRect, {ui.vd, ui.v, ui.vLimits[0]});
-  addLegend(wRect, {ui.wd, ui.w, ui.wLimits[0]});
-  ui.tabs->addTab(ui.commands, QString());
-
-  ui.trajectory = newPlot();
-  QCPAxisRect* mapRect = addAxisRect(
-      m_texts, ui.trajectory, 0, 0, [] { return tr("x (px)"); }, [] { return tr("y (px)"); });
-  mapRect->axis(QCPAxis::atLeft)->setRangeReversed(true);
-  ui.map = new QCPColorMap(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  QCPColorGradient grey;
-  grey.setColorStopAt(0, QColor(255, 255, 255));
-  grey.setColorStopAt(1, QColor(60, 60, 60));
-  ui.map->setGradient(grey);
-  ui.map->setDataRange(QCPRange(0, 1));
-  ui.map->setInterpolate(false);
-  ui.refCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.refCurve->setPen(QPen(kReference, 2.0, Qt::DashLine));
-  ui.drivenCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.drivenCurve->setPen(QPen(kActual, 1.5));
-  ui.liveCurve = new QCPCurve(mapRect->axis(QCPAxis::atBottom), mapRect->axis(QCPAxis::atLeft));
-  ui.liveCurve->setPen(QPen(kLive, 2.0));
-  addLegend(mapRect, {ui.refCurve, ui.drivenCurve, ui.liveCurve});
-  ui.tabs->addTab(ui.trajectory, QString());
-
+// The paper's error table and the summary line under the figures.
+QWidget* TrackingPanel::makeMetrics() {
+  Ui& ui = *m_ui;
   // Metrics: the paper's table plus the position figures.
   m_table = new QTableWidget(5, 4);
   m_table->setObjectName("metricsTable");
@@ -301,21 +141,8 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_
   bottomLayout->setContentsMargins(0, 0, 0, 0);
   bottomLayout->addWidget(m_table);
   bottomLayout->addWidget(ui.summary);
-
-  auto* splitter = new QSplitter(Qt::Vertical);
-  splitter->addWidget(ui.tabs);
-  splitter->addWidget(bottom);
-  splitter->setStretchFactor(0, 4);
-  splitter->setStretchFactor(1, 1);
-  layout->addWidget(splitter, 1);
-
-  connect(ui.runButton, &QPushButton::clicked, this, &TrackingPanel::onRunClicked);
-  connect(ui.exportPlots, &QPushButton::clicked, this, &TrackingPanel::onExportPlotsClicked);
-  connect(ui.exportLog, &QPushButton::clicked, this, &TrackingPanel::onExportLogClicked);
-  clearResult();
+  return bottom;
 }
-
-TrackingPanel::~TrackingPanel() = default;
 
 void TrackingPanel::setSummary(std::function<QString()> text) {
   m_summary = std::move(text);
@@ -376,285 +203,6 @@ void TrackingPanel::setSetup(const TrackingSetup& s) {
   ui.offsetTheta->setValue(s.simulation.initialOffset.theta);
   ui.noise->setValue(s.simulation.noiseStd);
   ui.seed->setValue(static_cast<int>(s.simulation.seed));
-}
-
-TrackingPanel::Outcome TrackingPanel::simulate(const OccupancyGrid& map, const Path& path,
-                                               const TrackingSetup& setup) {
-  Outcome outcome;
-  try {
-    outcome.run = trackPath(map, path, setup);
-  } catch (const InputError& e) {
-    outcome.error = e.what();
-  }
-  return outcome;
-}
-
-bool TrackingPanel::present(Outcome outcome) {
-  if (!outcome.run) {
-    clearResult();
-    setSummary([error = QString::fromStdString(outcome.error)] { return error; });
-    emit failed(QString::fromStdString(outcome.error));
-    return false;
-  }
-  m_run = std::move(outcome.run);
-  showRun();
-  Path driven;
-  driven.reserve(m_run->result.steps.size());
-  for (const TrackingStep& s : m_run->result.steps)
-    driven.push_back(m_map.toPixel({s.actual.x, s.actual.y}));
-  emit drivenTrajectoryChanged(driven);
-  emit finished();
-  return true;
-}
-
-bool TrackingPanel::run() {
-  if (!hasProblem()) {
-    emit failed(tr("There is no path to follow: plan one first."));
-    return false;
-  }
-  ++m_generation;  // a run in flight is stale now
-  setRunning(false);
-  return present(simulate(m_map, m_path, setup()));
-}
-
-void TrackingPanel::start() {
-  if (!hasProblem()) {
-    emit failed(tr("There is no path to follow: plan one first."));
-    return;
-  }
-  const quint64 generation = ++m_generation;
-  setRunning(true);
-  m_simulator.post([this, generation, map = m_map, path = m_path, setup = setup()] {
-    if (generation != m_generation)
-      return;  // a newer run or problem came while this one waited: only the newest counts
-    Outcome outcome = simulate(map, path, setup);
-    m_inbox.post(
-        [this, generation, outcome = std::move(outcome)] { receive(generation, outcome); });
-  });
-}
-
-void TrackingPanel::receive(quint64 generation, Outcome outcome) {
-  if (generation != m_generation)
-    return;  // stale: the problem changed, or run() ran meanwhile
-  setRunning(false);
-  const bool userRun = std::exchange(m_userRun, false);
-  const std::string error = outcome.error;
-  if (!present(std::move(outcome)) && userRun)
-    QMessageBox::warning(this, tr("Tracking"), QString::fromStdString(error));
-}
-
-void TrackingPanel::setRunning(bool running) {
-  m_running = running;
-  m_ui->runButton->setEnabled(!running);
-  if (running)
-    setSummary([] { return tr("Simulating the robot along the path..."); });
-}
-
-void TrackingPanel::clearResult() {
-  m_run.reset();
-  Ui& ui = *m_ui;
-  for (int r = 0; r < m_table->rowCount(); ++r)
-    for (int c = 0; c < m_table->columnCount(); ++c)
-      m_table->setItem(r, c, new QTableWidgetItem(QString()));
-  for (QCustomPlot* plot : {ui.tracking, ui.commands}) {
-    for (int i = 0; i < plot->graphCount(); ++i)
-      plot->graph(i)->data()->clear();
-    plot->replot();
-  }
-  // Until a run gives the reference trajectory, the path itself is the reference.
-  QVector<double> px, py;
-  for (const Point2& p : m_path) {
-    px << p.x;
-    py << p.y;
-  }
-  ui.refCurve->setData(px, py);
-  ui.drivenCurve->data()->clear();
-  ui.trajectory->replot();
-  ui.exportPlots->setEnabled(false);
-  ui.exportLog->setEnabled(false);
-}
-
-void TrackingPanel::showRun() {
-  Ui& ui = *m_ui;
-  const TrackingRun& run = *m_run;
-  const auto& steps = run.result.steps;
-  const int n = static_cast<int>(steps.size());
-  QVector<double> t(n), ref[3], act[3], err[3], v(n), vd(n), w(n), wd(n);
-  for (int i = 0; i < 3; ++i) {
-    ref[i].resize(n);
-    act[i].resize(n);
-    err[i].resize(n);
-  }
-  for (int k = 0; k < n; ++k) {
-    const TrackingStep& s = steps[k];
-    t[k] = s.t;
-    ref[0][k] = s.reference.x;
-    ref[1][k] = s.reference.y;
-    ref[2][k] = s.reference.theta;
-    act[0][k] = s.actual.x;
-    act[1][k] = s.actual.y;
-    act[2][k] = s.actual.theta;
-    err[0][k] = s.reference.x - s.actual.x;
-    err[1][k] = s.reference.y - s.actual.y;
-    err[2][k] = wrapAngle(s.reference.theta - s.actual.theta);
-    v[k] = s.v;
-    vd[k] = s.vd;
-    w[k] = s.w;
-    wd[k] = s.wd;
-  }
-  for (int i = 0; i < 3; ++i) {
-    ui.stateRef[i]->setData(t, ref[i], true);
-    ui.stateActual[i]->setData(t, act[i], true);
-    ui.stateError[i]->setData(t, err[i], true);
-  }
-  ui.v->setData(t, v, true);
-  ui.vd->setData(t, vd, true);
-  ui.w->setData(t, w, true);
-  ui.wd->setData(t, wd, true);
-  const double tEnd = n > 0 ? t.back() : 1.0;
-  const RobotProfile& p = run.info.profile;
-  for (int k = 0; k < 2; ++k) {
-    const double sign = k == 0 ? 1.0 : -1.0;
-    ui.vLimits[k]->setData({0.0, tEnd}, {sign * p.maxLinearSpeed, sign * p.maxLinearSpeed}, true);
-    ui.wLimits[k]->setData({0.0, tEnd}, {sign * p.maxAngularSpeed, sign * p.maxAngularSpeed}, true);
-  }
-  for (QCustomPlot* plot : {ui.tracking, ui.commands}) {
-    plot->rescaleAxes();
-    plot->replot();
-  }
-
-  QVector<double> rx, ry, dx, dy;
-  for (const TrajectorySample& s : run.reference.samples()) {
-    const Point2 px = m_map.toPixel({s.x, s.y});
-    rx << px.x;
-    ry << px.y;
-  }
-  for (const TrackingStep& s : steps) {
-    const Point2 px = m_map.toPixel({s.actual.x, s.actual.y});
-    dx << px.x;
-    dy << px.y;
-  }
-  ui.refCurve->setData(rx, ry);
-  ui.drivenCurve->setData(dx, dy);
-  ui.trajectory->replot();
-
-  const TrackingMetrics& m = run.result.metrics;
-  const auto set = [&](int row, int column, double value) {
-    m_table->setItem(row, column, new QTableWidgetItem(number(value)));
-  };
-  const ErrorStats* rows[3] = {&m.x, &m.y, &m.theta};
-  for (int r = 0; r < 3; ++r) {
-    set(r, 0, rows[r]->maxAbs);
-    set(r, 1, rows[r]->mae);
-    set(r, 2, rows[r]->rmse);
-    set(r, 3, rows[r]->final);
-  }
-  set(3, 0, m.maxPositionError);
-  set(3, 3, m.finalPositionError);
-  set(4, 0, m.maxCrossTrack);
-  setSummary([name = QString::fromStdString(p.name), length = run.reference.length(),
-              duration = run.reference.duration(), completion = m.completionTime,
-              reached = m.reachedGoal, gains = run.info.gains] {
-    return tr("%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.")
-        .arg(name, number(length), number(duration), number(completion),
-             reached ? QString() : tr(" (did not reach the goal tolerance)"), number(gains.k1),
-             number(gains.k2), number(gains.k3));
-  });
-  ui.exportPlots->setEnabled(true);
-  ui.exportLog->setEnabled(true);
-}
-
-void TrackingPanel::setDrivenTrail(const std::vector<Point2>& world) {
-  m_liveTrail = world;
-  showLiveTrail();
-}
-
-void TrackingPanel::showLiveTrail() {
-  QVector<double> x, y;
-  x.reserve(static_cast<int>(m_liveTrail.size()));
-  y.reserve(static_cast<int>(m_liveTrail.size()));
-  for (const Point2& w : m_liveTrail) {
-    const Point2 p = m_map.toPixel(w);
-    x << p.x;
-    y << p.y;
-  }
-  m_ui->liveCurve->setData(x, y);
-  m_ui->trajectory->replot();
-}
-
-bool TrackingPanel::exportFigure(Figure figure, const QString& fileName, QString* error) const {
-  const auto fail = [&](const QString& why) {
-    if (error)
-      *error = why;
-    return false;
-  };
-  if (!m_run)
-    return fail(tr("Nothing to export: run the tracking first."));
-  const QString suffix = QFileInfo(fileName).suffix().toLower();
-  if (suffix != "png" && suffix != "pdf")
-    return fail(tr("%1: choose a .png or .pdf file name").arg(fileName));
-  // Written next to the target and renamed over it: a failed export leaves the old file.
-  const QString temporary = fileName + ".part." + suffix;
-  QCustomPlot* plot = m_ui->figure(figure);
-  const int width = 1200, height = figure == Figure::Commands ? 700 : 1000;
-  const bool ok = suffix == "png" ? plot->savePng(temporary, width, height)
-                                  : plot->savePdf(temporary, width, height);
-  if (!ok) {
-    QFile::remove(temporary);
-    return fail(tr("%1: cannot be written").arg(fileName));
-  }
-  QFile::remove(fileName);
-  if (!QFile::rename(temporary, fileName)) {
-    QFile::remove(temporary);
-    return fail(tr("%1: cannot be written").arg(fileName));
-  }
-  return true;
-}
-
-bool TrackingPanel::exportLog(const QString& fileName, QString* error) const {
-  if (!m_run) {
-    if (error)
-      *error = tr("Nothing to export: run the tracking first.");
-    return false;
-  }
-  QSaveFile file(fileName);
-  const QByteArray text = QByteArray::fromStdString(trackingLogCsv(m_run->result));
-  if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
-    if (error)
-      *error = tr("%1: cannot be written (%2)").arg(fileName, file.errorString());
-    return false;
-  }
-  return true;
-}
-
-void TrackingPanel::onRunClicked() {
-  if (!hasProblem()) {
-    QMessageBox::warning(this, tr("Tracking"), tr("There is no path to follow: plan one first."));
-    return;
-  }
-  m_userRun = true;
-  start();
-}
-
-void TrackingPanel::onExportPlotsClicked() {
-  const Figure figure = static_cast<Figure>(m_ui->tabs->currentIndex());
-  const QString fileName = QFileDialog::getSaveFileName(this, tr("Export plot"), "tracking.png",
-                                                        tr("PNG image (*.png);;PDF (*.pdf)"));
-  if (fileName.isEmpty())
-    return;
-  QString error;
-  if (!exportFigure(figure, fileName, &error))
-    QMessageBox::warning(this, tr("Export plot"), error);
-}
-
-void TrackingPanel::onExportLogClicked() {
-  const QString fileName =
-      QFileDialog::getSaveFileName(this, tr("Export log"), "tracking_log.csv", tr("CSV (*.csv)"));
-  if (fileName.isEmpty())
-    return;
-  QString error;
-  if (!exportLog(fileName, &error))
-    QMessageBox::warning(this, tr("Export log"), error);
 }
 
 void TrackingPanel::changeEvent(QEvent* event) {

@@ -4,7 +4,8 @@
 // paper's figure), v and w against the robot's limits, the driven trajectory on the map, and the
 // paper's error table. Plots and the per-step log can be exported.
 //
-// The plotting library stays inside tracking_panel.cpp: nothing here names it.
+// The plotting library stays inside the panel's .cpp files and tracking_panel_ui.h: nothing here
+// names it.
 #pragma once
 
 #include <QString>
@@ -22,6 +23,7 @@
 #include "widgets/threading/thread_inbox.h"
 #include "widgets/threading/worker_thread.h"
 
+class QTabWidget;
 class QTableWidget;
 
 namespace bd {
@@ -93,6 +95,9 @@ class TrackingPanel : public QWidget {
     std::string error;
   };
   static Outcome simulate(const OccupancyGrid& map, const Path& path, const TrackingSetup& setup);
+  QWidget* makeSettings();
+  QTabWidget* makeFigures();
+  QWidget* makeMetrics();
   bool present(Outcome outcome);
   void setRunning(bool running);
   void receive(quint64 generation, Outcome outcome);  // a run's outcome, in the GUI thread
