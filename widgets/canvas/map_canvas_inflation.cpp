@@ -5,6 +5,8 @@
 #include <QPainter>
 #include <cmath>
 
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "planner/map/inflation.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
@@ -13,8 +15,8 @@ namespace bd {
 
 double MapCanvas::robotRadius() const {
   try {
-    return std::stod(m_document->parameters().raw("robot-radius").value_or("0"));
-  } catch (const std::exception&) {
+    return bd::robotFootprint(m_document->parameters()).radius;
+  } catch (const InputError&) {
     return 0.0;
   }
 }

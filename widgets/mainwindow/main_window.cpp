@@ -13,6 +13,8 @@
 #include <QLabel>
 #include <QUndoView>
 
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
@@ -210,8 +212,11 @@ void MainWindow::createDocks() {
     if (plan->result.path == m_trackedPath)
       return;
     m_trackedPath = plan->result.path;
-    const std::string radius = plan->problem.parameters.raw("robot-radius").value_or("0");
-    m_trackingPanel->setRobotRadius(QString::fromStdString(radius).toDouble());
+    try {
+      m_trackingPanel->setRobotRadius(robotFootprint(plan->problem.parameters).radius);
+    } catch (const InputError&) {
+      m_trackingPanel->setRobotRadius(0.0);
+    }
     m_trackingPanel->setProblem(*plan->problem.map, plan->result.path);
   };
   connect(m_session.get(), &PlanSession::planSettled, this, updateTracking);
@@ -227,7 +232,7 @@ void MainWindow::createDocks() {
   connect(fillDock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     m_session->controller()->setRecording(visible);
     const auto& shown = m_session->current();
-    if (visible && shown && shown->field && !shown->field->construction &&
+    if (visible && shown && shown->result.artifacts && !shown->result.artifacts->construction &&
         !m_session->controller()->isBusy())
       plan();
   });

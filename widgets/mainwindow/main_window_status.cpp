@@ -58,10 +58,11 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                              .arg(w.x, 0, 'f', 2)
                              .arg(w.y, 0, 'f', 2));
   const auto& plan = m_session->current();
-  const FieldSnapshot* field = plan && plan->field && m_document->isSnapshot(plan->problem.map)
-                                   ? plan->field.get()
-                                   : nullptr;
-  if (!field || !field->potential.inBounds(c)) {
+  const BulldozerArtifacts* field =
+      plan && plan->result.artifacts && m_document->isSnapshot(plan->problem.map)
+          ? plan->result.artifacts.get()
+          : nullptr;
+  if (!field || !field->field.inBounds(c)) {
     const int s = m_document->blockSize();
     const int cols = (map.width() + s - 1) / s;
     m_blockLabel->setText(tr("block %L1").arg((c.row / s) * cols + c.col / s + 1));
@@ -80,7 +81,7 @@ void MainWindow::onCursorMoved(Point2 p, bool inside) {
                 ? tr(" value %L1 (filled %L2)").arg(before, 0, 'f', 2).arg(after, 0, 'f', 2)
                 : tr(" value %L1").arg(before, 0, 'f', 2);
   }
-  text += tr("  potential %L1").arg(field->potential.at(c), 0, 'f', 2);
+  text += tr("  potential %L1").arg(field->field.at(c), 0, 'f', 2);
   m_blockLabel->setText(text);
 }
 
