@@ -1295,7 +1295,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+80"/>
         <source>Before fill</source>
         <translation>قبل الردم</translation>
     </message>
@@ -1348,13 +1348,13 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
-        <location line="+71"/>
+        <location line="+275"/>
+        <location filename="../widgets/fieldview/field_view_2d_drawing.cpp" line="+53"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-224"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>
@@ -1369,7 +1369,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>الحقل ثنائي الأبعاد</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location filename="../widgets/fieldview/field_view_2d_drawing.cpp" line="+0"/>
         <source>block value</source>
         <translation>قيمة الكتلة</translation>
     </message>

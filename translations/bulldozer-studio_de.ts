@@ -1291,7 +1291,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+80"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -1344,13 +1344,13 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
-        <location line="+71"/>
+        <location line="+275"/>
+        <location filename="../widgets/fieldview/field_view_2d_drawing.cpp" line="+53"/>
         <source>potential</source>
         <translation>Potential</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-224"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1, %2)  Block %3  %4</translation>
     </message>
@@ -1365,7 +1365,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Feld 2-D</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location filename="../widgets/fieldview/field_view_2d_drawing.cpp" line="+0"/>
         <source>block value</source>
         <translation>Blockwert</translation>
     </message>

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: MIT
+// FieldView2D: its controls and plot made, the scene and stage it shows, the read-out under the
+// cursor and the export. The drawing into the plot: field_view_2d_drawing.cpp.
 #include "widgets/fieldview/field_view_2d.h"
 
 #include <QCheckBox>
@@ -16,44 +18,11 @@
 #include "widgets/fieldview/plot_marks.h"
 #include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
+#include "widgets/fieldview/field_view_2d_impl.h"
 #include "widgets/fieldview/view_export.h"
 #include "widgets/marker_style.h"
 
 namespace bd {
-
-struct FieldView2D::Impl {
-  FillScene scene;
-  FieldStage stage = FieldStage::BeforeFill;
-  FieldScale scale = FieldScale::Clipped;
-  bool gridVisible = true;
-  std::vector<double> stepValues;
-  int raisedBlock = 0;
-  std::vector<int> neighbours;
-  SampleGrid samples;         // where the field is sampled (the view's own resolution)
-  Grid2D<double> shown;       // the field currently drawn, at the samples
-  Grid2D<std::uint8_t> mask;  // the obstacles at the samples
-  ValueRange range;
-
-  QComboBox* stageBox = nullptr;
-  QComboBox* scaleBox = nullptr;
-  QCheckBox* gridBox = nullptr;
-  QLabel* readout = nullptr;
-  QCustomPlot* plot = nullptr;
-  QCPColorMap* map = nullptr;
-  QCPColorScale* colourScale = nullptr;
-  QCPGraph* goal = nullptr;
-  QCPGraph* start = nullptr;
-  QCPItemText* goalLetter = nullptr;
-  QCPItemText* startLetter = nullptr;
-  QCPCurve* pathCasing = nullptr;  // white under the path, so it reads on every colour
-  QCPCurve* path = nullptr;
-  std::vector<QCPItemLine*> gridLines;
-  std::vector<QCPItemRect*> highlight;
-  QCPCurve* descent = nullptr;
-  QCPGraph* trapMark = nullptr;
-  std::vector<int> descentBlocks;
-  QSize fittedArea;  // the axis rect size the ranges were last fitted to
-};
 
 namespace {
 
@@ -96,11 +65,6 @@ QCPCurve* pathCurve(QCustomPlot* plot, QPen pen) {
   return curve;
 }
 
-// Samples per side for a plot area of `area` device pixels: one per pixel, within bounds.
-int samplesFor(QSize area, double devicePixelRatio) {
-  const double longer = std::max(area.width(), area.height()) * devicePixelRatio;
-  return std::clamp(static_cast<int>(std::ceil(longer)), 256, 2048);
-}
 
 }  // namespace
 
@@ -223,7 +187,7 @@ void FieldView2D::setScene(const FillScene& scene) {
   m_impl->raisedBlock = 0;
   m_impl->neighbours.clear();
   m_impl->samples = sampleGridFor(scene.field.width(), scene.field.height(),
-                                  samplesFor(m_impl->plot->size(), devicePixelRatioF()));
+                                  Impl::samplesFor(m_impl->plot->size(), devicePixelRatioF()));
 
   QCustomPlot* plot = m_impl->plot;
   for (QCPItemLine* line : m_impl->gridLines)
@@ -416,105 +380,6 @@ QImage FieldView2D::renderPlot(QSize size) const {
   m_impl->plot->setViewport(QRect(QPoint(0, 0), size));  // a hidden widget gets no resize event
   const_cast<FieldView2D*>(this)->fitAxes();
   return m_impl->plot->toPixmap(size.width(), size.height()).toImage();
-}
-
-void FieldView2D::rebuild() {
-  const FillScene& scene = m_impl->scene;
-  const SampleGrid& samples = m_impl->samples;
-  const bool after = showsBlockValues();
-  m_impl->shown = after ? sampleBlockValues(scene.blocks, m_impl->stepValues, samples)
-                        : sampleField(scene.field, samples);
-  m_impl->mask = sampleMask(scene.obstacles, samples);
-  // After the fill the colours stay fixed while stepping: the range is that of the final values.
-  if (after) {
-    const std::vector<double>& final =
-        scene.fill.values.empty() ? m_impl->stepValues : scene.fill.values;
-    m_impl->range = bd::colourRange(sampleBlockValues(scene.blocks, final, samples), m_impl->mask,
-                                    m_impl->scale);
-  } else {
-    m_impl->range = bd::colourRange(m_impl->shown, m_impl->mask, m_impl->scale);
-  }
-
-  const Grid2D<double>& f = m_impl->shown;
-  QCPColorMapData* data = m_impl->map->data();
-  data->setSize(f.width(), f.height());
-  // Cell (i, j) is drawn over the pixels it stands for, centred on their middle.
-  const double half = samples.stride / 2.0;
-  data->setRange(QCPRange(half, std::max(half, (f.width() - 1) * samples.stride + half)),
-                 QCPRange(half, std::max(half, (f.height() - 1) * samples.stride + half)));
-  const Grid2D<std::uint8_t>& mask = m_impl->mask;
-  const bool masked = mask.width() == f.width() && mask.height() == f.height();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (int r = 0; r < f.height(); ++r) {
-    for (int c = 0; c < f.width(); ++c)
-      data->setCell(c, r, masked && mask(c, r) ? nan : f(c, r));
-  }
-  const bool log = m_impl->scale == FieldScale::Logarithmic;
-  m_impl->colourScale->setDataScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
-  if (log) {
-    m_impl->colourScale->axis()->setTicker(QSharedPointer<QCPAxisTickerLog>::create());
-  } else {
-    m_impl->colourScale->axis()->setTicker(QSharedPointer<QCPAxisTicker>::create());
-  }
-  m_impl->map->setDataRange(QCPRange(m_impl->range.lower, m_impl->range.upper));
-  m_impl->colourScale->axis()->setLabel(after ? tr("block value") : tr("potential"));
-  updateHighlight();
-}
-
-void FieldView2D::updateHighlight() {
-  updateDescent();
-  QCustomPlot* plot = m_impl->plot;
-  for (QCPItemRect* rect : m_impl->highlight)
-    plot->removeItem(rect);
-  m_impl->highlight.clear();
-  const BlockLayout& blocks = m_impl->scene.blocks;
-  auto outline = [&](int id, QPen pen) {
-    if (!blocks.containsNode(id))
-      return;
-    const BlockGrid::Rect r = blocks.rect(id);
-    auto* rect = new QCPItemRect(plot);
-    rect->topLeft->setCoords(r.x0, r.y0);
-    rect->bottomRight->setCoords(r.x1, r.y1);
-    rect->setPen(pen);
-    rect->setSelectable(false);
-    m_impl->highlight.push_back(rect);
-  };
-  // The step's block is a fact about the filled field: outlined in the AfterFill stage only.
-  const bool after = m_impl->stage == FieldStage::AfterFill;
-  if (after)
-    for (int n : m_impl->neighbours)
-      outline(n, QPen(palette::neighbour(), 1.5, Qt::DashLine));
-  if (after)
-    outline(m_impl->raisedBlock, QPen(palette::raised(), 2.5));
-  plot->replot(QCustomPlot::rpQueuedReplot);
-}
-
-void FieldView2D::fitAxes() {
-  const int w = std::max(1, m_impl->scene.field.width());
-  const int h = std::max(1, m_impl->scene.field.height());
-  QCustomPlot* plot = m_impl->plot;
-  plot->xAxis->setRange(0, w);
-  plot->yAxis->setRange(0, h);
-  plot->replot(QCustomPlot::rpImmediateRefresh);  // lays out, so the axis rect has its size
-  const QRect area = plot->axisRect()->rect();
-  m_impl->fittedArea = area.size();
-  // The samples follow the plot's size: resampled when it needs a different stride.
-  const SampleGrid wanted = sampleGridFor(m_impl->scene.field.width(), m_impl->scene.field.height(),
-                                          samplesFor(area.size(), devicePixelRatioF()));
-  if (!m_impl->scene.field.empty() && wanted.stride != m_impl->samples.stride) {
-    m_impl->samples = wanted;
-    rebuild();
-  }
-  // Square map pixels: fit the map's longer side (relative to the plot area) and scale the other.
-  if (area.width() > 0 && area.height() > 0) {
-    // setScaleRatio keeps the centre, so both axes stay centred on the map.
-    if (static_cast<double>(area.width()) / area.height() > static_cast<double>(w) / h) {
-      plot->xAxis->setScaleRatio(plot->yAxis, 1.0);
-    } else {
-      plot->yAxis->setScaleRatio(plot->xAxis, 1.0);
-    }
-  }
-  plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void FieldView2D::resizeEvent(QResizeEvent* event) {
