@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Bulldozer Studio's main window: the canvas in the middle, docks for Tools, Parameters, History,
-// Tracking, Fill and Robot, the status bar, menus, files, autosave and the wiring to the planning
-// worker and to the robot link.
+// Tracking, Fill and Robot, the status bar, menus, files, autosave, and the wiring of the plan
+// session (the current plan and live mode: widgets/planning/plan_session.h) and of the robot link,
+// which the window owns and hands to the Robot panel.
 #pragma once
 
 #include <QMainWindow>
