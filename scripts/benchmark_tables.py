@@ -56,11 +56,12 @@ def gbench(path, title):
             continue
         name = e.get("run_name", e["name"])
         family, _, args = name.partition("/")
+        # The run's own settings, not arguments.
+        args = "/".join(a for a in args.split("/") if a and not re.match(r"(iterations|min_time|repeats):", a))
         families.setdefault(family, []).append((args, e))
     ctx = data.get("context", {})
     print(f"### {title}\n")
     print(f"Google Benchmark on {ctx.get('num_cpus', '?')} CPUs at {ctx.get('mhz_per_cpu', '?')} MHz, "
-          f"build type {ctx.get('library_build_type', '?')} (of the benchmark library), "
           f"{'medians of ' + str(data['benchmarks'][0].get('repetitions', 1)) + ' repetitions' if any(e.get('aggregate_name') for e in data['benchmarks']) else 'one repetition'}; "
           "CPU time per iteration.\n")
     for family, items in families.items():
@@ -89,6 +90,10 @@ def gbench(path, title):
         print("Errors: " + "; ".join(errors) + "\n")
 
 
+# bench movingai names the planners by their registry ids, bench paper by their table names.
+SAME_PLANNER = {"astar": "A* native", "prm": "PRM 200", "rrt-connect": "RRT-Connect"}
+
+
 def headline(paths):
     columns = ["maps"]
     rows = {}
@@ -102,7 +107,7 @@ def headline(paths):
             for r in t["rows"]:
                 m = re.search(r" on (\S+?)(\.map)?:", scope)
                 key = r.get("Map") or (m.group(1) if m else scope)
-                versus = r.get("Versus", "?")
+                versus = SAME_PLANNER.get(r.get("Versus", "?"), r.get("Versus", "?"))
                 if versus not in columns:
                     columns.append(versus)
                 if key not in rows:
@@ -110,8 +115,9 @@ def headline(paths):
                     order.append(key)
                 success = r.get("Success Bulldozer", "?")
                 other = r.get("Success other", "?")
+                length = r.get("Bulldozer / other length", r.get("Bulldozer / other length ratio", "?"))
                 rows[key][versus] = (f"{r.get('Other / Bulldozer time', '?')}, {success} / {other}, "
-                                     f"{number(r.get('Bulldozer / other length', '?'))}")
+                                     f"{number(length)}")
     print("| " + " | ".join(["maps"] + [f"vs {c}: time ratio (other / Bulldozer), success, length "
                                            "ratio (Bulldozer / other)" if i == 0 else f"vs {c}"
                                            for i, c in enumerate(columns[1:])]) + " |")
