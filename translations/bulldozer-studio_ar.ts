@@ -30,7 +30,7 @@
 <context>
     <name>DocumentRobot</name>
     <message>
-        <location filename="../widgets/document/document_robot.cpp" line="+64"/>
+        <location filename="../widgets/document/document_robot.cpp" line="+58"/>
         <source>Point robot (the paper)</source>
         <translation>روبوت نقطي (كما في البحث)</translation>
     </message>
@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -1295,7 +1295,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
         <source>Before fill</source>
         <translation>قبل الردم</translation>
     </message>
@@ -1572,18 +1572,18 @@ Filled: the block values at the current step of the fill, as the planner sees th
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+103"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+26"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location line="+29"/>
-        <location line="+312"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+33"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location line="-223"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
         <location line="+109"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
@@ -1774,12 +1774,12 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>&amp;حول Bulldozer Studio</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location filename="../widgets/mainwindow/main_window_status.cpp" line="+89"/>
         <source>Zoom %L1%</source>
         <translation>التكبير %L1%</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+9"/>
         <source>Tools</source>
         <translation>الأدوات</translation>
     </message>
@@ -1804,7 +1804,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="+85"/>
+        <location filename="../widgets/mainwindow/main_window_status.cpp" line="-41"/>
         <source>outside the map</source>
         <translation>خارج الخريطة</translation>
     </message>
@@ -1814,7 +1814,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>بكسل (%L1، %L2)  العالم (%L3، %L4) م</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <location line="+6"/>
         <source>block %L1</source>
         <translation>الكتلة %L1</translation>
@@ -1840,12 +1840,12 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>  الجهد %L1</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-27"/>
         <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+74"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>
@@ -2064,7 +2064,7 @@ The previous file, if any, is unchanged.</source>
         <translation>مسح قائمة الملفات الأخيرة</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location filename="../widgets/mainwindow/main_window_recovery.cpp" line="+50"/>
         <source>Autosave failed: %1</source>
         <translation>فشل الحفظ التلقائي: %1</translation>
     </message>
@@ -2086,12 +2086,12 @@ The previous file, if any, is unchanged.</source>
         <translation>استُعيد العمل المحفوظ تلقائيًا؛ احفظه للاحتفاظ به.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+40"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>خُطِّط المسار لروبوت نقطي؛ والروبوت الحقيقي يحتاج إلى حساب بصمته (المعاملات &gt; الروبوت). هل تريد الإرسال على أي حال؟</translation>
     </message>
@@ -2159,7 +2159,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+553"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>
@@ -2257,7 +2257,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+64"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+59"/>
         <source>Emergency Stop</source>
         <translation>إيقاف طارئ</translation>
     </message>
@@ -2440,35 +2440,35 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+296"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+75"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
     <message>
-        <location line="-295"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+2"/>
         <source>Pause</source>
         <translation>إيقاف مؤقت</translation>
     </message>
     <message>
-        <location line="-296"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+1"/>
         <source>Continue</source>
         <translation>متابعة</translation>
     </message>
     <message>
-        <location line="-296"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+1"/>
         <source>Stop</source>
         <translation>إيقاف</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="+1"/>
         <source>Brake, hold, and end the mission</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
     <message>
-        <location line="+36"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+46"/>
         <source>Waypoint %1 reached</source>
         <translation>بلغ الروبوت نقطة الطريق %1</translation>
     </message>
@@ -2530,12 +2530,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+198"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+86"/>
         <source>Link lost</source>
         <translation>انقطع الاتصال</translation>
     </message>
     <message>
-        <location line="-184"/>
+        <location line="+14"/>
         <source>Link lost: %1</source>
         <translation>انقطع الاتصال: %1</translation>
     </message>
@@ -2575,7 +2575,7 @@ The previous file, if any, is unchanged.</source>
         <translation>%L1 (غير موقّعة %L2، توقيع خاطئ %L3، مُعادة %L4)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-130"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
     </message>
@@ -2715,7 +2715,7 @@ The previous file, if any, is unchanged.</source>
         <translation>: وضع الأمان (FAILSAFE)</translation>
     </message>
     <message>
-        <location line="+71"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+72"/>
         <source>Not connected: %1</source>
         <translation>غير متصل: %1</translation>
     </message>
@@ -2773,7 +2773,7 @@ Space+drag or middle button: pan.</source>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+144"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+45"/>
         <source>Robot and controller</source>
         <translation>الروبوت والمتحكّم</translation>
     </message>
@@ -2893,25 +2893,25 @@ Space+drag or middle button: pan.</source>
         <translation>تصدير السجلّ…</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+79"/>
+        <location line="+28"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+75"/>
         <source>X (m)</source>
         <translation>X (م)</translation>
     </message>
     <message>
-        <location line="-79"/>
-        <location line="+79"/>
+        <location line="+0"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+0"/>
         <source>Y (m)</source>
         <translation>Y (م)</translation>
     </message>
     <message>
-        <location line="-78"/>
-        <location line="+78"/>
+        <location line="+0"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+1"/>
         <source>θ (rad)</source>
         <translation>θ (راديان)</translation>
     </message>
     <message>
-        <location line="-76"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>t (s)</source>
         <translation>t (ث)</translation>
     </message>
@@ -2921,13 +2921,13 @@ Space+drag or middle button: pan.</source>
         <translation>خطأ </translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+60"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="-8"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>reference</source>
         <translation>المرجع</translation>
     </message>
     <message>
-        <location line="-58"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>robot</source>
         <translation>الروبوت</translation>
     </message>
@@ -2983,7 +2983,7 @@ Space+drag or middle button: pan.</source>
         <translation>y (بكسل)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+1"/>
         <source>driven</source>
         <translation>المسار المُنفَّذ</translation>
     </message>
@@ -2994,13 +2994,13 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+155"/>
-        <location line="+189"/>
+        <location filename="../widgets/tracking/tracking_panel_run.cpp" line="+74"/>
+        <location line="+12"/>
         <source>Tracking</source>
         <translation>التتبّع</translation>
     </message>
     <message>
-        <location line="-343"/>
+        <location line="+1"/>
         <source>Commands</source>
         <translation>الأوامر</translation>
     </message>
@@ -3041,7 +3041,7 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+49"/>
+        <location line="+36"/>
         <source>Set a path, then Run.</source>
         <translation>حدّد مسارًا، ثم اضغط «تشغيل».</translation>
     </message>
@@ -3051,19 +3051,19 @@ Space+drag or middle button: pan.</source>
         <translation>المسار المكوّن من %L1 نقطة جاهز: اضغط «تشغيل».</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location filename="../widgets/tracking/tracking_panel_run.cpp" line="-43"/>
         <location line="+10"/>
-        <location line="+210"/>
+        <location line="+33"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>لا يوجد مسار لتتبّعه: خطّط مسارًا أولًا.</translation>
     </message>
     <message>
-        <location line="-182"/>
+        <location line="-5"/>
         <source>Simulating the robot along the path...</source>
         <translation>جارٍ محاكاة الروبوت على طول المسار...</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+125"/>
         <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
         <translation>%1: المرجع %2 م في %3 ث؛ الإنجاز في %4 ث%5. الكسوب %6، %7، %8.</translation>
     </message>
@@ -3073,7 +3073,7 @@ Space+drag or middle button: pan.</source>
         <translation> (لم يبلغ حدّ السماح عند الهدف)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location filename="../widgets/tracking/tracking_panel_export.cpp" line="+21"/>
         <location line="+25"/>
         <source>Nothing to export: run the tracking first.</source>
         <translation>لا شيء لتصديره: شغّل التتبّع أولًا.</translation>
@@ -3095,7 +3095,7 @@ Space+drag or middle button: pan.</source>
         <translation>%1: تتعذّر الكتابة فيه (%2)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+8"/>
         <location line="+6"/>
         <source>Export plot</source>
         <translation>تصدير الرسم البياني</translation>
