@@ -6,6 +6,9 @@ target_link_libraries(bulldozer_path_dump PRIVATE bulldozer_planner bulldozer_te
 # recording_bench: solve() with and without recording the path construction, timed.
 add_executable(bulldozer_recording_bench recording_bench.cpp)
 target_link_libraries(bulldozer_recording_bench PRIVATE bulldozer_planner bulldozer_test_support)
+# stage_cpu_bench: warm CPU time of the default stages against --stages paper (BENCHMARKS.md, #25).
+add_executable(bulldozer_stage_cpu_bench stage_cpu_bench.cpp)
+target_link_libraries(bulldozer_stage_cpu_bench PRIVATE bulldozer_planner bulldozer_test_support)
 if(TARGET bulldozer_widgets)
   # render_field_views: the field views of one fill to PNG (see its header).
   add_executable(fieldview_render render_field_views.cpp)

@@ -242,6 +242,21 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>after the shortcuts, pull the path taut around the obstacle corners in its own corridor (not in the paper)</source>
+        <translation>بعد الاختصارات، شدّ المسار حول زوايا العوائق داخل ممرّه نفسه (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
+        <translation>بعد الانحدار، ابنِ المسار عبر أقصر سلسلة من الكتل بدلًا من سلسلة الانحدار إذا كانت هذه أطول بأكثر من 3% (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
+        <translation>full (مراحل البحث مع فحص الممرّ والمسار المشدود) أو paper (بناء البحث بعينه: لا فحص للممرّ ولا مسار مشدود، أيًّا كانت قيمتا ‎--corridor و‎--taut)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
         <translation>إذا علِق الانحدار عبر الكتل، يُكمَل المسار بخوارزمية دايكسترا على الشبكة (يُذكر ذلك في التشخيص)</translation>
     </message>
@@ -795,6 +810,11 @@ Kuffner and LaValle 2000.</source>
     </message>
     <message>
         <location line="+6"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>المسار المشدود (ليس في الورقة البحثية): شُدّ حول الزوايا داخل ممرّه، %1 بكسل قبل، %2 بكسل بعد، أقصر بمقدار %3 بكسل (نُقلت %4 من نقاط الطريق)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
     </message>

@@ -242,6 +242,21 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>after the shortcuts, pull the path taut around the obstacle corners in its own corridor (not in the paper)</source>
+        <translation>nach den Abkürzungen den Pfad in seinem eigenen Korridor straff um die Hindernisecken ziehen (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
+        <translation>nach dem Abstieg den Pfad stattdessen durch die kürzeste Blockkette bauen, wenn die des Abstiegs mehr als 3 % länger ist (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
+        <translation>full (die Stufen des Papers, die Korridorprüfung und der gespannte Pfad) oder paper (genau die Konstruktion des Papers: keine Korridorprüfung, kein gespannter Pfad, unabhängig von --corridor und --taut)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)</source>
         <translation>bleibt der Blockabstieg stecken, mit einem Raster-Dijkstra beenden (in der Diagnose vermerkt)</translation>
     </message>
@@ -795,6 +810,11 @@ Kuffner und LaValle 2000.</translation>
     </message>
     <message>
         <location line="+6"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>Gespannter Pfad (nicht im Paper): um die Ecken in seinem Korridor straff gezogen, vorher %1 px, nachher %2 px, %3 px kürzer (%4 Wegpunkte verschoben)</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
     </message>

@@ -25,6 +25,9 @@ struct BulldozerArtifacts {
   // where the literal ramp cycled, if it did.
   FillResult fill;
   std::vector<int> descent;  // block ids from the start's block to the goal's block
+  // The blocks the path is built through when the corridor stage chose other than the descent's
+  // (empty: the descent's).
+  std::vector<int> corridor;
   int startBlock = 0;
   int goalBlock = 0;  // the block graph node holding the goal
   // How the path was built after the fill, when Problem::record asked for it.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "planner/bulldozer/bulldozer_planner.h"
 
+#include <optional>
+#include <span>
 #include <string>
 
 #include "planner/core/input_error.h"
@@ -58,6 +60,31 @@ ParameterSpecs bulldozerParameterSpecs() {
        {},
        "metres beyond the robot radius the path keeps from obstacles where the map has room"},
       {"shortcuts", T::Bool, 0, 0, "true", {}, "drop waypoints whose neighbours see each other"},
+      {"taut",
+       T::Bool,
+       0,
+       0,
+       "true",
+       {},
+       "after the shortcuts, pull the path taut around the obstacle corners in its own corridor "
+       "(not in the paper)"},
+      {"corridor",
+       T::Bool,
+       0,
+       0,
+       "true",
+       {},
+       "after the descent, build the path through the shortest chain of blocks instead when the "
+       "descent's is more than 3% longer (not in the paper)"},
+      {"stages",
+       T::Choice,
+       0,
+       0,
+       "full",
+       {"full", "paper"},
+       "full (the paper's stages, the corridor check and the taut path) or paper (exactly the "
+       "paper's construction: "
+       "no corridor check, no taut path, whatever --corridor and --taut say)"},
       {"fallback",
        T::Bool,
        0,
@@ -107,6 +134,9 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.robotRadius = footprint.radius;
   s.clearance = footprint.clearance;
   s.shortcuts = getBool(specs, set, "shortcuts");
+  s.paperStages = getChoice(specs, set, "stages") == "paper";
+  s.taut = !s.paperStages && getBool(specs, set, "taut");
+  s.corridor = !s.paperStages && getBool(specs, set, "corridor");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");
   s.field.attraction = getDouble(specs, set, "attraction");
@@ -142,13 +172,22 @@ MapCache& BulldozerPlanner::mapCache(const std::shared_ptr<const OccupancyGrid>&
 }
 
 Result BulldozerPlanner::solve(const Problem& problem, const StopCondition& stop) {
-  PipelineState state(problem, stop, m_dijkstra, kBulldozerStages);
+  // The settings first: they choose the stage list (--stages paper runs the paper's).
+  BulldozerSettings settings;
+  std::optional<std::string> invalid;
   try {
-    state.settings = BulldozerSettings::from(problem.parameters);
+    settings = BulldozerSettings::from(problem.parameters);
   } catch (const InputError& e) {
-    state.finish(PlanStatus::InvalidParameters, e.what());
+    invalid = e.what();
+  }
+  PipelineState state(problem, stop, m_dijkstra,
+                      settings.paperStages ? std::span<const Stage>(kPaperStages)
+                                           : std::span<const Stage>(kBulldozerStages));
+  if (invalid) {
+    state.finish(PlanStatus::InvalidParameters, *invalid);
     return std::move(state.result);
   }
+  state.settings = settings;
   if (!problem.map || problem.map->width() == 0 || problem.map->height() == 0) {
     state.finish(PlanStatus::InvalidParameters, "the problem has no map");
     return std::move(state.result);

@@ -2,6 +2,7 @@
 #include "planner/bulldozer/map_cache.h"
 
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "planner/paths/taut_path.h"
 
 namespace bd {
 
@@ -43,9 +44,18 @@ const std::vector<double>& MapCache::repulsiveBlockMeans(int s) {
 
 const BlockGrid& MapCache::blockTopology(int blockSize, Connectivity connectivity, bool* reused) {
   *reused = m_blocks.blockSize() == blockSize && m_blocks.connectivity() == connectivity;
-  if (!*reused)
+  if (!*reused) {
     m_blocks = makeBlockTopology(*m_planningMap, blockSize, connectivity);
+    m_landmarks.reset();
+  }
   return m_blocks;
+}
+
+const BlockLandmarks& MapCache::blockLandmarks() {
+  // 8: the bound is the best of them; more cost a pass each when first asked, fewer bound less.
+  if (!m_landmarks)
+    m_landmarks = std::make_unique<BlockLandmarks>(m_blocks, 8);
+  return *m_landmarks;
 }
 
 const ClearanceField& MapCache::clearanceField() {
@@ -58,6 +68,21 @@ const ClearanceCost& MapCache::clearanceCost(double wantPx) {
   if (m_cost.wantPx() != wantPx)
     m_cost = ClearanceCost(clearanceField(), wantPx);
   return m_cost;
+}
+
+const CornerIndex& MapCache::corners() {
+  if (!m_corners)
+    m_corners = std::make_unique<CornerIndex>(mapCornerIndex(*m_planningMap));
+  return *m_corners;
+}
+
+const CornerIndex& MapCache::comfortCorners(double wantPx) {
+  if (!m_comfortCorners || m_comfortCornersWantPx != wantPx) {
+    m_comfortCorners =
+        std::make_unique<CornerIndex>(comfortCornerIndex(*m_planningMap, clearanceCost(wantPx)));
+    m_comfortCornersWantPx = wantPx;
+  }
+  return *m_comfortCorners;
 }
 
 }  // namespace bd

@@ -8,16 +8,40 @@
 #include <vector>
 
 #include "planner/blocks/block_grid.h"
+#include "planner/blocks/block_landmarks.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/field/potential_field.h"
 #include "planner/paths/clearance.h"
 #include "planner/paths/clearance_cost.h"
+#include "planner/paths/corner_index.h"
 #include "planner/paths/problem_checks.h"
 
 namespace bd {
 
 struct BulldozerSettings;
+
+// The corridor stage's search buffers, one entry per block graph node, kept between runs so a
+// search costs the nodes it reaches, not a pass over all of them: an entry counts only when its
+// stamp is the run's (begin() moves the stamp on).
+struct CorridorBuffers {
+  std::vector<double> g, h;
+  std::vector<int> parent;
+  std::vector<unsigned> reached, closed;  // stamps
+  unsigned stamp = 0;
+
+  void begin(std::size_t nodes) {
+    if (reached.size() != nodes || stamp == ~0u) {
+      g.assign(nodes, 0.0);
+      h.assign(nodes, 0.0);
+      parent.assign(nodes, 0);
+      reached.assign(nodes, 0);
+      closed.assign(nodes, 0);
+      stamp = 0;
+    }
+    ++stamp;
+  }
+};
 
 class MapCache {
  public:
@@ -40,8 +64,15 @@ class MapCache {
   // Parts and connections for one block size and connectivity (values unused); `reused` says
   // whether they were built before.
   const BlockGrid& blockTopology(int blockSize, Connectivity connectivity, bool* reused);
+  // Landmark lower bounds on the block graph of the last blockTopology (the corridor stage's).
+  const BlockLandmarks& blockLandmarks();
+  CorridorBuffers& corridorBuffers() { return m_corridorBuffers; }
   const ClearanceField& clearanceField();  // of the map as given
   const ClearanceCost& clearanceCost(double wantPx);
+  // The taut path's corner indexes (planner/paths/taut_path.h) on the planning map: its blocked
+  // pixels, and those with the pixels short of clearanceCost(wantPx)'s clearance.
+  const CornerIndex& corners();
+  const CornerIndex& comfortCorners(double wantPx);
 
  private:
   std::shared_ptr<const OccupancyGrid> m_map;  // held, so the key's address cannot be reused
@@ -53,8 +84,13 @@ class MapCache {
   std::vector<double> m_repulsiveMeans;
   int m_repulsiveMeansBlockSize = 0;
   BlockGrid m_blocks;
+  std::unique_ptr<BlockLandmarks> m_landmarks;  // of m_blocks
+  CorridorBuffers m_corridorBuffers;
   std::unique_ptr<ClearanceField> m_clearance;
   ClearanceCost m_cost;
+  std::unique_ptr<CornerIndex> m_corners;
+  std::unique_ptr<CornerIndex> m_comfortCorners;
+  double m_comfortCornersWantPx = 0.0;
 };
 
 }  // namespace bd

@@ -28,6 +28,13 @@ StageOutcome shortcutsStage(PipelineState& s) {
                    s.record ? &s.record->shortcuts : nullptr);
   if (s.stop.shouldStop())
     return s.stopped();
+  if (s.settings.taut)
+    return StageOutcome::Continue;
+  return succeed(s);
+}
+
+StageOutcome succeed(PipelineState& s) {
+  Result& result = s.result;
   result.diagnostics["waypoints"] = static_cast<double>(result.path.size());
   if (s.radiusPx > 0.0 || s.cost->active())
     reportClearance(s.cache->clearanceField(), result.path, s.radiusPx, s.wantPx,

@@ -20,21 +20,49 @@ StageOutcome blocksStage(PipelineState& s);
 StageOutcome fillStage(PipelineState& s);
 // The steepest descent through the filled blocks; LocalMinimum when stuck without the fallback.
 StageOutcome descentStage(PipelineState& s);
-// The point of lowest potential inside every block of the descent (Result::keyPoints).
+// Not in the paper: the descent's corridor against the shortest chain on the block graph; the
+// shorter one when the descent's is longer by more than kCorridorMargin (artifacts->corridor).
+// Not in --stages paper's list; does nothing with --corridor false.
+StageOutcome corridorStage(PipelineState& s);
+inline constexpr double kCorridorMargin = 0.03;
+// When the descent's chain is longer by at most this, the path is built through both corridors and
+// the shorter kept (the taut stage does it; the cost is the optimisation, detours, shortcuts and
+// taut path once more on those queries).
+inline constexpr double kCorridorRetryMargin = 0.10;
+// The point of lowest potential inside every block of the corridor (the descent's, unless the
+// corridor stage chose another; Result::keyPoints).
 StageOutcome optimisationStage(PipelineState& s);
 // The points joined; a blocked segment gets the shortest Dijkstra detour.
 StageOutcome detoursStage(PipelineState& s);
-// Waypoints whose neighbours see each other dropped; the run's Success.
+// Waypoints whose neighbours see each other dropped; the run's Success when the taut stage is off.
 StageOutcome shortcutsStage(PipelineState& s);
+// Not in the paper: the path pulled taut in its corridor (planner/paths/taut_path.h); the run's
+// Success. Not in --stages paper's list; with --taut false the run ends with the shortcuts.
+StageOutcome tautStage(PipelineState& s);
+// The run's Success after the last stage that ran: the clearance reported, the artifacts kept.
+StageOutcome succeed(PipelineState& s);
 
 struct Stage {
   const char* name;
   StageOutcome (*run)(PipelineState&);
 };
 
-// The planner's run, in order (also Result::timings' order and the progress bar's "k of 8").
+// The planner's run, in order (also Result::timings' order and the progress bar's "k of 10").
 // clang-format off
 inline constexpr Stage kBulldozerStages[] = {
+    {"inflate", inflateStage},
+    {"field", fieldStage},
+    {"blocks", blocksStage},
+    {"fill", fillStage},
+    {"descent", descentStage},
+    {"corridor", corridorStage},
+    {"optimisation", optimisationStage},
+    {"detours", detoursStage},
+    {"shortcuts", shortcutsStage},
+    {"taut", tautStage},
+};
+// --stages paper: exactly the paper's construction ("k of 8"); the run ends with the shortcuts.
+inline constexpr Stage kPaperStages[] = {
     {"inflate", inflateStage},
     {"field", fieldStage},
     {"blocks", blocksStage},

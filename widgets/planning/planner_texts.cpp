@@ -35,6 +35,16 @@ const char* const kPlannerTexts[] = {
         "PlannerText",
         "metres beyond the robot radius the path keeps from obstacles where the map has room"),
     QT_TRANSLATE_NOOP("PlannerText", "drop waypoints whose neighbours see each other"),
+    QT_TRANSLATE_NOOP("PlannerText",
+                      "after the shortcuts, pull the path taut around the obstacle corners in its "
+                      "own corridor (not in the paper)"),
+    QT_TRANSLATE_NOOP("PlannerText",
+                      "after the descent, build the path through the shortest chain of blocks "
+                      "instead when the descent's is more than 3% longer (not in the paper)"),
+    QT_TRANSLATE_NOOP("PlannerText",
+                      "full (the paper's stages, the corridor check and the taut path) or paper "
+                      "(exactly the paper's construction: no corridor check, no taut path, "
+                      "whatever --corridor and --taut say)"),
     QT_TRANSLATE_NOOP(
         "PlannerText",
         "if the block descent is stuck, finish with a grid Dijkstra (reported in diagnostics)"),

@@ -155,6 +155,8 @@ TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
     expected += std::max<int>(1, search.history.rounds.size());
   for (const DetourRecord& detour : rec.detours)
     expected += std::max<int>(1, detour.windows.size());
+  if (rec.taut.ran)  // the taut stage's one step (not in the paper)
+    ++expected;
   EXPECT_EQ(stepper->stepCount(), expected);
   ASSERT_FALSE(rec.searches.empty());
   int k = fillSteps + static_cast<int>(rec.descent.size());
