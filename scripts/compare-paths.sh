@@ -13,7 +13,12 @@ cd "$(dirname "$0")/.."
 old=$1 new=$2 seeds=${3:-75}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-dump() { if [ -x "$1" ] && [ ! -d "$1" ]; then echo "$1"; else echo "$1/tests/bulldozer_path_dump"; fi; }
+# A bare binary, or a build dir: tools/ since issue #24, tests/ in a build from before it.
+dump() {
+  if [ -x "$1" ] && [ ! -d "$1" ]; then echo "$1"
+  elif [ -x "$1/tools/bulldozer_path_dump" ]; then echo "$1/tools/bulldozer_path_dump"
+  else echo "$1/tests/bulldozer_path_dump"; fi
+}
 BULLDOZER_DUMP_SET="${OLD_SET:-}" "$(dump "$old")" "$seeds" maps/*.yaml >"$tmp/old.txt"
 BULLDOZER_DUMP_SET="${NEW_SET:-}" "$(dump "$new")" "$seeds" maps/*.yaml >"$tmp/new.txt"
 total=$(wc -l <"$tmp/new.txt")

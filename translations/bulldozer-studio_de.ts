@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -1311,7 +1311,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+116"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
         <source>Before fill</source>
         <translation>Vor dem Auffüllen</translation>
     </message>
@@ -1588,13 +1588,13 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+134"/>
-        <location line="+312"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+59"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location line="-223"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
         <location line="+109"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
@@ -1690,12 +1690,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Karten&amp;größe ändern...</translation>
     </message>
     <message>
-        <location line="-179"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-33"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
     </message>
     <message>
-        <location line="+152"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="-27"/>
         <source>Open &amp;Example</source>
         <translation>&amp;Beispiel öffnen</translation>
     </message>
@@ -1790,12 +1790,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Ü&amp;ber Bulldozer Studio</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location filename="../widgets/mainwindow/main_window_status.cpp" line="+89"/>
         <source>Zoom %L1%</source>
         <translation>Zoom %L1%</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+9"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -1820,7 +1820,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="+96"/>
+        <location filename="../widgets/mainwindow/main_window_status.cpp" line="-34"/>
         <source>px (%L1, %L2)  world (%L3, %L4) m</source>
         <translation>px (%L1, %L2)  Welt (%L3, %L4) m</translation>
     </message>
@@ -1856,12 +1856,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>außerhalb der Karte</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+6"/>
         <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location line="+98"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+74"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -2080,7 +2080,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Liste leeren</translation>
     </message>
     <message>
-        <location line="+56"/>
+        <location filename="../widgets/mainwindow/main_window_recovery.cpp" line="+50"/>
         <source>Autosave failed: %1</source>
         <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
     </message>
@@ -2102,12 +2102,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+39"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+40"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+81"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>Der Pfad wurde für einen Punktroboter geplant; ein echter Roboter braucht seine Grundfläche (Parameter &gt; Roboter). Trotzdem senden?</translation>
     </message>
@@ -2175,7 +2175,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas.cpp" line="+555"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -2273,7 +2273,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+64"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+59"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
@@ -2446,35 +2446,35 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+296"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+75"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
     <message>
-        <location line="-295"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+2"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-296"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+1"/>
         <source>Continue</source>
         <translation>Fortsetzen</translation>
     </message>
     <message>
-        <location line="-296"/>
-        <location line="+297"/>
+        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+1"/>
         <source>Stop</source>
         <translation>Stopp</translation>
     </message>
     <message>
-        <location line="-296"/>
+        <location line="+1"/>
         <source>Brake, hold, and end the mission</source>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location line="+162"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+172"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
     </message>
@@ -2499,7 +2499,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%L1 (unsigniert %L2, falsche Signatur %L3, wiederholt %L4)</translation>
     </message>
     <message>
-        <location line="+50"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-22"/>
         <source>The robot holds the path: %1</source>
         <translation>Der Roboter hat den Pfad gespeichert: %1</translation>
     </message>
@@ -2519,12 +2519,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location line="-313"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="-188"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location line="-172"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="-136"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2534,7 +2534,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>host:port, an dem der Roboter oder Simulator lauscht; dieser Rechner verbindet sich dorthin (ArduPilot SITL: 127.0.0.1:5760)</translation>
     </message>
     <message>
-        <location line="+170"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+3"/>
         <location line="+2"/>
         <source>The robot says: %1</source>
         <translation>Der Roboter meldet: %1</translation>
@@ -2581,12 +2581,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+3"/>
-        <location line="+198"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+33"/>
         <source>Link lost</source>
         <translation>Verbindung verloren</translation>
     </message>
     <message>
-        <location line="-184"/>
+        <location line="+14"/>
         <source>Link lost: %1</source>
         <translation>Verbindung verloren: %1</translation>
     </message>
@@ -2611,7 +2611,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>noch keiner</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-130"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
@@ -2731,7 +2731,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>: FAILSAFE</translation>
     </message>
     <message>
-        <location line="+71"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+85"/>
         <source>Not connected: %1</source>
         <translation>Nicht verbunden: %1</translation>
     </message>
@@ -2789,7 +2789,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
 <context>
     <name>bd::TrackingPanel</name>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="+144"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+45"/>
         <source>Robot and controller</source>
         <translation>Roboter und Regler</translation>
     </message>
@@ -2909,25 +2909,25 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Protokoll exportieren…</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <location line="+79"/>
+        <location line="+28"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+75"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>
     <message>
-        <location line="-79"/>
-        <location line="+79"/>
+        <location line="+0"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+0"/>
         <source>Y (m)</source>
         <translation>Y (m)</translation>
     </message>
     <message>
-        <location line="-78"/>
-        <location line="+78"/>
+        <location line="+0"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+1"/>
         <source>θ (rad)</source>
         <translation>θ (rad)</translation>
     </message>
     <message>
-        <location line="-76"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>t (s)</source>
         <translation>t (s)</translation>
     </message>
@@ -2937,13 +2937,13 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Fehler </translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+60"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="-8"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>reference</source>
         <translation>Referenz</translation>
     </message>
     <message>
-        <location line="-58"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
         <source>robot</source>
         <translation>Roboter</translation>
     </message>
@@ -2953,14 +2953,14 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Fehler</translation>
     </message>
     <message>
-        <location line="+59"/>
-        <location line="+155"/>
-        <location line="+189"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+3"/>
+        <location filename="../widgets/tracking/tracking_panel_run.cpp" line="+74"/>
+        <location line="+12"/>
         <source>Tracking</source>
         <translation>Bahnverfolgung</translation>
     </message>
     <message>
-        <location line="-397"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+6"/>
         <source>v (m/s)</source>
         <translation>v (m/s)</translation>
     </message>
@@ -2996,12 +2996,12 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Grenze</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="+1"/>
         <source>Commands</source>
         <translation>Stellgrößen</translation>
     </message>
     <message>
-        <location line="-31"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+8"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -3011,7 +3011,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>y (px)</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="-3"/>
         <source>driven</source>
         <translation>gefahren</translation>
     </message>
@@ -3057,7 +3057,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+49"/>
+        <location line="+36"/>
         <source>Set a path, then Run.</source>
         <translation>Legen Sie einen Pfad fest und klicken Sie dann auf „Starten“.</translation>
     </message>
@@ -3067,19 +3067,19 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Pfad mit %L1 Punkten bereit: klicken Sie auf „Starten“.</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location filename="../widgets/tracking/tracking_panel_run.cpp" line="-43"/>
         <location line="+10"/>
-        <location line="+210"/>
+        <location line="+33"/>
         <source>There is no path to follow: plan one first.</source>
         <translation>Es gibt keinen Pfad zum Folgen: Planen Sie zuerst einen.</translation>
     </message>
     <message>
-        <location line="-182"/>
+        <location line="-5"/>
         <source>Simulating the robot along the path...</source>
         <translation>Der Roboter wird entlang des Pfads simuliert...</translation>
     </message>
     <message>
-        <location line="+108"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+125"/>
         <source>%1: reference %2 m in %3 s; completion %4 s%5. Gains %6, %7, %8.</source>
         <translation>%1: Referenz %2 m in %3 s; Abschluss nach %4 s%5. Verstärkungen %6, %7, %8.</translation>
     </message>
@@ -3089,7 +3089,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation> (Zieltoleranz nicht erreicht)</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location filename="../widgets/tracking/tracking_panel_export.cpp" line="+21"/>
         <location line="+25"/>
         <source>Nothing to export: run the tracking first.</source>
         <translation>Nichts zu exportieren: Führen Sie zuerst die Bahnverfolgung aus.</translation>
@@ -3111,7 +3111,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>%1: kann nicht geschrieben werden (%2)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+8"/>
         <location line="+6"/>
         <source>Export plot</source>
         <translation>Diagramm exportieren</translation>

@@ -1,72 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Backfilling local-minimum blocks.
-//
-// The block graph: nodes are the passable nodes of the BlockGrid (blocks, or with Free
-// connectivity the free parts of blocks) and the goal's node; edges are BlockGrid::neighbours()
-// between them (Geometric: every existing 8-neighbour; Free: the connected parts). An impassable
-// block is never compared against, raised or stepped into.
-//
-// Pockets unreachable from the goal: a breadth-first search from the goal's block over the graph
-// marks what can reach it at all. Passable blocks it misses are reported in FillResult::unreachable
-// and left as they are: no amount of filling can give them a route, so they are never candidates
-// (looping on them is what makes a naive fill run forever).
-//
-// A trap is a reachable block, not the goal's, with no strictly lower neighbour. The paper says
-// "strictly lower than all neighbours"; a block equal to its lowest neighbour gives the descent no
-// strictly decreasing step either, so ties count as traps here (on a field without ties the two
-// definitions agree).
-//
-// PaperRamp, as the flowchart: k = 1, 2, ...: take the trap with the lowest value (then the lowest
-// id), raise it, search again, until no trap remains. The first raised block gets the ramp top V1
-// (FillOptions::rampTop, or when 0: the highest reachable block value or base value F (below),
-// whichever is higher, + the reachable value range; the paper raises block 55 to 1000 on a field
-// whose free blocks span 40..100: rampTop = 1000 reproduces that), each later block a strictly
-// smaller boost dV_{k+1} < dV_k.
-//
-// Where this departs from the letter of the paper, and why. Taken literally (block k set to a fixed
-// value a little below block k-1's), a block whose neighbours were all raised before it is set
-// below all of them and is a trap again, for ever: a model of the literal rule looped on nested
-// U's, mazes, clutter and narrow gaps at s = 10. Putting it "just above its lowest neighbour"
-// instead terminates, but inverting a dead-end corridor that way takes O(L^2) raises (measured:
-// 50 raises per block on small mazes). So the boost is added to a drain-safe base instead of to
-// the block's own value:
-//   F    = the least function >= the block values in which every node but the goal's has a
-//          neighbour at least w lower: F(n) = max(value(n), min over neighbours c of F(c) + w(c,
-//          n)), by Dijkstra from the goal. w(c, n) = max(g, slope * d(c, n)), d the distance
-//          between the block centres (s or s * sqrt 2), g = max(epsilon, S / K), S = reachable
-//          value range, K = reachable node count. With slope = a (what the planner passes) a filled
-//          basin slopes towards its exits as the attraction a * distance would, so the descent
-//          leaves it by the exit that is nearest in value plus a * distance, not merely by the
-//          lowest one (this is what keeps the paths short: on the property test's 445 maps the
-//          worst path / any- angle reference ratio went from 1.80 with w = g to 1.24);
-//   after_k = F(v) + D + g * rho_k,  rho_k = K / (2 (K + k - 1)) in (0, 1/2], strictly decreasing;
-//   D    = max(0, V1 - F(v_1) - g / 2), so the first raised block lands exactly on V1 (above it
-//          when a given V1 is below F(v_1) + g / 2).
-// The boost dV_k = D + g rho_k is strictly decreasing. A raised block v stays above its flood
-// parent p (F(p) <= F(v) - w <= F(v) - g) for good: p unraised is <= F(p) <= F(v) - g; p raised is
-// <= F(p) + D + g / 2 < F(v) + D. So a raised block is never a trap again: every block is raised at
-// most once, the fill ends after at most K - 1 iterations, and at the end no trap remains, which is
-// the guarantee: from every reachable block the step to the lowest neighbour strictly decreases and
-// ends at the goal. The shape is the paper's: the trap region becomes a plateau about D above its
-// spill level, sloping down towards its exit (F's steps), with the paper's lowest-first order.
-//
-// LiteralRamp, the published rule taken literally: the same lowest-first order, the first raised
-// block set to V1 (the same V1 as PaperRamp's, without the drain-safe base), each later one to a
-// value a little below the previous one: after_1 = V1, after_k = after_(k-1) - dV_k with
-// dV_k = 1.5 * literalStep / (k - 0.5) (literalStep 0: V1 / 400). That is the paper's 1000, 997.5,
-// 996.0 on map 4 with V1 = 1000 (dV = 2.5, 1.5, then 1.07, 0.83, ...: strictly decreasing, as the
-// paper's boosts; on the re-created map4 the blocks are 55, 45 and 56, where the paper names 55,
-// 56 and 57). A harmonic step rather than a geometric one: the drop grows like log k, so after
-// thousands of raises the values are still distinct in double precision (a geometric series
-// converges and its steps fall below one ulp of V1 within 70 raises on the office map). Nothing
-// stops a block whose neighbours were all raised before it from being set below all of them: it is
-// a trap again, the lowest trap left once the unraised ones are gone, and the flowchart would raise
-// it again, lower, for ever. The guard: when the lowest trap is a block raised before, the fill
-// stops and FillResult::cycle names the block, the iteration and when it was raised.
-//
-// PriorityFlood (Barnes, Lehman, Mulla 2014, with epsilon): from the goal's block, pop the lowest
-// open block, and raise each unvisited neighbour that is not strictly above it to its value +
-// epsilon. Every block is raised at most once; O(B log B).
+// Backfilling local-minimum blocks: the paper's ramp (terminating), the literal ramp and
+// Priority-Flood. The block graph, what a trap is, each strategy's rule, and where and why the
+// product departs from the paper are in FILL.md beside this file.
 #include "planner/fill/fill.h"
 
 #include <algorithm>
@@ -108,36 +43,8 @@ double above(double v, double step) {
   return sum > v ? sum : std::max(sum, std::nextafter(v, std::numeric_limits<double>::infinity()));
 }
 
-// reachableFromGoal with a byte per node, by a search over the graph from the goal's node: the
-// reference fill's way.
-std::vector<char> reachableBySearch(const BlockGrid& blocks, int goalBlock) {
-  const int n = blocks.nodeCount();
-  std::vector<char> seen(n, 0);
-  if (goalBlock < 1 || goalBlock > n)
-    return seen;
-  // 1 seen, 2 never entered.
-  for (int id = 1; id <= n; ++id)
-    seen[id - 1] = isNode(blocks, id, goalBlock) ? 0 : 2;
-  char* const st = seen.data();
-  std::vector<int> stack{goalBlock};
-  st[goalBlock - 1] = 1;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    for (int m : blocks.adjacent(c)) {
-      if (st[m - 1] != 0)
-        continue;
-      st[m - 1] = 1;
-      stack.push_back(m);
-    }
-  }
-  for (char& v : seen)
-    v = v == 1 ? 1 : 0;
-  return seen;
-}
-
-// The same from the map's component labels (BlockGrid::component), one pass without a search:
-// the goal's node and the passable nodes of its component. An impassable goal node (the planner's
+// reachableFromGoal with a byte per node, from the map's component labels (BlockGrid::component),
+// one pass without a search: the goal's node and the passable nodes of its component. An impassable goal node (the planner's
 // goal is free, a caller's need not be) joins the components of its passable neighbours.
 std::vector<char> reachableNodes(const BlockGrid& blocks, int goalBlock) {
   const int n = blocks.nodeCount();
@@ -203,16 +110,14 @@ class SortedFifo {
   std::size_t m_head = 0;
 };
 
-// Everything both implementations of the two ramps share, so they cannot drift apart.
+// The state of the two ramps (PaperRamp, LiteralRamp): the values, the drain-safe base, the trace.
+// The tests compare it with an independent plain implementation (tests/support/reference_fill.h).
 class RampFill {
  public:
-  // `plainFlood`: reachability by a search and the drain-safe base by Dijkstra with
-  // std::priority_queue (the reference), else from the map's component labels and with a queue
-  // per edge weight (the same values, faster).
-  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options, bool plainFlood)
+  RampFill(const BlockGrid& blocks, int goal, const FillOptions& options)
       : m_blocks(blocks),
         m_goal(goal),
-        m_reachable(plainFlood ? reachableBySearch(blocks, goal) : reachableNodes(blocks, goal)),
+        m_reachable(reachableNodes(blocks, goal)),
         m_literal(options.strategy == FillStrategy::LiteralRamp),
         m_raisedAt(blocks.nodeCount(), 0) {
     m_result.values = blocks.values();
@@ -233,12 +138,7 @@ class RampFill {
     m_reach = double(reachable);
     m_gap = std::max(options.epsilon, span / m_reach);
     m_slope = options.slope;
-    if (m_literal)
-      m_base = blocks.values();
-    else if (plainFlood)
-      m_base = drainSafeFloodPlain();
-    else
-      m_base = drainSafeFloodFast();
+    m_base = m_literal ? blocks.values() : drainSafeFlood();
     double top = hi;
     for (int id = 1; id <= blocks.nodeCount(); ++id)
       if (m_reachable[id - 1])
@@ -312,10 +212,6 @@ class RampFill {
           m_straight(std::max(gap, slope * blocks.blockSize() * 1.0)),
           m_diagonal(std::max(gap, slope * blocks.blockSize() * std::sqrt(2.0))) {}
     int blockOf(int node) const { return node <= m_count ? node : m_blocks.blockOf(node); }
-    // From a node of block `from` to node `to`.
-    double operator()(int from, int to) const {
-      return diagonal(from, to) ? m_diagonal : m_straight;
-    }
     // Whether the step from a node of block `from` to node `to` is diagonal.
     bool diagonal(int from, int to) const { return cornerOnly(from, blockOf(to)); }
     double straightWeight() const { return m_straight; }
@@ -336,51 +232,19 @@ class RampFill {
     double m_straight, m_diagonal;
   };
 
-  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), by Dijkstra from the goal: the
-  // reference, with std::priority_queue and a state per node.
-  std::vector<double> drainSafeFloodPlain() const {
-    std::vector<double> f = m_blocks.values();
-    const int n = m_blocks.nodeCount();
-    std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    BinaryHeap open;
-    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's).
-    std::vector<char> state(n, 0);
-    for (int id = 1; id <= n; ++id)
-      state[id - 1] = isNode(m_blocks, id, m_goal) ? 0 : 2;
-    const StepWeight weight(m_blocks, m_gap, m_slope);
-    best[m_goal - 1] = f[m_goal - 1];
-    open.push(best[m_goal - 1], m_goal);
-    while (!open.empty()) {
-      const auto [fc, c] = open.pop();
-      if (state[c - 1] == 1 || fc != best[c - 1])
-        continue;
-      state[c - 1] = 1;
-      f[c - 1] = fc;
-      const int bc = weight.blockOf(c);
-      for (int m : m_blocks.adjacent(c)) {
-        if (state[m - 1] != 0)
-          continue;
-        const double candidate = std::max(m_blocks.value(m), above(fc, weight(bc, m)));
-        if (candidate < best[m - 1]) {
-          best[m - 1] = candidate;
-          open.push(candidate, m);
-        }
-      }
-    }
-    return f;
-  }
-
-  // The same F, faster. Every candidate is either stepped, above(F(c), w) with w one of the two
+  // F(n) = max(value(n), min over neighbours c of F(c) + w(c, n)), by Dijkstra from the goal with
+  // few distinct edge lengths. Every candidate is either stepped, above(F(c), w) with w one of the two
   // weights, or a node's own value. above() is monotone in F(c), and the flood pops F(c) in
   // nondecreasing order, so the stepped candidates of each weight come in nondecreasing order: a
   // first-in first-out queue per weight holds them sorted (Dijkstra with few distinct edge
   // lengths). Only the candidates set by their own value need a priority queue. The next node is the
   // least of the three fronts.
-  std::vector<double> drainSafeFloodFast() const {
+  std::vector<double> drainSafeFlood() const {
     std::vector<double> f = m_blocks.values();
     const int n = m_blocks.nodeCount();
     std::vector<double> best(n, std::numeric_limits<double>::infinity());
-    // As in the reference; raw pointers in locals: a store through a char may alias anything, so
+    // Per node: 0 not yet final, 1 final, 2 never entered (impassable, not the goal's). Raw
+    // pointers in locals: a store through a char may alias anything, so
     // members would be reloaded after every store.
     std::vector<char> state(n, 0);
     for (int id = 1; id <= n; ++id)
@@ -453,7 +317,7 @@ class RampFill {
 
 FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& options,
                          const StopCondition& stop) {
-  RampFill fill(blocks, goal, options, false);
+  RampFill fill(blocks, goal, options);
   // The queued traps: entries (value, id) in a min-heap, top() the paper's choice. A trap that stops
   // being one is unmarked, not erased; its entry is dropped when it comes to the top. An entry is
   // current iff its node is queued at that value (a queued node's value only changes when it is
@@ -495,28 +359,6 @@ FillResult paperRampFast(const BlockGrid& blocks, int goal, const FillOptions& o
     refresh(id);
     for (int n : blocks.adjacent(id))
       refresh(n);
-  }
-  return std::move(fill.result());
-}
-
-FillResult paperRampReference(const BlockGrid& blocks, int goal, const FillOptions& options,
-                              const StopCondition& stop) {
-  RampFill fill(blocks, goal, options, true);
-  for (;;) {
-    if (stop.shouldStop()) {
-      fill.result().stopped = true;
-      break;
-    }
-    int best = 0;
-    for (int id = 1; id <= blocks.nodeCount(); ++id) {
-      if (!fill.isTrap(id))
-        continue;
-      if (best == 0 || fill.value(id) < fill.value(best))
-        best = id;  // ties: lowest id first
-    }
-    if (best == 0 || fill.cycles(best))
-      break;
-    fill.raise(best);
   }
   return std::move(fill.result());
 }
@@ -606,14 +448,6 @@ FillResult fillBlocks(const BlockGrid& blocks, int goalBlock, const FillOptions&
   if (options.strategy == FillStrategy::PriorityFlood)
     return priorityFlood(blocks, goalBlock, options, stop);
   return paperRampFast(blocks, goalBlock, options, stop);
-}
-
-FillResult fillBlocksReference(const BlockGrid& blocks, int goalBlock, const FillOptions& options,
-                               const StopCondition& stop) {
-  checkInput(blocks, goalBlock, options);
-  if (options.strategy == FillStrategy::PriorityFlood)
-    return priorityFlood(blocks, goalBlock, options, stop);
-  return paperRampReference(blocks, goalBlock, options, stop);
 }
 
 }  // namespace bd

@@ -20,11 +20,11 @@
 #include "planner/link/mission_control.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/mission_uploader.h"
-#include "tests/transport/fault_relay.h"
-#include "tests/transport/free_tcp_port.h"
-#include "tests/transport/free_udp_port.h"
-#include "tests/transport/test_vehicle.h"
-#include "tests/transport/transport_test_support.h"
+#include "tests/support/free_tcp_port.h"
+#include "tests/support/free_udp_port.h"
+#include "tests/support/transport/fault_relay.h"
+#include "tests/support/transport/test_vehicle.h"
+#include "tests/support/transport/transport_test_support.h"
 #include "transport/pty_master_transport.h"
 #include "transport/serial_transport.h"
 #include "transport/tcp_transport.h"
@@ -216,7 +216,7 @@ TEST(LinkSession, ActionsSucceedOnlyWhenTheVehiclesHeartbeatShowsThem) {
   bench.connect();
   ASSERT_TRUE(waitFor([&] { return bench.session.state() == LinkState::Online; }));
   expectUploadArrivesExact(bench.session, 5, [&] { return bench.vehicle->receiver().mission(); });
-  EXPECT_EQ(bench.session.missionState(), static_cast<int>(mav::MissionState::Ready));
+  EXPECT_EQ(bench.session.missionState(), mav::MissionState::Ready);
   bench.session.startMission();
   ASSERT_TRUE(waitFor([&] { return actions.count() == 1; }));
   EXPECT_EQ(actions.at(0).at(0).toInt(), static_cast<int>(mav::Action::Start));

@@ -14,6 +14,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/common/prompter.h"
+#include "widgets/planning/plan_session.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/robot/robot_link.h"
 #include "widgets/robot/robot_panel.h"
@@ -38,7 +39,8 @@ void MainWindow::createRobotDock() {
   auto* dock = new QDockWidget(this);
   m_texts.bind([dock] { dock->setWindowTitle(tr("Robot")); });
   dock->setObjectName(QStringLiteral("robotDock"));
-  m_robotPanel = new RobotPanel(dock);
+  m_robotLink = std::make_unique<RobotLink>();
+  m_robotPanel = new RobotPanel(m_robotLink.get(), dock);
   dock->setWidget(m_robotPanel);
   addDockWidget(Qt::RightDockWidgetArea, dock);
   // A tab beside Parameters: the panel wants the column's full height.
@@ -130,7 +132,7 @@ QString MainWindow::footprintWarning(const DocumentRobot& robot, double planned)
 }
 
 bool MainWindow::sendPathToRobot() {
-  const auto& plan = m_canvas->plan();
+  const auto& plan = m_session->current();
   if (!plan || !plan->result.ok() || plan->result.path.empty() || !plan->problem.map) {
     m_robotPanel->showProblem(tr("Not sent: there is no planned path. Plan one first (F5)."));
     return false;

@@ -8,7 +8,8 @@
 
 #include "planner/core/input_error.h"
 #include "planner/field/potential_field.h"
-#include "tests/planner/fill/random_maps.h"
+#include "tests/support/random_maps.h"
+#include "tests/support/reference_fill.h"
 
 namespace bd {
 namespace {
@@ -19,7 +20,7 @@ struct Filled {
   int goal = 0;
 };
 
-Filled prepare(const testmaps::Scene& scene, int blockSize, Connectivity conn) {
+Filled prepare(const test::SmallScene& scene, int blockSize, Connectivity conn) {
   FieldParameters p;
   const Grid2D<double> f = potentialField(repulsiveField(scene.map, p), scene.goal, p);
   Filled s{scene.map, makeBlocks(f, scene.map, blockSize, conn), 0};
@@ -104,7 +105,7 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
   std::map<std::string, int> kinds;
   long rampIterations = 0, floodIterations = 0, blocks = 0;
   for (unsigned seed = 1; seed <= 1200; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     if (!scene.map.isFree(scene.goal))
       continue;
     ++kinds[scene.kind];
@@ -139,9 +140,31 @@ TEST(Fill, GuaranteeHoldsOnAThousandRandomMapsForBothStrategies) {
               rampIterations, floodIterations);
 }
 
-TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
+// The product's fill against tests/support/reference_fill.h, written apart from it (its own
+// reachability, trap test, rescan for the lowest trap, Dijkstra and Priority-Flood): the same
+// values, unreachable blocks, initial minima and trace, event by event, for every strategy.
+void expectSameAsReference(const Filled& setup, const FillOptions& o, const std::string& what) {
+  const FillResult fast = fillBlocks(setup.blocks, setup.goal, o);
+  const FillResult slow = test::referenceFill(setup.blocks, setup.goal, o);
+  ASSERT_EQ(fast.values, slow.values) << what;
+  ASSERT_EQ(fast.unreachable, slow.unreachable) << what;
+  ASSERT_EQ(fast.initialMinima, slow.initialMinima) << what;
+  ASSERT_EQ(fast.rampTop, slow.rampTop) << what;
+  ASSERT_EQ(fast.cycle.has_value(), slow.cycle.has_value()) << what;
+  ASSERT_EQ(fast.trace.size(), slow.trace.size()) << what;
+  for (std::size_t i = 0; i < fast.trace.size(); ++i) {
+    ASSERT_EQ(fast.trace[i].k, slow.trace[i].k) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].block, slow.trace[i].block) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].before, slow.trace[i].before) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].after, slow.trace[i].after) << what << " event " << i;
+    ASSERT_EQ(fast.trace[i].neighbours, slow.trace[i].neighbours) << what << " event " << i;
+  }
+}
+
+TEST(Fill, EveryStrategyGivesTheSameResultAndTraceAsTheIndependentReference) {
+  long events = 0;
   for (unsigned seed = 1; seed <= 300; ++seed) {
-    const testmaps::Scene scene = testmaps::randomScene(seed);
+    const test::SmallScene scene = test::smallScene(seed);
     if (!scene.map.isFree(scene.goal))
       continue;
     for (Connectivity conn : {Connectivity::Free, Connectivity::Geometric}) {
@@ -150,20 +173,15 @@ TEST(Fill, FastPathGivesTheSameResultAndTraceAsThePlainRescan) {
       if (seed % 3 == 0)
         o.rampTop = 1000.0;
       o.slope = seed % 2 ? 1.0 : 0.0;
-      const FillResult fast = fillBlocks(setup.blocks, setup.goal, o);
-      const FillResult slow = fillBlocksReference(setup.blocks, setup.goal, o);
-      ASSERT_EQ(fast.values, slow.values) << "seed " << seed;
-      ASSERT_EQ(fast.unreachable, slow.unreachable);
-      ASSERT_EQ(fast.trace.size(), slow.trace.size()) << "seed " << seed;
-      for (std::size_t i = 0; i < fast.trace.size(); ++i) {
-        ASSERT_EQ(fast.trace[i].k, slow.trace[i].k);
-        ASSERT_EQ(fast.trace[i].block, slow.trace[i].block) << "seed " << seed << " event " << i;
-        ASSERT_EQ(fast.trace[i].before, slow.trace[i].before);
-        ASSERT_EQ(fast.trace[i].after, slow.trace[i].after);
-        ASSERT_EQ(fast.trace[i].neighbours, slow.trace[i].neighbours);
-      }
+      const std::string what = "seed " + std::to_string(seed);
+      expectSameAsReference(setup, o, "paper " + what);
+      FillOptions flood = options(FillStrategy::PriorityFlood);
+      flood.epsilon = seed % 2 ? 1e-3 : 0.5;
+      expectSameAsReference(setup, flood, "flood " + what);
+      events += long(fillBlocks(setup.blocks, setup.goal, o).trace.size());
     }
   }
+  EXPECT_GT(events, 1000);  // the maps have traps to fill
 }
 
 // A ring (one-pixel blocks, Geometric) whose top row holds a basin between two exits: the left one
@@ -301,8 +319,8 @@ TEST(Fill, PriorityFloodRaisesEachTrapOnlyAsFarAsNeeded) {
 
 TEST(Fill, UnreachablePocketsAreReportedAndLeftAlone) {
   OccupancyGrid map(30, 30);
-  testmaps::fillRect(map, 0, 12, 30, 15);  // a wall across the map
-  const testmaps::Scene scene{map, {5.5, 25.5}, "wall"};
+  test::fillRect(map, 0, 12, 30, 15);  // a wall across the map
+  const test::SmallScene scene{map, {5.5, 25.5}, "wall"};
   for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood}) {
     const Filled s = prepare(scene, 3, Connectivity::Free);
     const FillResult r = fillBlocks(s.blocks, s.goal, options(st));
@@ -316,8 +334,8 @@ TEST(Fill, UnreachablePocketsAreReportedAndLeftAlone) {
 // an impassable goal node must join the components of its neighbours, as the search does).
 TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
   OccupancyGrid map(30, 30);
-  testmaps::fillRect(map, 10, 0, 15, 30);  // a wall one block (s = 5) wide, top to bottom
-  const testmaps::Scene scene{map, {12.5, 12.5}, "wall"};
+  test::fillRect(map, 10, 0, 15, 30);  // a wall one block (s = 5) wide, top to bottom
+  const test::SmallScene scene{map, {12.5, 12.5}, "wall"};
   const Filled s = prepare(scene, 5, Connectivity::Geometric);
   ASSERT_FALSE(s.blocks.passable(s.goal));
   const int left = s.blocks.id(2, 1), right = s.blocks.id(2, 3);
@@ -327,20 +345,20 @@ TEST(Fill, AnImpassableGoalBlockJoinsTheRoomsOnItsSides) {
     EXPECT_TRUE(r.unreachable.empty()) << nameOf(st);
     expectGuarantee(s, r, "wall");
   }
-  EXPECT_EQ(fillBlocks(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values,
-            fillBlocksReference(s.blocks, s.goal, options(FillStrategy::PaperRamp)).values);
+  for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood})
+    expectSameAsReference(s, options(st), nameOf(st));
 }
 
 TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
   OccupancyGrid box(30, 30);
-  testmaps::drawU(box, 0, 10, 10, 20, 20, 1);
-  testmaps::fillRect(box, 10, 10, 20, 11);  // close the U: the goal is boxed in
-  const testmaps::Scene enclosed{box, {15.5, 15.5}, "box"};
+  test::drawU(box, 0, 10, 10, 20, 20, 1);
+  test::fillRect(box, 10, 10, 20, 11);  // close the U: the goal is boxed in
+  const test::SmallScene enclosed{box, {15.5, 15.5}, "box"};
   OccupancyGrid one(7, 7);
-  const testmaps::Scene single{one, {3.5, 3.5}, "one"};
+  const test::SmallScene single{one, {3.5, 3.5}, "one"};
   OccupancyGrid solid(20, 20);
-  testmaps::fillRect(solid, 0, 0, 20, 20);
-  const testmaps::Scene walls{solid, {3.5, 3.5}, "solid"};
+  test::fillRect(solid, 0, 0, 20, 20);
+  const test::SmallScene walls{solid, {3.5, 3.5}, "solid"};
   for (const auto& scene : {enclosed, single, walls})
     for (Connectivity c : {Connectivity::Free, Connectivity::Geometric})
       for (FillStrategy st : {FillStrategy::PaperRamp, FillStrategy::PriorityFlood}) {
@@ -356,7 +374,7 @@ TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
 }
 
 TEST(Fill, StopConditionIsCheckedInTheLoop) {
-  const testmaps::Scene scene = testmaps::randomScene(2);  // a maze
+  const test::SmallScene scene = test::smallScene(2);  // a maze
   const Filled s = prepare(scene, 3, Connectivity::Free);
   StopCondition stop;
   stop.cancel();
@@ -383,10 +401,10 @@ TEST(Fill, RejectsABadGoalBlockAndEpsilon) {
 TEST(Fill, GeometricModeStepsThroughAThinWallAKnownLimitOfThePaper) {
   OccupancyGrid map(60, 60);
   // A U opening upwards, walls 1 px thick on block borders, goal right below it.
-  testmaps::fillRect(map, 20, 40, 41, 41);
-  testmaps::fillRect(map, 20, 10, 21, 41);
-  testmaps::fillRect(map, 40, 10, 41, 41);
-  const testmaps::Scene scene{map, {30.5, 50.5}, "thin U"};
+  test::fillRect(map, 20, 40, 41, 41);
+  test::fillRect(map, 20, 10, 21, 41);
+  test::fillRect(map, 40, 10, 41, 41);
+  const test::SmallScene scene{map, {30.5, 50.5}, "thin U"};
   const Filled geo = prepare(scene, 10, Connectivity::Geometric);
   const Filled free = prepare(scene, 10, Connectivity::Free);
   const int inside = geo.blocks.blockAt({30.5, 35.5});
