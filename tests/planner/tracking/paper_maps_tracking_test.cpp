@@ -79,14 +79,16 @@ const Pose2 kOffsets[] = {{0.1, 0.1, 0.1}, {-0.1, -0.05, -0.15}};
 //   map1 after 3 s 0.0319 m, final 7.2e-8 m, rmse 0.0297 / 0.0354 m, heading after 3 s 0.071 rad;
 //   map2 0.0289, 9.8e-9, 0.0365 / 0.0229, 0.064;  map3 0.0050, 7.8e-7, 0.0151 / 0.0149, 0.0093;
 //   map4 0.0116, 7.5e-7, 0.0285 / 0.0249, 0.0243). A planner change that moves the paths moves
-// these too: the test prints what it measures.
+// these too: the test prints what it measures. Issue #25's taut path (the default since) turns
+// map 3's path at the obstacle corners: its heading after 3 s 0.0093 -> 0.0144 rad, its bound
+// 0.014 -> 0.022; the other figures stay within theirs.
 struct Bounds {
   double after3s = 0.0, final = 0.0, rmse = 0.0, thetaAfter3s = 0.0;
 };
 constexpr Bounds kBounds[] = {
     {0.048, 2e-6, 0.053, 0.11},    // map1
     {0.043, 2e-6, 0.055, 0.096},   // map2
-    {0.0075, 2e-6, 0.023, 0.014},  // map3
+    {0.0075, 2e-6, 0.023, 0.022},  // map3
     {0.0175, 2e-6, 0.043, 0.037},  // map4
 };
 

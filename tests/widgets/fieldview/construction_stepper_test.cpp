@@ -179,7 +179,7 @@ TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
 // pulled path over the one the shortcuts left (dashed), says how much shorter it is, and stepping
 // back shows the shortcuts' path alone. With --stages paper there is no such step.
 TEST(ConstructionStepper, TheTautStepShowsThePathBeforeAndAfterAndTheLengthGained) {
-  const LoadedMap m = loadMap(std::string(BULLDOZER_SOURCE_DIR) + "/maps/map4.yaml");
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
   for (const bool paper : {false, true}) {
     SCOPED_TRACE(paper ? "--stages paper" : "defaults");
     BulldozerPlanner planner;
