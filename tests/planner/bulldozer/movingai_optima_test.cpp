@@ -15,6 +15,7 @@
 #include "planner/baselines/astar_planner.h"
 #include "planner/map/movingai_io.h"
 #include "planner/bulldozer/bulldozer_planner.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/path_checks.h"
 
 namespace bd {
@@ -23,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path movingAiDir() {
-  return fs::path(BULLDOZER_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "movingai";
+  return fs::path(bd::test::sourceDir()) / ".." / "shared" / "benchmarks" / "movingai";
 }
 
 std::string describePath(const Path& path) {
