@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path movingAiDir() {
-  return fs::path(test::sourceDir()) / ".." / "shared" / "benchmarks" / "movingai";
+  return fs::path(bd::test::sourceDir()) / ".." / "shared" / "benchmarks" / "movingai";
 }
 
 std::string describePath(const Path& path) {
