@@ -23,6 +23,9 @@ struct Point2 {
 };
 
 inline double distance(Point2 a, Point2 b) { return (a - b).norm(); }
+inline double dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
+// The z of the 3-D cross product: > 0 when b turns left of a (counter-clockwise, y up).
+inline double cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 
 struct Cell {
   int col = 0;

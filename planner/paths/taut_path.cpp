@@ -12,12 +12,6 @@
 namespace bd {
 namespace {
 
-double cross(Point2 u, Point2 v) {
-  return u.x * v.y - u.y * v.x;
-}
-double dot(Point2 u, Point2 v) {
-  return u.x * v.x + u.y * v.y;
-}
 Point2 unit(Point2 v) {
   const double n = v.norm();
   return n > 0.0 ? v * (1.0 / n) : Point2{};

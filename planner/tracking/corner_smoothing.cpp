@@ -11,12 +11,6 @@ namespace bd {
 
 namespace {
 
-double cross(Point2 a, Point2 b) {
-  return a.x * b.y - a.y * b.x;
-}
-double dot(Point2 a, Point2 b) {
-  return a.x * b.x + a.y * b.y;
-}
 
 double distanceToSegment(Point2 p, Point2 a, Point2 b) {
   const Point2 ab = b - a;
