@@ -247,8 +247,8 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+3"/>
-        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
-        <translation>بعد الانحدار، ابنِ المسار عبر أقصر سلسلة من الكتل بدلًا من سلسلة الانحدار إذا كانت هذه أطول بأكثر من 3% (ليس في البحث)</translation>
+        <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
+        <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
     <message>
         <location line="+3"/>

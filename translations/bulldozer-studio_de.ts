@@ -247,8 +247,8 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     </message>
     <message>
         <location line="+3"/>
-        <source>after the descent, build the path through the shortest chain of blocks instead when the descent&apos;s is more than 3% longer (not in the paper)</source>
-        <translation>nach dem Abstieg den Pfad stattdessen durch die kürzeste Blockkette bauen, wenn die des Abstiegs mehr als 3 % länger ist (nicht im Paper)</translation>
+        <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
+        <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
     <message>
         <location line="+3"/>

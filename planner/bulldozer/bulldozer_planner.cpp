@@ -74,8 +74,9 @@ ParameterSpecs bulldozerParameterSpecs() {
        0,
        "true",
        {},
-       "after the descent, build the path through the shortest chain of blocks instead when the "
-       "descent's is more than 3% longer (not in the paper)"},
+       "after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); "
+       "when the descent's chain is more than 3% longer, build the path through that one instead, "
+       "and when it is less than 10% longer, through both, keeping the shorter (not in the paper)"},
       {"stages",
        T::Choice,
        0,

@@ -39,8 +39,10 @@ const char* const kPlannerTexts[] = {
                       "after the shortcuts, pull the path taut around the obstacle corners in its "
                       "own corridor (not in the paper)"),
     QT_TRANSLATE_NOOP("PlannerText",
-                      "after the descent, build the path through the shortest chain of blocks "
-                      "instead when the descent's is more than 3% longer (not in the paper)"),
+                      "after the descent, find a near-shortest chain of blocks (weighted A* on the "
+                      "block graph); when the descent's chain is more than 3% longer, build the "
+                      "path through that one instead, and when it is less than 10% longer, "
+                      "through both, keeping the shorter (not in the paper)"),
     QT_TRANSLATE_NOOP("PlannerText",
                       "full (the paper's stages, the corridor check and the taut path) or paper "
                       "(exactly the paper's construction: no corridor check, no taut path, "
