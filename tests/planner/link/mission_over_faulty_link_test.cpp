@@ -170,7 +170,10 @@ TEST(MissionOverFaultyLink, ADeadLinkFailsWithHandshakeTimeoutWithinTheRetryBudg
             << " ms (budget " << budget << " ms)\n";
 }
 
-TEST(MissionOverFaultyLink, AVehicleRestartedMidUploadKeepsNoPartialMission) {
+// A power cycle mid-upload: the upload fails by timeout and is not started again unasked (the
+// restarted vehicle sees no new MISSION_COUNT, so it holds nothing). That a vehicle keeps its old
+// mission whole when an upload breaks is AnUploadBrokenAfterItem300LeavesThePreviousMissionExactly's claim.
+TEST(MissionOverFaultyLink, AVehicleRestartedMidUploadTimesOutAndIsNotSentAgainUnasked) {
   FaultyLink link({.corruptByte = 0.002, .dropFrame = 0.01}, 21);
   const UploadOptions options;
   MissionUploader gcs(options);
