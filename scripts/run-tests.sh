@@ -3,9 +3,9 @@
 # and runs the whole ctest suite, which includes the fast checks: every fuzz target replaying its
 # corpus (FuzzCorpus.*), the translations (Translations.CompleteAndCurrent) and the 3-D view on a
 # real X server (FieldView3D.OpenGL). Any failure fails the command; a test that cannot run fails
-# its configure or itself (nothing is left out quietly). The sanitizer suites, a short fuzz run per
-# target and the benchmark tables' freshness check are CI's (.ci/run), each also on its own
-# (scripts/sanitize.sh, scripts/fuzz.sh, scripts/check-benchmarks.sh).
+# its configure or itself (nothing is left out quietly). CI's .ci/run adds the whole suite under
+# ASan + UBSan + LSan (scripts/sanitize.sh asan); ThreadSanitizer, a short fuzz run per target and
+# the benchmark tables' freshness check are scripts/extended-checks.sh's (README, "Tests").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stamp() { echo "== run-tests.sh: $1 after ${SECONDS} s ($(date -u +%T), load $(cut -d' ' -f1-3 /proc/loadavg))"; }
