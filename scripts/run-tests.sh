@@ -5,7 +5,7 @@
 # real X server (FieldView3D.OpenGL). Any failure fails the command; a test that cannot run fails
 # its configure or itself (nothing is left out quietly). CI's .ci/run adds the whole suite under
 # ASan + UBSan + LSan (scripts/sanitize.sh asan); ThreadSanitizer, a short fuzz run per target and
-# the benchmark tables' freshness check are scripts/extended-checks.sh's (README, "Tests").
+# the benchmark tables' freshness check are .ci/run's too (README, "Tests").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 stamp() { echo "== run-tests.sh: $1 after ${SECONDS} s ($(date -u +%T), load $(cut -d' ' -f1-3 /proc/loadavg))"; }
