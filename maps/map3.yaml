@@ -10,3 +10,5 @@ free_thresh: 0.196
 # Bulldozer Studio: default start and goal, pixel units (x right, y down, top-left)
 start: [50.5, 6.5]
 goal: [20.5, 90.5]
+# Bulldozer Studio: the robot the map is made for (point or a robot profile)
+robot: point

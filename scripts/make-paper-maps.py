@@ -6,7 +6,8 @@ The paper's four experimental maps, re-created at 100x100 px from its descriptio
 Results" and the caption of the block-wise analysis figure), plus a few extra maps. Each map is
 written as a ROS map_server pair NAME.yaml + NAME.pgm (trinary, resolution 0.05 m/px, origin
 [0, 0, 0]) with Bulldozer Studio's extra keys `start: [x, y]` and `goal: [x, y]` (pixel units:
-x right, y down, from the image's top-left corner; pixel (c, r) covers [c, c+1) x [r, r+1)).
+x right, y down, from the image's top-left corner; pixel (c, r) covers [c, c+1) x [r, r+1)) and,
+on the maps whose passages only a point robot passes, `robot: point`.
 
 Obstacles are axis-aligned rectangles given as inclusive pixel ranges (x0, x1, y0, y1) and discs.
 The script checks that start and goal are free and joined by an 8-connected free path without
@@ -32,6 +33,7 @@ class Map:
         self.name, self.width, self.height = name, width, height
         self.start, self.goal, self.comment = start, goal, comment
         self.datum = None  # (latitude, longitude, heading) as text, or None
+        self.robot = None  # the robot the map is made for ("point" or a profile's name), or None
         self.pixels = bytearray([FREE]) * (width * height)
 
     def rect(self, x0, x1, y0, y1):
@@ -137,6 +139,7 @@ def map3():
     m.rect(0, 70, 75, 78)     # wall 3, gap x 71-76, the goal below its left end
     m.rect(77, 99, 75, 78)
     m.rect(44, 47, 78, 92)    # a stub below wall 3
+    m.robot = "point"         # the gaps are 0.3 m: the Pioneer 3-DX (0.5 m wide) cannot pass
     return m
 
 
@@ -158,6 +161,7 @@ def narrow_gap():
             "of the wall and a narrow passage.")
     m.rect(0, 19, 48, 52)
     m.rect(24, 99, 48, 52)    # gap x 20-23
+    m.robot = "point"         # a 0.2 m gap
     return m
 
 
@@ -233,6 +237,9 @@ def write_ros(m, out):
         "# Bulldozer Studio: default start and goal, pixel units (x right, y down, top-left)\n"
         "start: [%g, %g]\ngoal: [%g, %g]\n"
         % (m.comment, m.name, m.start[0], m.start[1], m.goal[0], m.goal[1]))
+    if m.robot:
+        yaml += ("# Bulldozer Studio: the robot the map is made for (point or a robot profile)\n"
+                 "robot: %s\n" % m.robot)
     if m.datum:
         yaml += ("# Where the map lies on the Earth (latitude, longitude of the world origin; heading "
                  "of +y from\n# north): PX4 SITL's default home, so that ArduPilot or PX4 vehicles "

@@ -21,10 +21,13 @@ namespace bd {
 enum class MapFormat { RosYaml, Scenario, Image, MovingAi };
 
 // What a map file gives: the grid and, when the file carries them, a default start and goal
-// (continuous pixel units), a planner name and planner parameters (scenario files only).
+// (continuous pixel units), a planner name and planner parameters (scenario files only), and the
+// robot the map was made for (ROS YAML and scenario files: `robot: point` or a robot profile's
+// name, as written; empty when the file names none).
 struct LoadedMap {
   OccupancyGrid grid;
   std::optional<Point2> start, goal;
+  std::string robot;
   std::string path;  // the file that was opened (as given)
   ParameterSet parameters;
   std::string planner;  // empty: the caller's default

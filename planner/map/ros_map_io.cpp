@@ -91,6 +91,8 @@ RosMapMetadata readRosMapMetadata(const std::string& yamlPath) {
   meta.start = yamlio::readOptionalPoint(root, yamlPath, "start");
   meta.goal = yamlio::readOptionalPoint(root, yamlPath, "goal");
   meta.datum = yamlio::readOptionalDatum(root, yamlPath, "datum");
+  if (root["robot"].IsDefined() && !root["robot"].IsNull())
+    meta.robot = yamlio::readString(root["robot"], yamlPath, "robot");
   return meta;
 }
 
@@ -161,6 +163,7 @@ LoadedMap loadRosMap(const std::string& yamlPath, const MapLoadOptions& options)
   }
   loaded.start = meta.start;
   loaded.goal = meta.goal;
+  loaded.robot = meta.robot;
   loaded.path = yamlPath;
   loaded.mapPath = yamlPath;
   loaded.format = MapFormat::RosYaml;

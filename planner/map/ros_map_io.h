@@ -21,7 +21,9 @@
 // top-left corner); and `datum: [LAT, LON, HEADING]`, where the world frame lies on the Earth:
 // the WGS-84 latitude and longitude (degrees) of world (0, 0) and the compass heading (degrees
 // clockwise from true north) of the world's +y axis (planner/core/geo_datum.h). A map without it
-// has no datum.
+// has no datum. `robot: NAME`, the robot the map was made for (`point`, or a robot profile's name,
+// planner/tracking/robot_profile.h), kept as text: the application opens the map with it; the
+// command line's robot is its own option.
 #pragma once
 
 #include <optional>
@@ -45,6 +47,7 @@ struct RosMapMetadata {
   RosMapMode mode = RosMapMode::Trinary;
   std::optional<Point2> start, goal;
   std::optional<GeoDatum> datum;
+  std::string robot;  // empty: none named
 };
 
 // Reads and checks the YAML only (InputError for a missing/ill-typed/out-of-range field).

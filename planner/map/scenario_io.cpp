@@ -37,6 +37,8 @@ std::string scenarioText(const ScenarioFile& s) {
     text += "goal: " + yamlio::pointText(*s.goal) + "\n";
   if (s.datum)
     text += "datum: " + yamlio::datumText(*s.datum) + "\n";
+  if (!s.robot.empty())
+    text += "robot: " + quoted(s.robot) + "\n";
   if (!s.planner.empty())
     text += "planner: " + quoted(s.planner) + "\n";
   if (!s.parameters.values().empty()) {
@@ -54,10 +56,10 @@ ScenarioFile readScenarioFile(const std::string& path) {
   const YAML::Node root = yamlio::loadMappingFile(path);
   for (const auto& entry : root) {
     const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-    if (key != "map" && key != "start" && key != "goal" && key != "datum" && key != "planner" &&
-        key != "parameters") {
+    if (key != "map" && key != "start" && key != "goal" && key != "datum" && key != "robot" &&
+        key != "planner" && key != "parameters") {
       throw InputError(yamlio::where(path, entry.first) + "unknown key '" + key +
-                       "' (expected map, start, goal, datum, planner, parameters)");
+                       "' (expected map, start, goal, datum, robot, planner, parameters)");
     }
   }
   ScenarioFile s;
@@ -67,6 +69,8 @@ ScenarioFile readScenarioFile(const std::string& path) {
   s.start = yamlio::readOptionalPoint(root, path, "start");
   s.goal = yamlio::readOptionalPoint(root, path, "goal");
   s.datum = yamlio::readOptionalDatum(root, path, "datum");
+  if (root["robot"].IsDefined() && !root["robot"].IsNull())
+    s.robot = yamlio::readString(root["robot"], path, "robot");
   if (root["planner"].IsDefined() && !root["planner"].IsNull()) {
     s.planner = yamlio::readString(root["planner"], path, "planner");
   }
@@ -109,6 +113,8 @@ LoadedMap loadScenario(const std::string& scenarioPath, const MapLoadOptions& op
   }
   if (s.datum)
     loaded.grid.setDatum(s.datum);
+  if (!s.robot.empty())
+    loaded.robot = s.robot;
   loaded.planner = s.planner;
   loaded.parameters = s.parameters;
   loaded.path = scenarioPath;

@@ -9,6 +9,8 @@
 //   datum: [48.1, 11.5, 0]    # optional, where the map lies on the Earth: WGS-84 latitude,
 //                             #   longitude of world (0, 0), compass heading of world +y (degrees);
 //                             #   overrides the map's own `datum` (planner/core/geo_datum.h)
+//   robot: point              # optional, the robot the scenario is made for: point or a robot
+//                             #   profile's name (kept as text); overrides the map's own `robot`
 //   planner: bulldozer        # optional, a planner registry name
 //   parameters:               # optional, name: value (values are kept as text)
 //     block: 10
@@ -28,6 +30,7 @@ struct ScenarioFile {
   std::string map;  // as written in the file
   std::optional<Point2> start, goal;
   std::optional<GeoDatum> datum;
+  std::string robot;  // empty: none named
   std::string planner;
   ParameterSet parameters;
 };

@@ -109,6 +109,27 @@ TEST(ScenarioIo, ScenarioOverridesTheMapDefaults) {
   EXPECT_TRUE(m.planner.empty());
 }
 
+// Issue #26: a map carries the robot it is made for (`robot:`, next to start and goal), a scenario
+// may name its own; kept as text (the application applies it, the command line does not).
+TEST(ScenarioIo, TheRobotKeyOfTheMapAndOfTheScenario) {
+  TempDir dir;
+  writeText(dir.file("m.pgm"), std::string("P5\n2 2\n255\n") + std::string(4, '\xfe'));
+  writeText(dir.file("m.yaml"),
+            "image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nrobot: point\n");
+  EXPECT_EQ(loadMap(dir.file("m.yaml")).robot, "point");
+  writeText(dir.file("s.yaml"), "map: m.yaml\n");
+  EXPECT_EQ(loadMap(dir.file("s.yaml")).robot, "point") << "the map's";
+  writeText(dir.file("s.yaml"), "map: m.yaml\nrobot: p3dx\n");
+  EXPECT_EQ(loadMap(dir.file("s.yaml")).robot, "p3dx") << "the scenario's";
+  ScenarioFile written;
+  written.map = "m.yaml";
+  written.robot = "p3dx";
+  saveScenarioFile(dir.file("w.yaml"), written);
+  EXPECT_EQ(readScenarioFile(dir.file("w.yaml")).robot, "p3dx");
+  saveRosMap(OccupancyGrid(2, 2), dir.file("plain.yaml"));
+  EXPECT_EQ(loadMap(dir.file("plain.yaml")).robot, "") << "none named";
+}
+
 TEST(ScenarioIo, AnyMapFormatCanBeReferenced) {
   TempDir dir;
   writeText(dir.file("grid.map"), "type octile\nheight 2\nwidth 2\nmap\n.@\n..\n");
