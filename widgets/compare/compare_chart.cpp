@@ -4,6 +4,8 @@
 #include <qcustomplot.h>
 
 #include <QEvent>
+#include <QFontMetrics>
+#include <QLocale>
 #include <QPicture>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -55,6 +57,17 @@ QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& r
   return bars;
 }
 
+// The fastest and the slowest timed run as a whisker on the median's bar.
+void addRange(QCPBars* bar, const CompareRow& row) {
+  auto* range = new QCPErrorBars(bar->keyAxis(), bar->valueAxis());
+  range->setDataPlottable(bar);
+  range->setData(QVector<double>{row.timeMs() - row.minMs()},
+                 QVector<double>{row.maxMs() - row.timeMs()});
+  range->setPen(QPen(QColor(40, 40, 40), 1.2));
+  range->setWhiskerWidth(6);
+  range->removeFromLegend();
+}
+
 }  // namespace
 
 CompareChart::CompareChart(QWidget* parent) : QWidget(parent), m_plot(new QCustomPlot(this)) {
@@ -63,7 +76,20 @@ CompareChart::CompareChart(QWidget* parent) : QWidget(parent), m_plot(new QCusto
   layout->addWidget(m_plot);
   m_plot->setObjectName(QStringLiteral("compareChartPlot"));
   m_plot->setLayoutDirection(Qt::LeftToRight);  // values to the right in every language
+  connect(m_plot, &QCustomPlot::afterLayout, this, &CompareChart::fitLengthTicks);
   rebuild();
+}
+
+void CompareChart::fitLengthTicks() {
+  QCPAxisRect* rect = m_plot->axisRectCount() > 0 ? m_plot->axisRect(0) : nullptr;
+  if (!rect || rect->width() <= 0)
+    return;
+  QCPAxis* axis = rect->axis(QCPAxis::atBottom);
+  const QFontMetrics metrics(axis->tickLabelFont());
+  // The widest label and a gap of two digits on each side of it.
+  const QString widest = QLocale().toString(std::ceil(axis->range().upper), 'f', 0);
+  const int perLabel = metrics.horizontalAdvance(widest) + 4 * metrics.horizontalAdvance('0');
+  axis->ticker()->setTickCount(std::clamp(rect->width() / std::max(1, perLabel), 1, 4));
 }
 
 void CompareChart::setRows(const std::vector<CompareRow>& rows) {
@@ -87,12 +113,12 @@ void CompareChart::rebuild() {
   for (const CompareRow& row : m_rows) {
     if (row.ok())
       longest = std::max(longest, row.metrics.lengthPx);
-    slowest = std::max(slowest, row.result().totalMs);
+    slowest = std::max(slowest, row.timeMs());
   }
   fastest = slowest;
   for (const CompareRow& row : m_rows)
-    if (row.result().totalMs > 0)
-      fastest = std::min(fastest, row.result().totalMs);
+    if (row.timeMs() > 0)
+      fastest = std::min(fastest, row.timeMs());
   // Log bars start a decade below the fastest plan, so the fastest still shows a bar.
   const double base = std::pow(10.0, std::floor(std::log10(fastest)) - 1.0);
   for (std::size_t i = 0; i < m_rows.size(); ++i) {
@@ -100,8 +126,11 @@ void CompareChart::rebuild() {
     const double key = static_cast<double>(i + 1);
     if (row.ok())
       addBar(length, key, row.metrics.lengthPx, row, 0.0);
-    if (row.result().totalMs > 0)  // a planner that refused at once has no time to show
-      addBar(time, key, row.result().totalMs, row, base);
+    if (row.timeMs() > 0) {  // a planner that refused at once has no time to show
+      QCPBars* bar = addBar(time, key, row.timeMs(), row, base);
+      if (row.runs() > 1)
+        addRange(bar, row);
+    }
   }
   // The first column also holds the planners' names.
   m_plot->plotLayout()->setColumnStretchFactor(0, 1.6);

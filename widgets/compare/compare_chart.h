@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The comparison's bar chart: path length (px) and planning time (ms, logarithmic: the planners
-// span four orders of magnitude) side by side, one bar per planner in its path's colour.
+// span four orders of magnitude) side by side, one bar per planner in its path's colour; the time
+// bar is the median of the timed runs, a whisker spans their fastest and slowest.
 // QCustomPlot stays inside the .cpp.
 #pragma once
 
@@ -46,6 +47,8 @@ class CompareChart : public QWidget {
 
  private:
   void rebuild();
+  // As many length ticks as the length column has room for (issue #26: its labels collided).
+  void fitLengthTicks();
 
   QCustomPlot* m_plot = nullptr;
   std::vector<CompareRow> m_rows;

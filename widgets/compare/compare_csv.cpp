@@ -31,13 +31,14 @@ QString line(const CompareRow& row) {
   const PathMetrics& m = row.metrics;
   QStringList cells{QString::fromStdString(row.entry.id), QString::fromLatin1(toString(r.status))};
   if (row.ok())
-    cells << number(m.lengthPx) << number(m.lengthM) << number(r.totalMs)
+    cells << number(m.lengthPx) << number(m.lengthM) << number(row.timeMs())
           << number(m.minClearancePx) << number(m.minClearanceM) << QString::number(m.turns)
           << number(m.turningPerMetre);
   else
-    cells << QString() << QString() << number(r.totalMs) << QString() << QString() << QString()
+    cells << QString() << QString() << number(row.timeMs()) << QString() << QString() << QString()
           << QString();
   cells << field(QString::fromStdString(r.message));
+  cells << number(row.minMs()) << number(row.maxMs()) << QString::number(row.runs());
   return cells.join(QLatin1Char(','));
 }
 
@@ -46,7 +47,7 @@ QString line(const CompareRow& row) {
 QString compareCsv(const std::vector<CompareRow>& rows) {
   QString csv = QStringLiteral(
       "planner,status,length_px,length_m,time_ms,min_clearance_px,min_clearance_m,turns,"
-      "smoothness_rad_per_m,message\n");
+      "smoothness_rad_per_m,message,time_min_ms,time_max_ms,runs\n");
   for (const CompareRow& row : rows)
     csv += line(row) + QLatin1Char('\n');
   return csv;

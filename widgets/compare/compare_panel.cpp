@@ -11,6 +11,7 @@
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -66,6 +67,13 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   m_cancelButton = newButton(this, "compareCancel");
   m_csvButton = newButton(this, "compareExportCsv");
   m_figureButton = newButton(this, "compareExportFigure");
+  m_repeats = new QSpinBox(this);
+  m_repeats->setObjectName(QStringLiteral("compareRepeats"));
+  m_repeats->setRange(1, 50);
+  m_repeats->setValue(m_run->repeats());
+  m_repeatsLabel = new QLabel(this);
+  m_repeatsLabel->setBuddy(m_repeats);
+  connect(m_repeats, &QSpinBox::valueChanged, m_run, &CompareRun::setRepeats);
   m_progress = new QProgressBar(this);
   m_progress->setObjectName(QStringLiteral("compareProgress"));
   m_progress->setTextVisible(true);
@@ -78,6 +86,9 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   m_table->verticalHeader()->hide();
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setWordWrap(false);
+  // Every column as wide as its header and figures (issue #26: Smoothness was cut off), in every
+  // language; a narrow dock scrolls the table.
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
   m_chart = new CompareChart(this);
   m_chart->setObjectName(QStringLiteral("compareChart"));
@@ -90,6 +101,10 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
     m_cancelButton->setText(tr("Cancel"));
     m_csvButton->setText(tr("Export table..."));
     m_figureButton->setText(tr("Export figure..."));
+    m_repeatsLabel->setText(tr("Timed runs:"));
+    m_repeats->setToolTip(
+        tr("Each planner runs once to warm up, then this many times; the table shows the median "
+           "time and the range"));
     m_planners->setToolTip(
         tr("The planners to compare; Bulldozer with the Parameters panel's "
            "values, the others with their defaults, all with fixed seeds"));
@@ -102,11 +117,15 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_runButton);
   buttons->addWidget(m_cancelButton);
+  auto* repeats = new QHBoxLayout;
+  repeats->addWidget(m_repeatsLabel);
+  repeats->addWidget(m_repeats, 1);
   auto* exports = new QHBoxLayout;
   exports->addWidget(m_csvButton);
   exports->addWidget(m_figureButton);
   auto* left = new QVBoxLayout;
   left->addWidget(m_planners, 1);
+  left->addLayout(repeats);
   left->addLayout(buttons);
   left->addWidget(m_progress);
   left->addWidget(m_status);
@@ -131,6 +150,8 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   connect(document, &MapDocument::cellsChanged, this, &ComparePanel::onDocumentChanged);
   connect(document, &MapDocument::startGoalChanged, this, &ComparePanel::onDocumentChanged);
   connect(document, &MapDocument::mapReplaced, this, &ComparePanel::onDocumentChanged);
+  // Issue #26: the robot (and every other parameter) too: the old paths ran for another robot.
+  connect(document, &MapDocument::parametersChanged, this, &ComparePanel::onDocumentChanged);
   m_progress->setRange(0, 1);
   m_progress->setValue(0);
   m_progress->setFormat(QString());
@@ -200,6 +221,14 @@ bool ComparePanel::isRunning() const {
   return m_run->isRunning();
 }
 
+void ComparePanel::setRepeats(int repeats) {
+  m_repeats->setValue(repeats);
+}
+
+int ComparePanel::repeats() const {
+  return m_run->repeats();
+}
+
 const std::vector<CompareRow>& ComparePanel::rows() const {
   return m_model->rows();
 }
@@ -245,7 +274,8 @@ void ComparePanel::onDocumentChanged() {
     return;
   m_stale = true;
   m_canvas->clearOverlayPaths();
-  showStatus([] { return tr("The map, start or goal changed: Run again to compare on it."); });
+  showStatus(
+      [] { return tr("The map, start, goal or robot changed: Run again to compare on it."); });
 }
 
 void ComparePanel::showOverlays() {
@@ -272,6 +302,7 @@ void ComparePanel::updateButtons() {
   m_runButton->setEnabled(!running);
   m_cancelButton->setEnabled(running);
   m_planners->setEnabled(!running);
+  m_repeats->setEnabled(!running);
   const bool haveRows = !running && !m_model->rows().empty();
   m_csvButton->setEnabled(haveRows);
   m_figureButton->setEnabled(haveRows);

@@ -18,6 +18,7 @@ class QLabel;
 class QListWidget;
 class QProgressBar;
 class QPushButton;
+class QSpinBox;
 class QTableView;
 
 namespace bd {
@@ -48,6 +49,9 @@ class ComparePanel : public QWidget {
   bool run();
   void cancel();
   bool isRunning() const;
+  // Timed runs per planner after one warm-up run (1: a single run); default 5.
+  void setRepeats(int repeats);
+  int repeats() const;
 
   const std::vector<CompareRow>& rows() const;
   CompareTableModel* tableModel() const { return m_model; }
@@ -93,13 +97,15 @@ class ComparePanel : public QWidget {
   QPushButton* m_cancelButton = nullptr;
   QPushButton* m_csvButton = nullptr;
   QPushButton* m_figureButton = nullptr;
+  QSpinBox* m_repeats = nullptr;
+  QLabel* m_repeatsLabel = nullptr;
   QProgressBar* m_progress = nullptr;
   QLabel* m_status = nullptr;
   std::function<QString()> m_statusMessage;
   std::function<QString()> m_progressText;
   QTableView* m_table = nullptr;
   QString m_lastDirectory;
-  bool m_stale = false;  // the map, start or goal changed since the rows were planned
+  bool m_stale = false;  // the map, start, goal or parameters changed since the rows were planned
 };
 
 }  // namespace bd

@@ -2,6 +2,7 @@
 #include "widgets/compare/compare_row.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 
 #include "widgets/compare/compare_palette.h"
 
@@ -12,11 +13,33 @@ CompareRow makeCompareRow(const CompareEntry& entry, const PlanResponse& respons
   CompareRow row;
   row.entry = entry;
   row.response = response;
-  row.colour = comparePathColour(index);
-  row.style = comparePathStyle(index);
+  const int colour = compareEntryIndex(entry) >= 0 ? compareEntryIndex(entry) : index;
+  row.colour = comparePathColour(colour);
+  row.style = comparePathStyle(colour);
   if (response.problem.map && response.result.path.size() >= 2)
     row.metrics = computePathMetrics(*response.problem.map, clearance, response.result.path);
   return row;
+}
+
+double runTimeMs(const PlanResponse& response) {
+  return response.result.totalMs > 0 ? response.result.totalMs : response.wallMs;
+}
+
+double CompareRow::timeMs() const {
+  if (runMs.empty())
+    return response.result.totalMs;
+  std::vector<double> sorted = runMs;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  return n % 2 == 1 ? sorted[n / 2] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2.0;
+}
+
+double CompareRow::minMs() const {
+  return runMs.empty() ? timeMs() : *std::min_element(runMs.begin(), runMs.end());
+}
+
+double CompareRow::maxMs() const {
+  return runMs.empty() ? timeMs() : *std::max_element(runMs.begin(), runMs.end());
 }
 
 QString compareStatusText(PlanStatus status) {

@@ -25,6 +25,7 @@ void CompareRun::start(std::vector<CompareEntry> entries, const Problem& base,
   m_documentPlanner = documentPlanner;
   m_clearance.emplace(m_base.map ? *m_base.map : OccupancyGrid());
   m_cancelled = false;
+  m_runsPerEntry = m_repeats > 1 ? m_repeats + 1 : 1;
   m_running = true;
   startNext();
 }
@@ -43,21 +44,47 @@ void CompareRun::startNext() {
     emit finished(m_cancelled);
     return;
   }
-  const CompareEntry& entry = m_entries[index];
+  m_run = 0;
+  m_timed.reset();
+  m_runMs.clear();
+  emit plannerStarted(static_cast<int>(index), total(), compareEntryLabel(m_entries[index]));
+  requestRun();
+}
+
+void CompareRun::requestRun() {
+  const CompareEntry& entry = m_entries[m_rows.size()];
   Problem problem = m_base;
   const std::unique_ptr<Planner> planner = m_factory(entry.plannerName);
   const ParameterSpecs specs = planner ? planner->parameters() : ParameterSpecs{};
   problem.parameters = compareParameters(entry, specs, m_documentPlanner, m_base.parameters);
-  emit plannerStarted(static_cast<int>(index), total(), compareEntryLabel(entry));
   m_controller->request(entry.plannerName, std::move(problem));
 }
 
+// A run is back: the warm-up's result is dropped, a timed one's time kept; the row is added after
+// the last run, or at once when a run was cancelled (the row says Cancelled, never a success).
 void CompareRun::onResult(const PlanResponse& response) {
   if (!m_running)
     return;
+  const bool warmUp = runsPerEntry() > 1 && m_run == 0;
+  ++m_run;
+  const bool cancelled = response.result.status == PlanStatus::Cancelled;
+  if (!warmUp || cancelled) {
+    if (!m_timed || cancelled)
+      m_timed = response;
+    m_runMs.push_back(runTimeMs(response));
+  }
+  if (!cancelled && !m_cancelled && m_run < runsPerEntry()) {
+    requestRun();
+    return;
+  }
+  if (!m_timed)  // cancelled by the user after the warm-up came back
+    m_timed = response;
   const int index = static_cast<int>(m_rows.size());
-  m_rows.push_back(
-      makeCompareRow(m_entries[static_cast<std::size_t>(index)], response, *m_clearance, index));
+  CompareRow row =
+      makeCompareRow(m_entries[static_cast<std::size_t>(index)], *m_timed, *m_clearance, index);
+  if (runsPerEntry() > 1)
+    row.runMs = m_runMs;
+  m_rows.push_back(std::move(row));
   emit rowAdded(index);
   startNext();
 }

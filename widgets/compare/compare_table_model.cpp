@@ -33,7 +33,9 @@ int CompareTableModel::columnCount(const QModelIndex& parent) const {
 
 QVariant CompareTableModel::value(const CompareRow& row, int column) {
   if (column == TimeMs)
-    return row.result().totalMs;  // failed plans took time too
+    return row.timeMs();  // failed plans took time too
+  if (column == TimeRangeMs)
+    return row.runs() > 1 ? QVariant(row.maxMs() - row.minMs()) : QVariant();
   if (!row.ok())
     return {};
   const PathMetrics& m = row.metrics;
@@ -75,6 +77,9 @@ QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
     return QString();
   if (column == Turns)
     return QLocale().toString(v.toInt());
+  if (column == TimeRangeMs)
+    return QStringLiteral("%1–%2").arg(QLocale().toString(row.minMs(), 'f', 3),
+                                       QLocale().toString(row.maxMs(), 'f', 3));
   if (std::isinf(v.toDouble()))
     return QStringLiteral("∞");
   return QLocale().toString(v.toDouble(), 'f', column == TimeMs || column == ClearanceM ? 3 : 2);
@@ -85,7 +90,11 @@ QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation,
     if (section == LengthPx)
       return tr("Path length in map pixels, as the paper's tables give it");
     if (section == TimeMs)
-      return tr("Planning time as the planner reported it (Result::totalMs)");
+      return tr(
+          "Planning time as the planner reported it (Result::totalMs): the median of the "
+          "timed runs, each planner run once before them to warm up");
+    if (section == TimeRangeMs)
+      return tr("The fastest and the slowest of the timed runs");
     if (section == ClearanceM)
       return tr("The least distance from the path to an obstacle, on the map as drawn");
     if (section == Turns)
@@ -104,6 +113,8 @@ QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation,
       return tr("Length (px)");
     case TimeMs:
       return tr("Time (ms)");
+    case TimeRangeMs:
+      return tr("Range (ms)");
     case ClearanceM:
       return tr("Clearance (m)");
     case Turns:

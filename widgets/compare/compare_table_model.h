@@ -16,7 +16,19 @@ class CompareTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { Planner, Status, LengthPx, TimeMs, ClearanceM, Turns, Smoothness, ColumnCount };
+  // TimeMs: the median of the timed runs; TimeRangeMs: their spread (UserRole: max - min; shown
+  // as "min–max"), empty for one run.
+  enum Column {
+    Planner,
+    Status,
+    LengthPx,
+    TimeMs,
+    TimeRangeMs,
+    ClearanceM,
+    Turns,
+    Smoothness,
+    ColumnCount
+  };
 
   explicit CompareTableModel(QObject* parent = nullptr);
 

@@ -187,11 +187,11 @@ TEST_F(ComparePanelTest, TheCsvReadsBackToTheTablesFigures) {
   ASSERT_TRUE(in.open(QIODevice::ReadOnly | QIODevice::Text));
   const QStringList lines = QString::fromUtf8(in.readAll()).split('\n', Qt::SkipEmptyParts);
   ASSERT_EQ(lines.size(), 4);
-  EXPECT_EQ(test::splitCsvLine(lines[0]).size(), 10);
+  EXPECT_EQ(test::splitCsvLine(lines[0]).size(), 13);
   const CompareTableModel& model = *m_panel->tableModel();
   for (int i = 0; i < 3; ++i) {
     const QStringList f = test::splitCsvLine(lines[i + 1]);
-    ASSERT_EQ(f.size(), 10) << lines[i + 1].toStdString();
+    ASSERT_EQ(f.size(), 13) << lines[i + 1].toStdString();
     const CompareRow& row = model.rows()[static_cast<std::size_t>(i)];
     EXPECT_EQ(f[0].toStdString(), row.entry.id);
     EXPECT_EQ(f[1], QStringLiteral("Success"));
@@ -199,7 +199,9 @@ TEST_F(ComparePanelTest, TheCsvReadsBackToTheTablesFigures) {
     EXPECT_EQ(f[2].toDouble(), value(CompareTableModel::LengthPx).toDouble());
     EXPECT_EQ(f[2].toDouble(), test::summedLength(row.result().path));
     EXPECT_EQ(f[3].toDouble(), row.metrics.lengthM);
-    EXPECT_EQ(f[4].toDouble(), row.result().totalMs);
+    EXPECT_EQ(f[4].toDouble(), row.timeMs());
+    EXPECT_EQ(f[4].toDouble(), value(CompareTableModel::TimeMs).toDouble());
+    EXPECT_EQ(f[12].toInt(), row.runs());
     EXPECT_EQ(f[5], QStringLiteral("inf"));  // the free map has no obstacle
     EXPECT_EQ(f[7].toInt(), value(CompareTableModel::Turns).toInt());
     EXPECT_EQ(f[8].toDouble(), value(CompareTableModel::Smoothness).toDouble());
@@ -220,7 +222,7 @@ TEST_F(ComparePanelTest, AFailedRowsMessageWithCommasAndQuotesSurvivesTheCsv) {
   const QStringList lines = compareCsv({row}).split('\n', Qt::SkipEmptyParts);
   ASSERT_EQ(lines.size(), 2);
   const QStringList f = test::splitCsvLine(lines[1]);
-  ASSERT_EQ(f.size(), 10);
+  ASSERT_EQ(f.size(), 13);
   EXPECT_EQ(f[1], QStringLiteral("NoPath"));
   EXPECT_TRUE(f[2].isEmpty());
   EXPECT_EQ(f[9], QStringLiteral("blocked, said \"the fake\""));

@@ -31,6 +31,7 @@ class CompareRealPlanners : public ::testing::Test {
                {{"block", "10"}, {"seed", "7"}, {"robot-radius", "0.05"}}, {});
     m_canvas = std::make_unique<MapCanvas>(&m_doc);
     m_panel = std::make_unique<ComparePanel>(&m_doc, m_canvas.get(), &m_prompter);
+    m_panel->setRepeats(1);  // one run each: the figures are checked, not the times' spread
   }
 
   // What entry `e` must plan with, written out here rather than through compareParameters.
