@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+48"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -96,7 +96,7 @@ Default %1</source>
 <context>
     <name>PlanSummary</name>
     <message>
-        <location filename="../widgets/planning/plan_summary.cpp" line="+25"/>
+        <location filename="../widgets/planning/plan_summary.cpp" line="+28"/>
         <source>invalid</source>
         <translation>غير صالح</translation>
     </message>
@@ -127,11 +127,12 @@ Default %1</source>
     </message>
     <message>
         <location line="+12"/>
+        <location line="+71"/>
         <source>No path</source>
         <translation>لا يوجد مسار</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-69"/>
         <source>Start %1 %2</source>
         <translation>البداية %1 %2</translation>
     </message>
@@ -147,36 +148,55 @@ Default %1</source>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+65"/>
         <source>Trapped</source>
         <translation>محاصَر</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Too narrow for the robot: the passage at %1 is %L2 m wide</source>
-        <translation>الممر ضيّق جدًا على الروبوت: عرض الممر عند %1 هو %L2 م</translation>
+        <location line="-62"/>
+        <source>Too narrow for the robot: the passage at %1 is %L2 m wide, the robot needs %L3 m</source>
+        <translation>الممر ضيّق جدًا على الروبوت: عرض الممر عند %1 هو %L2 م، والروبوت يحتاج %L3 م</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+49"/>
+        <source>%L1 m in %L2 ms</source>
+        <translation>%L1 م في %L2 مللي ثانية</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, clearance not met</source>
+        <translation>، الخلوص غير محقَّق</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Too narrow: needs %L1 m</source>
+        <translation>ضيّق جدًا: يحتاج %L1 م</translation>
+    </message>
+    <message>
+        <location line="-57"/>
+        <location line="+59"/>
         <source>Too narrow</source>
         <translation>ضيّق جدًا</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-57"/>
+        <location line="+59"/>
         <source>Timed out</source>
         <translation>انتهت المهلة</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-57"/>
         <source>Cancelled</source>
         <translation>أُلغي</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+57"/>
         <source>Invalid parameters</source>
         <translation>معاملات غير صالحة</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="-45"/>
         <source>%L1 px (%L2 m) in %L3 ms</source>
         <translation>%L1 بكسل (%L2 م) في %L3 مللي ثانية</translation>
     </message>
@@ -251,7 +271,7 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
         <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (مراحل البحث مع فحص الممرّ والمسار المشدود) أو paper (بناء البحث بعينه: لا فحص للممرّ ولا مسار مشدود، أيًّا كانت قيمتا ‎--corridor و‎--taut)</translation>
     </message>
@@ -602,7 +622,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd</name>
     <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+59"/>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
         <location line="+5"/>
         <location line="+3"/>
         <source>cannot write %1: %2</source>
@@ -659,7 +679,7 @@ Kuffner and LaValle 2000.</source>
         <translation>RRT*</translation>
     </message>
     <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+26"/>
+        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
         <source>Success</source>
         <translation>نجاح</translation>
     </message>
@@ -842,6 +862,21 @@ Kuffner and LaValle 2000.</source>
         <location line="+2"/>
         <source>every pixel centre of the block is valued</source>
         <translation>يُقيَّم مركز كل بكسل في الكتلة</translation>
+    </message>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+30"/>
+        <source>Robot: Point</source>
+        <translation>الروبوت: نقطي</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>radius %1 m</source>
+        <translation>نصف القطر %1 م</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>روبوت أصغر: نصف القطر %1 م</translation>
     </message>
 </context>
 <context>
@@ -1092,7 +1127,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareChart</name>
     <message>
-        <location filename="../widgets/compare/compare_chart.cpp" line="+77"/>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+103"/>
         <source>Path length</source>
         <translation>طول المسار</translation>
     </message>
@@ -1123,7 +1158,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::ComparePanel</name>
     <message>
-        <location filename="../widgets/compare/compare_panel.cpp" line="+87"/>
+        <location filename="../widgets/compare/compare_panel.cpp" line="+98"/>
         <source>Run</source>
         <translation>تشغيل</translation>
     </message>
@@ -1148,12 +1183,22 @@ Kuffner and LaValle 2000.</source>
         <translation>تصدير الشكل...</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Timed runs:</source>
+        <translation>التشغيلات المقيسة:</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>Each planner runs once to warm up, then this many times; the table shows the median time and the range</source>
+        <translation>يعمل كل مخطِّط مرة للإحماء ثم هذا العدد من المرات؛ يعرض الجدول الزمن الوسيط والمدى</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>The planners to compare; Bulldozer with the Parameters panel&apos;s values, the others with their defaults, all with fixed seeds</source>
         <translation>المخطِّطات المراد مقارنتها؛ البلدوزر بقيم لوحة المعاملات، والبقية بقيمها الافتراضية، وجميعها ببذور ثابتة</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+74"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>لا توجد خريطة للتخطيط عليها: افتح خريطة أو أنشئ خريطة جديدة أولًا.</translation>
     </message>
@@ -1173,7 +1218,7 @@ Kuffner and LaValle 2000.</source>
         <translation>لم يُحدَّد أي مخطِّط: حدّد مخطِّطًا واحدًا على الأقل للمقارنة.</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+54"/>
         <source>%1 of %2: %3</source>
         <translation>%1 من %2: %3</translation>
     </message>
@@ -1203,12 +1248,12 @@ Kuffner and LaValle 2000.</source>
         <translation>وجد %1 من %2 من المخطِّطات مسارًا.</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>The map, start or goal changed: Run again to compare on it.</source>
-        <translation>تغيّرت الخريطة أو البداية أو الهدف: اضغط «تشغيل» مجدّدًا للمقارنة عليها.</translation>
+        <location line="+12"/>
+        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
+        <translation>تغيّرت الخريطة أو البداية أو الهدف أو الروبوت: شغّل المقارنة مجددًا عليها.</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Cannot export %1: %2</source>
         <translation>تعذّر تصدير %1: %2</translation>
     </message>
@@ -1236,14 +1281,19 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+86"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>طول المسار ببكسلات الخريطة، كما تورده جداول البحث</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Planning time as the planner reported it (Result::totalMs)</source>
-        <translation>زمن التخطيط كما أبلغ عنه المخطِّط (Result::totalMs)</translation>
+        <source>Planning time as the planner reported it (Result::totalMs): the median of the timed runs, each planner run once before them to warm up</source>
+        <translation>زمن التخطيط كما أبلغ عنه المخطِّط (Result::totalMs): الوسيط للتشغيلات المقيسة، وقد شُغّل كل مخطِّط قبلها مرة للإحماء</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The fastest and the slowest of the timed runs</source>
+        <translation>أسرع التشغيلات المقيسة وأبطؤها</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1279,6 +1329,11 @@ Kuffner and LaValle 2000.</source>
         <location line="+2"/>
         <source>Time (ms)</source>
         <translation>الزمن (ms)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Range (ms)</source>
+        <translation>المدى (ms)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1592,13 +1647,13 @@ Filled: the block values at the current step of the fill, as the planner sees th
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+26"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+33"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
-        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+33"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+193"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+34"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
@@ -1799,7 +1854,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>التكبير %L1%</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+9"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+11"/>
         <source>Tools</source>
         <translation>الأدوات</translation>
     </message>
@@ -1860,17 +1915,17 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>  الجهد %L1</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-27"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-28"/>
         <source>Re-plans take %1 ms: live mode now re-plans when you release the mouse (Ctrl+L turns it back on).</source>
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+74"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+46"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+67"/>
         <source>Still opening %1; try again when it is shown.</source>
         <translation>ما زال %1 قيد الفتح؛ حاول مجدّدًا عند ظهوره.</translation>
     </message>
@@ -1892,12 +1947,17 @@ Filled: the block values at the current step of the fill, as the planner sees th
 %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+25"/>
         <source>Opened %1</source>
         <translation>فُتح %1</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
+        <source>Opened %1; its robot &quot;%2&quot; is not a known robot: the robot in use is kept.</source>
+        <translation>فُتح %1؛ روبوته «%2» ليس روبوتًا معروفًا: يبقى الروبوت المستخدم.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Cannot Plan on This Map Yet</source>
         <translation>لا يمكن التخطيط على هذه الخريطة بعد</translation>
     </message>
@@ -2179,7 +2239,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+235"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>
@@ -2798,7 +2858,7 @@ Space+drag or middle button: pan.</source>
         <translation>الروبوت والمتحكّم</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>ملف تعريف الروبوت: حدود السرعة ومعدّل الدوران والتسارع</translation>
     </message>
@@ -2848,7 +2908,7 @@ Space+drag or middle button: pan.</source>
         <translation>k3</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Initial offset in x (m)</source>
         <translation>الإزاحة الابتدائية في x (م)</translation>
     </message>

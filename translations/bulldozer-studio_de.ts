@@ -58,7 +58,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+48"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -96,7 +96,7 @@ Standard %1</translation>
 <context>
     <name>PlanSummary</name>
     <message>
-        <location filename="../widgets/planning/plan_summary.cpp" line="+25"/>
+        <location filename="../widgets/planning/plan_summary.cpp" line="+28"/>
         <source>invalid</source>
         <translation>ungültig</translation>
     </message>
@@ -127,11 +127,12 @@ Standard %1</translation>
     </message>
     <message>
         <location line="+12"/>
+        <location line="+71"/>
         <source>No path</source>
         <translation>Kein Pfad</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-69"/>
         <source>Start %1 %2</source>
         <translation>Start %1 %2</translation>
     </message>
@@ -147,36 +148,55 @@ Standard %1</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+65"/>
         <source>Trapped</source>
         <translation>Gefangen</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source>Too narrow for the robot: the passage at %1 is %L2 m wide</source>
-        <translation>Zu eng für den Roboter: der Durchgang bei %1 ist %L2 m breit</translation>
+        <location line="-13"/>
+        <source>%L1 m in %L2 ms</source>
+        <translation>%L1 m in %L2 ms</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+5"/>
+        <source>, clearance not met</source>
+        <translation>, Abstand nicht eingehalten</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Too narrow: needs %L1 m</source>
+        <translation>Zu eng: braucht %L1 m</translation>
+    </message>
+    <message>
+        <location line="-39"/>
         <source>%L1 px (%L2 m) in %L3 ms</source>
         <translation>%L1 px (%L2 m) in %L3 ms</translation>
     </message>
     <message>
         <location line="-18"/>
+        <location line="+59"/>
         <source>Too narrow</source>
         <translation>Zu eng</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-67"/>
+        <source>Too narrow for the robot: the passage at %1 is %L2 m wide, the robot needs %L3 m</source>
+        <translation>Zu eng für den Roboter: der Durchgang bei %1 ist %L2 m breit, der Roboter braucht %L3 m</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+59"/>
         <source>Timed out</source>
         <translation>Zeitüberschreitung</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-57"/>
         <source>Cancelled</source>
         <translation>Abgebrochen</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+57"/>
         <source>Invalid parameters</source>
         <translation>Ungültige Parameter</translation>
     </message>
@@ -251,7 +271,7 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
         <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (die Stufen des Papers, die Korridorprüfung und der gespannte Pfad) oder paper (genau die Konstruktion des Papers: keine Korridorprüfung, kein gespannter Pfad, unabhängig von --corridor und --taut)</translation>
     </message>
@@ -602,7 +622,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd</name>
     <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+59"/>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
         <location line="+5"/>
         <location line="+3"/>
         <source>cannot write %1: %2</source>
@@ -659,7 +679,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>RRT*</translation>
     </message>
     <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+26"/>
+        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
         <source>Success</source>
         <translation>Erfolg</translation>
     </message>
@@ -842,6 +862,21 @@ Kuffner und LaValle 2000.</translation>
         <location line="+2"/>
         <source>every pixel centre of the block is valued</source>
         <translation>jeder Pixelmittelpunkt des Blocks wird bewertet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+30"/>
+        <source>Robot: Point</source>
+        <translation>Roboter: Punkt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>radius %1 m</source>
+        <translation>Radius %1 m</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>Kleinerer Roboter: Radius %1 m</translation>
     </message>
 </context>
 <context>
@@ -1088,7 +1123,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareChart</name>
     <message>
-        <location filename="../widgets/compare/compare_chart.cpp" line="+77"/>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+103"/>
         <source>Path length</source>
         <translation>Pfadlänge</translation>
     </message>
@@ -1119,7 +1154,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::ComparePanel</name>
     <message>
-        <location filename="../widgets/compare/compare_panel.cpp" line="+87"/>
+        <location filename="../widgets/compare/compare_panel.cpp" line="+98"/>
         <source>Run</source>
         <translation>Starten</translation>
     </message>
@@ -1144,12 +1179,22 @@ Kuffner und LaValle 2000.</translation>
         <translation>Abbildung exportieren...</translation>
     </message>
     <message>
+        <location line="+1"/>
+        <source>Timed runs:</source>
+        <translation>Gemessene Läufe:</translation>
+    </message>
+    <message>
         <location line="+2"/>
+        <source>Each planner runs once to warm up, then this many times; the table shows the median time and the range</source>
+        <translation>Jeder Planer läuft einmal zum Aufwärmen, dann so oft; die Tabelle zeigt den Median der Zeit und die Spanne</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>The planners to compare; Bulldozer with the Parameters panel&apos;s values, the others with their defaults, all with fixed seeds</source>
         <translation>Die zu vergleichenden Planer; Bulldozer mit den Werten aus dem Parameter-Bereich, die anderen mit ihren Standardwerten, alle mit festen Startwerten</translation>
     </message>
     <message>
-        <location line="+68"/>
+        <location line="+74"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>Es gibt keine Karte zum Planen: Öffnen Sie zuerst eine Karte oder erstellen Sie eine neue.</translation>
     </message>
@@ -1169,7 +1214,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Kein Planer ist angehakt: Haken Sie mindestens einen Planer zum Vergleichen an.</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+54"/>
         <source>%1 of %2: %3</source>
         <translation>%1 von %2: %3</translation>
     </message>
@@ -1199,12 +1244,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1 von %2 Planern haben einen Pfad gefunden.</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>The map, start or goal changed: Run again to compare on it.</source>
-        <translation>Karte, Start oder Ziel wurden geändert: Klicken Sie erneut auf „Starten“, um darauf zu vergleichen.</translation>
+        <location line="+12"/>
+        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
+        <translation>Karte, Start, Ziel oder Roboter wurden geändert: Klicken Sie erneut auf „Starten“, um darauf zu vergleichen.</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Cannot export %1: %2</source>
         <translation>%1 kann nicht exportiert werden: %2</translation>
     </message>
@@ -1232,14 +1277,19 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+86"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>Pfadlänge in Kartenpixeln, wie in den Tabellen des Papers angegeben</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Planning time as the planner reported it (Result::totalMs)</source>
-        <translation>Planungszeit, wie vom Planer gemeldet (Result::totalMs)</translation>
+        <source>Planning time as the planner reported it (Result::totalMs): the median of the timed runs, each planner run once before them to warm up</source>
+        <translation>Planungszeit, wie vom Planer gemeldet (Result::totalMs): der Median der gemessenen Läufe, vor denen jeder Planer einmal zum Aufwärmen lief</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The fastest and the slowest of the timed runs</source>
+        <translation>Der schnellste und der langsamste der gemessenen Läufe</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1275,6 +1325,11 @@ Kuffner und LaValle 2000.</translation>
         <location line="+2"/>
         <source>Time (ms)</source>
         <translation>Zeit (ms)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Range (ms)</source>
+        <translation>Spanne (ms)</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1588,8 +1643,8 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
-        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+59"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+193"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+67"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
@@ -1690,7 +1745,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Karten&amp;größe ändern...</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-33"/>
+        <location filename="../widgets/mainwindow/main_window_planning.cpp" line="-34"/>
         <source>Maps larger than %1 x %1 re-plan when you release the mouse; press F5 to plan.</source>
         <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
     </message>
@@ -1795,7 +1850,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Zoom %L1%</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+9"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+11"/>
         <source>Tools</source>
         <translation>Werkzeuge</translation>
     </message>
@@ -1861,12 +1916,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+74"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+46"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+67"/>
         <source>Still opening %1; try again when it is shown.</source>
         <translation>%1 wird noch geöffnet; versuchen Sie es erneut, sobald es angezeigt wird.</translation>
     </message>
@@ -1888,12 +1943,17 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+25"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+2"/>
+        <source>Opened %1; its robot &quot;%2&quot; is not a known robot: the robot in use is kept.</source>
+        <translation>%1 geöffnet; sein Roboter „%2“ ist kein bekannter Roboter: der verwendete Roboter bleibt.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Cannot Plan on This Map Yet</source>
         <translation>Auf dieser Karte kann noch nicht geplant werden</translation>
     </message>
@@ -2175,7 +2235,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+235"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -2794,7 +2854,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Roboter und Regler</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>Roboterprofil: Grenzen für Geschwindigkeit, Drehrate und Beschleunigung</translation>
     </message>
@@ -2844,7 +2904,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>k3</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Initial offset in x (m)</source>
         <translation>Anfangsversatz in x (m)</translation>
     </message>

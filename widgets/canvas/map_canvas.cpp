@@ -5,6 +5,8 @@
 // overlay) and map_canvas_input.cpp (mouse, wheel and keys).
 #include "widgets/canvas/map_canvas.h"
 
+#include <QHBoxLayout>
+#include <QToolButton>
 #include <algorithm>
 #include <cmath>
 
@@ -76,7 +78,46 @@ void MapCanvas::setTool(AbstractTool* tool) {
 void MapCanvas::setPlan(const PlanResponse& response) {
   m_plan = response;
   m_driven.clear();
+  placeBannerBar();
   update();
+}
+
+void MapCanvas::setBannerActions(const QList<QAction*>& actions) {
+  if (m_bannerBar)
+    m_bannerBar->deleteLater();  // its button may be the one being clicked
+  m_bannerBar = nullptr;
+  if (!actions.isEmpty()) {
+    m_bannerBar = new QWidget(this);
+    m_bannerBar->setObjectName(QStringLiteral("bannerActions"));
+    auto* layout = new QHBoxLayout(m_bannerBar);
+    layout->setContentsMargins(0, 0, 0, 0);
+    for (QAction* action : actions) {
+      auto* button = new QToolButton(m_bannerBar);
+      button->setDefaultAction(action);
+      button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+      layout->addWidget(button);
+    }
+  }
+  placeBannerBar();
+}
+
+// Centred under the banner; hidden with it and while the plan is stale (its fixes are of a map
+// that changed).
+void MapCanvas::placeBannerBar() {
+  if (!m_bannerBar)
+    return;
+  const Banner banner = failureBanner(rect());
+  if (banner.text.isEmpty() || m_planStale) {
+    m_bannerBar->hide();
+    return;
+  }
+  m_bannerBar->adjustSize();
+  QRect bar(QPoint(0, 0), m_bannerBar->sizeHint());
+  bar.moveCenter(QPoint(int(banner.box.center().x()), 0));
+  bar.moveTop(int(banner.box.bottom()) + 6);
+  m_bannerBar->setGeometry(bar);
+  m_bannerBar->show();
+  m_bannerBar->raise();
 }
 
 void MapCanvas::setOverlayPaths(OverlayPaths paths) {
@@ -129,8 +170,17 @@ void MapCanvas::setMissionCurrent(int index) {
   update();
 }
 
+void MapCanvas::setPlanStale(bool stale) {
+  if (stale == m_planStale)
+    return;
+  m_planStale = stale;
+  placeBannerBar();
+  update();
+}
+
 void MapCanvas::clearPlan() {
   m_plan.reset();
+  placeBannerBar();
   update();
 }
 
@@ -216,6 +266,7 @@ void MapCanvas::setBlockGridVisible(bool visible) {
 }
 
 void MapCanvas::resizeEvent(QResizeEvent*) {
+  placeBannerBar();
   if (m_autoFit) {
     fitToWindow();
     m_autoFit = true;

@@ -5,7 +5,11 @@
 // is drawn over it all: its live pose, the trail it drove and its mission's current waypoint.
 #pragma once
 
+#include <QColor>
+#include <QFont>
 #include <QImage>
+#include <QList>
+#include <QString>
 #include <QWidget>
 #include <optional>
 
@@ -13,6 +17,8 @@
 #include "planner/tracking/pose.h"
 #include "widgets/canvas/overlay_path.h"
 #include "widgets/planning/plan_request.h"
+
+class QAction;
 
 namespace bd {
 
@@ -33,6 +39,14 @@ class MapCanvas : public QWidget {
   // failure banner; clearPlan() draws none.
   void setPlan(const PlanResponse& response);
   void clearPlan();
+  // The plan no longer belongs to the map (the document changed since it was asked for: an edit,
+  // Undo, the robot, a re-plan on its way): drawn dashed and grey until the new one arrives.
+  void setPlanStale(bool stale);
+  bool isPlanStale() const { return m_planStale; }
+  // Buttons under the failure banner, one per action (the fixes a failure offers: "Robot:
+  // Point"); shown while the banner is and the plan is not stale. The canvas does not own them.
+  void setBannerActions(const QList<QAction*>& actions);
+  QWidget* bannerBar() const { return m_bannerBar; }
   void setBusy(bool busy);
   // Extra paths over the plan, each in its colour, with a legend (the Compare dock); an empty
   // list hides them and the legend.
@@ -79,7 +93,8 @@ class MapCanvas : public QWidget {
   void cursorMoved(bd::Point2 pixel, bool insideMap);
   void cursorLeft();
   void zoomChanged(double zoom);
-  // A marker drag or a tool's press-drag-release ended (on-release re-planning).
+  // A marker drag or a tool's press-drag-release began / ended (on-release re-planning).
+  void editStarted();
   void editFinished();
 
  protected:
@@ -121,6 +136,18 @@ class MapCanvas : public QWidget {
   void paintMarkers(QPainter& painter, double scale) const;
   void paintRobot(QPainter& painter, double scale) const;
   void paintFailure(QPainter& painter, const QRectF& area) const;
+  // The failure banner's text, colour and box in `area` (empty text: no banner).
+  struct Banner {
+    QString text;
+    QColor background;
+    QFont font;
+    QRectF box;
+  };
+  Banner failureBanner(const QRectF& area) const;
+  void placeBannerBar();
+  // Issue #26: a plan too narrow for the robot: the narrowest passage ringed at its width and the
+  // width the robot needs, dashed.
+  void paintNarrowest(QPainter& painter, double scale) const;
   Drag markerAt(QPointF widgetPos) const;
   struct ToolEvent toolEvent(QMouseEvent* event) const;
 
@@ -148,6 +175,8 @@ class MapCanvas : public QWidget {
   Path m_missionPath;
   int m_missionCurrent = -1;
   bool m_busy = false;
+  bool m_planStale = false;
+  QWidget* m_bannerBar = nullptr;  // the banner's buttons
   double m_zoom = 4.0;
   QPointF m_offset{0, 0};  // widget position of the map's top-left corner
   bool m_autoFit = true;   // refit on resize until the user zooms or pans

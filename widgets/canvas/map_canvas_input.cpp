@@ -46,11 +46,13 @@ void MapCanvas::mousePressEvent(QMouseEvent* event) {
     if (marker != Drag::None) {
       m_drag = marker;
       m_markerDrag = m_document->beginStroke();
+      emit editStarted();
       return;
     }
   }
   if (m_tool) {
     m_drag = Drag::Tool;
+    emit editStarted();
     m_tool->mousePressed(toolEvent(event));
   }
 }

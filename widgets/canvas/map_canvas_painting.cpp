@@ -29,6 +29,9 @@ const QColor kGoal = markers::goalColour();  // the trap's cross
 const QColor kRobot(245, 140, 20);
 const QColor kTrail(245, 120, 0);
 const QColor kMissionCurrent(250, 200, 0);
+// A stale plan (issue #26): one neutral grey, dashed, for every part of it.
+const QColor kStale(128, 128, 128);
+const QColor kNarrow(240, 90, 0);  // the narrowest passage of a too-narrow plan
 
 }  // namespace
 
@@ -49,6 +52,7 @@ void MapCanvas::paintEvent(QPaintEvent* event) {
   painter.scale(m_zoom, m_zoom);
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, m_zoom, visibleMap(event->rect()));
+  paintNarrowest(painter, m_zoom);
   paintOverlayPaths(painter, m_overlays, m_zoom);
   paintMarkers(painter, m_zoom);
   paintRobot(painter, m_zoom);
@@ -57,7 +61,8 @@ void MapCanvas::paintEvent(QPaintEvent* event) {
     m_tool->paintPreview(painter);
   }
   painter.restore();
-  paintOverlayLegend(painter, m_overlays, rect());
+  paintOverlayLegend(painter, m_overlays, rect(),
+                     QRectF(m_offset, QSizeF(map.width() * m_zoom, map.height() * m_zoom)), m_zoom);
   paintFailure(painter, rect());
 }
 
@@ -65,12 +70,14 @@ void MapCanvas::renderScene(QPainter& painter, const QRectF& target) const {
   const OccupancyGrid& map = m_document->map();
   const double scale = std::min(target.width() / map.width(), target.height() / map.height());
   painter.save();
-  painter.translate(target.topLeft() + QPointF((target.width() - map.width() * scale) / 2,
-                                               (target.height() - map.height() * scale) / 2));
+  const QPointF corner = target.topLeft() + QPointF((target.width() - map.width() * scale) / 2,
+                                                    (target.height() - map.height() * scale) / 2);
+  painter.translate(corner);
   painter.scale(scale, scale);
   paintScene(painter, scale, QRectF(0, 0, map.width(), map.height()));
   painter.restore();
-  paintOverlayLegend(painter, m_overlays, target);
+  paintOverlayLegend(painter, m_overlays, target,
+                     QRectF(corner, QSizeF(map.width() * scale, map.height() * scale)), scale);
   paintFailure(painter, target);
 }
 
@@ -86,6 +93,7 @@ void MapCanvas::paintScene(QPainter& painter, double scale, const QRectF& visibl
     paintGrid(painter, block, kBlockGridColour, visibleMap);
   painter.setRenderHint(QPainter::Antialiasing, true);
   paintPath(painter, scale, visibleMap);
+  paintNarrowest(painter, scale);
   paintOverlayPaths(painter, m_overlays, scale);
   paintMarkers(painter, scale);
   paintRobot(painter, scale);
@@ -108,11 +116,14 @@ void MapCanvas::paintPath(QPainter& painter, double scale, const QRectF& visible
   };
   QPolygonF run;
   bool runDetour = false;
+  const bool stale = m_planStale;
   auto flush = [&] {
     if (run.size() >= 2) {
-      QPen pen(runDetour ? kDetour : kStraight, width / scale);
-      pen.setCapStyle(Qt::RoundCap);
+      QPen pen(stale ? kStale : runDetour ? kDetour : kStraight, width / scale);
+      pen.setCapStyle(stale ? Qt::FlatCap : Qt::RoundCap);
       pen.setJoinStyle(Qt::RoundJoin);
+      if (stale)
+        pen.setDashPattern({3.0, 2.5});  // in pen widths
       painter.setPen(pen);
       painter.setBrush(Qt::NoBrush);
       painter.drawPolyline(run);
@@ -133,14 +144,14 @@ void MapCanvas::paintPath(QPainter& painter, double scale, const QRectF& visible
   }
   flush();
   painter.setPen(Qt::NoPen);
-  painter.setBrush(kStraight.darker(140));
+  painter.setBrush(stale ? kStale : kStraight.darker(140));
   const double dot = 2.2 / scale;
   for (const Point2& p : path)
     if (view.contains(QPointF(p.x, p.y)))
       painter.drawEllipse(QPointF(p.x, p.y), dot, dot);
   // The point chosen inside each block: a small diamond.
   painter.setPen(QPen(Qt::white, 1.0 / scale));
-  painter.setBrush(kKeyPoint);
+  painter.setBrush(stale ? kStale : kKeyPoint);
   const double k = 5.0 / scale;
   for (const Point2& p : result.keyPoints) {
     QPolygonF diamond;
@@ -150,7 +161,7 @@ void MapCanvas::paintPath(QPainter& painter, double scale, const QRectF& visible
   }
   if (result.trap) {
     const double t = 7.0 / scale;
-    painter.setPen(QPen(kGoal, 3.0 / scale));
+    painter.setPen(QPen(stale ? kStale : kGoal, 3.0 / scale));
     const QPointF c(result.trap->x, result.trap->y);
     painter.drawLine(c + QPointF(-t, -t), c + QPointF(t, t));
     painter.drawLine(c + QPointF(-t, t), c + QPointF(t, -t));
@@ -215,33 +226,64 @@ void MapCanvas::paintRobot(QPainter& painter, double scale) const {
   painter.drawPolygon(nose);
 }
 
-void MapCanvas::paintFailure(QPainter& painter, const QRectF& area) const {
-  QString text;
-  QColor background(190, 30, 30, 225);
+MapCanvas::Banner MapCanvas::failureBanner(const QRectF& area) const {
+  Banner banner;
+  banner.background = QColor(190, 30, 30, 225);
   if (m_plan && !m_plan->result.ok() && m_plan->result.status != PlanStatus::Cancelled)
-    text = failureText(*m_plan);
+    banner.text = failureText(*m_plan);
   else if (m_plan && m_plan->result.status == PlanStatus::Cancelled) {
-    text = tr("Plan cancelled");
-    background = QColor(110, 110, 110, 225);
+    banner.text = tr("Plan cancelled");
+    banner.background = QColor(110, 110, 110, 225);
   }
-  if (text.isEmpty())
+  if (banner.text.isEmpty())
+    return banner;
+  if (m_planStale)  // said of a map that has changed since: greyed as the stale path is
+    banner.background = QColor(110, 110, 110, 225);
+  banner.font = font();
+  banner.font.setPixelSize(15);
+  banner.font.setBold(true);
+  const QFontMetrics metrics(banner.font);
+  const QRect textRect = metrics.boundingRect(QRect(0, 0, int(area.width()) - 40, 200),
+                                              Qt::AlignCenter | Qt::TextWordWrap, banner.text);
+  banner.box = QRectF(0, 0, textRect.width() + 24, textRect.height() + 14);
+  banner.box.moveCenter(QPointF(area.center().x(), area.top() + 14 + banner.box.height() / 2));
+  return banner;
+}
+
+void MapCanvas::paintFailure(QPainter& painter, const QRectF& area) const {
+  const Banner banner = failureBanner(area);
+  if (banner.text.isEmpty())
     return;
   painter.save();
   painter.setRenderHint(QPainter::Antialiasing, true);
-  QFont font = painter.font();
-  font.setPixelSize(15);
-  font.setBold(true);
-  painter.setFont(font);
-  const QFontMetrics metrics(font);
-  const QRect textRect = metrics.boundingRect(QRect(0, 0, int(area.width()) - 40, 200),
-                                              Qt::AlignCenter | Qt::TextWordWrap, text);
-  QRectF box(0, 0, textRect.width() + 24, textRect.height() + 14);
-  box.moveCenter(QPointF(area.center().x(), area.top() + 14 + box.height() / 2));
+  painter.setFont(banner.font);
   painter.setPen(Qt::NoPen);
-  painter.setBrush(background);
-  painter.drawRoundedRect(box, 6, 6);
+  painter.setBrush(banner.background);
+  painter.drawRoundedRect(banner.box, 6, 6);
   painter.setPen(Qt::white);
-  painter.drawText(box, Qt::AlignCenter | Qt::TextWordWrap, text);
+  painter.drawText(banner.box, Qt::AlignCenter | Qt::TextWordWrap, banner.text);
+  painter.restore();
+}
+
+void MapCanvas::paintNarrowest(QPainter& painter, double scale) const {
+  if (!m_plan || m_planStale || m_plan->result.status != PlanStatus::TooNarrow ||
+      !m_plan->result.narrowest || !m_plan->problem.map)
+    return;
+  const NarrowPassage& narrow = *m_plan->result.narrowest;
+  const QPointF c(narrow.where.x, narrow.where.y);
+  const double needed = neededWidthMetres(*m_plan) / m_plan->problem.map->resolution();
+  painter.save();
+  painter.setBrush(Qt::NoBrush);
+  if (needed > 0) {  // the robot's width, dashed: it does not fit in the ring inside
+    QPen pen(kNarrow, 2.0 / scale, Qt::DashLine);
+    painter.setPen(pen);
+    painter.drawEllipse(c, needed / 2, needed / 2);
+  }
+  const double r = std::max(narrow.widthPx / 2, 4.0 / scale);
+  painter.setPen(QPen(Qt::white, 5.0 / scale));
+  painter.drawEllipse(c, r, r);
+  painter.setPen(QPen(kNarrow, 3.0 / scale));
+  painter.drawEllipse(c, r, r);
   painter.restore();
 }
 

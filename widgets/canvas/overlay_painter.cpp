@@ -52,7 +52,39 @@ void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scal
   painter.restore();
 }
 
-void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area) {
+QRectF overlayLegendBox(const QSizeF& size, const OverlayPaths& paths, const QRectF& area,
+                        const QRectF& map, double scale) {
+  constexpr double kMargin = 8;
+  const double left = area.left() + kMargin, right = area.right() - kMargin - size.width();
+  const double top = area.top() + kMargin, bottom = area.bottom() - kMargin - size.height();
+  auto pointsUnder = [&](const QRectF& box) {
+    int n = 0;
+    for (const OverlayPath& overlay : paths)
+      for (const Point2& p : overlay.path)
+        n += box.contains(map.topLeft() + QPointF(p.x, p.y) * scale) ? 1 : 0;
+    return n;
+  };
+  // Bottom left first (the top is where the canvas says why a plan failed), then bottom right,
+  // top left, top right; the first that covers least of the map wins, a path point counting as
+  // much as a square of 20 output pixels.
+  const QPointF corners[] = {{left, bottom}, {right, bottom}, {left, top}, {right, top}};
+  QRectF best;
+  double bestCover = -1;
+  for (const QPointF& corner : corners) {
+    const QRectF box(corner, size);
+    const QRectF covered = box.intersected(map);
+    const double cover =
+        (covered.isValid() ? covered.width() * covered.height() : 0.0) + 400.0 * pointsUnder(box);
+    if (bestCover < 0 || cover < bestCover - 1e-9) {
+      best = box;
+      bestCover = cover;
+    }
+  }
+  return best;
+}
+
+void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area,
+                        const QRectF& map, double scale) {
   if (paths.empty())
     return;
   painter.save();
@@ -68,8 +100,7 @@ void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRec
     textWidth = std::max(textWidth, metrics.horizontalAdvance(overlay.label));
   const QSizeF size(kPad * 2 + kSwatch + kGap + textWidth,
                     kPad * 2 + rowHeight * static_cast<double>(paths.size()));
-  // Bottom left: the top is where the canvas says why a plan failed.
-  const QRectF box(QPointF(area.left() + 8, area.bottom() - 8 - size.height()), size);
+  const QRectF box = overlayLegendBox(size, paths, area, map, scale);
   painter.setPen(QPen(QColor(0, 0, 0, 90), 1));
   painter.setBrush(QColor(255, 255, 255, 225));
   painter.drawRoundedRect(box, 4, 4);

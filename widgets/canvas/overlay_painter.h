@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QRectF>
+#include <QSizeF>
 
 #include "widgets/canvas/overlay_path.h"
 
@@ -13,8 +14,14 @@ namespace bd {
 
 // `painter` maps map pixels; `scale` is output pixels per map pixel (for cosmetic widths).
 void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scale);
-// A box in the bottom-left corner of `area`: a short line in each path's colour and style, its
-// label.
-void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area);
+// A box with a short line in each path's colour and style and its label, in the corner of `area`
+// that covers least of the map (issue #26: the legend hid it): beside the map where there is
+// room, else over the corner with the fewest path points. `map` is the map's rectangle in the
+// output's coordinates; `scale` output pixels per map pixel.
+void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRectF& area,
+                        const QRectF& map, double scale);
+// Where that box of `size` goes.
+QRectF overlayLegendBox(const QSizeF& size, const OverlayPaths& paths, const QRectF& area,
+                        const QRectF& map, double scale);
 
 }  // namespace bd

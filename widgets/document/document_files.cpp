@@ -71,6 +71,7 @@ DocumentContents readDocumentFile(const QString& path, const std::string& defaul
   }
   c.map = std::move(loaded.grid);
   c.parameters = std::move(loaded.parameters);
+  c.robot = std::move(loaded.robot);
   return c;
 #endif
 }

@@ -17,6 +17,7 @@ struct DocumentContents {
   Point2 start, goal;
   std::string plannerName;
   ParameterSet parameters;
+  std::string robot;  // the robot the file is made for: "point", a profile's name, or empty
   bool scenario = false;
 };
 

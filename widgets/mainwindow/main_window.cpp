@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QLabel>
+#include <QScrollArea>
 #include <QUndoView>
 
 #include "planner/core/input_error.h"
@@ -40,6 +41,34 @@
 #include "widgets/tracking/tracking_panel.h"
 
 namespace bd {
+
+namespace {
+
+// A dock's contents in a scroll area that asks for the contents' own size but needs almost none:
+// a dock smaller than its contents scrolls them instead of growing the window (issue #26: the
+// Tracking dock grew a 1600 x 1000 window to 1066 px, past a 1000 px screen).
+class DockScrollArea : public QScrollArea {
+ public:
+  explicit DockScrollArea(QWidget* parent) : QScrollArea(parent) {
+    setFrameShape(QFrame::NoFrame);
+    setWidgetResizable(true);
+  }
+  QSize sizeHint() const override {
+    return widget() ? widget()->sizeHint().expandedTo(QSize(0, 0)) : QScrollArea::sizeHint();
+  }
+};
+
+void scrollWhenCramped(QDockWidget* dock) {
+  QWidget* contents = dock->widget();
+  if (!contents || qobject_cast<QAbstractScrollArea*>(contents))  // History scrolls itself
+    return;
+  auto* scroll = new DockScrollArea(dock);
+  scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
+  scroll->setWidget(contents);
+  dock->setWidget(scroll);
+}
+
+}  // namespace
 
 MainWindow::MainWindow() : MainWindow(Options{}) {}
 
@@ -164,6 +193,8 @@ void MainWindow::retranslateUi() {
     m_planLabel->setText(tr("Planning..."));
   else if (const auto& plan = m_session->current())
     showPlanStatus(*plan);
+  if (const auto& plan = m_session->current())
+    showRobotFixes(*plan);  // the buttons' texts in the language of the moment
   showDocumentRobot();  // the Robot panel names the robot in the language of the moment
   m_canvas->update();   // the failure banner is drawn in the language of the moment
 }
@@ -248,6 +279,8 @@ void MainWindow::createDocks() {
               QTimer::singleShot(0, this, updateTracking);
           });
   createRobotDock();
+  for (QDockWidget* dock : findChildren<QDockWidget*>())
+    scrollWhenCramped(dock);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -5,6 +5,7 @@
 // which the window owns and hands to the Robot panel.
 #pragma once
 
+#include <QList>
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
@@ -167,6 +168,9 @@ class MainWindow : public QMainWindow {
   void createPlanSession();  // the session's plans on the canvas, in the status bar, to the robot
   void onPlanResult(const struct PlanResponse& response);
   void showLiveMode(bool on);  // the Live Mode action's check, as the session applies it
+  // Issue #26: the fixes a too-narrow plan offers (Robot: Point, a smaller robot) as buttons in
+  // the canvas' banner, each an undoable robot change; none for other plans.
+  void showRobotFixes(const struct PlanResponse& response);
   void onCursorMoved(struct Point2 pixel, bool inside);
   void autosave();
 
@@ -214,6 +218,7 @@ class MainWindow : public QMainWindow {
   QLabel* m_planLabel = nullptr;
   PlanProgressBar* m_progress = nullptr;
   QTimer m_progressDelay;  // progress shows only for plans that take a while
+  QList<QAction*> m_robotFixes;  // the banner's buttons' actions (showRobotFixes)
 };
 
 }  // namespace bd

@@ -16,9 +16,13 @@
 #include <QMimeData>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <memory>
+#include <optional>
 
 #include "planner/core/input_error.h"
 #include "planner/map/map_limits.h"
+#include "planner/registry/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/document_files.h"
 #include "widgets/document/map_document.h"
@@ -45,6 +49,27 @@ QString mapFilter() {
       "MainWindow",
       "Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg "
       "*.tif *.tiff *.map);;All files (*)");
+}
+
+// The parameters with the robot a map is made for (`robot:` in its YAML): the point robot or a
+// profile's radius and clearance, where the planner takes them; a scenario's own robot-radius and
+// clearance stay. nullopt for a name that is no robot.
+std::optional<ParameterSet> withMapRobot(const std::string& robotName, const ParameterSpecs& specs,
+                                         ParameterSet parameters, bool scenario) {
+  RobotProfile robot;  // the point robot: radius and clearance 0
+  if (robotName != "point") {
+    const auto profile = findRobotProfile(robotName);
+    if (!profile)
+      return std::nullopt;
+    robot = *profile;
+  }
+  const ParameterSet own = parameters;
+  applyRobot(robot, specs, parameters);
+  if (scenario)
+    for (const char* name : {"robot-radius", "clearance"})
+      if (auto value = own.raw(name))
+        parameters.set(name, *value);
+  return parameters;
 }
 
 bool isMapFile(const QString& path) {
@@ -104,16 +129,33 @@ void MainWindow::reportOpenError(const QString& path, const QString& message) {
 }
 
 bool MainWindow::showOpened(const QString& path, DocumentContents c) {
-  const std::string planner = m_document->plannerName();
-  const ParameterSet parameters = m_document->parameters();
-  // A plain map keeps the planner settings in use; a scenario brings its own.
-  m_document->load(std::move(c.map), c.start, c.goal, c.scenario ? c.plannerName : planner,
-                   c.scenario ? c.parameters : parameters, QFileInfo(path).absoluteFilePath());
+  // A plain map keeps the planner settings in use; a scenario brings its own. A map made for a
+  // robot (issue #26: map3's gaps pass only a point robot) opens with it, so it plans at once.
+  const std::string planner = c.scenario ? c.plannerName : m_document->plannerName();
+  ParameterSet parameters = c.scenario ? c.parameters : m_document->parameters();
+  QString unknownRobot;
+  if (!c.robot.empty()) {
+    const std::unique_ptr<Planner> made =
+        m_options.plannerFactory ? m_options.plannerFactory(planner) : makePlanner(planner);
+    const ParameterSpecs specs = made ? made->parameters() : ParameterSpecs{};
+    if (auto withRobot = withMapRobot(c.robot, specs, parameters, c.scenario))
+      parameters = std::move(*withRobot);
+    else
+      unknownRobot = QString::fromStdString(c.robot);
+  }
+  m_document->load(std::move(c.map), c.start, c.goal, planner, parameters,
+                   QFileInfo(path).absoluteFilePath());
   m_isScenario = c.scenario;
   m_autosavedIndex = -1;
   m_lastDirectory = QFileInfo(path).absolutePath();
   addRecentFile(QFileInfo(path).absoluteFilePath());
-  statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
+  if (unknownRobot.isEmpty())
+    statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
+  else
+    statusBar()->showMessage(tr("Opened %1; its robot \"%2\" is not a known robot: the robot in "
+                                "use is kept.")
+                                 .arg(QDir::toNativeSeparators(path), unknownRobot),
+                             8000);
   // A valid map with an unplannable start or goal opens (the Start and Goal tools fix it), with a
   // warning saying what to fix.
   const QString problem =

@@ -6,12 +6,17 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <cmath>
+#include <memory>
+#include <utility>
 
+#include "planner/registry/planner_registry.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/planning/plan_controller.h"
 #include "widgets/planning/plan_progress_bar.h"
 #include "widgets/planning/plan_session.h"
+#include "widgets/planning/robot_fixes.h"
 #include "widgets/tools/abstract_tool.h"
 
 namespace bd {
@@ -20,6 +25,8 @@ void MainWindow::createPlanSession() {
   PlanSession* session = m_session.get();
   connect(session, &PlanSession::resultShown, this, &MainWindow::onPlanResult);
   connect(session, &PlanSession::cleared, m_canvas, &MapCanvas::clearPlan);
+  // Issue #26: a plan that no longer belongs to the map is drawn as stale until the new one.
+  connect(session, &PlanSession::staleChanged, m_canvas, &MapCanvas::setPlanStale);
   connect(session, &PlanSession::liveModeChanged, this, &MainWindow::showLiveMode);
   connect(session, &PlanSession::liveHeldBackBySize, this, [this](int side) {
     statusBar()->showMessage(
@@ -34,6 +41,7 @@ void MainWindow::createPlanSession() {
             .arg(std::lround(wallMs)),
         10000);
   });
+  connect(m_canvas, &MapCanvas::editStarted, session, &PlanSession::editStarted);
   connect(m_canvas, &MapCanvas::editFinished, session, &PlanSession::editFinished);
   PlanController* planner = session->controller();
   connect(planner, &PlanController::busyChanged, this, [this](bool busy) {
@@ -95,9 +103,32 @@ void MainWindow::cancelPlan() {
 
 void MainWindow::onPlanResult(const PlanResponse& response) {
   m_canvas->setPlan(response);
+  m_canvas->setPlanStale(m_session->isStale());
+  showRobotFixes(response);
   showPlanStatus(response);
   sendReplannedPath(response);
   emit planShown(response.result.ok());
+}
+
+void MainWindow::showRobotFixes(const PlanResponse& response) {
+  for (QAction* action : std::as_const(m_robotFixes))
+    action->deleteLater();  // one of them may be the one being triggered
+  m_robotFixes.clear();
+  const std::unique_ptr<Planner> planner = m_options.plannerFactory
+                                               ? m_options.plannerFactory(response.plannerName)
+                                               : makePlanner(response.plannerName);
+  const ParameterSpecs specs = planner ? planner->parameters() : ParameterSpecs{};
+  int k = 0;
+  for (const RobotFix& fix : tooNarrowFixes(response, specs, m_document->parameters())) {
+    auto* action = new QAction(fix.label, this);
+    action->setObjectName(QStringLiteral("robotFix%1").arg(k++));
+    connect(action, &QAction::triggered, this,
+            [this, parameters = fix.parameters, name = fix.robotName] {
+              m_document->changeRobot(parameters, name);
+            });
+    m_robotFixes.push_back(action);
+  }
+  m_canvas->setBannerActions(m_robotFixes);
 }
 
 }  // namespace bd

@@ -89,11 +89,16 @@ void MainWindow::showZoom(double zoom) {
   m_zoomLabel->setText(tr("Zoom %L1%").arg(std::lround(zoom * 100)));
 }
 
+// Issue #26: a short line that fits beside the cursor read-out; the whole status and the
+// planner's own words (English, with its numbers) in its tooltip.
 void MainWindow::showPlanStatus(const PlanResponse& response) {
-  m_planLabel->setText(QStringLiteral("%1: %2").arg(QString::fromStdString(response.plannerName),
-                                                    statusText(response)));
-  // The planner's own words (English, with its numbers) for those who want the detail.
-  m_planLabel->setToolTip(QString::fromStdString(response.result.message));
+  const QString planner = QString::fromStdString(response.plannerName);
+  m_planLabel->setText(QStringLiteral("%1: %2").arg(planner, shortStatusText(response)));
+  QString details = QStringLiteral("%1: %2").arg(planner, statusText(response));
+  const QString message = QString::fromStdString(response.result.message);
+  if (!message.isEmpty() && !details.contains(message))
+    details += QLatin1Char('\n') + message;
+  m_planLabel->setToolTip(details);
 }
 
 }  // namespace bd

@@ -58,7 +58,12 @@ void PlanSession::cancel() {
   m_controller->cancel();
 }
 
+void PlanSession::editStarted() {
+  m_editing = true;
+}
+
 void PlanSession::editFinished() {
+  m_editing = false;
   if (plansOnRelease() && m_changedSincePlan)
     plan();
 }
@@ -70,8 +75,10 @@ void PlanSession::onDocumentChanged() {
   requestLivePlan();
 }
 
+// On release, only a drag's changes wait for its end: Undo, Redo and the panels' edits are one
+// step each, planned at once (a new request cancels the running one: the newest wins).
 void PlanSession::requestLivePlan() {
-  if (m_liveMode)
+  if (m_liveMode || (plansOnRelease() && !m_editing))
     plan();
   else
     m_changedSincePlan = true;

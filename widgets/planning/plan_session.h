@@ -4,7 +4,9 @@
 // canvas is given to draw, the status bar, Export path and Send path read), says whether the
 // document changed since that plan was asked for (stale), and applies live mode (issue #13):
 // re-plan on every change for maps up to liveMaxCells while re-plans take under liveMaxMs, above
-// either re-plan when a drag or stroke ends ("on release"). It also says, debounced, when the plans
+// either re-plan when a drag or stroke ends ("on release"); a change made outside a drag (Undo,
+// Redo, a parameter, the robot, a menu command) plans at once in both modes (issue #26: Undo on
+// the warehouse map re-plans like any other edit). It also says, debounced, when the plans
 // have settled (live mode plans many times a second; the Tracking panel follows a moment later).
 // Views observe it; it draws nothing.
 #pragma once
@@ -56,8 +58,11 @@ class PlanSession : public QObject {
 
   void plan();    // the document as it is now, whatever the mode (F5)
   void cancel();  // the running and the queued plan
-  // A marker drag or a tool's stroke ended: on release, plans when something changed during it.
+  // A marker drag or a tool's stroke began / ended: on release, the changes made during it wait
+  // for its end, which plans when something changed.
+  void editStarted();
   void editFinished();
+  bool isEditing() const { return m_editing; }
 
  signals:
   // The current plan changed: a newest result arrived, or (cleared) the map changed its size.
@@ -93,6 +98,7 @@ class PlanSession : public QObject {
   bool m_liveMode = true;
   bool m_liveWanted = true;
   bool m_changedSincePlan = false;  // on release: something changed during the drag
+  bool m_editing = false;           // between editStarted and editFinished
   int m_slowLivePlans = 0;          // live re-plans in a row slower than liveMaxMs
   QTimer m_settle;
 };

@@ -3,6 +3,9 @@
 
 #include <QCoreApplication>
 
+#include "planner/core/input_error.h"
+#include "planner/core/robot_footprint.h"
+
 namespace bd {
 
 namespace {
@@ -65,11 +68,12 @@ QString failureText(const PlanResponse& response) {
       return result.narrowest
                  ? QCoreApplication::translate("PlanSummary",
                                                "Too narrow for the robot: the passage at %1 is "
-                                               "%L2 m wide")
+                                               "%L2 m wide, the robot needs %L3 m")
                        .arg(point(result.narrowest->where))
                        .arg(result.narrowest->widthPx *
                                 (problem.map ? problem.map->resolution() : 0.0),
                             0, 'f', 3)
+                       .arg(neededWidthMetres(response), 0, 'f', 3)
                  : withReason(QT_TRANSLATE_NOOP("PlanSummary", "Too narrow"), result);
     case PlanStatus::Timeout:
       return withReason(QT_TRANSLATE_NOOP("PlanSummary", "Timed out"), result);
@@ -93,6 +97,53 @@ QString statusText(const PlanResponse& response) {
                            .arg(px * resolution, 0, 'f', 2)
                            .arg(ms, 0, 'f', 2);
   return text + clearanceText(result, resolution);
+}
+
+double neededWidthMetres(const PlanResponse& response) {
+  if (response.result.status != PlanStatus::TooNarrow)
+    return 0.0;
+  try {
+    return 2.0 * robotFootprint(response.problem.parameters).radius;
+  } catch (const InputError&) {
+    return 0.0;
+  }
+}
+
+QString shortStatusText(const PlanResponse& response) {
+  const Result& result = response.result;
+  switch (result.status) {
+    case PlanStatus::Success: {
+      const double resolution = response.problem.map ? response.problem.map->resolution() : 0.0;
+      const double ms = result.totalMs > 0 ? result.totalMs : response.wallMs;
+      QString text = QCoreApplication::translate("PlanSummary", "%L1 m in %L2 ms")
+                         .arg(pathLength(result.path) * resolution, 0, 'f', 2)
+                         .arg(ms, 0, 'f', ms < 100 ? 2 : 0);
+      const auto met = result.diagnostics.find("clearance_met");
+      if (met != result.diagnostics.end() && met->second == 0.0)
+        text += QCoreApplication::translate("PlanSummary", ", clearance not met");
+      return text;
+    }
+    case PlanStatus::NoPath:
+      return QCoreApplication::translate("PlanSummary", "No path");
+    case PlanStatus::LocalMinimum:
+      if (result.trap)
+        break;  // "Trapped at (41.5, 17.2)"
+      return QCoreApplication::translate("PlanSummary", "Trapped");
+    case PlanStatus::TooNarrow:
+      return neededWidthMetres(response) > 0.0
+                 ? QCoreApplication::translate("PlanSummary", "Too narrow: needs %L1 m")
+                       .arg(neededWidthMetres(response), 0, 'f', 3)
+                 : QCoreApplication::translate("PlanSummary", "Too narrow");
+    case PlanStatus::Timeout:
+      return QCoreApplication::translate("PlanSummary", "Timed out");
+    case PlanStatus::InvalidParameters:
+      return QCoreApplication::translate("PlanSummary", "Invalid parameters");
+    case PlanStatus::StartInvalid:
+    case PlanStatus::GoalInvalid:
+    case PlanStatus::Cancelled:
+      break;  // already short: "Start in obstacle (3.5, 4.5)"
+  }
+  return failureText(response);
 }
 
 }  // namespace bd

@@ -43,7 +43,11 @@ QWidget* TrackingPanel::makeSettings() {
   Ui& ui = *m_ui;
   auto* settings = new QGroupBox;
   m_texts.bind([settings] { settings->setTitle(tr("Robot and controller")); });
-  auto* form = new QHBoxLayout(settings);
+  // Two rows (issue #26: in one the form was 1360-1540 px wide and grew a 1024 px window): the
+  // robot and the gains, then the start's offset, the noise and the buttons.
+  auto* rows = new QVBoxLayout(settings);
+  QHBoxLayout* form = new QHBoxLayout;
+  rows->addLayout(form);
   const auto spin = [&](double lo, double hi, double value, int decimals, double step, TextFn tip) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
@@ -80,6 +84,9 @@ QWidget* TrackingPanel::makeSettings() {
   labelled([] { return tr("k1"); }, ui.k1);
   labelled([] { return tr("k2"); }, ui.k2);
   labelled([] { return tr("k3"); }, ui.k3);
+  form->addStretch(1);
+  form = new QHBoxLayout;
+  rows->addLayout(form);
   ui.offsetX = spin(-5, 5, 0, 3, 0.05, [] { return tr("Initial offset in x (m)"); });
   ui.offsetY = spin(-5, 5, 0, 3, 0.05, [] { return tr("Initial offset in y (m)"); });
   ui.offsetTheta = spin(-M_PI, M_PI, 0, 3, 0.05, [] { return tr("Initial heading offset (rad)"); });
@@ -118,7 +125,7 @@ QWidget* TrackingPanel::makeMetrics() {
   m_table->setObjectName("metricsTable");
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  m_table->setMinimumHeight(170);
+  m_table->setMinimumHeight(120);
   ui.summary = new QLabel;
   m_texts.bind([this] {
     Ui& ui = *m_ui;

@@ -55,7 +55,7 @@ QCustomPlot* newPlot() {
   plot->plotLayout()->clear();
   plot->setAutoAddPlottableToLegend(false);
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  plot->setMinimumSize(480, 360);
+  plot->setMinimumSize(320, 200);  // issue #26: smaller docks scroll rather than grow the window
   plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
   return plot;
 }

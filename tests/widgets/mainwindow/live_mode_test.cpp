@@ -16,6 +16,7 @@
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 
 namespace bd {
 namespace {
@@ -78,6 +79,15 @@ TEST_F(LiveModeTest, TheWarehouseMapPlansWhenTheGoalIsReleased) {  // #13
   ASSERT_FALSE(onRack.isNull());
   QTest::mouseClick(canvas, Qt::LeftButton, {}, onRack);
   EXPECT_EQ(window.planController()->latestId(), before + 1);
+  // Issue #26: Undo re-plans like any other edit, and the plan is drawn stale until it arrives.
+  waitIdle(window);
+  ASSERT_FALSE(canvas->isPlanStale());
+  doc->undoStack()->undo();
+  EXPECT_NE(doc->goal(), target);  // the goal's move undone
+  EXPECT_EQ(window.planController()->latestId(), before + 2);
+  EXPECT_TRUE(canvas->isPlanStale());
+  waitIdle(window);
+  EXPECT_FALSE(canvas->isPlanStale());
 }
 
 TEST_F(LiveModeTest, SlowRePlansSwitchLiveModeToOnRelease) {  // #13
@@ -96,8 +106,11 @@ TEST_F(LiveModeTest, SlowRePlansSwitchLiveModeToOnRelease) {  // #13
   EXPECT_FALSE(window.liveMode());
   EXPECT_TRUE(window.plansOnRelease());
   const quint64 before = window.planController()->latestId();
-  window.document()->moveGoal({40.5, 5.5});
+  window.planSession()->editStarted();  // a drag: its changes wait for its end
+  window.document()->moveGoal({40.5, 5.5}, window.document()->beginStroke());
   EXPECT_EQ(window.planController()->latestId(), before);
+  window.planSession()->editFinished();
+  EXPECT_EQ(window.planController()->latestId(), before + 1);
 }
 
 TEST_F(LiveModeTest, FastRePlansStayLive) {  // #13

@@ -113,8 +113,9 @@ TEST_F(MainWindowTest, LiveModeTurnsOffForLargeMapsAndF5StillPlans) {
   while (window.planController()->isBusy())
     spy.wait(100);
   spy.clear();
-  window.document()->moveGoal({30.5, 30.5});
-  EXPECT_FALSE(spy.wait(200));  // no live re-plan
+  window.planSession()->editStarted();  // a drag: no live re-plan during it
+  window.document()->moveGoal({30.5, 30.5}, window.document()->beginStroke());
+  EXPECT_FALSE(spy.wait(200));
   window.plan();
   ASSERT_TRUE(spy.wait(5000));
   EXPECT_EQ(spy.last().at(0).value<PlanResponse>().problem.goal, (Point2{30.5, 30.5}));

@@ -50,15 +50,17 @@ TEST_F(PlanSessionTest, AnOpenedMapIsPlannedAtOnceAndItsPlanIsCurrent) {
 TEST_F(PlanSessionTest, AnEditMakesThePlanStaleUntilItIsPlannedAgain) {
   load(40);
   waitForPlan();
-  m_session.setLiveMode(false);  // on release: the edit alone plans nothing
+  m_session.setLiveMode(false);  // on release: an edit during a drag plans nothing
   QSignalSpy stale(&m_session, &PlanSession::staleChanged);
   const quint64 before = m_session.controller()->latestId();
-  m_document.moveGoal({20.5, 20.5});
+  m_session.editStarted();
+  m_document.moveGoal({20.5, 20.5}, m_document.beginStroke());
   EXPECT_TRUE(m_session.isStale());
   ASSERT_EQ(stale.size(), 1);
   EXPECT_TRUE(stale.last().at(0).toBool());
   EXPECT_EQ(m_session.controller()->latestId(), before);
-  m_session.plan();
+  m_session.editFinished();  // the drag's end plans
+  EXPECT_EQ(m_session.controller()->latestId(), before + 1);
   waitForPlan();
   EXPECT_FALSE(m_session.isStale());
   ASSERT_EQ(stale.size(), 2);
@@ -80,9 +82,46 @@ TEST_F(PlanSessionTest, LiveModePlansEveryEditAndOnReleasePlansWhenTheDragEnds) 
   m_session.setLiveWanted(true);
   m_session.editFinished();  // nothing changed since the last plan
   EXPECT_EQ(m_session.controller()->latestId(), before + 1);
+  m_session.editStarted();
   m_document.moveGoal({25.5, 25.5});
+  EXPECT_EQ(m_session.controller()->latestId(), before + 1);  // not during the drag
   m_session.editFinished();
   EXPECT_EQ(m_session.controller()->latestId(), before + 2);
+}
+
+// Issue #26: on release (a large map, slow re-plans), only a drag's changes wait for its end;
+// Undo, Redo and the panels' edits are planned at once, and the plan is stale until it arrives.
+TEST_F(PlanSessionTest, OnReleaseUndoAndRedoPlanAtOnce) {
+  load(40);
+  waitForPlan();
+  m_session.setLiveMode(false);
+  ASSERT_TRUE(m_session.plansOnRelease());
+  m_session.editStarted();
+  m_document.paintCells({{10, 10}, {11, 10}}, CellState::Occupied, m_document.beginStroke());
+  m_session.editFinished();
+  waitForPlan();
+  ASSERT_FALSE(m_session.isStale());
+  quint64 before = m_session.controller()->latestId();
+  m_document.undoStack()->undo();
+  EXPECT_TRUE(m_session.isStale());
+  EXPECT_EQ(m_session.controller()->latestId(), before + 1);
+  waitForPlan();
+  EXPECT_FALSE(m_session.isStale());
+  before = m_session.controller()->latestId();
+  m_document.undoStack()->redo();
+  EXPECT_TRUE(m_session.isStale());
+  EXPECT_EQ(m_session.controller()->latestId(), before + 1);
+  waitForPlan();
+  EXPECT_FALSE(m_session.isStale());
+  before = m_session.controller()->latestId();
+  m_document.changeParameter("block", "12");  // a panel's edit: one step, planned at once
+  EXPECT_EQ(m_session.controller()->latestId(), before + 1);
+  m_session.setLiveWanted(false);  // live mode off: only F5 plans
+  before = m_session.controller()->latestId();
+  waitForPlan();
+  m_document.undoStack()->undo();
+  EXPECT_EQ(m_session.controller()->latestId(), before);
+  EXPECT_TRUE(m_session.isStale());
 }
 
 TEST_F(PlanSessionTest, AMapOfAnotherSizeDropsThePlanAndALargeOnePlansOnRelease) {

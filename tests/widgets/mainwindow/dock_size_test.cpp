@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: MIT
+// Issue #26: no dock grows the window past the size it was given (opening the Tracking dock grew
+// a 1600 x 1000 window to 1066 px and a 1024 x 768 one to 1360-1540 x 1066; the Fill dock a
+// 1024 x 768 one to 1024 x 793): every dock, in English, German and Arabic, at both sizes.
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "tests/widgets/scripted_prompter.h"
+#include "tests/widgets/test_window.h"
+#include "widgets/document/map_document.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/translation.h"
+
+namespace bd {
+namespace {
+
+class DockSizeTest : public ::testing::Test {
+ protected:
+  ~DockSizeTest() override { setLanguage(QStringLiteral("en")); }
+  QTemporaryDir m_dir;
+  test::ScriptedPrompter m_prompter;
+};
+
+TEST_F(DockSizeTest, NoDockGrowsTheWindowPastTheSizeItWasGiven) {  // #26
+  const char* docks[] = {"toolsDock", "parametersDock", "historyDock", "trackingDock",
+                         "fillDock",  "compareDock",    "robotDock"};
+  const QSize sizes[] = {{1024, 768}, {1600, 1000}};
+  for (const char* language : {"en", "de", "ar"}) {
+    setLanguage(QString::fromLatin1(language));
+    for (const QSize& size : sizes) {
+      for (const char* name : docks) {
+        SCOPED_TRACE(std::string(language) + " " + name + " at " + std::to_string(size.width()) +
+                     "x" + std::to_string(size.height()));
+        MainWindow window(test::windowOptions(m_prompter, m_dir.path()));
+        window.document()->load(OccupancyGrid(100, 100), {5.5, 5.5}, {90.5, 90.5}, "fake", {}, {});
+        window.resize(size);
+        window.show();
+        auto* dock = window.findChild<QDockWidget*>(QString::fromLatin1(name));
+        ASSERT_NE(dock, nullptr);
+        dock->show();
+        dock->raise();
+        QApplication::processEvents();
+        QTest::qWait(20);
+        EXPECT_EQ(window.size(), size);
+        EXPECT_LE(window.minimumSizeHint().width(), size.width());
+        EXPECT_LE(window.minimumSizeHint().height(), size.height());
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bd
