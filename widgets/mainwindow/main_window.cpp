@@ -44,25 +44,32 @@ namespace bd {
 
 namespace {
 
-// A dock's contents in a scroll area that asks for the contents' own size but needs almost none:
-// a dock smaller than its contents scrolls them instead of growing the window (issue #26: the
-// Tracking dock grew a 1600 x 1000 window to 1066 px, past a 1000 px screen).
+// A dock's contents in a scroll area that asks for the contents' own size, up to half the window
+// (the canvas keeps the other half), but needs almost none: a dock smaller than its contents
+// scrolls them instead of growing the window (issue #26: the Tracking dock grew a 1600 x 1000
+// window to 1066 px, past a 1000 px screen).
 class DockScrollArea : public QScrollArea {
  public:
-  explicit DockScrollArea(QWidget* parent) : QScrollArea(parent) {
+  DockScrollArea(QWidget* window, QWidget* parent) : QScrollArea(parent), m_window(window) {
     setFrameShape(QFrame::NoFrame);
     setWidgetResizable(true);
   }
   QSize sizeHint() const override {
-    return widget() ? widget()->sizeHint().expandedTo(QSize(0, 0)) : QScrollArea::sizeHint();
+    if (!widget())
+      return QScrollArea::sizeHint();
+    const QSize half = m_window->size() / 2;
+    return widget()->sizeHint().boundedTo(half.isEmpty() ? QSize(640, 480) : half);
   }
+
+ private:
+  QWidget* m_window;
 };
 
-void scrollWhenCramped(QDockWidget* dock) {
+void scrollWhenCramped(QWidget* window, QDockWidget* dock) {
   QWidget* contents = dock->widget();
   if (!contents || qobject_cast<QAbstractScrollArea*>(contents))  // History scrolls itself
     return;
-  auto* scroll = new DockScrollArea(dock);
+  auto* scroll = new DockScrollArea(window, dock);
   scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
   scroll->setWidget(contents);
   dock->setWidget(scroll);
@@ -280,7 +287,7 @@ void MainWindow::createDocks() {
           });
   createRobotDock();
   for (QDockWidget* dock : findChildren<QDockWidget*>())
-    scrollWhenCramped(dock);
+    scrollWhenCramped(this, dock);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -94,6 +94,8 @@ void MainWindow::showZoom(double zoom) {
 void MainWindow::showPlanStatus(const PlanResponse& response) {
   const QString planner = QString::fromStdString(response.plannerName);
   m_planLabel->setText(QStringLiteral("%1: %2").arg(planner, shortStatusText(response)));
+  // Short enough to keep whole: the cursor read-out and a status message give way to it.
+  m_planLabel->setMinimumWidth(m_planLabel->sizeHint().width());
   QString details = QStringLiteral("%1: %2").arg(planner, statusText(response));
   const QString message = QString::fromStdString(response.result.message);
   if (!message.isEmpty() && !details.contains(message))

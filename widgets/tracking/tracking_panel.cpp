@@ -125,7 +125,7 @@ QWidget* TrackingPanel::makeMetrics() {
   m_table->setObjectName("metricsTable");
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  m_table->setMinimumHeight(120);
+  m_table->setMinimumHeight(100);
   ui.summary = new QLabel;
   m_texts.bind([this] {
     Ui& ui = *m_ui;

@@ -55,7 +55,8 @@ QCustomPlot* newPlot() {
   plot->plotLayout()->clear();
   plot->setAutoAddPlottableToLegend(false);
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  plot->setMinimumSize(320, 200);  // issue #26: smaller docks scroll rather than grow the window
+  // Three rows of plots (issue #26: at 480 x 360 a 1024 x 768 window grew; a smaller dock scrolls).
+  plot->setMinimumSize(320, 300);
   plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
   return plot;
 }

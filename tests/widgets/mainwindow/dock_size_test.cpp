@@ -45,7 +45,8 @@ TEST_F(DockSizeTest, NoDockGrowsTheWindowPastTheSizeItWasGiven) {  // #26
         dock->raise();
         QApplication::processEvents();
         QTest::qWait(20);
-        EXPECT_EQ(window.size(), size);
+        EXPECT_EQ(window.width(), size.width());
+        EXPECT_EQ(window.height(), size.height());
         EXPECT_LE(window.minimumSizeHint().width(), size.width());
         EXPECT_LE(window.minimumSizeHint().height(), size.height());
       }
