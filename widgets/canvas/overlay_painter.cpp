@@ -57,15 +57,23 @@ QRectF overlayLegendBox(const QSizeF& size, const OverlayPaths& paths, const QRe
   constexpr double kMargin = 8;
   const double left = area.left() + kMargin, right = area.right() - kMargin - size.width();
   const double top = area.top() + kMargin, bottom = area.bottom() - kMargin - size.height();
+  // The paths sampled every 10 output pixels along their segments (a long straight segment
+  // has no waypoint under the box but still runs under it).
   auto pointsUnder = [&](const QRectF& box) {
     int n = 0;
     for (const OverlayPath& overlay : paths)
-      for (const Point2& p : overlay.path)
-        n += box.contains(map.topLeft() + QPointF(p.x, p.y) * scale) ? 1 : 0;
+      for (std::size_t i = 0; i < overlay.path.size(); ++i) {
+        const Point2 a = overlay.path[i], b = i + 1 < overlay.path.size() ? overlay.path[i + 1] : a;
+        const int steps = std::max(1, static_cast<int>(distance(a, b) * scale / 10.0));
+        for (int k = 0; k < steps; ++k) {
+          const Point2 p = a + (b - a) * (double(k) / steps);
+          n += box.contains(map.topLeft() + QPointF(p.x, p.y) * scale) ? 1 : 0;
+        }
+      }
     return n;
   };
   // Bottom left first (the top is where the canvas says why a plan failed), then bottom right,
-  // top left, top right; the first that covers least of the map wins, a path point counting as
+  // top left, top right; the first that covers least of the map wins, a path sample counting as
   // much as a square of 20 output pixels.
   const QPointF corners[] = {{left, bottom}, {right, bottom}, {left, top}, {right, top}};
   QRectF best;
