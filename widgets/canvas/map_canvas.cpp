@@ -56,7 +56,10 @@ MapCanvas::MapCanvas(MapDocument* document, QWidget* parent)
     }
     update();
   });
-  connect(document, &MapDocument::startGoalChanged, this, qOverload<>(&QWidget::update));
+  connect(document, &MapDocument::startGoalChanged, this, [this] {
+    placeBannerBar();  // out of the markers' way
+    update();
+  });
   connect(document, &MapDocument::parametersChanged, this, qOverload<>(&QWidget::update));
 }
 
@@ -112,9 +115,19 @@ void MapCanvas::placeBannerBar() {
     return;
   }
   m_bannerBar->adjustSize();
+  // Under the banner: centred, else at its left or its right end, whichever hides no marker.
   QRect bar(QPoint(0, 0), m_bannerBar->sizeHint());
-  bar.moveCenter(QPoint(int(banner.box.center().x()), 0));
   bar.moveTop(int(banner.box.bottom()) + 6);
+  const auto hidesAMarker = [&](const QRect& r) {
+    const QRect near = r.adjusted(-12, -12, 12, 12);
+    return near.contains(mapToWidget(m_document->start()).toPoint()) ||
+           near.contains(mapToWidget(m_document->goal()).toPoint());
+  };
+  bar.moveCenter(QPoint(int(banner.box.center().x()), bar.center().y()));
+  if (hidesAMarker(bar))
+    bar.moveLeft(int(banner.box.left()));
+  if (hidesAMarker(bar))
+    bar.moveRight(int(banner.box.right()));
   m_bannerBar->setGeometry(bar);
   m_bannerBar->show();
   m_bannerBar->raise();
@@ -238,6 +251,7 @@ void MapCanvas::zoomAround(double zoom, QPointF anchor) {
   m_offset = anchor - QPointF(fixed.x, fixed.y) * m_zoom;
   m_autoFit = false;
   emit zoomChanged(m_zoom);
+  placeBannerBar();
   update();
 }
 
@@ -252,6 +266,7 @@ void MapCanvas::fitToWindow() {
   m_offset = QPointF((width() - map.width() * m_zoom) / 2, (height() - map.height() * m_zoom) / 2);
   m_autoFit = true;
   emit zoomChanged(m_zoom);
+  placeBannerBar();
   update();
 }
 

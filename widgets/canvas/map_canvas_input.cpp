@@ -65,6 +65,7 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
       m_offset += event->position() - m_lastPan;
       m_lastPan = event->position();
       m_autoFit = false;
+      placeBannerBar();
       update();
       return;
     case Drag::Start:
