@@ -5,6 +5,8 @@
 // overlay) and map_canvas_input.cpp (mouse, wheel and keys).
 #include "widgets/canvas/map_canvas.h"
 
+#include <QHBoxLayout>
+#include <QToolButton>
 #include <algorithm>
 #include <cmath>
 
@@ -54,7 +56,10 @@ MapCanvas::MapCanvas(MapDocument* document, QWidget* parent)
     }
     update();
   });
-  connect(document, &MapDocument::startGoalChanged, this, qOverload<>(&QWidget::update));
+  connect(document, &MapDocument::startGoalChanged, this, [this] {
+    placeBannerBar();  // out of the markers' way
+    update();
+  });
   connect(document, &MapDocument::parametersChanged, this, qOverload<>(&QWidget::update));
 }
 
@@ -76,7 +81,56 @@ void MapCanvas::setTool(AbstractTool* tool) {
 void MapCanvas::setPlan(const PlanResponse& response) {
   m_plan = response;
   m_driven.clear();
+  placeBannerBar();
   update();
+}
+
+void MapCanvas::setBannerActions(const QList<QAction*>& actions) {
+  if (m_bannerBar)
+    m_bannerBar->deleteLater();  // its button may be the one being clicked
+  m_bannerBar = nullptr;
+  if (!actions.isEmpty()) {
+    m_bannerBar = new QWidget(this);
+    m_bannerBar->setObjectName(QStringLiteral("bannerActions"));
+    auto* layout = new QHBoxLayout(m_bannerBar);
+    layout->setContentsMargins(0, 0, 0, 0);
+    for (QAction* action : actions) {
+      auto* button = new QToolButton(m_bannerBar);
+      button->setDefaultAction(action);
+      button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+      layout->addWidget(button);
+    }
+  }
+  placeBannerBar();
+}
+
+// Centred under the banner; hidden with it and while the plan is stale (its fixes are of a map
+// that changed).
+void MapCanvas::placeBannerBar() {
+  if (!m_bannerBar)
+    return;
+  const Banner banner = failureBanner(rect());
+  if (banner.text.isEmpty() || m_planStale) {
+    m_bannerBar->hide();
+    return;
+  }
+  m_bannerBar->adjustSize();
+  // Under the banner: centred, else at its left or its right end, whichever hides no marker.
+  QRect bar(QPoint(0, 0), m_bannerBar->sizeHint());
+  bar.moveTop(int(banner.box.bottom()) + 6);
+  const auto hidesAMarker = [&](const QRect& r) {
+    const QRect near = r.adjusted(-12, -12, 12, 12);
+    return near.contains(mapToWidget(m_document->start()).toPoint()) ||
+           near.contains(mapToWidget(m_document->goal()).toPoint());
+  };
+  bar.moveCenter(QPoint(int(banner.box.center().x()), bar.center().y()));
+  if (hidesAMarker(bar))
+    bar.moveLeft(int(banner.box.left()));
+  if (hidesAMarker(bar))
+    bar.moveRight(int(banner.box.right()));
+  m_bannerBar->setGeometry(bar);
+  m_bannerBar->show();
+  m_bannerBar->raise();
 }
 
 void MapCanvas::setOverlayPaths(OverlayPaths paths) {
@@ -129,8 +183,17 @@ void MapCanvas::setMissionCurrent(int index) {
   update();
 }
 
+void MapCanvas::setPlanStale(bool stale) {
+  if (stale == m_planStale)
+    return;
+  m_planStale = stale;
+  placeBannerBar();
+  update();
+}
+
 void MapCanvas::clearPlan() {
   m_plan.reset();
+  placeBannerBar();
   update();
 }
 
@@ -188,6 +251,7 @@ void MapCanvas::zoomAround(double zoom, QPointF anchor) {
   m_offset = anchor - QPointF(fixed.x, fixed.y) * m_zoom;
   m_autoFit = false;
   emit zoomChanged(m_zoom);
+  placeBannerBar();
   update();
 }
 
@@ -202,6 +266,7 @@ void MapCanvas::fitToWindow() {
   m_offset = QPointF((width() - map.width() * m_zoom) / 2, (height() - map.height() * m_zoom) / 2);
   m_autoFit = true;
   emit zoomChanged(m_zoom);
+  placeBannerBar();
   update();
 }
 
@@ -216,6 +281,7 @@ void MapCanvas::setBlockGridVisible(bool visible) {
 }
 
 void MapCanvas::resizeEvent(QResizeEvent*) {
+  placeBannerBar();
   if (m_autoFit) {
     fitToWindow();
     m_autoFit = true;

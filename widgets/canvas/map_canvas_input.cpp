@@ -46,11 +46,13 @@ void MapCanvas::mousePressEvent(QMouseEvent* event) {
     if (marker != Drag::None) {
       m_drag = marker;
       m_markerDrag = m_document->beginStroke();
+      emit editStarted();
       return;
     }
   }
   if (m_tool) {
     m_drag = Drag::Tool;
+    emit editStarted();
     m_tool->mousePressed(toolEvent(event));
   }
 }
@@ -63,6 +65,7 @@ void MapCanvas::mouseMoveEvent(QMouseEvent* event) {
       m_offset += event->position() - m_lastPan;
       m_lastPan = event->position();
       m_autoFit = false;
+      placeBannerBar();
       update();
       return;
     case Drag::Start:

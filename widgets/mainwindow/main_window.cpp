@@ -11,6 +11,7 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QLabel>
+#include <QScrollArea>
 #include <QUndoView>
 
 #include "planner/core/input_error.h"
@@ -40,6 +41,41 @@
 #include "widgets/tracking/tracking_panel.h"
 
 namespace bd {
+
+namespace {
+
+// A dock's contents in a scroll area that asks for the contents' own size, up to half the window
+// (the canvas keeps the other half), but needs almost none: a dock smaller than its contents
+// scrolls them instead of growing the window (issue #26: the Tracking dock grew a 1600 x 1000
+// window to 1066 px, past a 1000 px screen).
+class DockScrollArea : public QScrollArea {
+ public:
+  DockScrollArea(QWidget* window, QWidget* parent) : QScrollArea(parent), m_window(window) {
+    setFrameShape(QFrame::NoFrame);
+    setWidgetResizable(true);
+  }
+  QSize sizeHint() const override {
+    if (!widget())
+      return QScrollArea::sizeHint();
+    const QSize half = m_window->size() / 2;
+    return widget()->sizeHint().boundedTo(half.isEmpty() ? QSize(640, 480) : half);
+  }
+
+ private:
+  QWidget* m_window;
+};
+
+void scrollWhenCramped(QWidget* window, QDockWidget* dock) {
+  QWidget* contents = dock->widget();
+  if (!contents || qobject_cast<QAbstractScrollArea*>(contents))  // History scrolls itself
+    return;
+  auto* scroll = new DockScrollArea(window, dock);
+  scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
+  scroll->setWidget(contents);
+  dock->setWidget(scroll);
+}
+
+}  // namespace
 
 MainWindow::MainWindow() : MainWindow(Options{}) {}
 
@@ -164,6 +200,8 @@ void MainWindow::retranslateUi() {
     m_planLabel->setText(tr("Planning..."));
   else if (const auto& plan = m_session->current())
     showPlanStatus(*plan);
+  if (const auto& plan = m_session->current())
+    showRobotFixes(*plan);  // the buttons' texts in the language of the moment
   showDocumentRobot();  // the Robot panel names the robot in the language of the moment
   m_canvas->update();   // the failure banner is drawn in the language of the moment
 }
@@ -248,6 +286,8 @@ void MainWindow::createDocks() {
               QTimer::singleShot(0, this, updateTracking);
           });
   createRobotDock();
+  for (QDockWidget* dock : findChildren<QDockWidget*>())
+    scrollWhenCramped(this, dock);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
