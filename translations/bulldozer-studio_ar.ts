@@ -251,7 +251,7 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
         <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (مراحل البحث مع فحص الممرّ والمسار المشدود) أو paper (بناء البحث بعينه: لا فحص للممرّ ولا مسار مشدود، أيًّا كانت قيمتا ‎--corridor و‎--taut)</translation>
     </message>
@@ -919,7 +919,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+129"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -1016,7 +1016,7 @@ Kuffner and LaValle 2000.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location line="+131"/>
         <location line="+1"/>
         <source>id</source>
         <translation>المعرّف</translation>
@@ -1058,17 +1058,22 @@ Kuffner and LaValle 2000.</source>
         <translation>غير قابلة للعبور</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+2"/>
+        <source>no route to the goal</source>
+        <translation>لا طريق إلى الهدف</translation>
+    </message>
+    <message>
+        <location line="+54"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-282"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+281"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>
@@ -1315,24 +1320,24 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
-        <source>Before fill</source>
-        <translation>قبل الردم</translation>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+122"/>
+        <source>Pixel potential</source>
+        <translation>الجهد لكل بكسل</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>بعد الردم (الكتل)</translation>
+        <source>Block values at this step</source>
+        <translation>قيم الكتل في هذه الخطوة</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Before fill: the potential at every pixel.
-After fill: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>قبل الردم: الجهد عند كل بكسل.
-بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+        <source>Pixel potential: the potential at every pixel, before any fill.
+Block values at this step: each block&apos;s value at the stepper&apos;s step (its mean before the fill, raised as the fill goes on), as the planner sees them.</source>
+        <translation>الجهد لكل بكسل: الجهد عند كل بكسل، قبل أي ملء.
+قيم الكتل في هذه الخطوة: قيمة كل كتلة عند خطوة المتحكم بالخطوات (متوسطها قبل الملء، وترتفع مع تقدم الملء)، كما يراها المخطِّط.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>خطّي</translation>
     </message>
@@ -1368,13 +1373,13 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
+        <location line="+318"/>
         <location line="+71"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-338"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>
@@ -1384,7 +1389,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>(%1، %2)  %3</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+213"/>
         <source>Field 2-D</source>
         <translation>الحقل ثنائي الأبعاد</translation>
     </message>
@@ -1408,17 +1413,17 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+1"/>
-        <source>Filled blocks</source>
-        <translation>الكتل بعد الردم</translation>
+        <source>Block values at this step</source>
+        <translation>قيم الكتل في هذه الخطوة</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Raw: the potential at every pixel.
 Block averages: each block&apos;s mean before the fill.
-Filled: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>الخام: الجهد عند كل بكسل.
-متوسطات الكتل: متوسط كل كتلة قبل الردم.
-بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+Block values at this step: the block values at the stepper&apos;s step, as the planner sees them.</source>
+        <translation>خام: الجهد عند كل بكسل.
+متوسطات الكتل: متوسط كل كتلة قبل الملء.
+قيم الكتل في هذه الخطوة: قيم الكتل عند خطوة المتحكم بالخطوات، كما يراها المخطِّط.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1457,7 +1462,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+175"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>
@@ -1571,12 +1576,12 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>سرعة المرور على الخطوات عند التشغيل</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+147"/>
         <source>Path step %1 of %2: %3</source>
         <translation>خطوة المسار %1 من %2: %3</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-148"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
     </message>

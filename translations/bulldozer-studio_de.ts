@@ -251,7 +251,7 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
         <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (die Stufen des Papers, die Korridorprüfung und der gespannte Pfad) oder paper (genau die Konstruktion des Papers: keine Korridorprüfung, kein gespannter Pfad, unabhängig von --corridor und --taut)</translation>
     </message>
@@ -919,7 +919,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+129"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -1012,7 +1012,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+123"/>
+        <location line="+131"/>
         <location line="+1"/>
         <source>id</source>
         <translation>ID</translation>
@@ -1054,17 +1054,22 @@ Kuffner und LaValle 2000.</translation>
         <translation>unpassierbar</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+2"/>
+        <source>no route to the goal</source>
+        <translation>kein Weg zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+54"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-282"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+281"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>
@@ -1311,24 +1316,24 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
-        <source>Before fill</source>
-        <translation>Vor dem Auffüllen</translation>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+122"/>
+        <source>Pixel potential</source>
+        <translation>Potential je Pixel</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>Nach dem Auffüllen (Blöcke)</translation>
+        <source>Block values at this step</source>
+        <translation>Blockwerte in diesem Schritt</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Before fill: the potential at every pixel.
-After fill: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>Vor dem Auffüllen: das Potential an jedem Pixel.
-Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+        <source>Pixel potential: the potential at every pixel, before any fill.
+Block values at this step: each block&apos;s value at the stepper&apos;s step (its mean before the fill, raised as the fill goes on), as the planner sees them.</source>
+        <translation>Potential je Pixel: das Potential an jedem Pixel, vor jeder Füllung.
+Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittreglers (sein Mittelwert vor der Füllung, angehoben, während die Füllung fortschreitet), wie der Planer sie sieht.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>Linear</translation>
     </message>
@@ -1364,13 +1369,13 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
+        <location line="+318"/>
         <location line="+71"/>
         <source>potential</source>
         <translation>Potential</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-338"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1, %2)  Block %3  %4</translation>
     </message>
@@ -1380,7 +1385,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>(%1, %2)  %3</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+213"/>
         <source>Field 2-D</source>
         <translation>Feld 2-D</translation>
     </message>
@@ -1404,17 +1409,17 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+1"/>
-        <source>Filled blocks</source>
-        <translation>Aufgefüllte Blöcke</translation>
+        <source>Block values at this step</source>
+        <translation>Blockwerte in diesem Schritt</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Raw: the potential at every pixel.
 Block averages: each block&apos;s mean before the fill.
-Filled: the block values at the current step of the fill, as the planner sees them.</source>
+Block values at this step: the block values at the stepper&apos;s step, as the planner sees them.</source>
         <translation>Roh: das Potential an jedem Pixel.
-Blockmittelwerte: der Mittelwert jedes Blocks vor dem Auffüllen.
-Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+Blockmittel: der Mittelwert jedes Blocks vor der Füllung.
+Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie der Planer sie sieht.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1453,7 +1458,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+175"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>
@@ -1567,12 +1572,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+147"/>
         <source>Path step %1 of %2: %3</source>
         <translation>Pfadschritt %1 von %2: %3</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-148"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>

@@ -64,6 +64,7 @@ void BlockView::setBlockLayout(const BlockLayout& layout) {
   m_layout = layout;
   m_values.assign(layout.nodeCount(), 0.0);
   m_minima.clear();
+  m_unreachable.clear();
   m_highlight = 0;
   m_neighbours.clear();
   m_descentStart = 0;
@@ -89,6 +90,20 @@ void BlockView::setValues(const std::vector<double>& values) {
     m_high = std::max(m_high, m_values[id - 1]);
   }
   update();
+}
+
+void BlockView::setUnreachable(const std::vector<int>& nodes) {
+  m_unreachable = nodes;
+  std::sort(m_unreachable.begin(), m_unreachable.end());
+  update();
+}
+
+std::vector<int> BlockView::outlinedMinima() const {
+  std::vector<int> out;
+  for (int id : m_minima)
+    if (!std::binary_search(m_unreachable.begin(), m_unreachable.end(), id))
+      out.push_back(id);
+  return out;
 }
 
 void BlockView::setHighlight(int block, const std::vector<int>& neighbours) {
@@ -290,6 +305,13 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     p.setPen(gridPen);
     p.setBrush(fillFor(id));
     p.drawRect(r);
+    for (int part : m_layout.partsOf(id))  // a pocket the fill cannot reach: hatched
+      if (std::binary_search(m_unreachable.begin(), m_unreachable.end(), part)) {
+        p.setPen(Qt::NoPen);
+        p.setBrush(QBrush(palette::impassable(), Qt::BDiagPattern));
+        p.drawRect(r);
+        break;
+      }
     if (!labelled)
       continue;
     const QRectF top(r.x(), r.y() + r.height() * 0.08, r.width(), r.height() * 0.44);
@@ -312,7 +334,7 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
 
   const double inset = std::max(1.5, cell * 0.05);
   p.setBrush(Qt::NoBrush);
-  for (int id : m_minima) {
+  for (int id : outlinedMinima()) {
     p.setPen(QPen(palette::minimum(), std::max(2.0, cell * 0.06)));
     // Inset twice as far as the other outlines, so a minimum that is also a neighbour shows both.
     p.drawRect(
@@ -385,10 +407,11 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     p.drawText(QPointF(x, y + 12), descentText());
   }
   y += 20;
-  auto entry = [&](QColor colour, Qt::PenStyle style, bool filled, const QString& text) {
+  auto entry = [&](QColor colour, Qt::PenStyle style, bool filled, const QString& text,
+                   Qt::BrushStyle fill = Qt::SolidPattern) {
     const QRectF swatch(x, y + 2, 14, 12);
     p.setPen(QPen(colour, 2.0, style));
-    p.setBrush(filled ? QBrush(colour) : QBrush(Qt::NoBrush));
+    p.setBrush(filled ? QBrush(colour, fill) : QBrush(Qt::NoBrush));
     p.drawRect(swatch);
     p.setPen(palette().color(QPalette::Text));
     p.drawText(QPointF(x + 19, y + 12), text);
@@ -406,6 +429,9 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
   entry(palette::neighbour(), Qt::DashLine, false, tr("its neighbours"));
   entry(palette::goal(), Qt::SolidLine, false, tr("goal"));
   entry(palette::impassable(), Qt::SolidLine, true, tr("impassable"));
+  if (!m_unreachable.empty())
+    entry(palette::impassable(), Qt::SolidLine, true, tr("no route to the goal"),
+          Qt::BDiagPattern);
 }
 
 void BlockView::paintOverlay(QPainter& p, double cell) const {

@@ -34,6 +34,13 @@ class BlockView : public QWidget {
   int highlightedBlock() const { return m_highlight; }
   const std::vector<int>& highlightedNeighbours() const { return m_neighbours; }
   const std::vector<int>& localMinima() const { return m_minima; }
+  // Passable nodes with no route to the goal (FillResult::unreachable): the fill cannot raise
+  // them, so they are hatched as pockets instead of outlined as minima (#26: on the warehouse
+  // the red outlines stayed after the fill).
+  void setUnreachable(const std::vector<int>& nodes);
+  const std::vector<int>& unreachable() const { return m_unreachable; }
+  // The minima outlined in red: localMinima() without the unreachable pockets.
+  std::vector<int> outlinedMinima() const;
   // The block-level descent plain APF would take from `block` (0 = none shown) over the values
   // shown: drawn as a line, ending in a red cross where it is trapped.
   void setDescentStart(int block);
@@ -90,6 +97,7 @@ class BlockView : public QWidget {
   BlockLayout m_layout;
   std::vector<double> m_values;
   std::vector<int> m_minima;
+  std::vector<int> m_unreachable;  // ascending
   int m_highlight = 0;
   bool m_highlightIsDescent = false;
   std::vector<int> m_neighbours;

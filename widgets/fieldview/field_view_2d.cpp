@@ -29,6 +29,7 @@ struct FieldView2D::Impl {
   FieldStage stage = FieldStage::BeforeFill;
   FieldScale scale = FieldScale::Clipped;
   bool gridVisible = true;
+  bool pathVisible = true;
   std::vector<double> stepValues;
   int raisedBlock = 0;
   std::vector<int> neighbours;
@@ -116,11 +117,14 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   m_impl->scaleBox->setCurrentIndex(static_cast<int>(m_impl->scale));
   m_impl->gridBox = new QCheckBox(this);
   m_texts.bind([this] {
-    m_impl->stageBox->setItemText(0, tr("Before fill"));
-    m_impl->stageBox->setItemText(1, tr("After fill (blocks)"));
+    // What is drawn, not when: the stepper says which step (#26: "After fill (blocks)" stood
+    // beside "Step 0: before the fill"). Stepping past step 0 picks the block values.
+    m_impl->stageBox->setItemText(0, tr("Pixel potential"));
+    m_impl->stageBox->setItemText(1, tr("Block values at this step"));
     m_impl->stageBox->setToolTip(
-        tr("Before fill: the potential at every pixel.\nAfter fill: the block values at the "
-           "current step of the fill, as the planner sees them."));
+        tr("Pixel potential: the potential at every pixel, before any fill.\nBlock values at this "
+           "step: each block's value at the stepper's step (its mean before the fill, raised as "
+           "the fill goes on), as the planner sees them."));
     m_impl->scaleBox->setItemText(0, tr("Linear"));
     m_impl->scaleBox->setItemText(1, tr("Clipped (95 %)"));
     m_impl->scaleBox->setItemText(2, tr("Logarithmic"));
@@ -377,8 +381,23 @@ QSize FieldView2D::sampleSize() const {
   return {m_impl->shown.width(), m_impl->shown.height()};
 }
 
+void FieldView2D::setPathVisible(bool visible) {
+  if (visible == m_impl->pathVisible)
+    return;
+  m_impl->pathVisible = visible;
+  m_impl->path->setVisible(visible);
+  m_impl->pathCasing->setVisible(visible);
+  m_impl->plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool FieldView2D::pathVisible() const {
+  return m_impl->pathVisible;
+}
+
 QVector<QPointF> FieldView2D::drawnPath() const {
   QVector<QPointF> points;
+  if (!m_impl->pathVisible)
+    return points;
   for (const QCPCurveData& d : *m_impl->path->data())
     points << QPointF(d.key, d.value);
   return points;

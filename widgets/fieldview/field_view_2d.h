@@ -50,7 +50,11 @@ class FieldView2D : public QWidget {
   double shownValue(double x, double y) const;
   // The samples drawn (the view's own resolution, at most about its size in device pixels).
   QSize sampleSize() const;
-  // The path drawn (map pixels) and the colour a marker is drawn in.
+  // Whether the planned path is drawn (the Fill dock draws it at its last step only: before the
+  // fill there is no path yet).
+  void setPathVisible(bool visible);
+  bool pathVisible() const;
+  // The path drawn (map pixels; empty while hidden) and the colour a marker is drawn in.
   QVector<QPointF> drawnPath() const;
   QColor markerColour(markers::Marker kind) const;
   // Where map pixel point (x, y) is drawn, in the coordinates of renderPlot()'s last image.

@@ -84,11 +84,11 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
   m_texts.bind([this] {
     m_fieldBox->setItemText(0, tr("Raw potential"));
     m_fieldBox->setItemText(1, tr("Block averages"));
-    m_fieldBox->setItemText(2, tr("Filled blocks"));
+    m_fieldBox->setItemText(2, tr("Block values at this step"));
     m_fieldBox->setToolTip(
-        tr("Raw: the potential at every pixel.\nBlock averages: each block's "
-           "mean before the fill.\nFilled: the block values at the current "
-           "step of the fill, as the planner sees them."));
+        tr("Raw: the potential at every pixel.\nBlock averages: each block's mean before the "
+           "fill.\nBlock values at this step: the block values at the stepper's step, as the "
+           "planner sees them."));
     m_scaleBox->setItemText(0, tr("Linear"));
     m_scaleBox->setItemText(1, tr("Clipped (95 %)"));
     m_scaleBox->setItemText(2, tr("Logarithmic"));
@@ -234,6 +234,14 @@ void FieldView3D::setStepValues(const std::vector<double>& values) {
     rebuild();
 }
 
+void FieldView3D::setPathVisible(bool visible) {
+  if (visible == m_pathVisible)
+    return;
+  m_pathVisible = visible;
+  if (!m_values.empty())
+    rebuildItems(m_range);
+}
+
 float FieldView3D::heightAt(int i, int j) const {
   const QSurfaceDataProxy* proxy = m_series->dataProxy();
   if (j < 0 || j >= proxy->rowCount() || i < 0 || i >= proxy->columnCount())
@@ -363,7 +371,7 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
   for (int id : m_descent)
     centres.push_back(m_scene.blocks.centreOf(id));
   m_descentLine = lineOf(centres);
-  m_pathLine = lineOf(m_scene.path);
+  m_pathLine = m_pathVisible ? lineOf(m_scene.path) : std::vector<QVector3D>{};
   if (!m_graph)
     return;
   m_graph->removeCustomItems();

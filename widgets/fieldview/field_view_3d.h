@@ -59,6 +59,9 @@ class FieldView3D : public QWidget {
   void setHeightClamp(double clamp);
   double heightClamp() const { return m_clamp; }
   void setStepValues(const std::vector<double>& values);
+  // Whether the planned path rides on the surface (the Fill dock: at its last step only).
+  void setPathVisible(bool visible);
+  bool pathVisible() const { return m_pathVisible; }
 
   // The samples (cols x rows) and the height drawn at sample (i, j) (the series' data), after the
   // scale and the clamp; for tests and the dev renderer.
@@ -100,6 +103,7 @@ class FieldView3D : public QWidget {
   SurfaceField m_field = SurfaceField::Raw;
   FieldScale m_scale = FieldScale::Clipped;
   double m_clamp = 1.0;
+  bool m_pathVisible = true;
   std::vector<double> m_stepValues;
   SampleGrid m_samples;
   Grid2D<double> m_values;  // the shown field at the samples

@@ -82,21 +82,32 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   layout->addWidget(m_stepper);
   layout->addWidget(m_tabs, 1);
   connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::showStep);
-  // Stepping through the fill is about the filled field: a step shown in "before" would show
-  // nothing moving, so the field views switch to the block values once the user steps.
-  connect(m_stepper, &FillStepper::stepChanged, this, [this] {
-    if (m_stepper->step() < m_stepper->stepCount()) {
-      m_field2D->setStage(FieldStage::AfterFill);
-      m_field3D->setStage(FieldStage::AfterFill);
-    }
-  });
+  connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::followStep);
+}
+
+// The views say what the stepper says: step 0 is the pixel potential and no path (there is none
+// before the fill); a later step the block values at it; the path once it is finished, at the
+// last step.
+void FillExplorer::followStep(int k) {
+  const FieldStage stage = k > 0 ? FieldStage::AfterFill : FieldStage::BeforeFill;
+  m_field2D->setStage(stage);
+  m_field3D->setStage(stage);
+  const bool finished = k >= m_stepper->stepCount();
+  m_blocks->setMarkers(m_scene.start, m_scene.goal, finished ? m_scene.path : Path{});
+  m_field2D->setPathVisible(finished);
+  m_field3D->setPathVisible(finished);
 }
 
 void FillExplorer::setScene(const FillScene& scene) {
   m_scene = scene;
   m_blocks->setBlockLayout(scene.blocks);
   m_blocks->setDescentStart(scene.startBlock());
-  m_blocks->setMarkers(scene.start, scene.goal, scene.path);
+  m_blocks->setUnreachable(scene.fill.unreachable);
+  // The colour range only widens while stepping: shown the filled values first, the blocks keep
+  // their colours from step 0 on, as they did when the dock opened at the last step.
+  m_blocks->setValues(scene.fill.values.empty() ? scene.blockValues : scene.fill.values);
+  m_field2D->setPathVisible(false);  // no path before the fill (followStep shows it at the end)
+  m_field3D->setPathVisible(false);
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
   m_path->setMap(scene.obstacles, scene.start, scene.goal);
@@ -104,7 +115,7 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_shownSearch = -1;
   m_lastStage.reset();
   m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
-  // emits stepChanged -> showStep
+  // emits stepChanged(0) -> showStep, followStep
   m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
 }
 

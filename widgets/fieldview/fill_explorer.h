@@ -33,7 +33,7 @@ class FillExplorer : public QWidget {
  public:
   explicit FillExplorer(QWidget* parent = nullptr);
 
-  // Shows a new fill (at its last step).
+  // Shows a new fill, at step 0 (before the fill).
   void setScene(const FillScene& scene);
   const FillScene& scene() const { return m_scene; }
 
@@ -61,6 +61,7 @@ class FillExplorer : public QWidget {
  private:
   Retranslator m_texts;  // the texts that follow the language
   void showStep(int k);
+  void followStep(int k);
   void showConstructionStep(const ConstructionStep& step);
 
   FillScene m_scene;

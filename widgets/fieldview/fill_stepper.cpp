@@ -94,10 +94,9 @@ void FillStepper::setTrace(const std::vector<double>& initialValues, const FillR
   m_cycle = fill.cycle;
   pause();
   m_cursor = TraceCursor(initialValues, fill.trace);
-  m_cursor.setStep(m_cursor.stepCount());
   m_construction = construction;
   m_steps = construction ? constructionSteps(*construction) : std::vector<ConstructionStep>{};
-  m_step = stepCount();
+  m_step = 0;  // a lesson starts before the fill; End shows the result
   refresh();
   emit stepChanged(m_step);
 }

@@ -30,8 +30,8 @@ class FillStepper : public QWidget {
  public:
   explicit FillStepper(QWidget* parent = nullptr);
 
-  // The block values before the fill (index id - 1) and the fill's trace; goes to the last step,
-  // so a new plan shows its result at once.
+  // The block values before the fill (index id - 1) and the fill's trace; goes to step 0 (before
+  // the fill), where a lesson starts (#26: it opened at the last step).
   // `layout` names the block of a raised node that is a part of a block cut by a wall.
   // `construction` (optional) adds the path construction's steps after the fill's.
   void setTrace(const std::vector<double>& initialValues, const FillResult& fill,

@@ -13,7 +13,7 @@ class MainWindow;
 struct DockShot {
   QString dock;   // "fill", "tracking", ...; empty = none
   QString tab;    // empty = the dock's current tab
-  int step = -1;  // < 0 = the last step (the stepper's default)
+  int step = -1;  // < 0 = the stepper's default: step 0, before the fill
   bool viewOnly() const { return !tab.isEmpty() || step >= 0; }
 };
 

@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QImage>
 #include <QTemporaryDir>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -37,13 +38,17 @@ int distinctColours(const QImage& image) {
   return static_cast<int>(colours.size());
 }
 
-// The colour most of the pixels that changed from `before` to `after` have in `after`.
+// The block fill most of the pixels that changed from `before` to `after` have in `after`. The
+// fills are pale tints (the gradient a third on white); the step's outlines (the raised block's
+// magenta, its neighbours' amber) are saturated and left out.
 QRgb dominantChangedColour(const QImage& before, const QImage& after) {
   std::map<QRgb, int> counts;
   for (int y = 0; y < after.height(); ++y)
-    for (int x = 0; x < after.width(); ++x)
-      if (before.pixel(x, y) != after.pixel(x, y))
-        ++counts[after.pixel(x, y)];
+    for (int x = 0; x < after.width(); ++x) {
+      const QRgb c = after.pixel(x, y);
+      if (before.pixel(x, y) != c && std::min({qRed(c), qGreen(c), qBlue(c)}) >= 120)
+        ++counts[c];
+    }
   QRgb best = 0;
   int most = 0;
   for (const auto& [colour, n] : counts)

@@ -38,7 +38,7 @@ TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
   stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
   EXPECT_EQ(stepper.fillStepCount(), 12);
   EXPECT_EQ(stepper.stepCount(), 12 + 13);
-  EXPECT_EQ(stepper.step(), stepper.stepCount());
+  EXPECT_EQ(stepper.step(), 0);
   stepper.setStep(12);
   EXPECT_FALSE(stepper.constructionStep().has_value());
   EXPECT_TRUE(stepper.text().startsWith(QStringLiteral("Step 12 of 12")));

@@ -15,6 +15,7 @@
 #include "widgets/fieldview/field_view_3d.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
+#include "widgets/fieldview/fill_stepper.h"
 #include "widgets/marker_style.h"
 #include "widgets/planning/plan_worker.h"
 
@@ -154,9 +155,13 @@ TEST(FieldViewPaths, TheDocksSceneCarriesThePlannedPathAndTheFieldOnDemand) {
   for (int r = 0; r < full.height(); r += 7)
     for (int c = 0; c < full.width(); c += 7)
       ASSERT_EQ(scene.field.at(c, r), full(c, r));
-  // And the views draw that path.
+  // And the views draw that path, once it is finished: none at step 0 (#26), at the last step.
   FillExplorer explorer;
   explorer.setScene(scene);
+  EXPECT_TRUE(explorer.fieldView2D()->drawnPath().isEmpty());
+  EXPECT_TRUE(explorer.blockView()->path().empty());
+  EXPECT_TRUE(explorer.fieldView3D()->pathLine().empty());
+  explorer.stepper()->last();
   EXPECT_EQ(explorer.fieldView2D()->drawnPath().size(), static_cast<int>(plan.result.path.size()));
   EXPECT_EQ(explorer.blockView()->path(), plan.result.path);
   EXPECT_EQ(explorer.fieldView3D()->pathLine().front().x(),

@@ -46,6 +46,9 @@ TEST(FillExplorerDock, FollowsTheNewestBulldozerPlanWhileVisible) {
   EXPECT_EQ(dock.shownArtifacts(), plan.result.artifacts.get());
   FillExplorer* explorer = dock.explorer();
   EXPECT_EQ(explorer->stepper()->stepCount(), static_cast<int>(plan.result.artifacts->fill.trace.size()));
+  EXPECT_EQ(explorer->stepper()->step(), 0);  // a lesson starts before the fill
+  EXPECT_EQ(explorer->blockView()->values(), plan.result.artifacts->blocks.values());
+  explorer->stepper()->last();
   EXPECT_EQ(explorer->blockView()->values(), plan.result.artifacts->fill.values);
   EXPECT_EQ(explorer->blockView()->blockLayout().goalBlock, 85);
 
@@ -66,6 +69,7 @@ TEST(FillExplorerDock, TheLiteralRampsCycleReachesTheStepper) {
   dock.show();
   dock.setPlan(literal);
   ASSERT_TRUE(QTest::qWaitFor([&] { return dock.shownArtifacts() != nullptr; }, 5000));
+  dock.explorer()->stepper()->last();
   const QString text = dock.explorer()->stepper()->text();
   EXPECT_TRUE(text.contains(QStringLiteral("The literal ramp cycles at iteration %1")
                                 .arg(literal.result.artifacts->fill.cycle->iteration)))

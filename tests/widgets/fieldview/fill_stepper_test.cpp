@@ -16,16 +16,19 @@
 namespace bd {
 namespace {
 
-TEST(FillStepper, StartsAtTheLastStepWhichIsTheFillResult) {
+// #26: a lesson starts before the fill; End shows the result.
+TEST(FillStepper, StartsAtStepZeroBeforeTheFill) {
   const FillScene scene = testing::uScene();
   FillStepper stepper;
   QSignalSpy spy(&stepper, &FillStepper::stepChanged);
   stepper.setTrace(scene.blockValues, scene.fill);
   EXPECT_EQ(stepper.stepCount(), 12);
-  EXPECT_EQ(stepper.step(), 12);
-  EXPECT_EQ(stepper.values(), scene.fill.values);
+  EXPECT_EQ(stepper.step(), 0);
+  EXPECT_EQ(stepper.values(), scene.blockValues);
   ASSERT_EQ(spy.count(), 1);
-  EXPECT_EQ(spy.takeFirst().at(0).toInt(), 12);
+  EXPECT_EQ(spy.takeFirst().at(0).toInt(), 0);
+  stepper.last();
+  EXPECT_EQ(stepper.values(), scene.fill.values);
 }
 
 TEST(FillStepper, ForwardAndBackRestoreTheInitialValues) {
@@ -67,7 +70,7 @@ TEST(FillStepper, SliderAndButtonsFollowTheStep) {
   auto* slider = stepper.findChild<QSlider*>();
   ASSERT_NE(slider, nullptr);
   EXPECT_EQ(slider->maximum(), 12);
-  EXPECT_EQ(slider->value(), 12);
+  EXPECT_EQ(slider->value(), 0);
   slider->setValue(4);  // dragging the slider steps the trace
   EXPECT_EQ(stepper.step(), 4);
   EXPECT_EQ(stepper.values(), testing::replay(scene.blockValues, scene.fill.trace, 4));
@@ -90,6 +93,7 @@ TEST(FillStepper, PlayWalksToTheEndAndStops) {
   FillStepper stepper;
   stepper.setTrace(scene.blockValues, scene.fill);
   stepper.setSpeed(200);
+  stepper.last();
   stepper.play();  // at the end: starts again from step 0
   EXPECT_TRUE(stepper.isPlaying());
   EXPECT_EQ(stepper.step(), 0);
@@ -122,6 +126,7 @@ TEST(FillStepper, ARaisedPartIsNamedByItsBlock) {
   fill.values[3] = 5.0;
   FillStepper stepper;
   stepper.setTrace(grid.values(), fill, blockLayoutOf(grid, 30, 10, 1));
+  stepper.last();
   QStringList labels;
   for (const QLabel* label : stepper.findChildren<QLabel*>())
     labels << label->text();
@@ -146,6 +151,7 @@ TEST(FillStepper, TheLiteralRampsLastStepExplainsTheCycle) {
   FillStepper stepper;
   stepper.setTrace(scene.blockValues, scene.fill, scene.blocks);
   EXPECT_EQ(stepper.stepCount(), c.iteration - 1);
+  stepper.last();
   const QString expected = QStringLiteral("The literal ramp cycles at iteration %1: block %2, raised "
                                           "at iteration %3 to %4")
                                .arg(c.iteration)

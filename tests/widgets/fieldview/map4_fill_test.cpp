@@ -66,6 +66,7 @@ TEST(FieldViewsOnMap4, StepperWalksThePlannersTrace) {
   ASSERT_FALSE(run.fill.trace.empty());
   FillStepper stepper;
   stepper.setTrace(run.blocks.values(), run.fill);
+  stepper.last();
   EXPECT_EQ(stepper.values(), run.fill.values);  // the last step is the fill's result
   stepper.first();
   EXPECT_EQ(stepper.values(), run.blocks.values());
@@ -113,7 +114,9 @@ TEST(FieldViewsOnMap4, BlockFigureShowsThePapersTrap) {
     const std::vector<int> after = expectedDescent(run, connectivity, run.fill.values);
     EXPECT_EQ(after.back(), 85);
     EXPECT_EQ(view->descent(), after);
-    EXPECT_EQ(field->descent(), before);  // still the unfilled field's
+    EXPECT_EQ(field->descent(), after);  // stepping shows the block values at the step
+    field->setStage(FieldStage::BeforeFill);
+    EXPECT_EQ(field->descent(), before);  // the pixel potential's blocks: the unfilled field's
     field->setStage(FieldStage::AfterFill);
     EXPECT_EQ(field->descent(), after);
     EXPECT_EQ(view->localMinima(), expectedTraps(run, connectivity, run.fill.values));
@@ -142,6 +145,7 @@ TEST(FieldViewsOnMap4, SceneOfTheBulldozerPlannersArtifacts) {
   EXPECT_EQ(scene.obstacles.width(), map.grid.width());
   FillExplorer explorer;
   explorer.setScene(scene);
+  explorer.stepper()->last();
   EXPECT_EQ(explorer.blockView()->values(), artifacts->fill.values);
   // The widget's descent over the filled values and the planner's are both the test's own walk
   // over the planner's graph of block parts (the default: free connectivity).
