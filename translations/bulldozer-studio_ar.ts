@@ -1402,7 +1402,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+86"/>
         <source>Raw potential</source>
         <translation>الجهد الخام</translation>
     </message>
@@ -1447,12 +1447,12 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
     </message>
     <message>
         <location line="+2"/>
-        <location line="+129"/>
+        <location line="+144"/>
         <source>Clamp %1 %</source>
         <translation>القصّ %1 %</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-142"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -1462,7 +1462,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+190"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>
@@ -1505,7 +1505,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+74"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
@@ -1566,22 +1566,34 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>الخطوة الأخيرة: الحقل بعد الردم، أو المسار المكتمل</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
-        <translation>الخطوة: 0 هي الحقل قبل الردم؛ تأتي خطوات الردم أولًا، ثم بناء المسار (الانحدار، والبحث في كل كتلة، والتحويلات، والاختصارات)</translation>
+        <location line="+2"/>
+        <source>Previous phase</source>
+        <translation>المرحلة السابقة</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Next phase: the filled field, the descent, the search in the blocks, the detours, the shortcuts</source>
+        <translation>المرحلة التالية: الحقل المملوء، الانحدار، البحث داخل الكتل، الالتفافات، الاختصارات</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
+Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
+        <translation>الخطوة: 0 هي الحقل قبل الملء؛ تأتي خطوات الملء أولًا، ثم بناء المسار (الانحدار، البحث في كل كتلة، الالتفافات، الاختصارات).
+المفاتيح، أينما كان التركيز في هذه اللوحة: يسار / يمين خطوة، Home / End الأولى / الأخيرة، Page Up / Page Down المرحلة السابقة / التالية، Ctrl+يسار / Ctrl+يمين الكتلة السابقة / التالية (متجاوزًا جولات البحث).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>How fast Play walks through the steps</source>
         <translation>سرعة المرور على الخطوات عند التشغيل</translation>
     </message>
     <message>
-        <location line="+147"/>
+        <location line="+215"/>
         <source>Path step %1 of %2: %3</source>
         <translation>خطوة المسار %1 من %2: %3</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-216"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
     </message>

@@ -1398,7 +1398,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+86"/>
         <source>Raw potential</source>
         <translation>Rohes Potential</translation>
     </message>
@@ -1443,12 +1443,12 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
     </message>
     <message>
         <location line="+2"/>
-        <location line="+129"/>
+        <location line="+144"/>
         <source>Clamp %1 %</source>
         <translation>Begrenzung %1 %</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-142"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -1458,7 +1458,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+175"/>
+        <location line="+190"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>
@@ -1501,7 +1501,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+74"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -1562,22 +1562,34 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Letzter Schritt: das aufgefüllte Feld oder der fertige Pfad</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
-        <translation>Der Schritt: 0 ist das Feld vor dem Auffüllen; zuerst kommen die Schritte des Auffüllens, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen)</translation>
+        <location line="+2"/>
+        <source>Previous phase</source>
+        <translation>Vorige Phase</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Next phase: the filled field, the descent, the search in the blocks, the detours, the shortcuts</source>
+        <translation>Nächste Phase: das aufgefüllte Feld, der Abstieg, die Suche in den Blöcken, die Umwege, die Abkürzungen</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
+Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
+        <translation>Der Schritt: 0 ist das Feld vor der Füllung; zuerst kommen die Schritte der Füllung, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen).
+Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, Pos1 / Ende der erste / letzte, Bild auf / Bild ab die vorige / nächste Phase, Strg+Links / Strg+Rechts der vorige / nächste Block (über die Runden einer Suche hinweg).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>How fast Play walks through the steps</source>
         <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
     </message>
     <message>
-        <location line="+147"/>
+        <location line="+215"/>
         <source>Path step %1 of %2: %3</source>
         <translation>Pfadschritt %1 von %2: %3</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-216"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>

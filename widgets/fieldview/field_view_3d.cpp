@@ -21,6 +21,7 @@
 #include <QtDataVisualization/QValue3DAxis>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
@@ -172,6 +173,7 @@ bool FieldView3D::ensureGraph() {
   }
   m_series->setParent(nullptr);
   m_graph->addSeries(m_series);  // the graph owns it from now on
+  m_graph->installEventFilter(this);
   QWidget* container = QWidget::createWindowContainer(m_graph, this);
   container->setMinimumSize(240, 200);
   container->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -180,6 +182,20 @@ bool FieldView3D::ensureGraph() {
   m_stack->setCurrentWidget(container);
   rebuild();
   return true;
+}
+
+QWindow* FieldView3D::surfaceWindow() const {
+  return m_graph;
+}
+
+bool FieldView3D::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_graph && (event->type() == QEvent::KeyPress)) {
+    // Sent to this widget, an ignored key goes on to the parents (QApplication::notify).
+    const std::unique_ptr<QEvent> copy(event->clone());
+    QCoreApplication::sendEvent(this, copy.get());
+    return copy->isAccepted();
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void FieldView3D::showEvent(QShowEvent* event) {

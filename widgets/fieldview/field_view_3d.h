@@ -23,6 +23,7 @@ class QComboBox;
 class QLabel;
 class QSlider;
 class QStackedLayout;
+class QWindow;
 
 namespace bd {
 
@@ -45,6 +46,8 @@ class FieldView3D : public QWidget {
   bool hasGraph() const { return m_graph != nullptr; }
   // Creates the graph now (if OpenGL works) instead of at the first show.
   bool ensureGraph();
+  // The surface's window (null without a graph).
+  QWindow* surfaceWindow() const;
 
   void setScene(const FillScene& scene);
   void setField(SurfaceField field);
@@ -89,6 +92,9 @@ class FieldView3D : public QWidget {
 
  protected:
   void showEvent(QShowEvent* event) override;
+  // The surface's window takes the keyboard focus when clicked: its keys are handed to this
+  // widget, so they reach the panel around it (the Fill dock's stepper keys).
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private:

@@ -2,6 +2,8 @@
 #include "widgets/fieldview/fill_explorer.h"
 
 #include <QEvent>
+#include <QKeyEvent>
+#include <QShortcut>
 #include <QStackedWidget>
 #include <QPainter>
 #include <QTabWidget>
@@ -83,6 +85,32 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   layout->addWidget(m_tabs, 1);
   connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::showStep);
   connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::followStep);
+  installStepperKeys();
+}
+
+// The stepper's keys work wherever the focus is in the panel (a plot, the tab bar, the slider),
+// not only on the stepper (#26). A text field keeps its own (it overrides these shortcuts), and
+// the 3-D surface, a window of its own, hands its keys on to keyPressEvent (FieldView3D).
+void FillExplorer::installStepperKeys() {
+  const QKeyCombination keys[] = {Qt::Key_Left,     Qt::Key_Right,
+                                  Qt::Key_Home,     Qt::Key_End,
+                                  Qt::Key_PageUp,   Qt::Key_PageDown,
+                                  Qt::CTRL | Qt::Key_Left, Qt::CTRL | Qt::Key_Right};
+  for (const QKeyCombination key : keys) {
+    auto* shortcut = new QShortcut(QKeySequence(key), this);
+    shortcut->setContext(Qt::WidgetWithChildrenShortcut);
+    shortcut->setAutoRepeat(true);
+    connect(shortcut, &QShortcut::activated, this,
+            [this, key] { m_stepper->handleKey(key.key(), key.keyboardModifiers()); });
+  }
+}
+
+void FillExplorer::keyPressEvent(QKeyEvent* event) {
+  if (m_stepper->handleKey(event->key(), event->modifiers())) {
+    event->accept();
+    return;
+  }
+  QWidget::keyPressEvent(event);
 }
 
 // The views say what the stepper says: step 0 is the pixel potential and no path (there is none

@@ -57,11 +57,13 @@ class FillExplorer : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;  // keys a child left: the stepper's
 
  private:
   Retranslator m_texts;  // the texts that follow the language
   void showStep(int k);
   void followStep(int k);
+  void installStepperKeys();
   void showConstructionStep(const ConstructionStep& step);
 
   FillScene m_scene;

@@ -39,6 +39,12 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   m_forward = button(QStyle::SP_MediaSeekForward, Qt::Key_Right, [] { return tr("Step forward"); });
   m_last = button(QStyle::SP_MediaSkipForward, Qt::Key_End,
                   [] { return tr("Last step: the filled field, or the finished path"); });
+  m_previousPhase = button(QStyle::SP_ArrowUp, Qt::Key_PageUp,
+                           [] { return tr("Previous phase"); });
+  m_nextPhase = button(QStyle::SP_ArrowDown, Qt::Key_PageDown, [] {
+    return tr("Next phase: the filled field, the descent, the search in the blocks, the "
+              "detours, the shortcuts");
+  });
   setFocusPolicy(Qt::StrongFocus);
   m_slider = new QSlider(Qt::Horizontal, this);
   m_slider->setRange(0, 0);
@@ -49,7 +55,10 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   m_texts.bind([this] {
     m_slider->setToolTip(
         tr("The step: 0 is the field before the fill; the fill's steps come first, then the "
-           "path's construction (descent, the search in each block, detours, shortcuts)"));
+           "path's construction (descent, the search in each block, detours, shortcuts).\n"
+           "Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first "
+           "/ last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the "
+           "previous / next block (past a search's rounds)."));
     m_speed->setSuffix(tr(" steps/s"));
     m_speed->setToolTip(tr("How fast Play walks through the steps"));
   });
@@ -60,7 +69,7 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
 
   auto* row = new QHBoxLayout;
   row->setContentsMargins(0, 0, 0, 0);
-  for (QToolButton* b : {m_first, m_back, m_play, m_forward, m_last})
+  for (QToolButton* b : {m_first, m_back, m_play, m_forward, m_last, m_previousPhase, m_nextPhase})
     row->addWidget(b);
   row->addWidget(m_slider, 1);
   row->addWidget(m_speed);
@@ -74,6 +83,8 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   connect(m_play, &QToolButton::clicked, this, &FillStepper::togglePlay);
   connect(m_forward, &QToolButton::clicked, this, &FillStepper::forward);
   connect(m_last, &QToolButton::clicked, this, &FillStepper::last);
+  connect(m_previousPhase, &QToolButton::clicked, this, &FillStepper::previousPhase);
+  connect(m_nextPhase, &QToolButton::clicked, this, &FillStepper::nextPhase);
   connect(m_slider, &QSlider::valueChanged, this, &FillStepper::setStep);
   connect(m_speed, &QSpinBox::valueChanged, this,
           [this](int v) { m_timer->setInterval(1000 / std::max(1, v)); });
@@ -97,6 +108,13 @@ void FillStepper::setTrace(const std::vector<double>& initialValues, const FillR
   m_construction = construction;
   m_steps = construction ? constructionSteps(*construction) : std::vector<ConstructionStep>{};
   m_step = 0;  // a lesson starts before the fill; End shows the result
+  m_phaseStops = {0, fillStepCount()};
+  for (std::size_t i = 0; i < m_steps.size(); ++i)
+    if (i == 0 || m_steps[i].stage != m_steps[i - 1].stage)
+      m_phaseStops.push_back(fillStepCount() + 1 + static_cast<int>(i));
+  m_phaseStops.push_back(stepCount());
+  std::sort(m_phaseStops.begin(), m_phaseStops.end());
+  m_phaseStops.erase(std::unique(m_phaseStops.begin(), m_phaseStops.end()), m_phaseStops.end());
   refresh();
   emit stepChanged(m_step);
 }
@@ -158,26 +176,83 @@ void FillStepper::togglePlay() {
   }
 }
 
-void FillStepper::keyPressEvent(QKeyEvent* event) {
-  switch (event->key()) {
+void FillStepper::nextPhase() {
+  const auto next = std::upper_bound(m_phaseStops.begin(), m_phaseStops.end(), step());
+  setStep(next == m_phaseStops.end() ? stepCount() : *next);
+}
+
+void FillStepper::previousPhase() {
+  const auto at = std::lower_bound(m_phaseStops.begin(), m_phaseStops.end(), step());
+  setStep(at == m_phaseStops.begin() ? 0 : *(at - 1));
+}
+
+long long FillStepper::blockKeyOf(int k) const {
+  if (k <= 0)
+    return -1;
+  if (k <= fillStepCount()) {
+    const FillEvent* e = m_cursor.event(k);
+    return e ? e->block : 0;
+  }
+  const ConstructionStep& c = m_steps[k - fillStepCount() - 1];
+  return (static_cast<long long>(c.stage) + 1) << 32 | static_cast<unsigned>(c.item);
+}
+
+void FillStepper::nextBlock() {
+  const long long key = blockKeyOf(step());
+  int k = step() + 1;
+  while (k < stepCount() && blockKeyOf(k) == key)
+    ++k;
+  setStep(k);
+}
+
+void FillStepper::previousBlock() {
+  int k = step();
+  if (k <= 0)
+    return;
+  // The first step of this block's run; when already there, of the previous block's.
+  auto runStart = [this](int at) {
+    const long long key = blockKeyOf(at);
+    while (at > 1 && blockKeyOf(at - 1) == key)
+      --at;
+    return at;
+  };
+  const int start = runStart(k);
+  setStep(start < k ? start : runStart(k - 1));
+}
+
+bool FillStepper::handleKey(int key, Qt::KeyboardModifiers modifiers) {
+  const bool ctrl = modifiers & Qt::ControlModifier;
+  switch (key) {
     case Qt::Key_Home:
       first();
-      break;
+      return true;
     case Qt::Key_Left:
-      back();
-      break;
+      ctrl ? previousBlock() : back();
+      return true;
     case Qt::Key_Space:
       togglePlay();
-      break;
+      return true;
     case Qt::Key_Right:
-      forward();
-      break;
+      ctrl ? nextBlock() : forward();
+      return true;
     case Qt::Key_End:
       last();
-      break;
+      return true;
+    case Qt::Key_PageUp:
+      previousPhase();
+      return true;
+    case Qt::Key_PageDown:
+      nextPhase();
+      return true;
     default:
-      QWidget::keyPressEvent(event);
-      return;
+      return false;
+  }
+}
+
+void FillStepper::keyPressEvent(QKeyEvent* event) {
+  if (!handleKey(event->key(), event->modifiers())) {
+    QWidget::keyPressEvent(event);
+    return;
   }
   event->accept();
 }
@@ -194,6 +269,8 @@ void FillStepper::refresh() {
   m_back->setEnabled(k > 0);
   m_forward->setEnabled(k < n);
   m_last->setEnabled(k < n);
+  m_previousPhase->setEnabled(k > 0);
+  m_nextPhase->setEnabled(k < n);
   m_play->setEnabled(n > 0);
   m_play->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));

@@ -62,6 +62,19 @@ class FillStepper : public QWidget {
   void play();
   void pause();
   void togglePlay();
+  // The phases (PgUp / PgDown): step 0, the filled field (the fill's last step), the first step
+  // of each construction stage (descent, searches, detours, shortcuts) and the last step.
+  void nextPhase();
+  void previousPhase();
+  // The steps of one block (Ctrl+Left / Ctrl+Right): a search's rounds, a block raised in a row;
+  // jumps to the first step of the next (previous) block.
+  void nextBlock();
+  void previousBlock();
+  // The steps nextPhase() stops at, ascending.
+  const std::vector<int>& phaseStops() const { return m_phaseStops; }
+  // Handles the stepper's keys (arrows, Home, End, PgUp, PgDown, Ctrl+arrows, Space) for whoever
+  // has the focus: the stepper itself, or the dock's views (FillExplorer); false for another key.
+  bool handleKey(int key, Qt::KeyboardModifiers modifiers);
 
  signals:
   void stepChanged(int k);
@@ -75,8 +88,12 @@ class FillStepper : public QWidget {
  private:
   Retranslator m_texts;  // the texts that follow the language
   void refresh();
+  // What the steps of one block share: the node raised, or the construction step's stage and
+  // item; -1 at step 0.
+  long long blockKeyOf(int k) const;
 
   TraceCursor m_cursor;
+  std::vector<int> m_phaseStops;
   int m_step = 0;
   std::optional<ConstructionRecord> m_construction;
   std::vector<ConstructionStep> m_steps;
@@ -87,6 +104,8 @@ class FillStepper : public QWidget {
   QToolButton* m_play = nullptr;
   QToolButton* m_forward = nullptr;
   QToolButton* m_last = nullptr;
+  QToolButton* m_previousPhase = nullptr;
+  QToolButton* m_nextPhase = nullptr;
   QSlider* m_slider = nullptr;
   QSpinBox* m_speed = nullptr;
   QLabel* m_label = nullptr;
