@@ -919,7 +919,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+129"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+130"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -1016,13 +1016,11 @@ Kuffner and LaValle 2000.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+131"/>
-        <location line="+1"/>
+        <location line="+165"/>
         <source>id</source>
         <translation>المعرّف</translation>
     </message>
     <message>
-        <location line="+2"/>
         <location line="+1"/>
         <source>value</source>
         <translation>القيمة</translation>
@@ -1031,6 +1029,11 @@ Kuffner and LaValle 2000.</source>
         <location line="+1"/>
         <source>local minimum</source>
         <translation>حدّ أدنى محلي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the goal&apos;s block</source>
+        <translation>كتلة الهدف</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1049,11 +1052,6 @@ Kuffner and LaValle 2000.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>goal</source>
-        <translation>الهدف</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>impassable</source>
         <translation>غير قابلة للعبور</translation>
     </message>
@@ -1063,17 +1061,27 @@ Kuffner and LaValle 2000.</source>
         <translation>لا طريق إلى الهدف</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+2"/>
+        <source>steepest block descent</source>
+        <translation>أشد انحدار بين الكتل</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>planned path</source>
+        <translation>المسار المخطَّط</translation>
+    </message>
+    <message>
+        <location line="+118"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-282"/>
+        <location line="-381"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+281"/>
+        <location line="+380"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>

@@ -919,7 +919,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+129"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+130"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -1012,13 +1012,11 @@ Kuffner und LaValle 2000.</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+131"/>
-        <location line="+1"/>
+        <location line="+165"/>
         <source>id</source>
         <translation>ID</translation>
     </message>
     <message>
-        <location line="+2"/>
         <location line="+1"/>
         <source>value</source>
         <translation>Wert</translation>
@@ -1027,6 +1025,11 @@ Kuffner und LaValle 2000.</translation>
         <location line="+1"/>
         <source>local minimum</source>
         <translation>lokales Minimum</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>the goal&apos;s block</source>
+        <translation>der Block des Ziels</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -1045,11 +1048,6 @@ Kuffner und LaValle 2000.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>goal</source>
-        <translation>Ziel</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>impassable</source>
         <translation>unpassierbar</translation>
     </message>
@@ -1059,17 +1057,27 @@ Kuffner und LaValle 2000.</translation>
         <translation>kein Weg zum Ziel</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+2"/>
+        <source>steepest block descent</source>
+        <translation>steilster Blockabstieg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>planned path</source>
+        <translation>geplanter Pfad</translation>
+    </message>
+    <message>
+        <location line="+118"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-282"/>
+        <location line="-381"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+281"/>
+        <location line="+380"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>

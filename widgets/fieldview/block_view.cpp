@@ -2,6 +2,7 @@
 #include "widgets/fieldview/block_view.h"
 
 #include <QEvent>
+#include <QFontMetricsF>
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -20,7 +21,8 @@ namespace bd {
 
 namespace {
 
-constexpr double kLegendHeight = 42.0;  // the descent line and the legend
+constexpr double kDescentLine = 20.0;  // the descent's sentence above the legend's rows
+constexpr double kLegendRow = 18.0;
 constexpr double kMargin = 6.0;
 constexpr double kMinLabelledCell = 30.0;  // below this the labels would overlap: tooltips only
 
@@ -144,7 +146,7 @@ QRectF BlockView::gridArea() const {
   const double w = cell * m_layout.widthPx / std::max(1, m_layout.blockSize);
   const double h = cell * m_layout.heightPx / std::max(1, m_layout.blockSize);
   const double x = (width() - w) / 2.0;
-  const double y = kMargin + (height() - kLegendHeight - 2 * kMargin - h) / 2.0;
+  const double y = kMargin + (height() - legendHeight() - 2 * kMargin - h) / 2.0;
   return {x, y, w, h};
 }
 
@@ -155,8 +157,10 @@ double BlockView::cellSize() const {
   const double colsExact = static_cast<double>(m_layout.widthPx) / m_layout.blockSize;
   const double rowsExact = static_cast<double>(m_layout.heightPx) / m_layout.blockSize;
   const double w = std::max(1.0, width() - 2 * kMargin);
-  const double h = std::max(1.0, height() - kLegendHeight - 2 * kMargin);
-  return std::max(1.0, std::min(w / colsExact, h / rowsExact));
+  const double h = std::max(1.0, height() - legendHeight() - 2 * kMargin);
+  // No floor of a whole pixel: 400 rows of blocks (the warehouse) in a 300 px view stay inside it
+  // at 0.75 px a block instead of running off its top and bottom (#26: the top was clipped).
+  return std::max(0.01, std::min(w / colsExact, h / rowsExact));
 }
 
 QRectF BlockView::blockRect(int id) const {
@@ -262,7 +266,7 @@ QSize BlockView::sizeHint() const {
   const int rows = std::max(1, m_layout.rows);
   const int cell = std::clamp(700 / std::max(cols, rows), 8, 56);
   return {cols * cell + 2 * static_cast<int>(kMargin),
-          rows * cell + static_cast<int>(kLegendHeight + 2 * kMargin)};
+          rows * cell + static_cast<int>(kDescentLine + 2 * kLegendRow + 4 + 2 * kMargin)};
 }
 
 QSize BlockView::minimumSizeHint() const {
@@ -290,14 +294,18 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     p.drawText(rect(), Qt::AlignCenter, tr("No blocks yet: plan a map to see them."));
     return;
   }
+  // Bottom to top: what the values sit on, the lines and markers, the values (haloed, so the
+  // lines never cover them, #26), the outlines at the blocks' edges, the legend.
   const double cell = cellSize();
-  const bool labelled = cell >= kMinLabelledCell;
-  QFont idFont = font();
-  idFont.setPixelSize(std::max(8, static_cast<int>(cell * 0.27)));
-  idFont.setBold(true);
-  QFont valueFont = font();
-  valueFont.setPixelSize(std::max(8, static_cast<int>(cell * 0.25)));
+  paintBlocks(p, cell);
+  paintLines(p, cell);
+  if (cell >= kMinLabelledCell)
+    paintLabels(p, cell);
+  paintOutlines(p, cell);
+  paintLegend(p);
+}
 
+void BlockView::paintBlocks(QPainter& p, double cell) const {
   // Below a few pixels a block's outline would hide its colour (a 4000 x 4000 map): no outlines.
   const QPen gridPen = cell >= 6.0 ? QPen(QColor(0x9a, 0x9a, 0xa6), 1.0) : QPen(Qt::NoPen);
   for (int id = 1; id <= m_layout.count(); ++id) {
@@ -312,13 +320,75 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
         p.drawRect(r);
         break;
       }
-    if (!labelled)
-      continue;
+  }
+}
+
+// The path, the descent and the start and goal: thin and translucent, under the values.
+void BlockView::paintLines(QPainter& p, double cell) const {
+  p.setBrush(Qt::NoBrush);
+  if (m_path.size() >= 2) {
+    QPolygonF line;
+    for (const Point2& q : m_path)
+      line << toWidget(q);
+    p.setPen(QPen(QColor(255, 255, 255, 140), std::max(3.0, cell * 0.06), Qt::SolidLine,
+                  Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setPen(QPen(pathInk(), std::max(2.0, cell * 0.035), Qt::SolidLine, Qt::RoundCap,
+                  Qt::RoundJoin));
+    p.drawPolyline(line);
+  }
+  if (!m_descent.empty()) {
+    QPolygonF line;
+    for (int id : m_descent)  // through each node's own pixels (a cut block's part)
+      line << toWidget(m_layout.centreOf(id));
+    p.setPen(QPen(QColor(255, 255, 255, 120), std::max(3.0, cell * 0.07), Qt::SolidLine,
+                  Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setPen(QPen(descentInk(), std::max(1.5, cell * 0.035), Qt::SolidLine, Qt::RoundCap,
+                  Qt::RoundJoin));
+    p.drawPolyline(line);
+    p.setBrush(descentInk());
+    const double dot = std::max(2.5, cell * 0.05);
+    p.drawEllipse(line.front(), dot, dot);
+    if (descentTrapped()) {
+      const QPointF c = line.back();
+      const double r = std::max(4.0, cell * 0.14);
+      p.setPen(QPen(palette::minimum(), std::max(2.5, cell * 0.06), Qt::SolidLine, Qt::RoundCap));
+      p.drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
+      p.drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
+    }
+  }
+  const double radius = std::clamp(cell * 0.14, 5.0, 10.0);
+  if (m_start.x >= 0 && m_start.y >= 0)
+    markers::paintMarker(p, markers::Marker::Start, toWidget(m_start), radius);
+  if (m_goal.x >= 0 && m_goal.y >= 0)
+    markers::paintMarker(p, markers::Marker::Goal, toWidget(m_goal), radius);
+}
+
+// Each block's id (blue) and value (red), with a white halo that keeps them legible over the
+// lines and markers.
+void BlockView::paintLabels(QPainter& p, double cell) const {
+  QFont idFont = font();
+  idFont.setPixelSize(std::max(8, static_cast<int>(cell * 0.27)));
+  idFont.setBold(true);
+  QFont valueFont = font();
+  valueFont.setPixelSize(std::max(8, static_cast<int>(cell * 0.25)));
+  // The halo is the text drawn white around it, so an SVG export keeps the labels as text.
+  const double h = std::max(1.0, cell * 0.025);
+  const QPointF around[] = {{-h, 0}, {h, 0}, {0, -h}, {0, h}, {-h, -h}, {h, h}, {-h, h}, {h, -h}};
+  auto haloText = [&](const QRectF& box, const QFont& f, QColor colour, const QString& text) {
+    p.setFont(f);
+    p.setPen(QColor(255, 255, 255, 235));
+    for (const QPointF& d : around)
+      p.drawText(box.translated(d), Qt::AlignCenter, text);
+    p.setPen(colour);
+    p.drawText(box, Qt::AlignCenter, text);
+  };
+  for (int id = 1; id <= m_layout.count(); ++id) {
+    const QRectF r = blockRect(id);
     const QRectF top(r.x(), r.y() + r.height() * 0.08, r.width(), r.height() * 0.44);
     const QRectF bottom(r.x(), r.y() + r.height() * 0.50, r.width(), r.height() * 0.42);
-    p.setFont(idFont);
-    p.setPen(palette::idText());
-    p.drawText(top, Qt::AlignCenter, QString::number(id));
+    haloText(top, idFont, palette::idText(), QString::number(id));
     // A block cut by a wall shows the value of each of its parts (they are separate nodes).
     const std::vector<int> parts = m_layout.partsOf(id);
     QStringList values;
@@ -327,11 +397,11 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
     QFont partsFont = valueFont;
     if (parts.size() > 1)
       partsFont.setPixelSize(std::max(7, static_cast<int>(cell * 0.5 / (parts.size() + 1))));
-    p.setFont(partsFont);
-    p.setPen(palette::valueText());
-    p.drawText(bottom, Qt::AlignCenter, values.join(QStringLiteral("|")));
+    haloText(bottom, partsFont, palette::valueText(), values.join(QStringLiteral("|")));
   }
+}
 
+void BlockView::paintOutlines(QPainter& p, double cell) const {
   const double inset = std::max(1.5, cell * 0.05);
   p.setBrush(Qt::NoBrush);
   for (int id : outlinedMinima()) {
@@ -352,106 +422,137 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
         blockRect(m_highlight).adjusted(inset * 0.5, inset * 0.5, -inset * 0.5, -inset * 0.5));
   }
   if (m_layout.contains(m_layout.goalBlock)) {
-    const QRectF g = blockRect(m_layout.goalBlock);
-    p.setPen(QPen(palette::goal(), std::max(2.0, cell * 0.06)));
-    p.setBrush(Qt::NoBrush);
-    p.drawRect(g.adjusted(inset, inset, -inset, -inset));
+    // The goal's red is the minima's: its outline is dash-dotted, so the two never read alike.
+    p.setPen(QPen(palette::goal(), std::max(2.0, cell * 0.06), Qt::DashDotLine));
+    p.drawRect(blockRect(m_layout.goalBlock).adjusted(inset, inset, -inset, -inset));
   }
   for (int id : m_selected ? m_layout.neighboursOf(m_selected) : std::vector<int>{}) {
     p.setPen(QPen(palette::selected(), std::max(1.5, cell * 0.05), Qt::DotLine));
-    p.setBrush(Qt::NoBrush);
     p.drawRect(blockRect(id).adjusted(inset, inset, -inset, -inset));
   }
   if (m_selected) {
     p.setPen(QPen(palette::selected(), std::max(2.5, cell * 0.08)));
     p.drawRect(blockRect(m_selected));
   }
-
-  if (!m_descent.empty()) {
-    QPolygonF line;
-    const QRectF area = gridArea();
-    const double scale = cellSize() / m_layout.blockSize;
-    for (int id : m_descent) {  // through each node's own pixels (a cut block's part)
-      const Point2 c = m_layout.centreOf(id);
-      line << QPointF(area.x() + c.x * scale, area.y() + c.y * scale);
-    }
-    const QColor ink(0x10, 0x18, 0x3a, 200);  // the labels stay legible under it
-    p.setPen(QPen(QColor(255, 255, 255, 150), std::max(4.0, cell * 0.09), Qt::SolidLine,
-                  Qt::RoundCap, Qt::RoundJoin));
-    p.drawPolyline(line);
-    p.setPen(QPen(ink, std::max(2.0, cell * 0.045), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p.drawPolyline(line);
-    p.setBrush(ink);
-    const double dot = std::max(2.5, cell * 0.06);
-    p.drawEllipse(line.front(), dot, dot);
-    if (descentTrapped()) {
-      const QPointF c = line.back();
-      const double r = std::max(4.0, cell * 0.14);
-      p.setPen(QPen(palette::minimum(), std::max(2.5, cell * 0.07), Qt::SolidLine, Qt::RoundCap));
-      p.drawLine(c + QPointF(-r, -r), c + QPointF(r, r));
-      p.drawLine(c + QPointF(-r, r), c + QPointF(r, -r));
-    }
-  }
-
-  paintOverlay(p, cell);
-
-  // Legend.
-  QFont legendFont = font();
-  legendFont.setPixelSize(12);
-  p.setFont(legendFont);
-  const QFontMetricsF fm(legendFont);
-  double x = kMargin;
-  double y = height() - kLegendHeight + 4;
-  if (!m_descent.empty()) {
-    p.setPen(descentTrapped() ? palette::minimum() : palette::reached());
-    p.drawText(QPointF(x, y + 12), descentText());
-  }
-  y += 20;
-  auto entry = [&](QColor colour, Qt::PenStyle style, bool filled, const QString& text,
-                   Qt::BrushStyle fill = Qt::SolidPattern) {
-    const QRectF swatch(x, y + 2, 14, 12);
-    p.setPen(QPen(colour, 2.0, style));
-    p.setBrush(filled ? QBrush(colour, fill) : QBrush(Qt::NoBrush));
-    p.drawRect(swatch);
-    p.setPen(palette().color(QPalette::Text));
-    p.drawText(QPointF(x + 19, y + 12), text);
-    x += 19 + fm.horizontalAdvance(text) + 14;
-  };
-  p.setPen(palette::idText());
-  p.drawText(QPointF(x, y + 12), tr("id"));
-  x += fm.horizontalAdvance(tr("id")) + 6;
-  p.setPen(palette::valueText());
-  p.drawText(QPointF(x, y + 12), tr("value"));
-  x += fm.horizontalAdvance(tr("value")) + 14;
-  entry(palette::minimum(), Qt::SolidLine, false, tr("local minimum"));
-  entry(palette::raised(), Qt::SolidLine, false,
-        m_highlightIsDescent ? tr("the descent's next block") : tr("raised at this step"));
-  entry(palette::neighbour(), Qt::DashLine, false, tr("its neighbours"));
-  entry(palette::goal(), Qt::SolidLine, false, tr("goal"));
-  entry(palette::impassable(), Qt::SolidLine, true, tr("impassable"));
-  if (!m_unreachable.empty())
-    entry(palette::impassable(), Qt::SolidLine, true, tr("no route to the goal"),
-          Qt::BDiagPattern);
 }
 
-void BlockView::paintOverlay(QPainter& p, double cell) const {
-  if (m_path.size() >= 2) {
-    QPolygonF line;
-    for (const Point2& q : m_path)
-      line << toWidget(q);
-    p.setBrush(Qt::NoBrush);
-    p.setPen(QPen(QColor(255, 255, 255, 200), std::max(4.0, cell * 0.08), Qt::SolidLine,
-                  Qt::RoundCap, Qt::RoundJoin));
-    p.drawPolyline(line);
-    p.setPen(QPen(markers::pathColour(), std::max(2.0, cell * 0.04), Qt::SolidLine, Qt::RoundCap,
-                  Qt::RoundJoin));
-    p.drawPolyline(line);
+QColor BlockView::pathInk() {
+  return markers::pathColour();  // thin, on a translucent casing, under the haloed values
+}
+
+QColor BlockView::descentInk() {
+  return QColor(0x10, 0x18, 0x3a, 160);
+}
+
+QFont BlockView::legendFont() const {
+  QFont f = font();
+  f.setPixelSize(12);
+  return f;
+}
+
+// The legend's entries for what is drawn now, in reading order.
+std::vector<BlockView::LegendEntry> BlockView::legendEntries() const {
+  using K = LegendEntry::Kind;
+  std::vector<LegendEntry> out;
+  out.push_back({K::Text, palette::idText(), Qt::SolidLine, tr("id")});
+  out.push_back({K::Text, palette::valueText(), Qt::SolidLine, tr("value")});
+  out.push_back({K::Outline, palette::minimum(), Qt::SolidLine, tr("local minimum")});
+  out.push_back({K::Outline, palette::goal(), Qt::DashDotLine, tr("the goal's block")});
+  out.push_back({K::Outline, palette::raised(), Qt::SolidLine,
+                 m_highlightIsDescent ? tr("the descent's next block") : tr("raised at this step")});
+  out.push_back({K::Outline, palette::neighbour(), Qt::DashLine, tr("its neighbours")});
+  out.push_back({K::Filled, palette::impassable(), Qt::SolidLine, tr("impassable")});
+  if (!m_unreachable.empty())
+    out.push_back({K::Hatched, palette::impassable(), Qt::SolidLine, tr("no route to the goal")});
+  if (!m_descent.empty())
+    out.push_back({K::Line, descentInk(), Qt::SolidLine, tr("steepest block descent")});
+  if (m_path.size() >= 2)
+    out.push_back({K::Line, pathInk(), Qt::SolidLine, tr("planned path")});
+  return out;
+}
+
+// Lays the legend out in rows that fit `width`; returns each entry's top left (relative to the
+// legend's) and the legend's height through `height`.
+std::vector<QPointF> BlockView::legendLayout(double width, double* height) const {
+  const QFontMetricsF fm(legendFont());
+  std::vector<QPointF> at;
+  double x = 0.0, y = kDescentLine;
+  for (const LegendEntry& e : legendEntries()) {
+    const double w = (e.kind == LegendEntry::Kind::Text ? 0.0 : 19.0) +
+                     fm.horizontalAdvance(e.text) + 14.0;
+    if (x > 0.0 && x + w > width) {
+      x = 0.0;
+      y += kLegendRow;
+    }
+    at.emplace_back(x, y);
+    x += w;
   }
-  const double radius = std::clamp(cell * 0.16, 6.0, 11.0);
-  if (m_start.x >= 0 && m_start.y >= 0)
-    markers::paintMarker(p, markers::Marker::Start, toWidget(m_start), radius);
-  if (m_goal.x >= 0 && m_goal.y >= 0)
-    markers::paintMarker(p, markers::Marker::Goal, toWidget(m_goal), radius);
+  *height = y + kLegendRow + 4.0;
+  return at;
+}
+
+QStringList BlockView::legendTexts() const {
+  QStringList out;
+  for (const LegendEntry& e : legendEntries())
+    out << e.text;
+  return out;
+}
+
+double BlockView::legendHeight() const {
+  // Asked for by every blockRect(): measured again only when what it lists or the width changes.
+  const LegendKey key{width(), m_descent.empty(), m_path.size() >= 2, m_unreachable.empty(),
+                      m_highlightIsDescent, m_legendGeneration};
+  if (!(key == m_legendKey)) {
+    legendLayout(std::max(1.0, width() - 2 * kMargin), &m_legendHeight);
+    m_legendKey = key;
+  }
+  return m_legendHeight;
+}
+
+void BlockView::paintLegend(QPainter& p) const {
+  p.setFont(legendFont());
+  double h = 0.0;
+  const std::vector<QPointF> at = legendLayout(std::max(1.0, width() - 2 * kMargin), &h);
+  const QPointF origin(kMargin, height() - h);
+  if (!m_descent.empty()) {
+    p.setPen(descentTrapped() ? palette::minimum() : palette::reached());
+    p.drawText(origin + QPointF(0, 12), descentText());
+  }
+  const std::vector<LegendEntry> entries = legendEntries();
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const LegendEntry& e = entries[i];
+    const QPointF o = origin + at[i];
+    if (e.kind == LegendEntry::Kind::Text) {
+      p.setPen(e.colour);
+      p.drawText(o + QPointF(0, 12), e.text);
+      continue;
+    }
+    const QRectF swatch(o.x(), o.y() + 2, 14, 12);
+    p.setBrush(Qt::NoBrush);
+    switch (e.kind) {
+      case LegendEntry::Kind::Line:
+        p.setPen(QPen(e.colour, 2.5, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(QPointF(swatch.left(), swatch.center().y()),
+                   QPointF(swatch.right(), swatch.center().y()));
+        break;
+      case LegendEntry::Kind::Filled:
+        p.setPen(QPen(e.colour, 2.0));
+        p.setBrush(e.colour);
+        p.drawRect(swatch);
+        break;
+      case LegendEntry::Kind::Hatched:
+        p.setPen(QPen(e.colour, 1.0));
+        p.setBrush(QBrush(e.colour, Qt::BDiagPattern));
+        p.drawRect(swatch);
+        break;
+      default:
+        p.setPen(QPen(e.colour, 2.0, e.style));
+        p.drawRect(swatch);
+        break;
+    }
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(o + QPointF(19, 12), e.text);
+  }
 }
 
 void BlockView::mousePressEvent(QMouseEvent* event) {
@@ -498,6 +599,7 @@ bool BlockView::event(QEvent* event) {
 void BlockView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
+    ++m_legendGeneration;  // the legend's texts, measured again
     update();  // its texts are drawn at paint time
   }
   QWidget::changeEvent(event);

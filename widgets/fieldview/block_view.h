@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The paper's block figure: the map cut into blocks, each labelled with its 1-based id (blue) and
 // its value (red). Local minima are outlined in red, impassable blocks greyed, the goal's block
-// marked with a green star; at a trace step the raised block and its neighbours are outlined.
+// outlined dash-dotted; at a trace step the raised block and its neighbours are outlined. The
+// path, the descent and the markers lie under the haloed values; the legend wraps to the width.
 #pragma once
 
 #include <QWidget>
@@ -70,6 +71,9 @@ class BlockView : public QWidget {
   // empty on success.
   QString exportFigure(const QString& file);
 
+  // The legend's entries as drawn now (for tests).
+  QStringList legendTexts() const;
+
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
@@ -92,7 +96,32 @@ class BlockView : public QWidget {
   double cellSize() const;
   QColor fillFor(int id) const;
   QPointF toWidget(Point2 p) const;  // a map pixel point, where it is drawn
-  void paintOverlay(QPainter& p, double cell) const;
+  void paintBlocks(QPainter& p, double cell) const;
+  void paintLines(QPainter& p, double cell) const;
+  void paintLabels(QPainter& p, double cell) const;
+  void paintOutlines(QPainter& p, double cell) const;
+  void paintLegend(QPainter& p) const;
+  struct LegendEntry {
+    enum class Kind { Text, Outline, Filled, Hatched, Line } kind;
+    QColor colour;
+    Qt::PenStyle style;
+    QString text;
+  };
+  std::vector<LegendEntry> legendEntries() const;
+  std::vector<QPointF> legendLayout(double width, double* height) const;
+  double legendHeight() const;
+  QFont legendFont() const;
+  struct LegendKey {
+    int width = -1;
+    bool noDescent = false, path = false, noPockets = false, descentHighlight = false;
+    int generation = 0;
+    bool operator==(const LegendKey&) const = default;
+  };
+  mutable LegendKey m_legendKey;
+  mutable double m_legendHeight = 0.0;
+  int m_legendGeneration = 0;
+  static QColor pathInk();
+  static QColor descentInk();
 
   BlockLayout m_layout;
   std::vector<double> m_values;

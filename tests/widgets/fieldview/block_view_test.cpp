@@ -103,5 +103,69 @@ TEST(BlockView, DrawsTheHighlightGoalAndImpassableBlocks) {
   EXPECT_TRUE(hasColourIn(image, view.blockRect(23).toRect(), palette::valueText()));
 }
 
+// Pixels within 60 (sum of channel differences) of `colour` inside `area`.
+int countNear(const QImage& image, QRectF area, QColor colour) {
+  const QRect r = area.toAlignedRect().intersected(image.rect());
+  int n = 0;
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+               std::abs(c.blue() - colour.blue()) <
+           60;
+    }
+  return n;
+}
+
+// #26: the path, the descent line and the S/G markers covered the block values; "local minimum"
+// and "goal" shared one red outline in the legend, the path and the descent had no entry.
+TEST(BlockView, TheValuesStayLegibleUnderThePathAndTheLegendNamesEveryMark) {
+  const FillScene scene = testing::uScene();
+  BlockView view;
+  view.resize(700, 760);
+  view.setBlockLayout(scene.blocks);
+  view.setValues(scene.blockValues);
+  view.setMarkers(scene.start, scene.goal, {});
+  const int id = 44;  // a passable block of the fixture's open side
+  const QRectF r = view.blockRect(id);
+  const QRectF valueArea(r.x(), r.y() + r.height() * 0.5, r.width(), r.height() * 0.42);
+  const int clear = countNear(view.grab().toImage(), valueArea, palette::valueText());
+  ASSERT_GT(clear, 20) << "the value is drawn";
+  // A path straight through the value's line, and the start marker on it.
+  const BlockGrid::Rect b = scene.blocks.rect(id);
+  const double y = b.y0 + 0.7 * (b.y1 - b.y0);
+  view.setMarkers({b.x0 + 5.0, y}, scene.goal, {{0.0, y}, {100.0, y}});
+  const int crossed = countNear(view.grab().toImage(), valueArea, palette::valueText());
+  EXPECT_GE(crossed, 0.8 * clear) << clear << " value pixels without the path";
+  const QStringList legend = view.legendTexts();
+  EXPECT_TRUE(legend.contains(QStringLiteral("local minimum")));
+  EXPECT_TRUE(legend.contains(QStringLiteral("the goal's block")));
+  EXPECT_TRUE(legend.contains(QStringLiteral("planned path")));
+  view.setDescentStart(scene.startBlock());
+  EXPECT_TRUE(view.legendTexts().contains(QStringLiteral("steepest block descent")));
+  // The legend wraps to a narrow view instead of running off its edge: every entry inside.
+  view.resize(320, 600);
+  const QImage narrow = view.grab().toImage();
+  const QRectF legendStrip(0, view.blockRect(100).bottom() + 1, 320, 600);
+  EXPECT_GT(countNear(narrow, legendStrip.adjusted(0, 0, 0, 0), markers::pathColour()), 10)
+      << "the path's entry is on a wrapped row";
+}
+
+// #26 (warehouse): 400 x 400 blocks in a view shorter than 400 px ran off its top (a block was
+// never drawn smaller than a pixel). The whole grid stays inside the view, above the legend.
+TEST(BlockView, AGridOfManyBlocksStaysInsideAShortView) {
+  const BlockLayout layout = makeBlockLayout(4000, 4000, 10);
+  BlockView view;
+  view.resize(520, 380);
+  view.setBlockLayout(layout);
+  view.setValues(std::vector<double>(layout.count(), 1.0));
+  const QRectF grid = view.blockRect(1).united(view.blockRect(layout.count()));
+  EXPECT_GE(grid.top(), 0.0);
+  EXPECT_GE(grid.left(), 0.0);
+  EXPECT_LE(grid.right(), 520.0);
+  EXPECT_LT(grid.bottom(), 380.0 - 30.0) << "the legend's rows below it";
+  EXPECT_GT(grid.height(), 250.0);
+}
+
 }  // namespace
 }  // namespace bd
