@@ -896,7 +896,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1328,7 +1328,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+122"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
         <source>Pixel potential</source>
         <translation>الجهد لكل بكسل</translation>
     </message>
@@ -1370,7 +1370,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
         <translation>شبكة الكتل</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+23"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1382,12 +1382,12 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
     <message>
         <location line="+12"/>
         <location line="+318"/>
-        <location line="+71"/>
+        <location line="+86"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-338"/>
+        <location line="-353"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>
@@ -1410,7 +1410,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+86"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+92"/>
         <source>Raw potential</source>
         <translation>الجهد الخام</translation>
     </message>
@@ -1455,12 +1455,12 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
     </message>
     <message>
         <location line="+2"/>
-        <location line="+144"/>
+        <location line="+147"/>
         <source>Clamp %1 %</source>
         <translation>القصّ %1 %</translation>
     </message>
     <message>
-        <location line="-142"/>
+        <location line="-145"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -1470,7 +1470,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+190"/>
+        <location line="+193"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>
@@ -1485,7 +1485,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>الحقل ثلاثي الأبعاد</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+132"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>

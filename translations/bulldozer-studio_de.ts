@@ -896,7 +896,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1324,7 +1324,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+122"/>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
         <source>Pixel potential</source>
         <translation>Potential je Pixel</translation>
     </message>
@@ -1366,7 +1366,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
         <translation>Blockraster</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+23"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1378,12 +1378,12 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
     <message>
         <location line="+12"/>
         <location line="+318"/>
-        <location line="+71"/>
+        <location line="+86"/>
         <source>potential</source>
         <translation>Potential</translation>
     </message>
     <message>
-        <location line="-338"/>
+        <location line="-353"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1, %2)  Block %3  %4</translation>
     </message>
@@ -1406,7 +1406,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+86"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+92"/>
         <source>Raw potential</source>
         <translation>Rohes Potential</translation>
     </message>
@@ -1451,12 +1451,12 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
     </message>
     <message>
         <location line="+2"/>
-        <location line="+144"/>
+        <location line="+147"/>
         <source>Clamp %1 %</source>
         <translation>Begrenzung %1 %</translation>
     </message>
     <message>
-        <location line="-142"/>
+        <location line="-145"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -1466,7 +1466,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+190"/>
+        <location line="+193"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>
@@ -1481,7 +1481,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Feld 3-D</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+132"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>

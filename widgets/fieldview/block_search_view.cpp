@@ -56,7 +56,7 @@ BlockSearchView::BlockSearchView(QWidget* parent)
     : QWidget(parent), m_impl(std::make_unique<Impl>()) {
   Impl& d = *m_impl;
   d.field = new QCustomPlot(this);
-  d.field->setMinimumSize(240, 200);
+  d.field->setMinimumSize(160, 120);  // the dock's splitter moves freely (#26)
   d.field->setLayoutDirection(Qt::LeftToRight);
   d.field->yAxis->setRangeReversed(true);  // pixel frame, y down as on the map
   d.field->axisRect()->setupFullAxesBox(true);
@@ -82,9 +82,13 @@ BlockSearchView::BlockSearchView(QWidget* parent)
   connect(d.field, &QCustomPlot::afterLayout, this, &BlockSearchView::fitSquare);
 
   d.plot = new QCustomPlot(this);
-  d.plot->setMinimumSize(240, 110);
-  d.plot->setMaximumHeight(170);
+  d.plot->setMinimumSize(160, 130);  // room for three value labels and the axis title
+  d.plot->setMaximumHeight(190);
   d.plot->setLayoutDirection(Qt::LeftToRight);
+  // A short plot: three value ticks and two lines of labels never collide (#26).
+  d.plot->yAxis->ticker()->setTickCount(3);
+  d.plot->yAxis->setNumberFormat(QStringLiteral("g"));
+  d.plot->yAxis->setNumberPrecision(4);
   d.curveGraph = d.plot->addGraph();
   d.curveGraph->setPen(QPen(QColor(0x1f, 0x4e, 0xd8), 2));
   d.curveGraph->setLineStyle(QCPGraph::lsStepLeft);
@@ -124,7 +128,7 @@ void BlockSearchView::fitSquare() {
 }
 
 void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>& background,
-                                const BlockGrid::Rect& area) {
+                                const BlockGrid::Rect& area, int rounds) {
   Impl& d = *m_impl;
   d.search = search;
   const BlockGrid::Rect& r = area;
@@ -160,7 +164,13 @@ void BlockSearchView::setSearch(const BlockSearch& search, const Grid2D<double>&
   }
   d.curveGraph->setData(xs, ys, true);
   d.plot->rescaleAxes();
-  d.plot->xAxis->setRange(-0.5, std::max<double>(1, search.history.rounds.size()) - 0.5);
+  const int span = std::max({1, rounds, static_cast<int>(search.history.rounds.size())});
+  d.plot->xAxis->setRange(-0.5, span - 0.5);
+  // Whole rounds on the x axis, about six labels whatever the run's length.
+  auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
+  ticker->setTickStep(std::max(1.0, std::ceil(span / 6.0)));
+  ticker->setScaleStrategy(QCPAxisTickerFixed::ssNone);
+  d.plot->xAxis->setTicker(ticker);
   d.plot->yAxis->scaleRange(1.15);
   d.round = 0;
   refresh();
@@ -173,6 +183,9 @@ void BlockSearchView::setRound(int r) {
 }
 
 int BlockSearchView::round() const { return m_impl->round; }
+std::pair<double, double> BlockSearchView::roundRange() const {
+  return {m_impl->plot->xAxis->range().lower, m_impl->plot->xAxis->range().upper};
+}
 const std::vector<Point2>& BlockSearchView::shownPack() const { return m_impl->pack; }
 const std::vector<Point2>& BlockSearchView::shownLeaders() const { return m_impl->leaders; }
 Point2 BlockSearchView::shownBest() const { return m_impl->best; }

@@ -25,8 +25,12 @@ class BlockSearchView : public QWidget {
 
   // The search to show and the field around its block: `background` samples the potential over
   // `area` (the block and a margin), cell (i, j) at x0 + (i + 0.5) * width / cols, likewise for y.
+  // `rounds`: the convergence plot's x axis spans rounds 0..rounds - 1 (the whole run's longest
+  // search, so the axis stays put from one block to the next; at least this search's).
   void setSearch(const BlockSearch& search, const Grid2D<double>& background,
-                 const BlockGrid::Rect& area);
+                 const BlockGrid::Rect& area, int rounds = 0);
+  // The convergence plot's x range (rounds), for tests.
+  std::pair<double, double> roundRange() const;
   // Round r of the search's history (clamped).
   void setRound(int r);
   int round() const;

@@ -57,6 +57,7 @@ struct FieldView2D::Impl {
   QCPGraph* trapMark = nullptr;
   std::vector<int> descentBlocks;
   QSize fittedArea;  // the axis rect size the ranges were last fitted to
+  bool fitting = false;  // inside fitAxes: its own layouts are not a resize
 };
 
 namespace {
@@ -136,6 +137,11 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   m_impl->gridBox->setChecked(m_impl->gridVisible);
   m_impl->readout = new QLabel(this);
   m_impl->readout->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  // Neither the readout's text nor the longest item may hold the dock wide (#26): they shrink.
+  m_impl->readout->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  for (QComboBox* box : {m_impl->stageBox, m_impl->scaleBox}) {
+    box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QLatin1Char('x')) * 10);
+  }
   controls->addWidget(m_impl->stageBox);
   controls->addWidget(m_impl->scaleBox);
   controls->addWidget(m_impl->gridBox);
@@ -145,7 +151,7 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   auto* plot = new QCustomPlot(this);
   m_impl->plot = plot;
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  plot->setMinimumSize(240, 200);
+  plot->setMinimumSize(160, 120);  // the dock's splitter moves freely (#26)
   plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
   m_texts.bind([plot] {
     plot->xAxis->setLabel(tr("x (px)"));
@@ -197,7 +203,7 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   // The plot learns its size late (a hidden tab gets its resize when shown): refit whenever the
   // laid-out axis rect differs from the one the ranges were fitted to.
   connect(plot, &QCustomPlot::afterLayout, this, [this] {
-    if (m_impl->plot->axisRect()->rect().size() != m_impl->fittedArea) {
+    if (!m_impl->fitting && m_impl->plot->axisRect()->rect().size() != m_impl->fittedArea) {
       QMetaObject::invokeMethod(this, &FieldView2D::fitAxes, Qt::QueuedConnection);
     }
   });
@@ -515,11 +521,12 @@ void FieldView2D::fitAxes() {
   const int w = std::max(1, m_impl->scene.field.width());
   const int h = std::max(1, m_impl->scene.field.height());
   QCustomPlot* plot = m_impl->plot;
+  m_impl->fitting = true;
   plot->xAxis->setRange(0, w);
   plot->yAxis->setRange(0, h);
+  plot->plotLayout()->setMargins(QMargins());
   plot->replot(QCustomPlot::rpImmediateRefresh);  // lays out, so the axis rect has its size
   const QRect area = plot->axisRect()->rect();
-  m_impl->fittedArea = area.size();
   // The samples follow the plot's size: resampled when it needs a different stride.
   const SampleGrid wanted = sampleGridFor(m_impl->scene.field.width(), m_impl->scene.field.height(),
                                           samplesFor(area.size(), devicePixelRatioF()));
@@ -527,16 +534,30 @@ void FieldView2D::fitAxes() {
     m_impl->samples = wanted;
     rebuild();
   }
-  // Square map pixels: fit the map's longer side (relative to the plot area) and scale the other.
+  // Square map pixels and axes that span the map, 0..width and 0..height (#26: -150..250 on a
+  // 100 px map): the layout's margins take the room the map's shape leaves over.
   if (area.width() > 0 && area.height() > 0) {
-    // setScaleRatio keeps the centre, so both axes stay centred on the map.
-    if (static_cast<double>(area.width()) / area.height() > static_cast<double>(w) / h) {
-      plot->xAxis->setScaleRatio(plot->yAxis, 1.0);
+    const double sx = static_cast<double>(area.width()) / w;
+    const double sy = static_cast<double>(area.height()) / h;
+    QMargins spare;
+    if (sx > sy) {
+      const int extra = area.width() - static_cast<int>(std::lround(sy * w));
+      spare = QMargins(extra / 2, 0, extra - extra / 2, 0);
     } else {
-      plot->yAxis->setScaleRatio(plot->xAxis, 1.0);
+      const int extra = area.height() - static_cast<int>(std::lround(sx * h));
+      spare = QMargins(0, extra / 2, 0, extra - extra / 2);
     }
+    plot->plotLayout()->setMargins(spare);
+    plot->replot(QCustomPlot::rpImmediateRefresh);
   }
+  m_impl->fittedArea = plot->axisRect()->rect().size();
+  m_impl->fitting = false;
   plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+QRectF FieldView2D::axisRanges() const {
+  const QCPRange x = m_impl->plot->xAxis->range(), y = m_impl->plot->yAxis->range();
+  return {x.lower, y.lower, x.size(), y.size()};
 }
 
 void FieldView2D::resizeEvent(QResizeEvent* event) {

@@ -57,6 +57,8 @@ class FieldView2D : public QWidget {
   // The path drawn (map pixels; empty while hidden) and the colour a marker is drawn in.
   QVector<QPointF> drawnPath() const;
   QColor markerColour(markers::Marker kind) const;
+  // The axes' ranges, x and y (map pixels): the whole map, 0..width x 0..height, once laid out.
+  QRectF axisRanges() const;
   // Where map pixel point (x, y) is drawn, in the coordinates of renderPlot()'s last image.
   QPointF plotPosition(double x, double y) const;
   // Writes the plot to `file` (PNG, SVG or PDF by extension; SVG and PDF keep the axes and

@@ -19,6 +19,7 @@
 #include <QtDataVisualization/QSurface3DSeries>
 #include <QtDataVisualization/QSurfaceDataProxy>
 #include <QtDataVisualization/QValue3DAxis>
+#include <QtDataVisualization/QValue3DAxisFormatter>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -35,6 +36,7 @@ namespace {
 // More samples than this per side make llvmpipe sluggish and add nothing a viewer can see.
 constexpr int kMaxSamples = 160;
 constexpr int kClampSteps = 100;  // the slider's resolution, in percent of the range
+constexpr float kZoomLevel = 70.0f;  // percent of the preset's
 // Qt Data Visualization's own sphere mesh (its resources), for the beads and markers.
 const QString kSphereMesh = QStringLiteral(":/defaultMeshes/sphereSmooth");
 
@@ -58,6 +60,28 @@ std::vector<Point2> densify(const std::vector<Point2>& line, double step) {
   return out;
 }
 
+// 1, 2 or 5 times a power of ten, at least `span`.
+double niceStep(double span) {
+  if (!(span > 0.0))
+    return 1.0;
+  const double power = std::pow(10.0, std::floor(std::log10(span)));
+  const double m = span / power;
+  return (m <= 1.0 ? 1.0 : m <= 2.0 ? 2.0 : m <= 5.0 ? 5.0 : 10.0) * power;
+}
+
+// The height axis's labels without the one at its floor, where the x and y axes' first labels
+// stand (#26: the "4" of the heights sat on the "0" of the map's axes).
+class HeightFormatter : public QValue3DAxisFormatter {
+ protected:
+  QValue3DAxisFormatter* createNewInstance() const override { return new HeightFormatter; }
+  QString stringForValue(qreal value, const QString& format) const override {
+    const QValue3DAxis* a = axis();
+    if (a && std::abs(value - a->min()) <= 1e-6 * std::max(1.0, double(a->max() - a->min())))
+      return QString();
+    return QValue3DAxisFormatter::stringForValue(value, format);
+  }
+};
+
 }  // namespace
 
 FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
@@ -70,6 +94,10 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
   m_clampSlider->setRange(1, kClampSteps);
   m_clampSlider->setValue(kClampSteps);
   m_clampSlider->setMaximumWidth(160);
+  m_clampSlider->setMinimumWidth(40);
+  for (QComboBox* box : {m_fieldBox, m_scaleBox}) {  // the longest item does not hold it wide
+    box->setMinimumWidth(box->fontMetrics().horizontalAdvance(QLatin1Char('x')) * 10);
+  }
   m_clampLabel = new QLabel(this);
   auto* controls = new QHBoxLayout;
   controls->addWidget(m_fieldBox);
@@ -166,7 +194,13 @@ bool FieldView3D::ensureGraph() {
   m_graph->activeTheme()->setFont(labels);
   m_graph->setShadowQuality(QAbstract3DGraph::ShadowQualityNone);
   m_graph->scene()->activeCamera()->setCameraPreset(Q3DCamera::CameraPresetIsometricRightHigh);
+  // The preset's zoom puts the front axis labels outside a wide, short view (#26: cut off at
+  // the bottom even at 1360 x 800): a little further away, everything is inside.
+  m_graph->scene()->activeCamera()->setZoomLevel(kZoomLevel);
+  // Looking at a point below the centre lifts the front corner, and its labels, into the view.
+  m_graph->scene()->activeCamera()->setTarget(QVector3D(0.0f, -0.45f, 0.0f));
   m_graph->axisZ()->setReversed(true);  // y down, as on the map
+  m_graph->axisY()->setFormatter(new HeightFormatter);
   for (QValue3DAxis* axis : {m_graph->axisX(), m_graph->axisY(), m_graph->axisZ()}) {
     axis->setTitleVisible(true);
     axis->setLabelFormat(QStringLiteral("%.0f"));
@@ -175,7 +209,7 @@ bool FieldView3D::ensureGraph() {
   m_graph->addSeries(m_series);  // the graph owns it from now on
   m_graph->installEventFilter(this);
   QWidget* container = QWidget::createWindowContainer(m_graph, this);
-  container->setMinimumSize(240, 200);
+  container->setMinimumSize(160, 120);  // the dock's splitter moves freely (#26)
   container->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   container->setContextMenuPolicy(Qt::NoContextMenu);  // the view's own menu (exports)
   m_stack->addWidget(container);
@@ -276,6 +310,8 @@ QImage FieldView3D::renderImage(QSize size) {
 }
 
 QImage FieldView3D::grabView() {
+  if (layout())
+    layout()->activate();  // shown but not laid out yet: the surface at its place, not its minimum
   QImage image = grab().toImage();
   if (!ensureGraph())
     return image;
@@ -364,7 +400,12 @@ void FieldView3D::rebuild() {
   // Room above the surface for the lines and markers (items outside the axes are not drawn).
   const float low = surfaceHeight(m_range.lower, m_range);
   const float high = surfaceHeight(m_range.upper, m_range);
-  m_graph->axisY()->setRange(low, high + 0.12f * (high - low) + 1e-3f);
+  // Round labels (0, 50, 100, ... rather than 4, 53, 102, ...), the range widened to them.
+  const double top = high + 0.12 * (high - low) + 1e-3;
+  const double step = niceStep((top - low) / 5.0);
+  const double floor = std::floor(low / step) * step, ceiling = std::ceil(top / step) * step;
+  m_graph->axisY()->setRange(static_cast<float>(floor), static_cast<float>(ceiling));
+  m_graph->axisY()->setSegmentCount(std::max(1, static_cast<int>(std::lround((ceiling - floor) / step))));
   m_graph->axisY()->setLabelFormat(m_scale == FieldScale::Logarithmic ? QStringLiteral("%.1f")
                                                                       : QStringLiteral("%.0f"));
   m_graph->setHorizontalAspectRatio(static_cast<float>(m_samples.width) /
@@ -388,6 +429,21 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
     centres.push_back(m_scene.blocks.centreOf(id));
   m_descentLine = lineOf(centres);
   m_pathLine = m_pathVisible ? lineOf(m_scene.path) : std::vector<QVector3D>{};
+  // The letters float above the surface's highest point, on a string of beads down to the
+  // marker, so a raised block in front never hides S or G (#26).
+  const float top = surfaceHeight(range.upper, range) + 4 * lift;
+  auto markerAt = [&](Point2 p) {
+    return QVector3D(static_cast<float>(p.x), heightUnder(p) + 2 * lift, static_cast<float>(p.y));
+  };
+  auto labelAt = [&](Point2 p) {
+    const QVector3D at = markerAt(p);
+    return QVector3D(at.x(), std::max(top, at.y() + 2 * lift), at.z());
+  };
+  m_markerLabels.clear();
+  if (m_scene.hasStart())
+    m_markerLabels.push_back(labelAt(m_scene.start));
+  if (m_scene.hasGoal())
+    m_markerLabels.push_back(labelAt(m_scene.goal));
   if (!m_graph)
     return;
   m_graph->removeCustomItems();
@@ -405,11 +461,14 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
   for (const QVector3D& p : m_descentLine)
     bead(p, QColor(255, 255, 255), 0.017f);
   auto marker = [&](Point2 p, markers::Marker kind) {
-    const QVector3D at(static_cast<float>(p.x), heightUnder(p) + 2 * lift, static_cast<float>(p.y));
+    const QVector3D at = markerAt(p);
     bead(at, markers::colourOf(kind), 0.09f);
+    const QVector3D high = labelAt(p);
+    constexpr int kString = 12;
+    for (int i = 1; i < kString; ++i)
+      bead(at + (high - at) * (static_cast<float>(i) / kString), markers::colourOf(kind), 0.012f);
     auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(),
-                                     at + QVector3D(0, 7 * lift, 0), QVector3D(1.1f, 1.1f, 1.1f),
-                                     QQuaternion());
+                                     high, QVector3D(1.1f, 1.1f, 1.1f), QQuaternion());
     label->setFacingCamera(true);
     label->setBorderEnabled(false);
     label->setTextColor(Qt::white);

@@ -79,6 +79,8 @@ class FieldView3D : public QWidget {
   const std::vector<int>& descent() const { return m_descent; }
   const std::vector<QVector3D>& descentLine() const { return m_descentLine; }
   const std::vector<QVector3D>& pathLine() const { return m_pathLine; }
+  // Where the S and G letters float (x, height, y): above the surface's highest point.
+  const std::vector<QVector3D>& markerLabels() const { return m_markerLabels; }
   // The colour the start and goal markers are drawn in.
   QColor markerColour(markers::Marker kind) const;
   // Renders the graph to an image (null when there is no graph).
@@ -117,6 +119,7 @@ class FieldView3D : public QWidget {
   std::vector<int> m_descent;
   std::vector<QVector3D> m_descentLine;
   std::vector<QVector3D> m_pathLine;
+  std::vector<QVector3D> m_markerLabels;  // the start's, then the goal's
 
   QComboBox* m_fieldBox = nullptr;
   QComboBox* m_scaleBox = nullptr;

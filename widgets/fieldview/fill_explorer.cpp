@@ -141,6 +141,11 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_path->setMap(scene.obstacles, scene.start, scene.goal);
   m_path->setState(scene.construction ? pathAtEnd(*scene.construction) : PathConstructionState{});
   m_shownSearch = -1;
+  m_longestSearch = 0;
+  if (scene.construction)
+    for (const BlockSearch& search : scene.construction->searches)
+      m_longestSearch =
+          std::max(m_longestSearch, static_cast<int>(search.history.rounds.size()));
   m_lastStage.reset();
   m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
   // emits stepChanged(0) -> showStep, followStep
@@ -233,7 +238,7 @@ void FillExplorer::showConstructionStep(const ConstructionStep& step) {
       const BlockSearch& search = record.searches[step.item];
       const BlockGrid::Rect area = aroundBlock(search.rect, m_scene.field.width(),
                                                m_scene.field.height());
-      m_search->setSearch(search, sampleBlock(m_scene, area), area);
+      m_search->setSearch(search, sampleBlock(m_scene, area), area, m_longestSearch);
       m_shownSearch = step.item;
     }
     m_search->setRound(step.sub);

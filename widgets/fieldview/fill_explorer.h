@@ -76,6 +76,7 @@ class FillExplorer : public QWidget {
   BlockSearchView* m_search = nullptr;
   PathConstructionView* m_path = nullptr;
   int m_shownSearch = -1;  // the search loaded into m_search
+  int m_longestSearch = 0;  // the most rounds of any search: the convergence plot's x axis
   std::optional<ConstructionStage> m_lastStage;
 };
 
