@@ -8,7 +8,7 @@ export DEBIAN_FRONTEND=noninteractive
 apt-get update -q
 apt-get install -y -q --no-install-recommends \
   build-essential cmake ninja-build pkg-config ccache python3 \
-  libeigen3-dev libopencv-dev \
+  libeigen3-dev libopencv-dev libgif-dev \
   libyaml-cpp-dev nlohmann-json3-dev libssl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \

@@ -59,6 +59,9 @@ if(BULLDOZER_BUILD_GUI)
     add_executable(widgets_tests ${WIDGET_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/qt_test_main.cpp)
     # bulldozer_test_support: the independent path checks, for the test planning for real.
     target_link_libraries(widgets_tests PRIVATE bulldozer_widgets bulldozer_test_support Qt6::Test GTest::gtest)
+    # The animation export's test decodes what it wrote: the GIF with giflib, the MP4 with OpenCV.
+    find_package(GIF REQUIRED)
+    target_link_libraries(widgets_tests PRIVATE GIF::GIF opencv_videoio)
     target_compile_definitions(widgets_tests PRIVATE BULLDOZER_PROJECT_VERSION="${PROJECT_VERSION}")
     gtest_discover_tests(widgets_tests DISCOVERY_TIMEOUT 120)
     # The 3-D view on a real X server (Q3DSurface crashes under offscreen): xvfb-run, xcb, llvmpipe.

@@ -2,6 +2,84 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ar">
 <context>
+    <name>AnimationExport</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+53"/>
+        <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
+        <translation>‏&apos;%1&apos; ليس نطاق خطوات A..B (مثلًا 0..40)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1..%2 runs backwards: the first step comes first</source>
+        <translation>%1..%2 يسير إلى الخلف: الخطوة الأولى تأتي أولًا</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>There is no view &apos;%1&apos; (%2)</source>
+        <translation>لا يوجد عرض &apos;%1&apos; (%2)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
+        <translation>الخطوات %1..%2 ليست ضمن خطوات لوحة الملء 0..%3</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 frames per second is not 1..%2</source>
+        <translation>%1 إطارًا في الثانية ليس ضمن 1..%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
+        <translation>يحتاج العرض ثلاثي الأبعاد إلى OpenGL، وهو غير متوفر في المنصة &quot;%1&quot; (شغّله تحت xvfb-run مع QT_QPA_PLATFORM=xcb)</translation>
+    </message>
+</context>
+<context>
+    <name>AnimationWriter</name>
+    <message>
+        <location filename="../widgets/export/animation_writer.cpp" line="+37"/>
+        <source>%1: an animation is a .gif or an .mp4 file</source>
+        <translation>%1: الرسم المتحرك ملف ‎.gif أو ‎.mp4</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: المجلد %2 غير موجود</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: there is no picture to animate</source>
+        <translation>%1: لا توجد صورة لتحريكها</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>%1: cannot write frame %2</source>
+        <translation>%1: تعذّرت كتابة الإطار %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: cannot finish the file</source>
+        <translation>%1: تعذّر إنهاء الملف</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: cannot replace the file</source>
+        <translation>%1: تعذّر استبدال الملف</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
+        <location line="+5"/>
+        <location line="+51"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/mp4_writer.cpp" line="+44"/>
+        <source>%1: OpenCV&apos;s video writer has no MP4 encoder (FFmpeg&apos;s H.264 or MPEG-4)</source>
+        <translation>%1: كاتب الفيديو في OpenCV لا يملك مرمِّز MP4 (H.264 أو MPEG-4 من FFmpeg)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
@@ -58,7 +136,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -894,6 +972,117 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>bd::AnimationDialog</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_dialog.cpp" line="+26"/>
+        <location line="+82"/>
+        <location line="+15"/>
+        <location line="+12"/>
+        <source>Export Animation</source>
+        <translation>تصدير رسم متحرك</translation>
+    </message>
+    <message>
+        <location line="-105"/>
+        <source>Blocks</source>
+        <translation>الكتل</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 2-D</source>
+        <translation>الحقل ثنائي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 3-D</source>
+        <translation>الحقل ثلاثي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>بناء المسار</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source> frames/s</source>
+        <translation> إطار/ث</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Animated GIF (.gif)</source>
+        <translation>GIF متحرك (.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (.mp4)</source>
+        <translation>فيديو MP4 (.mp4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>View:</source>
+        <translation>العرض:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From step:</source>
+        <translation>من الخطوة:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To step:</source>
+        <translation>إلى الخطوة:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame rate:</source>
+        <translation>معدل الإطارات:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Format:</source>
+        <translation>الصيغة:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export...</source>
+        <translation>تصدير...</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 frames, one per step with its caption: %2 s at %3 frames/s.</source>
+        <translation>%1 إطارًا، إطار لكل خطوة مع شرحها: %2 ث بمعدل %3 إطار/ث.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Plan a map with the Bulldozer planner first: the animation shows its fill step by step.</source>
+        <translation>خطِّط خريطة بمخطِّط Bulldozer أولًا: يعرض الرسم المتحرك ملأه خطوة بخطوة.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Animated GIF (*.gif)</source>
+        <translation>GIF متحرك (*.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (*.mp4)</source>
+        <translation>فيديو MP4 (*.mp4)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Writing %1...</source>
+        <translation>جارٍ كتابة %1...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Cannot Export Animation</source>
+        <translation>تعذّر تصدير الرسم المتحرك</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockSearchView</name>
     <message>
         <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
@@ -1629,12 +1818,12 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
     </message>
     <message>
         <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location line="+111"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-108"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -1702,6 +1891,11 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <location line="+2"/>
         <source>Export &amp;View...</source>
         <translation>تصدير ال&amp;عرض...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Animation...</source>
+        <translation>&amp;تصدير رسم متحرك...</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -2022,7 +2216,7 @@ The previous file, if any, is unchanged.</source>
         <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;خطة QGroundControl (*.plan);;نقاط طريق Mission Planner (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>Export Image</source>
         <translation>تصدير الصورة</translation>
     </message>

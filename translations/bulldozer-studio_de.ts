@@ -2,6 +2,84 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>AnimationExport</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+53"/>
+        <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
+        <translation>„%1“ ist kein Schrittbereich A..B (z. B. 0..40)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1..%2 runs backwards: the first step comes first</source>
+        <translation>%1..%2 läuft rückwärts: der erste Schritt kommt zuerst</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>There is no view &apos;%1&apos; (%2)</source>
+        <translation>Es gibt keine Ansicht „%1“ (%2)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
+        <translation>Die Schritte %1..%2 gehören nicht zu den Schritten 0..%3 des Füllbereichs</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 frames per second is not 1..%2</source>
+        <translation>%1 Bilder pro Sekunde liegt nicht in 1..%2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
+        <translation>Die 3-D-Ansicht braucht OpenGL, das die Plattform „%1“ nicht hat (unter xvfb-run mit QT_QPA_PLATFORM=xcb starten)</translation>
+    </message>
+</context>
+<context>
+    <name>AnimationWriter</name>
+    <message>
+        <location filename="../widgets/export/animation_writer.cpp" line="+37"/>
+        <source>%1: an animation is a .gif or an .mp4 file</source>
+        <translation>%1: eine Animation ist eine .gif- oder .mp4-Datei</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: der Ordner %2 existiert nicht</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: there is no picture to animate</source>
+        <translation>%1: es gibt kein Bild zum Animieren</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>%1: cannot write frame %2</source>
+        <translation>%1: Bild %2 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1: cannot finish the file</source>
+        <translation>%1: die Datei kann nicht abgeschlossen werden</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: cannot replace the file</source>
+        <translation>%1: die Datei kann nicht ersetzt werden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
+        <location line="+5"/>
+        <location line="+51"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/mp4_writer.cpp" line="+44"/>
+        <source>%1: OpenCV&apos;s video writer has no MP4 encoder (FFmpeg&apos;s H.264 or MPEG-4)</source>
+        <translation>%1: OpenCVs Video-Schreiber hat keinen MP4-Encoder (H.264 oder MPEG-4 von FFmpeg)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
@@ -58,7 +136,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+44"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+45"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -894,6 +972,117 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>bd::AnimationDialog</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_dialog.cpp" line="+26"/>
+        <location line="+82"/>
+        <location line="+15"/>
+        <location line="+12"/>
+        <source>Export Animation</source>
+        <translation>Animation exportieren</translation>
+    </message>
+    <message>
+        <location line="-105"/>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 2-D</source>
+        <translation>Feld 2-D</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 3-D</source>
+        <translation>Feld 3-D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>Pfadaufbau</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source> frames/s</source>
+        <translation> Bilder/s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Animated GIF (.gif)</source>
+        <translation>Animiertes GIF (.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (.mp4)</source>
+        <translation>MP4-Video (.mp4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>View:</source>
+        <translation>Ansicht:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From step:</source>
+        <translation>Von Schritt:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To step:</source>
+        <translation>Bis Schritt:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame rate:</source>
+        <translation>Bildrate:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Format:</source>
+        <translation>Format:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export...</source>
+        <translation>Exportieren...</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 frames, one per step with its caption: %2 s at %3 frames/s.</source>
+        <translation>%1 Bilder, eines pro Schritt mit seiner Beschriftung: %2 s bei %3 Bildern/s.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Plan a map with the Bulldozer planner first: the animation shows its fill step by step.</source>
+        <translation>Planen Sie zuerst eine Karte mit dem Bulldozer-Planer: die Animation zeigt seine Füllung Schritt für Schritt.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Animated GIF (*.gif)</source>
+        <translation>Animiertes GIF (*.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (*.mp4)</source>
+        <translation>MP4-Video (*.mp4)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Writing %1...</source>
+        <translation>%1 wird geschrieben...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Cannot Export Animation</source>
+        <translation>Animation kann nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockSearchView</name>
     <message>
         <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
@@ -1620,12 +1809,12 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
     </message>
     <message>
         <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location line="+111"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-108"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -1685,7 +1874,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>B&amp;ild exportieren...</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -1720,7 +1909,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="-27"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="-29"/>
         <source>Open &amp;Example</source>
         <translation>&amp;Beispiel öffnen</translation>
     </message>
@@ -1728,6 +1917,11 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <location line="+14"/>
         <source>Export &amp;View...</source>
         <translation>&amp;Ansicht exportieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Animation...</source>
+        <translation>&amp;Animation exportieren...</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -2018,7 +2212,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;QGroundControl-Plan (*.plan);;Mission-Planner-Wegpunkte (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>Export Image</source>
         <translation>Bild exportieren</translation>
     </message>

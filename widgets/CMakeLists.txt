@@ -19,6 +19,11 @@ target_link_libraries(bulldozer_widgets PRIVATE QCustomPlotQt6::QCustomPlotQt6 Q
 include(GNUInstallDirs)
 set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/mainwindow/default_paths.cpp APPEND PROPERTY
   COMPILE_DEFINITIONS BULLDOZER_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/bulldozer-studio")
+# The Fill dock's animations (widgets/export/animation_writer.h): animated GIFs through giflib
+# (Debian libgif-dev, CMake's FindGIF), MP4 through OpenCV's video writer (FFmpeg).
+find_package(GIF REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core videoio)
+target_link_libraries(bulldozer_widgets PRIVATE GIF::GIF opencv_videoio)
 # Qt Data Visualization (the field views' 3-D surface).
 find_package(Qt6 REQUIRED COMPONENTS DataVisualization)
 target_link_libraries(bulldozer_widgets PRIVATE Qt6::DataVisualization)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // bulldozer-studio [FILE] [--screenshot out.png [--dock fill|tracking|history|robot]
 // [--tab blocks|field2d|field3d|construction] [--step K]]
+// [--export-animation out.gif|out.mp4 --dock fill [--tab ...] [--steps A..B] [--fps N]]
 // [--measure-replans SECONDS | --measure-strokes SECONDS]
 // [--connect udp:HOST:PORT | tcp:HOST:PORT | serial:DEVICE[@BAUD]]: the application, or one
 // rendered frame of it.
@@ -59,8 +60,12 @@ int main(int argc, char* argv[]) {
     return 1;
   }
 
-  const bool shot =
-      parser.isSet(o.screenshot) || parser.isSet(o.measure) || parser.isSet(o.strokes);
+  if ((parser.isSet(o.steps) || parser.isSet(o.fps)) && !parser.isSet(o.exportAnimation)) {
+    std::fprintf(stderr, "bulldozer-studio: --steps and --fps need --export-animation FILE\n");
+    return 1;
+  }
+  const bool shot = parser.isSet(o.screenshot) || parser.isSet(o.measure) ||
+                    parser.isSet(o.strokes) || parser.isSet(o.exportAnimation);
   // A screenshot is English unless asked otherwise, so it looks the same on every machine. The
   // command line's choice is for this run only; the Language menu's is kept.
   if (parser.isSet(o.language)) {
@@ -146,6 +151,12 @@ int main(int argc, char* argv[]) {
       request.tab = parser.value(o.tab);
     if (parser.isSet(o.step))
       request.step = parser.value(o.step);
+    if (parser.isSet(o.exportAnimation))
+      request.animation = parser.value(o.exportAnimation);
+    if (parser.isSet(o.steps))
+      request.steps = parser.value(o.steps);
+    if (parser.isSet(o.fps))
+      request.fps = parser.value(o.fps);
     if (parser.isSet(o.connectTo))
       request.link = link;
     return bd::takeScreenshot(window, request);

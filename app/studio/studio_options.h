@@ -61,9 +61,26 @@ struct StudioOptions {
       QStringLiteral("name")};
   QCommandLineOption step{
       QStringLiteral("step"),
-      QStringLiteral("With --screenshot --dock fill: show step <k> (0 = before the fill; the "
-                     "fill's steps, then the path construction's)."),
+      QStringLiteral("With --screenshot --dock fill: show step <k> (0 = before the fill, the "
+                     "default; the fill's steps, then the path construction's; 'last' the last)."),
       QStringLiteral("k")};
+  QCommandLineOption exportAnimation{
+      QStringLiteral("export-animation"),
+      QStringLiteral("Plan FILE and write the Fill dock's view (--dock fill --tab NAME, default "
+                     "blocks) at each step to <file>, one frame per step with its caption: an "
+                     "animated GIF (.gif) or an MP4 video (.mp4); exit. The frame is --size less "
+                     "the dock's controls. --tab field3d needs OpenGL (xvfb-run, "
+                     "QT_QPA_PLATFORM=xcb)."),
+      QStringLiteral("file")};
+  QCommandLineOption steps{
+      QStringLiteral("steps"),
+      QStringLiteral("With --export-animation: the steps A..B (default: every step, 0 to the "
+                     "last)."),
+      QStringLiteral("A..B")};
+  QCommandLineOption fps{QStringLiteral("fps"),
+                         QStringLiteral("With --export-animation: frames per second, 1..50 "
+                                        "(default 4)."),
+                         QStringLiteral("N")};
 
   // Adds every option to `parser`, in the order --help lists them.
   void addTo(QCommandLineParser& parser) const {
@@ -74,6 +91,9 @@ struct StudioOptions {
     parser.addOption(dock);
     parser.addOption(tab);
     parser.addOption(step);
+    parser.addOption(exportAnimation);
+    parser.addOption(steps);
+    parser.addOption(fps);
     parser.addOption(connectTo);
     parser.addOption(language);
     parser.addOption(autosaveSeconds);

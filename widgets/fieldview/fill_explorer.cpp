@@ -196,6 +196,12 @@ QImage FillExplorer::grabCurrentView() {
   return grab().toImage();
 }
 
+QImage FillExplorer::grabTabView() {
+  if (m_tabs->currentIndex() == 2)
+    return m_field3D->grabView();
+  return m_tabs->currentWidget()->grab().toImage();
+}
+
 void FillExplorer::showStep(int k) {
   if (const auto c = m_stepper->constructionStep()) {
     showConstructionStep(*c);

@@ -54,6 +54,8 @@ class FillExplorer : public QWidget {
   QString currentViewName() const;
   // The current tab's view as on screen (the 3-D surface included).
   QImage grabCurrentView();
+  // The current tab's page alone, without the stepper and the tab bar (the animation's frames).
+  QImage grabTabView();
 
  protected:
   void changeEvent(QEvent* event) override;

@@ -155,6 +155,7 @@ class MainWindow : public QMainWindow {
   void exportPathWithDialog();
   void exportCanvasWithDialog();
   void exportFillViewWithDialog();  // the Fill dock's current tab (Blocks, Field 2-D or 3-D)
+  void exportFillAnimationWithDialog();  // the Fill dock's steps as a GIF or an MP4
   void newMapWithDialog();
   void resizeMapWithDialog();
   // false (after an error through the prompter) above planner/map/map_limits.h's limits.

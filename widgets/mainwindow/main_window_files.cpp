@@ -25,6 +25,7 @@
 #include "widgets/export/canvas_export.h"
 #include "widgets/export/path_export.h"
 #include "widgets/mainwindow/file_opener.h"
+#include "widgets/fieldview/animation_dialog.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/fieldview/view_export.h"
@@ -245,6 +246,15 @@ void MainWindow::exportFillViewWithDialog() {
   FillExplorer* explorer = dock->explorer();
   exportViewWithDialog(this, explorer->currentViewName(),
                        [explorer](const QString& file) { return explorer->exportCurrentView(file); });
+}
+
+void MainWindow::exportFillAnimationWithDialog() {
+  auto* dock = findChild<FillExplorerDock*>();
+  if (!dock)
+    return;
+  dock->show();  // the frames are the views the user sees
+  dock->raise();
+  exportAnimationWithDialog(this, *dock->explorer());
 }
 
 void MainWindow::exportCanvasWithDialog() {

@@ -8,6 +8,7 @@
 #include <QStringList>
 #include <QTimer>
 #include <cstdio>
+#include <limits>
 
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
@@ -42,8 +43,8 @@ bool parseDockShot(const QString& dock, const QString& tab, bool stepSet, const 
   shot->dock = dock;
   shot->tab = tab;
   if (stepSet) {
-    bool ok = false;
-    shot->step = step.toInt(&ok);
+    bool ok = step == QLatin1String("last");  // the stepper clamps it to its last step
+    shot->step = ok ? std::numeric_limits<int>::max() : step.toInt(&ok);
     if (!ok || shot->step < 0) {
       *error = QStringLiteral("--step: '%1' is not a step number (0, 1, 2, ...)").arg(step);
       return false;
@@ -78,21 +79,30 @@ bool showDockForScreenshot(MainWindow& window, const DockShot& shot, int width, 
   return true;
 }
 
-int grabDockView(MainWindow& window, const DockShot& shot, const QString& out) {
+FillExplorer* waitForFill(MainWindow& window, QString* error) {
   auto* dock = window.findChild<FillExplorerDock*>();
   if (!dock) {
-    std::fprintf(stderr, "bulldozer-studio: --dock fill: the window has no Fill dock\n");
-    return 1;
+    *error = QStringLiteral("--dock fill: the window has no Fill dock");
+    return nullptr;
   }
   QElapsedTimer clock;
   clock.start();
   while (!dock->shownArtifacts() && clock.elapsed() < 20000)
     pause(50);  // the dock follows the plan after a short debounce
   if (!dock->shownArtifacts()) {
-    std::fprintf(stderr, "bulldozer-studio: --dock fill: no Bulldozer fill to show\n");
+    *error = QStringLiteral("--dock fill: no Bulldozer fill to show");
+    return nullptr;
+  }
+  return dock->explorer();
+}
+
+int grabDockView(MainWindow& window, const DockShot& shot, const QString& out) {
+  QString problem;
+  FillExplorer* explorer = waitForFill(window, &problem);
+  if (!explorer) {
+    std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
     return 1;
   }
-  FillExplorer* explorer = dock->explorer();
   FillStepper* stepper = explorer->stepper();
   // Steps beyond the fill's last are the path construction's (clamped to what the stepper has);
   // a construction step brings its tab forward, so the tab asked for is chosen after it.

@@ -8,6 +8,7 @@
 
 namespace bd {
 
+class FillExplorer;
 class MainWindow;
 
 struct DockShot {
@@ -26,6 +27,10 @@ bool parseDockShot(const QString& dock, const QString& tab, bool stepSet, const 
 // window plans. False with one line in *error when there is no such dock.
 bool showDockForScreenshot(MainWindow& window, const DockShot& shot, int width, int height,
                            QString* error);
+
+// After the plan: waits (up to 20 s) for the Fill dock to show a Bulldozer fill; null with one
+// line in *error when there is none.
+FillExplorer* waitForFill(MainWindow& window, QString* error);
 
 // After the plan: waits for the dock's fill, shows the tab and the step (clamped to the stepper's
 // stepCount()), and writes the dock's view to `out`. 0 on success, else 1 with a line on stderr.

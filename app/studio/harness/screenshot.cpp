@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "app/studio/harness/animation_shot.h"
 #include "app/studio/harness/compare_screenshot.h"
 #include "app/studio/harness/dock_screenshot.h"
 #include "app/studio/harness/robot_screenshot.h"
@@ -15,6 +16,21 @@
 namespace bd {
 
 namespace {
+
+// The offscreen platform's notices that it cannot do what a window manager does ("This plugin
+// does not support raise()"): they say nothing about the export, whose errors are one line.
+QtMessageHandler standardHandler = nullptr;
+
+void dropWindowManagerNotices(QtMsgType type, const QMessageLogContext& context,
+                              const QString& message) {
+  if (message.startsWith(QLatin1String("This plugin does not support")))
+    return;
+  if (standardHandler) {
+    standardHandler(type, context, message);
+  } else {
+    std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
+  }
+}
 
 // Waits until the window shows the newest plan (or `timeoutMs` passes).
 void waitForPlan(MainWindow& window) {
@@ -51,9 +67,21 @@ int takeScreenshot(MainWindow& window, const ScreenshotRequest& request) {
   window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1400,
                 wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 900);
   DockShot dockShot;
-  if (request.dock || request.tab || request.step) {
+  std::optional<AnimationRequest> animation;
+  if (request.animation || request.steps || request.fps) {
     QString problem;
-    if (!parseDockShot(request.dock.value_or(QString()), request.tab.value_or(QString()),
+    AnimationRequest parsed;
+    if (!parseAnimationShot(request, &parsed, &problem)) {
+      std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
+      return 1;
+    }
+    animation = parsed;
+    standardHandler = qInstallMessageHandler(dropWindowManagerNotices);
+  }
+  if (request.dock || request.tab || request.step || animation) {
+    QString problem;
+    const QString tab = animation ? animation->tab : request.tab.value_or(QString());
+    if (!parseDockShot(request.dock.value_or(QString()), tab,
                        request.step.has_value(), request.step.value_or(QString()), &dockShot,
                        &problem) ||
         !showDockForScreenshot(window, dockShot, window.width(), window.height(), &problem)) {
@@ -69,6 +97,8 @@ int takeScreenshot(MainWindow& window, const ScreenshotRequest& request) {
   waitForPlan(window);
   if (request.dock == QLatin1String("compare") && !runCompareForScreenshot(window))
     return 1;
+  if (animation)
+    return exportDockAnimation(window, *animation);
   if (dockShot.viewOnly())
     return grabDockView(window, dockShot, request.out);
   const bool drove = !request.link || driveRobotForScreenshot(window, *request.link, 3000);

@@ -17,11 +17,12 @@ struct ScreenshotRequest {
   QString out;   // --screenshot
   QString size;  // --size WIDTHxHEIGHT (1400x900 when not a size)
   std::optional<QString> dock, tab, step;
+  std::optional<QString> animation, steps, fps;  // --export-animation FILE, --steps, --fps
   std::optional<LinkConfig> link;  // --connect: drive the robot before the grab
 };
 
-// Takes the screenshot: 0, 1 for bad options or a failed grab, 2 when --connect's robot did not
-// drive (the frame is written all the same).
+// Takes the screenshot (or with `animation` writes the animation instead): 0, 1 for bad options
+// or a failed grab, 2 when --connect's robot did not drive (the frame is written all the same).
 int takeScreenshot(MainWindow& window, const ScreenshotRequest& request);
 
 }  // namespace bd

@@ -6,12 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <QGuiApplication>
+#include <QDir>
+#include <QFile>
 #include <QImage>
+#include <QTest>
+#include <QWindow>
 #include <set>
 
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "widgets/fieldview/field_view_3d.h"
+#include "widgets/fieldview/animation_export.h"
 #include "widgets/fieldview/fill_explorer.h"
+#include "widgets/fieldview/fill_stepper.h"
 #include "widgets/marker_style.h"
 
 namespace bd {
@@ -64,6 +70,39 @@ TEST(FieldView3DOpenGL, RendersASurface) {
     raw.save("/tmp/fv3d_raw.png");
     grabbed.save("/tmp/fv3d_grab.png");
   }
+}
+
+// #26: the arrows stopped once the 3-D view had the focus. Its window hands the stepper's keys
+// on; and the 3-D tab exports as an animation here (on xcb), one frame per step.
+TEST(FieldView3DOpenGL, TheStepperKeysWorkOnTheSurfaceAndItsStepsExport) {
+  if (QGuiApplication::platformName() != QLatin1String("xcb"))
+    GTEST_SKIP() << "runs under xvfb-run with QT_QPA_PLATFORM=xcb (ctest FieldView3D.OpenGL)";
+  FillExplorer explorer;
+  explorer.resize(900, 700);
+  explorer.setScene(testing::uScene());
+  explorer.show();
+  ASSERT_TRUE(explorer.showTab(QStringLiteral("field3d")));
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&explorer));
+  QWindow* surface = explorer.fieldView3D()->surfaceWindow();
+  ASSERT_NE(surface, nullptr);
+  surface->requestActivate();
+  QTest::qWait(200);
+  QTest::keyClick(surface, Qt::Key_Right);
+  EXPECT_EQ(explorer.stepper()->step(), 1);
+  QTest::keyClick(surface, Qt::Key_End);
+  EXPECT_EQ(explorer.stepper()->step(), explorer.stepper()->stepCount());
+  QTest::keyClick(surface, Qt::Key_Home);
+  EXPECT_EQ(explorer.stepper()->step(), 0);
+
+  AnimationRequest request;
+  request.file = QDir::temp().filePath(QStringLiteral("bd-field3d-test.mp4"));
+  request.tab = QStringLiteral("field3d");
+  request.first = 0;
+  request.last = 3;
+  const AnimationResult result = exportAnimation(explorer, request);
+  EXPECT_TRUE(result.written) << result.problem.toStdString();
+  EXPECT_EQ(result.frames, 4);
+  QFile::remove(request.file);
 }
 
 }  // namespace
