@@ -31,7 +31,7 @@ AnimationDialog::AnimationDialog(const FillExplorer& explorer, QWidget* parent) 
                               tr("Path construction")};
   for (int i = 0; i < names.size(); ++i)
     m_tab->addItem(titles.value(i), names[i]);
-  m_tab->setCurrentIndex(std::max(0, names.indexOf(explorer.currentViewName())));
+  m_tab->setCurrentIndex(std::max(0, static_cast<int>(names.indexOf(explorer.currentViewName()))));
   if (!FieldView3D::platformSupports3D()) {  // no OpenGL: the 3-D view cannot be rendered
     m_tab->setItemData(2, 0, Qt::UserRole - 1);
     if (m_tab->currentIndex() == 2)
