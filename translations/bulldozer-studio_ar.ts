@@ -4,32 +4,32 @@
 <context>
     <name>AnimationExport</name>
     <message>
-        <location filename="../widgets/fieldview/animation_export.cpp" line="+53"/>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+55"/>
         <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
         <translation>‏&apos;%1&apos; ليس نطاق خطوات A..B (مثلًا 0..40)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1..%2 runs backwards: the first step comes first</source>
         <translation>%1..%2 يسير إلى الخلف: الخطوة الأولى تأتي أولًا</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+28"/>
         <source>There is no view &apos;%1&apos; (%2)</source>
         <translation>لا يوجد عرض &apos;%1&apos; (%2)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
         <translation>الخطوات %1..%2 ليست ضمن خطوات لوحة الملء 0..%3</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>%1 frames per second is not 1..%2</source>
         <translation>%1 إطارًا في الثانية ليس ضمن 1..%2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
         <translation>يحتاج العرض ثلاثي الأبعاد إلى OpenGL، وهو غير متوفر في المنصة &quot;%1&quot; (شغّله تحت xvfb-run مع QT_QPA_PLATFORM=xcb)</translation>
     </message>
@@ -37,38 +37,38 @@
 <context>
     <name>AnimationWriter</name>
     <message>
-        <location filename="../widgets/export/animation_writer.cpp" line="+37"/>
+        <location filename="../widgets/export/animation_writer.cpp" line="+40"/>
         <source>%1: an animation is a .gif or an .mp4 file</source>
         <translation>%1: الرسم المتحرك ملف ‎.gif أو ‎.mp4</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1: the folder %2 does not exist</source>
         <translation>%1: المجلد %2 غير موجود</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1: there is no picture to animate</source>
         <translation>%1: لا توجد صورة لتحريكها</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: cannot write frame %2</source>
         <translation>%1: تعذّرت كتابة الإطار %2</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>%1: cannot finish the file</source>
         <translation>%1: تعذّر إنهاء الملف</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>%1: cannot replace the file</source>
         <translation>%1: تعذّر استبدال الملف</translation>
     </message>
     <message>
         <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
-        <location line="+5"/>
+        <location line="+6"/>
         <location line="+51"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
@@ -1085,7 +1085,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+97"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1108,7 +1108,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+130"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -1128,7 +1128,7 @@ Kuffner and LaValle 2000.</source>
         <translation>الانحدار الأشدّ من الكتلة %1: يصل إلى كتلة الهدف %2 في %3</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
@@ -1205,7 +1205,7 @@ Kuffner and LaValle 2000.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+163"/>
         <source>id</source>
         <translation>المعرّف</translation>
     </message>
@@ -1225,7 +1225,7 @@ Kuffner and LaValle 2000.</source>
         <translation>كتلة الهدف</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>raised at this step</source>
         <translation>رُفعت في هذه الخطوة</translation>
     </message>
@@ -1260,17 +1260,17 @@ Kuffner and LaValle 2000.</source>
         <translation>المسار المخطَّط</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+122"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-381"/>
+        <location line="-384"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+380"/>
+        <location line="+383"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>
@@ -1559,7 +1559,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
         <translation>شبكة الكتل</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1599,7 +1599,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+92"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
         <source>Raw potential</source>
         <translation>الجهد الخام</translation>
     </message>
@@ -1644,12 +1644,12 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
     </message>
     <message>
         <location line="+2"/>
-        <location line="+147"/>
+        <location line="+150"/>
         <source>Clamp %1 %</source>
         <translation>القصّ %1 %</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-148"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -1659,7 +1659,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+193"/>
+        <location line="+198"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>
@@ -1674,7 +1674,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>الحقل ثلاثي الأبعاد</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+150"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1763,7 +1763,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>الخطوة الأخيرة: الحقل بعد الردم، أو المسار المكتمل</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Previous phase</source>
         <translation>المرحلة السابقة</translation>
     </message>
@@ -1773,7 +1773,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>المرحلة التالية: الحقل المملوء، الانحدار، البحث داخل الكتل، الالتفافات، الاختصارات</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
 Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
         <translation>الخطوة: 0 هي الحقل قبل الملء؛ تأتي خطوات الملء أولًا، ثم بناء المسار (الانحدار، البحث في كل كتلة، الالتفافات، الاختصارات).

@@ -4,32 +4,32 @@
 <context>
     <name>AnimationExport</name>
     <message>
-        <location filename="../widgets/fieldview/animation_export.cpp" line="+53"/>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+55"/>
         <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
         <translation>„%1“ ist kein Schrittbereich A..B (z. B. 0..40)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1..%2 runs backwards: the first step comes first</source>
         <translation>%1..%2 läuft rückwärts: der erste Schritt kommt zuerst</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+28"/>
         <source>There is no view &apos;%1&apos; (%2)</source>
         <translation>Es gibt keine Ansicht „%1“ (%2)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
         <translation>Die Schritte %1..%2 gehören nicht zu den Schritten 0..%3 des Füllbereichs</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>%1 frames per second is not 1..%2</source>
         <translation>%1 Bilder pro Sekunde liegt nicht in 1..%2</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
         <translation>Die 3-D-Ansicht braucht OpenGL, das die Plattform „%1“ nicht hat (unter xvfb-run mit QT_QPA_PLATFORM=xcb starten)</translation>
     </message>
@@ -37,38 +37,38 @@
 <context>
     <name>AnimationWriter</name>
     <message>
-        <location filename="../widgets/export/animation_writer.cpp" line="+37"/>
+        <location filename="../widgets/export/animation_writer.cpp" line="+40"/>
         <source>%1: an animation is a .gif or an .mp4 file</source>
         <translation>%1: eine Animation ist eine .gif- oder .mp4-Datei</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1: the folder %2 does not exist</source>
         <translation>%1: der Ordner %2 existiert nicht</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>%1: there is no picture to animate</source>
         <translation>%1: es gibt kein Bild zum Animieren</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>%1: cannot write frame %2</source>
         <translation>%1: Bild %2 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+12"/>
         <source>%1: cannot finish the file</source>
         <translation>%1: die Datei kann nicht abgeschlossen werden</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+11"/>
         <source>%1: cannot replace the file</source>
         <translation>%1: die Datei kann nicht ersetzt werden</translation>
     </message>
     <message>
         <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
-        <location line="+5"/>
+        <location line="+6"/>
         <location line="+51"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
@@ -1085,7 +1085,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+98"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+97"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1108,7 +1108,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+130"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -1128,7 +1128,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Steilster Abstieg von Block %1: erreicht den Zielblock %2 in %3</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -1201,7 +1201,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+165"/>
+        <location line="+163"/>
         <source>id</source>
         <translation>ID</translation>
     </message>
@@ -1221,7 +1221,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>der Block des Ziels</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>raised at this step</source>
         <translation>in diesem Schritt angehoben</translation>
     </message>
@@ -1256,17 +1256,17 @@ Kuffner und LaValle 2000.</translation>
         <translation>geplanter Pfad</translation>
     </message>
     <message>
-        <location line="+118"/>
+        <location line="+122"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-381"/>
+        <location line="-384"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+380"/>
+        <location line="+383"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>
@@ -1555,7 +1555,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
         <translation>Blockraster</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+22"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1595,7 +1595,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+92"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
         <source>Raw potential</source>
         <translation>Rohes Potential</translation>
     </message>
@@ -1640,12 +1640,12 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
     </message>
     <message>
         <location line="+2"/>
-        <location line="+147"/>
+        <location line="+150"/>
         <source>Clamp %1 %</source>
         <translation>Begrenzung %1 %</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-148"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -1655,7 +1655,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+193"/>
+        <location line="+198"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>
@@ -1670,7 +1670,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Feld 3-D</translation>
     </message>
     <message>
-        <location line="+132"/>
+        <location line="+150"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1759,7 +1759,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Letzter Schritt: das aufgefüllte Feld oder der fertige Pfad</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Previous phase</source>
         <translation>Vorige Phase</translation>
     </message>
@@ -1769,7 +1769,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Nächste Phase: das aufgefüllte Feld, der Abstieg, die Suche in den Blöcken, die Umwege, die Abkürzungen</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
 Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
         <translation>Der Schritt: 0 ist das Feld vor der Füllung; zuerst kommen die Schritte der Füllung, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen).

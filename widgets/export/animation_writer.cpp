@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/export/animation_writer.h"
 
+#include <sys/stat.h>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <cstdio>
-#include <sys/stat.h>
 
 #include "widgets/export/gif_writer.h"
 #include "widgets/export/mp4_writer.h"
@@ -35,15 +36,19 @@ std::unique_ptr<AnimationWriter> AnimationWriter::open(const QString& file, QSiz
   const QFileInfo target(file);
   const QString suffix = target.suffix().toLower();
   if (!suffixes().contains(suffix)) {
-    *problem = QCoreApplication::translate("AnimationWriter", "%1: an animation is a .gif or an .mp4 file").arg(file);
+    *problem =
+        QCoreApplication::translate("AnimationWriter", "%1: an animation is a .gif or an .mp4 file")
+            .arg(file);
     return nullptr;
   }
   if (!target.dir().exists()) {
-    *problem = QCoreApplication::translate("AnimationWriter", "%1: the folder %2 does not exist").arg(file, target.dir().path());
+    *problem = QCoreApplication::translate("AnimationWriter", "%1: the folder %2 does not exist")
+                   .arg(file, target.dir().path());
     return nullptr;
   }
   if (size.isEmpty()) {
-    *problem = QCoreApplication::translate("AnimationWriter", "%1: there is no picture to animate").arg(file);
+    *problem = QCoreApplication::translate("AnimationWriter", "%1: there is no picture to animate")
+                   .arg(file);
     return nullptr;
   }
   const QString temporary = temporaryFor(target);
@@ -77,7 +82,9 @@ bool AnimationWriter::add(const QImage& frame) {
     rgb = rgb.scaled(m_size, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
   if (!writeFrame(rgb)) {
     if (m_problem.isEmpty())
-      m_problem = QCoreApplication::translate("AnimationWriter", "%1: cannot write frame %2").arg(m_target).arg(m_frames + 1);
+      m_problem = QCoreApplication::translate("AnimationWriter", "%1: cannot write frame %2")
+                      .arg(m_target)
+                      .arg(m_frames + 1);
     return false;
   }
   ++m_frames;
@@ -86,7 +93,8 @@ bool AnimationWriter::add(const QImage& frame) {
 
 bool AnimationWriter::finish(QString* problem) {
   if (m_problem.isEmpty() && !close() && m_problem.isEmpty())
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: cannot finish the file").arg(m_target);
+    m_problem =
+        QCoreApplication::translate("AnimationWriter", "%1: cannot finish the file").arg(m_target);
   // giflib creates its file private (0600): the animation gets a new file's usual mode.
   if (m_problem.isEmpty()) {
     const mode_t mask = ::umask(0);
@@ -94,10 +102,10 @@ bool AnimationWriter::finish(QString* problem) {
     ::chmod(QFile::encodeName(m_temporary).constData(), 0666 & ~mask);
   }
   // rename(2) replaces the target in one step: a reader sees the old file or the new one.
-  if (m_problem.isEmpty() &&
-      std::rename(QFile::encodeName(m_temporary).constData(),
-                  QFile::encodeName(m_target).constData()) != 0)
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: cannot replace the file").arg(m_target);
+  if (m_problem.isEmpty() && std::rename(QFile::encodeName(m_temporary).constData(),
+                                         QFile::encodeName(m_target).constData()) != 0)
+    m_problem =
+        QCoreApplication::translate("AnimationWriter", "%1: cannot replace the file").arg(m_target);
   if (!m_problem.isEmpty()) {
     *problem = m_problem;
     return false;

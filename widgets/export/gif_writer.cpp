@@ -66,8 +66,8 @@ IndexedFrame indexFrame(const QImage& frame) {
     int best = 0, bestDistance = 1 << 30;
     for (std::size_t i = 0; i < kept; ++i) {
       const GifColorType& c = out.palette[i];
-      const int d = (c.Red - r) * (c.Red - r) + (c.Green - g) * (c.Green - g) +
-                    (c.Blue - bl) * (c.Blue - bl);
+      const int d =
+          (c.Red - r) * (c.Red - r) + (c.Green - g) * (c.Green - g) + (c.Blue - bl) * (c.Blue - bl);
       if (d < bestDistance) {
         bestDistance = d;
         best = static_cast<int>(i);
@@ -96,12 +96,14 @@ GifWriter::GifWriter(QString target, QString temporary, QSize size, int fps)
   int error = 0;
   m_gif = EGifOpenFileName(QFile::encodeName(temporaryPath()).constData(), false, &error);
   if (!m_gif) {
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2").arg(temporaryPath(), QString::fromUtf8(GifErrorString(error)));
+    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2")
+                    .arg(temporaryPath(), QString::fromUtf8(GifErrorString(error)));
     return;
   }
   EGifSetGifVersion(m_gif, true);  // GIF89a: delays and the loop
   if (EGifPutScreenDesc(m_gif, size.width(), size.height(), 8, 0, nullptr) == GIF_ERROR) {
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2").arg(temporaryPath(), QString::fromUtf8(GifErrorString(m_gif->Error)));
+    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2")
+                    .arg(temporaryPath(), QString::fromUtf8(GifErrorString(m_gif->Error)));
     return;
   }
   // The NETSCAPE2.0 application block: loop for ever, as slides expect.
@@ -141,8 +143,7 @@ bool GifWriter::writeFrame(const QImage& frame) {
   if (!described)
     return false;
   for (int y = 0; y < h; ++y)
-    if (EGifPutLine(m_gif, indexed.pixels.data() + static_cast<std::size_t>(y) * w, w) ==
-        GIF_ERROR)
+    if (EGifPutLine(m_gif, indexed.pixels.data() + static_cast<std::size_t>(y) * w, w) == GIF_ERROR)
       return false;
   return true;
 }
@@ -152,7 +153,8 @@ bool GifWriter::close() {
   const bool ok = EGifCloseFile(m_gif, &error) == GIF_OK;
   m_gif = nullptr;
   if (!ok)
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2").arg(temporaryPath(), QString::fromUtf8(GifErrorString(error)));
+    m_problem = QCoreApplication::translate("AnimationWriter", "%1: %2")
+                    .arg(temporaryPath(), QString::fromUtf8(GifErrorString(error)));
   return ok;
 }
 

@@ -41,7 +41,9 @@ Mp4Writer::Mp4Writer(QString target, QString temporary, QSize size, int fps)
   cv::utils::logging::setLogLevel(level);
   if (m_codec.isEmpty()) {
     QFile::remove(temporaryPath());
-    m_problem = QCoreApplication::translate("AnimationWriter", "%1: OpenCV's video writer has no MP4 encoder (FFmpeg's H.264 or MPEG-4)")
+    m_problem = QCoreApplication::translate(
+                    "AnimationWriter",
+                    "%1: OpenCV's video writer has no MP4 encoder (FFmpeg's H.264 or MPEG-4)")
                     .arg(temporaryPath());
   }
 }

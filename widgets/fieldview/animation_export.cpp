@@ -2,8 +2,8 @@
 #include "widgets/fieldview/animation_export.h"
 
 #include <QCoreApplication>
-#include <QGuiApplication>
 #include <QFontMetrics>
+#include <QGuiApplication>
 #include <QPainter>
 #include <QRegularExpression>
 #include <algorithm>
@@ -37,8 +37,8 @@ QImage withCaption(QImage view, const QString& caption, const QFont& font) {
   p.setFont(f);
   p.setPen(QColor(0x1b, 0x1f, 0x27));
   p.setLayoutDirection(QGuiApplication::layoutDirection());
-  p.drawText(strip.adjusted(pad, pad, -pad, -pad), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
-             caption);
+  p.drawText(strip.adjusted(pad, pad, -pad, -pad),
+             Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap, caption);
   return out;
 }
 
@@ -51,11 +51,16 @@ bool parseStepRange(const QString& text, int* first, int* last, QString* problem
   const int a = m.hasMatch() ? m.captured(1).toInt(&okA) : 0;
   const int b = m.hasMatch() ? m.captured(2).toInt(&okB) : 0;
   if (!okA || !okB) {
-    *problem = QCoreApplication::translate("AnimationExport", "'%1' is not a step range A..B (e.g. 0..40)").arg(text);
+    *problem =
+        QCoreApplication::translate("AnimationExport", "'%1' is not a step range A..B (e.g. 0..40)")
+            .arg(text);
     return false;
   }
   if (a > b) {
-    *problem = QCoreApplication::translate("AnimationExport", "%1..%2 runs backwards: the first step comes first").arg(a).arg(b);
+    *problem = QCoreApplication::translate("AnimationExport",
+                                           "%1..%2 runs backwards: the first step comes first")
+                   .arg(a)
+                   .arg(b);
     return false;
   }
   *first = a;
@@ -85,19 +90,26 @@ AnimationResult exportAnimation(FillExplorer& explorer, const AnimationRequest& 
     return result;
   }
   if (first < 0 || first > last || last > count) {
-    result.problem = QCoreApplication::translate("AnimationExport", "Steps %1..%2 are not among the Fill panel's steps 0..%3")
-                         .arg(first)
-                         .arg(last)
-                         .arg(count);
+    result.problem =
+        QCoreApplication::translate("AnimationExport",
+                                    "Steps %1..%2 are not among the Fill panel's steps 0..%3")
+            .arg(first)
+            .arg(last)
+            .arg(count);
     return result;
   }
   if (request.fps < 1 || request.fps > kMaxAnimationFps) {
-    result.problem = QCoreApplication::translate("AnimationExport", "%1 frames per second is not 1..%2").arg(request.fps).arg(kMaxAnimationFps);
+    result.problem =
+        QCoreApplication::translate("AnimationExport", "%1 frames per second is not 1..%2")
+            .arg(request.fps)
+            .arg(kMaxAnimationFps);
     return result;
   }
   if (request.tab == QLatin1String("field3d") && !FieldView3D::platformSupports3D()) {
-    result.problem = QCoreApplication::translate("AnimationExport", "The 3-D view needs OpenGL, which the \"%1\" platform has not (run "
-                        "under xvfb-run with QT_QPA_PLATFORM=xcb)")
+    result.problem = QCoreApplication::translate(
+                         "AnimationExport",
+                         "The 3-D view needs OpenGL, which the \"%1\" platform has not (run "
+                         "under xvfb-run with QT_QPA_PLATFORM=xcb)")
                          .arg(QGuiApplication::platformName());
     return result;
   }

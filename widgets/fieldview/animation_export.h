@@ -14,11 +14,11 @@ namespace bd {
 class FillExplorer;
 
 struct AnimationRequest {
-  QString file;                             // .gif or .mp4
-  QString tab = QStringLiteral("blocks");   // FillExplorer::tabNames()
-  int first = 0;                            // the steps first..last, both included
-  int last = -1;                            // < 0: the last step
-  int fps = 4;                              // frames (steps) per second, 1..50
+  QString file;                            // .gif or .mp4
+  QString tab = QStringLiteral("blocks");  // FillExplorer::tabNames()
+  int first = 0;                           // the steps first..last, both included
+  int last = -1;                           // < 0: the last step
+  int fps = 4;                             // frames (steps) per second, 1..50
 };
 
 struct AnimationResult {

@@ -333,8 +333,8 @@ void BlockView::paintLines(QPainter& p, double cell) const {
     p.setPen(QPen(QColor(255, 255, 255, 140), std::max(3.0, cell * 0.06), Qt::SolidLine,
                   Qt::RoundCap, Qt::RoundJoin));
     p.drawPolyline(line);
-    p.setPen(QPen(pathInk(), std::max(2.0, cell * 0.035), Qt::SolidLine, Qt::RoundCap,
-                  Qt::RoundJoin));
+    p.setPen(
+        QPen(pathInk(), std::max(2.0, cell * 0.035), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     p.drawPolyline(line);
   }
   if (!m_descent.empty()) {
@@ -458,8 +458,9 @@ std::vector<BlockView::LegendEntry> BlockView::legendEntries() const {
   out.push_back({K::Text, palette::valueText(), Qt::SolidLine, tr("value")});
   out.push_back({K::Outline, palette::minimum(), Qt::SolidLine, tr("local minimum")});
   out.push_back({K::Outline, palette::goal(), Qt::DashDotLine, tr("the goal's block")});
-  out.push_back({K::Outline, palette::raised(), Qt::SolidLine,
-                 m_highlightIsDescent ? tr("the descent's next block") : tr("raised at this step")});
+  out.push_back(
+      {K::Outline, palette::raised(), Qt::SolidLine,
+       m_highlightIsDescent ? tr("the descent's next block") : tr("raised at this step")});
   out.push_back({K::Outline, palette::neighbour(), Qt::DashLine, tr("its neighbours")});
   out.push_back({K::Filled, palette::impassable(), Qt::SolidLine, tr("impassable")});
   if (!m_unreachable.empty())
@@ -478,8 +479,8 @@ std::vector<QPointF> BlockView::legendLayout(double width, double* height) const
   std::vector<QPointF> at;
   double x = 0.0, y = kDescentLine;
   for (const LegendEntry& e : legendEntries()) {
-    const double w = (e.kind == LegendEntry::Kind::Text ? 0.0 : 19.0) +
-                     fm.horizontalAdvance(e.text) + 14.0;
+    const double w =
+        (e.kind == LegendEntry::Kind::Text ? 0.0 : 19.0) + fm.horizontalAdvance(e.text) + 14.0;
     if (x > 0.0 && x + w > width) {
       x = 0.0;
       y += kLegendRow;
@@ -500,8 +501,12 @@ QStringList BlockView::legendTexts() const {
 
 double BlockView::legendHeight() const {
   // Asked for by every blockRect(): measured again only when what it lists or the width changes.
-  const LegendKey key{width(), m_descent.empty(), m_path.size() >= 2, m_unreachable.empty(),
-                      m_highlightIsDescent, m_legendGeneration};
+  const LegendKey key{width(),
+                      m_descent.empty(),
+                      m_path.size() >= 2,
+                      m_unreachable.empty(),
+                      m_highlightIsDescent,
+                      m_legendGeneration};
   if (!(key == m_legendKey)) {
     legendLayout(std::max(1.0, width() - 2 * kMargin), &m_legendHeight);
     m_legendKey = key;

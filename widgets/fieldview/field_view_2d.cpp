@@ -151,7 +151,7 @@ FieldView2D::FieldView2D(QWidget* parent) : QWidget(parent), m_impl(std::make_un
   auto* plot = new QCustomPlot(this);
   m_impl->plot = plot;
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  plot->setMinimumSize(160, 120);  // the dock's splitter moves freely (#26)
+  plot->setMinimumSize(160, 120);             // the dock's splitter moves freely (#26)
   plot->setLayoutDirection(Qt::LeftToRight);  // x to the right in every language
   m_texts.bind([plot] {
     plot->xAxis->setLabel(tr("x (px)"));

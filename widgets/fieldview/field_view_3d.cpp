@@ -405,7 +405,8 @@ void FieldView3D::rebuild() {
   const double step = niceStep((top - low) / 5.0);
   const double floor = std::floor(low / step) * step, ceiling = std::ceil(top / step) * step;
   m_graph->axisY()->setRange(static_cast<float>(floor), static_cast<float>(ceiling));
-  m_graph->axisY()->setSegmentCount(std::max(1, static_cast<int>(std::lround((ceiling - floor) / step))));
+  m_graph->axisY()->setSegmentCount(
+      std::max(1, static_cast<int>(std::lround((ceiling - floor) / step))));
   m_graph->axisY()->setLabelFormat(m_scale == FieldScale::Logarithmic ? QStringLiteral("%.1f")
                                                                       : QStringLiteral("%.0f"));
   m_graph->setHorizontalAspectRatio(static_cast<float>(m_samples.width) /
@@ -467,8 +468,8 @@ void FieldView3D::rebuildItems(const ValueRange& range) {
     constexpr int kString = 12;
     for (int i = 1; i < kString; ++i)
       bead(at + (high - at) * (static_cast<float>(i) / kString), markers::colourOf(kind), 0.012f);
-    auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(),
-                                     high, QVector3D(1.1f, 1.1f, 1.1f), QQuaternion());
+    auto* label = new QCustom3DLabel(markers::letterOf(kind), m_graph->activeTheme()->font(), high,
+                                     QVector3D(1.1f, 1.1f, 1.1f), QQuaternion());
     label->setFacingCamera(true);
     label->setBorderEnabled(false);
     label->setTextColor(Qt::white);

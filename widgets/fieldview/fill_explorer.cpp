@@ -3,9 +3,9 @@
 
 #include <QEvent>
 #include <QKeyEvent>
+#include <QPainter>
 #include <QShortcut>
 #include <QStackedWidget>
-#include <QPainter>
 #include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -92,10 +92,14 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
 // not only on the stepper (#26). A text field keeps its own (it overrides these shortcuts), and
 // the 3-D surface, a window of its own, hands its keys on to keyPressEvent (FieldView3D).
 void FillExplorer::installStepperKeys() {
-  const QKeyCombination keys[] = {Qt::Key_Left,     Qt::Key_Right,
-                                  Qt::Key_Home,     Qt::Key_End,
-                                  Qt::Key_PageUp,   Qt::Key_PageDown,
-                                  Qt::CTRL | Qt::Key_Left, Qt::CTRL | Qt::Key_Right};
+  const QKeyCombination keys[] = {Qt::Key_Left,
+                                  Qt::Key_Right,
+                                  Qt::Key_Home,
+                                  Qt::Key_End,
+                                  Qt::Key_PageUp,
+                                  Qt::Key_PageDown,
+                                  Qt::CTRL | Qt::Key_Left,
+                                  Qt::CTRL | Qt::Key_Right};
   for (const QKeyCombination key : keys) {
     auto* shortcut = new QShortcut(QKeySequence(key), this);
     shortcut->setContext(Qt::WidgetWithChildrenShortcut);
@@ -144,8 +148,7 @@ void FillExplorer::setScene(const FillScene& scene) {
   m_longestSearch = 0;
   if (scene.construction)
     for (const BlockSearch& search : scene.construction->searches)
-      m_longestSearch =
-          std::max(m_longestSearch, static_cast<int>(search.history.rounds.size()));
+      m_longestSearch = std::max(m_longestSearch, static_cast<int>(search.history.rounds.size()));
   m_lastStage.reset();
   m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
   // emits stepChanged(0) -> showStep, followStep

@@ -39,11 +39,11 @@ FillStepper::FillStepper(QWidget* parent) : QWidget(parent) {
   m_forward = button(QStyle::SP_MediaSeekForward, Qt::Key_Right, [] { return tr("Step forward"); });
   m_last = button(QStyle::SP_MediaSkipForward, Qt::Key_End,
                   [] { return tr("Last step: the filled field, or the finished path"); });
-  m_previousPhase = button(QStyle::SP_ArrowUp, Qt::Key_PageUp,
-                           [] { return tr("Previous phase"); });
+  m_previousPhase = button(QStyle::SP_ArrowUp, Qt::Key_PageUp, [] { return tr("Previous phase"); });
   m_nextPhase = button(QStyle::SP_ArrowDown, Qt::Key_PageDown, [] {
-    return tr("Next phase: the filled field, the descent, the search in the blocks, the "
-              "detours, the shortcuts");
+    return tr(
+        "Next phase: the filled field, the descent, the search in the blocks, the "
+        "detours, the shortcuts");
   });
   setFocusPolicy(Qt::StrongFocus);
   m_slider = new QSlider(Qt::Horizontal, this);

@@ -75,7 +75,7 @@ PathConstructionState constructionStateAt(const ConstructionRecord& record,
 }
 
 PathConstructionView::PathConstructionView(QWidget* parent) : QWidget(parent) {
-  setMinimumSize(160, 120);  // the dock's splitter moves freely (#26)
+  setMinimumSize(160, 120);             // the dock's splitter moves freely (#26)
   setLayoutDirection(Qt::LeftToRight);  // a map: x to the right in every language
 }
 

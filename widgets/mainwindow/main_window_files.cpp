@@ -20,20 +20,20 @@
 #include "planner/core/input_error.h"
 #include "planner/map/map_limits.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/common/prompter.h"
 #include "widgets/document/document_files.h"
 #include "widgets/document/map_document.h"
 #include "widgets/export/canvas_export.h"
 #include "widgets/export/path_export.h"
-#include "widgets/mainwindow/file_opener.h"
 #include "widgets/fieldview/animation_dialog.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/fieldview/view_export.h"
 #include "widgets/mainwindow/default_paths.h"
+#include "widgets/mainwindow/file_opener.h"
 #include "widgets/mainwindow/main_window.h"
-#include "widgets/common/prompter.h"
-#include "widgets/planning/plan_session.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 
 namespace bd {
 

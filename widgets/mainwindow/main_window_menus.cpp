@@ -94,8 +94,8 @@ void MainWindow::createMenus() {
           &MainWindow::exportCanvasWithDialog);
   connect(addMenuAction(file, [] { return tr("Export &View..."); }), &QAction::triggered, this,
           &MainWindow::exportFillViewWithDialog);
-  connect(addMenuAction(file, [] { return tr("Export &Animation..."); }), &QAction::triggered,
-          this, &MainWindow::exportFillAnimationWithDialog);
+  connect(addMenuAction(file, [] { return tr("Export &Animation..."); }), &QAction::triggered, this,
+          &MainWindow::exportFillAnimationWithDialog);
   file->addSeparator();
   connect(addMenuAction(
               file, [] { return tr("&Quit"); }, QKeySequence::Quit),

@@ -2,8 +2,8 @@
 #include "app/studio/harness/animation_shot.h"
 
 #include <QEventLoop>
-#include <QGuiApplication>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QTimer>
 #include <cstdio>
 
@@ -23,7 +23,8 @@ bool parseAnimationShot(const ScreenshotRequest& request, AnimationRequest* out,
   out->file = *request.animation;
   const QString suffix = QFileInfo(out->file).suffix().toLower();
   if (!AnimationWriter::suffixes().contains(suffix)) {
-    *error = QStringLiteral("--export-animation: '%1' is not a .gif or an .mp4 file").arg(out->file);
+    *error =
+        QStringLiteral("--export-animation: '%1' is not a .gif or an .mp4 file").arg(out->file);
     return false;
   }
   if (request.dock.value_or(QString()) != QLatin1String("fill")) {
@@ -38,8 +39,9 @@ bool parseAnimationShot(const ScreenshotRequest& request, AnimationRequest* out,
     return false;
   }
   if (out->tab == QLatin1String("field3d") && !FieldView3D::platformSupports3D()) {
-    *error = QStringLiteral("--tab field3d: the 3-D view needs OpenGL, which the '%1' platform "
-                            "has not; run under xvfb-run with QT_QPA_PLATFORM=xcb")
+    *error = QStringLiteral(
+                 "--tab field3d: the 3-D view needs OpenGL, which the '%1' platform "
+                 "has not; run under xvfb-run with QT_QPA_PLATFORM=xcb")
                  .arg(QGuiApplication::platformName());
     return false;
   }

@@ -81,9 +81,8 @@ int takeScreenshot(MainWindow& window, const ScreenshotRequest& request) {
   if (request.dock || request.tab || request.step || animation) {
     QString problem;
     const QString tab = animation ? animation->tab : request.tab.value_or(QString());
-    if (!parseDockShot(request.dock.value_or(QString()), tab,
-                       request.step.has_value(), request.step.value_or(QString()), &dockShot,
-                       &problem) ||
+    if (!parseDockShot(request.dock.value_or(QString()), tab, request.step.has_value(),
+                       request.step.value_or(QString()), &dockShot, &problem) ||
         !showDockForScreenshot(window, dockShot, window.width(), window.height(), &problem)) {
       std::fprintf(stderr, "bulldozer-studio: %s\n", qPrintable(problem));
       return 1;

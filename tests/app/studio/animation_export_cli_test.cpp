@@ -56,7 +56,8 @@ TEST(StudioAnimationExport, BadValuesExitOneWithOneLine) {
     std::string says;
   };
   const std::vector<Case> cases = {
-      {{"--export-animation", gif, "--dock", "fill", "--steps", "9..2"}, "--steps: 9..2 runs backwards"},
+      {{"--export-animation", gif, "--dock", "fill", "--steps", "9..2"},
+       "--steps: 9..2 runs backwards"},
       {{"--export-animation", gif, "--dock", "fill", "--steps", "0..999999"},
        "--steps 0..999999: the Fill dock has steps 0.."},
       {{"--export-animation", gif, "--dock", "fill", "--steps", "one..two"}, "--steps: 'one..two'"},
@@ -72,7 +73,8 @@ TEST(StudioAnimationExport, BadValuesExitOneWithOneLine) {
     EXPECT_EQ(lineCount(run.err), 1) << run.err;
     EXPECT_TRUE(contains(run.err, c.says)) << c.says << " in: " << run.err;
   }
-  EXPECT_TRUE(QDir(dir.path()).entryList({"*.gif", "*.png", ".*part*"}, QDir::Files | QDir::Hidden)
+  EXPECT_TRUE(QDir(dir.path())
+                  .entryList({"*.gif", "*.png", ".*part*"}, QDir::Files | QDir::Hidden)
                   .isEmpty());
 #endif
 }

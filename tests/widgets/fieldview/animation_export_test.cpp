@@ -9,8 +9,8 @@
 
 #include <QComboBox>
 #include <QDir>
-#include <QSpinBox>
 #include <QFile>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -41,7 +41,8 @@ DecodedGif decodeGif(const QString& file) {
     out.height = gif->SHeight;
     for (int i = 0; i < gif->ImageCount; ++i) {
       const SavedImage& image = gif->SavedImages[i];
-      const ColorMapObject* map = image.ImageDesc.ColorMap ? image.ImageDesc.ColorMap : gif->SColorMap;
+      const ColorMapObject* map =
+          image.ImageDesc.ColorMap ? image.ImageDesc.ColorMap : gif->SColorMap;
       std::vector<QRgb> rgb;
       const int n = image.ImageDesc.Width * image.ImageDesc.Height;
       for (int p = 0; p < n; ++p) {

@@ -5,17 +5,17 @@
 // drawn differently, and the start and goal markers in their colours.
 #include <gtest/gtest.h>
 
-#include <QGuiApplication>
 #include <QDir>
 #include <QFile>
+#include <QGuiApplication>
 #include <QImage>
 #include <QTest>
 #include <QWindow>
 #include <set>
 
 #include "tests/widgets/fieldview/fieldview_fixture.h"
-#include "widgets/fieldview/field_view_3d.h"
 #include "widgets/fieldview/animation_export.h"
+#include "widgets/fieldview/field_view_3d.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"
 #include "widgets/marker_style.h"

@@ -77,7 +77,7 @@ TEST(FillStepper, SliderAndButtonsFollowTheStep) {
   stepper.first();
   EXPECT_EQ(slider->value(), 0);
   const QList<QToolButton*> buttons = stepper.findChildren<QToolButton*>();
-  ASSERT_EQ(buttons.size(), 7);  // first, back, play, forward, last, the phases' two
+  ASSERT_EQ(buttons.size(), 7);           // first, back, play, forward, last, the phases' two
   EXPECT_FALSE(buttons[0]->isEnabled());  // first
   EXPECT_FALSE(buttons[1]->isEnabled());  // back
   EXPECT_TRUE(buttons[3]->isEnabled());   // forward
