@@ -2,6 +2,84 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="ar">
 <context>
+    <name>AnimationExport</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+55"/>
+        <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
+        <translation>‏&apos;%1&apos; ليس نطاق خطوات A..B (مثلًا 0..40)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1..%2 runs backwards: the first step comes first</source>
+        <translation>%1..%2 يسير إلى الخلف: الخطوة الأولى تأتي أولًا</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>There is no view &apos;%1&apos; (%2)</source>
+        <translation>لا يوجد عرض &apos;%1&apos; (%2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
+        <translation>الخطوات %1..%2 ليست ضمن خطوات لوحة الملء 0..%3</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 frames per second is not 1..%2</source>
+        <translation>%1 إطارًا في الثانية ليس ضمن 1..%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
+        <translation>يحتاج العرض ثلاثي الأبعاد إلى OpenGL، وهو غير متوفر في المنصة &quot;%1&quot; (شغّله تحت xvfb-run مع QT_QPA_PLATFORM=xcb)</translation>
+    </message>
+</context>
+<context>
+    <name>AnimationWriter</name>
+    <message>
+        <location filename="../widgets/export/animation_writer.cpp" line="+40"/>
+        <source>%1: an animation is a .gif or an .mp4 file</source>
+        <translation>%1: الرسم المتحرك ملف ‎.gif أو ‎.mp4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: المجلد %2 غير موجود</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: there is no picture to animate</source>
+        <translation>%1: لا توجد صورة لتحريكها</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1: cannot write frame %2</source>
+        <translation>%1: تعذّرت كتابة الإطار %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1: cannot finish the file</source>
+        <translation>%1: تعذّر إنهاء الملف</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: cannot replace the file</source>
+        <translation>%1: تعذّر استبدال الملف</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
+        <location line="+6"/>
+        <location line="+51"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/mp4_writer.cpp" line="+44"/>
+        <source>%1: OpenCV&apos;s video writer has no MP4 encoder (FFmpeg&apos;s H.264 or MPEG-4)</source>
+        <translation>%1: كاتب الفيديو في OpenCV لا يملك مرمِّز MP4 (H.264 أو MPEG-4 من FFmpeg)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
@@ -58,7 +136,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+48"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+49"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>الخرائط والسيناريوهات (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;كل الملفات (*)</translation>
     </message>
@@ -929,9 +1007,120 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>bd::AnimationDialog</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_dialog.cpp" line="+26"/>
+        <location line="+82"/>
+        <location line="+15"/>
+        <location line="+12"/>
+        <source>Export Animation</source>
+        <translation>تصدير رسم متحرك</translation>
+    </message>
+    <message>
+        <location line="-105"/>
+        <source>Blocks</source>
+        <translation>الكتل</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 2-D</source>
+        <translation>الحقل ثنائي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 3-D</source>
+        <translation>الحقل ثلاثي الأبعاد</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>بناء المسار</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source> frames/s</source>
+        <translation> إطار/ث</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Animated GIF (.gif)</source>
+        <translation>GIF متحرك (.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (.mp4)</source>
+        <translation>فيديو MP4 (.mp4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>View:</source>
+        <translation>العرض:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From step:</source>
+        <translation>من الخطوة:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To step:</source>
+        <translation>إلى الخطوة:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame rate:</source>
+        <translation>معدل الإطارات:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Format:</source>
+        <translation>الصيغة:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export...</source>
+        <translation>تصدير...</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 frames, one per step with its caption: %2 s at %3 frames/s.</source>
+        <translation>%1 إطارًا، إطار لكل خطوة مع شرحها: %2 ث بمعدل %3 إطار/ث.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Plan a map with the Bulldozer planner first: the animation shows its fill step by step.</source>
+        <translation>خطِّط خريطة بمخطِّط Bulldozer أولًا: يعرض الرسم المتحرك ملأه خطوة بخطوة.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Animated GIF (*.gif)</source>
+        <translation>GIF متحرك (*.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (*.mp4)</source>
+        <translation>فيديو MP4 (*.mp4)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Writing %1...</source>
+        <translation>جارٍ كتابة %1...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>إلغاء</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Cannot Export Animation</source>
+        <translation>تعذّر تصدير الرسم المتحرك</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+97"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -954,7 +1143,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -974,7 +1163,7 @@ Kuffner and LaValle 2000.</source>
         <translation>الانحدار الأشدّ من الكتلة %1: يصل إلى كتلة الهدف %2 في %3</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
@@ -1051,13 +1240,11 @@ Kuffner and LaValle 2000.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+123"/>
-        <location line="+1"/>
+        <location line="+163"/>
         <source>id</source>
         <translation>المعرّف</translation>
     </message>
     <message>
-        <location line="+2"/>
         <location line="+1"/>
         <source>value</source>
         <translation>القيمة</translation>
@@ -1068,7 +1255,12 @@ Kuffner and LaValle 2000.</source>
         <translation>حدّ أدنى محلي</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>the goal&apos;s block</source>
+        <translation>كتلة الهدف</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>raised at this step</source>
         <translation>رُفعت في هذه الخطوة</translation>
     </message>
@@ -1084,26 +1276,36 @@ Kuffner and LaValle 2000.</source>
     </message>
     <message>
         <location line="+1"/>
-        <source>goal</source>
-        <translation>الهدف</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>impassable</source>
         <translation>غير قابلة للعبور</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+2"/>
+        <source>no route to the goal</source>
+        <translation>لا طريق إلى الهدف</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>steepest block descent</source>
+        <translation>أشد انحدار بين الكتل</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>planned path</source>
+        <translation>المسار المخطَّط</translation>
+    </message>
+    <message>
+        <location line="+122"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-384"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+383"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>
@@ -1370,24 +1572,24 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
-        <source>Before fill</source>
-        <translation>قبل الردم</translation>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
+        <source>Pixel potential</source>
+        <translation>الجهد لكل بكسل</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>بعد الردم (الكتل)</translation>
+        <source>Block values at this step</source>
+        <translation>قيم الكتل في هذه الخطوة</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Before fill: the potential at every pixel.
-After fill: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>قبل الردم: الجهد عند كل بكسل.
-بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+        <source>Pixel potential: the potential at every pixel, before any fill.
+Block values at this step: each block&apos;s value at the stepper&apos;s step (its mean before the fill, raised as the fill goes on), as the planner sees them.</source>
+        <translation>الجهد لكل بكسل: الجهد عند كل بكسل، قبل أي ملء.
+قيم الكتل في هذه الخطوة: قيمة كل كتلة عند خطوة المتحكم بالخطوات (متوسطها قبل الملء، وترتفع مع تقدم الملء)، كما يراها المخطِّط.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>خطّي</translation>
     </message>
@@ -1412,7 +1614,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>شبكة الكتل</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1423,13 +1625,13 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
-        <location line="+71"/>
+        <location line="+318"/>
+        <location line="+86"/>
         <source>potential</source>
         <translation>الجهد</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-353"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1، %2)  الكتلة %3  %4</translation>
     </message>
@@ -1439,7 +1641,7 @@ After fill: the block values at the current step of the fill, as the planner see
         <translation>(%1، %2)  %3</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+213"/>
         <source>Field 2-D</source>
         <translation>الحقل ثنائي الأبعاد</translation>
     </message>
@@ -1452,7 +1654,7 @@ After fill: the block values at the current step of the fill, as the planner see
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
         <source>Raw potential</source>
         <translation>الجهد الخام</translation>
     </message>
@@ -1463,17 +1665,17 @@ After fill: the block values at the current step of the fill, as the planner see
     </message>
     <message>
         <location line="+1"/>
-        <source>Filled blocks</source>
-        <translation>الكتل بعد الردم</translation>
+        <source>Block values at this step</source>
+        <translation>قيم الكتل في هذه الخطوة</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Raw: the potential at every pixel.
 Block averages: each block&apos;s mean before the fill.
-Filled: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>الخام: الجهد عند كل بكسل.
-متوسطات الكتل: متوسط كل كتلة قبل الردم.
-بعد الردم: قيم الكتل في الخطوة الحالية من الردم، كما يراها المخطِّط.</translation>
+Block values at this step: the block values at the stepper&apos;s step, as the planner sees them.</source>
+        <translation>خام: الجهد عند كل بكسل.
+متوسطات الكتل: متوسط كل كتلة قبل الملء.
+قيم الكتل في هذه الخطوة: قيم الكتل عند خطوة المتحكم بالخطوات، كما يراها المخطِّط.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1497,12 +1699,12 @@ Filled: the block values at the current step of the fill, as the planner sees th
     </message>
     <message>
         <location line="+2"/>
-        <location line="+129"/>
+        <location line="+150"/>
         <source>Clamp %1 %</source>
         <translation>القصّ %1 %</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-148"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -1512,7 +1714,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+198"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>
@@ -1527,7 +1729,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الحقل ثلاثي الأبعاد</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+150"/>
         <source>x (px)</source>
         <translation>x (بكسل)</translation>
     </message>
@@ -1555,7 +1757,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+74"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
@@ -1616,22 +1818,34 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الخطوة الأخيرة: الحقل بعد الردم، أو المسار المكتمل</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
-        <translation>الخطوة: 0 هي الحقل قبل الردم؛ تأتي خطوات الردم أولًا، ثم بناء المسار (الانحدار، والبحث في كل كتلة، والتحويلات، والاختصارات)</translation>
+        <location line="+1"/>
+        <source>Previous phase</source>
+        <translation>المرحلة السابقة</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Next phase: the filled field, the descent, the search in the blocks, the detours, the shortcuts</source>
+        <translation>المرحلة التالية: الحقل المملوء، الانحدار، البحث داخل الكتل، الالتفافات، الاختصارات</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
+Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
+        <translation>الخطوة: 0 هي الحقل قبل الملء؛ تأتي خطوات الملء أولًا، ثم بناء المسار (الانحدار، البحث في كل كتلة، الالتفافات، الاختصارات).
+المفاتيح، أينما كان التركيز في هذه اللوحة: يسار / يمين خطوة، Home / End الأولى / الأخيرة، Page Up / Page Down المرحلة السابقة / التالية، Ctrl+يسار / Ctrl+يمين الكتلة السابقة / التالية (متجاوزًا جولات البحث).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>How fast Play walks through the steps</source>
         <translation>سرعة المرور على الخطوات عند التشغيل</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+215"/>
         <source>Path step %1 of %2: %3</source>
         <translation>خطوة المسار %1 من %2: %3</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-216"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
     </message>
@@ -1652,19 +1866,19 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+193"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+200"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+34"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
         <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location line="+111"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-108"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -1732,6 +1946,11 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <location line="+2"/>
         <source>Export &amp;View...</source>
         <translation>تصدير ال&amp;عرض...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Animation...</source>
+        <translation>&amp;تصدير رسم متحرك...</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -2057,7 +2276,7 @@ The previous file, if any, is unchanged.</source>
         <translation>CSV، بالبكسل (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;خطة QGroundControl (*.plan);;نقاط طريق Mission Planner (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>Export Image</source>
         <translation>تصدير الصورة</translation>
     </message>
@@ -2974,7 +3193,7 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+28"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+75"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+76"/>
         <source>X (m)</source>
         <translation>X (م)</translation>
     </message>

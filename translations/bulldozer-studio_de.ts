@@ -2,6 +2,84 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>AnimationExport</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_export.cpp" line="+55"/>
+        <source>&apos;%1&apos; is not a step range A..B (e.g. 0..40)</source>
+        <translation>„%1“ ist kein Schrittbereich A..B (z. B. 0..40)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1..%2 runs backwards: the first step comes first</source>
+        <translation>%1..%2 läuft rückwärts: der erste Schritt kommt zuerst</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>There is no view &apos;%1&apos; (%2)</source>
+        <translation>Es gibt keine Ansicht „%1“ (%2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Steps %1..%2 are not among the Fill panel&apos;s steps 0..%3</source>
+        <translation>Die Schritte %1..%2 gehören nicht zu den Schritten 0..%3 des Füllbereichs</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 frames per second is not 1..%2</source>
+        <translation>%1 Bilder pro Sekunde liegt nicht in 1..%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The 3-D view needs OpenGL, which the &quot;%1&quot; platform has not (run under xvfb-run with QT_QPA_PLATFORM=xcb)</source>
+        <translation>Die 3-D-Ansicht braucht OpenGL, das die Plattform „%1“ nicht hat (unter xvfb-run mit QT_QPA_PLATFORM=xcb starten)</translation>
+    </message>
+</context>
+<context>
+    <name>AnimationWriter</name>
+    <message>
+        <location filename="../widgets/export/animation_writer.cpp" line="+40"/>
+        <source>%1: an animation is a .gif or an .mp4 file</source>
+        <translation>%1: eine Animation ist eine .gif- oder .mp4-Datei</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: der Ordner %2 existiert nicht</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: there is no picture to animate</source>
+        <translation>%1: es gibt kein Bild zum Animieren</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>%1: cannot write frame %2</source>
+        <translation>%1: Bild %2 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1: cannot finish the file</source>
+        <translation>%1: die Datei kann nicht abgeschlossen werden</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: cannot replace the file</source>
+        <translation>%1: die Datei kann nicht ersetzt werden</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/gif_writer.cpp" line="+99"/>
+        <location line="+6"/>
+        <location line="+51"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/export/mp4_writer.cpp" line="+44"/>
+        <source>%1: OpenCV&apos;s video writer has no MP4 encoder (FFmpeg&apos;s H.264 or MPEG-4)</source>
+        <translation>%1: OpenCVs Video-Schreiber hat keinen MP4-Encoder (H.264 oder MPEG-4 von FFmpeg)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
@@ -58,7 +136,7 @@
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+48"/>
+        <location filename="../widgets/mainwindow/main_window_files.cpp" line="+49"/>
         <source>Maps and scenarios (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;All files (*)</source>
         <translation>Karten und Szenarien (*.yaml *.yml *.png *.pgm *.ppm *.bmp *.jpg *.jpeg *.tif *.tiff *.map);;Alle Dateien (*)</translation>
     </message>
@@ -929,9 +1007,120 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>bd::AnimationDialog</name>
+    <message>
+        <location filename="../widgets/fieldview/animation_dialog.cpp" line="+26"/>
+        <location line="+82"/>
+        <location line="+15"/>
+        <location line="+12"/>
+        <source>Export Animation</source>
+        <translation>Animation exportieren</translation>
+    </message>
+    <message>
+        <location line="-105"/>
+        <source>Blocks</source>
+        <translation>Blöcke</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 2-D</source>
+        <translation>Feld 2-D</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Field 3-D</source>
+        <translation>Feld 3-D</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Path construction</source>
+        <translation>Pfadaufbau</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source> frames/s</source>
+        <translation> Bilder/s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Animated GIF (.gif)</source>
+        <translation>Animiertes GIF (.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (.mp4)</source>
+        <translation>MP4-Video (.mp4)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>View:</source>
+        <translation>Ansicht:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>From step:</source>
+        <translation>Von Schritt:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>To step:</source>
+        <translation>Bis Schritt:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Frame rate:</source>
+        <translation>Bildrate:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Format:</source>
+        <translation>Format:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export...</source>
+        <translation>Exportieren...</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 frames, one per step with its caption: %2 s at %3 frames/s.</source>
+        <translation>%1 Bilder, eines pro Schritt mit seiner Beschriftung: %2 s bei %3 Bildern/s.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Plan a map with the Bulldozer planner first: the animation shows its fill step by step.</source>
+        <translation>Planen Sie zuerst eine Karte mit dem Bulldozer-Planer: die Animation zeigt seine Füllung Schritt für Schritt.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Animated GIF (*.gif)</source>
+        <translation>Animiertes GIF (*.gif)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>MP4 video (*.mp4)</source>
+        <translation>MP4-Video (*.mp4)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Writing %1...</source>
+        <translation>%1 wird geschrieben...</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Cannot Export Animation</source>
+        <translation>Animation kann nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
     <name>bd::BlockSearchView</name>
     <message>
-        <location filename="../widgets/fieldview/block_search_view.cpp" line="+93"/>
+        <location filename="../widgets/fieldview/block_search_view.cpp" line="+97"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -954,7 +1143,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -974,7 +1163,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Steilster Abstieg von Block %1: erreicht den Zielblock %2 in %3</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -1047,13 +1236,11 @@ Kuffner und LaValle 2000.</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+123"/>
-        <location line="+1"/>
+        <location line="+163"/>
         <source>id</source>
         <translation>ID</translation>
     </message>
     <message>
-        <location line="+2"/>
         <location line="+1"/>
         <source>value</source>
         <translation>Wert</translation>
@@ -1064,7 +1251,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>lokales Minimum</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
+        <source>the goal&apos;s block</source>
+        <translation>der Block des Ziels</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>raised at this step</source>
         <translation>in diesem Schritt angehoben</translation>
     </message>
@@ -1080,26 +1272,36 @@ Kuffner und LaValle 2000.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>goal</source>
-        <translation>Ziel</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>impassable</source>
         <translation>unpassierbar</translation>
     </message>
     <message>
-        <location line="+53"/>
+        <location line="+2"/>
+        <source>no route to the goal</source>
+        <translation>kein Weg zum Ziel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>steepest block descent</source>
+        <translation>steilster Blockabstieg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>planned path</source>
+        <translation>geplanter Pfad</translation>
+    </message>
+    <message>
+        <location line="+122"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-271"/>
+        <location line="-384"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+270"/>
+        <location line="+383"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>
@@ -1366,24 +1568,24 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::FieldView2D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+119"/>
-        <source>Before fill</source>
-        <translation>Vor dem Auffüllen</translation>
+        <location filename="../widgets/fieldview/field_view_2d.cpp" line="+123"/>
+        <source>Pixel potential</source>
+        <translation>Potential je Pixel</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>After fill (blocks)</source>
-        <translation>Nach dem Auffüllen (Blöcke)</translation>
+        <source>Block values at this step</source>
+        <translation>Blockwerte in diesem Schritt</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Before fill: the potential at every pixel.
-After fill: the block values at the current step of the fill, as the planner sees them.</source>
-        <translation>Vor dem Auffüllen: das Potential an jedem Pixel.
-Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+        <source>Pixel potential: the potential at every pixel, before any fill.
+Block values at this step: each block&apos;s value at the stepper&apos;s step (its mean before the fill, raised as the fill goes on), as the planner sees them.</source>
+        <translation>Potential je Pixel: das Potential an jedem Pixel, vor jeder Füllung.
+Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittreglers (sein Mittelwert vor der Füllung, angehoben, während die Füllung fortschreitet), wie der Planer sie sieht.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Linear</source>
         <translation>Linear</translation>
     </message>
@@ -1408,7 +1610,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>Blockraster</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+22"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1419,13 +1621,13 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+12"/>
-        <location line="+303"/>
-        <location line="+71"/>
+        <location line="+318"/>
+        <location line="+86"/>
         <source>potential</source>
         <translation>Potential</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-353"/>
         <source>(%1, %2)  block %3  %4</source>
         <translation>(%1, %2)  Block %3  %4</translation>
     </message>
@@ -1435,7 +1637,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
         <translation>(%1, %2)  %3</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+213"/>
         <source>Field 2-D</source>
         <translation>Feld 2-D</translation>
     </message>
@@ -1448,7 +1650,7 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+85"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
         <source>Raw potential</source>
         <translation>Rohes Potential</translation>
     </message>
@@ -1459,17 +1661,17 @@ Nach dem Auffüllen: die Blockwerte im aktuellen Schritt des Auffüllens, so wie
     </message>
     <message>
         <location line="+1"/>
-        <source>Filled blocks</source>
-        <translation>Aufgefüllte Blöcke</translation>
+        <source>Block values at this step</source>
+        <translation>Blockwerte in diesem Schritt</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Raw: the potential at every pixel.
 Block averages: each block&apos;s mean before the fill.
-Filled: the block values at the current step of the fill, as the planner sees them.</source>
+Block values at this step: the block values at the stepper&apos;s step, as the planner sees them.</source>
         <translation>Roh: das Potential an jedem Pixel.
-Blockmittelwerte: der Mittelwert jedes Blocks vor dem Auffüllen.
-Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Planer sie sieht.</translation>
+Blockmittel: der Mittelwert jedes Blocks vor der Füllung.
+Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie der Planer sie sieht.</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -1493,12 +1695,12 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
     </message>
     <message>
         <location line="+2"/>
-        <location line="+129"/>
+        <location line="+150"/>
         <source>Clamp %1 %</source>
         <translation>Begrenzung %1 %</translation>
     </message>
     <message>
-        <location line="-127"/>
+        <location line="-148"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -1508,7 +1710,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+167"/>
+        <location line="+198"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>
@@ -1523,7 +1725,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Feld 3-D</translation>
     </message>
     <message>
-        <location line="+126"/>
+        <location line="+150"/>
         <source>x (px)</source>
         <translation>x (px)</translation>
     </message>
@@ -1551,7 +1753,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::FillExplorer</name>
     <message>
-        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+72"/>
+        <location filename="../widgets/fieldview/fill_explorer.cpp" line="+74"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
@@ -1612,22 +1814,34 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Letzter Schritt: das aufgefüllte Feld oder der fertige Pfad</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts)</source>
-        <translation>Der Schritt: 0 ist das Feld vor dem Auffüllen; zuerst kommen die Schritte des Auffüllens, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen)</translation>
+        <location line="+1"/>
+        <source>Previous phase</source>
+        <translation>Vorige Phase</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
+        <source>Next phase: the filled field, the descent, the search in the blocks, the detours, the shortcuts</source>
+        <translation>Nächste Phase: das aufgefüllte Feld, der Abstieg, die Suche in den Blöcken, die Umwege, die Abkürzungen</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The step: 0 is the field before the fill; the fill&apos;s steps come first, then the path&apos;s construction (descent, the search in each block, detours, shortcuts).
+Keys, wherever the focus is in this panel: Left / Right a step, Home / End the first / last, Page Up / Page Down the previous / next phase, Ctrl+Left / Ctrl+Right the previous / next block (past a search&apos;s rounds).</source>
+        <translation>Der Schritt: 0 ist das Feld vor der Füllung; zuerst kommen die Schritte der Füllung, dann der Aufbau des Pfads (Abstieg, die Suche in jedem Block, Umwege, Abkürzungen).
+Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, Pos1 / Ende der erste / letzte, Bild auf / Bild ab die vorige / nächste Phase, Strg+Links / Strg+Rechts der vorige / nächste Block (über die Runden einer Suche hinweg).</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>How fast Play walks through the steps</source>
         <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
     </message>
     <message>
-        <location line="+148"/>
+        <location line="+215"/>
         <source>Path step %1 of %2: %3</source>
         <translation>Pfadschritt %1 von %2: %3</translation>
     </message>
     <message>
-        <location line="-149"/>
+        <location line="-216"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>
@@ -1643,19 +1857,19 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+193"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+200"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+67"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
         <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location line="+111"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-108"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -1715,7 +1929,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>B&amp;ild exportieren...</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
@@ -1750,7 +1964,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>Karten größer als %1 x %1 werden beim Loslassen der Maus neu geplant; F5 plant.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="-27"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="-29"/>
         <source>Open &amp;Example</source>
         <translation>&amp;Beispiel öffnen</translation>
     </message>
@@ -1758,6 +1972,11 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <location line="+14"/>
         <source>Export &amp;View...</source>
         <translation>&amp;Ansicht exportieren...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export &amp;Animation...</source>
+        <translation>&amp;Animation exportieren...</translation>
     </message>
     <message>
         <location line="+15"/>
@@ -2053,7 +2272,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>CSV, Pixel (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;QGroundControl-Plan (*.plan);;Mission-Planner-Wegpunkte (*.waypoints)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+28"/>
         <source>Export Image</source>
         <translation>Bild exportieren</translation>
     </message>
@@ -2970,7 +3189,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+28"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+75"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+76"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The paper's block figure: the map cut into blocks, each labelled with its 1-based id (blue) and
 // its value (red). Local minima are outlined in red, impassable blocks greyed, the goal's block
-// marked with a green star; at a trace step the raised block and its neighbours are outlined.
+// outlined dash-dotted; at a trace step the raised block and its neighbours are outlined. The
+// path, the descent and the markers lie under the haloed values; the legend wraps to the width.
 #pragma once
 
 #include <QWidget>
@@ -34,6 +35,13 @@ class BlockView : public QWidget {
   int highlightedBlock() const { return m_highlight; }
   const std::vector<int>& highlightedNeighbours() const { return m_neighbours; }
   const std::vector<int>& localMinima() const { return m_minima; }
+  // Passable nodes with no route to the goal (FillResult::unreachable): the fill cannot raise
+  // them, so they are hatched as pockets instead of outlined as minima (#26: on the warehouse
+  // the red outlines stayed after the fill).
+  void setUnreachable(const std::vector<int>& nodes);
+  const std::vector<int>& unreachable() const { return m_unreachable; }
+  // The minima outlined in red: localMinima() without the unreachable pockets.
+  std::vector<int> outlinedMinima() const;
   // The block-level descent plain APF would take from `block` (0 = none shown) over the values
   // shown: drawn as a line, ending in a red cross where it is trapped.
   void setDescentStart(int block);
@@ -63,6 +71,9 @@ class BlockView : public QWidget {
   // empty on success.
   QString exportFigure(const QString& file);
 
+  // The legend's entries as drawn now (for tests).
+  QStringList legendTexts() const;
+
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
@@ -85,11 +96,37 @@ class BlockView : public QWidget {
   double cellSize() const;
   QColor fillFor(int id) const;
   QPointF toWidget(Point2 p) const;  // a map pixel point, where it is drawn
-  void paintOverlay(QPainter& p, double cell) const;
+  void paintBlocks(QPainter& p, double cell) const;
+  void paintLines(QPainter& p, double cell) const;
+  void paintLabels(QPainter& p, double cell) const;
+  void paintOutlines(QPainter& p, double cell) const;
+  void paintLegend(QPainter& p) const;
+  struct LegendEntry {
+    enum class Kind { Text, Outline, Filled, Hatched, Line } kind;
+    QColor colour;
+    Qt::PenStyle style;
+    QString text;
+  };
+  std::vector<LegendEntry> legendEntries() const;
+  std::vector<QPointF> legendLayout(double width, double* height) const;
+  double legendHeight() const;
+  QFont legendFont() const;
+  struct LegendKey {
+    int width = -1;
+    bool noDescent = false, path = false, noPockets = false, descentHighlight = false;
+    int generation = 0;
+    bool operator==(const LegendKey&) const = default;
+  };
+  mutable LegendKey m_legendKey;
+  mutable double m_legendHeight = 0.0;
+  int m_legendGeneration = 0;
+  static QColor pathInk();
+  static QColor descentInk();
 
   BlockLayout m_layout;
   std::vector<double> m_values;
   std::vector<int> m_minima;
+  std::vector<int> m_unreachable;  // ascending
   int m_highlight = 0;
   bool m_highlightIsDescent = false;
   std::vector<int> m_neighbours;

@@ -50,9 +50,15 @@ class FieldView2D : public QWidget {
   double shownValue(double x, double y) const;
   // The samples drawn (the view's own resolution, at most about its size in device pixels).
   QSize sampleSize() const;
-  // The path drawn (map pixels) and the colour a marker is drawn in.
+  // Whether the planned path is drawn (the Fill dock draws it at its last step only: before the
+  // fill there is no path yet).
+  void setPathVisible(bool visible);
+  bool pathVisible() const;
+  // The path drawn (map pixels; empty while hidden) and the colour a marker is drawn in.
   QVector<QPointF> drawnPath() const;
   QColor markerColour(markers::Marker kind) const;
+  // The axes' ranges, x and y (map pixels): the whole map, 0..width x 0..height, once laid out.
+  QRectF axisRanges() const;
   // Where map pixel point (x, y) is drawn, in the coordinates of renderPlot()'s last image.
   QPointF plotPosition(double x, double y) const;
   // Writes the plot to `file` (PNG, SVG or PDF by extension; SVG and PDF keep the axes and

@@ -23,6 +23,7 @@ class QComboBox;
 class QLabel;
 class QSlider;
 class QStackedLayout;
+class QWindow;
 
 namespace bd {
 
@@ -45,6 +46,8 @@ class FieldView3D : public QWidget {
   bool hasGraph() const { return m_graph != nullptr; }
   // Creates the graph now (if OpenGL works) instead of at the first show.
   bool ensureGraph();
+  // The surface's window (null without a graph).
+  QWindow* surfaceWindow() const;
 
   void setScene(const FillScene& scene);
   void setField(SurfaceField field);
@@ -59,6 +62,9 @@ class FieldView3D : public QWidget {
   void setHeightClamp(double clamp);
   double heightClamp() const { return m_clamp; }
   void setStepValues(const std::vector<double>& values);
+  // Whether the planned path rides on the surface (the Fill dock: at its last step only).
+  void setPathVisible(bool visible);
+  bool pathVisible() const { return m_pathVisible; }
 
   // The samples (cols x rows) and the height drawn at sample (i, j) (the series' data), after the
   // scale and the clamp; for tests and the dev renderer.
@@ -73,6 +79,8 @@ class FieldView3D : public QWidget {
   const std::vector<int>& descent() const { return m_descent; }
   const std::vector<QVector3D>& descentLine() const { return m_descentLine; }
   const std::vector<QVector3D>& pathLine() const { return m_pathLine; }
+  // Where the S and G letters float (x, height, y): above the surface's highest point.
+  const std::vector<QVector3D>& markerLabels() const { return m_markerLabels; }
   // The colour the start and goal markers are drawn in.
   QColor markerColour(markers::Marker kind) const;
   // Renders the graph to an image (null when there is no graph).
@@ -86,6 +94,9 @@ class FieldView3D : public QWidget {
 
  protected:
   void showEvent(QShowEvent* event) override;
+  // The surface's window takes the keyboard focus when clicked: its keys are handed to this
+  // widget, so they reach the panel around it (the Fill dock's stepper keys).
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private:
@@ -100,6 +111,7 @@ class FieldView3D : public QWidget {
   SurfaceField m_field = SurfaceField::Raw;
   FieldScale m_scale = FieldScale::Clipped;
   double m_clamp = 1.0;
+  bool m_pathVisible = true;
   std::vector<double> m_stepValues;
   SampleGrid m_samples;
   Grid2D<double> m_values;  // the shown field at the samples
@@ -107,6 +119,7 @@ class FieldView3D : public QWidget {
   std::vector<int> m_descent;
   std::vector<QVector3D> m_descentLine;
   std::vector<QVector3D> m_pathLine;
+  std::vector<QVector3D> m_markerLabels;  // the start's, then the goal's
 
   QComboBox* m_fieldBox = nullptr;
   QComboBox* m_scaleBox = nullptr;

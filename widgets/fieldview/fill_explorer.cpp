@@ -2,8 +2,10 @@
 #include "widgets/fieldview/fill_explorer.h"
 
 #include <QEvent>
-#include <QStackedWidget>
+#include <QKeyEvent>
 #include <QPainter>
+#include <QShortcut>
+#include <QStackedWidget>
 #include <QTabWidget>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -82,29 +84,74 @@ FillExplorer::FillExplorer(QWidget* parent) : QWidget(parent) {
   layout->addWidget(m_stepper);
   layout->addWidget(m_tabs, 1);
   connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::showStep);
-  // Stepping through the fill is about the filled field: a step shown in "before" would show
-  // nothing moving, so the field views switch to the block values once the user steps.
-  connect(m_stepper, &FillStepper::stepChanged, this, [this] {
-    if (m_stepper->step() < m_stepper->stepCount()) {
-      m_field2D->setStage(FieldStage::AfterFill);
-      m_field3D->setStage(FieldStage::AfterFill);
-    }
-  });
+  connect(m_stepper, &FillStepper::stepChanged, this, &FillExplorer::followStep);
+  installStepperKeys();
+}
+
+// The stepper's keys work wherever the focus is in the panel (a plot, the tab bar, the slider),
+// not only on the stepper (#26). A text field keeps its own (it overrides these shortcuts), and
+// the 3-D surface, a window of its own, hands its keys on to keyPressEvent (FieldView3D).
+void FillExplorer::installStepperKeys() {
+  const QKeyCombination keys[] = {Qt::Key_Left,
+                                  Qt::Key_Right,
+                                  Qt::Key_Home,
+                                  Qt::Key_End,
+                                  Qt::Key_PageUp,
+                                  Qt::Key_PageDown,
+                                  Qt::CTRL | Qt::Key_Left,
+                                  Qt::CTRL | Qt::Key_Right};
+  for (const QKeyCombination key : keys) {
+    auto* shortcut = new QShortcut(QKeySequence(key), this);
+    shortcut->setContext(Qt::WidgetWithChildrenShortcut);
+    shortcut->setAutoRepeat(true);
+    connect(shortcut, &QShortcut::activated, this,
+            [this, key] { m_stepper->handleKey(key.key(), key.keyboardModifiers()); });
+  }
+}
+
+void FillExplorer::keyPressEvent(QKeyEvent* event) {
+  if (m_stepper->handleKey(event->key(), event->modifiers())) {
+    event->accept();
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+// The views say what the stepper says: step 0 is the pixel potential and no path (there is none
+// before the fill); a later step the block values at it; the path once it is finished, at the
+// last step.
+void FillExplorer::followStep(int k) {
+  const FieldStage stage = k > 0 ? FieldStage::AfterFill : FieldStage::BeforeFill;
+  m_field2D->setStage(stage);
+  m_field3D->setStage(stage);
+  const bool finished = k >= m_stepper->stepCount();
+  m_blocks->setMarkers(m_scene.start, m_scene.goal, finished ? m_scene.path : Path{});
+  m_field2D->setPathVisible(finished);
+  m_field3D->setPathVisible(finished);
 }
 
 void FillExplorer::setScene(const FillScene& scene) {
   m_scene = scene;
   m_blocks->setBlockLayout(scene.blocks);
   m_blocks->setDescentStart(scene.startBlock());
-  m_blocks->setMarkers(scene.start, scene.goal, scene.path);
+  m_blocks->setUnreachable(scene.fill.unreachable);
+  // The colour range only widens while stepping: shown the filled values first, the blocks keep
+  // their colours from step 0 on, as they did when the dock opened at the last step.
+  m_blocks->setValues(scene.fill.values.empty() ? scene.blockValues : scene.fill.values);
+  m_field2D->setPathVisible(false);  // no path before the fill (followStep shows it at the end)
+  m_field3D->setPathVisible(false);
   m_field2D->setScene(scene);
   m_field3D->setScene(scene);
   m_path->setMap(scene.obstacles, scene.start, scene.goal);
   m_path->setState(scene.construction ? pathAtEnd(*scene.construction) : PathConstructionState{});
   m_shownSearch = -1;
+  m_longestSearch = 0;
+  if (scene.construction)
+    for (const BlockSearch& search : scene.construction->searches)
+      m_longestSearch = std::max(m_longestSearch, static_cast<int>(search.history.rounds.size()));
   m_lastStage.reset();
   m_tabs->setTabEnabled(kConstructionTab, scene.construction.has_value());
-  // emits stepChanged -> showStep
+  // emits stepChanged(0) -> showStep, followStep
   m_stepper->setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
 }
 
@@ -152,6 +199,12 @@ QImage FillExplorer::grabCurrentView() {
   return grab().toImage();
 }
 
+QImage FillExplorer::grabTabView() {
+  if (m_tabs->currentIndex() == 2)
+    return m_field3D->grabView();
+  return m_tabs->currentWidget()->grab().toImage();
+}
+
 void FillExplorer::showStep(int k) {
   if (const auto c = m_stepper->constructionStep()) {
     showConstructionStep(*c);
@@ -194,7 +247,7 @@ void FillExplorer::showConstructionStep(const ConstructionStep& step) {
       const BlockSearch& search = record.searches[step.item];
       const BlockGrid::Rect area = aroundBlock(search.rect, m_scene.field.width(),
                                                m_scene.field.height());
-      m_search->setSearch(search, sampleBlock(m_scene, area), area);
+      m_search->setSearch(search, sampleBlock(m_scene, area), area, m_longestSearch);
       m_shownSearch = step.item;
     }
     m_search->setRound(step.sub);

@@ -33,7 +33,7 @@ class FillExplorer : public QWidget {
  public:
   explicit FillExplorer(QWidget* parent = nullptr);
 
-  // Shows a new fill (at its last step).
+  // Shows a new fill, at step 0 (before the fill).
   void setScene(const FillScene& scene);
   const FillScene& scene() const { return m_scene; }
 
@@ -54,13 +54,18 @@ class FillExplorer : public QWidget {
   QString currentViewName() const;
   // The current tab's view as on screen (the 3-D surface included).
   QImage grabCurrentView();
+  // The current tab's page alone, without the stepper and the tab bar (the animation's frames).
+  QImage grabTabView();
 
  protected:
   void changeEvent(QEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;  // keys a child left: the stepper's
 
  private:
   Retranslator m_texts;  // the texts that follow the language
   void showStep(int k);
+  void followStep(int k);
+  void installStepperKeys();
   void showConstructionStep(const ConstructionStep& step);
 
   FillScene m_scene;
@@ -73,6 +78,7 @@ class FillExplorer : public QWidget {
   BlockSearchView* m_search = nullptr;
   PathConstructionView* m_path = nullptr;
   int m_shownSearch = -1;  // the search loaded into m_search
+  int m_longestSearch = 0;  // the most rounds of any search: the convergence plot's x axis
   std::optional<ConstructionStage> m_lastStage;
 };
 

@@ -24,19 +24,20 @@
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/common/prompter.h"
 #include "widgets/document/document_files.h"
 #include "widgets/document/map_document.h"
 #include "widgets/export/canvas_export.h"
 #include "widgets/export/path_export.h"
-#include "widgets/mainwindow/file_opener.h"
+#include "widgets/fieldview/animation_dialog.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/fieldview/view_export.h"
 #include "widgets/mainwindow/default_paths.h"
+#include "widgets/mainwindow/file_opener.h"
 #include "widgets/mainwindow/main_window.h"
-#include "widgets/common/prompter.h"
-#include "widgets/planning/plan_session.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/planning/plan_session.h"
 
 namespace bd {
 
@@ -287,6 +288,15 @@ void MainWindow::exportFillViewWithDialog() {
   FillExplorer* explorer = dock->explorer();
   exportViewWithDialog(this, explorer->currentViewName(),
                        [explorer](const QString& file) { return explorer->exportCurrentView(file); });
+}
+
+void MainWindow::exportFillAnimationWithDialog() {
+  auto* dock = findChild<FillExplorerDock*>();
+  if (!dock)
+    return;
+  dock->show();  // the frames are the views the user sees
+  dock->raise();
+  exportAnimationWithDialog(this, *dock->explorer());
 }
 
 void MainWindow::exportCanvasWithDialog() {
