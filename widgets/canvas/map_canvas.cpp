@@ -105,16 +105,34 @@ void MapCanvas::setRobotFootprint(double radiusMetres) {
 }
 
 void MapCanvas::appendTrail(Point2 world) {
-  if (!m_trail.empty() && distance(m_trail.back(), world) < kTrailSpacing)
+  const bool pieceStarts = !m_trailBreaks.empty() && m_trailBreaks.back() == m_trail.size();
+  if (!m_trail.empty() && !pieceStarts && distance(m_trail.back(), world) < kTrailSpacing)
     return;
-  if (m_trail.size() >= kTrailMax)
-    m_trail.erase(m_trail.begin(), m_trail.begin() + kTrailMax / 10);
+  if (m_trail.size() >= kTrailMax) {
+    const std::size_t dropped = kTrailMax / 10;
+    m_trail.erase(m_trail.begin(), m_trail.begin() + dropped);
+    std::erase_if(m_trailBreaks, [dropped](std::size_t at) { return at <= dropped; });
+    for (std::size_t& at : m_trailBreaks)
+      at -= dropped;
+  }
   m_trail.push_back(world);
   update();
 }
 
+void MapCanvas::breakTrail() {
+  if (!m_trail.empty() && (m_trailBreaks.empty() || m_trailBreaks.back() != m_trail.size()))
+    m_trailBreaks.push_back(m_trail.size());
+}
+
+std::vector<Point2> MapCanvas::currentTrail() const {
+  const std::size_t from = m_trailBreaks.empty() ? 0 : m_trailBreaks.back();
+  return {m_trail.begin() + static_cast<std::ptrdiff_t>(std::min(from, m_trail.size())),
+          m_trail.end()};
+}
+
 void MapCanvas::clearTrail() {
   m_trail.clear();
+  m_trailBreaks.clear();
   update();
 }
 

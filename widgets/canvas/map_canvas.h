@@ -51,8 +51,14 @@ class MapCanvas : public QWidget {
   void setRobotFootprint(double radiusMetres);  // 0, a point robot: the smallest marker
   double robotFootprint() const { return m_robotFootprint; }
   void appendTrail(Point2 world);
+  // The next point starts a new piece of the trail, not joined to the last (a reconnect, a
+  // restart, a jump): the trail never draws a line the robot did not drive.
+  void breakTrail();
   void clearTrail();
   const std::vector<Point2>& trail() const { return m_trail; }
+  // Where each piece after the first starts in trail(), ascending.
+  const std::vector<std::size_t>& trailBreaks() const { return m_trailBreaks; }
+  std::vector<Point2> currentTrail() const;  // the last piece: the trail since its last break
   void setMissionPath(const Path& pixels);  // the path the robot holds; empty: none
   void setMissionCurrent(int index);        // -1: none
   int missionCurrent() const { return m_missionCurrent; }
@@ -145,6 +151,7 @@ class MapCanvas : public QWidget {
   std::optional<Pose2> m_robotPose;
   double m_robotFootprint = 0.25;  // metres
   std::vector<Point2> m_trail;     // world
+  std::vector<std::size_t> m_trailBreaks;
   Path m_missionPath;
   int m_missionCurrent = -1;
   bool m_busy = false;

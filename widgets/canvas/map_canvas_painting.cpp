@@ -176,16 +176,21 @@ void MapCanvas::paintRobot(QPainter& painter, double scale) const {
     const Point2 p = map.toPixel(world);
     return QPointF(p.x, p.y);
   };
-  if (m_trail.size() >= 2) {
-    QPolygonF line;
-    line.reserve(static_cast<int>(m_trail.size()));
-    for (const Point2& w : m_trail)
-      line << pixel(w);
-    QPen pen(kTrail, 2.5 / scale);
-    pen.setJoinStyle(Qt::RoundJoin);
-    painter.setPen(pen);
-    painter.setBrush(Qt::NoBrush);
-    painter.drawPolyline(line);
+  QPen trailPen(kTrail, 2.5 / scale);
+  trailPen.setJoinStyle(Qt::RoundJoin);
+  painter.setPen(trailPen);
+  painter.setBrush(Qt::NoBrush);
+  std::size_t from = 0;  // each piece of the trail a line of its own, never joined to the next
+  for (std::size_t k = 0; k <= m_trailBreaks.size(); ++k) {
+    const std::size_t to = k < m_trailBreaks.size() ? m_trailBreaks[k] : m_trail.size();
+    if (to >= from + 2) {
+      QPolygonF line;
+      line.reserve(static_cast<int>(to - from));
+      for (std::size_t i = from; i < to; ++i)
+        line << pixel(m_trail[i]);
+      painter.drawPolyline(line);
+    }
+    from = to;
   }
   if (m_missionCurrent >= 0 && m_missionCurrent < static_cast<int>(m_missionPath.size())) {
     const Point2& w = m_missionPath[m_missionCurrent];

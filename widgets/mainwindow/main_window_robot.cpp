@@ -24,6 +24,9 @@ namespace bd {
 
 namespace {
 
+// Metres between two pose reports (10 Hz) that no robot drives: the trail breaks there.
+constexpr double kTrailJumpMetres = 1.0;
+
 // The robot radius (metres) the plan's obstacles were inflated by; 0 for a planner without one.
 double plannedRobotRadius(const PlanResponse& plan) {
   try {
@@ -60,6 +63,11 @@ void MainWindow::createRobotDock() {
   datumToLink();
   connect(m_robotPanel, &RobotPanel::startNeedsChoice, this, &MainWindow::askHowToRestart);
   connect(m_robotPanel, &RobotPanel::poseChanged, this, [this](const Pose2& pose) {
+    // A jump no robot drives between two reports (a restart, a relocalisation, a gap in the
+    // telemetry): the trail breaks rather than draw a line the robot never drove.
+    if (m_robotPose && distance(Point2{m_robotPose->x, m_robotPose->y}, Point2{pose.x, pose.y}) >
+                           kTrailJumpMetres)
+      m_canvas->breakTrail();
     m_robotPose = pose;
     m_canvas->setRobotPose(pose);
     m_canvas->appendTrail({pose.x, pose.y});
@@ -82,10 +90,22 @@ void MainWindow::createRobotDock() {
       m_robotPanel->startMission();
   });
   connect(m_robotPanel, &RobotPanel::linkStateChanged, this, [this](LinkState state) {
+    // Nothing of a vehicle no longer heard stays joined to what comes next: the trail breaks when
+    // its heartbeat comes back (it may have restarted elsewhere) and when the link closes; the
+    // current waypoint goes with the link.
+    if (state == LinkState::Online || state == LinkState::Disconnected)
+      m_canvas->breakTrail();
     if (state == LinkState::Disconnected) {
       m_canvas->clearRobotPose();
+      m_canvas->setMissionCurrent(-1);
       m_robotPose.reset();
     }
+  });
+  // Another map: the path sent, its current waypoint and the trail were drawn on the old one.
+  connect(m_document, &MapDocument::mapReplaced, this, [this] {
+    m_canvas->setMissionPath({});
+    m_canvas->clearTrail();
+    m_robotPanel->forgetMission();
   });
   connect(m_robotPanel, &RobotPanel::problem, this,
           [this](const QString& text) { statusBar()->showMessage(text, 15000); });
@@ -95,7 +115,7 @@ void MainWindow::createRobotDock() {
   m_trailToTracking.setInterval(400);
   connect(&m_trailToTracking, &QTimer::timeout, this, [this] {
     if (m_trackingPanel->isVisible())
-      m_trackingPanel->setDrivenTrail(m_canvas->trail());
+      m_trackingPanel->setDrivenTrail(m_canvas->currentTrail());
   });
 }
 

@@ -18,7 +18,10 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QScrollArea>
+#include <QSplitter>
 #include <QStyle>
+#include <QTextDocument>
+#include <QTextOption>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -29,6 +32,7 @@ namespace bd {
 namespace {
 
 constexpr int kLogLines = 1000;  // the log view keeps the newest lines only
+constexpr int kLogMinimumHeight = 160;  // px: ten lines, whatever else the panel shows
 const int kBaudRates[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
 
 QPushButton* button(const QString& name) {
@@ -82,29 +86,48 @@ RobotPanel::RobotPanel(LinkApi* link, QWidget* parent) : QWidget(parent), m_link
   m_log = new QPlainTextEdit;
   m_log->setObjectName(QStringLiteral("robotLog"));
   m_log->setReadOnly(true);
-  m_log->setLineWrapMode(QPlainTextEdit::NoWrap);  // one line per message
+  // A long frame wraps (anywhere, for a run without spaces): no line is cut at the edge.
+  m_log->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+  m_log->setWordWrapMode(QTextOption::WrapAtWordBoundaryOrAnywhere);
   m_log->setMaximumBlockCount(kLogLines);
-  m_log->setMinimumHeight(120);
-  m_log->setFont(QFont(QStringLiteral("monospace"), 8));
+  m_log->setMinimumHeight(kLogMinimumHeight);
+  m_log->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::MinimumExpanding);
+  m_log->setFont(QFont(QStringLiteral("monospace"), 9));
+  // The link's lines are English: left to right and left-aligned in every language; a line that
+  // starts in Arabic (a note translated) takes its own direction from its first letter.
+  m_log->setLayoutDirection(Qt::LeftToRight);
+  QTextOption option = m_log->document()->defaultTextOption();
+  option.setTextDirection(Qt::LayoutDirectionAuto);
+  m_log->document()->setDefaultTextOption(option);
   auto* logBox = new QGroupBox;
   m_texts.bind([logBox] { logBox->setTitle(tr("Log")); });
   auto* logLayout = new QVBoxLayout(logBox);
   logLayout->addWidget(m_log);
-  column->addWidget(logBox, 1);
+  column->addStretch(1);
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setWidget(content);
+  // The log below the controls, never scrolled out of view with them; the user moves the split.
+  auto* split = new QSplitter(Qt::Vertical);
+  split->setObjectName(QStringLiteral("robotSplit"));
+  split->setChildrenCollapsible(false);
+  split->addWidget(scroll);
+  split->addWidget(logBox);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(m_emergency);
-  layout->addWidget(scroll, 1);
+  layout->addWidget(split, 1);
 
   wireLink();
   refreshPorts();
   updateEnabled();
   showState();  // "Disconnected", in the language of the moment
+  showMission();
+  showVehicle({});
 }
 
 RobotPanel::~RobotPanel() = default;
@@ -266,11 +289,17 @@ QWidget* RobotPanel::makeMissionBox() {
   upload->addWidget(m_send, 1);
   upload->addWidget(m_cancel);
   layout->addLayout(upload);
+  // The count beside the bar, not on it: a bar's own text is unreadable right to left (Fusion
+  // draws it in the highlight's colour over the empty groove).
   m_progress = new QProgressBar;
   m_progress->setObjectName(QStringLiteral("uploadProgress"));
-  m_progress->setRange(0, 1);
-  m_progress->setValue(0);
-  layout->addWidget(m_progress);
+  m_progress->setTextVisible(false);
+  m_uploadText = new QLabel;
+  m_uploadText->setObjectName(QStringLiteral("uploadText"));
+  auto* progress = new QHBoxLayout;
+  progress->addWidget(m_progress, 1);
+  progress->addWidget(m_uploadText);
+  layout->addLayout(progress);
   auto* drive = new QGridLayout;
   drive->setSpacing(4);
   m_start = button(QStringLiteral("startMission"));
@@ -290,7 +319,7 @@ QWidget* RobotPanel::makeMissionBox() {
     m_send->setToolTip(tr("Upload the planned path to the robot (MAVLink mission upload)"));
     m_cancel->setText(tr("Cancel"));
     m_cancel->setToolTip(tr("Cancel the upload: the robot keeps its previous path"));
-    m_progress->setFormat(tr("%v / %m acknowledged"));
+    showUpload();
     m_start->setText(tr("Start"));
     m_pause->setText(tr("Pause"));
     m_continue->setText(tr("Continue"));
@@ -313,6 +342,8 @@ void RobotPanel::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
     showState();
+    showMission();
+    showVehicle(isConnected() ? m_link->vehicle() : VehicleInfo{});
   }
   QWidget::changeEvent(event);
 }

@@ -72,9 +72,14 @@ class RobotPanel : public QWidget {
   mav::MissionState missionState() const;
   QString missionText() const;
   QString vehicleText() const;
+  // What the upload bar says ("6 / 6 acknowledged", or that no path was sent to this robot).
+  QString uploadText() const;
+  QString currentText() const;  // "Current waypoint: 3 of 12", or "No mission running"
   // A line in the log and, for a problem, in the panel's error line and the status bar.
   void note(const QString& line);
   void showProblem(const QString& text);
+  // The map changed: the upload shown and the current waypoint belonged to the old one.
+  void forgetMission();
 
  public slots:
   void connectLink();  // with the controls' settings
@@ -128,6 +133,7 @@ class RobotPanel : public QWidget {
   void showMission();
   void showVehicle(const VehicleInfo& vehicle);
   void clearStale();  // on disconnect: nothing of the old link stays on show
+  void showUpload();  // m_upload, in the language of the moment
   void updateEnabled();
 
   LinkApi* m_link;
@@ -154,6 +160,7 @@ class RobotPanel : public QWidget {
   QLabel* m_error = nullptr;
   QPushButton* m_send = nullptr;
   QProgressBar* m_progress = nullptr;
+  QLabel* m_uploadText = nullptr;  // "6 / 6 acknowledged" beside the bar
   QPushButton* m_cancel = nullptr;
   QPushButton* m_start = nullptr;
   QPushButton* m_pause = nullptr;
@@ -166,6 +173,8 @@ class RobotPanel : public QWidget {
   LinkState m_shownState = LinkState::Disconnected;
   QString m_stateDetail;
   std::pair<int, int> m_currentItem{0, 0};  // the current waypoint and the count (0: none)
+  // The upload shown: waypoints acknowledged and the count (0: none sent to this vehicle session).
+  std::pair<int, int> m_upload{0, 0};
   QLabel* m_mission = nullptr;
   QLabel* m_vehicle = nullptr;
 };

@@ -13,6 +13,7 @@
 #include <QScrollBar>
 #include <QTime>
 #include <QToolButton>
+#include <algorithm>
 #include <utility>
 
 #include "transport/link_signing.h"
@@ -168,6 +169,25 @@ void RobotPanel::showProblem(const QString& text) {
   emit problem(text);
 }
 
+QString RobotPanel::currentText() const {
+  return m_current->text();
+}
+
+QString RobotPanel::uploadText() const {
+  return m_uploadText->text();
+}
+
+void RobotPanel::showUpload() {
+  const auto [acknowledged, total] = m_upload;
+  const int shown = std::clamp(acknowledged, 0, std::max(1, total));
+  m_progress->setRange(0, std::max(1, total));
+  m_progress->setValue(shown);
+  m_uploadText->setText(total > 0 ? tr("%v / %m acknowledged")
+                                        .replace(QStringLiteral("%v"), QLocale().toString(shown))
+                                        .replace(QStringLiteral("%m"), QLocale().toString(total))
+                                  : tr("No path sent"));
+}
+
 void RobotPanel::showCurrent() {
   m_current->setText(m_currentItem.second > 0 ? tr("Current waypoint: %L1 of %L2")
                                                     .arg(m_currentItem.first + 1)
@@ -212,12 +232,20 @@ void RobotPanel::onStateChanged(LinkState state, const QString& detail) {
     showProblem(tr("Cannot connect: %1").arg(detail));
   if (state == LinkState::Disconnected && before != LinkState::Connecting)
     clearStale();
+  // The vehicle's session ended (a lost heartbeat, a restart): what it acknowledged is history.
+  if (before == LinkState::Online && state != LinkState::Online && !uploadBusy()) {
+    m_upload = {0, 0};
+    showUpload();
+  }
   showMission();
   updateEnabled();
   emit linkStateChanged(state);
 }
 
 void RobotPanel::onStatsChanged(const LinkStats& stats) {
+  // The worker's last counters can arrive after the disconnect: they belong to the old link.
+  if (m_shownState == LinkState::Disconnected)
+    return;
   m_heartbeat->setText(stats.heartbeatAge < 0 ? tr("none yet")
                                               : tr("%L1 s ago").arg(stats.heartbeatAge, 0, 'f', 1));
   m_framesLost->setText(QLocale().toString(stats.framesLost));
@@ -239,17 +267,21 @@ void RobotPanel::onStatsChanged(const LinkStats& stats) {
 }
 
 void RobotPanel::clearStale() {
-  m_heartbeat->setText(QStringLiteral("-"));
-  m_framesLost->setText(QStringLiteral("-"));
-  m_bytes->setText(QStringLiteral("-"));
-  m_badCrc->setText(QStringLiteral("-"));
+  for (QLabel* value : {m_heartbeat, m_framesLost, m_bytes, m_badCrc, m_rejected})
+    value->setText(QStringLiteral("-"));
   m_error->hide();
-  m_currentItem = {0, 0};
-  m_progress->setRange(0, 1);
-  m_progress->setValue(0);
-  showCurrent();
+  forgetMission();
   showVehicle({});
   showMission();
+}
+
+void RobotPanel::forgetMission() {
+  m_currentItem = {0, 0};
+  showCurrent();
+  if (!uploadBusy()) {
+    m_upload = {0, 0};
+    showUpload();
+  }
 }
 
 void RobotPanel::updateEnabled() {

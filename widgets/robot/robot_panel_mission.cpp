@@ -40,20 +40,21 @@ bool RobotPanel::readyToSend(int total) {
     return false;
   }
   m_error->hide();
-  m_progress->setRange(0, std::max(1, total));
-  m_progress->setValue(0);
+  m_upload = {0, total};
+  showUpload();
   note(tr("Sending a path of %1 waypoints").arg(total));
   return true;
 }
 
 void RobotPanel::onUploadProgress(int acknowledged, int total) {
-  m_progress->setRange(0, std::max(1, total));
-  m_progress->setValue(acknowledged);
+  m_upload = {acknowledged, total};
+  showUpload();
 }
 
 void RobotPanel::onUploadFinished(bool ok, const QString& message) {
   if (ok) {
-    m_progress->setValue(m_progress->maximum());
+    m_upload.first = m_upload.second;
+    showUpload();
     note(tr("The robot holds the path: %1").arg(message));
   } else if (m_link->vehicle().autopilot == QLatin1String("ardupilot")) {
     // ArduPilot stores items as they come: the message says what became of its mission.

@@ -90,6 +90,27 @@ TEST_F(RobotOverlayTest, TheTrailIsDrawnOnTheMap) {
   EXPECT_NE(after, before);
 }
 
+// Issue #26: after a break (a reconnect, a restart, a jump) the trail goes on as a new piece: no
+// line joins the old pose to the new one.
+TEST_F(RobotOverlayTest, ABrokenTrailDrawsNoLineAcrossTheBreak) {
+  const OccupancyGrid& map = m_doc.map();
+  for (double x = 5.5; x <= 12.5; x += 0.5)
+    m_canvas->appendTrail(map.toWorld({x, 10.5}));
+  m_canvas->breakTrail();
+  m_canvas->breakTrail();  // twice is once
+  for (double x = 25.5; x <= 32.5; x += 0.5)
+    m_canvas->appendTrail(map.toWorld({x, 10.5}));
+  ASSERT_EQ(m_canvas->trailBreaks(), (std::vector<std::size_t>{15}));
+  const QImage image = m_canvas->grab().toImage();
+  EXPECT_TRUE(orange(colourAt(image, {9.5, 10.5})));
+  EXPECT_TRUE(orange(colourAt(image, {29.5, 10.5})));
+  EXPECT_FALSE(orange(colourAt(image, {19.0, 10.5}))) << "the pieces are joined";
+  EXPECT_EQ(m_canvas->currentTrail().size(), 15u);  // the tracking plot gets the last piece
+  EXPECT_EQ(m_canvas->currentTrail().front(), map.toWorld({25.5, 10.5}));
+  m_canvas->clearTrail();
+  EXPECT_TRUE(m_canvas->trailBreaks().empty());
+}
+
 TEST_F(RobotOverlayTest, TheCurrentWaypointOfTheSentPathIsHighlighted) {
   const Path sent{{5.5, 5.5}, {20.5, 5.5}, {20.5, 25.5}};
   m_canvas->setMissionPath(sent);
