@@ -10,6 +10,129 @@
     </message>
 </context>
 <context>
+    <name>ConstructionStep</name>
+    <message>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+40"/>
+        <source>Descent %1 of %2: </source>
+        <translation>الانحدار %1 من %2: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
+        <translation>الكتلة %1 (%2) عالقة: لا أحد من جيرانها القابلة للعبور وعددها %3 أدنى منها. يُكمِل البديلُ الاحتياطي المسارَ بخوارزمية دايكسترا على الشبكة.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
+        <translation>الكتلة %1 (%2) -&gt; الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>, the goal&apos;s block</source>
+        <translation>، وهي كتلة الهدف</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Block %1 (search %2 of %3)</source>
+        <translation>الكتلة %1 (البحث %2 من %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>: no allowed pixel in this block, no point chosen</source>
+        <translation>: لا يوجد بكسل مسموح به في هذه الكتلة، فلم تُختَر أي نقطة</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
+        <translation>، تهيئة %1: %2 من الوكلاء في مواضع عشوائية، وأفضل قيمة %3 عند %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
+        <translation>، الجولة %2 من %3 في %1: أفضل قيمة %4 عند %5 بعد %6 من التقييمات</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>. The block&apos;s point: %1 (potential %2)</source>
+        <translation>. نقطة الكتلة: %1 (الجهد %2)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Detour %1 of %2, %3 -&gt; %4</source>
+        <translation>التحويلة %1 من %2، %3 -&gt; %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>: kept straight</source>
+        <translation>: أُبقي المقطع مستقيمًا</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
+        <translation>، النافذة %1 من %2 (%3 × %4 px)، وُسِّع %5 بكسل: </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>no way inside the window; it grows</source>
+        <translation>لا يوجد طريق داخل النافذة؛ فهي تتّسع</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
+        <translation>وُجد طريق كلفته %1 px، لكن طريقًا يغادر النافذة قد لا تتجاوز كلفته %2 px؛ فهي تتّسع</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the straight segment is free and no detour costs less: kept straight</source>
+        <translation>القطعة المستقيمة حرّة ولا توجد تحويلة أقلّ كلفة: أُبقيت مستقيمة</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
+        <translation>التحويلة (%1 px) أقصر من أي طريق يغادر النافذة (%2 px على الأقل)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the detour (%1 px), searched over the whole map</source>
+        <translation>التحويلة (%1 px)، بعد البحث في الخريطة كلها</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>المسار المشدود (ليس في الورقة البحثية): شُدّ حول الزوايا داخل ممرّه، %1 بكسل قبل، %2 بكسل بعد، أقصر بمقدار %3 بكسل (نُقلت %4 من نقاط الطريق)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
+        <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>the pack follows its three best wolves, alpha, beta and delta</source>
+        <translation>يتبع القطيعُ أفضلَ ثلاثة ذئاب فيه: ألفا وبيتا ودلتا</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
+        <translation>يُجذَب كل جسيم نحو أفضل موضع له ونحو أفضل موضع للسرب</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the fittest individuals breed and the elite survives</source>
+        <translation>يتكاثر الأفراد الأصلح وتبقى النخبة</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the bees search around the best food sources</source>
+        <translation>يبحث النحل حول أفضل مصادر الغذاء</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>every pixel centre of the block is valued</source>
+        <translation>يُقيَّم مركز كل بكسل في الكتلة</translation>
+    </message>
+</context>
+<context>
     <name>DocumentFiles</name>
     <message>
         <location filename="../widgets/document/document_files.cpp" line="+46"/>
@@ -64,16 +187,243 @@
     </message>
 </context>
 <context>
+    <name>ParameterChoice</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <source>Paper&apos;s ramp</source>
+        <translation>منحدر البحث</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Priority-Flood</source>
+        <translation>الإغراق بالأولوية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Literal ramp</source>
+        <translation>المنحدر الحرفي</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joined by free space</source>
+        <translation>متّصلة عبر فراغ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Geometric (8 neighbours)</source>
+        <translation>هندسية (٨ جيران)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grey wolves (GWO)</source>
+        <translation>الذئاب الرمادية (GWO)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Particle swarm (PSO)</source>
+        <translation>سرب الجسيمات (PSO)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Genetic algorithm (GA)</source>
+        <translation>الخوارزمية الجينية (GA)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bee colony (ABC)</source>
+        <translation>مستعمرة النحل (ABC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact (every pixel)</source>
+        <translation>دقيق (كل بكسل)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Full</source>
+        <translation>كاملة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The paper&apos;s only</source>
+        <translation>مراحل البحث فقط</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterName</name>
+    <message>
+        <location line="-53"/>
+        <source>Block size</source>
+        <translation>حجم الكتلة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill</source>
+        <translation>الردم</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block neighbours</source>
+        <translation>جيران الكتلة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optimizer</source>
+        <translation>المُحسِّن</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Population</source>
+        <translation>حجم المجتمع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Iterations</source>
+        <translation>التكرارات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random seed</source>
+        <translation>بذرة العشوائية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot radius</source>
+        <translation>نصف قطر الروبوت</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clearance</source>
+        <translation>الخلوص</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shortcuts</source>
+        <translation>الاختصارات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Taut path</source>
+        <translation>المسار المشدود</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Corridor check</source>
+        <translation>فحص الممر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stages</source>
+        <translation>المراحل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dijkstra fallback</source>
+        <translation>دايكسترا احتياطيًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Detour margin</source>
+        <translation>هامش التحويلة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attraction</source>
+        <translation>الجذب</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Repulsion</source>
+        <translation>التنافر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Obstacle width (sigma)</source>
+        <translation>عرض العائق (سيغما)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step length</source>
+        <translation>طول الخطوة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most steps</source>
+        <translation>أقصى عدد من الخطوات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Window</source>
+        <translation>النافذة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adapt</source>
+        <translation>التكيّف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most adaptations</source>
+        <translation>أقصى عدد من مرات التكيّف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tolerance</source>
+        <translation>التفاوت المسموح</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Relaxation (omega)</source>
+        <translation>الاسترخاء (أوميغا)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples</source>
+        <translation>العيّنات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optimisation time</source>
+        <translation>زمن التحسين</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Range</source>
+        <translation>المدى</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Goal bias</source>
+        <translation>الانحياز للهدف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most samples</source>
+        <translation>أقصى عدد من العيّنات</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simplify</source>
+        <translation>التبسيط</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grid resolution</source>
+        <translation>دقّة الشبكة</translation>
+    </message>
+</context>
+<context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+36"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+40"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
 المدى من %L1 إلى %L2، القيمة الافتراضية %3</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
+        <location line="+5"/>
         <source>
 Default %1</source>
         <translation>
@@ -251,7 +601,7 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
         <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (مراحل البحث مع فحص الممرّ والمسار المشدود) أو paper (بناء البحث بعينه: لا فحص للممرّ ولا مسار مشدود، أيًّا كانت قيمتا ‎--corridor و‎--taut)</translation>
     </message>
@@ -493,7 +843,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>TraceCursor</name>
     <message>
-        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+11"/>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+28"/>
         <source>No local minimum: nothing to fill</source>
         <translation>لا يوجد حدّ أدنى محلي: لا شيء لردمه</translation>
     </message>
@@ -503,7 +853,7 @@ Kuffner and LaValle 2000.</source>
         <translation>الخطوة 0 من %1: قبل الردم</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Step %1 of %2: block %3 (its part node %4) raised %5 -&gt; %6</source>
         <translation>الخطوة %1 من %2: رُفعت الكتلة %3 (جزؤها، العقدة %4) من %5 إلى %6</translation>
     </message>
@@ -521,12 +871,12 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>Undo Commands</name>
     <message>
-        <location filename="../widgets/document/change_parameter.cpp" line="+24"/>
+        <location filename="../widgets/document/change_parameter.cpp" line="+25"/>
         <source>Change %1</source>
         <translation>تغيير %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Change Planner to %1</source>
         <translation>تغيير المخطِّط إلى %1</translation>
     </message>
@@ -536,12 +886,12 @@ Kuffner and LaValle 2000.</source>
         <translation>مسح الخريطة</translation>
     </message>
     <message>
-        <location filename="../widgets/document/map_document.cpp" line="+117"/>
+        <location filename="../widgets/document/map_document.cpp" line="+124"/>
         <source>Change Robot to %1</source>
         <translation>تغيير الروبوت إلى %1</translation>
     </message>
     <message>
-        <location filename="../widgets/document/move_marker.cpp" line="+12"/>
+        <location filename="../widgets/document/move_marker.cpp" line="+13"/>
         <source>Move Start</source>
         <translation>نقل البداية</translation>
     </message>
@@ -551,19 +901,9 @@ Kuffner and LaValle 2000.</source>
         <translation>نقل الهدف</translation>
     </message>
     <message>
-        <location filename="../widgets/document/new_map.cpp" line="+11"/>
+        <location filename="../widgets/document/new_map.cpp" line="+12"/>
         <source>New Map %1 x %2</source>
         <translation>خريطة جديدة %1 × %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/document/paint_cells.cpp" line="+15"/>
-        <source>Erase Cells</source>
-        <translation>مسح خلايا</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Paint Cells</source>
-        <translation>رسم خلايا</translation>
     </message>
     <message>
         <location filename="../widgets/document/resize_map.cpp" line="+27"/>
@@ -571,7 +911,7 @@ Kuffner and LaValle 2000.</source>
         <translation>تغيير حجم الخريطة إلى %1 × %2</translation>
     </message>
     <message>
-        <location filename="../widgets/document/set_datum.cpp" line="+12"/>
+        <location filename="../widgets/document/set_datum.cpp" line="+13"/>
         <source>Set Geodetic Datum</source>
         <translation>تعيين المرجع الجيوديسي</translation>
     </message>
@@ -579,6 +919,51 @@ Kuffner and LaValle 2000.</source>
         <location line="+1"/>
         <source>Remove Geodetic Datum</source>
         <translation>إزالة المرجع الجيوديسي</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
+        <source>Brush</source>
+        <translation>فرشاة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eraser</source>
+        <translation>ممحاة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Line</source>
+        <translation>خط</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rectangle</source>
+        <translation>مستطيل</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ellipse</source>
+        <translation>قطع ناقص</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon</source>
+        <translation>مضلّع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bucket Fill</source>
+        <translation>تعبئة</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Eraser (draw)</source>
+        <translation>ممحاة (رسم)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (erase)</source>
+        <translation>%1 (مسح)</translation>
     </message>
 </context>
 <context>
@@ -722,126 +1107,6 @@ Kuffner and LaValle 2000.</source>
         <location line="+31"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+26"/>
-        <source>Descent %1 of %2: </source>
-        <translation>الانحدار %1 من %2: </translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
-        <translation>الكتلة %1 (%2) عالقة: لا أحد من جيرانها القابلة للعبور وعددها %3 أدنى منها. يُكمِل البديلُ الاحتياطي المسارَ بخوارزمية دايكسترا على الشبكة.</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
-        <translation>الكتلة %1 (%2) -&gt; الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>, the goal&apos;s block</source>
-        <translation>، وهي كتلة الهدف</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Block %1 (search %2 of %3)</source>
-        <translation>الكتلة %1 (البحث %2 من %3)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>: no allowed pixel in this block, no point chosen</source>
-        <translation>: لا يوجد بكسل مسموح به في هذه الكتلة، فلم تُختَر أي نقطة</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
-        <translation>، تهيئة %1: %2 من الوكلاء في مواضع عشوائية، وأفضل قيمة %3 عند %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
-        <translation>، الجولة %2 من %3 في %1: أفضل قيمة %4 عند %5 بعد %6 من التقييمات</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>. The block&apos;s point: %1 (potential %2)</source>
-        <translation>. نقطة الكتلة: %1 (الجهد %2)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Detour %1 of %2, %3 -&gt; %4</source>
-        <translation>التحويلة %1 من %2، %3 -&gt; %4</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>: kept straight</source>
-        <translation>: أُبقي المقطع مستقيمًا</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
-        <translation>، النافذة %1 من %2 (%3 × %4 px)، وُسِّع %5 بكسل: </translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>no way inside the window; it grows</source>
-        <translation>لا يوجد طريق داخل النافذة؛ فهي تتّسع</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
-        <translation>وُجد طريق كلفته %1 px، لكن طريقًا يغادر النافذة قد لا تتجاوز كلفته %2 px؛ فهي تتّسع</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>the straight segment is free and no detour costs less: kept straight</source>
-        <translation>القطعة المستقيمة حرّة ولا توجد تحويلة أقلّ كلفة: أُبقيت مستقيمة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
-        <translation>التحويلة (%1 px) أقصر من أي طريق يغادر النافذة (%2 px على الأقل)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the detour (%1 px), searched over the whole map</source>
-        <translation>التحويلة (%1 px)، بعد البحث في الخريطة كلها</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
-        <translation>المسار المشدود (ليس في الورقة البحثية): شُدّ حول الزوايا داخل ممرّه، %1 بكسل قبل، %2 بكسل بعد، أقصر بمقدار %3 بكسل (نُقلت %4 من نقاط الطريق)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
-        <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>the pack follows its three best wolves, alpha, beta and delta</source>
-        <translation>يتبع القطيعُ أفضلَ ثلاثة ذئاب فيه: ألفا وبيتا ودلتا</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
-        <translation>يُجذَب كل جسيم نحو أفضل موضع له ونحو أفضل موضع للسرب</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the fittest individuals breed and the elite survives</source>
-        <translation>يتكاثر الأفراد الأصلح وتبقى النخبة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the bees search around the best food sources</source>
-        <translation>يبحث النحل حول أفضل مصادر الغذاء</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>every pixel centre of the block is valued</source>
-        <translation>يُقيَّم مركز كل بكسل في الكتلة</translation>
     </message>
 </context>
 <context>
@@ -1076,7 +1341,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BrushTool</name>
     <message>
-        <location filename="../widgets/tools/brush_tool.h" line="+16"/>
+        <location filename="../widgets/tools/brush_tool.h" line="+17"/>
         <source>Brush</source>
         <translation>فرشاة</translation>
     </message>
@@ -1087,6 +1352,29 @@ Kuffner and LaValle 2000.</source>
         <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
         <source>Bucket Fill</source>
         <translation>تعبئة</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CanvasToolTips</name>
+    <message>
+        <location filename="../widgets/mainwindow/canvas_tooltips.cpp" line="+35"/>
+        <source>Start (S): drag it with any tool to move it</source>
+        <translation>البداية (S): اسحبها بأي أداة لنقلها</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal (G): drag it with any tool to move it</source>
+        <translation>الهدف (G): اسحبه بأي أداة لنقله</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The robot, where it last reported itself; the orange line is the trail it drove</source>
+        <translation>الروبوت حيث أبلغ عن موقعه آخر مرة؛ الخط البرتقالي هو الأثر الذي قطعه</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Block point: the point the optimizer chose inside its block for the path to pass through. The shortcuts and the taut path may leave it off the final path.</source>
+        <translation>نقطة الكتلة: النقطة التي اختارها المُحسِّن داخل كتلتها ليمرّ بها المسار. قد تتركها الاختصارات والمسار المشدود خارج المسار النهائي.</translation>
     </message>
 </context>
 <context>
@@ -1597,19 +1885,19 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+173"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+33"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+68"/>
+        <location line="+123"/>
         <source>&amp;Plan</source>
         <translation>&amp;تخطيط</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-120"/>
         <source>&amp;Cancel</source>
         <translation>إ&amp;لغاء</translation>
     </message>
@@ -1619,12 +1907,22 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الوضع ال&amp;حيّ</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>Plan a path from the start to the goal</source>
+        <translation>خطّط مسارًا من البداية إلى الهدف</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the plan being made</source>
+        <translation>أوقف التخطيط الجاري</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Re-plan while you drag the markers or draw</source>
         <translation>أعِد التخطيط أثناء سحب العلامات أو الرسم</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Save</source>
         <translation>&amp;حفظ</translation>
     </message>
@@ -1749,9 +2047,19 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>شبكة ال&amp;بكسلات</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+3"/>
+        <source>Show the map&apos;s pixels as a grid when zoomed in</source>
+        <translation>اعرض بكسلات الخريطة شبكةً عند التكبير</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>&amp;Block Grid</source>
         <translation>شبكة ال&amp;كتل</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Show the planner&apos;s blocks: the grid the field is averaged over</source>
+        <translation>اعرض كتل المخطِّط: الشبكة التي يُحسب عليها متوسط الحقل</translation>
     </message>
     <message>
         <location line="+13"/>
@@ -1759,12 +2067,12 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>الشريط الرئيسي</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+30"/>
         <source>&amp;Language</source>
         <translation>ال&amp;لغة</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+36"/>
         <source>&amp;Undo</source>
         <translation>ت&amp;راجع</translation>
     </message>
@@ -1774,7 +2082,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
         <translation>إ&amp;عادة</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>System</source>
         <translation>النظام</translation>
     </message>
@@ -1892,7 +2200,7 @@ Filled: the block values at the current step of the fill, as the planner sees th
 %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Opened %1</source>
         <translation>فُتح %1</translation>
     </message>
@@ -1933,12 +2241,12 @@ The previous file, if any, is unchanged.</source>
         <translation>حُفظ %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+29"/>
         <source>Save Scenario</source>
         <translation>حفظ السيناريو</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Scenario (*.yaml)</source>
         <translation>سيناريو (*.yaml)</translation>
     </message>
@@ -1987,7 +2295,7 @@ The previous file, if any, is unchanged.</source>
         <translation>صُدِّرت الصورة إلى %1</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Export Path</source>
         <translation>تصدير المسار</translation>
     </message>
@@ -2106,12 +2414,12 @@ The previous file, if any, is unchanged.</source>
         <translation>استُعيد العمل المحفوظ تلقائيًا؛ احفظه للاحتفاظ به.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+40"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+43"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+98"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>خُطِّط المسار لروبوت نقطي؛ والروبوت الحقيقي يحتاج إلى حساب بصمته (المعاملات &gt; الروبوت). هل تريد الإرسال على أي حال؟</translation>
     </message>
@@ -2179,7 +2487,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+229"/>
         <source>Plan cancelled</source>
         <translation>أُلغي التخطيط</translation>
     </message>
@@ -2235,7 +2543,7 @@ The previous file, if any, is unchanged.</source>
         <translation>استعادة القيم الافتراضية</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+93"/>
         <source>No planner is available.</source>
         <translation>لا يتوفّر أي مخطِّط.</translation>
     </message>
@@ -2277,7 +2585,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+59"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
         <source>Emergency Stop</source>
         <translation>إيقاف طارئ</translation>
     </message>
@@ -2287,7 +2595,7 @@ The previous file, if any, is unchanged.</source>
         <translation>أوقف عجلات الروبوت فورًا (Ctrl+Space أو Pause): الأمر MAV_CMD_COMPONENT_ARM_DISARM، قسريًا</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+38"/>
         <source>Log</source>
         <translation>السجلّ</translation>
     </message>
@@ -2414,12 +2722,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+43"/>
+        <location line="+41"/>
         <source>Mission</source>
         <translation>المهمّة</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-40"/>
         <source>Vehicle</source>
         <translation>المركبة</translation>
     </message>
@@ -2434,7 +2742,7 @@ The previous file, if any, is unchanged.</source>
         <translation>إطارات أسقطها توقيع MAVLink 2: غير موقّعة، أو موقّعة بمفتاح آخر، أو مُعادة</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+38"/>
         <source>Send Path</source>
         <translation>إرسال المسار</translation>
     </message>
@@ -2454,13 +2762,13 @@ The previous file, if any, is unchanged.</source>
         <translation>ألغِ الرفع: يحتفظ الروبوت بمساره السابق</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+184"/>
         <source>%v / %m acknowledged</source>
         <translation>أُكِّد %v من %m</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+75"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+2"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+76"/>
         <source>Start</source>
         <translation>بدء</translation>
     </message>
@@ -2488,7 +2796,7 @@ The previous file, if any, is unchanged.</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+46"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="-137"/>
         <source>Waypoint %1 reached</source>
         <translation>بلغ الروبوت نقطة الطريق %1</translation>
     </message>
@@ -2519,7 +2827,12 @@ The previous file, if any, is unchanged.</source>
         <translation>الروبوت: %1</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+74"/>
+        <source>No path sent</source>
+        <translation>لم يُرسَل أي مسار</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>نقطة الطريق الحالية: %L1 من %L2</translation>
     </message>
@@ -2575,7 +2888,7 @@ The previous file, if any, is unchanged.</source>
         <translation>تعذّر الاتصال: %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+17"/>
         <source>none yet</source>
         <translation>لا شيء بعد</translation>
     </message>
@@ -2595,7 +2908,7 @@ The previous file, if any, is unchanged.</source>
         <translation>%L1 (غير موقّعة %L2، توقيع خاطئ %L3، مُعادة %L4)</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-130"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-131"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>لم يُرسَل: لا يوجد روبوت متّصل. اتّصل أولًا.</translation>
     </message>
@@ -2610,7 +2923,7 @@ The previous file, if any, is unchanged.</source>
         <translation>جارٍ إرسال مسار من %1 نقطة طريق</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>The robot holds the path: %1</source>
         <translation>يحتفظ الروبوت بالمسار: %1</translation>
     </message>
@@ -2735,7 +3048,7 @@ The previous file, if any, is unchanged.</source>
         <translation>: وضع الأمان (FAILSAFE)</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+72"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+76"/>
         <source>Not connected: %1</source>
         <translation>غير متصل: %1</translation>
     </message>
@@ -2748,7 +3061,127 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::ShortcutsDialog</name>
     <message>
-        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+46"/>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+28"/>
+        <source>Draw with the tool (Brush: obstacles; Eraser: free)</source>
+        <translation>ارسم بالأداة (الفرشاة: عوائق؛ الممحاة: فراغ)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left drag</source>
+        <translation>سحب بالزر الأيسر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Draw the other state (Brush: free; Eraser: obstacles)</source>
+        <translation>ارسم الحالة الأخرى (الفرشاة: فراغ؛ الممحاة: عوائق)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right drag</source>
+        <translation>سحب بالزر الأيمن</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A square, a circle, a line in 45 degree steps</source>
+        <translation>مربّع، أو دائرة، أو خط بخطوات من 45 درجة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + drag</source>
+        <translation>Shift + سحب</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the start or the goal (any tool)</source>
+        <translation>انقل البداية أو الهدف (أي أداة)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag S or G</source>
+        <translation>اسحب S أو G</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan the map</source>
+        <translation>حرّك الخريطة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Middle drag, or Space + left drag</source>
+        <translation>سحب بالزر الأوسط، أو مسافة + سحب بالزر الأيسر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom at the cursor</source>
+        <translation>التكبير عند المؤشر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + wheel</source>
+        <translation>Ctrl + عجلة الفأرة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scroll up and down, or sideways</source>
+        <translation>التمرير لأعلى ولأسفل أو جانبيًا</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel, Shift + wheel</source>
+        <translation>عجلة الفأرة، Shift + عجلة الفأرة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon: add a corner, close the polygon</source>
+        <translation>المضلّع: أضف رأسًا، أغلق المضلّع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click; double-click or Enter</source>
+        <translation>نقرة؛ نقرة مزدوجة أو Enter</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon: remove the last corner, drop the polygon</source>
+        <translation>المضلّع: احذف آخر رأس، تخلَّ عن المضلّع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Backspace; Esc</source>
+        <translation>Backspace؛ Esc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: first step, last step</source>
+        <translation>مُتصفِّح الخطوات: الخطوة الأولى، الخطوة الأخيرة</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home, End</source>
+        <translation>Home، End</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: step back, step forward</source>
+        <translation>مُتصفِّح الخطوات: خطوة للخلف، خطوة للأمام</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right</source>
+        <translation>يسار، يمين</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: play or pause</source>
+        <translation>مُتصفِّح الخطوات: تشغيل أو إيقاف مؤقت</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Space</source>
+        <translation>مسافة</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>Keyboard Shortcuts</source>
         <translation>اختصارات لوحة المفاتيح</translation>
     </message>
@@ -2761,6 +3194,11 @@ The previous file, if any, is unchanged.</source>
         <location line="+0"/>
         <source>Keys</source>
         <translation>المفاتيح</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The mouse on the map, the Polygon tool, the Fill stepper</source>
+        <translation>الفأرة على الخريطة، وأداة المضلّع، ومُتصفِّح خطوات الردم</translation>
     </message>
 </context>
 <context>

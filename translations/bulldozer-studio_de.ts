@@ -10,6 +10,129 @@
     </message>
 </context>
 <context>
+    <name>ConstructionStep</name>
+    <message>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+40"/>
+        <source>Descent %1 of %2: </source>
+        <translation>Abstieg %1 von %2: </translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
+        <translation>Block %1 (%2) steckt fest: keiner seiner %3 passierbaren Nachbarn liegt tiefer. Die Rückfallebene beendet den Pfad mit einem Raster-Dijkstra.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
+        <translation>Block %1 (%2) -&gt; Block %3 (%4): der tiefste seiner %5 passierbaren Nachbarn</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>, the goal&apos;s block</source>
+        <translation>, der Zielblock</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Block %1 (search %2 of %3)</source>
+        <translation>Block %1 (Suche %2 von %3)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>: no allowed pixel in this block, no point chosen</source>
+        <translation>: kein zulässiges Pixel in diesem Block, kein Punkt gewählt</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
+        <translation>, %1-Initialisierung: %2 zufällige Agenten, bester Wert %3 bei %4</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
+        <translation>, %1 Runde %2 von %3: bester Wert %4 bei %5 nach %6 Auswertungen</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>. The block&apos;s point: %1 (potential %2)</source>
+        <translation>. Der Punkt des Blocks: %1 (Potential %2)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Detour %1 of %2, %3 -&gt; %4</source>
+        <translation>Umweg %1 von %2, %3 -&gt; %4</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>: kept straight</source>
+        <translation>: gerade belassen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
+        <translation>, Fenster %1 von %2 (%3 x %4 px), %5 Pixel expandiert: </translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>no way inside the window; it grows</source>
+        <translation>kein Weg innerhalb des Fensters; es wächst</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
+        <translation>einer mit Kosten %1 px gefunden, aber ein Weg, der das Fenster verlässt, könnte nur %2 px kosten; es wächst</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the straight segment is free and no detour costs less: kept straight</source>
+        <translation>das gerade Segment ist frei und kein Umweg kostet weniger: gerade belassen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
+        <translation>der Umweg (%1 px) ist kürzer als jeder Weg, der das Fenster verlässt (mindestens %2 px)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>the detour (%1 px), searched over the whole map</source>
+        <translation>der Umweg (%1 px), über die ganze Karte gesucht</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
+        <translation>Gespannter Pfad (nicht im Paper): um die Ecken in seinem Korridor straff gezogen, vorher %1 px, nachher %2 px, %3 px kürzer (%4 Wegpunkte verschoben)</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
+        <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>the pack follows its three best wolves, alpha, beta and delta</source>
+        <translation>das Rudel folgt seinen drei besten Wölfen, Alpha, Beta und Delta</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
+        <translation>jedes Partikel wird zu seinem eigenen Bestwert und zum Bestwert des Schwarms gezogen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the fittest individuals breed and the elite survives</source>
+        <translation>die fittesten Individuen pflanzen sich fort und die Elite überlebt</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>the bees search around the best food sources</source>
+        <translation>die Bienen suchen um die besten Futterquellen herum</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>every pixel centre of the block is valued</source>
+        <translation>jeder Pixelmittelpunkt des Blocks wird bewertet</translation>
+    </message>
+</context>
+<context>
     <name>DocumentFiles</name>
     <message>
         <location filename="../widgets/document/document_files.cpp" line="+46"/>
@@ -64,16 +187,243 @@
     </message>
 </context>
 <context>
+    <name>ParameterChoice</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <source>Paper&apos;s ramp</source>
+        <translation>Rampe aus dem Paper</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Priority-Flood</source>
+        <translation>Priority-Flood</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Literal ramp</source>
+        <translation>Wörtliche Rampe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Joined by free space</source>
+        <translation>Durch freien Raum verbunden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Geometric (8 neighbours)</source>
+        <translation>Geometrisch (8 Nachbarn)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grey wolves (GWO)</source>
+        <translation>Graue Wölfe (GWO)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Particle swarm (PSO)</source>
+        <translation>Partikelschwarm (PSO)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Genetic algorithm (GA)</source>
+        <translation>Genetischer Algorithmus (GA)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bee colony (ABC)</source>
+        <translation>Bienenkolonie (ABC)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Exact (every pixel)</source>
+        <translation>Exakt (jedes Pixel)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Full</source>
+        <translation>Vollständig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The paper&apos;s only</source>
+        <translation>Nur die des Papers</translation>
+    </message>
+</context>
+<context>
+    <name>ParameterName</name>
+    <message>
+        <location line="-53"/>
+        <source>Block size</source>
+        <translation>Blockgröße</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill</source>
+        <translation>Auffüllen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Block neighbours</source>
+        <translation>Blocknachbarn</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optimizer</source>
+        <translation>Optimierer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Population</source>
+        <translation>Population</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Random seed</source>
+        <translation>Zufalls-Seed</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot radius</source>
+        <translation>Roboterradius</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clearance</source>
+        <translation>Abstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shortcuts</source>
+        <translation>Abkürzungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Taut path</source>
+        <translation>Gespannter Pfad</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Corridor check</source>
+        <translation>Korridorprüfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stages</source>
+        <translation>Stufen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Dijkstra fallback</source>
+        <translation>Dijkstra als Rückfall</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Detour margin</source>
+        <translation>Umwegrand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Attraction</source>
+        <translation>Anziehung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Repulsion</source>
+        <translation>Abstoßung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Obstacle width (sigma)</source>
+        <translation>Hindernisbreite (Sigma)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Step length</source>
+        <translation>Schrittlänge</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most steps</source>
+        <translation>Höchstens Schritte</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Window</source>
+        <translation>Fenster</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adapt</source>
+        <translation>Anpassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most adaptations</source>
+        <translation>Höchstens Anpassungen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Tolerance</source>
+        <translation>Toleranz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Relaxation (omega)</source>
+        <translation>Relaxation (Omega)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Samples</source>
+        <translation>Stichproben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Optimisation time</source>
+        <translation>Optimierungszeit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Range</source>
+        <translation>Reichweite</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Goal bias</source>
+        <translation>Zielneigung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Most samples</source>
+        <translation>Höchstens Stichproben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Simplify</source>
+        <translation>Vereinfachen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Grid resolution</source>
+        <translation>Gitterauflösung</translation>
+    </message>
+</context>
+<context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+36"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+40"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
 Bereich %L1 bis %L2, Standard %3</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
+        <location line="+5"/>
         <source>
 Default %1</source>
         <translation>
@@ -251,7 +601,7 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
         <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>full (the paper&apos;s stages, the corridor check and the taut path) or paper (exactly the paper&apos;s construction: no corridor check, no taut path, whatever --corridor and --taut say)</source>
         <translation>full (die Stufen des Papers, die Korridorprüfung und der gespannte Pfad) oder paper (genau die Konstruktion des Papers: keine Korridorprüfung, kein gespannter Pfad, unabhängig von --corridor und --taut)</translation>
     </message>
@@ -493,7 +843,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>TraceCursor</name>
     <message>
-        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+11"/>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+28"/>
         <source>No local minimum: nothing to fill</source>
         <translation>Kein lokales Minimum: nichts aufzufüllen</translation>
     </message>
@@ -503,7 +853,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Schritt 0 von %1: vor dem Auffüllen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Step %1 of %2: block %3 (its part node %4) raised %5 -&gt; %6</source>
         <translation>Schritt %1 von %2: Block %3 (sein Teil, Knoten %4) angehoben: %5 -&gt; %6</translation>
     </message>
@@ -521,12 +871,12 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>Undo Commands</name>
     <message>
-        <location filename="../widgets/document/change_parameter.cpp" line="+24"/>
+        <location filename="../widgets/document/change_parameter.cpp" line="+25"/>
         <source>Change %1</source>
         <translation>%1 ändern</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Change Planner to %1</source>
         <translation>Planer zu %1 wechseln</translation>
     </message>
@@ -536,7 +886,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Karte leeren</translation>
     </message>
     <message>
-        <location filename="../widgets/document/move_marker.cpp" line="+13"/>
+        <location filename="../widgets/document/move_marker.cpp" line="+14"/>
         <source>Move Goal</source>
         <translation>Ziel verschieben</translation>
     </message>
@@ -546,19 +896,9 @@ Kuffner und LaValle 2000.</translation>
         <translation>Start verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/document/new_map.cpp" line="+11"/>
+        <location filename="../widgets/document/new_map.cpp" line="+12"/>
         <source>New Map %1 x %2</source>
         <translation>Neue Karte %1 x %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/document/paint_cells.cpp" line="+15"/>
-        <source>Erase Cells</source>
-        <translation>Zellen radieren</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Paint Cells</source>
-        <translation>Zellen malen</translation>
     </message>
     <message>
         <location filename="../widgets/document/resize_map.cpp" line="+27"/>
@@ -566,12 +906,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>Kartengröße auf %1 x %2 ändern</translation>
     </message>
     <message>
-        <location filename="../widgets/document/map_document.cpp" line="+117"/>
+        <location filename="../widgets/document/map_document.cpp" line="+124"/>
         <source>Change Robot to %1</source>
         <translation>Roboter zu %1 ändern</translation>
     </message>
     <message>
-        <location filename="../widgets/document/set_datum.cpp" line="+12"/>
+        <location filename="../widgets/document/set_datum.cpp" line="+13"/>
         <source>Set Geodetic Datum</source>
         <translation>Geodätisches Datum festlegen</translation>
     </message>
@@ -579,6 +919,51 @@ Kuffner und LaValle 2000.</translation>
         <location line="+1"/>
         <source>Remove Geodetic Datum</source>
         <translation>Geodätisches Datum entfernen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/document/paint_cells.cpp" line="+14"/>
+        <source>Brush</source>
+        <translation>Pinsel</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eraser</source>
+        <translation>Radierer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Line</source>
+        <translation>Linie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Rectangle</source>
+        <translation>Rechteck</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ellipse</source>
+        <translation>Ellipse</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon</source>
+        <translation>Polygon</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bucket Fill</source>
+        <translation>Füllwerkzeug</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Eraser (draw)</source>
+        <translation>Radierer (zeichnen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 (erase)</source>
+        <translation>%1 (radieren)</translation>
     </message>
 </context>
 <context>
@@ -722,126 +1107,6 @@ Kuffner und LaValle 2000.</translation>
         <location line="+31"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+26"/>
-        <source>Descent %1 of %2: </source>
-        <translation>Abstieg %1 von %2: </translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>block %1 (%2) is stuck: none of its %3 passable neighbours is lower. The fallback finishes the path with a grid Dijkstra.</source>
-        <translation>Block %1 (%2) steckt fest: keiner seiner %3 passierbaren Nachbarn liegt tiefer. Die Rückfallebene beendet den Pfad mit einem Raster-Dijkstra.</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
-        <translation>Block %1 (%2) -&gt; Block %3 (%4): der tiefste seiner %5 passierbaren Nachbarn</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>, the goal&apos;s block</source>
-        <translation>, der Zielblock</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Block %1 (search %2 of %3)</source>
-        <translation>Block %1 (Suche %2 von %3)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>: no allowed pixel in this block, no point chosen</source>
-        <translation>: kein zulässiges Pixel in diesem Block, kein Punkt gewählt</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>, %1 initialisation: %2 agents at random, best %3 at %4</source>
-        <translation>, %1-Initialisierung: %2 zufällige Agenten, bester Wert %3 bei %4</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>, %1 round %2 of %3: best %4 at %5 after %6 evaluations</source>
-        <translation>, %1 Runde %2 von %3: bester Wert %4 bei %5 nach %6 Auswertungen</translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>. The block&apos;s point: %1 (potential %2)</source>
-        <translation>. Der Punkt des Blocks: %1 (Potential %2)</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Detour %1 of %2, %3 -&gt; %4</source>
-        <translation>Umweg %1 von %2, %3 -&gt; %4</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>: kept straight</source>
-        <translation>: gerade belassen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>, window %1 of %2 (%3 x %4 px), %5 pixels expanded: </source>
-        <translation>, Fenster %1 von %2 (%3 x %4 px), %5 Pixel expandiert: </translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>no way inside the window; it grows</source>
-        <translation>kein Weg innerhalb des Fensters; es wächst</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>found one of cost %1 px, but a way leaving the window could cost as little as %2 px; it grows</source>
-        <translation>einer mit Kosten %1 px gefunden, aber ein Weg, der das Fenster verlässt, könnte nur %2 px kosten; es wächst</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>the straight segment is free and no detour costs less: kept straight</source>
-        <translation>das gerade Segment ist frei und kein Umweg kostet weniger: gerade belassen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the detour (%1 px) is shorter than any way leaving the window (at least %2 px)</source>
-        <translation>der Umweg (%1 px) ist kürzer als jeder Weg, der das Fenster verlässt (mindestens %2 px)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>the detour (%1 px), searched over the whole map</source>
-        <translation>der Umweg (%1 px), über die ganze Karte gesucht</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Taut path (not in the paper): pulled tight round the corners in its corridor, %1 px before, %2 px after, %3 px shorter (%4 waypoints moved)</source>
-        <translation>Gespannter Pfad (nicht im Paper): um die Ecken in seinem Korridor straff gezogen, vorher %1 px, nachher %2 px, %3 px kürzer (%4 Wegpunkte verschoben)</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
-        <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
-    </message>
-    <message>
-        <location line="+11"/>
-        <source>the pack follows its three best wolves, alpha, beta and delta</source>
-        <translation>das Rudel folgt seinen drei besten Wölfen, Alpha, Beta und Delta</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>each particle is pulled to its own best and to the swarm&apos;s best</source>
-        <translation>jedes Partikel wird zu seinem eigenen Bestwert und zum Bestwert des Schwarms gezogen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the fittest individuals breed and the elite survives</source>
-        <translation>die fittesten Individuen pflanzen sich fort und die Elite überlebt</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the bees search around the best food sources</source>
-        <translation>die Bienen suchen um die besten Futterquellen herum</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>every pixel centre of the block is valued</source>
-        <translation>jeder Pixelmittelpunkt des Blocks wird bewertet</translation>
     </message>
 </context>
 <context>
@@ -1072,7 +1337,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BrushTool</name>
     <message>
-        <location filename="../widgets/tools/brush_tool.h" line="+16"/>
+        <location filename="../widgets/tools/brush_tool.h" line="+17"/>
         <source>Brush</source>
         <translation>Pinsel</translation>
     </message>
@@ -1083,6 +1348,29 @@ Kuffner und LaValle 2000.</translation>
         <location filename="../widgets/tools/bucket_fill_tool.h" line="+15"/>
         <source>Bucket Fill</source>
         <translation>Füllwerkzeug</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CanvasToolTips</name>
+    <message>
+        <location filename="../widgets/mainwindow/canvas_tooltips.cpp" line="+35"/>
+        <source>Start (S): drag it with any tool to move it</source>
+        <translation>Start (S): mit jedem Werkzeug ziehen, um ihn zu verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal (G): drag it with any tool to move it</source>
+        <translation>Ziel (G): mit jedem Werkzeug ziehen, um es zu verschieben</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The robot, where it last reported itself; the orange line is the trail it drove</source>
+        <translation>Der Roboter, wo er sich zuletzt gemeldet hat; die orange Linie ist die Spur, die er gefahren ist</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Block point: the point the optimizer chose inside its block for the path to pass through. The shortcuts and the taut path may leave it off the final path.</source>
+        <translation>Blockpunkt: der Punkt, den der Optimierer in seinem Block für den Pfad gewählt hat. Die Abkürzungen und der gespannte Pfad können ihn im endgültigen Pfad auslassen.</translation>
     </message>
 </context>
 <context>
@@ -1588,19 +1876,19 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+164"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+173"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+59"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+47"/>
-        <location line="+109"/>
+        <location filename="../widgets/mainwindow/main_window_menus.cpp" line="+68"/>
+        <location line="+123"/>
         <source>&amp;Plan</source>
         <translation>&amp;Planen</translation>
     </message>
     <message>
-        <location line="-106"/>
+        <location line="-120"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
@@ -1610,12 +1898,22 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Live-Modus</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
+        <source>Plan a path from the start to the goal</source>
+        <translation>Einen Pfad vom Start zum Ziel planen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stop the plan being made</source>
+        <translation>Die laufende Planung abbrechen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Re-plan while you drag the markers or draw</source>
         <translation>Neu planen, während Sie die Markierungen ziehen oder zeichnen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Save</source>
         <translation>&amp;Speichern</translation>
     </message>
@@ -1670,12 +1968,22 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+44"/>
+        <source>Show the map&apos;s pixels as a grid when zoomed in</source>
+        <translation>Die Pixel der Karte beim Vergrößern als Gitter zeigen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Show the planner&apos;s blocks: the grid the field is averaged over</source>
+        <translation>Die Blöcke des Planers zeigen: das Gitter, über das das Feld gemittelt wird</translation>
+    </message>
+    <message>
+        <location line="+43"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+36"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
@@ -1685,7 +1993,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Wiederherstellen</translation>
     </message>
     <message>
-        <location line="-94"/>
+        <location line="-128"/>
         <source>Re&amp;size Map...</source>
         <translation>Karten&amp;größe ändern...</translation>
     </message>
@@ -1760,17 +2068,17 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
         <translation>&amp;Pixelraster</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
         <source>&amp;Block Grid</source>
         <translation>&amp;Blockraster</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+17"/>
         <source>Main</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+92"/>
         <source>System</source>
         <translation>System</translation>
     </message>
@@ -1888,7 +2196,7 @@ Aufgefüllt: die Blockwerte im aktuellen Schritt des Auffüllens, so wie der Pla
 %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Opened %1</source>
         <translation>%1 geöffnet</translation>
     </message>
@@ -1929,12 +2237,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+29"/>
         <source>Save Scenario</source>
         <translation>Szenario speichern</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Scenario (*.yaml)</source>
         <translation>Szenario (*.yaml)</translation>
     </message>
@@ -1983,7 +2291,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Bild nach %1 exportiert</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>Export Path</source>
         <translation>Pfad exportieren</translation>
     </message>
@@ -2102,12 +2410,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die automatisch gesicherte Arbeit wurde wiederhergestellt; speichern Sie sie, um sie zu behalten.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+40"/>
+        <location filename="../widgets/mainwindow/main_window_robot.cpp" line="+43"/>
         <source>Robot</source>
         <translation>Roboter</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+98"/>
         <source>The path was planned for a point robot; a real robot needs its footprint (Parameters &gt; Robot). Send anyway?</source>
         <translation>Der Pfad wurde für einen Punktroboter geplant; ein echter Roboter braucht seine Grundfläche (Parameter &gt; Roboter). Trotzdem senden?</translation>
     </message>
@@ -2175,7 +2483,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::MapCanvas</name>
     <message>
-        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+224"/>
+        <location filename="../widgets/canvas/map_canvas_painting.cpp" line="+229"/>
         <source>Plan cancelled</source>
         <translation>Planung abgebrochen</translation>
     </message>
@@ -2231,7 +2539,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Auf Standardwerte zurücksetzen</translation>
     </message>
     <message>
-        <location line="+90"/>
+        <location line="+93"/>
         <source>No planner is available.</source>
         <translation>Kein Planer verfügbar.</translation>
     </message>
@@ -2273,7 +2581,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+59"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
@@ -2283,7 +2591,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die Räder des Roboters sofort anhalten (Strg+Leertaste oder Pause): MAV_CMD_COMPONENT_ARM_DISARM, erzwungen</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+38"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
@@ -2400,12 +2708,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+43"/>
+        <location line="+41"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location line="-42"/>
+        <location line="-40"/>
         <source>Vehicle</source>
         <translation>Fahrzeug</translation>
     </message>
@@ -2420,7 +2728,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Von der MAVLink-2-Signierung verworfene Frames: unsigniert, mit einem anderen Schlüssel signiert oder wiederholt</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+38"/>
         <source>Send Path</source>
         <translation>Pfad senden</translation>
     </message>
@@ -2440,13 +2748,13 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die Übertragung abbrechen: Der Roboter behält seinen bisherigen Pfad</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+184"/>
         <source>%v / %m acknowledged</source>
         <translation>%v / %m bestätigt</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+75"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+2"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="+76"/>
         <source>Start</source>
         <translation>Start</translation>
     </message>
@@ -2474,7 +2782,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+172"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+4"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
     </message>
@@ -2484,7 +2792,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Keine Mission aktiv</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="+55"/>
         <source>%L1 s ago</source>
         <translation>vor %L1 s</translation>
     </message>
@@ -2519,12 +2827,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="-188"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="-211"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="-136"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="-134"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2560,7 +2868,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Roboter: %1</translation>
     </message>
     <message>
-        <location line="+73"/>
+        <location line="+74"/>
+        <source>No path sent</source>
+        <translation>Kein Pfad gesendet</translation>
+    </message>
+    <message>
+        <location line="+14"/>
         <source>Disconnected</source>
         <translation>Getrennt</translation>
     </message>
@@ -2606,12 +2919,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Verbindung nicht möglich: %1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+17"/>
         <source>none yet</source>
         <translation>noch keiner</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-130"/>
+        <location filename="../widgets/robot/robot_panel_mission.cpp" line="-131"/>
         <source>Not sent: no robot online. Connect first.</source>
         <translation>Nicht gesendet: Kein Roboter online. Zuerst verbinden.</translation>
     </message>
@@ -2626,7 +2939,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Sende einen Pfad mit %1 Wegpunkten</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Upload failed: %1. The robot keeps its previous path.</source>
         <translation>Übertragung fehlgeschlagen: %1. Der Roboter behält seinen bisherigen Pfad.</translation>
     </message>
@@ -2731,7 +3044,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>: FAILSAFE</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+85"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+89"/>
         <source>Not connected: %1</source>
         <translation>Nicht verbunden: %1</translation>
     </message>
@@ -2744,7 +3057,127 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::ShortcutsDialog</name>
     <message>
-        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+46"/>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+28"/>
+        <source>Draw with the tool (Brush: obstacles; Eraser: free)</source>
+        <translation>Mit dem Werkzeug zeichnen (Pinsel: Hindernisse; Radierer: frei)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left drag</source>
+        <translation>Linke Maustaste ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Draw the other state (Brush: free; Eraser: obstacles)</source>
+        <translation>Den anderen Zustand zeichnen (Pinsel: frei; Radierer: Hindernisse)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Right drag</source>
+        <translation>Rechte Maustaste ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A square, a circle, a line in 45 degree steps</source>
+        <translation>Ein Quadrat, ein Kreis, eine Linie in 45-Grad-Schritten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shift + drag</source>
+        <translation>Umschalt + ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the start or the goal (any tool)</source>
+        <translation>Start oder Ziel verschieben (jedes Werkzeug)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Drag S or G</source>
+        <translation>S oder G ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pan the map</source>
+        <translation>Die Karte verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Middle drag, or Space + left drag</source>
+        <translation>Mittlere Maustaste ziehen, oder Leertaste + links ziehen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Zoom at the cursor</source>
+        <translation>Am Mauszeiger zoomen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + wheel</source>
+        <translation>Strg + Mausrad</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scroll up and down, or sideways</source>
+        <translation>Auf und ab oder seitwärts rollen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Wheel, Shift + wheel</source>
+        <translation>Mausrad, Umschalt + Mausrad</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon: add a corner, close the polygon</source>
+        <translation>Polygon: eine Ecke hinzufügen, das Polygon schließen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Click; double-click or Enter</source>
+        <translation>Klick; Doppelklick oder Eingabe</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Polygon: remove the last corner, drop the polygon</source>
+        <translation>Polygon: die letzte Ecke entfernen, das Polygon verwerfen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Backspace; Esc</source>
+        <translation>Rücktaste; Esc</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: first step, last step</source>
+        <translation>Schrittregler: erster Schritt, letzter Schritt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Home, End</source>
+        <translation>Pos1, Ende</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: step back, step forward</source>
+        <translation>Schrittregler: Schritt zurück, Schritt vor</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Left, Right</source>
+        <translation>Links, Rechts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: play or pause</source>
+        <translation>Schrittregler: abspielen oder anhalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Space</source>
+        <translation>Leertaste</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>Keyboard Shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -2757,6 +3190,11 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <location line="+0"/>
         <source>Keys</source>
         <translation>Tasten</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The mouse on the map, the Polygon tool, the Fill stepper</source>
+        <translation>Die Maus auf der Karte, das Polygon-Werkzeug, der Schrittregler der Auffüllung</translation>
     </message>
 </context>
 <context>

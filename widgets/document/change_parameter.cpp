@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 
+#include "widgets/common/parameter_names.h"
 #include "widgets/document/command_ids.h"
 
 namespace bd {
@@ -20,8 +21,9 @@ ChangeParameter::ChangeParameter(MapDocument* document, const std::string& name,
   else
     values[name] = value;
   m_new = ParameterSet(values);
-  setText(
-      QCoreApplication::translate("Undo Commands", "Change %1").arg(QString::fromStdString(name)));
+  setTextFn([name] {
+    return QCoreApplication::translate("Undo Commands", "Change %1").arg(parameterDisplayName(name));
+  });
 }
 
 ChangeParameter::ChangeParameter(MapDocument* document, std::string plannerName,
@@ -31,8 +33,10 @@ ChangeParameter::ChangeParameter(MapDocument* document, std::string plannerName,
       m_newPlanner(std::move(plannerName)),
       m_old(document->parameters()),
       m_new(std::move(parameters)) {
-  setText(QCoreApplication::translate("Undo Commands", "Change Planner to %1")
-              .arg(QString::fromStdString(m_newPlanner)));
+  setTextFn([planner = m_newPlanner] {
+    return QCoreApplication::translate("Undo Commands", "Change Planner to %1")
+        .arg(QString::fromStdString(planner));
+  });
 }
 
 void ChangeParameter::undo() {

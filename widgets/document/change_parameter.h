@@ -3,14 +3,14 @@
 // Consecutive changes of the same parameter (spin box steps) merge into one undo step.
 #pragma once
 
-#include <QUndoCommand>
 #include <string>
 
+#include "widgets/document/document_command.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
 
-class ChangeParameter : public QUndoCommand {
+class ChangeParameter : public DocumentCommand {
  public:
   // One parameter; an empty value restores the spec's default (removes the entry).
   ChangeParameter(MapDocument* document, const std::string& name, const std::string& value);

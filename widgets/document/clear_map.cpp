@@ -18,7 +18,7 @@ OccupancyGrid cleared(OccupancyGrid map) {
 
 ClearMap::ClearMap(MapDocument* document)
     : ReplaceMap(document, cleared(document->map()), document->start(), document->goal()) {
-  setText(QCoreApplication::translate("Undo Commands", "Clear Map"));
+  setTextFn([] { return QCoreApplication::translate("Undo Commands", "Clear Map"); });
 }
 
 }  // namespace bd

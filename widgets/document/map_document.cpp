@@ -6,6 +6,8 @@
 #include <set>
 
 #include "planner/core/input_error.h"
+#include "planner/registry/planner_registry.h"
+#include "widgets/document/document_robot.h"
 #include "widgets/document/change_parameter.h"
 #include "widgets/document/clear_map.h"
 #include "widgets/document/set_datum.h"
@@ -70,7 +72,8 @@ void MapDocument::load(OccupancyGrid map, Point2 start, Point2 goal, std::string
   emit modifiedChanged(false);
 }
 
-void MapDocument::paintCells(const std::vector<Cell>& cells, CellState state, int strokeId) {
+void MapDocument::paintCells(const std::vector<Cell>& cells, CellState state, int strokeId,
+                             PaintTool tool) {
   std::vector<CellChange> changes;
   std::set<Cell> seen;
   for (const Cell& c : cells) {
@@ -80,7 +83,7 @@ void MapDocument::paintCells(const std::vector<Cell>& cells, CellState state, in
   }
   if (changes.empty())
     return;
-  m_undoStack->push(new PaintCells(this, std::move(changes), strokeId));
+  m_undoStack->push(new PaintCells(this, std::move(changes), strokeId, tool));
 }
 
 void MapDocument::moveStart(Point2 p, int dragId) {
@@ -109,13 +112,23 @@ void MapDocument::changePlanner(const std::string& name, ParameterSet parameters
   m_undoStack->push(new ChangeParameter(this, name, std::move(parameters)));
 }
 
-void MapDocument::changeRobot(ParameterSet parameters, const QString& robotName) {
+void MapDocument::changeRobot(ParameterSet parameters) {
   if (parameters == m_parameters)
     return;
+  ParameterSpecs specs;
+  if (auto planner = makePlanner(m_plannerName))
+    specs = planner->parameters();
+  const DocumentRobot robot = robotOf(specs, parameters);
   auto* command = new ChangeParameter(this, m_plannerName, std::move(parameters));
-  command->setText(
-      QCoreApplication::translate("Undo Commands", "Change Robot to %1").arg(robotName));
+  command->setTextFn([robot] {
+    return QCoreApplication::translate("Undo Commands", "Change Robot to %1")
+        .arg(robotDisplayName(robot));
+  });
   m_undoStack->push(command);
+}
+
+void MapDocument::retranslateCommands() {
+  bd::retranslateCommands(*m_undoStack);
 }
 
 void MapDocument::resizeMap(int width, int height) {

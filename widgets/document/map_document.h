@@ -15,6 +15,7 @@
 #include "planner/core/geometry.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/core/parameters.h"
+#include "widgets/document/paint_tool.h"
 
 namespace bd {
 
@@ -60,13 +61,19 @@ class MapDocument : public QObject {
   // Edits, each pushed as one undo command. Consecutive calls with the same stroke id merge.
   int beginStroke() { return ++m_strokeCounter; }
   // Sets `cells` (outside the map is ignored) to `state`; does nothing when nothing would change.
-  void paintCells(const std::vector<Cell>& cells, CellState state, int strokeId);
+  // `tool` names the edit in the History.
+  void paintCells(const std::vector<Cell>& cells, CellState state, int strokeId,
+                  PaintTool tool = PaintTool::Brush);
   void moveStart(Point2 p, int dragId = 0);
   void moveGoal(Point2 p, int dragId = 0);
   void changeParameter(const std::string& name, const std::string& value);
   void changePlanner(const std::string& name, ParameterSet parameters);
   // The robot's parameters (robot-radius, clearance) at once, one undo step named after it.
-  void changeRobot(ParameterSet parameters, const QString& robotName);
+  // The robot is named in the language of the moment (robotDisplayName of what the parameters
+  // describe), so its History entry follows a language change.
+  void changeRobot(ParameterSet parameters);
+  // The undo commands' texts in the language of the moment (the window calls it on a change).
+  void retranslateCommands();
   void resizeMap(int width, int height);
   // Where the map lies on the Earth (nullopt: nowhere); does nothing when it would not change.
   void setDatum(std::optional<GeoDatum> datum);

@@ -9,8 +9,10 @@ namespace bd {
 
 MoveMarker::MoveMarker(MapDocument* document, Marker marker, Point2 from, Point2 to, int dragId)
     : m_document(document), m_marker(marker), m_from(from), m_to(to), m_dragId(dragId) {
-  setText(marker == Marker::Start ? QCoreApplication::translate("Undo Commands", "Move Start")
-                                  : QCoreApplication::translate("Undo Commands", "Move Goal"));
+  setTextFn([marker] {
+    return marker == Marker::Start ? QCoreApplication::translate("Undo Commands", "Move Start")
+                                   : QCoreApplication::translate("Undo Commands", "Move Goal");
+  });
 }
 
 void MoveMarker::apply(Point2 p) {

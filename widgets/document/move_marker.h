@@ -3,13 +3,13 @@
 // never merges with a goal move (they have different command ids).
 #pragma once
 
-#include <QUndoCommand>
 
+#include "widgets/document/document_command.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
 
-class MoveMarker : public QUndoCommand {
+class MoveMarker : public DocumentCommand {
  public:
   enum class Marker { Start, Goal };
   MoveMarker(MapDocument* document, Marker marker, Point2 from, Point2 to, int dragId);

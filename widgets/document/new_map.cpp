@@ -8,7 +8,11 @@ namespace bd {
 NewMap::NewMap(MapDocument* document, int width, int height, double resolution)
     : ReplaceMap(document, OccupancyGrid(width, height, resolution),
                  {0.1 * width + 0.5, 0.9 * height - 0.5}, {0.9 * width - 0.5, 0.1 * height + 0.5}) {
-  setText(QCoreApplication::translate("Undo Commands", "New Map %1 x %2").arg(width).arg(height));
+  setTextFn([width, height] {
+    return QCoreApplication::translate("Undo Commands", "New Map %1 x %2")
+        .arg(width)
+        .arg(height);
+  });
 }
 
 }  // namespace bd

@@ -7,13 +7,38 @@
 
 namespace bd {
 
-PaintCells::PaintCells(MapDocument* document, std::vector<CellChange> changes, int strokeId)
+namespace {
+
+QString toolName(PaintTool tool) {
+  switch (tool) {
+    case PaintTool::Brush: return QCoreApplication::translate("Undo Commands", "Brush");
+    case PaintTool::Eraser: return QCoreApplication::translate("Undo Commands", "Eraser");
+    case PaintTool::Line: return QCoreApplication::translate("Undo Commands", "Line");
+    case PaintTool::Rectangle: return QCoreApplication::translate("Undo Commands", "Rectangle");
+    case PaintTool::Ellipse: return QCoreApplication::translate("Undo Commands", "Ellipse");
+    case PaintTool::Polygon: return QCoreApplication::translate("Undo Commands", "Polygon");
+    case PaintTool::BucketFill: return QCoreApplication::translate("Undo Commands", "Bucket Fill");
+  }
+  return {};
+}
+
+}  // namespace
+
+PaintCells::PaintCells(MapDocument* document, std::vector<CellChange> changes, int strokeId,
+                       PaintTool tool)
     : m_document(document), m_changes(std::move(changes)), m_strokeId(strokeId) {
   for (std::size_t i = 0; i < m_changes.size(); ++i)
     m_index.emplace(m_changes[i].cell, i);
-  const bool erase = !m_changes.empty() && m_changes.front().after == CellState::Free;
-  setText(erase ? QCoreApplication::translate("Undo Commands", "Erase Cells")
-                : QCoreApplication::translate("Undo Commands", "Paint Cells"));
+  // The tool's own button paints its primary state (the Eraser's frees); the other the opposite.
+  const CellState primary = tool == PaintTool::Eraser ? CellState::Free : CellState::Occupied;
+  const bool other = !m_changes.empty() && m_changes.front().after != primary;
+  setTextFn([tool, other] {
+    if (!other)
+      return toolName(tool);
+    return tool == PaintTool::Eraser
+               ? QCoreApplication::translate("Undo Commands", "Eraser (draw)")
+               : QCoreApplication::translate("Undo Commands", "%1 (erase)").arg(toolName(tool));
+  });
 }
 
 void PaintCells::undo() {

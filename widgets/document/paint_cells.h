@@ -2,17 +2,18 @@
 // Painting cells free or occupied. All samples of one brush stroke merge into one undo step.
 #pragma once
 
-#include <QUndoCommand>
 #include <map>
 #include <vector>
 
+#include "widgets/document/document_command.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
 
-class PaintCells : public QUndoCommand {
+class PaintCells : public DocumentCommand {
  public:
-  PaintCells(MapDocument* document, std::vector<CellChange> changes, int strokeId);
+  // Named after `tool` in the History ("Rectangle"; "Rectangle (erase)" for the other button).
+  PaintCells(MapDocument* document, std::vector<CellChange> changes, int strokeId, PaintTool tool);
 
   void undo() override;
   void redo() override;

@@ -3,13 +3,13 @@
 // the grid, start and goal before and after.
 #pragma once
 
-#include <QUndoCommand>
 
+#include "widgets/document/document_command.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
 
-class ReplaceMap : public QUndoCommand {
+class ReplaceMap : public DocumentCommand {
  public:
   void undo() override { m_document->applyMap(m_oldMap, m_oldStart, m_oldGoal); }
   void redo() override { m_document->applyMap(m_newMap, m_newStart, m_newGoal); }

@@ -23,8 +23,11 @@ ResizeMap::ResizeMap(MapDocument* document, int width, int height)
     : ReplaceMap(document, resized(document->map(), width, height),
                  clampToMap(OccupancyGrid(width, height), document->start()),
                  clampToMap(OccupancyGrid(width, height), document->goal())) {
-  setText(
-      QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2").arg(width).arg(height));
+  setTextFn([width, height] {
+    return QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2")
+        .arg(width)
+        .arg(height);
+  });
 }
 
 }  // namespace bd

@@ -9,8 +9,10 @@ namespace bd {
 
 SetDatum::SetDatum(MapDocument* document, std::optional<GeoDatum> datum)
     : m_document(document), m_old(document->map().datum()), m_new(datum) {
-  setText(datum ? QCoreApplication::translate("Undo Commands", "Set Geodetic Datum")
-                : QCoreApplication::translate("Undo Commands", "Remove Geodetic Datum"));
+  setTextFn([set = datum.has_value()] {
+    return set ? QCoreApplication::translate("Undo Commands", "Set Geodetic Datum")
+               : QCoreApplication::translate("Undo Commands", "Remove Geodetic Datum");
+  });
 }
 
 void SetDatum::undo() {

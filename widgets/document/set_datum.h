@@ -3,7 +3,8 @@
 // undo step; the map file keeps it (the ROS YAML's `datum` key).
 #pragma once
 
-#include <QUndoCommand>
+#include "widgets/document/document_command.h"
+
 #include <optional>
 
 #include "planner/core/geo_datum.h"
@@ -12,7 +13,7 @@ namespace bd {
 
 class MapDocument;
 
-class SetDatum : public QUndoCommand {
+class SetDatum : public DocumentCommand {
  public:
   SetDatum(MapDocument* document, std::optional<GeoDatum> datum);
   void undo() override;

@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QMenu>
+#include <QStandardPaths>
 #include <utility>
 
 namespace bd {
@@ -52,6 +53,23 @@ QStringList dataDirectories() {
   if (!source.isEmpty())
     roots << source;
   return roots;
+}
+
+bool isShippedMap(const QString& path) {
+  const QString file = QFileInfo(path).canonicalFilePath();
+  if (file.isEmpty())
+    return false;
+  for (const QString& root : dataDirectories()) {
+    const QString maps = QFileInfo(QDir(root).filePath(QStringLiteral("maps"))).canonicalFilePath();
+    if (!maps.isEmpty() && (file == maps || file.startsWith(maps + QLatin1Char('/'))))
+      return true;
+  }
+  return false;
+}
+
+QString documentsFolder() {
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  return !documents.isEmpty() && QFileInfo(documents).isDir() ? documents : QDir::homePath();
 }
 
 QString findDataFile(const QString& relative) {

@@ -28,6 +28,14 @@ QString findDataDirectory(const QString& relative);
 // The example maps and scenarios (*.yaml in the maps directory found), sorted by name.
 QStringList exampleMaps();
 
+// Whether `path` is one of the shipped maps or their folder (a data directory's maps folder): a
+// place to read from, not to save into.
+bool isShippedMap(const QString& path);
+
+// Where file dialogs start when the user has no folder of their own yet: the documents folder
+// (QStandardPaths::DocumentsLocation), else the home folder.
+QString documentsFolder();
+
 // Fills `menu` (File > Open Example) with exampleMaps(), one entry per file named by its base
 // name; picking one calls `open` with its path. Disabled when there are none.
 void addExampleMenu(QMenu* menu, std::function<void(const QString&)> open);

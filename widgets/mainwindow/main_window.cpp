@@ -21,7 +21,9 @@
 #include "widgets/compare/compare_dock.h"
 #include "widgets/document/map_document.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
+#include "widgets/mainwindow/action_keys.h"
 #include "widgets/mainwindow/app_icons.h"
+#include "widgets/mainwindow/canvas_tooltips.h"
 #include "widgets/common/prompter.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
@@ -82,6 +84,10 @@ MainWindow::MainWindow(Options options)
   applyActionIcons(this);
 
   createPlanSession();
+  new CanvasToolTips(m_canvas, [this]() -> const PlanResponse* {
+    const auto& plan = m_session->current();
+    return plan ? &*plan : nullptr;
+  });
   connect(m_document, &MapDocument::filePathChanged, this, &MainWindow::updateTitle);
   connect(m_document, &MapDocument::modifiedChanged, this, &MainWindow::updateTitle);
 
@@ -116,8 +122,7 @@ void MainWindow::createTools() {
     action->setShortcut(tool->shortcut());
     m_texts.bind([action, tool] {
       action->setText(tool->name());
-      action->setToolTip(QStringLiteral("%1 (%2)").arg(
-          tool->name(), tool->shortcut().toString(QKeySequence::NativeText)));
+      action->setToolTip(withKeys(tool->name(), tool->shortcut()));
     });
     action->setData(tool->id());
     connect(action, &QAction::triggered, this, [this, id = tool->id()] { selectTool(id); });
@@ -155,6 +160,10 @@ void MainWindow::changeEvent(QEvent* event) {
 }
 
 void MainWindow::retranslateUi() {
+  // The edits first: the Undo and Redo actions below read their texts.
+  m_document->retranslateCommands();
+  m_historyView->setStack(nullptr);  // the History view reads the texts again
+  m_historyView->setStack(m_document->undoStack());
   m_texts.retranslate();
   updateTitle();
   updateRecentMenu();

@@ -5,6 +5,7 @@
 // which the window owns and hands to the Robot panel.
 #pragma once
 
+#include <QKeySequence>
 #include <QMainWindow>
 #include <QPointer>
 #include <QTimer>
@@ -85,6 +86,9 @@ class MainWindow : public QMainWindow {
   bool isOpening() const;
   bool saveTo(const QString& path);
   bool save();  // in place when the document is a scenario file, otherwise asks for a name
+  // Where Save As starts: beside the document's file, unless it is a shipped example (then the
+  // last folder the user opened from or saved to, else the documents folder).
+  QString saveSuggestion() const;
   bool exportPath(const QString& path);    // .csv, .json or .yaml by extension
   bool exportCanvas(const QString& path);  // .png, .svg or .pdf by extension
   // Opens the default map (maps/map4.yaml); false when it cannot be found.
@@ -126,9 +130,13 @@ class MainWindow : public QMainWindow {
  private:
   using TextFn = std::function<QString()>;  // a text in the language of the moment (tr())
   QAction* makeAction(const TextFn& text, const QKeySequence& key, const QString& name);
+  QAction* makeAction(const TextFn& text, QKeySequence::StandardKey key, const QString& name);
   QAction* addMenuAction(QMenu* menu, const TextFn& text, const QKeySequence& key = {});
+  // A standard key: all the platform's keys for it (QKeySequence::keyBindings).
+  QAction* addMenuAction(QMenu* menu, const TextFn& text, QKeySequence::StandardKey key);
   QMenu* addMenu(QMenu* parent, const TextFn& title);  // parent nullptr: the menu bar
   QAction* createUndoRedoAction(bool undo);
+  void createEmergencyStopButton();
   void createLanguageMenu(QMenu* menu);
   void createHelpMenu();
   void retranslateUi();  // on QEvent::LanguageChange
@@ -151,6 +159,7 @@ class MainWindow : public QMainWindow {
   bool showOpened(const QString& path, DocumentContents contents);
   void reportOpenError(const QString& path, const QString& message);
   void openWithDialog();
+  QString dialogFolder() const;  // the user's last folder, else the documents folder
   bool saveAsWithDialog();
   void exportPathWithDialog();
   void exportCanvasWithDialog();

@@ -111,7 +111,8 @@ bool MainWindow::showOpened(const QString& path, DocumentContents c) {
                    c.scenario ? c.parameters : parameters, QFileInfo(path).absoluteFilePath());
   m_isScenario = c.scenario;
   m_autosavedIndex = -1;
-  m_lastDirectory = QFileInfo(path).absolutePath();
+  if (!isShippedMap(path))  // an example's folder is no place to save the user's work
+    m_lastDirectory = QFileInfo(path).absolutePath();
   addRecentFile(QFileInfo(path).absoluteFilePath());
   statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 4000);
   // A valid map with an unplannable start or goal opens (the Start and Goal tools fix it), with a
@@ -159,15 +160,27 @@ bool MainWindow::save() {
   return saveAsWithDialog();
 }
 
+QString MainWindow::dialogFolder() const {
+  if (!m_lastDirectory.isEmpty() && QFileInfo(m_lastDirectory).isDir() &&
+      !isShippedMap(m_lastDirectory))
+    return m_lastDirectory;
+  return documentsFolder();
+}
+
+QString MainWindow::saveSuggestion() const {
+  const QString path = m_document->filePath();
+  if (path.isEmpty())
+    return dialogFolder();
+  // Beside the file it was opened from, unless that is a shipped example: then where the user
+  // saved last, or their documents folder.
+  const QFileInfo info(path);
+  const QString folder = isShippedMap(path) ? dialogFolder() : info.absolutePath();
+  return folder + '/' + info.completeBaseName() + (m_isScenario ? "" : "_scenario") + ".yaml";
+}
+
 bool MainWindow::saveAsWithDialog() {
-  QString suggestion = m_lastDirectory.isEmpty() ? QDir::homePath() : m_lastDirectory;
-  if (!m_document->filePath().isEmpty()) {
-    const QFileInfo info(m_document->filePath());
-    suggestion = info.absolutePath() + '/' + info.completeBaseName() +
-                 (m_isScenario ? "" : "_scenario") + ".yaml";
-  }
-  const QString path =
-      QFileDialog::getSaveFileName(this, tr("Save Scenario"), suggestion, tr("Scenario (*.yaml)"));
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save Scenario"), saveSuggestion(),
+                                                    tr("Scenario (*.yaml)"));
   return !path.isEmpty() && saveTo(path);
 }
 
@@ -175,7 +188,7 @@ void MainWindow::openWithDialog() {
   if (!maybeSave())
     return;
   const QString path =
-      QFileDialog::getOpenFileName(this, tr("Open Map"), m_lastDirectory, mapFilter());
+      QFileDialog::getOpenFileName(this, tr("Open Map"), dialogFolder(), mapFilter());
   if (!path.isEmpty())
     openFileInBackground(path);
 }
@@ -227,9 +240,8 @@ bool MainWindow::exportCanvas(const QString& file) {
 }
 
 void MainWindow::exportPathWithDialog() {
-  const QString dir = m_lastDirectory.isEmpty() ? QDir::homePath() : m_lastDirectory;
   const QString path = QFileDialog::getSaveFileName(
-      this, tr("Export Path"), dir + "/path.csv",
+      this, tr("Export Path"), dialogFolder() + "/path.csv",
       tr("CSV, pixels (*.csv);;nav_msgs/Path JSON (*.json);;nav_msgs/Path YAML (*.yaml);;"
          "QGroundControl plan (*.plan);;Mission Planner waypoints (*.waypoints)"));
   if (!path.isEmpty())
@@ -249,7 +261,7 @@ void MainWindow::exportFillViewWithDialog() {
 
 void MainWindow::exportCanvasWithDialog() {
   const QString path =
-      QFileDialog::getSaveFileName(this, tr("Export Image"), m_lastDirectory + "/map.png",
+      QFileDialog::getSaveFileName(this, tr("Export Image"), dialogFolder() + "/map.png",
                                    tr("PNG image (*.png);;SVG drawing (*.svg);;PDF (*.pdf)"));
   if (!path.isEmpty())
     exportCanvas(path);

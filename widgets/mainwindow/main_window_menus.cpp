@@ -7,13 +7,16 @@
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/about_dialog.h"
+#include "widgets/mainwindow/action_keys.h"
 #include "widgets/mainwindow/default_paths.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/menu_shortcut_style.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_session.h"
@@ -26,7 +29,18 @@ QAction* MainWindow::makeAction(const TextFn& text, const QKeySequence& key, con
   auto* action = new QAction(this);
   action->setShortcut(key);
   action->setObjectName(name);
-  m_texts.bind([action, text] { action->setText(text()); });
+  m_texts.bind([action, text] {
+    action->setText(text());
+    action->setToolTip(withKeys(stripMnemonic(text()), action->shortcut()));
+  });
+  return action;
+}
+
+QAction* MainWindow::makeAction(const TextFn& text, QKeySequence::StandardKey key,
+                                const QString& name) {
+  QAction* action = makeAction(text, QKeySequence(), name);
+  action->setShortcuts(key);  // every key the platform binds to it, not only the first
+  action->setToolTip(withKeys(stripMnemonic(text()), action->shortcut()));
   return action;
 }
 
@@ -34,6 +48,13 @@ QAction* MainWindow::addMenuAction(QMenu* menu, const TextFn& text, const QKeySe
   QAction* action = menu->addAction(QString());
   action->setShortcut(key);
   m_texts.bind([action, text] { action->setText(text()); });
+  return action;
+}
+
+QAction* MainWindow::addMenuAction(QMenu* menu, const TextFn& text,
+                                   QKeySequence::StandardKey key) {
+  QAction* action = addMenuAction(menu, text);
+  action->setShortcuts(key);
   return action;
 }
 
@@ -47,15 +68,21 @@ void MainWindow::createActions() {
   m_planAction = makeAction([] { return tr("&Plan"); }, Qt::Key_F5, QStringLiteral("plan"));
   connect(m_planAction, &QAction::triggered, this, &MainWindow::plan);
   m_cancelAction =
-      makeAction([] { return tr("&Cancel"); }, Qt::Key_Escape, QStringLiteral("cancel"));
+      makeAction([] { return tr("&Cancel"); }, QKeySequence::Cancel, QStringLiteral("cancel"));
   m_cancelAction->setEnabled(false);
   connect(m_cancelAction, &QAction::triggered, this, &MainWindow::cancelPlan);
   m_liveAction = makeAction([] { return tr("&Live Mode"); }, QKeySequence(Qt::CTRL | Qt::Key_L),
                             QStringLiteral("live"));
   m_liveAction->setCheckable(true);
   m_liveAction->setChecked(m_session->liveMode());
-  m_texts.bind(
-      [this] { m_liveAction->setToolTip(tr("Re-plan while you drag the markers or draw")); });
+  m_texts.bind([this] {
+    m_planAction->setToolTip(
+        withKeys(tr("Plan a path from the start to the goal"), m_planAction->shortcut()));
+    m_cancelAction->setToolTip(
+        withKeys(tr("Stop the plan being made"), m_cancelAction->shortcut()));
+    m_liveAction->setToolTip(
+        withKeys(tr("Re-plan while you drag the markers or draw"), m_liveAction->shortcut()));
+  });
   connect(m_liveAction, &QAction::toggled, this, [this](bool on) {
     m_session->setLiveWanted(on);
     setLiveMode(on);
@@ -142,12 +169,20 @@ void MainWindow::createMenus() {
   QAction* pixelGrid = addMenuAction(
       m_viewMenu, [] { return tr("&Pixel Grid"); }, QKeySequence(Qt::CTRL | Qt::Key_G));
   pixelGrid->setObjectName(QStringLiteral("pixelGrid"));
+  m_texts.bind([pixelGrid] {
+    pixelGrid->setToolTip(withKeys(tr("Show the map's pixels as a grid when zoomed in"),
+                                   pixelGrid->shortcut()));
+  });
   pixelGrid->setCheckable(true);
   pixelGrid->setChecked(m_canvas->pixelGridVisible());
   connect(pixelGrid, &QAction::toggled, m_canvas, &MapCanvas::setPixelGridVisible);
   QAction* blockGrid = addMenuAction(
       m_viewMenu, [] { return tr("&Block Grid"); }, QKeySequence(Qt::CTRL | Qt::Key_B));
   blockGrid->setObjectName(QStringLiteral("blockGrid"));
+  m_texts.bind([blockGrid] {
+    blockGrid->setToolTip(withKeys(
+        tr("Show the planner's blocks: the grid the field is averaged over"), blockGrid->shortcut()));
+  });
   blockGrid->setCheckable(true);
   blockGrid->setChecked(m_canvas->blockGridVisible());
   connect(blockGrid, &QAction::toggled, m_canvas, &MapCanvas::setBlockGridVisible);
@@ -171,36 +206,63 @@ void MainWindow::createMenus() {
   bar->addSeparator();
   bar->addAction(pixelGrid);
   bar->addAction(blockGrid);
-  bar->addSeparator();
-  QAction* emergency = m_robotPanel->emergencyStopAction();
-  bar->addAction(emergency);
-  addAction(emergency);  // its shortcut works with the toolbar hidden too
-  if (QWidget* button = bar->widgetForAction(emergency)) {
-    button->setObjectName(QStringLiteral("emergencyToolButton"));
-    button->setStyleSheet(QStringLiteral(
-        "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 2px 8px;"
-        " border-radius: 3px; } QToolButton:disabled { background: #d9a3a3; color: #f4e6e6; }"));
-  }
+  // Undo and Redo show their icon only (the command in the tooltip): the toolbar does not shift
+  // when the text of the edit to undo changes.
+  for (QAction* action : {undo, redo})
+    if (auto* button = qobject_cast<QToolButton*>(bar->widgetForAction(action)))
+      button->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  createEmergencyStopButton();
   m_viewMenu->addAction(bar->toggleViewAction());
-  for (QDockWidget* dock : findChildren<QDockWidget*>())
-    m_viewMenu->addAction(dock->toggleViewAction());
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+    QAction* toggle = dock->toggleViewAction();
+    m_viewMenu->addAction(toggle);
+    // A dock opened from the View menu comes to the front of its tab group: opened behind
+    // another dock's tab, nothing would seem to happen.
+    connect(toggle, &QAction::triggered, dock, [dock](bool shown) {
+      if (shown)
+        dock->raise();
+    });
+  }
   m_viewMenu->addSeparator();
   createLanguageMenu(addMenu(m_viewMenu, [] { return tr("&Language"); }));
   createHelpMenu();
   updateRecentMenu();
+  // Right to left, the shortcuts still read as the platform writes them.
+  auto* style = new MenuShortcutStyle;
+  style->setParent(this);
+  for (QMenu* menu : menuBar()->findChildren<QMenu*>())
+    menu->setStyle(style);
+}
+
+// The Emergency Stop in the menu bar's corner: in view at any window width and in every language
+// (a toolbar's last button goes into its overflow menu when the window is narrow), whether or not
+// the Robot dock is open. Its shortcut works everywhere in the window, the menu bar hidden or not.
+void MainWindow::createEmergencyStopButton() {
+  QAction* emergency = m_robotPanel->emergencyStopAction();
+  addAction(emergency);
+  auto* button = new QToolButton(menuBar());
+  button->setObjectName(QStringLiteral("emergencyToolButton"));
+  button->setDefaultAction(emergency);
+  button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  button->setStyleSheet(QStringLiteral(
+      "QToolButton { background: #c62828; color: white; font-weight: bold; padding: 2px 10px;"
+      " margin: 1px 2px; border-radius: 3px; }"
+      " QToolButton:disabled { background: #d9a3a3; color: #f4e6e6; }"));
+  menuBar()->setCornerWidget(button, Qt::TopRightCorner);
 }
 
 QAction* MainWindow::createUndoRedoAction(bool undo) {
   QUndoStack* stack = m_document->undoStack();
   auto* action = new QAction(this);
   action->setObjectName(undo ? QStringLiteral("undo") : QStringLiteral("redo"));
-  action->setShortcut(undo ? QKeySequence::Undo : QKeySequence::Redo);
+  action->setShortcuts(undo ? QKeySequence::keyBindings(QKeySequence::Undo) : redoKeys());
   connect(action, &QAction::triggered, stack, undo ? &QUndoStack::undo : &QUndoStack::redo);
   // Like QUndoStack::createUndoAction, but its prefix follows the language.
   auto update = [action, stack, undo] {
     const QString command = undo ? stack->undoText() : stack->redoText();
     const QString prefix = undo ? tr("&Undo") : tr("&Redo");
     action->setText(command.isEmpty() ? prefix : QStringLiteral("%1 %2").arg(prefix, command));
+    action->setToolTip(withKeys(stripMnemonic(action->text()), action->shortcut()));
     action->setEnabled(undo ? stack->canUndo() : stack->canRedo());
   };
   connect(stack, undo ? &QUndoStack::undoTextChanged : &QUndoStack::redoTextChanged, action,
@@ -238,7 +300,7 @@ void MainWindow::createLanguageMenu(QMenu* menu) {
 void MainWindow::createHelpMenu() {
   QMenu* help = addMenu(nullptr, [] { return tr("&Help"); });
   QAction* shortcuts = addMenuAction(
-      help, [] { return tr("&Keyboard Shortcuts"); }, QKeySequence(Qt::Key_F1));
+      help, [] { return tr("&Keyboard Shortcuts"); }, QKeySequence::HelpContents);
   shortcuts->setObjectName(QStringLiteral("keyboardShortcuts"));
   connect(shortcuts, &QAction::triggered, this, [this] {
     ShortcutsDialog dialog(shortcutList(*this), this);

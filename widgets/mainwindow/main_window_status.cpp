@@ -90,8 +90,13 @@ void MainWindow::showZoom(double zoom) {
 }
 
 void MainWindow::showPlanStatus(const PlanResponse& response) {
-  m_planLabel->setText(QStringLiteral("%1: %2").arg(QString::fromStdString(response.plannerName),
-                                                    statusText(response)));
+  // Each part isolated (U+2068 ... U+2069) in a paragraph of the window's direction (a label
+  // takes its direction from its first letter otherwise): in Arabic the Latin planner's name
+  // stays first, on the right, instead of ending the status on the left.
+  const QChar direction(layoutDirection() == Qt::RightToLeft ? 0x200F : 0x200E);
+  m_planLabel->setText(QStringLiteral("%1\u2068%2\u2069: \u2068%3\u2069")
+                           .arg(direction)
+                           .arg(QString::fromStdString(response.plannerName), statusText(response)));
   // The planner's own words (English, with its numbers) for those who want the detail.
   m_planLabel->setToolTip(QString::fromStdString(response.result.message));
 }

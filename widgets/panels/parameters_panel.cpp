@@ -17,6 +17,7 @@
 
 #include "planner/registry/planner_registry.h"
 #include "planner/tracking/robot_profile.h"
+#include "widgets/common/parameter_names.h"
 #include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"
 #include "widgets/planning/planner_texts.h"
@@ -30,13 +31,20 @@ QString text(const std::string& s) {
 }
 
 QString tooltipOf(const ParameterSpec& spec) {
-  QString tip = plannerText(spec.description);
+  // The key first: what the files and the command line call it (--block).
+  QString tip = QStringLiteral("%1 (--%2): %3")
+                    .arg(parameterDisplayName(spec.name), text(spec.name),
+                         plannerText(spec.description));
   using T = ParameterSpec::Type;
   if (spec.type == T::Int || spec.type == T::Double)
     tip += QCoreApplication::translate("ParametersPanel", "\nRange %L1 to %L2, default %3")
                .arg(spec.minimum)
                .arg(spec.maximum)
                .arg(text(spec.defaultValue));
+  else if (spec.type == T::Choice)
+    tip += QCoreApplication::translate("ParametersPanel", "\nDefault %1")
+               .arg(QStringLiteral("%1 (%2)").arg(choiceDisplayName(spec.name, spec.defaultValue),
+                                                 text(spec.defaultValue)));
   else
     tip +=
         QCoreApplication::translate("ParametersPanel", "\nDefault %1").arg(text(spec.defaultValue));
@@ -165,18 +173,21 @@ void ParametersPanel::rebuild() {
         break;
       }
       case T::Choice: {
+        // Each choice by its name; the value the document keeps is the item's data ("paper").
         auto* box = new QComboBox(m_form);
         for (const auto& c : spec.choices)
-          box->addItem(text(c));
-        connect(box, &QComboBox::currentTextChanged, this,
-                [commit](const QString& v) { commit(v.toStdString()); });
+          box->addItem(choiceDisplayName(spec.name, c), text(c));
+        connect(box, &QComboBox::currentIndexChanged, this, [box, commit](int index) {
+          if (index >= 0)
+            commit(box->itemData(index).toString().toStdString());
+        });
         editor = box;
         break;
       }
     }
     editor->setObjectName(text(spec.name));
     editor->setToolTip(tooltipOf(spec));
-    auto* label = new QLabel(text(spec.name), m_form);
+    auto* label = new QLabel(parameterDisplayName(spec.name), m_form);
     label->setToolTip(tooltipOf(spec));
     m_formLayout->addRow(label, editor);
     m_editors[spec.name] = editor;
@@ -207,7 +218,8 @@ void ParametersPanel::refreshValues() {
                                                     value == QLatin1String("1"));
         break;
       case T::Choice:
-        static_cast<QComboBox*>(editor)->setCurrentText(value);
+        static_cast<QComboBox*>(editor)->setCurrentIndex(
+            static_cast<QComboBox*>(editor)->findData(value));
         break;
     }
   }
@@ -237,7 +249,7 @@ void ParametersPanel::onRobotChosen(int index) {
   if (const auto profile = findRobotProfile(choice.toStdString()))
     robot = *profile;  // else the point robot: radius and clearance 0
   applyRobot(robot, m_specs, parameters);
-  m_document->changeRobot(parameters, m_robot->itemText(index));
+  m_document->changeRobot(parameters);
 }
 
 void ParametersPanel::onPlannerChosen(int index) {

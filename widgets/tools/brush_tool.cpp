@@ -22,7 +22,7 @@ void BrushTool::mousePressed(const ToolEvent& e) {
   m_painting = true;
   m_stroke = document()->beginStroke();
   m_last = e.pos;
-  document()->paintCells(brushCells(e.pos, brushSize()), m_state, m_stroke);
+  document()->paintCells(brushCells(e.pos, brushSize()), m_state, m_stroke, paintTool());
 }
 
 void BrushTool::mouseMoved(const ToolEvent& e) {
@@ -30,7 +30,7 @@ void BrushTool::mouseMoved(const ToolEvent& e) {
   emit previewChanged();
   if (!m_painting)
     return;
-  document()->paintCells(strokeCells(m_last, e.pos, brushSize()), m_state, m_stroke);
+  document()->paintCells(strokeCells(m_last, e.pos, brushSize()), m_state, m_stroke, paintTool());
   m_last = e.pos;
 }
 

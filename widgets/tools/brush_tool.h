@@ -4,6 +4,7 @@
 #pragma once
 
 #include "planner/core/occupancy_grid.h"
+#include "widgets/document/paint_tool.h"
 #include "widgets/tools/abstract_tool.h"
 
 namespace bd {
@@ -25,6 +26,9 @@ class BrushTool : public AbstractTool {
   BrushTool(QString id, QKeySequence shortcut, CellState primary, QObject* parent);
 
  private:
+  PaintTool paintTool() const {
+    return m_primary == CellState::Free ? PaintTool::Eraser : PaintTool::Brush;
+  }
   CellState m_primary;  // the left button's state; the right button paints the other one
   CellState m_state = CellState::Occupied;
   bool m_painting = false;

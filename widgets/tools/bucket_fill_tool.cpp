@@ -13,7 +13,8 @@ void BucketFillTool::mousePressed(const ToolEvent& e) {
   const Cell seed = cellOf(e.pos);
   if (!document()->map().inBounds(seed) || document()->map().state(seed) == state)
     return;
-  document()->paintCells(floodRegion(document()->map(), seed), state, document()->beginStroke());
+  document()->paintCells(floodRegion(document()->map(), seed), state, document()->beginStroke(),
+                         PaintTool::BucketFill);
 }
 
 }  // namespace bd

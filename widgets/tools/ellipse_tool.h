@@ -16,6 +16,7 @@ class EllipseTool : public ShapeTool {
 
  protected:
   std::vector<Cell> shapeCells(Point2 a, Point2 b, bool constrain) const override;
+  PaintTool paintTool() const override { return PaintTool::Ellipse; }
 };
 
 }  // namespace bd

@@ -63,7 +63,8 @@ void PolygonTool::finish() {
   std::vector<Point2> vertices;
   vertices.swap(m_vertices);
   if (!vertices.empty())
-    document()->paintCells(polygonCells(vertices), m_state, document()->beginStroke());
+    document()->paintCells(polygonCells(vertices), m_state, document()->beginStroke(),
+                           PaintTool::Polygon);
   emit previewChanged();
 }
 

@@ -16,6 +16,7 @@ class RectangleTool : public ShapeTool {
 
  protected:
   std::vector<Cell> shapeCells(Point2 a, Point2 b, bool constrain) const override;
+  PaintTool paintTool() const override { return PaintTool::Rectangle; }
 };
 
 }  // namespace bd

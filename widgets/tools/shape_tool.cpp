@@ -31,7 +31,8 @@ void ShapeTool::mouseReleased(const ToolEvent& e) {
     return;
   mouseMoved(e);
   m_dragging = false;
-  document()->paintCells(shapeCells(m_from, m_to, m_constrain), m_state, document()->beginStroke());
+  document()->paintCells(shapeCells(m_from, m_to, m_constrain), m_state, document()->beginStroke(),
+                         paintTool());
   emit previewChanged();
 }
 

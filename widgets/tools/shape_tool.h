@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/core/occupancy_grid.h"
+#include "widgets/document/paint_tool.h"
 #include "widgets/tools/abstract_tool.h"
 
 namespace bd {
@@ -26,6 +27,7 @@ class ShapeTool : public AbstractTool {
  protected:
   // The cells of the shape dragged from a to b (constrain: Shift is held).
   virtual std::vector<Cell> shapeCells(Point2 a, Point2 b, bool constrain) const = 0;
+  virtual PaintTool paintTool() const = 0;  // the edit's name in the History
 
  private:
   bool m_dragging = false;

@@ -29,8 +29,7 @@ void choosePointRobot(MainWindow& window) {
   applyRobot(RobotProfile{}, planner->parameters(), parameters);
   if (parameters == document->parameters())
     return;
-  document->changeRobot(parameters,
-                        selector->itemText(selector->findData(QStringLiteral("point"))));
+  document->changeRobot(parameters);
 }
 
 }  // namespace

@@ -97,6 +97,21 @@ TEST(ShortcutsDialog, ListsEveryToolsKeyFromItsAction) {
             0);
 }
 
+// Issue #26: the keys that are no action's are listed too: the mouse on the map, the Polygon tool's
+// and the Fill stepper's keys.
+TEST(ShortcutsDialog, ListsTheMouseGesturesAndTheFillSteppersKeys) {
+  test::ScriptedPrompter prompter;
+  QTemporaryDir dir;
+  MainWindow window(test::windowOptions(prompter, dir.path()));
+  ShortcutsDialog dialog(shortcutList(window));
+  QStringList keys;
+  for (int r = 0; r < dialog.table()->rowCount(); ++r)
+    keys << dialog.table()->item(r, 1)->text();
+  for (const char* key : {"Ctrl + wheel", "Middle drag, or Space + left drag", "Right drag",
+                          "Shift + drag", "Home, End", "Left, Right", "Space"})
+    EXPECT_TRUE(keys.contains(QString::fromLatin1(key))) << key;
+}
+
 // Triggers `action` and runs `check` on the modal dialog it opens, then closes that dialog. Returns
 // false when no dialog opened (trigger() then returns at once, without a modal dialog to see).
 template <class Check>
@@ -148,7 +163,7 @@ TEST(ShortcutsDialog, HelpMenuOpensBoth) {
     ASSERT_NE(dialog, nullptr) << d.metaObject()->className();
     EXPECT_EQ(dialog->parentWidget(), &window);
     const QTableWidget& table = *dialog->table();
-    EXPECT_EQ(table.rowCount(), shortcutList(window).size());
+    EXPECT_GT(table.rowCount(), shortcutList(window).size());  // and the mouse's gestures
     bool f1 = false;
     for (int r = 0; r < table.rowCount(); ++r)
       f1 |= table.item(r, 1)->text() == QKeySequence(Qt::Key_F1).toString(QKeySequence::NativeText) &&

@@ -8,6 +8,9 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QUndoView>
 #include <QDockWidget>
 #include <QFile>
 #include <QGroupBox>
@@ -25,8 +28,12 @@
 #include "tests/support/build_tree_qt.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/compare/compare_entry.h"
+#include "widgets/compare/compare_row.h"
+#include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
+#include "widgets/panels/parameters_panel.h"
 
 namespace bd {
 namespace {
@@ -121,7 +128,7 @@ TEST_F(LanguageTest, ArabicThenBackToEnglishAtRunTime) {
 
   choose(QStringLiteral("ar"));
   const QStringList arabic = menuTitles(*m_window);
-  EXPECT_TRUE(arabic.contains(QStringLiteral("&ملف"))) << arabic.join(' ').toStdString();
+  EXPECT_TRUE(arabic.contains(QStringLiteral("ملف"))) << arabic.join(' ').toStdString();
   ASSERT_EQ(arabic.size(), english.size());
   for (int i = 0; i < arabic.size(); ++i)
     EXPECT_NE(arabic[i], english[i]) << english[i].toStdString() << " was not translated";
@@ -184,6 +191,73 @@ TEST_F(LanguageTest, TheChoicePersistsAndSystemFollowsTheSystem) {
   EXPECT_TRUE(languageAction(*m_window, QStringLiteral("system"))->isChecked());
   EXPECT_FALSE(languageAction(*m_window, QStringLiteral("ar"))->isChecked());
   EXPECT_EQ(resolveLanguage(QString()), resolveLanguage(QLocale::system().name()));
+}
+
+// Issue #26: an underlined mnemonic letter breaks Arabic letter joining: Arabic menus have none
+// (German keeps its own, "&Datei").
+TEST_F(LanguageTest, ArabicMenusHaveNoMnemonics) {
+  choose(QStringLiteral("ar"));
+  const QRegularExpression mnemonic(QStringLiteral("&(?!&)"));
+  for (const QMenu* menu : m_window->menuBar()->findChildren<QMenu*>()) {
+    EXPECT_FALSE(menu->title().contains(mnemonic)) << menu->title().toStdString();
+    for (const QAction* action : menu->actions())
+      EXPECT_FALSE(action->text().contains(mnemonic)) << action->text().toStdString();
+  }
+  choose(QStringLiteral("de"));
+  EXPECT_TRUE(menuTitles(*m_window).contains(QStringLiteral("&Datei")));
+}
+
+// Issue #26: an edit's text is kept as the edit, not as the words of the language it was made
+// in: after a switch to German the Undo action and the History speak German, not "Rückgängig
+// Change block".
+TEST_F(LanguageTest, AnEditsUndoTextAndHistoryEntryFollowTheLanguage) {
+  m_window->document()->changeParameter("block", "7");
+  auto* undo = m_window->findChild<QAction*>(QStringLiteral("undo"));
+  ASSERT_NE(undo, nullptr);
+  ASSERT_EQ(undo->text(), QStringLiteral("&Undo Change Block size"));
+  auto* history = m_window->findChild<QUndoView*>();
+  ASSERT_NE(history, nullptr);
+  auto entry = [history] { return history->model()->index(1, 0).data().toString(); };
+  ASSERT_EQ(entry(), QStringLiteral("Change Block size"));
+
+  choose(QStringLiteral("de"));
+  EXPECT_EQ(undo->text(), QStringLiteral("&Rückgängig Blockgröße ändern"));
+  EXPECT_EQ(entry(), QStringLiteral("Blockgröße ändern"));
+  choose(QStringLiteral("en"));
+  EXPECT_EQ(undo->text(), QStringLiteral("&Undo Change Block size"));
+  EXPECT_EQ(entry(), QStringLiteral("Change Block size"));
+}
+
+// Issue #26: the Parameters panel names the parameters and their choices in the language; the
+// document keeps the keys.
+TEST_F(LanguageTest, GermanParametersShowTranslatedNamesAndKeepTheKeys) {
+  m_window->document()->changePlanner("bulldozer", {});
+  choose(QStringLiteral("de"));
+  ParametersPanel* panel = m_window->parametersPanel();
+  QWidget* block = panel->editor("block");
+  ASSERT_NE(block, nullptr);
+  auto* form = qobject_cast<QFormLayout*>(block->parentWidget()->layout());
+  ASSERT_NE(form, nullptr);
+  auto* label = qobject_cast<QLabel*>(form->labelForField(block));
+  ASSERT_NE(label, nullptr);
+  EXPECT_EQ(label->text(), QStringLiteral("Blockgröße"));
+  auto* fill = qobject_cast<QComboBox*>(panel->editor("fill"));
+  ASSERT_NE(fill, nullptr);
+  EXPECT_EQ(fill->itemText(fill->findData(QStringLiteral("paper"))), QStringLiteral("Rampe aus dem Paper"));
+  fill->setCurrentIndex(fill->findData(QStringLiteral("flood")));
+  EXPECT_EQ(m_window->document()->parameters().raw("fill").value_or(""), "flood");
+}
+
+// Issue #26: the compare legend and the result words are translated: their helper tr() asks in
+// its own context ("CompareEntry", "CompareRow") what lupdate filed under the namespace.
+TEST_F(LanguageTest, TheCompareLegendIsTranslated) {
+  CompareEntry adaptive;
+  adaptive.id = "adaptive-apf";
+  adaptive.plannerName = "adaptive-apf";
+  ASSERT_EQ(compareEntryLabel(adaptive), QStringLiteral("Adaptive APF"));
+  choose(QStringLiteral("de"));
+  EXPECT_EQ(compareEntryLabel(adaptive), QStringLiteral("Adaptives APF"));
+  EXPECT_EQ(compareStatusText(PlanStatus::NoPath), QStringLiteral("Kein Pfad"));
 }
 
 // Numbers shown to a person follow the language: Arabic-Indic digits in the zoom percentage.

@@ -50,7 +50,7 @@ TEST(ParametersPanel, HasOneEditorPerSpecWithRangeDefaultAndTooltip) {
         auto* box = qobject_cast<QComboBox*>(editor);
         ASSERT_NE(box, nullptr) << spec.name;
         EXPECT_EQ(box->count(), static_cast<int>(spec.choices.size())) << spec.name;
-        EXPECT_EQ(box->currentText().toStdString(), spec.defaultValue) << spec.name;
+        EXPECT_EQ(box->currentData().toString().toStdString(), spec.defaultValue) << spec.name;
         break;
       }
     }
@@ -68,13 +68,13 @@ TEST(ParametersPanel, AnEditIsAnUndoableChangeParameterAndUndoUpdatesTheEditor) 
   EXPECT_EQ(doc.blockSize(), 7);
   auto* fill = qobject_cast<QComboBox*>(panel.editor("fill"));
   ASSERT_NE(fill, nullptr);
-  fill->setCurrentText(QStringLiteral("flood"));
+  fill->setCurrentIndex(fill->findData(QStringLiteral("flood")));
   EXPECT_EQ(doc.parameters().raw("fill").value_or(""), "flood");
   EXPECT_EQ(doc.undoStack()->count(), 2);
   doc.undoStack()->undo();
   doc.undoStack()->undo();
   EXPECT_EQ(block->value(), 10);
-  EXPECT_EQ(fill->currentText(), QStringLiteral("paper"));
+  EXPECT_EQ(fill->currentData().toString(), QStringLiteral("paper"));
   EXPECT_TRUE(doc.parameters().values().empty());
 }
 

@@ -12,6 +12,9 @@
 #include "widgets/tools/line_tool.h"
 #include "widgets/tools/marker_tool.h"
 #include "widgets/tools/polygon_tool.h"
+#include "widgets/tools/rectangle_tool.h"
+#include "widgets/tools/brush_tool.h"
+#include "widgets/tools/eraser_tool.h"
 
 namespace bd {
 namespace {
@@ -75,6 +78,30 @@ TEST_F(ToolsMouseTest, ShiftEllipseIsACircle) {
       EXPECT_EQ(m_doc.map().state(c, r), m_doc.map().state(r, c));
   EXPECT_EQ(m_doc.map().state(9, 14), CellState::Occupied);
   EXPECT_EQ(m_doc.map().state(5, 5), CellState::Free);
+}
+
+// Issue #26: each edit shows in the History under the tool that made it, the other button's with
+// "(erase)" ("Paint Cells" said nothing of which).
+TEST_F(ToolsMouseTest, EachEditIsNamedAfterItsToolInTheHistory) {
+  auto drag = [&](AbstractTool& tool, Qt::MouseButton button, Point2 from, Point2 to) {
+    use(tool);
+    QTest::mousePress(m_canvas.get(), button, {}, at(from.x, from.y));
+    QTest::mouseMove(m_canvas.get(), at(to.x, to.y));
+    QTest::mouseRelease(m_canvas.get(), button, {}, at(to.x, to.y));
+  };
+  RectangleTool rectangle;
+  LineTool line;
+  BrushTool brush;
+  EraserTool eraser;
+  drag(rectangle, Qt::LeftButton, {5.5, 5.5}, {12.5, 10.5});
+  drag(rectangle, Qt::RightButton, {6.5, 6.5}, {8.5, 8.5});
+  drag(line, Qt::LeftButton, {20.5, 2.5}, {30.5, 12.5});
+  drag(brush, Qt::LeftButton, {2.5, 20.5}, {6.5, 20.5});
+  drag(eraser, Qt::LeftButton, {20.5, 2.5}, {25.5, 7.5});
+  QStringList texts;
+  for (int i = 0; i < m_doc.undoStack()->count(); ++i)
+    texts << m_doc.undoStack()->text(i);
+  EXPECT_EQ(texts, (QStringList{"Rectangle", "Rectangle (erase)", "Line", "Brush", "Eraser"}));
 }
 
 TEST_F(ToolsMouseTest, StartToolPlacesTheStartOnAPixelCentre) {
