@@ -32,7 +32,7 @@ namespace bd {
 namespace {
 
 constexpr int kLogLines = 1000;  // the log view keeps the newest lines only
-constexpr int kLogMinimumHeight = 160;  // px: ten lines, whatever else the panel shows
+constexpr int kLogMinimumHeight = 130;  // px: nine lines, whatever else the panel shows
 const int kBaudRates[] = {9600, 19200, 38400, 57600, 115200, 230400, 460800, 921600};
 
 QPushButton* button(const QString& name) {
@@ -107,6 +107,9 @@ RobotPanel::RobotPanel(LinkApi* link, QWidget* parent) : QWidget(parent), m_link
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
+  // The content follows the dock's width (its widest row is a few pixels over a narrow dock: a
+  // horizontal scroll bar took the height of a row to show them).
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setWidget(content);
   // The log below the controls, never scrolled out of view with them; the user moves the split.
   auto* split = new QSplitter(Qt::Vertical);
@@ -114,8 +117,10 @@ RobotPanel::RobotPanel(LinkApi* link, QWidget* parent) : QWidget(parent), m_link
   split->setChildrenCollapsible(false);
   split->addWidget(scroll);
   split->addWidget(logBox);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  // The controls first: the log opens at about its minimum (nine lines); the split moves.
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 0);
+  split->setSizes({1000, 220});
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -289,17 +294,16 @@ QWidget* RobotPanel::makeMissionBox() {
   upload->addWidget(m_send, 1);
   upload->addWidget(m_cancel);
   layout->addLayout(upload);
-  // The count beside the bar, not on it: a bar's own text is unreadable right to left (Fusion
+  // The count under the bar, not on it: a bar's own text is unreadable right to left (Fusion
   // draws it in the highlight's colour over the empty groove).
   m_progress = new QProgressBar;
   m_progress->setObjectName(QStringLiteral("uploadProgress"));
   m_progress->setTextVisible(false);
   m_uploadText = new QLabel;
   m_uploadText->setObjectName(QStringLiteral("uploadText"));
-  auto* progress = new QHBoxLayout;
-  progress->addWidget(m_progress, 1);
-  progress->addWidget(m_uploadText);
-  layout->addLayout(progress);
+  m_uploadText->setWordWrap(true);
+  layout->addWidget(m_progress);
+  layout->addWidget(m_uploadText);
   auto* drive = new QGridLayout;
   drive->setSpacing(4);
   m_start = button(QStringLiteral("startMission"));

@@ -160,7 +160,7 @@ class RobotPanel : public QWidget {
   QLabel* m_error = nullptr;
   QPushButton* m_send = nullptr;
   QProgressBar* m_progress = nullptr;
-  QLabel* m_uploadText = nullptr;  // "6 / 6 acknowledged" beside the bar
+  QLabel* m_uploadText = nullptr;  // "6 / 6 acknowledged" under the bar
   QPushButton* m_cancel = nullptr;
   QPushButton* m_start = nullptr;
   QPushButton* m_pause = nullptr;

@@ -214,7 +214,7 @@ TEST(RobotPanelFakeLink, TheLogWrapsLongLinesAndKeepsEnglishLeftToRightInArabic)
   panel.show();
   auto* log = panel.findChild<QPlainTextEdit*>(QStringLiteral("robotLog"));
   ASSERT_NE(log, nullptr);
-  EXPECT_GE(log->height(), 200);
+  EXPECT_GE(log->height(), 8 * log->fontMetrics().height()) << "room for eight lines at least";
   const QString frame = QStringLiteral(
       "-> MISSION_ITEM_INT seq=11 frame=GLOBAL_RELATIVE_ALT_INT command=16 x=473977418 "
       "y=85455939 z=0.000 autocontinue=1");
