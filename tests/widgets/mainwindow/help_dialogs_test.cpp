@@ -106,7 +106,8 @@ TEST(ShortcutsDialog, ListsTheMouseGesturesAndTheFillSteppersKeys) {
   ShortcutsDialog dialog(shortcutList(window));
   QStringList keys;
   for (int r = 0; r < dialog.table()->rowCount(); ++r)
-    keys << dialog.table()->item(r, 1)->text();
+    if (const QTableWidgetItem* item = dialog.table()->item(r, 1))
+      keys << item->text();
   for (const char* key : {"Ctrl + wheel", "Middle drag, or Space + left drag", "Right drag",
                           "Shift + drag", "Home, End", "Left, Right", "Space"})
     EXPECT_TRUE(keys.contains(QString::fromLatin1(key))) << key;
