@@ -2,6 +2,7 @@
 #include "widgets/document/resize_map.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <algorithm>
 
 namespace bd {
@@ -24,9 +25,11 @@ ResizeMap::ResizeMap(MapDocument* document, int width, int height)
                  clampToMap(OccupancyGrid(width, height), document->start()),
                  clampToMap(OccupancyGrid(width, height), document->goal())) {
   setTextFn([width, height] {
+    // In the locale's digits (Arabic-Indic in Arabic), without group separators.
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
     return QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2")
-        .arg(width)
-        .arg(height);
+        .arg(locale.toString(width), locale.toString(height));
   });
 }
 

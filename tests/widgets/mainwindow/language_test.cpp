@@ -228,6 +228,16 @@ TEST_F(LanguageTest, AnEditsUndoTextAndHistoryEntryFollowTheLanguage) {
   EXPECT_EQ(entry(), QStringLiteral("Change Block size"));
 }
 
+// The numbers of an edit's text are shown in the language's digits too, after the edit was made.
+TEST_F(LanguageTest, AnEditsNumbersFollowTheLanguage) {
+  m_window->document()->resizeMap(123, 45);
+  auto* undo = m_window->findChild<QAction*>(QStringLiteral("undo"));
+  ASSERT_TRUE(undo->text().contains(QStringLiteral("123 x 45"))) << undo->text().toStdString();
+  choose(QStringLiteral("ar"));
+  EXPECT_TRUE(undo->text().contains(QStringLiteral("\u0661\u0662\u0663"))) << undo->text().toStdString();
+  EXPECT_FALSE(undo->text().contains(QRegularExpression(QStringLiteral("[0-9]"))));
+}
+
 // Issue #26: the Parameters panel names the parameters and their choices in the language; the
 // document keeps the keys.
 TEST_F(LanguageTest, GermanParametersShowTranslatedNamesAndKeepTheKeys) {
