@@ -80,9 +80,10 @@ RobotPanel::RobotPanel(LinkApi* link, QWidget* parent) : QWidget(parent), m_link
 
   auto* content = new QWidget;
   auto* column = new QVBoxLayout(content);
+  // What the user acts on first (the link, then the mission's buttons), the counters below.
   column->addWidget(makeLinkBox());
-  column->addWidget(makeStatusBox());
   column->addWidget(makeMissionBox());
+  column->addWidget(makeStatusBox());
   m_log = new QPlainTextEdit;
   m_log->setObjectName(QStringLiteral("robotLog"));
   m_log->setReadOnly(true);
