@@ -12,7 +12,7 @@
 <context>
     <name>ConstructionStep</name>
     <message>
-        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+40"/>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+45"/>
         <source>Descent %1 of %2: </source>
         <translation>الانحدار %1 من %2: </translation>
     </message>
@@ -102,7 +102,7 @@
         <translation>المسار المشدود (ليس في الورقة البحثية): شُدّ حول الزوايا داخل ممرّه، %1 بكسل قبل، %2 بكسل بعد، أقصر بمقدار %3 بكسل (نُقلت %4 من نقاط الطريق)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>الاختصار %1 من %2 (التمريرة %3): حُذفت النقطة %4، إذ ترى النقطتان %5 و%6 إحداهما الأخرى</translation>
     </message>
@@ -205,36 +205,36 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Joined by free space</source>
-        <translation>متّصلة عبر فراغ</translation>
+        <source>Free space</source>
+        <translation>عبر الفراغ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GWO (grey wolves)</source>
+        <translation>GWO (الذئاب الرمادية)</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>PSO (particle swarm)</source>
+        <translation>PSO (سرب الجسيمات)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GA (genetic algorithm)</source>
+        <translation>GA (الخوارزمية الجينية)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ABC (bee colony)</source>
+        <translation>ABC (مستعمرة النحل)</translation>
+    </message>
+    <message>
+        <location line="-4"/>
         <source>Geometric (8 neighbours)</source>
         <translation>هندسية (٨ جيران)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Grey wolves (GWO)</source>
-        <translation>الذئاب الرمادية (GWO)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Particle swarm (PSO)</source>
-        <translation>سرب الجسيمات (PSO)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Genetic algorithm (GA)</source>
-        <translation>الخوارزمية الجينية (GA)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bee colony (ABC)</source>
-        <translation>مستعمرة النحل (ABC)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Exact (every pixel)</source>
         <translation>دقيق (كل بكسل)</translation>
     </message>
@@ -843,7 +843,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>TraceCursor</name>
     <message>
-        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+28"/>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
         <source>No local minimum: nothing to fill</source>
         <translation>لا يوجد حدّ أدنى محلي: لا شيء لردمه</translation>
     </message>
@@ -901,12 +901,12 @@ Kuffner and LaValle 2000.</source>
         <translation>نقل الهدف</translation>
     </message>
     <message>
-        <location filename="../widgets/document/new_map.cpp" line="+12"/>
+        <location filename="../widgets/document/new_map.cpp" line="+16"/>
         <source>New Map %1 x %2</source>
         <translation>خريطة جديدة %1 × %2</translation>
     </message>
     <message>
-        <location filename="../widgets/document/resize_map.cpp" line="+27"/>
+        <location filename="../widgets/document/resize_map.cpp" line="+31"/>
         <source>Resize Map to %1 x %2</source>
         <translation>تغيير حجم الخريطة إلى %1 × %2</translation>
     </message>
@@ -2543,7 +2543,7 @@ The previous file, if any, is unchanged.</source>
         <translation>استعادة القيم الافتراضية</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+96"/>
         <source>No planner is available.</source>
         <translation>لا يتوفّر أي مخطِّط.</translation>
     </message>
@@ -2585,7 +2585,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+63"/>
         <source>Emergency Stop</source>
         <translation>إيقاف طارئ</translation>
     </message>
@@ -2595,12 +2595,12 @@ The previous file, if any, is unchanged.</source>
         <translation>أوقف عجلات الروبوت فورًا (Ctrl+Space أو Pause): الأمر MAV_CMD_COMPONENT_ARM_DISARM، قسريًا</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>Log</source>
         <translation>السجلّ</translation>
     </message>
     <message>
-        <location line="+63"/>
+        <location line="+78"/>
         <source>Signing key</source>
         <translation>مفتاح التوقيع</translation>
     </message>
@@ -2722,12 +2722,12 @@ The previous file, if any, is unchanged.</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+41"/>
+        <location line="+48"/>
         <source>Mission</source>
         <translation>المهمّة</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-47"/>
         <source>Vehicle</source>
         <translation>المركبة</translation>
     </message>
@@ -2742,7 +2742,7 @@ The previous file, if any, is unchanged.</source>
         <translation>إطارات أسقطها توقيع MAVLink 2: غير موقّعة، أو موقّعة بمفتاح آخر، أو مُعادة</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+45"/>
         <source>Send Path</source>
         <translation>إرسال المسار</translation>
     </message>
@@ -2762,7 +2762,7 @@ The previous file, if any, is unchanged.</source>
         <translation>ألغِ الرفع: يحتفظ الروبوت بمساره السابق</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+184"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+185"/>
         <source>%v / %m acknowledged</source>
         <translation>أُكِّد %v من %m</translation>
     </message>
@@ -2796,7 +2796,7 @@ The previous file, if any, is unchanged.</source>
         <translation>افرمل، وثبّت، وأنهِ المهمّة</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="-137"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="-138"/>
         <source>Waypoint %1 reached</source>
         <translation>بلغ الروبوت نقطة الطريق %1</translation>
     </message>
@@ -2827,7 +2827,7 @@ The previous file, if any, is unchanged.</source>
         <translation>الروبوت: %1</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+78"/>
         <source>No path sent</source>
         <translation>لم يُرسَل أي مسار</translation>
     </message>

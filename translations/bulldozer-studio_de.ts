@@ -12,7 +12,7 @@
 <context>
     <name>ConstructionStep</name>
     <message>
-        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+40"/>
+        <location filename="../widgets/fieldview/construction_step_text.cpp" line="+45"/>
         <source>Descent %1 of %2: </source>
         <translation>Abstieg %1 von %2: </translation>
     </message>
@@ -102,7 +102,7 @@
         <translation>Gespannter Pfad (nicht im Paper): um die Ecken in seinem Korridor straff gezogen, vorher %1 px, nachher %2 px, %3 px kürzer (%4 Wegpunkte verschoben)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Shortcut %1 of %2 (pass %3): %4 dropped, %5 and %6 see each other</source>
         <translation>Abkürzung %1 von %2 (Durchlauf %3): %4 weggelassen, %5 und %6 sehen einander</translation>
     </message>
@@ -191,7 +191,7 @@
     <message>
         <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
         <source>Paper&apos;s ramp</source>
-        <translation>Rampe aus dem Paper</translation>
+        <translation>Paper-Rampe</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -205,36 +205,36 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>Joined by free space</source>
-        <translation>Durch freien Raum verbunden</translation>
+        <source>Free space</source>
+        <translation>Freier Raum</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GWO (grey wolves)</source>
+        <translation>GWO (Graue Wölfe)</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>PSO (particle swarm)</source>
+        <translation>PSO (Partikelschwarm)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GA (genetic algorithm)</source>
+        <translation>GA (genetischer Algorithmus)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>ABC (bee colony)</source>
+        <translation>ABC (Bienenkolonie)</translation>
+    </message>
+    <message>
+        <location line="-4"/>
         <source>Geometric (8 neighbours)</source>
         <translation>Geometrisch (8 Nachbarn)</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Grey wolves (GWO)</source>
-        <translation>Graue Wölfe (GWO)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Particle swarm (PSO)</source>
-        <translation>Partikelschwarm (PSO)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Genetic algorithm (GA)</source>
-        <translation>Genetischer Algorithmus (GA)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bee colony (ABC)</source>
-        <translation>Bienenkolonie (ABC)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+5"/>
         <source>Exact (every pixel)</source>
         <translation>Exakt (jedes Pixel)</translation>
     </message>
@@ -843,7 +843,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>TraceCursor</name>
     <message>
-        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+28"/>
+        <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
         <source>No local minimum: nothing to fill</source>
         <translation>Kein lokales Minimum: nichts aufzufüllen</translation>
     </message>
@@ -896,12 +896,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>Start verschieben</translation>
     </message>
     <message>
-        <location filename="../widgets/document/new_map.cpp" line="+12"/>
+        <location filename="../widgets/document/new_map.cpp" line="+16"/>
         <source>New Map %1 x %2</source>
         <translation>Neue Karte %1 x %2</translation>
     </message>
     <message>
-        <location filename="../widgets/document/resize_map.cpp" line="+27"/>
+        <location filename="../widgets/document/resize_map.cpp" line="+31"/>
         <source>Resize Map to %1 x %2</source>
         <translation>Kartengröße auf %1 x %2 ändern</translation>
     </message>
@@ -2539,7 +2539,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Auf Standardwerte zurücksetzen</translation>
     </message>
     <message>
-        <location line="+93"/>
+        <location line="+96"/>
         <source>No planner is available.</source>
         <translation>Kein Planer verfügbar.</translation>
     </message>
@@ -2581,7 +2581,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::RobotPanel</name>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="+62"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="+63"/>
         <source>Emergency Stop</source>
         <translation>Not-Halt</translation>
     </message>
@@ -2591,12 +2591,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die Räder des Roboters sofort anhalten (Strg+Leertaste oder Pause): MAV_CMD_COMPONENT_ARM_DISARM, erzwungen</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+39"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+84"/>
         <source>Link</source>
         <translation>Verbindung</translation>
     </message>
@@ -2708,12 +2708,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+41"/>
+        <location line="+48"/>
         <source>Mission</source>
         <translation>Mission</translation>
     </message>
     <message>
-        <location line="-40"/>
+        <location line="-47"/>
         <source>Vehicle</source>
         <translation>Fahrzeug</translation>
     </message>
@@ -2728,7 +2728,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Von der MAVLink-2-Signierung verworfene Frames: unsigniert, mit einem anderen Schlüssel signiert oder wiederholt</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+45"/>
         <source>Send Path</source>
         <translation>Pfad senden</translation>
     </message>
@@ -2748,7 +2748,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Die Übertragung abbrechen: Der Roboter behält seinen bisherigen Pfad</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+184"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+185"/>
         <source>%v / %m acknowledged</source>
         <translation>%v / %m bestätigt</translation>
     </message>
@@ -2782,7 +2782,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Bremsen, halten und die Mission beenden</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="+4"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="+7"/>
         <source>Current waypoint: %L1 of %L2</source>
         <translation>Aktueller Wegpunkt: %L1 von %L2</translation>
     </message>
@@ -2827,12 +2827,12 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel_link.cpp" line="-211"/>
+        <location filename="../widgets/robot/robot_panel_link.cpp" line="-215"/>
         <source>Waypoint %1 reached</source>
         <translation>Wegpunkt %1 erreicht</translation>
     </message>
     <message>
-        <location filename="../widgets/robot/robot_panel.cpp" line="-134"/>
+        <location filename="../widgets/robot/robot_panel.cpp" line="-141"/>
         <source>TCP</source>
         <translation>TCP</translation>
     </message>
@@ -2868,7 +2868,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Roboter: %1</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+78"/>
         <source>No path sent</source>
         <translation>Kein Pfad gesendet</translation>
     </message>

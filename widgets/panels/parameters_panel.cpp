@@ -175,6 +175,9 @@ void ParametersPanel::rebuild() {
       case T::Choice: {
         // Each choice by its name; the value the document keeps is the item's data ("paper").
         auto* box = new QComboBox(m_form);
+        // A long name ("Durch freien Raum verbunden") must not widen the dock: it is elided.
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(10);
         for (const auto& c : spec.choices)
           box->addItem(choiceDisplayName(spec.name, c), text(c));
         connect(box, &QComboBox::currentIndexChanged, this, [box, commit](int index) {

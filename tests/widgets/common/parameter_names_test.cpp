@@ -27,7 +27,7 @@ TEST(ParameterNames, EveryParameterAndEveryChoiceIsNamed) {
   EXPECT_GT(parameters, 20);
   EXPECT_GT(choices, 8);
   EXPECT_EQ(parameterDisplayName("block"), QStringLiteral("Block size"));
-  EXPECT_EQ(choiceDisplayName("optimizer", "gwo"), QStringLiteral("Grey wolves (GWO)"));
+  EXPECT_EQ(choiceDisplayName("optimizer", "gwo"), QStringLiteral("GWO (grey wolves)"));
   EXPECT_EQ(parameterDisplayName("no-such"), QStringLiteral("no-such"));  // a key is shown as is
 }
 

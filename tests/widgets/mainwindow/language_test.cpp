@@ -253,7 +253,7 @@ TEST_F(LanguageTest, GermanParametersShowTranslatedNamesAndKeepTheKeys) {
   EXPECT_EQ(label->text(), QStringLiteral("Blockgröße"));
   auto* fill = qobject_cast<QComboBox*>(panel->editor("fill"));
   ASSERT_NE(fill, nullptr);
-  EXPECT_EQ(fill->itemText(fill->findData(QStringLiteral("paper"))), QStringLiteral("Rampe aus dem Paper"));
+  EXPECT_EQ(fill->itemText(fill->findData(QStringLiteral("paper"))), QStringLiteral("Paper-Rampe"));
   fill->setCurrentIndex(fill->findData(QStringLiteral("flood")));
   EXPECT_EQ(m_window->document()->parameters().raw("fill").value_or(""), "flood");
 }
