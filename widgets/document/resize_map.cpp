@@ -2,6 +2,7 @@
 #include "widgets/document/resize_map.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 #include <algorithm>
 
 namespace bd {
@@ -23,8 +24,13 @@ ResizeMap::ResizeMap(MapDocument* document, int width, int height)
     : ReplaceMap(document, resized(document->map(), width, height),
                  clampToMap(OccupancyGrid(width, height), document->start()),
                  clampToMap(OccupancyGrid(width, height), document->goal())) {
-  setText(
-      QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2").arg(width).arg(height));
+  setTextFn([width, height] {
+    // In the locale's digits (Arabic-Indic in Arabic), without group separators.
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+    return QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2")
+        .arg(locale.toString(width), locale.toString(height));
+  });
 }
 
 }  // namespace bd

@@ -93,7 +93,13 @@ void MainWindow::showZoom(double zoom) {
 // planner's own words (English, with its numbers) in its tooltip.
 void MainWindow::showPlanStatus(const PlanResponse& response) {
   const QString planner = QString::fromStdString(response.plannerName);
-  m_planLabel->setText(QStringLiteral("%1: %2").arg(planner, shortStatusText(response)));
+  // Each part isolated (U+2068 ... U+2069) in a paragraph of the window's direction (a label
+  // takes its direction from its first letter otherwise): in Arabic the Latin planner's name
+  // stays first, on the right, instead of ending the status on the left.
+  const QChar direction(layoutDirection() == Qt::RightToLeft ? 0x200F : 0x200E);
+  m_planLabel->setText(QStringLiteral("%1\u2068%2\u2069: \u2068%3\u2069")
+                           .arg(direction)
+                           .arg(planner, shortStatusText(response)));
   // Short enough to keep whole: the cursor read-out and a status message give way to it.
   m_planLabel->setMinimumWidth(m_planLabel->sizeHint().width());
   QString details = QStringLiteral("%1: %2").arg(planner, statusText(response));
