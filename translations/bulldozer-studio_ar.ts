@@ -1207,17 +1207,12 @@ Kuffner and LaValle 2000.</source>
         <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+30"/>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
         <source>Robot: Point</source>
         <translation>الروبوت: نقطة</translation>
     </message>
     <message>
         <location line="+9"/>
-        <source>radius %1 m</source>
-        <translation>نصف القطر %1 م</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>Smaller robot: radius %1 m</source>
         <translation>روبوت أصغر: نصف القطر %1 م</translation>
     </message>
@@ -3448,6 +3443,26 @@ The previous file, if any, is unchanged.</source>
         <location line="+1"/>
         <source>Left, Right</source>
         <translation>يسار، يمين</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: previous phase, next phase</source>
+        <translation>مُتصفِّح الخطوات: المرحلة السابقة، المرحلة التالية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Page Up, Page Down</source>
+        <translation>Page Up، Page Down</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: previous block, next block</source>
+        <translation>مُتصفِّح الخطوات: الكتلة السابقة، الكتلة التالية</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + Left, Ctrl + Right</source>
+        <translation>Ctrl + يسار، Ctrl + يمين</translation>
     </message>
     <message>
         <location line="+1"/>

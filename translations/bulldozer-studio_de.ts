@@ -1207,17 +1207,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+30"/>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
         <source>Robot: Point</source>
         <translation>Roboter: Punkt</translation>
     </message>
     <message>
         <location line="+9"/>
-        <source>radius %1 m</source>
-        <translation>Radius %1 m</translation>
-    </message>
-    <message>
-        <location line="+1"/>
         <source>Smaller robot: radius %1 m</source>
         <translation>Kleinerer Roboter: Radius %1 m</translation>
     </message>
@@ -3444,6 +3439,26 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <location line="+1"/>
         <source>Left, Right</source>
         <translation>Links, Rechts</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: previous phase, next phase</source>
+        <translation>Schrittregler: vorige Phase, nächste Phase</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Page Up, Page Down</source>
+        <translation>Bild auf, Bild ab</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fill stepper: previous block, next block</source>
+        <translation>Schrittregler: voriger Block, nächster Block</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ctrl + Left, Ctrl + Right</source>
+        <translation>Strg + Links, Strg + Rechts</translation>
     </message>
     <message>
         <location line="+1"/>

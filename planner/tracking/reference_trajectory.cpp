@@ -116,10 +116,10 @@ ReferenceTrajectory timeParameterise(const Curve& curve, const RobotProfile& pro
   std::vector<double> limit(n), accel(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double k = std::abs(curve[i].kappa);
-    double v = std::min({desiredSpeed, profile.maxLinearSpeed,
-                         profile.wheelSpeedLimit() / (1 + k * profile.wheelBase / 2)});
+    double v = std::min({desiredSpeed, limitShare * profile.maxLinearSpeed,
+                         wheelLimit / (1 + k * profile.wheelBase / 2)});
     if (k > 0)
-      v = std::min(v, profile.maxAngularSpeed / k);
+      v = std::min(v, maxTurnRate / k);
     if (std::abs(dkappa[i]) > 0)
       v = std::min(v, std::sqrt(halfAlpha / std::abs(dkappa[i])));
     limit[i] = v;

@@ -12,6 +12,7 @@
 #include <QKeySequence>
 #include <QLabel>
 #include <QScrollArea>
+#include <utility>
 #include <QUndoView>
 
 #include "planner/core/input_error.h"
@@ -26,6 +27,7 @@
 #include "widgets/mainwindow/app_icons.h"
 #include "widgets/mainwindow/canvas_tooltips.h"
 #include "widgets/common/prompter.h"
+#include "widgets/common/release_memory.h"
 #include "widgets/panels/parameters_panel.h"
 #include "widgets/panels/tools_panel.h"
 #include "widgets/planning/plan_controller.h"
@@ -267,6 +269,14 @@ void MainWindow::createDocks() {
     m_trackingPanel->setProblem(*plan->problem.map, plan->result.path);
   };
   connect(m_session.get(), &PlanSession::planSettled, this, updateTracking);
+  // A map replaced another: its first plan drops the old map's caches (the worker's planner's
+  // when it plans, the Fill dock's record after its debounce, the tracking map when settled);
+  // a second later what they held goes back to the system (issue #26: 0.45 GB stayed).
+  connect(m_document, &MapDocument::mapReplaced, this, [this] { m_releaseAfterNextPlan = true; });
+  connect(this, &MainWindow::planShown, this, [this] {
+    if (std::exchange(m_releaseAfterNextPlan, false))
+      QTimer::singleShot(1000, this, [] { releaseFreedMemory(); });
+  });
 
   auto* fillDock = new FillExplorerDock(this);  // the fill step by step, on demand (View menu)
   addDockWidget(Qt::BottomDockWidgetArea, fillDock);

@@ -214,6 +214,7 @@ class MainWindow : public QMainWindow {
   QStringList m_recentFiles;
   QString m_lastDirectory;
   bool m_isScenario = false;
+  bool m_releaseAfterNextPlan = false;  // a map replaced the last: trim after its first plan
   QTimer m_autosaveTimer;
   int m_autosavedIndex = -1;  // undo index at the last autosave
 

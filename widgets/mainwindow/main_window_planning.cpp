@@ -123,9 +123,7 @@ void MainWindow::showRobotFixes(const PlanResponse& response) {
     auto* action = new QAction(fix.label, this);
     action->setObjectName(QStringLiteral("robotFix%1").arg(k++));
     connect(action, &QAction::triggered, this,
-            [this, parameters = fix.parameters, name = fix.robotName] {
-              m_document->changeRobot(parameters, name);
-            });
+            [this, parameters = fix.parameters] { m_document->changeRobot(parameters); });
     m_robotFixes.push_back(action);
   }
   m_canvas->setBannerActions(m_robotFixes);

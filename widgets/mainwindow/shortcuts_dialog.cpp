@@ -47,6 +47,10 @@ const Gesture kGestures[] = {
      QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Home, End")},
     {QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Fill stepper: step back, step forward"),
      QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Left, Right")},
+    {QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Fill stepper: previous phase, next phase"),
+     QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Page Up, Page Down")},
+    {QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Fill stepper: previous block, next block"),
+     QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Ctrl + Left, Ctrl + Right")},
     {QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Fill stepper: play or pause"),
      QT_TRANSLATE_NOOP("bd::ShortcutsDialog", "Space")},
 };

@@ -26,7 +26,6 @@ std::vector<RobotFix> tooNarrowFixes(const PlanResponse& response, const Paramet
   RobotFix point;
   point.parameters = parameters;
   applyRobot(RobotProfile{}, specs, point.parameters);  // radius and clearance 0
-  point.robotName = robotDisplayName(DocumentRobot{});
   point.label = tr("Robot: Point");
   fixes.push_back(std::move(point));
   const double resolution = response.problem.map->resolution();
@@ -36,7 +35,6 @@ std::vector<RobotFix> tooNarrowFixes(const PlanResponse& response, const Paramet
     smaller.parameters = parameters;
     smaller.parameters.set("robot-radius", QString::number(radius, 'f', 2).toStdString());
     const QString metres = QLocale().toString(radius, 'f', 2);
-    smaller.robotName = tr("radius %1 m").arg(metres);
     smaller.label = tr("Smaller robot: radius %1 m").arg(metres);
     fixes.push_back(std::move(smaller));
   }

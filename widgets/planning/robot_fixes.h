@@ -14,7 +14,6 @@ namespace bd {
 
 struct RobotFix {
   QString label;      // the banner button's text: "Robot: Point", "Smaller robot: radius 0.12 m"
-  QString robotName;  // the undo step's: "Change Robot to <robotName>"
   ParameterSet parameters;
 };
 

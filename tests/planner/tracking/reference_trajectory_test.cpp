@@ -42,6 +42,40 @@ TEST(ReferenceTrajectory, RespectsTheRobotLimits) {
   EXPECT_NEAR(fastest, options.desiredSpeed, 1e-9);  // the long straights reach v_d
 }
 
+// On constant-curvature arcs fast enough that the speed, wheel and turn-rate limits bind (dkappa
+// = 0, so no angular-acceleration term caps them first), the reference still keeps the share.
+TEST(ReferenceTrajectory, ArcsAtTheLimitsKeepTheShare) {
+  const RobotProfile p = pioneer3dxProfile();
+  for (const double kappa : {0.0, 0.5, 2.0, 8.0}) {
+    Curve curve;
+    const double ds = 0.01;
+    for (int i = 0; i <= 4000; ++i) {
+      const double s = i * ds;
+      CurveSample c;
+      c.s = s;
+      c.theta = kappa * s;
+      c.x = kappa > 0 ? std::sin(kappa * s) / kappa : s;
+      c.y = kappa > 0 ? (1 - std::cos(kappa * s)) / kappa : 0.0;
+      c.kappa = kappa;
+      curve.push_back(c);
+    }
+    const ReferenceTrajectory ref = timeParameterise(curve, p, 10.0);
+    double fastest = 0.0;
+    for (const TrajectorySample& t : ref.samples()) {
+      EXPECT_LE(t.v, kDefaultLimitShare * p.maxLinearSpeed + 1e-9) << kappa;
+      EXPECT_LE(std::abs(t.w), kDefaultLimitShare * p.maxAngularSpeed + 1e-9) << kappa;
+      EXPECT_LE(t.v + std::abs(t.w) * p.wheelBase / 2, kDefaultLimitShare * p.wheelSpeedLimit() + 1e-9)
+          << kappa;
+      fastest = std::max(fastest, t.v);
+    }
+    // And it uses the share: on the 40 m arc one of the three limits is reached.
+    const double bound = std::min({kDefaultLimitShare * p.maxLinearSpeed,
+                                   kDefaultLimitShare * p.wheelSpeedLimit() / (1 + kappa * p.wheelBase / 2),
+                                   kappa > 0 ? kDefaultLimitShare * p.maxAngularSpeed / kappa : 1e9});
+    EXPECT_NEAR(fastest, bound, 1e-6) << kappa;
+  }
+}
+
 TEST(ReferenceTrajectory, StraightLineTakesTheTrapezoidTime) {
   RobotProfile p = pioneer3dxProfile();
   const double length = 4.0, vd = 0.5;

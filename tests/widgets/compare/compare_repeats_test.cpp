@@ -148,7 +148,7 @@ TEST_F(CompareRepeatsTest, TheComparisonsPathsGoWhenTheRobotChanges) {  // #26
   m_panel->setRepeats(1);
   runToEnd({"apf", "astar"});
   ASSERT_EQ(m_canvas->overlayPaths().size(), 2u);
-  m_doc.changeRobot(ParameterSet{{"robot-radius", "0.25"}}, QStringLiteral("Pioneer 3-DX"));
+  m_doc.changeRobot(ParameterSet{{"robot-radius", "0.25"}});
   EXPECT_TRUE(m_canvas->overlayPaths().empty());
   EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("robot")))
       << m_panel->statusText().toStdString();
