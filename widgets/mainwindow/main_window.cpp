@@ -305,8 +305,11 @@ void MainWindow::createDocks() {
               QTimer::singleShot(0, this, updateTracking);
           });
   createRobotDock();
+  // Not the Tools dock: a few buttons that fit any window's height; in a scroll area it was laid
+  // out narrower than its buttons, with a horizontal scroll bar under them.
   for (QDockWidget* dock : findChildren<QDockWidget*>())
-    scrollWhenCramped(this, dock);
+    if (dock != toolsDock)
+      scrollWhenCramped(this, dock);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
