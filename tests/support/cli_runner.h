@@ -11,6 +11,7 @@
 #include <QProcessEnvironment>
 #include <QString>
 #include <QStringList>
+#include <QTemporaryDir>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -56,6 +57,16 @@ inline CliRun runProgram(const QString& program, const QStringList& arguments,
   run.out = p.readAllStandardOutput().toStdString();
   run.err += p.readAllStandardError().toStdString();
   return run;
+}
+
+// bulldozer-studio offscreen with `dir` for its settings and data (never the user's), as the
+// studio's command-line tests run it (two minutes at most).
+inline CliRun runStudio(const QTemporaryDir& dir, const QStringList& arguments) {
+  return runProgram(qPath(studioProgram()), arguments, {}, 120000,
+                    {{"QT_QPA_PLATFORM", "offscreen"},
+                     {"XDG_CONFIG_HOME", dir.filePath("config")},
+                     {"XDG_DATA_HOME", dir.filePath("data")},
+                     {"XDG_RUNTIME_DIR", dir.path()}});
 }
 
 // `bulldozer ARGUMENTS...`, without a shell.

@@ -17,13 +17,6 @@ namespace {
 using namespace bd::test;
 
 #if defined(BULLDOZER_HAS_STUDIO)
-CliRun runStudio(const QTemporaryDir& dir, const QStringList& arguments) {
-  return runProgram(test::qPath(test::studioProgram()), arguments, {}, 120000,
-                    {{"QT_QPA_PLATFORM", "offscreen"},
-                     {"XDG_CONFIG_HOME", dir.filePath("config")},  // never the user's settings
-                     {"XDG_DATA_HOME", dir.filePath("data")},
-                     {"XDG_RUNTIME_DIR", dir.path()}});
-}
 #endif
 
 TEST(StudioAnimationExport, WritesOneFramePerStep) {
