@@ -140,6 +140,10 @@ MainWindow::MainWindow(Options options)
 }
 
 MainWindow::~MainWindow() {
+  // Hidden while every member lives: the docks' visibility handlers read the plan session, which
+  // QWidget's destructor (it hides a shown window) would have them read after it is gone (ASan:
+  // a window destroyed with the Fill dock open).
+  hide();
   m_session->cancel();
   delete m_robotPanel;  // before the link it talks to (m_robotLink goes with the members)
 }
