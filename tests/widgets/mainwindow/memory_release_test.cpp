@@ -47,6 +47,11 @@ class MemoryRelease : public test::WindowTest {
 };
 
 TEST_F(MemoryRelease, GoingBackFromTheWarehouseToASmallMapGivesTheMemoryBack) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers' allocators keep freed memory in quarantine and ignore malloc_trim: what this
+  // measures is glibc's (the Release suite runs it).
+  GTEST_SKIP() << "resident memory under a sanitizer's allocator";
+#endif
   auto window = makeRealWindow();
   window->resize(1400, 900);
   window->show();
