@@ -11,7 +11,6 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QLabel>
-#include <QScrollArea>
 #include <utility>
 #include <QUndoView>
 
@@ -25,6 +24,7 @@
 #include "widgets/fieldview/fill_explorer_dock.h"
 #include "widgets/mainwindow/action_keys.h"
 #include "widgets/mainwindow/app_icons.h"
+#include "widgets/mainwindow/dock_scroll_area.h"
 #include "widgets/mainwindow/canvas_tooltips.h"
 #include "widgets/common/prompter.h"
 #include "widgets/common/release_memory.h"
@@ -48,34 +48,13 @@ namespace bd {
 
 namespace {
 
-// A dock's contents in a scroll area that asks for the contents' own size, up to half the window
-// (the canvas keeps the other half), but needs almost none: a dock smaller than its contents
-// scrolls them instead of growing the window (issue #26: the Tracking dock grew a 1600 x 1000
-// window to 1066 px, past a 1000 px screen).
-class DockScrollArea : public QScrollArea {
- public:
-  DockScrollArea(QWidget* window, QWidget* parent) : QScrollArea(parent), m_window(window) {
-    setFrameShape(QFrame::NoFrame);
-    setWidgetResizable(true);
-  }
-  QSize sizeHint() const override {
-    if (!widget())
-      return QScrollArea::sizeHint();
-    const QSize half = m_window->size() / 2;
-    return widget()->sizeHint().boundedTo(half.isEmpty() ? QSize(640, 480) : half);
-  }
-
- private:
-  QWidget* m_window;
-};
-
 void scrollWhenCramped(QWidget* window, QDockWidget* dock) {
   QWidget* contents = dock->widget();
   if (!contents || qobject_cast<QAbstractScrollArea*>(contents))  // History scrolls itself
     return;
   auto* scroll = new DockScrollArea(window, dock);
   scroll->setObjectName(dock->objectName() + QStringLiteral("Scroll"));
-  scroll->setWidget(contents);
+  scroll->setContents(contents);
   dock->setWidget(scroll);
 }
 
@@ -309,11 +288,8 @@ void MainWindow::createDocks() {
               QTimer::singleShot(0, this, updateTracking);
           });
   createRobotDock();
-  // Not the Tools dock: a few buttons that fit any window's height; in a scroll area it was laid
-  // out narrower than its buttons, with a horizontal scroll bar under them.
   for (QDockWidget* dock : findChildren<QDockWidget*>())
-    if (dock != toolsDock)
-      scrollWhenCramped(this, dock);
+    scrollWhenCramped(this, dock);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

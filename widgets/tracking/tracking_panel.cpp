@@ -44,10 +44,12 @@ QWidget* TrackingPanel::makeSettings() {
   auto* settings = new QGroupBox;
   m_texts.bind([settings] { settings->setTitle(tr("Robot and controller")); });
   // Two rows (issue #26: in one the form was 1360-1540 px wide and grew a 1024 px window): the
-  // robot and the gains, then the start's offset, the noise and the buttons.
+  // robot, the gains and the buttons, then the start's offset and the noise; in German the
+  // buttons beside the offsets made that row wider than a 1024 px window.
   auto* rows = new QVBoxLayout(settings);
   QHBoxLayout* form = new QHBoxLayout;
   rows->addLayout(form);
+  QHBoxLayout* const firstRow = form;
   const auto spin = [&](double lo, double hi, double value, int decimals, double step, TextFn tip) {
     auto* s = new QDoubleSpinBox;
     s->setRange(lo, hi);
@@ -111,9 +113,9 @@ QWidget* TrackingPanel::makeSettings() {
     ui.exportPlots->setText(tr("Export plot…"));
     ui.exportLog->setText(tr("Export log…"));
   });
-  form->addWidget(ui.runButton);
-  form->addWidget(ui.exportPlots);
-  form->addWidget(ui.exportLog);
+  firstRow->addWidget(ui.runButton);
+  firstRow->addWidget(ui.exportPlots);
+  firstRow->addWidget(ui.exportLog);
   return settings;
 }
 

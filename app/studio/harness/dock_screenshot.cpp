@@ -2,7 +2,6 @@
 #include "app/studio/harness/dock_screenshot.h"
 
 #include <QDockWidget>
-#include <QScrollArea>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QImage>
@@ -71,15 +70,7 @@ bool showDockForScreenshot(MainWindow& window, const DockShot& shot, int width, 
     return false;
   }
   if (shot.viewOnly()) {
-    // The view alone, at the screenshot's size: a floating dock is a window of its own, and
-    // without the scroll area the main window puts round every dock's contents (a view alone
-    // is laid out at the size asked for, not at its minimum with a scroll bar beside it).
-    if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget())) {
-      if (QWidget* contents = scroll->takeWidget()) {
-        dock->setWidget(contents);
-        scroll->deleteLater();
-      }
-    }
+    // The view alone, at the screenshot's size: a floating dock is a window of its own.
     dock->setFloating(true);
     dock->resize(width, height);
   }

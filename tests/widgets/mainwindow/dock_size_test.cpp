@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // Issue #26: no dock grows the window past the size it was given (opening the Tracking dock grew
 // a 1600 x 1000 window to 1066 px and a 1024 x 768 one to 1360-1540 x 1066; the Fill dock a
-// 1024 x 768 one to 1024 x 793): every dock, in English, German and Arabic, at both sizes.
+// 1024 x 768 one to 1024 x 793): every dock, in English, German and Arabic, at both sizes; and
+// none is laid out narrower than its contents' minimum.
 #include <gtest/gtest.h>
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -49,6 +52,15 @@ TEST_F(DockSizeTest, NoDockGrowsTheWindowPastTheSizeItWasGiven) {  // #26
         EXPECT_EQ(window.height(), size.height());
         EXPECT_LE(window.minimumSizeHint().width(), size.width());
         EXPECT_LE(window.minimumSizeHint().height(), size.height());
+        // Its contents are never laid out narrower than their minimum, so no dock scrolls
+        // sideways (the Tools dock's buttons were cut, under a horizontal scroll bar).
+        auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+        if (name != std::string("historyDock")) {  // History is a list view: it scrolls itself
+          ASSERT_NE(scroll, nullptr);
+          ASSERT_NE(scroll->widget(), nullptr);
+          EXPECT_GE(scroll->widget()->width(), scroll->widget()->minimumSizeHint().width());
+          EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible());
+        }
       }
     }
   }
