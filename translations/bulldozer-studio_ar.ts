@@ -493,7 +493,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+40"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+41"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
@@ -2149,7 +2149,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+194"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+34"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
@@ -2442,7 +2442,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+84"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>
@@ -2782,7 +2782,7 @@ The previous file, if any, is unchanged.</source>
 <context>
     <name>bd::ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+44"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+73"/>
         <source>Planner</source>
         <translation>المخطِّط</translation>
     </message>
@@ -3530,7 +3530,7 @@ Space+drag or middle button: pan.</source>
         <translation>الروبوت والمتحكّم</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+28"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>ملف تعريف الروبوت: حدود السرعة ومعدّل الدوران والتسارع</translation>
     </message>
@@ -3645,8 +3645,18 @@ Space+drag or middle button: pan.</source>
         <translation>تصدير السجلّ…</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+76"/>
+        <location line="+27"/>
+        <source>Errors</source>
+        <translation>الأخطاء</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The tracking errors of the last run: maximum, mean absolute, root mean square and final</source>
+        <translation>أخطاء التتبّع في آخر تشغيل: القيمة العظمى، ومتوسط القيمة المطلقة، والجذر التربيعي لمتوسط المربعات، والقيمة النهائية</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+92"/>
         <source>X (m)</source>
         <translation>X (م)</translation>
     </message>
@@ -3668,13 +3678,13 @@ Space+drag or middle button: pan.</source>
         <translation>t (ث)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>error </source>
         <translation>خطأ </translation>
     </message>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="-8"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="-11"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+5"/>
         <source>reference</source>
         <translation>المرجع</translation>
     </message>
@@ -3699,7 +3709,7 @@ Space+drag or middle button: pan.</source>
         <translation>ω (راديان/ث)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>reference v_d</source>
         <translation>المرجع v_d</translation>
     </message>
@@ -3762,7 +3772,7 @@ Space+drag or middle button: pan.</source>
         <translation>المسار الحركي</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Max abs.</source>
         <translation>أقصى قيمة مطلقة</translation>
     </message>
@@ -3793,7 +3803,7 @@ Space+drag or middle button: pan.</source>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+36"/>
+        <location line="+30"/>
         <source>Set a path, then Run.</source>
         <translation>حدّد مسارًا، ثم اضغط «تشغيل».</translation>
     </message>

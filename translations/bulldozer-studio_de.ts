@@ -493,7 +493,7 @@
 <context>
     <name>ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+40"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+41"/>
         <source>
 Range %L1 to %L2, default %3</source>
         <translation>
@@ -2140,7 +2140,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+194"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+67"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
@@ -2438,7 +2438,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+84"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>
@@ -2778,7 +2778,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
 <context>
     <name>bd::ParametersPanel</name>
     <message>
-        <location filename="../widgets/panels/parameters_panel.cpp" line="+44"/>
+        <location filename="../widgets/panels/parameters_panel.cpp" line="+73"/>
         <source>Planner</source>
         <translation>Planer</translation>
     </message>
@@ -3526,7 +3526,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Roboter und Regler</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+28"/>
         <source>Robot profile: speed, turn rate and acceleration limits</source>
         <translation>Roboterprofil: Grenzen für Geschwindigkeit, Drehrate und Beschleunigung</translation>
     </message>
@@ -3641,8 +3641,8 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>Protokoll exportieren…</translation>
     </message>
     <message>
-        <location line="+28"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+76"/>
+        <location line="+32"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+92"/>
         <source>X (m)</source>
         <translation>X (m)</translation>
     </message>
@@ -3664,13 +3664,13 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>t (s)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+11"/>
         <source>error </source>
         <translation>Fehler </translation>
     </message>
     <message>
-        <location filename="../widgets/tracking/tracking_panel.cpp" line="-8"/>
-        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+2"/>
+        <location filename="../widgets/tracking/tracking_panel.cpp" line="-11"/>
+        <location filename="../widgets/tracking/tracking_panel_figures.cpp" line="+5"/>
         <source>reference</source>
         <translation>Referenz</translation>
     </message>
@@ -3702,7 +3702,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
         <translation>ω (rad/s)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>reference v_d</source>
         <translation>Referenz v_d</translation>
     </message>
@@ -3759,6 +3759,16 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Errors</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The tracking errors of the last run: maximum, mean absolute, root mean square and final</source>
+        <translation>Die Regelabweichungen des letzten Laufs: Maximum, mittlerer Betrag, quadratisches Mittel und Endwert</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Max abs.</source>
         <translation>Max. abs.</translation>
     </message>
@@ -3789,7 +3799,7 @@ Leertaste+Ziehen oder mittlere Taste: verschieben.</translation>
     </message>
     <message>
         <location line="+4"/>
-        <location line="+36"/>
+        <location line="+30"/>
         <source>Set a path, then Run.</source>
         <translation>Legen Sie einen Pfad fest und klicken Sie dann auf „Starten“.</translation>
     </message>

@@ -9,7 +9,6 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -20,14 +19,15 @@
 namespace bd {
 
 TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent), m_ui(std::make_unique<Ui>()) {
+  // The figures get the dock's height (issue #26: beside the table the three rows of plots had
+  // about 270 px at 1600 x 1000 and their y labels crowded): the error table is the tabs' last,
+  // the summary line under them.
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(makeSettings());
-  auto* splitter = new QSplitter(Qt::Vertical);
-  splitter->addWidget(makeFigures());
-  splitter->addWidget(makeMetrics());
-  splitter->setStretchFactor(0, 4);
-  splitter->setStretchFactor(1, 1);
-  layout->addWidget(splitter, 1);
+  QTabWidget* tabs = makeFigures();
+  addMetrics(tabs);
+  layout->addWidget(tabs, 1);
+  layout->addWidget(m_ui->summary);
 
   Ui& ui = *m_ui;
   connect(ui.runButton, &QPushButton::clicked, this, &TrackingPanel::onRunClicked);
@@ -119,8 +119,8 @@ QWidget* TrackingPanel::makeSettings() {
   return settings;
 }
 
-// The paper's error table and the summary line under the figures.
-QWidget* TrackingPanel::makeMetrics() {
+// The paper's error table (a tab beside the figures) and the summary line under them.
+void TrackingPanel::addMetrics(QTabWidget* tabs) {
   Ui& ui = *m_ui;
   // Metrics: the paper's table plus the position figures.
   m_table = new QTableWidget(5, 4);
@@ -128,6 +128,7 @@ QWidget* TrackingPanel::makeMetrics() {
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->setMinimumHeight(100);
+  tabs->addTab(m_table, QString());
   ui.summary = new QLabel;
   m_texts.bind([this] {
     Ui& ui = *m_ui;
@@ -137,6 +138,9 @@ QWidget* TrackingPanel::makeMetrics() {
     ui.tabs->setTabText(0, tr("Tracking"));
     ui.tabs->setTabText(1, tr("Commands"));
     ui.tabs->setTabText(2, tr("Trajectory"));
+    ui.tabs->setTabText(3, tr("Errors"));
+    ui.tabs->setTabToolTip(3, tr("The tracking errors of the last run: maximum, mean absolute, "
+                                 "root mean square and final"));
     m_table->setHorizontalHeaderLabels({tr("Max abs."), tr("MAE"), tr("RMSE"), tr("Final")});
     m_table->setVerticalHeaderLabels(
         {tr("X (m)"), tr("Y (m)"), tr("θ (rad)"), tr("Position (m)"), tr("Cross-track (m)")});
@@ -145,12 +149,6 @@ QWidget* TrackingPanel::makeMetrics() {
   });
   setSummary([] { return tr("Set a path, then Run."); });
   ui.summary->setWordWrap(true);
-  auto* bottom = new QWidget;
-  auto* bottomLayout = new QVBoxLayout(bottom);
-  bottomLayout->setContentsMargins(0, 0, 0, 0);
-  bottomLayout->addWidget(m_table);
-  bottomLayout->addWidget(ui.summary);
-  return bottom;
 }
 
 void TrackingPanel::setSummary(std::function<QString()> text) {

@@ -97,7 +97,7 @@ class TrackingPanel : public QWidget {
   static Outcome simulate(const OccupancyGrid& map, const Path& path, const TrackingSetup& setup);
   QWidget* makeSettings();
   QTabWidget* makeFigures();
-  QWidget* makeMetrics();
+  void addMetrics(QTabWidget* tabs);
   bool present(Outcome outcome);
   void setRunning(bool running);
   void receive(quint64 generation, Outcome outcome);  // a run's outcome, in the GUI thread

@@ -30,6 +30,20 @@ QCPAxisRect* addAxisRect(Retranslator& texts, QCustomPlot* plot, int row, int co
   return rect;
 }
 
+// A row's name inside its plot, top left and level: a rotated axis title needs more than a third
+// of a short dock's height, and crowded the next row's (#26).
+void addCaption(Retranslator& texts, QCPAxisRect* rect, const TextFn& text) {
+  auto* caption = new QCPItemText(rect->parentPlot());
+  caption->setClipAxisRect(rect);
+  caption->position->setAxisRect(rect);
+  caption->position->setType(QCPItemPosition::ptAxisRectRatio);
+  caption->position->setCoords(0, 0);
+  caption->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+  caption->setPadding(QMargins(4, 1, 4, 1));
+  caption->setBrush(QBrush(QColor(255, 255, 255, 200)));
+  texts.bind([caption, text] { caption->setText(text()); });
+}
+
 QCPGraph* addGraph(Retranslator& texts, QCPAxisRect* rect, const TextFn& name, const QColor& color,
                    Qt::PenStyle style = Qt::SolidLine, double width = 1.5) {
   QCPGraph* g =
@@ -46,6 +60,8 @@ void addLegend(QCPAxisRect* rect, std::initializer_list<QCPAbstractPlottable*> i
   legend->setLayer("legend");
   legend->setFont(QFont(legend->font().family(), 8));
   legend->setBrush(QBrush(QColor(255, 255, 255, 200)));
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);  // one line: a short row keeps its curves
+  legend->setWrap(0);
   for (QCPAbstractPlottable* p : items)
     p->addToLegend(legend);
 }
@@ -77,12 +93,20 @@ QTabWidget* TrackingPanel::makeFigures() {
                            [] { return tr("θ (rad)"); }};
   const QString letters[6] = {"(a)", "(b)", "(c)", "(d)", "(e)", "(f)"};
   const TextFn time = [] { return tr("t (s)"); };
+  // One time axis title, under the bottom row, and three value ticks a row: rows a third of a
+  // dock's height keep their labels apart (#26).
+  // Each row's name in a caption inside it.
+  const TextFn noTitle = [] { return QString(); };
   for (int i = 0; i < 3; ++i) {
-    QCPAxisRect* left = addAxisRect(m_texts, ui.tracking, i, 0, time,
-                                    [l = letters[2 * i], n = names[i]] { return l + " " + n(); });
-    QCPAxisRect* right = addAxisRect(
-        m_texts, ui.tracking, i, 1, time,
-        [l = letters[2 * i + 1], n = names[i]] { return l + " " + tr("error ") + n(); });
+    const TextFn& rowTime = i == 2 ? time : noTitle;
+    QCPAxisRect* left = addAxisRect(m_texts, ui.tracking, i, 0, rowTime, noTitle);
+    QCPAxisRect* right = addAxisRect(m_texts, ui.tracking, i, 1, rowTime, noTitle);
+    addCaption(m_texts, left, [l = letters[2 * i], n = names[i]] { return l + " " + n(); });
+    addCaption(m_texts, right, [l = letters[2 * i + 1], n = names[i]] {
+      return l + " " + tr("error ") + n();
+    });
+    for (QCPAxisRect* rect : {left, right})
+      rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
     ui.stateRef[i] = addGraph(
         m_texts, left, [] { return tr("reference"); }, kReference, Qt::DashLine, 2.0);
     ui.stateActual[i] = addGraph(
@@ -97,6 +121,8 @@ QTabWidget* TrackingPanel::makeFigures() {
   QCPAxisRect* vRect = addAxisRect(m_texts, ui.commands, 0, 0, time, [] { return tr("v (m/s)"); });
   QCPAxisRect* wRect =
       addAxisRect(m_texts, ui.commands, 1, 0, time, [] { return tr("ω (rad/s)"); });
+  for (QCPAxisRect* rect : {vRect, wRect})
+    rect->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
   ui.vd = addGraph(
       m_texts, vRect, [] { return tr("reference v_d"); }, kReference, Qt::DashLine, 2.0);
   ui.v = addGraph(

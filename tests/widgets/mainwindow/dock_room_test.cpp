@@ -5,6 +5,7 @@
 // room for their labels, the Parameters panel without a horizontal scroll bar, every Compare
 // column.
 #include <gtest/gtest.h>
+#include <qcustomplot.h>
 
 #include <QApplication>
 #include <QDockWidget>
@@ -23,6 +24,7 @@
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
 #include "widgets/planning/plan_controller.h"
+#include "widgets/tracking/tracking_panel.h"
 
 namespace bd {
 namespace {
@@ -88,6 +90,61 @@ TEST_F(DockRoom, TheFillDockShowsTheWholeBlockGridWithoutScrolling) {
                              blocks->mapTo(scroll->viewport(), r.bottomRight().toPoint()));
       EXPECT_TRUE(shown.contains(inViewport)) << "block " << id;
       EXPECT_TRUE(blocks->rect().contains(r.toAlignedRect())) << "block " << id;
+    }
+  }
+}
+
+// The paper's figure: six plots in three rows (X, Y, theta and their errors).
+QCustomPlot* trackingFigure(TrackingPanel& panel) {
+  for (QCustomPlot* plot : panel.findChildren<QCustomPlot*>())
+    if (plot->axisRects().size() == 6)
+      return plot;
+  return nullptr;
+}
+
+// How far a row's name runs along the row's height: a rotated axis title its text's length, a
+// caption inside the plot its height.
+int nameExtent(QCustomPlot& plot, QCPAxisRect* rect) {
+  const QCPAxis* left = rect->axis(QCPAxis::atLeft);
+  int extent = left->label().isEmpty()
+                   ? 0
+                   : QFontMetrics(left->labelFont()).horizontalAdvance(left->label());
+  for (int i = 0; i < plot.itemCount(); ++i)
+    if (auto* caption = qobject_cast<QCPItemText*>(plot.item(i));
+        caption && caption->clipAxisRect() == rect && !caption->text().isEmpty()) {
+      const int h = QFontMetrics(caption->font()).height() + caption->padding().top() +
+                    caption->padding().bottom();
+      extent = std::max(extent, h);
+    }
+  return extent;
+}
+
+// At 1600 x 1000 the three rows shared about 270 px with the error table and their rotated y
+// titles ("(b) error X (m)") were longer than a row was high: they ran into each other.
+TEST_F(DockRoom, TheTrackingRowsHaveRoomForTheirNamesAndTicks) {
+  for (const QSize size : {QSize(1600, 1000), QSize(1024, 768)}) {
+    for (const char* language : {"en", "de", "ar"}) {
+      SCOPED_TRACE(where(language, size));
+      auto window = windowWith("trackingDock", size, language);
+      QCustomPlot* plot = trackingFigure(*window->trackingPanel());
+      ASSERT_NE(plot, nullptr);
+      ASSERT_TRUE(plot->isVisible());
+      plot->replot(QCustomPlot::rpImmediateRefresh);
+      if (size.height() >= 1000) {  // the whole dock's height, the form's and the tab bar's aside
+        EXPECT_FALSE(scrollOf(*window, "trackingDock")->verticalScrollBar()->isVisible());
+        EXPECT_GE(plot->height(), 300);
+      }
+      const int line = QFontMetrics(plot->xAxis ? plot->xAxis->tickLabelFont() : plot->font()).height();
+      for (QCPAxisRect* rect : plot->axisRects()) {
+        EXPECT_LE(nameExtent(*plot, rect), rect->height());
+        // The value ticks a line's height apart at least: their labels never touch.
+        const QCPAxis* left = rect->axis(QCPAxis::atLeft);
+        const QVector<double> ticks = left->tickVector();
+        ASSERT_GE(ticks.size(), 2);
+        for (int i = 1; i < ticks.size(); ++i)
+          EXPECT_GE(std::abs(left->coordToPixel(ticks[i]) - left->coordToPixel(ticks[i - 1])),
+                    1.3 * line);
+      }
     }
   }
 }

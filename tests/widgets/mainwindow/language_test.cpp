@@ -81,6 +81,10 @@ QStringList shownTexts(const QWidget& window) {
     for (const QCPAxisRect* rect : plot->axisRects())
       for (const QCPAxis* axis : rect->axes())
         texts << axis->label();
+  for (const QCustomPlot* plot : window.findChildren<QCustomPlot*>())
+    for (int i = 0; i < plot->itemCount(); ++i)
+      if (const auto* caption = qobject_cast<const QCPItemText*>(plot->item(i)))
+        texts << caption->text();
   texts.removeAll(QString());
   return texts;
 }
