@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <climits>
@@ -59,6 +60,36 @@ int decimalsFor(const ParameterSpec& spec) {
   return std::clamp(static_cast<int>(3 - std::floor(std::log10(span))), 3, 6);
 }
 
+// The parameters' form scrolls up and down only: as wide as the form's minimum, with room for its
+// vertical bar, so the panel never shows a horizontal scroll bar of its own (#26: German at
+// 1024 x 768 had one under the editors); the editors grow into any width beyond that.
+class FormScrollArea : public QScrollArea {
+ public:
+  explicit FormScrollArea(QWidget* parent) : QScrollArea(parent) {
+    setWidgetResizable(true);
+    setFrameShape(QFrame::NoFrame);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  }
+  void setForm(QWidget* form) {
+    setWidget(form);
+    form->installEventFilter(this);
+  }
+  QSize minimumSizeHint() const override {
+    QSize least = QScrollArea::minimumSizeHint();
+    if (widget())
+      least.setWidth(widget()->minimumSizeHint().width() +
+                     verticalScrollBar()->sizeHint().width() + 2 * frameWidth());
+    return least;
+  }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (watched == widget() && event->type() == QEvent::LayoutRequest)
+      updateGeometry();  // new rows or another language: another minimum width
+    return QScrollArea::eventFilter(watched, event);
+  }
+};
+
 }  // namespace
 
 ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
@@ -81,13 +112,12 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   top->addRow(robotLabel, m_robot);
   connect(m_robot, &QComboBox::activated, this, &ParametersPanel::onRobotChosen);
   layout->addLayout(top);
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
+  auto* scroll = new FormScrollArea(this);
+  scroll->setObjectName(QStringLiteral("parameterScroll"));
   m_form = new QWidget(scroll);
   m_formLayout = new QFormLayout(m_form);
   m_formLayout->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-  scroll->setWidget(m_form);
+  scroll->setForm(m_form);
   layout->addWidget(scroll, 1);
   auto* reset = new QPushButton(this);
   m_texts.bind([this, plannerLabel, robotLabel, reset] {

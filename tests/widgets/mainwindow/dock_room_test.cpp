@@ -149,5 +149,21 @@ TEST_F(DockRoom, TheTrackingRowsHaveRoomForTheirNamesAndTicks) {
   }
 }
 
+// In German at 1024 x 768 the Parameters panel's form showed a horizontal scroll bar of its own.
+TEST_F(DockRoom, TheParametersFormNeverScrollsSideways) {
+  for (const QSize size : {QSize(1024, 768), QSize(1600, 1000)}) {
+    for (const char* language : {"en", "de", "ar"}) {
+      SCOPED_TRACE(where(language, size));
+      auto window = windowWith("parametersDock", size, language);
+      auto* form = window->findChild<QScrollArea*>(QStringLiteral("parameterScroll"));
+      ASSERT_NE(form, nullptr);
+      ASSERT_TRUE(form->isVisible());
+      EXPECT_FALSE(form->horizontalScrollBar()->isVisible());
+      EXPECT_GE(form->viewport()->width(), form->widget()->minimumSizeHint().width());
+      EXPECT_FALSE(scrollOf(*window, "parametersDock")->horizontalScrollBar()->isVisible());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace bd
