@@ -1683,7 +1683,7 @@ Kuffner and LaValle 2000.</source>
         <translation>المخطِّطات المراد مقارنتها؛ البلدوزر بقيم لوحة المعاملات، والبقية بقيمها الافتراضية، وجميعها ببذور ثابتة</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+68"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>لا توجد خريطة للتخطيط عليها: افتح خريطة أو أنشئ خريطة جديدة أولًا.</translation>
     </message>
@@ -1766,7 +1766,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+103"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>طول المسار ببكسلات الخريطة، كما تورده جداول البحث</translation>
     </message>
@@ -1796,7 +1796,7 @@ Kuffner and LaValle 2000.</source>
         <translation>تغيّر الاتجاه لكل متر مقطوع، بالراديان: القيمة الأدنى أكثر سلاسة</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
         <source>Planner</source>
         <translation>المخطِّط</translation>
     </message>
@@ -1834,6 +1834,19 @@ Kuffner and LaValle 2000.</source>
         <location line="+2"/>
         <source>Smoothness (rad/m)</source>
         <translation>السلاسة (rad/m)</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareViews</name>
+    <message>
+        <location filename="../widgets/compare/compare_views.cpp" line="+30"/>
+        <source>Table</source>
+        <translation>الجدول</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chart</source>
+        <translation>الرسم البياني</translation>
     </message>
 </context>
 <context>

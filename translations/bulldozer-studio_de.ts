@@ -1679,7 +1679,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Die zu vergleichenden Planer; Bulldozer mit den Werten aus dem Parameter-Bereich, die anderen mit ihren Standardwerten, alle mit festen Startwerten</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+68"/>
         <source>There is no map to plan on: open a map or make a new one first.</source>
         <translation>Es gibt keine Karte zum Planen: Öffnen Sie zuerst eine Karte oder erstellen Sie eine neue.</translation>
     </message>
@@ -1762,7 +1762,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+103"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>Pfadlänge in Kartenpixeln, wie in den Tabellen des Papers angegeben</translation>
     </message>
@@ -1792,7 +1792,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Kursänderung je gefahrenem Meter, in Radiant: niedriger ist glatter</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+10"/>
         <source>Planner</source>
         <translation>Planer</translation>
     </message>
@@ -1830,6 +1830,19 @@ Kuffner und LaValle 2000.</translation>
         <location line="+2"/>
         <source>Smoothness (rad/m)</source>
         <translation>Glattheit (rad/m)</translation>
+    </message>
+</context>
+<context>
+    <name>bd::CompareViews</name>
+    <message>
+        <location filename="../widgets/compare/compare_views.cpp" line="+30"/>
+        <source>Table</source>
+        <translation>Tabelle</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Chart</source>
+        <translation>Diagramm</translation>
     </message>
 </context>
 <context>

@@ -12,7 +12,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -22,6 +21,7 @@
 #include "widgets/compare/compare_csv.h"
 #include "widgets/compare/compare_figure.h"
 #include "widgets/compare/compare_run.h"
+#include "widgets/compare/compare_views.h"
 #include "widgets/compare/compare_table_model.h"
 #include "widgets/document/map_document.h"
 #include "widgets/export/figure_export.h"
@@ -87,12 +87,12 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setWordWrap(false);
   // Every column as wide as its header and figures (issue #26: Smoothness was cut off), in every
-  // language; a narrow dock scrolls the table.
+  // language; the headers in two lines (the unit under the name) keep the columns narrow.
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
   m_chart = new CompareChart(this);
   m_chart->setObjectName(QStringLiteral("compareChart"));
-  m_chart->setMinimumWidth(460);
+  m_chart->setMinimumWidth(460);  // two bar charts, their axes' labels apart, and the names
 
   m_texts.bind([this] {
     m_runButton->setText(tr("Run"));
@@ -130,15 +130,9 @@ ComparePanel::ComparePanel(MapDocument* document, MapCanvas* canvas, Prompter* p
   left->addWidget(m_progress);
   left->addWidget(m_status);
   left->addLayout(exports);
-  auto* splitter = new QSplitter(Qt::Horizontal, this);
-  splitter->addWidget(m_table);
-  splitter->addWidget(m_chart);
-  splitter->setStretchFactor(0, 1);
-  splitter->setStretchFactor(1, 1);
-  splitter->setSizes({700, 420});  // the table's eight columns without scrolling, where it fits
   auto* layout = new QHBoxLayout(this);
   layout->addLayout(left);
-  layout->addWidget(splitter, 1);
+  layout->addWidget(new CompareViews(m_table, m_chart, this), 1);
 
   connect(m_runButton, &QPushButton::clicked, this, [this] { run(); });
   connect(m_cancelButton, &QPushButton::clicked, this, &ComparePanel::cancel);

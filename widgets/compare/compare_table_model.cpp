@@ -85,6 +85,18 @@ QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
   return QLocale().toString(v.toDouble(), 'f', column == TimeMs || column == ClearanceM ? 3 : 2);
 }
 
+namespace {
+
+// "Smoothness (rad/m)" as "Smoothness" over "(rad/m)": a column as wide as the longer line.
+QString unitBelow(QString header) {
+  const qsizetype unit = header.lastIndexOf(QLatin1String(" ("));
+  if (unit > 0)
+    header[unit] = QLatin1Char('\n');
+  return header;
+}
+
+}  // namespace
+
 QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation == Qt::Horizontal && role == Qt::ToolTipRole) {
     if (section == LengthPx)
@@ -104,6 +116,10 @@ QVariant CompareTableModel::headerData(int section, Qt::Orientation orientation,
   }
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
     return QAbstractTableModel::headerData(section, orientation, role);
+  return unitBelow(headerText(section));
+}
+
+QString CompareTableModel::headerText(int section) {
   switch (section) {
     case Planner:
       return tr("Planner");

@@ -47,6 +47,7 @@ class CompareTableModel : public QAbstractTableModel {
   static QVariant value(const CompareRow& row, int column);
 
  private:
+  static QString headerText(int section);  // a column's name and unit on one line
   std::vector<CompareRow> m_rows;
 };
 

@@ -9,6 +9,9 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QHeaderView>
+#include <QSignalSpy>
+#include <QTableView>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTest>
@@ -18,6 +21,8 @@
 #include "planner/registry/planner_registry.h"
 #include "tests/support/build_tree_qt.h"
 #include "tests/widgets/test_window.h"
+#include "widgets/compare/compare_panel.h"
+#include "widgets/compare/compare_views.h"
 #include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_explorer_dock.h"
@@ -161,6 +166,39 @@ TEST_F(DockRoom, TheParametersFormNeverScrollsSideways) {
       EXPECT_FALSE(form->horizontalScrollBar()->isVisible());
       EXPECT_GE(form->viewport()->width(), form->widget()->minimumSizeHint().width());
       EXPECT_FALSE(scrollOf(*window, "parametersDock")->horizontalScrollBar()->isVisible());
+    }
+  }
+}
+
+// At 1400 x 900 the Smoothness column was behind the table's horizontal scroll bar (whole at
+// 1600): after a run every column is whole inside the table, in every language, down to 1024.
+TEST_F(DockRoom, EveryCompareColumnIsWholeInTheTable) {
+  for (const QSize size : {QSize(1400, 900), QSize(1024, 768), QSize(1600, 1000)}) {
+    for (const char* language : {"en", "de", "ar"}) {
+      SCOPED_TRACE(where(language, size));
+      auto window = windowWith("compareDock", size, language);
+      auto* panel = window->findChild<ComparePanel*>();
+      ASSERT_NE(panel, nullptr);
+      panel->setRepeats(1);
+      QSignalSpy finished(panel, &ComparePanel::runFinished);
+      ASSERT_TRUE(panel->run());
+      ASSERT_TRUE(finished.wait(30000));
+      QTest::qWait(50);  // the columns sized to the rows, the views arranged
+      auto* table = window->findChild<QTableView*>(QStringLiteral("compareTable"));
+      ASSERT_NE(table, nullptr);
+      ASSERT_TRUE(table->isVisible());
+      ASSERT_GE(table->model()->rowCount(), 5);
+      EXPECT_FALSE(table->horizontalScrollBar()->isVisible());
+      const QHeaderView* header = table->horizontalHeader();
+      for (int c = 0; c < header->count(); ++c) {
+        EXPECT_GE(header->sectionViewportPosition(c), 0) << "column " << c;
+        EXPECT_LE(header->sectionViewportPosition(c) + header->sectionSize(c),
+                  table->viewport()->width())
+            << "column " << c;
+      }
+      // Where both fit (1600 x 1000), the chart stays beside the table.
+      if (size.width() >= 1600)
+        EXPECT_TRUE(window->findChild<CompareViews*>()->sideBySide());
     }
   }
 }
