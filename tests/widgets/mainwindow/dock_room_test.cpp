@@ -99,6 +99,54 @@ TEST_F(DockRoom, TheFillDockShowsTheWholeBlockGridWithoutScrolling) {
   }
 }
 
+// Every block inside the Blocks view, and the panel laid out no smaller than its minimum (what
+// does not fit the dock scrolls; nothing is squeezed below what it needs).
+void expectNothingCut(MainWindow& window, QScrollArea& scroll) {
+  QWidget* panel = scroll.widget();
+  EXPECT_GE(panel->height(), panel->minimumSizeHint().height());
+  EXPECT_GE(panel->width(), panel->minimumSizeHint().width());
+  EXPECT_FALSE(scroll.horizontalScrollBar()->isVisible());
+  if (panel->height() > scroll.viewport()->height())
+    EXPECT_TRUE(scroll.verticalScrollBar()->isVisible());
+  BlockView* blocks = window.findChild<FillExplorerDock*>()->explorer()->blockView();
+  for (const int id : {1, blocks->blockLayout().count()})
+    EXPECT_TRUE(blocks->rect().contains(blocks->blockRect(id).toAlignedRect())) << "block " << id;
+}
+
+// Drags the separator between the canvas and the Fill dock by `dy`, as a mouse does.
+void dragSeparator(MainWindow& window, int dy) {
+  const QRect canvas = window.centralWidget()->geometry();
+  const QRect dock = window.findChild<QDockWidget*>(QStringLiteral("fillDock"))->geometry();
+  const QPoint from(canvas.center().x(), (canvas.bottom() + dock.top()) / 2);
+  QTest::mousePress(&window, Qt::LeftButton, {}, from);
+  for (int step = 1; step <= 4; ++step) {
+    QTest::mouseMove(&window, from + QPoint(0, dy * step / 4));
+    QTest::qWait(10);  // the window moves its separator on a timer after each move
+  }
+  QTest::mouseRelease(&window, Qt::LeftButton, {}, from + QPoint(0, dy));
+  QApplication::processEvents();
+}
+
+// #26: the splitter barely moved. Dragged down and up with the mouse, both sides follow it, and
+// the panel stays whole (at its minimum it scrolls; nothing is cut).
+TEST_F(DockRoom, TheFillDocksSplitterDragsBothWaysAndNothingIsCut) {
+  auto window = windowWith("fillDock", QSize(1600, 1000), "en");
+  QWidget* canvas = window->centralWidget();
+  auto* dock = window->findChild<QDockWidget*>(QStringLiteral("fillDock"));
+  QScrollArea* scroll = scrollOf(*window, "fillDock");
+  ASSERT_NE(scroll, nullptr);
+  expectNothingCut(*window, *scroll);
+  for (const int dy : {120, -300, 200}) {
+    SCOPED_TRACE("dragged by " + std::to_string(dy));
+    const int canvasBefore = canvas->height(), dockBefore = dock->height();
+    dragSeparator(*window, dy);
+    EXPECT_NEAR(canvas->height() - canvasBefore, dy, 8);
+    EXPECT_NEAR(dockBefore - dock->height(), dy, 8);
+    EXPECT_EQ(window->height(), 1000);
+    expectNothingCut(*window, *scroll);
+  }
+}
+
 // The paper's figure: six plots in three rows (X, Y, theta and their errors).
 QCustomPlot* trackingFigure(TrackingPanel& panel) {
   for (QCustomPlot* plot : panel.findChildren<QCustomPlot*>())
