@@ -24,10 +24,6 @@ class DockScrollArea : public QScrollArea {
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
-  // The contents' size for a viewport of `area`: the area, or the contents' minimum where that is
-  // larger (the minimum height at that width for a word-wrapping panel), within their maximum.
-  QSize contentsSizeFor(QSize area) const;
-
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
@@ -35,6 +31,9 @@ class DockScrollArea : public QScrollArea {
  private:
   void fitContents();
   QSize leastContentsSize() const;
+  // The contents' size for a viewport of `area`: the area, or the contents' minimum where that is
+  // larger (the minimum height at that width for a word-wrapping panel), within their maximum.
+  QSize contentsSizeFor(QSize area) const;
 
   QWidget* m_window;
 };
