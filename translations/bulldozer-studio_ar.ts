@@ -1733,12 +1733,12 @@ Kuffner and LaValle 2000.</source>
         <translation>وجد %1 من %2 من المخطِّطات مسارًا.</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
-        <translation>تغيّرت الخريطة أو البداية أو الهدف أو الروبوت: شغّل المقارنة مجددًا عليها.</translation>
+        <location line="+22"/>
+        <source>The map, start, goal or robot changed: the comparison is greyed until you Run again.</source>
+        <translation>تغيّرت الخريطة أو البداية أو الهدف أو الروبوت: تبقى المقارنة باهتة حتى تشغّلها مجددًا.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+58"/>
         <source>Cannot export %1: %2</source>
         <translation>تعذّر تصدير %1: %2</translation>
     </message>
@@ -1766,7 +1766,12 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+38"/>
+        <source>Out of date: the map, start, goal or robot changed since; run again</source>
+        <translation>قديمة: تغيّرت الخريطة أو البداية أو الهدف أو الروبوت منذ ذلك الحين؛ شغّلها مجددًا</translation>
+    </message>
+    <message>
+        <location line="+80"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>طول المسار ببكسلات الخريطة، كما تورده جداول البحث</translation>
     </message>
@@ -2149,7 +2154,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+215"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+34"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
@@ -2442,7 +2447,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+87"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>

@@ -1729,12 +1729,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1 von %2 Planern haben einen Pfad gefunden.</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
-        <translation>Karte, Start, Ziel oder Roboter wurden geändert: Klicken Sie erneut auf „Starten“, um darauf zu vergleichen.</translation>
+        <location line="+22"/>
+        <source>The map, start, goal or robot changed: the comparison is greyed until you Run again.</source>
+        <translation>Karte, Start, Ziel oder Roboter wurden geändert: Der Vergleich bleibt ausgegraut, bis Sie erneut auf „Starten“ klicken.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+58"/>
         <source>Cannot export %1: %2</source>
         <translation>%1 kann nicht exportiert werden: %2</translation>
     </message>
@@ -1762,7 +1762,12 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+91"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+38"/>
+        <source>Out of date: the map, start, goal or robot changed since; run again</source>
+        <translation>Veraltet: Karte, Start, Ziel oder Roboter haben sich seitdem geändert; erneut starten</translation>
+    </message>
+    <message>
+        <location line="+80"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>Pfadlänge in Kartenpixeln, wie in den Tabellen des Papers angegeben</translation>
     </message>
@@ -2140,7 +2145,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+215"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+67"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
@@ -2438,7 +2443,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+87"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>

@@ -5,16 +5,33 @@
 #include <QPainter>
 #include <QPolygonF>
 #include <algorithm>
+#include <cmath>
 
 namespace bd {
 
 namespace {
 
+// A stale path's colour: mostly the stale plan's grey (map_canvas_painting.cpp), with a fifth of
+// its own colour left so that the legend still tells the planners apart.
+QColor overlayColour(const OverlayPath& overlay) {
+  if (!overlay.stale)
+    return overlay.colour;
+  constexpr double kOwn = 0.2;
+  const QColor grey(128, 128, 128);
+  auto mix = [&](int own, int g) {
+    return static_cast<int>(std::lround(kOwn * own + (1 - kOwn) * g));
+  };
+  return QColor(mix(overlay.colour.red(), grey.red()), mix(overlay.colour.green(), grey.green()),
+                mix(overlay.colour.blue(), grey.blue()));
+}
+
 QPen overlayPen(const OverlayPath& overlay, double width) {
-  QPen pen(overlay.colour, width);
+  QPen pen(overlayColour(overlay), width);
   pen.setStyle(overlay.style);
-  pen.setCapStyle(Qt::RoundCap);
+  pen.setCapStyle(overlay.stale ? Qt::FlatCap : Qt::RoundCap);
   pen.setJoinStyle(Qt::RoundJoin);
+  if (overlay.stale)
+    pen.setDashPattern({3.0, 2.5});  // in pen widths, as the stale plan's
   return pen;
 }
 
@@ -25,7 +42,7 @@ void paintTrap(QPainter& painter, const OverlayPath& overlay, double scale) {
   painter.setPen(QPen(Qt::white, 5.0 / scale, Qt::SolidLine, Qt::RoundCap));
   painter.drawLine(c + QPointF(-t, -t), c + QPointF(t, t));
   painter.drawLine(c + QPointF(-t, t), c + QPointF(t, -t));
-  painter.setPen(QPen(overlay.colour, 3.0 / scale, Qt::SolidLine, Qt::RoundCap));
+  painter.setPen(QPen(overlayColour(overlay), 3.0 / scale, Qt::SolidLine, Qt::RoundCap));
   painter.drawLine(c + QPointF(-t, -t), c + QPointF(t, t));
   painter.drawLine(c + QPointF(-t, t), c + QPointF(t, -t));
 }
@@ -117,7 +134,7 @@ void paintOverlayLegend(QPainter& painter, const OverlayPaths& paths, const QRec
     const double x = box.left() + kPad;
     painter.setPen(overlayPen(overlay, 3.0));
     painter.drawLine(QPointF(x, y), QPointF(x + kSwatch, y));
-    painter.setPen(Qt::black);
+    painter.setPen(overlay.stale ? QColor(110, 110, 110) : QColor(Qt::black));
     painter.drawText(QRectF(x + kSwatch + kGap, y - rowHeight / 2, textWidth + 1, rowHeight),
                      Qt::AlignLeft | Qt::AlignVCenter, overlay.label);
     y += rowHeight;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Extra paths the canvas draws over the plan, each in its own colour and named in a legend (the
-// Compare dock's planners), with a cross where a potential-field method got trapped.
+// Compare dock's planners), with a cross where a potential-field method got trapped. A stale one
+// (planned on a map, start, goal or robot that has changed since) is drawn greyed and dashed, as
+// the stale plan is, until it is planned again.
 #pragma once
 
 #include <QColor>
@@ -18,6 +20,7 @@ struct OverlayPath {
   Qt::PenStyle style = Qt::SolidLine;
   Path path;                   // map pixels; may be empty (a planner that found none)
   std::optional<Point2> trap;  // Result::trap: drawn as a cross in the path's colour
+  bool stale = false;
 };
 
 using OverlayPaths = std::vector<OverlayPath>;

@@ -265,22 +265,46 @@ void ComparePanel::onFinished(bool cancelled) {
     showProgressText([] { return tr("Done"); });
     showStatus([ok, done] { return tr("%1 of %2 planners found a path.").arg(ok).arg(done); });
   }
+  if (m_stale)  // changed during the run
+    showStaleStatus();
   updateButtons();
   emit runFinished(cancelled);
 }
 
+// Issue #26: the comparison no longer belongs to the map: its paths are drawn stale (greyed,
+// dashed) and its rows greyed until it runs again, as the plan is; a map of another size holds
+// none of its paths, so they go.
 void ComparePanel::onDocumentChanged() {
-  if (m_model->rows().empty() || m_stale)
+  if (m_stale || (m_model->rows().empty() && !m_run->isRunning()))
     return;
   m_stale = true;
-  m_canvas->clearOverlayPaths();
-  showStatus(
-      [] { return tr("The map, start, goal or robot changed: Run again to compare on it."); });
+  m_model->setStale(true);
+  showOverlays();
+  showStaleStatus();
+}
+
+void ComparePanel::showStaleStatus() {
+  showStatus([] {
+    return tr(
+        "The map, start, goal or robot changed: the comparison is greyed until you Run "
+        "again.");
+  });
+}
+
+bool ComparePanel::plannedOnAnotherSize() const {
+  const OccupancyGrid& map = m_document->map();
+  for (const CompareRow& row : m_model->rows())
+    if (const auto& planned = row.response.problem.map)
+      if (planned->width() != map.width() || planned->height() != map.height())
+        return true;
+  return false;
 }
 
 void ComparePanel::showOverlays() {
-  if (m_stale)
+  if (m_stale && plannedOnAnotherSize()) {
+    m_canvas->clearOverlayPaths();
     return;
+  }
   OverlayPaths overlays;
   for (const CompareRow& row : m_model->rows()) {
     OverlayPath overlay;
@@ -292,6 +316,7 @@ void ComparePanel::showOverlays() {
     if (row.ok())
       overlay.path = row.result().path;
     overlay.trap = row.result().trap;
+    overlay.stale = m_stale;
     overlays.push_back(std::move(overlay));
   }
   m_canvas->setOverlayPaths(std::move(overlays));
@@ -361,8 +386,11 @@ void ComparePanel::showProgressText(std::function<QString()> text) {
 }
 
 void ComparePanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange)
+  if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
+    if (!m_model->rows().empty() && !m_run->isRunning())
+      showOverlays();  // the legend's labels in the new language
+  }
   QWidget::changeEvent(event);
 }
 

@@ -75,6 +75,8 @@ class ComparePanel : public QWidget {
   void onFinished(bool cancelled);
   void onDocumentChanged();
   void showOverlays();
+  bool plannedOnAnotherSize() const;  // the rows were planned on a map of another size
+  void showStaleStatus();
   void updateButtons();
   void exportCsvWithDialog();
   void exportFigureWithDialog();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "widgets/compare/compare_table_model.h"
 
+#include <QColor>
+#include <QFont>
 #include <QLocale>
 #include <cmath>
 
@@ -13,6 +15,7 @@ CompareTableModel::CompareTableModel(QObject* parent) : QAbstractTableModel(pare
 void CompareTableModel::setRows(std::vector<CompareRow> rows) {
   beginResetModel();
   m_rows = std::move(rows);
+  m_stale = false;
   endResetModel();
 }
 
@@ -21,6 +24,18 @@ void CompareTableModel::appendRow(CompareRow row) {
   beginInsertRows({}, at, at);
   m_rows.push_back(std::move(row));
   endInsertRows();
+}
+
+void CompareTableModel::setStale(bool stale) {
+  if (stale == m_stale)
+    return;
+  m_stale = stale;
+  if (!m_rows.empty())
+    emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+}
+
+QString CompareTableModel::staleNote() {
+  return tr("Out of date: the map, start, goal or robot changed since; run again");
 }
 
 int CompareTableModel::rowCount(const QModelIndex& parent) const {
@@ -62,8 +77,20 @@ QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
     return value(row, column);
   if (role == Qt::DecorationRole && column == Planner)
     return row.colour;
-  if (role == Qt::ToolTipRole && column == Status)
-    return row.ok() ? compareStatusText(PlanStatus::Success) : failureText(row.response);
+  if (m_stale && role == Qt::ForegroundRole)
+    return QColor(128, 128, 128);
+  if (m_stale && role == Qt::FontRole) {
+    QFont font;
+    font.setItalic(true);
+    return font;
+  }
+  if (m_stale && role == Qt::ToolTipRole && column != Status)
+    return staleNote();
+  if (role == Qt::ToolTipRole && column == Status) {
+    const QString status =
+        row.ok() ? compareStatusText(PlanStatus::Success) : failureText(row.response);
+    return m_stale ? staleNote() + QLatin1Char('\n') + status : status;
+  }
   if (role == Qt::TextAlignmentRole && column >= LengthPx)
     return QVariant(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole)

@@ -2,7 +2,9 @@
 // The comparison as a table: one row per planner run, the columns below (the CSV has the length
 // in metres too). DisplayRole is the text shown (two decimals, three for time and clearance, the
 // locale's separators), Qt::UserRole the exact value (a double, or an invalid QVariant where a
-// failed plan has no figure), ToolTipRole the full status sentence.
+// failed plan has no figure), ToolTipRole the full status sentence. Stale rows (issue #26: planned
+// on a map, start, goal or robot that has changed since) are greyed and italic, every cell's
+// tooltip saying to run again.
 #pragma once
 
 #include <QAbstractTableModel>
@@ -35,6 +37,11 @@ class CompareTableModel : public QAbstractTableModel {
   void setRows(std::vector<CompareRow> rows);
   void appendRow(CompareRow row);
   const std::vector<CompareRow>& rows() const { return m_rows; }
+  // Every row stale or not, those appended after too, until setRows.
+  void setStale(bool stale);
+  bool isStale() const { return m_stale; }
+  // The note a stale row's tooltip gives ("Out of date: ...; run again"), translated.
+  static QString staleNote();
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -48,6 +55,7 @@ class CompareTableModel : public QAbstractTableModel {
 
  private:
   std::vector<CompareRow> m_rows;
+  bool m_stale = false;
 };
 
 }  // namespace bd

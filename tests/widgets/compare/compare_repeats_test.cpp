@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Issue #26: Compare runs each planner once to warm up and then `repeats` times, and shows the
-// median time and the range of the timed runs; every planner of the dock has its own colour; the
-// comparison's paths go when the robot changes (they ran for another robot).
+// median time and the range of the timed runs; every planner of the dock has its own colour.
+// (A comparison that no longer belongs to the map: compare_stale_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -142,16 +142,6 @@ TEST_F(CompareRepeatsTest, EveryPlannerHasAClearlyDistinctColour) {  // #26
       rows[static_cast<std::size_t>(compareEntryIndex(*findCompareEntry("astar")))].colour;
   runToEnd({"astar"});
   EXPECT_EQ(m_panel->rows()[0].colour, astar);
-}
-
-TEST_F(CompareRepeatsTest, TheComparisonsPathsGoWhenTheRobotChanges) {  // #26
-  m_panel->setRepeats(1);
-  runToEnd({"apf", "astar"});
-  ASSERT_EQ(m_canvas->overlayPaths().size(), 2u);
-  m_doc.changeRobot(ParameterSet{{"robot-radius", "0.25"}});
-  EXPECT_TRUE(m_canvas->overlayPaths().empty());
-  EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("robot")))
-      << m_panel->statusText().toStdString();
 }
 
 }  // namespace
