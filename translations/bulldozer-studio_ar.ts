@@ -267,7 +267,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
         <source>Paper&apos;s ramp</source>
         <translation>منحدر البحث</translation>
     </message>
@@ -627,6 +627,54 @@ Default %1</source>
         <location line="-45"/>
         <source>%L1 px (%L2 m) in %L3 ms</source>
         <translation>%L1 بكسل (%L2 م) في %L3 مللي ثانية</translation>
+    </message>
+</context>
+<context>
+    <name>PlannerName</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <source>Bulldozer</source>
+        <translation>البلدوزر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fluid</source>
+        <translation>الموائع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive APF</source>
+        <translation>APF متكيّف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
     </message>
 </context>
 <context>
@@ -1092,7 +1140,7 @@ Kuffner and LaValle 2000.</source>
         <translation>تتعذّر الكتابة في %1: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+47"/>
         <source>Bulldozer (exact)</source>
         <translation>البلدوزر (دقيق)</translation>
     </message>
@@ -1100,46 +1148,6 @@ Kuffner and LaValle 2000.</source>
         <location line="+1"/>
         <source>Bulldozer (%1)</source>
         <translation>البلدوزر (%1)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>APF</source>
-        <translation>APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Adaptive APF</source>
-        <translation>APF متكيّف</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fluid</source>
-        <translation>الموائع</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>A*</source>
-        <translation>A*</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>PRM</source>
-        <translation>PRM</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT</source>
-        <translation>RRT</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT-Connect</source>
-        <translation>RRT-Connect</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT*</source>
-        <translation>RRT*</translation>
     </message>
     <message>
         <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
@@ -2792,7 +2800,7 @@ The previous file, if any, is unchanged.</source>
         <translation>المخطِّط</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>

@@ -267,7 +267,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
         <source>Paper&apos;s ramp</source>
         <translation>Paper-Rampe</translation>
     </message>
@@ -627,6 +627,54 @@ Standard %1</translation>
         <location line="+57"/>
         <source>Invalid parameters</source>
         <translation>Ungültige Parameter</translation>
+    </message>
+</context>
+<context>
+    <name>PlannerName</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <source>Bulldozer</source>
+        <translation>Bulldozer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fluid</source>
+        <translation>Fluid</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive APF</source>
+        <translation>Adaptives APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
     </message>
 </context>
 <context>
@@ -1092,7 +1140,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+47"/>
         <source>Bulldozer (exact)</source>
         <translation>Bulldozer (exakt)</translation>
     </message>
@@ -1100,46 +1148,6 @@ Kuffner und LaValle 2000.</translation>
         <location line="+1"/>
         <source>Bulldozer (%1)</source>
         <translation>Bulldozer (%1)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>APF</source>
-        <translation>APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Adaptive APF</source>
-        <translation>Adaptives APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fluid</source>
-        <translation>Fluid</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>A*</source>
-        <translation>A*</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>PRM</source>
-        <translation>PRM</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT</source>
-        <translation>RRT</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT-Connect</source>
-        <translation>RRT-Connect</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT*</source>
-        <translation>RRT*</translation>
     </message>
     <message>
         <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
@@ -2788,7 +2796,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Planer</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Point (the paper)</source>
         <translation>Punkt (wie im Paper)</translation>
     </message>

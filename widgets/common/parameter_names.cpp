@@ -12,6 +12,19 @@ struct Name {
   const char* text;  // context "ParameterName"
 };
 
+// Every registered planner (ParameterNames.EveryPlannerParameterAndChoiceIsNamed checks).
+const Name kPlanners[] = {
+    {"bulldozer", QT_TRANSLATE_NOOP("PlannerName", "Bulldozer")},
+    {"astar", QT_TRANSLATE_NOOP("PlannerName", "A*")},
+    {"fluid", QT_TRANSLATE_NOOP("PlannerName", "Fluid")},
+    {"apf", QT_TRANSLATE_NOOP("PlannerName", "APF")},
+    {"adaptive-apf", QT_TRANSLATE_NOOP("PlannerName", "Adaptive APF")},
+    {"prm", QT_TRANSLATE_NOOP("PlannerName", "PRM")},
+    {"rrt", QT_TRANSLATE_NOOP("PlannerName", "RRT")},
+    {"rrt-star", QT_TRANSLATE_NOOP("PlannerName", "RRT*")},
+    {"rrt-connect", QT_TRANSLATE_NOOP("PlannerName", "RRT-Connect")},
+};
+
 // Every parameter of every registered planner (ParameterNames.EveryParameterIsNamed checks).
 const Name kParameters[] = {
     {"block", QT_TRANSLATE_NOOP("ParameterName", "Block size")},
@@ -70,8 +83,9 @@ const Choice kChoices[] = {
     {"stages", "paper", QT_TRANSLATE_NOOP("ParameterChoice", "The paper's only")},
 };
 
-const Name* findParameter(const std::string& key) {
-  for (const Name& n : kParameters)
+template <std::size_t N>
+const Name* findName(const Name (&names)[N], const std::string& key) {
+  for (const Name& n : names)
     if (key == n.key)
       return &n;
   return nullptr;
@@ -86,8 +100,17 @@ const Choice* findChoice(const std::string& parameter, const std::string& value)
 
 }  // namespace
 
+QString plannerDisplayName(const std::string& planner) {
+  const Name* n = findName(kPlanners, planner);
+  return n ? QCoreApplication::translate("PlannerName", n->text) : QString::fromStdString(planner);
+}
+
+bool isListedPlanner(const std::string& planner) {
+  return findName(kPlanners, planner) != nullptr;
+}
+
 QString parameterDisplayName(const std::string& key) {
-  const Name* n = findParameter(key);
+  const Name* n = findName(kParameters, key);
   return n ? QCoreApplication::translate("ParameterName", n->text) : QString::fromStdString(key);
 }
 
@@ -98,7 +121,7 @@ QString choiceDisplayName(const std::string& parameter, const std::string& value
 }
 
 bool isListedParameter(const std::string& key) {
-  return findParameter(key) != nullptr;
+  return findName(kParameters, key) != nullptr;
 }
 
 bool isListedChoice(const std::string& parameter, const std::string& value) {

@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "widgets/common/parameter_names.h"
+
 namespace bd {
 
 namespace {
@@ -45,23 +47,7 @@ QString compareEntryLabel(const CompareEntry& entry) {
       return tr("Bulldozer (exact)");
     return tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
   }
-  if (entry.id == "apf")
-    return tr("APF");
-  if (entry.id == "adaptive-apf")
-    return tr("Adaptive APF");
-  if (entry.id == "fluid")
-    return tr("Fluid");
-  if (entry.id == "astar")
-    return tr("A*");
-  if (entry.id == "prm")
-    return tr("PRM");
-  if (entry.id == "rrt")
-    return tr("RRT");
-  if (entry.id == "rrt-connect")
-    return tr("RRT-Connect");
-  if (entry.id == "rrt-star")
-    return tr("RRT*");
-  return QString::fromStdString(entry.id);
+  return plannerDisplayName(entry.plannerName);
 }
 
 ParameterSet compareParameters(const CompareEntry& entry, const ParameterSpecs& specs,

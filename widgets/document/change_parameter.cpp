@@ -35,7 +35,7 @@ ChangeParameter::ChangeParameter(MapDocument* document, std::string plannerName,
       m_new(std::move(parameters)) {
   setTextFn([planner = m_newPlanner] {
     return QCoreApplication::translate("Undo Commands", "Change Planner to %1")
-        .arg(QString::fromStdString(planner));
+        .arg(plannerDisplayName(planner));
   });
 }
 

@@ -68,7 +68,7 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   m_planner = new QComboBox(this);
   m_planner->setObjectName(QStringLiteral("plannerSelector"));
   for (const auto& name : plannerNames())
-    m_planner->addItem(text(name), text(name));
+    m_planner->addItem(plannerDisplayName(name), text(name));
   auto* plannerLabel = new QLabel(this);
   top->addRow(plannerLabel, m_planner);
   m_robot = new QComboBox(this);
@@ -92,6 +92,9 @@ ParametersPanel::ParametersPanel(MapDocument* document, QWidget* parent)
   auto* reset = new QPushButton(this);
   m_texts.bind([this, plannerLabel, robotLabel, reset] {
     plannerLabel->setText(tr("Planner"));
+    for (int i = 0; i < m_planner->count(); ++i)
+      m_planner->setItemText(i,
+                             plannerDisplayName(m_planner->itemData(i).toString().toStdString()));
     robotLabel->setText(tr("Robot"));
     m_robot->setItemText(m_robot->findData(QStringLiteral("point")), tr("Point (the paper)"));
     if (const int p3dx = m_robot->findData(QStringLiteral("p3dx")); p3dx >= 0)
@@ -128,7 +131,7 @@ void ParametersPanel::rebuild() {
   m_specs.clear();
   const int index = m_planner->findData(text(m_shownPlanner));
   if (index < 0 && !m_shownPlanner.empty())
-    m_planner->addItem(text(m_shownPlanner), text(m_shownPlanner));
+    m_planner->addItem(plannerDisplayName(m_shownPlanner), text(m_shownPlanner));
   m_planner->setCurrentIndex(m_planner->findData(text(m_shownPlanner)));
   if (auto planner = makePlanner(m_shownPlanner)) {
     m_planner->setToolTip(plannerText(planner->description()));

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Issue #26: every parameter and every choice of every registered planner has a name for the
+// Issue #26: every registered planner, each of its parameters and their choices have a name for the
 // user (translated like the window's own strings), so none is shown as its bare key.
 #include "widgets/common/parameter_names.h"
 
@@ -10,9 +10,10 @@
 namespace bd {
 namespace {
 
-TEST(ParameterNames, EveryParameterAndEveryChoiceIsNamed) {
+TEST(ParameterNames, EveryPlannerParameterAndChoiceIsNamed) {
   int parameters = 0, choices = 0;
   for (const std::string& name : plannerNames()) {
+    EXPECT_TRUE(isListedPlanner(name)) << name;
     auto planner = makePlanner(name);
     ASSERT_NE(planner, nullptr) << name;
     for (const ParameterSpec& spec : planner->parameters()) {
@@ -28,6 +29,7 @@ TEST(ParameterNames, EveryParameterAndEveryChoiceIsNamed) {
   EXPECT_GT(choices, 8);
   EXPECT_EQ(parameterDisplayName("block"), QStringLiteral("Block size"));
   EXPECT_EQ(choiceDisplayName("optimizer", "gwo"), QStringLiteral("GWO (grey wolves)"));
+  EXPECT_EQ(plannerDisplayName("astar"), QStringLiteral("A*"));
   EXPECT_EQ(parameterDisplayName("no-such"), QStringLiteral("no-such"));  // a key is shown as is
 }
 

@@ -270,6 +270,23 @@ TEST_F(LanguageTest, TheCompareLegendIsTranslated) {
   EXPECT_EQ(compareStatusText(PlanStatus::NoPath), QStringLiteral("Kein Pfad"));
 }
 
+// Issue #26: "Change Planner to %1" names the planner as the window does ("A*", "Adaptive APF"),
+// not by its key ("astar"), in the language of the moment.
+TEST_F(LanguageTest, ThePlannersUndoTextNamesItAndFollowsTheLanguage) {
+  auto* undo = m_window->findChild<QAction*>(QStringLiteral("undo"));
+  ASSERT_NE(undo, nullptr);
+  m_window->document()->changePlanner("astar", {});
+  EXPECT_EQ(undo->text().toStdString(), "&Undo Change Planner to A*");
+  m_window->document()->changePlanner("adaptive-apf", {});
+  EXPECT_EQ(undo->text().toStdString(), "&Undo Change Planner to Adaptive APF");
+  choose(QStringLiteral("de"));
+  EXPECT_EQ(undo->text().toStdString(), "&Rückgängig Planer zu Adaptives APF wechseln");
+  auto* selector = m_window->findChild<QComboBox*>(QStringLiteral("plannerSelector"));
+  ASSERT_NE(selector, nullptr);
+  EXPECT_EQ(selector->currentText().toStdString(), "Adaptives APF");
+  EXPECT_EQ(selector->currentData().toString(), QStringLiteral("adaptive-apf"));  // the key kept
+}
+
 // Numbers shown to a person follow the language: Arabic-Indic digits in the zoom percentage.
 TEST_F(LanguageTest, NumbersFollowTheLanguage) {
   auto zoomText = [this] {

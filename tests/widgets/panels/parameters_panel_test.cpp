@@ -9,6 +9,7 @@
 #include <QSpinBox>
 
 #include "planner/registry/planner_registry.h"
+#include "widgets/common/parameter_names.h"
 #include "widgets/document/map_document.h"
 
 namespace bd {
@@ -88,12 +89,13 @@ TEST(ParametersPanel, ChoosingAnotherPlannerRebuildsTheEditorsAndIsUndoable) {
   ASSERT_NE(selector, nullptr);
   EXPECT_EQ(selector->count(), static_cast<int>(names.size()));
   doc.changePlanner(names[1], {});
-  EXPECT_EQ(selector->currentText().toStdString(), names[1]);
+  EXPECT_EQ(selector->currentData().toString().toStdString(), names[1]);
+  EXPECT_EQ(selector->currentText(), plannerDisplayName(names[1]));  // "A*", not "astar" (#26)
   for (const auto& spec : makePlanner(names[1])->parameters())
     EXPECT_NE(panel.editor(spec.name), nullptr);
   doc.undoStack()->undo();
   EXPECT_EQ(doc.plannerName(), names[0]);
-  EXPECT_EQ(selector->currentText().toStdString(), names[0]);
+  EXPECT_EQ(selector->currentData().toString().toStdString(), names[0]);
 }
 
 // Issue #11: the Robot selector sets the radius and the clearance in one undoable step, and shows
