@@ -102,7 +102,7 @@
     <message>
         <location line="+11"/>
         <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
-        <translation>الكتلة %1 (%2) -&gt; الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
+        <translation>من الكتلة %1 (%2) إلى الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -137,7 +137,7 @@
     <message>
         <location line="+7"/>
         <source>Detour %1 of %2, %3 -&gt; %4</source>
-        <translation>التحويلة %1 من %2، %3 -&gt; %4</translation>
+        <translation>التحويلة %1 من %2، من %3 إلى %4</translation>
     </message>
     <message>
         <location line="+6"/>

@@ -5,6 +5,7 @@
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLocale>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStyle>
@@ -275,10 +276,12 @@ void FillStepper::refresh() {
   m_play->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   if (const auto c = constructionStep()) {
+    QLocale locale;  // the language's digits (Arabic-Indic in Arabic), as the step's own text
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
     m_label->setText(tr("Path step %1 of %2: %3")
-                         .arg(k - fillStepCount())
-                         .arg(m_steps.size())
-                         .arg(describeConstructionStep(*m_construction, *c, m_layout)));
+                         .arg(locale.toString(k - fillStepCount()),
+                              locale.toString(static_cast<qlonglong>(m_steps.size())),
+                              describeConstructionStep(*m_construction, *c, m_layout)));
     return;
   }
   const FillEvent* event = m_cursor.event(m_cursor.step());

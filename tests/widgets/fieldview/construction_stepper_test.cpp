@@ -4,6 +4,7 @@
 // path after a drop), and stepping back restores what the earlier step showed.
 #include <gtest/gtest.h>
 
+#include <QRegularExpression>
 #include <QTabWidget>
 #include <algorithm>
 
@@ -17,6 +18,7 @@
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"
 #include "widgets/fieldview/path_construction_view.h"
+#include "widgets/mainwindow/translation.h"
 
 namespace bd {
 namespace {
@@ -52,6 +54,21 @@ TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
   EXPECT_EQ(stepper.values(), testing::replay(scene.blockValues, scene.fill.trace, 12));
   stepper.back();
   EXPECT_TRUE(stepper.text().startsWith(QStringLiteral("Step 12 of 12")));
+}
+
+// Issue #26: in Arabic the path step's number and count are in the language's digits too, and
+// the descent says "from block ... to block ..." in words, not with an arrow.
+TEST(ConstructionStepper, ArabicPathStepsUseArabicDigitsAndNoArrow) {
+  const FillScene scene = sceneWithConstruction();
+  FillStepper stepper;
+  stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
+  setLanguage(QStringLiteral("ar"));
+  stepper.setStep(stepOf(scene, 0));
+  const QString text = stepper.text();
+  setLanguage(QStringLiteral("en"));
+  EXPECT_FALSE(text.contains(QRegularExpression(QStringLiteral("[0-9]")))) << text.toStdString();
+  EXPECT_FALSE(text.contains(QStringLiteral("->"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("\u0625\u0644\u0649"))) << text.toStdString();  // "إلى"
 }
 
 TEST(ConstructionStepper, WithoutARecordOnlyTheFillIsStepped) {
