@@ -80,11 +80,82 @@
     </message>
 </context>
 <context>
+    <name>CompareCsv</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+65"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>تتعذّر الكتابة في %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CompareEntry</name>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+49"/>
+        <source>Bulldozer (exact)</source>
+        <translation>البلدوزر (دقيق)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>البلدوزر (%1)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
         <source>Planner comparison</source>
         <translation>مقارنة المخطِّطات</translation>
+    </message>
+</context>
+<context>
+    <name>CompareRow</name>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+58"/>
+        <source>Success</source>
+        <translation>نجاح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>لا يوجد مسار</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>البداية غير صالحة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>الهدف غير صالح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>محاصَر</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>ضيّق جدًا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>انتهت المهلة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>أُلغي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>معاملات غير صالحة</translation>
     </message>
 </context>
 <context>
@@ -254,6 +325,29 @@
         <location line="+4"/>
         <source>, clearance %1 m</source>
         <translation>، الخلوص %1 م</translation>
+    </message>
+</context>
+<context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
+        <source>could not encode the PNG image</source>
+        <translation>تعذّر ترميز صورة PNG</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>الشكل فارغ (0 × 0 بكسل)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -987,6 +1081,19 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>RobotFixes</name>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+38"/>
+        <source>Robot: Point</source>
+        <translation>الروبوت: نقطة</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>روبوت أصغر: نصف القطر %1 م</translation>
+    </message>
+</context>
+<context>
     <name>TraceCursor</name>
     <message>
         <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
@@ -1128,101 +1235,6 @@ Kuffner and LaValle 2000.</source>
         <location line="+10"/>
         <source>Export View...</source>
         <translation>تصدير العرض...</translation>
-    </message>
-</context>
-<context>
-    <name>bd</name>
-    <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
-        <location line="+5"/>
-        <location line="+3"/>
-        <source>cannot write %1: %2</source>
-        <translation>تتعذّر الكتابة في %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+47"/>
-        <source>Bulldozer (exact)</source>
-        <translation>البلدوزر (دقيق)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bulldozer (%1)</source>
-        <translation>البلدوزر (%1)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
-        <source>Success</source>
-        <translation>نجاح</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>No path</source>
-        <translation>لا يوجد مسار</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Start invalid</source>
-        <translation>البداية غير صالحة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Goal invalid</source>
-        <translation>الهدف غير صالح</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trapped</source>
-        <translation>محاصَر</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Too narrow</source>
-        <translation>ضيّق جدًا</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Timed out</source>
-        <translation>انتهت المهلة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Cancelled</source>
-        <translation>أُلغي</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid parameters</source>
-        <translation>معاملات غير صالحة</translation>
-    </message>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
-        <source>could not encode the PNG image</source>
-        <translation>تعذّر ترميز صورة PNG</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the figure is empty (0 x 0 pixels)</source>
-        <translation>الشكل فارغ (0 × 0 بكسل)</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
-        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
-        <source>Robot: Point</source>
-        <translation>الروبوت: نقطة</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Smaller robot: radius %1 m</source>
-        <translation>روبوت أصغر: نصف القطر %1 م</translation>
     </message>
 </context>
 <context>
@@ -2089,7 +2101,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+37"/>
         <source>First step: before the fill</source>
         <translation>الخطوة الأولى: قبل الردم</translation>
     </message>
@@ -2136,12 +2148,12 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>سرعة المرور على الخطوات عند التشغيل</translation>
     </message>
     <message>
-        <location line="+215"/>
+        <location line="+217"/>
         <source>Path step %1 of %2: %3</source>
         <translation>خطوة المسار %1 من %2: %3</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-218"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
     </message>

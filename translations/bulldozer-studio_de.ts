@@ -80,11 +80,82 @@
     </message>
 </context>
 <context>
+    <name>CompareCsv</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+65"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CompareEntry</name>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+49"/>
+        <source>Bulldozer (exact)</source>
+        <translation>Bulldozer (exakt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>Bulldozer (%1)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
         <source>Planner comparison</source>
         <translation>Planervergleich</translation>
+    </message>
+</context>
+<context>
+    <name>CompareRow</name>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+58"/>
+        <source>Success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>Kein Pfad</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>Start ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>Ziel ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>Gefangen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>Zu eng</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>Ungültige Parameter</translation>
     </message>
 </context>
 <context>
@@ -254,6 +325,29 @@
         <location line="+4"/>
         <source>, clearance %1 m</source>
         <translation>, Abstand %1 m</translation>
+    </message>
+</context>
+<context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
+        <source>could not encode the PNG image</source>
+        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>die Abbildung ist leer (0 x 0 Pixel)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -987,6 +1081,19 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>RobotFixes</name>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+38"/>
+        <source>Robot: Point</source>
+        <translation>Roboter: Punkt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>Kleinerer Roboter: Radius %1 m</translation>
+    </message>
+</context>
+<context>
     <name>TraceCursor</name>
     <message>
         <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
@@ -1128,101 +1235,6 @@ Kuffner und LaValle 2000.</translation>
         <location line="+10"/>
         <source>Export View...</source>
         <translation>Ansicht exportieren...</translation>
-    </message>
-</context>
-<context>
-    <name>bd</name>
-    <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
-        <location line="+5"/>
-        <location line="+3"/>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+47"/>
-        <source>Bulldozer (exact)</source>
-        <translation>Bulldozer (exakt)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bulldozer (%1)</source>
-        <translation>Bulldozer (%1)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
-        <source>Success</source>
-        <translation>Erfolg</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>No path</source>
-        <translation>Kein Pfad</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Start invalid</source>
-        <translation>Start ungültig</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Goal invalid</source>
-        <translation>Ziel ungültig</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trapped</source>
-        <translation>Gefangen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Too narrow</source>
-        <translation>Zu eng</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Timed out</source>
-        <translation>Zeitüberschreitung</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Cancelled</source>
-        <translation>Abgebrochen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid parameters</source>
-        <translation>Ungültige Parameter</translation>
-    </message>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
-        <source>could not encode the PNG image</source>
-        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the figure is empty (0 x 0 pixels)</source>
-        <translation>die Abbildung ist leer (0 x 0 Pixel)</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
-        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
-        <source>Robot: Point</source>
-        <translation>Roboter: Punkt</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Smaller robot: radius %1 m</source>
-        <translation>Kleinerer Roboter: Radius %1 m</translation>
     </message>
 </context>
 <context>
@@ -2085,7 +2097,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+37"/>
         <source>First step: before the fill</source>
         <translation>Erster Schritt: vor dem Auffüllen</translation>
     </message>
@@ -2132,12 +2144,12 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
     </message>
     <message>
-        <location line="+215"/>
+        <location line="+217"/>
         <source>Path step %1 of %2: %3</source>
         <translation>Pfadschritt %1 von %2: %3</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-218"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>

@@ -10,6 +10,12 @@ namespace bd {
 
 namespace {
 
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(CompareCsv)
+};
+
 QString number(double v) {
   if (std::isinf(v))
     return v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
@@ -54,18 +60,17 @@ QString compareCsv(const std::vector<CompareRow>& rows) {
 }
 
 QString saveCompareCsv(const std::vector<CompareRow>& rows, const QString& file) {
-  const auto tr = [](const char* text) { return QCoreApplication::translate("CompareCsv", text); };
   QSaveFile out(file);
   if (!out.open(QIODevice::WriteOnly | QIODevice::Text))
-    return tr("cannot write %1: %2").arg(file, out.errorString());
+    return Text::tr("cannot write %1: %2").arg(file, out.errorString());
   const QByteArray bytes = compareCsv(rows).toUtf8();
   if (out.write(bytes) != bytes.size()) {
     const QString problem = out.errorString();
     out.cancelWriting();
-    return tr("cannot write %1: %2").arg(file, problem);
+    return Text::tr("cannot write %1: %2").arg(file, problem);
   }
   if (!out.commit())
-    return tr("cannot write %1: %2").arg(file, out.errorString());
+    return Text::tr("cannot write %1: %2").arg(file, out.errorString());
   return {};
 }
 

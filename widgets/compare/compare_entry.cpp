@@ -9,9 +9,11 @@ namespace bd {
 
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("CompareEntry", text);
-}
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(CompareEntry)
+};
 
 }  // namespace
 
@@ -44,8 +46,8 @@ const CompareEntry* findCompareEntry(const std::string& id) {
 QString compareEntryLabel(const CompareEntry& entry) {
   if (entry.plannerName == "bulldozer") {
     if (entry.optimizer == "exact")
-      return tr("Bulldozer (exact)");
-    return tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
+      return Text::tr("Bulldozer (exact)");
+    return Text::tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
   }
   return plannerDisplayName(entry.plannerName);
 }

@@ -8,6 +8,16 @@
 
 namespace bd {
 
+namespace {
+
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(CompareRow)
+};
+
+}  // namespace
+
 CompareRow makeCompareRow(const CompareEntry& entry, const PlanResponse& response,
                           const ClearanceField& clearance, int index) {
   CompareRow row;
@@ -43,26 +53,25 @@ double CompareRow::maxMs() const {
 }
 
 QString compareStatusText(PlanStatus status) {
-  const auto tr = [](const char* text) { return QCoreApplication::translate("CompareRow", text); };
   switch (status) {
     case PlanStatus::Success:
-      return tr("Success");
+      return Text::tr("Success");
     case PlanStatus::NoPath:
-      return tr("No path");
+      return Text::tr("No path");
     case PlanStatus::StartInvalid:
-      return tr("Start invalid");
+      return Text::tr("Start invalid");
     case PlanStatus::GoalInvalid:
-      return tr("Goal invalid");
+      return Text::tr("Goal invalid");
     case PlanStatus::LocalMinimum:
-      return tr("Trapped");
+      return Text::tr("Trapped");
     case PlanStatus::TooNarrow:
-      return tr("Too narrow");
+      return Text::tr("Too narrow");
     case PlanStatus::Timeout:
-      return tr("Timed out");
+      return Text::tr("Timed out");
     case PlanStatus::Cancelled:
-      return tr("Cancelled");
+      return Text::tr("Cancelled");
     case PlanStatus::InvalidParameters:
-      return tr("Invalid parameters");
+      return Text::tr("Invalid parameters");
   }
   return {};
 }

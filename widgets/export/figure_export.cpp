@@ -14,7 +14,11 @@ namespace bd {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("FigureExport", text); }
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(FigureExport)
+};
 
 QString writePng(const FigurePainter& paint, QSize size, QSaveFile& out) {
   QImage image(size, QImage::Format_ARGB32_Premultiplied);
@@ -24,7 +28,7 @@ QString writePng(const FigurePainter& paint, QSize size, QSaveFile& out) {
     paint(painter, QRectF(QPointF(0, 0), QSizeF(size)));
   }
   if (!image.save(&out, "PNG"))
-    return tr("could not encode the PNG image");
+    return Text::tr("could not encode the PNG image");
   return {};
 }
 
@@ -55,9 +59,9 @@ QString exportFigure(const FigurePainter& paint, QSize size, const QString& file
   const QString suffix = QFileInfo(file).suffix().toLower();
   if (suffix != QLatin1String("png") && suffix != QLatin1String("svg") &&
       suffix != QLatin1String("pdf"))
-    return tr("unknown image format '.%1' (use .png, .svg or .pdf)").arg(suffix);
+    return Text::tr("unknown image format '.%1' (use .png, .svg or .pdf)").arg(suffix);
   if (size.isEmpty())
-    return tr("the figure is empty (0 x 0 pixels)");
+    return Text::tr("the figure is empty (0 x 0 pixels)");
   QSaveFile out(file);
   if (!out.open(QIODevice::WriteOnly))
     return out.errorString();
@@ -88,7 +92,7 @@ QString exportWidgetFigure(QWidget& widget, const QString& file, const QString& 
 }
 
 QString figureFileFilter() {
-  return tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
+  return Text::tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
 }
 
 }  // namespace bd

@@ -18,19 +18,13 @@ namespace {
 // - Arabic is written joined: an underlined mnemonic letter ("&") breaks the joining of the
 //   letters around it, so Arabic menus and buttons have none: the '&' marks are dropped from every
 //   text (the application's and Qt's own: "&OK").
-// - lupdate files the strings of a helper `tr()` outside a class (compare_entry.cpp's, ...) under
-//   the namespace ("bd"), while the helper asks under its own context ("CompareEntry"): a text
-//   missing from the context asked is looked up under "bd" too (the application's own only).
 class Translator : public QTranslator {
  public:
-  Translator(bool mnemonics, bool namespaceContext)
-      : m_mnemonics(mnemonics), m_namespaceContext(namespaceContext) {}
+  explicit Translator(bool mnemonics) : m_mnemonics(mnemonics) {}
 
   QString translate(const char* context, const char* sourceText, const char* disambiguation,
                     int n) const override {
     QString text = QTranslator::translate(context, sourceText, disambiguation, n);
-    if (text.isEmpty() && m_namespaceContext && context && qstrcmp(context, "bd") != 0)
-      text = QTranslator::translate("bd", sourceText, disambiguation, n);
     // A lone '&' marks the mnemonic; "&&", a literal '&', stays as the widget expects it.
     if (!m_mnemonics && text.contains(QLatin1Char('&')))
       text.remove(QRegularExpression(QStringLiteral("&(?!&)(?<!&&)")));
@@ -39,7 +33,6 @@ class Translator : public QTranslator {
 
  private:
   bool m_mnemonics;
-  bool m_namespaceContext;
 };
 
 bool hasMnemonics(const QString& language) {
@@ -82,12 +75,12 @@ bool installTranslation(QCoreApplication& app, const QLocale& locale) {
   const QString language = resolveLanguage(locale.name());
   if (language == QLatin1String("en"))
     return false;
-  auto own = std::make_unique<Translator>(hasMnemonics(language), true);
+  auto own = std::make_unique<Translator>(hasMnemonics(language));
   if (!own->load(QStringLiteral(":/i18n/bulldozer-studio_") + language))
     return false;
   // Qt's own strings (the buttons of standard dialogs, "Ctrl" in shortcuts): missing is no error,
   // the application's translation still applies.
-  auto qt = std::make_unique<Translator>(hasMnemonics(language), false);
+  auto qt = std::make_unique<Translator>(hasMnemonics(language));
   if (qt->load(QStringLiteral("qtbase_") + language,
                QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     app.installTranslator(qt.get());

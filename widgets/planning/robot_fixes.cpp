@@ -10,6 +10,16 @@
 
 namespace bd {
 
+namespace {
+
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(RobotFixes)
+};
+
+}  // namespace
+
 double radiusThatPasses(double widthMetres, double resolution) {
   const double radius = (widthMetres - resolution) / 2.0;
   return radius > 0.0 ? std::floor(radius * 100.0 + 1e-9) / 100.0 : 0.0;
@@ -21,12 +31,11 @@ std::vector<RobotFix> tooNarrowFixes(const PlanResponse& response, const Paramet
   if (result.status != PlanStatus::TooNarrow || !result.narrowest || !response.problem.map ||
       !findSpec(specs, "robot-radius"))
     return {};
-  const auto tr = [](const char* text) { return QCoreApplication::translate("RobotFixes", text); };
   std::vector<RobotFix> fixes;
   RobotFix point;
   point.parameters = parameters;
   applyRobot(RobotProfile{}, specs, point.parameters);  // radius and clearance 0
-  point.label = tr("Robot: Point");
+  point.label = Text::tr("Robot: Point");
   fixes.push_back(std::move(point));
   const double resolution = response.problem.map->resolution();
   const double radius = radiusThatPasses(result.narrowest->widthPx * resolution, resolution);
@@ -35,7 +44,7 @@ std::vector<RobotFix> tooNarrowFixes(const PlanResponse& response, const Paramet
     smaller.parameters = parameters;
     smaller.parameters.set("robot-radius", QString::number(radius, 'f', 2).toStdString());
     const QString metres = QLocale().toString(radius, 'f', 2);
-    smaller.label = tr("Smaller robot: radius %1 m").arg(metres);
+    smaller.label = Text::tr("Smaller robot: radius %1 m").arg(metres);
     fixes.push_back(std::move(smaller));
   }
   return fixes;

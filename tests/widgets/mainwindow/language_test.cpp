@@ -21,6 +21,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <memory>
@@ -30,6 +31,8 @@
 #include "widgets/canvas/map_canvas.h"
 #include "widgets/compare/compare_entry.h"
 #include "widgets/compare/compare_row.h"
+#include "widgets/compare/compare_table_model.h"
+#include "widgets/export/figure_export.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translation.h"
@@ -258,16 +261,29 @@ TEST_F(LanguageTest, GermanParametersShowTranslatedNamesAndKeepTheKeys) {
   EXPECT_EQ(m_window->document()->parameters().raw("fill").value_or(""), "flood");
 }
 
-// Issue #26: the compare legend and the result words are translated: their helper tr() asks in
-// its own context ("CompareEntry", "CompareRow") what lupdate filed under the namespace.
-TEST_F(LanguageTest, TheCompareLegendIsTranslated) {
+// Issue #26: the compare dock's table headers, legend and result words are translated: the
+// helpers outside a class ask under their own context ("CompareEntry", "CompareRow",
+// "FigureExport"), the one lupdate files them under (no fallback to the namespace's).
+TEST_F(LanguageTest, TheCompareHeadersLegendAndResultWordsAreTranslated) {
+  auto* table = m_window->findChild<QTableView*>(QStringLiteral("compareTable"));
+  ASSERT_NE(table, nullptr);
+  auto header = [table](int column) {
+    return table->model()->headerData(column, Qt::Horizontal).toString().toStdString();
+  };
   CompareEntry adaptive;
   adaptive.id = "adaptive-apf";
   adaptive.plannerName = "adaptive-apf";
-  ASSERT_EQ(compareEntryLabel(adaptive), QStringLiteral("Adaptive APF"));
+  ASSERT_EQ(header(CompareTableModel::Planner), "Planner");
+  ASSERT_EQ(compareEntryLabel(adaptive).toStdString(), "Adaptive APF");
   choose(QStringLiteral("de"));
-  EXPECT_EQ(compareEntryLabel(adaptive), QStringLiteral("Adaptives APF"));
-  EXPECT_EQ(compareStatusText(PlanStatus::NoPath), QStringLiteral("Kein Pfad"));
+  EXPECT_EQ(header(CompareTableModel::Planner), "Planer");
+  EXPECT_EQ(header(CompareTableModel::LengthPx), "Länge (px)");
+  EXPECT_EQ(compareEntryLabel(adaptive).toStdString(), "Adaptives APF");
+  EXPECT_EQ(compareEntryLabel(*findCompareEntry("bulldozer-exact")).toStdString(),
+            "Bulldozer (exakt)");
+  EXPECT_EQ(compareStatusText(PlanStatus::NoPath).toStdString(), "Kein Pfad");
+  EXPECT_TRUE(figureFileFilter().startsWith(QStringLiteral("PNG-Bild")))
+      << figureFileFilter().toStdString();
 }
 
 // Issue #26: "Change Planner to %1" names the planner as the window does ("A*", "Adaptive APF"),
