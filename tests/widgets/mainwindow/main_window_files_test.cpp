@@ -19,10 +19,14 @@
 #include <QTest>
 #include <QUrl>
 
+#include "planner/registry/planner_registry.h"
+#include "planner/tracking/robot_profile.h"
+#include "tests/support/build_tree_qt.h"
 #include "tests/widgets/fake_planner.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"
 #include "widgets/canvas/map_canvas.h"
+#include "widgets/document/document_robot.h"
 #include "widgets/document/map_document.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/common/prompter.h"
@@ -75,6 +79,39 @@ TEST_F(FilesTest, SaveThenOpenRoundTripsMapStartGoalAndParameters) {
   EXPECT_EQ(b->parameters(), (ParameterSet{{"block", "6"}}));
   EXPECT_FALSE(b->isModified());
   EXPECT_EQ(b->undoStack()->count(), 0);
+}
+
+// Issue #26: a scenario writes the robot as its parameters (robot-radius, clearance), not as the
+// map's `robot:` key. map3 (made for the point robot) saved as a scenario and opened again by a
+// window using the Pioneer 3-DX still plans for the point robot; the Pioneer chosen on map3
+// before saving is the robot the reopened scenario has (map3's `robot:` does not come back).
+TEST_F(FilesTest, AScenarioSavedFromMap3OpensAgainWithTheRobotItWasSavedWith) {
+  auto realPlanners = [this] {
+    MainWindow::Options o = test::windowOptions(m_prompter, file(QStringLiteral("recovery")));
+    o.plannerFactory = {};  // the registry's planners, with the window's Pioneer 3-DX
+    return std::make_unique<MainWindow>(o);
+  };
+  auto window = realPlanners();
+  ASSERT_EQ(robotKey(documentRobot(*window->document())), QStringLiteral("p3dx"));
+  ASSERT_TRUE(window->openFile(test::qSourcePath("maps/map3.yaml")))
+      << m_prompter.errors.join('\n').toStdString();
+  ASSERT_EQ(robotKey(documentRobot(*window->document())), QStringLiteral("point"));
+  ASSERT_TRUE(window->saveTo(file("map3_point.yaml"))) << m_prompter.errors.join('\n').toStdString();
+
+  auto reopened = realPlanners();
+  ASSERT_TRUE(reopened->openFile(file("map3_point.yaml")))
+      << m_prompter.errors.join('\n').toStdString();
+  EXPECT_EQ(robotKey(documentRobot(*reopened->document())), QStringLiteral("point"));
+  EXPECT_EQ(reopened->document()->parameters(), window->document()->parameters());
+
+  ParameterSet pioneer = window->document()->parameters();
+  applyRobot(*findRobotProfile("p3dx"), makePlanner("bulldozer")->parameters(), pioneer);
+  window->document()->changeRobot(pioneer);
+  ASSERT_TRUE(window->saveTo(file("map3_p3dx.yaml"))) << m_prompter.errors.join('\n').toStdString();
+  ASSERT_TRUE(reopened->openFile(file("map3_p3dx.yaml")))
+      << m_prompter.errors.join('\n').toStdString();
+  EXPECT_EQ(robotKey(documentRobot(*reopened->document())), QStringLiteral("p3dx"));
+  EXPECT_EQ(reopened->document()->parameters(), pioneer);
 }
 
 TEST_F(FilesTest, AFailedSaveLeavesTheOldFileIntactAndTheDocumentModified) {
