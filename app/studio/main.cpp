@@ -145,18 +145,12 @@ int main(int argc, char* argv[]) {
     bd::ScreenshotRequest request;
     request.out = parser.value(o.screenshot);
     request.size = parser.value(o.size);
-    if (parser.isSet(o.dock))
-      request.dock = parser.value(o.dock);
-    if (parser.isSet(o.tab))
-      request.tab = parser.value(o.tab);
-    if (parser.isSet(o.step))
-      request.step = parser.value(o.step);
-    if (parser.isSet(o.exportAnimation))
-      request.animation = parser.value(o.exportAnimation);
-    if (parser.isSet(o.steps))
-      request.steps = parser.value(o.steps);
-    if (parser.isSet(o.fps))
-      request.fps = parser.value(o.fps);
+    request.dock = bd::optionalValue(parser, o.dock);
+    request.tab = bd::optionalValue(parser, o.tab);
+    request.step = bd::optionalValue(parser, o.step);
+    request.animation = bd::optionalValue(parser, o.exportAnimation);
+    request.steps = bd::optionalValue(parser, o.steps);
+    request.fps = bd::optionalValue(parser, o.fps);
     if (parser.isSet(o.connectTo))
       request.link = link;
     return bd::takeScreenshot(window, request);

@@ -4,6 +4,8 @@
 
 #include <QCommandLineOption>
 #include <QCommandLineParser>
+#include <QString>
+#include <optional>
 
 namespace bd {
 
@@ -101,5 +103,11 @@ struct StudioOptions {
     parser.addOption(restoreTo);
   }
 };
+
+// The option's value when it was given, else nothing.
+inline std::optional<QString> optionalValue(const QCommandLineParser& parser,
+                                            const QCommandLineOption& option) {
+  return parser.isSet(option) ? std::optional<QString>(parser.value(option)) : std::nullopt;
+}
 
 }  // namespace bd
