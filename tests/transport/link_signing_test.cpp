@@ -16,7 +16,7 @@
 #include "planner/link/mission_control.h"
 #include "planner/link/mission_items.h"
 #include "planner/link/signing.h"
-#include "tests/support/free_udp_port.h"
+#include "tests/support/free_port.h"
 #include "tests/support/message_helpers.h"
 #include "tests/support/transport/transport_test_support.h"
 #include "transport/link_session.h"

@@ -8,7 +8,7 @@
 
 #include <QSignalSpy>
 
-#include "tests/support/free_tcp_port.h"
+#include "tests/support/free_port.h"
 #include "tests/support/transport/transport_test_support.h"
 
 namespace bd {

@@ -9,8 +9,7 @@
 
 #include "tests/support/build_tree_qt.h"
 #include "tests/support/cli_runner.h"
-#include "tests/support/free_tcp_port.h"
-#include "tests/support/free_udp_port.h"
+#include "tests/support/free_port.h"
 
 namespace bd::test {
 

@@ -31,7 +31,7 @@
 #include "planner/link/mission_items.h"
 #include "planner/link/signing.h"
 #include "tests/support/build_tree_qt.h"
-#include "tests/support/free_tcp_port.h"
+#include "tests/support/free_port.h"
 #include "tests/widgets/robot/udp_vehicle.h"
 #include "tests/widgets/scripted_prompter.h"
 #include "tests/widgets/test_window.h"

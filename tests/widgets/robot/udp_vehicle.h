@@ -8,7 +8,7 @@
 #include <QUdpSocket>
 #include <memory>
 
-#include "tests/support/free_udp_port.h"
+#include "tests/support/free_port.h"
 #include "transport/udp_transport.h"
 #include "transport/vehicle_link.h"
 
