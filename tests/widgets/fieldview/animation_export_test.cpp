@@ -76,11 +76,8 @@ struct Fixture {
 TEST(AnimationExport, TheGifHasOneFramePerStepAndTheStepsDiffer) {
   Fixture f;
   QTemporaryDir dir;
-  AnimationRequest request;
-  request.file = dir.filePath("fill.gif");
-  request.tab = QStringLiteral("blocks");
-  request.first = 0;
-  request.last = 12;
+  const AnimationRequest request{
+      .file = dir.filePath("fill.gif"), .tab = QStringLiteral("blocks"), .first = 0, .last = 12};
   int calls = 0;
   const AnimationResult result = exportAnimation(f.explorer, request, [&](int done, int total) {
     EXPECT_EQ(total, 13);
@@ -106,12 +103,11 @@ TEST(AnimationExport, TheGifHasOneFramePerStepAndTheStepsDiffer) {
 TEST(AnimationExport, TheMp4HasOneFramePerStep) {
   Fixture f;
   QTemporaryDir dir;
-  AnimationRequest request;
-  request.file = dir.filePath("fill.mp4");
-  request.tab = QStringLiteral("field2d");
-  request.first = 2;
-  request.last = 9;
-  request.fps = 8;
+  const AnimationRequest request{.file = dir.filePath("fill.mp4"),
+                                 .tab = QStringLiteral("field2d"),
+                                 .first = 2,
+                                 .last = 9,
+                                 .fps = 8};
   const AnimationResult result = exportAnimation(f.explorer, request);
   ASSERT_TRUE(result.written) << result.problem.toStdString();
   cv::VideoCapture video(QFile::encodeName(request.file).toStdString(), cv::CAP_FFMPEG);

@@ -42,9 +42,7 @@ Verdict verdictOf(const FillScene& scene, const std::vector<double>& values, int
 TEST(BlockExplanation, NamesTheNeighboursAndTheRightVerdictForEveryBlock) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(520, 560);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.blockValues);
+  testing::setUpBlockView(view, scene, {520, 560}, scene.blockValues);
   int minima = 0, notMinima = 0;
   for (int id = 1; id <= 100; ++id) {
     const QString text = view.explanation(id);
@@ -76,9 +74,7 @@ TEST(BlockExplanation, NamesTheNeighboursAndTheRightVerdictForEveryBlock) {
 TEST(BlockExplanation, AClickSelectsTheBlockAndExplainsIt) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(520, 560);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.fill.values);
+  testing::setUpBlockView(view, scene, {520, 560}, scene.fill.values);
   view.show();
   QSignalSpy explained(&view, &BlockView::blockExplained);
   const int id = 46;

@@ -16,26 +16,13 @@ namespace {
 
 // True when the image has a pixel near `colour` inside `area`.
 bool hasColourIn(const QImage& image, QRect area, QColor colour) {
-  area = area.intersected(image.rect());
-  for (int y = area.top(); y <= area.bottom(); ++y) {
-    for (int x = area.left(); x <= area.right(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-              std::abs(c.blue() - colour.blue()) <
-          40) {
-        return true;
-      }
-    }
-  }
-  return false;
+  return testing::pixelsNear(image, area, colour, 40) > 0;
 }
 
 TEST(BlockView, ReportsTheHighlightedBlockAndMinima) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(600, 620);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.blockValues);
+  testing::setUpBlockView(view, scene, {600, 620}, scene.blockValues);
   // The traps by the test's own rule over the paper's 8 neighbours (independent_descent.h).
   const BlockLayout& b = scene.blocks;
   const std::vector<int> traps = testing::trapsOf(
@@ -60,8 +47,7 @@ TEST(BlockView, ReportsTheHighlightedBlockAndMinima) {
 TEST(BlockView, PositionsMapToBlockIds) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(500, 530);
-  view.setBlockLayout(scene.blocks);
+  testing::setUpBlockView(view, scene, {500, 530}, scene.blockValues);
   for (int id : {1, 10, 55, 85, 100}) {
     EXPECT_EQ(view.blockAtPosition(view.blockRect(id).center()), id) << id;
   }
@@ -74,8 +60,7 @@ TEST(BlockView, PositionsMapToBlockIds) {
 TEST(BlockView, ClickEmitsTheBlock) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(500, 530);
-  view.setBlockLayout(scene.blocks);
+  testing::setUpBlockView(view, scene, {500, 530}, scene.blockValues);
   QSignalSpy spy(&view, &BlockView::blockClicked);
   QTest::mouseClick(&view, Qt::LeftButton, {}, view.blockRect(37).center().toPoint());
   ASSERT_EQ(spy.count(), 1);
@@ -85,9 +70,7 @@ TEST(BlockView, ClickEmitsTheBlock) {
 TEST(BlockView, DrawsTheHighlightGoalAndImpassableBlocks) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(600, 620);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.blockValues);
+  testing::setUpBlockView(view, scene, {600, 620}, scene.blockValues);
   view.setHighlight(55, {44, 45});
   const QImage image = view.grab().toImage();
   const QRect raised = view.blockRect(55).toRect();
@@ -103,39 +86,24 @@ TEST(BlockView, DrawsTheHighlightGoalAndImpassableBlocks) {
   EXPECT_TRUE(hasColourIn(image, view.blockRect(23).toRect(), palette::valueText()));
 }
 
-// Pixels within 60 (sum of channel differences) of `colour` inside `area`.
-int countNear(const QImage& image, QRectF area, QColor colour) {
-  const QRect r = area.toAlignedRect().intersected(image.rect());
-  int n = 0;
-  for (int y = r.top(); y <= r.bottom(); ++y)
-    for (int x = r.left(); x <= r.right(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-               std::abs(c.blue() - colour.blue()) <
-           60;
-    }
-  return n;
-}
-
 // #26: the path, the descent line and the S/G markers covered the block values; "local minimum"
 // and "goal" shared one red outline in the legend, the path and the descent had no entry.
 TEST(BlockView, TheValuesStayLegibleUnderThePathAndTheLegendNamesEveryMark) {
   const FillScene scene = testing::uScene();
   BlockView view;
-  view.resize(700, 760);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.blockValues);
+  testing::setUpBlockView(view, scene, {700, 760}, scene.blockValues);
   view.setMarkers(scene.start, scene.goal, {});
   const int id = 44;  // a passable block of the fixture's open side
   const QRectF r = view.blockRect(id);
   const QRectF valueArea(r.x(), r.y() + r.height() * 0.5, r.width(), r.height() * 0.42);
-  const int clear = countNear(view.grab().toImage(), valueArea, palette::valueText());
+  const int clear = testing::pixelsNear(view.grab().toImage(), valueArea, palette::valueText(), 60);
   ASSERT_GT(clear, 20) << "the value is drawn";
   // A path straight through the value's line, and the start marker on it.
   const BlockGrid::Rect b = scene.blocks.rect(id);
   const double y = b.y0 + 0.7 * (b.y1 - b.y0);
   view.setMarkers({b.x0 + 5.0, y}, scene.goal, {{0.0, y}, {100.0, y}});
-  const int crossed = countNear(view.grab().toImage(), valueArea, palette::valueText());
+  const int crossed =
+      testing::pixelsNear(view.grab().toImage(), valueArea, palette::valueText(), 60);
   EXPECT_GE(crossed, 0.8 * clear) << clear << " value pixels without the path";
   const QStringList legend = view.legendTexts();
   EXPECT_TRUE(legend.contains(QStringLiteral("local minimum")));
@@ -147,7 +115,8 @@ TEST(BlockView, TheValuesStayLegibleUnderThePathAndTheLegendNamesEveryMark) {
   view.resize(320, 600);
   const QImage narrow = view.grab().toImage();
   const QRectF legendStrip(0, view.blockRect(100).bottom() + 1, 320, 600);
-  EXPECT_GT(countNear(narrow, legendStrip.adjusted(0, 0, 0, 0), markers::pathColour()), 10)
+  EXPECT_GT(
+      testing::pixelsNear(narrow, legendStrip.adjusted(0, 0, 0, 0), markers::pathColour(), 60), 10)
       << "the path's entry is on a wrapped row";
 }
 

@@ -23,10 +23,23 @@
 namespace bd {
 namespace {
 
-FillScene sceneWithConstruction() {
-  FillScene scene = testing::uScene();
-  scene.construction = testing::handRecord();
-  return scene;
+// map4 planned for real with its construction recorded, and the Fill dock's scene of it (empty
+// when the plan failed or recorded nothing).
+struct RecordedPlan {
+  Result result;
+  FillScene scene;
+};
+RecordedPlan planMap4Recorded(ParameterSet parameters = {}) {
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
+  BulldozerPlanner planner;
+  Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
+                  std::move(parameters)};
+  problem.record = true;
+  RecordedPlan plan;
+  plan.result = planner.solve(problem, StopCondition::never());
+  if (plan.result.ok() && plan.result.artifacts && plan.result.artifacts->construction)
+    plan.scene = fillSceneOf(*plan.result.artifacts, *m.goal, *m.start, plan.result.path);
+  return plan;
 }
 
 // The step number of construction step `index` (0-based) after the fill's steps.
@@ -35,7 +48,7 @@ int stepOf(const FillScene& scene, int index) {
 }
 
 TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillStepper stepper;
   stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
   EXPECT_EQ(stepper.fillStepCount(), 12);
@@ -59,7 +72,7 @@ TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
 // Issue #26: in Arabic the path step's number and count are in the language's digits too, and
 // the descent says "from block ... to block ..." in words, not with an arrow.
 TEST(ConstructionStepper, ArabicPathStepsUseArabicDigitsAndNoArrow) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillStepper stepper;
   stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
   setLanguage(QStringLiteral("ar"));
@@ -82,7 +95,7 @@ TEST(ConstructionStepper, WithoutARecordOnlyTheFillIsStepped) {
 }
 
 TEST(ConstructionStepper, TheDescentStepOutlinesTheChosenBlockAndItsNeighbours) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillExplorer explorer;
   explorer.setScene(scene);
   explorer.stepper()->setStep(stepOf(scene, 1));  // descent 46 -> 56
@@ -92,7 +105,7 @@ TEST(ConstructionStepper, TheDescentStepOutlinesTheChosenBlockAndItsNeighbours) 
 }
 
 TEST(ConstructionStepper, EachRoundShowsTheRecordedPackAndLeaders) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   const BlockSearch& search = scene.construction->searches[1];
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -123,7 +136,7 @@ TEST(ConstructionStepper, EachRoundShowsTheRecordedPackAndLeaders) {
 }
 
 TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   const ConstructionRecord& rec = *scene.construction;
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -154,14 +167,11 @@ TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
 // recorded descent step, round, window and drop; at every round of every block the pack and the
 // leaders drawn are the optimizer's recorded ones, and the last step shows the planner's path.
 TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
-  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
-  BulldozerPlanner planner;
-  Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
-  problem.record = true;
-  const Result result = planner.solve(problem, StopCondition::never());
-  ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-  ASSERT_TRUE(result.artifacts && result.artifacts->construction);
-  const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
+  const RecordedPlan plan = planMap4Recorded();
+  ASSERT_EQ(plan.result.status, PlanStatus::Success) << plan.result.message;
+  ASSERT_TRUE(plan.scene.construction.has_value());
+  const Result& result = plan.result;
+  const FillScene& scene = plan.scene;
   const ConstructionRecord& rec = *scene.construction;
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -196,18 +206,14 @@ TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
 // pulled path over the one the shortcuts left (dashed), says how much shorter it is, and stepping
 // back shows the shortcuts' path alone. With --stages paper there is no such step.
 TEST(ConstructionStepper, TheTautStepShowsThePathBeforeAndAfterAndTheLengthGained) {
-  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
   for (const bool paper : {false, true}) {
     SCOPED_TRACE(paper ? "--stages paper" : "defaults");
-    BulldozerPlanner planner;
-    Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
-    if (paper)
-      problem.parameters.set("stages", "paper");
-    problem.record = true;
-    const Result result = planner.solve(problem, StopCondition::never());
-    ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-    ASSERT_TRUE(result.artifacts && result.artifacts->construction);
-    const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
+    const RecordedPlan plan =
+        planMap4Recorded(paper ? ParameterSet{{"stages", "paper"}} : ParameterSet{});
+    ASSERT_EQ(plan.result.status, PlanStatus::Success) << plan.result.message;
+    ASSERT_TRUE(plan.scene.construction.has_value());
+    const Result& result = plan.result;
+    const FillScene& scene = plan.scene;
     const ConstructionRecord& rec = *scene.construction;
     FillExplorer explorer;
     explorer.setScene(scene);

@@ -89,9 +89,7 @@ TEST(FieldViewPaths, TheThreeDViewRaisesThePathOnTheSurface) {
 TEST(FieldViewPaths, TheBlockViewDrawsThePathAndTheMarkers) {
   const FillScene scene = sceneWithPath();
   BlockView view;
-  view.resize(520, 560);
-  view.setBlockLayout(scene.blocks);
-  view.setValues(scene.blockValues);
+  testing::setUpBlockView(view, scene, {520, 560}, scene.blockValues);
   view.setMarkers(scene.start, scene.goal, scene.path);
   EXPECT_EQ(view.path().size(), scene.path.size());
   const QImage image = view.grab().toImage();

@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: MIT
 // Small fill scenes the field-view tests make themselves: a 100 x 100 map with s = 10, a U-shaped
-// wall open towards the top and the goal below it, and a seeded trace of raised blocks.
+// wall open towards the top and the goal below it, and a seeded trace of raised blocks; and a block
+// view set up on a scene.
 #pragma once
 
+#include <QColor>
+#include <QImage>
+#include <QRectF>
+#include <QSize>
+#include <cstdlib>
 #include <random>
 #include <vector>
 
+#include "tests/support/construction_fixture.h"
+#include "widgets/fieldview/block_view.h"
 #include "widgets/fieldview/fill_scene.h"
 
 namespace bd::testing {
@@ -82,6 +90,36 @@ inline FillScene uScene() {
   scene.fill.values =
       replay(scene.blockValues, scene.fill.trace, static_cast<int>(scene.fill.trace.size()));
   return scene;
+}
+
+// uScene with a hand-made construction record (tests/support/construction_fixture.h) after the
+// fill: the stepper's construction steps.
+inline FillScene uSceneWithConstruction() {
+  FillScene scene = uScene();
+  scene.construction = handRecord();
+  return scene;
+}
+
+// Pixels within `tolerance` (sum of channel differences) of `colour` inside `area`.
+inline int pixelsNear(const QImage& image, QRectF area, QColor colour, int tolerance = 30) {
+  const QRect r = area.toAlignedRect().intersected(image.rect());
+  int n = 0;
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+               std::abs(c.blue() - colour.blue()) <
+           tolerance;
+    }
+  return n;
+}
+
+// The block-view tests' start: `view` at `size`, showing `scene`'s blocks with `values`.
+inline void setUpBlockView(BlockView& view, const FillScene& scene, QSize size,
+                           const std::vector<double>& values) {
+  view.resize(size);
+  view.setBlockLayout(scene.blocks);
+  view.setValues(values);
 }
 
 }  // namespace bd::testing

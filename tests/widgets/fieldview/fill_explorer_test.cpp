@@ -47,20 +47,6 @@ TEST(FillExplorer, TheStepperDrivesTheBlockFigureAndTheField) {
   EXPECT_EQ(explorer.blockView()->highlightedBlock(), 0);
 }
 
-// Pixels within `tolerance` (sum of channel differences) of `colour` inside `area`.
-int pixelsNear(const QImage& image, QRectF area, QColor colour, int tolerance = 30) {
-  const QRect r = area.toAlignedRect().intersected(image.rect());
-  int n = 0;
-  for (int y = r.top(); y <= r.bottom(); ++y)
-    for (int x = r.left(); x <= r.right(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n += std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
-               std::abs(c.blue() - colour.blue()) <
-           tolerance;
-    }
-  return n;
-}
-
 QRectF gridOf(const BlockView& view) {
   return view.blockRect(1).united(view.blockRect(view.blockLayout().count()));
 }
@@ -80,7 +66,8 @@ TEST(FillExplorer, StepZeroDrawsNoPathAndTheFieldSaysWhatItShows) {
   EXPECT_TRUE(blocks->path().empty());
   EXPECT_TRUE(explorer.fieldView2D()->drawnPath().isEmpty());
   EXPECT_TRUE(explorer.fieldView3D()->pathLine().empty());
-  EXPECT_EQ(pixelsNear(blocks->grab().toImage(), gridOf(*blocks), markers::pathColour()), 0);
+  EXPECT_EQ(testing::pixelsNear(blocks->grab().toImage(), gridOf(*blocks), markers::pathColour()),
+            0);
   EXPECT_EQ(explorer.fieldView2D()->stage(), FieldStage::BeforeFill);
   auto* stageBox = explorer.fieldView2D()->findChild<QComboBox*>();
   ASSERT_NE(stageBox, nullptr);
@@ -94,7 +81,8 @@ TEST(FillExplorer, StepZeroDrawsNoPathAndTheFieldSaysWhatItShows) {
   explorer.stepper()->last();
   EXPECT_EQ(blocks->path(), scene.path);
   EXPECT_EQ(explorer.fieldView2D()->drawnPath().size(), static_cast<int>(scene.path.size()));
-  EXPECT_GT(pixelsNear(blocks->grab().toImage(), gridOf(*blocks), markers::pathColour()), 200);
+  EXPECT_GT(testing::pixelsNear(blocks->grab().toImage(), gridOf(*blocks), markers::pathColour()),
+            200);
   explorer.stepper()->first();
   EXPECT_TRUE(blocks->path().empty());
   EXPECT_EQ(explorer.fieldView2D()->stage(), FieldStage::BeforeFill);
@@ -119,7 +107,7 @@ TEST(FillExplorer, PocketsWithNoRouteToTheGoalAreNotOutlinedAsMinima) {
     const QImage image = blocks->grab().toImage();
     int n = 0;
     for (int id : left)
-      n += pixelsNear(image, blocks->blockRect(id), palette::minimum(), 24);
+      n += testing::pixelsNear(image, blocks->blockRect(id), palette::minimum(), 24);
     return n;
   };
   const int hatched = redOnPockets();

@@ -18,12 +18,6 @@
 namespace bd {
 namespace {
 
-FillScene sceneWithConstruction() {
-  FillScene scene = testing::uScene();
-  scene.construction = testing::handRecord();
-  return scene;
-}
-
 // The plot inside a view (QCustomPlot's header is the widgets library's own).
 QWidget* plotOf(QWidget* view) {
   for (QWidget* w : view->findChildren<QWidget*>())
@@ -33,7 +27,7 @@ QWidget* plotOf(QWidget* view) {
 }
 
 TEST(StepperKeys, WorkWhileAPlotOrTheTabBarHasTheFocus) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillExplorer explorer;
   explorer.resize(900, 700);
   explorer.setScene(scene);
@@ -69,7 +63,7 @@ TEST(StepperKeys, WorkWhileAPlotOrTheTabBarHasTheFocus) {
 }
 
 TEST(StepperKeys, PageKeysJumpByPhaseAndCtrlArrowsByBlock) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillExplorer explorer;
   explorer.resize(900, 700);
   explorer.setScene(scene);
