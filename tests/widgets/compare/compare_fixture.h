@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The Compare dock's tests: a document and canvas, a ComparePanel on them, a wait for its run to
-// end, and the path figures computed here from the path alone (not through path_metrics), so the
+// The Compare dock's tests: a document and canvas, a ComparePanel on them (ComparePanelFixture),
+// a wait for its run to end, and the path figures computed here from the path alone (not through path_metrics), so the
 // table is checked against an independent computation.
 #pragma once
 
@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include "planner/core/occupancy_grid.h"
@@ -36,6 +37,31 @@ inline bool waitForRun(ComparePanel& panel, int timeoutMs = 120000) {
   loop.exec();
   return done;
 }
+
+// The start of the panel tests: a 40 x 30 free map (the start bottom left, the goal top right), a
+// canvas on it fitted to 416 x 316 and, after make(), a panel whose planners `factory` makes.
+class ComparePanelFixture : public ::testing::Test {
+ protected:
+  void make(PlanWorker::Factory factory) {
+    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
+    m_canvas = std::make_unique<MapCanvas>(&m_doc);
+    m_canvas->resize(416, 316);
+    m_canvas->fitToWindow();
+    m_panel =
+        std::make_unique<ComparePanel>(&m_doc, m_canvas.get(), &m_prompter, std::move(factory));
+  }
+  // Ticks `ids`, runs them and waits for the end.
+  void runToEnd(const std::vector<std::string>& ids) {
+    m_panel->setTicked(ids);
+    ASSERT_TRUE(m_panel->run());
+    ASSERT_TRUE(waitForRun(*m_panel));
+  }
+
+  MapDocument m_doc;
+  std::unique_ptr<MapCanvas> m_canvas;
+  ScriptedPrompter m_prompter;
+  std::unique_ptr<ComparePanel> m_panel;
+};
 
 inline double summedLength(const Path& path) {
   double sum = 0.0;

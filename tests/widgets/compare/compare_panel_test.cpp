@@ -59,26 +59,9 @@ PlanWorker::Factory fakes(std::vector<std::string> slow = {"fluid", "astar"}) {
   };
 }
 
-class ComparePanelTest : public ::testing::Test {
+class ComparePanelTest : public test::ComparePanelFixture {
  protected:
-  void make(PlanWorker::Factory factory) {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
-    m_canvas->fitToWindow();
-    m_panel =
-        std::make_unique<ComparePanel>(&m_doc, m_canvas.get(), &m_prompter, std::move(factory));
-  }
-  void runToEnd(const std::vector<std::string>& ids) {
-    m_panel->setTicked(ids);
-    ASSERT_TRUE(m_panel->run());
-    ASSERT_TRUE(test::waitForRun(*m_panel));
-  }
 
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
-  test::ScriptedPrompter m_prompter;
-  std::unique_ptr<ComparePanel> m_panel;
 };
 
 // The status line and the progress bar's text are said again in a language chosen after the run.

@@ -52,20 +52,10 @@ class CountingFake : public Planner {
   test::FakePlanner m_inner;
 };
 
-class CompareRepeatsTest : public ::testing::Test {
+class CompareRepeatsTest : public test::ComparePanelFixture {
  protected:
   CompareRepeatsTest() {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
-    m_panel = std::make_unique<ComparePanel>(
-        &m_doc, m_canvas.get(), &m_prompter,
-        [this](const std::string& name) { return std::make_unique<CountingFake>(name, &m_log); });
-  }
-  void runToEnd(const std::vector<std::string>& ids) {
-    m_panel->setTicked(ids);
-    ASSERT_TRUE(m_panel->run());
-    ASSERT_TRUE(test::waitForRun(*m_panel));
+    make([this](const std::string& name) { return std::make_unique<CountingFake>(name, &m_log); });
   }
   int solves(const std::string& name) {
     const std::lock_guard lock(m_log.mutex);
@@ -73,10 +63,6 @@ class CompareRepeatsTest : public ::testing::Test {
   }
 
   CallLog m_log;
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
-  test::ScriptedPrompter m_prompter;
-  std::unique_ptr<ComparePanel> m_panel;
 };
 
 TEST_F(CompareRepeatsTest, EachPlannerRunsAfterAWarmUpAndTheTableShowsTheMedianAndRange) {  // #26

@@ -20,23 +20,13 @@
 namespace bd {
 namespace {
 
-class CompareStaleTest : public ::testing::Test {
+class CompareStaleTest : public test::ComparePanelFixture {
  protected:
   CompareStaleTest() {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
+    make([](const std::string&) { return std::make_unique<test::FakePlanner>(); });
     m_canvas->setBlockGridVisible(false);
     m_canvas->setPixelGridVisible(false);
-    m_panel = std::make_unique<ComparePanel>(
-        &m_doc, m_canvas.get(), &m_prompter,
-        [](const std::string&) { return std::make_unique<test::FakePlanner>(); });
     m_panel->setRepeats(1);
-  }
-  void runToEnd(const std::vector<std::string>& ids) {
-    m_panel->setTicked(ids);
-    ASSERT_TRUE(m_panel->run());
-    ASSERT_TRUE(test::waitForRun(*m_panel));
   }
   // The scene's pixels along the middle of the fake's straight path (start to goal), 10 image
   // pixels per map pixel, the plan itself not drawn.
@@ -57,10 +47,6 @@ class CompareStaleTest : public ::testing::Test {
     return pixels;
   }
 
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
-  test::ScriptedPrompter m_prompter;
-  std::unique_ptr<ComparePanel> m_panel;
 };
 
 bool near(const QColor& a, const QColor& b, int tolerance = 12) {
