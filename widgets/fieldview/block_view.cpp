@@ -308,18 +308,23 @@ void BlockView::paintEvent(QPaintEvent* /*event*/) {
 void BlockView::paintBlocks(QPainter& p, double cell) const {
   // Below a few pixels a block's outline would hide its colour (a 4000 x 4000 map): no outlines.
   const QPen gridPen = cell >= 6.0 ? QPen(QColor(0x9a, 0x9a, 0xa6), 1.0) : QPen(Qt::NoPen);
+  // The blocks with a pocket the fill cannot reach (hatched), found from the unreachable nodes:
+  // asking each block for its parts scans every part node (the warehouse's Blocks view spent 13 %
+  // of an exported frame there).
+  std::vector<char> hatched(static_cast<std::size_t>(m_layout.count()) + 1, 0);
+  for (int node : m_unreachable)
+    if (m_layout.containsNode(node))
+      hatched[static_cast<std::size_t>(m_layout.blockOf(node))] = 1;
   for (int id = 1; id <= m_layout.count(); ++id) {
     const QRectF r = blockRect(id);
     p.setPen(gridPen);
     p.setBrush(fillFor(id));
     p.drawRect(r);
-    for (int part : m_layout.partsOf(id))  // a pocket the fill cannot reach: hatched
-      if (std::binary_search(m_unreachable.begin(), m_unreachable.end(), part)) {
-        p.setPen(Qt::NoPen);
-        p.setBrush(QBrush(palette::impassable(), Qt::BDiagPattern));
-        p.drawRect(r);
-        break;
-      }
+    if (hatched[static_cast<std::size_t>(id)]) {
+      p.setPen(Qt::NoPen);
+      p.setBrush(QBrush(palette::impassable(), Qt::BDiagPattern));
+      p.drawRect(r);
+    }
   }
 }
 

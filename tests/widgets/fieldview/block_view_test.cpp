@@ -122,6 +122,22 @@ TEST(BlockView, TheValuesStayLegibleUnderThePathAndTheLegendNamesEveryMark) {
 
 // #26 (warehouse): 400 x 400 blocks in a view shorter than 400 px ran off its top (a block was
 // never drawn smaller than a pixel). The whole grid stays inside the view, above the legend.
+// #26: a block holding a pocket the fill cannot reach is hatched in the impassable grey, and only
+// that block.
+TEST(BlockView, APocketTheFillCannotReachIsHatched) {
+  const FillScene scene = testing::uScene();
+  BlockView view;
+  testing::setUpBlockView(view, scene, {600, 620}, scene.blockValues);
+  const auto grey = [&](int id) {
+    return testing::pixelsNear(view.grab().toImage(), view.blockRect(id), palette::impassable(),
+                               12);
+  };
+  const int before44 = grey(44), before45 = grey(45);  // the labels' antialiased edges
+  view.setUnreachable({44});
+  EXPECT_GT(grey(44), before44 + 150) << before44;
+  EXPECT_EQ(grey(45), before45);
+}
+
 TEST(BlockView, AGridOfManyBlocksStaysInsideAShortView) {
   const BlockLayout layout = makeBlockLayout(4000, 4000, 10);
   BlockView view;
