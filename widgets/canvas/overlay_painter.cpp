@@ -11,18 +11,8 @@ namespace bd {
 
 namespace {
 
-// A stale path's colour: mostly the stale plan's grey (map_canvas_painting.cpp), with a fifth of
-// its own colour left so that the legend still tells the planners apart.
 QColor overlayColour(const OverlayPath& overlay) {
-  if (!overlay.stale)
-    return overlay.colour;
-  constexpr double kOwn = 0.2;
-  const QColor grey(128, 128, 128);
-  auto mix = [&](int own, int g) {
-    return static_cast<int>(std::lround(kOwn * own + (1 - kOwn) * g));
-  };
-  return QColor(mix(overlay.colour.red(), grey.red()), mix(overlay.colour.green(), grey.green()),
-                mix(overlay.colour.blue(), grey.blue()));
+  return overlay.stale ? staleOverlayColour(overlay.colour) : overlay.colour;
 }
 
 QPen overlayPen(const OverlayPath& overlay, double width) {
@@ -48,6 +38,16 @@ void paintTrap(QPainter& painter, const OverlayPath& overlay, double scale) {
 }
 
 }  // namespace
+
+QColor staleOverlayColour(const QColor& colour) {
+  constexpr double kOwn = 0.2;
+  const QColor grey(128, 128, 128);
+  auto mix = [&](int own, int g) {
+    return static_cast<int>(std::lround(kOwn * own + (1 - kOwn) * g));
+  };
+  return QColor(mix(colour.red(), grey.red()), mix(colour.green(), grey.green()),
+                mix(colour.blue(), grey.blue()));
+}
 
 void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scale) {
   painter.save();

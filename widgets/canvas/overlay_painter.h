@@ -3,6 +3,7 @@
 // legend in widget (or export) coordinates, so the screen and the PNG/SVG/PDF export share them.
 #pragma once
 
+#include <QColor>
 #include <QRectF>
 #include <QSizeF>
 
@@ -11,6 +12,10 @@
 class QPainter;
 
 namespace bd {
+
+// A stale overlay's colour (issue #26): mostly the stale plan's grey, a fifth of `colour` left so
+// that a legend still tells the paths apart. The Compare chart greys its bars with it too.
+QColor staleOverlayColour(const QColor& colour);
 
 // `painter` maps map pixels; `scale` is output pixels per map pixel (for cosmetic widths).
 void paintOverlayPaths(QPainter& painter, const OverlayPaths& paths, double scale);

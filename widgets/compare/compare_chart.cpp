@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/canvas/overlay_painter.h"
+
 namespace bd {
 
 namespace {
@@ -46,12 +48,14 @@ QSharedPointer<QCPAxisTickerText> labelTicker(const std::vector<CompareRow>& row
   return ticker;
 }
 
-QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row, double base) {
+QCPBars* addBar(QCPAxisRect* rect, double key, double value, const CompareRow& row, double base,
+                bool stale) {
+  const QColor colour = stale ? staleOverlayColour(row.colour) : row.colour;
   auto* bars = new QCPBars(rect->axis(QCPAxis::atLeft), rect->axis(QCPAxis::atBottom));
   bars->setWidth(kBarWidth);
   bars->setBaseValue(base);
-  bars->setPen(QPen(row.colour.darker(130)));
-  bars->setBrush(row.colour);
+  bars->setPen(QPen(colour.darker(130)));
+  bars->setBrush(colour);
   bars->addData(key, value);
   bars->setName(compareEntryLabel(row.entry));
   return bars;
@@ -97,6 +101,13 @@ void CompareChart::setRows(const std::vector<CompareRow>& rows) {
   rebuild();
 }
 
+void CompareChart::setStale(bool stale) {
+  if (stale == m_stale)
+    return;
+  m_stale = stale;
+  rebuild();
+}
+
 void CompareChart::rebuild() {
   m_plot->clearPlottables();
   m_plot->plotLayout()->clear();
@@ -125,9 +136,9 @@ void CompareChart::rebuild() {
     const CompareRow& row = m_rows[i];
     const double key = static_cast<double>(i + 1);
     if (row.ok())
-      addBar(length, key, row.metrics.lengthPx, row, 0.0);
+      addBar(length, key, row.metrics.lengthPx, row, 0.0, m_stale);
     if (row.timeMs() > 0) {  // a planner that refused at once has no time to show
-      QCPBars* bar = addBar(time, key, row.timeMs(), row, base);
+      QCPBars* bar = addBar(time, key, row.timeMs(), row, base, m_stale);
       if (row.runs() > 1)
         addRange(bar, row);
     }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The comparison's bar chart: path length (px) and planning time (ms, logarithmic: the planners
 // span four orders of magnitude) side by side, one bar per planner in its path's colour; the time
-// bar is the median of the timed runs, a whisker spans their fastest and slowest.
-// QCustomPlot stays inside the .cpp.
+// bar is the median of the timed runs, a whisker spans their fastest and slowest; greyed when
+// stale. QCustomPlot stays inside the .cpp.
 #pragma once
 
 #include <QColor>
@@ -25,6 +25,9 @@ class CompareChart : public QWidget {
   explicit CompareChart(QWidget* parent = nullptr);
 
   void setRows(const std::vector<CompareRow>& rows);
+  // Issue #26: bars of a comparison that no longer belongs to the map, greyed as its paths are
+  // (until setStale(false)).
+  void setStale(bool stale);
 
   // What the chart shows, read back from its bars (for tests): per planner, its tick label, its
   // colour, the length bar (none for a failed plan) and the time bar.
@@ -52,6 +55,7 @@ class CompareChart : public QWidget {
 
   QCustomPlot* m_plot = nullptr;
   std::vector<CompareRow> m_rows;
+  bool m_stale = false;
 };
 
 }  // namespace bd

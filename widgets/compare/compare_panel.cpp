@@ -204,6 +204,7 @@ bool ComparePanel::run() {
       entries.push_back(*entry);
   m_model->setRows({});
   m_chart->setRows({});
+  m_chart->setStale(false);
   m_canvas->clearOverlayPaths();
   m_stale = false;
   Problem base{m_document->snapshot(), m_document->start(), m_document->goal(),
@@ -272,13 +273,14 @@ void ComparePanel::onFinished(bool cancelled) {
 }
 
 // Issue #26: the comparison no longer belongs to the map: its paths are drawn stale (greyed,
-// dashed) and its rows greyed until it runs again, as the plan is; a map of another size holds
+// dashed), its rows and bars greyed until it runs again, as the plan is; a map of another size holds
 // none of its paths, so they go.
 void ComparePanel::onDocumentChanged() {
   if (m_stale || (m_model->rows().empty() && !m_run->isRunning()))
     return;
   m_stale = true;
   m_model->setStale(true);
+  m_chart->setStale(true);
   showOverlays();
   showStaleStatus();
 }

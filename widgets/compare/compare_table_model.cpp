@@ -6,6 +6,7 @@
 #include <QLocale>
 #include <cmath>
 
+#include "widgets/canvas/overlay_painter.h"
 #include "widgets/planning/plan_summary.h"
 
 namespace bd {
@@ -76,7 +77,7 @@ QVariant CompareTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::UserRole)
     return value(row, column);
   if (role == Qt::DecorationRole && column == Planner)
-    return row.colour;
+    return m_stale ? staleOverlayColour(row.colour) : row.colour;  // as its path is drawn
   if (m_stale && role == Qt::ForegroundRole)
     return QColor(128, 128, 128);
   if (m_stale && role == Qt::FontRole) {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Issue #26: a comparison that no longer belongs to the map (the map, start, goal or robot changed
 // since it ran) is drawn stale until it runs again, as the plan is: its paths greyed and dashed on
-// the canvas, its table rows greyed with a note to run again. A map of another size holds none of
-// its paths: they go.
+// the canvas, its table rows and chart bars greyed, the rows with a note to run again. A map of
+// another size holds none of its paths: they go.
 #include <gtest/gtest.h>
 
 #include <QColor>
@@ -15,6 +15,7 @@
 
 #include "tests/widgets/compare/compare_fixture.h"
 #include "tests/widgets/fake_planner.h"
+#include "widgets/compare/compare_chart.h"
 #include "widgets/compare/compare_table_model.h"
 
 namespace bd {
@@ -46,7 +47,6 @@ class CompareStaleTest : public test::ComparePanelFixture {
     }
     return pixels;
   }
-
 };
 
 bool near(const QColor& a, const QColor& b, int tolerance = 12) {
@@ -86,6 +86,9 @@ TEST_F(CompareStaleTest, ARobotChangeDrawsThePathsGreyedAndDashedAndGreysTheRows
   EXPECT_TRUE(model.isStale());
   EXPECT_EQ(model.data(length, Qt::ForegroundRole).value<QColor>(), QColor(128, 128, 128));
   EXPECT_TRUE(model.data(length, Qt::FontRole).value<QFont>().italic());
+  EXPECT_TRUE(greyed(
+      model.data(model.index(0, CompareTableModel::Planner), Qt::DecorationRole).value<QColor>(),
+      colour));
   EXPECT_TRUE(model.data(length, Qt::UserRole).isValid());
   for (int column = 0; column < CompareTableModel::ColumnCount; ++column)
     EXPECT_TRUE(model.data(model.index(0, column), Qt::ToolTipRole)
@@ -94,11 +97,15 @@ TEST_F(CompareStaleTest, ARobotChangeDrawsThePathsGreyedAndDashedAndGreysTheRows
         << column;
   EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("Run again")))
       << m_panel->statusText().toStdString();
+  // The chart's bars: greyed as the paths are.
+  ASSERT_EQ(m_panel->chart()->bars().size(), 1u);
+  EXPECT_TRUE(greyed(m_panel->chart()->bars()[0].colour, colour));
 
   // Run again: fresh colours, rows no longer stale.
   runToEnd({"apf"});
   EXPECT_FALSE(model.isStale());
   EXPECT_FALSE(m_canvas->overlayPaths()[0].stale);
+  EXPECT_EQ(m_panel->chart()->bars()[0].colour, colour);
   EXPECT_GT(count(pathPixels(), [&](const QColor& c) { return near(c, colour); }), n * 9 / 10);
 }
 
