@@ -80,11 +80,82 @@
     </message>
 </context>
 <context>
+    <name>CompareCsv</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+65"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>تتعذّر الكتابة في %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CompareEntry</name>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+49"/>
+        <source>Bulldozer (exact)</source>
+        <translation>البلدوزر (دقيق)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>البلدوزر (%1)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
         <source>Planner comparison</source>
         <translation>مقارنة المخطِّطات</translation>
+    </message>
+</context>
+<context>
+    <name>CompareRow</name>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+58"/>
+        <source>Success</source>
+        <translation>نجاح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>لا يوجد مسار</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>البداية غير صالحة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>الهدف غير صالح</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>محاصَر</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>ضيّق جدًا</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>انتهت المهلة</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>أُلغي</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>معاملات غير صالحة</translation>
     </message>
 </context>
 <context>
@@ -102,7 +173,7 @@
     <message>
         <location line="+11"/>
         <source>block %1 (%2) -&gt; block %3 (%4): the lowest of its %5 passable neighbours</source>
-        <translation>الكتلة %1 (%2) -&gt; الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
+        <translation>من الكتلة %1 (%2) إلى الكتلة %3 (%4): الأدنى بين جيرانها القابلة للعبور وعددها %5</translation>
     </message>
     <message>
         <location line="+9"/>
@@ -137,7 +208,7 @@
     <message>
         <location line="+7"/>
         <source>Detour %1 of %2, %3 -&gt; %4</source>
-        <translation>التحويلة %1 من %2، %3 -&gt; %4</translation>
+        <translation>التحويلة %1 من %2، من %3 إلى %4</translation>
     </message>
     <message>
         <location line="+6"/>
@@ -257,6 +328,29 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
+        <source>could not encode the PNG image</source>
+        <translation>تعذّر ترميز صورة PNG</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>الشكل فارغ (0 × 0 بكسل)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <location filename="../widgets/mainwindow/main_window_files.cpp" line="+49"/>
@@ -267,7 +361,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
         <source>Paper&apos;s ramp</source>
         <translation>منحدر البحث</translation>
     </message>
@@ -630,6 +724,54 @@ Default %1</source>
     </message>
 </context>
 <context>
+    <name>PlannerName</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <source>Bulldozer</source>
+        <translation>البلدوزر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fluid</source>
+        <translation>الموائع</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive APF</source>
+        <translation>APF متكيّف</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
+    </message>
+</context>
+<context>
     <name>PlannerText</name>
     <message>
         <location filename="../widgets/planning/planner_texts.cpp" line="+16"/>
@@ -939,6 +1081,19 @@ Kuffner and LaValle 2000.</source>
     </message>
 </context>
 <context>
+    <name>RobotFixes</name>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+38"/>
+        <source>Robot: Point</source>
+        <translation>الروبوت: نقطة</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>روبوت أصغر: نصف القطر %1 م</translation>
+    </message>
+</context>
+<context>
     <name>TraceCursor</name>
     <message>
         <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
@@ -1080,141 +1235,6 @@ Kuffner and LaValle 2000.</source>
         <location line="+10"/>
         <source>Export View...</source>
         <translation>تصدير العرض...</translation>
-    </message>
-</context>
-<context>
-    <name>bd</name>
-    <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
-        <location line="+5"/>
-        <location line="+3"/>
-        <source>cannot write %1: %2</source>
-        <translation>تتعذّر الكتابة في %1: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
-        <source>Bulldozer (exact)</source>
-        <translation>البلدوزر (دقيق)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bulldozer (%1)</source>
-        <translation>البلدوزر (%1)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>APF</source>
-        <translation>APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Adaptive APF</source>
-        <translation>APF متكيّف</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fluid</source>
-        <translation>الموائع</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>A*</source>
-        <translation>A*</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>PRM</source>
-        <translation>PRM</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT</source>
-        <translation>RRT</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT-Connect</source>
-        <translation>RRT-Connect</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT*</source>
-        <translation>RRT*</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
-        <source>Success</source>
-        <translation>نجاح</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>No path</source>
-        <translation>لا يوجد مسار</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Start invalid</source>
-        <translation>البداية غير صالحة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Goal invalid</source>
-        <translation>الهدف غير صالح</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trapped</source>
-        <translation>محاصَر</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Too narrow</source>
-        <translation>ضيّق جدًا</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Timed out</source>
-        <translation>انتهت المهلة</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Cancelled</source>
-        <translation>أُلغي</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid parameters</source>
-        <translation>معاملات غير صالحة</translation>
-    </message>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
-        <source>could not encode the PNG image</source>
-        <translation>تعذّر ترميز صورة PNG</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>صيغة صورة غير معروفة ‎&apos;.%1&apos;‎ (استخدم ‎.png‎ أو ‎.svg‎ أو ‎.pdf‎)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the figure is empty (0 x 0 pixels)</source>
-        <translation>الشكل فارغ (0 × 0 بكسل)</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
-        <translation>صورة PNG (*.png);;رسم SVG (*.svg);;مستند PDF (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
-        <source>Robot: Point</source>
-        <translation>الروبوت: نقطة</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Smaller robot: radius %1 m</source>
-        <translation>روبوت أصغر: نصف القطر %1 م</translation>
     </message>
 </context>
 <context>
@@ -1500,7 +1520,7 @@ Kuffner and LaValle 2000.</source>
         <translation>لا توجد كتل بعد: خطّط على خريطة لرؤيتها.</translation>
     </message>
     <message>
-        <location line="+163"/>
+        <location line="+168"/>
         <source>id</source>
         <translation>المعرّف</translation>
     </message>
@@ -1560,12 +1580,12 @@ Kuffner and LaValle 2000.</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-384"/>
+        <location line="-389"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+383"/>
+        <location line="+388"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>
@@ -1612,7 +1632,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareChart</name>
     <message>
-        <location filename="../widgets/compare/compare_chart.cpp" line="+103"/>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+114"/>
         <source>Path length</source>
         <translation>طول المسار</translation>
     </message>
@@ -1703,7 +1723,7 @@ Kuffner and LaValle 2000.</source>
         <translation>لم يُحدَّد أي مخطِّط: حدّد مخطِّطًا واحدًا على الأقل للمقارنة.</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+55"/>
         <source>%1 of %2: %3</source>
         <translation>%1 من %2: %3</translation>
     </message>
@@ -1733,12 +1753,12 @@ Kuffner and LaValle 2000.</source>
         <translation>وجد %1 من %2 من المخطِّطات مسارًا.</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
-        <translation>تغيّرت الخريطة أو البداية أو الهدف أو الروبوت: شغّل المقارنة مجددًا عليها.</translation>
+        <location line="+23"/>
+        <source>The map, start, goal or robot changed: the comparison is greyed until you Run again.</source>
+        <translation>تغيّرت الخريطة أو البداية أو الهدف أو الروبوت: تبقى المقارنة باهتة حتى تشغّلها مجددًا.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+58"/>
         <source>Cannot export %1: %2</source>
         <translation>تعذّر تصدير %1: %2</translation>
     </message>
@@ -1766,7 +1786,12 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+103"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+39"/>
+        <source>Out of date: the map, start, goal or robot changed since; run again</source>
+        <translation>قديمة: تغيّرت الخريطة أو البداية أو الهدف أو الروبوت منذ ذلك الحين؛ شغّلها مجددًا</translation>
+    </message>
+    <message>
+        <location line="+92"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>طول المسار ببكسلات الخريطة، كما تورده جداول البحث</translation>
     </message>
@@ -2089,7 +2114,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+37"/>
         <source>First step: before the fill</source>
         <translation>الخطوة الأولى: قبل الردم</translation>
     </message>
@@ -2136,12 +2161,12 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>سرعة المرور على الخطوات عند التشغيل</translation>
     </message>
     <message>
-        <location line="+215"/>
+        <location line="+217"/>
         <source>Path step %1 of %2: %3</source>
         <translation>خطوة المسار %1 من %2: %3</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-218"/>
         <source> steps/s</source>
         <translation> خطوة/ث</translation>
     </message>
@@ -2800,7 +2825,7 @@ The previous file, if any, is unchanged.</source>
         <translation>المخطِّط</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+4"/>
         <source>Robot</source>
         <translation>الروبوت</translation>
     </message>

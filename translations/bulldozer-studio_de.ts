@@ -80,11 +80,82 @@
     </message>
 </context>
 <context>
+    <name>CompareCsv</name>
+    <message>
+        <location filename="../widgets/compare/compare_csv.cpp" line="+65"/>
+        <location line="+5"/>
+        <location line="+3"/>
+        <source>cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CompareEntry</name>
+    <message>
+        <location filename="../widgets/compare/compare_entry.cpp" line="+49"/>
+        <source>Bulldozer (exact)</source>
+        <translation>Bulldozer (exakt)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Bulldozer (%1)</source>
+        <translation>Bulldozer (%1)</translation>
+    </message>
+</context>
+<context>
     <name>CompareFigure</name>
     <message>
         <location filename="../widgets/compare/compare_figure.cpp" line="+27"/>
         <source>Planner comparison</source>
         <translation>Planervergleich</translation>
+    </message>
+</context>
+<context>
+    <name>CompareRow</name>
+    <message>
+        <location filename="../widgets/compare/compare_row.cpp" line="+58"/>
+        <source>Success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No path</source>
+        <translation>Kein Pfad</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Start invalid</source>
+        <translation>Start ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Goal invalid</source>
+        <translation>Ziel ungültig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapped</source>
+        <translation>Gefangen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Too narrow</source>
+        <translation>Zu eng</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timed out</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Invalid parameters</source>
+        <translation>Ungültige Parameter</translation>
     </message>
 </context>
 <context>
@@ -257,6 +328,29 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
+        <source>could not encode the PNG image</source>
+        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
+        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>the figure is empty (0 x 0 pixels)</source>
+        <translation>die Abbildung ist leer (0 x 0 Pixel)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
+    </message>
+</context>
+<context>
     <name>MainWindow</name>
     <message>
         <location filename="../widgets/mainwindow/main_window_files.cpp" line="+49"/>
@@ -267,7 +361,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
         <source>Paper&apos;s ramp</source>
         <translation>Paper-Rampe</translation>
     </message>
@@ -630,6 +724,54 @@ Standard %1</translation>
     </message>
 </context>
 <context>
+    <name>PlannerName</name>
+    <message>
+        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <source>Bulldozer</source>
+        <translation>Bulldozer</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A*</source>
+        <translation>A*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fluid</source>
+        <translation>Fluid</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>APF</source>
+        <translation>APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive APF</source>
+        <translation>Adaptives APF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PRM</source>
+        <translation>PRM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT</source>
+        <translation>RRT</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT*</source>
+        <translation>RRT*</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>RRT-Connect</source>
+        <translation>RRT-Connect</translation>
+    </message>
+</context>
+<context>
     <name>PlannerText</name>
     <message>
         <location filename="../widgets/planning/planner_texts.cpp" line="+16"/>
@@ -939,6 +1081,19 @@ Kuffner und LaValle 2000.</translation>
     </message>
 </context>
 <context>
+    <name>RobotFixes</name>
+    <message>
+        <location filename="../widgets/planning/robot_fixes.cpp" line="+38"/>
+        <source>Robot: Point</source>
+        <translation>Roboter: Punkt</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Smaller robot: radius %1 m</source>
+        <translation>Kleinerer Roboter: Radius %1 m</translation>
+    </message>
+</context>
+<context>
     <name>TraceCursor</name>
     <message>
         <location filename="../widgets/fieldview/trace_step_text.cpp" line="+32"/>
@@ -1080,141 +1235,6 @@ Kuffner und LaValle 2000.</translation>
         <location line="+10"/>
         <source>Export View...</source>
         <translation>Ansicht exportieren...</translation>
-    </message>
-</context>
-<context>
-    <name>bd</name>
-    <message>
-        <location filename="../widgets/compare/compare_csv.cpp" line="+60"/>
-        <location line="+5"/>
-        <location line="+3"/>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_entry.cpp" line="+45"/>
-        <source>Bulldozer (exact)</source>
-        <translation>Bulldozer (exakt)</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Bulldozer (%1)</source>
-        <translation>Bulldozer (%1)</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>APF</source>
-        <translation>APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Adaptive APF</source>
-        <translation>Adaptives APF</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Fluid</source>
-        <translation>Fluid</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>A*</source>
-        <translation>A*</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>PRM</source>
-        <translation>PRM</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT</source>
-        <translation>RRT</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT-Connect</source>
-        <translation>RRT-Connect</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>RRT*</source>
-        <translation>RRT*</translation>
-    </message>
-    <message>
-        <location filename="../widgets/compare/compare_row.cpp" line="+49"/>
-        <source>Success</source>
-        <translation>Erfolg</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>No path</source>
-        <translation>Kein Pfad</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Start invalid</source>
-        <translation>Start ungültig</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Goal invalid</source>
-        <translation>Ziel ungültig</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Trapped</source>
-        <translation>Gefangen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Too narrow</source>
-        <translation>Zu eng</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Timed out</source>
-        <translation>Zeitüberschreitung</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Cancelled</source>
-        <translation>Abgebrochen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Invalid parameters</source>
-        <translation>Ungültige Parameter</translation>
-    </message>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+27"/>
-        <source>could not encode the PNG image</source>
-        <translation>das PNG-Bild konnte nicht kodiert werden</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>unknown image format &apos;.%1&apos; (use .png, .svg or .pdf)</source>
-        <translation>unbekanntes Bildformat „.%1“ (verwenden Sie .png, .svg oder .pdf)</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>the figure is empty (0 x 0 pixels)</source>
-        <translation>die Abbildung ist leer (0 x 0 Pixel)</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
-        <translation>PNG-Bild (*.png);;SVG-Zeichnung (*.svg);;PDF-Dokument (*.pdf)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/planning/robot_fixes.cpp" line="+29"/>
-        <source>Robot: Point</source>
-        <translation>Roboter: Punkt</translation>
-    </message>
-    <message>
-        <location line="+9"/>
-        <source>Smaller robot: radius %1 m</source>
-        <translation>Kleinerer Roboter: Radius %1 m</translation>
     </message>
 </context>
 <context>
@@ -1496,7 +1516,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Noch keine Blöcke: Planen Sie eine Karte, um sie zu sehen.</translation>
     </message>
     <message>
-        <location line="+163"/>
+        <location line="+168"/>
         <source>id</source>
         <translation>ID</translation>
     </message>
@@ -1556,12 +1576,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-384"/>
+        <location line="-389"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+383"/>
+        <location line="+388"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>
@@ -1608,7 +1628,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareChart</name>
     <message>
-        <location filename="../widgets/compare/compare_chart.cpp" line="+103"/>
+        <location filename="../widgets/compare/compare_chart.cpp" line="+114"/>
         <source>Path length</source>
         <translation>Pfadlänge</translation>
     </message>
@@ -1699,7 +1719,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Kein Planer ist angehakt: Haken Sie mindestens einen Planer zum Vergleichen an.</translation>
     </message>
     <message>
-        <location line="+54"/>
+        <location line="+55"/>
         <source>%1 of %2: %3</source>
         <translation>%1 von %2: %3</translation>
     </message>
@@ -1729,12 +1749,12 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1 von %2 Planern haben einen Pfad gefunden.</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>The map, start, goal or robot changed: Run again to compare on it.</source>
-        <translation>Karte, Start, Ziel oder Roboter wurden geändert: Klicken Sie erneut auf „Starten“, um darauf zu vergleichen.</translation>
+        <location line="+23"/>
+        <source>The map, start, goal or robot changed: the comparison is greyed until you Run again.</source>
+        <translation>Karte, Start, Ziel oder Roboter wurden geändert: Der Vergleich bleibt ausgegraut, bis Sie erneut auf „Starten“ klicken.</translation>
     </message>
     <message>
-        <location line="+43"/>
+        <location line="+58"/>
         <source>Cannot export %1: %2</source>
         <translation>%1 kann nicht exportiert werden: %2</translation>
     </message>
@@ -1762,7 +1782,12 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::CompareTableModel</name>
     <message>
-        <location filename="../widgets/compare/compare_table_model.cpp" line="+103"/>
+        <location filename="../widgets/compare/compare_table_model.cpp" line="+39"/>
+        <source>Out of date: the map, start, goal or robot changed since; run again</source>
+        <translation>Veraltet: Karte, Start, Ziel oder Roboter haben sich seitdem geändert; erneut starten</translation>
+    </message>
+    <message>
+        <location line="+92"/>
         <source>Path length in map pixels, as the paper&apos;s tables give it</source>
         <translation>Pfadlänge in Kartenpixeln, wie in den Tabellen des Papers angegeben</translation>
     </message>
@@ -2085,7 +2110,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
 <context>
     <name>bd::FillStepper</name>
     <message>
-        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+36"/>
+        <location filename="../widgets/fieldview/fill_stepper.cpp" line="+37"/>
         <source>First step: before the fill</source>
         <translation>Erster Schritt: vor dem Auffüllen</translation>
     </message>
@@ -2132,12 +2157,12 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Wie schnell „Abspielen“ die Schritte durchläuft</translation>
     </message>
     <message>
-        <location line="+215"/>
+        <location line="+217"/>
         <source>Path step %1 of %2: %3</source>
         <translation>Pfadschritt %1 von %2: %3</translation>
     </message>
     <message>
-        <location line="-216"/>
+        <location line="-218"/>
         <source> steps/s</source>
         <translation> Schritte/s</translation>
     </message>
@@ -2796,7 +2821,7 @@ Eine eventuell vorhandene frühere Datei bleibt unverändert.</translation>
         <translation>Planer</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>Point (the paper)</source>
         <translation>Punkt (wie im Paper)</translation>
     </message>

@@ -3,13 +3,17 @@
 
 #include <QCoreApplication>
 
+#include "widgets/common/parameter_names.h"
+
 namespace bd {
 
 namespace {
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("CompareEntry", text);
-}
+// The translators' context of this file's texts (lupdate reads the macro's argument; a tr() of a
+// free function would file them under the namespace).
+struct Text {
+  Q_DECLARE_TR_FUNCTIONS(CompareEntry)
+};
 
 }  // namespace
 
@@ -42,26 +46,10 @@ const CompareEntry* findCompareEntry(const std::string& id) {
 QString compareEntryLabel(const CompareEntry& entry) {
   if (entry.plannerName == "bulldozer") {
     if (entry.optimizer == "exact")
-      return tr("Bulldozer (exact)");
-    return tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
+      return Text::tr("Bulldozer (exact)");
+    return Text::tr("Bulldozer (%1)").arg(QString::fromStdString(entry.optimizer).toUpper());
   }
-  if (entry.id == "apf")
-    return tr("APF");
-  if (entry.id == "adaptive-apf")
-    return tr("Adaptive APF");
-  if (entry.id == "fluid")
-    return tr("Fluid");
-  if (entry.id == "astar")
-    return tr("A*");
-  if (entry.id == "prm")
-    return tr("PRM");
-  if (entry.id == "rrt")
-    return tr("RRT");
-  if (entry.id == "rrt-connect")
-    return tr("RRT-Connect");
-  if (entry.id == "rrt-star")
-    return tr("RRT*");
-  return QString::fromStdString(entry.id);
+  return plannerDisplayName(entry.plannerName);
 }
 
 ParameterSet compareParameters(const CompareEntry& entry, const ParameterSpecs& specs,

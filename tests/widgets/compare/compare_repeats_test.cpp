@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Issue #26: Compare runs each planner once to warm up and then `repeats` times, and shows the
-// median time and the range of the timed runs; every planner of the dock has its own colour; the
-// comparison's paths go when the robot changes (they ran for another robot).
+// median time and the range of the timed runs; every planner of the dock has its own colour.
+// (A comparison that no longer belongs to the map: compare_stale_test.cpp.)
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -52,20 +52,10 @@ class CountingFake : public Planner {
   test::FakePlanner m_inner;
 };
 
-class CompareRepeatsTest : public ::testing::Test {
+class CompareRepeatsTest : public test::ComparePanelFixture {
  protected:
   CompareRepeatsTest() {
-    m_doc.load(OccupancyGrid(40, 30), {1.5, 28.5}, {38.5, 1.5}, "bulldozer", {}, {});
-    m_canvas = std::make_unique<MapCanvas>(&m_doc);
-    m_canvas->resize(416, 316);
-    m_panel = std::make_unique<ComparePanel>(
-        &m_doc, m_canvas.get(), &m_prompter,
-        [this](const std::string& name) { return std::make_unique<CountingFake>(name, &m_log); });
-  }
-  void runToEnd(const std::vector<std::string>& ids) {
-    m_panel->setTicked(ids);
-    ASSERT_TRUE(m_panel->run());
-    ASSERT_TRUE(test::waitForRun(*m_panel));
+    make([this](const std::string& name) { return std::make_unique<CountingFake>(name, &m_log); });
   }
   int solves(const std::string& name) {
     const std::lock_guard lock(m_log.mutex);
@@ -73,10 +63,6 @@ class CompareRepeatsTest : public ::testing::Test {
   }
 
   CallLog m_log;
-  MapDocument m_doc;
-  std::unique_ptr<MapCanvas> m_canvas;
-  test::ScriptedPrompter m_prompter;
-  std::unique_ptr<ComparePanel> m_panel;
 };
 
 TEST_F(CompareRepeatsTest, EachPlannerRunsAfterAWarmUpAndTheTableShowsTheMedianAndRange) {  // #26
@@ -142,16 +128,6 @@ TEST_F(CompareRepeatsTest, EveryPlannerHasAClearlyDistinctColour) {  // #26
       rows[static_cast<std::size_t>(compareEntryIndex(*findCompareEntry("astar")))].colour;
   runToEnd({"astar"});
   EXPECT_EQ(m_panel->rows()[0].colour, astar);
-}
-
-TEST_F(CompareRepeatsTest, TheComparisonsPathsGoWhenTheRobotChanges) {  // #26
-  m_panel->setRepeats(1);
-  runToEnd({"apf", "astar"});
-  ASSERT_EQ(m_canvas->overlayPaths().size(), 2u);
-  m_doc.changeRobot(ParameterSet{{"robot-radius", "0.25"}});
-  EXPECT_TRUE(m_canvas->overlayPaths().empty());
-  EXPECT_TRUE(m_panel->statusText().contains(QStringLiteral("robot")))
-      << m_panel->statusText().toStdString();
 }
 
 }  // namespace

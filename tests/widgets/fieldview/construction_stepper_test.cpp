@@ -4,6 +4,7 @@
 // path after a drop), and stepping back restores what the earlier step showed.
 #include <gtest/gtest.h>
 
+#include <QRegularExpression>
 #include <QTabWidget>
 #include <algorithm>
 
@@ -17,14 +18,28 @@
 #include "widgets/fieldview/fill_explorer.h"
 #include "widgets/fieldview/fill_stepper.h"
 #include "widgets/fieldview/path_construction_view.h"
+#include "widgets/mainwindow/translation.h"
 
 namespace bd {
 namespace {
 
-FillScene sceneWithConstruction() {
-  FillScene scene = testing::uScene();
-  scene.construction = testing::handRecord();
-  return scene;
+// map4 planned for real with its construction recorded, and the Fill dock's scene of it (empty
+// when the plan failed or recorded nothing).
+struct RecordedPlan {
+  Result result;
+  FillScene scene;
+};
+RecordedPlan planMap4Recorded(ParameterSet parameters = {}) {
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
+  BulldozerPlanner planner;
+  Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal,
+                  std::move(parameters)};
+  problem.record = true;
+  RecordedPlan plan;
+  plan.result = planner.solve(problem, StopCondition::never());
+  if (plan.result.ok() && plan.result.artifacts && plan.result.artifacts->construction)
+    plan.scene = fillSceneOf(*plan.result.artifacts, *m.goal, *m.start, plan.result.path);
+  return plan;
 }
 
 // The step number of construction step `index` (0-based) after the fill's steps.
@@ -33,7 +48,7 @@ int stepOf(const FillScene& scene, int index) {
 }
 
 TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillStepper stepper;
   stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
   EXPECT_EQ(stepper.fillStepCount(), 12);
@@ -54,6 +69,21 @@ TEST(ConstructionStepper, TheConstructionStepsFollowTheFillsSteps) {
   EXPECT_TRUE(stepper.text().startsWith(QStringLiteral("Step 12 of 12")));
 }
 
+// Issue #26: in Arabic the path step's number and count are in the language's digits too, and
+// the descent says "from block ... to block ..." in words, not with an arrow.
+TEST(ConstructionStepper, ArabicPathStepsUseArabicDigitsAndNoArrow) {
+  const FillScene scene = testing::uSceneWithConstruction();
+  FillStepper stepper;
+  stepper.setTrace(scene.blockValues, scene.fill, scene.blocks, scene.construction);
+  setLanguage(QStringLiteral("ar"));
+  stepper.setStep(stepOf(scene, 0));
+  const QString text = stepper.text();
+  setLanguage(QStringLiteral("en"));
+  EXPECT_FALSE(text.contains(QRegularExpression(QStringLiteral("[0-9]")))) << text.toStdString();
+  EXPECT_FALSE(text.contains(QStringLiteral("->"))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("\u0625\u0644\u0649"))) << text.toStdString();  // "إلى"
+}
+
 TEST(ConstructionStepper, WithoutARecordOnlyTheFillIsStepped) {
   const FillScene scene = testing::uScene();
   FillStepper stepper;
@@ -65,7 +95,7 @@ TEST(ConstructionStepper, WithoutARecordOnlyTheFillIsStepped) {
 }
 
 TEST(ConstructionStepper, TheDescentStepOutlinesTheChosenBlockAndItsNeighbours) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   FillExplorer explorer;
   explorer.setScene(scene);
   explorer.stepper()->setStep(stepOf(scene, 1));  // descent 46 -> 56
@@ -75,7 +105,7 @@ TEST(ConstructionStepper, TheDescentStepOutlinesTheChosenBlockAndItsNeighbours) 
 }
 
 TEST(ConstructionStepper, EachRoundShowsTheRecordedPackAndLeaders) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   const BlockSearch& search = scene.construction->searches[1];
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -106,7 +136,7 @@ TEST(ConstructionStepper, EachRoundShowsTheRecordedPackAndLeaders) {
 }
 
 TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
-  const FillScene scene = sceneWithConstruction();
+  const FillScene scene = testing::uSceneWithConstruction();
   const ConstructionRecord& rec = *scene.construction;
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -137,14 +167,11 @@ TEST(ConstructionStepper, TheDetourShowsEachWindowAndTheShortcutsEachDrop) {
 // recorded descent step, round, window and drop; at every round of every block the pack and the
 // leaders drawn are the optimizer's recorded ones, and the last step shows the planner's path.
 TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
-  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
-  BulldozerPlanner planner;
-  Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
-  problem.record = true;
-  const Result result = planner.solve(problem, StopCondition::never());
-  ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-  ASSERT_TRUE(result.artifacts && result.artifacts->construction);
-  const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
+  const RecordedPlan plan = planMap4Recorded();
+  ASSERT_EQ(plan.result.status, PlanStatus::Success) << plan.result.message;
+  ASSERT_TRUE(plan.scene.construction.has_value());
+  const Result& result = plan.result;
+  const FillScene& scene = plan.scene;
   const ConstructionRecord& rec = *scene.construction;
   FillExplorer explorer;
   explorer.setScene(scene);
@@ -179,18 +206,14 @@ TEST(ConstructionStepper, StepsThroughARealPlansRecord) {
 // pulled path over the one the shortcuts left (dashed), says how much shorter it is, and stepping
 // back shows the shortcuts' path alone. With --stages paper there is no such step.
 TEST(ConstructionStepper, TheTautStepShowsThePathBeforeAndAfterAndTheLengthGained) {
-  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
   for (const bool paper : {false, true}) {
     SCOPED_TRACE(paper ? "--stages paper" : "defaults");
-    BulldozerPlanner planner;
-    Problem problem{std::make_shared<const OccupancyGrid>(m.grid), *m.start, *m.goal, {}};
-    if (paper)
-      problem.parameters.set("stages", "paper");
-    problem.record = true;
-    const Result result = planner.solve(problem, StopCondition::never());
-    ASSERT_EQ(result.status, PlanStatus::Success) << result.message;
-    ASSERT_TRUE(result.artifacts && result.artifacts->construction);
-    const FillScene scene = fillSceneOf(*result.artifacts, *m.goal, *m.start, result.path);
+    const RecordedPlan plan =
+        planMap4Recorded(paper ? ParameterSet{{"stages", "paper"}} : ParameterSet{});
+    ASSERT_EQ(plan.result.status, PlanStatus::Success) << plan.result.message;
+    ASSERT_TRUE(plan.scene.construction.has_value());
+    const Result& result = plan.result;
+    const FillScene& scene = plan.scene;
     const ConstructionRecord& rec = *scene.construction;
     FillExplorer explorer;
     explorer.setScene(scene);
