@@ -281,7 +281,8 @@ TEST_F(LanguageTest, TheCompareHeadersLegendAndResultWordsAreTranslated) {
   ASSERT_EQ(compareEntryLabel(adaptive).toStdString(), "Adaptive APF");
   choose(QStringLiteral("de"));
   EXPECT_EQ(header(CompareTableModel::Planner), "Planer");
-  EXPECT_EQ(header(CompareTableModel::LengthPx), "Länge (px)");
+  // The unit goes on the header's second line (the table's columns fit from 1024 px up).
+  EXPECT_EQ(header(CompareTableModel::LengthPx), "Länge\n(px)");
   EXPECT_EQ(compareEntryLabel(adaptive).toStdString(), "Adaptives APF");
   EXPECT_EQ(compareEntryLabel(*findCompareEntry("bulldozer-exact")).toStdString(),
             "Bulldozer (exakt)");
