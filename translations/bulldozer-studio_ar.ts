@@ -1423,7 +1423,7 @@ Kuffner and LaValle 2000.</source>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+152"/>
         <source>1 step</source>
         <translation>خطوة واحدة</translation>
     </message>
@@ -1433,27 +1433,27 @@ Kuffner and LaValle 2000.</source>
         <translation>%1 خطوات</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Steepest descent from block %1: trapped in block %2 after %3</source>
         <translation>الانحدار الأشدّ من الكتلة %1: يُحاصَر في الكتلة %2 بعد %3</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Steepest descent from block %1: reaches the goal&apos;s block %2 in %3</source>
         <translation>الانحدار الأشدّ من الكتلة %1: يصل إلى كتلة الهدف %2 في %3</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+39"/>
         <source>Blocks</source>
         <translation>الكتل</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>Block %1, part %2: %3</source>
         <translation>الكتلة %1، الجزء %2: %3</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1463,7 +1463,7 @@ Kuffner and LaValle 2000.</source>
         <translation>%1، جزء من %2 (%3)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> impassable</source>
         <translation> غير قابلة للعبور</translation>
     </message>
@@ -1493,7 +1493,7 @@ Kuffner and LaValle 2000.</source>
         <translation>ليست حدًّا أدنى محليًا: الجارة %1 أدنى منها (%2 &lt; %3).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>A local minimum: it has no enterable neighbour.</source>
         <translation>حدّ أدنى محلي: ليس لها جار يمكن دخوله.</translation>
     </message>
@@ -1575,17 +1575,17 @@ Kuffner and LaValle 2000.</source>
         <translation>المسار المخطَّط</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+123"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>يقسم جدارٌ الكتلةَ %1 إلى %2 من الأجزاء: %3</translation>
     </message>
     <message>
-        <location line="-389"/>
+        <location line="-388"/>
         <source>Block %1: %2</source>
         <translation>الكتلة %1: %2</translation>
     </message>
     <message>
-        <location line="+388"/>
+        <location line="+386"/>
         <source>node %1: %2</source>
         <translation>العقدة %1: %2</translation>
     </message>

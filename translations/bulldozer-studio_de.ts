@@ -1423,7 +1423,7 @@ Kuffner und LaValle 2000.</translation>
 <context>
     <name>bd::BlockView</name>
     <message>
-        <location filename="../widgets/fieldview/block_view.cpp" line="+131"/>
+        <location filename="../widgets/fieldview/block_view.cpp" line="+152"/>
         <source>1 step</source>
         <translation>1 Schritt</translation>
     </message>
@@ -1433,27 +1433,27 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1 Schritten</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
         <source>Steepest descent from block %1: trapped in block %2 after %3</source>
         <translation>Steilster Abstieg von Block %1: in Block %2 gefangen nach %3</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+1"/>
         <source>Steepest descent from block %1: reaches the goal&apos;s block %2 in %3</source>
         <translation>Steilster Abstieg von Block %1: erreicht den Zielblock %2 in %3</translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+39"/>
         <source>Blocks</source>
         <translation>Blöcke</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>Block %1, part %2: %3</source>
         <translation>Block %1, Teil %2: %3</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
@@ -1463,7 +1463,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>%1, Teil von %2 (%3)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source> impassable</source>
         <translation> unpassierbar</translation>
     </message>
@@ -1493,7 +1493,7 @@ Kuffner und LaValle 2000.</translation>
         <translation>Kein lokales Minimum: Nachbar %1 liegt tiefer (%2 &lt; %3).</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>A local minimum: it has no enterable neighbour.</source>
         <translation>Ein lokales Minimum: Er hat keinen betretbaren Nachbarn.</translation>
     </message>
@@ -1571,17 +1571,17 @@ Kuffner und LaValle 2000.</translation>
         <translation>geplanter Pfad</translation>
     </message>
     <message>
-        <location line="+122"/>
+        <location line="+123"/>
         <source>Block %1 is cut by a wall into %2 parts: %3</source>
         <translation>Block %1 wird von einer Wand in %2 Teile geteilt: %3</translation>
     </message>
     <message>
-        <location line="-389"/>
+        <location line="-388"/>
         <source>Block %1: %2</source>
         <translation>Block %1: %2</translation>
     </message>
     <message>
-        <location line="+388"/>
+        <location line="+386"/>
         <source>node %1: %2</source>
         <translation>Knoten %1: %2</translation>
     </message>

@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QFontMetricsF>
 #include <QHelpEvent>
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -50,6 +51,26 @@ QString formatValue(double v) {
   if (std::abs(v) >= 1e5)
     return QString::number(v, 'g', 3);
   return QString::number(v, 'f', 1);
+}
+
+// The sentences' numbers (explanations, tooltips, the descent line) in the language's digits and
+// decimal sign, as the step texts have them; the grid's own labels are the figure's, as drawn.
+QLocale textLocale() {
+  QLocale locale;
+  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
+  return locale;
+}
+
+QString textNumber(int n) {
+  return textLocale().toString(n);
+}
+
+QString textValue(double v) {
+  if (!std::isfinite(v))
+    return QStringLiteral("-");
+  if (std::abs(v) >= 1e5)
+    return textLocale().toString(v, 'g', 3);
+  return textLocale().toString(v, 'f', 1);
 }
 
 }  // namespace
@@ -128,17 +149,13 @@ QString BlockView::descentText() const {
   if (m_descent.empty())
     return {};
   const int steps = static_cast<int>(m_descent.size()) - 1;
-  const QString count = steps == 1 ? tr("1 step") : tr("%1 steps").arg(steps);
-  if (descentTrapped()) {
-    return tr("Steepest descent from block %1: trapped in block %2 after %3")
-        .arg(m_layout.blockOf(m_descent.front()))
-        .arg(m_layout.blockOf(m_descent.back()))
-        .arg(count);
-  }
+  const QString count = steps == 1 ? tr("1 step") : tr("%1 steps").arg(textNumber(steps));
+  const QString from = textNumber(m_layout.blockOf(m_descent.front()));
+  const QString to = textNumber(m_layout.blockOf(m_descent.back()));
+  if (descentTrapped())
+    return tr("Steepest descent from block %1: trapped in block %2 after %3").arg(from, to, count);
   return tr("Steepest descent from block %1: reaches the goal's block %2 in %3")
-      .arg(m_layout.blockOf(m_descent.front()))
-      .arg(m_layout.blockOf(m_descent.back()))
-      .arg(count);
+      .arg(from, to, count);
 }
 
 QRectF BlockView::gridArea() const {
@@ -205,9 +222,10 @@ QString BlockView::explanation(int id) const {
     return {};
   const double value = m_values[id - 1];
   const int block = m_layout.blockOf(id);
-  QString text = id == block
-                     ? tr("Block %1: %2").arg(block).arg(formatValue(value))
-                     : tr("Block %1, part %2: %3").arg(block).arg(id).arg(formatValue(value));
+  QString text =
+      id == block
+          ? tr("Block %1: %2").arg(textNumber(block), textValue(value))
+          : tr("Block %1, part %2: %3").arg(textNumber(block), textNumber(id), textValue(value));
   auto enterable = [&](int n) { return m_layout.isPassable(n) || n == m_layout.goalBlock; };
   const std::vector<int> neighbours = m_layout.neighboursOf(id);
   QStringList listed;
@@ -215,10 +233,10 @@ QString BlockView::explanation(int id) const {
   int enterableCount = 0;
   for (int n : neighbours) {
     const double v = m_values[n - 1];
-    QString entry =
-        m_layout.blockOf(n) == n
-            ? tr("%1 (%2)").arg(n).arg(formatValue(v))
-            : tr("%1, part of %2 (%3)").arg(n).arg(m_layout.blockOf(n)).arg(formatValue(v));
+    QString entry = m_layout.blockOf(n) == n
+                        ? tr("%1 (%2)").arg(textNumber(n), textValue(v))
+                        : tr("%1, part of %2 (%3)")
+                              .arg(textNumber(n), textNumber(m_layout.blockOf(n)), textValue(v));
     if (!enterable(n)) {
       entry += tr(" impassable");
     } else {
@@ -238,9 +256,7 @@ QString BlockView::explanation(int id) const {
     verdict = tr("Not a local minimum: it is impassable.");
   } else if (lowest && m_values[lowest - 1] < value) {
     verdict = tr("Not a local minimum: neighbour %1 is lower (%2 < %3).")
-                  .arg(lowest)
-                  .arg(formatValue(m_values[lowest - 1]))
-                  .arg(formatValue(value));
+                  .arg(textNumber(lowest), textValue(m_values[lowest - 1]), textValue(value));
   } else {
     verdict = enterableCount == 0
                   ? tr("A local minimum: it has no enterable neighbour.")
@@ -594,11 +610,11 @@ bool BlockView::event(QEvent* event) {
     if (parts.size() > 1) {
       QStringList values;
       for (int part : parts)
-        values << tr("node %1: %2").arg(part).arg(formatValue(m_values[part - 1]));
-      text += QLatin1Char('\n') + tr("Block %1 is cut by a wall into %2 parts: %3")
-                                      .arg(id)
-                                      .arg(parts.size())
-                                      .arg(values.join(QStringLiteral(", ")));
+        values << tr("node %1: %2").arg(textNumber(part), textValue(m_values[part - 1]));
+      text +=
+          QLatin1Char('\n') + tr("Block %1 is cut by a wall into %2 parts: %3")
+                                  .arg(textNumber(id), textNumber(static_cast<int>(parts.size())),
+                                       values.join(QStringLiteral(", ")));
     }
     QToolTip::showText(help->globalPos(), text, this);
     return true;
@@ -610,7 +626,7 @@ void BlockView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     m_texts.retranslate();
     ++m_legendGeneration;  // the legend's texts, measured again
-    update();  // its texts are drawn at paint time
+    update();              // its texts are drawn at paint time
   }
   QWidget::changeEvent(event);
 }

@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <QMouseEvent>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTest>
 
 #include "tests/widgets/fieldview/fieldview_fixture.h"
 #include "tests/widgets/fieldview/independent_descent.h"
 #include "widgets/fieldview/block_view.h"
+#include "widgets/mainwindow/translation.h"
 
 namespace bd {
 namespace {
@@ -90,6 +92,26 @@ TEST(BlockExplanation, AClickSelectsTheBlockAndExplainsIt) {
   QTest::mouseClick(&view, Qt::LeftButton, {}, view.blockRect(id).center().toPoint());
   EXPECT_EQ(view.selectedNode(), 0);
   EXPECT_TRUE(view.selectedText().isEmpty());
+}
+
+// Issue #26: the Blocks view's sentences (the descent line under it, a block's explanation) are
+// read in the language of the moment, their numbers in its digits, as the step texts are.
+TEST(BlockExplanation, InArabicTheSentencesUseArabicDigits) {
+  const FillScene scene = testing::uScene();
+  BlockView view;
+  testing::setUpBlockView(view, scene, {520, 560}, scene.blockValues);
+  view.setDescentStart(5);
+  ASSERT_TRUE(view.descentText().contains(QStringLiteral("block 5")))
+      << view.descentText().toStdString();
+  setLanguage(QStringLiteral("ar"));
+  const QRegularExpression western(QStringLiteral("[0-9]"));
+  const QRegularExpression arabic(QStringLiteral("[\\x{0660}-\\x{0669}]"));
+  const QStringList texts = {view.descentText(), view.explanation(45), view.explanation(85)};
+  setLanguage(QStringLiteral("en"));
+  for (const QString& text : texts) {
+    EXPECT_FALSE(text.contains(western)) << text.toStdString();
+    EXPECT_TRUE(text.contains(arabic)) << text.toStdString();
+  }
 }
 
 }  // namespace
