@@ -7,6 +7,7 @@
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QPainter>
@@ -35,7 +36,7 @@ namespace {
 
 // More samples than this per side make llvmpipe sluggish and add nothing a viewer can see.
 constexpr int kMaxSamples = 160;
-constexpr int kClampSteps = 100;  // the slider's resolution, in percent of the range
+constexpr int kClampSteps = 100;     // the slider's resolution, in percent of the range
 constexpr float kZoomLevel = 70.0f;  // percent of the preset's
 // Qt Data Visualization's own sphere mesh (its resources), for the beads and markers.
 const QString kSphereMesh = QStringLiteral(":/defaultMeshes/sphereSmooth");
@@ -124,7 +125,8 @@ FieldView3D::FieldView3D(QWidget* parent) : QWidget(parent) {
     m_clampSlider->setToolTip(
         tr("Clamp the heights: the bumps on the obstacles dwarf the bowl "
            "around the goal."));
-    m_clampLabel->setText(tr("Clamp %1 %").arg(std::lround(m_clamp * 100)));
+    m_clampLabel->setText(
+        tr("Clamp %1 %").arg(QLocale().toString(static_cast<int>(std::lround(m_clamp * 100)))));
     m_placeholder->setText(platformSupports3D()
                                ? tr("The 3-D view appears when this panel is shown.")
                                : tr("The 3-D view needs an OpenGL window; the \"%1\" platform "
@@ -274,7 +276,8 @@ void FieldView3D::setHeightClamp(double clamp) {
     return;
   m_clamp = clamp;
   m_clampSlider->setValue(static_cast<int>(std::lround(clamp * kClampSteps)));
-  m_clampLabel->setText(tr("Clamp %1 %").arg(std::lround(clamp * 100)));
+  m_clampLabel->setText(
+      tr("Clamp %1 %").arg(QLocale().toString(static_cast<int>(std::lround(clamp * 100)))));
   rebuild();
 }
 
