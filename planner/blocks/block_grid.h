@@ -89,6 +89,10 @@ class BlockGrid {
     return m_topology ? m_topology->connectivity : Connectivity::Geometric;
   }
 
+  // Which parts and graph these are: equal for two grids that share them (withValues), so a
+  // cache of something per node can tell when it was built for another map or block size.
+  const void* topologyKey() const { return m_topology.get(); }
+
   // The same blocks and graph (which depend only on the map), valued on another field of the same
   // size: what a new goal needs, without recomputing the parts and their connections.
   BlockGrid withValues(const Grid2D<double>& field) const;

@@ -9,6 +9,7 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/blocks/block_landmarks.h"
+#include "planner/bulldozer/corridor_homotopy.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/field/potential_field.h"
@@ -29,6 +30,7 @@ struct CorridorBuffers {
   std::vector<int> parent;
   std::vector<unsigned> reached, closed;  // stamps
   unsigned stamp = 0;
+  NodeSet homotopy;  // the taut stage's test that two corridors are one class
 
   void begin(std::size_t nodes) {
     if (reached.size() != nodes || stamp == ~0u) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <utility>
 
+#include "planner/bulldozer/corridor_homotopy.h"
 #include "planner/bulldozer/stages.h"
 #include "planner/paths/taut_path.h"
 
@@ -80,6 +81,17 @@ StageOutcome retryThroughTheDescent(PipelineState& s) {
   return StageOutcome::Continue;
 }
 
+// Whether building the path through the descent's blocks can be left out: without a clearance cost
+// the taut path is the shortest of its homotopy class, and when both corridors are one class with
+// it (corridor_homotopy.h) the descent's corridor pulls taut onto the same path.
+bool retryCannotPay(PipelineState& s) {
+  if (s.cost->active())  // moves refused for the clearance: not the shortest of the class
+    return false;
+  const BulldozerArtifacts& a = *s.artifacts;
+  return oneHomotopyClass(a.blocks, s.map(), a.corridor, a.descent, s.result.path,
+                          s.cache->corridorBuffers().homotopy);
+}
+
 }  // namespace
 
 // Not in the paper (issue #25): the shortcuts only delete waypoints, so a path bent round a
@@ -88,8 +100,12 @@ StageOutcome retryThroughTheDescent(PipelineState& s) {
 StageOutcome tautStage(PipelineState& s) {
   if (pull(s) == StageOutcome::Finished)
     return StageOutcome::Finished;
-  if (s.retryDescent && retryThroughTheDescent(s) == StageOutcome::Finished)
-    return StageOutcome::Finished;
+  if (s.retryDescent) {
+    const bool skip = retryCannotPay(s);
+    s.result.diagnostics["corridor_retry_skipped"] = skip ? 1 : 0;
+    if (!skip && retryThroughTheDescent(s) == StageOutcome::Finished)
+      return StageOutcome::Finished;
+  }
   return succeed(s);
 }
 

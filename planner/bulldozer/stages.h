@@ -27,7 +27,8 @@ StageOutcome corridorStage(PipelineState& s);
 inline constexpr double kCorridorMargin = 0.03;
 // When the descent's chain is longer by at most this, the path is built through both corridors and
 // the shorter kept (the taut stage does it; the cost is the optimisation, detours, shortcuts and
-// taut path once more on those queries).
+// taut path once more on those queries), unless both corridors are one homotopy class with the
+// taut path built (corridor_homotopy.h; diagnostic corridor_retry_skipped).
 inline constexpr double kCorridorRetryMargin = 0.10;
 // The point of lowest potential inside every block of the corridor (the descent's, unless the
 // corridor stage chose another; Result::keyPoints).

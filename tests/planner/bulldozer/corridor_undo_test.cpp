@@ -8,6 +8,8 @@
 
 #include "planner/bulldozer/bulldozer_planner.h"
 #include "planner/bulldozer/stages.h"
+#include "planner/map/map_io.h"
+#include "tests/support/build_tree.h"
 #include "tests/support/random_maps.h"
 
 namespace bd {
@@ -20,7 +22,7 @@ double diagnostic(const Result& r, const char* name, double otherwise = -1.0) {
 
 TEST(CorridorStage, ARetriedSwitchIsNeverLongerThanTheDescentsCorridorAndSomeAreUndone) {
   BulldozerPlanner planner;
-  int retried = 0, undone = 0, notRetried = 0;
+  int retried = 0, undone = 0, notRetried = 0, skipped = 0;
   for (int f = 0; f < test::kMapFamilyCount; ++f)
     for (int i = 0; i < 30; ++i) {
       test::Scenario s =
@@ -34,7 +36,11 @@ TEST(CorridorStage, ARetriedSwitchIsNeverLongerThanTheDescentsCorridorAndSomeAre
         continue;
       const double ratio =
           diagnostic(r, "corridor_descent_px") / diagnostic(r, "corridor_bound_px");
-      if (diagnostic(r, "corridor_undone") < 0.0) {  // not retried: only beyond the margin
+      // Left out when both corridors are one class with the taut path (corridor_homotopy.h): the
+      // descent's build is then no shorter either (below).
+      const bool leftOut = diagnostic(r, "corridor_retry_skipped", 0) == 1.0;
+      skipped += leftOut ? 1 : 0;
+      if (!leftOut && diagnostic(r, "corridor_undone") < 0.0) {  // not retried: beyond the margin
         EXPECT_GT(ratio, 1.0 + kCorridorRetryMargin) << s.describe();
         ++notRetried;
         continue;
@@ -52,11 +58,52 @@ TEST(CorridorStage, ARetriedSwitchIsNeverLongerThanTheDescentsCorridorAndSomeAre
         EXPECT_TRUE(r.artifacts->corridor.empty()) << s.describe();
       }
     }
-  std::printf("[corridor undo] %d switches retried, %d undone, %d beyond the margin\n", retried,
-              undone, notRetried);
+  std::printf("[corridor undo] %d switches retried (%d of them left out as one class), %d undone, "
+              "%d beyond the margin\n",
+              retried, skipped, undone, notRetried);
   EXPECT_GT(retried, 50);
   EXPECT_GT(undone, 2);
   EXPECT_GT(notRetried, 10);
+  EXPECT_GT(skipped, 0);
+}
+
+// Paper map 4 (the U in front of the goal): the corridor stage switches within the retry margin,
+// and both corridors are one class with the taut path, so the descent's is not built again; its
+// build (the corridor stage off) is the same length.
+TEST(CorridorStage, OnMap4TheRetryIsLeftOutAndThePathIsAsShort) {
+  const LoadedMap m = loadMap(test::sourceDir() + "/maps/map4.yaml");
+  auto map = std::make_shared<const OccupancyGrid>(m.grid);
+  BulldozerPlanner planner;
+  const Result r = planner.solve({map, *m.start, *m.goal, {}}, StopCondition::never());
+  ASSERT_EQ(r.status, PlanStatus::Success);
+  EXPECT_EQ(diagnostic(r, "corridor_switched"), 1.0);
+  EXPECT_EQ(diagnostic(r, "corridor_retry_skipped"), 1.0);
+  EXPECT_LT(diagnostic(r, "corridor_undone"), 0.0);  // not built
+  ParameterSet off;
+  off.set("corridor", "false");
+  const Result descent = planner.solve({map, *m.start, *m.goal, off}, StopCondition::never());
+  ASSERT_EQ(descent.status, PlanStatus::Success);
+  EXPECT_NEAR(pathLength(r.path), pathLength(descent.path), 1e-6);
+}
+
+// NarrowGap seed 62, flood fill: both corridors take the second gap in the wall, but the path
+// built through the descent's blocks detours through the first (shorter: 177.28 px against
+// 177.96). The blocks next to the descent's corridor take in the wall between the gaps, so the
+// two are not one class and the descent's build is kept.
+TEST(CorridorStage, ADetourOutOfTheDescentsCorridorStillUndoesTheSwitch) {
+  test::Scenario s = test::makeScenario(test::MapFamily::NarrowGap, 62);
+  s.map.setResolution(0.05);
+  auto map = std::make_shared<const OccupancyGrid>(s.map);
+  ParameterSet p;
+  p.set("fill", "flood");
+  BulldozerPlanner planner;
+  const Result r = planner.solve({map, s.start, s.goal, p}, StopCondition::never());
+  ASSERT_EQ(r.status, PlanStatus::Success);
+  EXPECT_EQ(diagnostic(r, "corridor_retry_skipped"), 0.0);
+  EXPECT_EQ(diagnostic(r, "corridor_undone"), 1.0);
+  p.set("corridor", "false");
+  const Result descent = planner.solve({map, s.start, s.goal, p}, StopCondition::never());
+  EXPECT_LE(pathLength(r.path), pathLength(descent.path) + 1e-9);
 }
 
 }  // namespace
