@@ -226,10 +226,50 @@ class Puller {
   // The interior points of a chain shorter than a -> p -> b that may replace it, or nothing.
   std::optional<Path> pull(Point2 a, Point2 p, Point2 b, TautStats& stats) {
     const double before = distance(a, p) + distance(p, b);
+    if (m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b)) {
+      // Comfortable: the pixels short of the clearance are obstacles, and the chain stays clear.
+      const std::optional<Path> chain = around({m_map, m_cost, comfortCorners()}, a, p, b, before);
+      if (!chain)
+        return std::nullopt;
+      for (std::size_t k = 1; k < chain->size(); ++k)
+        if (!freeWithMargin(m_map, (*chain)[k - 1], (*chain)[k]) ||
+            !m_cost->comfortable((*chain)[k - 1], (*chain)[k])) {
+          ++stats.rejected;
+          return std::nullopt;
+        }
+      return Path(chain->begin() + 1, chain->end() - 1);
+    }
+    if (!m_cost)
+      return freeChain(around({m_map, nullptr, mapCorners()}, a, p, b, before), stats);
+    // Not comfortable (a pixel it touches lacks clearance, often only by the pixels' lower bound:
+    // the points themselves may keep it): first round the pixels short of the clearance, then
+    // round the map's obstacles; either kept only when it costs no more (the shortcuts' rule).
+    // Round the map's alone, the chain hugs the radius and costs more, so it was refused where
+    // the one round the clearance's pixels is shorter and as cheap (issue #25, the P3-DX maps).
+    const double cost = m_cost->segment(a, p) + m_cost->segment(p, b);
+    for (const Obstacles& obstacles : {Obstacles{m_map, m_cost, comfortCorners()},
+                                       Obstacles{m_map, nullptr, mapCorners()}}) {
+      const std::optional<Path> chain = around(obstacles, a, p, b, before);
+      if (!chain)
+        continue;
+      if (m_cost->path(*chain) > cost + 1e-9) {
+        ++stats.rejected;
+        continue;
+      }
+      if (auto kept = freeChain(chain, stats))
+        return kept;
+    }
+    return std::nullopt;
+  }
+
+  const ClearanceCost* cost() const { return m_cost; }
+
+ private:
+  // The shortest chain from a to b round `obstacles` inside the triangle a, p, b, its corners
+  // nudged into the free pixels beside them; nothing when it is not shorter than `before`.
+  std::optional<Path> around(const Obstacles& obstacles, Point2 a, Point2 p, Point2 b,
+                             double before) const {
     const double area = cross(b - a, p - a);
-    const bool comfortable = m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b);
-    const Obstacles obstacles{m_map, comfortable ? m_cost : nullptr,
-                              comfortable ? comfortCorners() : mapCorners()};
     Path chain;
     if (std::abs(area) <= 1e-12 * std::max(1.0, distance(a, b) * distance(a, p))) {
       chain = {a, b};  // a, p, b on one line: the chord is all there is
@@ -248,23 +288,21 @@ class Puller {
     }
     if (pathLength(chain) >= before - 1e-9)
       return std::nullopt;
-    for (std::size_t k = 1; k < chain.size(); ++k)
-      if (!freeWithMargin(m_map, chain[k - 1], chain[k]) ||
-          (comfortable && !m_cost->comfortable(chain[k - 1], chain[k]))) {
+    return chain;
+  }
+
+  // The chain's interior points when every segment is free on the map, else nothing (counted).
+  std::optional<Path> freeChain(const std::optional<Path>& chain, TautStats& stats) const {
+    if (!chain)
+      return std::nullopt;
+    for (std::size_t k = 1; k < chain->size(); ++k)
+      if (!freeWithMargin(m_map, (*chain)[k - 1], (*chain)[k])) {
         ++stats.rejected;
         return std::nullopt;
       }
-    if (m_cost && !comfortable &&
-        m_cost->path(chain) > m_cost->segment(a, p) + m_cost->segment(p, b) + 1e-9) {
-      ++stats.rejected;
-      return std::nullopt;
-    }
-    return Path(chain.begin() + 1, chain.end() - 1);
+    return Path(chain->begin() + 1, chain->end() - 1);
   }
 
-  const ClearanceCost* cost() const { return m_cost; }
-
- private:
   // The caller's indexes, else built here on first use (a pass over the whole map).
   const CornerIndex& mapCorners() {
     if (!m_corners.map)

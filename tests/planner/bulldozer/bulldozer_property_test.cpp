@@ -167,10 +167,13 @@ TEST(BulldozerProperty, FloodFillAlsoSolvesEverySolvableMap) {
 // distance): the exact optimum of that space lies between the optima on the map inflated (pixel
 // squares, the test's brute force) by 7 - sqrt(2) px and by 7 px, so the ratio is taken against
 // both: against 7 - sqrt(2) px it is never below the true one, against 7 px never above. Issue
-// #25's aim (median within 1.02, worst within 1.05) is not met here: measured (BENCHMARKS.md) the
-// true median lies in [1.0024, 1.0221], the worst in [1.0885, 1.1324] (Clutter seed 73), so the
-// upper figures are held where they are (1.03, 1.15). Paths lacking the clearance somewhere (the
-// cost lets the path through a narrow stretch) are counted, not compared.
+// #25's aim (median within 1.02, worst within 1.05) is met for the median, not the worst: measured
+// (BENCHMARKS.md) the true median lies in [1.0000, 1.0184], the worst in [1.0874, 1.1313] (Clutter
+// seed 73: the corridor, built on the map inflated by the radius alone, takes a way the clearance
+// makes long; pulled taut on the map inflated by 7 px the path does not move), and held there
+// (1.019, 1.0005 against 7 px, 1.135). Before the taut stage pulled uncomfortable stretches round
+// the clearance's pixels: [1.0025, 1.0220], worst [1.0885, 1.1324]. Paths lacking the clearance
+// somewhere (the cost lets the path through a narrow stretch) are counted, not compared.
 TEST(BulldozerProperty, TheP3dxProfileAgainstTheOptimumWithRadiusAndClearance) {
   BulldozerPlanner planner;
   constexpr double kRadiusPx = 5.0, kWantPx = 7.0;
@@ -231,8 +234,33 @@ TEST(BulldozerProperty, TheP3dxProfileAgainstTheOptimumWithRadiusAndClearance) {
   for (std::size_t k = 0; k < std::min<std::size_t>(10, cases.size()); ++k)
     std::printf("  %.4f %s\n", cases[k].ratio, cases[k].what.c_str());
   EXPECT_GT(compared, 100);
-  EXPECT_LE(high[high.size() / 2], 1.03);
-  EXPECT_LE(high.back(), 1.15);
+  EXPECT_LE(high[high.size() / 2], 1.019);
+  EXPECT_LE(low[low.size() / 2], 1.0005);
+  EXPECT_LE(high.back(), 1.135);
+}
+
+// Two P3-DX plans whose path kept the clearance but touched pixels whose lower bound lacks it:
+// the taut stage refused every move there (pulled round the radius' obstacles they cost more), so
+// Maze seed 32 stayed at 1.0101 and Clutter seed 21 at 1.0556 of the optimum on the map inflated
+// by 7 px. Pulled round the pixels short of the clearance first, both reach it.
+TEST(BulldozerProperty, AnUncomfortableStretchIsPulledRoundTheClearancesPixels) {
+  BulldozerPlanner planner;
+  ParameterSet p;
+  p.set("robot-radius", "0.25");
+  p.set("clearance", "0.10");
+  for (auto [family, seed] : {std::pair{test::MapFamily::Maze, 32},
+                              std::pair{test::MapFamily::Clutter, 21}}) {
+    test::Scenario s = test::makeScenario(family, static_cast<std::uint64_t>(seed));
+    s.map.setResolution(0.05);
+    const Result r = planner.solve(
+        {std::make_shared<const OccupancyGrid>(s.map), s.start, s.goal, p}, StopCondition::never());
+    ASSERT_EQ(r.status, PlanStatus::Success) << s.describe();
+    EXPECT_EQ(diagnostic(r, "clearance_met"), 1.0) << s.describe();
+    const auto wide = test::anyAngleOptimumLength(test::inflateBruteForce(s.map, 7.0), s.start,
+                                                  s.goal);
+    ASSERT_TRUE(wide) << s.describe();
+    EXPECT_LE(pathLength(r.path), *wide * (1.0 + 1e-6)) << s.describe();
+  }
 }
 
 }  // namespace
