@@ -92,7 +92,9 @@ void report(const char* what, const Measured& m) {
 
 constexpr int kSample = 25;
 // Measured on the sample at 513a132+: maze worst 0.9262 (median 0.8984), random worst 1.0623
-// (median 0.9835; with --stages paper 1.3243 and 1.1413).
+// (median 0.9853, 9 of 25 above 1.00; with --stages paper 1.3243 and 1.1413). Re-measured after
+// the corridor retry's homotopy test and the taut pull round the clearance's pixels: the same
+// (neither changes a path here). Why random512 is above 1.00: BENCHMARKS.md, Moving AI optima.
 constexpr double kMazeWorst = 0.94;
 constexpr double kRandomWorst = 1.075;
 constexpr double kRandomMedian = 1.00;
