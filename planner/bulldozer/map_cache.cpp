@@ -85,4 +85,14 @@ const CornerIndex& MapCache::comfortCorners(double wantPx) {
   return *m_comfortCorners;
 }
 
+const ComfortEdges& MapCache::comfortEdges(double wantPx) {
+  if (!m_comfortEdges || m_comfortEdgesWantPx != wantPx ||
+      m_comfortEdges->topologyKey() != m_blocks.topologyKey()) {
+    m_comfortEdges =
+        std::make_unique<ComfortEdges>(m_blocks, *m_planningMap, clearanceCost(wantPx));
+    m_comfortEdgesWantPx = wantPx;
+  }
+  return *m_comfortEdges;
+}
+
 }  // namespace bd

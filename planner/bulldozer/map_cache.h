@@ -9,6 +9,7 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/blocks/block_landmarks.h"
+#include "planner/bulldozer/comfort_edges.h"
 #include "planner/bulldozer/corridor_homotopy.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
@@ -75,6 +76,9 @@ class MapCache {
   // pixels, and those with the pixels short of clearanceCost(wantPx)'s clearance.
   const CornerIndex& corners();
   const CornerIndex& comfortCorners(double wantPx);
+  // The edges of the last blockTopology that keep clearanceCost(wantPx)'s clearance (the corridor
+  // stage's, comfort_edges.h).
+  const ComfortEdges& comfortEdges(double wantPx);
 
  private:
   std::shared_ptr<const OccupancyGrid> m_map;  // held, so the key's address cannot be reused
@@ -93,6 +97,8 @@ class MapCache {
   std::unique_ptr<CornerIndex> m_corners;
   std::unique_ptr<CornerIndex> m_comfortCorners;
   double m_comfortCornersWantPx = 0.0;
+  std::unique_ptr<ComfortEdges> m_comfortEdges;
+  double m_comfortEdgesWantPx = 0.0;
 };
 
 }  // namespace bd

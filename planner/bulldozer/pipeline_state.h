@@ -55,6 +55,9 @@ struct PipelineState {
   // corridor: it switched by a margin small enough that the taut paths may rank the other way; the
   // taut stage then builds the path through the descent's blocks too and keeps the shorter.
   bool retryDescent = false;
+  // corridor: with a clearance cost, the chain the corridor stage would have taken when it took one
+  // that keeps the clearance instead; the taut stage builds through it too and keeps the shorter.
+  std::vector<int> retryCorridor;
   Result result;               // every stage: timings, diagnostics; the path
   bool keepArtifacts = false;  // the run ended where the artifacts are worth showing
   PhaseTimer timer;

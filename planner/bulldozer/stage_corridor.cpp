@@ -7,11 +7,16 @@
 #include <vector>
 
 #include "planner/blocks/block_landmarks.h"
+#include "planner/bulldozer/comfort_edges.h"
 #include "planner/bulldozer/map_cache.h"
 #include "planner/bulldozer/stages.h"
 
 namespace bd {
 namespace {
+
+// With a clearance cost, how much longer than the chain taken a chain that keeps the clearance may
+// be and still be built (preferTheClearance).
+constexpr double kUncomfortableDescent = 2.0;
 
 // Where a corridor passes a node: the start and the goal in their own nodes, else the mean of
 // the node's free pixels.
@@ -55,11 +60,11 @@ constexpr double kHeuristicWeight = 1.02;
 
 // A short chain of nodes from the start's to the goal's on the block graph (within
 // kHeuristicWeight of the shortest), an edge costing the distance between the two nodes' points:
-// weighted A* with `h`. Chains that cannot be shorter than `worthIt` are not followed: empty when
+// weighted A* with `h`, on the edges `comfort` keeps (all when null). Chains that cannot be shorter than `worthIt` are not followed: empty when
 // there is none (or when stopped), so the search only covers the chains that would be taken.
 // `expanded`: the nodes taken from the queue.
 std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt,
-                                  CorridorBuffers& b, int& expanded) {
+                                  const ComfortEdges* comfort, CorridorBuffers& b, int& expanded) {
   const BulldozerArtifacts& a = *s.artifacts;
   const BlockGrid& blocks = a.blocks;
   b.begin(static_cast<std::size_t>(blocks.nodeCount()) + 1);
@@ -87,6 +92,8 @@ std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, doubl
       const int v = next[i];
       if (b.closed[v] == now || !(length[i] < std::numeric_limits<double>::infinity()))
         continue;  // done, or impassable
+      if (comfort && !comfort->comfortable(u, v))
+        continue;  // no step across keeps the clearance
       // Centre to centre, but from the start and into the goal, as corridorLength measures.
       const double step = u == a.startBlock || v == a.goalBlock
                               ? distance(nodePoint(s, u), nodePoint(s, v))
@@ -113,6 +120,36 @@ std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, doubl
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   return chain;
+}
+
+// With a clearance cost: when the chain taken (`chosen`, `length` centre to centre) crosses an
+// edge that does not keep the clearance (comfort_edges.h), the shortest chain on the edges that
+// do, if it is less than kUncomfortableDescent times as long. Its path is built, and the taut
+// stage builds the chosen one's too and keeps the shorter (retryCorridor; the descent's, when
+// chosen, through retryDescent).
+StageOutcome preferTheClearance(PipelineState& s, const ToGoal& h, std::vector<int> chosen,
+                                double length) {
+  BulldozerArtifacts& a = *s.artifacts;
+  const ComfortEdges& comfort = s.cache->comfortEdges(s.cost->wantPx());
+  if (comfort.topologyKey() != a.blocks.topologyKey() || comfort.comfortable(chosen))
+    return StageOutcome::Continue;
+  const double worthIt = length * kUncomfortableDescent;
+  int expanded = 0;
+  const std::vector<int> kept =
+      shortestCorridor(s, h, worthIt, &comfort, s.cache->corridorBuffers(), expanded);
+  s.result.diagnostics["corridor_comfort_expanded"] = expanded;
+  if (s.stop.shouldStop())
+    return s.stopped();
+  if (kept.empty())
+    return StageOutcome::Continue;
+  s.result.diagnostics["corridor_comfort_px"] = corridorLength(s, kept);
+  const bool descent = a.corridor.empty();
+  a.corridor = kept;
+  if (descent)
+    s.retryDescent = true;  // the descent's own build, as retryDescent builds it
+  else
+    s.retryCorridor = std::move(chosen);
+  return StageOutcome::Continue;
 }
 
 }  // namespace
@@ -143,8 +180,9 @@ StageOutcome corridorStage(PipelineState& s) {
   s.result.diagnostics["corridor_lower_bound_px"] = lowerBound;
   int expanded = 0;
   const std::vector<int> shortest =
-      lowerBound < worthIt ? shortestCorridor(s, h, worthIt, s.cache->corridorBuffers(), expanded)
-                           : std::vector<int>{};
+      lowerBound < worthIt
+          ? shortestCorridor(s, h, worthIt, nullptr, s.cache->corridorBuffers(), expanded)
+          : std::vector<int>{};
   s.result.diagnostics["corridor_expanded"] = expanded;
   if (s.stop.shouldStop())
     return s.stopped();
@@ -159,6 +197,8 @@ StageOutcome corridorStage(PipelineState& s) {
   // taut stage builds both and keeps the shorter (the switch can be undone).
   s.retryDescent =
       switched && s.settings.taut && descentLength <= bound * (1.0 + kCorridorRetryMargin);
+  if (s.cost->active() && s.settings.taut)
+    return preferTheClearance(s, h, switched ? shortest : a.descent, switched ? bound : descentLength);
   return StageOutcome::Continue;
 }
 

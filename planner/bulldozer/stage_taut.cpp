@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "planner/bulldozer/corridor_homotopy.h"
 #include "planner/bulldozer/stages.h"
@@ -35,10 +37,11 @@ StageOutcome pull(PipelineState& s) {
   return StageOutcome::Continue;
 }
 
-// The corridor stage's switch undone when it did not pay: the path built again through the
-// descent's blocks (optimisation, detours, shortcuts, taut) and the shorter of the two kept, with
-// its own record. Continue whichever is kept; Finished only when stopped.
-StageOutcome retryThroughTheDescent(PipelineState& s) {
+// The corridor stage's choice undone when it did not pay: the path built again through `other`
+// (the descent's blocks when empty; optimisation, detours, shortcuts, taut) and the shorter of the
+// two kept, with its own record. `name`: the diagnostics' prefix. Continue whichever is kept;
+// Finished only when stopped.
+StageOutcome retryThrough(PipelineState& s, std::vector<int> other, const std::string& name) {
   BulldozerArtifacts& a = *s.artifacts;
   Result switched = s.result;
   std::optional<ConstructionRecord> switchedRecord;
@@ -49,7 +52,7 @@ StageOutcome retryThroughTheDescent(PipelineState& s) {
     *s.record = std::move(fresh);
   }
   std::vector<int> corridor = std::move(a.corridor);
-  a.corridor.clear();
+  a.corridor = std::move(other);
   s.result.path.clear();
   s.result.segmentKinds.clear();
   s.result.keyPoints.clear();
@@ -64,20 +67,21 @@ StageOutcome retryThroughTheDescent(PipelineState& s) {
       continue;
     if (s.stop.shouldStop())
       return StageOutcome::Finished;
-    keepSwitched();  // the descent's corridor failed (no detour found): the switched path stands
-    s.result.diagnostics["corridor_undone"] = 0;
+    keepSwitched();  // the other corridor failed (no detour found): the switched path stands
+    s.result.diagnostics[name + "_undone"] = 0;
     return StageOutcome::Continue;
   }
   if (pull(s) == StageOutcome::Finished)
     return StageOutcome::Finished;
-  const double descentPx = pathLength(s.result.path);
+  const double otherPx = pathLength(s.result.path);
   const double switchedPx = pathLength(switched.path);
-  const bool undo = descentPx < switchedPx - 1e-9;
+  const bool undo = otherPx < switchedPx - 1e-9;
   if (!undo)
     keepSwitched();
-  s.result.diagnostics["corridor_undone"] = undo ? 1 : 0;
-  s.result.diagnostics["corridor_retry_descent_px"] = descentPx;
-  s.result.diagnostics["corridor_retry_switched_px"] = switchedPx;
+  s.result.diagnostics[name + "_undone"] = undo ? 1 : 0;
+  s.result.diagnostics[name == "corridor" ? "corridor_retry_descent_px" : name + "_retry_other_px"] =
+      otherPx;
+  s.result.diagnostics[name + "_retry_switched_px"] = switchedPx;
   return StageOutcome::Continue;
 }
 
@@ -100,10 +104,13 @@ bool retryCannotPay(PipelineState& s) {
 StageOutcome tautStage(PipelineState& s) {
   if (pull(s) == StageOutcome::Finished)
     return StageOutcome::Finished;
+  if (!s.retryCorridor.empty() &&
+      retryThrough(s, s.retryCorridor, "corridor_comfort") == StageOutcome::Finished)
+    return StageOutcome::Finished;
   if (s.retryDescent) {
     const bool skip = retryCannotPay(s);
     s.result.diagnostics["corridor_retry_skipped"] = skip ? 1 : 0;
-    if (!skip && retryThroughTheDescent(s) == StageOutcome::Finished)
+    if (!skip && retryThrough(s, {}, "corridor") == StageOutcome::Finished)
       return StageOutcome::Finished;
   }
   return succeed(s);

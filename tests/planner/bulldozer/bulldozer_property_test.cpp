@@ -167,13 +167,14 @@ TEST(BulldozerProperty, FloodFillAlsoSolvesEverySolvableMap) {
 // distance): the exact optimum of that space lies between the optima on the map inflated (pixel
 // squares, the test's brute force) by 7 - sqrt(2) px and by 7 px, so the ratio is taken against
 // both: against 7 - sqrt(2) px it is never below the true one, against 7 px never above. Issue
-// #25's aim (median within 1.02, worst within 1.05) is met for the median, not the worst: measured
-// (BENCHMARKS.md) the true median lies in [1.0000, 1.0184], the worst in [1.0874, 1.1313] (Clutter
-// seed 73: the corridor, built on the map inflated by the radius alone, takes a way the clearance
-// makes long; pulled taut on the map inflated by 7 px the path does not move), and held there
-// (1.019, 1.0005 against 7 px, 1.135). Before the taut stage pulled uncomfortable stretches round
-// the clearance's pixels: [1.0025, 1.0220], worst [1.0885, 1.1324]. Paths lacking the clearance
-// somewhere (the cost lets the path through a narrow stretch) are counted, not compared.
+// #25's aim (median within 1.02, worst within 1.05) is met for the median and nearly for the
+// worst: measured (BENCHMARKS.md) the true median lies in [1.0000, 1.0183], the worst in [1.0158,
+// 1.0537] (Clutter seed 34), held at 1.019 / 1.0005 (the medians against 7 - sqrt 2 and 7 px) and
+// 1.06 / 1.02 (the worst). Before the fourth session: median [1.0025, 1.0220], worst [1.0885,
+// 1.1324] (Clutter seed 73): the taut pull refused moves in stretches whose pixels' lower bound
+// lacks the clearance, and the corridor took gaps between the radius and the radius plus the
+// clearance (comfort_edges.h). Paths lacking the clearance somewhere (the cost lets the path
+// through a narrow stretch) are counted, not compared.
 TEST(BulldozerProperty, TheP3dxProfileAgainstTheOptimumWithRadiusAndClearance) {
   BulldozerPlanner planner;
   constexpr double kRadiusPx = 5.0, kWantPx = 7.0;
@@ -236,7 +237,8 @@ TEST(BulldozerProperty, TheP3dxProfileAgainstTheOptimumWithRadiusAndClearance) {
   EXPECT_GT(compared, 100);
   EXPECT_LE(high[high.size() / 2], 1.019);
   EXPECT_LE(low[low.size() / 2], 1.0005);
-  EXPECT_LE(high.back(), 1.135);
+  EXPECT_LE(high.back(), 1.06);
+  EXPECT_LE(low.back(), 1.02);
 }
 
 // Two P3-DX plans whose path kept the clearance but touched pixels whose lower bound lacks it:
@@ -249,7 +251,7 @@ TEST(BulldozerProperty, AnUncomfortableStretchIsPulledRoundTheClearancesPixels) 
   p.set("robot-radius", "0.25");
   p.set("clearance", "0.10");
   for (auto [family, seed] : {std::pair{test::MapFamily::Maze, 32},
-                              std::pair{test::MapFamily::Clutter, 21}}) {
+                              std::pair{test::MapFamily::Clutter, 21}}) {  // (see below: 73)
     test::Scenario s = test::makeScenario(family, static_cast<std::uint64_t>(seed));
     s.map.setResolution(0.05);
     const Result r = planner.solve(
@@ -261,6 +263,29 @@ TEST(BulldozerProperty, AnUncomfortableStretchIsPulledRoundTheClearancesPixels) 
     ASSERT_TRUE(wide) << s.describe();
     EXPECT_LE(pathLength(r.path), *wide * (1.0 + 1e-6)) << s.describe();
   }
+}
+
+// Clutter seed 73 with the P3-DX: the block graph (on the map inflated by the radius alone) has a
+// chain through a gap between 5 and 7 px wide; the path built through it kept the clearance the
+// long way round (1.0885 of the 7 px optimum; pulled taut on the 7 px map it did not move). The
+// corridor stage now also takes the shortest chain on the edges that keep the clearance, builds
+// both and keeps the shorter: the 7 px optimum.
+TEST(BulldozerProperty, TheCorridorKeepsTheClearanceWhereAGapDoesNot) {
+  test::Scenario s = test::makeScenario(test::MapFamily::Clutter, 73);
+  s.map.setResolution(0.05);
+  ParameterSet p;
+  p.set("robot-radius", "0.25");
+  p.set("clearance", "0.10");
+  BulldozerPlanner planner;
+  const Result r = planner.solve({std::make_shared<const OccupancyGrid>(s.map), s.start, s.goal, p},
+                                 StopCondition::never());
+  ASSERT_EQ(r.status, PlanStatus::Success);
+  EXPECT_EQ(diagnostic(r, "clearance_met"), 1.0);
+  EXPECT_GT(diagnostic(r, "corridor_comfort_px"), 0.0);
+  const auto wide =
+      test::anyAngleOptimumLength(test::inflateBruteForce(s.map, 7.0), s.start, s.goal);
+  ASSERT_TRUE(wide);
+  EXPECT_LE(pathLength(r.path), *wide * (1.0 + 1e-6));
 }
 
 }  // namespace
