@@ -6,6 +6,8 @@
 // scaling) to the sizes given, maps/warehouse.yaml (the size 'warehouse'), and the Moving AI .scen
 // files given (every k-th query).
 //   bulldozer_stage_cpu_bench RUNS SIZES [FILE.scen ...]   (e.g. 7 1000,4000,warehouse)
+// BULLDOZER_BENCH_SET="name=value,..." adds planner parameters to the defaults' side (e.g.
+// reroute=true), not to --stages paper's.
 // Prints per map: the medians over its queries of the per-query median CPU ms, and their ratio.
 #include <algorithm>
 #include <cmath>
@@ -103,6 +105,12 @@ int main(int argc, char** argv) {
     std::vector<double> full, paper;
     for (const Query& q : c.queries) {
       bd::ParameterSet fullSet, paperSet;
+      if (const char* env = std::getenv("BULLDOZER_BENCH_SET")) {
+        std::stringstream list(env);
+        for (std::string item; std::getline(list, item, ',');)
+          if (const auto eq = item.find('='); eq != std::string::npos)
+            fullSet.set(item.substr(0, eq), item.substr(eq + 1));
+      }
       paperSet.set("stages", "paper");
       planner.solve({c.map, q.start, q.goal, fullSet}, bd::StopCondition::never());  // cold
       std::vector<double> f, p;

@@ -267,7 +267,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+60"/>
         <source>Paper&apos;s ramp</source>
         <translation>منحدر البحث</translation>
     </message>
@@ -330,7 +330,7 @@
 <context>
     <name>ParameterName</name>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>Block size</source>
         <translation>حجم الكتلة</translation>
     </message>
@@ -388,6 +388,11 @@
         <location line="+1"/>
         <source>Corridor check</source>
         <translation>فحص الممر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-route in clutter</source>
+        <translation>إعادة توجيه بين العوائق</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -695,6 +700,11 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+3"/>
+        <source>after the taut path, replace each stretch of six waypoints by the grid&apos;s shortest path between its ends in its box, pulled taut, when shorter: shorter paths in clutter, slower (not in the paper)</source>
+        <translation>بعد المسار المشدود، استبدال كل مقطع من ست نقاط طريق بأقصر مسار شبكي بين طرفيه داخل مستطيله، بعد شدّه، إن كان أقصر: مسارات أقصر بين العوائق الكثيفة، وأبطأ (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
         <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
@@ -2149,7 +2159,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>الخرائط الأكبر من %1 × %1 يُعاد التخطيط فيها عند تحرير الفأرة؛ اضغط F5 للتخطيط.</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+215"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+34"/>
         <source>Planning...</source>
         <translation>جارٍ التخطيط...</translation>
@@ -2442,7 +2452,7 @@ Keys, wherever the focus is in this panel: Left / Right a step, Home / End the f
         <translation>تستغرق إعادة التخطيط %1 مللي ثانية: صار الوضع المباشر يعيد التخطيط عند تحرير الفأرة (Ctrl+L يعيد تشغيله).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+87"/>
         <source>Untitled</source>
         <translation>بلا عنوان</translation>
     </message>

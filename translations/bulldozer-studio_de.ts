@@ -267,7 +267,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+59"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+60"/>
         <source>Paper&apos;s ramp</source>
         <translation>Paper-Rampe</translation>
     </message>
@@ -330,7 +330,7 @@
 <context>
     <name>ParameterName</name>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>Block size</source>
         <translation>Blockgröße</translation>
     </message>
@@ -388,6 +388,11 @@
         <location line="+1"/>
         <source>Corridor check</source>
         <translation>Korridorprüfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-route in clutter</source>
+        <translation>Neuführung im Gewirr</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -695,6 +700,11 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>after the taut path, replace each stretch of six waypoints by the grid&apos;s shortest path between its ends in its box, pulled taut, when shorter: shorter paths in clutter, slower (not in the paper)</source>
+        <translation>nach dem gespannten Pfad jeden Abschnitt aus sechs Wegpunkten durch den kürzesten Rasterpfad zwischen seinen Enden in seinem Rechteck ersetzen, gespannt, wenn er kürzer ist: kürzere Pfade zwischen dichten Hindernissen, langsamer (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
         <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
@@ -2140,7 +2150,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
 <context>
     <name>bd::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+209"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+215"/>
         <location filename="../widgets/mainwindow/main_window_planning.cpp" line="+67"/>
         <source>Planning...</source>
         <translation>Planung läuft...</translation>
@@ -2438,7 +2448,7 @@ Tasten, wo immer der Fokus in diesem Bereich liegt: Links / Rechts ein Schritt, 
         <translation>Neuplanungen dauern %1 ms: der Live-Modus plant jetzt beim Loslassen der Maus neu (Strg+L schaltet ihn wieder ein).</translation>
     </message>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+76"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+87"/>
         <source>Untitled</source>
         <translation>Unbenannt</translation>
     </message>

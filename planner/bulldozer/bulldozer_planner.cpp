@@ -68,6 +68,15 @@ ParameterSpecs bulldozerParameterSpecs() {
        {},
        "after the shortcuts, pull the path taut around the obstacle corners in its own corridor "
        "(not in the paper)"},
+      {"reroute",
+       T::Bool,
+       0,
+       0,
+       "false",
+       {},
+       "after the taut path, replace each stretch of six waypoints by the grid's shortest path "
+       "between its ends in its box, pulled taut, when shorter: shorter paths in clutter, slower "
+       "(not in the paper)"},
       {"corridor",
        T::Bool,
        0,
@@ -137,6 +146,7 @@ BulldozerSettings BulldozerSettings::from(const ParameterSet& set) {
   s.shortcuts = getBool(specs, set, "shortcuts");
   s.paperStages = getChoice(specs, set, "stages") == "paper";
   s.taut = !s.paperStages && getBool(specs, set, "taut");
+  s.reroute = s.taut && getBool(specs, set, "reroute");
   s.corridor = !s.paperStages && getBool(specs, set, "corridor");
   s.fallback = getBool(specs, set, "fallback");
   s.detourMargin = getInt(specs, set, "detour-margin");

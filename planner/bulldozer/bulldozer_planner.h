@@ -36,6 +36,7 @@ struct BulldozerSettings {
   bool paperStages = false;
   bool taut = true;      // the taut-path stage after the shortcuts (stage_taut.cpp)
   bool corridor = true;  // the corridor check after the descent (stage_corridor.cpp)
+  bool reroute = false;  // the taut stage re-routes short stretches by grid search (stage_taut.cpp)
   bool fallback = true;
   int detourMargin = 1;  // first detour window margin, in blocks
   FieldParameters field;

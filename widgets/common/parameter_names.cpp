@@ -26,6 +26,7 @@ const Name kParameters[] = {
     {"shortcuts", QT_TRANSLATE_NOOP("ParameterName", "Shortcuts")},
     {"taut", QT_TRANSLATE_NOOP("ParameterName", "Taut path")},
     {"corridor", QT_TRANSLATE_NOOP("ParameterName", "Corridor check")},
+    {"reroute", QT_TRANSLATE_NOOP("ParameterName", "Re-route in clutter")},
     {"stages", QT_TRANSLATE_NOOP("ParameterName", "Stages")},
     {"fallback", QT_TRANSLATE_NOOP("ParameterName", "Dijkstra fallback")},
     {"detour-margin", QT_TRANSLATE_NOOP("ParameterName", "Detour margin")},

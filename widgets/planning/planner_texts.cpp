@@ -39,6 +39,10 @@ const char* const kPlannerTexts[] = {
                       "after the shortcuts, pull the path taut around the obstacle corners in its "
                       "own corridor (not in the paper)"),
     QT_TRANSLATE_NOOP("PlannerText",
+                      "after the taut path, replace each stretch of six waypoints by the grid's "
+                      "shortest path between its ends in its box, pulled taut, when shorter: "
+                      "shorter paths in clutter, slower (not in the paper)"),
+    QT_TRANSLATE_NOOP("PlannerText",
                       "after the descent, find a near-shortest chain of blocks (weighted A* on the "
                       "block graph); when the descent's chain is more than 3% longer, build the "
                       "path through that one instead, and when it is less than 10% longer, "

@@ -123,5 +123,18 @@ TEST(MovingAiOptima, RandomQueriesAreSolvedWithinTheMeasuredBound) {
   report("random512-25-0, paper stages", paper);
 }
 
+// --reroute (off by default: 1.8x the paper stages' CPU time here): each stretch of six waypoints
+// re-routed by the grid's shortest path in its box and pulled taut, and the aim (<= 1.00 on
+// every query) is met on the random map: measured median 0.9242, worst 0.9864.
+TEST(MovingAiOptima, RandomQueriesWithTheRerouteAreNoLongerThanTheGridOptimum) {
+  if (!fs::exists(movingAiDir() / "random512-25-0.map.scen"))
+    GTEST_SKIP() << "no " << (movingAiDir() / "random512-25-0.map.scen");
+  const Measured m = runScenario("random512-25-0.map.scen", kSample, {{"reroute", "true"}});
+  report("random512-25-0, reroute", m);
+  ASSERT_EQ(m.ratios.size(), static_cast<std::size_t>(kSample));
+  EXPECT_LE(m.worst, 1.00) << m.worstAt;
+  EXPECT_LE(m.ratios[m.ratios.size() / 2], 0.93);
+}
+
 }  // namespace
 }  // namespace bd
