@@ -23,7 +23,8 @@ ComfortEdges::ComfortEdges(const BlockGrid& blocks, const OccupancyGrid& map,
     if (keeps(x0, y0) && keeps(x1, y1))
       m_pairs.push_back(key(blocks.nodeAtCell(x0, y0), blocks.nodeAtCell(x1, y1)));
   };
-  for (int x = s - 1; x + 1 < map.width(); x += s)  // the last column of a block, the next one's first
+  // The last column (row) of a block against the next one's first.
+  for (int x = s - 1; x + 1 < map.width(); x += s)
     for (int y = 0; y < map.height(); ++y)
       step(x, y, x + 1, y);
   for (int y = s - 1; y + 1 < map.height(); y += s)

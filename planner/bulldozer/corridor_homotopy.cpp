@@ -157,9 +157,8 @@ int NodeSet::innerEuler(const BlockGrid& blocks, const OccupancyGrid& map, int n
   return m_euler[node];
 }
 
-bool oneHomotopyClass(const BlockGrid& blocks, const OccupancyGrid& map,
-                      std::span<const int> built, std::span<const int> other, const Path& path,
-                      NodeSet& set) {
+bool oneHomotopyClass(const BlockGrid& blocks, const OccupancyGrid& map, std::span<const int> built,
+                      std::span<const int> other, const Path& path, NodeSet& set) {
   std::vector<int> nodes(built.begin(), built.end());
   nodes.insert(nodes.end(), other.begin(), other.end());
   for (int node : other)  // the nodes next to the corridor not built: where its detours may go

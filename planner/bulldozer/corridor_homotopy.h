@@ -9,8 +9,8 @@
 // every free pixel the built path passes through or touches. When U is connected and has no hole,
 // every path inside U from the start to the goal slides onto every other inside U: one homotopy
 // class. A taut path (taut_path.h, no clearance cost) is the shortest of its class, which is
-// unique, so a path built through the second corridor that stays in U pulls taut onto the built one.
-// Not a proof for every build: a detour or a shortcut can still leave U (a detour wider than a
+// unique, so a path built through the second corridor that stays in U pulls taut onto the built
+// one. Not a proof for every build: a detour or a shortcut can still leave U (a detour wider than a
 // block); measured on the 1082 dumped plans (scripts/compare-paths.sh), none changed.
 //
 // Measured on the pixels, 4-connected (two pixels touch through their common edge, never through a
@@ -55,9 +55,9 @@ class NodeSet {
 
 // True when U (above) of `built` (the chain `path` was built through), `other` (the chain not
 // built; Free connectivity's nodes of `blocks`, built on `map`) and `path` is connected without a
-// hole. `buffer`: kept between calls on one block graph. False says nothing (the test is sufficient, not necessary).
-bool oneHomotopyClass(const BlockGrid& blocks, const OccupancyGrid& map,
-                      std::span<const int> built, std::span<const int> other, const Path& path,
-                      NodeSet& buffer);
+// hole. `buffer`: kept between calls on one block graph. False says nothing (the test is
+// sufficient, not necessary).
+bool oneHomotopyClass(const BlockGrid& blocks, const OccupancyGrid& map, std::span<const int> built,
+                      std::span<const int> other, const Path& path, NodeSet& buffer);
 
 }  // namespace bd

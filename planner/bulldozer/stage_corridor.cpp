@@ -60,9 +60,9 @@ constexpr double kHeuristicWeight = 1.02;
 
 // A short chain of nodes from the start's to the goal's on the block graph (within
 // kHeuristicWeight of the shortest), an edge costing the distance between the two nodes' points:
-// weighted A* with `h`, on the edges `comfort` keeps (all when null). Chains that cannot be shorter than `worthIt` are not followed: empty when
-// there is none (or when stopped), so the search only covers the chains that would be taken.
-// `expanded`: the nodes taken from the queue.
+// weighted A* with `h`, on the edges `comfort` keeps (all when null). Chains that cannot be shorter
+// than `worthIt` are not followed: empty when there is none (or when stopped), so the search only
+// covers the chains that would be taken. `expanded`: the nodes taken from the queue.
 std::vector<int> shortestCorridor(const PipelineState& s, const ToGoal& h, double worthIt,
                                   const ComfortEdges* comfort, CorridorBuffers& b, int& expanded) {
   const BulldozerArtifacts& a = *s.artifacts;
@@ -198,7 +198,8 @@ StageOutcome corridorStage(PipelineState& s) {
   s.retryDescent =
       switched && s.settings.taut && descentLength <= bound * (1.0 + kCorridorRetryMargin);
   if (s.cost->active() && s.settings.taut)
-    return preferTheClearance(s, h, switched ? shortest : a.descent, switched ? bound : descentLength);
+    return preferTheClearance(s, h, switched ? shortest : a.descent,
+                              switched ? bound : descentLength);
   return StageOutcome::Continue;
 }
 

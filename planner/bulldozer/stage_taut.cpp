@@ -151,8 +151,9 @@ StageOutcome retryThrough(PipelineState& s, std::vector<int> other, const std::s
   if (!undo)
     keepSwitched();
   s.result.diagnostics[name + "_undone"] = undo ? 1 : 0;
-  s.result.diagnostics[name == "corridor" ? "corridor_retry_descent_px" : name + "_retry_other_px"] =
-      otherPx;
+  const std::string otherKey =
+      name == "corridor" ? "corridor_retry_descent_px" : name + "_retry_other_px";
+  s.result.diagnostics[otherKey] = otherPx;
   s.result.diagnostics[name + "_retry_switched_px"] = switchedPx;
   return StageOutcome::Continue;
 }

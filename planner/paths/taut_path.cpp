@@ -247,8 +247,8 @@ class Puller {
     // Round the map's alone, the chain hugs the radius and costs more, so it was refused where
     // the one round the clearance's pixels is shorter and as cheap (issue #25, the P3-DX maps).
     const double cost = m_cost->segment(a, p) + m_cost->segment(p, b);
-    for (const Obstacles& obstacles : {Obstacles{m_map, m_cost, comfortCorners()},
-                                       Obstacles{m_map, nullptr, mapCorners()}}) {
+    for (const Obstacles& obstacles :
+         {Obstacles{m_map, m_cost, comfortCorners()}, Obstacles{m_map, nullptr, mapCorners()}}) {
       const std::optional<Path> chain = around(obstacles, a, p, b, before);
       if (!chain)
         continue;

@@ -258,8 +258,8 @@ TEST(BulldozerProperty, AnUncomfortableStretchIsPulledRoundTheClearancesPixels) 
         {std::make_shared<const OccupancyGrid>(s.map), s.start, s.goal, p}, StopCondition::never());
     ASSERT_EQ(r.status, PlanStatus::Success) << s.describe();
     EXPECT_EQ(diagnostic(r, "clearance_met"), 1.0) << s.describe();
-    const auto wide = test::anyAngleOptimumLength(test::inflateBruteForce(s.map, 7.0), s.start,
-                                                  s.goal);
+    const auto wide =
+        test::anyAngleOptimumLength(test::inflateBruteForce(s.map, 7.0), s.start, s.goal);
     ASSERT_TRUE(wide) << s.describe();
     EXPECT_LE(pathLength(r.path), *wide * (1.0 + 1e-6)) << s.describe();
   }

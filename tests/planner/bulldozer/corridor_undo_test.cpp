@@ -58,9 +58,10 @@ TEST(CorridorStage, ARetriedSwitchIsNeverLongerThanTheDescentsCorridorAndSomeAre
         EXPECT_TRUE(r.artifacts->corridor.empty()) << s.describe();
       }
     }
-  std::printf("[corridor undo] %d switches retried (%d of them left out as one class), %d undone, "
-              "%d beyond the margin\n",
-              retried, skipped, undone, notRetried);
+  std::printf(
+      "[corridor undo] %d switches retried (%d of them left out as one class), %d undone, "
+      "%d beyond the margin\n",
+      retried, skipped, undone, notRetried);
   EXPECT_GT(retried, 50);
   EXPECT_GT(undone, 2);
   EXPECT_GT(notRetried, 10);
