@@ -361,7 +361,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+73"/>
         <source>Paper&apos;s ramp</source>
         <translation>منحدر البحث</translation>
     </message>
@@ -424,7 +424,7 @@
 <context>
     <name>ParameterName</name>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>Block size</source>
         <translation>حجم الكتلة</translation>
     </message>
@@ -482,6 +482,11 @@
         <location line="+1"/>
         <source>Corridor check</source>
         <translation>فحص الممر</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-route in clutter</source>
+        <translation>إعادة توجيه بين العوائق</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -726,7 +731,7 @@ Default %1</source>
 <context>
     <name>PlannerName</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="-45"/>
         <source>Bulldozer</source>
         <translation>البلدوزر</translation>
     </message>
@@ -837,6 +842,11 @@ The Bulldozer technique (shared/paper/bulldozer-paper.tex).</source>
     </message>
     <message>
         <location line="+3"/>
+        <source>after the taut path, replace each stretch of six waypoints by the grid&apos;s shortest path between its ends in its box, pulled taut, when shorter: shorter paths in clutter, slower (not in the paper)</source>
+        <translation>بعد المسار المشدود، استبدال كل مقطع من ست نقاط طريق بأقصر مسار شبكي بين طرفيه داخل مستطيله، بعد شدّه، إن كان أقصر: مسارات أقصر بين العوائق الكثيفة، وأبطأ (ليس في البحث)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
         <translation>بعد الانحدار، ابحث عن سلسلة كتل شبه أقصر (A* موزون على مخطط الكتل)؛ إذا كانت سلسلة الانحدار أطول بأكثر من 3% فابنِ المسار عبرها بدلًا منها، وإذا كانت أطول بأقل من 10% فابنِه عبر الاثنتين واحتفظ بالأقصر (ليس في البحث)</translation>
     </message>
@@ -1975,7 +1985,7 @@ Block values at this step: each block&apos;s value at the stepper&apos;s step (i
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+115"/>
         <source>Raw potential</source>
         <translation>الجهد الخام</translation>
     </message>
@@ -2019,13 +2029,13 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>قصّ الارتفاعات: النتوءات على العوائق تُقزِّم الحوض المحيط بالهدف.</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+150"/>
+        <location line="+3"/>
+        <location line="+151"/>
         <source>Clamp %1 %</source>
         <translation>القصّ %1 %</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-149"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>يظهر العرض ثلاثي الأبعاد عند إظهار هذه اللوحة.</translation>
     </message>
@@ -2035,7 +2045,7 @@ Block values at this step: the block values at the stepper&apos;s step, as the p
         <translation>يحتاج العرض ثلاثي الأبعاد إلى نافذة OpenGL، والمنصّة &quot;%1&quot; لا توفّرها. يعرض العرض ثنائي الأبعاد الحقل نفسه.</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+199"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>لا شيء يصدّره العرض ثلاثي الأبعاد من دون OpenGL (المنصّة &quot;%1&quot;).</translation>
     </message>

@@ -361,7 +361,7 @@
 <context>
     <name>ParameterChoice</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="+72"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="+73"/>
         <source>Paper&apos;s ramp</source>
         <translation>Paper-Rampe</translation>
     </message>
@@ -424,7 +424,7 @@
 <context>
     <name>ParameterName</name>
     <message>
-        <location line="-53"/>
+        <location line="-54"/>
         <source>Block size</source>
         <translation>Blockgröße</translation>
     </message>
@@ -482,6 +482,11 @@
         <location line="+1"/>
         <source>Corridor check</source>
         <translation>Korridorprüfung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Re-route in clutter</source>
+        <translation>Neuführung im Gewirr</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -726,7 +731,7 @@ Standard %1</translation>
 <context>
     <name>PlannerName</name>
     <message>
-        <location filename="../widgets/common/parameter_names.cpp" line="-44"/>
+        <location filename="../widgets/common/parameter_names.cpp" line="-45"/>
         <source>Bulldozer</source>
         <translation>Bulldozer</translation>
     </message>
@@ -837,6 +842,11 @@ Die Bulldozer-Technik (shared/paper/bulldozer-paper.tex).</translation>
     </message>
     <message>
         <location line="+3"/>
+        <source>after the taut path, replace each stretch of six waypoints by the grid&apos;s shortest path between its ends in its box, pulled taut, when shorter: shorter paths in clutter, slower (not in the paper)</source>
+        <translation>nach dem gespannten Pfad jeden Abschnitt aus sechs Wegpunkten durch den kürzesten Rasterpfad zwischen seinen Enden in seinem Rechteck ersetzen, gespannt, wenn er kürzer ist: kürzere Pfade zwischen dichten Hindernissen, langsamer (nicht im Paper)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>after the descent, find a near-shortest chain of blocks (weighted A* on the block graph); when the descent&apos;s chain is more than 3% longer, build the path through that one instead, and when it is less than 10% longer, through both, keeping the shorter (not in the paper)</source>
         <translation>nach dem Abstieg eine nahezu kürzeste Blockkette suchen (gewichtetes A* auf dem Blockgraphen); ist die Kette des Abstiegs mehr als 3 % länger, den Pfad stattdessen durch jene bauen, ist sie weniger als 10 % länger, durch beide und den kürzeren behalten (nicht im Paper)</translation>
     </message>
@@ -1971,7 +1981,7 @@ Blockwerte in diesem Schritt: der Wert jedes Blocks im Schritt des Schrittregler
 <context>
     <name>bd::FieldView3D</name>
     <message>
-        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+114"/>
+        <location filename="../widgets/fieldview/field_view_3d.cpp" line="+115"/>
         <source>Raw potential</source>
         <translation>Rohes Potential</translation>
     </message>
@@ -2015,13 +2025,13 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Die Höhen begrenzen: Die Beulen auf den Hindernissen lassen die Mulde um das Ziel winzig erscheinen.</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+150"/>
+        <location line="+3"/>
+        <location line="+151"/>
         <source>Clamp %1 %</source>
         <translation>Begrenzung %1 %</translation>
     </message>
     <message>
-        <location line="-148"/>
+        <location line="-149"/>
         <source>The 3-D view appears when this panel is shown.</source>
         <translation>Die 3-D-Ansicht erscheint, sobald dieser Bereich angezeigt wird.</translation>
     </message>
@@ -2031,7 +2041,7 @@ Blockwerte in diesem Schritt: die Blockwerte im Schritt des Schrittreglers, wie 
         <translation>Die 3-D-Ansicht benötigt ein OpenGL-Fenster; die Plattform „%1“ bietet keines. Die 2-D-Ansicht zeigt dasselbe Feld.</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+199"/>
         <source>The 3-D view has nothing to export without OpenGL (the &quot;%1&quot; platform).</source>
         <translation>Die 3-D-Ansicht hat ohne OpenGL nichts zu exportieren (Plattform „%1“).</translation>
     </message>

@@ -9,6 +9,8 @@
 
 #include "planner/blocks/block_grid.h"
 #include "planner/blocks/block_landmarks.h"
+#include "planner/bulldozer/comfort_edges.h"
+#include "planner/bulldozer/corridor_homotopy.h"
 #include "planner/core/grid2d.h"
 #include "planner/core/occupancy_grid.h"
 #include "planner/field/potential_field.h"
@@ -29,6 +31,7 @@ struct CorridorBuffers {
   std::vector<int> parent;
   std::vector<unsigned> reached, closed;  // stamps
   unsigned stamp = 0;
+  NodeSet homotopy;  // the taut stage's test that two corridors are one class
 
   void begin(std::size_t nodes) {
     if (reached.size() != nodes || stamp == ~0u) {
@@ -73,6 +76,9 @@ class MapCache {
   // pixels, and those with the pixels short of clearanceCost(wantPx)'s clearance.
   const CornerIndex& corners();
   const CornerIndex& comfortCorners(double wantPx);
+  // The edges of the last blockTopology that keep clearanceCost(wantPx)'s clearance (the corridor
+  // stage's, comfort_edges.h).
+  const ComfortEdges& comfortEdges(double wantPx);
 
  private:
   std::shared_ptr<const OccupancyGrid> m_map;  // held, so the key's address cannot be reused
@@ -91,6 +97,8 @@ class MapCache {
   std::unique_ptr<CornerIndex> m_corners;
   std::unique_ptr<CornerIndex> m_comfortCorners;
   double m_comfortCornersWantPx = 0.0;
+  std::unique_ptr<ComfortEdges> m_comfortEdges;
+  double m_comfortEdgesWantPx = 0.0;
 };
 
 }  // namespace bd

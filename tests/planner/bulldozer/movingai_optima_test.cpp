@@ -92,7 +92,9 @@ void report(const char* what, const Measured& m) {
 
 constexpr int kSample = 25;
 // Measured on the sample at 513a132+: maze worst 0.9262 (median 0.8984), random worst 1.0623
-// (median 0.9835; with --stages paper 1.3243 and 1.1413).
+// (median 0.9853, 9 of 25 above 1.00; with --stages paper 1.3243 and 1.1413). Re-measured after
+// the corridor retry's homotopy test and the taut pull round the clearance's pixels: the same
+// (neither changes a path here). Why random512 is above 1.00: BENCHMARKS.md, Moving AI optima.
 constexpr double kMazeWorst = 0.94;
 constexpr double kRandomWorst = 1.075;
 constexpr double kRandomMedian = 1.00;
@@ -119,6 +121,19 @@ TEST(MovingAiOptima, RandomQueriesAreSolvedWithinTheMeasuredBound) {
   EXPECT_LE(m.ratios[m.ratios.size() / 2], kRandomMedian);
   const Measured paper = runScenario("random512-25-0.map.scen", kSample, {{"stages", "paper"}});
   report("random512-25-0, paper stages", paper);
+}
+
+// --reroute (off by default: 1.8x the paper stages' CPU time here): each stretch of six waypoints
+// re-routed by the grid's shortest path in its box and pulled taut, and the aim (<= 1.00 on
+// every query) is met on the random map: measured median 0.9242, worst 0.9864.
+TEST(MovingAiOptima, RandomQueriesWithTheRerouteAreNoLongerThanTheGridOptimum) {
+  if (!fs::exists(movingAiDir() / "random512-25-0.map.scen"))
+    GTEST_SKIP() << "no " << (movingAiDir() / "random512-25-0.map.scen");
+  const Measured m = runScenario("random512-25-0.map.scen", kSample, {{"reroute", "true"}});
+  report("random512-25-0, reroute", m);
+  ASSERT_EQ(m.ratios.size(), static_cast<std::size_t>(kSample));
+  EXPECT_LE(m.worst, 1.00) << m.worstAt;
+  EXPECT_LE(m.ratios[m.ratios.size() / 2], 0.93);
 }
 
 }  // namespace
