@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Dev program: renders each field view of one planner run to PNG, to look at them as a user would
 // and to make the README's screenshots. Run it under a real X server for the 3-D view:
-//   xvfb-run -a -s "-screen 0 1600x1000x24" build/tools/fieldview_render --map maps/map4.yaml \
+//   xvfb-run -a -s "-screen 0 1600x1000x24" build/tools/fieldview_render --map maps/map4.yaml
 //       --block 10 --out /tmp/fieldview
 // Without an OpenGL platform (QT_QPA_PLATFORM=offscreen) the 3-D images are skipped.
 #include <QApplication>

@@ -365,10 +365,12 @@ TEST(Fill, EnclosedGoalOneBlockAndAllObstacleMapsTerminate) {
         const Filled s = prepare(scene, scene.kind == "one" ? 10 : 5, c);
         const FillResult r = fillBlocks(s.blocks, s.goal, options(st));
         EXPECT_FALSE(r.stopped);
-        if (scene.kind == "one")
+        if (scene.kind == "one") {
           EXPECT_EQ(s.blocks.count(), 1);
-        if (scene.kind == "solid")
+        }
+        if (scene.kind == "solid") {
           EXPECT_TRUE(r.trace.empty());
+        }
         expectGuarantee(s, r, scene.kind);
       }
 }

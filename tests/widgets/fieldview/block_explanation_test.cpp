@@ -62,9 +62,10 @@ TEST(BlockExplanation, NamesTheNeighboursAndTheRightVerdictForEveryBlock) {
     } else {
       ++notMinima;
       EXPECT_TRUE(text.contains(QStringLiteral("Not a local minimum"))) << text.toStdString();
-      if (v.lowest)
+      if (v.lowest) {
         EXPECT_TRUE(text.contains(QStringLiteral("neighbour %1 is lower").arg(v.lowest)))
             << text.toStdString();
+      }
     }
   }
   EXPECT_GT(minima, 0);  // the U's trap at least

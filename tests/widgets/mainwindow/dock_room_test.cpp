@@ -106,8 +106,9 @@ void expectNothingCut(MainWindow& window, QScrollArea& scroll) {
   EXPECT_GE(panel->height(), panel->minimumSizeHint().height());
   EXPECT_GE(panel->width(), panel->minimumSizeHint().width());
   EXPECT_FALSE(scroll.horizontalScrollBar()->isVisible());
-  if (panel->height() > scroll.viewport()->height())
+  if (panel->height() > scroll.viewport()->height()) {
     EXPECT_TRUE(scroll.verticalScrollBar()->isVisible());
+  }
   BlockView* blocks = window.findChild<FillExplorerDock*>()->explorer()->blockView();
   for (const int id : {1, blocks->blockLayout().count()})
     EXPECT_TRUE(blocks->rect().contains(blocks->blockRect(id).toAlignedRect())) << "block " << id;
@@ -245,8 +246,9 @@ TEST_F(DockRoom, EveryCompareColumnIsWholeInTheTable) {
             << "column " << c;
       }
       // Where both fit (1600 x 1000), the chart stays beside the table.
-      if (size.width() >= 1600)
+      if (size.width() >= 1600) {
         EXPECT_TRUE(window->findChild<CompareViews*>()->sideBySide());
+      }
     }
   }
 }
