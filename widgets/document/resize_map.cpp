@@ -5,6 +5,8 @@
 #include <QLocale>
 #include <algorithm>
 
+#include "widgets/common/text_numbers.h"
+
 namespace bd {
 
 namespace {
@@ -25,11 +27,8 @@ ResizeMap::ResizeMap(MapDocument* document, int width, int height)
                  clampToMap(OccupancyGrid(width, height), document->start()),
                  clampToMap(OccupancyGrid(width, height), document->goal())) {
   setTextFn([width, height] {
-    // In the locale's digits (Arabic-Indic in Arabic), without group separators.
-    QLocale locale;
-    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
     return QCoreApplication::translate("Undo Commands", "Resize Map to %1 x %2")
-        .arg(locale.toString(width), locale.toString(height));
+        .arg(textNumber(width), textNumber(height));
   });
 }
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/common/text_numbers.h"
 #include "widgets/export/figure_export.h"
 #include "widgets/fieldview/field_palette.h"
 #include "widgets/fieldview/view_export.h"
@@ -53,24 +54,14 @@ QString formatValue(double v) {
   return QString::number(v, 'f', 1);
 }
 
-// The sentences' numbers (explanations, tooltips, the descent line) in the language's digits and
-// decimal sign, as the step texts have them; the grid's own labels are the figure's, as drawn.
-QLocale textLocale() {
-  QLocale locale;
-  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
-  return locale;
-}
-
-QString textNumber(int n) {
-  return textLocale().toString(n);
-}
-
-QString textValue(double v) {
+// A value in the sentences (explanations, tooltips, the descent line), in the language's digits
+// as the step texts have them; the grid's own labels are the figure's, as drawn (formatValue).
+QString sentenceValue(double v) {
   if (!std::isfinite(v))
     return QStringLiteral("-");
   if (std::abs(v) >= 1e5)
     return textLocale().toString(v, 'g', 3);
-  return textLocale().toString(v, 'f', 1);
+  return textValue(v);
 }
 
 }  // namespace
@@ -222,10 +213,9 @@ QString BlockView::explanation(int id) const {
     return {};
   const double value = m_values[id - 1];
   const int block = m_layout.blockOf(id);
-  QString text =
-      id == block
-          ? tr("Block %1: %2").arg(textNumber(block), textValue(value))
-          : tr("Block %1, part %2: %3").arg(textNumber(block), textNumber(id), textValue(value));
+  QString text = id == block ? tr("Block %1: %2").arg(textNumber(block), sentenceValue(value))
+                             : tr("Block %1, part %2: %3")
+                                   .arg(textNumber(block), textNumber(id), sentenceValue(value));
   auto enterable = [&](int n) { return m_layout.isPassable(n) || n == m_layout.goalBlock; };
   const std::vector<int> neighbours = m_layout.neighboursOf(id);
   QStringList listed;
@@ -233,10 +223,11 @@ QString BlockView::explanation(int id) const {
   int enterableCount = 0;
   for (int n : neighbours) {
     const double v = m_values[n - 1];
-    QString entry = m_layout.blockOf(n) == n
-                        ? tr("%1 (%2)").arg(textNumber(n), textValue(v))
-                        : tr("%1, part of %2 (%3)")
-                              .arg(textNumber(n), textNumber(m_layout.blockOf(n)), textValue(v));
+    QString entry =
+        m_layout.blockOf(n) == n
+            ? tr("%1 (%2)").arg(textNumber(n), sentenceValue(v))
+            : tr("%1, part of %2 (%3)")
+                  .arg(textNumber(n), textNumber(m_layout.blockOf(n)), sentenceValue(v));
     if (!enterable(n)) {
       entry += tr(" impassable");
     } else {
@@ -255,8 +246,9 @@ QString BlockView::explanation(int id) const {
   } else if (!m_layout.isPassable(id)) {
     verdict = tr("Not a local minimum: it is impassable.");
   } else if (lowest && m_values[lowest - 1] < value) {
-    verdict = tr("Not a local minimum: neighbour %1 is lower (%2 < %3).")
-                  .arg(textNumber(lowest), textValue(m_values[lowest - 1]), textValue(value));
+    verdict =
+        tr("Not a local minimum: neighbour %1 is lower (%2 < %3).")
+            .arg(textNumber(lowest), sentenceValue(m_values[lowest - 1]), sentenceValue(value));
   } else {
     verdict = enterableCount == 0
                   ? tr("A local minimum: it has no enterable neighbour.")
@@ -610,7 +602,7 @@ bool BlockView::event(QEvent* event) {
     if (parts.size() > 1) {
       QStringList values;
       for (int part : parts)
-        values << tr("node %1: %2").arg(textNumber(part), textValue(m_values[part - 1]));
+        values << tr("node %1: %2").arg(textNumber(part), sentenceValue(m_values[part - 1]));
       text +=
           QLatin1Char('\n') + tr("Block %1 is cut by a wall into %2 parts: %3")
                                   .arg(textNumber(id), textNumber(static_cast<int>(parts.size())),

@@ -5,25 +5,21 @@
 #include <QLocale>
 #include <cmath>
 
+#include "widgets/common/text_numbers.h"
+
 namespace bd {
 
 namespace {
 
 // Numbers in the locale's digits and decimal sign (Arabic-Indic digits in Arabic, 40,6 in German),
 // without group separators ("block 1234", "1000.0", as the views label them).
-QLocale numbers() {
-  QLocale locale;
-  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
-  return locale;
-}
-
 QString number(double v, int decimals = 1) {
-  return numbers().toString(v, 'f', decimals);
+  return textValue(v, decimals);
 }
 
 template <class Int>
 QString count(Int n) {
-  return numbers().toString(static_cast<qlonglong>(n));
+  return textNumber(static_cast<qlonglong>(n));
 }
 
 // "(12.5, 3.0)"; where the decimal separator is a comma, "(12,5; 3,0)".

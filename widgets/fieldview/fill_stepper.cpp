@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <functional>
 
+#include "widgets/common/text_numbers.h"
 #include "widgets/fieldview/construction_step_text.h"
 
 namespace bd {
@@ -276,11 +277,9 @@ void FillStepper::refresh() {
   m_play->setIcon(
       style()->standardIcon(isPlaying() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
   if (const auto c = constructionStep()) {
-    QLocale locale;  // the language's digits (Arabic-Indic in Arabic), as the step's own text
-    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
     m_label->setText(tr("Path step %1 of %2: %3")
-                         .arg(locale.toString(k - fillStepCount()),
-                              locale.toString(static_cast<qlonglong>(m_steps.size())),
+                         .arg(textNumber(k - fillStepCount()),
+                              textNumber(static_cast<qlonglong>(m_steps.size())),
                               describeConstructionStep(*m_construction, *c, m_layout)));
     return;
   }
@@ -289,8 +288,8 @@ void FillStepper::refresh() {
       event && m_layout.containsNode(event->block) ? m_layout.blockOf(event->block) : 0;
   QString text = describeStep(m_cursor, block);
   if (m_cycle && k == fillStepCount()) {
-    const int cycling = m_layout.containsNode(m_cycle->block) ? m_layout.blockOf(m_cycle->block)
-                                                               : m_cycle->block;
+    const int cycling =
+        m_layout.containsNode(m_cycle->block) ? m_layout.blockOf(m_cycle->block) : m_cycle->block;
     text += QStringLiteral("\n") + describeCycle(*m_cycle, cycling);
   }
   m_label->setText(text);

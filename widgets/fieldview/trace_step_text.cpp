@@ -4,24 +4,19 @@
 #include <QCoreApplication>
 #include <QLocale>
 
+#include "widgets/common/text_numbers.h"
+
 namespace bd {
 
 namespace {
 
-// In the locale's digits and decimal sign (Arabic-Indic in Arabic), without group separators:
-// counts and ids whole, values with one decimal ("1000.0").
-QLocale numbers() {
-  QLocale locale;
-  locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);
-  return locale;
-}
-
+// Counts and ids whole, values with one decimal, in the language's digits (text_numbers.h).
 QString whole(int n) {
-  return numbers().toString(n);
+  return textNumber(n);
 }
 
 QString value(double v) {
-  return numbers().toString(v, 'f', 1);
+  return textValue(v);
 }
 
 }  // namespace
