@@ -25,8 +25,7 @@ QSize DockScrollArea::sizeHint() const {
     return QScrollArea::sizeHint();
   const QSize half = m_window->size() / 2;
   const QSize wanted = widget()->sizeHint().expandedTo(leastContentsSize());
-  return wanted.boundedTo(half.isEmpty() ? QSize(640, 480) : half)
-      .expandedTo(minimumSizeHint());
+  return wanted.boundedTo(half.isEmpty() ? QSize(640, 480) : half).expandedTo(minimumSizeHint());
 }
 
 // The contents' minimum width and a vertical scroll bar beside it: the area never makes the
@@ -55,7 +54,8 @@ QSize DockScrollArea::contentsSizeFor(QSize area) const {
   if (!w)
     return area;
   const QSize least = leastContentsSize();
-  const int width = std::clamp(area.width(), least.width(), std::max(least.width(), w->maximumWidth()));
+  const int width =
+      std::clamp(area.width(), least.width(), std::max(least.width(), w->maximumWidth()));
   int lowest = least.height();
   if (const QLayout* layout = w->layout(); layout && layout->hasHeightForWidth())
     lowest = std::max(lowest, layout->minimumHeightForWidth(width));

@@ -31,8 +31,9 @@ class TallView : public QPushButton {
 struct Panel {
   Panel() : widget(new QWidget) {
     auto* layout = new QVBoxLayout(widget);
-    auto* sentence = new QLabel(QStringLiteral("A sentence long enough to wrap over two lines or "
-                                               "more when the panel is narrow enough for that"));
+    auto* sentence =
+        new QLabel(QStringLiteral("A sentence long enough to wrap over two lines or "
+                                  "more when the panel is narrow enough for that"));
     sentence->setWordWrap(true);
     layout->addWidget(sentence);
     view = new TallView;
@@ -47,12 +48,22 @@ class Window : public QWidget {
   QSize sizeHint() const override { return {1600, 1000}; }
 };
 
-TEST(DockScrollArea, LaysAWrappingPanelOutAtTheAreasHeightNotItsPreferredOne) {
+// A window of `size` with the panel in a DockScrollArea (owned by the window).
+struct Docked {
+  explicit Docked(QSize size) : area(new DockScrollArea(&window, &window)) {
+    window.resize(size);
+    area->setContents(panel.widget);
+  }
   Window window;
-  window.resize(1600, 1000);
   Panel panel;
-  auto* area = new DockScrollArea(&window, &window);
-  area->setContents(panel.widget);
+  DockScrollArea* area;
+};
+
+TEST(DockScrollArea, LaysAWrappingPanelOutAtTheAreasHeightNotItsPreferredOne) {
+  Docked d({1600, 1000});
+  Window& window = d.window;
+  Panel& panel = d.panel;
+  DockScrollArea* area = d.area;
   area->setGeometry(0, 0, 900, 300);
   window.show();
   QApplication::processEvents();
@@ -64,11 +75,10 @@ TEST(DockScrollArea, LaysAWrappingPanelOutAtTheAreasHeightNotItsPreferredOne) {
 }
 
 TEST(DockScrollArea, NeverLaysThePanelOutNarrowerThanItsMinimum) {
-  Window window;
-  window.resize(1600, 1000);
-  Panel panel;
-  auto* area = new DockScrollArea(&window, &window);
-  area->setContents(panel.widget);
+  Docked d({1600, 1000});
+  Window& window = d.window;
+  Panel& panel = d.panel;
+  DockScrollArea* area = d.area;
   window.show();
   // The area asks for the panel's minimum width and a vertical bar beside it...
   const int least = panel.widget->minimumSizeHint().width();
@@ -84,11 +94,8 @@ TEST(DockScrollArea, NeverLaysThePanelOutNarrowerThanItsMinimum) {
 }
 
 TEST(DockScrollArea, AsksForAtMostHalfTheWindow) {
-  Window window;
-  window.resize(1200, 800);
-  Panel panel;
-  auto* area = new DockScrollArea(&window, &window);
-  area->setContents(panel.widget);
+  Docked d({1200, 800});
+  DockScrollArea* area = d.area;
   EXPECT_LE(area->sizeHint().height(), 400);
   EXPECT_LE(area->sizeHint().width(), 600);
   EXPECT_LE(area->minimumSizeHint().height(), 100);
