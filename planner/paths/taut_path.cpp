@@ -228,16 +228,7 @@ class Puller {
     const double before = distance(a, p) + distance(p, b);
     if (m_cost && m_cost->comfortable(a, p) && m_cost->comfortable(p, b)) {
       // Comfortable: the pixels short of the clearance are obstacles, and the chain stays clear.
-      const std::optional<Path> chain = around({m_map, m_cost, comfortCorners()}, a, p, b, before);
-      if (!chain)
-        return std::nullopt;
-      for (std::size_t k = 1; k < chain->size(); ++k)
-        if (!freeWithMargin(m_map, (*chain)[k - 1], (*chain)[k]) ||
-            !m_cost->comfortable((*chain)[k - 1], (*chain)[k])) {
-          ++stats.rejected;
-          return std::nullopt;
-        }
-      return Path(chain->begin() + 1, chain->end() - 1);
+      return freeChain(around({m_map, m_cost, comfortCorners()}, a, p, b, before), stats, true);
     }
     if (!m_cost)
       return freeChain(around({m_map, nullptr, mapCorners()}, a, p, b, before), stats);
@@ -291,12 +282,15 @@ class Puller {
     return chain;
   }
 
-  // The chain's interior points when every segment is free on the map, else nothing (counted).
-  std::optional<Path> freeChain(const std::optional<Path>& chain, TautStats& stats) const {
+  // The chain's interior points when every segment is free on the map (and, when `comfortable`,
+  // keeps the clearance), else nothing (counted).
+  std::optional<Path> freeChain(const std::optional<Path>& chain, TautStats& stats,
+                                bool comfortable = false) const {
     if (!chain)
       return std::nullopt;
     for (std::size_t k = 1; k < chain->size(); ++k)
-      if (!freeWithMargin(m_map, (*chain)[k - 1], (*chain)[k])) {
+      if (!freeWithMargin(m_map, (*chain)[k - 1], (*chain)[k]) ||
+          (comfortable && !m_cost->comfortable((*chain)[k - 1], (*chain)[k]))) {
         ++stats.rejected;
         return std::nullopt;
       }
